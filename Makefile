@@ -1,0 +1,60 @@
+# The project's verbs. `make book` and `make test` do all the set-up themselves.
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed
+MD_NOTEBOOKS := $(wildcard book/*.md notebooks/*.md)
+JB_FLAGS := -n -W --keep-going
+
+.PHONY: all setup book test lint unit nbmake book-strict browser bench notebooks lab lock clean
+
+all: test
+
+$(STAMP): requirements.lock pyproject.toml
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -r requirements.lock
+	$(BIN)/python -m pip install --quiet --no-deps --no-build-isolation -e .
+	touch $(STAMP)
+
+setup: $(STAMP)
+
+book: $(STAMP)
+	$(BIN)/python -m symmetric3rpr._build_support mathjax book/_static/mathjax
+	$(BIN)/jupyter-book build . $(JB_FLAGS)
+	@echo "Book: $(CURDIR)/_build/html/index.html"
+
+lint: $(STAMP)
+	$(BIN)/ruff check src tests benchmarks
+
+unit: $(STAMP)
+	$(BIN)/python -m pytest -q tests
+
+# Execute every notebook (chapters and explorers) from its MyST source.
+nbmake: notebooks
+	SYMMETRIC3RPR_UNDER_TEST=1 $(BIN)/python -m pytest -q --nbmake -p no:cacheprovider \
+	    $(MD_NOTEBOOKS:.md=.ipynb)
+
+browser: book
+	$(BIN)/python -m pytest -q tests/browser
+
+test: lint unit nbmake browser
+
+notebooks: $(STAMP)
+	$(BIN)/jupytext --quiet --to ipynb $(MD_NOTEBOOKS)
+
+lab: notebooks
+	$(BIN)/jupyter lab notebooks
+
+bench: $(STAMP)
+	$(BIN)/python benchmarks/bench_direct_kinematics.py
+	@for f in benchmarks/bench_*.py; do \
+	    [ "$$f" = benchmarks/bench_direct_kinematics.py ] || $(BIN)/python $$f || exit 1; done
+
+lock:
+	$(BIN)/python -m pip install --quiet uv
+	$(BIN)/uv pip compile requirements.in -o requirements.lock --python-version 3.11
+
+clean:
+	rm -rf _build book/_static/mathjax .jupyter_cache
+	find book notebooks -name '*.ipynb' -delete

@@ -1,0 +1,432 @@
+r"""The manipulator and its kinematics (Section II of the paper).
+
+The base triangle is :math:`A_1 = (0, 0)`, :math:`A_2 = (b, 0)`,
+:math:`A_3 = (d, h)`; the platform is its mirror image, with
+:math:`B_2 = (b, 0)` and :math:`B_3 = (d, -h)` in the platform's own frame.
+A pose is the glide reflection :math:`(\psi, r, g)` of
+:mod:`symmetric3rpr.coordinates`.
+
+The direct kinematics follows the paper: the cubic (9) in
+:math:`t = \tan\psi`, then :math:`r` from (10), then :math:`g` from (4). It is
+solved in closed form for all joint points at once; the cubic is written in a
+rotated angle so that :math:`\psi = \pm\pi/2` (where (9) loses its leading
+term) is an ordinary root.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._validation import finite_array, finite_scalar, last_axis
+
+__all__ = ["Manipulator", "real_cubic_roots"]
+
+# Rotations psi0 tried for the cubic; the best conditioned one is kept per point.
+_ROTATIONS = np.array([0.0, np.pi / 4, np.pi / 2, 3 * np.pi / 4])
+_SQRT8 = np.sqrt(8.0)
+_BLOCK = 8192  # points solved together by direct_kinematics
+_COS = np.cos(_ROTATIONS)
+_SIN = np.sin(_ROTATIONS)
+
+
+def real_cubic_roots(a3, a2, a1, a0, sort=True, leading_axis=False):
+    r"""Real roots of :math:`a_3 t^3 + a_2 t^2 + a_1 t + a_0`, vectorised.
+
+    Closed form (trigonometric for three real roots, Cardano otherwise),
+    followed by a guarded Newton step. A discriminant within rounding of zero
+    counts as a double root, so a pair of close real roots is not lost.
+
+    Parameters
+    ----------
+    a3, a2, a1, a0 : array_like
+        Coefficients, broadcast together; ``a3`` must not vanish.
+    sort : bool
+        Sort the roots ascending (NaN last).
+    leading_axis : bool
+        Return the roots along a first axis, shape (3, ...), instead of a last one.
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+        The real roots, NaN where there are fewer than three.
+    """
+    a3, a2, a1, a0 = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (a3, a2, a1, a0)))
+    inv = 1.0 / a3
+    p2, p1, p0 = a2 * inv, a1 * inv, a0 * inv
+    shift = p2 / 3.0
+    P = p1 - p2 * shift
+    Q = (2.0 * shift * shift - p1) * shift + p0
+    half_q = 0.5 * Q
+    third_p = P / 3.0
+    cube = third_p * third_p * third_p
+    disc = half_q * half_q + cube
+    three = disc <= 64.0 * np.finfo(float).eps * (half_q * half_q + np.abs(cube))
+
+    with np.errstate(invalid="ignore", divide="ignore"):
+        # Three real roots: u = 2 sqrt(-P/3) cos((theta - 2 pi k)/3).
+        msq = np.sqrt(np.maximum(-third_p, 0.0))
+        arg = np.where(msq > 0, -half_q / (msq * msq * msq), 1.0)
+        theta = np.arccos(np.clip(arg, -1.0, 1.0)) / 3.0
+        two_m = 2.0 * msq
+        # One real root: numerically stable Cardano.
+        A = -np.copysign(np.cbrt(np.abs(half_q) + np.sqrt(np.maximum(disc, 0.0))), Q)
+        single = A - np.where(A != 0, third_p / np.where(A != 0, A, 1.0), 0.0)
+    # cos(theta - 2 pi/3) and cos(theta + 2 pi/3) from cos(theta) and sin(theta).
+    ct = np.cos(theta)  # theta in [0, pi/3]: its sine is nonnegative
+    st = np.sqrt(np.maximum(1.0 - ct * ct, 0.0)) * (np.sqrt(3.0) / 2.0)
+    half = -0.5 * ct
+    # Roots along a leading axis: every operation below runs on contiguous rows.
+    roots = np.empty((3,) + a3.shape)
+    roots[0] = np.where(three, two_m * ct, single)
+    roots[1] = np.where(three, two_m * (half + st), np.nan)
+    roots[2] = np.where(three, two_m * (half - st), np.nan)
+    roots -= shift
+
+    # One Newton step on the monic polynomial, kept only where it helps.
+    f = ((roots + p2) * roots + p1) * roots + p0
+    df = (3.0 * roots + 2.0 * p2) * roots + p1
+    with np.errstate(invalid="ignore", divide="ignore"):
+        new = roots - f / df
+        fn = ((new + p2) * new + p1) * new + p0
+        roots = np.where(np.abs(fn) < np.abs(f), new, roots)
+    if not leading_axis:
+        roots = np.moveaxis(roots, 0, -1)
+    return np.sort(roots, axis=0 if leading_axis else -1) if sort else roots
+
+
+class Manipulator:
+    r"""A symmetric planar 3-RPR manipulator.
+
+    Parameters
+    ----------
+    b : float
+        Length :math:`A_1A_2` (and :math:`B_1B_2`); must be positive.
+    d, h : float
+        Coordinates :math:`A_3 = (d, h)` in the base frame; :math:`h \neq 0`
+        (a flat triangle has no direct kinematics of this kind).
+
+    Examples
+    --------
+    The example of the paper, Section III-C:
+
+    >>> m = Manipulator(1.0, 0.0, 1.0)
+    >>> m.leg_lengths_squared(np.pi / 4, 1.1, 0.4).round(4)
+    array([5.48  , 1.2575, 1.2575])
+    """
+
+    def __init__(self, b, d, h):
+        b = finite_scalar("b", b)
+        d = finite_scalar("d", d)
+        h = finite_scalar("h", h)
+        if b <= 0:
+            raise ValueError(f"b must be positive (the length A1A2), got b={b}")
+        if h == 0:
+            raise ValueError("h must be nonzero: h = 0 makes the base triangle flat")
+        self.b, self.d, self.h = b, d, h
+
+    def __repr__(self):
+        return f"Manipulator(b={self.b:g}, d={self.d:g}, h={self.h:g})"
+
+    def __eq__(self, other):
+        if not isinstance(other, Manipulator):
+            return NotImplemented
+        return (self.b, self.d, self.h) == (other.b, other.d, other.h)
+
+    def __hash__(self):
+        return hash((self.b, self.d, self.h))
+
+    # ------------------------------------------------------------------ geometry
+    @property
+    def base(self):
+        """Base vertices :math:`A_1, A_2, A_3`, array (3, 2), in the base frame."""
+        return np.array([[0.0, 0.0], [self.b, 0.0], [self.d, self.h]])
+
+    @property
+    def platform_local(self):
+        """Platform vertices :math:`B_1, B_2, B_3`, array (3, 2), in the platform's frame."""
+        return np.array([[0.0, 0.0], [self.b, 0.0], [self.d, -self.h]])
+
+    def platform(self, psi, r, g):
+        r"""Platform vertices in the base frame, array (..., 3, 2).
+
+        :math:`B_i = S(A_i)` with :math:`S` the glide reflection :math:`(\psi, r, g)`.
+        """
+        psi, r, g = self._pose(psi, r, g)
+        c, s = np.cos(psi)[..., None], np.sin(psi)[..., None]
+        A = self.base
+        dist = A[:, 0] * c + A[:, 1] * s - r[..., None]  # signed distance to Delta
+        x = A[:, 0] - 2.0 * dist * c - 2.0 * g[..., None] * s
+        y = A[:, 1] - 2.0 * dist * s + 2.0 * g[..., None] * c
+        return np.stack([x, y], axis=-1)
+
+    # ------------------------------------------------------------- kinematics
+    def _axis_offsets(self, psi):
+        r"""Distances along the normal of :math:`\Delta`: :math:`b\cos\psi` and
+        :math:`d\cos\psi + h\sin\psi` (the terms of (5)-(6))."""
+        c, s = np.cos(psi), np.sin(psi)
+        return self.b * c, self.d * c + self.h * s
+
+    @staticmethod
+    def _pose(psi, r, g):
+        psi = finite_array("psi", psi)
+        r = finite_array("r", r)
+        g = finite_array("g", g)
+        return np.broadcast_arrays(psi, r, g)
+
+    def leg_lengths_squared(self, psi, r, g):
+        r"""Squared leg lengths :math:`(\rho_1^2, \rho_2^2, \rho_3^2)`, equations (4)-(6).
+
+        Parameters
+        ----------
+        psi, r, g : array_like
+            Pose coordinates, broadcast together.
+
+        Returns
+        -------
+        ndarray, shape (..., 3)
+        """
+        psi, r, g = self._pose(psi, r, g)
+        a2, a3 = self._axis_offsets(psi)
+        g2 = g * g
+        return 4.0 * np.stack([r * r + g2, (a2 - r) ** 2 + g2, (a3 - r) ** 2 + g2], axis=-1)
+
+    def deltas(self, psi, r):
+        r""":math:`(\delta_2, \delta_3)`, equations (7)-(8); they do not depend on :math:`g`.
+
+        Returns
+        -------
+        ndarray, shape (..., 2)
+        """
+        psi = finite_array("psi", psi)
+        r = finite_array("r", r)
+        psi, r = np.broadcast_arrays(psi, r)
+        a2, a3 = self._axis_offsets(psi)
+        return np.stack([a2 * a2 - 2.0 * a2 * r, a3 * a3 - 2.0 * a3 * r], axis=-1)
+
+    def cubic_coefficients(self, delta2, delta3):
+        r"""Coefficients of the cubic (9) in :math:`t = \tan\psi`, highest degree first.
+
+        Returns
+        -------
+        ndarray, shape (..., 4)
+        """
+        delta2 = np.asarray(delta2, dtype=float)
+        delta3 = np.asarray(delta3, dtype=float)
+        return np.stack(self._cubic(*np.broadcast_arrays(delta2, delta3)), axis=-1)
+
+    def _cubic(self, delta2, delta3):
+        """The four coefficients of (9), highest degree first, as separate arrays."""
+        b, d, h = self.b, self.d, self.h
+        common = delta2 * d - b * delta3
+        return (
+            delta2 * h,
+            common + b * h * h,
+            delta2 * h + (2 * b * d * h - b * b * h),
+            common + (b * d * d - b * b * d),
+        )
+
+    def _psi_r_solutions(self, delta2, delta3):
+        r"""All real :math:`(\psi, r)` with :math:`\Phi(\psi, r) = (\delta_2, \delta_3)`.
+
+        The cubic (9) multiplied by :math:`\cos^3\psi` is a homogeneous cubic
+        :math:`P(\cos\psi, \sin\psi)`. It is solved in :math:`\tan(\psi - \psi_0)`
+        for the rotation :math:`\psi_0` (among four) with the largest leading
+        coefficient, so no root is ever at infinity. :math:`r` is the
+        least-squares solution of the two linear equations (7)-(8), which is
+        (10) when :math:`\cos\psi` is large and stays exact at
+        :math:`\psi = \pm\pi/2`.
+
+        Returns
+        -------
+        psi, r : ndarray, shape (3, ...)
+            NaN where there are fewer than three real solutions.
+        """
+        p3, p2, p1, p0 = self._cubic(delta2, delta3)
+        # Homogeneous P(c, s) = p0 c^3 + p1 c^2 s + p2 c s^2 + p3 s^3, solved in
+        # tan(psi - psi0). psi0 = 0 gives (9) itself (leading coefficient p3),
+        # psi0 = pi/2 gives its reversal (leading coefficient -p0). Where both are
+        # small, a root is near psi = 0 and another near pi/2, and psi0 is chosen
+        # among 0, pi/4, pi/2, 3pi/4 for the largest leading coefficient
+        # P(-sin psi0, cos psi0).
+        ap3, ap0 = np.abs(p3), np.abs(p0)
+        flip = ap0 > ap3
+        best = np.where(flip, 2, 0)
+        rotate = np.flatnonzero(np.maximum(ap3, ap0) < 0.25 * np.maximum(np.abs(p1), np.abs(p2)))
+        # P(C - tS, S + tC) as a polynomial q3 t^3 + q2 t^2 + q1 t + q0; for
+        # psi0 = 0 it is (p3, p2, p1, p0), for psi0 = pi/2 it is (-p0, p1, -p2, p3).
+        q3 = np.where(flip, -p0, p3)
+        q2 = np.where(flip, p1, p2)
+        q1 = np.where(flip, -p2, p1)
+        q0 = np.where(flip, p3, p0)
+        if rotate.size:
+            w0, w1, w2, w3 = (np.take(p, rotate) for p in (p0, p1, p2, p3))
+            leads = np.stack([w3 * _SQRT8, -w0 + w1 - w2 + w3, -w0 * _SQRT8, -w0 - w1 - w2 - w3])
+            pick = np.argmax(np.abs(leads), axis=0)
+            best[rotate] = pick
+            c, s = _COS[pick], _SIN[pick]
+            cc, ss = c * c, s * s
+            q0[rotate] = c * (w0 * cc + w2 * ss) + s * (w1 * cc + w3 * ss)
+            q1[rotate] = c * (w1 * (cc - 2 * ss) + 3 * w3 * ss) + s * (w2 * (2 * cc - ss) - 3 * w0 * cc)
+            q2[rotate] = c * (w2 * (cc - 2 * ss) + 3 * w0 * ss) + s * (w1 * (ss - 2 * cc) + 3 * w3 * cc)
+            q3[rotate] = c * (w3 * cc + w1 * ss) - s * (w0 * ss + w2 * cc)
+        psi0 = _ROTATIONS[best]
+        C, S = _COS[best], _SIN[best]
+        t = real_cubic_roots(q3, q2, q1, q0, sort=False, leading_axis=True)
+        # psi = psi0 + arctan(t): its cosine and sine without evaluating them again.
+        c1 = 1.0 / np.sqrt(1.0 + t * t)
+        s1 = t * c1
+        cos_psi = C * c1 - S * s1
+        sin_psi = S * c1 + C * s1
+        psi = np.arctan(t) + psi0
+        wrapped = psi >= np.pi / 2
+        psi = np.where(wrapped, psi - np.pi, psi)
+        a2 = self.b * cos_psi
+        a3 = self.d * cos_psi + self.h * sin_psi
+        d2 = np.asarray(delta2, dtype=float)
+        d3 = np.asarray(delta3, dtype=float)
+        sq2, sq3 = a2 * a2, a3 * a3
+        r = (a2 * (sq2 - d2) + a3 * (sq3 - d3)) / (2.0 * (sq2 + sq3))
+        # psi - pi is the same glide reflection with r of opposite sign.
+        return psi, np.where(wrapped, -r, r)
+
+    def direct_kinematics(self, rho_sq):
+        r"""All real poses with the given squared leg lengths.
+
+        The paper's method (Section II): the real roots of the cubic (9) give
+        :math:`\psi`, equation (10) gives :math:`r`, equation (4) gives the two
+        opposite values of :math:`g`.
+
+        Parameters
+        ----------
+        rho_sq : array_like, shape (3,) or (..., 3)
+            Squared leg lengths :math:`(\rho_1^2, \rho_2^2, \rho_3^2)`, nonnegative.
+
+        Returns
+        -------
+        ndarray, shape (..., 6, 3)
+            Poses :math:`(\psi, r, g)` with :math:`\psi \in [-\pi/2, \pi/2)`,
+            real solutions first (ordered by :math:`\psi`, then by :math:`g`),
+            rows of NaN where there are fewer than six. On :math:`S_2`
+            (:math:`g = 0`) a solution appears twice.
+        """
+        rho_sq = last_axis("rho_sq", rho_sq, 3)
+        if np.any(rho_sq < 0):
+            raise ValueError("rho_sq must be nonnegative (squared leg lengths)")
+        flat = rho_sq.reshape(-1, 3)
+        out = np.empty((flat.shape[0], 6, 3))
+        # Vectorised over blocks of points: temporaries stay in cache.
+        for start in range(0, flat.shape[0], _BLOCK):
+            block = flat[start : start + _BLOCK]
+            self._direct_kinematics_block(block, out[start : start + _BLOCK])
+        return out.reshape(rho_sq.shape[:-1] + (6, 3))
+
+    def _direct_kinematics_block(self, rho_sq, out):
+        """Direct kinematics of an array (m, 3) of joint points, written into ``out`` (m, 6, 3)."""
+        rho_sq = rho_sq.T
+        delta2 = (rho_sq[1] - rho_sq[0]) / 4.0
+        delta3 = (rho_sq[2] - rho_sq[0]) / 4.0
+        psi, r = self._psi_r_solutions(delta2, delta3)
+        quarter = rho_sq[0] / 4.0
+        g2 = quarter - r * r
+        tol = 1e-12 * (quarter + r * r + 1.0)
+        g2 = np.where((g2 < 0) & (g2 > -tol), 0.0, g2)
+        g2 = np.where(g2 >= 0, g2, np.nan)
+        # Real solutions first, by psi: a sorting network on the three couples.
+        key = np.where(np.isnan(g2), np.inf, psi)
+        rows = [key, psi, r, g2]
+        for i, j in ((0, 1), (1, 2), (0, 1)):
+            swap = rows[0][j] < rows[0][i]
+            for arr in rows:
+                lo = np.where(swap, arr[j], arr[i])
+                arr[j] = np.where(swap, arr[i], arr[j])
+                arr[i] = lo
+        g = np.sqrt(g2)
+        psi = np.where(np.isnan(g), np.nan, psi)
+        r = np.where(np.isnan(g), np.nan, r)
+        for k in range(3):
+            for sign, row in ((-1.0, 2 * k), (1.0, 2 * k + 1)):
+                out[:, row, 0] = psi[k]
+                out[:, row, 1] = r[k]
+                out[:, row, 2] = sign * g[k]
+
+    def jacobian_determinant(self, psi, r, g):
+        r"""Jacobian determinant :math:`\det \partial(\rho_1^2, \rho_2^2, \rho_3^2)/\partial(\psi, r, g)`.
+
+        From equations (4)-(6) it factors as
+        :math:`512\, b h\, g\, (r_\Gamma(\psi) - r)`, with :math:`r_\Gamma` the
+        jacobian curve (11): it vanishes on :math:`\Sigma_2` (:math:`g = 0`)
+        and on :math:`\Sigma_1` (:math:`r = r_\Gamma(\psi)`).
+        """
+        psi, r, g = self._pose(psi, r, g)
+        return 512.0 * self.b * self.h * g * (self.critical_r(psi) - r)
+
+    def aspect(self, psi, r, g):
+        r"""Aspect of a pose: the sign, +1 or -1, of :meth:`jacobian_determinant`.
+
+        The two aspects are the two regions of the workspace separated by
+        :math:`\Sigma_1` and :math:`\Sigma_2`. The sign is unchanged by the
+        identification :math:`(\psi, r, g) = (\psi + \pi, -r, -g)`.
+
+        Raises
+        ------
+        ValueError
+            If a pose is singular (on :math:`\Sigma_1` or :math:`\Sigma_2`).
+        """
+        det = self.jacobian_determinant(psi, r, g)
+        sign = np.sign(det).astype(int)
+        if np.any(sign == 0):
+            raise ValueError(
+                "pose is singular (det J = 0: g = 0 on Sigma_2, or r = critical_r(psi) "
+                "on Sigma_1); it belongs to no aspect"
+            )
+        return sign if sign.ndim else int(sign)
+
+    # ---------------------------------------------------- Sections III and IV
+    def critical_r(self, psi):
+        r"""The jacobian curve :math:`\Gamma`: :math:`r` as a function of :math:`\psi`, equation (11).
+
+        :math:`r(\psi + \pi) = -r(\psi)`.
+        """
+        from .singularities import critical_r
+
+        return critical_r(self, psi)
+
+    def deltoid(self, n=301):
+        r"""Points of the curve :math:`C = \Phi(\Gamma)`, array (n, 2) of :math:`(\delta_2, \delta_3)`.
+
+        See :func:`symmetric3rpr.singularities.deltoid` (parameterisation (12)).
+        """
+        from .singularities import deltoid
+
+        return deltoid(self, n)
+
+    def cusp_angles(self):
+        r"""The three :math:`\psi_\mathrm{cusp}` of equation (14), ascending in :math:`[-\pi/2, \pi/2)`."""
+        from .cusps import cusp_angles
+
+        return cusp_angles(self)
+
+    def bifurcation_values(self):
+        r""":math:`(\beta_1, \beta_2, \beta_3)`, the :math:`\rho_1^2` of the origins of the half-lines of cusps (Section IV)."""
+        from .cusps import bifurcation_values
+
+        return bifurcation_values(self)
+
+    def cusp_count(self, rho1_sq):
+        r"""Number of cusp points in the slice :math:`\rho_1^2 = c` (Section IV)."""
+        from .cusps import cusp_count
+
+        return cusp_count(self, rho1_sq)
+
+    # ------------------------------------------------------------- Section V
+    def assembly_mode_label(self, psi, r, g):
+        r"""Label 0, 1, 2 or 3 of a pose (Section V); see :func:`symmetric3rpr.assembly_modes.assembly_mode_label`."""
+        from .assembly_modes import assembly_mode_label
+
+        return assembly_mode_label(self, psi, r, g)
+
+    def characteristic_r(self, psi):
+        r"""The two characteristic curves of Section V; see :func:`symmetric3rpr.assembly_modes.characteristic_r`."""
+        from .assembly_modes import characteristic_r
+
+        return characteristic_r(self, psi)

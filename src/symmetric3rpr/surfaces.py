@@ -1,0 +1,196 @@
+r"""The singular surfaces for drawing: :math:`\Sigma_1, \Sigma_2, S_1, S_2`, their slices and sections.
+
+Section III: :math:`\Sigma_1 = \{r = r_\Gamma(\psi)\}` (equation (11)) and
+:math:`\Sigma_2 = \{g = 0\}` in the workspace :math:`(\psi, r, g)`; their images
+:math:`S_1` (parameterised by :math:`(\psi, g)`) and :math:`S_2` (by
+:math:`(\psi, r)`, equations (15)-(17)) in the joint space
+:math:`(\rho_1^2, \rho_2^2, \rho_3^2)`. Section V: the sections
+:math:`\nu = \rho_1^2 + \rho_2^2 + \rho_3^2 = k` in the :math:`(\delta_2, \delta_3)` plane.
+
+Every curve is an array of points with NaN where it leaves the real joint
+space, so that matplotlib draws it broken there.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._validation import finite_array, finite_scalar
+from .cusps import cusp_angles, cusp_radii
+from .singularities import critical_r
+
+__all__ = [
+    "sigma1",
+    "s1_points",
+    "s2_points",
+    "cusp_lines",
+    "cusp_half_lines",
+    "s1_slice",
+    "s2_slice",
+    "NuSection",
+    "nu_section",
+]
+
+
+def _count(name, n, minimum=4):
+    if not isinstance(n, (int, np.integer)) or n < minimum:
+        raise ValueError(f"{name} must be an integer >= {minimum}, got {n!r}")
+    return int(n)
+
+
+def sigma1(m, psi, g):
+    r"""Points :math:`(\psi, r_\Gamma(\psi), g)` of :math:`\Sigma_1`, array (..., 3)."""
+    psi = finite_array("psi", psi)
+    g = finite_array("g", g)
+    psi, g = np.broadcast_arrays(psi, g)
+    return np.stack([psi, critical_r(m, psi), g], axis=-1)
+
+
+def s1_points(m, psi, g):
+    r"""Points of :math:`S_1` parameterised by :math:`(\psi, g)`: equations (4)-(6) on :math:`\Sigma_1`."""
+    p = sigma1(m, psi, g)
+    return m.leg_lengths_squared(p[..., 0], p[..., 1], p[..., 2])
+
+
+def s2_points(m, psi, r):
+    r"""Points of :math:`S_2` parameterised by :math:`(\psi, r)`: equations (4)-(6) at :math:`g = 0`."""
+    return m.leg_lengths_squared(psi, r, 0.0)
+
+
+def cusp_lines(m, g):
+    r"""The three lines of cusps :math:`(\psi_\mathrm{cusp}, r_\mathrm{cusp}, g)` on :math:`\Sigma_1`.
+
+    Returns
+    -------
+    ndarray, shape (3, len(g), 3)
+    """
+    g = np.atleast_1d(finite_array("g", g))
+    psi = cusp_angles(m)[:, None] + 0.0 * g
+    return np.stack([psi, cusp_radii(m)[:, None] + 0.0 * g, g + 0.0 * psi], axis=-1)
+
+
+def cusp_half_lines(m, g):
+    r"""Images in the joint space of :func:`cusp_lines`: half-lines parallel to :math:`(1,1,1)`.
+
+    Returns
+    -------
+    ndarray, shape (3, len(g), 3)
+        The origins (:math:`g = 0`) have :math:`\rho_1^2` equal to the bifurcation values.
+    """
+    p = cusp_lines(m, g)
+    return m.leg_lengths_squared(p[..., 0], p[..., 1], p[..., 2])
+
+
+def _slice_level(c):
+    c = finite_scalar("rho1_sq", c)
+    if c < 0:
+        raise ValueError(
+            f"rho1_sq must be nonnegative: the slice rho1^2 = {c:g} is outside the joint space"
+        )
+    return c
+
+
+def s1_slice(m, rho1_sq, n=1201):
+    r"""The slice of :math:`S_1` at :math:`\rho_1^2 = c`, as a curve in the :math:`(\rho_2^2, \rho_3^2)` plane.
+
+    Points :math:`(\psi, r_\Gamma(\psi), g)` of :math:`\Sigma_1` with
+    :math:`4(r_\Gamma^2 + g^2) = c` and :math:`g` real; :math:`\psi` runs over
+    an interval of length :math:`\pi`.
+
+    Returns
+    -------
+    ndarray, shape (n, 2)
+        NaN where :math:`g` is not real (:math:`c < 4 r_\Gamma(\psi)^2`).
+    """
+    c = _slice_level(rho1_sq)
+    n = _count("n", n)
+    psi = cusp_angles(m)[0] + np.linspace(0.0, np.pi, n)
+    r = critical_r(m, psi)
+    delta = m.deltas(psi, r)
+    pts = c + 4.0 * delta
+    pts[c < 4.0 * r * r] = np.nan
+    return pts
+
+
+def s2_slice(m, rho1_sq, n=1201):
+    r"""The slice of :math:`S_2` at :math:`\rho_1^2 = c` in the :math:`(\rho_2^2, \rho_3^2)` plane.
+
+    On :math:`\Sigma_2` (:math:`g = 0`), :math:`\rho_1 = 2r` so :math:`r = \sqrt{c}/2`
+    with :math:`\psi` over a full turn (equations (15)-(17)); a closed curve.
+
+    Returns
+    -------
+    ndarray, shape (n, 2)
+    """
+    c = _slice_level(rho1_sq)
+    n = _count("n", n)
+    psi = np.linspace(-np.pi / 2, 3 * np.pi / 2, n)
+    return m.leg_lengths_squared(psi, np.sqrt(c) / 2.0, 0.0)[..., 1:]
+
+
+@dataclass(frozen=True)
+class NuSection:
+    r"""The section :math:`\nu = k` of the singular surfaces, in the :math:`(\delta_2, \delta_3)` plane.
+
+    Attributes
+    ----------
+    nu : float
+    s1 : ndarray, shape (n, 2)
+        The part of the deltoid :math:`C` inside the joint space at this level (NaN elsewhere).
+    s2 : ndarray, shape (n, 2)
+        The section of :math:`S_2`, a closed curve when it is one (NaN where it does not exist).
+    deltoid : ndarray, shape (n, 2)
+        The whole curve :math:`C`.
+    """
+
+    nu: float
+    s1: np.ndarray
+    s2: np.ndarray
+    deltoid: np.ndarray
+
+
+def nu_section(m, nu, n=1201):
+    r"""Section :math:`\nu = \rho_1^2 + \rho_2^2 + \rho_3^2 = k` of :math:`S_1` and :math:`S_2` (Section V).
+
+    In the coordinates :math:`(\nu, \delta_2, \delta_3)`,
+    :math:`\rho_1^2 = (\nu - 4\delta_2 - 4\delta_3)/3`. :math:`S_1` cuts the
+    plane in the part of :math:`C` where :math:`\rho_1^2 \ge 4 r_\Gamma^2`;
+    :math:`S_2` (:math:`g = 0`, :math:`\rho_1^2 = 4r^2`) in the points
+    :math:`\Phi(\psi, r)` with :math:`12 r^2 - 8(a_2 + a_3) r + 4(a_2^2 + a_3^2) = k`,
+    :math:`a_2 = b\cos\psi`, :math:`a_3 = d\cos\psi + h\sin\psi`, taking the
+    larger root over a full turn of :math:`\psi`.
+
+    Parameters
+    ----------
+    m : Manipulator
+    nu : float
+        The level :math:`k \ge 0`.
+    n : int
+
+    Returns
+    -------
+    NuSection
+    """
+    k = finite_scalar("nu", nu)
+    if k < 0:
+        raise ValueError(f"nu must be nonnegative: the section nu = {k:g} is outside the joint space")
+    n = _count("n", n)
+    psi = cusp_angles(m)[0] + np.linspace(0.0, np.pi, n)
+    r = critical_r(m, psi)
+    C = m.deltas(psi, r)
+    rho1_sq = (k - 4.0 * C.sum(axis=-1)) / 3.0
+    s1 = C.copy()
+    s1[rho1_sq < 4.0 * r * r] = np.nan
+
+    phi = np.linspace(-np.pi / 2, 3 * np.pi / 2, n)
+    a2, a3 = m._axis_offsets(phi)
+    half_b = 4.0 * (a2 + a3)  # 12 r^2 - 2*half_b r + const = 0
+    const = 4.0 * (a2 * a2 + a3 * a3) - k
+    disc = half_b * half_b - 12.0 * const
+    with np.errstate(invalid="ignore"):
+        r2 = (half_b + np.sqrt(disc)) / 12.0
+    s2 = m.deltas(phi, np.where(disc >= 0, r2, 0.0))
+    s2[disc < 0] = np.nan
+    return NuSection(nu=k, s1=s1, s2=s2, deltoid=C)
