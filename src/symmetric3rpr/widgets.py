@@ -1,0 +1,680 @@
+r"""Interactive explorers of the paper's figures, for JupyterLab, and their kernel-free players.
+
+Each explorer is a small class holding its controls (``ipywidgets`` sliders),
+a matplotlib figure rendered to PNG bytes in an :class:`ipywidgets.Image`, a
+status line (:class:`ipywidgets.HTML`) and an :meth:`~_Explorer.update`
+method. The public functions return the container widget, with the explorer
+object reachable as its ``.explorer`` attribute so that a test (or a reader)
+can set the controls programmatically and read what is shown.
+
+- :func:`deltoid_explorer`: the curve :math:`C` (Section III-A, Figure 3), the
+  jacobian curve :math:`\Gamma` (equation (11)) and the bifurcation values
+  :math:`\beta_1 \le \beta_2 \le \beta_3` (Section IV), for any :math:`(b, d, h)`.
+- :func:`slice_explorer`: slices :math:`\rho_1^2 = c` of :math:`S_1` and
+  :math:`S_2` (Figures 5-6) and sections :math:`\nu = k` (Figure 8).
+- :func:`assembly_mode_explorer`: a pose :math:`(\psi, r, g)`, its aspect and
+  label (Section V), its point in the :math:`(\delta_2, \delta_3)` plane and
+  all the solutions of the direct kinematics at the same leg lengths.
+- :func:`path_explorer`: :func:`symmetric3rpr.plan_path` from a start to a
+  goal (Figure 11), animated.
+
+Values where nothing exists (a degenerate manipulator, a level below the joint
+space, a singular pose) are reported in the status line and in the figure,
+never as a traceback. Drawing is done by :mod:`symmetric3rpr.plotting`.
+
+In a static page there is no kernel: :func:`deltoid_player`,
+:func:`slice_player`, :func:`assembly_mode_player` and :func:`path_player`
+return an offline HTML animation (matplotlib ``jshtml``) that scrubs the main
+parameter of each explorer.
+"""
+
+from __future__ import annotations
+
+import html
+import io
+import os
+import time
+
+import ipywidgets as widgets
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+from . import plotting
+from .coordinates import canonical_pose
+from .cusps import cusp_angles, cusp_points, cusp_radii
+from .kinematics import Manipulator
+
+__all__ = [
+    "running_under_test",
+    "DeltoidExplorer",
+    "SliceExplorer",
+    "AssemblyModeExplorer",
+    "PathExplorer",
+    "deltoid_explorer",
+    "slice_explorer",
+    "assembly_mode_explorer",
+    "path_explorer",
+    "deltoid_player",
+    "slice_player",
+    "assembly_mode_player",
+    "path_player",
+]
+
+_DEG = np.pi / 180.0
+_SINGULAR_TOL = 1e-9  # |g| or |r - critical_r(psi)| below this: the pose is singular
+
+
+def running_under_test() -> bool:
+    """True when the environment variable ``SYMMETRIC3RPR_UNDER_TEST`` is set (and not "0").
+
+    ``make nbmake`` sets it, so that notebooks keep their loops short (fewer
+    player frames), as in Underactuated's ``running_as_notebook`` pattern.
+    """
+    return os.environ.get("SYMMETRIC3RPR_UNDER_TEST", "") not in ("", "0")
+
+
+def _player_frames(frames):
+    """Frames of a player: as asked, or 6 under test."""
+    if frames is None:
+        frames = 6 if running_under_test() else 36
+    if not isinstance(frames, (int, np.integer)) or frames < 2:
+        raise ValueError(f"frames must be an integer >= 2, got {frames!r}")
+    return int(frames)
+
+
+# ---------------------------------------------------------------- mathematics used by the displays
+def is_hypocycloid(m, tol=1e-9):
+    r"""Whether the curve :math:`C` of ``m`` is a hypocycloid with three cusps.
+
+    Writing :math:`\delta_2 + i\delta_3` on :math:`\Gamma` (equations (7)-(8)
+    and (11)) as a trigonometric polynomial in :math:`e^{2i\psi}`, the
+    coefficients of :math:`e^{4i\psi}, e^{-2i\psi}` carry the factor
+    :math:`b + h + i d` and those of :math:`e^{2i\psi}, e^{-4i\psi}` the factor
+    :math:`b - h + i d`. :math:`C` is a hypocycloid (two of the four terms
+    vanish) exactly when :math:`d = 0` and :math:`|h| = b`, as in the paper's
+    example :math:`b = h = 1, d = 0` (Section III-C); it is then inscribed in
+    the circle through its three cusps.
+    """
+    scale = max(m.b, abs(m.h), abs(m.d))
+    return abs(m.d) <= tol * scale and abs(abs(m.h) - m.b) <= tol * scale
+
+
+def lowest_nu(m):
+    r"""The smallest :math:`\nu = \rho_1^2 + \rho_2^2 + \rho_3^2` over the workspace.
+
+    From equations (4)-(6),
+    :math:`\nu = 4\,(r^2 + (a_2 - r)^2 + (a_3 - r)^2 + 3g^2)` with
+    :math:`a_2 = b\cos\psi`, :math:`a_3 = d\cos\psi + h\sin\psi`; its minimum
+    over :math:`r` and :math:`g` is :math:`\tfrac83 (a_2^2 - a_2 a_3 + a_3^2)`,
+    a quadratic form in :math:`(\cos\psi, \sin\psi)` whose least eigenvalue
+    gives the minimum over :math:`\psi`. Sections :math:`\nu = k` with
+    :math:`k` below it are empty.
+    """
+    A = np.array([[m.b, 0.0], [m.d, m.h]])
+    K = np.array([[1.0, -0.5], [-0.5, 1.0]])
+    return float(8.0 / 3.0 * np.linalg.eigvalsh(A.T @ K @ A)[0])
+
+
+def singularity_distances(m, poses):
+    r"""Distances of poses to the two critical surfaces, in the workspace coordinates.
+
+    :math:`\Sigma_2` is :math:`g = 0` and :math:`\Sigma_1` is
+    :math:`r = r_\Gamma(\psi)` (equation (11)), so the distances along the
+    :math:`g` and :math:`r` axes are :math:`|g|` and :math:`|r - r_\Gamma(\psi)|`.
+
+    Returns
+    -------
+    ndarray, shape (..., 2)
+        :math:`(|g|, |r - r_\Gamma(\psi)|)`.
+    """
+    poses = np.asarray(poses, dtype=float)
+    psi, r, g = poses[..., 0], poses[..., 1], poses[..., 2]
+    return np.stack([np.abs(g), np.abs(r - m.critical_r(psi))], axis=-1)
+
+
+# ---------------------------------------------------------------- the common machinery
+class _Explorer:
+    """Controls, a figure shown as PNG bytes in an Image widget, a status line, :meth:`update`.
+
+    Subclasses define ``_make_axes(fig)`` and ``render(values)``, which draws
+    for a dict of control values and returns the status lines; a ValueError
+    raised by the package while rendering becomes the message.
+    """
+
+    title = ""
+    figsize = (9.0, 3.4)
+    dpi = 72
+
+    def __init__(self, controls):
+        self.controls = dict(controls)
+        self.figure = Figure(figsize=self.figsize, dpi=self.dpi)
+        FigureCanvasAgg(self.figure)
+        self.axes = self._make_axes(self.figure)
+        self.image = widgets.Image(format="png", layout=widgets.Layout(max_width="100%"))
+        self.status = widgets.HTML()
+        self.message = None  # why something is not shown, or None
+        self.error = None  # an unexpected exception (a bug), kept for the tests
+        self.status_lines = []
+        self.last_update_seconds = float("nan")
+        for control in self.controls.values():
+            control.observe(self._on_change, names="value")
+        self.widget = self._layout()
+        self.widget.explorer = self
+        self.update()
+
+    # -- to be defined by each explorer
+    def _make_axes(self, fig):
+        raise NotImplementedError
+
+    def render(self, values):
+        raise NotImplementedError
+
+    # -- shared
+    def _layout(self):
+        header = widgets.HTML(f"<b>{html.escape(self.title)}</b>")
+        return widgets.VBox([header, *self._control_rows(), self.image, self.status])
+
+    def _control_rows(self):
+        return [widgets.HBox(list(self.controls.values()))]
+
+    def values(self):
+        """The current control values, a dict name -> value."""
+        return {name: c.value for name, c in self.controls.items()}
+
+    def set(self, **values):
+        """Set several controls at once and update once (a test's or a script's entry point)."""
+        with self._held():
+            for name, value in values.items():
+                self.controls[name].value = value
+        self.update()
+
+    def _held(self):
+        explorer = self
+
+        class _Hold:
+            def __enter__(self):
+                explorer._hold = True
+
+            def __exit__(self, *exc):
+                explorer._hold = False
+
+        return _Hold()
+
+    _hold = False
+
+    def _on_change(self, change):
+        if not self._hold:
+            self.update()
+
+    def _clear(self):
+        """Remove what was drawn but keep the axes (recreating their ticks is the slow part of a redraw)."""
+        for ax in self.axes:
+            for artist in [*ax.lines, *ax.patches, *ax.texts, *ax.collections, *ax.images]:
+                artist.remove()
+            if ax.legend_ is not None:
+                ax.legend_.remove()
+            ax.set_title("")
+            ax.set_autoscale_on(True)
+            ax.set_axis_on()
+
+    def _rescale(self):
+        """Limits from what is drawn now (autoscaling accumulates, so recompute it)."""
+        for ax in self.axes:
+            ax.relim()
+            ax.autoscale_view()
+
+    def _fail(self, text):
+        """Show ``text`` instead of the drawing."""
+        self._clear()
+        for ax in self.axes:
+            ax.set_axis_off()
+        self.axes[0].text(
+            0.0, 0.5, "\n".join(_wrap(text, 60)), transform=self.axes[0].transAxes,
+            ha="left", va="center", fontsize=10, color="darkred",
+        )
+
+    def update(self):
+        """Compute and redraw for the current control values; report in the status line."""
+        start = time.perf_counter()
+        self.message = None
+        self.error = None
+        for ax in self.axes:
+            ax.set_axis_on()
+        try:
+            self.status_lines = list(self.render(self.values()))
+            self._rescale()
+        except ValueError as exc:  # the package's message for an impossible value
+            self.message = str(exc)
+            self.status_lines = []
+            self._fail(self.message)
+        except Exception as exc:  # a bug: shown in the widget, kept for the tests
+            self.error = exc
+            self.message = f"internal error ({type(exc).__name__}): {exc}"
+            self.status_lines = []
+            self._fail(self.message)
+        self.image.value = self.png()
+        self.status.value = self._status_html()
+        self.last_update_seconds = time.perf_counter() - start
+
+    def png(self):
+        """The figure as PNG bytes (what the Image widget shows)."""
+        buffer = io.BytesIO()
+        self.figure.savefig(buffer, format="png", dpi=self.dpi, pil_kwargs={"compress_level": 1})
+        return buffer.getvalue()
+
+    @property
+    def status_text(self):
+        """The status line as plain text."""
+        lines = list(self.status_lines)
+        if self.message:
+            lines.insert(0, self.message)
+        return "\n".join(lines)
+
+    def _status_html(self):
+        parts = []
+        if self.message:
+            parts.append(f'<span style="color:#a00000"><b>{html.escape(self.message)}</b></span>')
+        parts.extend(html.escape(line) for line in self.status_lines)
+        return "<br>".join(parts)
+
+    def _ipython_display_(self):  # pragma: no cover - display hook
+        from IPython.display import display
+
+        display(self.widget)
+
+
+def _wrap(text, width):
+    words, lines, line = text.split(), [], ""
+    for w in words:
+        if line and len(line) + 1 + len(w) > width:
+            lines.append(line)
+            line = w
+        else:
+            line = f"{line} {w}".strip()
+    lines.append(line)
+    return lines
+
+
+def _slider(description, value, lo, hi, step, fmt=".2f"):
+    return widgets.FloatSlider(
+        value=value, min=lo, max=hi, step=step, description=description,
+        readout_format=fmt, continuous_update=True,
+        style={"description_width": "initial"}, layout=widgets.Layout(width="260px"),
+    )
+
+
+def _manipulator(m):
+    if m is None:
+        return Manipulator(1.0, 0.0, 1.0)
+    if not isinstance(m, Manipulator):
+        raise ValueError(f"m must be a Manipulator (or None for the paper's example), got {m!r}")
+    return m
+
+
+def _player(explorer, frame_values, interval):
+    """An offline jshtml player: ``explorer.render`` at each dict of ``frame_values``."""
+    from IPython.display import HTML
+    from matplotlib.animation import FuncAnimation
+
+    def frame(i):
+        explorer._render_frame(frame_values[i])
+        return []
+
+    anim = FuncAnimation(explorer.figure, frame, frames=len(frame_values), interval=interval,
+                         blit=False, repeat=True)
+    return HTML(plotting.animation_html(anim))
+
+
+def _render_frame(self, values):
+    """Render one frame of a player; messages go into the figure."""
+    for ax in self.axes:
+        ax.set_axis_on()
+    try:
+        self.render(values)
+        self._rescale()
+    except ValueError as exc:
+        self._fail(str(exc))
+
+
+_Explorer._render_frame = _render_frame
+
+
+# ---------------------------------------------------------------- the deltoid explorer
+class DeltoidExplorer(_Explorer):
+    r"""The curve :math:`C`, the jacobian curve :math:`\Gamma` and the bifurcation values.
+
+    Controls ``b``, ``d``, ``h`` (the base triangle :math:`A_2 = (b, 0)`,
+    :math:`A_3 = (d, h)`). Panels: :math:`C` in the :math:`(\delta_2, \delta_3)`
+    plane with its three cusps (and its circle when it is a hypocycloid,
+    :func:`is_hypocycloid`); :math:`\Gamma` in the :math:`(\psi, r)` plane
+    (equation (11)) with the cusp angles of equation (14); the number of
+    cusps of the slice :math:`\rho_1^2 = c` as a function of :math:`c`, which
+    jumps at :math:`\beta_1, \beta_2, \beta_3` (Section IV).
+    """
+
+    title = "The curve C, the jacobian curve Gamma and the bifurcation values (Sections III-IV)"
+    figsize = (10.5, 3.3)
+
+    def __init__(self, b=1.0, d=0.0, h=1.0):
+        super().__init__({
+            "b": _slider("b", b, 0.0, 2.0, 0.05),
+            "d": _slider("d", d, -2.0, 2.0, 0.05),
+            "h": _slider("h", h, 0.0, 2.0, 0.05),
+        })
+
+    def _make_axes(self, fig):
+        axes = fig.subplots(1, 3, gridspec_kw={"width_ratios": [1.1, 1.2, 1.0]})
+        fig.subplots_adjust(left=0.06, right=0.98, bottom=0.16, top=0.86, wspace=0.32)
+        return list(axes)
+
+    def render(self, values):
+        m = Manipulator(values["b"], values["d"], values["h"])  # ValueError if b <= 0 or h = 0
+        self.manipulator = m
+        ax_c, ax_gamma, ax_count = self.axes
+        self._clear()
+        hypo = is_hypocycloid(m, tol=1e-6)
+        drawn = plotting.draw_deltoid(ax_c, m, show_cusps=True, show_circle=hypo)
+        ax_c.set_xlabel("δ2")
+        ax_c.set_ylabel("δ3")
+        ax_c.set_title("C" + (" (hypocycloid)" if hypo else ""), fontsize=10)
+
+        psi = np.linspace(-np.pi / 2, np.pi / 2, 241)
+        ax_gamma.plot(psi, m.critical_r(psi), color=plotting.S1_COLOR, lw=1.5)
+        angles, radii = cusp_angles(m), cusp_radii(m)
+        ax_gamma.plot(angles, radii, "ko", ms=4)
+        ax_gamma.set_xlim(-np.pi / 2, np.pi / 2)
+        ax_gamma.set_xticks([-np.pi / 2, -np.pi / 4, 0, np.pi / 4, np.pi / 2],
+                            ["-π/2", "-π/4", "0", "π/4", "π/2"])
+        ax_gamma.set_xlabel("ψ")
+        ax_gamma.set_ylabel("r")
+        ax_gamma.set_title("Γ: r = r_Γ(ψ), cusp angles (14)", fontsize=10)
+
+        beta = m.bifurcation_values()
+        top = 1.25 * beta[2] + 0.5
+        c = np.linspace(0.0, top, 400)
+        ax_count.plot(c, m.cusp_count(c), color="k", lw=1.5, drawstyle="steps-post")
+        for k, bk in enumerate(beta, start=1):
+            ax_count.axvline(bk, color=plotting.BIFURCATION_COLORS[k - 1], ls="--", lw=1)
+            ax_count.text(bk, 3.05 + 0.12 * (k - 1), f" β{k}", fontsize=8,
+                          color=plotting.BIFURCATION_COLORS[k - 1], ha="left", va="bottom")
+        ax_count.set_xlim(0.0, top)
+        ax_count.set_ylim(-0.2, 3.4)
+        ax_count.set_yticks([0, 1, 2, 3])
+        ax_count.set_xlabel("ρ1² = c")
+        ax_count.set_title("cusps in the slice ρ1² = c", fontsize=10)
+
+        self.shown = {"cusps": cusp_points(m), "cusp_angles": angles, "bifurcation_values": beta,
+                      "hypocycloid": hypo}
+        lines = [
+            f"b = {m.b:g}, d = {m.d:g}, h = {m.h:g}: cusp angles ψ = "
+            + ", ".join(f"{a / _DEG:.2f}°" for a in angles),
+            "bifurcation values β1, β2, β3 = " + ", ".join(f"{v:.4g}" for v in beta),
+        ]
+        if hypo and drawn["circle"] is not None:
+            circle = np.asarray(drawn["circle"].get_xydata())[:-1]  # closed: last = first
+            centre = circle.mean(axis=0)
+            radius = float(np.hypot(*(circle[0] - centre)))
+            self.shown["circle"] = (centre, radius)
+            lines.append(f"C is a hypocycloid inscribed in the circle of centre "
+                         f"({centre[0]:.4g}, {centre[1]:.4g}) and radius {radius:.4g}")
+        return lines
+
+
+# ---------------------------------------------------------------- the slice explorer
+class SliceExplorer(_Explorer):
+    r"""Slices :math:`\rho_1^2 = c` (Figures 5-6) and sections :math:`\nu = k` (Figure 8).
+
+    Controls ``rho1_sq`` and ``nu``. The left panel draws :math:`S_1` (blue)
+    and :math:`S_2` (red) cut at :math:`\rho_1^2 = c` in the
+    :math:`(\rho_2^2, \rho_3^2)` plane with the cusps of the slice, whose
+    number is compared with :meth:`Manipulator.cusp_count` (Section IV). The
+    right panel draws the section :math:`\nu = k` in the
+    :math:`(\delta_2, \delta_3)` plane with the labels 0-3 of Section V; it is
+    empty (a message) below :func:`lowest_nu`.
+    """
+
+    title = "Slices rho1^2 = c of S1 and S2 (Figures 5-6) and sections nu = k (Figure 8)"
+    figsize = (9.0, 3.9)
+
+    def __init__(self, m=None, rho1_sq=1.0, nu=8.0):
+        self.manipulator = _manipulator(m)
+        beta3 = float(self.manipulator.bifurcation_values()[2])
+        c_max = float(np.ceil(max(8.0, 2.5 * beta3)))
+        nu_max = float(np.ceil(max(16.0, 3.0 * c_max)))
+        super().__init__({
+            "rho1_sq": _slider("ρ1²", rho1_sq, 0.0, c_max, 0.05),
+            "nu": _slider("ν", nu, 0.0, nu_max, 0.1),
+        })
+
+    def _make_axes(self, fig):
+        axes = fig.subplots(1, 2)
+        fig.subplots_adjust(left=0.07, right=0.98, bottom=0.13, top=0.88, wspace=0.25)
+        return list(axes)
+
+    def render(self, values):
+        m = self.manipulator
+        c, k = float(values["rho1_sq"]), float(values["nu"])
+        ax_s, ax_nu = self.axes
+        self._clear()
+        lines, self.shown = [], {}
+
+        drawn = plotting.draw_slice(ax_s, m, c)
+        expected = m.cusp_count(c)
+        beta = m.bifurcation_values()
+        self.shown.update(cusps_drawn=drawn, cusp_count=expected)
+        ax_s.set_title(f"ρ1² = {c:.2f}: {drawn} cusp{'s' if drawn != 1 else ''}", fontsize=10)
+        at_beta = np.isclose(c, beta, rtol=1e-9, atol=1e-12)
+        line = (f"slice ρ1² = {c:.3g}: {drawn} cusp(s) drawn; Section IV counts {expected} "
+                f"(β = {', '.join(f'{v:.4g}' for v in beta)})")
+        if at_beta.any():
+            line += "; c is a bifurcation value: the cusp there is the origin of its half-line"
+        elif drawn != expected:
+            line += " — MISMATCH"
+        lines.append(line)
+
+        nu_min = lowest_nu(m)
+        self.shown["lowest_nu"] = nu_min
+        if k < nu_min:
+            ax_nu.set_axis_off()
+            text = (f"ν = {k:.3g} is below the joint space: every pose has "
+                    f"ρ1² + ρ2² + ρ3² ≥ {nu_min:.4g}, so the section is empty")
+            ax_nu.text(0.5, 0.5, "\n".join(_wrap(text, 40)), transform=ax_nu.transAxes,
+                       ha="center", va="center", color="darkred", fontsize=10)
+            self.shown["section_empty"] = True
+            self.message = text
+        else:
+            plotting.draw_nu_section(ax_nu, m, k, labels=True)
+            inside = self._cusps_inside(m, k)
+            self.shown.update(section_empty=False, cusps_in_section=inside)
+            ax_nu.set_title(f"section ν = {k:.2f}", fontsize=10)
+            lines.append(f"section ν = {k:.3g}: {inside} of the 3 cusps of C lie in the joint space "
+                         f"(ν ≥ {nu_min:.4g} is needed for a section to exist)")
+        return lines
+
+    @staticmethod
+    def _cusps_inside(m, k):
+        r"""Cusps of :math:`C` in the section :math:`\nu = k`: where :math:`\rho_1^2 \ge 4 r_\mathrm{cusp}^2`."""
+        delta = cusp_points(m)
+        rho1_sq = (k - 4.0 * delta.sum(axis=-1)) / 3.0
+        return int(np.sum(rho1_sq >= 4.0 * cusp_radii(m) ** 2))
+
+
+# ---------------------------------------------------------------- the assembly-mode explorer
+_LABEL_COLOURS = ("tab:gray", "tab:orange", "tab:purple", "tab:brown")
+
+
+class AssemblyModeExplorer(_Explorer):
+    r"""A pose, its aspect and label, its joint point, and all the assembly modes there.
+
+    Controls ``psi`` (degrees, :math:`[-90°, 90°)`), ``r`` and ``g``. Panels:
+    the manipulator at the pose; the section :math:`\nu = \rho_1^2 + \rho_2^2 +
+    \rho_3^2` of the pose with its point :math:`(\delta_2, \delta_3)` marked
+    (Section V); every real solution of the direct kinematics at the same leg
+    lengths, with its label and aspect.
+    """
+
+    title = "Assembly modes: aspect and label of a pose (Section V, Figures 8-10)"
+    figsize = (11.0, 3.6)
+
+    def __init__(self, m=None, psi=45.0, r=1.1, g=0.4):
+        self.manipulator = _manipulator(m)
+        super().__init__({
+            "psi": _slider("ψ (°)", psi, -90.0, 89.0, 1.0, fmt=".0f"),
+            "r": _slider("r", r, -2.0, 2.0, 0.05),
+            "g": _slider("g", g, -2.0, 2.0, 0.05),
+        })
+
+    def _make_axes(self, fig):
+        axes = fig.subplots(1, 3)
+        fig.subplots_adjust(left=0.05, right=0.98, bottom=0.12, top=0.86, wspace=0.28)
+        return list(axes)
+
+    def render(self, values):
+        m = self.manipulator
+        psi, r, g = float(values["psi"]) * _DEG, float(values["r"]), float(values["g"])
+        ax_pose, ax_plane, ax_modes = self.axes
+        self._clear()
+        lines = []
+        rho_sq = m.leg_lengths_squared(psi, r, g)
+        delta = m.deltas(psi, r)
+        nu = float(rho_sq.sum())
+        self.shown = {"rho_sq": rho_sq, "delta": delta, "nu": nu}
+
+        label, aspect = self._classify(m, psi, r, g)
+        self.shown.update(label=label, aspect=aspect)
+        plotting.draw_manipulator(ax_pose, m, (psi, r, g))
+        head = f"ψ = {values['psi']:.0f}°, r = {r:.2f}, g = {g:.2f}"
+        if aspect is None:
+            ax_pose.set_title(head + ": singular", fontsize=10, color="darkred")
+        else:
+            ax_pose.set_title(f"{head}\naspect {aspect:+d}, label {label}", fontsize=10)
+        lines.append(f"pose (ψ, r, g) = ({values['psi']:.0f}°, {r:.3g}, {g:.3g}): "
+                     f"ρ² = ({rho_sq[0]:.4g}, {rho_sq[1]:.4g}, {rho_sq[2]:.4g}), ν = {nu:.4g}, "
+                     f"(δ2, δ3) = ({delta[0]:.4g}, {delta[1]:.4g})")
+        if aspect is not None:
+            lines.append(f"aspect {aspect:+d}, label {label}")
+
+        plotting.draw_nu_section(ax_plane, m, nu, labels=True)
+        ax_plane.plot(*delta, marker="*", color="k", ms=12, ls="none", zorder=5)
+        ax_plane.set_title(f"section ν = {nu:.3g}, the pose's joint point ★", fontsize=10)
+
+        solutions = self._solutions(m, rho_sq)
+        self.shown["solutions"] = solutions
+        for s in solutions:
+            colour = _LABEL_COLOURS[s["label"]] if s["label"] is not None else "k"
+            plotting.draw_manipulator(ax_modes, m, s["pose"], color=colour, label_points=False,
+                                      alpha=1.0 if s["current"] else 0.45)
+            centre = m.platform(*s["pose"]).mean(axis=0)
+            tag = "S" if s["aspect"] is None else f"{s['label']}{'+' if s['aspect'] > 0 else '−'}"
+            ax_modes.text(*centre, tag, ha="center", va="center", fontsize=9,
+                          fontweight="bold" if s["current"] else "normal", color=colour)
+        ax_modes.set_title(f"{len(solutions)} assembly modes at these leg lengths", fontsize=10)
+        lines.append(f"{len(solutions)} solutions of the direct kinematics: " + "; ".join(
+            f"ψ = {s['pose'][0] / _DEG:.1f}°, r = {s['pose'][1]:.3g}, g = {s['pose'][2]:.3g} → "
+            + ("singular" if s["aspect"] is None else f"aspect {s['aspect']:+d}, label {s['label']}")
+            + (" (this pose)" if s["current"] else "")
+            for s in solutions))
+        return lines
+
+    def _classify(self, m, psi, r, g):
+        """(label, aspect) of a pose, or (None, None) with a message if it is singular."""
+        gap_g, gap_r = singularity_distances(m, [psi, r, g])
+        if gap_g < _SINGULAR_TOL or gap_r < _SINGULAR_TOL:
+            where = ("on Σ2 (g = 0)" if gap_g < _SINGULAR_TOL else
+                     f"on Σ1 (r = r_Γ(ψ) = {m.critical_r(psi):.4g})")
+            self.message = (f"this pose is singular, {where}: it belongs to no aspect and has no "
+                            f"label; the direct kinematics has a multiple solution here")
+            return None, None
+        return int(m.assembly_mode_label(psi, r, g)), int(m.aspect(psi, r, g))
+
+    def _solutions(self, m, rho_sq):
+        """The distinct real solutions of the direct kinematics at ``rho_sq``, classified."""
+        poses = m.direct_kinematics(rho_sq)
+        poses = poses[np.isfinite(poses[:, 0])]
+        distinct = []
+        for p in poses:
+            if not any(np.allclose(p, q, atol=1e-9) for q in distinct):
+                distinct.append(p)
+        current = np.array(canonical_pose(*self._pose_values())).astype(float)
+        out = []
+        for p in distinct:
+            gap = singularity_distances(m, p)
+            if gap.min() < 1e-7:
+                label = aspect = None
+            else:
+                label = int(m.assembly_mode_label(*p))
+                aspect = int(m.aspect(*p))
+            out.append({"pose": tuple(float(v) for v in p), "label": label, "aspect": aspect,
+                        "current": bool(np.allclose(p, current, atol=1e-6))})
+        return out
+
+    def _pose_values(self):
+        v = self._values_now
+        return v["psi"] * _DEG, v["r"], v["g"]
+
+    def values(self):
+        self._values_now = super().values()
+        return self._values_now
+
+    def _render_frame(self, values):
+        self._values_now = values
+        _Explorer._render_frame(self, values)
+
+
+# ---------------------------------------------------------------- public functions
+def deltoid_explorer(b=1.0, d=0.0, h=1.0):
+    """Live explorer of the curve C, Gamma and the bifurcation values; see :class:`DeltoidExplorer`.
+
+    Returns
+    -------
+    ipywidgets.VBox
+        With the :class:`DeltoidExplorer` as ``.explorer``.
+    """
+    return DeltoidExplorer(b, d, h).widget
+
+
+def slice_explorer(m=None, rho1_sq=1.0, nu=8.0):
+    """Live explorer of slices rho1^2 = c and sections nu = k; see :class:`SliceExplorer`."""
+    return SliceExplorer(m, rho1_sq, nu).widget
+
+
+def assembly_mode_explorer(m=None, psi=45.0, r=1.1, g=0.4):
+    """Live explorer of a pose's aspect, label and assembly modes; see :class:`AssemblyModeExplorer`.
+
+    ``psi`` is in degrees.
+    """
+    return AssemblyModeExplorer(m, psi, r, g).widget
+
+
+# ---------------------------------------------------------------- players
+def deltoid_player(frames=None, b=1.0, h=1.0, d_range=(-1.0, 2.0)):
+    """Offline player scrubbing d (b, h fixed): the curve C, Gamma, the bifurcation values.
+
+    Returns
+    -------
+    IPython.display.HTML
+    """
+    n = _player_frames(frames)
+    explorer = DeltoidExplorer(b, d_range[0], h)
+    ds = np.linspace(d_range[0], d_range[1], n)
+    return _player(explorer, [{"b": b, "d": float(d), "h": h} for d in ds], interval=200)
+
+
+def slice_player(frames=None, m=None):
+    """Offline player scrubbing rho1^2 (and nu with it): Figures 5-6 and 8."""
+    n = _player_frames(frames)
+    explorer = SliceExplorer(m)
+    c_max = explorer.controls["rho1_sq"].max
+    cs = np.linspace(0.0, 0.75 * c_max, n)
+    nus = np.linspace(2.0, 14.0, n)
+    return _player(explorer, [{"rho1_sq": float(c), "nu": float(k)} for c, k in zip(cs, nus)],
+                   interval=200)
+
+
+def assembly_mode_player(frames=None, m=None, r=1.1, g=0.4):
+    """Offline player scrubbing psi over [-90°, 90°) at fixed r and g."""
+    n = _player_frames(frames)
+    explorer = AssemblyModeExplorer(m, -90.0, r, g)
+    psis = np.linspace(-90.0, 90.0, n, endpoint=False)
+    return _player(explorer, [{"psi": float(p), "r": r, "g": g} for p in psis], interval=250)
