@@ -29,7 +29,7 @@ _COS = np.cos(_ROTATIONS)
 _SIN = np.sin(_ROTATIONS)
 
 
-def real_cubic_roots(a3, a2, a1, a0, sort=True, leading_axis=False):
+def real_cubic_roots(a3, a2, a1, a0, sort=True, leading_axis=False, near_double=0.0):
     r"""Real roots of :math:`a_3 t^3 + a_2 t^2 + a_1 t + a_0`, vectorised.
 
     Closed form (trigonometric for three real roots, Cardano otherwise),
@@ -44,6 +44,11 @@ def real_cubic_roots(a3, a2, a1, a0, sort=True, leading_axis=False):
         Sort the roots ascending (NaN last).
     leading_axis : bool
         Return the roots along a first axis, shape (3, ...), instead of a last one.
+    near_double : float
+        Where there is one real root and a complex pair whose imaginary part is at most
+        ``near_double * (1 + |real part|)``, return the real part twice, as a double root. Rounding
+        of the coefficients turns a true double root into such a pair; the caller decides by a
+        residual whether to keep it.
 
     Returns
     -------
@@ -78,8 +83,14 @@ def real_cubic_roots(a3, a2, a1, a0, sort=True, leading_axis=False):
     # Roots along a leading axis: every operation below runs on contiguous rows.
     roots = np.empty((3,) + a3.shape)
     roots[0] = np.where(three, two_m * ct, single)
-    roots[1] = np.where(three, two_m * (half + st), np.nan)
-    roots[2] = np.where(three, two_m * (half - st), np.nan)
+    pair = np.nan
+    if near_double > 0:
+        # The other roots of u^3 + P u + Q with real root u1: -u1/2 +- i sqrt(3 u1^2/4 + P).
+        re = -0.5 * single
+        imag_sq = 0.75 * single * single + P
+        pair = np.where(imag_sq <= (near_double * (1.0 + np.abs(re))) ** 2, re, np.nan)
+    roots[1] = np.where(three, two_m * (half + st), pair)
+    roots[2] = np.where(three, two_m * (half - st), pair)
     roots -= shift
 
     # One Newton step on the monic polynomial, kept only where it helps.
@@ -271,7 +282,7 @@ class Manipulator:
             q3[rotate] = c * (w3 * cc + w1 * ss) - s * (w0 * ss + w2 * cc)
         psi0 = _ROTATIONS[best]
         C, S = _COS[best], _SIN[best]
-        t = real_cubic_roots(q3, q2, q1, q0, sort=False, leading_axis=True)
+        t = real_cubic_roots(q3, q2, q1, q0, sort=False, leading_axis=True, near_double=1e-6)
         # psi = psi0 + arctan(t): its cosine and sine without evaluating them again.
         c1 = 1.0 / np.sqrt(1.0 + t * t)
         s1 = t * c1
@@ -286,8 +297,13 @@ class Manipulator:
         d3 = np.asarray(delta3, dtype=float)
         sq2, sq3 = a2 * a2, a3 * a3
         r = (a2 * (sq2 - d2) + a3 * (sq3 - d3)) / (2.0 * (sq2 + sq3))
+        # Keep a near-double root only if it solves (7)-(8) to rounding (|delta| ~ rho^2 / 4).
+        res = np.maximum(np.abs(sq2 - 2.0 * a2 * r - d2), np.abs(sq3 - 2.0 * a3 * r - d3))
+        scale = 1.0 + np.abs(d2) + np.abs(d3) + sq2 + sq3 + r * r
+        bad = ~(res <= 1e-11 * scale)
+        psi = np.where(bad, np.nan, psi)
         # psi - pi is the same glide reflection with r of opposite sign.
-        return psi, np.where(wrapped, -r, r)
+        return psi, np.where(bad, np.nan, np.where(wrapped, -r, r))
 
     def direct_kinematics(self, rho_sq):
         r"""All real poses with the given squared leg lengths.

@@ -1,0 +1,53 @@
+"""Shared fixtures and hypothesis strategies."""
+
+import os
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, settings
+from hypothesis import strategies as st
+
+from symmetric3rpr import Manipulator
+
+settings.register_profile(
+    "ci", max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow]
+)
+settings.register_profile("dev", max_examples=30, deadline=None)
+settings.load_profile("ci" if os.environ.get("CI") else "dev")
+
+
+def geometries():
+    """Random geometries (b, d, h): d < 0, 0 <= d <= b and d > b, small |h| and either sign of h."""
+    return st.tuples(
+        st.floats(0.3, 3.0),
+        st.floats(-2.5, 4.0),
+        st.one_of(st.floats(0.05, 3.0), st.floats(-3.0, -0.05)),
+    ).map(lambda t: Manipulator(*t))
+
+
+def poses():
+    """Random poses (psi, r, g) with psi in [-pi/2, pi/2) and moderate r, g."""
+    return st.tuples(
+        st.floats(-np.pi / 2, np.pi / 2, exclude_max=True),
+        st.floats(-3.0, 3.0),
+        st.floats(-3.0, 3.0),
+    )
+
+
+@pytest.fixture
+def example():
+    """The manipulator of the paper's example, b = 1, d = 0, h = 1."""
+    return Manipulator(1.0, 0.0, 1.0)
+
+
+def pose_distance(p, q):
+    """Max-norm distance between poses with psi in [-pi/2, pi/2), modulo the identification
+    (psi, r, g) = (psi + pi, -r, -g) (which matters for psi near +-pi/2)."""
+    p = np.asarray(p, dtype=float)
+    q = np.asarray(q, dtype=float)
+    dpsi = np.abs(p[..., 0] - q[..., 0])
+    same = np.maximum.reduce([dpsi, np.abs(p[..., 1] - q[..., 1]), np.abs(p[..., 2] - q[..., 2])])
+    flipped = np.maximum.reduce(
+        [np.abs(dpsi - np.pi), np.abs(p[..., 1] + q[..., 1]), np.abs(p[..., 2] + q[..., 2])]
+    )
+    return np.minimum(same, flipped)

@@ -1,0 +1,95 @@
+"""Equations (1)-(3): the glide reflection and the rigid motion."""
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from symmetric3rpr import Manipulator, canonical_pose, from_rigid_motion, to_rigid_motion, wrap_psi
+
+from .conftest import geometries, poses
+
+
+def rotation(phi):
+    return np.array([[np.cos(phi), -np.sin(phi)], [np.sin(phi), np.cos(phi)]])
+
+
+@given(poses())
+def test_round_trip(pose):
+    psi, r, g = pose
+    back = from_rigid_motion(*to_rigid_motion(psi, r, g))
+    np.testing.assert_allclose(back, (psi, r, g), atol=1e-12)
+
+
+@given(st.floats(0, 2 * np.pi, exclude_max=True), st.floats(-5, 5), st.floats(-5, 5))
+def test_round_trip_from_rigid(phi, x, y):
+    psi, r, g = from_rigid_motion(phi, x, y)
+    assert -np.pi / 2 <= psi < np.pi / 2
+    phi2, x2, y2 = to_rigid_motion(psi, r, g)
+    assert abs(np.mod(phi2 - phi + np.pi, 2 * np.pi) - np.pi) < 1e-12
+    np.testing.assert_allclose((x2, y2), (x, y), atol=1e-12)
+
+
+@given(poses())
+def test_identification(pose):
+    """(psi, r, g) and (psi + pi, -r, -g) are the same rigid motion."""
+    psi, r, g = pose
+    a = np.array(to_rigid_motion(psi, r, g))
+    b = np.array(to_rigid_motion(psi + np.pi, -r, -g))
+    assert abs(np.mod(a[0] - b[0] + np.pi, 2 * np.pi) - np.pi) < 1e-12
+    np.testing.assert_allclose(a[1:], b[1:], atol=1e-12)
+    np.testing.assert_allclose(canonical_pose(psi + np.pi, -r, -g), (psi, r, g), atol=1e-12)
+    np.testing.assert_allclose(canonical_pose(psi + 3 * np.pi, -r, -g), (psi, r, g), atol=1e-11)
+
+
+@given(geometries(), poses())
+def test_rigid_motion_carries_platform(m, pose):
+    """The rigid motion (phi, x, y) applied to the platform's own coordinates gives S(A_i)."""
+    phi, x, y = to_rigid_motion(*pose)
+    by_rigid = m.platform_local @ rotation(phi).T + np.array([x, y])
+    np.testing.assert_allclose(m.platform(*pose), by_rigid, atol=1e-12)
+
+
+@given(geometries(), poses())
+def test_glide_reflection_geometry(m, pose):
+    """B_i = S(A_i): the midpoint of A_i B_i lies on Delta and A_iB_i = 2 dist(A_i, Delta) n + 2g u."""
+    psi, r, g = pose
+    A, B = m.base, m.platform(*pose)
+    n = np.array([np.cos(psi), np.sin(psi)])
+    u = np.array([-np.sin(psi), np.cos(psi)])
+    mid = (A + B) / 2
+    np.testing.assert_allclose(mid @ n, r, atol=1e-12)
+    np.testing.assert_allclose((B - A) @ u, 2 * g, atol=1e-12)
+    # The platform is congruent to the base by an indirect isometry: same side lengths, opposite orientation.
+    def area(P):
+        (u1, u2), (v1, v2) = P[1] - P[0], P[2] - P[0]
+        return u1 * v2 - u2 * v1
+    assert area(B) == pytest.approx(-area(A), abs=1e-12)
+
+
+def test_wrap_psi_interval():
+    x = np.array([-np.pi / 2, np.pi / 2, 3 * np.pi / 2, -7.0, 1e3, np.nextafter(np.pi / 2, 0)])
+    w = wrap_psi(x)
+    assert np.all(w >= -np.pi / 2) and np.all(w < np.pi / 2)
+    assert w[1] == pytest.approx(-np.pi / 2)
+
+
+def test_psi_half_open_at_minus_half_pi():
+    psi, r, g = from_rigid_motion(0.0, 1.0, 2.0)  # phi = 0 -> psi = -pi/2
+    assert psi == pytest.approx(-np.pi / 2)
+    assert to_rigid_motion(psi, r, g)[0] == pytest.approx(0.0, abs=1e-12)
+
+
+@pytest.mark.parametrize("bad", [np.nan, np.inf, "x"])
+def test_bad_coordinates(bad):
+    with pytest.raises(ValueError, match="psi"):
+        to_rigid_motion(bad, 0.0, 0.0)
+    with pytest.raises(ValueError, match="phi"):
+        from_rigid_motion(bad, 0.0, 0.0)
+
+
+def test_broadcasting():
+    psi = np.linspace(-1, 1, 5)[:, None]
+    phi, x, y = to_rigid_motion(psi, np.array([0.1, 0.2, 0.3]), 0.5)
+    assert phi.shape == x.shape == y.shape == (5, 3)
+    assert Manipulator(1, 0, 1).leg_lengths_squared(psi, np.array([0.1, 0.2, 0.3]), 0.5).shape == (5, 3, 3)

@@ -1,0 +1,291 @@
+"""Section II: leg lengths (4)-(6), deltas (7)-(8) and the direct kinematics (9)-(10)."""
+
+import numpy as np
+import pytest
+import sympy as sp
+from hypothesis import assume, given
+from hypothesis import strategies as st
+
+from symmetric3rpr import Manipulator, from_rigid_motion
+from symmetric3rpr.kinematics import real_cubic_roots
+
+from .conftest import geometries, pose_distance, poses
+
+REL = 1e-9
+
+
+def residual(m, poses_, rho_sq):
+    """Relative residual of each returned pose (NaN rows give NaN)."""
+    ok = ~np.isnan(poses_[..., 0])
+    safe = np.where(ok[..., None], poses_, 0.0)
+    rho = m.leg_lengths_squared(safe[..., 0], safe[..., 1], safe[..., 2])
+    scale = np.max(np.abs(rho_sq), axis=-1)[..., None] + 1.0
+    res = np.max(np.abs(rho - np.asarray(rho_sq)[..., None, :]), axis=-1) / scale
+    return np.where(ok, res, np.nan)
+
+
+# --------------------------------------------------------------- leg lengths
+@given(geometries(), poses())
+def test_leg_lengths_are_distances(m, pose):
+    """rho_i^2 of (4)-(6) equals |A_i B_i|^2 with B_i = S(A_i) built geometrically."""
+    B = m.platform(*pose)
+    np.testing.assert_allclose(
+        m.leg_lengths_squared(*pose), np.sum((B - m.base) ** 2, axis=-1), rtol=1e-12, atol=1e-12
+    )
+
+
+@given(geometries(), poses())
+def test_deltas(m, pose):
+    rho = m.leg_lengths_squared(*pose)
+    np.testing.assert_allclose(m.deltas(pose[0], pose[1]), (rho[1:] - rho[0]) / 4, atol=1e-11)
+
+
+def test_goal_pose_of_section_v(example):
+    """Section V: rho1 ~ 2.34, rho2 = rho3 ~ 1.12 and nu ~ 7.99 for psi = pi/4, r = 1.1, g = 0.4."""
+    rho_sq = example.leg_lengths_squared(np.pi / 4, 1.1, 0.4)
+    rho = np.sqrt(rho_sq)
+    assert rho[0] == pytest.approx(2.34, abs=0.005)
+    assert rho[1] == pytest.approx(rho[2], abs=1e-12)
+    assert rho[1] == pytest.approx(1.12, abs=0.005)
+    assert rho_sq.sum() == pytest.approx(7.99, abs=0.005)
+
+
+# -------------------------------------------------------- direct kinematics
+@given(geometries(), poses())
+def test_direct_kinematics_contains_the_pose(m, pose):
+    """The direct kinematics of a pose's leg lengths contains that pose; every solution reproduces them."""
+    rho_sq = m.leg_lengths_squared(*pose)
+    sols = m.direct_kinematics(rho_sq)
+    assert sols.shape == (6, 3)
+    res = residual(m, sols, rho_sq)
+    assert np.nanmax(res) < REL
+    valid = ~np.isnan(sols[:, 0])
+    assert valid.sum() % 2 == 0 and 2 <= valid.sum() <= 6
+    # NaN rows come last, real solutions have psi in [-pi/2, pi/2)
+    assert np.all(valid[: valid.sum()])
+    assert np.all((sols[valid, 0] >= -np.pi / 2) & (sols[valid, 0] < np.pi / 2))
+    # the pose itself is found (to the conditioning of the cubic near a double root)
+    det = abs(m.jacobian_determinant(*pose))
+    assume(det > 1e-6)
+    assert np.nanmin(pose_distance(sols, np.array(pose))) < 1e-6
+
+
+@given(geometries(), st.integers(0, 2**32 - 1))
+def test_direct_kinematics_vectorised(m, seed):
+    """Shape (..., 3) -> (..., 6, 3), and the same answers as point by point."""
+    rng = np.random.default_rng(seed)
+    P = np.stack([rng.uniform(-np.pi / 2, np.pi / 2, 12), rng.normal(size=12), rng.normal(size=12)], -1)
+    rho = m.leg_lengths_squared(P[:, 0], P[:, 1], P[:, 2]).reshape(3, 4, 3)
+    sols = m.direct_kinematics(rho)
+    assert sols.shape == (3, 4, 6, 3)
+    for idx in np.ndindex(3, 4):
+        np.testing.assert_array_equal(sols[idx], m.direct_kinematics(rho[idx]))
+
+
+def test_large_batch_counts_and_residuals():
+    """200,000 random joint points: counts are 2, 4 or 6 and every pose reproduces its leg lengths."""
+    m = Manipulator(1.3, 0.4, 0.9)
+    rng = np.random.default_rng(7)
+    n = 200_000
+    rho = rng.uniform(0, 6, size=(n, 3))
+    sols = m.direct_kinematics(rho)
+    counts = np.sum(~np.isnan(sols[..., 0]), axis=-1)
+    assert set(np.unique(counts)) <= {0, 2, 4, 6}
+    assert np.nanmax(residual(m, sols, rho)) < REL
+
+
+def _sympy_solutions(b, d, h, rho_sq):
+    """Independent solver: the usual formulation in (x, y, cos phi, sin phi) of the rigid motion.
+
+    B_i = (x, y) + R(phi) p_i with p = (0,0), (b,0), (d,-h) and c^2 + s^2 = 1: four polynomial
+    equations with rational coefficients. A lex Groebner basis (sympy) makes the system
+    triangular; its real solutions are found by back-substitution with 30-digit roots.
+    """
+    x, y, c, s = sp.symbols("x y c s")
+    R = sp.Matrix([[c, -s], [s, c]])
+    A = [sp.Matrix([0, 0]), sp.Matrix([b, 0]), sp.Matrix([d, h])]
+    p = [sp.Matrix([0, 0]), sp.Matrix([b, 0]), sp.Matrix([d, -h])]
+    X = sp.Matrix([x, y])
+    eqs = [sp.expand((X + R * p[i] - A[i]).dot(X + R * p[i] - A[i]) - rho_sq[i]) for i in range(3)]
+    eqs.append(c**2 + s**2 - 1)
+    basis = sp.groebner(eqs, x, y, c, s, order="lex").exprs
+    order = [s, c, y, x]
+    partial = [{}]
+    for k, var in enumerate(order):
+        known = set(order[:k])
+        extended = []
+        for assign in partial:
+            polys = [sp.expand(g.subs(assign)) for g in basis if g.free_symbols <= known | {var}]
+            polys = [g for g in polys if g.free_symbols == {var}]
+            roots = sp.Poly(polys[0], var).nroots(n=30, maxsteps=200)
+            for root in roots:
+                if abs(sp.im(root)) > 1e-20:
+                    continue
+                value = sp.re(root)
+                if all(abs(sp.Poly(g, var).eval(value)) < 1e-15 * (1 + abs(value)) ** 6 for g in polys[1:]):
+                    extended.append({**assign, var: value})
+        partial = extended
+    out = [from_rigid_motion(float(sp.atan2(a[s], a[c])), float(a[x]), float(a[y])) for a in partial]
+    return np.array(out, dtype=float).reshape(-1, 3)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_agrees_with_independent_sympy_solver(seed):
+    """Random rational geometries and joint points: same solution set as the (x, y, phi) formulation."""
+    rng = np.random.default_rng(100 + seed)
+    b = sp.Rational(int(rng.integers(5, 30)), 10)
+    d = sp.Rational(int(rng.integers(-20, 40)), 10)
+    h = sp.Rational(int(rng.integers(3, 30)), 10) * (1 if seed % 2 else -1)
+    m = Manipulator(float(b), float(d), float(h))
+    # a joint point of a random pose (so there are solutions) with rational coordinates
+    pose = (rng.uniform(-1.5, 1.5), rng.uniform(-1.5, 1.5), rng.uniform(-1.5, 1.5))
+    rho = [sp.Rational(round(v * 1000), 1000) for v in m.leg_lengths_squared(*pose)]
+    expected = _sympy_solutions(b, d, h, rho)
+    got = m.direct_kinematics(np.array([float(v) for v in rho], dtype=float))
+    got = got[~np.isnan(got[:, 0])]
+    assert len(got) == len(expected)
+    for e in expected:
+        assert np.min(pose_distance(got, e)) < 1e-7
+
+
+# ------------------------------------------------------------- hard cases
+@given(geometries(), st.floats(-3, 3), st.floats(0.05, 3), st.sampled_from([-np.pi / 2, -np.pi / 2 + 1e-9,
+       np.pi / 2 - 1e-9, np.pi / 2 - 1e-13, 0.0, 1e-12]))
+def test_psi_at_and_near_half_pi(m, r, g, psi):
+    """delta_2 = 0 (psi = +-pi/2), where (9) loses its leading term, and its neighbourhood."""
+    assume(abs(m.jacobian_determinant(psi, r, g)) > 1e-6)
+    rho = m.leg_lengths_squared(psi, r, g)
+    sols = m.direct_kinematics(rho)
+    assert np.nanmax(residual(m, sols, rho)) < REL
+    assert np.nanmin(pose_distance(sols, np.array([np.mod(psi + np.pi / 2, np.pi) - np.pi / 2, r, g]))) < 1e-6
+
+
+def test_psi_half_pi_uses_the_paper_formula(example):
+    """At psi = pi/2 the paper gives r = (h^2 - delta3) / (2h)."""
+    m = Manipulator(1.0, 0.3, 0.8)
+    rho = m.leg_lengths_squared(-np.pi / 2, 0.35, 0.9)
+    d3 = (rho[2] - rho[0]) / 4
+    sols = m.direct_kinematics(rho)
+    row = sols[np.nanargmin(np.abs(np.abs(sols[:, 0]) - np.pi / 2) + np.abs(sols[:, 2] - 0.9))]
+    r_paper = (m.h**2 - d3) / (2 * m.h)  # for psi = +pi/2, i.e. -r at psi = -pi/2
+    assert row[1] == pytest.approx(-r_paper, abs=1e-12)
+
+
+@given(geometries(), st.floats(-np.pi / 2, np.pi / 2, exclude_max=True), st.floats(0.05, 2.0),
+       st.sampled_from([1e-4, 1e-6, -1e-6, 1e-8]))
+def test_near_double_roots(m, psi, g, eps):
+    """Poses just off Sigma_1 (r = r_Gamma + eps): the cubic has a near-double root.
+
+    The pose and its near twin across Sigma_1 are found, and every pose reproduces rho_sq.
+    """
+    r = float(m.critical_r(psi)) + eps
+    rho = m.leg_lengths_squared(psi, r, g)
+    sols = m.direct_kinematics(rho)
+    assert np.nanmax(residual(m, sols, rho)) < REL
+    # conditioning: the root moves like sqrt(eps), so a tolerance of a few sqrt(eps * machine eps)
+    assert np.nanmin(pose_distance(sols, np.array([psi, r, g]))) < 1e-4 + 10 * np.sqrt(abs(eps) * 1e-16) * 1e4
+
+
+def test_on_sigma2_solutions_are_doubled(example):
+    rho = example.leg_lengths_squared(0.3, 0.7, 0.0)
+    sols = example.direct_kinematics(rho)
+    zero = np.abs(sols[:, 2]) < 1e-7
+    assert zero.sum() >= 2
+
+
+def test_origin_and_outside_joint_space(example):
+    # rho = 0: only the pose with B_i = A_i... which is not a glide reflection unless degenerate
+    sols = example.direct_kinematics(np.zeros(3))
+    assert np.isnan(sols).all() or np.nanmax(residual(example, sols, np.zeros(3))) < REL
+    # legs too different for any pose: |rho1 - rho2| > b, no solution at all
+    sols = example.direct_kinematics([0.0, 100.0, 0.0])
+    assert np.isnan(sols).all()
+
+
+def test_real_cubic_roots_against_numpy():
+    rng = np.random.default_rng(3)
+    coef = rng.normal(size=(500, 4))
+    ours = real_cubic_roots(*coef.T)
+    for row, got in zip(coef, ours, strict=True):
+        rts = np.roots(row)
+        real = np.sort(rts[np.abs(rts.imag) < 1e-7].real)
+        np.testing.assert_allclose(got[: len(real)], real, rtol=1e-7, atol=1e-9)
+        assert np.isnan(got[len(real):]).all()
+
+
+def test_real_cubic_roots_multiple():
+    # (t - 1)^2 (t + 2) and (t - 0.5)^3
+    r = real_cubic_roots(1.0, 0.0, -3.0, 2.0)
+    np.testing.assert_allclose(r, [-2, 1, 1], atol=1e-7)
+    r = real_cubic_roots(1.0, -1.5, 0.75, -0.125)
+    np.testing.assert_allclose(r[~np.isnan(r)], 0.5, atol=1e-5)
+
+
+# ------------------------------------------------------- jacobian, aspect
+@given(geometries(), poses())
+def test_jacobian_determinant_by_finite_differences(m, pose):
+    pose = np.array(pose)
+    eps = 1e-6
+    cols = []
+    for k in range(3):
+        e = np.zeros(3)
+        e[k] = eps
+        cols.append((m.leg_lengths_squared(*(pose + e)) - m.leg_lengths_squared(*(pose - e))) / (2 * eps))
+    fd = np.linalg.det(np.stack(cols, axis=-1))
+    assert m.jacobian_determinant(*pose) == pytest.approx(fd, rel=1e-5, abs=1e-5)
+
+
+@given(geometries(), poses())
+def test_aspect_is_invariant_under_identification(m, pose):
+    psi, r, g = pose
+    assume(abs(m.jacobian_determinant(psi, r, g)) > 1e-9)
+    a = m.aspect(psi, r, g)
+    assert a in (-1, 1)
+    assert m.aspect(psi + np.pi, -r, -g) == a
+    assert m.aspect(psi, r, -g) == -a
+
+
+def test_aspect_rejects_singular_poses(example):
+    with pytest.raises(ValueError, match="singular"):
+        example.aspect(0.2, 0.5, 0.0)
+    with pytest.raises(ValueError, match="singular"):
+        example.aspect(0.2, float(example.critical_r(0.2)), 0.7)
+
+
+def test_aspect_vectorised(example):
+    a = example.aspect(np.array([0.1, 0.1]), np.array([5.0, -5.0]), 1.0)
+    assert a.tolist() == [-1, 1]
+
+
+# ------------------------------------------------------------- bad input
+@pytest.mark.parametrize(
+    "args, match",
+    [
+        ((0.0, 0.0, 1.0), "b must be positive"),
+        ((-1.0, 0.0, 1.0), "b must be positive"),
+        ((1.0, 0.0, 0.0), "h must be nonzero"),
+        ((np.nan, 0.0, 1.0), "b must be finite"),
+        ((1.0, np.inf, 1.0), "d must be finite"),
+        ((1.0, 0.0, [1.0, 2.0]), "h must be a scalar"),
+    ],
+)
+def test_bad_geometry(args, match):
+    with pytest.raises(ValueError, match=match):
+        Manipulator(*args)
+
+
+@pytest.mark.parametrize(
+    "rho, match",
+    [
+        ([1.0, -0.1, 1.0], "nonnegative"),
+        ([1.0, np.nan, 1.0], "finite"),
+        ([np.inf, 1.0, 1.0], "finite"),
+        ([1.0, 1.0], r"shape \(3,\)"),
+        (np.ones((4, 2)), r"shape \(3,\)"),
+        (1.0, r"shape \(3,\)"),
+    ],
+)
+def test_bad_leg_lengths(example, rho, match):
+    with pytest.raises(ValueError, match="rho_sq") as info:
+        example.direct_kinematics(rho)
+    assert info.match(match)
