@@ -668,7 +668,7 @@ def slice_player(frames=None, m=None):
     c_max = explorer.controls["rho1_sq"].max
     cs = np.linspace(0.0, 0.75 * c_max, n)
     nus = np.linspace(2.0, 14.0, n)
-    return _player(explorer, [{"rho1_sq": float(c), "nu": float(k)} for c, k in zip(cs, nus)],
+    return _player(explorer, [{"rho1_sq": float(c), "nu": float(k)} for c, k in zip(cs, nus, strict=True)],
                    interval=200)
 
 
