@@ -1,0 +1,418 @@
+r"""Sorting assembly modes: aspects, characteristic curves and labels 0-3 (Section V).
+
+Notation. :math:`\Phi(\psi, r) = (\delta_2, \delta_3)` is the map of equations
+(7)-(8), :math:`\Gamma` its jacobian curve :math:`r = r_\Gamma(\psi)` (equation
+(11)) and :math:`C = \Phi(\Gamma)` the deltoid. With
+:math:`a_2 = b\cos\psi` and :math:`a_3 = d\cos\psi + h\sin\psi`,
+
+.. math::
+    \Phi(\psi, r) = (a_2^2, a_3^2) - 2r\,(a_2, a_3),
+
+so for fixed :math:`\psi` the map :math:`r \mapsto \Phi(\psi, r)` runs along a
+straight line :math:`L_\psi`. :math:`C` is the envelope of these lines:
+:math:`L_\psi` touches :math:`C` at :math:`r = r_\Gamma(\psi)`, is inside
+:math:`C` near that point (the arcs of :math:`C` are concave to the exterior)
+and crosses :math:`C` again at exactly two points, one on each side. Their
+parameters are the two *characteristic curves*
+:math:`c_-(\psi) \le r_\Gamma(\psi) \le c_+(\psi)` of Section V, whose cylinders
+over the :math:`g` axis are the characteristic surfaces.
+
+Aspects. :math:`\det J = 512\,b h\, g\,(r_\Gamma(\psi) - r)`. Every pose has a
+representative with :math:`g > 0` (identification
+:math:`(\psi, r, g) = (\psi + \pi, -r, -g)`), and :math:`r_\Gamma(\psi + \pi) = -r_\Gamma(\psi)`.
+With :math:`g > 0` and :math:`\psi` over a full turn, the aspect
+:math:`\operatorname{sign}(bh)\det J > 0` is :math:`r < r_\Gamma(\psi)` and the
+other one is :math:`r > r_\Gamma(\psi)`: they are separated by
+:math:`\Sigma_1` and :math:`\Sigma_2`, as the paper says.
+
+Labels. Number the cusps :math:`k = 1, 2, 3` by increasing
+:math:`\psi_\mathrm{cusp} \in [-\pi/2, \pi/2)` (equation (14)); arc :math:`k` of
+:math:`C` is :math:`\Phi(\psi, r_\Gamma(\psi))` for :math:`\psi` between cusp
+:math:`k` and cusp :math:`k + 1` (cusp 4 is cusp 1 shifted by :math:`\pi`).
+A pose (taken with :math:`g > 0`) with :math:`r < r_\Gamma(\psi)` moves, as
+:math:`r` decreases at fixed :math:`\psi` and :math:`g`, along :math:`L_\psi`
+without meeting a singularity; it leaves :math:`C` at
+:math:`\Phi(\psi, c_-(\psi))`. So its label is 0 if :math:`r \le c_-(\psi)`
+(:math:`\Phi` outside :math:`C`) and otherwise the arc containing
+:math:`\Phi(\psi, c_-(\psi))`; symmetrically with :math:`c_+` when
+:math:`r > r_\Gamma(\psi)`. A pose on a characteristic surface (on :math:`C` but
+off :math:`\Gamma`) gets label 0.
+
+The point :math:`\Phi(\psi, c_\pm(\psi))` of :math:`C` is
+:math:`\Phi(\psi', r_\Gamma(\psi'))` with :math:`\psi' = -\psi/2 + \kappa`
+(mod :math:`\pi`), where :math:`\kappa` is one of
+:math:`\tfrac32\psi_\mathrm{cusp}` and :math:`\tfrac32\psi_\mathrm{cusp} + \pi/2`
+(the two ends of the chord of :math:`L_\psi`). This holds because :math:`C` is an
+affine image of the standard deltoid, whose tangent at parameter :math:`t`
+meets it again at parameters :math:`-t/2` and :math:`-t/2 + \pi`. The tests
+check it against the cubic (9) (double root :math:`\tan\psi'` at that point)
+and against a dense sampling of :math:`C`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._validation import finite_array, finite_scalar
+from .coordinates import canonical_pose
+from .cusps import cusp_angles, cusp_points
+from .singularities import critical_r
+
+__all__ = [
+    "characteristic_r",
+    "characteristic_partners",
+    "arc_label",
+    "arc_midpoints",
+    "deltoid_center",
+    "inside_deltoid",
+    "assembly_mode_label",
+    "aspect_regions",
+    "nu_section_label_positions",
+    "psi_r_label_positions",
+]
+
+
+# ----------------------------------------------------------------- curves
+def _chord_half_length(m):
+    r""":math:`\sqrt{(h^2 + d^2)(h^2 + d^2 + b^2 - 2bd)}/(4|h|)`, half the chord of :math:`L_\psi` in :math:`r`."""
+    b, d, h = m.b, m.d, m.h
+    return np.sqrt((h * h + d * d) * (h * h + d * d + b * b - 2 * b * d)) / (4.0 * abs(h))
+
+
+def characteristic_r(m, psi):
+    r"""The two characteristic curves of Section V, :math:`r = c_\pm(\psi)`.
+
+    .. math::
+        c_\pm(\psi) = \frac{h(2d + b)\cos\psi + (h^2 + bd - d^2)\sin\psi}{4h}
+            \pm \frac{\sqrt{(h^2 + d^2)(h^2 + d^2 + b^2 - 2bd)}}{4|h|}
+
+    (the paper writes :math:`4h` in the second term, assuming :math:`h > 0`).
+    They are the points of the :math:`(\psi, r)` plane off :math:`\Gamma` that
+    :math:`\Phi` maps onto :math:`C`. :math:`c_\pm(\psi + \pi) = -c_\mp(\psi)`, and
+    :math:`c_-(\psi) \le r_\Gamma(\psi) \le c_+(\psi)`, with equality exactly at the
+    cusp angles (one of the two at each).
+
+    Parameters
+    ----------
+    m : Manipulator
+    psi : array_like
+
+    Returns
+    -------
+    ndarray, shape (..., 2)
+        ``[..., 0]`` is :math:`c_-` (the lower curve), ``[..., 1]`` is :math:`c_+`.
+    """
+    psi = finite_array("psi", psi)
+    b, d, h = m.b, m.d, m.h
+    base = ((2 * d + b) * h * np.cos(psi) + (h * h + b * d - d * d) * np.sin(psi)) / (4.0 * h)
+    half = _chord_half_length(m)
+    return np.stack([base - half, base + half], axis=-1)
+
+
+def characteristic_partners(m, psi):
+    r"""The parameters on :math:`\Gamma` of the points :math:`\Phi(\psi, c_\mp(\psi))` of :math:`C`.
+
+    Returns :math:`\psi'` with :math:`\Phi(\psi', r_\Gamma(\psi')) = \Phi(\psi, c(\psi))`
+    for :math:`c = c_-` and :math:`c = c_+` (:func:`characteristic_r`). The cubic
+    (9) at that point has the simple root :math:`\tan\psi` and the double root
+    :math:`\tan\psi'`. In closed form :math:`\psi' = -\psi/2 + \kappa` with
+    :math:`\kappa \in \{\tfrac32\psi_1, \tfrac32\psi_1 + \pi/2\}` (:math:`\psi_1`
+    the first cusp angle, equation (14)); the candidate whose image is the
+    right point is kept.
+
+    Returns
+    -------
+    ndarray, shape (..., 2)
+        :math:`\psi'` in :math:`[-\pi/2, \pi/2)`, for :math:`c_-` and :math:`c_+`.
+    """
+    psi = finite_array("psi", psi)
+    kappa = 1.5 * cusp_angles(m)[0]
+    cand = np.stack([-psi / 2 + kappa, -psi / 2 + kappa + np.pi / 2], axis=-1)  # (..., 2)
+    img = m.deltas(cand, critical_r(m, cand))  # (..., 2 candidates, 2)
+    chars = m.deltas(psi[..., None], characteristic_r(m, psi))  # (..., 2 curves, 2)
+    # err[..., i, j]: distance from the point of curve i to candidate j.
+    err = np.sum((chars[..., :, None, :] - img[..., None, :, :]) ** 2, axis=-1)
+    straight = err[..., 0, 0] + err[..., 1, 1] <= err[..., 0, 1] + err[..., 1, 0]
+    out = np.where(straight[..., None], cand, cand[..., ::-1])
+    return _wrap(out)
+
+
+def _wrap(psi):
+    out = np.mod(psi + np.pi / 2, np.pi) - np.pi / 2
+    return np.where(out >= np.pi / 2, out - np.pi, out)
+
+
+def arc_label(m, psi):
+    r"""The arc of :math:`C` (1, 2 or 3) containing :math:`\Phi(\psi, r_\Gamma(\psi))`.
+
+    Cusps :math:`k = 1, 2, 3` by increasing :math:`\psi_\mathrm{cusp} \in [-\pi/2, \pi/2)`
+    (equation (14)); arc :math:`k` is the image of :math:`\Gamma` for :math:`\psi`
+    in :math:`[\psi_k, \psi_{k+1})` modulo :math:`\pi`, with
+    :math:`\psi_4 = \psi_1 + \pi`. A cusp belongs to the arc that starts there.
+
+    Parameters
+    ----------
+    m : Manipulator
+    psi : array_like
+        Any angle; only :math:`\psi \bmod \pi` matters (:math:`\Gamma` is the same
+        set of glide reflections at :math:`\psi` and :math:`\psi + \pi`).
+
+    Returns
+    -------
+    int or ndarray of int
+    """
+    psi = finite_array("psi", psi)
+    cusps = cusp_angles(m)
+    u = np.mod(psi - cusps[0], np.pi)
+    u = np.where(u >= np.pi, 0.0, u)
+    label = 1 + np.searchsorted(cusps[1:] - cusps[0], u, side="right")
+    return int(label) if label.ndim == 0 else label
+
+
+def arc_midpoints(m):
+    r"""The middle of each arc: parameters, points of :math:`C` and outward unit normals.
+
+    The middle of arc :math:`k` is at :math:`\psi = (\psi_k + \psi_{k+1})/2`, the
+    point farthest (in parameter) from the cusps. The tangent to :math:`C` there
+    is the direction :math:`(a_2, a_3)` of the line :math:`L_\psi`.
+
+    Returns
+    -------
+    psi : ndarray, shape (3,)
+    points : ndarray, shape (3, 2)
+    normals : ndarray, shape (3, 2)
+        Unit normals pointing out of :math:`C` (away from :func:`deltoid_center`).
+    """
+    cusps = np.append(cusp_angles(m), cusp_angles(m)[0] + np.pi)
+    psi = 0.5 * (cusps[:-1] + cusps[1:])
+    points = m.deltas(psi, critical_r(m, psi))
+    a2, a3 = m._axis_offsets(psi)
+    normals = np.stack([-a3, a2], axis=-1)
+    normals /= np.linalg.norm(normals, axis=-1, keepdims=True)
+    outward = np.sum((points - deltoid_center(m)) * normals, axis=-1) > 0
+    normals = np.where(outward[:, None], normals, -normals)
+    return psi, points, normals
+
+
+def deltoid_center(m):
+    r"""The centre of :math:`C`: the centroid of its three cusps.
+
+    :math:`C` is an affine image of a deltoid, so it is star-shaped about
+    this point (every ray from it meets :math:`C` once).
+    """
+    return cusp_points(m).mean(axis=0)
+
+
+def inside_deltoid(m, delta):
+    r"""Whether points of the :math:`(\delta_2, \delta_3)` plane are strictly inside :math:`C`.
+
+    Inside :math:`C` the cubic (9) has three distinct real roots, outside one:
+    the sign of the discriminant of its homogeneous form (which has no root at
+    infinity to worry about) decides.
+
+    Parameters
+    ----------
+    m : Manipulator
+    delta : array_like, shape (..., 2)
+
+    Returns
+    -------
+    ndarray of bool, shape (...)
+    """
+    delta = finite_array("delta", delta)
+    if delta.ndim == 0 or delta.shape[-1] != 2:
+        raise ValueError(f"delta must have shape (2,) or (..., 2), got shape {delta.shape}")
+    a, b, c, d = m._cubic(delta[..., 0], delta[..., 1])
+    disc = 18 * a * b * c * d - 4 * b**3 * d + b * b * c * c - 4 * a * c**3 - 27 * a * a * d * d
+    return disc > 0
+
+
+# ----------------------------------------------------------------- labels
+def assembly_mode_label(m, psi, r, g):
+    r"""The label 0, 1, 2 or 3 of a pose in its aspect (Section V).
+
+    Convention (the paper's, made precise). Number the cusps
+    :math:`k = 1, 2, 3` by increasing :math:`\psi_\mathrm{cusp}` in
+    :math:`[-\pi/2, \pi/2)` (equation (14)); arc :math:`k` of :math:`C` is the
+    image of :math:`\Gamma` for :math:`\psi` between cusp :math:`k` and cusp
+    :math:`k + 1` (cusp 4 is cusp 1 shifted by :math:`\pi`). A pose whose
+    :math:`\Phi(\psi, r)` lies outside :math:`C` has label 0; otherwise its label is
+    the arc through which it connects to the label-0 solution of its own
+    aspect without meeting a singularity. Poses on a characteristic surface
+    (:math:`\Phi(\psi, r)` on :math:`C`, pose off :math:`\Gamma`) get label 0.
+
+    Computation: with :math:`g > 0`, moving :math:`r` away from
+    :math:`r_\Gamma(\psi)` at fixed :math:`\psi, g` stays in the aspect and leaves
+    :math:`C` at :math:`r = c_\pm(\psi)` (:func:`characteristic_r`); the label is
+    the arc (:func:`arc_label`) of that exit point
+    (:func:`characteristic_partners`).
+
+    Parameters
+    ----------
+    m : Manipulator
+    psi, r, g : array_like
+        Poses, broadcast together.
+
+    Returns
+    -------
+    int or ndarray of int
+
+    Raises
+    ------
+    ValueError
+        If a pose is singular (:math:`g = 0`, on :math:`\Sigma_2`, or
+        :math:`r = r_\Gamma(\psi)`, on :math:`\Sigma_1`): it has no aspect.
+    """
+    psi = finite_array("psi", psi)
+    r = finite_array("r", r)
+    g = finite_array("g", g)
+    psi, r, g = np.broadcast_arrays(psi, r, g)
+    m.aspect(psi, r, g)  # raises ValueError on a singular pose
+    psi, r, g = canonical_pose(psi, r, g)
+    flip = g < 0  # representative with g > 0
+    psi = np.where(flip, psi + np.pi, psi)
+    r = np.where(flip, -r, r)
+    above = r > critical_r(m, psi)  # side of Gamma, with g > 0
+    chars = characteristic_r(m, psi)
+    partners = characteristic_partners(m, psi)
+    c = np.where(above, chars[..., 1], chars[..., 0])
+    exit_psi = np.where(above, partners[..., 1], partners[..., 0])
+    outside = np.where(above, r >= c, r <= c)
+    label = np.where(outside, 0, arc_label(m, exit_psi))
+    return int(label) if label.ndim == 0 else label.astype(int)
+
+
+# --------------------------------------------------- regions, for figures
+def _pinch_angles(m):
+    r"""Cusp angles over :math:`[0, 2\pi)` where :math:`c_-` resp. :math:`c_+` touches :math:`\Gamma`.
+
+    Returns
+    -------
+    lower, upper : ndarray, shape (3,) each, ascending in :math:`[0, 2\pi)`
+    """
+    angles = np.mod(np.concatenate([cusp_angles(m), cusp_angles(m) + np.pi]), 2 * np.pi)
+    angles.sort()
+    chars = characteristic_r(m, angles)
+    rg = critical_r(m, angles)
+    lower = np.abs(chars[:, 0] - rg) < np.abs(chars[:, 1] - rg)
+    return angles[lower], angles[~lower]
+
+
+def aspect_regions(m):
+    r"""The regions of constant label in each aspect, in the :math:`(\psi, r)` plane with :math:`g > 0`.
+
+    In each aspect (:math:`r < r_\Gamma` or :math:`r > r_\Gamma`, :math:`\psi` over
+    a full turn) the band between :math:`\Gamma` and the characteristic curve of
+    that side is pinched to a point at three cusp angles, which cut it into
+    three regions with labels 1, 2, 3 (Figure 9); beyond the characteristic
+    curve is the region of label 0.
+
+    Returns
+    -------
+    list of dict
+        One dict per band region: ``aspect`` (the sign of
+        :meth:`Manipulator.aspect` for :math:`g > 0`), ``side`` (``"below"`` or
+        ``"above"`` :math:`\Gamma`), ``psi_range`` (start, end) with
+        :math:`0 \le` start :math:`< 2\pi` and end :math:`\le` start :math:`+ 2\pi/3`
+        up to rounding (it may exceed :math:`2\pi`: wrap it), and ``label``.
+    """
+    lower, upper = _pinch_angles(m)
+    sign_bh = np.sign(m.b * m.h)
+    out = []
+    for side, pinches, col, aspect in (("below", lower, 0, sign_bh), ("above", upper, 1, -sign_bh)):
+        for i in range(3):
+            a, b = pinches[i], pinches[(i + 1) % 3] + (2 * np.pi if i == 2 else 0.0)
+            mid = 0.5 * (a + b)
+            exit_psi = characteristic_partners(m, mid)[col]
+            out.append(
+                {"aspect": int(aspect), "side": side, "psi_range": (float(a), float(b)),
+                 "label": int(arc_label(m, exit_psi))}
+            )
+    return out
+
+
+def psi_r_label_positions(m, psi_min=0.0, psi_max=2 * np.pi):
+    r"""Where to write the labels 0-3 in the :math:`(\psi, r)` plane (Figure 9).
+
+    One position in the middle of each band region of :func:`aspect_regions`
+    (midway in :math:`r` between :math:`\Gamma` and the characteristic curve, at
+    the middle of its :math:`\psi` range, shifted by :math:`2\pi` into
+    ``[psi_min, psi_max]`` when possible), plus, for each aspect, a label 0
+    beyond the characteristic curve.
+
+    Returns
+    -------
+    list of tuple (psi, r, label, aspect)
+    """
+    psi_min = finite_scalar("psi_min", psi_min)
+    psi_max = finite_scalar("psi_max", psi_max)
+    if psi_max <= psi_min:
+        raise ValueError("psi_max must be greater than psi_min")
+    out = []
+    for reg in aspect_regions(m):
+        mid = 0.5 * sum(reg["psi_range"])
+        for shift in (0.0, -2 * np.pi, 2 * np.pi):
+            if psi_min <= mid + shift <= psi_max:
+                mid += shift
+                break
+        else:
+            continue
+        col = 0 if reg["side"] == "below" else 1
+        r = 0.5 * (critical_r(m, mid) + characteristic_r(m, mid)[col])
+        out.append((float(mid), float(r), reg["label"], reg["aspect"]))
+    # Label 0: beyond the characteristic curve, where the band is widest.
+    psi = np.linspace(psi_min, psi_max, 721)
+    chars = characteristic_r(m, psi)
+    rg = critical_r(m, psi)
+    gap = 0.25 * (chars[:, 1] - chars[:, 0])
+    sign_bh = int(np.sign(m.b * m.h))
+    i = int(np.argmax(rg - chars[:, 0]))
+    out.append((float(psi[i]), float(chars[i, 0] - gap[i]), 0, sign_bh))
+    i = int(np.argmax(chars[:, 1] - rg))
+    out.append((float(psi[i]), float(chars[i, 1] + gap[i]), 0, -sign_bh))
+    return out
+
+
+def nu_section_label_positions(m, nu):
+    r"""Where to write the labels in the section :math:`\nu = k` (Figure 8).
+
+    Arc labels 1-3 just outside the middle of each arc of :math:`C`, and the
+    region label 0 between :math:`C` and the section of :math:`S_2` (or, if that
+    section does not surround :math:`C`, farther out), in the
+    :math:`(\delta_2, \delta_3)` plane.
+
+    Returns
+    -------
+    dict
+        ``{0: (x, y), 1: (x, y), 2: (x, y), 3: (x, y)}``.
+    """
+    from .surfaces import nu_section
+
+    sec = nu_section(m, nu, n=721)
+    center = deltoid_center(m)
+    _, points, normals = arc_midpoints(m)
+    scale = np.max(np.linalg.norm(sec.deltoid - center, axis=-1))
+    out = {k + 1: tuple(points[k] + 0.12 * scale * normals[k]) for k in range(3)}
+    # Label 0: along the ray through the middle of the arc with the widest gap to S2.
+    s2 = sec.s2[~np.isnan(sec.s2[:, 0])]
+    best = None
+    for k in range(3):
+        u = (points[k] - center) / np.linalg.norm(points[k] - center)
+        rc = float(np.dot(points[k] - center, u))
+        if len(s2):
+            rel = s2 - center
+            along = rel @ u
+            across = np.abs(rel @ np.array([-u[1], u[0]]))
+            ok = (along > 0) & (across < 0.1 * scale)
+            rs = float(np.min(along[ok])) if np.any(ok) else np.inf
+        else:
+            rs = np.inf
+        if not np.isfinite(rs):
+            rs = rc + 1.0 * scale
+        if best is None or rs - rc > best[0]:
+            best = (rs - rc, rc, u, k)
+    gap, rc, u, k = best
+    # Off the arc label, rotated a little around the centre.
+    pos = center + (rc + 0.6 * gap) * u
+    out[0] = tuple(pos)
+    return dict(sorted(out.items()))
