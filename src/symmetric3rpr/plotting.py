@@ -1,0 +1,892 @@
+r"""Every figure of the paper, drawn from the package.
+
+This module only draws what the mathematical modules return
+(:mod:`~symmetric3rpr.kinematics`, :mod:`~symmetric3rpr.singularities`,
+:mod:`~symmetric3rpr.cusps`, :mod:`~symmetric3rpr.surfaces`,
+:mod:`~symmetric3rpr.assembly_modes`, :mod:`~symmetric3rpr.planning`); it
+samples parameters and never re-derives an equation.
+
+Two layers:
+
+* axes-level helpers ``draw_*`` draw on a given :class:`matplotlib.axes.Axes`
+  and never create a figure (the live widgets reuse them);
+* ``fig_*`` functions, one per figure of the paper in the paper's order, each
+  return a new :class:`matplotlib.figure.Figure`.
+
+Colour code of the paper: :math:`\Sigma_1` and :math:`S_1` blue,
+:math:`\Sigma_2` and :math:`S_2` red, characteristic curves green.
+"""
+
+from __future__ import annotations
+
+import re
+from types import SimpleNamespace
+
+import numpy as np
+from matplotlib import animation
+from matplotlib.figure import Figure
+
+from ._validation import finite_array, finite_scalar, last_axis
+from .cusps import bifurcation_values, cusp_angles, cusp_points
+from .kinematics import Manipulator
+
+__all__ = [
+    "S1_COLOR",
+    "S2_COLOR",
+    "CHARACTERISTIC_COLOR",
+    "draw_manipulator",
+    "draw_deltoid",
+    "draw_slice",
+    "draw_nu_section",
+    "fig_manipulator",
+    "fig_glide_reflection",
+    "fig_deltoid",
+    "fig_critical_surfaces",
+    "fig_slices",
+    "fig_bifurcation_values",
+    "fig_nu_section",
+    "animation_html",
+]
+
+# The paper's colour code.
+S1_COLOR = "tab:blue"  # Sigma_1, S_1, the curve C
+S2_COLOR = "tab:red"  # Sigma_2, S_2
+CHARACTERISTIC_COLOR = "tab:green"  # characteristic curves (Section V)
+CUSP_COLOR = "black"
+BASE_COLOR = "0.35"
+PLATFORM_COLOR = "tab:orange"
+LEG_COLOR = "0.15"
+# Fig. 7: green beta_1, yellow beta_2, red beta_3 (Section IV).
+BIFURCATION_COLORS = ("tab:green", "gold", "tab:red")
+# Fig. 9: labels of the two aspects (the paper prints them in red and green).
+ASPECT_LABEL_COLORS = {1: "tab:red", -1: "darkgreen"}
+
+WIDTH = 6.5  # inches: every figure is about this wide
+GOAL_POSE = (np.pi / 4, 1.1, 0.4)  # Section V, Fig. 10
+DRAWING_POSE = (0.8, 1.2, 0.3)  # Figs. 1 and 2: platform clear of the base
+_BIFURCATION_TICK = 3
+
+
+# --------------------------------------------------------------------- inputs
+def _manipulator(m):
+    if m is None:
+        from . import paper_example
+
+        return paper_example()
+    if not isinstance(m, Manipulator):
+        raise ValueError(f"m must be a Manipulator or None, got {type(m).__name__}")
+    return m
+
+
+def _pose(pose):
+    p = last_axis("pose", pose, 3)
+    if p.shape != (3,):
+        raise ValueError(f"pose must be one triple (psi, r, g), got shape {p.shape}")
+    return float(p[0]), float(p[1]), float(p[2])
+
+
+def _axes(ax):
+    if not hasattr(ax, "plot") or not hasattr(ax, "figure"):
+        raise ValueError(f"ax must be a matplotlib Axes, got {type(ax).__name__}")
+    return ax
+
+
+def _new_figure(height, width=WIDTH, **kwargs):
+    """A figure not attached to pyplot (no global state, no leak in loops)."""
+    fig = Figure(figsize=(width, height), **kwargs)
+    return fig
+
+
+def _few_ticks(ax, n=4):
+    """At most n ticks on every axis of a 3D axes (small panels stay legible)."""
+    from matplotlib.ticker import MaxNLocator
+
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        axis.set_major_locator(MaxNLocator(n))
+
+
+def _nice_axes(ax, xlabel, ylabel, *, equal=True):
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    if equal:
+        ax.set_aspect("equal", adjustable="datalim")
+    ax.grid(True, lw=0.4, alpha=0.4)
+
+
+# ------------------------------------------------------------ Figs. 1, 2, 10
+def draw_manipulator(ax, m, pose, *, color=None, label_points=True, alpha=1.0, base=True,
+                     fontsize=10):
+    r"""Draw the manipulator at a pose: base :math:`A_1A_2A_3`, platform :math:`B_1B_2B_3`, legs.
+
+    The platform is :meth:`Manipulator.platform` (the glide reflection of
+    Section II applied to the base, equations (1)-(3)); leg :math:`i` joins
+    :math:`A_i` to :math:`B_i` and has length :math:`\rho_i` (equations (4)-(6)).
+    Used by Figs. 1, 2 and 10 and by :func:`animate_plan`.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Drawn on; no figure is created (fast enough for live widgets).
+    m : Manipulator
+    pose : array_like, shape (3,)
+        :math:`(\psi, r, g)`.
+    color : color, optional
+        Platform colour (default orange).
+    label_points : bool
+        Write :math:`A_i` and :math:`B_i` next to the vertices.
+    alpha : float
+        Opacity of everything drawn, in [0, 1].
+    base : bool
+        Draw the base triangle (False to overlay a second platform).
+    fontsize : float
+
+    Returns
+    -------
+    dict
+        The artists: ``"base"``, ``"platform"`` (filled polygons), ``"legs"``
+        (one Line2D for the three legs), ``"joints"`` and ``"labels"`` (list).
+
+    Raises
+    ------
+    ValueError
+        If ``m`` is not a Manipulator, ``pose`` is not a finite triple or
+        ``alpha`` is outside [0, 1].
+    """
+    ax = _axes(ax)
+    if not isinstance(m, Manipulator):
+        raise ValueError(f"m must be a Manipulator, got {type(m).__name__}")
+    psi, r, g = _pose(pose)
+    alpha = finite_scalar("alpha", alpha)
+    if not 0.0 <= alpha <= 1.0:
+        raise ValueError(f"alpha must be in [0, 1], got {alpha}")
+    color = PLATFORM_COLOR if color is None else color
+    A = m.base
+    B = m.platform(psi, r, g)
+    out = {"labels": []}
+    if base:
+        (out["base"],) = ax.fill(A[:, 0], A[:, 1], fc="0.85", ec=BASE_COLOR, lw=1.5, alpha=alpha,
+                                 zorder=2)
+    else:
+        out["base"] = None
+    (out["platform"],) = ax.fill(B[:, 0], B[:, 1], fc=color, ec="k", lw=1.2, alpha=0.55 * alpha,
+                                 zorder=3)
+    legs = np.full((9, 2), np.nan)
+    legs[0::3], legs[1::3] = A, B
+    (out["legs"],) = ax.plot(legs[:, 0], legs[:, 1], color=LEG_COLOR, lw=2.2, alpha=alpha,
+                             solid_capstyle="round", zorder=4)
+    joints = np.concatenate([A, B])
+    (out["joints"],) = ax.plot(joints[:, 0], joints[:, 1], "o", ms=4.5, mfc="white", mec="k",
+                               alpha=alpha, zorder=5)
+    if label_points:
+        centre_a, centre_b = A.mean(axis=0), B.mean(axis=0)
+        scale = 0.09 * max(np.ptp(np.concatenate([A, B]), axis=0).max(), 1e-9)
+        for name, pts, centre in (("A", A, centre_a), ("B", B, centre_b)):
+            for i, p in enumerate(pts):
+                away = p - centre
+                away = away / max(np.hypot(*away), 1e-12)
+                q = p + scale * away
+                out["labels"].append(
+                    ax.text(q[0], q[1], f"${name}_{i + 1}$", ha="center", va="center",
+                            fontsize=fontsize, alpha=alpha, zorder=6)
+                )
+    return out
+
+
+def _dimension(ax, p, q, text, offset=(0.0, 0.0), *, color="0.1", text_offset=(0.0, 0.0),
+               fontsize=11):
+    """A dimension line with arrows at both ends between p and q, shifted by offset."""
+    p = np.asarray(p, float) + offset
+    q = np.asarray(q, float) + offset
+    ax.annotate("", xy=q, xytext=p,
+                arrowprops={"arrowstyle": "<|-|>", "color": color, "lw": 1.0,
+                            "shrinkA": 0, "shrinkB": 0, "mutation_scale": 9})
+    mid = 0.5 * (p + q) + text_offset
+    return ax.text(mid[0], mid[1], text, ha="center", va="center", fontsize=fontsize, color=color,
+                   bbox={"fc": "white", "ec": "none", "pad": 0.5, "alpha": 0.8})
+
+
+def _triangle_dimensions(ax, origin, u, m, sign, off, color="0.1", say_d_zero=True):
+    """Mark b, d, h on a triangle with vertex 1 at origin, side 12 along u (unit)."""
+    v = sign * np.array([-u[1], u[0]])  # towards vertex 3
+    p1 = origin
+    p2 = origin + m.b * u
+    foot = origin + m.d * u
+    p3 = foot + abs(m.h) * v
+    ax.plot(*np.stack([foot, p3]).T, ls=":", color=color, lw=1)
+    _dimension(ax, p1, p2, "$b$", -off * v, color=color)
+    if abs(m.d) > 1e-3 * m.b:
+        ax.plot(*np.stack([p1, foot]).T, ls=":", color=color, lw=1)
+        _dimension(ax, p1, foot, "$d$", 0.5 * off * v, color=color, text_offset=0.6 * off * v)
+    elif say_d_zero:  # A_3 right above A_1: the dimension d has length zero
+        q = p1 - 1.3 * off * u + 0.5 * abs(m.h) * v
+        ax.text(q[0], q[1], "$d = 0$", ha="right", va="center", fontsize=10, color=color)
+    _dimension(ax, foot, p3, "$h$", 0.0 * v, color=color, text_offset=0.6 * off * u)
+
+
+def fig_manipulator(m=None, pose=None):
+    r"""Fig. 1: a symmetric 3-RPR manipulator, with :math:`b, d, h` marked.
+
+    The base has :math:`A_1 = (0, 0)`, :math:`A_2 = (b, 0)`, :math:`A_3 = (d, h)`;
+    the platform has :math:`B_2 = (b, 0)`, :math:`B_3 = (d, -h)` in its own frame
+    (Section II), so it is the mirror image of the base. The dimensions are
+    marked on both triangles.
+
+    Parameters
+    ----------
+    m : Manipulator, optional
+        Default: the paper's example :math:`b = 1, d = 0, h = 1`.
+    pose : array_like, shape (3,), optional
+        :math:`(\psi, r, g)`; default :math:`(0.8, 1.2, 0.3)`, where the
+        platform stands clear of the base.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    m = _manipulator(m)
+    pose = DRAWING_POSE if pose is None else _pose(pose)
+    fig = _new_figure(5.2, layout="constrained")
+    ax = fig.add_subplot()
+    draw_manipulator(ax, m, pose, label_points=True)
+    B = m.platform(*pose)
+    size = max(np.ptp(np.concatenate([m.base, B]), axis=0).max(), 1e-9)
+    off = 0.07 * size
+    _triangle_dimensions(ax, m.base[0], np.array([1.0, 0.0]), m, np.sign(m.h), off)
+    u = (B[1] - B[0]) / m.b
+    _triangle_dimensions(ax, B[0], u, m, -np.sign(m.h), off, say_d_zero=False)
+    ax.set_title(f"A symmetric 3-R$\\underline{{P}}$R manipulator ({_params(m)})", fontsize=11)
+    _nice_axes(ax, "$x$", "$y$")
+    ax.margins(x=0.12, y=0.14)
+    return fig
+
+
+def _axis_delta(psi, r, half_length, centre):
+    r"""Two ends of a segment of :math:`\Delta: x\cos\psi + y\sin\psi = r` around a point."""
+    n = np.array([np.cos(psi), np.sin(psi)])
+    t = np.array([-n[1], n[0]])
+    foot = r * n
+    s0 = float(np.dot(centre - foot, t))
+    return foot + (s0 - half_length) * t, foot + (s0 + half_length) * t
+
+
+def _draw_glide(ax, m, pose, *, show_reflected=True, show_r=True):
+    """The axis Delta, the mirror image A'_i and the translation 2g (Figs. 2 and 10)."""
+    psi, r, g = pose
+    A = m.base
+    mirror = m.platform(psi, r, 0.0)  # g = 0: the reflection in Delta alone
+    B = m.platform(psi, r, g)
+    pts = np.concatenate([A, B, mirror])
+    size = max(np.ptp(pts, axis=0).max(), 1e-9)
+    n = np.array([np.cos(psi), np.sin(psi)])
+    t = np.array([-n[1], n[0]])
+    foot = r * n
+    p, q = _axis_delta(psi, r, 0.75 * size, 0.5 * (pts.mean(axis=0) + foot))
+    (line,) = ax.plot([p[0], q[0]], [p[1], q[1]], "--", color="tab:purple", lw=1.3, zorder=1)
+    tip = q - 0.04 * size * t
+    ax.text(*(tip + 0.05 * size * n), r"$\Delta$", color="tab:purple", fontsize=12, ha="center",
+            va="center")
+    if show_reflected:
+        ax.fill(mirror[:, 0], mirror[:, 1], fc="none", ec="0.45", ls=(0, (3, 2)), lw=1.0, zorder=2)
+        centre = mirror.mean(axis=0)
+        for i, pt in enumerate(mirror):
+            away = pt - centre
+            away /= max(np.hypot(*away), 1e-12)
+            q2 = pt + 0.07 * size * away
+            ax.text(q2[0], q2[1], f"$A'_{i + 1}$", fontsize=9, color="0.35", ha="center",
+                    va="center")
+        # The translation 2g(-sin psi, cos psi) carries A'_1 to B_1.
+        ax.annotate("", xy=B[0], xytext=mirror[0],
+                    arrowprops={"arrowstyle": "-|>", "color": "tab:purple", "lw": 1.4,
+                                "shrinkA": 0, "shrinkB": 0})
+        mid = 0.5 * (B[0] + mirror[0]) + 0.06 * size * n * np.sign(r if r else 1.0)
+        ax.text(mid[0], mid[1], "$2g$", color="tab:purple", fontsize=11, ha="center",
+                va="center")
+    if show_r:
+        # The normal from A_1 to Delta, of length r, with its right angle.
+        ax.plot([0.0, foot[0]], [0.0, foot[1]], color="tab:purple", lw=1.0)
+        e = 0.035 * size
+        sq = np.stack([foot - e * n, foot - e * n + e * t, foot + e * t])
+        ax.plot(sq[:, 0], sq[:, 1], color="tab:purple", lw=0.8)
+        mid = 0.5 * foot - 0.05 * size * t
+        ax.text(mid[0], mid[1], "$r$", color="tab:purple", fontsize=11, ha="center", va="center")
+    return line
+
+
+def fig_glide_reflection(m=None, pose=None):
+    r"""Fig. 2: the glide reflection sending :math:`A_1A_2A_3` to :math:`B_1B_2B_3`.
+
+    The reflection in the axis :math:`\Delta: x\cos\psi + y\sin\psi - r = 0`
+    sends :math:`A_i` to :math:`A'_i`; the translation
+    :math:`2g(-\sin\psi, \cos\psi)` along :math:`\Delta` then sends
+    :math:`A'_i` to :math:`B_i` (Section II). Drawn with
+    :meth:`Manipulator.platform` at :math:`g = 0` and at :math:`g`.
+
+    Parameters
+    ----------
+    m : Manipulator, optional
+    pose : array_like, shape (3,), optional
+        Default :math:`(0.8, 1.2, 0.3)`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    m = _manipulator(m)
+    pose = DRAWING_POSE if pose is None else _pose(pose)
+    fig = _new_figure(5.6, layout="constrained")
+    ax = fig.add_subplot()
+    draw_manipulator(ax, m, pose)
+    _draw_glide(ax, m, pose)
+    ax.set_title(
+        f"Glide reflection $(\\psi, r, g) = ({np.degrees(pose[0]):.0f}^\\circ, {pose[1]:g}, {pose[2]:g})$",
+        fontsize=11)
+    _nice_axes(ax, "$x$", "$y$")
+    ax.margins(x=0.08, y=0.1)
+    return fig
+
+
+# ------------------------------------------------------------------- Fig. 3
+def _circumcircle(points):
+    """Centre and radius of the circle through three points (a drawing aid)."""
+    (ax_, ay), (bx, by), (cx, cy) = points
+    dd = 2.0 * (ax_ * (by - cy) + bx * (cy - ay) + cx * (ay - by))
+    if abs(dd) < 1e-14:
+        return None
+    sa, sb, sc = ax_ * ax_ + ay * ay, bx * bx + by * by, cx * cx + cy * cy
+    ux = (sa * (by - cy) + sb * (cy - ay) + sc * (ay - by)) / dd
+    uy = (sa * (cx - bx) + sb * (ax_ - cx) + sc * (bx - ax_)) / dd
+    centre = np.array([ux, uy])
+    return centre, float(np.hypot(*(points[0] - centre)))
+
+
+def _arc_midpoints(m):
+    r"""Points of :math:`C` midway (in :math:`\psi`) between consecutive cusps: arcs 1, 2, 3.
+
+    Convention of Section V (and of :mod:`symmetric3rpr.assembly_modes`): arc
+    :math:`k` is the image of :math:`\Gamma` for :math:`\psi` between cusp
+    :math:`k` and cusp :math:`k + 1` (cusp 4 = cusp 1 + :math:`\pi`).
+    """
+    psi = cusp_angles(m)
+    nxt = np.append(psi[1:], psi[0] + np.pi)
+    mid = 0.5 * (psi + nxt)
+    return m.deltas(mid, m.critical_r(mid))
+
+
+def _arc_label_points(m, distance):
+    """Where to write the arc numbers: off each arc's midpoint, away from the cusps' centroid."""
+    mids = _arc_midpoints(m)
+    centre = cusp_points(m).mean(axis=0)
+    away = mids - centre
+    away /= np.maximum(np.hypot(away[:, 0], away[:, 1]), 1e-12)[:, None]
+    return mids, mids + distance * away
+
+
+def draw_deltoid(ax, m, *, show_cusps=True, show_circle=False, arc_labels=False, n=301,
+                 color=None, label=None, lw=1.8):
+    r"""Draw the curve :math:`C` in the :math:`(\delta_2, \delta_3)` plane (Fig. 3).
+
+    :math:`C = \Phi(\Gamma)` is the base of the cylinder :math:`S_1`
+    (parameterisation (12), jacobian curve (11)); its three cusps are at the
+    angles of equation (14).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    m : Manipulator
+    show_cusps : bool
+        Mark the three cusps (:func:`symmetric3rpr.cusps.cusp_points`).
+    show_circle : bool
+        Draw the circle through the three cusps (for the paper's example the
+        deltoid is a hypocycloid inscribed in the circle of centre
+        :math:`(1/4, 1/4)` and radius :math:`\sqrt{9/8}`).
+    arc_labels : bool
+        Number the arcs 1, 2, 3 (Section V's convention).
+    n : int
+        Number of samples of :meth:`Manipulator.deltoid`.
+    color, label, lw :
+        Style of the curve (default blue, the colour of :math:`S_1`).
+
+    Returns
+    -------
+    dict
+        ``"curve"`` (the Line2D, data = ``m.deltoid(n)``), ``"cusps"``,
+        ``"circle"`` and ``"arc_labels"`` (None or list of artists).
+    """
+    ax = _axes(ax)
+    if not isinstance(m, Manipulator):
+        raise ValueError(f"m must be a Manipulator, got {type(m).__name__}")
+    pts = m.deltoid(n)
+    color = S1_COLOR if color is None else color
+    (curve,) = ax.plot(pts[:, 0], pts[:, 1], color=color, lw=lw, label=label, zorder=3)
+    curve.set_gid("deltoid")
+    out = {"curve": curve, "cusps": None, "circle": None, "arc_labels": None}
+    cusps = cusp_points(m)
+    size = max(np.ptp(pts, axis=0).max(), 1e-9)
+    if show_cusps:
+        (out["cusps"],) = ax.plot(cusps[:, 0], cusps[:, 1], "o", color=CUSP_COLOR, ms=5, zorder=4,
+                                  label="cusps")
+    if show_circle:
+        cc = _circumcircle(cusps)
+        if cc is not None:
+            centre, radius = cc
+            th = np.linspace(0.0, 2.0 * np.pi, 200)
+            (out["circle"],) = ax.plot(centre[0] + radius * np.cos(th), centre[1] + radius * np.sin(th),
+                                       color="0.5", lw=0.9, ls="--", zorder=2,
+                                       label="circle through the cusps")
+            ax.plot(*centre, "+", color="0.5", ms=7)
+    if arc_labels:
+        _, where = _arc_label_points(m, 0.07 * size)
+        out["arc_labels"] = [
+            ax.text(x, y, str(k + 1), ha="center", va="center", fontsize=11, color=color,
+                    fontweight="bold", zorder=6)
+            for k, (x, y) in enumerate(where)
+        ]
+    return out
+
+
+def fig_deltoid(m=None, *, show_circle=True):
+    r"""Fig. 3: the curve :math:`C` in the :math:`(\delta_2, \delta_3)` plane.
+
+    For the paper's example (:math:`b = 1, d = 0, h = 1`) it is a hypocycloid
+    with three cusps inscribed in the circle of centre :math:`(1/4, 1/4)` and
+    radius :math:`\sqrt{9/8}` (Section III-C), the cusps at
+    :math:`\psi = -5\pi/12, -\pi/12, \pi/4` (equation (14)).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    m = _manipulator(m)
+    fig = _new_figure(5.6, layout="constrained")
+    ax = fig.add_subplot()
+    draw_deltoid(ax, m, show_cusps=True, show_circle=show_circle, arc_labels=True, label="$C$")
+    _nice_axes(ax, r"$\delta_2$", r"$\delta_3$")
+    ax.legend(loc="upper right", fontsize=9, framealpha=0.9)
+    ax.set_title(f"The curve $C$ ({_params(m)})", fontsize=11)
+    return fig
+
+
+def _params(m):
+    return f"$b={m.b:g},\\ d={m.d:g},\\ h={m.h:g}$"
+
+
+# ------------------------------------------------------------------- Fig. 4
+def fig_critical_surfaces(m=None, *, g_max=1.0, n_psi=91, n_g=9):
+    r"""Fig. 4: the critical surfaces :math:`\Sigma_1` (blue) and :math:`\Sigma_2` (red), in 3D.
+
+    In the workspace :math:`(\psi, r, g)`, :math:`\Sigma_1` is the cylinder
+    :math:`r = r_\Gamma(\psi)` over the jacobian curve (11)
+    (:func:`symmetric3rpr.surfaces.sigma1`) and :math:`\Sigma_2` is the plane
+    :math:`g = 0`. The three black lines are the lines of cusps
+    :math:`(\psi_\mathrm{cusp}, r_\mathrm{cusp}, g)`
+    (:func:`symmetric3rpr.surfaces.cusp_lines`, equation (14)).
+
+    Parameters
+    ----------
+    m : Manipulator, optional
+    g_max : float
+        The drawn range is :math:`-g_\max \le g \le g_\max`.
+    n_psi, n_g : int
+        Sampling of the surfaces.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    from .surfaces import cusp_lines, sigma1
+
+    m = _manipulator(m)
+    g_max = finite_scalar("g_max", g_max)
+    if g_max <= 0:
+        raise ValueError(f"g_max must be positive, got {g_max}")
+    fig = _new_figure(4.8)
+    fig.subplots_adjust(left=0.0, right=0.95, bottom=0.02, top=0.95)
+    ax = fig.add_subplot(projection="3d")
+    psi = np.linspace(-np.pi / 2, np.pi / 2, n_psi)
+    g = np.linspace(-g_max, g_max, n_g)
+    P, G = np.meshgrid(psi, g)
+    s1 = sigma1(m, P, G)
+    ax.plot_surface(s1[..., 0], s1[..., 1], s1[..., 2], color=S1_COLOR, alpha=0.6, lw=0.15,
+                    edgecolor="navy", rstride=2, cstride=2, shade=True)
+    r_all = s1[..., 1]
+    r_lo, r_hi = float(r_all.min()), float(r_all.max())
+    pad = 0.25 * (r_hi - r_lo)
+    R = np.linspace(r_lo - pad, r_hi + pad, 9)
+    PP, RR = np.meshgrid(psi, R)
+    ax.plot_surface(PP, RR, 0.0 * PP, color=S2_COLOR, alpha=0.35, lw=0.2, edgecolor="darkred",
+                    rstride=2, cstride=6, shade=False)
+    lines = cusp_lines(m, np.linspace(-g_max, g_max, 2))
+    for ln in lines:
+        ax.plot(ln[:, 0], ln[:, 1], ln[:, 2], color=CUSP_COLOR, lw=2.4, zorder=10)
+    ax.set_xlabel(r"$\psi$")
+    ax.set_ylabel(r"$r$")
+    ax.set_zlabel(r"$g$")
+    ax.set_xticks([-np.pi / 2, -np.pi / 4, 0, np.pi / 4, np.pi / 2],
+                  [r"$-\frac{\pi}{2}$", r"$-\frac{\pi}{4}$", "0", r"$\frac{\pi}{4}$", r"$\frac{\pi}{2}$"])
+    ax.view_init(elev=22, azim=-58)
+    ax.set_proj_type("ortho")
+    ax.set_box_aspect((1.6, 1.0, 0.8), zoom=1.15)
+    ax.set_title(r"$\Sigma_1$ (blue), $\Sigma_2$ (red) and the lines of cusps (black)", fontsize=10)
+    return fig
+
+
+# -------------------------------------------------------------- Figs. 5, 6
+def _slice_cusps(m, rho1_sq):
+    r"""Cusps of the slice :math:`\rho_1^2 = c`: points of the half-lines of cusps at that level."""
+    from .surfaces import cusp_half_lines
+
+    radii = m.critical_r(cusp_angles(m))
+    g2 = rho1_sq / 4.0 - radii * radii
+    keep = g2 > 0  # c > beta_k: at c = beta_k the origin of the half-line is not a cusp
+    pts = []
+    for k in np.flatnonzero(keep):
+        pts.append(cusp_half_lines(m, np.sqrt(g2[k]))[k, 0])
+    return np.array(pts).reshape(-1, 3)
+
+
+def draw_slice(ax, m, rho1_sq, *, n=1201, legend=True):
+    r"""Draw :math:`S_1` (blue) and :math:`S_2` (red) cut at :math:`\rho_1^2 = c` (Figs. 5 and 6).
+
+    The curves are :func:`symmetric3rpr.surfaces.s1_slice` and
+    :func:`~symmetric3rpr.surfaces.s2_slice` in the :math:`(\rho_2^2, \rho_3^2)`
+    plane; the cusps of the slice are the points of the half-lines of cusps
+    (:func:`~symmetric3rpr.surfaces.cusp_half_lines`) at this level, one for each
+    bifurcation value :math:`\beta_k < c` (Section IV).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    m : Manipulator
+    rho1_sq : float
+        The level :math:`c \ge 0`.
+    n : int
+        Samples per curve.
+    legend : bool
+
+    Returns
+    -------
+    int
+        The number of cusps drawn (equal to ``m.cusp_count(c)``).
+    """
+    from .surfaces import s1_slice, s2_slice
+
+    ax = _axes(ax)
+    if not isinstance(m, Manipulator):
+        raise ValueError(f"m must be a Manipulator, got {type(m).__name__}")
+    c = finite_scalar("rho1_sq", rho1_sq)
+    s1 = s1_slice(m, c, n)
+    s2 = s2_slice(m, c, n)
+    ax.plot(s2[:, 0], s2[:, 1], color=S2_COLOR, lw=1.8, label="$S_2$")
+    ax.plot(s1[:, 0], s1[:, 1], color=S1_COLOR, lw=1.8, label="$S_1$")
+    cusps = _slice_cusps(m, c)
+    if len(cusps):
+        ax.plot(cusps[:, 1], cusps[:, 2], "o", color=CUSP_COLOR, ms=5, zorder=5, label="cusps")
+    ax.set_xlabel(r"$\rho_2^2$")
+    ax.set_ylabel(r"$\rho_3^2$")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.grid(True, lw=0.4, alpha=0.4)
+    if legend:
+        ax.legend(loc="upper right", fontsize=8, framealpha=0.9)
+    return len(cusps)
+
+
+def _draw_slice_3d(ax, m, c, n_psi=121, n_s=16):
+    """S1 and S2 in the joint space, for rho1^2 <= c (left panels of Figs. 5 and 6)."""
+    from .surfaces import cusp_half_lines, s1_points, s2_points
+
+    psi = np.linspace(-np.pi / 2, np.pi / 2, n_psi)
+    # S1, parameterised by (psi, g): rho1^2 = 4(r_Gamma^2 + g^2) <= c.
+    r = m.critical_r(psi)
+    with np.errstate(invalid="ignore"):
+        g_top = np.sqrt(c / 4.0 - r * r)
+    s = np.linspace(0.0, 1.0, n_s)
+    P, S = np.meshgrid(psi, s)
+    G = np.where(np.isnan(g_top), 0.0, g_top) * S
+    pts = s1_points(m, P, G)
+    pts[:, np.isnan(g_top)] = np.nan
+    # Drawn with rho_1^2 vertical, so that the cut is the top face.
+    ax.plot_surface(pts[..., 1], pts[..., 2], pts[..., 0], color=S1_COLOR, alpha=0.7, lw=0,
+                    rstride=1, cstride=1, shade=True)
+    # S2, parameterised by (psi, r) with g = 0: rho1^2 = 4 r^2 <= c.
+    Rr = np.linspace(-1.0, 1.0, 2 * n_s) * np.sqrt(c) / 2.0
+    P2, R2 = np.meshgrid(psi, Rr)
+    q = s2_points(m, P2, R2)
+    ax.plot_surface(q[..., 1], q[..., 2], q[..., 0], color=S2_COLOR, alpha=0.3, lw=0,
+                    rstride=1, cstride=1, shade=True)
+    # Half-lines of cusps, from their origins up to the cut.
+    radii = m.critical_r(cusp_angles(m))
+    for k in range(3):
+        g2 = c / 4.0 - radii[k] ** 2
+        if g2 > 0:
+            ln = cusp_half_lines(m, np.linspace(0.0, np.sqrt(g2), 12))[k]
+            ax.plot(ln[:, 1], ln[:, 2], ln[:, 0], color=CUSP_COLOR, lw=2.0, zorder=10)
+    ax.set_xlabel(r"$\rho_2^2$", labelpad=-4)
+    ax.set_ylabel(r"$\rho_3^2$", labelpad=-4)
+    ax.set_zlabel(r"$\rho_1^2$", labelpad=-6)
+    ax.tick_params(labelsize=7, pad=-2)
+    _few_ticks(ax)
+    ax.view_init(elev=28, azim=-60)
+    ax.set_box_aspect(None, zoom=0.9)
+
+
+def fig_slices(m=None, rho1_sq=1.0):
+    r"""Figs. 5 (:math:`c = 1`) and 6 (:math:`c = 4`): :math:`S_1` (blue) and :math:`S_2` (red) cut at :math:`\rho_1^2 = c`.
+
+    Left: the surfaces in the joint space :math:`(\rho_1^2, \rho_2^2, \rho_3^2)`
+    up to the cut, :math:`S_1` parameterised by :math:`(\psi, g)`
+    (:func:`symmetric3rpr.surfaces.s1_points`), :math:`S_2` by
+    :math:`(\psi, r)` (:func:`~symmetric3rpr.surfaces.s2_points`, equations
+    (15)-(17)), with the half-lines of cusps in black. Right: the cut curves in
+    the :math:`(\rho_2^2, \rho_3^2)` plane (:func:`draw_slice`).
+
+    Parameters
+    ----------
+    m : Manipulator, optional
+    rho1_sq : float
+        The level :math:`c > 0`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two axes: a 3D one and a planar one.
+    """
+    m = _manipulator(m)
+    c = finite_scalar("rho1_sq", rho1_sq)
+    if c <= 0:
+        raise ValueError(f"rho1_sq must be positive (a slice of the joint space), got {c}")
+    fig = _new_figure(3.7, width=WIDTH + 0.5)
+    fig.subplots_adjust(left=0.0, right=0.98, bottom=0.13, top=0.92, wspace=0.12)
+    ax3 = fig.add_subplot(1, 2, 1, projection="3d")
+    _draw_slice_3d(ax3, m, c)
+    ax2 = fig.add_subplot(1, 2, 2)
+    count = draw_slice(ax2, m, c)
+    ax2.set_title(f"cut at $\\rho_1^2 = {c:g}$: {count} cusp{'s' if count != 1 else ''}", fontsize=10)
+    ax3.set_title(rf"$S_1$, $S_2$ for $\rho_1^2 \leq {c:g}$", fontsize=10)
+    return fig
+
+
+# ------------------------------------------------------------------- Fig. 7
+def _bifurcation_grid(b, d, h):
+    r"""The bifurcation values on arrays of parameters, shape (..., 3).
+
+    Calls :func:`symmetric3rpr.cusps.bifurcation_values` itself on a
+    parameter object whose ``b, d, h`` are arrays with a trailing axis of
+    length 1: the formulas of equations (11) and (14) broadcast over it.
+    """
+    b, d, h = np.broadcast_arrays(*(finite_array(k, v) for k, v in (("b", b), ("d", d), ("h", h))))
+    if np.any(b <= 0):
+        raise ValueError("b must be positive")
+    if np.any(h == 0):
+        raise ValueError("h must be nonzero")
+    params = SimpleNamespace(b=b[..., None], d=d[..., None], h=h[..., None])
+    return bifurcation_values(params)
+
+
+def fig_bifurcation_values(b=1.0, *, d_range=(-0.5, 1.5), h_range=(0.25, 2.0), n=61, z_max=10.0):
+    r"""Fig. 7: the bifurcation values :math:`\beta_1 \le \beta_2 \le \beta_3` as functions of :math:`(h, d)`.
+
+    :math:`\beta_k = 4 r_\mathrm{cusp}^2` are the :math:`\rho_1^2` of the
+    origins of the half-lines of cusps (Section IV; equations (11) and (14)),
+    :func:`symmetric3rpr.cusps.bifurcation_values` evaluated on a grid. Green
+    :math:`\beta_1`, yellow :math:`\beta_2`, red :math:`\beta_3`. (a) over the
+    whole range; (b) detail of :math:`\beta_1, \beta_2` for :math:`0 \le d \le b`.
+
+    Parameters
+    ----------
+    b : float
+        Fixed base length (the paper takes :math:`b = 1`).
+    d_range, h_range : (float, float)
+        Ranges of (a); :math:`h` must not cross 0.
+    n : int
+        Grid size per axis.
+    z_max : float, optional
+        Upper limit of the vertical axis of (a) (values above are not drawn);
+        None for the 95th percentile of :math:`\beta_3`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two 3D axes, (a) and (b).
+    """
+    b = finite_scalar("b", b)
+    if b <= 0:
+        raise ValueError(f"b must be positive, got {b}")
+    d_lo, d_hi = (finite_scalar("d_range", v) for v in d_range)
+    h_lo, h_hi = (finite_scalar("h_range", v) for v in h_range)
+    if not (d_lo < d_hi and h_lo < h_hi):
+        raise ValueError("d_range and h_range must be increasing pairs")
+    if h_lo <= 0 < h_hi or h_lo < 0 <= h_hi:
+        raise ValueError("h_range must not contain 0 (h = 0 makes the base flat)")
+    if not isinstance(n, (int, np.integer)) or n < 4:
+        raise ValueError(f"n must be an integer >= 4, got {n!r}")
+    fig = _new_figure(3.9, width=WIDTH + 0.5)
+    fig.subplots_adjust(left=0.04, right=0.96, bottom=0.1, top=0.93, wspace=0.12)
+    H, D = np.meshgrid(np.linspace(h_lo, h_hi, n), np.linspace(d_lo, d_hi, n))
+    beta = _bifurcation_grid(b, D, H)
+    if z_max is None:
+        z_max = float(np.nanpercentile(beta[..., 2], 95))
+    z_max = finite_scalar("z_max", z_max)
+    ax = fig.add_subplot(1, 2, 1, projection="3d")
+    for k in range(3):
+        z = np.where(beta[..., k] <= z_max, beta[..., k], np.nan)
+        ax.plot_surface(H, D, z, color=BIFURCATION_COLORS[k], alpha=0.75, lw=0.1, edgecolor="0.3",
+                        rstride=3, cstride=3, shade=True)
+    ax.set_zlim(0.0, z_max)
+    ax.set_title(f"(a) $b = {b:g}$", fontsize=10)
+    # (b): detail of beta_1 and beta_2 for 0 <= d <= b.
+    axb = fig.add_subplot(1, 2, 2, projection="3d")
+    H2, D2 = np.meshgrid(np.linspace(h_lo, h_hi, n), np.linspace(0.0, b, n))
+    beta2 = _bifurcation_grid(b, D2, H2)
+    for k in range(2):
+        axb.plot_surface(H2, D2, beta2[..., k], color=BIFURCATION_COLORS[k], alpha=0.85, lw=0.15,
+                         edgecolor="0.3", rstride=3, cstride=3, shade=True)
+    axb.set_title(f"(b) $\\beta_1, \\beta_2$ for $0 \\leq d \\leq {b:g}$", fontsize=10)
+    for a in (ax, axb):
+        a.set_xlabel("$h$", labelpad=-2)
+        a.set_ylabel("$d$", labelpad=-2)
+        a.set_zlabel(r"$\rho_1^2$", labelpad=-2)
+        a.tick_params(labelsize=7, pad=0)
+        _few_ticks(a, 5)
+        a.view_init(elev=24, azim=-130)
+        a.set_box_aspect(None, zoom=0.9)
+    from matplotlib.patches import Patch
+
+    fig.legend(handles=[Patch(color=c_, label=rf"$\beta_{k + 1}$") for k, c_ in enumerate(BIFURCATION_COLORS)],
+               loc="lower center", ncols=3, fontsize=9, frameon=False)
+    return fig
+
+
+# ------------------------------------------------------------- Figs. 8, 11
+def _outer_label_point(inner, outer):
+    """A point between two curves, where they are farthest apart (for the label 0)."""
+    inner = inner[np.all(np.isfinite(inner), axis=1)]
+    outer = outer[np.all(np.isfinite(outer), axis=1)]
+    if len(inner) == 0 or len(outer) == 0:
+        return None
+    outer = outer[:: max(1, len(outer) // 240)]
+    inner = inner[:: max(1, len(inner) // 240)]
+    dist = np.hypot(outer[:, None, 0] - inner[None, :, 0], outer[:, None, 1] - inner[None, :, 1])
+    nearest = dist.argmin(axis=1)
+    i = int(dist[np.arange(len(outer)), nearest].argmax())
+    return 0.5 * (outer[i] + inner[nearest[i]])
+
+
+def draw_nu_section(ax, m, nu, *, labels=True, n=1201, legend=True):
+    r"""Draw the section :math:`\nu = \rho_1^2 + \rho_2^2 + \rho_3^2 = k` in the :math:`(\delta_2, \delta_3)` plane (Fig. 8).
+
+    From :func:`symmetric3rpr.surfaces.nu_section`: the section of :math:`S_2`
+    (red), the part of the deltoid :math:`C` inside the joint space, which is
+    the section of :math:`S_1` (blue), and the rest of :math:`C` (dotted
+    grey). The arcs of :math:`C` are numbered 1, 2, 3 and the region between
+    :math:`C` and :math:`S_2` is labelled 0 (Section V).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    m : Manipulator
+    nu : float
+        The level :math:`k \ge 0`.
+    labels : bool
+        Write the arc numbers and the label 0.
+    n : int
+        Samples per curve.
+    legend : bool
+
+    Returns
+    -------
+    NuSection
+        What was drawn (:class:`symmetric3rpr.surfaces.NuSection`).
+    """
+    from .surfaces import nu_section
+
+    ax = _axes(ax)
+    if not isinstance(m, Manipulator):
+        raise ValueError(f"m must be a Manipulator, got {type(m).__name__}")
+    sec = nu_section(m, nu, n)
+    ax.plot(sec.deltoid[:, 0], sec.deltoid[:, 1], ls=":", color="0.55", lw=1.0, zorder=2,
+            label="$C$ outside the joint space" if np.isnan(sec.s1).any() else None)
+    (s2_line,) = ax.plot(sec.s2[:, 0], sec.s2[:, 1], color=S2_COLOR, lw=1.8, label="$S_2$", zorder=3)
+    s2_line.set_gid("s2")
+    (s1_line,) = ax.plot(sec.s1[:, 0], sec.s1[:, 1], color=S1_COLOR, lw=1.8, label="$S_1$", zorder=4)
+    s1_line.set_gid("s1")
+    if labels:
+        size = max(np.ptp(sec.deltoid, axis=0).max(), 1e-9)
+        _, where = _arc_label_points(m, 0.07 * size)
+        for k, (x, y) in enumerate(where):
+            ax.text(x, y, str(k + 1), ha="center", va="center", fontsize=12, color=S1_COLOR,
+                    fontweight="bold", zorder=6, gid=f"arc{k + 1}")
+        zero = _outer_label_point(sec.deltoid, sec.s2)
+        if zero is not None:
+            ax.text(zero[0], zero[1], "0", ha="center", va="center", fontsize=12, color="k",
+                    fontweight="bold", zorder=6, gid="region0")
+    _nice_axes(ax, r"$\delta_2$", r"$\delta_3$")
+    if legend:
+        ax.legend(loc="upper right", fontsize=8, framealpha=0.9)
+    return sec
+
+
+def fig_nu_section(m=None, nu=8.0):
+    r"""Fig. 8: the section :math:`\nu = 8` of the singular surfaces, with the labels 0-3.
+
+    For large :math:`\nu` the section of :math:`S_2` is an oval around the
+    deltoid :math:`C` (the section of :math:`S_1`); the arcs of :math:`C` are
+    labelled 1, 2, 3 and the region between the two curves 0 (Section V).
+    See :func:`draw_nu_section`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    m = _manipulator(m)
+    fig = _new_figure(5.6, layout="constrained")
+    ax = fig.add_subplot()
+    sec = draw_nu_section(ax, m, nu)
+    ax.set_title(f"The section $\\nu = {sec.nu:g}$ ({_params(m)})", fontsize=11)
+    return fig
+
+
+# --------------------------------------------------------------- animation
+_FA_ICONS = {
+    "fa-minus": "&#8722;",
+    "fa-fast-backward": "&#9198;",
+    "fa-step-backward": "&#9664;&#124;",
+    "fa-play fa-flip-horizontal": "&#9664;",
+    "fa-pause": "&#10074;&#10074;",
+    "fa-play": "&#9654;",
+    "fa-step-forward": "&#124;&#9654;",
+    "fa-fast-forward": "&#9197;",
+    "fa-plus": "+",
+}
+
+
+def animation_html(anim):
+    r"""The animation as a self-contained HTML player that works with no network.
+
+    :meth:`matplotlib.animation.Animation.to_jshtml` links the font-awesome
+    style sheet from a CDN for the icons of its buttons. This removes that
+    ``<link>`` and replaces each ``<i class="fa ...">`` icon by a plain
+    unicode symbol, so the player scrubs in any browser, offline.
+
+    Parameters
+    ----------
+    anim : matplotlib.animation.Animation
+
+    Returns
+    -------
+    str
+        HTML (frames embedded as base64 images), with no ``http`` URL.
+    """
+    if not isinstance(anim, animation.Animation):
+        raise ValueError(f"anim must be a matplotlib Animation, got {type(anim).__name__}")
+    html = anim.to_jshtml()
+    html = re.sub(r"<link[^>]*font-awesome[^>]*>", "", html, flags=re.S)
+
+    def icon(match):
+        classes = " ".join(c for c in match.group(1).split() if c != "fa")
+        return f'<span aria-hidden="true">{_FA_ICONS.get(classes, "&#8226;")}</span>'
+
+    html = re.sub(r'<i class="fa ([^"]*)"\s*>\s*</i>', icon, html)
+    # Any remaining absolute URL would break offline reading: refuse rather than ship it.
+    if re.search(r"https?://", html):
+        raise RuntimeError("animation HTML still references a network URL")
+    return html

@@ -1,0 +1,297 @@
+"""Tests of symmetric3rpr.plotting: every figure of the paper is drawn, from the package's numbers."""
+
+import re
+import time
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+from matplotlib.animation import FuncAnimation  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+
+import symmetric3rpr as s3  # noqa: E402
+from symmetric3rpr import plotting  # noqa: E402
+from symmetric3rpr.surfaces import nu_section, s1_slice, s2_slice  # noqa: E402
+
+M = s3.paper_example()
+
+
+def _axes3d(fig):
+    return [a for a in fig.axes if a.name == "3d"]
+
+
+def _texts(fig):
+    out = []
+    for ax in fig.axes:
+        out += [t.get_text() for t in ax.texts]
+        out.append(ax.get_title())
+    return out
+
+
+def _line_with_data(ax, data):
+    for line in ax.lines:
+        xy = np.column_stack(line.get_data())
+        if xy.shape == data.shape and np.allclose(xy, data, equal_nan=True):
+            return line
+    return None
+
+
+def _new_axes():
+    return Figure().add_subplot()
+
+
+# --------------------------------------------------------------- draw_*
+def test_draw_manipulator_draws_base_platform_and_legs():
+    ax = _new_axes()
+    pose = (0.3, 1.2, 0.5)
+    out = plotting.draw_manipulator(ax, M, pose)
+    # The platform polygon is m.platform(pose); the legs join A_i to B_i.
+    np.testing.assert_allclose(out["platform"].get_xy()[:3], M.platform(*pose))
+    np.testing.assert_allclose(out["base"].get_xy()[:3], M.base)
+    legs = np.column_stack(out["legs"].get_data())
+    for i in range(3):
+        np.testing.assert_allclose(legs[3 * i], M.base[i])
+        np.testing.assert_allclose(legs[3 * i + 1], M.platform(*pose)[i])
+        # each leg's length is rho_i (equations (4)-(6))
+        assert np.hypot(*(legs[3 * i + 1] - legs[3 * i])) == pytest.approx(
+            np.sqrt(M.leg_lengths_squared(*pose)[i]))
+    assert sorted(t.get_text() for t in out["labels"]) == [
+        "$A_1$", "$A_2$", "$A_3$", "$B_1$", "$B_2$", "$B_3$"]
+    assert len(ax.figure.axes) == 1  # no new figure or axes
+
+
+def test_draw_manipulator_is_fast_enough_for_widgets():
+    ax = _new_axes()
+    t = time.perf_counter()
+    for _ in range(10):
+        ax.cla()
+        plotting.draw_manipulator(ax, M, (0.3, 1.2, 0.5))
+    assert (time.perf_counter() - t) / 10 < 0.05
+
+
+@pytest.mark.parametrize("pose", [(0.1, 0.2), (0.1, np.nan, 0.3), [[0.1, 0.2, 0.3]] * 2])
+def test_draw_manipulator_rejects_bad_pose(pose):
+    with pytest.raises(ValueError, match="pose"):
+        plotting.draw_manipulator(_new_axes(), M, pose)
+
+
+def test_draw_manipulator_rejects_bad_arguments():
+    with pytest.raises(ValueError, match="alpha"):
+        plotting.draw_manipulator(_new_axes(), M, (0, 1, 1), alpha=2.0)
+    with pytest.raises(ValueError, match="Manipulator"):
+        plotting.draw_manipulator(_new_axes(), "not a manipulator", (0, 1, 1))
+    with pytest.raises(ValueError, match="Axes"):
+        plotting.draw_manipulator(None, M, (0, 1, 1))
+
+
+def test_draw_deltoid_line_is_the_deltoid_and_cusps_are_marked():
+    ax = _new_axes()
+    out = plotting.draw_deltoid(ax, M, show_circle=True, arc_labels=True)
+    np.testing.assert_allclose(np.column_stack(out["curve"].get_data()), M.deltoid(301))
+    cusps = np.column_stack(out["cusps"].get_data())
+    np.testing.assert_allclose(cusps, s3.cusps.cusp_points(M))
+    # Section III-C: a hypocycloid inscribed in the circle of centre (1/4, 1/4), radius sqrt(9/8).
+    circle = np.column_stack(out["circle"].get_data())
+    np.testing.assert_allclose(np.hypot(circle[:, 0] - 0.25, circle[:, 1] - 0.25), np.sqrt(9 / 8))
+    assert [t.get_text() for t in out["arc_labels"]] == ["1", "2", "3"]
+
+
+def test_arc_label_points_lie_on_the_arcs_between_consecutive_cusps():
+    # The midpoint of arc k is the image of Gamma at the mean of cusp angles k and k + 1.
+    mids = plotting._arc_midpoints(M)
+    psi = np.array([-5, -1, 3]) * np.pi / 12  # the paper's cusp angles
+    mid_psi = 0.5 * (psi + np.append(psi[1:], psi[0] + np.pi))
+    np.testing.assert_allclose(mids, M.deltas(mid_psi, M.critical_r(mid_psi)))
+
+
+@pytest.mark.parametrize("c", [0.05, 1.0, 4.0])
+def test_draw_slice_counts_the_cusps_of_section_iv(c):
+    ax = _new_axes()
+    count = plotting.draw_slice(ax, M, c)
+    assert count == M.cusp_count(c)  # 0, 2, 3 for beta = (1/8, 1/8, 2)
+    assert _line_with_data(ax, s1_slice(M, c)).get_color() == plotting.S1_COLOR
+    assert _line_with_data(ax, s2_slice(M, c)).get_color() == plotting.S2_COLOR
+
+
+def test_draw_slice_cusps_are_cusps_of_the_cut_s1_curve():
+    # Each cusp drawn lies on the S1 slice curve and at rho_1^2 = c on a half-line of cusps.
+    ax = _new_axes()
+    plotting.draw_slice(ax, M, 4.0)
+    cusp_line = next(ln for ln in ax.lines if ln.get_label() == "cusps")
+    pts = np.column_stack(cusp_line.get_data())
+    curve = s1_slice(M, 4.0, 3001)
+    for p in pts:
+        assert np.nanmin(np.hypot(*(curve - p).T)) < 1e-2
+    # and they are 4 delta_cusp + c (rho_i^2 = rho_1^2 + 4 delta_i)
+    np.testing.assert_allclose(np.sort(pts, axis=0), np.sort(4.0 + 4.0 * s3.cusps.cusp_points(M), axis=0))
+
+
+def test_draw_slice_rejects_negative_level():
+    with pytest.raises(ValueError, match="rho1_sq"):
+        plotting.draw_slice(_new_axes(), M, -1.0)
+
+
+def test_draw_nu_section_draws_s1_s2_and_labels():
+    ax = _new_axes()
+    sec = plotting.draw_nu_section(ax, M, 8.0)
+    ref = nu_section(M, 8.0)
+    s1 = next(ln for ln in ax.lines if ln.get_gid() == "s1")
+    s2 = next(ln for ln in ax.lines if ln.get_gid() == "s2")
+    np.testing.assert_allclose(np.column_stack(s1.get_data()), ref.s1, equal_nan=True)
+    np.testing.assert_allclose(np.column_stack(s2.get_data()), ref.s2, equal_nan=True)
+    assert s1.get_color() == plotting.S1_COLOR and s2.get_color() == plotting.S2_COLOR
+    assert sec.nu == 8.0
+    labels = {t.get_gid(): t for t in ax.texts}
+    assert {labels[f"arc{k}"].get_text() for k in (1, 2, 3)} == {"1", "2", "3"}
+    # The label 0 is inside the S2 oval and outside the deltoid.
+    from matplotlib.path import Path
+
+    zero = labels["region0"].get_position()
+    assert Path(ref.s2[np.isfinite(ref.s2).all(axis=1)]).contains_point(zero)
+    assert not Path(ref.deltoid).contains_point(zero)
+
+
+def test_draw_nu_section_rejects_negative_level():
+    with pytest.raises(ValueError, match="nu"):
+        plotting.draw_nu_section(_new_axes(), M, -2.0)
+
+
+# ---------------------------------------------------------------- figures
+def test_fig_manipulator_marks_b_d_h():
+    fig = plotting.fig_manipulator()
+    assert isinstance(fig, Figure) and len(fig.axes) == 1
+    texts = _texts(fig)
+    assert texts.count("$b$") == 2 and texts.count("$h$") == 2  # on the base and on the platform
+    assert "$d = 0$" in texts  # the paper's example has d = 0
+    fig = plotting.fig_manipulator(s3.Manipulator(1.0, 0.3, 0.8))
+    assert _texts(fig).count("$d$") == 2
+
+
+def test_fig_glide_reflection_shows_delta_mirror_and_2g():
+    pose = (0.8, 1.2, 0.3)
+    fig = plotting.fig_glide_reflection(pose=pose)
+    ax = fig.axes[0]
+    texts = _texts(fig)
+    for label in (r"$\Delta$", "$2g$", "$r$", "$A'_1$", "$A'_2$", "$A'_3$"):
+        assert label in texts
+    # The dashed triangle is the reflection of the base in Delta (g = 0), and Delta is
+    # the line x cos psi + y sin psi = r.
+    mirror = [p for p in ax.patches if p.get_linestyle() != "solid"]
+    assert len(mirror) == 1
+    A_prime = mirror[0].get_xy()[:3]
+    np.testing.assert_allclose(A_prime, M.platform(pose[0], pose[1], 0.0))
+    mid = 0.5 * (A_prime + M.base)  # midpoints of A_i A'_i lie on Delta
+    np.testing.assert_allclose(mid @ [np.cos(pose[0]), np.sin(pose[0])], pose[1])
+    delta = next(ln for ln in ax.lines if ln.get_linestyle() == "--")
+    xy = np.column_stack(delta.get_data())
+    np.testing.assert_allclose(xy @ [np.cos(pose[0]), np.sin(pose[0])], pose[1])
+
+
+def test_fig_deltoid():
+    fig = plotting.fig_deltoid()
+    assert len(fig.axes) == 1
+    assert _line_with_data(fig.axes[0], M.deltoid(301)) is not None
+    assert fig.axes[0].get_xlabel() == r"$\delta_2$" and fig.axes[0].get_ylabel() == r"$\delta_3$"
+
+
+def test_fig_critical_surfaces_has_sigma1_sigma2_and_three_cusp_lines():
+    fig = plotting.fig_critical_surfaces()
+    (ax,) = _axes3d(fig)
+    assert len(ax.collections) == 2  # Sigma_1 and Sigma_2
+    black = [ln for ln in ax.lines if ln.get_color() == "black"]
+    assert len(black) == 3
+    for ln, psi in zip(black, np.array([-5, -1, 3]) * np.pi / 12, strict=True):
+        x, y, z = ln.get_data_3d()
+        np.testing.assert_allclose(x, psi)  # equation (14)
+        np.testing.assert_allclose(y, M.critical_r(psi))  # equation (11)
+
+
+@pytest.mark.parametrize(("c", "cusps"), [(1.0, 2), (4.0, 3)])
+def test_fig_slices_two_panels(c, cusps):
+    fig = plotting.fig_slices(rho1_sq=c)
+    assert len(fig.axes) == 2 and len(_axes3d(fig)) == 1
+    assert f"{cusps} cusps" in fig.axes[1].get_title()
+    # Every point drawn in 3D is at or below the cut.
+    ax3 = _axes3d(fig)[0]
+    for ln in ax3.lines:
+        assert np.all(ln.get_data_3d()[2] <= c + 1e-9)
+
+
+def test_fig_slices_rejects_bad_level():
+    with pytest.raises(ValueError, match="rho1_sq"):
+        plotting.fig_slices(rho1_sq=0.0)
+
+
+def test_bifurcation_grid_matches_the_scalar_function():
+    d = np.array([-0.5, 0.0, 0.3, 1.0, 1.4])
+    h = np.array([0.4, 1.0, 0.7, 1.9, 0.25])
+    grid = plotting._bifurcation_grid(1.0, d, h)
+    for k in range(len(d)):
+        np.testing.assert_allclose(grid[k], s3.Manipulator(1.0, d[k], h[k]).bifurcation_values())
+    np.testing.assert_allclose(plotting._bifurcation_grid(1.0, 0.0, 1.0), [1 / 8, 1 / 8, 2])
+    with pytest.raises(ValueError, match="h"):
+        plotting._bifurcation_grid(1.0, 0.0, 0.0)
+
+
+def test_fig_bifurcation_values_colours_and_panels():
+    fig = plotting.fig_bifurcation_values()
+    a, b = _axes3d(fig)
+    assert len(a.collections) == 3 and len(b.collections) == 2
+    green, yellow, red = (matplotlib.colors.to_rgb(c) for c in plotting.BIFURCATION_COLORS)
+    assert np.allclose(a.collections[0].get_facecolor()[0][:3], green, atol=0.35)
+    with pytest.raises(ValueError, match="h_range"):
+        plotting.fig_bifurcation_values(h_range=(-1.0, 1.0))
+    with pytest.raises(ValueError, match="b"):
+        plotting.fig_bifurcation_values(b=0.0)
+
+
+def test_fig_nu_section():
+    fig = plotting.fig_nu_section()
+    assert len(fig.axes) == 1
+    assert "nu = 8" in fig.axes[0].get_title()
+
+
+def test_bad_manipulator_is_rejected_by_figures():
+    for fn in (plotting.fig_manipulator, plotting.fig_deltoid, plotting.fig_critical_surfaces,
+               plotting.fig_nu_section):
+        with pytest.raises(ValueError, match="Manipulator"):
+            fn("paper")
+
+
+def test_figures_are_fast_and_about_6_to_7_inches_wide():
+    for fn in (plotting.fig_manipulator, plotting.fig_glide_reflection, plotting.fig_deltoid,
+               plotting.fig_critical_surfaces, plotting.fig_slices, plotting.fig_bifurcation_values,
+               plotting.fig_nu_section):
+        t = time.perf_counter()
+        fig = fn()
+        fig.canvas.draw()
+        assert time.perf_counter() - t < 2.0, fn.__name__
+        assert 6.0 <= fig.get_figwidth() <= 7.0
+
+
+# --------------------------------------------------------------- animation
+def test_animation_html_is_offline():
+    fig = Figure(figsize=(2, 2), dpi=40)
+    ax = fig.add_subplot()
+    (line,) = ax.plot([0, 1], [0, 0])
+
+    def frame(i):
+        line.set_ydata([0, i])
+        return [line]
+
+    anim = FuncAnimation(fig, frame, frames=3)
+    raw = anim.to_jshtml()
+    assert "font-awesome" in raw and 'class="fa' in raw  # what is being fixed
+    html = plotting.animation_html(anim)
+    assert "http" not in html
+    assert "font-awesome" not in html and not re.search(r'<i class="fa', html)
+    assert html.count("<button") == raw.count("<button")
+    assert "data:image/png;base64" in html
+
+
+def test_animation_html_rejects_non_animation():
+    with pytest.raises(ValueError, match="anim"):
+        plotting.animation_html("not an animation")
