@@ -29,7 +29,7 @@ _COS = np.cos(_ROTATIONS)
 _SIN = np.sin(_ROTATIONS)
 
 
-def real_cubic_roots(a3, a2, a1, a0, sort=True, leading_axis=False, near_double=0.0):
+def real_cubic_roots(a3, a2, a1, a0, sort=True, leading_axis=False, near_double=0.0, polish=True):
     r"""Real roots of :math:`a_3 t^3 + a_2 t^2 + a_1 t + a_0`, vectorised.
 
     Closed form (trigonometric for three real roots, Cardano otherwise),
@@ -49,6 +49,8 @@ def real_cubic_roots(a3, a2, a1, a0, sort=True, leading_axis=False, near_double=
         ``near_double * (1 + |real part|)``, return the real part twice, as a double root. Rounding
         of the coefficients turns a true double root into such a pair; the caller decides by a
         residual whether to keep it.
+    polish : bool
+        Follow the closed form by one guarded Newton step.
 
     Returns
     -------
@@ -93,13 +95,14 @@ def real_cubic_roots(a3, a2, a1, a0, sort=True, leading_axis=False, near_double=
     roots[2] = np.where(three, two_m * (half - st), pair)
     roots -= shift
 
-    # One Newton step on the monic polynomial, kept only where it helps.
-    f = ((roots + p2) * roots + p1) * roots + p0
-    df = (3.0 * roots + 2.0 * p2) * roots + p1
-    with np.errstate(invalid="ignore", divide="ignore"):
-        new = roots - f / df
-        fn = ((new + p2) * new + p1) * new + p0
-        roots = np.where(np.abs(fn) < np.abs(f), new, roots)
+    if polish:
+        # One Newton step on the monic polynomial, kept only where it helps.
+        f = ((roots + p2) * roots + p1) * roots + p0
+        df = (3.0 * roots + 2.0 * p2) * roots + p1
+        with np.errstate(invalid="ignore", divide="ignore"):
+            new = roots - f / df
+            fn = ((new + p2) * new + p1) * new + p0
+            roots = np.where(np.abs(fn) < np.abs(f), new, roots)
     if not leading_axis:
         roots = np.moveaxis(roots, 0, -1)
     return np.sort(roots, axis=0 if leading_axis else -1) if sort else roots
@@ -282,7 +285,7 @@ class Manipulator:
             q3[rotate] = c * (w3 * cc + w1 * ss) - s * (w0 * ss + w2 * cc)
         psi0 = _ROTATIONS[best]
         C, S = _COS[best], _SIN[best]
-        t = real_cubic_roots(q3, q2, q1, q0, sort=False, leading_axis=True, near_double=1e-6)
+        t = real_cubic_roots(q3, q2, q1, q0, sort=False, leading_axis=True, near_double=1e-6, polish=False)
         # psi = psi0 + arctan(t): its cosine and sine without evaluating them again.
         c1 = 1.0 / np.sqrt(1.0 + t * t)
         s1 = t * c1
