@@ -193,3 +193,144 @@ def test_png_changes_with_the_controls(deltoid):
     deltoid.set(d=0.5)
     assert deltoid.image.value != first
     deltoid.set(d=0.0)
+
+
+# ----------------------------------------------------------------- the slice explorer
+@pytest.fixture(scope="module")
+def slices():
+    return w.slice_explorer().explorer
+
+
+@pytest.mark.parametrize("c, cusps", [(1.0, 2), (4.0, 3), (0.05, 0)])
+def test_slice_explorer_figures_5_and_6(slices, c, cusps):
+    """beta = (1/8, 1/8, 2) for the example: c = 1 (Fig. 5) has 2 cusps, c = 4 (Fig. 6) has 3."""
+    slices.set(rho1_sq=c)
+    assert slices.shown["cusps_drawn"] == slices.shown["cusp_count"] == cusps
+    assert f"{cusps} cusp(s) drawn; Section IV counts {cusps}" in slices.status_text
+
+
+def test_slice_explorer_rho1_sq_over_its_range(slices):
+    m = paper_example()
+    beta = m.bifurcation_values()
+    for c in drive(slices, "rho1_sq"):
+        assert slices.shown["cusp_count"] == m.cusp_count(c)
+        if np.min(np.abs(beta - c)) > 1e-6:
+            assert slices.shown["cusps_drawn"] == m.cusp_count(c)
+            assert "MISMATCH" not in slices.status_text
+    # A bifurcation value on the slider's grid (beta_3 = 2): said so, and no mismatch reported.
+    slices.set(rho1_sq=2.0)
+    assert "bifurcation value" in slices.status_text
+
+
+def _cusp_in_joint_space(m, nu):
+    """Independent: the cusp's joint point at level nu has a real solution of the direct kinematics."""
+    from symmetric3rpr.cusps import cusp_points
+
+    out = 0
+    for d2, d3 in cusp_points(m):
+        rho1 = (nu - 4 * (d2 + d3)) / 3
+        rho = np.array([rho1, rho1 + 4 * d2, rho1 + 4 * d3])
+        if rho.min() < 0:
+            continue
+        out += bool(np.isfinite(m.direct_kinematics(rho)[:, 0]).any())
+    return out
+
+
+def test_slice_explorer_nu_over_its_range(slices):
+    m = paper_example()
+    low = w.lowest_nu(m)
+    values = []
+    for nu in drive(slices, "nu"):
+        values.append(nu)
+        if nu < low:
+            assert slices.shown["section_empty"]
+            assert "below the joint space" in slices.message
+            assert not slices.axes[1].lines
+        else:
+            assert not slices.shown["section_empty"] and slices.message is None
+            assert slices.axes[1].lines
+            assert slices.shown["cusps_in_section"] == _cusp_in_joint_space(m, nu)
+    assert min(values) < low < max(values)
+
+
+def test_slice_explorer_section_of_figure_8(slices):
+    slices.set(nu=8.0)
+    # At nu = 8 the whole deltoid is inside the oval of S2 (Section V): three cusps.
+    assert slices.shown["cusps_in_section"] == 3 == _cusp_in_joint_space(paper_example(), 8.0)
+    texts = {t.get_text().strip("$ ") for t in slices.axes[1].texts}
+    assert {"0", "1", "2", "3"} <= texts
+
+
+# ----------------------------------------------------------------- the assembly-mode explorer
+@pytest.fixture(scope="module")
+def modes():
+    return w.assembly_mode_explorer().explorer
+
+
+def test_assembly_mode_explorer_opens_on_the_goal_pose(modes):
+    """Section V, Fig. 10: rho ~ (2.34, 1.12, 1.12), nu ~ 7.99, delta ~ (-1.06, -1.06), label 0."""
+    modes.set(psi=45.0, r=1.1, g=0.4)
+    shown = modes.shown
+    np.testing.assert_allclose(np.sqrt(shown["rho_sq"]), [2.34, 1.12, 1.12], atol=0.005)
+    assert shown["nu"] == pytest.approx(7.9949, abs=1e-4)
+    np.testing.assert_allclose(shown["delta"], [-1.06, -1.06], atol=0.005)
+    assert shown["label"] == 0
+    assert "ν = 7.995" in modes.status_text and "label 0" in modes.status_text
+    assert sum(s["current"] for s in shown["solutions"]) == 1
+
+
+def _check_solutions(m, shown):
+    sols = shown["solutions"]
+    for s in sols:
+        np.testing.assert_allclose(m.leg_lengths_squared(*s["pose"]), shown["rho_sq"], atol=1e-8)
+        if s["aspect"] is not None:
+            assert s["aspect"] == np.sign(m.jacobian_determinant(*s["pose"]))
+    if shown["joint_point_singular"] or shown["on_characteristic"]:
+        return  # the joint point is on S1 or S2: labels are on their boundaries
+    regular = [s for s in sols if s["aspect"] is not None]
+    # g and -g: the regular solutions come in pairs of opposite aspects with the same label.
+    assert sum(s["aspect"] > 0 for s in regular) == sum(s["aspect"] < 0 for s in regular)
+    for aspect in (-1, 1):
+        labels = [s["label"] for s in regular if s["aspect"] == aspect]
+        assert len(labels) == len(set(labels)), labels  # one solution per label in an aspect
+    from symmetric3rpr.assembly_modes import inside_deltoid
+
+    if not inside_deltoid(m, shown["delta"]):
+        assert all(s["label"] == 0 for s in regular)
+
+
+@pytest.mark.parametrize("name", ["psi", "r", "g"])
+def test_assembly_mode_explorer_controls_over_their_range(modes, name):
+    m = paper_example()
+    for _ in drive(modes, name):
+        v = modes.values()
+        psi, r, g = v["psi"] * np.pi / 180, v["r"], v["g"]
+        shown = modes.shown
+        np.testing.assert_allclose(shown["rho_sq"], m.leg_lengths_squared(psi, r, g))
+        if g == 0:
+            assert shown["label"] is None and shown["aspect"] is None
+            assert "singular" in modes.message and "Σ2" in modes.message
+        else:
+            assert modes.message is None
+            assert shown["aspect"] == np.sign(m.jacobian_determinant(psi, r, g))
+            assert shown["label"] == m.assembly_mode_label(psi, r, g)
+            assert f"aspect {shown['aspect']:+d}, label {shown['label']}" in modes.status_text
+            current = [s for s in shown["solutions"] if s["current"]]
+            assert len(current) == 1
+            if not shown["on_characteristic"]:
+                assert current[0]["label"] == shown["label"]
+            else:
+                assert "characteristic surface" in modes.status_text
+        _check_solutions(m, shown)
+        # The joint point is marked in the section through it.
+        star = [ln for ln in modes.axes[1].lines if ln.get_marker() == "*"]
+        np.testing.assert_allclose(star[0].get_xydata()[0], shown["delta"])
+
+
+def test_assembly_mode_explorer_on_sigma1(modes):
+    """A pose on the jacobian curve: a message, no label."""
+    m = paper_example()
+    psi = 30.0
+    modes.set(psi=psi, r=float(m.critical_r(psi * np.pi / 180)), g=0.5)
+    assert modes.shown["label"] is None and "Σ1" in modes.message
+    assert modes.error is None

@@ -554,17 +554,24 @@ class AssemblyModeExplorer(_Explorer):
                      f"(δ2, δ3) = ({delta[0]:.4g}, {delta[1]:.4g})")
         if aspect is not None:
             lines.append(f"aspect {aspect:+d}, label {label}")
+        p = canonical_pose(psi, r, g)
+        on_characteristic = bool(np.min(np.abs(m.characteristic_r(p[0]) - p[1])) < _SINGULAR_TOL)
+        self.shown["on_characteristic"] = on_characteristic
+        if on_characteristic and aspect is not None:
+            lines.append("the pose is on a characteristic surface, the boundary between two labels "
+                         "(its joint point is on S1): the label there is a convention")
 
-        plotting.draw_nu_section(ax_plane, m, nu, labels=True)
+        plotting.draw_nu_section(ax_plane, m, nu, labels=True, legend=False)
         ax_plane.plot(*delta, marker="*", color="k", ms=12, ls="none", zorder=5)
         ax_plane.set_title(f"section ν = {nu:.3g}, the pose's joint point ★", fontsize=10)
 
         solutions = self._solutions(m, rho_sq)
         self.shown["solutions"] = solutions
-        for s in solutions:
+        self.shown["joint_point_singular"] = any(s["aspect"] is None for s in solutions)
+        for i, s in enumerate(solutions):
             colour = _LABEL_COLOURS[s["label"]] if s["label"] is not None else "k"
             plotting.draw_manipulator(ax_modes, m, s["pose"], color=colour, label_points=False,
-                                      alpha=1.0 if s["current"] else 0.45)
+                                      alpha=1.0 if s["current"] else 0.45, base=i == 0)
             centre = m.platform(*s["pose"]).mean(axis=0)
             tag = "S" if s["aspect"] is None else f"{s['label']}{'+' if s['aspect'] > 0 else '−'}"
             ax_modes.text(*centre, tag, ha="center", va="center", fontsize=9,

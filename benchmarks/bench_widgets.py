@@ -1,0 +1,87 @@
+"""Interactive explorers: the time of one update, as a reader moving a control would see it.
+
+For each explorer of `symmetric3rpr.widgets`, drive N updates over the whole range of each of
+its controls (a sweep per control, the others at their defaults) with matplotlib's Agg backend,
+and time each `explorer.update()` with `time.perf_counter`: the computation, the redraw of the
+figure and its PNG encoding (the bytes the Image widget displays). Widget-to-browser transport is
+not included. Prints the median and the 95th percentile per explorer and whether the 95th
+percentile is under the 150 ms budget. For the path explorer, frame updates (the play control)
+and re-planning updates (a start or goal control) are reported separately.
+
+Run with `make bench` or `.venv/bin/python benchmarks/bench_widgets.py [N]`.
+"""
+
+from __future__ import annotations
+
+import os
+import platform
+import sys
+
+import matplotlib
+import numpy as np
+
+matplotlib.use("Agg")
+
+from symmetric3rpr import widgets  # noqa: E402
+
+BUDGET = 0.150  # seconds, at the 95th percentile
+
+
+def sweep(explorer, names, n):
+    """Times of ``n`` updates spread over the ranges of the controls ``names``."""
+    times = []
+    per = max(2, n // len(names))
+    for name in names:
+        control = explorer.controls[name]
+        start = control.value
+        if hasattr(control, "options"):
+            values = [v for _, v in control.options] if isinstance(control.options[0], tuple) \
+                else list(control.options)
+            values = (values * per)[:per]
+        else:
+            values = np.linspace(control.min, control.max, per)
+            if isinstance(control.value, int):
+                values = np.round(values).astype(int)
+        for value in values:
+            value = value.item() if hasattr(value, "item") else value
+            if control.value == value:
+                explorer.update()
+            else:
+                control.value = value  # the observer calls update(), as a slider does
+            times.append(explorer.last_update_seconds)
+            if explorer.error is not None:
+                raise RuntimeError(f"{type(explorer).__name__} {name}={value}: {explorer.error!r}")
+        control.value = start
+    return np.array(times)
+
+
+def report(name, times):
+    median, p95 = np.median(times), np.percentile(times, 95)
+    verdict = "under" if p95 < BUDGET else "OVER"
+    print(f"{name:34s} n={len(times):4d}  median {1e3 * median:6.1f} ms  "
+          f"p95 {1e3 * p95:6.1f} ms  {verdict} {1e3 * BUDGET:.0f} ms")
+    return p95 < BUDGET
+
+
+def main(n=60):
+    print(f"bench_widgets: {platform.python_version()}, matplotlib {matplotlib.__version__}, "
+          f"{os.cpu_count()} CPUs, backend {matplotlib.get_backend()}, {n} updates per explorer")
+    ok = True
+    cases = [
+        ("deltoid_explorer (b, d, h)", widgets.DeltoidExplorer(), ["b", "d", "h"]),
+        ("slice_explorer (rho1^2, nu)", widgets.SliceExplorer(), ["rho1_sq", "nu"]),
+        ("assembly_mode_explorer (psi, r, g)", widgets.AssemblyModeExplorer(), ["psi", "r", "g"]),
+    ]
+    if hasattr(widgets, "PathExplorer"):
+        path = widgets.PathExplorer()
+        cases.append(("path_explorer frames (play)", path, ["frame"]))
+        cases.append(("path_explorer re-planning", path, path.planning_controls()))
+    for name, explorer, names in cases:
+        sweep(explorer, names, 4)  # warm up caches and fonts
+        ok &= report(name, sweep(explorer, names, n))
+    return ok
+
+
+if __name__ == "__main__":
+    count = int(sys.argv[1]) if len(sys.argv) > 1 else 60
+    sys.exit(0 if main(count) else 1)
