@@ -376,9 +376,10 @@ def psi_r_label_positions(m, psi_min=0.0, psi_max=2 * np.pi):
 def nu_section_label_positions(m, nu):
     r"""Where to write the labels in the section :math:`\nu = k` (Figure 8).
 
-    Arc labels 1-3 just outside the middle of each arc of :math:`C`, and the
-    region label 0 between :math:`C` and the section of :math:`S_2` (or, if that
-    section does not surround :math:`C`, farther out), in the
+    Arc labels 1-3 just outside the middle of each arc of :math:`C`; the region
+    label 0 between :math:`C` and the section of :math:`S_2` (where the label-0
+    solution exists), on the ray from :func:`deltoid_center` halfway between a
+    cusp and the middle of an arc where that gap is widest. All in the
     :math:`(\delta_2, \delta_3)` plane.
 
     Returns
@@ -388,31 +389,31 @@ def nu_section_label_positions(m, nu):
     """
     from .surfaces import nu_section
 
-    sec = nu_section(m, nu, n=721)
+    sec = nu_section(m, nu, n=1441)
     center = deltoid_center(m)
     _, points, normals = arc_midpoints(m)
     scale = np.max(np.linalg.norm(sec.deltoid - center, axis=-1))
     out = {k + 1: tuple(points[k] + 0.12 * scale * normals[k]) for k in range(3)}
-    # Label 0: along the ray through the middle of the arc with the widest gap to S2.
-    s2 = sec.s2[~np.isnan(sec.s2[:, 0])]
+
+    def radius(curve, angle):
+        rel = curve[~np.isnan(curve[:, 0])] - center
+        if len(rel) == 0:
+            return np.inf
+        diff = np.abs(np.angle(np.exp(1j * (np.arctan2(rel[:, 1], rel[:, 0]) - angle))))
+        close = diff < 0.02
+        return float(np.min(np.hypot(*rel[close].T))) if np.any(close) else np.inf
+
+    angle = lambda p: float(np.arctan2(*(p - center)[::-1]))  # noqa: E731
+    tips = [angle(p) for p in cusp_points(m)] + [angle(p) for p in points]
+    tips.sort()
     best = None
-    for k in range(3):
-        u = (points[k] - center) / np.linalg.norm(points[k] - center)
-        rc = float(np.dot(points[k] - center, u))
-        if len(s2):
-            rel = s2 - center
-            along = rel @ u
-            across = np.abs(rel @ np.array([-u[1], u[0]]))
-            ok = (along > 0) & (across < 0.1 * scale)
-            rs = float(np.min(along[ok])) if np.any(ok) else np.inf
-        else:
-            rs = np.inf
+    for a, b in zip(tips, tips[1:] + [tips[0] + 2 * np.pi], strict=True):
+        mid = 0.5 * (a + b)
+        rc, rs = radius(sec.deltoid, mid), radius(sec.s2, mid)
         if not np.isfinite(rs):
-            rs = rc + 1.0 * scale
+            rs = rc + 0.8 * scale
         if best is None or rs - rc > best[0]:
-            best = (rs - rc, rc, u, k)
-    gap, rc, u, k = best
-    # Off the arc label, rotated a little around the centre.
-    pos = center + (rc + 0.6 * gap) * u
-    out[0] = tuple(pos)
+            best = (rs - rc, rc, mid)
+    gap, rc, mid = best
+    out[0] = tuple(center + (rc + 0.5 * gap) * np.array([np.cos(mid), np.sin(mid)]))
     return dict(sorted(out.items()))

@@ -1,0 +1,522 @@
+r"""Motion planning in the joint space with a change of assembly mode (Section V).
+
+The paper's recipe, for a start and a goal in the same aspect:
+
+1. Raise :math:`\nu = \rho_1^2 + \rho_2^2 + \rho_3^2` at fixed
+   :math:`(\delta_2, \delta_3)`, i.e. move along :math:`(1, 1, 1)` in the joint
+   space: the pose keeps :math:`(\psi, r)` and :math:`g^2` grows, so no
+   singularity is met (and :math:`S_1`, a cylinder on :math:`C`, is never crossed).
+2. At a fixed level :math:`\nu`, move in the :math:`(\delta_2, \delta_3)` plane
+   from the start's point to the goal's, crossing only arc :math:`\ell` of the
+   deltoid :math:`C` to leave it (:math:`\ell` the start's label, see
+   :mod:`symmetric3rpr.assembly_modes`), going around :math:`C` outside it, and
+   entering through the goal's arc; with equal labels, staying inside
+   :math:`C` (or outside it, for label 0).
+3. Come down to the goal's :math:`\nu`, again along :math:`(1, 1, 1)`.
+
+Made general here. At a fixed :math:`\nu` the pose's :math:`(\psi, r)` along a
+path in the :math:`(\delta_2, \delta_3)` plane does not depend on :math:`\nu`,
+and :math:`g^2 = (\nu - 4(\delta_2 + \delta_3))/12 - r^2` (from (4)-(8)). So the
+plane path is chosen first, :math:`(\psi, r)` is continued along it by Newton's
+method on :math:`\Phi(\psi, r) = (\delta_2, \delta_3)` (equations (7)-(8)) in
+small steps, and then :math:`\nu` is chosen so that :math:`g \ge` ``margin``
+along all of it.
+
+Routing in the plane uses two facts about :math:`C` (an affine image of a
+deltoid): it is star-shaped about the centroid :math:`o` of its cusps, so the
+segment from :math:`o` to an inner point stays inside and the part of a ray
+from :math:`o` beyond :math:`C` stays outside; and it lies inside the triangle
+of its cusps, so a scaled copy of that triangle goes around it. Arc :math:`k` is
+crossed along the ray from :math:`o` through its middle point. Every segment
+is checked by sampling (inside or outside :math:`C`, one crossing where one is
+wanted) and the whole plan is checked at the end: the continued pose must be
+the goal.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ._validation import finite_scalar, last_axis
+from .assembly_modes import arc_midpoints, assembly_mode_label, deltoid_center, inside_deltoid
+from .cusps import cusp_points
+from .kinematics import Manipulator
+from .singularities import critical_r
+
+__all__ = ["PathPlan", "plan_path", "example_goal", "example_start", "paper_example_plan"]
+
+_TWO_PI = 2.0 * np.pi
+_INNER, _OUTER, _RING = 0.8, 1.2, 1.15  # radial factors about the centre of C
+_SAMPLES = 400  # samples per segment when checking it against C
+
+
+@dataclass(frozen=True, eq=False)
+class PathPlan:
+    r"""A singularity-free path in the joint space from ``start`` to ``goal``.
+
+    Attributes
+    ----------
+    manipulator : Manipulator
+    start, goal : ndarray, shape (3,)
+        The poses :math:`(\psi, r, g)` as given.
+    rho_sq : ndarray, shape (N, 3)
+        The joint-space path :math:`(\rho_1^2, \rho_2^2, \rho_3^2)`, from the leg
+        lengths of ``start`` to those of ``goal``.
+    poses : ndarray, shape (N, 3)
+        The pose at each sample, by continuation along the path. :math:`\psi` is
+        not wrapped (the path is continuous) and :math:`g` keeps the sign of the
+        start's :math:`g`; ``poses[0]`` is ``start`` and ``poses[-1]`` is ``goal``
+        up to the identification :math:`(\psi, r, g) = (\psi + \pi, -r, -g)`.
+        Between samples the pose moves by at most ``max_step`` in each coordinate.
+    delta : ndarray, shape (N, 2)
+        :math:`(\delta_2, \delta_3)` at each sample.
+    nu_samples : ndarray, shape (N,)
+        :math:`\nu = \rho_1^2 + \rho_2^2 + \rho_3^2` at each sample.
+    phase : ndarray of int, shape (N,)
+        0 while moving along :math:`(1, 1, 1)` at the start's
+        :math:`(\delta_2, \delta_3)`, 1 at the working level, 2 coming to the goal's :math:`\nu`.
+    labels : ndarray of int, shape (N,)
+        The assembly-mode label of each pose.
+    nu : float
+        The working level.
+    waypoints : ndarray, shape (K, 2)
+        Corners of the path in the :math:`(\delta_2, \delta_3)` plane, at level ``nu``.
+    start_label, goal_label : int
+    aspect : int
+        The common aspect (sign of :math:`\det J`) of start and goal.
+    margin : float
+        The lower bound asked for :math:`|g|` at the working level.
+    min_abs_det : float
+        :math:`\min |\det J|` over the samples.
+    """
+
+    manipulator: Manipulator
+    start: np.ndarray
+    goal: np.ndarray
+    rho_sq: np.ndarray
+    poses: np.ndarray
+    delta: np.ndarray
+    nu_samples: np.ndarray
+    phase: np.ndarray
+    labels: np.ndarray
+    nu: float
+    waypoints: np.ndarray
+    start_label: int
+    goal_label: int
+    aspect: int
+    margin: float
+    min_abs_det: float
+    max_step: float = field(default=0.01)
+
+    def __len__(self):
+        return len(self.rho_sq)
+
+    @property
+    def rho(self):
+        r"""Leg lengths :math:`(\rho_1, \rho_2, \rho_3)`, array (N, 3)."""
+        return np.sqrt(self.rho_sq)
+
+    @property
+    def travel(self):
+        """Boolean mask of the samples at the working level (phase 1)."""
+        return self.phase == 1
+
+
+# ------------------------------------------------------------- plane geometry
+def _segment_points(a, b, n=_SAMPLES):
+    s = np.linspace(0.0, 1.0, n)[:, None]
+    return a + s * (b - a)
+
+
+def _polyline_points(points, n=_SAMPLES):
+    return np.concatenate([_segment_points(p, q, n) for p, q in zip(points[:-1], points[1:], strict=True)])
+
+
+def _all(m, points, inside):
+    """Whether every point of a polyline is inside (or outside) C."""
+    return bool(np.all(inside_deltoid(m, _polyline_points(np.asarray(points))) == inside))
+
+
+def _ray_hit_triangle(o, u, tri):
+    """Distance t > 0 along the ray o + t u to the boundary of the triangle tri (o inside)."""
+    best = np.inf
+    for i in range(3):
+        p, q = tri[i], tri[(i + 1) % 3]
+        e = q - p
+        mat = np.array([[u[0], -e[0]], [u[1], -e[1]]])
+        det = np.linalg.det(mat)
+        if abs(det) < 1e-15:
+            continue
+        t, s = np.linalg.solve(mat, p - o)
+        if t > 0 and -1e-12 <= s <= 1 + 1e-12:
+            best = min(best, t)
+    return best
+
+
+def _outside_leg(m, x, y):
+    """Waypoints from x to y (both outside C) that stay outside C."""
+    if _all(m, [x, y], False):
+        return [x, y]
+    o = deltoid_center(m)
+    tri = o + _RING * (cusp_points(m) - o)
+
+    def project(p):
+        u = (p - o) / np.linalg.norm(p - o)
+        return o + _ray_hit_triangle(o, u, tri) * u
+
+    px, py = project(x), project(y)
+    ax, ay = np.arctan2(*(px - o)[::-1]), np.arctan2(*(py - o)[::-1])
+    turn = np.mod(ay - ax + np.pi, _TWO_PI) - np.pi  # shorter way round
+    corners = []
+    for v in tri:
+        a = np.mod((np.arctan2(*(v - o)[::-1]) - ax) * np.sign(turn), _TWO_PI)
+        if 0 < a < abs(turn):
+            corners.append((a, v))
+    corners.sort(key=lambda av: av[0])
+    route = [x, px] + [v for _, v in corners] + [py, y]
+    if not _all(m, route, False):
+        raise RuntimeError("could not route outside the deltoid C (this is a bug)")
+    return route
+
+
+def _inside_leg(m, x, y):
+    """Waypoints from x to y (both inside C) that stay inside C."""
+    if _all(m, [x, y], True):
+        return [x, y]
+    route = [x, deltoid_center(m), y]
+    if not _all(m, route, True):
+        raise RuntimeError("could not route inside the deltoid C (this is a bug)")
+    return route
+
+
+def _arc_gate(m, k):
+    """Points just inside and just outside the middle of arc k, on the ray from the centre."""
+    o = deltoid_center(m)
+    p = arc_midpoints(m)[1][k - 1]
+    inner, outer = o + _INNER * (p - o), o + _OUTER * (p - o)
+    flags = inside_deltoid(m, _segment_points(inner, outer))
+    if not (flags[0] and not flags[-1] and np.count_nonzero(np.diff(flags.astype(int))) == 1):
+        raise RuntimeError(f"the gate through arc {k} does not cross C once (this is a bug)")
+    return inner, outer
+
+
+def _plane_route(m, d_start, l_start, d_goal, l_goal):
+    """Corners of the path in the (delta2, delta3) plane (see the module docstring)."""
+    if l_start == l_goal:
+        leg = _outside_leg if l_start == 0 else _inside_leg
+        route = leg(m, d_start, d_goal)
+    else:
+        route = [d_start]
+        here = d_start
+        if l_start:
+            inner, outer = _arc_gate(m, l_start)
+            route += _inside_leg(m, here, inner)[1:] + [outer]
+            here = outer
+        if l_goal:
+            inner, outer = _arc_gate(m, l_goal)
+            route += _outside_leg(m, here, outer)[1:] + [inner]
+            route += _inside_leg(m, inner, d_goal)[1:]
+        else:
+            route += _outside_leg(m, here, d_goal)[1:]
+    pts = [np.asarray(route[0], dtype=float)]
+    for p in route[1:]:
+        if np.linalg.norm(p - pts[-1]) > 1e-12:
+            pts.append(np.asarray(p, dtype=float))
+    return np.array(pts)
+
+
+# --------------------------------------------------------------- continuation
+def _phi_and_jacobian(m, psi, r):
+    """Phi(psi, r) (equations (7)-(8)) and its jacobian matrix."""
+    c, s = np.cos(psi), np.sin(psi)
+    a2, a3 = m.b * c, m.d * c + m.h * s
+    da2, da3 = -m.b * s, -m.d * s + m.h * c
+    phi = np.array([a2 * a2 - 2 * a2 * r, a3 * a3 - 2 * a3 * r])
+    jac = np.array([[2 * da2 * (a2 - r), -2 * a2], [2 * da3 * (a3 - r), -2 * a3]])
+    return phi, jac
+
+
+def _g_of(nu, delta, r):
+    r""":math:`g^2 = (\nu - 4(\delta_2 + \delta_3))/12 - r^2` (from (4)-(8)) for :math:`g > 0`."""
+    return (nu - 4.0 * np.sum(delta, axis=-1)) / 12.0 - r * r
+
+
+def _continue(m, waypoints, psi, r, max_step, nu=None):
+    r"""Continue :math:`(\psi, r)` along the polyline ``waypoints`` by Newton's method on :math:`\Phi`.
+
+    Each step changes :math:`\psi` and :math:`r` (and :math:`g` at level ``nu`` if
+    given) by at most ``max_step``; a step whose Newton correction is not
+    small against the step, or which changes the side of :math:`\Gamma`, is
+    halved. Returns arrays delta (n, 2), psi (n,), r (n,).
+    """
+    scale = 1.0 + float(np.max(np.abs(waypoints)))
+    side = np.sign(critical_r(m, psi) - r)
+    out_d, out_psi, out_r = [waypoints[0].copy()], [psi], [r]
+    g_now = np.sqrt(_g_of(nu, waypoints[0], r)) if nu is not None else None
+    for a, b in zip(waypoints[:-1], waypoints[1:], strict=True):
+        s, ds = 0.0, 0.01
+        while s < 1.0:
+            ds = min(ds, 1.0 - s)
+            target = a + (s + ds) * (b - a)
+            phi, jac = _phi_and_jacobian(m, psi, r)
+            step = np.linalg.solve(jac, target - phi)  # tangent predictor
+            x = np.array([psi, r]) + step
+            ok = False
+            for _ in range(8):
+                phi, jac = _phi_and_jacobian(m, x[0], x[1])
+                res = target - phi
+                if np.max(np.abs(res)) < 1e-13 * scale:
+                    ok = True
+                    break
+                corr = np.linalg.solve(jac, res)
+                x = x + corr
+            move = np.max(np.abs(x - (psi, r)))
+            drift = np.max(np.abs(x - (psi, r) - step))
+            ok = ok and move <= max_step and drift <= 0.25 * move + 1e-12
+            ok = ok and np.sign(critical_r(m, x[0]) - x[1]) == side
+            if ok and nu is not None:
+                g2 = _g_of(nu, target, x[1])
+                ok = g2 > 0 and abs(np.sqrt(g2) - g_now) <= max_step
+            if not ok:
+                ds *= 0.5
+                if ds < 1e-14:
+                    raise RuntimeError("continuation stalled: the path meets a singularity (this is a bug)")
+                continue
+            psi, r = float(x[0]), float(x[1])
+            if nu is not None:
+                g_now = np.sqrt(_g_of(nu, target, r))
+            s += ds
+            if 1.0 - s < 1e-12:
+                s, target = 1.0, b
+            out_d.append(np.array(target, dtype=float))
+            out_psi.append(psi)
+            out_r.append(r)
+            ds *= 1.5
+    return np.array(out_d), np.array(out_psi), np.array(out_r)
+
+
+def _lift(psi, r, g_from, g_to, max_step):
+    """Samples along (1, 1, 1): (psi, r) fixed, g from g_from to g_to (both > 0)."""
+    n = max(1, int(np.ceil(abs(g_to - g_from) / max_step * (1 + 1e-9))))
+    g = np.linspace(g_from, g_to, n + 1)
+    return np.stack([np.full_like(g, psi), np.full_like(g, r), g], axis=-1)
+
+
+# ------------------------------------------------------------------- planner
+def _pose(name, value):
+    pose = last_axis(name, value, 3)
+    if pose.shape != (3,):
+        raise ValueError(f"{name} must be one pose (psi, r, g), shape (3,), got shape {pose.shape}")
+    return pose
+
+
+def _aspect(m, name, pose):
+    try:
+        return m.aspect(*pose)
+    except ValueError as exc:
+        raise ValueError(
+            f"{name} = {tuple(pose)} is singular (on Sigma_1, r = critical_r(psi), or on Sigma_2, g = 0): "
+            "it has no aspect and no singularity-free path leaves or reaches it"
+        ) from exc
+
+
+def _positive_g(pose):
+    """The representative with g > 0 of a pose: (psi + pi, -r, -g) if g < 0."""
+    psi, r, g = pose
+    return (psi + np.pi, -r, -g) if g < 0 else (psi, r, g)
+
+
+def plan_path(m, start, goal, *, margin=0.1, nu=None, max_step=0.01):
+    r"""Plan a singularity-free path in the joint space from ``start`` to ``goal`` (Section V).
+
+    Rise along :math:`(1, 1, 1)` to a working level :math:`\nu`, move at that
+    level in the :math:`(\delta_2, \delta_3)` plane (leave the deltoid :math:`C`
+    through the arc of the start's label, go around :math:`C` outside it, enter
+    through the arc of the goal's label; with equal labels stay inside
+    :math:`C`, or outside it for label 0), then come down to the goal's
+    :math:`\nu`. The pose is continued along the whole path; it is checked to
+    arrive at the goal.
+
+    Parameters
+    ----------
+    m : Manipulator
+    start, goal : array_like, shape (3,)
+        Poses :math:`(\psi, r, g)`, non-singular and in the same aspect.
+    margin : float
+        Lower bound for :math:`|g|` at the working level (distance to
+        :math:`\Sigma_2`, where :math:`\det J = 0`); positive.
+    nu : float, optional
+        The working level. By default the least level at which :math:`|g| \ge`
+        ``margin`` along the plane path, or the start's or goal's :math:`\nu` if
+        higher. The paper's example uses :math:`\nu = 8`.
+    max_step : float
+        Largest change of :math:`\psi`, :math:`r` or :math:`g` between samples.
+
+    Returns
+    -------
+    PathPlan
+
+    Raises
+    ------
+    ValueError
+        If start or goal is singular, if they are in different aspects (then
+        every path between them crosses :math:`\Sigma_1` or :math:`\Sigma_2`), or if
+        the given ``nu`` is too low for ``margin``.
+    """
+    if not isinstance(m, Manipulator):
+        raise ValueError(f"m must be a Manipulator, got {type(m).__name__}")
+    start = _pose("start", start)
+    goal = _pose("goal", goal)
+    margin = finite_scalar("margin", margin)
+    if margin <= 0:
+        raise ValueError(f"margin must be positive (a lower bound for |g|), got {margin}")
+    max_step = finite_scalar("max_step", max_step)
+    if max_step <= 0:
+        raise ValueError(f"max_step must be positive, got {max_step}")
+    asp_s, asp_g = _aspect(m, "start", start), _aspect(m, "goal", goal)
+    if asp_s != asp_g:
+        raise ValueError(
+            f"start and goal are in different aspects ({asp_s:+d} and {asp_g:+d}: signs of det J). "
+            "The aspects are the connected components of the workspace minus the singular surfaces "
+            "Sigma_1 and Sigma_2, so every path from one to the other meets a singularity: "
+            "no singularity-free path exists"
+        )
+    l_s, l_g = (int(m.assembly_mode_label(*p)) for p in (start, goal))
+    ps, pg = _positive_g(start), _positive_g(goal)
+    d_s, d_g = m.deltas(ps[0], ps[1]), m.deltas(pg[0], pg[1])
+    nu_s, nu_g = float(m.leg_lengths_squared(*start).sum()), float(m.leg_lengths_squared(*goal).sum())
+    route = _plane_route(m, d_s, l_s, d_g, l_g)
+
+    # Pass 1 (coarse): the level needed; pass 2 (fine, with g): the samples.
+    delta, psi, r = _continue(m, route, ps[0], ps[1], 5 * max_step)
+
+    def needed(delta, r):
+        return float(np.max(12.0 * (r * r + margin * margin) + 4.0 * delta.sum(axis=-1)))
+
+    if nu is None:
+        level = max(needed(delta, r), nu_s, nu_g)
+    else:
+        level = finite_scalar("nu", nu)
+        if level < needed(delta, r):
+            raise ValueError(
+                f"nu = {level:g} is too low: |g| would fall below margin = {margin:g} on the way; "
+                f"nu >= {needed(delta, r):.6g} is needed for this path"
+            )
+    delta, psi, r = _continue(m, route, ps[0], ps[1], max_step, nu=level)
+    if nu is None:
+        level = max(level, needed(delta, r))
+    elif level < needed(delta, r) - 1e-9:
+        raise ValueError(
+            f"nu = {level:g} is too low: |g| would fall below margin = {margin:g} on the way; "
+            f"nu >= {needed(delta, r):.6g} is needed for this path"
+        )
+
+    # The continued pose must be the goal (psi modulo 2 pi, with g > 0).
+    turns = np.round((psi[-1] - pg[0]) / _TWO_PI)
+    if abs(psi[-1] - pg[0] - turns * _TWO_PI) > 1e-8 or abs(r[-1] - pg[1]) > 1e-8:
+        raise RuntimeError(
+            f"continuation arrived at (psi, r) = ({psi[-1]:.6g}, {r[-1]:.6g}), not at the goal's "
+            f"({pg[0]:.6g}, {pg[1]:.6g}) (this is a bug)"
+        )
+    psi[-1], r[-1], delta[-1] = pg[0] + turns * _TWO_PI, pg[1], d_g
+    g = np.sqrt(np.maximum(_g_of(level, delta, r), 0.0))
+    travel = np.stack([psi, r, g], axis=-1)
+    rise = _lift(ps[0], ps[1], ps[2], g[0], max_step)
+    fall = _lift(travel[-1, 0], travel[-1, 1], g[-1], pg[2], max_step)
+    poses = np.concatenate([rise, travel[1:], fall[1:]])
+    phase = np.concatenate([np.zeros(len(rise)), np.ones(len(travel) - 1), np.full(len(fall) - 1, 2)])
+    if start[2] < 0:  # back to the start's representative
+        poses = np.stack([poses[:, 0] - np.pi, -poses[:, 1], -poses[:, 2]], axis=-1)
+    poses[0] = start
+    rho_sq = m.leg_lengths_squared(poses[:, 0], poses[:, 1], poses[:, 2])
+    jumps = np.max(np.abs(np.diff(poses, axis=0)), initial=0.0)
+    if jumps > max_step * (1 + 1e-6):
+        raise RuntimeError(f"a step of {jumps:g} > max_step = {max_step:g} (this is a bug)")
+    det = np.abs(m.jacobian_determinant(poses[:, 0], poses[:, 1], poses[:, 2]))
+    return PathPlan(
+        manipulator=m,
+        start=start,
+        goal=goal,
+        rho_sq=rho_sq,
+        poses=poses,
+        delta=m.deltas(poses[:, 0], poses[:, 1]),
+        nu_samples=rho_sq.sum(axis=-1),
+        phase=phase.astype(int),
+        labels=np.asarray(assembly_mode_label(m, poses[:, 0], poses[:, 1], poses[:, 2])),
+        nu=level,
+        waypoints=route,
+        start_label=l_s,
+        goal_label=l_g,
+        aspect=int(asp_s),
+        margin=margin,
+        min_abs_det=float(det.min()),
+        max_step=max_step,
+    )
+
+
+# ------------------------------------------------------------ paper's example
+def example_goal():
+    r"""The goal pose of the paper's example (Section V, Figure 10): :math:`\psi = \pi/4`, :math:`r = 1.1`, :math:`g = 0.4`.
+
+    For :math:`b = h = 1`, :math:`d = 0` it has label 0, :math:`\rho_1 \approx 2.34`,
+    :math:`\rho_2 = \rho_3 \approx 1.12`, :math:`\nu \approx 7.99`.
+    """
+    return np.array([np.pi / 4, 1.1, 0.4])
+
+
+def example_start(m=None):
+    r"""A start pose with label 3 for the paper's example, in the goal's aspect, with :math:`\nu \le 7.99`.
+
+    The paper plans from "a position of the manipulator in the same aspect
+    [as the goal], with :math:`\nu \le 7.99`" and label :math:`\ell = 3`, without
+    giving it. The goal (:func:`example_goal`) has :math:`g > 0` and
+    :math:`r > r_\Gamma(\psi)`. This start takes, in that aspect, the middle of the
+    label-3 region of the :math:`(\psi, r)` plane (Figure 9): :math:`\psi` at the
+    middle of the region's :math:`\psi` range, :math:`r` midway between
+    :math:`\Gamma` and the characteristic curve :math:`c_+`, and :math:`g` such
+    that :math:`\nu = 6` (or :math:`g = 0.3` if that is lower).
+
+    For :math:`b = h = 1`, :math:`d = 0`: :math:`\psi = 7\pi/6 + \pi/3 - \pi` ... see
+    the returned value; the book prints it.
+
+    Parameters
+    ----------
+    m : Manipulator, optional
+        Default: the paper's example, :math:`b = h = 1`, :math:`d = 0`.
+
+    Returns
+    -------
+    ndarray, shape (3,)
+        :math:`(\psi, r, g)` with :math:`\psi \in [-\pi/2, \pi/2)`.
+    """
+    from . import paper_example
+    from .assembly_modes import aspect_regions, characteristic_r
+    from .coordinates import canonical_pose
+
+    m = paper_example() if m is None else m
+    goal = example_goal()
+    aspect = m.aspect(*goal)
+    region = next(reg for reg in aspect_regions(m) if reg["aspect"] == aspect and reg["label"] == 3)
+    psi = 0.5 * sum(region["psi_range"])
+    col = 0 if region["side"] == "below" else 1
+    r = 0.5 * (critical_r(m, psi) + characteristic_r(m, psi)[col])
+    # nu = 12 (r^2 + g^2) + 4 (delta2 + delta3) = 6
+    g2 = (6.0 - 4.0 * m.deltas(psi, r).sum()) / 12.0 - r * r
+    g = float(np.sqrt(g2)) if g2 > 0.09 else 0.3
+    return np.array([float(v) for v in canonical_pose(psi, r, g)])
+
+
+def paper_example_plan(margin=0.1):
+    r"""The paper's example plan (Section V, Figure 11): :math:`b = h = 1`, :math:`d = 0`, at :math:`\nu = 8`.
+
+    From :func:`example_start` (label 3, :math:`\nu \le 7.99`) to
+    :func:`example_goal` (label 0, :math:`\nu \approx 7.99`): rise to
+    :math:`\nu = 8`, leave :math:`C` through arc 3, reach
+    :math:`(\delta_2, \delta_3) \approx (-1.06, -1.06)`, come down to the goal.
+    """
+    from . import paper_example
+
+    m = paper_example()
+    return plan_path(m, example_start(m), example_goal(), margin=margin, nu=8.0)
