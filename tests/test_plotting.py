@@ -256,7 +256,7 @@ def test_fig_nu_section():
 
 def test_bad_manipulator_is_rejected_by_figures():
     for fn in (plotting.fig_manipulator, plotting.fig_deltoid, plotting.fig_critical_surfaces,
-               plotting.fig_nu_section):
+               plotting.fig_nu_section, plotting.fig_assembly_modes, plotting.fig_goal_pose):
         with pytest.raises(ValueError, match="Manipulator"):
             fn("paper")
 
@@ -264,7 +264,7 @@ def test_bad_manipulator_is_rejected_by_figures():
 def test_figures_are_fast_and_about_6_to_7_inches_wide():
     for fn in (plotting.fig_manipulator, plotting.fig_glide_reflection, plotting.fig_deltoid,
                plotting.fig_critical_surfaces, plotting.fig_slices, plotting.fig_bifurcation_values,
-               plotting.fig_nu_section):
+               plotting.fig_nu_section, plotting.fig_assembly_modes, plotting.fig_goal_pose):
         t = time.perf_counter()
         fig = fn()
         fig.canvas.draw()
@@ -295,3 +295,67 @@ def test_animation_html_is_offline():
 def test_animation_html_rejects_non_animation():
     with pytest.raises(ValueError, match="anim"):
         plotting.animation_html("not an animation")
+
+
+# ------------------------------------------------------------ Figs. 9, 10
+def test_draw_assembly_modes_curves_and_labels():
+    ax = _new_axes()
+    written = plotting.draw_assembly_modes(ax, M, g=0.4)
+    psi = np.linspace(0.0, 2 * np.pi, 721)
+    gamma = next(ln for ln in ax.lines if ln.get_gid() == "gamma")
+    np.testing.assert_allclose(gamma.get_ydata(), M.critical_r(psi))
+    assert gamma.get_color() == plotting.S1_COLOR
+    for j in range(2):
+        ln = next(ln for ln in ax.lines if ln.get_gid() == f"characteristic{j}")
+        np.testing.assert_allclose(ln.get_ydata(), M.characteristic_r(psi)[:, j])
+        assert ln.get_color() == plotting.CHARACTERISTIC_COLOR
+    # All four labels in both aspects (Section V), each the label of the pose it is written at.
+    for aspect in (1, -1):
+        assert {lab for _, _, lab, a in written if a == aspect} == {0, 1, 2, 3}
+    for (p, r, lab, a), text in zip(written, ax.texts, strict=True):
+        assert text.get_text() == str(lab) == str(M.assembly_mode_label(p, r, 0.4))
+        assert M.aspect(p, r, 0.4) == a
+        assert matplotlib.colors.same_color(text.get_color(), plotting.ASPECT_LABEL_COLORS[a])
+    assert ax.get_xlim() == (0.0, 2 * np.pi)
+
+
+def test_draw_assembly_modes_negative_g_and_singular_section():
+    written = plotting.draw_assembly_modes(_new_axes(), M, g=-0.4)
+    for p, r, lab, a in written:
+        assert M.assembly_mode_label(p, r, -0.4) == lab and M.aspect(p, r, -0.4) == a
+        assert 0.0 <= p <= 2 * np.pi
+    with pytest.raises(ValueError, match="g must be nonzero"):
+        plotting.draw_assembly_modes(_new_axes(), M, g=0.0)
+
+
+def test_fig_assembly_modes():
+    fig = plotting.fig_assembly_modes()
+    assert len(fig.axes) == 1
+    assert fig.axes[0].get_xlabel() == r"$\psi$" and fig.axes[0].get_ylabel() == "$r$"
+
+
+def test_goal_pose_values_are_the_papers():
+    v = plotting.goal_pose_values(M, (np.pi / 4, 1.1, 0.4))
+    # Section V: rho_1 ~ 2.34, rho_2 = rho_3 ~ 1.12, nu ~ 7.99, delta ~ (-1.06, -1.06), label 0.
+    np.testing.assert_allclose(v["rho"], [2.34, 1.12, 1.12], atol=0.005)
+    assert v["nu"] == pytest.approx(7.99, abs=0.005)
+    np.testing.assert_allclose(v["delta"], [-1.06, -1.06], atol=0.005)
+    assert v["label"] == 0
+
+
+def test_fig_goal_pose_prints_the_computed_values():
+    fig = plotting.fig_goal_pose()
+    ax, ax_text = fig.axes
+    box = next(t for t in ax_text.texts if t.get_gid() == "values").get_text()
+    for number in ("2.34", "1.12", "7.99", "-1.06", "label 0"):
+        assert number in box
+    legs = sorted(t.get_text() for t in ax.texts if (t.get_gid() or "").startswith("rho"))
+    assert legs == ["1.12", "1.12", "2.34"]
+    texts = _texts(fig) + [fig.get_suptitle()]
+    assert any("45" in t for t in texts) and any("r = 1.1" in t for t in texts)
+    assert any("g = 0.4" in t for t in texts)
+    # A different pose gives different numbers: nothing is typed in.
+    fig2 = plotting.fig_goal_pose(pose=(0.2, 0.9, 0.7))
+    box2 = next(t for t in fig2.axes[1].texts if t.get_gid() == "values").get_text()
+    rho = np.sqrt(M.leg_lengths_squared(0.2, 0.9, 0.7))
+    assert f"{rho[0]:.2f}" in box2 and "2.34" not in box2

@@ -38,6 +38,7 @@ __all__ = [
     "draw_deltoid",
     "draw_slice",
     "draw_nu_section",
+    "draw_assembly_modes",
     "fig_manipulator",
     "fig_glide_reflection",
     "fig_deltoid",
@@ -45,6 +46,9 @@ __all__ = [
     "fig_slices",
     "fig_bifurcation_values",
     "fig_nu_section",
+    "fig_assembly_modes",
+    "fig_goal_pose",
+    "goal_pose_values",
     "animation_html",
 ]
 
@@ -269,7 +273,7 @@ def _axis_delta(psi, r, half_length, centre):
     return foot + (s0 - half_length) * t, foot + (s0 + half_length) * t
 
 
-def _draw_glide(ax, m, pose, *, show_reflected=True, show_r=True):
+def _draw_glide(ax, m, pose, *, show_reflected=True, show_r=True, show_psi=False, values=False):
     """The axis Delta, the mirror image A'_i and the translation 2g (Figs. 2 and 10)."""
     psi, r, g = pose
     A = m.base
@@ -294,21 +298,36 @@ def _draw_glide(ax, m, pose, *, show_reflected=True, show_r=True):
             q2 = pt + 0.07 * size * away
             ax.text(q2[0], q2[1], f"$A'_{i + 1}$", fontsize=9, color="0.35", ha="center",
                     va="center")
-        # The translation 2g(-sin psi, cos psi) carries A'_1 to B_1.
-        ax.annotate("", xy=B[0], xytext=mirror[0],
-                    arrowprops={"arrowstyle": "-|>", "color": "tab:purple", "lw": 1.4,
-                                "shrinkA": 0, "shrinkB": 0})
-        mid = 0.5 * (B[0] + mirror[0]) + 0.06 * size * n * np.sign(r if r else 1.0)
-        ax.text(mid[0], mid[1], "$2g$", color="tab:purple", fontsize=11, ha="center",
-                va="center")
+    else:
+        ax.plot(*mirror[0], "o", ms=4, mfc="white", mec="tab:purple", zorder=5)
+        q2 = mirror[0] + 0.06 * size * n
+        ax.text(q2[0], q2[1], "$A'_1$", fontsize=9, color="tab:purple", ha="center", va="center")
+    # The translation 2g(-sin psi, cos psi) carries A'_1 to B_1.
+    ax.annotate("", xy=B[0], xytext=mirror[0],
+                arrowprops={"arrowstyle": "-|>", "color": "tab:purple", "lw": 1.4,
+                            "shrinkA": 0, "shrinkB": 0})
+    side = n * np.sign(r if r else 1.0)
+    mid = 0.5 * (B[0] + mirror[0]) + 0.05 * size * side
+    ax.text(mid[0], mid[1], f"$2g$, $g = {g:.3g}$" if values else "$2g$", color="tab:purple",
+            fontsize=11, ha="left" if side[0] > 0 else "right", va="bottom" if side[1] > 0 else "top")
+    if show_psi:
+        # The angle psi between the first axis and the normal of Delta, at A_1.
+        rad = 0.16 * size
+        th = np.linspace(0.0, psi, 30)
+        ax.plot(rad * np.cos(th), rad * np.sin(th), color="tab:purple", lw=0.9)
+        ax.plot([0.0, 1.4 * rad], [0.0, 0.0], color="tab:purple", lw=0.9)
+        where = 1.25 * rad * np.array([np.cos(psi / 2), np.sin(psi / 2)])
+        ax.text(where[0], where[1], f"$\\psi = {np.degrees(psi):.3g}^\\circ$", color="tab:purple",
+                fontsize=10, ha="left", va="center")
     if show_r:
         # The normal from A_1 to Delta, of length r, with its right angle.
         ax.plot([0.0, foot[0]], [0.0, foot[1]], color="tab:purple", lw=1.0)
         e = 0.035 * size
         sq = np.stack([foot - e * n, foot - e * n + e * t, foot + e * t])
         ax.plot(sq[:, 0], sq[:, 1], color="tab:purple", lw=0.8)
-        mid = 0.5 * foot - 0.05 * size * t
-        ax.text(mid[0], mid[1], "$r$", color="tab:purple", fontsize=11, ha="center", va="center")
+        mid = 0.62 * foot - 0.05 * size * t
+        ax.text(mid[0], mid[1], f"$r = {r:.3g}$" if values else "$r$", color="tab:purple",
+                fontsize=11, ha="right" if t[0] > 0 else "left", va="center")
     return line
 
 
@@ -362,23 +381,21 @@ def _circumcircle(points):
 def _arc_midpoints(m):
     r"""Points of :math:`C` midway (in :math:`\psi`) between consecutive cusps: arcs 1, 2, 3.
 
-    Convention of Section V (and of :mod:`symmetric3rpr.assembly_modes`): arc
-    :math:`k` is the image of :math:`\Gamma` for :math:`\psi` between cusp
+    Convention of Section V (:func:`symmetric3rpr.assembly_modes.arc_midpoints`):
+    arc :math:`k` is the image of :math:`\Gamma` for :math:`\psi` between cusp
     :math:`k` and cusp :math:`k + 1` (cusp 4 = cusp 1 + :math:`\pi`).
     """
-    psi = cusp_angles(m)
-    nxt = np.append(psi[1:], psi[0] + np.pi)
-    mid = 0.5 * (psi + nxt)
-    return m.deltas(mid, m.critical_r(mid))
+    from .assembly_modes import arc_midpoints
+
+    return arc_midpoints(m)[1]
 
 
 def _arc_label_points(m, distance):
-    """Where to write the arc numbers: off each arc's midpoint, away from the cusps' centroid."""
-    mids = _arc_midpoints(m)
-    centre = cusp_points(m).mean(axis=0)
-    away = mids - centre
-    away /= np.maximum(np.hypot(away[:, 0], away[:, 1]), 1e-12)[:, None]
-    return mids, mids + distance * away
+    """Where to write the arc numbers: off each arc's middle, along the outward normal."""
+    from .assembly_modes import arc_midpoints
+
+    _, mids, normals = arc_midpoints(m)
+    return mids, mids + distance * normals
 
 
 def draw_deltoid(ax, m, *, show_cusps=True, show_circle=False, arc_labels=False, n=301,
@@ -842,6 +859,185 @@ def fig_nu_section(m=None, nu=8.0):
     ax = fig.add_subplot()
     sec = draw_nu_section(ax, m, nu)
     ax.set_title(f"The section $\\nu = {sec.nu:g}$ ({_params(m)})", fontsize=11)
+    return fig
+
+
+# ---------------------------------------------------------------- Fig. 9
+PI_TICKS = (np.arange(9) * np.pi / 4,
+            ["0", r"$\frac{\pi}{4}$", r"$\frac{\pi}{2}$", r"$\frac{3\pi}{4}$", r"$\pi$",
+             r"$\frac{5\pi}{4}$", r"$\frac{3\pi}{2}$", r"$\frac{7\pi}{4}$", r"$2\pi$"])
+
+
+def draw_assembly_modes(ax, m, g=0.4, *, n=721, legend=True, shade=True):
+    r"""Draw the four sorts of assembly modes in the section :math:`g = ` const of the workspace (Fig. 9).
+
+    In the :math:`(\psi, r)` plane, :math:`\psi \in [0, 2\pi]`: the section of
+    :math:`\Sigma_1`, the jacobian curve :math:`\Gamma` (equation (11), blue),
+    separates the two aspects; the sections of the characteristic surfaces
+    (:meth:`Manipulator.characteristic_r`, Section V, green) cut each aspect
+    into regions of labels 0, 1, 2, 3. Each label is
+    :meth:`Manipulator.assembly_mode_label` evaluated at the position given by
+    :func:`symmetric3rpr.assembly_modes.psi_r_label_positions`, written in
+    the colour of its aspect.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    m : Manipulator
+    g : float
+        The section; nonzero (:math:`g = 0` is :math:`\Sigma_2`, singular).
+    n : int
+        Samples in :math:`\psi`.
+    legend, shade : bool
+        Legend; light tint of the two aspects.
+
+    Returns
+    -------
+    list of tuple (psi, r, label, aspect)
+        The labels written.
+    """
+    from .assembly_modes import psi_r_label_positions
+
+    ax = _axes(ax)
+    if not isinstance(m, Manipulator):
+        raise ValueError(f"m must be a Manipulator, got {type(m).__name__}")
+    g = finite_scalar("g", g)
+    if g == 0:
+        raise ValueError("g must be nonzero: the section g = 0 is the singular surface Sigma_2")
+    psi = np.linspace(0.0, 2.0 * np.pi, n)
+    rg = m.critical_r(psi)
+    chars = m.characteristic_r(psi)
+    lo, hi = float(chars[:, 0].min()), float(chars[:, 1].max())
+    pad = 0.25 * (hi - lo)
+    lo, hi = lo - pad, hi + pad
+    if shade:
+        for a, b, step in ((rg, hi, 1.0), (lo, rg, -1.0)):  # above and below Gamma
+            aspect = m.aspect(psi[0], rg[0] + step * pad, g)
+            ax.fill_between(psi, a, b, color=ASPECT_LABEL_COLORS[int(aspect)], alpha=0.06, lw=0)
+    (gamma,) = ax.plot(psi, rg, color=S1_COLOR, lw=2.0, label=r"$\Gamma$ (section of $\Sigma_1$)")
+    gamma.set_gid("gamma")
+    for j in range(2):
+        (line,) = ax.plot(psi, chars[:, j], color=CHARACTERISTIC_COLOR, lw=1.6,
+                          label="characteristic curves" if j == 0 else None)
+        line.set_gid(f"characteristic{j}")
+    written = []
+    for p, r, _, _ in psi_r_label_positions(m, 0.0, 2.0 * np.pi):
+        if g < 0:  # (psi, r, g) = (psi + pi, -r, -g): the same picture, turned
+            p, r = np.mod(p + np.pi, 2.0 * np.pi), -r
+        label = int(m.assembly_mode_label(p, r, g))
+        aspect = int(m.aspect(p, r, g))
+        ax.text(p, r, str(label), ha="center", va="center", fontsize=12, fontweight="bold",
+                color=ASPECT_LABEL_COLORS[aspect], zorder=6,
+                bbox={"fc": "white", "ec": "none", "pad": 0.6, "alpha": 0.75})
+        written.append((float(p), float(r), label, aspect))
+    ax.set_xlim(0.0, 2.0 * np.pi)
+    ax.set_ylim(lo, hi)
+    ax.set_xticks(*PI_TICKS)
+    ax.set_xlabel(r"$\psi$")
+    ax.set_ylabel(r"$r$")
+    ax.grid(True, lw=0.4, alpha=0.4)
+    if legend:
+        from matplotlib.lines import Line2D
+
+        handles = ax.get_legend_handles_labels()[0] + [
+            Line2D([], [], ls="", marker="$0$", color=ASPECT_LABEL_COLORS[a], ms=7,
+                   label=f"labels, aspect $\\det J {'>' if a > 0 else '<'} 0$")
+            for a in (1, -1)
+        ]
+        ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncols=2,
+                  fontsize=8, frameon=False)
+    return written
+
+
+def fig_assembly_modes(m=None, g=0.4):
+    r"""Fig. 9: the four sorts of assembly modes in each aspect, in a section :math:`g = ` const.
+
+    See :func:`draw_assembly_modes`: :math:`\Gamma` (blue) separates the
+    aspects, the characteristic curves (green, Section V) delimit the labels
+    0-3 in each. The paper's figure is drawn for :math:`\psi \in [0, 2\pi]`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    m = _manipulator(m)
+    fig = _new_figure(4.6, layout="constrained")
+    ax = fig.add_subplot()
+    draw_assembly_modes(ax, m, g)
+    ax.set_title(f"Assembly modes in the section $g = {g:g}$ ({_params(m)})", fontsize=11)
+    return fig
+
+
+# --------------------------------------------------------------- Fig. 10
+def goal_pose_values(m, pose):
+    r"""The numbers printed in Fig. 10 for a pose, all computed.
+
+    :math:`\rho_i` from equations (4)-(6), :math:`\nu = \sum\rho_i^2`,
+    :math:`(\delta_2, \delta_3)` from equations (7)-(8), the label of Section V
+    and the aspect.
+
+    Returns
+    -------
+    dict
+        ``rho`` (3,), ``nu``, ``delta`` (2,), ``label``, ``aspect``.
+    """
+    psi, r, g = _pose(pose)
+    rho_sq = m.leg_lengths_squared(psi, r, g)
+    return {
+        "rho": np.sqrt(rho_sq),
+        "nu": float(rho_sq.sum()),
+        "delta": m.deltas(psi, r),
+        "label": int(m.assembly_mode_label(psi, r, g)),
+        "aspect": int(m.aspect(psi, r, g)),
+    }
+
+
+def fig_goal_pose(m=None, pose=GOAL_POSE):
+    r"""Fig. 10: the goal position :math:`\psi = 45^\circ, r = 1.1, g = 0.4` with its values.
+
+    The manipulator at the pose, the axis :math:`\Delta` with :math:`\psi`,
+    :math:`r` and the translation :math:`2g`, each leg marked with its length
+    :math:`\rho_i`, and the joint-space values the paper quotes
+    (:math:`\rho_1 \approx 2.34`, :math:`\rho_2 = \rho_3 \approx 1.12`,
+    :math:`\nu \approx 7.99`, :math:`\delta_2 = \delta_3 \approx -1.06`, label 0),
+    computed by :func:`goal_pose_values`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    m = _manipulator(m)
+    pose = _pose(pose)
+    v = goal_pose_values(m, pose)
+    fig = _new_figure(4.6, layout="constrained")
+    ax, ax_text = fig.subplots(1, 2, width_ratios=(3.0, 1.3))
+    draw_manipulator(ax, m, pose)
+    _draw_glide(ax, m, pose, show_reflected=False, show_r=True, show_psi=True, values=True)
+    A, B = m.base, m.platform(*pose)
+    size = max(np.ptp(np.concatenate([A, B]), axis=0).max(), 1e-9)
+    for i in range(3):
+        mid = 0.5 * (A[i] + B[i])
+        u = (B[i] - A[i]) / max(np.hypot(*(B[i] - A[i])), 1e-12)
+        q = mid + 0.06 * size * np.array([u[1], -u[0]])
+        ax.text(q[0], q[1], f"{v['rho'][i]:.2f}", fontsize=10, ha="center", va="center",
+                color=LEG_COLOR, gid=f"rho{i + 1}",
+                bbox={"fc": "lightyellow", "ec": "0.6", "pad": 1.5, "lw": 0.5})
+    lines = [
+        rf"$\rho_1 \approx {v['rho'][0]:.2f}$",
+        rf"$\rho_2 \approx {v['rho'][1]:.2f}$, $\rho_3 \approx {v['rho'][2]:.2f}$",
+        rf"$\nu \approx {v['nu']:.2f}$",
+        rf"$\delta_2 \approx {v['delta'][0]:.2f}$, $\delta_3 \approx {v['delta'][1]:.2f}$",
+        f"label {v['label']}, aspect {'+' if v['aspect'] > 0 else '-'}1",
+    ]
+    ax_text.axis("off")
+    ax_text.text(0.0, 0.5, "\n".join(lines), transform=ax_text.transAxes, ha="left", va="center",
+                 fontsize=9.5, gid="values", linespacing=1.8,
+                 bbox={"fc": "white", "ec": "0.5", "pad": 5})
+    _nice_axes(ax, "$x$", "$y$")
+    ax.margins(x=0.06, y=0.1)
+    psi, r, g = pose
+    fig.suptitle(f"The goal position $\\psi = {np.degrees(psi):.3g}^\\circ$, $r = {r:g}$, $g = {g:g}$",
+                 fontsize=11)
     return fig
 
 
