@@ -46,9 +46,9 @@ def real_cubic_roots(a3, a2, a1, a0, sort=True, leading_axis=False, near_double=
         Return the roots along a first axis, shape (3, ...), instead of a last one.
     near_double : float
         Where there is one real root and a complex pair whose imaginary part is at most
-        ``near_double * (1 + |real part|)``, return the real part twice, as a double root. Rounding
-        of the coefficients turns a true double root into such a pair; the caller decides by a
-        residual whether to keep it.
+        ``near_double * (1 + |real part|)`` and at whose real part the polynomial vanishes to
+        rounding, return that real part twice, as a double root. Rounding of the coefficients
+        turns a true double root into such a pair.
     polish : bool
         Follow the closed form by one guarded Newton step.
 
@@ -90,7 +90,12 @@ def real_cubic_roots(a3, a2, a1, a0, sort=True, leading_axis=False, near_double=
         # The other roots of u^3 + P u + Q with real root u1: -u1/2 +- i sqrt(3 u1^2/4 + P).
         re = -0.5 * single
         imag_sq = 0.75 * single * single + P
-        pair = np.where(imag_sq <= (near_double * (1.0 + np.abs(re))) ** 2, re, np.nan)
+        x = re - shift
+        value = ((x + p2) * x + p1) * x + p0
+        # rounding of the coefficients, relative to their size
+        size = (1.0 + np.abs(x)) ** 3 * np.maximum(np.maximum(1.0, np.abs(p2)), np.maximum(np.abs(p1), np.abs(p0)))
+        close = (imag_sq <= (near_double * (1.0 + np.abs(re))) ** 2) & (np.abs(value) <= 1e-12 * size)
+        pair = np.where(close, re, np.nan)
     roots[1] = np.where(three, two_m * (half + st), pair)
     roots[2] = np.where(three, two_m * (half - st), pair)
     roots -= shift
@@ -300,13 +305,8 @@ class Manipulator:
         d3 = np.asarray(delta3, dtype=float)
         sq2, sq3 = a2 * a2, a3 * a3
         r = (a2 * (sq2 - d2) + a3 * (sq3 - d3)) / (2.0 * (sq2 + sq3))
-        # Keep a near-double root only if it solves (7)-(8) to rounding (|delta| ~ rho^2 / 4).
-        res = np.maximum(np.abs(sq2 - 2.0 * a2 * r - d2), np.abs(sq3 - 2.0 * a3 * r - d3))
-        scale = 1.0 + np.abs(d2) + np.abs(d3) + sq2 + sq3 + r * r
-        bad = ~(res <= 1e-11 * scale)
-        psi = np.where(bad, np.nan, psi)
         # psi - pi is the same glide reflection with r of opposite sign.
-        return psi, np.where(bad, np.nan, np.where(wrapped, -r, r))
+        return psi, np.where(wrapped, -r, r)
 
     def direct_kinematics(self, rho_sq):
         r"""All real poses with the given squared leg lengths.
@@ -349,19 +349,21 @@ class Manipulator:
         g2 = quarter - r * r
         tol = 1e-12 * (quarter + r * r + 1.0)
         g2 = np.where((g2 < 0) & (g2 > -tol), 0.0, g2)
-        g2 = np.where(g2 >= 0, g2, np.nan)
-        # Real solutions first, by psi: a sorting network on the three couples.
-        key = np.where(np.isnan(g2), np.inf, psi)
-        rows = [key, psi, r, g2]
+        # Real solutions first, by psi: a sorting network on the three couples, keyed
+        # by psi (+inf where g is not real); r and g^2 follow the key.
+        key = np.where(g2 >= 0, psi, np.inf)  # NaN psi (no real root) -> inf as well
         for i, j in ((0, 1), (1, 2), (0, 1)):
-            swap = rows[0][j] < rows[0][i]
-            for arr in rows:
+            swap = key[j] < key[i]
+            lo, hi = np.minimum(key[i], key[j]), np.maximum(key[i], key[j])
+            key[i], key[j] = lo, hi
+            for arr in (r, g2):
                 lo = np.where(swap, arr[j], arr[i])
                 arr[j] = np.where(swap, arr[i], arr[j])
                 arr[i] = lo
-        g = np.sqrt(g2)
-        psi = np.where(np.isnan(g), np.nan, psi)
-        r = np.where(np.isnan(g), np.nan, r)
+        real = np.isfinite(key)
+        psi = np.where(real, key, np.nan)
+        r = np.where(real, r, np.nan)
+        g = np.where(real, np.sqrt(np.abs(g2)), np.nan)
         for k in range(3):
             for sign, row in ((-1.0, 2 * k), (1.0, 2 * k + 1)):
                 out[:, row, 0] = psi[k]
