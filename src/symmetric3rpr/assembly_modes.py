@@ -376,7 +376,8 @@ def psi_r_label_positions(m, psi_min=0.0, psi_max=2 * np.pi):
 def nu_section_label_positions(m, nu):
     r"""Where to write the labels in the section :math:`\nu = k` (Figure 8).
 
-    Arc labels 1-3 just outside the middle of each arc of :math:`C`; the region
+    Arc labels 1-3 just outside the middle of each arc of :math:`C` (on the ray
+    from :func:`deltoid_center`, 1.2 times as far as the arc); the region
     label 0 between :math:`C` and the section of :math:`S_2` (where the label-0
     solution exists), on the ray from :func:`deltoid_center` halfway between a
     cusp and the middle of an arc where that gap is widest. All in the
@@ -391,9 +392,9 @@ def nu_section_label_positions(m, nu):
 
     sec = nu_section(m, nu, n=1441)
     center = deltoid_center(m)
-    _, points, normals = arc_midpoints(m)
+    _, points, _ = arc_midpoints(m)
     scale = np.max(np.linalg.norm(sec.deltoid - center, axis=-1))
-    out = {k + 1: tuple(points[k] + 0.12 * scale * normals[k]) for k in range(3)}
+    out = {k + 1: tuple(center + 1.2 * (points[k] - center)) for k in range(3)}
 
     def radius(curve, angle):
         rel = curve[~np.isnan(curve[:, 0])] - center

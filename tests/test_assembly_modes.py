@@ -1,0 +1,376 @@
+"""Section V: aspects, characteristic curves and assembly-mode labels, checked against brute force."""
+
+import numpy as np
+import pytest
+from hypothesis import assume, given
+from hypothesis import strategies as st
+
+from symmetric3rpr import Manipulator, canonical_pose
+from symmetric3rpr import assembly_modes as am
+
+from .conftest import geometries
+
+SEEDS = st.integers(0, 2**32 - 1)
+
+
+# ------------------------------------------------------------- helpers (tests only)
+def dense_deltoid(m, n=200001):
+    """Dense samples of C = Phi(Gamma), with their parameters psi over one period."""
+    psi = np.linspace(-np.pi / 2, np.pi / 2, n, endpoint=False)
+    return psi, m.deltas(psi, m.critical_r(psi))
+
+
+def nearest_on_c(m, points, n=200001):
+    """Distance from points (k, 2) to C and the parameter of the nearest sample (brute force)."""
+    psi, C = dense_deltoid(m, n)
+    d2 = np.sum((points[:, None, :] - C[None, :, :]) ** 2, axis=-1)
+    i = np.argmin(d2, axis=1)
+    return np.sqrt(d2[np.arange(len(points)), i]), psi[i]
+
+
+def big_rho1(m, delta):
+    """A level rho1^2 so high that every (psi, r) over the points delta has a real g (4 r^2 < rho1^2);
+    1e6 covers the test points with room and costs only ~1e-10 in delta."""
+    return 1e6 * (1.0 + np.max(np.abs(delta)) + m.b**2 + m.d**2 + m.h**2)
+
+
+def solution_count(m, delta):
+    """Number of real (psi, r) solutions of Phi = delta, from the package's direct kinematics at a
+    level rho1^2 large enough that every one has a real g (independent of the discriminant)."""
+    delta = np.asarray(delta, dtype=float)
+    rho1 = big_rho1(m, delta)
+    rho = np.stack([np.full(len(delta), rho1), rho1 + 4 * delta[:, 0], rho1 + 4 * delta[:, 1]], axis=-1)
+    sols = m.direct_kinematics(rho)
+    return np.sum(~np.isnan(sols[..., 0]), axis=-1) // 2
+
+
+def phi_and_jacobian(m, psi, r):
+    """Phi (equations (7)-(8)) and its jacobian, written out again for the test continuation."""
+    c, s = np.cos(psi), np.sin(psi)
+    a2, a3 = m.b * c, m.d * c + m.h * s
+    da2, da3 = -m.b * s, -m.d * s + m.h * c
+    phi = np.array([a2 * a2 - 2 * a2 * r, a3 * a3 - 2 * a3 * r])
+    return phi, np.array([[2 * da2 * (a2 - r), -2 * a2], [2 * da3 * (a3 - r), -2 * a3]])
+
+
+def gamma_r(m, psi):
+    """Equation (11), written out again."""
+    b, d, h = m.b, m.d, m.h
+    c, s = np.cos(psi), np.sin(psi)
+    return c / h * ((h * h + b * d - d * d) * c * s + (2 * d - b) * h * c * c + (b - d) * h)
+
+
+def continue_psi_r(m, psi, r, path, n=200):
+    """Newton continuation of (psi, r) along a polyline in the (delta2, delta3) plane.
+
+    Returns (ok, psi, r, closest): ok is False if Newton fails to follow a nearby solution (the
+    solution ran into the fold Gamma), closest is min |r - r_Gamma(psi)| along the way.
+    """
+    x = np.array([psi, r], dtype=float)
+    closest = abs(gamma_r(m, x[0]) - x[1])
+    side = np.sign(gamma_r(m, x[0]) - x[1])
+    for a, b in zip(path[:-1], path[1:], strict=True):
+        for s in np.linspace(0, 1, n + 1)[1:]:
+            target = a + s * (b - a)
+            y = x.copy()
+            for _ in range(30):
+                phi, jac = phi_and_jacobian(m, y[0], y[1])
+                res = target - phi
+                if np.max(np.abs(res)) < 1e-12:
+                    break
+                y = y + np.linalg.solve(jac, res)
+            else:
+                return False, x[0], x[1], closest
+            if np.max(np.abs(y - x)) > 0.1 or np.sign(gamma_r(m, y[0]) - y[1]) != side:
+                return False, x[0], x[1], closest
+            x = y
+            closest = min(closest, abs(gamma_r(m, x[0]) - x[1]))
+    return True, x[0], x[1], closest
+
+
+def random_joint_points(m, rng, n):
+    """Points of the (delta2, delta3) plane around C."""
+    C = m.deltoid(301)
+    o = C.mean(axis=0)
+    span = np.max(np.abs(C - o), axis=0)
+    return o + rng.uniform(-1.6, 1.6, (n, 2)) * span
+
+
+# ----------------------------------------------------------- characteristic curves
+@given(geometries(), SEEDS)
+def test_characteristic_curves_are_mapped_onto_c(m, seed):
+    """Phi(psi, c(psi)) lies on C: within rounding of a dense sampling of C, and the cubic (9) has a
+    double root there (its discriminant vanishes relative to its size)."""
+    rng = np.random.default_rng(seed)
+    psi = rng.uniform(-np.pi / 2, np.pi / 2, 6)
+    c = m.characteristic_r(psi)
+    assert c.shape == (6, 2)
+    pts = m.deltas(np.repeat(psi, 2), c.ravel())
+    dist, _ = nearest_on_c(m, pts, 40001)
+    scale = np.max(np.abs(m.deltoid(301)))
+    assert np.all(dist < 2e-3 * scale)
+    # Double root of the homogeneous cubic: P and dP/dtheta vanish at the partner angle.
+    partners = am.characteristic_partners(m, psi).ravel()
+    coef = m.cubic_coefficients(pts[:, 0], pts[:, 1])  # p3 t^3 + p2 t^2 + p1 t + p0
+    cs, sn = np.cos(partners), np.sin(partners)
+    P = coef[:, 3] * cs**3 + coef[:, 2] * cs**2 * sn + coef[:, 1] * cs * sn**2 + coef[:, 0] * sn**3
+    dP = (
+        -3 * coef[:, 3] * cs**2 * sn
+        + coef[:, 2] * (cs**3 - 2 * cs * sn**2)
+        + coef[:, 1] * (2 * cs**2 * sn - sn**3)
+        + 3 * coef[:, 0] * sn**2 * cs
+    )
+    size = np.max(np.abs(coef), axis=-1)
+    assert np.all(np.abs(P) < 1e-9 * size)
+    assert np.all(np.abs(dP) < 1e-9 * size)
+    # ... and the partner is the point itself on Gamma.
+    np.testing.assert_allclose(m.deltas(partners, m.critical_r(partners)), pts, atol=1e-9 * (1 + scale))
+
+
+@given(geometries(), SEEDS)
+def test_characteristic_curves_are_where_lines_leave_c(m, seed):
+    """Along L_psi (fixed psi, r varying) Phi leaves C exactly at c_-(psi) and c_+(psi): the number of
+    real solutions of the direct kinematics jumps from 3 to 1 there and nowhere else."""
+    rng = np.random.default_rng(seed)
+    psi = rng.uniform(-np.pi / 2, np.pi / 2, 3)
+    for p in psi:
+        lo, hi = m.characteristic_r(p)
+        rg = m.critical_r(p)
+        assert lo <= rg + 1e-12 and rg <= hi + 1e-12
+        width = hi - lo
+        r = np.linspace(lo - 0.5 * width, hi + 0.5 * width, 1501)
+        count = solution_count(m, m.deltas(p, r))
+        change = np.flatnonzero(np.diff(count) != 0)
+        step = r[1] - r[0]
+        # transitions within a grid step of lo and hi, none elsewhere (at the tangency r_Gamma the
+        # line touches C: the solver may see the double root there, on one sample).
+        for i in change:
+            assert min(abs(r[i] - lo), abs(r[i] - hi), abs(r[i] - rg)) <= 2 * step
+        assert np.any(np.abs(r[change] - lo) <= 2 * step) or abs(lo - rg) < 2 * step
+        assert np.any(np.abs(r[change] - hi) <= 2 * step) or abs(hi - rg) < 2 * step
+        inner = (r > lo + 2 * step) & (r < hi - 2 * step) & (np.abs(r - rg) > 2 * step)
+        outer = (r < lo - 2 * step) | (r > hi + 2 * step)
+        assert np.all(count[outer] == 1)
+        assume(np.any(inner))
+        assert np.all(count[inner] == 3)
+
+
+def test_characteristic_curves_paper_example(example):
+    """b = h = 1, d = 0: c = (cos psi + sin psi)/4 +- sqrt(2)/4 (Section V's formula), touching Gamma at
+    the cusps; the chord half-width is constant."""
+    psi = np.linspace(0, 2 * np.pi, 9)
+    c = example.characteristic_r(psi)
+    base = (np.cos(psi) + np.sin(psi)) / 4
+    np.testing.assert_allclose(c, np.stack([base - np.sqrt(2) / 4, base + np.sqrt(2) / 4], -1), atol=1e-15)
+    cusps = np.concatenate([example.cusp_angles(), example.cusp_angles() + np.pi])
+    c = example.characteristic_r(cusps)
+    touch = np.min(np.abs(c - example.critical_r(cusps)[:, None]), axis=1)
+    np.testing.assert_allclose(touch, 0, atol=1e-12)
+
+
+@given(geometries())
+def test_characteristic_symmetry_and_touching(m):
+    """c_+(psi + pi) = -c_-(psi); each curve touches Gamma at three of the six cusp angles in [0, 2 pi)."""
+    psi = np.linspace(-np.pi, np.pi, 41)
+    np.testing.assert_allclose(m.characteristic_r(psi + np.pi)[:, 1], -m.characteristic_r(psi)[:, 0], atol=1e-12)
+    cusps = np.concatenate([m.cusp_angles(), m.cusp_angles() + np.pi])
+    gap = m.characteristic_r(cusps) - m.critical_r(cusps)[:, None]
+    scale = 1 + np.max(np.abs(gap))
+    touches = np.abs(gap) < 1e-9 * scale
+    assert touches.sum(axis=0).tolist() == [3, 3]
+
+
+# -------------------------------------------------------------------- arcs
+def test_arc_label_convention(example):
+    """Cusps ascending in [-pi/2, pi/2): arc k from cusp k to cusp k + 1, cusp 4 = cusp 1 + pi."""
+    cusps = example.cusp_angles()
+    np.testing.assert_allclose(cusps, [-5 * np.pi / 12, -np.pi / 12, np.pi / 4], atol=1e-12)
+    eps = 1e-6
+    assert am.arc_label(example, cusps + eps).tolist() == [1, 2, 3]
+    assert am.arc_label(example, cusps - eps).tolist() == [3, 1, 2]
+    assert am.arc_label(example, cusps[0] + np.pi + eps) == 1  # only psi mod pi matters
+    psi = np.linspace(-3, 3, 101)
+    assert np.array_equal(am.arc_label(example, psi), am.arc_label(example, psi + np.pi))
+
+
+@given(geometries())
+def test_arc_midpoints_are_on_their_arcs(m):
+    psi, points, normals = am.arc_midpoints(m)
+    assert am.arc_label(m, psi).tolist() == [1, 2, 3]
+    dist, par = nearest_on_c(m, points, 20001)
+    assert am.arc_label(m, par).tolist() == [1, 2, 3]
+    # The ray from the centre through the middle of an arc crosses C there (star-shaped C).
+    o = am.deltoid_center(m)
+    assert not np.any(am.inside_deltoid(m, o + 1.05 * (points - o)))
+    assert np.all(am.inside_deltoid(m, o + 0.95 * (points - o)))
+    assert np.all(np.sum(normals * (points - o), axis=1) > 0)
+    np.testing.assert_allclose(np.linalg.norm(normals, axis=1), 1.0)
+
+
+@given(geometries(), SEEDS)
+def test_inside_deltoid_agrees_with_solution_count(m, seed):
+    """Inside C: 3 real solutions (psi, r) of Phi = delta; outside: 1 (Section III-A)."""
+    pts = random_joint_points(m, np.random.default_rng(seed), 400)
+    count = solution_count(m, pts)
+    inside = am.inside_deltoid(m, pts)
+    assert np.all(count[inside] == 3) and np.all(count[~inside] == 1)
+
+
+def test_deltoid_is_star_shaped_about_its_centre():
+    """The planner relies on it: the polar angle about the centre is monotone along C."""
+    for m in (Manipulator(1, 0, 1), Manipulator(1.3, 0.4, -0.7), Manipulator(0.4, 3.5, 0.05), Manipulator(3, -2.5, 2)):
+        C = m.deltoid(20001)
+        o = am.deltoid_center(m)
+        ang = np.unwrap(np.arctan2(C[:, 1] - o[1], C[:, 0] - o[0]))
+        d = np.diff(ang)
+        assert np.all(d > 0) or np.all(d < 0)
+        assert abs(abs(ang[-1] - ang[0]) - 2 * np.pi) < 1e-9
+
+
+# ------------------------------------------------------------------ aspects
+@given(geometries(), SEEDS)
+def test_aspects_are_the_sides_of_gamma_for_positive_g(m, seed):
+    """With g > 0 and psi over a full turn, the aspects are r < r_Gamma(psi) and r > r_Gamma(psi)
+    (sign(h) for the first), and the identification (psi + pi, -r, -g) keeps the aspect."""
+    rng = np.random.default_rng(seed)
+    psi = rng.uniform(0, 2 * np.pi, 500)
+    r = m.critical_r(psi) + rng.choice([-1, 1], 500) * rng.uniform(0.01, 2, 500)
+    g = rng.uniform(0.01, 2, 500)
+    asp = m.aspect(psi, r, g)
+    expected = np.where(r < m.critical_r(psi), 1, -1) * np.sign(m.h)
+    assert np.array_equal(asp, expected)
+    assert np.array_equal(m.aspect(psi + np.pi, -r, -g), asp)
+    assert np.array_equal(m.aspect(*canonical_pose(psi, r, g)), asp)
+
+
+@given(geometries(), SEEDS)
+def test_direct_kinematics_split_by_aspect_and_label(m, seed):
+    """Section V: inside C, each aspect holds three solutions of the DKP, with labels 1, 2, 3; outside C,
+    one, with label 0 (checked on the package's direct kinematics at random joint points)."""
+    rng = np.random.default_rng(seed)
+    delta = random_joint_points(m, rng, 300)
+    rho1 = big_rho1(m, delta)
+    rho = np.stack([np.full(300, rho1), rho1 + 4 * delta[:, 0], rho1 + 4 * delta[:, 1]], axis=-1)
+    sols = m.direct_kinematics(rho)
+    valid = ~np.isnan(sols[..., 0])
+    inside = am.inside_deltoid(m, delta)
+    assert np.all(valid.sum(axis=1) == np.where(inside, 6, 2))
+    s = np.where(valid[..., None], sols, 1.0)
+    labels = m.assembly_mode_label(s[..., 0], s[..., 1], s[..., 2])
+    aspects = m.aspect(s[..., 0], s[..., 1], s[..., 2])
+    for a in (1, -1):
+        found = np.sort(np.where(valid & (aspects == a), labels, -1), axis=1)
+        want = np.where(inside[:, None], [-1, -1, -1, 1, 2, 3], [-1, -1, -1, -1, -1, 0])
+        assert np.array_equal(found, want)
+
+
+# ------------------------------------------------------------------- labels
+@pytest.mark.parametrize(
+    "geometry", [(1.0, 0.0, 1.0), (1.3, 0.4, -0.7), (0.8, 2.0, 0.5), (2.0, -1.0, 0.3), (0.5, 0.25, 2.0)]
+)
+def test_label_is_the_arc_of_escape(geometry):
+    """Brute force of the definition: from a pose inside C, continue it along delta -> centre of C ->
+    out through the middle of arc j. It reaches the outside without meeting a singularity exactly
+    for j = its label (for the other arcs it runs into the fold Gamma); outside, it is the label-0
+    solution, the unique one of its aspect."""
+    m = Manipulator(*geometry)
+    rng = np.random.default_rng(7)
+    o = am.deltoid_center(m)
+    _, mids, _ = am.arc_midpoints(m)
+    tested = 0
+    while tested < 4:
+        psi = rng.uniform(0, 2 * np.pi)
+        lo, hi = m.characteristic_r(psi)
+        rg = m.critical_r(psi)
+        r = rng.uniform(lo, hi)
+        if abs(r - rg) < 0.1 * (hi - lo) or min(r - lo, hi - r) < 0.05 * (hi - lo):
+            continue
+        g = rng.uniform(0.2, 1.0) * rng.choice([-1, 1])
+        label = m.assembly_mode_label(psi, r, g)
+        assert label in (1, 2, 3)
+        # work with the representative g > 0
+        p, q = (psi + np.pi, -r) if g < 0 else (psi, r)
+        delta = m.deltas(p, q)
+        escaped = []
+        for j in (1, 2, 3):
+            out = o + 1.3 * (mids[j - 1] - o)
+            ok, pe, qe, closest = continue_psi_r(m, p, q, [delta, o, out])
+            if ok and closest > 1e-3:
+                escaped.append(j)
+                assert m.assembly_mode_label(pe, qe, 0.5) == 0
+                # the unique solution of the aspect at that point
+                assert not am.inside_deltoid(m, m.deltas(pe, qe))
+        assert escaped == [label]
+        tested += 1
+
+
+@given(geometries(), SEEDS)
+def test_label_is_constant_off_the_characteristic_surfaces(m, seed):
+    """Along short segments in the (psi, r) plane (g fixed) that cross neither Gamma nor a
+    characteristic curve, the label does not change."""
+    rng = np.random.default_rng(seed)
+    psi0 = rng.uniform(0, 2 * np.pi, 200)
+    lo, hi = m.characteristic_r(psi0).T
+    r0 = rng.uniform(lo - 0.3 * (hi - lo), hi + 0.3 * (hi - lo))
+    t = np.linspace(0, 1, 41)[:, None]
+    psi = psi0 + 0.05 * t
+    r = r0 + 0.02 * (hi - lo) * t
+    c = m.characteristic_r(psi)
+    side = np.sign(np.stack([r - c[..., 0], r - c[..., 1], r - m.critical_r(psi)], axis=-1))
+    clean = np.all(side == side[:1], axis=(0, 2)) & np.all(side != 0, axis=(0, 2))
+    labels = m.assembly_mode_label(psi, r, 0.3)
+    assert np.all(labels[:, clean] == labels[:1, clean])
+
+
+@given(geometries(), SEEDS)
+def test_label_vectorised_and_invariant(m, seed):
+    rng = np.random.default_rng(seed)
+    psi = rng.uniform(-np.pi, np.pi, (4, 5))
+    r = rng.uniform(-2, 2, (4, 5))
+    g = rng.uniform(0.1, 1, (4, 5)) * rng.choice([-1, 1], (4, 5))
+    assume(np.all(np.abs(r - m.critical_r(psi)) > 1e-6))
+    labels = m.assembly_mode_label(psi, r, g)
+    assert labels.shape == (4, 5) and labels.dtype.kind == "i"
+    assert np.array_equal(labels, m.assembly_mode_label(psi + np.pi, -r, -g))
+    assert np.array_equal(labels, m.assembly_mode_label(psi + 2 * np.pi, r, g))
+    assert labels[1, 2] == m.assembly_mode_label(psi[1, 2], r[1, 2], g[1, 2])
+    assert isinstance(m.assembly_mode_label(psi[1, 2], r[1, 2], g[1, 2]), int)
+
+
+def test_label_of_paper_goal_and_singular_poses(example):
+    """The paper's goal (psi = pi/4, r = 1.1, g = 0.4) is labelled 0; singular poses are refused."""
+    assert example.assembly_mode_label(np.pi / 4, 1.1, 0.4) == 0
+    with pytest.raises(ValueError, match="singular"):
+        example.assembly_mode_label(0.3, 0.5, 0.0)
+    with pytest.raises(ValueError, match="singular"):
+        example.assembly_mode_label(0.3, float(example.critical_r(0.3)), 0.4)
+    with pytest.raises(ValueError, match="psi"):
+        example.assembly_mode_label(np.nan, 0.1, 0.4)
+
+
+# ------------------------------------------------------------ figure helpers
+@given(geometries())
+def test_psi_r_label_positions(m):
+    """Each label written in the (psi, r) plane (Figure 9) is the label of the pose there."""
+    pos = am.psi_r_label_positions(m)
+    assert sorted((a, k) for _, _, k, a in pos) == sorted((a, k) for a in (1, -1) for k in range(4))
+    for psi, r, label, aspect in pos:
+        assert 0 <= psi <= 2 * np.pi
+        assert m.assembly_mode_label(psi, r, 0.4) == label
+        assert m.aspect(psi, r, 0.4) == aspect
+
+
+def test_nu_section_label_positions(example):
+    """Figure 8: arc labels sit just outside their arcs; label 0 is outside C where the label-0
+    solution exists at nu = 8 (g real)."""
+    pos = am.nu_section_label_positions(example, 8.0)
+    assert sorted(pos) == [0, 1, 2, 3]
+    pts = np.array([pos[k] for k in (1, 2, 3)])
+    assert not np.any(am.inside_deltoid(example, pts))
+    _, par = nearest_on_c(example, pts, 20001)
+    assert am.arc_label(example, par).tolist() == [1, 2, 3]
+    d0 = np.array(pos[0])
+    assert not am.inside_deltoid(example, d0)
+    rho1 = (8.0 - 4 * d0.sum()) / 3
+    sols = example.direct_kinematics([rho1, rho1 + 4 * d0[0], rho1 + 4 * d0[1]])
+    assert np.sum(~np.isnan(sols[:, 0])) == 2
