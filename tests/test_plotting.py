@@ -264,7 +264,8 @@ def test_bad_manipulator_is_rejected_by_figures():
 def test_figures_are_fast_and_about_6_to_7_inches_wide():
     for fn in (plotting.fig_manipulator, plotting.fig_glide_reflection, plotting.fig_deltoid,
                plotting.fig_critical_surfaces, plotting.fig_slices, plotting.fig_bifurcation_values,
-               plotting.fig_nu_section, plotting.fig_assembly_modes, plotting.fig_goal_pose):
+               plotting.fig_nu_section, plotting.fig_assembly_modes, plotting.fig_goal_pose,
+               plotting.fig_path):
         t = time.perf_counter()
         fig = fn()
         fig.canvas.draw()
@@ -359,3 +360,67 @@ def test_fig_goal_pose_prints_the_computed_values():
     box2 = next(t for t in fig2.axes[1].texts if t.get_gid() == "values").get_text()
     rho = np.sqrt(M.leg_lengths_squared(0.2, 0.9, 0.7))
     assert f"{rho[0]:.2f}" in box2 and "2.34" not in box2
+
+
+# ------------------------------------------------------- Fig. 11, animation
+@pytest.fixture(scope="module")
+def plan():
+    from symmetric3rpr.planning import paper_example_plan
+
+    return paper_example_plan()
+
+
+def test_draw_path_draws_the_plans_path(plan):
+    ax = _new_axes()
+    line = plotting.draw_path(ax, plan)
+    np.testing.assert_allclose(np.column_stack(line.get_data()), plan.delta)
+    # delta is (rho_i^2 - rho_1^2) / 4 along the joint-space path (equations (7)-(8)).
+    np.testing.assert_allclose(plan.delta, (plan.rho_sq[:, 1:] - plan.rho_sq[:, :1]) / 4.0, atol=1e-9)
+    start = next(ln for ln in ax.lines if ln.get_gid() == "start")
+    goal = next(ln for ln in ax.lines if ln.get_gid() == "goal")
+    np.testing.assert_allclose(np.ravel(start.get_data()), plan.delta[0])
+    np.testing.assert_allclose(np.ravel(goal.get_data()), M.deltas(np.pi / 4, 1.1))  # (-1.06, -1.06)
+    texts = {t.get_gid(): t.get_text() for t in ax.texts}
+    assert texts["start_text"] == "Start (label 3)" and texts["goal_text"] == "Goal (label 0)"
+    with pytest.raises(ValueError, match="PathPlan"):
+        plotting.draw_path(ax, plan.delta)
+
+
+def test_fig_path_labels_stay_clear_of_the_path(plan):
+    fig = plotting.fig_path(plan)
+    assert len(fig.axes) == 1
+    ax = fig.axes[0]
+    assert "label 3" in ax.get_title() and "nu = 8" in ax.get_title()
+    path = plan.delta[plan.travel]
+    for t in ax.texts:
+        if (t.get_gid() or "").startswith(("arc", "region")):
+            gap = np.hypot(*(path - np.array(t.get_position())).T).min()
+            assert gap > 0.1, t.get_gid()
+    with pytest.raises(ValueError, match="PathPlan"):
+        plotting.fig_path("plan")
+
+
+@pytest.mark.filterwarnings("ignore:Animation was deleted without rendering")
+def test_animate_plan_moves_the_manipulator_along_the_plan(plan):
+    anim = plotting.animate_plan(plan, frames=5)
+    assert isinstance(anim, FuncAnimation)
+    fig = anim._fig
+    ax_m, ax_p = fig.axes
+    index = np.linspace(0, len(plan) - 1, 5).round().astype(int)
+    platform = ax_m.patches[1]
+    dot = ax_p.lines[-1]
+    for k in (0, 4):
+        anim._func(k)
+        np.testing.assert_allclose(platform.get_xy()[:3], M.platform(*plan.poses[index[k]]))
+        np.testing.assert_allclose(np.ravel(dot.get_data()), plan.delta[index[k]])
+        assert f"label {plan.labels[index[k]]}" in fig._suptitle.get_text()
+    # The last frame is the goal pose (up to the identification (psi, r, g) = (psi + pi, -r, -g)).
+    np.testing.assert_allclose(platform.get_xy()[:3], M.platform(np.pi / 4, 1.1, 0.4), atol=1e-6)
+    with pytest.raises(ValueError, match="frames"):
+        plotting.animate_plan(plan, frames=1)
+
+
+def test_animation_html_of_a_plan_is_offline(plan):
+    html = plotting.animation_html(plotting.animate_plan(plan, frames=2, dpi=30))
+    assert "http" not in html and "font-awesome" not in html
+    assert html.count("data:image/png;base64") == 2

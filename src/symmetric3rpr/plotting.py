@@ -39,6 +39,7 @@ __all__ = [
     "draw_slice",
     "draw_nu_section",
     "draw_assembly_modes",
+    "draw_path",
     "fig_manipulator",
     "fig_glide_reflection",
     "fig_deltoid",
@@ -48,6 +49,8 @@ __all__ = [
     "fig_nu_section",
     "fig_assembly_modes",
     "fig_goal_pose",
+    "fig_path",
+    "animate_plan",
     "goal_pose_values",
     "animation_html",
 ]
@@ -119,7 +122,7 @@ def _nice_axes(ax, xlabel, ylabel, *, equal=True):
 
 # ------------------------------------------------------------ Figs. 1, 2, 10
 def draw_manipulator(ax, m, pose, *, color=None, label_points=True, alpha=1.0, base=True,
-                     fontsize=10):
+                     fontsize=10, mathtext=True):
     r"""Draw the manipulator at a pose: base :math:`A_1A_2A_3`, platform :math:`B_1B_2B_3`, legs.
 
     The platform is :meth:`Manipulator.platform` (the glide reflection of
@@ -143,6 +146,9 @@ def draw_manipulator(ax, m, pose, *, color=None, label_points=True, alpha=1.0, b
     base : bool
         Draw the base triangle (False to overlay a second platform).
     fontsize : float
+    mathtext : bool
+        Vertex names as mathtext (:math:`A_1`) or as plain unicode (A₁, faster
+        to redraw: used by animations and widgets).
 
     Returns
     -------
@@ -189,8 +195,9 @@ def draw_manipulator(ax, m, pose, *, color=None, label_points=True, alpha=1.0, b
                 away = p - centre
                 away = away / max(np.hypot(*away), 1e-12)
                 q = p + scale * away
+                text = f"${name}_{i + 1}$" if mathtext else name + "\u2081\u2082\u2083"[i]
                 out["labels"].append(
-                    ax.text(q[0], q[1], f"${name}_{i + 1}$", ha="center", va="center",
+                    ax.text(q[0], q[1], text, ha="center", va="center",
                             fontsize=fontsize, alpha=alpha, zorder=6)
                 )
     return out
@@ -390,12 +397,47 @@ def _arc_midpoints(m):
     return arc_midpoints(m)[1]
 
 
-def _arc_label_points(m, distance):
-    """Where to write the arc numbers: off each arc's middle, along the outward normal."""
-    from .assembly_modes import arc_midpoints
+def _arc_label_points(m, distance, avoid=None):
+    """Where to write the arc numbers: off each arc, along its outward normal.
+
+    At the middle of the arc, unless ``avoid`` (points, e.g. a path) comes
+    within ``2 * distance`` of it: then at the sample of the arc, between 20 %
+    and 80 % of its parameter range, nearest the middle and clear of ``avoid``.
+    """
+    from .assembly_modes import arc_midpoints, deltoid_center
 
     _, mids, normals = arc_midpoints(m)
-    return mids, mids + distance * normals
+    where = mids + distance * normals
+    if avoid is None or len(avoid) == 0:
+        return mids, where
+    avoid = np.asarray(avoid, float).reshape(-1, 2)
+    avoid = avoid[:: max(1, len(avoid) // 400)]
+
+    def clearance(p):
+        return np.hypot(p[..., None, 0] - avoid[:, 0], p[..., None, 1] - avoid[:, 1]).min(axis=-1)
+
+    psi = cusp_angles(m)
+    nxt = np.append(psi[1:], psi[0] + np.pi)
+    centre = deltoid_center(m)
+    for k in range(3):
+        if clearance(where[k]) >= 2.0 * distance:
+            continue
+        frac = np.linspace(0.2, 0.8, 13)
+        ang = psi[k] + frac * (nxt[k] - psi[k])
+        pts = m.deltas(ang, m.critical_r(ang))
+        eps = 1e-4 * (nxt[k] - psi[k])
+        tangent = m.deltas(ang + eps, m.critical_r(ang + eps)) - m.deltas(ang - eps, m.critical_r(ang - eps))
+        normal = np.stack([-tangent[:, 1], tangent[:, 0]], axis=-1)
+        normal /= np.maximum(np.hypot(normal[:, 0], normal[:, 1]), 1e-300)[:, None]
+        flip = np.sum((pts - centre) * normal, axis=-1) < 0
+        normal[flip] *= -1.0
+        cand = pts + distance * normal
+        clear = clearance(cand)
+        ok = clear >= 2.0 * distance
+        # The clear candidate nearest the middle of the arc, else the clearest one.
+        best = int(np.argmin(np.where(ok, np.abs(frac - 0.5), np.inf))) if ok.any() else int(np.argmax(clear))
+        mids[k], where[k] = pts[best], cand[best]
+    return mids, where
 
 
 def draw_deltoid(ax, m, *, show_cusps=True, show_circle=False, arc_labels=False, n=301,
@@ -774,8 +816,12 @@ def fig_bifurcation_values(b=1.0, *, d_range=(-0.5, 1.5), h_range=(0.25, 2.0), n
 
 
 # ------------------------------------------------------------- Figs. 8, 11
-def _outer_label_point(inner, outer):
-    """A point between two curves, where they are farthest apart (for the label 0)."""
+def _outer_label_point(inner, outer, avoid=None):
+    """A point between two curves, where they are farthest apart (for the label 0).
+
+    Candidates closer than a tenth of the drawing to a point of ``avoid``
+    (e.g. a path drawn over the section) are not used, when others remain.
+    """
     inner = inner[np.all(np.isfinite(inner), axis=1)]
     outer = outer[np.all(np.isfinite(outer), axis=1)]
     if len(inner) == 0 or len(outer) == 0:
@@ -784,11 +830,20 @@ def _outer_label_point(inner, outer):
     inner = inner[:: max(1, len(inner) // 240)]
     dist = np.hypot(outer[:, None, 0] - inner[None, :, 0], outer[:, None, 1] - inner[None, :, 1])
     nearest = dist.argmin(axis=1)
-    i = int(dist[np.arange(len(outer)), nearest].argmax())
-    return 0.5 * (outer[i] + inner[nearest[i]])
+    gap = dist[np.arange(len(outer)), nearest]
+    mids = 0.5 * (outer + inner[nearest])
+    if avoid is not None and len(avoid):
+        avoid = np.asarray(avoid, float).reshape(-1, 2)
+        avoid = avoid[:: max(1, len(avoid) // 400)]
+        size = np.ptp(outer, axis=0).max()
+        clearance = np.hypot(mids[:, None, 0] - avoid[None, :, 0], mids[:, None, 1] - avoid[None, :, 1])
+        near = clearance.min(axis=1) < 0.1 * size
+        if not near.all():
+            gap = np.where(near, -np.inf, gap)
+    return mids[int(gap.argmax())]
 
 
-def draw_nu_section(ax, m, nu, *, labels=True, n=1201, legend=True):
+def draw_nu_section(ax, m, nu, *, labels=True, n=1201, legend=True, avoid=None):
     r"""Draw the section :math:`\nu = \rho_1^2 + \rho_2^2 + \rho_3^2 = k` in the :math:`(\delta_2, \delta_3)` plane (Fig. 8).
 
     From :func:`symmetric3rpr.surfaces.nu_section`: the section of :math:`S_2`
@@ -808,6 +863,8 @@ def draw_nu_section(ax, m, nu, *, labels=True, n=1201, legend=True):
     n : int
         Samples per curve.
     legend : bool
+    avoid : array_like, shape (K, 2), optional
+        Points (e.g. a path) the labels should keep clear of.
 
     Returns
     -------
@@ -828,11 +885,11 @@ def draw_nu_section(ax, m, nu, *, labels=True, n=1201, legend=True):
     s1_line.set_gid("s1")
     if labels:
         size = max(np.ptp(sec.deltoid, axis=0).max(), 1e-9)
-        _, where = _arc_label_points(m, 0.07 * size)
+        _, where = _arc_label_points(m, 0.07 * size, avoid)
         for k, (x, y) in enumerate(where):
             ax.text(x, y, str(k + 1), ha="center", va="center", fontsize=12, color=S1_COLOR,
                     fontweight="bold", zorder=6, gid=f"arc{k + 1}")
-        zero = _outer_label_point(sec.deltoid, sec.s2)
+        zero = _outer_label_point(sec.deltoid, sec.s2, avoid)
         if zero is not None:
             ax.text(zero[0], zero[1], "0", ha="center", va="center", fontsize=12, color="k",
                     fontweight="bold", zorder=6, gid="region0")
@@ -1041,6 +1098,110 @@ def fig_goal_pose(m=None, pose=GOAL_POSE):
     return fig
 
 
+# --------------------------------------------------------------- Fig. 11
+def _plan(plan):
+    if plan is None:
+        from .planning import paper_example_plan
+
+        return paper_example_plan()
+    from .planning import PathPlan
+
+    if not isinstance(plan, PathPlan):
+        raise ValueError(f"plan must be a PathPlan (from symmetric3rpr.plan_path) or None, got "
+                         f"{type(plan).__name__}")
+    return plan
+
+
+def draw_path(ax, plan, *, color="k", annotate=True):
+    r"""Draw a plan's path in the :math:`(\delta_2, \delta_3)` plane, start and goal marked (Fig. 11).
+
+    The path is :attr:`PathPlan.delta` (equations (7)-(8) along the plan of
+    :func:`symmetric3rpr.plan_path`). Its first and last parts move along
+    :math:`(1, 1, 1)` in the joint space, which keeps :math:`(\delta_2, \delta_3)`
+    fixed: in this plane they are the start and goal points (Section V).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    plan : PathPlan
+    color : color
+    annotate : bool
+        Write "Start" and "Goal" with their labels.
+
+    Returns
+    -------
+    matplotlib.lines.Line2D
+        The path (its data is ``plan.delta``).
+    """
+    ax = _axes(ax)
+    from .planning import PathPlan
+
+    if not isinstance(plan, PathPlan):
+        raise ValueError(f"plan must be a PathPlan, got {type(plan).__name__}")
+    delta = plan.delta
+    (line,) = ax.plot(delta[:, 0], delta[:, 1], color=color, lw=1.6, zorder=7, label="path")
+    line.set_gid("path")
+    # Direction arrows halfway along each leg between waypoints.
+    travel = np.flatnonzero(plan.travel)
+    if len(travel) > 2:
+        seg = delta[travel]
+        length = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(seg, axis=0).T))])
+        for frac in (0.25, 0.5, 0.75):
+            i = int(np.searchsorted(length, frac * length[-1]))
+            i = min(max(i, 1), len(seg) - 1)
+            ax.annotate("", xy=seg[i], xytext=seg[i - 1],
+                        arrowprops={"arrowstyle": "-|>", "color": color, "lw": 1.2,
+                                    "mutation_scale": 14}, zorder=7)
+    start, goal = delta[0], delta[-1]
+    ax.plot(*start, "s", color="tab:purple", ms=7, zorder=8, gid="start")
+    ax.plot(*goal, "*", color="tab:purple", ms=12, zorder=8, gid="goal")
+    if annotate:
+        # Put each name where it is farthest from every curve already drawn.
+        drawn = np.concatenate([np.column_stack(ln.get_data()) for ln in ax.lines]).astype(float)
+        drawn = drawn[np.all(np.isfinite(drawn), axis=1)]
+        drawn = drawn[:: max(1, len(drawn) // 2000)]
+        size = max(np.ptp(drawn, axis=0).max(), 1e-9)
+        angles = np.linspace(0.0, 2.0 * np.pi, 16, endpoint=False)
+        ring = 0.11 * size * np.stack([np.cos(angles), 0.6 * np.sin(angles)], axis=-1)
+        for name, pt, lab in (("Start", start, plan.start_label), ("Goal", goal, plan.goal_label)):
+            cand = pt + ring
+            gap = np.hypot(cand[:, None, 0] - drawn[:, 0], cand[:, None, 1] - drawn[:, 1]).min(axis=1)
+            q = cand[int(np.argmax(gap))]
+            ax.annotate(f"{name} (label {lab})", xy=pt, xytext=q, fontsize=9, ha="center",
+                        va="center", color="tab:purple", zorder=9, gid=name.lower() + "_text",
+                        bbox={"fc": "white", "ec": "none", "pad": 1, "alpha": 0.85})
+    return line
+
+
+def fig_path(plan=None):
+    r"""Fig. 11: a path from a start with label 3 to the goal, in the section :math:`\nu = 8`.
+
+    The section of :func:`draw_nu_section` at the plan's working level, with
+    the plan's path (:func:`draw_path`): from the start it rises along
+    :math:`(1, 1, 1)` to :math:`\nu = 8`, leaves the deltoid through arc
+    :math:`\ell = 3` only, goes to :math:`(\delta_2, \delta_3) \approx (-1.06, -1.06)`
+    and comes down to the goal (Section V).
+
+    Parameters
+    ----------
+    plan : PathPlan, optional
+        Default :func:`symmetric3rpr.planning.paper_example_plan`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    plan = _plan(plan)
+    m = plan.manipulator
+    fig = _new_figure(5.6, layout="constrained")
+    ax = fig.add_subplot()
+    draw_nu_section(ax, m, plan.nu, avoid=plan.delta[plan.travel])
+    draw_path(ax, plan)
+    ax.set_title(f"A path from a start (label {plan.start_label}) to the goal (label {plan.goal_label}), "
+                 f"$\\nu = {plan.nu:g}$", fontsize=11)
+    return fig
+
+
 # --------------------------------------------------------------- animation
 _FA_ICONS = {
     "fa-minus": "&#8722;",
@@ -1086,3 +1247,92 @@ def animation_html(anim):
     if re.search(r"https?://", html):
         raise RuntimeError("animation HTML still references a network URL")
     return html
+
+
+def _update_manipulator(artists, m, pose):
+    """Move the artists of :func:`draw_manipulator` to a new pose (no new artists)."""
+    B = m.platform(*pose)
+    A = m.base
+    artists["platform"].set_xy(np.vstack([B, B[:1]]))
+    legs = np.full((9, 2), np.nan)
+    legs[0::3], legs[1::3] = A, B
+    artists["legs"].set_data(legs[:, 0], legs[:, 1])
+    joints = np.concatenate([A, B])
+    artists["joints"].set_data(joints[:, 0], joints[:, 1])
+    labels = artists["labels"]
+    if len(labels) == 6:
+        centre = B.mean(axis=0)
+        scale = 0.09 * max(np.ptp(np.concatenate([A, B]), axis=0).max(), 1e-9)
+        for i, p in enumerate(B):
+            away = p - centre
+            away = away / max(np.hypot(*away), 1e-12)
+            labels[3 + i].set_position(p + scale * away)
+
+
+def animate_plan(plan=None, *, frames=60, interval=80, dpi=72):
+    r"""Animate the manipulator executing a plan: a non-singular change of assembly mode.
+
+    Left, the manipulator at the poses of the plan (:attr:`PathPlan.poses`, by
+    continuation); right, the section :math:`\nu = ` ``plan.nu`` (Fig. 8) with the
+    path (Fig. 11) and the current point of the joint space in it. The title
+    gives the current label (Section V), :math:`\nu` and :math:`\det J`, which
+    never vanishes.
+
+    Parameters
+    ----------
+    plan : PathPlan, optional
+        Default :func:`symmetric3rpr.planning.paper_example_plan`.
+    frames : int
+        Number of frames (at least 2), evenly spaced along the plan's samples.
+    interval : float
+        Milliseconds between frames.
+    dpi : float
+        Resolution of the frames (kept low: the frames are embedded in HTML).
+
+    Returns
+    -------
+    matplotlib.animation.FuncAnimation
+        Turn it into an offline HTML player with :func:`animation_html`.
+    """
+    plan = _plan(plan)
+    if not isinstance(frames, (int, np.integer)) or frames < 2:
+        raise ValueError(f"frames must be an integer >= 2, got {frames!r}")
+    interval = finite_scalar("interval", interval)
+    if interval <= 0:
+        raise ValueError(f"interval must be positive, got {interval}")
+    m = plan.manipulator
+    index = np.unique(np.linspace(0, len(plan) - 1, int(frames)).round().astype(int))
+    poses = plan.poses[index]
+    # A fixed layout: a layout engine would lay the figure out again at every frame.
+    fig = _new_figure(3.5, width=WIDTH + 0.5, dpi=dpi)
+    fig.subplots_adjust(left=0.08, right=0.99, bottom=0.14, top=0.88, wspace=0.22)
+    ax_m, ax_p = fig.subplots(1, 2, width_ratios=(1.0, 1.15))
+    arts = draw_manipulator(ax_m, m, poses[0], fontsize=8, mathtext=False)
+    allpts = np.concatenate([m.base[None], m.platform(poses[:, 0], poses[:, 1], poses[:, 2])]).reshape(-1, 2)
+    lo, hi = allpts.min(axis=0), allpts.max(axis=0)
+    pad = 0.12 * (hi - lo).max()
+    ax_m.set_xlim(lo[0] - pad, hi[0] + pad)
+    ax_m.set_ylim(lo[1] - pad, hi[1] + pad)
+    ax_m.set_aspect("equal", adjustable="box")
+    ax_m.set_xlabel("$x$")
+    ax_m.set_ylabel("$y$")
+    draw_nu_section(ax_p, m, plan.nu, legend=False, avoid=plan.delta[plan.travel])
+    draw_path(ax_p, plan, annotate=False, color="0.3")
+    ax_p.set_aspect("equal", adjustable="box")
+    (dot,) = ax_p.plot(*plan.delta[index[0]], "o", color="tab:orange", mec="k", ms=8, zorder=10)
+    title = fig.suptitle("", fontsize=10)
+    dets = m.jacobian_determinant(poses[:, 0], poses[:, 1], poses[:, 2])
+
+    def update(k):
+        i = index[k]
+        _update_manipulator(arts, m, poses[k])
+        dot.set_data([plan.delta[i, 0]], [plan.delta[i, 1]])
+        # Plain unicode, not mathtext: a new string at every frame would be parsed every time.
+        phase = ("rising along (1, 1, 1)", f"at \u03bd = {plan.nu:g}", "coming down to the goal")
+        title.set_text(f"label {plan.labels[i]},  \u03bd = {plan.nu_samples[i]:.2f},  "
+                       f"det J = {dets[k]:.3g}   ({phase[int(plan.phase[i])]})")
+        return [arts["platform"], arts["legs"], arts["joints"], dot, title, *arts["labels"]]
+
+    update(0)
+    return animation.FuncAnimation(fig, update, frames=len(index), interval=interval, blit=False,
+                                   repeat=True)
