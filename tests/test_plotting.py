@@ -63,13 +63,26 @@ def test_draw_manipulator_draws_base_platform_and_legs():
     assert len(ax.figure.axes) == 1  # no new figure or axes
 
 
-def test_draw_manipulator_is_fast_enough_for_widgets():
+def _best_time(fn, repeat=5):
+    best = np.inf
+    for _ in range(repeat):
+        t = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t)
+    return best
+
+
+def test_draw_helpers_are_fast_enough_for_widgets():
+    # A widget update clears its axes and redraws: well under 50 ms each (best of 5,
+    # so that a busy machine does not make the test flaky).
     ax = _new_axes()
-    t = time.perf_counter()
-    for _ in range(10):
-        ax.cla()
-        plotting.draw_manipulator(ax, M, (0.3, 1.2, 0.5))
-    assert (time.perf_counter() - t) / 10 < 0.05
+    plotting.draw_assembly_modes(ax, M)  # first call imports assembly_modes
+    for draw in (lambda: plotting.draw_manipulator(ax, M, (0.3, 1.2, 0.5)),
+                 lambda: plotting.draw_deltoid(ax, M, show_circle=True, arc_labels=True),
+                 lambda: plotting.draw_slice(ax, M, 1.0),
+                 lambda: plotting.draw_nu_section(ax, M, 8.0),
+                 lambda: plotting.draw_assembly_modes(ax, M, 0.4)):
+        assert _best_time(lambda d=draw: (ax.cla(), d())) < 0.05
 
 
 @pytest.mark.parametrize("pose", [(0.1, 0.2), (0.1, np.nan, 0.3), [[0.1, 0.2, 0.3]] * 2])
@@ -400,7 +413,6 @@ def test_fig_path_labels_stay_clear_of_the_path(plan):
         plotting.fig_path("plan")
 
 
-@pytest.mark.filterwarnings("ignore:Animation was deleted without rendering")
 def test_animate_plan_moves_the_manipulator_along_the_plan(plan):
     anim = plotting.animate_plan(plan, frames=5)
     assert isinstance(anim, FuncAnimation)
@@ -418,6 +430,7 @@ def test_animate_plan_moves_the_manipulator_along_the_plan(plan):
     np.testing.assert_allclose(platform.get_xy()[:3], M.platform(np.pi / 4, 1.1, 0.4), atol=1e-6)
     with pytest.raises(ValueError, match="frames"):
         plotting.animate_plan(plan, frames=1)
+    anim._draw_was_started = True  # frames were drawn by hand: no "deleted without rendering" warning
 
 
 def test_animation_html_of_a_plan_is_offline(plan):
