@@ -4,7 +4,8 @@ For each explorer of `symmetric3rpr.widgets`, drive N updates over the whole ran
 its controls (a sweep per control, the others at their defaults) with matplotlib's Agg backend,
 and time each `explorer.update()` with `time.perf_counter`: the computation, the redraw of the
 figure and its PNG encoding (the bytes the Image widget displays). Widget-to-browser transport is
-not included. Prints the median and the 95th percentile per explorer and whether the 95th
+not included. Prints the median and the 95th percentile of the wall time (and of this process's CPU
+time, which is what the update costs without the load of other processes) per explorer and whether the 95th
 percentile is under the 150 ms budget. For the path explorer, frame updates (the play control)
 and re-planning updates (a start or goal control) are reported separately.
 
@@ -16,6 +17,7 @@ from __future__ import annotations
 import os
 import platform
 import sys
+import time
 
 import matplotlib
 import numpy as np
@@ -28,8 +30,8 @@ BUDGET = 0.150  # seconds, at the 95th percentile
 
 
 def sweep(explorer, names, n):
-    """Times of ``n`` updates spread over the ranges of the controls ``names``."""
-    times = []
+    """Wall and CPU times of ``n`` updates spread over the ranges of the controls ``names``."""
+    times, cpu = [], []
     per = max(2, n // len(names))
     for name in names:
         control = explorer.controls[name]
@@ -44,41 +46,47 @@ def sweep(explorer, names, n):
                 values = np.round(values).astype(int)
         for value in values:
             value = value.item() if hasattr(value, "item") else value
+            c0 = time.process_time()
             if control.value == value:
                 explorer.update()
             else:
                 control.value = value  # the observer calls update(), as a slider does
+            cpu.append(time.process_time() - c0)
             times.append(explorer.last_update_seconds)
             if explorer.error is not None:
                 raise RuntimeError(f"{type(explorer).__name__} {name}={value}: {explorer.error!r}")
         control.value = start
-    return np.array(times)
+    return np.array(times), np.array(cpu)
 
 
-def report(name, times):
+def report(name, times, cpu):
     median, p95 = np.median(times), np.percentile(times, 95)
     verdict = "under" if p95 < BUDGET else "OVER"
-    print(f"{name:34s} n={len(times):4d}  median {1e3 * median:6.1f} ms  "
-          f"p95 {1e3 * p95:6.1f} ms  {verdict} {1e3 * BUDGET:.0f} ms")
+    print(f"{name:30s} n={len(times):3d}  wall median {1e3 * median:6.1f} ms  p95 {1e3 * p95:6.1f} ms  "
+          f"{verdict} {1e3 * BUDGET:.0f} ms  | CPU median {1e3 * np.median(cpu):6.1f} ms  "
+          f"p95 {1e3 * np.percentile(cpu, 95):6.1f} ms")
     return p95 < BUDGET
 
 
 def main(n=60):
+    print(f"load average: {os.getloadavg()[0]:.2f}")
     print(f"bench_widgets: {platform.python_version()}, matplotlib {matplotlib.__version__}, "
           f"{os.cpu_count()} CPUs, backend {matplotlib.get_backend()}, {n} updates per explorer")
     ok = True
     cases = [
-        ("deltoid_explorer (b, d, h)", widgets.DeltoidExplorer(), ["b", "d", "h"]),
-        ("slice_explorer (rho1^2, nu)", widgets.SliceExplorer(), ["rho1_sq", "nu"]),
-        ("assembly_mode_explorer (psi, r, g)", widgets.AssemblyModeExplorer(), ["psi", "r", "g"]),
+        ("deltoid (b, d, h)", widgets.DeltoidExplorer(), ["b", "d", "h"]),
+        ("slice (rho1^2, nu)", widgets.SliceExplorer(), ["rho1_sq", "nu"]),
+        ("assembly_mode (psi, r, g)", widgets.AssemblyModeExplorer(), ["psi", "r", "g"]),
     ]
     if hasattr(widgets, "PathExplorer"):
         path = widgets.PathExplorer()
-        cases.append(("path_explorer frames (play)", path, ["frame"]))
-        cases.append(("path_explorer re-planning", path, path.planning_controls()))
+        cases.append(("path: frames (play)", path, ["frame"]))
+        cases.append(("path: re-planning", path, path.planning_controls()))
     for name, explorer, names in cases:
         sweep(explorer, names, 4)  # warm up caches and fonts
-        ok &= report(name, sweep(explorer, names, n))
+        ok &= report(name, *sweep(explorer, names, n))
+    print(f"load average at the end: {os.getloadavg()[0]:.2f} (wall times include other processes' load; "
+          "CPU time is this process's)")
     return ok
 
 

@@ -39,6 +39,7 @@ import ipywidgets as widgets
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from matplotlib.ticker import MaxNLocator, NullLocator
 
 from . import plotting
 from .coordinates import canonical_pose
@@ -47,6 +48,10 @@ from .kinematics import Manipulator
 
 __all__ = [
     "running_under_test",
+    "is_hypocycloid",
+    "lowest_nu",
+    "singularity_distances",
+    "start_with_label",
     "DeltoidExplorer",
     "SliceExplorer",
     "AssemblyModeExplorer",
@@ -151,6 +156,10 @@ class _Explorer:
         self.figure = Figure(figsize=self.figsize, dpi=self.dpi)
         FigureCanvasAgg(self.figure)
         self.axes = self._make_axes(self.figure)
+        for ax in self.axes:  # few ticks: text is most of the cost of a redraw
+            for axis in (ax.xaxis, ax.yaxis):
+                if isinstance(axis.get_major_locator(), MaxNLocator):
+                    axis.get_major_locator().set_params(nbins=4)
         self.image = widgets.Image(format="png", layout=widgets.Layout(max_width="100%"))
         self.status = widgets.HTML()
         self.message = None  # why something is not shown, or None
@@ -459,13 +468,16 @@ class SliceExplorer(_Explorer):
         self._clear()
         lines, self.shown = [], {}
 
-        drawn = plotting.draw_slice(ax_s, m, c)
+        drawn = plotting.draw_slice(ax_s, m, c, legend=False)
+        ax_s.set_xlabel("ρ2²")
+        ax_s.set_ylabel("ρ3²")
         expected = m.cusp_count(c)
         beta = m.bifurcation_values()
         self.shown.update(cusps_drawn=drawn, cusp_count=expected)
         ax_s.set_title(f"ρ1² = {c:.2f}: {drawn} cusp{'s' if drawn != 1 else ''}", fontsize=10)
         at_beta = np.isclose(c, beta, rtol=1e-9, atol=1e-12)
-        line = (f"slice ρ1² = {c:.3g}: {drawn} cusp(s) drawn; Section IV counts {expected} "
+        line = (f"slice ρ1² = {c:.3g} (S1 blue, S2 red): {drawn} cusp(s) drawn; "
+                f"Section IV counts {expected} "
                 f"(β = {', '.join(f'{v:.4g}' for v in beta)})")
         if at_beta.any():
             line += "; c is a bifurcation value: the cusp there is the origin of its half-line"
@@ -484,7 +496,9 @@ class SliceExplorer(_Explorer):
             self.shown["section_empty"] = True
             self.message = text
         else:
-            plotting.draw_nu_section(ax_nu, m, k, labels=True)
+            plotting.draw_nu_section(ax_nu, m, k, labels=True, legend=False)
+            ax_nu.set_xlabel("δ2")
+            ax_nu.set_ylabel("δ3")
             inside = self._cusps_inside(m, k)
             self.shown.update(section_empty=False, cusps_in_section=inside)
             ax_nu.set_title(f"section ν = {k:.2f}", fontsize=10)
@@ -527,7 +541,10 @@ class AssemblyModeExplorer(_Explorer):
 
     def _make_axes(self, fig):
         axes = fig.subplots(1, 3)
-        fig.subplots_adjust(left=0.05, right=0.98, bottom=0.12, top=0.86, wspace=0.28)
+        fig.subplots_adjust(left=0.03, right=0.99, bottom=0.12, top=0.86, wspace=0.12)
+        for ax in (axes[0], axes[2]):  # drawings of the manipulator: no ticks (and less to draw)
+            ax.xaxis.set_major_locator(NullLocator())
+            ax.yaxis.set_major_locator(NullLocator())
         return list(axes)
 
     def render(self, values):
@@ -543,7 +560,7 @@ class AssemblyModeExplorer(_Explorer):
 
         label, aspect = self._classify(m, psi, r, g)
         self.shown.update(label=label, aspect=aspect)
-        plotting.draw_manipulator(ax_pose, m, (psi, r, g))
+        plotting.draw_manipulator(ax_pose, m, (psi, r, g), fontsize=9, mathtext=False)
         head = f"ψ = {values['psi']:.0f}°, r = {r:.2f}, g = {g:.2f}"
         if aspect is None:
             ax_pose.set_title(head + ": singular", fontsize=10, color="darkred")
@@ -562,6 +579,8 @@ class AssemblyModeExplorer(_Explorer):
                          "(its joint point is on S1): the label there is a convention")
 
         plotting.draw_nu_section(ax_plane, m, nu, labels=True, legend=False)
+        ax_plane.set_xlabel("δ2")
+        ax_plane.set_ylabel("δ3")
         ax_plane.plot(*delta, marker="*", color="k", ms=12, ls="none", zorder=5)
         ax_plane.set_title(f"section ν = {nu:.3g}, the pose's joint point ★", fontsize=10)
 
@@ -629,6 +648,289 @@ class AssemblyModeExplorer(_Explorer):
         _Explorer._render_frame(self, values)
 
 
+# ---------------------------------------------------------------- the path explorer
+def start_with_label(m, aspect, label, g=0.3):
+    r"""A pose with the given label in the given aspect, in the middle of its region (Section V).
+
+    In the :math:`(\psi, r)` plane with :math:`g > 0` the band between
+    :math:`\Gamma` (equation (11)) and the characteristic curve on one side is
+    cut into the regions of labels 1, 2, 3
+    (:func:`symmetric3rpr.assembly_modes.aspect_regions`, Figure 9); label 0
+    lies beyond the characteristic curve. The pose takes :math:`\psi` in the
+    middle of the region's range and :math:`r` midway between :math:`\Gamma` and
+    the characteristic curve (for label 0, that far again beyond the curve).
+
+    Parameters
+    ----------
+    m : Manipulator
+    aspect : {-1, 1}
+    label : {0, 1, 2, 3}
+    g : float
+        Positive.
+
+    Returns
+    -------
+    ndarray, shape (3,)
+        :math:`(\psi, r, g)` with :math:`\psi \in [-\pi/2, \pi/2)`.
+    """
+    from .assembly_modes import aspect_regions
+
+    if aspect not in (-1, 1):
+        raise ValueError(f"aspect must be +1 or -1, got {aspect!r}")
+    if label not in (0, 1, 2, 3):
+        raise ValueError(f"label must be 0, 1, 2 or 3, got {label!r}")
+    if not g > 0:
+        raise ValueError(f"g must be positive, got {g!r}")
+    regions = [reg for reg in aspect_regions(m) if reg["aspect"] == aspect]
+    region = next((reg for reg in regions if reg["label"] == label), regions[0])
+    psi = 0.5 * sum(region["psi_range"])
+    col = 0 if region["side"] == "below" else 1
+    gamma, char = float(m.critical_r(psi)), float(m.characteristic_r(psi)[col])
+    r = 0.5 * (gamma + char) if label else char + 0.5 * (char - gamma)
+    return np.array([float(v) for v in canonical_pose(psi, r, g)])
+
+
+class PathExplorer(_Explorer):
+    r"""A planned path from a start to a goal (Section V, Figure 11), played sample by sample.
+
+    Controls: ``start_by`` (``"label"`` or ``"pose"``), ``start_label``
+    (0-3: a start of that label in the goal's aspect, :func:`start_with_label`),
+    ``start_psi`` (degrees), ``start_r``, ``start_g``, ``goal_psi`` (degrees),
+    ``goal_r``, ``goal_g``, and ``frame`` (the sample shown, driven by a play
+    control). A change of start or goal runs :func:`symmetric3rpr.plan_path`;
+    a change of frame only redraws the moving parts. Panels: the manipulator
+    at the current sample; the path in the :math:`(\delta_2, \delta_3)` plane at
+    the working level; the distances :math:`|g|` and :math:`|r - r_\Gamma(\psi)|`
+    to the critical surfaces along the path (:func:`singularity_distances`).
+    """
+
+    title = "Planning a non-singular change of assembly mode (Section V, Figure 11)"
+    figsize = (11.0, 3.6)
+    max_frames = 120
+
+    def __init__(self, m=None, start_label=3, goal=(45.0, 1.1, 0.4)):
+        from .planning import example_start
+
+        self.manipulator = m = _manipulator(m)
+        self.plan = None
+        self._plan_key = None
+        self._dynamic = []
+        self._background = None  # the static panels, rendered, for the frames to be drawn over
+        start = example_start(m) if m == Manipulator(1.0, 0.0, 1.0) else np.array([0.0, 0.5, 0.5])
+        self.play = widgets.Play(value=0, min=0, max=1, step=1, interval=80, description="play")
+        controls = {
+            "start_by": widgets.ToggleButtons(options=["label", "pose"], value="label",
+                                              description="start by", style={"button_width": "60px"}),
+            "start_label": widgets.ToggleButtons(options=[0, 1, 2, 3], value=start_label,
+                                                 description="start label",
+                                                 style={"button_width": "36px"}),
+            "start_psi": _slider("start ψ (°)", round(float(start[0]) / _DEG, 6), -90.0, 89.0, 1.0, ".0f"),
+            "start_r": _slider("start r", float(start[1]), -2.0, 2.0, 0.05),
+            "start_g": _slider("start g", float(start[2]), -2.0, 2.0, 0.05),
+            "goal_psi": _slider("goal ψ (°)", goal[0], -90.0, 89.0, 1.0, ".0f"),
+            "goal_r": _slider("goal r", goal[1], -2.0, 2.0, 0.05),
+            "goal_g": _slider("goal g", goal[2], -2.0, 2.0, 0.05),
+            "frame": widgets.IntSlider(value=0, min=0, max=1, description="sample",
+                                       continuous_update=True),
+        }
+        widgets.jslink((self.play, "value"), (controls["frame"], "value"))
+        super().__init__(controls)
+
+    def planning_controls(self):
+        """The names of the controls whose change re-plans."""
+        return [name for name in self.controls if name != "frame"]
+
+    def _control_rows(self):
+        c = self.controls
+        return [
+            widgets.HBox([c["start_by"], c["start_label"]]),
+            widgets.HBox([c["start_psi"], c["start_r"], c["start_g"]]),
+            widgets.HBox([c["goal_psi"], c["goal_r"], c["goal_g"]]),
+            widgets.HBox([self.play, c["frame"]]),
+        ]
+
+    def _make_axes(self, fig):
+        axes = fig.subplots(1, 3, gridspec_kw={"width_ratios": [1.0, 1.0, 1.1]})
+        fig.subplots_adjust(left=0.05, right=0.98, bottom=0.13, top=0.86, wspace=0.3)
+        return list(axes)
+
+    def _start_and_goal(self, values):
+        m = self.manipulator
+        goal = np.array([values["goal_psi"] * _DEG, values["goal_r"], values["goal_g"]])
+        by_label = values["start_by"] == "label"
+        self.controls["start_label"].disabled = not by_label
+        for name in ("start_psi", "start_r", "start_g"):
+            self.controls[name].disabled = by_label
+        if by_label:
+            aspect = m.aspect(*goal)  # ValueError (a message) if the goal is singular
+            start = start_with_label(m, aspect, int(values["start_label"]))
+        else:
+            start = np.array([values["start_psi"] * _DEG, values["start_r"], values["start_g"]])
+        for name, pose in (("start", start), ("goal", goal)):
+            _check_regular(m, name, pose)
+        return start, goal
+
+    def render(self, values):
+        m = self.manipulator
+        key = tuple(values[name] for name in self.planning_controls())
+        if key != self._plan_key or self.plan is None:
+            self._plan_key, self.plan = key, None
+            self._clear()
+            self._dynamic = []
+            start, goal = self._start_and_goal(values)
+            from .planning import plan_path
+
+            try:
+                self.plan = plan_path(m, start, goal)
+            except ValueError:
+                self._plan_key = None  # try again on the next change
+                raise
+            self._draw_static(self.plan)
+            self._set_frames(len(self.plan))
+            values = self.values()
+        return self._draw_frame(self.plan, int(values["frame"]))
+
+    def _set_frames(self, n_samples):
+        n = min(n_samples, self.max_frames)
+        self.frames = np.unique(np.round(np.linspace(0, n_samples - 1, n)).astype(int))
+        frame = self.controls["frame"]
+        with self._held():
+            frame.max = len(self.frames) - 1
+            frame.value = 0
+            self.play.max = len(self.frames) - 1
+            self.play.value = 0
+
+    def _draw_static(self, plan):
+        m = self.manipulator
+        ax_pose, ax_plane, ax_dist = self.axes
+        # Fixed limits for the manipulator: everything it sweeps along the path.
+        pts = np.concatenate([m.base, m.platform(plan.poses[:, 0], plan.poses[:, 1],
+                                                 plan.poses[:, 2]).reshape(-1, 2)])
+        lo, hi = pts.min(axis=0), pts.max(axis=0)
+        pad = 0.08 * (hi - lo).max()
+        ax_pose.set_xlim(lo[0] - pad, hi[0] + pad)
+        ax_pose.set_ylim(lo[1] - pad, hi[1] + pad)
+        ax_pose.set_aspect("equal", adjustable="box")
+        ax_pose.set_xlabel("x")
+        ax_pose.set_ylabel("y")
+        _draw_plan_in_plane(ax_plane, m, plan)
+        ax_plane.relim()
+        ax_plane.autoscale_view()
+        ax_plane.set_aspect("equal", adjustable="box")
+        ax_plane.set_autoscale_on(False)  # fixed limits: the frames are drawn over a saved background
+        dist = singularity_distances(m, plan.poses)
+        self.distances = dist
+        s = np.arange(len(plan))
+        ax_dist.plot(s, dist[:, 0], color=plotting.S2_COLOR, lw=1.5, label="|g| (to Σ2)")
+        ax_dist.plot(s, dist[:, 1], color=plotting.S1_COLOR, lw=1.5, label="|r − r_Γ(ψ)| (to Σ1)")
+        for k in np.flatnonzero(np.diff(plan.phase)):
+            ax_dist.axvline(k + 0.5, color="0.6", lw=0.8, ls=":")
+        ax_dist.set_ylim(0.0, 1.08 * float(np.max(dist)))
+        ax_dist.set_xlim(0, len(plan) - 1)
+        ax_dist.set_xlabel("sample")
+        ax_dist.set_title("distance to the critical surfaces", fontsize=10)
+        ax_dist.legend(loc="upper right", fontsize=7, framealpha=0.9)
+        self._background = None
+
+    def _draw_frame(self, plan, frame):
+        m = self.manipulator
+        ax_pose, ax_plane, ax_dist = self.axes
+        for artist in self._dynamic:
+            artist.remove()
+        self._dynamic = []
+        i = int(self.frames[min(max(frame, 0), len(self.frames) - 1)])
+        pose = plan.poses[i]
+        before = set(ax_pose.get_children())
+        plotting.draw_manipulator(ax_pose, m, pose, label_points=False)
+        self._dynamic += [a for a in ax_pose.get_children() if a not in before]
+        self._dynamic += ax_plane.plot(*plan.delta[i], "o", color="k", ms=7, zorder=7)
+        self._dynamic.append(ax_dist.axvline(i, color="k", lw=1.0))
+        phase = ("rising along (1, 1, 1)", "at the working level", "coming down")[plan.phase[i]]
+        self._dynamic.append(ax_pose.text(  # a title that moves with the frames
+            0.5, 1.02, f"sample {i + 1}/{len(plan)}: label {plan.labels[i]}, {phase}",
+            transform=ax_pose.transAxes, ha="center", va="bottom", fontsize=10))
+        dist = self.distances
+        self.shown = {"sample": i, "pose": pose, "label": int(plan.labels[i]),
+                      "min_distances": dist.min(axis=0), "plan": plan}
+        return [
+            f"plan: start label {plan.start_label} → goal label {plan.goal_label}, aspect {plan.aspect:+d}, "
+            f"working level ν = {plan.nu:.4g}, {len(plan)} samples",
+            f"smallest distances along the way: |g| ≥ {dist[:, 0].min():.3g} (to Σ2), "
+            f"|r − r_Γ(ψ)| ≥ {dist[:, 1].min():.3g} (to Σ1); min |det J| = {plan.min_abs_det:.3g}",
+            f"sample {i + 1}: ψ = {pose[0] / _DEG:.1f}°, r = {pose[1]:.3f}, g = {pose[2]:.3f}, "
+            f"label {plan.labels[i]}, ν = {plan.nu_samples[i]:.4g}",
+        ]
+
+    def _clear(self):
+        super()._clear()
+        self._dynamic = []
+        self._background = None
+
+    def _fail(self, text):
+        self.plan = None
+        self._plan_key = None
+        super()._fail(text)
+        self._background = None
+
+    def _rescale(self):
+        pass  # the limits are fixed when a plan is drawn
+
+    def png(self):
+        """PNG bytes: the static panels are rendered once per plan, each frame is drawn over them."""
+        if self.plan is None:
+            return super().png()
+        canvas = self.figure.canvas
+        if self._background is None:
+            for artist in self._dynamic:
+                artist.set_visible(False)
+            canvas.draw()
+            self._background = canvas.copy_from_bbox(self.figure.bbox)
+            for artist in self._dynamic:
+                artist.set_visible(True)
+        else:
+            canvas.restore_region(self._background)
+        for artist in sorted(self._dynamic, key=lambda a: a.get_zorder()):
+            artist.axes.draw_artist(artist)
+        return _encode_png(canvas.buffer_rgba())
+
+
+def _check_regular(m, name, pose):
+    r"""ValueError (shown as the message) if a pose is singular or its joint point is on :math:`S_1`.
+
+    A pose on a characteristic surface (:math:`r = c_\pm(\psi)`, Section V) is
+    regular, but its joint point lies on :math:`C`, where another solution of
+    the direct kinematics is singular and the label changes: no plan starts or
+    ends there.
+    """
+    gap_g, gap_r = singularity_distances(m, pose)
+    if gap_g < _SINGULAR_TOL:
+        raise ValueError(f"the {name} pose is singular: g = 0, on Σ2. Move g away from 0")
+    if gap_r < _SINGULAR_TOL:
+        raise ValueError(f"the {name} pose is singular: r = r_Γ(ψ), on Σ1. Move r")
+    p = canonical_pose(*pose)
+    if np.min(np.abs(m.characteristic_r(p[0]) - p[1])) < 1e-6:
+        raise ValueError(f"the {name} pose is on a characteristic surface: its joint point is on S1 "
+                         f"(the curve C), the boundary between two labels. Move r or ψ")
+
+
+def _encode_png(rgba):
+    """PNG bytes of an RGBA buffer (fast compression: the images are small and short-lived)."""
+    from PIL import Image
+
+    buffer = io.BytesIO()
+    Image.fromarray(np.asarray(rgba)).save(buffer, format="png", compress_level=1)
+    return buffer.getvalue()
+
+
+def _draw_plan_in_plane(ax, m, plan):
+    """The section at the plan's working level (Figure 8) and the path in it (Figure 11)."""
+    plotting.draw_nu_section(ax, m, plan.nu, labels=True, legend=False, avoid=plan.delta[plan.travel])
+    plotting.draw_path(ax, plan)
+    ax.set_xlabel("δ2")
+    ax.set_ylabel("δ3")
+    ax.set_title(f"path at ν = {plan.nu:.4g}", fontsize=10)
+
+
 # ---------------------------------------------------------------- public functions
 def deltoid_explorer(b=1.0, d=0.0, h=1.0):
     """Live explorer of the curve C, Gamma and the bifurcation values; see :class:`DeltoidExplorer`.
@@ -644,6 +946,11 @@ def deltoid_explorer(b=1.0, d=0.0, h=1.0):
 def slice_explorer(m=None, rho1_sq=1.0, nu=8.0):
     """Live explorer of slices rho1^2 = c and sections nu = k; see :class:`SliceExplorer`."""
     return SliceExplorer(m, rho1_sq, nu).widget
+
+
+def path_explorer(m=None, start_label=3, goal=(45.0, 1.1, 0.4)):
+    """Live explorer of planned paths; see :class:`PathExplorer`. ``goal`` is (psi in degrees, r, g)."""
+    return PathExplorer(m, start_label, goal).widget
 
 
 def assembly_mode_explorer(m=None, psi=45.0, r=1.1, g=0.4):
@@ -685,3 +992,14 @@ def assembly_mode_player(frames=None, m=None, r=1.1, g=0.4):
     explorer = AssemblyModeExplorer(m, -90.0, r, g)
     psis = np.linspace(-90.0, 90.0, n, endpoint=False)
     return _player(explorer, [{"psi": float(p), "r": r, "g": g} for p in psis], interval=250)
+
+
+def path_player(frames=None, m=None, start_label=3, goal=(45.0, 1.1, 0.4)):
+    """Offline player of a planned path (by default the paper's example, Figure 11), sample by sample."""
+    n = _player_frames(frames)
+    explorer = PathExplorer(m, start_label, goal)
+    if explorer.plan is None:
+        raise ValueError(f"no plan to play: {explorer.message}")
+    values = explorer.values()
+    picks = np.unique(np.round(np.linspace(0, len(explorer.frames) - 1, n)).astype(int))
+    return _player(explorer, [{**values, "frame": int(k)} for k in picks], interval=150)
