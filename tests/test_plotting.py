@@ -437,3 +437,11 @@ def test_animation_html_of_a_plan_is_offline(plan):
     html = plotting.animation_html(plotting.animate_plan(plan, frames=2, dpi=30))
     assert "http" not in html and "font-awesome" not in html
     assert html.count("data:image/png;base64") == 2
+
+
+def test_figures_display_themselves_in_jupyter_without_pyplot():
+    # No pyplot backend registers a display hook for these figures: _repr_png_ is it.
+    fig = plotting.fig_deltoid()
+    assert isinstance(fig, plotting.PaperFigure) and isinstance(fig, Figure)
+    png = fig._repr_png_()
+    assert png[:8] == b"\x89PNG\r\n\x1a\n"

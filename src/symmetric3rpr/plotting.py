@@ -19,6 +19,7 @@ Colour code of the paper: :math:`\Sigma_1` and :math:`S_1` blue,
 
 from __future__ import annotations
 
+import io
 import re
 from types import SimpleNamespace
 
@@ -31,6 +32,7 @@ from .cusps import bifurcation_values, cusp_angles, cusp_points
 from .kinematics import Manipulator
 
 __all__ = [
+    "PaperFigure",
     "S1_COLOR",
     "S2_COLOR",
     "CHARACTERISTIC_COLOR",
@@ -98,10 +100,24 @@ def _axes(ax):
     return ax
 
 
+class PaperFigure(Figure):
+    """A :class:`matplotlib.figure.Figure` that shows itself in Jupyter with no pyplot backend.
+
+    The figures of this module are not created through :mod:`matplotlib.pyplot`
+    (no global state, nothing to close, no figure shown twice), so no backend
+    registers a display hook for them; ``_repr_png_`` is that hook. Where the
+    inline backend is active its own formatter takes precedence.
+    """
+
+    def _repr_png_(self):
+        buf = io.BytesIO()
+        self.savefig(buf, format="png", dpi=110)
+        return buf.getvalue()
+
+
 def _new_figure(height, width=WIDTH, **kwargs):
     """A figure not attached to pyplot (no global state, no leak in loops)."""
-    fig = Figure(figsize=(width, height), **kwargs)
-    return fig
+    return PaperFigure(figsize=(width, height), **kwargs)
 
 
 def _few_ticks(ax, n=4):
