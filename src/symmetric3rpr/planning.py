@@ -35,6 +35,7 @@ the goal.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -229,13 +230,23 @@ def _plane_route(m, d_start, l_start, d_goal, l_goal):
 
 # --------------------------------------------------------------- continuation
 def _phi_and_jacobian(m, psi, r):
-    """Phi(psi, r) (equations (7)-(8)) and its jacobian matrix."""
-    c, s = np.cos(psi), np.sin(psi)
+    r""":math:`\Phi(\psi, r)` (equations (7)-(8)) and its jacobian matrix, as plain floats.
+
+    Returns ``(d2, d3, j11, j12, j21, j22)``; the determinant
+    :math:`j_{11}j_{22} - j_{12}j_{21} = 4bh\,(r_\Gamma(\psi) - r)` tells the side of :math:`\Gamma`.
+    """
+    c, s = math.cos(psi), math.sin(psi)
     a2, a3 = m.b * c, m.d * c + m.h * s
     da2, da3 = -m.b * s, -m.d * s + m.h * c
-    phi = np.array([a2 * a2 - 2 * a2 * r, a3 * a3 - 2 * a3 * r])
-    jac = np.array([[2 * da2 * (a2 - r), -2 * a2], [2 * da3 * (a3 - r), -2 * a3]])
-    return phi, jac
+    return (a2 * a2 - 2 * a2 * r, a3 * a3 - 2 * a3 * r, 2 * da2 * (a2 - r), -2 * a2, 2 * da3 * (a3 - r), -2 * a3)
+
+
+def _newton_step(m, psi, r, t2, t3):
+    """One Newton step on Phi(psi, r) = (t2, t3): the correction, the residual and det of the jacobian."""
+    d2, d3, j11, j12, j21, j22 = _phi_and_jacobian(m, psi, r)
+    e2, e3 = t2 - d2, t3 - d3
+    det = j11 * j22 - j12 * j21
+    return (j22 * e2 - j12 * e3) / det, (j11 * e3 - j21 * e2) / det, max(abs(e2), abs(e3)), det
 
 
 def _g_of(nu, delta, r):
@@ -247,54 +258,52 @@ def _continue(m, waypoints, psi, r, max_step, nu=None):
     r"""Continue :math:`(\psi, r)` along the polyline ``waypoints`` by Newton's method on :math:`\Phi`.
 
     Each step changes :math:`\psi` and :math:`r` (and :math:`g` at level ``nu`` if
-    given) by at most ``max_step``; a step whose Newton correction is not
-    small against the step, or which changes the side of :math:`\Gamma`, is
-    halved. Returns arrays delta (n, 2), psi (n,), r (n,).
+    given) by at most ``max_step``. A step is halved if Newton's method does not
+    converge, if its correction is not small against the step (a jump to
+    another solution), or if the pose changes side of :math:`\Gamma` (the sign
+    of the jacobian determinant of :math:`\Phi`). Returns arrays delta (n, 2),
+    psi (n,), r (n,).
     """
-    scale = 1.0 + float(np.max(np.abs(waypoints)))
-    side = np.sign(critical_r(m, psi) - r)
-    out_d, out_psi, out_r = [waypoints[0].copy()], [psi], [r]
-    g_now = np.sqrt(_g_of(nu, waypoints[0], r)) if nu is not None else None
+    tol = 1e-13 * (1.0 + float(np.max(np.abs(waypoints))))
+    side = math.copysign(1.0, _newton_step(m, psi, r, 0.0, 0.0)[3])
+    out_d, out_psi, out_r = [np.array(waypoints[0], dtype=float)], [psi], [r]
+    g_now = math.sqrt(_g_of(nu, waypoints[0], r)) if nu is not None else None
     for a, b in zip(waypoints[:-1], waypoints[1:], strict=True):
+        (a2, a3), (b2, b3) = (float(v) for v in a), (float(v) for v in b)
         s, ds = 0.0, 0.01
         while s < 1.0:
             ds = min(ds, 1.0 - s)
-            target = a + (s + ds) * (b - a)
-            phi, jac = _phi_and_jacobian(m, psi, r)
-            step = np.linalg.solve(jac, target - phi)  # tangent predictor
-            x = np.array([psi, r]) + step
+            last = 1.0 - (s + ds) < 1e-12
+            t = 1.0 if last else s + ds
+            t2, t3 = a2 + t * (b2 - a2), a3 + t * (b3 - a3)
+            u, v, _, _ = _newton_step(m, psi, r, t2, t3)  # tangent predictor
+            x, y = psi + u, r + v
             ok = False
             for _ in range(8):
-                phi, jac = _phi_and_jacobian(m, x[0], x[1])
-                res = target - phi
-                if np.max(np.abs(res)) < 1e-13 * scale:
+                cu, cv, res, det = _newton_step(m, x, y, t2, t3)
+                if res < tol:
                     ok = True
                     break
-                corr = np.linalg.solve(jac, res)
-                x = x + corr
-            move = np.max(np.abs(x - (psi, r)))
-            drift = np.max(np.abs(x - (psi, r) - step))
-            ok = ok and move <= max_step and drift <= 0.25 * move + 1e-12
-            ok = ok and np.sign(critical_r(m, x[0]) - x[1]) == side
+                x, y = x + cu, y + cv
+            move = max(abs(x - psi), abs(y - r))
+            drift = max(abs(x - psi - u), abs(y - r - v))
+            ok = ok and move <= max_step and drift <= 0.25 * move + 1e-12 and det * side > 0
             if ok and nu is not None:
-                g2 = _g_of(nu, target, x[1])
-                ok = g2 > 0 and abs(np.sqrt(g2) - g_now) <= max_step
+                g2 = (nu - 4.0 * (t2 + t3)) / 12.0 - y * y
+                ok = g2 > 0 and abs(math.sqrt(g2) - g_now) <= max_step
             if not ok:
                 ds *= 0.5
                 if ds < 1e-14:
                     raise RuntimeError("continuation stalled: the path meets a singularity (this is a bug)")
                 continue
-            psi, r = float(x[0]), float(x[1])
+            psi, r, s = x, y, t
             if nu is not None:
-                g_now = np.sqrt(_g_of(nu, target, r))
-            s += ds
-            if 1.0 - s < 1e-12:
-                s, target = 1.0, b
-            out_d.append(np.array(target, dtype=float))
+                g_now = math.sqrt((nu - 4.0 * (t2 + t3)) / 12.0 - r * r)
+            out_d.append((t2, t3))
             out_psi.append(psi)
             out_r.append(r)
             ds *= 1.5
-    return np.array(out_d), np.array(out_psi), np.array(out_r)
+    return np.array(out_d, dtype=float).reshape(-1, 2), np.array(out_psi), np.array(out_r)
 
 
 def _lift(psi, r, g_from, g_to, max_step):

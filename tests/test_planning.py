@@ -1,0 +1,300 @@
+"""Section V: the planner, verified by an independent replay of every plan it makes."""
+
+import itertools
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from symmetric3rpr import Manipulator, canonical_pose, paper_example, plan_path
+from symmetric3rpr import assembly_modes as am
+from symmetric3rpr.planning import PathPlan, example_goal, example_start, paper_example_plan
+
+from .conftest import geometries, pose_distance
+
+
+# --------------------------------------------------------- independent replay
+def rho_sq_and_jacobian(m, psi, r, g):
+    """Equations (4)-(6) and their jacobian in (psi, r, g), written out again for the replay
+    (vectorised: arrays of shape (..., 3) and (..., 3, 3))."""
+    c, s = np.cos(psi), np.sin(psi)
+    a2, a3 = m.b * c, m.d * c + m.h * s
+    da2, da3 = -m.b * s, -m.d * s + m.h * c
+    z = 0.0 * psi
+    rho = 4 * np.stack([r * r + g * g, (a2 - r) ** 2 + g * g, (a3 - r) ** 2 + g * g], axis=-1)
+    jac = 8 * np.stack(
+        [np.stack([z, r, g], -1), np.stack([(a2 - r) * da2, r - a2, g], -1), np.stack([(a3 - r) * da3, r - a3, g], -1)],
+        axis=-2,
+    )
+    return rho, jac
+
+
+def newton_step(m, x, target):
+    """One Newton step on rho^2(x) = target in plain floats (Cramer's rule on the 3 x 3 jacobian)."""
+    psi, r, g = x
+    c, s = math.cos(psi), math.sin(psi)
+    a2, a3 = m.b * c, m.d * c + m.h * s
+    da2, da3 = -m.b * s, -m.d * s + m.h * c
+    e = (
+        target[0] - 4 * (r * r + g * g),
+        target[1] - 4 * ((a2 - r) ** 2 + g * g),
+        target[2] - 4 * ((a3 - r) ** 2 + g * g),
+    )
+    J = ((0.0, 8 * r, 8 * g), (8 * (a2 - r) * da2, 8 * (r - a2), 8 * g), (8 * (a3 - r) * da3, 8 * (r - a3), 8 * g))
+
+    def det3(A):
+        return (
+            A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1])
+            - A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0])
+            + A[0][2] * (A[1][0] * A[2][1] - A[1][1] * A[2][0])
+        )
+
+    d = det3(J)
+    step = []
+    for k in range(3):
+        Ak = [[e[i] if j == k else J[i][j] for j in range(3)] for i in range(3)]
+        step.append(det3(Ak) / d)
+    return step, max(abs(v) for v in e)
+
+
+def replay(m, start, rho_path):
+    """Newton continuation of the pose on the full system rho^2(psi, r, g) = rho_path[i], from start.
+
+    Independent of the planner (which continues (psi, r) on Phi and sets g from nu). Each step
+    starts from a secant prediction; a step whose Newton correction is large (a jump to another
+    branch) fails the test. Returns the poses and |det J| along the way.
+    """
+    x = [float(v) for v in start]
+    prev = list(x)
+    out = [list(x)]
+    for target in rho_path[1:].tolist():
+        guess = [2 * a - b for a, b in zip(x, prev, strict=True)]
+        y = list(guess)
+        tol = 1e-11 * (1 + max(abs(v) for v in target))
+        for _ in range(25):
+            step, res = newton_step(m, y, target)
+            if res < tol:
+                break
+            y = [a + b for a, b in zip(y, step, strict=True)]
+        else:
+            raise AssertionError("replay: Newton did not converge")
+        assert max(abs(a - b) for a, b in zip(y, guess, strict=True)) < 0.02, "replay: the pose jumped"
+        prev, x = x, y
+        out.append(list(x))
+    poses = np.array(out)
+    dets = np.abs(np.linalg.det(rho_sq_and_jacobian(m, poses[:, 0], poses[:, 1], poses[:, 2])[1]))
+    return poses, dets
+
+
+def check_plan(m, plan, start, goal):
+    """Everything a plan must satisfy, checked independently of the planner."""
+    assert isinstance(plan, PathPlan)
+    n = len(plan.rho_sq)
+    assert plan.rho_sq.shape == (n, 3) and plan.poses.shape == (n, 3)
+    np.testing.assert_allclose(plan.rho_sq[0], m.leg_lengths_squared(*start), rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(plan.rho_sq[-1], m.leg_lengths_squared(*goal), rtol=1e-9, atol=1e-9)
+    # Sampled finely: the pose moves by at most 0.01 between samples.
+    assert np.max(np.abs(np.diff(plan.poses, axis=0))) <= 0.01 + 1e-12
+    # The poses reproduce the joint path.
+    rho = m.leg_lengths_squared(plan.poses[:, 0], plan.poses[:, 1], plan.poses[:, 2])
+    np.testing.assert_allclose(rho, plan.rho_sq, atol=1e-9 * (1 + np.max(np.abs(rho))))
+    # Replay from the start: arrive at the goal, det J bounded away from 0, same aspect throughout.
+    poses, dets = replay(m, start, plan.rho_sq)
+    assert pose_distance(np.array(canonical_pose(*poses[-1])), np.array(canonical_pose(*goal))) < 1e-7
+    np.testing.assert_allclose(poses[:, 1:], plan.poses[:, 1:], atol=1e-7)
+    np.testing.assert_allclose(poses[:, 0], plan.poses[:, 0], atol=1e-7)
+    ends = min(abs(m.jacobian_determinant(*start)), abs(m.jacobian_determinant(*goal)))
+    assert dets.min() > 0.05 * ends
+    assert np.all(m.aspect(poses[:, 0], poses[:, 1], poses[:, 2]) == plan.aspect)
+    assert plan.min_abs_det == pytest.approx(min(dets.min(), abs(m.jacobian_determinant(*start))), rel=1e-6)
+    return poses
+
+
+def crossings(m, plan):
+    """Points where the plane path at the working level crosses C, and the arc crossed (by a dense
+    sampling of C, independent of the labels): list of (index, arc, leaving)."""
+    d = plan.delta[plan.travel]
+    inside = am.inside_deltoid(m, d)
+    out = []
+    psi = np.linspace(-np.pi / 2, np.pi / 2, 100001, endpoint=False)
+    C = m.deltas(psi, m.critical_r(psi))
+    for i in np.flatnonzero(np.diff(inside.astype(int))):
+        mid = 0.5 * (d[i] + d[i + 1])
+        j = np.argmin(np.sum((C - mid) ** 2, axis=1))
+        out.append((i, int(am.arc_label(m, psi[j])), bool(inside[i])))
+    return out
+
+
+def check_route(m, plan):
+    """Leave C through the start's arc, travel outside, enter through the goal's arc; equal labels:
+    stay inside (or outside) C. The label changes only where a characteristic surface is crossed."""
+    ls, lg = plan.start_label, plan.goal_label
+    cross = crossings(m, plan)
+    if ls == lg:
+        assert cross == []
+    else:
+        expected = ([(ls, True)] if ls else []) + ([(lg, False)] if lg else [])
+        assert [(arc, leaving) for _, arc, leaving in cross] == expected
+    labels = plan.labels
+    assert labels[0] == ls and labels[-1] == lg
+    p = plan.poses
+    c = m.characteristic_r(p[:, 0])
+    side = np.sign(p[:, 1:2] - c) * np.sign(p[:, 2:3])
+    changed = np.flatnonzero(np.diff(labels))
+    crossed = np.any(side[1:] != side[:-1], axis=1)
+    assert np.all(crossed[changed])
+    assert set(np.unique(labels)) <= {ls, lg, 0}
+
+
+# ---------------------------------------------------------------- poses for tests
+def pose_with_label(m, label, aspect, rng):
+    """A random pose of the given aspect and label, not close to a boundary; random representative."""
+    below = aspect == np.sign(m.h)  # with g > 0, r < r_Gamma is the aspect sign(h)
+    for _ in range(1000):
+        psi = rng.uniform(0, 2 * np.pi)
+        lo, hi = m.characteristic_r(psi)
+        rg = m.critical_r(psi)
+        c = lo if below else hi
+        width = hi - lo
+        if label == 0:
+            r = c + (-1 if below else 1) * rng.uniform(0.05, 0.5) * width
+        else:
+            if abs(c - rg) < 0.2 * width:
+                continue
+            r = rg + rng.uniform(0.2, 0.8) * (c - rg)
+        g = rng.uniform(0.15, 0.8)
+        if m.assembly_mode_label(psi, r, g) == label:
+            pose = np.array(canonical_pose(psi, r, g))
+            if rng.uniform() < 0.5:
+                pose = np.array([pose[0] + np.pi, -pose[1], -pose[2]])
+            assert m.aspect(*pose) == aspect
+            return pose
+    raise AssertionError("no pose found")
+
+
+# ----------------------------------------------------------------- the paper
+def test_paper_example_plan():
+    """Section V: b = h = 1, d = 0; goal psi = pi/4, r = 1.1, g = 0.4 (label 0, nu ~ 7.99, delta ~
+    (-1.06, -1.06)); a start with label 3 and nu <= 7.99; the path at nu = 8 crosses arc 3 only."""
+    m = paper_example()
+    plan = paper_example_plan()
+    goal = example_goal()
+    start = example_start()
+    np.testing.assert_allclose(plan.start, start)
+    np.testing.assert_allclose(goal, [np.pi / 4, 1.1, 0.4])
+    assert plan.nu == 8.0
+    assert plan.start_label == 3 and plan.goal_label == 0
+    assert m.aspect(*start) == m.aspect(*goal) == plan.aspect
+    assert m.leg_lengths_squared(*start).sum() <= 7.99
+    rho_goal = np.sqrt(m.leg_lengths_squared(*goal))
+    assert rho_goal[0] == pytest.approx(2.34, abs=0.005) and rho_goal[1] == pytest.approx(1.12, abs=0.005)
+    np.testing.assert_allclose(plan.waypoints[-1], [-1.06, -1.06], atol=0.005)
+    np.testing.assert_allclose(plan.nu_samples[plan.travel], 8.0, atol=1e-9)
+    check_plan(m, plan, start, goal)
+    check_route(m, plan)
+    assert plan.poses[plan.travel, 2].min() >= plan.margin - 1e-12
+
+
+def test_example_start_documented_properties():
+    m = paper_example()
+    s = example_start(m)
+    assert -np.pi / 2 <= s[0] < np.pi / 2
+    assert m.assembly_mode_label(*s) == 3
+    assert m.aspect(*s) == m.aspect(*example_goal())
+    assert m.leg_lengths_squared(*s).sum() <= 7.99
+    np.testing.assert_allclose(example_start(None), s)
+
+
+@pytest.mark.parametrize("aspect", [1, -1])
+def test_every_pair_of_labels_paper_example(aspect):
+    """All 16 (start label, goal label) pairs in each aspect of the paper's manipulator, with the
+    level chosen by the margin; every plan is replayed to its goal."""
+    m = paper_example()
+    rng = np.random.default_rng(11 + aspect)
+    for ls, lg in itertools.product(range(4), repeat=2):
+        start = pose_with_label(m, ls, aspect, rng)
+        goal = pose_with_label(m, lg, aspect, rng)
+        plan = plan_path(m, start, goal, margin=0.1)
+        assert (plan.start_label, plan.goal_label, plan.aspect) == (ls, lg, aspect)
+        check_plan(m, plan, start, goal)
+        check_route(m, plan)
+        travel_g = np.abs(plan.poses[plan.travel, 2])
+        assert travel_g.min() >= 0.1 - 1e-9
+        nu_s = m.leg_lengths_squared(*start).sum()
+        nu_g = m.leg_lengths_squared(*goal).sum()
+        if plan.nu > max(nu_s, nu_g) + 1e-9:  # the level is the least one the margin allows
+            assert travel_g.min() == pytest.approx(0.1, abs=2e-3)
+
+
+@settings(max_examples=12, deadline=None)
+@given(geometries(), st.integers(0, 2**32 - 1))
+def test_random_geometries(m, seed):
+    """Random geometries (any sign of h, thin triangles, d outside [0, b]), random label pairs and
+    aspects, random margin; replayed."""
+    rng = np.random.default_rng(seed)
+    aspect = int(rng.choice([-1, 1]))
+    for ls, lg in rng.integers(0, 4, (3, 2)):
+        start = pose_with_label(m, ls, aspect, rng)
+        goal = pose_with_label(m, lg, aspect, rng)
+        margin = rng.uniform(0.05, 0.3)
+        plan = plan_path(m, start, goal, margin=margin)
+        check_plan(m, plan, start, goal)
+        check_route(m, plan)
+        assert np.abs(plan.poses[plan.travel, 2]).min() >= margin - 1e-9
+
+
+def test_named_geometries_all_pairs():
+    """A few geometries away from the example: every label pair in one aspect each."""
+    rng = np.random.default_rng(5)
+    for geometry, aspect in (((1.3, 0.4, -0.7), 1), ((0.8, 2.0, 0.5), -1), ((2.0, -1.0, 0.3), 1)):
+        m = Manipulator(*geometry)
+        for ls, lg in itertools.product(range(4), repeat=2):
+            start = pose_with_label(m, ls, aspect, rng)
+            goal = pose_with_label(m, lg, aspect, rng)
+            plan = plan_path(m, start, goal)
+            check_plan(m, plan, start, goal)
+            check_route(m, plan)
+
+
+# -------------------------------------------------------------------- refusals
+def test_different_aspects_are_refused():
+    m = paper_example()
+    goal = example_goal()
+    other = np.array([np.pi / 4, 0.2, 0.4])  # r < r_Gamma(pi/4) = 0.707: the other aspect
+    assert m.aspect(*other) != m.aspect(*goal)
+    with pytest.raises(ValueError, match="different aspects.*no singularity-free path"):
+        plan_path(m, other, goal)
+
+
+def test_singular_start_or_goal_is_refused():
+    m = paper_example()
+    goal = example_goal()
+    with pytest.raises(ValueError, match="start.*singular"):
+        plan_path(m, [0.3, 0.5, 0.0], goal)
+    with pytest.raises(ValueError, match="goal.*singular"):
+        plan_path(m, example_start(m), [0.3, float(m.critical_r(0.3)), 0.5])
+
+
+def test_bad_arguments():
+    m = paper_example()
+    s, g = example_start(m), example_goal()
+    with pytest.raises(ValueError, match="nu = 2 is too low"):
+        plan_path(m, s, g, nu=2.0)
+    with pytest.raises(ValueError, match="margin must be positive"):
+        plan_path(m, s, g, margin=0.0)
+    with pytest.raises(ValueError, match="start must"):
+        plan_path(m, [0.1, 0.2], g)
+    with pytest.raises(ValueError, match="m must be a Manipulator"):
+        plan_path((1, 0, 1), s, g)
+
+
+def test_same_pose_different_level():
+    """Same (psi, r), different g: the plan only moves along (1, 1, 1)."""
+    m = paper_example()
+    start = np.array([np.pi / 4, 1.1, 0.2])
+    plan = plan_path(m, start, example_goal())
+    check_plan(m, plan, start, example_goal())
+    np.testing.assert_allclose(plan.delta - plan.delta[0], 0.0, atol=1e-12)
+    assert np.all(plan.labels == 0)
