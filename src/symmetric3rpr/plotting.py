@@ -536,7 +536,7 @@ def fig_deltoid(m=None, *, show_circle=True):
     ax = fig.add_subplot()
     draw_deltoid(ax, m, show_cusps=True, show_circle=show_circle, arc_labels=True, label="$C$")
     _nice_axes(ax, r"$\delta_2$", r"$\delta_3$")
-    ax.legend(loc="upper right", fontsize=9, framealpha=0.9)
+    ax.legend(loc="best", fontsize=9, framealpha=0.9)
     ax.set_title(f"The curve $C$ ({_params(m)})", fontsize=11)
     return fig
 
@@ -574,8 +574,8 @@ def fig_critical_surfaces(m=None, *, g_max=1.0, n_psi=91, n_g=9):
     g_max = finite_scalar("g_max", g_max)
     if g_max <= 0:
         raise ValueError(f"g_max must be positive, got {g_max}")
-    fig = _new_figure(4.8)
-    fig.subplots_adjust(left=0.0, right=0.95, bottom=0.02, top=0.95)
+    fig = _new_figure(4.2)
+    fig.subplots_adjust(left=-0.06, right=0.96, bottom=-0.03, top=1.02)
     ax = fig.add_subplot(projection="3d")
     psi = np.linspace(-np.pi / 2, np.pi / 2, n_psi)
     g = np.linspace(-g_max, g_max, n_g)
@@ -601,7 +601,8 @@ def fig_critical_surfaces(m=None, *, g_max=1.0, n_psi=91, n_g=9):
     ax.view_init(elev=22, azim=-58)
     ax.set_proj_type("ortho")
     ax.set_box_aspect((1.6, 1.0, 0.8), zoom=1.15)
-    ax.set_title(r"$\Sigma_1$ (blue), $\Sigma_2$ (red) and the lines of cusps (black)", fontsize=10)
+    fig.suptitle(r"$\Sigma_1$ (blue), $\Sigma_2$ (red) and the lines of cusps (black)", fontsize=10,
+                 y=0.97)
     return fig
 
 
@@ -697,11 +698,11 @@ def _draw_slice_3d(ax, m, c, n_psi=121, n_s=16):
             ax.plot(ln[:, 1], ln[:, 2], ln[:, 0], color=CUSP_COLOR, lw=2.0, zorder=10)
     ax.set_xlabel(r"$\rho_2^2$", labelpad=-4)
     ax.set_ylabel(r"$\rho_3^2$", labelpad=-4)
-    ax.set_zlabel(r"$\rho_1^2$", labelpad=-6)
     ax.tick_params(labelsize=7, pad=-2)
-    _few_ticks(ax)
-    ax.view_init(elev=28, azim=-60)
-    ax.set_box_aspect(None, zoom=0.9)
+    ax.tick_params(axis="z", pad=0)
+    _few_ticks(ax, 3)
+    ax.view_init(elev=28, azim=-52)
+    ax.set_box_aspect(None, zoom=0.86)
 
 
 def fig_slices(m=None, rho1_sq=1.0):
@@ -736,7 +737,7 @@ def fig_slices(m=None, rho1_sq=1.0):
     ax2 = fig.add_subplot(1, 2, 2)
     count = draw_slice(ax2, m, c)
     ax2.set_title(f"cut at $\\rho_1^2 = {c:g}$: {count} cusp{'s' if count != 1 else ''}", fontsize=10)
-    ax3.set_title(rf"$S_1$, $S_2$ for $\rho_1^2 \leq {c:g}$", fontsize=10)
+    ax3.set_title(rf"$S_1$, $S_2$ for $\rho_1^2 \leq {c:g}$ ($\rho_1^2$ vertical)", fontsize=10)
     return fig
 
 
