@@ -21,7 +21,8 @@ def control_values(control, interior=3):
     lo, hi, step = control.min, control.max, control.step
     inner = np.linspace(lo, hi, interior + 2)[1:-1]
     inner = lo + np.round((inner - lo) / step) * step
-    return [lo, hi, *(float(v) for v in inner)]
+    cast = int if isinstance(control.value, int) else float
+    return [cast(v) for v in (lo, hi, *inner)]
 
 
 def numbers(text):
@@ -334,3 +335,158 @@ def test_assembly_mode_explorer_on_sigma1(modes):
     modes.set(psi=psi, r=float(m.critical_r(psi * np.pi / 180)), g=0.5)
     assert modes.shown["label"] is None and "Σ1" in modes.message
     assert modes.error is None
+
+
+# ----------------------------------------------------------------- the path explorer
+@pytest.fixture(scope="module")
+def path():
+    return w.path_explorer().explorer
+
+
+def test_path_explorer_opens_on_the_paper_example(path):
+    """Section V, Fig. 11: from a label-3 start to the goal (label 0), in one aspect."""
+    from symmetric3rpr.planning import example_start
+
+    m = paper_example()
+    plan = path.plan
+    assert plan is not None and path.message is None
+    np.testing.assert_allclose(plan.start, example_start(m))
+    assert (plan.start_label, plan.goal_label) == (3, 0)
+    assert "start label 3 → goal label 0" in path.status_text
+    # Independent checks of the plan shown: leg lengths of the poses, one aspect all along.
+    poses = plan.poses
+    np.testing.assert_allclose(m.leg_lengths_squared(*poses.T), plan.rho_sq, atol=1e-9)
+    assert np.all(np.sign(m.jacobian_determinant(*poses.T)) == plan.aspect)
+    # The smallest distances reported are those of the poses.
+    gaps = np.stack([np.abs(poses[:, 2]), np.abs(poses[:, 1] - m.critical_r(poses[:, 0]))], axis=-1)
+    np.testing.assert_allclose(path.shown["min_distances"], gaps.min(axis=0))
+    assert gaps[:, 0].min() >= plan.margin - 1e-12
+    printed = numbers(path.status_lines[1])
+    assert printed[0] == pytest.approx(gaps[:, 0].min(), rel=2e-3)
+
+
+def test_path_explorer_frames(path):
+    m = paper_example()
+    frame = path.controls["frame"]
+    assert frame.max == path.play.max == len(path.frames) - 1
+    for k in drive(path, "frame"):
+        i = path.frames[k]
+        plan = path.plan
+        assert path.shown["sample"] == i
+        np.testing.assert_allclose(path.shown["pose"], plan.poses[i])
+        assert path.shown["label"] == plan.labels[i]
+        marker = [ln for ln in path.axes[1].lines if ln in path._dynamic][0]
+        np.testing.assert_allclose(marker.get_xydata()[0], plan.delta[i])
+        platform = [a for a in path._dynamic if a.axes is path.axes[0] and hasattr(a, "get_xy")][-1]
+        np.testing.assert_allclose(platform.get_xy()[:3], m.platform(*plan.poses[i]), atol=1e-12)
+    path.set(frame=frame.max)
+    assert path.shown["sample"] == len(path.plan) - 1
+    # The last sample is the goal (psi modulo 2 pi).
+    goal = path.plan.goal
+    assert np.allclose(path.shown["pose"][1:], goal[1:]) or np.allclose(path.shown["pose"][1:], -goal[1:])
+
+
+def test_path_explorer_blitted_frame_equals_full_redraw(path):
+    path.set(frame=7)
+    blitted = np.asarray(_png_array(path.image.value))
+    path._background = None
+    full = np.asarray(_png_array(path.png()))
+    assert np.array_equal(blitted, full)
+
+
+def _png_array(data):
+    import io
+
+    from PIL import Image
+
+    return np.asarray(Image.open(io.BytesIO(bytes(data))))
+
+
+def test_path_explorer_start_labels(path):
+    path.set(start_by="label")
+    for label in path.controls["start_label"].options:
+        path.set(start_label=label)
+        assert path.error is None and path.message is None
+        plan = path.plan
+        assert plan.start_label == label == plan.labels[0]
+        assert plan.goal_label == plan.labels[-1] == paper_example().assembly_mode_label(*plan.goal)
+        assert path.controls["start_r"].disabled and not path.controls["start_label"].disabled
+    path.set(start_label=3)
+
+
+@pytest.mark.parametrize("name", ["start_psi", "start_r", "start_g"])
+def test_path_explorer_start_pose_over_its_range(path, name):
+    m = paper_example()
+    path.set(start_by="pose")
+    for _ in drive(path, name):
+        v = path.values()
+        start = np.array([v["start_psi"] * np.pi / 180, v["start_r"], v["start_g"]])
+        goal = np.array([v["goal_psi"] * np.pi / 180, v["goal_r"], v["goal_g"]])
+        if start[2] == 0:
+            assert "singular" in path.message and "Σ2" in path.message and path.plan is None
+        elif m.aspect(*start) != m.aspect(*goal):
+            assert "different aspects" in path.message and path.plan is None
+        elif path.plan is None:
+            assert "characteristic surface" in path.message
+        else:
+            assert path.message is None
+            assert path.plan.start_label == m.assembly_mode_label(*start)
+            np.testing.assert_allclose(path.plan.start, start)
+    path.set(start_by="label")
+
+
+@pytest.mark.parametrize("name", ["goal_psi", "goal_r", "goal_g"])
+def test_path_explorer_goal_over_its_range(path, name):
+    m = paper_example()
+    for _ in drive(path, name):
+        v = path.values()
+        goal = np.array([v["goal_psi"] * np.pi / 180, v["goal_r"], v["goal_g"]])
+        if goal[2] == 0:
+            assert "singular" in path.message and path.plan is None
+        elif path.plan is None:
+            assert "characteristic surface" in path.message or "Σ1" in path.message
+        else:
+            assert path.message is None
+            assert path.plan.goal_label == m.assembly_mode_label(*goal)
+            assert path.plan.aspect == m.aspect(*goal)
+
+
+# ----------------------------------------------------------------- players
+@pytest.mark.parametrize("player", ["deltoid_player", "slice_player", "assembly_mode_player", "path_player"])
+def test_players_are_offline_and_scrub(player):
+    from IPython.display import HTML
+
+    out = getattr(w, player)(frames=3)
+    assert isinstance(out, HTML)
+    html = out.data
+    assert "http://" not in html and "https://" not in html
+    assert html.count("data:image/png;base64") == 3
+    assert 'type="range"' in html  # the scrubbing slider
+
+
+def test_players_keep_short_under_test(monkeypatch):
+    monkeypatch.setenv("SYMMETRIC3RPR_UNDER_TEST", "1")
+    assert w.deltoid_player().data.count("data:image/png;base64") == 6
+    monkeypatch.setenv("SYMMETRIC3RPR_UNDER_TEST", "0")
+    with pytest.raises(ValueError, match="frames"):
+        w.slice_player(frames=1)
+
+
+@pytest.mark.parametrize("aspect", [-1, 1])
+@pytest.mark.parametrize("label", [0, 1, 2, 3])
+def test_start_with_label(aspect, label):
+    m = paper_example()
+    pose = w.start_with_label(m, aspect, label)
+    assert m.aspect(*pose) == aspect
+    assert m.assembly_mode_label(*pose) == label
+
+
+def test_start_with_label_is_the_papers_start():
+    from symmetric3rpr.planning import example_goal, example_start
+
+    m = paper_example()
+    np.testing.assert_allclose(w.start_with_label(m, m.aspect(*example_goal()), 3), example_start(m))
+    with pytest.raises(ValueError, match="label"):
+        w.start_with_label(m, 1, 4)
+    with pytest.raises(ValueError, match="aspect"):
+        w.start_with_label(m, 0, 1)

@@ -649,7 +649,7 @@ class AssemblyModeExplorer(_Explorer):
 
 
 # ---------------------------------------------------------------- the path explorer
-def start_with_label(m, aspect, label, g=0.3):
+def start_with_label(m, aspect, label, nu=6.0):
     r"""A pose with the given label in the given aspect, in the middle of its region (Section V).
 
     In the :math:`(\psi, r)` plane with :math:`g > 0` the band between
@@ -658,15 +658,18 @@ def start_with_label(m, aspect, label, g=0.3):
     (:func:`symmetric3rpr.assembly_modes.aspect_regions`, Figure 9); label 0
     lies beyond the characteristic curve. The pose takes :math:`\psi` in the
     middle of the region's range and :math:`r` midway between :math:`\Gamma` and
-    the characteristic curve (for label 0, that far again beyond the curve).
+    the characteristic curve (for label 0, that far again beyond the curve),
+    and :math:`g > 0` such that :math:`\nu =` ``nu``, or :math:`g = 0.3` if that
+    is lower. For label 3 in the goal's aspect of the paper's example this is
+    :func:`symmetric3rpr.planning.example_start`.
 
     Parameters
     ----------
     m : Manipulator
     aspect : {-1, 1}
     label : {0, 1, 2, 3}
-    g : float
-        Positive.
+    nu : float
+        The level :math:`\nu = \rho_1^2 + \rho_2^2 + \rho_3^2` wanted for the pose.
 
     Returns
     -------
@@ -679,14 +682,15 @@ def start_with_label(m, aspect, label, g=0.3):
         raise ValueError(f"aspect must be +1 or -1, got {aspect!r}")
     if label not in (0, 1, 2, 3):
         raise ValueError(f"label must be 0, 1, 2 or 3, got {label!r}")
-    if not g > 0:
-        raise ValueError(f"g must be positive, got {g!r}")
     regions = [reg for reg in aspect_regions(m) if reg["aspect"] == aspect]
     region = next((reg for reg in regions if reg["label"] == label), regions[0])
     psi = 0.5 * sum(region["psi_range"])
     col = 0 if region["side"] == "below" else 1
     gamma, char = float(m.critical_r(psi)), float(m.characteristic_r(psi)[col])
     r = 0.5 * (gamma + char) if label else char + 0.5 * (char - gamma)
+    # nu = 12 (r^2 + g^2) + 4 (delta2 + delta3), from (4)-(8)
+    g2 = (float(nu) - 4.0 * float(m.deltas(psi, r).sum())) / 12.0 - r * r
+    g = float(np.sqrt(g2)) if g2 > 0.09 else 0.3
     return np.array([float(v) for v in canonical_pose(psi, r, g)])
 
 
