@@ -19,8 +19,14 @@ $(STAMP): requirements.lock pyproject.toml
 
 setup: $(STAMP)
 
+# The book: MathJax 2 copied from jupyter-server-mathjax (offline math); the execution
+# cache (.jupyter_cache, keyed on code cells) is emptied when src/ or the lock changes.
+BOOK_CACHE := .jupyter_cache
+BOOK_INPUTS := src/symmetric3rpr requirements.lock
+
 book: $(STAMP)
-	$(BIN)/python -m symmetric3rpr._build_support mathjax book/_static/mathjax
+	$(BIN)/python book/_ext/copy_mathjax.py book/_static/mathjax
+	$(BIN)/python book/_ext/cache_guard.py $(BOOK_CACHE) $(BOOK_INPUTS)
 	$(BIN)/jupyter-book build . $(JB_FLAGS)
 	@echo "Book: $(CURDIR)/_build/html/index.html"
 
@@ -35,8 +41,10 @@ nbmake: notebooks
 	SYMMETRIC3RPR_UNDER_TEST=1 $(BIN)/python -m pytest -q --nbmake -p no:cacheprovider \
 	    $(MD_NOTEBOOKS:.md=.ipynb)
 
+# Every page of _build/html in headless chromium (/usr/bin/chromium): no request off
+# 127.0.0.1, no console error, no broken image, all math typeset.
 browser: book
-	$(BIN)/python -m pytest -q tests/browser
+	$(BIN)/python -m pytest -q -p no:cacheprovider tests/browser
 
 test: lint unit nbmake browser
 

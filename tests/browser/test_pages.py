@@ -1,0 +1,175 @@
+"""Browser test of the built book: every page of _build/html in headless chromium.
+
+Each page is served from 127.0.0.1 and must load with no request to another host,
+no console error, no page error, no broken image, and all its math typeset by the
+local MathJax. Uses Debian's chromium (/usr/bin/chromium) through Playwright; skipped
+only when chromium is absent and the environment variable CI is not set.
+
+Run after ``make book`` (``make browser`` does both).
+"""
+
+from __future__ import annotations
+
+import functools
+import http.server
+import os
+import re
+import threading
+from pathlib import Path
+from urllib.parse import urlparse
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+HTML = ROOT / "_build" / "html"
+CHROMIUM = Path(os.environ.get("CHROMIUM", "/usr/bin/chromium"))
+HOST = "127.0.0.1"
+MATHJAX_TIMEOUT_MS = 60_000
+
+if not CHROMIUM.exists():
+    if os.environ.get("CI"):
+        raise RuntimeError(f"CI is set but {CHROMIUM} is missing: the browser test must run in CI")
+    pytest.skip(f"{CHROMIUM} not found (install chromium to run the browser test)",
+                allow_module_level=True)
+
+from playwright.sync_api import sync_playwright  # noqa: E402 (after the skip: chromium first)
+
+PAGES = sorted(p.relative_to(HTML).as_posix() for p in HTML.rglob("*.html")
+               if "_static" not in p.parts and "_sources" not in p.parts) if HTML.is_dir() else []
+
+# In the browser, after MathJax has finished: what is left untypeset on the page.
+# MathJax 2 replaces each \( \) or \[ \] of a .math element by a <script type="math/tex">
+# and a rendered .MathJax / .MathJax_Display element; an error gives .MathJax_Error or merror.
+MATH_PROBLEMS_JS = r"""
+() => {
+  const problems = [];
+  const skip = new Set(["SCRIPT", "STYLE", "PRE", "CODE", "TEXTAREA", "NOSCRIPT"]);
+  const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT, {
+    acceptNode(node) {
+      for (let el = node.parentElement; el; el = el.parentElement) {
+        if (skip.has(el.tagName) || el.classList.contains("highlight")) return NodeFilter.FILTER_REJECT;
+      }
+      return NodeFilter.FILTER_ACCEPT;
+    }
+  });
+  for (let node = walker.nextNode(); node; node = walker.nextNode()) {
+    const text = node.textContent;
+    for (const marker of ["\\(", "\\)", "\\[", "\\]", "$$", "\\begin{"]) {
+      if (text.includes(marker)) { problems.push("raw " + marker + " in: " + text.trim().slice(0, 80)); break; }
+    }
+  }
+  // Sphinx's math elements (MathJax's own output also has spans of class "math").
+  for (const el of document.querySelectorAll("span.math.notranslate, div.math.notranslate")) {
+    const typeset = el.querySelector(".MathJax, .MathJax_Display");
+    if (!typeset) problems.push("math not typeset: " + el.textContent.trim().slice(0, 80));
+  }
+  for (const el of document.querySelectorAll(".MathJax_Error, merror, .merror")) {
+    problems.push("MathJax error: " + el.textContent.trim().slice(0, 80));
+  }
+  return problems;
+}
+"""
+
+BROKEN_IMAGES_JS = """
+() => Array.from(document.images)
+  .filter(img => !img.complete || img.naturalWidth === 0)
+  .map(img => img.getAttribute("src").slice(0, 80))
+"""
+
+
+class _QuietHandler(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, *args):
+        pass
+
+
+@pytest.fixture(scope="module")
+def server():
+    if not PAGES:
+        pytest.fail(f"no pages in {HTML}: run `make book` first")
+    handler = functools.partial(_QuietHandler, directory=str(HTML))
+    httpd = http.server.ThreadingHTTPServer((HOST, 0), handler)  # a free port
+    thread = threading.Thread(target=httpd.serve_forever, daemon=True)
+    thread.start()
+    yield f"http://{HOST}:{httpd.server_address[1]}"
+    httpd.shutdown()
+    httpd.server_close()
+
+
+@pytest.fixture(scope="module")
+def browser():
+    with sync_playwright() as p:
+        browser = p.chromium.launch(
+            executable_path=str(CHROMIUM),
+            args=["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking"],
+        )
+        yield browser
+        browser.close()
+
+
+def test_pages_were_built():
+    assert HTML.is_dir(), "run `make book` first"
+    names = set(PAGES)
+    for chapter in ("intro", "coordinates", "singularities", "cusps", "assembly_modes",
+                    "conclusions", "checking", "api", "references"):
+        assert f"book/{chapter}.html" in names, f"book/{chapter}.html was not built"
+
+
+def _redirect_target(page):
+    """The target of a page that is only a redirect (Jupyter Book's index.html), else None."""
+    text = (HTML / page).read_text(encoding="utf-8", errors="replace")
+    match = re.search(r'http-equiv="refresh"[^>]*url=([^"]+)"', text, flags=re.IGNORECASE)
+    return match.group(1) if match else None
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_page(server, browser, page):
+    target = _redirect_target(page)
+    if target is not None:
+        assert (HTML / page).parent.joinpath(target).is_file(), f"{page} redirects to a missing {target}"
+        return
+    context = browser.new_context()
+    offsite, failed, console, errors, missing = [], [], [], [], []
+
+    def on_request(request):
+        url = urlparse(request.url)
+        if url.scheme in ("data", "blob", "about"):
+            return
+        if url.hostname != HOST:
+            offsite.append(request.url)
+
+    def route(route):
+        # Nothing leaves the machine: requests to another host are recorded and aborted.
+        if urlparse(route.request.url).hostname not in (HOST, None):
+            return route.abort()
+        return route.continue_()
+
+    context.route("**/*", route)
+    tab = context.new_page()
+    tab.on("request", on_request)
+    tab.on("requestfailed", lambda r: failed.append(f"{r.url} ({r.failure})")
+           if r.url.startswith("http") else None)
+    # chromium asks for /favicon.ico by itself; the book has none
+    tab.on("response", lambda r: missing.append(f"{r.url} ({r.status})")
+           if r.status >= 400 and not r.url.endswith("/favicon.ico") else None)
+    tab.on("console", lambda m: console.append(m.text) if m.type == "error" else None)
+    tab.on("pageerror", lambda e: errors.append(str(e)))
+    try:
+        tab.goto(f"{server}/{page}", wait_until="load")
+        has_math = tab.evaluate("() => document.querySelector('.math.notranslate') !== null")
+        if has_math:
+            tab.wait_for_function("() => window.MathJax && window.MathJax.isReady === true",
+                                  timeout=MATHJAX_TIMEOUT_MS)
+            tab.evaluate("() => new Promise(done => MathJax.Hub.Queue(() => done(true)))")
+        tab.wait_for_load_state("networkidle")
+        math_problems = tab.evaluate(MATH_PROBLEMS_JS)
+        broken = tab.evaluate(BROKEN_IMAGES_JS)
+    finally:
+        context.close()
+
+    assert not offsite, f"{page} requested other hosts: {offsite[:5]}"
+    assert not failed, f"{page}: failed requests: {failed[:5]}"
+    assert not missing, f"{page}: missing files: {missing[:5]}"
+    assert not errors, f"{page}: JavaScript errors: {errors[:5]}"
+    assert not console, f"{page}: console errors: {console[:5]}"
+    assert not broken, f"{page}: broken images: {broken[:5]}"
+    assert not math_problems, f"{page}: untypeset math: {math_problems[:5]}"
