@@ -82,7 +82,7 @@ def running_under_test() -> bool:
 def _player_frames(frames):
     """Frames of a player: as asked, or 6 under test."""
     if frames is None:
-        frames = 6 if running_under_test() else 36
+        frames = 6 if running_under_test() else 30
     if not isinstance(frames, (int, np.integer)) or frames < 2:
         raise ValueError(f"frames must be an integer >= 2, got {frames!r}")
     return int(frames)
@@ -541,7 +541,7 @@ class AssemblyModeExplorer(_Explorer):
 
     def _make_axes(self, fig):
         axes = fig.subplots(1, 3)
-        fig.subplots_adjust(left=0.03, right=0.99, bottom=0.12, top=0.86, wspace=0.12)
+        fig.subplots_adjust(left=0.02, right=0.99, bottom=0.12, top=0.86, wspace=0.3)
         for ax in (axes[0], axes[2]):  # drawings of the manipulator: no ticks (and less to draw)
             ax.xaxis.set_major_locator(NullLocator())
             ax.yaxis.set_major_locator(NullLocator())
