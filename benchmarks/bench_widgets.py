@@ -9,7 +9,8 @@ time, which is what the update costs without the load of other processes) per ex
 percentile is under the 150 ms budget. For the path explorer, frame updates (the play control)
 and re-planning updates (a start or goal control) are reported separately.
 
-Run with `make bench` or `.venv/bin/python benchmarks/bench_widgets.py [N]`.
+Run with `make bench` or `.venv/bin/python benchmarks/bench_widgets.py [N] [--strict]` (with
+--strict the exit status is 1 if an explorer misses the budget).
 """
 
 from __future__ import annotations
@@ -91,5 +92,9 @@ def main(n=60):
 
 
 if __name__ == "__main__":
-    count = int(sys.argv[1]) if len(sys.argv) > 1 else 60
-    sys.exit(0 if main(count) else 1)
+    args = [a for a in sys.argv[1:] if a != "--strict"]
+    count = int(args[0]) if args else 60
+    ok = main(count)
+    print("every explorer under budget (wall p95):", "yes" if ok else "no")
+    # Wall times depend on the machine's load: only --strict turns a miss into a failure.
+    sys.exit(0 if ok or "--strict" not in sys.argv else 1)

@@ -596,8 +596,9 @@ class AssemblyModeExplorer(_Explorer):
             ax_modes.text(*centre, tag, ha="center", va="center", fontsize=9,
                           fontweight="bold" if s["current"] else "normal", color=colour)
         ax_modes.set_title(f"{len(solutions)} assembly modes at these leg lengths", fontsize=10)
-        lines.append(f"{len(solutions)} solutions of the direct kinematics: " + "; ".join(
-            f"ψ = {s['pose'][0] / _DEG:.1f}°, r = {s['pose'][1]:.3g}, g = {s['pose'][2]:.3g} → "
+        plural = "" if len(solutions) == 1 else "s"
+        lines.append(f"{len(solutions)} solution{plural} of the direct kinematics: " + "; ".join(
+            f"ψ = {s['pose'][0] / _DEG:.1f}°, r = {s['pose'][1] + 0.0:.3g}, g = {s['pose'][2] + 0.0:.3g} → "
             + ("singular" if s["aspect"] is None else f"aspect {s['aspect']:+d}, label {s['label']}")
             + (" (this pose)" if s["current"] else "")
             for s in solutions))
