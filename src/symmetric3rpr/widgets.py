@@ -738,6 +738,8 @@ class PathExplorer(_Explorer):
             "frame": widgets.IntSlider(value=0, min=0, max=1, description="sample",
                                        continuous_update=True),
         }
+        for name in ("start_psi", "start_r", "start_g", "goal_psi", "goal_r", "goal_g"):
+            controls[name].continuous_update = False  # re-plan when the slider is released
         widgets.jslink((self.play, "value"), (controls["frame"], "value"))
         super().__init__(controls)
 
@@ -826,15 +828,14 @@ class PathExplorer(_Explorer):
         dist = singularity_distances(m, plan.poses)
         self.distances = dist
         s = np.arange(len(plan))
-        ax_dist.plot(s, dist[:, 0], color=plotting.S2_COLOR, lw=1.5, label="|g| (to Σ2)")
-        ax_dist.plot(s, dist[:, 1], color=plotting.S1_COLOR, lw=1.5, label="|r − r_Γ(ψ)| (to Σ1)")
+        ax_dist.plot(s, dist[:, 0], color=plotting.S2_COLOR, lw=1.5)
+        ax_dist.plot(s, dist[:, 1], color=plotting.S1_COLOR, lw=1.5)
         for k in np.flatnonzero(np.diff(plan.phase)):
             ax_dist.axvline(k + 0.5, color="0.6", lw=0.8, ls=":")
         ax_dist.set_ylim(0.0, 1.08 * float(np.max(dist)))
         ax_dist.set_xlim(0, len(plan) - 1)
         ax_dist.set_xlabel("sample")
-        ax_dist.set_title("distance to the critical surfaces", fontsize=10)
-        ax_dist.legend(loc="upper right", fontsize=7, framealpha=0.9)
+        ax_dist.set_title("distances: |g| to Σ2 (red), |r − r_Γ(ψ)| to Σ1 (blue)", fontsize=9)
         self._background = None
 
     def _draw_frame(self, plan, frame):
@@ -930,10 +931,11 @@ def _encode_png(rgba):
 def _draw_plan_in_plane(ax, m, plan):
     """The section at the plan's working level (Figure 8) and the path in it (Figure 11)."""
     plotting.draw_nu_section(ax, m, plan.nu, labels=True, legend=False, avoid=plan.delta[plan.travel])
-    plotting.draw_path(ax, plan)
+    plotting.draw_path(ax, plan, annotate=False)
     ax.set_xlabel("δ2")
     ax.set_ylabel("δ3")
-    ax.set_title(f"path at ν = {plan.nu:.4g}", fontsize=10)
+    ax.set_title(f"ν = {plan.nu:.4g}: start ■ (label {plan.start_label}), goal ★ (label {plan.goal_label})",
+                 fontsize=9)
 
 
 # ---------------------------------------------------------------- public functions
