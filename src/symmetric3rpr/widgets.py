@@ -30,9 +30,11 @@ parameter of each explorer.
 
 from __future__ import annotations
 
+import contextlib
 import html
 import io
 import os
+import textwrap
 import time
 
 import ipywidgets as widgets
@@ -198,17 +200,14 @@ class _Explorer:
                 self.controls[name].value = value
         self.update()
 
+    @contextlib.contextmanager
     def _held(self):
-        explorer = self
-
-        class _Hold:
-            def __enter__(self):
-                explorer._hold = True
-
-            def __exit__(self, *exc):
-                explorer._hold = False
-
-        return _Hold()
+        """Change controls without an update for each."""
+        self._hold = True
+        try:
+            yield
+        finally:
+            self._hold = False
 
     _hold = False
 
@@ -287,6 +286,16 @@ class _Explorer:
         parts.extend(html.escape(line) for line in self.status_lines)
         return "<br>".join(parts)
 
+    def _render_frame(self, values):
+        """Render one frame of a player (no widgets involved); messages go into the figure."""
+        for ax in self.axes:
+            ax.set_axis_on()
+        try:
+            self.render(values)
+            self._rescale()
+        except ValueError as exc:
+            self._fail(str(exc))
+
     def _ipython_display_(self):  # pragma: no cover - display hook
         from IPython.display import display
 
@@ -294,15 +303,7 @@ class _Explorer:
 
 
 def _wrap(text, width):
-    words, lines, line = text.split(), [], ""
-    for w in words:
-        if line and len(line) + 1 + len(w) > width:
-            lines.append(line)
-            line = w
-        else:
-            line = f"{line} {w}".strip()
-    lines.append(line)
-    return lines
+    return textwrap.wrap(text, width) or [""]
 
 
 def _slider(description, value, lo, hi, step, fmt=".2f"):
@@ -335,18 +336,6 @@ def _player(explorer, frame_values, interval):
     return HTML(plotting.animation_html(anim))
 
 
-def _render_frame(self, values):
-    """Render one frame of a player; messages go into the figure."""
-    for ax in self.axes:
-        ax.set_axis_on()
-    try:
-        self.render(values)
-        self._rescale()
-    except ValueError as exc:
-        self._fail(str(exc))
-
-
-_Explorer._render_frame = _render_frame
 
 
 # ---------------------------------------------------------------- the deltoid explorer
