@@ -72,14 +72,15 @@ def replay(m, start, rho_path):
     for target in rho_path[1:].tolist():
         guess = [2 * a - b for a, b in zip(x, prev, strict=True)]
         y = list(guess)
-        tol = 1e-11 * (1 + max(abs(v) for v in target))
-        for _ in range(25):
+        tol = 1e-14 * (1 + max(abs(v) for v in target))
+        for _ in range(30):
             step, res = newton_step(m, y, target)
             if res < tol:
                 break
             y = [a + b for a, b in zip(y, step, strict=True)]
-        else:
-            raise AssertionError("replay: Newton did not converge")
+            if max(abs(v) for v in step) < 1e-15 * (1 + max(abs(v) for v in y)):
+                break  # converged to rounding
+        assert newton_step(m, y, target)[1] < 1e3 * tol, "replay: Newton did not converge"
         assert max(abs(a - b) for a, b in zip(y, guess, strict=True)) < 0.02, "replay: the pose jumped"
         prev, x = x, y
         out.append(list(x))
@@ -103,10 +104,18 @@ def check_plan(m, plan, start, goal):
     # Replay from the start: arrive at the goal, det J bounded away from 0, same aspect throughout.
     poses, dets = replay(m, start, plan.rho_sq)
     assert pose_distance(np.array(canonical_pose(*poses[-1])), np.array(canonical_pose(*goal))) < 1e-7
-    np.testing.assert_allclose(poses[:, 1:], plan.poses[:, 1:], atol=1e-7)
-    np.testing.assert_allclose(poses[:, 0], plan.poses[:, 0], atol=1e-7)
-    ends = min(abs(m.jacobian_determinant(*start)), abs(m.jacobian_determinant(*goal)))
-    assert dets.min() > 0.05 * ends
+    size = 1.0 + np.max(np.abs(poses))
+    np.testing.assert_allclose(poses, plan.poses, atol=1e-7 * size)
+    # |det J| = 512 |b h| |g| |r - r_Gamma| (Section III) is bounded away from 0: |g| stays above
+    # min(margin, |g| at the ends), |r - r_Gamma| above a fraction of its values at the ends and of
+    # the half chord of the characteristic curves.
+    g_floor = min(plan.margin, abs(start[2]), abs(goal[2]))
+    assert np.min(np.abs(poses[:, 2])) >= g_floor * (1 - 1e-9) - 1e-7 * size
+    dist = np.abs(poses[:, 1] - m.critical_r(poses[:, 0]))
+    half_chord = 0.5 * np.ptp(m.characteristic_r(0.0))
+    dist_floor = min(dist[0], dist[-1], half_chord)
+    assert dist.min() >= 0.1 * dist_floor
+    assert dets.min() >= 0.1 * 512 * abs(m.b * m.h) * (g_floor - 1e-7 * size) * dist_floor
     assert np.all(m.aspect(poses[:, 0], poses[:, 1], poses[:, 2]) == plan.aspect)
     assert plan.min_abs_det == pytest.approx(min(dets.min(), abs(m.jacobian_determinant(*start))), rel=1e-6)
     return poses

@@ -50,7 +50,6 @@ __all__ = ["PathPlan", "plan_path", "example_goal", "example_start", "paper_exam
 
 _TWO_PI = 2.0 * np.pi
 _INNER, _OUTER, _RING = 0.8, 1.2, 1.15  # radial factors about the centre of C
-_SAMPLES = 400  # samples per segment when checking it against C
 
 
 @dataclass(frozen=True, eq=False)
@@ -126,18 +125,39 @@ class PathPlan:
 
 
 # ------------------------------------------------------------- plane geometry
-def _segment_points(a, b, n=_SAMPLES):
-    s = np.linspace(0.0, 1.0, n)[:, None]
-    return a + s * (b - a)
+def _discriminant(m, delta):
+    """Discriminant of the homogeneous form of the cubic (9) at points delta (..., 2): > 0 inside C."""
+    a, b, c, d = m._cubic(delta[..., 0], delta[..., 1])
+    return 18 * a * b * c * d - 4 * b**3 * d + b * b * c * c - 4 * a * c**3 - 27 * a * a * d * d
 
 
-def _polyline_points(points, n=_SAMPLES):
-    return np.concatenate([_segment_points(p, q, n) for p, q in zip(points[:-1], points[1:], strict=True)])
+def _segment_crossings(m, a, b):
+    r"""Parameters :math:`s \in [0, 1]` where the segment :math:`a + s(b - a)` meets :math:`C`.
+
+    The coefficients of (9) are affine in :math:`(\delta_2, \delta_3)`, so its
+    discriminant along the segment is a polynomial of degree 4 in :math:`s`
+    (the quartic equation of :math:`C`, Section III-A): it is interpolated
+    exactly at Chebyshev nodes and its real roots in :math:`[0, 1]` are returned
+    (touching points included, the ends excluded), so no thin part of :math:`C` near a cusp is missed.
+    """
+    nodes = 0.5 - 0.5 * np.cos(np.pi * (np.arange(9) + 0.5) / 9)
+    values = _discriminant(m, a + nodes[:, None] * (b - a))
+    scale = np.max(np.abs(values))
+    if scale == 0:
+        return np.array([0.0])
+    coef = np.polyfit(nodes, values / scale, 4)
+    roots = np.roots(coef) if np.any(coef[:-1] != 0) else np.array([])
+    real = roots[np.abs(roots.imag) < 1e-7].real
+    return np.sort(real[(real > 1e-10) & (real < 1 - 1e-10)])
 
 
 def _all(m, points, inside):
-    """Whether every point of a polyline is inside (or outside) C."""
-    return bool(np.all(inside_deltoid(m, _polyline_points(np.asarray(points))) == inside))
+    """Whether a polyline lies entirely inside (or outside) C, never meeting it."""
+    points = np.asarray(points, dtype=float)
+    for p, q in zip(points[:-1], points[1:], strict=True):
+        if len(_segment_crossings(m, p, q)) or bool(inside_deltoid(m, 0.5 * (p + q))) != inside:
+            return False
+    return True
 
 
 def _ray_hit_triangle(o, u, tri):
@@ -156,10 +176,10 @@ def _ray_hit_triangle(o, u, tri):
     return best
 
 
-def _outside_leg(m, x, y):
-    """Waypoints from x to y (both outside C) that stay outside C."""
-    if _all(m, [x, y], False):
-        return [x, y]
+def _outside_options(m, x, y):
+    """Candidate waypoints from x to y (both outside C) staying outside C: the segment if it does,
+    and the way round C along a scaled copy of the triangle of its cusps."""
+    options = [[x, y]] if _all(m, [x, y], False) else []
     o = deltoid_center(m)
     tri = o + _RING * (cusp_points(m) - o)
 
@@ -176,20 +196,20 @@ def _outside_leg(m, x, y):
         if 0 < a < abs(turn):
             corners.append((a, v))
     corners.sort(key=lambda av: av[0])
-    route = [x, px] + [v for _, v in corners] + [py, y]
-    if not _all(m, route, False):
+    ring = [x, px] + [v for _, v in corners] + [py, y]
+    if not _all(m, ring, False):
         raise RuntimeError("could not route outside the deltoid C (this is a bug)")
-    return route
+    return options + [ring]
 
 
-def _inside_leg(m, x, y):
-    """Waypoints from x to y (both inside C) that stay inside C."""
-    if _all(m, [x, y], True):
-        return [x, y]
-    route = [x, deltoid_center(m), y]
-    if not _all(m, route, True):
+def _inside_options(m, x, y):
+    """Candidate waypoints from x to y (both inside C) staying inside C: the segment if it does,
+    and the way through the centre of C."""
+    options = [[x, y]] if _all(m, [x, y], True) else []
+    via = [x, deltoid_center(m), y]
+    if not _all(m, via, True):
         raise RuntimeError("could not route inside the deltoid C (this is a bug)")
-    return route
+    return options + [via]
 
 
 def _arc_gate(m, k):
@@ -197,35 +217,57 @@ def _arc_gate(m, k):
     o = deltoid_center(m)
     p = arc_midpoints(m)[1][k - 1]
     inner, outer = o + _INNER * (p - o), o + _OUTER * (p - o)
-    flags = inside_deltoid(m, _segment_points(inner, outer))
-    if not (flags[0] and not flags[-1] and np.count_nonzero(np.diff(flags.astype(int))) == 1):
+    once = len(_segment_crossings(m, inner, outer)) == 1
+    if not (once and inside_deltoid(m, inner) and not inside_deltoid(m, outer)):
         raise RuntimeError(f"the gate through arc {k} does not cross C once (this is a bug)")
     return inner, outer
 
 
-def _plane_route(m, d_start, l_start, d_goal, l_goal):
-    """Corners of the path in the (delta2, delta3) plane (see the module docstring)."""
+def _clearance(m, psi, r):
+    r""":math:`\min |r - r_\Gamma(\psi)|` along a continued path: the distance to :math:`\Sigma_1` in :math:`r`."""
+    return float(np.min(np.abs(r - critical_r(m, psi))))
+
+
+def _plane_route(m, pose, d_start, l_start, d_goal, l_goal, step):
+    """Corners of the path in the (delta2, delta3) plane (see the module docstring).
+
+    The route is a chain of legs between fixed anchors (start, the gates of the arcs crossed,
+    goal). A leg that may be straight or must go round (via the centre of C inside it, along the
+    triangle ring outside it) is continued both ways from the pose at its first anchor; the
+    straight way is kept unless its distance to Sigma_1 is less than half that of the other.
+    """
     if l_start == l_goal:
-        leg = _outside_leg if l_start == 0 else _inside_leg
-        route = leg(m, d_start, d_goal)
+        legs = [(_outside_options if l_start == 0 else _inside_options)(m, d_start, d_goal)]
     else:
-        route = [d_start]
-        here = d_start
+        legs, here = [], d_start
         if l_start:
             inner, outer = _arc_gate(m, l_start)
-            route += _inside_leg(m, here, inner)[1:] + [outer]
+            legs += [_inside_options(m, here, inner), [[inner, outer]]]
             here = outer
         if l_goal:
             inner, outer = _arc_gate(m, l_goal)
-            route += _outside_leg(m, here, outer)[1:] + [inner]
-            route += _inside_leg(m, inner, d_goal)[1:]
+            legs += [_outside_options(m, here, outer), [[outer, inner]], _inside_options(m, inner, d_goal)]
         else:
-            route += _outside_leg(m, here, d_goal)[1:]
-    pts = [np.asarray(route[0], dtype=float)]
-    for p in route[1:]:
-        if np.linalg.norm(p - pts[-1]) > 1e-12:
-            pts.append(np.asarray(p, dtype=float))
-    return np.array(pts)
+            legs += [_outside_options(m, here, d_goal)]
+    route = [np.asarray(d_start, dtype=float)]
+    psi, r = pose
+    for options in legs:
+        runs = []
+        for i, opt in enumerate(options):
+            pts = np.array(opt, dtype=float)
+            try:
+                _, ps, rs = _continue(m, pts, psi, r, step)
+            except RuntimeError:
+                if i == len(options) - 1 and not runs:
+                    raise
+                continue
+            runs.append((_clearance(m, ps, rs), pts, ps[-1], rs[-1]))
+        best = runs[0] if runs[0][0] >= 0.5 * max(run[0] for run in runs) else max(runs, key=lambda t: t[0])
+        _, pts, psi, r = best
+        for p in pts[1:]:
+            if np.linalg.norm(p - route[-1]) > 1e-12:
+                route.append(p)
+    return np.array(route)
 
 
 # --------------------------------------------------------------- continuation
@@ -252,6 +294,10 @@ def _newton_step(m, psi, r, t2, t3):
 def _g_of(nu, delta, r):
     r""":math:`g^2 = (\nu - 4(\delta_2 + \delta_3))/12 - r^2` (from (4)-(8)) for :math:`g > 0`."""
     return (nu - 4.0 * np.sum(delta, axis=-1)) / 12.0 - r * r
+
+
+class _LevelTooLow(Exception):
+    """g^2 <= 0 on the way at the working level: the level must be raised."""
 
 
 def _continue(m, waypoints, psi, r, max_step, nu=None):
@@ -290,7 +336,9 @@ def _continue(m, waypoints, psi, r, max_step, nu=None):
             ok = ok and move <= max_step and drift <= 0.25 * move + 1e-12 and det * side > 0
             if ok and nu is not None:
                 g2 = (nu - 4.0 * (t2 + t3)) / 12.0 - y * y
-                ok = g2 > 0 and abs(math.sqrt(g2) - g_now) <= max_step
+                if g2 <= 0:
+                    raise _LevelTooLow
+                ok = abs(math.sqrt(g2) - g_now) <= max_step
             if not ok:
                 ds *= 0.5
                 if ds < 1e-14:
@@ -396,35 +444,59 @@ def plan_path(m, start, goal, *, margin=0.1, nu=None, max_step=0.01):
     ps, pg = _positive_g(start), _positive_g(goal)
     d_s, d_g = m.deltas(ps[0], ps[1]), m.deltas(pg[0], pg[1])
     nu_s, nu_g = float(m.leg_lengths_squared(*start).sum()), float(m.leg_lengths_squared(*goal).sum())
-    route = _plane_route(m, d_s, l_s, d_g, l_g)
+    route = _plane_route(m, ps[:2], d_s, l_s, d_g, l_g, 5 * max_step)
 
-    # Pass 1 (coarse): the level needed; pass 2 (fine, with g): the samples.
+    # Pass 1 (coarse): the level needed, with slack for what happens between its samples.
+    # Pass 2 (fine, g limited per step too) at that level; with nu free, pass 3 at the exact
+    # level the fine samples need (raising the level afterwards only shortens the g steps).
     delta, psi, r = _continue(m, route, ps[0], ps[1], 5 * max_step)
 
-    def needed(delta, r):
-        return float(np.max(12.0 * (r * r + margin * margin) + 4.0 * delta.sum(axis=-1)))
+    def need(delta, r):
+        f = 12.0 * r * r + 4.0 * delta.sum(axis=-1)
+        return float(np.max(f)) + 12.0 * margin * margin, float(np.max(np.abs(np.diff(f)), initial=0.0))
 
+    def too_low(level, needed):
+        return ValueError(
+            f"nu = {level:g} is too low: |g| would fall below margin = {margin:g} on the way; "
+            f"nu >= {needed:.6g} is needed for this path"
+        )
+
+    needed, slack = need(delta, r)
     if nu is None:
-        level = max(needed(delta, r), nu_s, nu_g)
+        level = max(needed + slack, nu_s, nu_g)
+        while True:
+            try:
+                delta, psi, r = _continue(m, route, ps[0], ps[1], max_step, nu=level)
+                break
+            except _LevelTooLow:
+                level += max(slack, 1e-3 * (1.0 + abs(level)))
+        exact = max(need(delta, r)[0], nu_s, nu_g)
+        if exact >= level:
+            level = exact  # higher than pass 2's level: only shortens its g steps
+        else:
+            level = exact
+            try:
+                delta, psi, r = _continue(m, route, ps[0], ps[1], max_step, nu=level)
+                level = max(level, need(delta, r)[0])
+            except _LevelTooLow:  # keep the pass-2 samples and level
+                level = max(level, need(delta, r)[0])
+                delta, psi, r = _continue(m, route, ps[0], ps[1], max_step, nu=level + slack)
+                level += slack
     else:
         level = finite_scalar("nu", nu)
-        if level < needed(delta, r):
-            raise ValueError(
-                f"nu = {level:g} is too low: |g| would fall below margin = {margin:g} on the way; "
-                f"nu >= {needed(delta, r):.6g} is needed for this path"
-            )
-    delta, psi, r = _continue(m, route, ps[0], ps[1], max_step, nu=level)
-    if nu is None:
-        level = max(level, needed(delta, r))
-    elif level < needed(delta, r) - 1e-9:
-        raise ValueError(
-            f"nu = {level:g} is too low: |g| would fall below margin = {margin:g} on the way; "
-            f"nu >= {needed(delta, r):.6g} is needed for this path"
-        )
+        if level < needed:
+            raise too_low(level, needed)
+        try:
+            delta, psi, r = _continue(m, route, ps[0], ps[1], max_step, nu=level)
+        except _LevelTooLow as exc:
+            raise too_low(level, needed + slack) from exc
+        if level < need(delta, r)[0] - 1e-9 * (1.0 + level):
+            raise too_low(level, need(delta, r)[0])
 
     # The continued pose must be the goal (psi modulo 2 pi, with g > 0).
     turns = np.round((psi[-1] - pg[0]) / _TWO_PI)
-    if abs(psi[-1] - pg[0] - turns * _TWO_PI) > 1e-8 or abs(r[-1] - pg[1]) > 1e-8:
+    tol = 1e-8 * (1.0 + abs(pg[1]))
+    if abs(psi[-1] - pg[0] - turns * _TWO_PI) > tol or abs(r[-1] - pg[1]) > tol:
         raise RuntimeError(
             f"continuation arrived at (psi, r) = ({psi[-1]:.6g}, {r[-1]:.6g}), not at the goal's "
             f"({pg[0]:.6g}, {pg[1]:.6g}) (this is a bug)"
