@@ -154,7 +154,10 @@ def check_route(m, plan):
     changed = np.flatnonzero(np.diff(labels))
     crossed = np.any(side[1:] != side[:-1], axis=1)
     assert np.all(crossed[changed])
-    assert set(np.unique(labels)) <= {ls, lg, 0}
+    runs = [int(k) for i, k in enumerate(labels) if i == 0 or k != labels[i - 1]]
+    assert runs == [k for i, k in enumerate([ls, 0, lg]) if i == 0 or k != [ls, 0, lg][i - 1]] or (
+        ls == lg and runs == [ls]
+    )
 
 
 # ---------------------------------------------------------------- poses for tests
@@ -214,6 +217,11 @@ def test_example_start_documented_properties():
     assert m.aspect(*s) == m.aspect(*example_goal())
     assert m.leg_lengths_squared(*s).sum() <= 7.99
     np.testing.assert_allclose(example_start(None), s)
+    np.testing.assert_allclose(s, [-np.pi / 12, np.sqrt(2) / 8, np.sqrt(0.25 - 1 / 32)], atol=1e-12)
+    # another geometry: still label 3, in the aspect of the goal
+    other = Manipulator(1.3, 0.4, -0.7)
+    s2 = example_start(other)
+    assert other.assembly_mode_label(*s2) == 3 and other.aspect(*s2) == other.aspect(*example_goal())
 
 
 @pytest.mark.parametrize("aspect", [1, -1])

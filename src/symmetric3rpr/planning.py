@@ -557,10 +557,16 @@ def example_start(m=None):
     label-3 region of the :math:`(\psi, r)` plane (Figure 9): :math:`\psi` at the
     middle of the region's :math:`\psi` range, :math:`r` midway between
     :math:`\Gamma` and the characteristic curve :math:`c_+`, and :math:`g` such
-    that :math:`\nu = 6` (or :math:`g = 0.3` if that is lower).
+    that :math:`\nu = 6` (or :math:`g = 0.3` if :math:`\nu = 6` would give less).
+    :math:`\nu \le 7.99` is guaranteed for the paper's manipulator only.
 
-    For :math:`b = h = 1`, :math:`d = 0`: :math:`\psi = 7\pi/6 + \pi/3 - \pi` ... see
-    the returned value; the book prints it.
+    For :math:`b = h = 1`, :math:`d = 0` the region is :math:`19\pi/12 < \psi < 9\pi/4`
+    above :math:`\Gamma` (Figure 9, :math:`g > 0`), whose middle is the cusp angle :math:`-\pi/12`
+    (modulo :math:`2\pi`; there :math:`c_-` touches :math:`\Gamma` and the band between
+    :math:`\Gamma` and :math:`c_+` is widest). The start is :math:`\psi = -\pi/12`,
+    :math:`r = \sqrt2/8 \approx 0.177`, :math:`g \approx 0.468`, i.e.
+    :math:`\rho^2 \approx (1, 3.366, 1.634)`, :math:`\nu = 6`,
+    :math:`(\delta_2, \delta_3) \approx (0.592, 0.158)`.
 
     Parameters
     ----------
