@@ -27,10 +27,14 @@ deltoid): it is star-shaped about the centroid :math:`o` of its cusps, so the
 segment from :math:`o` to an inner point stays inside and the part of a ray
 from :math:`o` beyond :math:`C` stays outside; and it lies inside the triangle
 of its cusps, so a scaled copy of that triangle goes around it. Arc :math:`k` is
-crossed along the ray from :math:`o` through its middle point. Every segment
-is checked by sampling (inside or outside :math:`C`, one crossing where one is
-wanted) and the whole plan is checked at the end: the continued pose must be
-the goal.
+crossed along the ray from :math:`o` through its middle point (radial offsets
+are affine-invariant, unlike normals). Where a straight segment would do, it
+is used unless it brings the pose much closer to :math:`\Sigma_1` than the
+detour (near a cusp of :math:`C` all solutions are close to :math:`\Gamma`).
+Every segment is checked exactly against :math:`C` (the discriminant of (9)
+along a segment is a quartic in its parameter) and the whole plan is checked
+at the end: the continued pose must be the goal, and every step at most
+``max_step``.
 """
 
 from __future__ import annotations
@@ -356,8 +360,8 @@ def _continue(m, waypoints, psi, r, max_step, nu=None):
 
 def _lift(psi, r, g_from, g_to, max_step):
     """Samples along (1, 1, 1): (psi, r) fixed, g from g_from to g_to (both > 0)."""
-    n = max(1, int(np.ceil(abs(g_to - g_from) / max_step * (1 + 1e-9))))
-    g = np.linspace(g_from, g_to, n + 1)
+    n = max(0, int(np.ceil(abs(g_to - g_from) / max_step - 1e-9)))
+    g = np.linspace(g_from, g_to, n + 1)  # a single sample if there is nothing to do
     return np.stack([np.full_like(g, psi), np.full_like(g, r), g], axis=-1)
 
 
