@@ -374,3 +374,22 @@ def test_nu_section_label_positions(example):
     rho1 = (8.0 - 4 * d0.sum()) / 3
     sols = example.direct_kinematics([rho1, rho1 + 4 * d0[0], rho1 + 4 * d0[1]])
     assert np.sum(~np.isnan(sols[:, 0])) == 2
+
+
+@given(geometries())
+def test_aspect_regions_partition_each_aspect(m):
+    """In each aspect (g > 0), the band between Gamma and its characteristic curve is cut at three
+    cusp angles, 2 pi / 3 apart (equation (14)), into the regions of labels 1, 2, 3."""
+    regions = am.aspect_regions(m)
+    assert len(regions) == 6
+    for aspect in (1, -1):
+        mine = [reg for reg in regions if reg["aspect"] == aspect]
+        assert sorted(reg["label"] for reg in mine) == [1, 2, 3]
+        widths = [reg["psi_range"][1] - reg["psi_range"][0] for reg in mine]
+        np.testing.assert_allclose(widths, 2 * np.pi / 3, atol=1e-9)
+        for reg in mine:
+            psi = np.linspace(*reg["psi_range"], 9)[1:-1]
+            col = 0 if reg["side"] == "below" else 1
+            r = 0.5 * (m.critical_r(psi) + m.characteristic_r(psi)[:, col])
+            assert np.all(m.aspect(psi, r, 0.5) == aspect)
+            assert np.all(m.assembly_mode_label(psi, r, 0.5) == reg["label"])

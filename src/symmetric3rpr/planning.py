@@ -478,14 +478,12 @@ def plan_path(m, start, goal, *, margin=0.1, nu=None, max_step=0.01):
         if exact >= level:
             level = exact  # higher than pass 2's level: only shortens its g steps
         else:
-            level = exact
             try:
-                delta, psi, r = _continue(m, route, ps[0], ps[1], max_step, nu=level)
-                level = max(level, need(delta, r)[0])
-            except _LevelTooLow:  # keep the pass-2 samples and level
-                level = max(level, need(delta, r)[0])
-                delta, psi, r = _continue(m, route, ps[0], ps[1], max_step, nu=level + slack)
-                level += slack
+                fine = _continue(m, route, ps[0], ps[1], max_step, nu=exact)
+                delta, psi, r = fine
+                level = max(exact, need(delta, r)[0])
+            except _LevelTooLow:
+                pass  # keep the samples and the level of pass 2
     else:
         level = finite_scalar("nu", nu)
         if level < needed:
