@@ -65,6 +65,7 @@ __all__ = [
     "arc_midpoints",
     "deltoid_center",
     "inside_deltoid",
+    "deltoid_discriminant",
     "assembly_mode_label",
     "aspect_regions",
     "nu_section_label_positions",
@@ -222,9 +223,17 @@ def inside_deltoid(m, delta):
     delta = finite_array("delta", delta)
     if delta.ndim == 0 or delta.shape[-1] != 2:
         raise ValueError(f"delta must have shape (2,) or (..., 2), got shape {delta.shape}")
+    return deltoid_discriminant(m, delta) > 0
+
+
+def deltoid_discriminant(m, delta):
+    r"""Discriminant of the homogeneous form of the cubic (9) at points ``delta`` (..., 2).
+
+    A quartic in :math:`(\delta_2, \delta_3)` vanishing on :math:`C` (Section III-A),
+    positive inside it. No input check (internal use by the planner).
+    """
     a, b, c, d = m._cubic(delta[..., 0], delta[..., 1])
-    disc = 18 * a * b * c * d - 4 * b**3 * d + b * b * c * c - 4 * a * c**3 - 27 * a * a * d * d
-    return disc > 0
+    return 18 * a * b * c * d - 4 * b**3 * d + b * b * c * c - 4 * a * c**3 - 27 * a * a * d * d
 
 
 # ----------------------------------------------------------------- labels

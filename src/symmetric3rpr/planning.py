@@ -45,7 +45,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ._validation import finite_scalar, last_axis
-from .assembly_modes import arc_midpoints, assembly_mode_label, deltoid_center, inside_deltoid
+from .assembly_modes import (
+    arc_midpoints,
+    assembly_mode_label,
+    deltoid_center,
+    deltoid_discriminant,
+    inside_deltoid,
+)
 from .cusps import cusp_points
 from .kinematics import Manipulator
 from .singularities import critical_r
@@ -129,12 +135,6 @@ class PathPlan:
 
 
 # ------------------------------------------------------------- plane geometry
-def _discriminant(m, delta):
-    """Discriminant of the homogeneous form of the cubic (9) at points delta (..., 2): > 0 inside C."""
-    a, b, c, d = m._cubic(delta[..., 0], delta[..., 1])
-    return 18 * a * b * c * d - 4 * b**3 * d + b * b * c * c - 4 * a * c**3 - 27 * a * a * d * d
-
-
 def _segment_crossings(m, a, b):
     r"""Parameters :math:`s \in [0, 1]` where the segment :math:`a + s(b - a)` meets :math:`C`.
 
@@ -145,7 +145,7 @@ def _segment_crossings(m, a, b):
     (touching points included, the ends excluded), so no thin part of :math:`C` near a cusp is missed.
     """
     nodes = 0.5 - 0.5 * np.cos(np.pi * (np.arange(9) + 0.5) / 9)
-    values = _discriminant(m, a + nodes[:, None] * (b - a))
+    values = deltoid_discriminant(m, a + nodes[:, None] * (b - a))
     scale = np.max(np.abs(values))
     if scale == 0:
         return np.array([0.0])
