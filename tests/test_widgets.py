@@ -12,6 +12,9 @@ import pytest
 
 from symmetric3rpr import Manipulator, paper_example
 from symmetric3rpr import widgets as w
+from symmetric3rpr.assembly_modes import start_with_label
+from symmetric3rpr.singularities import is_hypocycloid, singularity_distances
+from symmetric3rpr.surfaces import lowest_nu
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 
@@ -69,7 +72,7 @@ def test_is_hypocycloid_against_harmonics(bdh, expected):
     pair_a = np.abs(F[1]) + np.abs(F[-2])  # the harmonics carrying b - h + i d
     pair_b = np.abs(F[-1]) + np.abs(F[2])  # those carrying b + h + i d
     only_two = min(pair_a, pair_b) < 1e-9 * big
-    assert only_two == expected == w.is_hypocycloid(m)
+    assert only_two == expected == is_hypocycloid(m)
 
 
 @pytest.mark.parametrize("bdh", [(1, 0, 1), (1, 0.5, 0.3), (2, -1, 1.5), (0.5, 1.5, -0.4)])
@@ -82,7 +85,7 @@ def test_lowest_nu_is_the_minimum_of_nu(bdh):
     scale = max(m.b, abs(m.d), abs(m.h))
     r = np.linspace(-2 * scale, 2 * scale, 801)
     nu = m.leg_lengths_squared(psi[:, None], r[None, :], 0.0).sum(axis=-1)  # g = 0 minimises
-    low = w.lowest_nu(m)
+    low = lowest_nu(m)
     assert low <= nu.min() + 1e-12
     assert nu.min() - low < 1e-3 * scale**2
     assert np.isnan(nu_section(m, 0.999 * low).s2).all()
@@ -91,13 +94,13 @@ def test_lowest_nu_is_the_minimum_of_nu(bdh):
 
 def test_lowest_nu_of_the_example():
     # b = h = 1, d = 0: 8/3 times the least eigenvalue 1/2 of [[1, -1/2], [-1/2, 1]].
-    assert w.lowest_nu(paper_example()) == pytest.approx(4.0 / 3.0)
+    assert lowest_nu(paper_example()) == pytest.approx(4.0 / 3.0)
 
 
 def test_singularity_distances():
     m = paper_example()
     psi = 0.3
-    d = w.singularity_distances(m, [[psi, m.critical_r(psi) + 0.2, -0.5]])
+    d = singularity_distances(m, [[psi, m.critical_r(psi) + 0.2, -0.5]])
     np.testing.assert_allclose(d, [[0.5, 0.2]])
     assert m.jacobian_determinant(psi, m.critical_r(psi), 1.0) == pytest.approx(0.0, abs=1e-12)
 
@@ -239,7 +242,7 @@ def _cusp_in_joint_space(m, nu):
 
 def test_slice_explorer_nu_over_its_range(slices):
     m = paper_example()
-    low = w.lowest_nu(m)
+    low = lowest_nu(m)
     values = []
     for nu in drive(slices, "nu"):
         values.append(nu)
@@ -476,7 +479,7 @@ def test_players_keep_short_under_test(monkeypatch):
 @pytest.mark.parametrize("label", [0, 1, 2, 3])
 def test_start_with_label(aspect, label):
     m = paper_example()
-    pose = w.start_with_label(m, aspect, label)
+    pose = start_with_label(m, aspect, label)
     assert m.aspect(*pose) == aspect
     assert m.assembly_mode_label(*pose) == label
 
@@ -485,8 +488,8 @@ def test_start_with_label_is_the_papers_start():
     from symmetric3rpr.planning import example_goal, example_start
 
     m = paper_example()
-    np.testing.assert_allclose(w.start_with_label(m, m.aspect(*example_goal()), 3), example_start(m))
+    np.testing.assert_allclose(start_with_label(m, m.aspect(*example_goal()), 3), example_start(m))
     with pytest.raises(ValueError, match="label"):
-        w.start_with_label(m, 1, 4)
+        start_with_label(m, 1, 4)
     with pytest.raises(ValueError, match="aspect"):
-        w.start_with_label(m, 0, 1)
+        start_with_label(m, 0, 1)

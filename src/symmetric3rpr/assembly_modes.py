@@ -70,6 +70,7 @@ __all__ = [
     "aspect_regions",
     "nu_section_label_positions",
     "psi_r_label_positions",
+    "start_with_label",
 ]
 
 
@@ -427,3 +428,46 @@ def nu_section_label_positions(m, nu):
     gap, rc, mid = best
     out[0] = tuple(center + (rc + 0.5 * gap) * np.array([np.cos(mid), np.sin(mid)]))
     return dict(sorted(out.items()))
+
+
+def start_with_label(m, aspect, label, nu=6.0):
+    r"""A pose with the given label in the given aspect, in the middle of its region (Section V).
+
+    In the :math:`(\psi, r)` plane with :math:`g > 0` the band between
+    :math:`\Gamma` (equation (11)) and the characteristic curve on one side is
+    cut into the regions of labels 1, 2, 3
+    (:func:`symmetric3rpr.assembly_modes.aspect_regions`, Figure 9); label 0
+    lies beyond the characteristic curve. The pose takes :math:`\psi` in the
+    middle of the region's range and :math:`r` midway between :math:`\Gamma` and
+    the characteristic curve (for label 0, that far again beyond the curve),
+    and :math:`g > 0` such that :math:`\nu =` ``nu``, or :math:`g = 0.3` if that
+    is lower. For label 3 in the goal's aspect of the paper's example this is
+    :func:`symmetric3rpr.planning.example_start`.
+
+    Parameters
+    ----------
+    m : Manipulator
+    aspect : {-1, 1}
+    label : {0, 1, 2, 3}
+    nu : float
+        The level :math:`\nu = \rho_1^2 + \rho_2^2 + \rho_3^2` wanted for the pose.
+
+    Returns
+    -------
+    ndarray, shape (3,)
+        :math:`(\psi, r, g)` with :math:`\psi \in [-\pi/2, \pi/2)`.
+    """
+    if aspect not in (-1, 1):
+        raise ValueError(f"aspect must be +1 or -1, got {aspect!r}")
+    if label not in (0, 1, 2, 3):
+        raise ValueError(f"label must be 0, 1, 2 or 3, got {label!r}")
+    regions = [reg for reg in aspect_regions(m) if reg["aspect"] == aspect]
+    region = next((reg for reg in regions if reg["label"] == label), regions[0])
+    psi = 0.5 * sum(region["psi_range"])
+    col = 0 if region["side"] == "below" else 1
+    gamma, char = float(m.critical_r(psi)), float(m.characteristic_r(psi)[col])
+    r = 0.5 * (gamma + char) if label else char + 0.5 * (char - gamma)
+    # nu = 12 (r^2 + g^2) + 4 (delta2 + delta3), from (4)-(8)
+    g2 = (float(nu) - 4.0 * float(m.deltas(psi, r).sum())) / 12.0 - r * r
+    g = float(np.sqrt(g2)) if g2 > 0.09 else 0.3
+    return np.array([float(v) for v in canonical_pose(psi, r, g)])

@@ -581,20 +581,10 @@ def example_start(m=None):
         :math:`(\psi, r, g)` with :math:`\psi \in [-\pi/2, \pi/2)`.
     """
     from . import paper_example
-    from .assembly_modes import aspect_regions, characteristic_r
-    from .coordinates import canonical_pose
+    from .assembly_modes import start_with_label
 
     m = paper_example() if m is None else m
-    goal = example_goal()
-    aspect = m.aspect(*goal)
-    region = next(reg for reg in aspect_regions(m) if reg["aspect"] == aspect and reg["label"] == 3)
-    psi = 0.5 * sum(region["psi_range"])
-    col = 0 if region["side"] == "below" else 1
-    r = 0.5 * (critical_r(m, psi) + characteristic_r(m, psi)[col])
-    # nu = 12 (r^2 + g^2) + 4 (delta2 + delta3) = 6
-    g2 = (6.0 - 4.0 * m.deltas(psi, r).sum()) / 12.0 - r * r
-    g = float(np.sqrt(g2)) if g2 > 0.09 else 0.3
-    return np.array([float(v) for v in canonical_pose(psi, r, g)])
+    return start_with_label(m, m.aspect(*example_goal()), 3, nu=6.0)
 
 
 def paper_example_plan(margin=0.1):

@@ -13,7 +13,14 @@ import numpy as np
 
 from ._validation import finite_array
 
-__all__ = ["critical_r", "deltoid", "deltoid_rational", "jacobian_phi"]
+__all__ = [
+    "critical_r",
+    "deltoid",
+    "deltoid_rational",
+    "jacobian_phi",
+    "is_hypocycloid",
+    "singularity_distances",
+]
 
 
 def critical_r(m, psi):
@@ -85,3 +92,36 @@ def deltoid_rational(m, t):
     d2 = b * ((2 * d - b) * h * t * t + (2 * d * d - 2 * b * d - 2 * h * h) * t + (b - 2 * d) * h)
     d3 = (h * t + d) ** 2 * (h * t * t + 2 * (d - b) * t - h)
     return np.stack([d2 / den, d3 / den], axis=-1)
+
+
+def is_hypocycloid(m, tol=1e-9):
+    r"""Whether the curve :math:`C` of ``m`` is a hypocycloid with three cusps.
+
+    Writing :math:`\delta_2 + i\delta_3` on :math:`\Gamma` (equations (7)-(8)
+    and (11)) as a trigonometric polynomial in :math:`e^{2i\psi}`, the
+    coefficients of :math:`e^{4i\psi}, e^{-2i\psi}` carry the factor
+    :math:`b + h + i d` and those of :math:`e^{2i\psi}, e^{-4i\psi}` the factor
+    :math:`b - h + i d`. :math:`C` is a hypocycloid (two of the four terms
+    vanish) exactly when :math:`d = 0` and :math:`|h| = b`, as in the paper's
+    example :math:`b = h = 1, d = 0` (Section III-C); it is then inscribed in
+    the circle through its three cusps.
+    """
+    scale = max(m.b, abs(m.h), abs(m.d))
+    return abs(m.d) <= tol * scale and abs(abs(m.h) - m.b) <= tol * scale
+
+
+def singularity_distances(m, poses):
+    r"""Distances of poses to the two critical surfaces, in the workspace coordinates.
+
+    :math:`\Sigma_2` is :math:`g = 0` and :math:`\Sigma_1` is
+    :math:`r = r_\Gamma(\psi)` (equation (11)), so the distances along the
+    :math:`g` and :math:`r` axes are :math:`|g|` and :math:`|r - r_\Gamma(\psi)|`.
+
+    Returns
+    -------
+    ndarray, shape (..., 2)
+        :math:`(|g|, |r - r_\Gamma(\psi)|)`.
+    """
+    poses = np.asarray(poses, dtype=float)
+    psi, r, g = poses[..., 0], poses[..., 1], poses[..., 2]
+    return np.stack([np.abs(g), np.abs(r - m.critical_r(psi))], axis=-1)

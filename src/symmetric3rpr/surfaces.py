@@ -31,6 +31,7 @@ __all__ = [
     "s2_slice",
     "NuSection",
     "nu_section",
+    "lowest_nu",
 ]
 
 
@@ -194,3 +195,19 @@ def nu_section(m, nu, n=1201):
     s2 = m.deltas(phi, np.where(disc >= 0, r2, 0.0))
     s2[disc < 0] = np.nan
     return NuSection(nu=k, s1=s1, s2=s2, deltoid=C)
+
+
+def lowest_nu(m):
+    r"""The smallest :math:`\nu = \rho_1^2 + \rho_2^2 + \rho_3^2` over the workspace.
+
+    From equations (4)-(6),
+    :math:`\nu = 4\,(r^2 + (a_2 - r)^2 + (a_3 - r)^2 + 3g^2)` with
+    :math:`a_2 = b\cos\psi`, :math:`a_3 = d\cos\psi + h\sin\psi`; its minimum
+    over :math:`r` and :math:`g` is :math:`\tfrac83 (a_2^2 - a_2 a_3 + a_3^2)`,
+    a quadratic form in :math:`(\cos\psi, \sin\psi)` whose least eigenvalue
+    gives the minimum over :math:`\psi`. Sections :math:`\nu = k` with
+    :math:`k` below it are empty.
+    """
+    A = np.array([[m.b, 0.0], [m.d, m.h]])
+    K = np.array([[1.0, -0.5], [-0.5, 1.0]])
+    return float(8.0 / 3.0 * np.linalg.eigvalsh(A.T @ K @ A)[0])

@@ -44,16 +44,15 @@ from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator, NullLocator
 
 from . import plotting
+from .assembly_modes import start_with_label
 from .coordinates import canonical_pose
 from .cusps import cusp_angles, cusp_points, cusp_radii
 from .kinematics import Manipulator
+from .singularities import is_hypocycloid, singularity_distances
+from .surfaces import lowest_nu
 
 __all__ = [
     "running_under_test",
-    "is_hypocycloid",
-    "lowest_nu",
-    "singularity_distances",
-    "start_with_label",
     "DeltoidExplorer",
     "SliceExplorer",
     "AssemblyModeExplorer",
@@ -88,56 +87,6 @@ def _player_frames(frames):
     if not isinstance(frames, (int, np.integer)) or frames < 2:
         raise ValueError(f"frames must be an integer >= 2, got {frames!r}")
     return int(frames)
-
-
-# ---------------------------------------------------------------- mathematics used by the displays
-def is_hypocycloid(m, tol=1e-9):
-    r"""Whether the curve :math:`C` of ``m`` is a hypocycloid with three cusps.
-
-    Writing :math:`\delta_2 + i\delta_3` on :math:`\Gamma` (equations (7)-(8)
-    and (11)) as a trigonometric polynomial in :math:`e^{2i\psi}`, the
-    coefficients of :math:`e^{4i\psi}, e^{-2i\psi}` carry the factor
-    :math:`b + h + i d` and those of :math:`e^{2i\psi}, e^{-4i\psi}` the factor
-    :math:`b - h + i d`. :math:`C` is a hypocycloid (two of the four terms
-    vanish) exactly when :math:`d = 0` and :math:`|h| = b`, as in the paper's
-    example :math:`b = h = 1, d = 0` (Section III-C); it is then inscribed in
-    the circle through its three cusps.
-    """
-    scale = max(m.b, abs(m.h), abs(m.d))
-    return abs(m.d) <= tol * scale and abs(abs(m.h) - m.b) <= tol * scale
-
-
-def lowest_nu(m):
-    r"""The smallest :math:`\nu = \rho_1^2 + \rho_2^2 + \rho_3^2` over the workspace.
-
-    From equations (4)-(6),
-    :math:`\nu = 4\,(r^2 + (a_2 - r)^2 + (a_3 - r)^2 + 3g^2)` with
-    :math:`a_2 = b\cos\psi`, :math:`a_3 = d\cos\psi + h\sin\psi`; its minimum
-    over :math:`r` and :math:`g` is :math:`\tfrac83 (a_2^2 - a_2 a_3 + a_3^2)`,
-    a quadratic form in :math:`(\cos\psi, \sin\psi)` whose least eigenvalue
-    gives the minimum over :math:`\psi`. Sections :math:`\nu = k` with
-    :math:`k` below it are empty.
-    """
-    A = np.array([[m.b, 0.0], [m.d, m.h]])
-    K = np.array([[1.0, -0.5], [-0.5, 1.0]])
-    return float(8.0 / 3.0 * np.linalg.eigvalsh(A.T @ K @ A)[0])
-
-
-def singularity_distances(m, poses):
-    r"""Distances of poses to the two critical surfaces, in the workspace coordinates.
-
-    :math:`\Sigma_2` is :math:`g = 0` and :math:`\Sigma_1` is
-    :math:`r = r_\Gamma(\psi)` (equation (11)), so the distances along the
-    :math:`g` and :math:`r` axes are :math:`|g|` and :math:`|r - r_\Gamma(\psi)|`.
-
-    Returns
-    -------
-    ndarray, shape (..., 2)
-        :math:`(|g|, |r - r_\Gamma(\psi)|)`.
-    """
-    poses = np.asarray(poses, dtype=float)
-    psi, r, g = poses[..., 0], poses[..., 1], poses[..., 2]
-    return np.stack([np.abs(g), np.abs(r - m.critical_r(psi))], axis=-1)
 
 
 # ---------------------------------------------------------------- the common machinery
@@ -639,51 +588,6 @@ class AssemblyModeExplorer(_Explorer):
 
 
 # ---------------------------------------------------------------- the path explorer
-def start_with_label(m, aspect, label, nu=6.0):
-    r"""A pose with the given label in the given aspect, in the middle of its region (Section V).
-
-    In the :math:`(\psi, r)` plane with :math:`g > 0` the band between
-    :math:`\Gamma` (equation (11)) and the characteristic curve on one side is
-    cut into the regions of labels 1, 2, 3
-    (:func:`symmetric3rpr.assembly_modes.aspect_regions`, Figure 9); label 0
-    lies beyond the characteristic curve. The pose takes :math:`\psi` in the
-    middle of the region's range and :math:`r` midway between :math:`\Gamma` and
-    the characteristic curve (for label 0, that far again beyond the curve),
-    and :math:`g > 0` such that :math:`\nu =` ``nu``, or :math:`g = 0.3` if that
-    is lower. For label 3 in the goal's aspect of the paper's example this is
-    :func:`symmetric3rpr.planning.example_start`.
-
-    Parameters
-    ----------
-    m : Manipulator
-    aspect : {-1, 1}
-    label : {0, 1, 2, 3}
-    nu : float
-        The level :math:`\nu = \rho_1^2 + \rho_2^2 + \rho_3^2` wanted for the pose.
-
-    Returns
-    -------
-    ndarray, shape (3,)
-        :math:`(\psi, r, g)` with :math:`\psi \in [-\pi/2, \pi/2)`.
-    """
-    from .assembly_modes import aspect_regions
-
-    if aspect not in (-1, 1):
-        raise ValueError(f"aspect must be +1 or -1, got {aspect!r}")
-    if label not in (0, 1, 2, 3):
-        raise ValueError(f"label must be 0, 1, 2 or 3, got {label!r}")
-    regions = [reg for reg in aspect_regions(m) if reg["aspect"] == aspect]
-    region = next((reg for reg in regions if reg["label"] == label), regions[0])
-    psi = 0.5 * sum(region["psi_range"])
-    col = 0 if region["side"] == "below" else 1
-    gamma, char = float(m.critical_r(psi)), float(m.characteristic_r(psi)[col])
-    r = 0.5 * (gamma + char) if label else char + 0.5 * (char - gamma)
-    # nu = 12 (r^2 + g^2) + 4 (delta2 + delta3), from (4)-(8)
-    g2 = (float(nu) - 4.0 * float(m.deltas(psi, r).sum())) / 12.0 - r * r
-    g = float(np.sqrt(g2)) if g2 > 0.09 else 0.3
-    return np.array([float(v) for v in canonical_pose(psi, r, g)])
-
-
 class PathExplorer(_Explorer):
     r"""A planned path from a start to a goal (Section V, Figure 11), played sample by sample.
 
