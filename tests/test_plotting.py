@@ -238,17 +238,6 @@ def test_fig_slices_rejects_bad_level():
         plotting.fig_slices(rho1_sq=0.0)
 
 
-def test_bifurcation_grid_matches_the_scalar_function():
-    d = np.array([-0.5, 0.0, 0.3, 1.0, 1.4])
-    h = np.array([0.4, 1.0, 0.7, 1.9, 0.25])
-    grid = plotting._bifurcation_grid(1.0, d, h)
-    for k in range(len(d)):
-        np.testing.assert_allclose(grid[k], s3.Manipulator(1.0, d[k], h[k]).bifurcation_values())
-    np.testing.assert_allclose(plotting._bifurcation_grid(1.0, 0.0, 1.0), [1 / 8, 1 / 8, 2])
-    with pytest.raises(ValueError, match="h"):
-        plotting._bifurcation_grid(1.0, 0.0, 0.0)
-
-
 def test_fig_bifurcation_values_colours_and_panels():
     fig = plotting.fig_bifurcation_values()
     a, b = _axes3d(fig)

@@ -11,7 +11,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from symmetric3rpr import Manipulator
-from symmetric3rpr.cusps import cusp_points, cusp_radii
+from symmetric3rpr.cusps import bifurcation_values_grid, cusp_points, cusp_radii
 from symmetric3rpr.singularities import deltoid_rational, jacobian_phi
 from symmetric3rpr.surfaces import cusp_half_lines, nu_section, s1_slice, s2_slice
 
@@ -195,6 +195,17 @@ def test_cusp_half_lines_start_at_bifurcation_values(example):
     step = np.diff(lines, axis=1)
     np.testing.assert_allclose(step[..., 0], step[..., 1], atol=1e-12)
     np.testing.assert_allclose(step[..., 0], step[..., 2], atol=1e-12)
+
+
+def test_bifurcation_grid_matches_the_scalar_function():
+    d = np.array([-0.5, 0.0, 0.3, 1.0, 1.4])
+    h = np.array([0.4, 1.0, 0.7, 1.9, 0.25])
+    grid = bifurcation_values_grid(1.0, d, h)
+    for k in range(len(d)):
+        np.testing.assert_allclose(grid[k], Manipulator(1.0, d[k], h[k]).bifurcation_values())
+    np.testing.assert_allclose(bifurcation_values_grid(1.0, 0.0, 1.0), [1 / 8, 1 / 8, 2])
+    with pytest.raises(ValueError, match="h"):
+        bifurcation_values_grid(1.0, 0.0, 0.0)
 
 
 # ----------------------------------------------------------- the surfaces

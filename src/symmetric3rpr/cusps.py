@@ -10,13 +10,22 @@ r_\mathrm{cusp}, g)`, whose image in the joint space is a half-line parallel to
 
 from __future__ import annotations
 
+from types import SimpleNamespace
+
 import numpy as np
 
 from ._validation import finite_array
 from .coordinates import wrap_psi
 from .singularities import critical_r
 
-__all__ = ["cusp_angles", "cusp_radii", "cusp_points", "bifurcation_values", "cusp_count"]
+__all__ = [
+    "cusp_angles",
+    "cusp_radii",
+    "cusp_points",
+    "bifurcation_values",
+    "bifurcation_values_grid",
+    "cusp_count",
+]
 
 
 def cusp_angles(m):
@@ -56,6 +65,26 @@ def bifurcation_values(m):
     ndarray, shape (3,)
     """
     return np.sort(4.0 * cusp_radii(m) ** 2)
+
+
+def bifurcation_values_grid(b, d, h):
+    r"""The bifurcation values for arrays of geometries (the paper's Figure 7), shape (..., 3).
+
+    The formulas of equations (11) and (14) used by :func:`bifurcation_values`
+    broadcast over arrays of :math:`(b, d, h)`; this evaluates them on a whole
+    grid at once.
+
+    Parameters
+    ----------
+    b, d, h : array_like
+        Geometries, broadcast together; :math:`b > 0`, :math:`h \neq 0`.
+    """
+    b, d, h = np.broadcast_arrays(*(finite_array(k, v) for k, v in (("b", b), ("d", d), ("h", h))))
+    if np.any(b <= 0):
+        raise ValueError("b must be positive (the length A1A2)")
+    if np.any(h == 0):
+        raise ValueError("h must be nonzero: h = 0 makes the base triangle flat")
+    return bifurcation_values(SimpleNamespace(b=b[..., None], d=d[..., None], h=h[..., None]))
 
 
 def cusp_count(m, rho1_sq):

@@ -21,14 +21,13 @@ from __future__ import annotations
 
 import io
 import re
-from types import SimpleNamespace
 
 import numpy as np
 from matplotlib import animation
 from matplotlib.figure import Figure
 
-from ._validation import finite_array, finite_scalar, last_axis
-from .cusps import bifurcation_values, cusp_angles, cusp_points
+from ._validation import finite_scalar, last_axis
+from .cusps import bifurcation_values_grid, cusp_angles, cusp_points
 from .kinematics import Manipulator
 
 __all__ = [
@@ -742,22 +741,6 @@ def fig_slices(m=None, rho1_sq=1.0):
 
 
 # ------------------------------------------------------------------- Fig. 7
-def _bifurcation_grid(b, d, h):
-    r"""The bifurcation values on arrays of parameters, shape (..., 3).
-
-    Calls :func:`symmetric3rpr.cusps.bifurcation_values` itself on a
-    parameter object whose ``b, d, h`` are arrays with a trailing axis of
-    length 1: the formulas of equations (11) and (14) broadcast over it.
-    """
-    b, d, h = np.broadcast_arrays(*(finite_array(k, v) for k, v in (("b", b), ("d", d), ("h", h))))
-    if np.any(b <= 0):
-        raise ValueError("b must be positive")
-    if np.any(h == 0):
-        raise ValueError("h must be nonzero")
-    params = SimpleNamespace(b=b[..., None], d=d[..., None], h=h[..., None])
-    return bifurcation_values(params)
-
-
 def fig_bifurcation_values(b=1.0, *, d_range=(-0.5, 1.5), h_range=(0.25, 2.0), n=61, z_max=10.0):
     r"""Fig. 7: the bifurcation values :math:`\beta_1 \le \beta_2 \le \beta_3` as functions of :math:`(h, d)`.
 
@@ -798,7 +781,7 @@ def fig_bifurcation_values(b=1.0, *, d_range=(-0.5, 1.5), h_range=(0.25, 2.0), n
     fig = _new_figure(3.9, width=WIDTH + 0.5)
     fig.subplots_adjust(left=0.04, right=0.96, bottom=0.1, top=0.93, wspace=0.12)
     H, D = np.meshgrid(np.linspace(h_lo, h_hi, n), np.linspace(d_lo, d_hi, n))
-    beta = _bifurcation_grid(b, D, H)
+    beta = bifurcation_values_grid(b, D, H)
     if z_max is None:
         z_max = float(np.nanpercentile(beta[..., 2], 95))
     z_max = finite_scalar("z_max", z_max)
@@ -812,7 +795,7 @@ def fig_bifurcation_values(b=1.0, *, d_range=(-0.5, 1.5), h_range=(0.25, 2.0), n
     # (b): detail of beta_1 and beta_2 for 0 <= d <= b.
     axb = fig.add_subplot(1, 2, 2, projection="3d")
     H2, D2 = np.meshgrid(np.linspace(h_lo, h_hi, n), np.linspace(0.0, b, n))
-    beta2 = _bifurcation_grid(b, D2, H2)
+    beta2 = bifurcation_values_grid(b, D2, H2)
     for k in range(2):
         axb.plot_surface(H2, D2, beta2[..., k], color=BIFURCATION_COLORS[k], alpha=0.85, lw=0.15,
                          edgecolor="0.3", rstride=3, cstride=3, shade=True)
