@@ -52,6 +52,7 @@ def main():
     )
     rho_sq = m.leg_lengths_squared(poses[:, 0], poses[:, 1], poses[:, 2])
 
+    m.direct_kinematics(rho_sq[:1000])  # warm-up (first-call imports and allocations)
     fast_times, slow_times = [], []
     for rep in range(3):
         for _ in range(5):

@@ -24,7 +24,10 @@ __all__ = ["Manipulator", "real_cubic_roots"]
 # Rotations psi0 tried for the cubic; the best conditioned one is kept per point.
 _ROTATIONS = np.array([0.0, np.pi / 4, np.pi / 2, 3 * np.pi / 4])
 _SQRT8 = np.sqrt(8.0)
-_BLOCK = 8192  # points solved together by direct_kinematics
+_BLOCK = 8192  # points solved together by direct_kinematics (temporaries stay in cache)
+_EPS64 = 64.0 * np.finfo(float).eps
+_TINY = 1e-300
+_HALF_SQRT3 = np.sqrt(3.0) / 2.0
 _COS = np.cos(_ROTATIONS)
 _SIN = np.sin(_ROTATIONS)
 
@@ -58,44 +61,50 @@ def real_cubic_roots(a3, a2, a1, a0, sort=True, leading_axis=False, near_double=
         The real roots, NaN where there are fewer than three.
     """
     a3, a2, a1, a0 = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (a3, a2, a1, a0)))
+    # Written for speed (this is the inner loop of the direct kinematics): selections
+    # are arithmetic on masks where that is exact, np.where only where NaN must pass.
     inv = 1.0 / a3
     p2, p1, p0 = a2 * inv, a1 * inv, a0 * inv
-    shift = p2 / 3.0
+    shift = p2 * (1.0 / 3.0)
     P = p1 - p2 * shift
     Q = (2.0 * shift * shift - p1) * shift + p0
     half_q = 0.5 * Q
-    third_p = P / 3.0
+    third_p = P * (1.0 / 3.0)
     cube = third_p * third_p * third_p
-    disc = half_q * half_q + cube
-    three = disc <= 64.0 * np.finfo(float).eps * (half_q * half_q + np.abs(cube))
+    hq2 = half_q * half_q
+    disc = hq2 + cube
+    three = disc <= _EPS64 * (hq2 + np.abs(cube))
 
-    with np.errstate(invalid="ignore", divide="ignore"):
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
         # Three real roots: u = 2 sqrt(-P/3) cos((theta - 2 pi k)/3).
-        msq = np.sqrt(np.maximum(-third_p, 0.0))
-        arg = np.where(msq > 0, -half_q / (msq * msq * msq), 1.0)
-        theta = np.arccos(np.clip(arg, -1.0, 1.0)) / 3.0
+        neg = np.maximum(-third_p, 0.0)
+        msq = np.sqrt(neg)
+        arg = -half_q / (msq * neg + _TINY)
+        theta = np.arccos(np.minimum(np.maximum(arg, -1.0), 1.0)) * (1.0 / 3.0)
+        ct = np.cos(theta)  # theta in [0, pi/3]: its sine is nonnegative
+        st = np.sqrt(np.maximum(1.0 - ct * ct, 0.0)) * _HALF_SQRT3
         two_m = 2.0 * msq
-        # One real root: numerically stable Cardano.
+        half = -0.5 * ct
+        # One real root: numerically stable Cardano (A = 0 only when P = Q = 0).
         A = -np.copysign(np.cbrt(np.abs(half_q) + np.sqrt(np.maximum(disc, 0.0))), Q)
-        single = A - np.where(A != 0, third_p / np.where(A != 0, A, 1.0), 0.0)
-    # cos(theta - 2 pi/3) and cos(theta + 2 pi/3) from cos(theta) and sin(theta).
-    ct = np.cos(theta)  # theta in [0, pi/3]: its sine is nonnegative
-    st = np.sqrt(np.maximum(1.0 - ct * ct, 0.0)) * (np.sqrt(3.0) / 2.0)
-    half = -0.5 * ct
-    # Roots along a leading axis: every operation below runs on contiguous rows.
+        single = A - third_p / (A + (A == 0))
     roots = np.empty((3,) + a3.shape)
-    roots[0] = np.where(three, two_m * ct, single)
+    roots[0] = single + three * (two_m * ct - single)
     pair = np.nan
     if near_double > 0:
         # The other roots of u^3 + P u + Q with real root u1: -u1/2 +- i sqrt(3 u1^2/4 + P).
         re = -0.5 * single
         imag_sq = 0.75 * single * single + P
-        x = re - shift
-        value = ((x + p2) * x + p1) * x + p0
-        # rounding of the coefficients, relative to their size
-        size = (1.0 + np.abs(x)) ** 3 * np.maximum(np.maximum(1.0, np.abs(p2)), np.maximum(np.abs(p1), np.abs(p0)))
-        close = (imag_sq <= (near_double * (1.0 + np.abs(re))) ** 2) & (np.abs(value) <= 1e-12 * size)
-        pair = np.where(close, re, np.nan)
+        lim = near_double * (1.0 + np.abs(re))
+        close = (imag_sq <= lim * lim) & ~three
+        if close.any():  # rare: only near the curve C
+            x = re - shift
+            value = ((x + p2) * x + p1) * x + p0
+            # rounding of the coefficients, relative to their size
+            ax = 1.0 + np.abs(x)
+            size = ax * ax * ax * np.maximum(np.maximum(1.0, np.abs(p2)), np.maximum(np.abs(p1), np.abs(p0)))
+            close &= np.abs(value) <= 1e-12 * size
+            pair = np.where(close, re, np.nan)
     roots[1] = np.where(three, two_m * (half + st), pair)
     roots[2] = np.where(three, two_m * (half - st), pair)
     roots -= shift
@@ -269,27 +278,27 @@ class Manipulator:
         # P(-sin psi0, cos psi0).
         ap3, ap0 = np.abs(p3), np.abs(p0)
         flip = ap0 > ap3
-        best = np.where(flip, 2, 0)
-        rotate = np.flatnonzero(np.maximum(ap3, ap0) < 0.25 * np.maximum(np.abs(p1), np.abs(p2)))
         # P(C - tS, S + tC) as a polynomial q3 t^3 + q2 t^2 + q1 t + q0; for
         # psi0 = 0 it is (p3, p2, p1, p0), for psi0 = pi/2 it is (-p0, p1, -p2, p3).
-        q3 = np.where(flip, -p0, p3)
-        q2 = np.where(flip, p1, p2)
-        q1 = np.where(flip, -p2, p1)
-        q0 = np.where(flip, p3, p0)
+        q3 = p3 - flip * (p0 + p3)
+        q2 = p2 + flip * (p1 - p2)
+        q1 = p1 - flip * (p2 + p1)
+        q0 = p0 + flip * (p3 - p0)
+        psi0 = flip * (np.pi / 2)
+        C = 1.0 - flip
+        S = flip + 0.0
+        rotate = np.flatnonzero(np.maximum(ap3, ap0) < 0.25 * np.maximum(np.abs(p1), np.abs(p2)))
         if rotate.size:
             w0, w1, w2, w3 = (np.take(p, rotate) for p in (p0, p1, p2, p3))
             leads = np.stack([w3 * _SQRT8, -w0 + w1 - w2 + w3, -w0 * _SQRT8, -w0 - w1 - w2 - w3])
             pick = np.argmax(np.abs(leads), axis=0)
-            best[rotate] = pick
             c, s = _COS[pick], _SIN[pick]
+            psi0[rotate], C[rotate], S[rotate] = _ROTATIONS[pick], c, s
             cc, ss = c * c, s * s
             q0[rotate] = c * (w0 * cc + w2 * ss) + s * (w1 * cc + w3 * ss)
             q1[rotate] = c * (w1 * (cc - 2 * ss) + 3 * w3 * ss) + s * (w2 * (2 * cc - ss) - 3 * w0 * cc)
             q2[rotate] = c * (w2 * (cc - 2 * ss) + 3 * w0 * ss) + s * (w1 * (ss - 2 * cc) + 3 * w3 * cc)
             q3[rotate] = c * (w3 * cc + w1 * ss) - s * (w0 * ss + w2 * cc)
-        psi0 = _ROTATIONS[best]
-        C, S = _COS[best], _SIN[best]
         t = real_cubic_roots(q3, q2, q1, q0, sort=False, leading_axis=True, near_double=1e-6, polish=False)
         # psi = psi0 + arctan(t): its cosine and sine without evaluating them again.
         c1 = 1.0 / np.sqrt(1.0 + t * t)
@@ -297,16 +306,15 @@ class Manipulator:
         cos_psi = C * c1 - S * s1
         sin_psi = S * c1 + C * s1
         psi = np.arctan(t) + psi0
+        # psi - pi is the same glide reflection with r of opposite sign.
         wrapped = psi >= np.pi / 2
-        psi = np.where(wrapped, psi - np.pi, psi)
+        psi -= np.pi * wrapped
         a2 = self.b * cos_psi
         a3 = self.d * cos_psi + self.h * sin_psi
-        d2 = np.asarray(delta2, dtype=float)
-        d3 = np.asarray(delta3, dtype=float)
         sq2, sq3 = a2 * a2, a3 * a3
-        r = (a2 * (sq2 - d2) + a3 * (sq3 - d3)) / (2.0 * (sq2 + sq3))
-        # psi - pi is the same glide reflection with r of opposite sign.
-        return psi, np.where(wrapped, -r, r)
+        r = (a2 * (sq2 - delta2) + a3 * (sq3 - delta3)) / (2.0 * (sq2 + sq3))
+        r *= 1.0 - 2.0 * wrapped
+        return psi, r
 
     def direct_kinematics(self, rho_sq):
         r"""All real poses with the given squared leg lengths.
@@ -346,29 +354,30 @@ class Manipulator:
         delta3 = (rho_sq[2] - rho_sq[0]) / 4.0
         psi, r = self._psi_r_solutions(delta2, delta3)
         quarter = rho_sq[0] / 4.0
-        g2 = quarter - r * r
-        tol = 1e-12 * (quarter + r * r + 1.0)
-        g2 = np.where((g2 < 0) & (g2 > -tol), 0.0, g2)
-        # Real solutions first, by psi: a sorting network on the three couples, keyed
-        # by psi (+inf where g is not real); r and g^2 follow the key.
-        key = np.where(g2 >= 0, psi, np.inf)  # NaN psi (no real root) -> inf as well
-        for i, j in ((0, 1), (1, 2), (0, 1)):
-            swap = key[j] < key[i]
-            lo, hi = np.minimum(key[i], key[j]), np.maximum(key[i], key[j])
-            key[i], key[j] = lo, hi
-            for arr in (r, g2):
-                lo = np.where(swap, arr[j], arr[i])
-                arr[j] = np.where(swap, arr[i], arr[j])
-                arr[i] = lo
-        real = np.isfinite(key)
-        psi = np.where(real, key, np.nan)
-        r = np.where(real, r, np.nan)
-        g = np.where(real, np.sqrt(np.abs(g2)), np.nan)
+        # Per root k: g^2 from (4), within rounding of 0 it is 0 (on Sigma_2); the key is
+        # psi where g is real, +inf elsewhere (NaN psi: no real root k).
+        keys, rs, g2s = [], [], []
         for k in range(3):
+            rr = r[k] * r[k]
+            g2 = quarter - rr
+            real = g2 > -1e-12 * (quarter + rr + 1.0)
+            keys.append(np.where(real, psi[k], np.inf))
+            rs.append(r[k])
+            g2s.append(np.maximum(g2, 0.0))
+        # Real solutions first, by psi: a sorting network; r and g^2 follow the key.
+        for i, j in ((0, 1), (1, 2), (0, 1)):
+            swap = keys[j] < keys[i]
+            keys[i], keys[j] = np.minimum(keys[i], keys[j]), np.maximum(keys[i], keys[j])
+            for arr in (rs, g2s):
+                arr[i], arr[j] = np.where(swap, arr[j], arr[i]), np.where(swap, arr[i], arr[j])
+        for k in range(3):
+            with np.errstate(invalid="ignore"):
+                nan = keys[k] - keys[k]  # 0 where real, NaN where the key is +inf
+            g = np.sqrt(g2s[k]) + nan
             for sign, row in ((-1.0, 2 * k), (1.0, 2 * k + 1)):
-                out[:, row, 0] = psi[k]
-                out[:, row, 1] = r[k]
-                out[:, row, 2] = sign * g[k]
+                out[:, row, 0] = keys[k] + nan
+                out[:, row, 1] = rs[k] + nan
+                out[:, row, 2] = sign * g
 
     def jacobian_determinant(self, psi, r, g):
         r"""Jacobian determinant :math:`\det \partial(\rho_1^2, \rho_2^2, \rho_3^2)/\partial(\psi, r, g)`.
