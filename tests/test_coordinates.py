@@ -7,7 +7,7 @@ from hypothesis import strategies as st
 
 from symmetric3rpr import Manipulator, canonical_pose, from_rigid_motion, to_rigid_motion, wrap_psi
 
-from .conftest import geometries, poses
+from .conftest import geometries, pose_distance, poses
 
 
 def rotation(phi):
@@ -17,8 +17,9 @@ def rotation(phi):
 @given(poses())
 def test_round_trip(pose):
     psi, r, g = pose
-    back = from_rigid_motion(*to_rigid_motion(psi, r, g))
-    np.testing.assert_allclose(back, (psi, r, g), atol=1e-12)
+    back = np.array(from_rigid_motion(*to_rigid_motion(psi, r, g)))
+    # equal, or (at psi within rounding of pi/2) its other representative (psi - pi, -r, -g)
+    assert pose_distance(back, np.array([psi, r, g])) < 1e-12
 
 
 @given(st.floats(0, 2 * np.pi, exclude_max=True), st.floats(-5, 5), st.floats(-5, 5))
