@@ -29,7 +29,7 @@ bibtex_bibfiles:
   - book/references.bib
 
 html:
-  favicon: ""
+  favicon: book/_static/favicon.svg
   use_edit_page_button: false
   use_repository_button: false
   use_issues_button: false
@@ -134,16 +134,10 @@ sphinx:
     autodoc_typehints: none
     autodoc_default_options:
       members: true
-      show-inheritance: false
     napoleon_google_docstring: false
     napoleon_numpy_docstring: true
     napoleon_use_rtype: false
     napoleon_use_param: true
     napoleon_preprocess_types: false
     add_module_names: false
-    # Types named in numpydoc docstrings that have no page here (no intersphinx: no network).
-    nitpick_ignore_regex:
-      - ["py:class", "(array_like|ndarray|array|NumPy array|int or ndarray of int|optional|callable|shape.*|\\(.*|.*\\))"]
-      - ["py:class", "(numpy|np|matplotlib|mpl|ipywidgets|sympy)\\..*"]
-      - ["py:class", "(Figure|Axes|Axes3D|FuncAnimation|Widget|VBox|HBox|Expr|Symbol)"]
     suppress_warnings: ["myst.domains"]

@@ -12,6 +12,12 @@ parts:
   - caption: Checking the paper
     chapters:
       - file: book/checking
+  - caption: Explorers
+    chapters:
+      - file: notebooks/deltoid_explorer
+      - file: notebooks/slice_explorer
+      - file: notebooks/assembly_mode_explorer
+      - file: notebooks/path_explorer
   - caption: Reference
     chapters:
       - file: book/api

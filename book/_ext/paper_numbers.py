@@ -9,7 +9,12 @@ Figures that are not the paper's are numbered after the paper's eleven, so no
 number is shown twice. Only the paper's equations may carry a label (so no
 second, conflicting equation number appears), and the build warns (an error
 under ``-W``) if any equation (1)-(17) or figure 1-11 of the paper is missing.
-It also removes repeated inline scripts from the pages (see ``unique_scripts``).
+It also loads MathJax on every page (the navigation shows titles with math), removes
+repeated inline scripts from the pages (see ``unique_scripts``) and
+resolves, for the API reference, the short names that docstrings use
+(``Manipulator.platform``), re-exported names (``symmetric3rpr.plan_path``), and the
+words of numpydoc type specifications (``ndarray, shape (N, 3)``); references to other
+libraries are shown as text, since the book has no network for their pages.
 
 Needs ``math_numfig = False`` (set in ``_config.yml``), so that Sphinx uses
 the equation numbers set here rather than per-page counters.
@@ -17,6 +22,8 @@ the equation numbers set here rather than per-page counters.
 
 from __future__ import annotations
 
+import importlib
+import inspect
 import re
 
 from docutils import nodes
@@ -104,7 +111,89 @@ def unique_scripts(app, pagename, templatename, context, doctree):
     context["script_files"] = kept
 
 
+# References the API pages cannot resolve to a page of this book.
+PACKAGE = "symmetric3rpr"
+# Other libraries have no pages here (no intersphinx: the book builds offline).
+EXTERNAL = ("matplotlib", "mpl_toolkits", "numpy", "np", "sympy", "ipywidgets", "IPython",
+            "functools", "dataclasses", "typing", "collections")
+# Words of numpydoc type specifications ("ndarray, shape (N, 3)", "{0, 1, 2, 3}", "int or
+# ndarray of int", "color", "optional"): napoleon turns each into a class reference.
+TYPE_WORDS = re.compile(r"(array_like|array-like|ndarray|array|scalar|optional|default|shape|"
+                        r"color|callable|of|or|and|\W.*|.*\W|[A-Za-z]|[0-9]+|[a-z]+_like)")
+
+
+def _lookup(path):
+    """The object at a dotted path (modules imported as needed), or None."""
+    parts = path.split(".")
+    for split in range(len(parts), 0, -1):
+        try:
+            obj = importlib.import_module(".".join(parts[:split]))
+        except ImportError:
+            continue
+        for part in parts[split:]:
+            obj = getattr(obj, part, None)
+            if obj is None:
+                return None
+        return obj
+    return None
+
+
+def _canonical(target, module):
+    """Full documented name of ``target``, written short in a docstring or re-exported.
+
+    ``Manipulator.platform`` in a docstring of ``symmetric3rpr.plotting`` is
+    ``symmetric3rpr.kinematics.Manipulator.platform``; ``symmetric3rpr.plan_path``
+    is ``symmetric3rpr.planning.plan_path``. A last part that is not an attribute
+    of its class (a dataclass field) is kept as written.
+    """
+    modules = [module] if module else []
+    modules += [PACKAGE] + [f"{PACKAGE}.{name}" for name in
+                            ("kinematics", "coordinates", "singularities", "cusps", "surfaces",
+                             "assembly_modes", "planning", "symbolic", "plotting", "widgets")]
+    parts = target.split(".")
+    for prefix in [""] + [m + "." for m in modules]:
+        for keep in (len(parts), len(parts) - 1):
+            if keep < 1:
+                continue
+            obj = _lookup(prefix + ".".join(parts[:keep]))
+            if obj is None:
+                continue
+            if inspect.ismodule(obj):
+                name = obj.__name__
+            elif getattr(obj, "__module__", None) and getattr(obj, "__qualname__", None):
+                name = f"{obj.__module__}.{obj.__qualname__}"
+            else:
+                continue
+            if not name.startswith(PACKAGE):
+                continue
+            return ".".join([name] + parts[keep:])
+    return None
+
+
+def resolve_references(app, env, node, contnode):
+    """missing-reference: short names of the package, other libraries, numpydoc types."""
+    if node.get("refdomain") != "py":
+        return None
+    target = node.get("reftarget", "")
+    if target.split(".")[0] in EXTERNAL:
+        return contnode
+    if node.get("reftype") in ("class", "obj") and TYPE_WORDS.fullmatch(target):
+        return contnode
+    canonical = _canonical(target, node.get("py:module"))
+    if canonical is None or canonical == target:
+        return None
+    domain = env.get_domain("py")
+    if canonical not in domain.objects:
+        return None
+    return domain.resolve_xref(env, node["refdoc"], app.builder, node["reftype"], canonical,
+                               node, contnode)
+
+
 def setup(app):
+    # MathJax on every page: the navigation bar shows chapter titles with math ($C$,
+    # $\rho_1^2$) on pages that have none of their own (search, index, sources).
+    app.set_html_assets_policy("always")
+    app.connect("missing-reference", resolve_references)
     app.connect("html-page-context", unique_scripts, priority=900)
     app.connect("doctree-read", number_equations)
     app.connect("env-get-updated", number_figures, priority=900)

@@ -24,7 +24,8 @@ ROOT = Path(__file__).resolve().parents[2]
 HTML = ROOT / "_build" / "html"
 CHROMIUM = Path(os.environ.get("CHROMIUM", "/usr/bin/chromium"))
 HOST = "127.0.0.1"
-MATHJAX_TIMEOUT_MS = 60_000
+MATHJAX_TIMEOUT_MS = 30_000
+PAGE_TIMEOUT_MS = 30_000
 
 if not CHROMIUM.exists():
     if os.environ.get("CI"):
@@ -145,12 +146,11 @@ def test_page(server, browser, page):
 
     context.route("**/*", route)
     tab = context.new_page()
+    tab.set_default_timeout(PAGE_TIMEOUT_MS)
     tab.on("request", on_request)
     tab.on("requestfailed", lambda r: failed.append(f"{r.url} ({r.failure})")
            if r.url.startswith("http") else None)
-    # chromium asks for /favicon.ico by itself; the book has none
-    tab.on("response", lambda r: missing.append(f"{r.url} ({r.status})")
-           if r.status >= 400 and not r.url.endswith("/favicon.ico") else None)
+    tab.on("response", lambda r: missing.append(f"{r.url} ({r.status})") if r.status >= 400 else None)
     tab.on("console", lambda m: console.append(m.text) if m.type == "error" else None)
     tab.on("pageerror", lambda e: errors.append(str(e)))
     try:
