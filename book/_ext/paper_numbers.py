@@ -14,7 +14,8 @@ repeated inline scripts from the pages (see ``unique_scripts``) and
 resolves, for the API reference, the short names that docstrings use
 (``Manipulator.platform``), re-exported names (``symmetric3rpr.plan_path``), and the
 words of numpydoc type specifications (``ndarray, shape (N, 3)``); references to other
-libraries are shown as text, since the book has no network for their pages.
+libraries are shown as text, since the book has no network for their pages, and so are
+references to private names (``_Explorer.update``), which have no page.
 
 Needs ``math_numfig = False`` (set in ``_config.yml``), so that Sphinx uses
 the equation numbers set here rather than per-page counters.
@@ -179,6 +180,8 @@ def resolve_references(app, env, node, contnode):
         return contnode
     if node.get("reftype") in ("class", "obj") and TYPE_WORDS.fullmatch(target):
         return contnode
+    if any(part.startswith("_") and not part.startswith("__") for part in target.split(".")):
+        return contnode  # a private name has no page in the API reference
     canonical = _canonical(target, node.get("py:module"))
     if canonical is None or canonical == target:
         return None
