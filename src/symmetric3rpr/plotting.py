@@ -926,7 +926,7 @@ PI_TICKS = (np.arange(9) * np.pi / 4,
 
 
 def draw_assembly_modes(ax, m, g=0.4, *, n=721, legend=True, shade=True):
-    r"""Draw the four sorts of assembly modes in the section :math:`g = ` const of the workspace (Fig. 9).
+    r"""Draw the four sorts of assembly modes in the section :math:`g` = const of the workspace (Fig. 9).
 
     In the :math:`(\psi, r)` plane, :math:`\psi \in [0, 2\pi]`: the section of
     :math:`\Sigma_1`, the jacobian curve :math:`\Gamma` (equation (11), blue),
@@ -1007,7 +1007,7 @@ def draw_assembly_modes(ax, m, g=0.4, *, n=721, legend=True, shade=True):
 
 
 def fig_assembly_modes(m=None, g=0.4):
-    r"""Fig. 9: the four sorts of assembly modes in each aspect, in a section :math:`g = ` const.
+    r"""Fig. 9: the four sorts of assembly modes in each aspect, in a section :math:`g` = const.
 
     See :func:`draw_assembly_modes`: :math:`\Gamma` (blue) separates the
     aspects, the characteristic curves (green, Section V) delimit the labels
