@@ -39,8 +39,11 @@ def test_identification(pose):
     b = np.array(to_rigid_motion(psi + np.pi, -r, -g))
     assert abs(np.mod(a[0] - b[0] + np.pi, 2 * np.pi) - np.pi) < 1e-12
     np.testing.assert_allclose(a[1:], b[1:], atol=1e-12)
-    np.testing.assert_allclose(canonical_pose(psi + np.pi, -r, -g), (psi, r, g), atol=1e-12)
-    np.testing.assert_allclose(canonical_pose(psi + 3 * np.pi, -r, -g), (psi, r, g), atol=1e-11)
+    for turns in (1, 3, -1):
+        c = np.array(canonical_pose(psi + turns * np.pi, -r, -g))
+        assert -np.pi / 2 <= c[0] < np.pi / 2
+        # the same pose (or, within rounding of psi = pi/2, its other representative)
+        assert pose_distance(c, np.array([psi, r, g])) < 1e-11
 
 
 @given(geometries(), poses())

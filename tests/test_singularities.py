@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 
 from symmetric3rpr import Manipulator
 from symmetric3rpr.cusps import bifurcation_values_grid, cusp_points, cusp_radii
-from symmetric3rpr.singularities import deltoid_rational, jacobian_phi
+from symmetric3rpr.singularities import cubic_discriminant, deltoid_rational, jacobian_phi
 from symmetric3rpr.surfaces import cusp_half_lines, nu_section, s1_slice, s2_slice
 
 from .conftest import geometries
@@ -35,8 +35,15 @@ def phi_jacobian_fd(m, psi, r, eps=1e-6):
 
 
 def discriminant(coef):
-    a, b, c, d = np.moveaxis(coef, -1, 0)
-    return b * b * c * c - 4 * a * c**3 - 4 * b**3 * d - 27 * a * a * d * d + 18 * a * b * c * d
+    return cubic_discriminant(*np.moveaxis(coef, -1, 0))
+
+
+def test_cubic_discriminant_is_the_product_of_squared_root_differences():
+    rng = np.random.default_rng(11)
+    for coef in rng.normal(size=(50, 4)):
+        r = np.roots(coef)
+        expected = coef[0] ** 4 * np.prod([(r[i] - r[j]) ** 2 for i, j in ((0, 1), (0, 2), (1, 2))]).real
+        assert cubic_discriminant(*coef) == pytest.approx(expected, rel=1e-8, abs=1e-10)
 
 
 def real_root_count(m, delta):

@@ -56,7 +56,7 @@ import numpy as np
 from ._validation import finite_array, finite_scalar
 from .coordinates import canonical_pose
 from .cusps import cusp_angles, cusp_points
-from .singularities import critical_r
+from .singularities import critical_r, cubic_discriminant
 
 __all__ = [
     "characteristic_r",
@@ -233,8 +233,7 @@ def deltoid_discriminant(m, delta):
     A quartic in :math:`(\delta_2, \delta_3)` vanishing on :math:`C` (Section III-A),
     positive inside it. No input check (internal use by the planner).
     """
-    a, b, c, d = m._cubic(delta[..., 0], delta[..., 1])
-    return 18 * a * b * c * d - 4 * b**3 * d + b * b * c * c - 4 * a * c**3 - 27 * a * a * d * d
+    return cubic_discriminant(*m._cubic(delta[..., 0], delta[..., 1]))
 
 
 # ----------------------------------------------------------------- labels

@@ -1203,16 +1203,26 @@ def fig_path(plan=None):
 
 
 # --------------------------------------------------------------- animation
+def _svg_icon(body):
+    """A 1em inline SVG icon (no font, no namespace URL needed inside HTML)."""
+    return (f'<svg viewBox="0 0 16 16" width="1em" height="1em" fill="currentColor" '
+            f'style="vertical-align:-0.125em">{body}</svg>')
+
+
+# Inline SVG for the icons of matplotlib's jshtml player (font-awesome class -> icon): they
+# draw the same in every browser, with no icon font and no glyph that a system font may lack.
 _FA_ICONS = {
-    "fa-minus": "&#8722;",
-    "fa-fast-backward": "&#9198;",
-    "fa-step-backward": "&#9664;&#124;",
-    "fa-play fa-flip-horizontal": "&#9664;",
-    "fa-pause": "&#10074;&#10074;",
-    "fa-play": "&#9654;",
-    "fa-step-forward": "&#124;&#9654;",
-    "fa-fast-forward": "&#9197;",
-    "fa-plus": "+",
+    "fa-minus": _svg_icon('<rect x="2" y="7" width="12" height="2"/>'),
+    "fa-fast-backward": _svg_icon('<rect x="0.5" y="2" width="1.5" height="12"/>'
+                                  '<polygon points="8.5,2 2,8 8.5,14"/><polygon points="15,2 8.5,8 15,14"/>'),
+    "fa-step-backward": _svg_icon('<rect x="2" y="2" width="3" height="12"/><polygon points="14,2 5,8 14,14"/>'),
+    "fa-play fa-flip-horizontal": _svg_icon('<polygon points="12,2 2,8 12,14"/>'),
+    "fa-pause": _svg_icon('<rect x="3" y="2" width="3.5" height="12"/><rect x="9.5" y="2" width="3.5" height="12"/>'),
+    "fa-play": _svg_icon('<polygon points="4,2 14,8 4,14"/>'),
+    "fa-step-forward": _svg_icon('<polygon points="2,2 11,8 2,14"/><rect x="11" y="2" width="3" height="12"/>'),
+    "fa-fast-forward": _svg_icon('<polygon points="1,2 7.5,8 1,14"/><polygon points="7.5,2 14,8 7.5,14"/>'
+                                 '<rect x="14" y="2" width="1.5" height="12"/>'),
+    "fa-plus": _svg_icon('<rect x="2" y="7" width="12" height="2"/><rect x="7" y="2" width="2" height="12"/>'),
 }
 
 
@@ -1221,8 +1231,8 @@ def animation_html(anim):
 
     :meth:`matplotlib.animation.Animation.to_jshtml` links the font-awesome
     style sheet from a CDN for the icons of its buttons. This removes that
-    ``<link>`` and replaces each ``<i class="fa ...">`` icon by a plain
-    unicode symbol, so the player scrubs in any browser, offline.
+    ``<link>`` and replaces each ``<i class="fa ...">`` icon by an inline SVG
+    drawing, so the player scrubs in any browser, offline, whatever its fonts.
 
     Parameters
     ----------

@@ -18,6 +18,7 @@ __all__ = [
     "deltoid",
     "deltoid_rational",
     "jacobian_phi",
+    "cubic_discriminant",
     "is_hypocycloid",
     "singularity_distances",
 ]
@@ -51,6 +52,32 @@ def jacobian_phi(m, psi, r):
     psi = finite_array("psi", psi)
     r = finite_array("r", r)
     return 4.0 * m.b * m.h * (critical_r(m, psi) - r)
+
+
+def cubic_discriminant(a3, a2, a1, a0, *, with_scale=False):
+    r"""Discriminant of :math:`a_3 t^3 + a_2 t^2 + a_1 t + a_0`, vectorised.
+
+    :math:`18 a_3 a_2 a_1 a_0 - 4 a_2^3 a_0 + a_2^2 a_1^2 - 4 a_3 a_1^3 - 27 a_3^2 a_0^2`.
+    Applied to the cubic (9) it is a quartic in :math:`(\delta_2, \delta_3)` that vanishes
+    on :math:`C` (Section III-A) and is positive inside it (three real roots).
+
+    Parameters
+    ----------
+    a3, a2, a1, a0 : array_like
+        Coefficients, highest degree first (as :meth:`Manipulator.cubic_coefficients`).
+    with_scale : bool
+        Also return the sum of the absolute values of the five terms, the size against
+        which a computed discriminant is zero to rounding.
+
+    Returns
+    -------
+    ndarray, or (ndarray, ndarray) with ``with_scale``
+    """
+    terms = (18 * a3 * a2 * a1 * a0, -4 * a2**3 * a0, a2 * a2 * a1 * a1, -4 * a3 * a1**3, -27 * a3 * a3 * a0 * a0)
+    disc = sum(terms)
+    if with_scale:
+        return disc, sum(np.abs(term) for term in terms)
+    return disc
 
 
 def deltoid(m, n=301):
