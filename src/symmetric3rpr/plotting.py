@@ -54,6 +54,7 @@ __all__ = [
     "animate_plan",
     "goal_pose_values",
     "animation_html",
+    "fit_to_poses",
 ]
 
 # The paper's colour code.
@@ -1226,6 +1227,33 @@ _FA_ICONS = {
 }
 
 
+def fit_to_poses(ax, m, poses, *, pad=0.1, labels=("$x$", "$y$")):
+    r"""Fixed, equal-aspect limits of ``ax`` that hold the base and the platform at every pose.
+
+    For animations: the view does not move while the manipulator does.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    m : Manipulator
+    poses : array_like, shape (N, 3)
+        Poses :math:`(\psi, r, g)` the manipulator goes through.
+    pad : float
+        Margin, as a fraction of the largest extent.
+    labels : (str, str)
+        Axis labels.
+    """
+    poses = np.asarray(poses, dtype=float).reshape(-1, 3)
+    pts = np.concatenate([m.base, m.platform(poses[:, 0], poses[:, 1], poses[:, 2]).reshape(-1, 2)])
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    margin = pad * (hi - lo).max()
+    ax.set_xlim(lo[0] - margin, hi[0] + margin)
+    ax.set_ylim(lo[1] - margin, hi[1] + margin)
+    ax.set_aspect("equal", adjustable="box")
+    ax.set_xlabel(labels[0])
+    ax.set_ylabel(labels[1])
+
+
 def animation_html(anim):
     r"""The animation as a self-contained HTML player that works with no network.
 
@@ -1318,14 +1346,7 @@ def animate_plan(plan=None, *, frames=60, interval=80, dpi=72):
     fig.subplots_adjust(left=0.08, right=0.99, bottom=0.14, top=0.88, wspace=0.22)
     ax_m, ax_p = fig.subplots(1, 2, width_ratios=(1.0, 1.15))
     arts = draw_manipulator(ax_m, m, poses[0], fontsize=8, mathtext=False)
-    allpts = np.concatenate([m.base[None], m.platform(poses[:, 0], poses[:, 1], poses[:, 2])]).reshape(-1, 2)
-    lo, hi = allpts.min(axis=0), allpts.max(axis=0)
-    pad = 0.12 * (hi - lo).max()
-    ax_m.set_xlim(lo[0] - pad, hi[0] + pad)
-    ax_m.set_ylim(lo[1] - pad, hi[1] + pad)
-    ax_m.set_aspect("equal", adjustable="box")
-    ax_m.set_xlabel("$x$")
-    ax_m.set_ylabel("$y$")
+    fit_to_poses(ax_m, m, poses, pad=0.12)
     draw_nu_section(ax_p, m, plan.nu, legend=False, avoid=plan.delta[plan.travel])
     draw_path(ax_p, plan, annotate=False, color="0.3")
     ax_p.set_aspect("equal", adjustable="box")

@@ -704,15 +704,7 @@ class PathExplorer(_Explorer):
         m = self.manipulator
         ax_pose, ax_plane, ax_dist = self.axes
         # Fixed limits for the manipulator: everything it sweeps along the path.
-        pts = np.concatenate([m.base, m.platform(plan.poses[:, 0], plan.poses[:, 1],
-                                                 plan.poses[:, 2]).reshape(-1, 2)])
-        lo, hi = pts.min(axis=0), pts.max(axis=0)
-        pad = 0.08 * (hi - lo).max()
-        ax_pose.set_xlim(lo[0] - pad, hi[0] + pad)
-        ax_pose.set_ylim(lo[1] - pad, hi[1] + pad)
-        ax_pose.set_aspect("equal", adjustable="box")
-        ax_pose.set_xlabel("x")
-        ax_pose.set_ylabel("y")
+        plotting.fit_to_poses(ax_pose, m, plan.poses, pad=0.08, labels=("x", "y"))
         _draw_plan_in_plane(ax_plane, m, plan)
         ax_plane.relim()
         ax_plane.autoscale_view()
