@@ -9,8 +9,10 @@ from hypothesis import strategies as st
 
 from symmetric3rpr import Manipulator
 
+# CI: more examples, and the same ones every run (a shared, noisy machine must not make a
+# landing flaky); developers: fewer examples, new ones every run, to keep finding edge cases.
 settings.register_profile(
-    "ci", max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow]
+    "ci", max_examples=60, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow]
 )
 settings.register_profile("dev", max_examples=30, deadline=None)
 settings.load_profile("ci" if os.environ.get("CI") else "dev")
