@@ -66,3 +66,9 @@ lock:
 clean:
 	rm -rf _build book/_static/mathjax .jupyter_cache
 	find book notebooks -name '*.ipynb' -delete
+
+# The four explorers live in JupyterLab, driven in headless chromium (/usr/bin/chromium):
+# Run All, move a slider, press Play; screenshots in /tmp/labshots/.
+.PHONY: lab-check
+lab-check: notebooks
+	$(BIN)/python tools/check_lab.py --no-make
