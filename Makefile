@@ -65,7 +65,8 @@ lock:
 
 clean:
 	rm -rf _build book/_static/mathjax .jupyter_cache
-	find book notebooks -name '*.ipynb' -delete
+	find book notebooks -name "*.ipynb" -delete
+	rm -rf book/.ipynb_checkpoints notebooks/.ipynb_checkpoints
 
 # The four explorers live in JupyterLab, driven in headless chromium (/usr/bin/chromium):
 # Run All, move a slider, press Play; screenshots in /tmp/labshots/.
