@@ -300,20 +300,28 @@ class Manipulator:
             q2[rotate] = c * (w2 * (cc - 2 * ss) + 3 * w0 * ss) + s * (w1 * (ss - 2 * cc) + 3 * w3 * cc)
             q3[rotate] = c * (w3 * cc + w1 * ss) - s * (w0 * ss + w2 * cc)
         t = real_cubic_roots(q3, q2, q1, q0, sort=False, leading_axis=True, near_double=1e-6, polish=False)
-        # psi = psi0 + arctan(t): its cosine and sine without evaluating them again.
-        c1 = 1.0 / np.sqrt(1.0 + t * t)
-        s1 = t * c1
-        cos_psi = C * c1 - S * s1
-        sin_psi = S * c1 + C * s1
-        psi = np.arctan(t) + psi0
-        # psi - pi is the same glide reflection with r of opposite sign.
-        wrapped = psi >= np.pi / 2
-        psi -= np.pi * wrapped
-        a2 = self.b * cos_psi
-        a3 = self.d * cos_psi + self.h * sin_psi
-        sq2, sq3 = a2 * a2, a3 * a3
-        r = (a2 * (sq2 - delta2) + a3 * (sq3 - delta3)) / (2.0 * (sq2 + sq3))
-        r *= 1.0 - 2.0 * wrapped
+        # Row by row (one root at a time): arrays of one block each stay small enough for
+        # the allocator to reuse them, where (3, block) temporaries would be mapped afresh.
+        psi = np.empty_like(t)
+        r = np.empty_like(t)
+        U = self.d * C + self.h * S
+        V = self.h * C - self.d * S
+        bC, bS = self.b * C, self.b * S
+        for k in range(3):
+            tk = t[k]
+            # psi = psi0 + arctan(t), (cos psi, sin psi) = (C - S t, S + C t) / sqrt(1 + t^2), so
+            # a2 = b cos psi = e2 / sqrt(w), a3 = d cos psi + h sin psi = e3 / sqrt(w), w = 1 + t^2.
+            w = 1.0 + tk * tk
+            e2 = bC - bS * tk
+            e3 = U + V * tk
+            s2, s3 = e2 * e2, e3 * e3
+            # r from (7)-(8) in least squares, (a2 (a2^2 - d2) + a3 (a3^2 - d3)) / (2 (a2^2 + a3^2)).
+            rk = (e2 * (s2 - w * delta2) + e3 * (s3 - w * delta3)) / (2.0 * np.sqrt(w) * (s2 + s3))
+            pk = np.arctan(tk) + psi0
+            # psi - pi is the same glide reflection with r of opposite sign.
+            wrapped = pk >= np.pi / 2
+            psi[k] = pk - np.pi * wrapped
+            r[k] = rk - 2.0 * rk * wrapped
         return psi, r
 
     def direct_kinematics(self, rho_sq):
@@ -334,21 +342,25 @@ class Manipulator:
             Poses :math:`(\psi, r, g)` with :math:`\psi \in [-\pi/2, \pi/2)`,
             real solutions first (ordered by :math:`\psi`, then by :math:`g`),
             rows of NaN where there are fewer than six. On :math:`S_2`
-            (:math:`g = 0`) a solution appears twice.
+            (:math:`g = 0`) a solution appears twice.  The array is a (transposed) view
+            of a buffer laid out solution by solution, for speed;
+            ``np.ascontiguousarray`` gives a C-ordered copy if one is needed.
         """
         rho_sq = last_axis("rho_sq", rho_sq, 3)
         if np.any(rho_sq < 0):
             raise ValueError("rho_sq must be nonnegative (squared leg lengths)")
         flat = rho_sq.reshape(-1, 3)
-        out = np.empty((flat.shape[0], 6, 3))
+        # Filled as (solution, coordinate, point), so that every write is contiguous, and
+        # returned as a (point, solution, coordinate) view of it.
+        out = np.empty((6, 3, flat.shape[0]))
         # Vectorised over blocks of points: temporaries stay in cache.
         for start in range(0, flat.shape[0], _BLOCK):
             block = flat[start : start + _BLOCK]
-            self._direct_kinematics_block(block, out[start : start + _BLOCK])
-        return out.reshape(rho_sq.shape[:-1] + (6, 3))
+            self._direct_kinematics_block(block, out[:, :, start : start + _BLOCK])
+        return np.moveaxis(out, -1, 0).reshape(rho_sq.shape[:-1] + (6, 3))
 
     def _direct_kinematics_block(self, rho_sq, out):
-        """Direct kinematics of an array (m, 3) of joint points, written into ``out`` (m, 6, 3)."""
+        """Direct kinematics of an array (m, 3) of joint points, written into ``out`` (6, 3, m)."""
         rho_sq = rho_sq.T
         delta2 = (rho_sq[1] - rho_sq[0]) / 4.0
         delta3 = (rho_sq[2] - rho_sq[0]) / 4.0
@@ -375,9 +387,9 @@ class Manipulator:
                 nan = keys[k] - keys[k]  # 0 where real, NaN where the key is +inf
             g = np.sqrt(g2s[k]) + nan
             for sign, row in ((-1.0, 2 * k), (1.0, 2 * k + 1)):
-                out[:, row, 0] = keys[k] + nan
-                out[:, row, 1] = rs[k] + nan
-                out[:, row, 2] = sign * g
+                np.add(keys[k], nan, out=out[row, 0])
+                np.add(rs[k], nan, out=out[row, 1])
+                np.multiply(g, sign, out=out[row, 2])
 
     def jacobian_determinant(self, psi, r, g):
         r"""Jacobian determinant :math:`\det \partial(\rho_1^2, \rho_2^2, \rho_3^2)/\partial(\psi, r, g)`.
