@@ -31,7 +31,7 @@ book: $(STAMP)
 	@echo "Book: $(CURDIR)/_build/html/index.html"
 
 lint: $(STAMP)
-	$(BIN)/ruff check src tests benchmarks
+	$(BIN)/ruff check src tests benchmarks tools book/_ext
 
 unit: $(STAMP)
 	$(BIN)/python -m pytest -q tests --ignore=tests/browser
