@@ -6,8 +6,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from symmetric3rpr import Manipulator
+from symmetric3rpr._arrangement import _inside
 from symmetric3rpr.assembly_modes import assembly_mode_label
-from symmetric3rpr.cells import _inside, check_cell_structure, section_cells, slice_cells, solution_count
+from symmetric3rpr.cells import check_cell_structure, section_cells, slice_cells, solution_count
 from symmetric3rpr.coordinates import joint_from_nu_delta
 from symmetric3rpr.surfaces import lowest_nu
 
