@@ -19,6 +19,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import cmp_to_key
 
 import numpy as np
 
@@ -54,12 +55,10 @@ class _Branch:
         return self.hi - self.lo
 
 
-
 def _wrap_into(branch_lo, period, s):
     """Parameters of a closed curve reduced into [lo, lo + period)."""
     out = branch_lo + np.mod(np.asarray(s, dtype=float) - branch_lo, period)
     return np.where(out >= branch_lo + period, branch_lo, out)
-
 
 
 def _distinct(values):
@@ -71,13 +70,11 @@ def _distinct(values):
     return tuple(out)
 
 
-
 def _canonical(branch, s):
     """Parameters of ``branch``: wrapped into [lo, hi) if closed, clipped to [lo, hi] if not."""
     if branch.closed:
         return _wrap_into(branch.lo, branch.period, s)
     return np.clip(s, branch.lo, branch.hi)
-
 
 
 def _turning(points, closed):
@@ -92,7 +89,6 @@ def _turning(points, closed):
     cross = prev[:, 0] * seg[:, 1] - prev[:, 1] * seg[:, 0]
     dot = np.sum(prev * seg, axis=-1)
     return np.abs(np.arctan2(cross, dot))
-
 
 
 def _sample(branch, size):
@@ -125,7 +121,6 @@ def _sample(branch, size):
     return s, branch.func(s)
 
 
-
 def _segments(samples, branches):
     """All segments of all polylines: endpoints, branch, index, parameters at both ends."""
     P, Q, bid, idx, s0, s1, nseg = [], [], [], [], [], [], []
@@ -142,7 +137,6 @@ def _segments(samples, branches):
         s1.append(t)
         nseg.append(np.full(len(p), len(p)))
     return tuple(np.concatenate(v) for v in (P, Q, bid, idx, s0, s1, nseg))
-
 
 
 def _candidate_crossings(segs, closed):
@@ -178,10 +172,8 @@ def _candidate_crossings(segs, closed):
     return bid[i], s0[i] + t * (s1[i] - s0[i]), bid[j], s0[j] + u * (s1[j] - s0[j])
 
 
-
 def _derivative(func, s, h=1e-6):
     return (func(s + h) - func(s - h)) / (2.0 * h)
-
 
 
 def _newton_crossings(fa, fb, sa, sb):
@@ -205,7 +197,6 @@ def _newton_crossings(fa, fb, sa, sb):
     return sa, sb, np.where(small & ok, residual, np.inf)
 
 
-
 def _locate(branch, point):
     """The parameter of a point lying on a branch: nearest sample, then Gauss-Newton."""
     s = branch.lo + branch.period * np.arange(2001) / 2000.0
@@ -219,7 +210,6 @@ def _locate(branch, point):
     return s
 
 
-
 def _with_knots(branches, where):
     """The branches with the parameters ``where`` (pairs (branch, parameter)) added to their knots."""
     extra = {}
@@ -229,7 +219,6 @@ def _with_knots(branches, where):
         _Branch(br.surface, br.func, br.lo, br.hi, br.closed, _distinct(list(br.knots) + extra.get(b, [])), br.excess)
         for b, br in enumerate(branches)
     ]
-
 
 
 def _with_meets(branches, meets):
@@ -242,7 +231,6 @@ def _with_meets(branches, meets):
         b2 = min(dist, key=dist.get)
         links.append(((b1, s1), (b2, _locate(branches[b2], point))))
     return _with_knots(branches, [lk[1] for lk in links]), links
-
 
 
 def _crossings(branches, samples, size, known):
@@ -276,14 +264,15 @@ def _crossings(branches, samples, size, known):
     return found
 
 
-
 def _graph(branches, samples, links, crossings):
     """Vertices and edges: every branch cut at its vertices (knots and crossings).
 
     Returns
     -------
     vertices : ndarray (nv, 2)
-    edges : list of (v_start, v_end, polyline (k, 2), surface, (func, s_start, s_end))
+    edges : list of (v_start, v_end, polyline (k, 2), surface, (func, s_start, s_end), parameters (k,))
+        The parameters are those of the polyline's points on the branch (its ends: the
+        vertices' parameters).
     """
     vertices, entries = [], [[] for _ in branches]
 
@@ -315,53 +304,119 @@ def _graph(branches, samples, links, crossings):
             pp = np.concatenate([p, p]) if br.closed else p
             inner = (ss > sa + _PARAM_TOL) & (ss < sb - _PARAM_TOL)
             poly = np.concatenate([vertices[va][None], pp[inner], vertices[vb][None]])
-            edges.append((va, vb, poly, br.surface_between(sa, sb), (br.func, sa, sb)))
+            params = np.concatenate([[sa], ss[inner], [sb]])
+            edges.append((va, vb, poly, br.surface_between(sa, sb), (br.func, sa, sb), params))
     return np.array(vertices), edges
-
 
 
 _EXIT_FRACTIONS = np.concatenate([[0.0], np.logspace(-13, 0, 261)])  # graded toward the vertex
 
 
+def _walks(edges):
+    """Each half-edge evaluated on its curve at parameters graded toward its start vertex.
 
-def _exit_angles(vertices, edges):
-    """Angle at which each half-edge leaves its vertex, measured where it first leaves a small circle.
+    Half-edge ``2e`` runs along edge ``e``, ``2e + 1`` against it. The parameters run from the
+    start vertex over :data:`_EXIT_FRACTIONS` of the edge (down to :math:`10^{-13}` of it).
 
-    Half-edge ``2e`` runs along edge ``e``, ``2e + 1`` against it. Curves tangent at a vertex
-    (an arc of S1 ending on S2) leave it in the same direction: the angles are taken where
-    each half-edge first reaches the distance ``eps`` from the vertex, ``eps`` a third of the
-    smallest reach of the half-edges there, where they are apart. Each half-edge is evaluated
-    on its own curve at parameters graded geometrically toward the vertex (down to
-    :math:`10^{-13}` of the edge), not read off the polyline, so that a tiny edge or a tangency
-    is resolved.
+    Returns
+    -------
+    polys : list of ndarray (k, 2), the polyline of each half-edge, in its direction
+    walks : ndarray (2E, n, 2), the points; params : ndarray (2E, n), their parameters
+    funcs : list of callables, the curve of each half-edge
     """
-    polys, walks = [], []
-    for _, _, poly, _, (func, sa, sb) in edges:
+    polys, params, funcs = [], [], []
+    for _, _, poly, _, (func, sa, sb), _ in edges:
         polys += [poly, poly[::-1]]
-        walks += list(func(np.concatenate([sa + (sb - sa) * _EXIT_FRACTIONS, sb + (sa - sb) * _EXIT_FRACTIONS])).reshape(2, -1, 2))
+        params += [sa + (sb - sa) * _EXIT_FRACTIONS, sb + (sa - sb) * _EXIT_FRACTIONS]
+        funcs += [func, func]
+    params = np.array(params)
+    walks = np.array([f(s) for f, s in zip(funcs, params, strict=True)])
+    return polys, walks, params, funcs
+
+
+def _point_at_distance(func, s, walk, eps):
+    """The first point of a half-edge at the distance ``eps`` from its start, bisected on its curve."""
+    dist = np.hypot(*(walk - walk[0]).T)
+    k = max(int(np.argmax(dist >= eps)), 1)
+    lo, hi = s[k - 1], s[k]
+    for _ in range(60):  # bisection on the parameter between two graded samples
+        mid = 0.5 * (lo + hi)
+        if np.hypot(*(func(np.array([mid]))[0] - walk[0])) < eps:
+            lo = mid
+        else:
+            hi = mid
+    return func(np.array([0.5 * (lo + hi)]))[0]
+
+
+_TIE = 1e-2  # exit angles closer than this (rad) are compared pairwise (curves tangent at a vertex)
+
+
+def _around(vertices, edges):
+    r"""The half-edges leaving each vertex, in counterclockwise order.
+
+    The exit angle of a half-edge is measured where it first reaches the distance ``eps`` from
+    its vertex, ``eps`` a third of the smallest reach of the half-edges there (on its curve,
+    :func:`_walks`). Curves tangent at a vertex (an arc of :math:`S_1` ending on :math:`S_2`,
+    a cusp) leave it in the same direction; half-edges whose angles are within ``_TIE`` are
+    therefore ordered pairwise, each pair where both reach a third of the smaller of their two
+    reaches: a tiny edge at the vertex does not force the others to be compared where their
+    separation is below rounding.
+
+    Returns
+    -------
+    polys : list of ndarray (k, 2), the polyline of each half-edge
+    around : dict vertex -> list of half-edges
+    """
+    polys, walks, params, funcs = _walks(edges)
     origin = np.array([e[k] for e in edges for k in (0, 1)])
-    reach = np.array([np.max(np.hypot(*(walk - walk[0]).T)) for walk in walks])
+    reach = np.max(np.hypot(*(walks - walks[:, :1]).transpose(2, 0, 1)), axis=1)
     eps = np.full(len(vertices), np.inf)
     np.minimum.at(eps, origin, reach / 3.0)
     angles = np.empty(len(polys))
-    for h, walk in enumerate(walks):
+    for h, walk in enumerate(walks):  # interpolated between the graded samples
         dist = np.hypot(*(walk - walk[0]).T)
         k = max(int(np.argmax(dist >= eps[origin[h]])), 1)
         d0, d1 = dist[k - 1], dist[k]
         t = (eps[origin[h]] - d0) / (d1 - d0) if d1 > d0 else 1.0
-        point = walk[k - 1] + t * (walk[k] - walk[k - 1])
-        angles[h] = np.arctan2(*(point - walk[0])[::-1])
-    return polys, origin, angles
+        angles[h] = np.arctan2(*(walk[k - 1] + t * (walk[k] - walk[k - 1]) - walk[0])[::-1])
 
+    def ccw(a, b):  # -1 if b is counterclockwise of a, both measured where both are apart
+        e = min(reach[a], reach[b]) / 3.0
+        pa = _point_at_distance(funcs[a], params[a], walks[a], e) - walks[a, 0]
+        pb = _point_at_distance(funcs[b], params[b], walks[b], e) - walks[b, 0]
+        return -1 if pa[0] * pb[1] - pa[1] * pb[0] > 0 else 1
+
+    around = {}
+    for h in np.lexsort((angles, origin)):
+        around.setdefault(int(origin[h]), []).append(int(h))
+    for v, hs in around.items():
+        if len(hs) > 2:
+            around[v] = _break_ties(hs, angles, ccw)
+    return polys, around
+
+
+def _break_ties(hs, angles, ccw):
+    """Half-edges sorted by angle, with each run of angles within ``_TIE`` sorted by ``ccw``."""
+    a = angles[hs]
+    gaps = np.diff(np.append(a, a[0] + 2.0 * np.pi))
+    if np.all(gaps < _TIE):
+        return sorted(hs, key=cmp_to_key(ccw))
+    start = int(np.argmax(gaps)) + 1  # begin after the widest gap: no run wraps around
+    hs, gaps = hs[start:] + hs[:start], np.roll(gaps, -start)
+    out, run = [], [hs[0]]
+    for h, gap in zip(hs[1:], gaps[:-1], strict=True):
+        if gap < _TIE:
+            run.append(h)
+        else:
+            out += sorted(run, key=cmp_to_key(ccw))
+            run = [h]
+    return out + sorted(run, key=cmp_to_key(ccw))
 
 
 def _cycles(vertices, edges):
     """The boundary cycles of the faces, by a half-edge traversal (each face on the left)."""
-    polys, origin, angles = _exit_angles(vertices, edges)
+    polys, around = _around(vertices, edges)
     n = len(polys)
-    around = {}
-    for h in np.lexsort((angles, origin)):
-        around.setdefault(int(origin[h]), []).append(int(h))
     position = {h: (v, i) for v, hs in around.items() for i, h in enumerate(hs)}
     seen = np.zeros(n, dtype=bool)
     cycles = []
@@ -380,12 +435,10 @@ def _cycles(vertices, edges):
     return polys, cycles
 
 
-
 def _shoelace(poly):
     """Signed area of a closed polygon (first point not repeated): positive if counterclockwise."""
     x, y = poly[:, 0], poly[:, 1]
     return 0.5 * float(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
-
 
 
 def _inside(points, poly):
@@ -399,7 +452,6 @@ def _inside(points, poly):
     return np.count_nonzero(straddle & (x < xc), axis=1) % 2 == 1
 
 
-
 def _distance(points, rings):
     """Distance from points (n, 2) to the closed polygons ``rings``."""
     a = np.concatenate(rings)
@@ -407,7 +459,6 @@ def _distance(points, rings):
     w = points[:, None, :] - a[None]
     t = np.clip(np.sum(w * d, axis=-1) / np.maximum(np.sum(d * d, axis=-1), 1e-300), 0.0, 1.0)
     return np.min(np.hypot(*(w - t[..., None] * d).transpose(2, 0, 1)), axis=1)
-
 
 
 def _components(n_vertices, edges):
@@ -425,85 +476,191 @@ def _components(n_vertices, edges):
     return [root(v) for v in range(n_vertices)]
 
 
+def _cycle_area(cycle, edges, mids):
+    r"""The signed area bounded by a cycle of half-edges, on the curves (Green's theorem).
+
+    The area is :math:`\tfrac12\oint (x\,dy - y\,dx)`, coordinates from the cycle's first
+    point, so that a tiny cell far from the origin keeps its digits. On each segment of an
+    edge's polyline, between the parameters :math:`t_0, t_1`, the curve is replaced by the
+    parabola through its two ends and its point at :math:`(t_0 + t_1)/2` (``mids``; Simpson's
+    rule): the integral along it is that along the chord :math:`D` minus
+    :math:`\tfrac23\,D \times S`, :math:`S` the offset of the middle point from the middle of
+    the chord; the error is of the fifth order in the segment, so a face thinner than the
+    polyline's own error still has its area.
+    """
+    origin = edges[cycle[0] // 2][2][-(cycle[0] % 2)]
+    total = 0.0
+    for h in cycle:
+        poly, mid = edges[h // 2][2] - origin, mids[h // 2] - origin
+        chord = poly[1:] - poly[:-1]
+        bulge = mid - 0.5 * (poly[1:] + poly[:-1])
+        along = 0.5 * np.sum(poly[:-1, 0] * poly[1:, 1] - poly[1:, 0] * poly[:-1, 1])
+        area = along - (2.0 / 3.0) * np.sum(chord[:, 0] * bulge[:, 1] - chord[:, 1] * bulge[:, 0])
+        total += -area if h % 2 else area
+    return float(total)
+
 
 def _faces(vertices, edges):
     """Faces of the planar graph: bounded ones (outer cycle and holes), then the unbounded one.
 
-    A connected component's outer boundary is its one clockwise cycle; it is a hole of the
-    smallest bounded face of another component that contains it, or of the unbounded face.
+    The cycles' areas are those of :func:`_cycle_area`. In each connected component the cycle
+    of least area (the only negative one) is its outer boundary, clockwise; the others are
+    bounded faces. An outer boundary is a hole of the smallest bounded face of another
+    component that contains it, or of the unbounded face.
 
     Returns
     -------
-    faces : list of dict(outer=ring or None, holes=[rings], halfedges=[...])
-        The unbounded face is last, with ``outer`` None.
+    faces : list of dict(outer=ring or None, holes=[rings], halfedges=[...], area=float)
+        The unbounded face is last, with ``outer`` None and ``area`` the sum of its holes'
+        (negative) areas.
     face_of : dict half-edge -> face index
     """
     if not edges:
-        return [{"outer": None, "holes": [], "halfedges": []}], {}
+        return [{"outer": None, "holes": [], "halfedges": [], "area": 0.0}], {}
     polys, cycles = _cycles(vertices, edges)
     rings = [np.concatenate([polys[h][:-1] for h in c]) for c in cycles]
-    areas = [_shoelace(r) for r in rings]
+    mids = [func(0.5 * (s[:-1] + s[1:])) for _, _, _, _, (func, _, _), s in edges]
+    areas = [_cycle_area(c, edges, mids) for c in cycles]
     comp = _components(len(vertices), edges)
     cyc_comp = [comp[edges[c[0] // 2][c[0] % 2]] for c in cycles]
-    bounded = [i for i, a in enumerate(areas) if a > 0]
+    outer = {}
+    for i, k in enumerate(cyc_comp):
+        if k not in outer or areas[i] < areas[outer[k]]:
+            outer[k] = i
+    holes = set(outer.values())
+    bounded = [i for i in range(len(cycles)) if i not in holes]
     index = {c: f for f, c in enumerate(bounded)}
-    faces = [{"outer": rings[c], "holes": [], "halfedges": list(cycles[c])} for c in bounded]
-    faces.append({"outer": None, "holes": [], "halfedges": []})
-    for i, a in enumerate(areas):
-        if a > 0:
-            continue
+    faces = [{"outer": rings[c], "holes": [], "halfedges": list(cycles[c]), "area": areas[c]} for c in bounded]
+    faces.append({"outer": None, "holes": [], "halfedges": [], "area": 0.0})
+    for i in sorted(holes):
         probe = rings[i][:1]
         hosts = [c for c in bounded if cyc_comp[c] != cyc_comp[i] and _inside(probe, rings[c])[0]]
         host = index[min(hosts, key=lambda c: areas[c])] if hosts else len(faces) - 1
         faces[host]["holes"].append(rings[i])
         faces[host]["halfedges"] += cycles[i]
+        faces[host]["area"] += areas[i]
     face_of = {h: f for f, face in enumerate(faces) for h in face["halfedges"]}
     return faces, face_of
 
 
+def _segment_table(edges):
+    """Every segment of every edge's polyline: its ends, edge, parameters and bulge.
 
-def _interior_point(outer, holes, window, valid):
-    """A point strictly inside a face, far from its boundary: a step off an edge into the face.
-
-    Candidates step to the left (into the face) of boundary segments by distances from the
-    size of the face down to a thousandth of the segment, plus, for the unbounded face, a
-    grid over the window; those in the face (point-in-polygon) and valid (a joint point)
-    compete by their distance to the boundary.
+    The bulge is the distance from the curve's point at the middle parameter to the chord's
+    middle (:func:`_edge_areas`); the curve stays within about it of the chord.
     """
-    rings = ([outer] if outer is not None else []) + list(holes)
-    rings = rings or [_rectangle(window)]  # no curve at all (a section below the lowest nu)
-    a = np.concatenate(rings)
-    seg = np.concatenate([np.roll(r, -1, axis=0) for r in rings]) - a
-    length = np.hypot(seg[:, 0], seg[:, 1])
-    pick = np.unique(np.concatenate([np.argsort(length)[-24:], np.linspace(0, len(a) - 1, 24).astype(int)]))
-    mid = a[pick] + 0.5 * seg[pick]
-    normal = np.stack([-seg[pick, 1], seg[pick, 0]], axis=-1) / np.maximum(length[pick, None], 1e-300)
-    area = abs(_shoelace(outer)) if outer is not None else float(np.prod(np.ptp(window, axis=0)))
-    steps = np.concatenate([np.sqrt(area) * np.array([0.3, 0.1, 0.03, 0.01]), [0.0] * 6])
-    rel = np.array([0.0] * 4 + [1.0, 0.3, 0.1, 0.03, 0.01, 0.001])
-    dist = steps[None, :] + rel[None, :] * length[pick, None]
-    cand = (mid[:, None, :] + dist[..., None] * normal[:, None, :]).reshape(-1, 2)
-    if outer is None:
-        gx, gy = np.meshgrid(*(np.linspace(lo, hi, 21)[1:-1] for lo, hi in window.T))
-        cand = np.concatenate([cand, np.stack([gx.ravel(), gy.ravel()], axis=-1)])
-        ok = _inside(cand, _rectangle(window))
-    else:
-        ok = _inside(cand, outer)
-    for hole in holes:
-        ok &= ~_inside(cand, hole)
-    joint = ok & valid(cand)
-    cand = cand[joint] if joint.any() else cand[ok]  # a face outside the joint space: any point
-    if len(cand) == 0:
-        return None
-    clear = _distance(cand, rings)
-    return cand[int(np.argmax(clear))]
+    a, b, edge, index, t0, t1, bulge = [], [], [], [], [], [], []
+    for e, (_, _, poly, _, (func, _, _), t) in enumerate(edges):
+        mid = func(0.5 * (t[:-1] + t[1:]))
+        index.append(np.arange(len(poly) - 1))
+        a.append(poly[:-1])
+        b.append(poly[1:])
+        edge.append(np.full(len(poly) - 1, e))
+        t0.append(t[:-1])
+        t1.append(t[1:])
+        bulge.append(np.hypot(*(mid - 0.5 * (poly[1:] + poly[:-1])).T))
+    return tuple(np.concatenate(v) for v in (a, b, edge, index, t0, t1, bulge))
 
+
+_OFF_FRACTIONS = np.array([0.5, 0.3, 0.7, 0.15, 0.85])  # where on an edge a point is stepped off
+
+
+_OFF_EDGES = 16  # edges of a face tried (the longest in chord)
+
+
+def _steps_off(halfedges, edges):
+    """Points on the face's edges (on their curves), the unit normals into the face, curvatures.
+
+    At most ``_OFF_EDGES`` half-edges, those whose polylines reach farthest.
+    """
+    reach = [float(np.max(np.hypot(*(edges[h // 2][2] - edges[h // 2][2][0]).T))) for h in halfedges]
+    rows = []
+    for h in [halfedges[i] for i in np.argsort(reach)[::-1][:_OFF_EDGES]]:
+        _, _, _, _, (func, sa, sb), _ = edges[h // 2]
+        if h % 2:
+            sa, sb = sb, sa
+        s = sa + (sb - sa) * _OFF_FRACTIONS
+        ds = 1e-4 * (sb - sa)
+        p, fwd, back = func(s), func(s + ds), func(s - ds)
+        tangent, second = (fwd - back) / (2.0 * abs(ds)), (fwd - 2.0 * p + back) / (ds * ds)  # along h
+        speed = np.maximum(np.hypot(*tangent.T), 1e-300)
+        kappa = np.abs(tangent[:, 0] * second[:, 1] - tangent[:, 1] * second[:, 0]) / speed**3
+        normal = np.stack([-tangent[:, 1], tangent[:, 0]], axis=-1) / speed[:, None]  # to the left
+        t = edges[h // 2][5]
+        k = np.clip(np.searchsorted(t, s) - 1 if t[-1] > t[0] else len(t) - 1 - np.searchsorted(t[::-1], s), 0, len(t) - 2)
+        rows.append((p, normal, kappa, np.full(len(s), h // 2), k))
+    return tuple(np.concatenate(v) for v in zip(*rows, strict=True))
+
+
+def _curve_distance(edges, points, edge, start, t0, t1):
+    """Distance from each point to the piece [t0, t1] of an edge's curve, by Gauss-Newton from ``start``."""
+    out = np.empty(len(points))
+    for e in np.unique(edge):
+        sel = edge == e
+        func = edges[e][4][0]
+        s, p = start[sel], points[sel]
+        lo, hi = np.minimum(t0[sel], t1[sel]), np.maximum(t0[sel], t1[sel])
+        for _ in range(12):
+            ds = 1e-6 * (1.0 + np.abs(s))
+            f, tangent = func(s), (func(s + ds) - func(s - ds)) / (2.0 * ds[:, None])
+            step = np.sum((p - f) * tangent, axis=-1) / np.maximum(np.sum(tangent * tangent, axis=-1), 1e-300)
+            s = np.clip(s + step, lo, hi)
+        out[sel] = np.hypot(*(func(s) - p).T)
+    return out
+
+
+def _face_point(halfedges, edges, segments, valid):
+    r"""A point strictly inside the face on the left of ``halfedges``, stepped off one of its edges.
+
+    Candidates are points :math:`p` of the face's edges, on their curves, with the unit normal
+    :math:`n` into the face (the face is on the left of its half-edges). The step is half of a
+    lower bound of the distance from :math:`p` to every other piece of curve (the distance to
+    each polyline segment less twice its bulge, :func:`_segment_table`; the segments of the
+    edge of :math:`p` within two of the one that holds it excluded) and at most a tenth of
+    the radius of curvature at :math:`p`: the segment from :math:`p` to :math:`p + t\,n`
+    crosses no curve, so it stays in the face, however thin the face is. The candidate with
+    the longest step wins, among valid points (``valid``) first.
+
+    Returns
+    -------
+    ndarray (2,), or None if no candidate has a positive step
+    """
+    p, normal, kappa, edge, k = _steps_off(halfedges, edges)
+    a, b, seg_edge, index, t0, t1, bulge = segments
+    d = b - a
+    w = p[:, None, :] - a[None]
+    u = np.clip(np.sum(w * d, axis=-1) / np.maximum(np.sum(d * d, axis=-1), 1e-300), 0.0, 1.0)
+    raw = np.hypot(*(w - u[..., None] * d).transpose(2, 0, 1))
+    near = (seg_edge[None, :] == edge[:, None]) & (np.abs(index[None, :] - k[:, None]) <= 2)
+    raw = np.where(near, np.inf, raw)
+    dist = raw - 2.0 * bulge
+    # where the bulge leaves a segment possibly nearer than the nearest one: its curve's distance
+    suspect = dist < np.min(raw, axis=1, keepdims=True)
+    i, j = np.nonzero(suspect)
+    dist[i, j] = _curve_distance(edges, p[i], seg_edge[j], t0[j] + u[i, j] * (t1[j] - t0[j]), t0[j], t1[j])
+    clear = np.min(dist, axis=1)
+    step = np.minimum(0.5 * clear, 0.1 / np.maximum(kappa, 1e-300))
+    q = p + step[:, None] * normal
+    ok = np.isfinite(step) & (step > 0)
+    pick = np.flatnonzero(ok & valid(q))
+    pick = pick if pick.size else np.flatnonzero(ok)
+    if pick.size == 0:
+        return None
+    return q[pick[np.argmax(step[pick])]]
+
+
+def _window_point(window, valid):
+    """A point of the window when no curve is drawn in it: a valid one of a grid if any, else its centre."""
+    gx, gy = np.meshgrid(*(np.linspace(lo, hi, 21)[1:-1] for lo, hi in window.T))
+    grid = np.stack([gx.ravel(), gy.ravel()], axis=-1)
+    good = grid[valid(grid)]
+    centre = window.mean(axis=0)
+    return good[np.argmin(np.hypot(*(good - centre).T))] if len(good) else centre
 
 
 def _rectangle(window):
     (x0, y0), (x1, y1) = window
     return np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]])
-
 
 
 def _window(samples, fallback):
@@ -512,7 +669,6 @@ def _window(samples, fallback):
     lo, hi = pts.min(axis=0), pts.max(axis=0)
     margin = 0.1 * max(float(np.max(hi - lo)), 1e-3 * max(1.0, float(np.max(np.abs(pts)))))
     return np.array([lo - margin, hi + margin])
-
 
 
 def _arrangement(branches, meets, fallback, exact=None):
@@ -537,8 +693,8 @@ def _arrangement(branches, meets, fallback, exact=None):
         crossings = _crossings(branches, samples, size, known) if branches else []
     vertices, edges = _graph(branches, samples, links, crossings) if branches else (np.empty((0, 2)), [])
     edges = [e for e in edges if len(e[2]) > 2 or np.any(e[2][0] != e[2][-1])]
+    window = _window(samples, fallback)
     faces, face_of = _faces(vertices, edges)
-    return edges, faces, face_of, _window(samples, fallback)
-
+    return edges, faces, face_of, window
 
 

@@ -87,17 +87,18 @@ from ._arrangement import (
     _Branch,
     _derivative,
     _distinct,
-    _interior_point,
+    _face_point,
     _locate,
     _rectangle,
-    _shoelace,
+    _segment_table,
+    _window_point,
     _wrap_into,
 )
 from ._validation import finite_scalar, last_axis, takes_manipulator
-from .assembly_modes import classified_solutions, deltoid_discriminant
+from .assembly_modes import assembly_mode_label, deltoid_discriminant
 from .coordinates import g_squared_from_rho1_sq, joint_from_nu_delta, rho1_sq_from_nu
 from .cusps import cusp_angles
-from .singularities import critical_r
+from .singularities import aspect, critical_r
 from .surfaces import lowest_nu, s2_section_r
 
 __all__ = ["Cell", "solution_count", "slice_cells", "section_cells", "check_cell_structure"]
@@ -158,11 +159,27 @@ def solution_count(m, rho_sq):
 
 
 def _solutions_and_labels(m, joint):
-    """Number of distinct real solutions at one joint point, sorted labels in aspects +1 and -1."""
-    sols = classified_solutions(m, joint)
-    plus = tuple(sorted(s["label"] for s in sols if s["aspect"] == 1))
-    minus = tuple(sorted(s["label"] for s in sols if s["aspect"] == -1))
-    return len(sols), plus, minus
+    r"""Number of distinct real solutions at one joint point, sorted labels in aspects +1 and -1.
+
+    The joint point is a cell's sample, strictly inside the cell, so none of its solutions is
+    singular, however close to :math:`S_1 \cup S_2` a thin cell puts it: each solution of
+    :meth:`~symmetric3rpr.kinematics.Manipulator.direct_kinematics` is counted once (a pose
+    appears twice only on :math:`S_1 \cup S_2`), its aspect is the sign of :math:`\det J`
+    (:func:`symmetric3rpr.singularities.aspect`) and its label that of
+    :func:`symmetric3rpr.assembly_modes.assembly_mode_label`, with no tolerance. A solution
+    exactly singular in floating point (``aspect`` refuses it) belongs to no aspect; the
+    caller's checks then refuse the cell.
+    """
+    poses = m.direct_kinematics(joint)
+    poses = np.unique(poses[np.isfinite(poses[:, 0])], axis=0)
+    plus, minus = [], []
+    for pose in poses:
+        try:
+            side = aspect(m, *pose)
+        except ValueError:  # det J = 0 in floating point
+            continue
+        (plus if side == 1 else minus).append(int(assembly_mode_label(m, *pose)))
+    return len(poses), tuple(sorted(plus)), tuple(sorted(minus))
 
 
 # ------------------------------------------------------------------ records
@@ -659,17 +676,15 @@ def _cells(m, branches, meets, to_joint, fallback, exact=None):
         return np.all(to_joint(points) >= 0.0, axis=-1)
 
     win_area = float(np.prod(np.ptp(window, axis=0)))
-    areas = [
-        (_shoelace(f["outer"]) if f["outer"] is not None else win_area) + sum(_shoelace(h) for h in f["holes"])
-        for f in faces
-    ]
+    segments = _segment_table(edges) if edges else None
+    areas = [f["area"] + (0.0 if f["outer"] is not None else win_area) for f in faces]
     # outer cell first, then the bounded ones by decreasing area
     order = [len(faces) - 1] + sorted(range(len(faces) - 1), key=lambda f: -areas[f])
     new = {f: i for i, f in enumerate(order)}
     cells = []
     for f in order:
         face = faces[f]
-        point = _interior_point(face["outer"], face["holes"], window, valid)
+        point = _face_point(face["halfedges"], edges, segments, valid) if face["halfedges"] else _window_point(window, valid)
         if point is None:  # a face thinner than rounding
             raise _Unresolved("a cell is thinner than rounding")
         joint = to_joint(point[None])[0]
