@@ -397,28 +397,42 @@ def _check_or_refused(m, compute, level, to_joint, name):
 def test_slices_of_random_geometries(m, kind, u, which, side):
     """The checks of the harness on slices of random geometries, every family of levels.
 
-    Not handled (module docstring): levels within a few percent of a bifurcation value in
-    many geometries (a cusp near S2 with the arc ends of S1 in a cluster; the rest of C
-    leaving an arc end tangent to S2 cuts horns thinner than its polyline resolves; some
-    exact bifurcation values), and rarely a level away from them (e.g. b, d, h = 2, 2.625, 1
-    at rho1^2 = 0.05 beta_1: a cell 0.007 wide along rho2^2 = 0). There slice_cells raises
-    a ValueError naming the nearest level that works; this test accepts such a refusal in
-    every family and checks that the cells of the level it names have the structure of
-    check_cell_structure. It never accepts wrong cells: whatever is returned passes the checks.
+    Away from the bifurcation values every level is resolved: a refusal fails the test (40
+    random geometries, 235 levels of these families, none refused). At 1e-3 relative of a
+    beta_i (kind "near") a cell may be too small for floating point (module docstring: about
+    1 level in 30); there a refusal is accepted if it names a level whose cells are resolved.
+    Whatever is returned passes every check: wrong cells are never accepted.
     """
     level = _level(m, kind, u, which, side)
     if level is None or level <= 0:
         return
-    _check_or_refused(m, slice_cells, level, _slice_joint, "rho1_sq")
+    if kind == "near":
+        _check_or_refused(m, slice_cells, level, _slice_joint, "rho1_sq")
+    else:
+        for by in (True, False):
+            _check_level(m, slice_cells, level, _slice_joint, by)
 
 
-def test_refused_near_a_bifurcation_value():
-    """1e-2 relative above beta_1 of a geometry where the cluster is not resolved: refused."""
+def test_a_level_near_a_bifurcation_value_once_refused_is_resolved():
+    """1e-2 relative above beta_1 of a geometry whose cusp, arc end and crossing of S2 with C
+    cluster there: refused while the cells' areas and samples were taken on polylines, now
+    resolved, with every check of the harness (structure, counts and labels at the samples by
+    the direct kinematics, areas, the raster)."""
     m = Manipulator(1.1186260390874414, 0.44773628162423496, -0.445423006879136)
-    beta = m.bifurcation_values()[0]
+    level = 1.01 * m.bifurcation_values()[0]
+    for by in (True, False):
+        _check_level(m, slice_cells, level, _slice_joint, by, raster=160)
+
+
+def test_refused_where_a_cell_is_below_rounding():
+    """b = 2d, 1e-4 relative above beta_2: the cell cut off by the cusp is about 1e-10 wide and
+    its edges leave their vertices in directions 1e-6 apart, below rounding; refused, naming a
+    level whose cells are resolved."""
+    m = Manipulator(2.4735078941125264, 1.2367539470562632, 1.570210405074319)
+    level = m.bifurcation_values()[1] * (1 + 1e-4)
     with pytest.raises(ValueError, match=r"rho1_sq = .* too close to the bifurcation value .*nearest level that works"):
-        slice_cells(m, 1.01 * beta)
-    _check_or_refused(m, slice_cells, 1.01 * beta, _slice_joint, "rho1_sq")
+        slice_cells(m, level)
+    _check_or_refused(m, slice_cells, level, _slice_joint, "rho1_sq")
 
 
 @settings(max_examples=10)

@@ -2,7 +2,7 @@ r"""The planar arrangement of parametrised curves: their graph, its faces and a 
 
 The cells of a slice or section (:mod:`symmetric3rpr.cells`) are the faces of the planar
 graph drawn by pieces of :math:`S_1`, :math:`S_2` and :math:`C`. This module knows nothing of
-the manipulator: a curve is a :class:`_Branch`, a function from parameters to points of the
+the manipulator: a curve is a ``_Branch``, a function from parameters to points of the
 plane with its parameter range and its *knots* (the parameters that must be vertices: cusps,
 arc ends, crossings given exactly by the caller). From the branches and their vertices it
 builds the graph (every branch cut at its vertices), orders the half-edges around each vertex,
@@ -11,8 +11,10 @@ inside it.
 
 Where the polylines matter and where they do not. Each edge is also sampled as a polyline
 (refined where it turns, graded toward its knots), used to draw it, to find crossings that
-the caller does not give exactly (:func:`_crossings`), and to place holes in their faces. The
-areas and the points inside the faces are computed on the curves themselves.
+the caller does not give exactly (``_crossings``), and to place holes in their faces. The
+areas (Green's theorem) and the points inside the faces (a step off an edge, by half the
+distance to every other curve) are computed on the curves themselves, so that a face thinner
+than a polyline's chord error keeps its area and its point.
 """
 
 from __future__ import annotations
@@ -335,16 +337,18 @@ def _walks(edges):
 
 
 def _point_at_distance(func, s, walk, eps):
-    """The first point of a half-edge at the distance ``eps`` from its start, bisected on its curve."""
+    """The first point of a half-edge at the distance ``eps`` from its start, located on its curve.
+
+    Between the two graded samples that bracket ``eps``, four rounds of 33 evaluations narrow
+    the parameter to about :math:`10^{-6}` of the bracket.
+    """
     dist = np.hypot(*(walk - walk[0]).T)
     k = max(int(np.argmax(dist >= eps)), 1)
     lo, hi = s[k - 1], s[k]
-    for _ in range(60):  # bisection on the parameter between two graded samples
-        mid = 0.5 * (lo + hi)
-        if np.hypot(*(func(np.array([mid]))[0] - walk[0])) < eps:
-            lo = mid
-        else:
-            hi = mid
+    for _ in range(4):
+        grid = np.linspace(lo, hi, 33)
+        j = max(int(np.argmax(np.hypot(*(func(grid) - walk[0]).T) >= eps)), 1)
+        lo, hi = grid[j - 1], grid[j]
     return func(np.array([0.5 * (lo + hi)]))[0]
 
 
@@ -581,14 +585,19 @@ def _steps_off(halfedges, edges):
             sa, sb = sb, sa
         s = sa + (sb - sa) * _OFF_FRACTIONS
         ds = 1e-4 * (sb - sa)
+        if not ds:  # an edge of no length in its parameter: nothing to step off
+            continue
         p, fwd, back = func(s), func(s + ds), func(s - ds)
         tangent, second = (fwd - back) / (2.0 * abs(ds)), (fwd - 2.0 * p + back) / (ds * ds)  # along h
-        speed = np.maximum(np.hypot(*tangent.T), 1e-300)
-        kappa = np.abs(tangent[:, 0] * second[:, 1] - tangent[:, 1] * second[:, 0]) / speed**3
-        normal = np.stack([-tangent[:, 1], tangent[:, 0]], axis=-1) / speed[:, None]  # to the left
+        speed = np.hypot(*tangent.T)
+        with np.errstate(invalid="ignore", divide="ignore", over="ignore"):  # speed 0: no step there
+            kappa = np.abs(tangent[:, 0] * second[:, 1] - tangent[:, 1] * second[:, 0]) / speed**3
+            normal = np.stack([-tangent[:, 1], tangent[:, 0]], axis=-1) / speed[:, None]  # to the left
         t = edges[h // 2][5]
         k = np.clip(np.searchsorted(t, s) - 1 if t[-1] > t[0] else len(t) - 1 - np.searchsorted(t[::-1], s), 0, len(t) - 2)
         rows.append((p, normal, kappa, np.full(len(s), h // 2), k))
+    if not rows:
+        return np.empty((0, 2)), np.empty((0, 2)), np.empty(0), np.empty(0, dtype=int), np.empty(0, dtype=int)
     return tuple(np.concatenate(v) for v in zip(*rows, strict=True))
 
 
@@ -626,6 +635,8 @@ def _face_point(halfedges, edges, segments, valid):
     ndarray (2,), or None if no candidate has a positive step
     """
     p, normal, kappa, edge, k = _steps_off(halfedges, edges)
+    if len(p) == 0:
+        return None
     a, b, seg_edge, index, t0, t1, bulge = segments
     d = b - a
     w = p[:, None, :] - a[None]
@@ -634,19 +645,36 @@ def _face_point(halfedges, edges, segments, valid):
     near = (seg_edge[None, :] == edge[:, None]) & (np.abs(index[None, :] - k[:, None]) <= 2)
     raw = np.where(near, np.inf, raw)
     dist = raw - 2.0 * bulge
-    # where the bulge leaves a segment possibly nearer than the nearest one: its curve's distance
-    suspect = dist < np.min(raw, axis=1, keepdims=True)
-    i, j = np.nonzero(suspect)
-    dist[i, j] = _curve_distance(edges, p[i], seg_edge[j], t0[j] + u[i, j] * (t1[j] - t0[j]), t0[j], t1[j])
-    clear = np.min(dist, axis=1)
-    step = np.minimum(0.5 * clear, 0.1 / np.maximum(kappa, 1e-300))
-    q = p + step[:, None] * normal
-    ok = np.isfinite(step) & (step > 0)
-    pick = np.flatnonzero(ok & valid(q))
-    pick = pick if pick.size else np.flatnonzero(ok)
-    if pick.size == 0:
+    with np.errstate(invalid="ignore", divide="ignore"):
+        limit = 0.1 / kappa
+    step = _best_steps(dist, limit, p, normal, valid)
+    if step is None or step[0] < 0.1 * min(0.5 * float(np.min(raw[step[1]])), float(limit[step[1]])):
+        # the bulges hide the clearance: the curve's own distance to the segments that may be
+        # nearer than the nearest polyline, for the candidates with the most room
+        rows = np.argsort(-np.minimum(0.5 * np.min(raw, axis=1), limit))[:4]
+        sub = dist[rows]
+        i, j = np.nonzero(sub < np.min(raw[rows], axis=1, keepdims=True))
+        sub[i, j] = _curve_distance(edges, p[rows][i], seg_edge[j], t0[j] + u[rows][i, j] * (t1[j] - t0[j]), t0[j], t1[j])
+        refined = _best_steps(sub, limit[rows], p[rows], normal[rows], valid)
+        step = step if refined is None or (step is not None and step[0] >= refined[0]) else refined
+    return None if step is None else step[2]
+
+
+def _best_steps(dist, limit, p, normal, valid):
+    """The longest step off the candidates (half the clearance, at most ``limit``), valid first.
+
+    Returns (step, candidate index, point), or None if no step is positive.
+    """
+    with np.errstate(invalid="ignore"):
+        step = np.minimum(0.5 * np.min(dist, axis=1), limit)
+        q = p + step[:, None] * normal
+    ok = np.flatnonzero(np.isfinite(step) & (step > 0) & np.all(np.isfinite(q), axis=1))
+    if ok.size == 0:
         return None
-    return q[pick[np.argmax(step[pick])]]
+    pick = ok[valid(q[ok])]
+    pick = pick if pick.size else ok
+    best = int(pick[np.argmax(step[pick])])
+    return float(step[best]), best, q[best]
 
 
 def _window_point(window, valid):

@@ -42,14 +42,19 @@ therefore cut by :math:`S_1`, :math:`S_2` and, by default, by the rest of :math:
 labels are those at the sample.
 
 The cells are computed from the curves, not from a raster (:func:`slice_cells`,
-:func:`section_cells`); the faces of the planar graph are traced by a half-edge traversal.
+:func:`section_cells`): the faces of the planar graph they draw are traced by a half-edge
+traversal (:mod:`symmetric3rpr._arrangement`). The polylines of the curves only draw them;
+the areas are integrals along the curves themselves (Green's theorem, Simpson's rule on each
+segment), and each cell's sample is stepped off one of its edges by half the distance to every
+other curve, so a cell far thinner than a polyline's chord error keeps a positive area and a
+sample inside it.
 
 What is exact. In a slice every vertex is: the self-crossings of :math:`S_2` in closed form,
 the arc ends of :math:`S_1` on :math:`S_2` (where :math:`4r_\Gamma^2 = c`), the cusps
 (equation (14)), and the crossings of :math:`S_2` with :math:`C` as the real roots of the
 discriminant of (9) along :math:`S_2`, a trigonometric polynomial of degree 8. Between the
-vertices the arcs are polylines (turning at most 0.05 rad a segment, graded toward cusps and
-arc ends), so the areas are those of the polygons.
+vertices the arcs are curves; their polylines (turning at most 0.05 rad a segment, graded
+toward cusps and arc ends) serve to draw them and to place a curve inside a cell.
 
 What is not. In a section the crossings are located on the polylines and refined by Newton's
 method on the two curve parameters (kept where the residual is below :math:`10^{-9}` of the
@@ -65,13 +70,16 @@ by two methods. A level that fails is refused with a ValueError saying that it i
 to a bifurcation value (a section: to the lowest :math:`\nu`, or to a degenerate section)
 and naming the nearest level that works; wrong cells are never returned.
 
-Not handled: levels within a few percent of a bifurcation value in many geometries (the
-cusp near :math:`S_2` with the arc ends in a cluster; the rest of :math:`C` leaving an arc
-end tangent to :math:`S_2` cuts horns thinner than its polyline resolves; some exact
-bifurcation values), rarely a level away from them (e.g. :math:`b, d, h = 2, 2.625, 1` at
-:math:`\rho_1^2 = 0.05\,\beta_1`, a cell 0.007 wide along :math:`\rho_2^2 = 0`), and
-sections just above the lowest :math:`\nu` or at a tangency of their curves: all refused
-as above.
+Not handled: levels within about :math:`10^{-4}` (relative) of a bifurcation value in some
+geometries. Just past :math:`\beta_i` a cusp of :math:`S_1`, the end of its arc and a
+crossing of :math:`S_2` with :math:`C` lie within :math:`(c - \beta_i)`-small distances of
+one another and bound a cell whose size shrinks like a power of :math:`c - \beta_i`; where
+its edges are shorter than about :math:`10^{-9}` of the window, the order in which the curves
+leave a vertex (they are tangent there) is below rounding. Measured on random geometries
+(:math:`b \in [0.3, 3]`, :math:`d \in [-2.5, 4]`, :math:`|h| \in [0.05, 3]`): no level
+refused away from the :math:`\beta_i`; at :math:`10^{-2}` relative none, at :math:`10^{-3}`
+about 1 in 30, at :math:`10^{-6}` about half. Sections just above the lowest :math:`\nu` or
+at a tangency of their curves are refused as above.
 """
 
 from __future__ import annotations
@@ -88,7 +96,6 @@ from ._arrangement import (
     _derivative,
     _distinct,
     _face_point,
-    _locate,
     _rectangle,
     _segment_table,
     _window_point,
@@ -524,18 +531,25 @@ def _double_root_angle(m, delta):
 
 
 def _polish_on(branch, guess, point):
-    """Gauss-Newton on the parameter of a point of ``branch``; the global search if it fails."""
-    s = np.array([float(guess)])
+    r"""The parameter of the point of ``branch`` nearest to ``point``, a point of it.
+
+    Gauss-Newton on the parameter from the guess and from the eight best local minima of the
+    distance over 4001 samples of the branch: near a cusp of :math:`C` both of its sides pass
+    close to the point, and a single start may settle on the wrong one.
+    """
+    s = branch.lo + branch.period * np.arange(4001) / 4000.0
+    dist = np.sum((branch.func(s) - point) ** 2, axis=-1)
+    minima = np.flatnonzero((dist <= np.roll(dist, 1)) & (dist <= np.roll(dist, -1)))
+    starts = np.concatenate([[float(guess)], s[minima[np.argsort(dist[minima])[:8]]]])
     for _ in range(_NEWTON_STEPS):
-        d = _derivative(branch.func, s)[0]
-        step = -float(np.dot(branch.func(s)[0] - point, d) / max(float(np.dot(d, d)), 1e-300))
-        s = s + np.clip(step, -0.05, 0.05)
-        if abs(step) < 1e-15 * (1.0 + abs(s[0])):
+        d = _derivative(branch.func, starts)
+        f = branch.func(starts) - point
+        step = -np.sum(f * d, axis=-1) / np.maximum(np.sum(d * d, axis=-1), 1e-300)
+        starts = starts + np.clip(step, -0.05, 0.05)
+        if np.all(np.abs(step) < 1e-15 * (1.0 + np.abs(starts))):
             break
-    size = 1.0 + float(np.max(np.abs(point)))
-    if np.hypot(*(branch.func(s)[0] - point)) > 1e-8 * size:
-        s = np.array([_locate(branch, point)])
-    return float(s[0])
+    residual = np.hypot(*(branch.func(starts) - point).T)
+    return float(_wrap_into(branch.lo, branch.period, starts[np.argmin(residual)]))
 
 
 def _far_offset(ends, n):
