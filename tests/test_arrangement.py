@@ -49,24 +49,24 @@ def _faces_and_points(branches, exact):
     [(1.0, 1.0, 1.0), (1.7, 1.0, 1.0), (0.3, 1.0, 1.0), (1.5, 1.0, 0.8), (1.999, 1.0, 1.0), (0.2, 1.0, 0.85)],
 )
 def test_two_crossing_circles_make_a_lens_and_two_crescents(distance, r1, r2):
-    """Areas to 3e-9 (absolute, 1e-9 of a circle) against the closed form; each
+    """Areas to 1e-11 (absolute; the circles have areas about 3) against the closed form; each
     face's point in the right discs."""
     faces, points = _faces_and_points(*_two_circles(distance, r1, r2))
     lens = _lens_area(distance, r1, r2)
     assert len(faces) == 4 and faces[-1]["outer"] is None  # three bounded faces, the unbounded one last
     bounded = sorted(f["area"] for f in faces[:-1])
-    np.testing.assert_allclose(bounded, sorted([lens, np.pi * r1**2 - lens, np.pi * r2**2 - lens]), rtol=0, atol=3e-9)
+    np.testing.assert_allclose(bounded, sorted([lens, np.pi * r1**2 - lens, np.pi * r2**2 - lens]), rtol=0, atol=1e-11)
     # each face's point lies where its area says: the lens in both discs, a crescent in one, outside in none
     for face, point in zip(faces, points, strict=True):
         inside = (_in_disc(point, 0.0, r1), _in_disc(point, distance, r2))
         if face["outer"] is None:
             assert inside == (False, False)
-        elif face["area"] == pytest.approx(lens, abs=3e-9):
+        elif face["area"] == pytest.approx(lens, abs=1e-11):
             assert inside == (True, True)
         else:
             assert sum(inside) == 1
             area = np.pi * (r1**2 if inside[0] else r2**2) - lens
-            assert face["area"] == pytest.approx(area, abs=3e-9)
+            assert face["area"] == pytest.approx(area, abs=1e-11)
 
 
 @pytest.mark.parametrize("gap", [1e-2, 1e-5, 1e-8])

@@ -10,6 +10,7 @@ from symmetric3rpr._arrangement import _inside
 from symmetric3rpr.assembly_modes import assembly_mode_label
 from symmetric3rpr.cells import check_cell_structure, section_cells, slice_cells, solution_count
 from symmetric3rpr.coordinates import joint_from_nu_delta
+from symmetric3rpr.singularities import critical_r
 from symmetric3rpr.surfaces import lowest_nu
 
 from .conftest import geometries
@@ -282,7 +283,7 @@ def test_paper_slice_4_deltoid_area(example):
     _check_cells(example, cells, _slice_joint(4.0))
     six = [c for c in cells if c.count == 6]
     assert len(six) == 1 and six[0].labels == (1, 2, 3)
-    assert six[0].area == pytest.approx(16 * np.pi / 4, rel=2e-3)
+    assert six[0].area == pytest.approx(16 * np.pi / 4, rel=1e-11)  # Green's theorem on the curves
 
 
 def test_paper_section_8(example):
@@ -291,7 +292,39 @@ def test_paper_section_8(example):
     # Figure 8: S2 an oval around C; label 0 between them, 1, 2, 3 inside C
     assert sorted((c.count, c.labels) for c in cells) == [(0, ()), (2, (0,)), (6, (1, 2, 3))]
     inside = next(c for c in cells if c.count == 6)
-    assert inside.area == pytest.approx(np.pi / 4, rel=2e-3)
+    assert inside.area == pytest.approx(np.pi / 4, rel=1e-11)
+
+
+def _area_inside_c(m, n=2**18):
+    """The area inside C (equation (12)) in the (delta2, delta3) plane: the shoelace of a
+    polygon of n points of C, extrapolated (Richardson) from n/2 points; independent of the
+    cells' own arrangement and quadrature."""
+
+    def shoelace(k):
+        psi = np.pi * np.arange(k) / k
+        p = m.deltas(psi, critical_r(m, psi))
+        return 0.5 * abs(np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1]))
+
+    return (4.0 * shoelace(n) - shoelace(n // 2)) / 3.0
+
+
+@settings(max_examples=8)
+@given(geometries())
+def test_the_six_solution_cell_is_the_inside_of_c(m):
+    """Far above beta_3 (and in a section of large nu) S1 is the whole of C, inside S2: the one
+    cell with six solutions is the inside of C, of area 16 A_C in the slice (rho_i^2 = c + 4
+    delta_i) and A_C in the section, A_C from a dense polygon of C."""
+    area_c = _area_inside_c(m)
+    psi = np.linspace(-np.pi / 2, np.pi / 2, 4001)
+    r_sq = float(np.max(critical_r(m, psi) ** 2))  # S1 is all of C where 4 r_Gamma^2 <= rho1^2
+    c = 8.0 * r_sq + 10.0 * (m.bifurcation_values()[2] + 1.0)
+    six = [cell for cell in slice_cells(m, c) if cell.count == 6]
+    assert len(six) == 1 and six[0].area == pytest.approx(16.0 * area_c, rel=1e-10)
+    # in a section rho1^2 = (k - 4 (delta2 + delta3)) / 3 on C
+    spread = float(np.max(np.abs(np.sum(m.deltas(psi, critical_r(m, psi)), axis=-1))))
+    k = 2.0 * (12.0 * r_sq + 4.0 * spread) + 40.0 * (lowest_nu(m) + 1.0)
+    six = [cell for cell in section_cells(m, k) if cell.count == 6]
+    assert len(six) == 1 and six[0].area == pytest.approx(area_c, rel=1e-10)
 
 
 def test_labels_split_by_the_rest_of_c():

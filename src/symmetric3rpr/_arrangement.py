@@ -480,26 +480,31 @@ def _components(n_vertices, edges):
     return [root(v) for v in range(n_vertices)]
 
 
-def _cycle_area(cycle, edges, mids):
+def _cycle_area(cycle, edges, inner):
     r"""The signed area bounded by a cycle of half-edges, on the curves (Green's theorem).
 
     The area is :math:`\tfrac12\oint (x\,dy - y\,dx)`, coordinates from the cycle's first
     point, so that a tiny cell far from the origin keeps its digits. On each segment of an
-    edge's polyline, between the parameters :math:`t_0, t_1`, the curve is replaced by the
-    parabola through its two ends and its point at :math:`(t_0 + t_1)/2` (``mids``; Simpson's
-    rule): the integral along it is that along the chord :math:`D` minus
-    :math:`\tfrac23\,D \times S`, :math:`S` the offset of the middle point from the middle of
-    the chord; the error is of the fifth order in the segment, so a face thinner than the
-    polyline's own error still has its area.
+    edge's polyline the integral along the curve is extrapolated (Romberg) from those along
+    the chord and along the polygons through the curve's points at the half and the quarters
+    of its parameter interval (``inner``): their errors are series in the square of the
+    step, and the extrapolation leaves an error of the sixth order in the segment, so that the
+    area is to about :math:`10^{-12}` of the cell's own scale, and a face thinner than the
+    polyline's own chord error still has its area.
     """
     origin = edges[cycle[0] // 2][2][-(cycle[0] % 2)]
     total = 0.0
     for h in cycle:
-        poly, mid = edges[h // 2][2] - origin, mids[h // 2] - origin
-        chord = poly[1:] - poly[:-1]
-        bulge = mid - 0.5 * (poly[1:] + poly[:-1])
-        along = 0.5 * np.sum(poly[:-1, 0] * poly[1:, 1] - poly[1:, 0] * poly[:-1, 1])
-        area = along - (2.0 / 3.0) * np.sum(chord[:, 0] * bulge[:, 1] - chord[:, 1] * bulge[:, 0])
+        poly = edges[h // 2][2] - origin
+        q1, mid, q3 = inner[h // 2] - origin
+        p0, p1 = poly[:-1], poly[1:]
+
+        def path(*points):
+            return 0.5 * sum(a[:, 0] * b[:, 1] - b[:, 0] * a[:, 1] for a, b in zip(points[:-1], points[1:], strict=True))
+
+        one, two, four = path(p0, p1), path(p0, mid, p1), path(p0, q1, mid, q3, p1)
+        r1, r2 = (4.0 * two - one) / 3.0, (4.0 * four - two) / 3.0
+        area = float(np.sum((16.0 * r2 - r1) / 15.0))
         total += -area if h % 2 else area
     return float(total)
 
@@ -523,8 +528,9 @@ def _faces(vertices, edges):
         return [{"outer": None, "holes": [], "halfedges": [], "area": 0.0}], {}
     polys, cycles = _cycles(vertices, edges)
     rings = [np.concatenate([polys[h][:-1] for h in c]) for c in cycles]
-    mids = [func(0.5 * (s[:-1] + s[1:])) for _, _, _, _, (func, _, _), s in edges]
-    areas = [_cycle_area(c, edges, mids) for c in cycles]
+    quarters = np.array([0.25, 0.5, 0.75])[:, None]
+    inner = [func(s[:-1] + quarters * np.diff(s)) for _, _, _, _, (func, _, _), s in edges]
+    areas = [_cycle_area(c, edges, inner) for c in cycles]
     comp = _components(len(vertices), edges)
     cyc_comp = [comp[edges[c[0] // 2][c[0] % 2]] for c in cycles]
     outer = {}
