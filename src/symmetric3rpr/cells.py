@@ -242,18 +242,37 @@ class Cell:
 # ------------------------------------------------------------------ the curves
 
 
-def _bisect_boundary(nonpositive, a, b, steps=60):
-    """Points where ``nonpositive`` switches, between a (True) and b (False), vectorised."""
+def _bisect_boundary(func, a, b, steps=60):
+    """Zeros of ``func`` between a (``func <= 0``) and b (``func > 0``), vectorised.
+
+    Regula falsi with the Illinois modification: the bracket is kept, and shrinks
+    superlinearly, so that a dozen evaluations usually reach rounding; at most ``steps``.
+    """
     a, b = np.array(a, dtype=float), np.array(b, dtype=float)
+    fa, fb = func(a), func(b)
+    side = np.zeros(a.shape, dtype=int)  # which end was kept last: -1 a, +1 b
     for _ in range(steps):
-        mid = 0.5 * (a + b)
-        here = nonpositive(mid)
-        a, b = np.where(here, mid, a), np.where(here, b, mid)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            x = np.where(fb != fa, b - fb * (b - a) / (fb - fa), 0.5 * (a + b))
+        x = np.where((x > np.minimum(a, b)) & (x < np.maximum(a, b)), x, 0.5 * (a + b))
+        fx = func(x)
+        low = fx <= 0
+        fb = np.where(low & (side == 1), 0.5 * fb, fb)  # the same end kept twice: halve it
+        fa = np.where(~low & (side == -1), 0.5 * fa, fa)
+        a, fa = np.where(low, x, a), np.where(low, fx, fa)
+        b, fb = np.where(low, b, x), np.where(low, fb, fx)
+        side = np.where(low, 1, -1)
+        if np.all(np.abs(b - a) <= 4.0 * np.finfo(float).eps * (1.0 + np.abs(a))):
+            break
     return 0.5 * (a + b)
 
 
 def _refined_extrema(func, s, f, step):
-    """Local extrema of a periodic sampled function, located by golden-section search."""
+    """Local extrema of a periodic sampled function, located by golden-section search.
+
+    One evaluation a round (the interior point kept from the previous round), 45 rounds: the
+    extremum to about 1e-9 of the sampling step, its value to rounding.
+    """
     fp, fn = np.roll(f, 1), np.roll(f, -1)
     is_max = (f >= fp) & (f >= fn)
     idx = np.flatnonzero(is_max | ((f <= fp) & (f <= fn)))
@@ -262,10 +281,15 @@ def _refined_extrema(func, s, f, step):
     sign = np.where(is_max[idx], -1.0, 1.0)  # minimise sign * func
     a, b = s[idx] - step, s[idx] + step
     ratio = (np.sqrt(5.0) - 1.0) / 2.0
-    for _ in range(60):
-        x1, x2 = b - ratio * (b - a), a + ratio * (b - a)
-        lower = sign * func(x1) < sign * func(x2)
+    x1, x2 = b - ratio * (b - a), a + ratio * (b - a)
+    f1, f2 = sign * func(x1), sign * func(x2)
+    for _ in range(45):
+        lower = f1 < f2  # the minimum is in [a, x2]
         a, b = np.where(lower, a, x1), np.where(lower, x2, b)
+        new = np.where(lower, b - ratio * (b - a), a + ratio * (b - a))
+        fnew = sign * func(new)
+        x1, x2, f1, f2 = (np.where(lower, new, x2), np.where(lower, x1, new),
+                          np.where(lower, fnew, f2), np.where(lower, f1, fnew))
     return 0.5 * (a + b), is_max[idx]
 
 
@@ -300,13 +324,13 @@ def _nonpositive_intervals(func, lo, period, n=720):
     nxt = np.roll(np.arange(len(s)), -1)
     s_next = np.where(nxt == 0, s[0] + period, s[nxt])
 
-    def inside(x):
-        return func(x) <= tol
+    def above(x):
+        return func(x) - tol
 
     up = np.flatnonzero(neg & ~neg[nxt])  # interval ends
     down = np.flatnonzero(~neg & neg[nxt])  # interval starts
-    ends = _bisect_boundary(inside, s[up], s_next[up])
-    starts = _bisect_boundary(inside, s_next[down], s[down])
+    ends = _bisect_boundary(above, s[up], s_next[up])
+    starts = _bisect_boundary(above, s_next[down], s[down])
     starts, ends = np.sort(_wrap_into(lo, period, starts)), np.sort(_wrap_into(lo, period, ends))
     # pair each start with the first end after it
     ends = np.where(ends <= starts[0], ends + period, ends)
@@ -594,6 +618,22 @@ def _sign_changes(func, roots, known):
     return (left * right < 0) & (np.abs(left) > left_noise) & (np.abs(right) > right_noise)
 
 
+_N_SIGN_GRID = 4096  # samples of the discriminant along S2, for the sign changes the fit may lose
+
+
+def _polish_roots(func, x):
+    """Newton's method on ``func`` itself from the roots ``x`` of a fit of it (steps within 1e-3)."""
+    x = np.array(x, dtype=float)
+    for _ in range(12):
+        f = func(x)
+        slope = (func(x + 1e-7) - func(x - 1e-7)) / 2e-7
+        with np.errstate(invalid="ignore", divide="ignore"):
+            step = np.where(slope != 0, f / slope, 0.0)
+        trial = x - np.clip(np.nan_to_num(step), -1e-3, 1e-3)
+        x = np.where(np.abs(func(trial)) <= np.abs(f), trial, x)
+    return x
+
+
 def _s2_c_crossings(m, half, s2, whole, ends, touches):
     r"""Where :math:`S_2` of a slice crosses :math:`C`: parameters on :math:`S_2` and on :math:`C`.
 
@@ -603,14 +643,22 @@ def _s2_c_crossings(m, half, s2, whole, ends, touches):
     curve to a curve tangent to the image) and at the touching points (fourfold roots); divided
     by :math:`1 - \cos(\psi - \psi_e)` once or twice for each, its remaining real roots
     (:func:`_trig_roots`) where it changes sign are the crossings (a root that is not is the
-    remainder of a multiple root: a cusp of :math:`C` on :math:`S_2`). The angle on :math:`C` is the double root of (9)
-    there (:func:`_double_root_angle`), polished by Gauss-Newton.
+    remainder of a multiple root: a cusp of :math:`C` on :math:`S_2`). Each is then polished
+    by Newton's method on the discriminant itself, and the discriminant's own sign changes on
+    ``_N_SIGN_GRID`` samples of :math:`S_2` add the roots the fit loses where :math:`S_2` runs
+    close to :math:`C` (the discriminant is tiny over a stretch and the deflated fit is
+    inaccurate there). The angle on :math:`C` is the double root of (9) there
+    (:func:`_double_root_angle`), polished by Gauss-Newton; a root where :math:`S_2` is not on
+    :math:`C` within :math:`10^{-9}` of the curves' size is no crossing and is dropped.
     """
     known = np.concatenate([ends, touches, touches])
     degree = max(8 - len(known), 0)
 
+    def along(psi):
+        return deltoid_discriminant(m, m.deltas(psi, half))
+
     def deflated(psi):
-        out = deltoid_discriminant(m, m.deltas(psi, half))
+        out = along(psi)
         for e in known:
             out = out / (1.0 - np.cos(psi - e))
         return out
@@ -619,13 +667,26 @@ def _s2_c_crossings(m, half, s2, whole, ends, touches):
     coef = _trig_coefficients(deflated, degree, offset)
     roots = _wrap_into(s2.lo, s2.period, _trig_roots(coef))
     noise = 64.0 * np.finfo(float).eps * float(np.sum(np.abs(coef)))
-    roots = roots[_sign_changes(lambda psi: (_trig_eval(coef, psi), noise), roots, known)]
+    roots = _polish_roots(along, roots[_sign_changes(lambda psi: (_trig_eval(coef, psi), noise), roots, known)])
+    grid = s2.lo + s2.period * np.arange(_N_SIGN_GRID + 1) / _N_SIGN_GRID
+    f = along(grid)
+    floor = 64.0 * np.finfo(float).eps * float(np.max(np.abs(f)))
+    i = np.flatnonzero((f[:-1] * f[1:] < 0) & (np.abs(f[:-1]) > floor) & (np.abs(f[1:]) > floor))
+    if i.size:
+        sign = np.sign(f[i + 1])  # sign * along goes from <= 0 to > 0 over each bracket
+        found = _bisect_boundary(lambda x: sign * along(x), grid[i], grid[i + 1])
+        roots = np.concatenate([roots, found])
+    roots = _wrap_into(s2.lo, s2.period, roots)
+    roots = _distinct(roots) if roots.size else roots
+    roots = np.array(roots, dtype=float)
     if touches.size:  # a touching point is a root of order 4 or more, computed to ~1e-7
         roots = roots[np.min(np.abs(np.mod(roots[:, None] - touches + np.pi, 2 * np.pi) - np.pi), axis=1) > 1e-6]
     points = s2.func(roots)
     guess = _wrap_into(whole.lo, np.pi, _double_root_angle(m, m.deltas(roots, half)))
-    on_c = [_polish_on(whole, g, p) for g, p in zip(guess, points, strict=True)]
-    return roots, np.array(on_c), points
+    on_c = np.array([_polish_on(whole, g, p) for g, p in zip(guess, points, strict=True)])
+    scale = float(np.max(np.abs(s2.func(grid[::64])))) + 1.0
+    on = np.hypot(*(whole.func(on_c) - points).T) <= 1e-9 * scale if len(roots) else np.zeros(0, dtype=bool)
+    return roots[on], on_c[on], points[on]
 
 
 def _slice_vertices(m, c, branches, meets, touches, s1):

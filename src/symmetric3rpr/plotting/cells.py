@@ -200,9 +200,11 @@ def draw_cells(ax, cells, *, labels=True, callouts=True, fontsize=8, edges=True)
     ax = check_axes(ax)
     cells = _check_cells(cells)
     for i, cell in enumerate(cells):
-        ax.add_patch(PathPatch(_cell_path(cell), facecolor=CELL_COUNT_COLORS.get(cell.count, "w"),
-                               edgecolor=CELL_EDGE_COLOR if edges else "none", lw=0.7, ls=":",
-                               zorder=0.5, gid=f"cellpatch{i}"))
+        # add_artist, not add_patch: the limits are set to the window below, and add_patch's
+        # update of the data limits walks every vertex of every polygon in Python
+        ax.add_artist(PathPatch(_cell_path(cell), facecolor=CELL_COUNT_COLORS.get(cell.count, "w"),
+                                edgecolor=CELL_EDGE_COLOR if edges else "none", lw=0.7, ls=":",
+                                zorder=0.5, gid=f"cellpatch{i}"))
     x0, x1, y0, y1 = _window(cells)
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)

@@ -263,10 +263,14 @@ class Explorer:
             ax.set_axis_on()
 
     def _rescale(self):
-        """Limits from what is drawn now (autoscaling accumulates, so recompute it)."""
+        """Limits from what is drawn now (autoscaling accumulates, so recompute it).
+
+        Axes whose limits were set by the drawing (autoscaling off on both axes) are left alone.
+        """
         for ax in self.axes:
-            ax.relim()
-            ax.autoscale_view()
+            if ax.get_autoscalex_on() or ax.get_autoscaley_on():
+                ax.relim()
+                ax.autoscale_view()
 
     def _fail(self, text):
         """Show ``text`` instead of the drawing."""
