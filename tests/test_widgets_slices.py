@@ -155,7 +155,7 @@ def test_toggle_shades_the_cells_and_lists_their_counts():
 def test_toggle_says_when_there_are_no_cells():
     e = ws.SliceExplorer(rho1_sq=0.0, shade_cells=True)  # c = 0: slice_cells refuses it
     assert e.error is None and e.message is None
-    assert "cells not shown (ValueError: rho1_sq must be positive" in e.status_text
+    assert "cells not shown (rho1_sq must be positive" in e.status_text
 
 
 def test_toggle_accepts_only_a_bool(slices):
@@ -171,3 +171,13 @@ def test_slice_player_shades_the_cells():
     assert html.count("data:image/png;base64") == 2
     plain = ws.slice_player(frames=2, shade_cells=False).data
     assert plain.count("data:image/png;base64") == 2
+
+
+def test_toggle_names_a_level_that_works_where_cells_are_refused():
+    """At a level whose cells are below rounding (b = 2d, 1e-4 above beta_2) the explorer says
+    so and names the level slice_cells advises; no error, the curves are still drawn."""
+    m = Manipulator(2.4735078941125264, 1.2367539470562632, 1.570210405074319)
+    level = float(m.bifurcation_values()[1] * (1 + 1e-4))
+    e = ws.SliceExplorer(m, rho1_sq=level, shade_cells=True)
+    assert e.error is None and e.message is None
+    assert "cells not shown (rho1_sq = " in e.status_text and "nearest level that works" in e.status_text

@@ -530,9 +530,9 @@ def _s2_self_crossings(m, half):
     v = (2.0 * half - d * u) / h
     theta = float(np.arctan2(h, d))
     centres, cosines = [float(np.arctan2(v, u)), 0.0, theta], [0.5 * np.hypot(u, v), 2.0, 2.0]
-    if abs(d) > 0:
+    if abs(d) > half:  # else |cos psi_1| = rho / |d| > 1: no crossing of this kind
         cosines[1] = half / d
-    if abs(np.cos(theta)) > 0:
+    if abs(b * np.cos(theta)) > half:
         cosines[2] = half / (b * np.cos(theta))
     pairs = []
     for t, q in zip(centres, cosines, strict=True):
@@ -645,7 +645,8 @@ def _s2_c_crossings(m, half, s2, whole, ends, touches):
     (:func:`_trig_roots`) where it changes sign are the crossings (a root that is not is the
     remainder of a multiple root: a cusp of :math:`C` on :math:`S_2`). Each is then polished
     by Newton's method on the discriminant itself, and the discriminant's own sign changes on
-    ``_N_SIGN_GRID`` samples of :math:`S_2` add the roots the fit loses where :math:`S_2` runs
+    ``_N_SIGN_GRID`` samples of :math:`S_2` (above its rounding, measured as its distance to
+    its own degree-8 fit) add the roots the fit loses where :math:`S_2` runs
     close to :math:`C` (the discriminant is tiny over a stretch and the deflated fit is
     inaccurate there). The angle on :math:`C` is the double root of (9) there
     (:func:`_double_root_angle`), polished by Gauss-Newton; a root where :math:`S_2` is not on
@@ -670,11 +671,17 @@ def _s2_c_crossings(m, half, s2, whole, ends, touches):
     roots = _polish_roots(along, roots[_sign_changes(lambda psi: (_trig_eval(coef, psi), noise), roots, known)])
     grid = s2.lo + s2.period * np.arange(_N_SIGN_GRID + 1) / _N_SIGN_GRID
     f = along(grid)
-    floor = 64.0 * np.finfo(float).eps * float(np.max(np.abs(f)))
+    # the rounding of the discriminant, measured: its distance to its own degree-8 fit
+    spread = np.abs(f - _trig_eval(_trig_coefficients(along, 8), grid))
+    floor = max(16.0 * float(np.max(spread)), 64.0 * np.finfo(float).eps * float(np.max(np.abs(f))))
     i = np.flatnonzero((f[:-1] * f[1:] < 0) & (np.abs(f[:-1]) > floor) & (np.abs(f[1:]) > floor))
+    held = _wrap_into(grid[0], s2.period, roots)  # brackets that hold a root of the fit need no other
+    i = i[~np.any((held[None, :] >= grid[i, None]) & (held[None, :] <= grid[i + 1, None]), axis=1)]
     if i.size:
         sign = np.sign(f[i + 1])  # sign * along goes from <= 0 to > 0 over each bracket
         found = _bisect_boundary(lambda x: sign * along(x), grid[i], grid[i + 1])
+        # a bracket may also hold a double root (an arc end) next to rounding: keep a sign change
+        found = found[_sign_changes(lambda x: (along(x), floor), found, np.concatenate([known, roots]))]
         roots = np.concatenate([roots, found])
     roots = _wrap_into(s2.lo, s2.period, roots)
     roots = _distinct(roots) if roots.size else roots

@@ -93,7 +93,8 @@ class SliceExplorer(Explorer):
         """The cells of the slice (``kind="slice"``) or section at ``level``, computed once.
 
         Returns the list of :class:`~symmetric3rpr.cells.Cell`, or the message (str) of the
-        error that prevented it.
+        refusal (:func:`symmetric3rpr.cells.slice_cells`: a level too close to a bifurcation
+        value, naming the nearest one that works).
         """
         key = (kind, float(level))
         if key not in self._cells:
@@ -103,8 +104,8 @@ class SliceExplorer(Explorer):
                 cells = (slice_cells if kind == "slice" else section_cells)(self.manipulator, level)
                 problems = check_cell_structure(cells)
                 self._cells[key] = cells if not problems else f"the structure fails: {problems[0]}"
-            except (ValueError, TypeError, IndexError) as exc:  # no cells, or not resolved here
-                self._cells[key] = f"{type(exc).__name__}: {exc}"
+            except ValueError as exc:  # a level whose cells are refused (the message says why)
+                self._cells[key] = str(exc)
         return self._cells[key]
 
     def _shade(self, ax, kind, level):
