@@ -4,8 +4,9 @@ solution_count and Manipulator.direct_kinematics solve the same 200,000 joint po
 paper's example (b = 1, d = 0, h = 1), interleaved in this one process; the script prints the
 median of each and their ratio. Then the time of slice_cells for the paper's slices
 rho1^2 = 1 and 4 and of section_cells for nu = 8 (the issue asks for at most 1 s a slice),
-and of a refusal: a level 1e-2 relative above beta_1 of a geometry where the cells there are
-not resolved, which tries up to a dozen levels before naming one that works.
+of a level 1e-2 above beta_1 where a cusp, an arc end and a crossing cluster, and of a refusal (a
+level 1e-4 above beta_2 of a geometry b = 2d whose smallest cell is below rounding), which tries
+up to a dozen levels before naming one that works.
 
 Run with `make bench`.
 """
@@ -53,16 +54,21 @@ def main():
             cells = call()
             times.append(time.perf_counter() - t0)
         print(f"{name}: {len(cells)} cells, median {statistics.median(times):.3f} s")
-    near = Manipulator(1.1186260390874414, 0.44773628162423496, -0.445423006879136)
-    level = 1.01 * near.bifurcation_values()[0]
-    t0 = time.perf_counter()
-    try:
-        slice_cells(near, level)
-        outcome = "returned"
-    except ValueError:
-        outcome = "refused"
-    print(f"slice_cells near beta_1 (b, d, h = {near.b:.3g}, {near.d:.3g}, {near.h:.3g}): {outcome} in {time.perf_counter() - t0:.3f} s")
-
+    cases = (
+        # a level 1e-2 above beta_1 where the cusp, an arc end and a crossing of S2 with C cluster
+        ("near beta_1", Manipulator(1.1186260390874414, 0.44773628162423496, -0.445423006879136), 0, 1e-2),
+        # b = 2d, 1e-4 above beta_2: the cusp's cell is below rounding; refused after trying levels
+        ("below rounding", Manipulator(2.4735078941125264, 1.2367539470562632, 1.570210405074319), 1, 1e-4),
+    )
+    for name, near, which, rel in cases:
+        level = near.bifurcation_values()[which] * (1 + rel)
+        t0 = time.perf_counter()
+        try:
+            outcome = f"{len(slice_cells(near, level))} cells"
+        except ValueError:
+            outcome = "refused"
+        print(f"slice_cells {name} (b, d, h = {near.b:.3g}, {near.d:.3g}, {near.h:.3g}, "
+              f"{rel:g} above beta_{which + 1}): {outcome} in {time.perf_counter() - t0:.3f} s")
 
 if __name__ == "__main__":
     main()

@@ -565,15 +565,19 @@ def _polish_on(branch, guess, point):
     dist = np.sum((branch.func(s) - point) ** 2, axis=-1)
     minima = np.flatnonzero((dist <= np.roll(dist, 1)) & (dist <= np.roll(dist, -1)))
     starts = np.concatenate([[float(guess)], s[minima[np.argsort(dist[minima])[:8]]]])
-    for _ in range(_NEWTON_STEPS):
-        d = _derivative(branch.func, starts)
-        f = branch.func(starts) - point
-        step = -np.sum(f * d, axis=-1) / np.maximum(np.sum(d * d, axis=-1), 1e-300)
-        starts = starts + np.clip(step, -0.05, 0.05)
-        if np.all(np.abs(step) < 1e-15 * (1.0 + np.abs(starts))):
-            break
-    residual = np.hypot(*(branch.func(starts) - point).T)
-    return float(_wrap_into(branch.lo, branch.period, starts[np.argmin(residual)]))
+
+    def gauss_newton(x, steps):
+        for _ in range(steps):
+            d = _derivative(branch.func, x)
+            step = -np.sum((branch.func(x) - point) * d, axis=-1) / np.maximum(np.sum(d * d, axis=-1), 1e-300)
+            x = x + np.clip(step, -0.05, 0.05)
+            if np.all(np.abs(step) < 1e-15 * (1.0 + np.abs(x))):
+                break
+        return x
+
+    starts = gauss_newton(starts, 6)  # every start a few steps, then the nearest to the end
+    best = gauss_newton(starts[[np.argmin(np.hypot(*(branch.func(starts) - point).T))]], _NEWTON_STEPS)
+    return float(_wrap_into(branch.lo, branch.period, best[0]))
 
 
 def _far_offset(ends, n):
