@@ -572,10 +572,10 @@ def _segment_table(edges):
     return tuple(np.concatenate(v) for v in (a, b, edge, index, t0, t1, bulge))
 
 
-_OFF_FRACTIONS = np.array([0.5, 0.3, 0.7, 0.15, 0.85])  # where on an edge a point is stepped off
+_OFF_FRACTIONS = np.array([0.5, 0.25, 0.75])  # where on an edge a point is stepped off
 
 
-_OFF_EDGES = 16  # edges of a face tried (the longest in chord)
+_OFF_EDGES = 10  # edges of a face tried (the longest in chord)
 
 
 def _steps_off(halfedges, edges):

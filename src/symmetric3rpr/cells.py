@@ -179,14 +179,24 @@ def _solutions_and_labels(m, joint):
     """
     poses = m.direct_kinematics(joint)
     poses = np.unique(poses[np.isfinite(poses[:, 0])], axis=0)
-    plus, minus = [], []
-    for pose in poses:
-        try:
-            side = aspect(m, *pose)
-        except ValueError:  # det J = 0 in floating point
-            continue
-        (plus if side == 1 else minus).append(int(assembly_mode_label(m, *pose)))
-    return len(poses), tuple(sorted(plus)), tuple(sorted(minus))
+    if len(poses) == 0:
+        return 0, (), ()
+    try:
+        side = np.atleast_1d(aspect(m, *poses.T))
+    except ValueError:  # a solution with det J = 0 in floating point: of no aspect
+        side = np.array([_aspect_or_zero(m, pose) for pose in poses])
+    labels = np.atleast_1d(assembly_mode_label(m, *poses.T))
+    plus = tuple(sorted(int(v) for v in labels[side > 0]))
+    minus = tuple(sorted(int(v) for v in labels[side < 0]))
+    return len(poses), plus, minus
+
+
+def _aspect_or_zero(m, pose):
+    """The aspect of one pose, 0 where det J = 0 in floating point."""
+    try:
+        return int(aspect(m, *pose))
+    except ValueError:
+        return 0
 
 
 # ------------------------------------------------------------------ records
