@@ -406,6 +406,16 @@ def _section_s2(m, k):
     :math:`r_-` back: parameter :math:`s \in [0, 2)`,
     :math:`\psi = a + (b - a)(1 - \cos\pi s)/2`, :math:`r = \bar r + \operatorname{sign}(\sin\pi s)\sqrt{w}`,
     which is smooth through the turning points.
+
+    Returns
+    -------
+    branches : list of _Branch
+    poses : list of callables
+        For each branch, its parameters (n,) to the angles and :math:`r` (two arrays (n,)) of
+        the poses :math:`(\psi, r, 0)` over its points.
+    locate : callable
+        ``locate(psi, r)``: the branch index and parameter of the point of the pose
+        :math:`(\psi, r, 0)` on :math:`\Sigma_2` (:func:`_s2_locator`).
     """
 
     def minus_w(psi):
@@ -414,26 +424,74 @@ def _section_s2(m, k):
     intervals, _, full = _nonpositive_intervals(minus_w, -np.pi / 2, np.pi)
     if full:
 
-        def closed(psi):
-            mid, w = s2_section_r(m, k, psi)
-            return m.deltas(psi, mid + np.sqrt(np.maximum(w, 0.0)))
+        def turn(s):
+            s = np.asarray(s, dtype=float)
+            mid, w = s2_section_r(m, k, s)
+            return s, mid + np.sqrt(np.maximum(w, 0.0))
 
-        return [_Branch("S2", closed, -np.pi / 2, 3 * np.pi / 2, closed=True)]
-    out = []
-    for a, b in intervals:
+        poses = [turn]
+        ranges = [(-np.pi / 2, 3 * np.pi / 2)]
+    else:
 
-        def loop(s, a=a, b=b):
+        def loop(s, a, b):
             s = np.asarray(s, dtype=float)
             psi = a + (b - a) * (1.0 - np.cos(np.pi * s)) / 2.0
             mid, w = s2_section_r(m, k, psi)
-            return m.deltas(psi, mid + np.sign(np.sin(np.pi * s)) * np.sqrt(np.maximum(w, 0.0)))
+            return psi, mid + np.sign(np.sin(np.pi * s)) * np.sqrt(np.maximum(w, 0.0))
 
-        out.append(_Branch("S2", loop, 0.0, 2.0, closed=True))
-    return out
+        poses = [lambda s, a=a, b=b: loop(s, a, b) for a, b in intervals]
+        ranges = [(0.0, 2.0)] * len(intervals)
+    branches = [
+        _Branch("S2", lambda s, pose=pose: m.deltas(*pose(s)), lo, hi, closed=True)
+        for pose, (lo, hi) in zip(poses, ranges, strict=True)
+    ]
+    return branches, poses, _s2_locator(m, k, None if full else intervals)
+
+
+def _s2_locator(m, k, intervals):
+    r"""The function mapping poses :math:`(\psi, r, 0)` of :math:`\Sigma_2` to points of :func:`_section_s2`.
+
+    :math:`(\psi, r)` and :math:`(\psi + \pi, -r)` are one pose, and
+    :math:`r_\mp(\psi + \pi) = -r_\pm(\psi)`. On the closed curve (``intervals`` None) the
+    parameter is :math:`\psi` if :math:`r \ge \bar r` (it is :math:`r_+`), else
+    :math:`\psi + \pi`. On the loop over :math:`[a, b]`, :math:`\psi` is brought into
+    :math:`[a, a + \pi)` (changing the sign of :math:`r` with each :math:`\pi`), and
+    :math:`s = \arccos(1 - 2(\psi - a)/(b - a))/\pi` on :math:`r_+`, :math:`2 - s` on :math:`r_-`.
+
+    Returns
+    -------
+    callable ``(psi, r) -> (index, s)``, arrays (n,)
+    """
+
+    def locate(psi, r):
+        psi, r = np.broadcast_arrays(np.asarray(psi, dtype=float), np.asarray(r, dtype=float))
+        psi, r = psi.ravel(), r.ravel()
+        if intervals is None:
+            plus = r >= s2_section_r(m, k, psi)[0]
+            return np.zeros(psi.size, dtype=int), _wrap_into(-np.pi / 2, 2 * np.pi, np.where(plus, psi, psi + np.pi))
+        index, out = np.zeros(psi.size, dtype=int), np.zeros(psi.size)
+        for j, (a, b) in enumerate(intervals):  # one interval per period of w: at most one loop
+            turns = np.floor((psi - a) / np.pi)
+            x, y = psi - np.pi * turns, np.where(np.mod(turns, 2.0) == 1.0, -r, r)
+            back = x - b > a + np.pi - x  # nearer the next start: just below a, within rounding
+            x, y = np.where(back, x - np.pi, x), np.where(back, -y, y)
+            here = (x >= a - 1e-6) & (x <= b + 1e-6)
+            s = np.arccos(np.clip(1.0 - 2.0 * (x - a) / (b - a), -1.0, 1.0)) / np.pi
+            s = np.where(y >= s2_section_r(m, k, x)[0], s, 2.0 - s)
+            index, out = np.where(here, j, index), np.where(here, _wrap_into(0.0, 2.0, s), out)
+        return index, out
+
+    return locate
 
 
 def _section_curves(m, k, whole_c):
-    r"""The branches of :math:`S_1` and :math:`S_2` in the section :math:`\nu = k`, and where they meet."""
+    r"""The branches of :math:`S_1` and :math:`S_2` in the section :math:`\nu = k`, and their vertices.
+
+    Returns
+    -------
+    branches : list of _Branch
+    vertices : (links, crossings) of :func:`_section_vertices`
+    """
 
     def s1(psi):  # the curve C itself, equation (12)
         return m.deltas(psi, critical_r(m, psi))
@@ -441,11 +499,342 @@ def _section_curves(m, k, whole_c):
     def excess(psi):  # -g^2 of (4) on Gamma
         return -g_squared_from_rho1_sq(rho1_sq_from_nu(k, s1(psi)), critical_r(m, psi))
 
-    s2 = _section_s2(m, k)
+    s2, poses, locate = _section_s2(m, k)
     if not s2:  # below the lowest nu: no pose at all, hence no S1 either
-        return [], []
-    branches, meets, _ = _s1_branches(m, s1, excess, whole_c)
-    return branches + s2, meets
+        return [], ([], [])
+    branches, meets, touches = _s1_branches(m, s1, excess, whole_c)
+    branches, meets = _exact_ends(branches, meets, excess, touches)
+    branches = branches + s2
+    return branches, _section_vertices(m, k, branches, meets, poses, locate)
+
+
+def _exact_ends(branches, meets, excess, touches):
+    r"""The arc ends of :math:`S_1` bisected to the sign change of ``excess`` itself.
+
+    :func:`_nonpositive_intervals` puts the ends where ``excess`` crosses its tolerance
+    (:math:`10^{-12}` of its largest value), up to about :math:`10^{-10}` off the point where
+    :math:`4r_\Gamma^2 = \rho_1^2` (:math:`S_1` and :math:`S_2` are tangent there, so the
+    pose found from it would be that far from :math:`S_2`). Each end (not a touching point,
+    a double zero) is bracketed within :math:`10^{-7}` (widened tenfold up to :math:`10^{-4}`,
+    short of the next end) and bisected on the sign; the branches' ends and knots are moved
+    with it.
+
+    Returns
+    -------
+    branches, meets : as from :func:`_s1_branches`
+    """
+    moved = {}
+    for _, x in meets:
+        if any(abs(x - t) <= _PARAM_TOL for t in touches):
+            continue
+        others = [abs(np.mod(x - y + np.pi / 2, np.pi) - np.pi / 2) for _, y in meets if y != x]
+        for step in (1e-7, 1e-6, 1e-5, 1e-4):  # the bracket widened, short of the next end
+            if 2.0 * step >= min(others, default=np.inf):
+                break
+            a, b = np.array([x - step]), np.array([x + step])
+            fa, fb = excess(a)[0], excess(b)[0]
+            if fa * fb < 0:
+                lo, hi = (a, b) if fa <= 0 else (b, a)
+                moved[x] = float(_bisect_boundary(lambda y: excess(y) <= 0, lo, hi, steps=80)[0])
+                break
+    if not moved:
+        return branches, meets
+
+    def new(v):
+        return moved.get(float(v), float(v))
+
+    out = [
+        _Branch(
+            br.surface, br.func, br.lo if br.closed else new(br.lo), br.hi if br.closed else new(br.hi),
+            br.closed, _distinct(new(v) for v in br.knots), br.excess,
+        )
+        for br in branches
+    ]
+    return out, [(b, new(x)) for b, x in meets]
+
+
+# ------------------------------------------------------------------ exact vertices of a section
+def _rotated_cubic(m, delta, psi0):
+    r"""The cubic (9) at ``delta`` in the angle :math:`\theta = \psi - \psi_0`.
+
+    (9) times :math:`\cos^3\psi` is a homogeneous cubic :math:`P(\cos\psi, \sin\psi)`
+    (:meth:`Manipulator._cubic`); :math:`P(\cos(\psi_0 + \theta), \sin(\psi_0 + \theta)) =
+    q_0 c^3 + q_1 c^2 s + q_2 c s^2 + q_3 s^3` with :math:`c, s = \cos\theta, \sin\theta`.
+    A root at :math:`\psi_0` makes :math:`q_0 = P(\cos\psi_0, \sin\psi_0)` vanish, a double
+    one :math:`q_1` too. Nothing is at infinity: every root is an angle.
+
+    Returns
+    -------
+    q0, q1, q2, q3 : ndarray
+    """
+    p3, p2, p1, p0 = m._cubic(delta[..., 0], delta[..., 1])
+    c, s = np.cos(psi0), np.sin(psi0)
+    cc, ss = c * c, s * s
+    q0 = c * (cc * p0 + ss * p2) + s * (cc * p1 + ss * p3)
+    q1 = c * (cc * p1 - 2.0 * ss * p1 + 3.0 * ss * p3) + s * (2.0 * cc * p2 - 3.0 * cc * p0 - ss * p2)
+    q2 = c * (cc * p2 - 2.0 * ss * p2 + 3.0 * ss * p0) + s * (3.0 * cc * p3 - 2.0 * cc * p1 + ss * p1)
+    q3 = c * (cc * p3 + ss * p1) - s * (cc * p2 + ss * p0)
+    return q0, q1, q2, q3
+
+
+def _root_r(m, psi, delta):
+    r""":math:`r` of the root :math:`\psi` of (9) at ``delta``: (7)-(8) in least squares.
+
+    :math:`r = (a_2(a_2^2 - \delta_2) + a_3(a_3^2 - \delta_3)) / (2(a_2^2 + a_3^2))`, which is
+    (10) when :math:`a_3` vanishes and exact at :math:`\psi = \pm\pi/2` (as in
+    :meth:`Manipulator.direct_kinematics`); :math:`a_2^2 + a_3^2 > 0` for every :math:`\psi`.
+    """
+    a2, a3 = m._axis_offsets(psi)
+    return (a2 * (a2 * a2 - delta[..., 0]) + a3 * (a3 * a3 - delta[..., 1])) / (2.0 * (a2 * a2 + a3 * a3))
+
+
+def _third_root(m, psi_c):
+    r"""The simple root :math:`(\psi_s, r_s)` of (9) at the points :math:`C(\psi_c)`, and those points.
+
+    At :math:`C(\psi_c)` (equation (12)) :math:`\psi_c` is a double root of (9), so in the
+    angle from :math:`\psi_c` (:func:`_rotated_cubic`) :math:`q_0 = q_1 = 0` and the cubic is
+    :math:`s^2(q_2 c + q_3 s)`: the third root is
+    :math:`\theta = \operatorname{atan2}(-q_2, q_3)` (at a cusp, :math:`q_2 = 0`: the triple
+    root :math:`\theta = 0`). :math:`r_s` from (7)-(8) (:func:`_root_r`).
+    """
+    delta = m.deltas(psi_c, critical_r(m, psi_c))
+    _, _, q2, q3 = _rotated_cubic(m, delta, psi_c)
+    psi_s = psi_c + np.arctan2(-q2, q3)
+    return psi_s, _root_r(m, psi_s, delta), delta
+
+
+def _other_roots(m, psi, r):
+    r"""The two other roots of (9) at :math:`\Phi(\psi, r)`: angles, :math:`r`, discriminant.
+
+    In the angle from the known root :math:`\psi` (:func:`_rotated_cubic`, :math:`q_0 = 0`)
+    the cubic is :math:`s\,(q_1 c^2 + q_2 cs + q_3 s^2)`: the deflated quadratic, with
+    discriminant :math:`D = q_2^2 - 4q_1q_3` (real roots where :math:`D \ge 0`, a double one on
+    :math:`C`). Its roots :math:`c/s = (-q_2 \pm \sqrt D)/(2q_1)` are taken in the stable form
+    (the one without cancellation, the other as :math:`2q_3/(-q_2 \mp \sqrt D)`), as angles
+    :math:`\theta_\pm = \operatorname{atan2}(s, c)`: continuous along a curve where
+    :math:`D > 0`, also through :math:`q_1 = 0` (the known root double: :math:`\theta = 0`).
+
+    Returns
+    -------
+    psi_pm : ndarray (2, n)
+        :math:`\psi + \theta_\pm` (:math:`\sqrt{\max(D, 0)}` where :math:`D < 0`).
+    r_pm : ndarray (2, n)
+    theta : ndarray (2, n)
+        :math:`\theta_\pm`, in :math:`(-\pi, \pi]`.
+    disc : ndarray (n,)
+        :math:`D`, scaled by the size of the coefficients.
+    """
+    delta = m.deltas(psi, r)
+    _, A, B, E = _rotated_cubic(m, delta, psi)
+    size = np.maximum(np.maximum(np.abs(A), np.abs(B)), np.abs(E)) + 1e-300
+    A, B, E = A / size, B / size, E / size
+    disc = B * B - 4.0 * A * E
+    root = np.sqrt(np.maximum(disc, 0.0))
+    neg = B < 0  # -B + root has no cancellation
+    big = np.where(neg, -B + root, -B - root)
+    # (c, s) of the + root: (-B + root, 2A), or (2E, -B - root) where B >= 0; of the - root likewise
+    plus = np.where(neg, np.arctan2(2.0 * A, big), np.arctan2(big, 2.0 * E))
+    minus = np.where(neg, np.arctan2(big, 2.0 * E), np.arctan2(2.0 * A, big))
+    theta = np.stack([plus, minus])
+    psi_pm = psi + theta
+    return psi_pm, _root_r(m, psi_pm, delta), theta, disc
+
+
+def _periodic_zeros(func, lo, period, n=720):
+    r"""The zeros of a smooth periodic function, to rounding.
+
+    ``func`` is sampled at ``n`` points and at its local extrema (:func:`_refined_extrema`),
+    so that two zeros closer than the sampling are not lost; every sign change between
+    consecutive points is bisected (:func:`_bisect_boundary`). An extremum within rounding of
+    0 (:math:`10^{-12}` of the largest value) is a *tangency*, a zero without sign change (or
+    two zeros within rounding of each other): it is returned once, and the sign changes within
+    :math:`10^{-5}` of the period of it are dropped.
+
+    Returns
+    -------
+    zeros : ndarray
+        In :math:`[lo, lo + period)`, sorted, the tangencies among them.
+    tangent : ndarray of bool
+        Which of them are tangencies.
+    """
+    step = period / n
+    s = lo + step * np.arange(n)
+    f = func(s)
+    ext, _ = _refined_extrema(func, s, f, step)
+    tol = 1e-12 * max(float(np.max(np.abs(f))), 1e-300)
+    touch = _wrap_into(lo, period, ext[np.abs(func(ext)) <= tol]) if ext.size else np.empty(0)
+    s = np.unique(np.concatenate([s, _wrap_into(lo, period, ext)]))
+    f = func(s)
+    nxt = np.roll(np.arange(len(s)), -1)
+    s_next = np.where(nxt == 0, s[0] + period, s[nxt])
+    pos = f > 0
+    change = pos != pos[nxt]
+    neg_end = np.where(pos[change], s_next[change], s[change])
+    pos_end = np.where(pos[change], s[change], s_next[change])
+    zeros = _wrap_into(lo, period, _bisect_boundary(lambda x: func(x) <= 0, neg_end, pos_end))
+    if touch.size and zeros.size:
+        gap = np.abs(np.mod(zeros[:, None] - touch[None, :] + period / 2, period) - period / 2)
+        zeros = zeros[gap.min(axis=1) > 1e-5 * period]
+    touch = np.array(_distinct(touch))
+    every = np.concatenate([zeros, touch])
+    order = np.argsort(every)
+    return every[order], np.concatenate([np.zeros(zeros.size, bool), np.ones(touch.size, bool)])[order]
+
+
+def _s2_c_crossings_section(m, k, s1_branches, meets, locate):
+    r"""Where :math:`S_2` of a section crosses :math:`C` away from the arc ends of :math:`S_1`.
+
+    A point :math:`C(\psi_c)` is on :math:`S_2` iff a root of (9) there has
+    :math:`4r^2 = \rho_1^2`: the double root :math:`(\psi_c, r_\Gamma)` at the arc ends
+    (``meets``), the simple one :math:`(\psi_s, r_s)` (:func:`_third_root`) at the zeros of
+    :math:`F(\psi_c) = 4r_s^2 - \rho_1^2(C(\psi_c))` over the period :math:`\pi` of :math:`C`
+    (:func:`_periodic_zeros`; a zero within :math:`10^{-6}` of an arc end, where both vanish,
+    e.g. a cusp on :math:`S_2` at a bifurcation, is that arc end). A tangency of :math:`S_2`
+    with :math:`C` (a zero of :math:`F` without sign change) is one vertex. Kept where
+    :math:`C` is :math:`S_1` or a branch (the rest of :math:`C`, with ``by_labels``).
+
+    Returns
+    -------
+    list of ((b1, s1), (j, s2), point)
+        ``j`` the index among the branches of :math:`S_2`.
+    """
+    def excess_f(psi_c):
+        _, r_s, delta = _third_root(m, psi_c)
+        return 4.0 * r_s * r_s - rho1_sq_from_nu(k, delta)
+
+    lo = float(cusp_angles(m)[0])
+    zeros, _ = _periodic_zeros(excess_f, lo, np.pi)
+    ends = np.array([x for _, x in meets], dtype=float)
+    if ends.size and zeros.size:
+        gap = np.abs(np.mod(zeros[:, None] - ends[None, :] + np.pi / 2, np.pi) - np.pi / 2)
+        zeros = zeros[gap.min(axis=1) > 1e-6]
+    psi_s, r_s, delta = _third_root(m, zeros)
+    index, s = locate(psi_s, r_s)
+    out = []
+    for psi_c, j, x, point in zip(zeros, index, s, delta, strict=True):
+        on = _on_s1(s1_branches, psi_c)
+        if on is not None:
+            out.append((on, (int(j), float(x)), point))
+    return out
+
+
+def _self_crossing_candidates(m, k, branch, pose):
+    r"""Points of one branch of :math:`S_2` where another root of (9) is on :math:`\Sigma_2` too.
+
+    Along the branch, the two other roots :math:`(\psi_\pm, r_\pm)` of (9)
+    (:func:`_other_roots`) are real where :math:`D \ge 0`; the zeros of
+    :math:`H_\pm = 4r_\pm^2 - \rho_1^2` there are the self-crossings. :math:`D` changes sign
+    where :math:`S_2` crosses :math:`C` (the two other roots merge): over an interval
+    :math:`[u, v]` where :math:`D \ge 0`, :math:`H_+` from :math:`u` to :math:`v` then
+    :math:`H_-` back is one periodic function of :math:`\tau \in [0, 2)`,
+    :math:`s = u + (v - u)(1 - \cos\pi\tau)/2` (as the loops of :func:`_section_s2`); where
+    :math:`D > 0` all along, :math:`H_+` and :math:`H_-` each are periodic (three distinct real
+    roots over a closed curve return to themselves). Zeros by :func:`_periodic_zeros`; those
+    with :math:`|\sin\theta_\pm| \le 10^{-6}` are the known root itself (double where
+    :math:`S_2` meets an arc end of :math:`S_1`) and are dropped.
+
+    Returns
+    -------
+    s, psi, r : ndarray
+        The parameters on the branch, and the other root :math:`(\psi, r)` on :math:`\Sigma_2`.
+    """
+
+    def disc(s):
+        return _other_roots(m, *pose(s))[3]
+
+    def h_at(s, which):
+        psi, r = pose(s)
+        psi_pm, r_pm, _, _ = _other_roots(m, psi, r)
+        r2 = np.where(which == 0, r_pm[0], r_pm[1])
+        return 4.0 * r2 * r2 - rho1_sq_from_nu(k, m.deltas(psi, r)), np.where(which == 0, psi_pm[0], psi_pm[1]), r2
+
+    intervals, _, full = _nonpositive_intervals(lambda s: -disc(s), branch.lo, branch.period)
+    maps = []  # periodic parametrisations: (lo, period, tau -> (s, which))
+    if full:
+        maps = [(branch.lo, branch.period, lambda t, w=w: (t, np.full(np.shape(t), w))) for w in (0, 1)]
+    for u, v in ([] if full else intervals):
+        maps.append((0.0, 2.0, lambda t, u=u, v=v: (u + (v - u) * (1.0 - np.cos(np.pi * t)) / 2.0, (np.sin(np.pi * t) < 0).astype(int))))
+    found_s, found_psi, found_r = [], [], []
+    for lo, period, to_s in maps:
+        zeros, _ = _periodic_zeros(lambda t, to_s=to_s: h_at(*to_s(t))[0], lo, period)
+        s, which = to_s(zeros)
+        _, psi2, r2 = h_at(s, which)
+        theta = np.abs(np.sin(psi2 - pose(s)[0]))
+        keep = theta > 1e-6
+        found_s.append(_wrap_into(branch.lo, branch.period, s[keep]))
+        found_psi.append(psi2[keep])
+        found_r.append(r2[keep])
+    cat = (np.concatenate(v) if v else np.empty(0) for v in (found_s, found_psi, found_r))
+    return tuple(cat)
+
+
+def _s2_self_crossings_section(m, k, s2_branches, poses, locate):
+    r"""The self-crossings of :math:`S_2` in a section, each found from both of its parameters.
+
+    :func:`_self_crossing_candidates` on every branch; the other parameter from the other
+    root's pose (``locate``). A crossing is found twice, once from each parameter: the two
+    are paired by their point (within :math:`10^{-7}` of the curves' size), each keeping the
+    parameter it was found at; one found once keeps the located one.
+
+    Returns
+    -------
+    list of ((j1, s1), (j2, s2), point)
+        ``j`` the index among the branches of :math:`S_2`.
+    """
+    found = []
+    for j, (branch, pose) in enumerate(zip(s2_branches, poses, strict=True)):
+        s, psi, r = _self_crossing_candidates(m, k, branch, pose)
+        other_j, other_s = locate(psi, r)
+        found += [(j, x, int(oj), float(os_), branch.func(np.array([x]))[0]) for x, oj, os_ in zip(s, other_j, other_s, strict=True)]
+    if not found:
+        return []
+    size = 1.0 + max(float(np.max(np.abs(f[4]))) for f in found)
+    out, used = [], set()
+    for i, (j, x, oj, os_, point) in enumerate(found):
+        if i in used:
+            continue
+        mate = next((q for q in range(i + 1, len(found)) if q not in used and np.hypot(*(found[q][4] - point)) < 1e-7 * size), None)
+        if mate is not None:
+            used.add(mate)
+            oj, os_ = found[mate][0], found[mate][1]
+        out.append(((j, float(x)), (oj, float(os_)), point))
+    return out
+
+
+def _section_vertices(m, k, branches, meets, poses, locate):
+    r"""Every vertex of a section, exactly: where S1 meets S2, S2 crosses C, S2 crosses itself.
+
+    In the format of :func:`_slice_vertices`: ``branches`` are those of :math:`S_1`
+    (:func:`_s1_branches`) followed by those of :math:`S_2`, with their ``poses`` and
+    ``locate``, in the order of :func:`_section_s2`.
+
+    * Arc ends and touching points (``meets``, where :math:`4r_\Gamma^2 = \rho_1^2` on
+      :math:`C`): the pose :math:`(\psi, r_\Gamma(\psi), 0)` is on :math:`\Sigma_2`; its
+      branch and parameter from ``locate`` (:func:`_s2_locator`).
+    * :math:`S_2` crossing :math:`C` (:func:`_s2_c_crossings_section`: the zeros of the
+      closed-form :math:`F` along :math:`C`).
+    * Self-crossings of :math:`S_2` (:func:`_s2_self_crossings_section`: the zeros of
+      :math:`H_\pm` along :math:`S_2`).
+
+    Every zero is bisected to rounding; only the sampling that brackets them (720 points per
+    period and every local extremum) is not exact.
+
+    Returns
+    -------
+    links : list of ((b1, s1), (b2, s2))
+    crossings : list of ((b1, s1), (b2, s2), point)
+    """
+    n1 = len(branches) - len(poses)
+    s1_branches, s2_branches = branches[:n1], branches[n1:]
+    links = []
+    if meets:
+        psi = np.array([x for _, x in meets], dtype=float)
+        index, s = locate(psi, critical_r(m, psi))
+        links = [((b1, float(s1)), (n1 + int(j), float(x))) for (b1, s1), j, x in zip(meets, index, s, strict=True)]
+    crossings = [(on, (n1 + j, x), p) for on, (j, x), p in _s2_c_crossings_section(m, k, s1_branches, meets, locate)]
+    for (j1, x1), (j2, x2), p in _s2_self_crossings_section(m, k, s2_branches, poses, locate):
+        crossings.append(((n1 + j1, x1), (n1 + j2, x2), p))
+    return links, crossings
 
 
 # ------------------------------------------------------------------ exact vertices of a slice
@@ -1352,13 +1741,13 @@ def section_cells(m, nu, by_labels=True):
 
 def _section_cells_at(m, k, by_labels):
     """:func:`section_cells` without the check that they are resolved."""
-    branches, meets = _section_curves(m, k, by_labels)
+    branches, exact = _section_curves(m, k, by_labels)
 
     def to_joint(delta):
         return joint_from_nu_delta(k, delta)
 
     triangle = [[0.0, k / 4], [k / 4, 0.0], [-k / 4, -k / 4]]  # where the rho_i^2 vanish
-    return _cells(m, branches, meets, to_joint, fallback=triangle)
+    return _cells(m, branches, [], to_joint, fallback=triangle, exact=exact)
 
 
 # ------------------------------------------------------------------ the structure
