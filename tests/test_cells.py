@@ -637,3 +637,16 @@ def test_deflated_roots_against_numpy_roots(m, psi, r):
     roots = np.mod(_cubic_roots(m, on_c[0])[0], np.pi)
     gap = np.abs(np.mod(roots - np.mod(psi_s[0], np.pi) + np.pi / 2, np.pi) - np.pi / 2)
     assert gap.min() < 1e-5
+
+
+def test_section_self_tangency_at_d_zero():
+    """d = 0: two arcs of S2 touch (for d = +-eps they cross twice, eps apart: a lens that
+    shrinks to a point). The touching point is one vertex (a tangency), and the cells are those
+    of d = 1e-3 without the lens: the two cells on either side of it touch but stay apart."""
+    k = 3 * lowest_nu(Manipulator(1, 0, 0.6))
+    branches, links, crossings = _check_section_vertices(Manipulator(1, 0, 0.6), k, False)
+    angles = sorted(_crossing_angle(branches, a, b) for a, b, _ in crossings if branches[a[0]].surface == "S2")
+    assert len(angles) == 2 and angles[0] < 1e-6 < 1e-2 < angles[1]
+    near = [len(section_cells(Manipulator(1, d, 0.6), k, by_labels=False)) for d in (-1e-3, 0.0, 1e-3)]
+    assert near[0] == near[2] == near[1] + 1
+    _check_cells(Manipulator(1, 0, 0.6), section_cells(Manipulator(1, 0, 0.6), k), _section_joint(k), raster=60)

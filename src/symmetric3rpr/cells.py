@@ -51,10 +51,19 @@ discriminant of (9) along :math:`S_2`, a trigonometric polynomial of degree 8. B
 vertices the arcs are polylines (turning at most 0.05 rad a segment, graded toward cusps and
 arc ends), so the areas are those of the polygons.
 
-What is not. In a section the crossings are located on the polylines and refined by Newton's
-method on the two curve parameters (kept where the residual is below :math:`10^{-9}` of the
-window's diagonal; within :math:`10^{-7}` of it of a known vertex they are that vertex); the
-arc ends are exact.
+What is not. In a section the vertices are exact too, but found by bisection of closed-form
+functions rather than as roots of a polynomial: the arc ends of
+:math:`S_1` (:math:`4r_\Gamma^2 = \rho_1^2`), placed on :math:`S_2` from their pose
+:math:`(\psi, r_\Gamma, 0)`; the crossings of :math:`S_2` with :math:`C`, where the simple
+root :math:`(\psi_s, r_s)` of (9) at the point of :math:`C` has :math:`4r_s^2 = \rho_1^2`; the
+self-crossings of :math:`S_2`, where another root of (9) at a point of :math:`S_2` (the cubic
+deflated by the known root) has :math:`4r^2 = \rho_1^2`. Only the bracketing is sampled (720
+points per period and every local extremum, so that a close pair of zeros is not lost); a
+zero without sign change (an extremum within :math:`10^{-12}` of 0) is a tangency of the two
+curves, taken as one vertex of both and located to about the square root of the rounding.
+A section where such a function vanishes along a whole stretch (e.g. the example at
+:math:`\nu = 4`, where pieces of :math:`S_2` coincide) gives spurious vertices and fails the
+check below. In both, the arcs between the vertices are polylines.
 
 Degenerate levels. At a bifurcation value :math:`c = \beta_i` the cusp is on :math:`S_2` and
 is the end of its arc; a maximum of :math:`4r_\Gamma^2` equal to :math:`c` is a touching
@@ -1703,11 +1712,12 @@ def section_cells(m, nu, by_labels=True):
     of the section is the joint point with :math:`\rho_1^2` as above and
     :math:`\rho_i^2 = \rho_1^2 + 4\delta_i`.
 
-    Not exact: the crossings of the curves are found on their polylines and refined by
-    Newton's method (residual below :math:`10^{-9}` of the window's diagonal); the arc ends
-    of :math:`S_1` are exact. A section that fails the check (just above the lowest
-    :math:`\nu`, or at a tangency of the curves) is refused, naming the nearest level that
-    works.
+    Not exact: the arcs between the vertices are polylines. The vertices are exact (module
+    docstring): zeros of closed-form functions along :math:`C` and
+    :math:`S_2`, bracketed on a sampling (with every local extremum) and bisected to rounding;
+    a tangency of two curves is one vertex, located to about the square root of the
+    rounding. A section that fails the check (just above the lowest :math:`\nu`, or at a
+    tangency of the curves) is refused, naming the nearest level that works.
 
     Parameters
     ----------
