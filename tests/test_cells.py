@@ -574,6 +574,13 @@ def test_section_vertices_on_both_curves_and_against_polylines(m, u, by_labels):
     # at the arc ends S1 and S2 are tangent: their polylines may cross near there or not
     s2_size = _curve_size([br for br in branches if br.surface == "S2"])
     newton = newton[_far_from(newton, ends, 1e-3 * s2_size)]
+    # and an arc of S1 shorter than 1e-3 rad (its ends about to merge in a touching point) is
+    # within rounding of S2 all along: the polylines cross where the curves do not
+    tiny = [br for br in branches if not br.closed and br.period < 1e-3]
+    for br in tiny:
+        along = br.func(np.linspace(br.lo, br.hi, 400))
+        step = float(np.max(np.hypot(*np.diff(along, axis=0).T)))
+        newton = newton[_far_from(newton, along, step + 1e-3 * s2_size)]
     assert not np.any(_far_from(newton, exact, 1e-6 * size))
     # a crossing the polylines miss has a nearly tangent pair of arcs (as in the next test)
     for (first, second, _), missed in zip(crossings, _far_from(exact, newton, 1e-6 * size), strict=True):

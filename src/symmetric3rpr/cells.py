@@ -768,8 +768,7 @@ def _self_crossing_candidates(m, k, branch, pose):
         zeros, _ = _periodic_zeros(lambda t, to_s=to_s: h_at(*to_s(t))[0], lo, period)
         s, which = to_s(zeros)
         _, psi2, r2 = h_at(s, which)
-        theta = np.abs(np.sin(psi2 - pose(s)[0]))
-        keep = theta > 1e-6
+        keep = np.abs(np.sin(psi2 - pose(s)[0])) > 1e-6  # not the known root itself
         found_s.append(_wrap_into(branch.lo, branch.period, s[keep]))
         found_psi.append(psi2[keep])
         found_r.append(r2[keep])
