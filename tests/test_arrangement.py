@@ -37,7 +37,7 @@ def _in_disc(points, cx, radius):
 
 
 def _faces_and_points(branches, exact):
-    edges, faces, _, _ = _arrangement(branches, [], [[0, 0], [1, 1]], exact)
+    edges, faces, _, _ = _arrangement(branches, [[0, 0], [1, 1]], exact)
     segments = _segment_table(edges)
     everywhere = lambda q: np.ones(len(q), dtype=bool)  # noqa: E731
     points = [_face_point(f["halfedges"], edges, segments, everywhere) for f in faces]

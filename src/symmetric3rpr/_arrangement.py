@@ -10,8 +10,8 @@ traces the faces by a half-edge traversal, and gives each face its area and a po
 inside it.
 
 Where the polylines matter and where they do not. Each edge is also sampled as a polyline
-(refined where it turns, graded toward its knots), used to draw it, to find crossings that
-the caller does not give exactly (``_crossings``), and to place holes in their faces. The
+(refined where it turns, graded toward its knots), used to draw it and to place holes in
+their faces; every vertex is given by the caller. The
 areas (Green's theorem) and the points inside the faces (a step off an edge, by half the
 distance to every other curve) are computed on the curves themselves, so that a face thinner
 than a polyline's chord error keeps its area and its point.
@@ -30,9 +30,7 @@ _TURN = 0.05  # largest turning angle (rad) between consecutive segments, away f
 _GRADE = 0.7  # ratio of the samples graded toward a vertex of a curve (cusp, arc end)
 _GRADE_STEPS = 26  # down to 1e-4 of the sampling step
 _PASSES = 10  # refinement passes
-_NEWTON_STEPS = 40
 _PARAM_TOL = 1e-9  # parameters closer than this are one point of a curve
-_MERGE_TOL = 1e-7  # relative to the window: intersections this close to a known vertex are it
 
 @dataclass(frozen=True)
 class _Branch:
@@ -123,95 +121,6 @@ def _sample(branch, size):
     return s, branch.func(s)
 
 
-def _segments(samples, branches):
-    """All segments of all polylines: endpoints, branch, index, parameters at both ends."""
-    P, Q, bid, idx, s0, s1, nseg = [], [], [], [], [], [], []
-    for b, ((s, p), br) in enumerate(zip(samples, branches, strict=True)):
-        if br.closed:
-            q, t = np.roll(p, -1, axis=0), np.append(s[1:], s[0] + br.period)
-        else:
-            p, q, t, s = p[:-1], p[1:], s[1:], s[:-1]
-        P.append(p)
-        Q.append(q)
-        bid.append(np.full(len(p), b))
-        idx.append(np.arange(len(p)))
-        s0.append(s)
-        s1.append(t)
-        nseg.append(np.full(len(p), len(p)))
-    return tuple(np.concatenate(v) for v in (P, Q, bid, idx, s0, s1, nseg))
-
-
-def _candidate_crossings(segs, closed):
-    """Pairs of segments that intersect, found by a sweep in x; with their local parameters."""
-    P, Q, bid, idx, s0, s1, nseg = segs
-    order = np.argsort(np.minimum(P[:, 0], Q[:, 0]), kind="stable")
-    P, Q, bid, idx, s0, s1, nseg = (v[order] for v in segs)
-    lo, hi = np.minimum(P, Q), np.maximum(P, Q)
-    pairs_i, pairs_j = [], []
-    n = len(P)
-    for start in range(0, n, 512):
-        rows = np.arange(start, min(n, start + 512))
-        stop = int(np.searchsorted(lo[:, 0], hi[rows, 0].max(), side="right"))
-        cols = np.arange(start, max(stop, start + 1))
-        ov = (cols[None, :] > rows[:, None]) & (lo[None, cols, 0] <= hi[rows, None, 0])
-        ov &= (lo[None, cols, 1] <= hi[rows, None, 1]) & (hi[None, cols, 1] >= lo[rows, None, 1])
-        i, j = np.nonzero(ov)
-        pairs_i.append(rows[i])
-        pairs_j.append(cols[j])
-    i, j = np.concatenate(pairs_i), np.concatenate(pairs_j)
-    gap = np.abs(idx[i] - idx[j])
-    same = bid[i] == bid[j]
-    adjacent = same & ((gap <= 1) | (closed[bid[i]] & (gap == nseg[i] - 1)))
-    i, j = i[~adjacent], j[~adjacent]
-    d1, d2, w = Q[i] - P[i], Q[j] - P[j], P[j] - P[i]
-    den = d1[:, 0] * d2[:, 1] - d1[:, 1] * d2[:, 0]
-    with np.errstate(invalid="ignore", divide="ignore"):
-        t = (w[:, 0] * d2[:, 1] - w[:, 1] * d2[:, 0]) / den
-        u = (w[:, 0] * d1[:, 1] - w[:, 1] * d1[:, 0]) / den
-    eps = 1e-9
-    hit = (den != 0) & (t >= -eps) & (t <= 1 + eps) & (u >= -eps) & (u <= 1 + eps)
-    i, j, t, u = i[hit], j[hit], t[hit], u[hit]
-    return bid[i], s0[i] + t * (s1[i] - s0[i]), bid[j], s0[j] + u * (s1[j] - s0[j])
-
-
-def _derivative(func, s, h=1e-6):
-    return (func(s + h) - func(s - h)) / (2.0 * h)
-
-
-def _newton_crossings(fa, fb, sa, sb):
-    """Newton's method on the two parameters of f_a(s_a) = f_b(s_b), vectorised."""
-    for _ in range(_NEWTON_STEPS):
-        F = fa(sa) - fb(sb)
-        da, db = _derivative(fa, sa), _derivative(fb, sb)
-        det = db[:, 0] * da[:, 1] - da[:, 0] * db[:, 1]
-        with np.errstate(invalid="ignore", divide="ignore"):
-            step_a = -(-db[:, 1] * F[:, 0] + db[:, 0] * F[:, 1]) / det
-            step_b = -(-da[:, 1] * F[:, 0] + da[:, 0] * F[:, 1]) / det
-        ok = np.isfinite(step_a) & np.isfinite(step_b)
-        step_a, step_b = np.clip(np.where(ok, step_a, 0.0), -0.05, 0.05), np.clip(np.where(ok, step_b, 0.0), -0.05, 0.05)
-        sa, sb = sa + step_a, sb + step_b
-        small = np.abs(step_a) + np.abs(step_b) < 1e-13 * (1.0 + np.abs(sa) + np.abs(sb))
-        if np.all(small):
-            break
-    # Converged quadratically: a transversal crossing. Near a cusp or a tangency Newton
-    # creeps (linearly) toward the point where the curves touch; that is no crossing.
-    residual = np.hypot(*(fa(sa) - fb(sb)).T)
-    return sa, sb, np.where(small & ok, residual, np.inf)
-
-
-def _locate(branch, point):
-    """The parameter of a point lying on a branch: nearest sample, then Gauss-Newton."""
-    s = branch.lo + branch.period * np.arange(2001) / 2000.0
-    s = float(s[np.argmin(np.sum((branch.func(s) - point) ** 2, axis=-1))])
-    for _ in range(30):
-        d = _derivative(branch.func, np.array([s]))[0]
-        step = -float(np.dot(branch.func(np.array([s]))[0] - point, d) / max(np.dot(d, d), 1e-300))
-        s = float(_canonical(branch, np.array([s + step]))[0])
-        if abs(step) < 1e-15 * (1.0 + abs(s)):
-            break
-    return s
-
-
 def _with_knots(branches, where):
     """The branches with the parameters ``where`` (pairs (branch, parameter)) added to their knots."""
     extra = {}
@@ -221,49 +130,6 @@ def _with_knots(branches, where):
         _Branch(br.surface, br.func, br.lo, br.hi, br.closed, _distinct(list(br.knots) + extra.get(b, [])), br.excess)
         for b, br in enumerate(branches)
     ]
-
-
-def _with_meets(branches, meets):
-    """S2 branches with the points where S1 meets them as knots; the vertex links of the meets."""
-    links = []
-    s2 = [b for b, br in enumerate(branches) if br.surface == "S2"]
-    for b1, s1 in meets:
-        point = branches[b1].func(np.array([s1]))[0]
-        dist = {b: np.min(np.sum((branches[b].func(np.linspace(branches[b].lo, branches[b].hi, 400)) - point) ** 2, axis=-1)) for b in s2}
-        b2 = min(dist, key=dist.get)
-        links.append(((b1, s1), (b2, _locate(branches[b2], point))))
-    return _with_knots(branches, [lk[1] for lk in links]), links
-
-
-def _crossings(branches, samples, size, known):
-    """All intersections of the branches, refined by Newton; those at known vertices are dropped.
-
-    Returns
-    -------
-    list of ((b1, s1), (b2, s2), point)
-    """
-    closed = np.array([br.closed for br in branches])
-    ba, sa, bb, sb = _candidate_crossings(_segments(samples, branches), closed)
-    found = []
-    for pair in sorted({(int(x), int(y)) for x, y in zip(ba, bb, strict=True)}):
-        sel = (ba == pair[0]) & (bb == pair[1])
-        A, B = branches[pair[0]], branches[pair[1]]
-        xa, xb, res = _newton_crossings(A.func, B.func, sa[sel], sb[sel])
-        good = res < 1e-9 * size
-        for br, x in ((A, xa), (B, xb)):
-            if not br.closed:
-                good &= (x >= br.lo - _PARAM_TOL) & (x <= br.hi + _PARAM_TOL)
-        if pair[0] == pair[1]:
-            gap = np.abs(xa - xb) if not A.closed else np.abs(np.mod(xa - xb + A.period / 2, A.period) - A.period / 2)
-            good &= gap > 1e-6
-        xa, xb = _canonical(A, xa[good]), _canonical(B, xb[good])
-        for u, v, p in zip(xa, xb, A.func(xa), strict=True):
-            if any(np.hypot(*(p - q)) < _MERGE_TOL * size for q in known):
-                continue
-            if any(np.hypot(*(p - q[2])) < 1e-9 * size for q in found):
-                continue
-            found.append(((pair[0], float(u)), (pair[1], float(v)), p))
-    return found
 
 
 def _graph(branches, samples, links, crossings):
@@ -705,26 +571,18 @@ def _window(samples, fallback):
     return np.array([lo - margin, hi + margin])
 
 
-def _arrangement(branches, meets, fallback, exact=None):
+def _arrangement(branches, fallback, exact):
     """Samples, graph and faces of the curves; the window.
 
-    ``exact``: the vertices (links, crossings) when they are known (a slice,
-    :func:`_slice_vertices`); otherwise the meets are located on S2 and the crossings found on
-    the polylines and refined by Newton's method (:func:`_crossings`).
+    ``exact``: the vertices (links, crossings) of the branches, given by the caller (a slice
+    or a section of :mod:`symmetric3rpr.cells`); their parameters are added to the knots.
     """
-    if exact is None:
-        branches, links = _with_meets(branches, meets)
-        crossings = None
-    else:
-        links, crossings = exact
-        branches = _with_knots(branches, [w for lk in links for w in lk] + [w for cr in crossings for w in cr[:2]])
+    links, crossings = exact
+    branches = _with_knots(branches, [w for lk in links for w in lk] + [w for cr in crossings for w in cr[:2]])
     coarse = [br.func(np.linspace(br.lo, br.hi, 200)) for br in branches]
     box = np.concatenate(coarse) if coarse else np.asarray(fallback, dtype=float)
     size = float(np.hypot(*np.ptp(box, axis=0))) or 1.0
     samples = [_sample(br, size) for br in branches]
-    if crossings is None:
-        known = [br.func(np.array([k]))[0] for br in branches for k in br.knots]
-        crossings = _crossings(branches, samples, size, known) if branches else []
     vertices, edges = _graph(branches, samples, links, crossings) if branches else (np.empty((0, 2)), [])
     edges = [e for e in edges if len(e[2]) > 2 or np.any(e[2][0] != e[2][-1])]
     window = _window(samples, fallback)
