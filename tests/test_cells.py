@@ -655,7 +655,9 @@ def test_section_vertex_at_a_small_angle():
 @given(geometries(), st.floats(-4.0, np.log10(49.0)), st.floats(0, 1))
 def test_s2_locator_round_trip(m, u, x):
     """The parameter of a pose (psi, r, 0) of S2 (cells._s2_locator), from the pose and from its
-    other name (psi + pi, -r, 0): the branch evaluated there is the point of the pose."""
+    other name (psi + pi, -r, 0): the branch evaluated there is the point of the pose, to the
+    square root of rounding (at the turning points of a loop r = mid +- sqrt(w) with w = 0,
+    and a rounding of psi moves r by its square root)."""
     k = lowest_nu(m) * (1 + 10**u)
     branches, poses, locate = _section_s2(m, k)
     for br, pose in zip(branches, poses, strict=True):
@@ -665,7 +667,7 @@ def test_s2_locator_round_trip(m, u, x):
         for p, q in ((psi, r), (psi + np.pi, -r), (psi - 3 * np.pi, -r)):
             j, t = locate(p, q)
             got = np.array([branches[jj].func(np.array([tt]))[0] for jj, tt in zip(j, t, strict=True)])
-            assert np.allclose(got, point, rtol=0, atol=1e-9 * (1 + np.max(np.abs(point))))
+            assert np.allclose(got, point, rtol=0, atol=1e-7 * (1 + np.max(np.abs(point))))
 
 
 @settings(max_examples=20)

@@ -42,22 +42,24 @@ therefore cut by :math:`S_1`, :math:`S_2` and, by default, by the rest of :math:
 labels are those at the sample.
 
 The cells are computed from the curves, not from a raster (:func:`slice_cells`,
-:func:`section_cells`): the faces of the planar graph they draw are traced by a half-edge
-traversal (:mod:`symmetric3rpr._arrangement`). The polylines of the curves only draw them;
-the areas are integrals along the curves themselves (Green's theorem, Simpson's rule on each
-segment), and each cell's sample is stepped off one of its edges by half the distance to every
-other curve, so a cell far thinner than a polyline's chord error keeps a positive area and a
-sample inside it.
+:func:`section_cells`): every vertex is computed exactly (below), and the faces of the planar
+graph the curves draw are traced by a half-edge traversal (:mod:`symmetric3rpr._arrangement`).
+The polylines of the curves (turning at most 0.05 rad a segment, graded toward the vertices)
+only draw them and place one curve inside a cell; the areas are integrals along the curves
+themselves (Green's theorem, extrapolated on each segment to about :math:`10^{-13}` of a cell),
+and each cell's sample is stepped off one of its edges by half the distance to every other
+curve, so that a cell far thinner than a polyline's chord error keeps its area and a sample
+inside it.
 
-What is exact. In a slice every vertex is: the self-crossings of :math:`S_2` in closed form,
-the arc ends of :math:`S_1` on :math:`S_2` (where :math:`4r_\Gamma^2 = c`), the cusps
-(equation (14)), and the crossings of :math:`S_2` with :math:`C` as the real roots of the
-discriminant of (9) along :math:`S_2`, a trigonometric polynomial of degree 8. Between the
-vertices the arcs are curves; their polylines (turning at most 0.05 rad a segment, graded
-toward cusps and arc ends) serve to draw them and to place a curve inside a cell.
+The vertices of a slice. The self-crossings of :math:`S_2` in closed form; the arc ends of
+:math:`S_1` on :math:`S_2` (where :math:`4r_\Gamma^2 = c`, bisected to rounding); the cusps
+(equation (14)); the crossings of :math:`S_2` with :math:`C` as the real roots of the
+discriminant of (9) along :math:`S_2`, a trigonometric polynomial of degree 8 (deflated by
+its double roots at the arc ends, polished by Newton's method on the discriminant itself,
+completed by its sign changes on a fine grid, and kept only where :math:`S_2` is on
+:math:`C`).
 
-What is not. In a section the vertices are exact too, but found by bisection of closed-form
-functions rather than as roots of a polynomial: the arc ends of
+The vertices of a section, by bisection of closed-form functions: the arc ends of
 :math:`S_1` (:math:`4r_\Gamma^2 = \rho_1^2`), placed on :math:`S_2` from their pose
 :math:`(\psi, r_\Gamma, 0)`; the crossings of :math:`S_2` with :math:`C`, where the simple
 root :math:`(\psi_s, r_s)` of (9) at the point of :math:`C` has :math:`4r_s^2 = \rho_1^2`; the
@@ -68,7 +70,7 @@ zero without sign change (an extremum within :math:`10^{-12}` of 0) is a tangenc
 curves, taken as one vertex of both and located to about the square root of the rounding.
 A section where such a function vanishes along a whole stretch (e.g. the example at
 :math:`\nu = 4`, where pieces of :math:`S_2` coincide) gives spurious vertices and fails the
-check below. In both, the arcs between the vertices are polylines.
+check below.
 
 Degenerate levels. At a bifurcation value :math:`c = \beta_i` the cusp is on :math:`S_2` and
 is the end of its arc; a maximum of :math:`4r_\Gamma^2` equal to :math:`c` is a touching
@@ -193,9 +195,10 @@ def _solutions_and_labels(m, joint):
         side = np.atleast_1d(aspect(m, *poses.T))
     except ValueError:  # a solution with det J = 0 in floating point: of no aspect
         side = np.array([_aspect_or_zero(m, pose) for pose in poses])
-    labels = np.atleast_1d(assembly_mode_label(m, *poses.T))
-    plus = tuple(sorted(int(v) for v in labels[side > 0]))
-    minus = tuple(sorted(int(v) for v in labels[side < 0]))
+    regular = side != 0
+    labels = np.atleast_1d(assembly_mode_label(m, *poses[regular].T)) if regular.any() else np.zeros(0, dtype=int)
+    plus = tuple(sorted(int(v) for v in labels[side[regular] > 0]))
+    minus = tuple(sorted(int(v) for v in labels[side[regular] < 0]))
     return len(poses), plus, minus
 
 
