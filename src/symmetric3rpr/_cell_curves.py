@@ -1,0 +1,871 @@
+r"""The curves that cut a slice or a section into cells, and every vertex where they meet.
+
+The branches (:math:`S_1` as arcs of :math:`C`, or :math:`C` whole with the pieces that are
+not :math:`S_1` marked; :math:`S_2` as one closed curve or as loops) of a slice
+:math:`\rho_1^2 = c` in the :math:`(\rho_2^2, \rho_3^2)` plane and of a section
+:math:`\nu = k` in the :math:`(\delta_2, \delta_3)` plane, and their vertices, computed
+exactly: the cusps, the ends of the arcs of :math:`S_1` on :math:`S_2`, the touching points,
+the self-crossings of :math:`S_2` and its crossings with :math:`C` (the module docstring of
+:mod:`symmetric3rpr.cells` says how). :mod:`symmetric3rpr.cells` builds the cells from them
+(:mod:`symmetric3rpr._arrangement`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._arrangement import _PARAM_TOL, _Branch, _distinct, _wrap_into
+from .assembly_modes import deltoid_discriminant
+from .coordinates import g_squared_from_rho1_sq, rho1_sq_from_nu
+from .cusps import cusp_angles
+from .singularities import critical_r
+from .surfaces import s2_section_r
+
+_NEWTON_STEPS = 40
+
+
+# ------------------------------------------------------------------ the curves
+
+
+def _bisect_boundary(func, a, b, steps=60):
+    """Zeros of ``func`` between a (``func <= 0``) and b (``func > 0``), vectorised.
+
+    Regula falsi with the Illinois modification: the bracket is kept, and shrinks
+    superlinearly, so that a dozen evaluations usually reach rounding; at most ``steps``.
+    """
+    a, b = np.array(a, dtype=float), np.array(b, dtype=float)
+    fa, fb = func(a), func(b)
+    side = np.zeros(a.shape, dtype=int)  # which end was kept last: -1 a, +1 b
+    for _ in range(steps):
+        with np.errstate(invalid="ignore", divide="ignore"):
+            x = np.where(fb != fa, b - fb * (b - a) / (fb - fa), 0.5 * (a + b))
+        x = np.where((x > np.minimum(a, b)) & (x < np.maximum(a, b)), x, 0.5 * (a + b))
+        fx = func(x)
+        low = fx <= 0
+        fb = np.where(low & (side == 1), 0.5 * fb, fb)  # the same end kept twice: halve it
+        fa = np.where(~low & (side == -1), 0.5 * fa, fa)
+        a, fa = np.where(low, x, a), np.where(low, fx, fa)
+        b, fb = np.where(low, b, x), np.where(low, fb, fx)
+        side = np.where(low, 1, -1)
+        if np.all(np.abs(b - a) <= 4.0 * np.finfo(float).eps * (1.0 + np.abs(a))):
+            break
+    return 0.5 * (a + b)
+
+
+def _refined_extrema(func, s, f, step):
+    """Local extrema of a periodic sampled function, located by golden-section search.
+
+    One evaluation a round (the interior point kept from the previous round), 45 rounds: the
+    extremum to about 1e-9 of the sampling step, its value to rounding.
+    """
+    fp, fn = np.roll(f, 1), np.roll(f, -1)
+    is_max = (f >= fp) & (f >= fn)
+    idx = np.flatnonzero(is_max | ((f <= fp) & (f <= fn)))
+    if idx.size == 0:
+        return np.empty(0), np.empty(0, dtype=bool)
+    sign = np.where(is_max[idx], -1.0, 1.0)  # minimise sign * func
+    a, b = s[idx] - step, s[idx] + step
+    ratio = (np.sqrt(5.0) - 1.0) / 2.0
+    x1, x2 = b - ratio * (b - a), a + ratio * (b - a)
+    f1, f2 = sign * func(x1), sign * func(x2)
+    for _ in range(45):
+        lower = f1 < f2  # the minimum is in [a, x2]
+        a, b = np.where(lower, a, x1), np.where(lower, x2, b)
+        new = np.where(lower, b - ratio * (b - a), a + ratio * (b - a))
+        fnew = sign * func(new)
+        x1, x2, f1, f2 = (np.where(lower, new, x2), np.where(lower, x1, new),
+                          np.where(lower, fnew, f2), np.where(lower, f1, fnew))
+    return 0.5 * (a + b), is_max[idx]
+
+
+def _nonpositive_intervals(func, lo, period, n=720):
+    r"""Where the periodic function ``func`` is :math:`\le 0`, within rounding.
+
+    Local extrema are located first, so a gap or a piece narrower than the sampling is
+    not lost. A maximum within rounding of 0 is a *touching point*: the two sides are one
+    interval that touches the boundary there; a piece narrower than ``_PARAM_TOL`` is dropped.
+
+    Returns
+    -------
+    intervals : list of (a, b)
+        ``lo <= a < lo + period``, ``b > a``; ``[(lo, lo + period)]`` if ``func <= 0`` everywhere.
+    touches : list of float
+    full : bool
+    """
+    step = period / n
+    s = lo + step * np.arange(n)
+    f = func(s)
+    ext, is_max = _refined_extrema(func, s, f, step)
+    fe = func(ext)
+    scale = max(float(np.max(np.abs(f))), 1e-300)
+    tol = 1e-12 * scale
+    touches = [float(x) for x, v, mx in zip(ext, fe, is_max, strict=True) if mx and abs(v) <= tol]
+    s = np.sort(np.concatenate([s, _wrap_into(lo, period, ext)]))
+    neg = func(s) <= tol
+    if neg.all():
+        return [(lo, lo + period)], [float(_wrap_into(lo, period, t)) for t in touches], True
+    if not neg.any():
+        return [], [], False
+    nxt = np.roll(np.arange(len(s)), -1)
+    s_next = np.where(nxt == 0, s[0] + period, s[nxt])
+
+    # the ends where func itself vanishes (a sample within rounding of 0 counted inside: the
+    # end is that sample)
+    up = np.flatnonzero(neg & ~neg[nxt])  # interval ends
+    down = np.flatnonzero(~neg & neg[nxt])  # interval starts
+    ends = _bisect_boundary(func, s[up], s_next[up])
+    starts = _bisect_boundary(func, s_next[down], s[down])
+    starts, ends = np.sort(_wrap_into(lo, period, starts)), np.sort(_wrap_into(lo, period, ends))
+    # pair each start with the first end after it
+    ends = np.where(ends <= starts[0], ends + period, ends)
+    ends = np.sort(ends)
+    intervals = [(float(a), float(b)) for a, b in zip(starts, ends, strict=True) if b - a > _PARAM_TOL]
+    return intervals, touches, False
+
+
+def _in_interval(x, a, b, period):
+    """x shifted by a multiple of period into [a, a + period), and whether strictly inside (a, b)."""
+    x = a + np.mod(x - a, period)
+    return x, (x > a + _PARAM_TOL) & (x < b - _PARAM_TOL)
+
+
+def _s1_branches(m, func, excess, whole_c):
+    r"""The arcs of :math:`S_1` where ``excess`` (:math:`-g^2` of (4) on :math:`\Gamma`) is :math:`\le 0`.
+
+    Parameter :math:`\psi` over the period :math:`\pi` of :math:`C` (equation (12)). Knots:
+    the arc ends (on :math:`S_2`), the cusps strictly inside an arc (equation (14)), and the
+    points where the arc touches :math:`S_2` without ending. With ``whole_c`` the rest of
+    :math:`C` is kept too: one closed branch whose pieces are :math:`S_1` or ``"C"``.
+
+    Returns
+    -------
+    branches : list of _Branch
+    meets : list of (int, float)
+        Branch index and parameter of the points where :math:`S_1` meets :math:`S_2` (arc ends
+        and touching points).
+    touches : list of float
+        The parameters of the touching points.
+    """
+    cusps = cusp_angles(m)
+    lo = float(cusps[0])
+    intervals, touches, full = _nonpositive_intervals(excess, lo, np.pi)
+    # a touching point is located to about sqrt(rounding): at a cusp (c a bifurcation value
+    # where the cusp is an extremum of r_Gamma) it is the cusp
+    touches = [next((float(k) for k in cusps if abs(np.mod(t - k + np.pi / 2, np.pi) - np.pi / 2) < 1e-6), t) for t in touches]
+    if whole_c and not full:
+        knots = list(cusps) + touches + [x for ab in intervals for x in ab]
+        whole = _Branch("S1", func, lo, lo + np.pi, True, _distinct(_wrap_into(lo, np.pi, knots)), excess)
+        meets = [(0, float(x)) for x in _wrap_into(lo, np.pi, touches + [x for ab in intervals for x in ab])]
+        return [whole], meets, touches
+    branches, meets = [], []
+    for a, b in intervals:
+        c, inside = _in_interval(cusps, a, b, np.pi)
+        t, t_inside = _in_interval(np.array(touches, dtype=float), a, b, np.pi)
+        if full:  # the whole of C: every cusp is on it
+            inside, t_inside = np.ones(3, dtype=bool), np.ones(len(t), dtype=bool)
+        knots = list(c[inside]) + list(t[t_inside])
+        here = list(t[t_inside]) + ([] if full else [a, b])
+        meets += [(len(branches), float(x)) for x in here]
+        if not full:
+            knots += [a, b]
+        branches.append(_Branch("S1", func, a, b, closed=full, knots=_distinct(knots)))
+    return branches, meets, touches
+
+
+def _slice_curves(m, c, whole_c):
+    r"""The branches of :math:`S_1` and :math:`S_2` in the slice :math:`\rho_1^2 = c`, and their vertices.
+
+    Returns
+    -------
+    branches : list of _Branch
+    vertices : (links, crossings) of :func:`_slice_vertices`
+    """
+    half = np.sqrt(c) / 2.0
+
+    def s1(psi):  # the cylinder S1 over C, equations (4)-(8) with r = r_Gamma(psi)
+        return c + 4.0 * m.deltas(psi, critical_r(m, psi))
+
+    def s2(psi):  # g = 0, rho1 = 2r (equations (15)-(17))
+        return m.leg_lengths_squared(psi, half, 0.0)[..., 1:]
+
+    def excess(psi):  # -g^2 of (4) on Gamma
+        return -g_squared_from_rho1_sq(c, critical_r(m, psi))
+
+    branches, meets, touches = _s1_branches(m, s1, excess, whole_c)
+    branches.append(_Branch("S2", s2, -np.pi / 2, 3 * np.pi / 2, closed=True))
+    return branches, _slice_vertices(m, c, branches, meets, np.array(touches, dtype=float), s1)
+
+
+def _section_s2(m, k):
+    r"""The branches of :math:`S_2` in the section :math:`\nu = k` (:func:`surfaces.s2_section_r`).
+
+    Where :math:`w \ge 0` for every :math:`\psi`, one closed curve :math:`\Phi(\psi, r_+)`,
+    :math:`\psi` over a full turn. Otherwise :math:`w \ge 0` on an interval :math:`[a, b]` per
+    period :math:`\pi` (:math:`w` is a constant minus a positive quadratic form in
+    :math:`(\cos\psi, \sin\psi)`), and the curve is :math:`r_+` from :math:`a` to :math:`b` then
+    :math:`r_-` back: parameter :math:`s \in [0, 2)`,
+    :math:`\psi = a + (b - a)(1 - \cos\pi s)/2`, :math:`r = \bar r + \operatorname{sign}(\sin\pi s)\sqrt{w}`,
+    which is smooth through the turning points.
+
+    Returns
+    -------
+    branches : list of _Branch
+    poses : list of callables
+        For each branch, its parameters (n,) to the angles and :math:`r` (two arrays (n,)) of
+        the poses :math:`(\psi, r, 0)` over its points.
+    locate : callable
+        ``locate(psi, r)``: the branch index and parameter of the point of the pose
+        :math:`(\psi, r, 0)` on :math:`\Sigma_2` (:func:`_s2_locator`).
+    """
+
+    def minus_w(psi):
+        return -s2_section_r(m, k, psi)[1]
+
+    intervals, _, full = _nonpositive_intervals(minus_w, -np.pi / 2, np.pi)
+    if full:
+
+        def turn(s):
+            s = np.asarray(s, dtype=float)
+            mid, w = s2_section_r(m, k, s)
+            return s, mid + np.sqrt(np.maximum(w, 0.0))
+
+        poses = [turn]
+        ranges = [(-np.pi / 2, 3 * np.pi / 2)]
+    else:
+
+        def loop(s, a, b):
+            s = np.asarray(s, dtype=float)
+            psi = a + (b - a) * (1.0 - np.cos(np.pi * s)) / 2.0
+            mid, w = s2_section_r(m, k, psi)
+            return psi, mid + np.sign(np.sin(np.pi * s)) * np.sqrt(np.maximum(w, 0.0))
+
+        poses = [lambda s, a=a, b=b: loop(s, a, b) for a, b in intervals]
+        ranges = [(0.0, 2.0)] * len(intervals)
+    branches = [
+        _Branch("S2", lambda s, pose=pose: m.deltas(*pose(s)), lo, hi, closed=True)
+        for pose, (lo, hi) in zip(poses, ranges, strict=True)
+    ]
+    return branches, poses, _s2_locator(m, k, None if full else intervals)
+
+
+def _s2_locator(m, k, intervals):
+    r"""The function mapping poses :math:`(\psi, r, 0)` of :math:`\Sigma_2` to points of :func:`_section_s2`.
+
+    :math:`(\psi, r)` and :math:`(\psi + \pi, -r)` are one pose, and
+    :math:`r_\mp(\psi + \pi) = -r_\pm(\psi)`. On the closed curve (``intervals`` None) the
+    parameter is :math:`\psi` if :math:`r \ge \bar r` (it is :math:`r_+`), else
+    :math:`\psi + \pi`. On the loop over :math:`[a, b]`, :math:`\psi` is brought into
+    :math:`[a, a + \pi)` (changing the sign of :math:`r` with each :math:`\pi`), and
+    :math:`s = \arccos(1 - 2(\psi - a)/(b - a))/\pi` on :math:`r_+`, :math:`2 - s` on :math:`r_-`.
+
+    Returns
+    -------
+    callable ``(psi, r) -> (index, s)``, arrays (n,)
+    """
+
+    def locate(psi, r):
+        psi, r = np.broadcast_arrays(np.asarray(psi, dtype=float), np.asarray(r, dtype=float))
+        psi, r = psi.ravel(), r.ravel()
+        if intervals is None:
+            plus = r >= s2_section_r(m, k, psi)[0]
+            return np.zeros(psi.size, dtype=int), _wrap_into(-np.pi / 2, 2 * np.pi, np.where(plus, psi, psi + np.pi))
+        index, out = np.zeros(psi.size, dtype=int), np.zeros(psi.size)
+        for j, (a, b) in enumerate(intervals):  # one interval per period of w: at most one loop
+            turns = np.floor((psi - a) / np.pi)
+            x, y = psi - np.pi * turns, np.where(np.mod(turns, 2.0) == 1.0, -r, r)
+            back = x - b > a + np.pi - x  # nearer the next start: just below a, within rounding
+            x, y = np.where(back, x - np.pi, x), np.where(back, -y, y)
+            here = (x >= a - 1e-6) & (x <= b + 1e-6)
+            s = np.arccos(np.clip(1.0 - 2.0 * (x - a) / (b - a), -1.0, 1.0)) / np.pi
+            s = np.where(y >= s2_section_r(m, k, x)[0], s, 2.0 - s)
+            index, out = np.where(here, j, index), np.where(here, _wrap_into(0.0, 2.0, s), out)
+        return index, out
+
+    return locate
+
+
+def _section_curves(m, k, whole_c):
+    r"""The branches of :math:`S_1` and :math:`S_2` in the section :math:`\nu = k`, and their vertices.
+
+    Returns
+    -------
+    branches : list of _Branch
+    vertices : (links, crossings) of :func:`_section_vertices`
+    """
+
+    def s1(psi):  # the curve C itself, equation (12)
+        return m.deltas(psi, critical_r(m, psi))
+
+    def excess(psi):  # -g^2 of (4) on Gamma
+        return -g_squared_from_rho1_sq(rho1_sq_from_nu(k, s1(psi)), critical_r(m, psi))
+
+    s2, poses, locate = _section_s2(m, k)
+    if not s2:  # below the lowest nu: no pose at all, hence no S1 either
+        return [], ([], [])
+    branches, meets, touches = _s1_branches(m, s1, excess, whole_c)
+    branches = branches + s2
+    return branches, _section_vertices(m, k, branches, meets, poses, locate)
+
+
+# ------------------------------------------------------------------ exact vertices of a section
+def _rotated_cubic(m, delta, psi0):
+    r"""The cubic (9) at ``delta`` in the angle :math:`\theta = \psi - \psi_0`.
+
+    (9) times :math:`\cos^3\psi` is a homogeneous cubic :math:`P(\cos\psi, \sin\psi)`
+    (:meth:`Manipulator._cubic`); :math:`P(\cos(\psi_0 + \theta), \sin(\psi_0 + \theta)) =
+    q_0 c^3 + q_1 c^2 s + q_2 c s^2 + q_3 s^3` with :math:`c, s = \cos\theta, \sin\theta`.
+    A root at :math:`\psi_0` makes :math:`q_0 = P(\cos\psi_0, \sin\psi_0)` vanish, a double
+    one :math:`q_1` too. Nothing is at infinity: every root is an angle.
+
+    Returns
+    -------
+    q0, q1, q2, q3 : ndarray
+    """
+    p3, p2, p1, p0 = m._cubic(delta[..., 0], delta[..., 1])
+    c, s = np.cos(psi0), np.sin(psi0)
+    cc, ss = c * c, s * s
+    q0 = c * (cc * p0 + ss * p2) + s * (cc * p1 + ss * p3)
+    q1 = c * (cc * p1 - 2.0 * ss * p1 + 3.0 * ss * p3) + s * (2.0 * cc * p2 - 3.0 * cc * p0 - ss * p2)
+    q2 = c * (cc * p2 - 2.0 * ss * p2 + 3.0 * ss * p0) + s * (3.0 * cc * p3 - 2.0 * cc * p1 + ss * p1)
+    q3 = c * (cc * p3 + ss * p1) - s * (cc * p2 + ss * p0)
+    return q0, q1, q2, q3
+
+
+def _root_r(m, psi, delta):
+    r""":math:`r` of the root :math:`\psi` of (9) at ``delta``: (7)-(8) in least squares.
+
+    :math:`r = (a_2(a_2^2 - \delta_2) + a_3(a_3^2 - \delta_3)) / (2(a_2^2 + a_3^2))`, which is
+    (10) when :math:`a_3` vanishes and exact at :math:`\psi = \pm\pi/2` (as in
+    :meth:`Manipulator.direct_kinematics`); :math:`a_2^2 + a_3^2 > 0` for every :math:`\psi`.
+    """
+    a2, a3 = m._axis_offsets(psi)
+    return (a2 * (a2 * a2 - delta[..., 0]) + a3 * (a3 * a3 - delta[..., 1])) / (2.0 * (a2 * a2 + a3 * a3))
+
+
+def _third_root(m, psi_c):
+    r"""The simple root :math:`(\psi_s, r_s)` of (9) at the points :math:`C(\psi_c)`, and those points.
+
+    At :math:`C(\psi_c)` (equation (12)) :math:`\psi_c` is a double root of (9), so in the
+    angle from :math:`\psi_c` (:func:`_rotated_cubic`) :math:`q_0 = q_1 = 0` and the cubic is
+    :math:`s^2(q_2 c + q_3 s)`: the third root is
+    :math:`\theta = \operatorname{atan2}(-q_2, q_3)` (at a cusp, :math:`q_2 = 0`: the triple
+    root :math:`\theta = 0`). :math:`r_s` from (7)-(8) (:func:`_root_r`).
+    """
+    delta = m.deltas(psi_c, critical_r(m, psi_c))
+    _, _, q2, q3 = _rotated_cubic(m, delta, psi_c)
+    psi_s = psi_c + np.arctan2(-q2, q3)
+    return psi_s, _root_r(m, psi_s, delta), delta
+
+
+def _other_roots(m, psi, r):
+    r"""The two other roots of (9) at :math:`\Phi(\psi, r)`: angles, :math:`r`, discriminant.
+
+    In the angle from the known root :math:`\psi` (:func:`_rotated_cubic`, :math:`q_0 = 0`)
+    the cubic is :math:`s\,(q_1 c^2 + q_2 cs + q_3 s^2)`: the deflated quadratic, with
+    discriminant :math:`D = q_2^2 - 4q_1q_3` (real roots where :math:`D \ge 0`, a double one on
+    :math:`C`). Its roots :math:`c/s = (-q_2 \pm \sqrt D)/(2q_1)` are taken in the stable form
+    (the one without cancellation, the other as :math:`2q_3/(-q_2 \mp \sqrt D)`), as angles
+    :math:`\theta_\pm = \operatorname{atan2}(s, c)`: continuous along a curve where
+    :math:`D > 0`, also through :math:`q_1 = 0` (the known root double: :math:`\theta = 0`).
+
+    Returns
+    -------
+    psi_pm : ndarray (2, n)
+        :math:`\psi + \theta_\pm` (:math:`\sqrt{\max(D, 0)}` where :math:`D < 0`).
+    r_pm : ndarray (2, n)
+    theta : ndarray (2, n)
+        :math:`\theta_\pm`, in :math:`(-\pi, \pi]`.
+    disc : ndarray (n,)
+        :math:`D`, scaled by the size of the coefficients.
+    """
+    delta = m.deltas(psi, r)
+    _, A, B, E = _rotated_cubic(m, delta, psi)
+    size = np.maximum(np.maximum(np.abs(A), np.abs(B)), np.abs(E)) + 1e-300
+    A, B, E = A / size, B / size, E / size
+    disc = B * B - 4.0 * A * E
+    root = np.sqrt(np.maximum(disc, 0.0))
+    neg = B < 0  # -B + root has no cancellation
+    big = np.where(neg, -B + root, -B - root)
+    # (c, s) of the + root: (-B + root, 2A), or (2E, -B - root) where B >= 0; of the - root likewise
+    plus = np.where(neg, np.arctan2(2.0 * A, big), np.arctan2(big, 2.0 * E))
+    minus = np.where(neg, np.arctan2(big, 2.0 * E), np.arctan2(2.0 * A, big))
+    theta = np.stack([plus, minus])
+    psi_pm = psi + theta
+    return psi_pm, _root_r(m, psi_pm, delta), theta, disc
+
+
+def _periodic_zeros(func, lo, period, n=720):
+    r"""The zeros of a smooth periodic function, to rounding.
+
+    ``func`` is sampled at ``n`` points and at its local extrema (:func:`_refined_extrema`),
+    so that two zeros closer than the sampling are not lost; every sign change between
+    consecutive points is bisected (:func:`_bisect_boundary`). An extremum within rounding of
+    0 (:math:`10^{-12}` of the largest value) is a *tangency*, a zero without sign change (or
+    two zeros within rounding of each other): it is returned once, and the sign changes within
+    :math:`10^{-5}` of the period of it are dropped.
+
+    Returns
+    -------
+    zeros : ndarray
+        In :math:`[lo, lo + period)`, sorted, the tangencies among them.
+    tangent : ndarray of bool
+        Which of them are tangencies.
+    """
+    step = period / n
+    s = lo + step * np.arange(n)
+    f = func(s)
+    ext, _ = _refined_extrema(func, s, f, step)
+    tol = 1e-12 * max(float(np.max(np.abs(f))), 1e-300)
+    touch = _wrap_into(lo, period, ext[np.abs(func(ext)) <= tol]) if ext.size else np.empty(0)
+    s = np.unique(np.concatenate([s, _wrap_into(lo, period, ext)]))
+    f = func(s)
+    nxt = np.roll(np.arange(len(s)), -1)
+    s_next = np.where(nxt == 0, s[0] + period, s[nxt])
+    pos = f > 0
+    change = pos != pos[nxt]
+    neg_end = np.where(pos[change], s_next[change], s[change])
+    pos_end = np.where(pos[change], s[change], s_next[change])
+    zeros = _wrap_into(lo, period, _bisect_boundary(func, neg_end, pos_end))
+    if touch.size and zeros.size:
+        gap = np.abs(np.mod(zeros[:, None] - touch[None, :] + period / 2, period) - period / 2)
+        zeros = zeros[gap.min(axis=1) > 1e-5 * period]
+    touch = np.array(_distinct(touch))
+    every = np.concatenate([zeros, touch])
+    order = np.argsort(every)
+    return every[order], np.concatenate([np.zeros(zeros.size, bool), np.ones(touch.size, bool)])[order]
+
+
+def _s2_c_crossings_section(m, k, s1_branches, meets, locate):
+    r"""Where :math:`S_2` of a section crosses :math:`C` away from the arc ends of :math:`S_1`.
+
+    A point :math:`C(\psi_c)` is on :math:`S_2` iff a root of (9) there has
+    :math:`4r^2 = \rho_1^2`: the double root :math:`(\psi_c, r_\Gamma)` at the arc ends
+    (``meets``), the simple one :math:`(\psi_s, r_s)` (:func:`_third_root`) at the zeros of
+    :math:`F(\psi_c) = 4r_s^2 - \rho_1^2(C(\psi_c))` over the period :math:`\pi` of :math:`C`
+    (:func:`_periodic_zeros`; a zero within :math:`10^{-6}` of an arc end, where both vanish,
+    e.g. a cusp on :math:`S_2` at a bifurcation, is that arc end). A tangency of :math:`S_2`
+    with :math:`C` (a zero of :math:`F` without sign change) is one vertex. Kept where
+    :math:`C` is :math:`S_1` or a branch (the rest of :math:`C`, with ``by_labels``).
+
+    Returns
+    -------
+    list of ((b1, s1), (j, s2), point)
+        ``j`` the index among the branches of :math:`S_2`.
+    """
+    def excess_f(psi_c):
+        _, r_s, delta = _third_root(m, psi_c)
+        return 4.0 * r_s * r_s - rho1_sq_from_nu(k, delta)
+
+    lo = float(cusp_angles(m)[0])
+    zeros, _ = _periodic_zeros(excess_f, lo, np.pi)
+    ends = np.array([x for _, x in meets], dtype=float)
+    if ends.size and zeros.size:
+        gap = np.abs(np.mod(zeros[:, None] - ends[None, :] + np.pi / 2, np.pi) - np.pi / 2)
+        zeros = zeros[gap.min(axis=1) > 1e-6]
+    psi_s, r_s, delta = _third_root(m, zeros)
+    index, s = locate(psi_s, r_s)
+    out = []
+    for psi_c, j, x, point in zip(zeros, index, s, delta, strict=True):
+        on = _on_s1(s1_branches, psi_c)
+        if on is not None:
+            out.append((on, (int(j), float(x)), point))
+    return out
+
+
+def _self_crossing_candidates(m, k, branch, pose):
+    r"""Points of one branch of :math:`S_2` where another root of (9) is on :math:`\Sigma_2` too.
+
+    Along the branch, the two other roots :math:`(\psi_\pm, r_\pm)` of (9)
+    (:func:`_other_roots`) are real where :math:`D \ge 0`; the zeros of
+    :math:`H_\pm = 4r_\pm^2 - \rho_1^2` there are the self-crossings. :math:`D` changes sign
+    where :math:`S_2` crosses :math:`C` (the two other roots merge): over an interval
+    :math:`[u, v]` where :math:`D \ge 0`, :math:`H_+` from :math:`u` to :math:`v` then
+    :math:`H_-` back is one periodic function of :math:`\tau \in [0, 2)`,
+    :math:`s = u + (v - u)(1 - \cos\pi\tau)/2` (as the loops of :func:`_section_s2`); where
+    :math:`D > 0` all along, :math:`H_+` and :math:`H_-` each are periodic (three distinct real
+    roots over a closed curve return to themselves). Zeros by :func:`_periodic_zeros`; those
+    with :math:`|\sin\theta_\pm| \le 10^{-6}` are the known root itself (double where
+    :math:`S_2` meets an arc end of :math:`S_1`) and are dropped.
+
+    Returns
+    -------
+    s, psi, r : ndarray
+        The parameters on the branch, and the other root :math:`(\psi, r)` on :math:`\Sigma_2`.
+    """
+
+    def disc(s):
+        return _other_roots(m, *pose(s))[3]
+
+    def h_at(s, which):
+        psi, r = pose(s)
+        psi_pm, r_pm, _, _ = _other_roots(m, psi, r)
+        r2 = np.where(which == 0, r_pm[0], r_pm[1])
+        return 4.0 * r2 * r2 - rho1_sq_from_nu(k, m.deltas(psi, r)), np.where(which == 0, psi_pm[0], psi_pm[1]), r2
+
+    intervals, _, full = _nonpositive_intervals(lambda s: -disc(s), branch.lo, branch.period)
+    maps = []  # periodic parametrisations: (lo, period, tau -> (s, which))
+    if full:
+        maps = [(branch.lo, branch.period, lambda t, w=w: (t, np.full(np.shape(t), w))) for w in (0, 1)]
+    for u, v in ([] if full else intervals):
+        maps.append((0.0, 2.0, lambda t, u=u, v=v: (u + (v - u) * (1.0 - np.cos(np.pi * t)) / 2.0, (np.sin(np.pi * t) < 0).astype(int))))
+    found_s, found_psi, found_r = [], [], []
+    for lo, period, to_s in maps:
+        zeros, _ = _periodic_zeros(lambda t, to_s=to_s: h_at(*to_s(t))[0], lo, period)
+        s, which = to_s(zeros)
+        _, psi2, r2 = h_at(s, which)
+        keep = np.abs(np.sin(psi2 - pose(s)[0])) > 1e-6  # not the known root itself
+        found_s.append(_wrap_into(branch.lo, branch.period, s[keep]))
+        found_psi.append(psi2[keep])
+        found_r.append(r2[keep])
+    cat = (np.concatenate(v) if v else np.empty(0) for v in (found_s, found_psi, found_r))
+    return tuple(cat)
+
+
+def _s2_self_crossings_section(m, k, s2_branches, poses, locate):
+    r"""The self-crossings of :math:`S_2` in a section, each found from both of its parameters.
+
+    :func:`_self_crossing_candidates` on every branch; the other parameter from the other
+    root's pose (``locate``). A crossing is found twice, once from each parameter: the two
+    are paired by their point (within :math:`10^{-7}` of the curves' size), each keeping the
+    parameter it was found at; one found once keeps the located one.
+
+    Returns
+    -------
+    list of ((j1, s1), (j2, s2), point)
+        ``j`` the index among the branches of :math:`S_2`.
+    """
+    found = []
+    for j, (branch, pose) in enumerate(zip(s2_branches, poses, strict=True)):
+        s, psi, r = _self_crossing_candidates(m, k, branch, pose)
+        other_j, other_s = locate(psi, r)
+        found += [(j, x, int(oj), float(os_), branch.func(np.array([x]))[0]) for x, oj, os_ in zip(s, other_j, other_s, strict=True)]
+    if not found:
+        return []
+    size = 1.0 + max(float(np.max(np.abs(f[4]))) for f in found)
+    out, used = [], set()
+    for i, (j, x, oj, os_, point) in enumerate(found):
+        if i in used:
+            continue
+        mate = next((q for q in range(i + 1, len(found)) if q not in used and np.hypot(*(found[q][4] - point)) < 1e-7 * size), None)
+        if mate is not None:
+            used.add(mate)
+            oj, os_ = found[mate][0], found[mate][1]
+        out.append(((j, float(x)), (oj, float(os_)), point))
+    return out
+
+
+def _section_vertices(m, k, branches, meets, poses, locate):
+    r"""Every vertex of a section, exactly: where S1 meets S2, S2 crosses C, S2 crosses itself.
+
+    In the format of :func:`_slice_vertices`: ``branches`` are those of :math:`S_1`
+    (:func:`_s1_branches`) followed by those of :math:`S_2`, with their ``poses`` and
+    ``locate``, in the order of :func:`_section_s2`.
+
+    * Arc ends and touching points (``meets``, where :math:`4r_\Gamma^2 = \rho_1^2` on
+      :math:`C`): the pose :math:`(\psi, r_\Gamma(\psi), 0)` is on :math:`\Sigma_2`; its
+      branch and parameter from ``locate`` (:func:`_s2_locator`).
+    * :math:`S_2` crossing :math:`C` (:func:`_s2_c_crossings_section`: the zeros of the
+      closed-form :math:`F` along :math:`C`).
+    * Self-crossings of :math:`S_2` (:func:`_s2_self_crossings_section`: the zeros of
+      :math:`H_\pm` along :math:`S_2`).
+
+    Every zero is bisected to rounding; only the sampling that brackets them (720 points per
+    period and every local extremum) is not exact.
+
+    Returns
+    -------
+    links : list of ((b1, s1), (b2, s2))
+    crossings : list of ((b1, s1), (b2, s2), point)
+    """
+    n1 = len(branches) - len(poses)
+    s1_branches, s2_branches = branches[:n1], branches[n1:]
+    links = []
+    if meets:
+        psi = np.array([x for _, x in meets], dtype=float)
+        index, s = locate(psi, critical_r(m, psi))
+        links = [((b1, float(s1)), (n1 + int(j), float(x))) for (b1, s1), j, x in zip(meets, index, s, strict=True)]
+    crossings = [(on, (n1 + j, x), p) for on, (j, x), p in _s2_c_crossings_section(m, k, s1_branches, meets, locate)]
+    for (j1, x1), (j2, x2), p in _s2_self_crossings_section(m, k, s2_branches, poses, locate):
+        crossings.append(((n1 + j1, x1), (n1 + j2, x2), p))
+    return links, crossings
+
+
+# ------------------------------------------------------------------ exact vertices of a slice
+def _trig_coefficients(func, degree, offset=0.0):
+    r"""Coefficients :math:`a_{-n..n}` of a real trigonometric polynomial of degree ``n``, by FFT.
+
+    ``func`` is sampled at :math:`4n + 8` equispaced angles from ``offset``; the coefficients
+    beyond degree ``n`` vanish to rounding when ``func`` is such a polynomial.
+    """
+    n = 4 * degree + 8
+    F = np.fft.fft(func(offset + 2.0 * np.pi * np.arange(n) / n)) / n
+    k = np.arange(-degree, degree + 1)
+    return F[k % n] * np.exp(-1j * k * offset)
+
+
+def _trig_eval(a, psi, derivative=False):
+    r""":math:`\sum_k a_k e^{ik\psi}` (real part) at the angles ``psi``, or its derivative."""
+    k = np.arange(len(a)) - (len(a) - 1) // 2
+    terms = np.exp(1j * np.multiply.outer(np.asarray(psi, dtype=float), k))
+    return np.real(terms @ (1j * k * a if derivative else a))
+
+
+def _trig_roots(a):
+    r"""The real roots in :math:`[0, 2\pi)` of a trigonometric polynomial, from its coefficients.
+
+    :math:`z^n \sum_k a_k z^k` is a polynomial of degree :math:`2n` in :math:`z = e^{i\psi}`:
+    its roots (the eigenvalues of the companion matrix, ``numpy.roots``) near the unit circle
+    are polished by Newton's method on :math:`\psi`; those where the polynomial vanishes to
+    rounding are kept, one per distinct angle.
+    """
+    z = np.roots(a[::-1]) if np.any(a) else np.empty(0)
+    psi = np.angle(z[np.abs(np.abs(z) - 1.0) < 1e-3])
+    for _ in range(_NEWTON_STEPS):
+        f, fp = _trig_eval(a, psi), _trig_eval(a, psi, derivative=True)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            step = np.where(fp != 0, f / fp, 0.0)
+        psi = psi - np.clip(step, -0.05, 0.05)
+    psi = np.sort(np.mod(psi, 2.0 * np.pi))
+    psi = psi[np.abs(_trig_eval(a, psi)) <= 1e-11 * float(np.sum(np.abs(a)))]
+    keep = np.diff(psi, append=psi[:1] + 2.0 * np.pi) > _PARAM_TOL if psi.size else psi.astype(bool)
+    return psi[keep]
+
+
+def _s2_self_crossings(m, half):
+    r"""The pairs of angles :math:`\psi_1 \ne \psi_2` where :math:`S_2` of a slice crosses itself.
+
+    :math:`S_2` is :math:`\psi \mapsto \Phi(\psi, \rho)`, :math:`\rho = \sqrt c/2`, and
+    :math:`\delta_i = (a_i - \rho)^2 - \rho^2` (equations (7)-(8)), :math:`a_2 = b\cos\psi`,
+    :math:`a_3 = d\cos\psi + h\sin\psi`. Equal points need
+    :math:`a_i(\psi_1) - \rho = \pm(a_i(\psi_2) - \rho)` for both :math:`i`; besides
+    :math:`\psi_1 = \psi_2`, three pairs of signs:
+
+    * both minus: :math:`\cos\psi_1 + \cos\psi_2 = 2\rho/b = U` and
+      :math:`\sin\psi_1 + \sin\psi_2 = (2\rho - dU)/h = V`, two unit vectors of sum
+      :math:`(U, V)`: :math:`\psi_{1,2} = \operatorname{atan2}(V, U) \pm \arccos(|(U, V)|/2)`;
+    * :math:`a_2` equal, :math:`a_3` opposite: :math:`\psi_2 = -\psi_1`, :math:`\cos\psi_1 = \rho/d`;
+    * :math:`a_2` opposite, :math:`a_3 = R\cos(\psi - \theta)` equal: :math:`\psi_2 = 2\theta - \psi_1`,
+      :math:`\cos(\psi_1 - \theta) = \rho/(b\cos\theta)`.
+
+    So at most three crossings, each from a strict inequality (an equality is a tangency of
+    two branches, not counted); two cases can give the same pair (where :math:`a_3 = \rho` at
+    both), counted once.
+    """
+    b, d, h = m.b, m.d, m.h
+    u = 2.0 * half / b
+    v = (2.0 * half - d * u) / h
+    theta = float(np.arctan2(h, d))
+    centres, cosines = [float(np.arctan2(v, u)), 0.0, theta], [0.5 * np.hypot(u, v), 2.0, 2.0]
+    if abs(d) > half:  # else |cos psi_1| = rho / |d| > 1: no crossing of this kind
+        cosines[1] = half / d
+    if abs(b * np.cos(theta)) > half:
+        cosines[2] = half / (b * np.cos(theta))
+    pairs = []
+    for t, q in zip(centres, cosines, strict=True):
+        pair = np.sort(np.mod([t + np.arccos(q), t - np.arccos(q)], 2.0 * np.pi)) if abs(q) < 1.0 else None
+        # two cases give one pair where a_3 = rho at both (rho_3^2 = 0; e.g. d(b - d) = h^2)
+        if pair is not None and not any(np.allclose(pair, p, rtol=0.0, atol=1e-9) for p in pairs):
+            pairs.append(pair)
+    return [(float(p), float(q)) for p, q in pairs]
+
+
+def _double_root_angle(m, delta):
+    r"""The angle of the double root of the cubic (9) at points of :math:`C`, modulo :math:`\pi`.
+
+    With a vanishing discriminant, :math:`a_3 t^3 + a_2 t^2 + a_1 t + a_0` has the double root
+    :math:`t = (9 a_3 a_0 - a_2 a_1) / (2(a_2^2 - 3 a_3 a_1))`, :math:`t = \tan\psi`; the angle
+    is taken by ``arctan2`` so that :math:`\psi = \pi/2` (:math:`a_3 = 0`) is no exception.
+    """
+    a3, a2, a1, a0 = m._cubic(delta[..., 0], delta[..., 1])
+    return np.arctan2(9.0 * a3 * a0 - a2 * a1, 2.0 * (a2 * a2 - 3.0 * a3 * a1))
+
+
+def _derivative(func, s, h=1e-6):
+    """Central difference of a branch function at the parameters ``s``."""
+    return (func(s + h) - func(s - h)) / (2.0 * h)
+
+
+def _polish_on(branch, guess, point):
+    r"""The parameter of the point of ``branch`` nearest to ``point``, a point of it.
+
+    Gauss-Newton on the parameter from the guess and from the eight best local minima of the
+    distance over 4001 samples of the branch: near a cusp of :math:`C` both of its sides pass
+    close to the point, and a single start may settle on the wrong one.
+    """
+    s = branch.lo + branch.period * np.arange(4001) / 4000.0
+    dist = np.sum((branch.func(s) - point) ** 2, axis=-1)
+    minima = np.flatnonzero((dist <= np.roll(dist, 1)) & (dist <= np.roll(dist, -1)))
+    starts = np.concatenate([[float(guess)], s[minima[np.argsort(dist[minima])[:8]]]])
+
+    def gauss_newton(x, steps):
+        for _ in range(steps):
+            d = _derivative(branch.func, x)
+            step = -np.sum((branch.func(x) - point) * d, axis=-1) / np.maximum(np.sum(d * d, axis=-1), 1e-300)
+            x = x + np.clip(step, -0.05, 0.05)
+            if np.all(np.abs(step) < 1e-15 * (1.0 + np.abs(x))):
+                break
+        return x
+
+    starts = gauss_newton(starts, 6)  # every start a few steps, then the nearest to the end
+    best = gauss_newton(starts[[np.argmin(np.hypot(*(branch.func(starts) - point).T))]], _NEWTON_STEPS)
+    return float(_wrap_into(branch.lo, branch.period, best[0]))
+
+
+def _far_offset(ends, n):
+    """An offset of n equispaced angles that keeps them farthest from the angles ``ends``."""
+    offsets = (2.0 * np.pi / n) * np.arange(16) / 16.0
+    grid = offsets[:, None] + 2.0 * np.pi * np.arange(n)[None, :] / n
+    gap = np.abs(np.mod(grid[..., None] - ends + np.pi, 2.0 * np.pi) - np.pi)
+    return float(offsets[np.argmax(gap.min(axis=(1, 2)))])
+
+
+def _on_s1(branches, psi):
+    """The S1 branch (index, parameter) holding the angle ``psi`` of C, or None (rest of C)."""
+    for i, br in enumerate(branches):
+        if br.surface != "S1":
+            continue
+        x = br.lo + np.mod(psi - br.lo, np.pi)
+        if br.closed:
+            return i, float(_wrap_into(br.lo, br.period, x))
+        if x <= br.hi + _PARAM_TOL:
+            return i, float(min(x, br.hi))
+        if x >= br.lo + np.pi - _PARAM_TOL:
+            return i, float(br.lo)
+    return None
+
+
+def _sign_changes(func, roots, known):
+    """Which ``roots`` are crossings: ``func`` changes sign across them, above rounding.
+
+    ``func`` returns its values and their rounding errors.
+
+    Each is tested at a third of the gap to the nearest other root or known root (a touching
+    point, where ``func`` keeps its sign); a root whose neighbourhood is all rounding (a
+    multiple root computed as several) is no crossing.
+    """
+    if roots.size == 0:
+        return np.zeros(0, dtype=bool)
+    every = np.concatenate([roots, known])
+    gap = np.abs(np.mod(roots[:, None] - every[None, :] + np.pi, 2.0 * np.pi) - np.pi)
+    gap[np.arange(roots.size), np.arange(roots.size)] = np.inf
+    step = np.minimum(gap.min(axis=1) / 3.0, 1e-2)
+    (left, left_noise), (right, right_noise) = func(roots - step), func(roots + step)
+    return (left * right < 0) & (np.abs(left) > left_noise) & (np.abs(right) > right_noise)
+
+
+_N_SIGN_GRID = 4096  # samples of the discriminant along S2, for the sign changes the fit may lose
+
+
+def _polish_roots(func, x):
+    """Newton's method on ``func`` itself from the roots ``x`` of a fit of it (steps within 1e-3)."""
+    x = np.array(x, dtype=float)
+    for _ in range(12):
+        f = func(x)
+        slope = (func(x + 1e-7) - func(x - 1e-7)) / 2e-7
+        with np.errstate(invalid="ignore", divide="ignore"):
+            step = np.where(slope != 0, f / slope, 0.0)
+        trial = x - np.clip(np.nan_to_num(step), -1e-3, 1e-3)
+        x = np.where(np.abs(func(trial)) <= np.abs(f), trial, x)
+    return x
+
+
+def _s2_c_crossings(m, half, s2, whole, ends, touches):
+    r"""Where :math:`S_2` of a slice crosses :math:`C`: parameters on :math:`S_2` and on :math:`C`.
+
+    The discriminant of (9) along :math:`S_2` is a trigonometric polynomial of degree 8 in
+    :math:`\psi` (a quartic in :math:`(\delta_2, \delta_3)`, of degree 2). :math:`S_2` touches
+    :math:`C` at the arc ends ``ends`` (double roots: a fold maps a line crossing its fold
+    curve to a curve tangent to the image) and at the touching points (fourfold roots); divided
+    by :math:`1 - \cos(\psi - \psi_e)` once or twice for each, its remaining real roots
+    (:func:`_trig_roots`) where it changes sign are the crossings (a root that is not is the
+    remainder of a multiple root: a cusp of :math:`C` on :math:`S_2`). Each is then polished
+    by Newton's method on the discriminant itself, and the discriminant's own sign changes on
+    ``_N_SIGN_GRID`` samples of :math:`S_2` (above its rounding, measured as its distance to
+    its own degree-8 fit) add the roots the fit loses where :math:`S_2` runs
+    close to :math:`C` (the discriminant is tiny over a stretch and the deflated fit is
+    inaccurate there). The angle on :math:`C` is the double root of (9) there
+    (:func:`_double_root_angle`), polished by Gauss-Newton; a root where :math:`S_2` is not on
+    :math:`C` within :math:`10^{-9}` of the curves' size is no crossing and is dropped.
+    """
+    known = np.concatenate([ends, touches, touches])
+    degree = max(8 - len(known), 0)
+
+    def along(psi):
+        return deltoid_discriminant(m, m.deltas(psi, half))
+
+    def deflated(psi):
+        out = along(psi)
+        for e in known:
+            out = out / (1.0 - np.cos(psi - e))
+        return out
+
+    offset = _far_offset(known, 4 * degree + 8) if known.size else 0.0
+    coef = _trig_coefficients(deflated, degree, offset)
+    roots = _wrap_into(s2.lo, s2.period, _trig_roots(coef))
+    noise = 64.0 * np.finfo(float).eps * float(np.sum(np.abs(coef)))
+    roots = _polish_roots(along, roots[_sign_changes(lambda psi: (_trig_eval(coef, psi), noise), roots, known)])
+    grid = s2.lo + s2.period * np.arange(_N_SIGN_GRID + 1) / _N_SIGN_GRID
+    f = along(grid)
+    # the rounding of the discriminant, measured: its distance to its own degree-8 fit
+    spread = np.abs(f - _trig_eval(_trig_coefficients(along, 8), grid))
+    floor = max(16.0 * float(np.max(spread)), 64.0 * np.finfo(float).eps * float(np.max(np.abs(f))))
+    i = np.flatnonzero((f[:-1] * f[1:] < 0) & (np.abs(f[:-1]) > floor) & (np.abs(f[1:]) > floor))
+    held = _wrap_into(grid[0], s2.period, roots)  # brackets that hold a root of the fit need no other
+    i = i[~np.any((held[None, :] >= grid[i, None]) & (held[None, :] <= grid[i + 1, None]), axis=1)]
+    if i.size:
+        sign = np.sign(f[i + 1])  # sign * along goes from <= 0 to > 0 over each bracket
+        found = _bisect_boundary(lambda x: sign * along(x), grid[i], grid[i + 1])
+        # a bracket may also hold a double root (an arc end) next to rounding: keep a sign change
+        found = found[_sign_changes(lambda x: (along(x), floor), found, np.concatenate([known, roots]))]
+        roots = np.concatenate([roots, found])
+    roots = _wrap_into(s2.lo, s2.period, roots)
+    roots = _distinct(roots) if roots.size else roots
+    roots = np.array(roots, dtype=float)
+    if touches.size:  # a touching point is a root of order 4 or more, computed to ~1e-7
+        roots = roots[np.min(np.abs(np.mod(roots[:, None] - touches + np.pi, 2 * np.pi) - np.pi), axis=1) > 1e-6]
+    points = s2.func(roots)
+    guess = _wrap_into(whole.lo, np.pi, _double_root_angle(m, m.deltas(roots, half)))
+    on_c = np.array([_polish_on(whole, g, p) for g, p in zip(guess, points, strict=True)])
+    scale = float(np.max(np.abs(s2.func(grid[::64])))) + 1.0
+    on = np.hypot(*(whole.func(on_c) - points).T) <= 1e-9 * scale if len(roots) else np.zeros(0, dtype=bool)
+    return roots[on], on_c[on], points[on]
+
+
+def _slice_vertices(m, c, branches, meets, touches, s1):
+    r"""Every vertex of a slice, exactly: where S1 meets S2, S2 crosses itself, S2 crosses C.
+
+    * Arc ends and touching points (``meets``, where :math:`4r_\Gamma^2 = c`): the pose
+      :math:`(\psi, r_\Gamma(\psi), 0)` is on :math:`S_2`, at the angle :math:`\psi` of
+      :math:`S_2` if :math:`r_\Gamma > 0`, else :math:`\psi + \pi`.
+    * Self-crossings of :math:`S_2`: closed form (:func:`_s2_self_crossings`).
+    * :math:`S_2` crossing :math:`C` (:func:`_s2_c_crossings`), kept where :math:`C` is
+      :math:`S_1` or is a branch (with ``by_labels``).
+
+    Returns
+    -------
+    links : list of ((b1, s1), (b2, s2))
+    crossings : list of ((b1, s1), (b2, s2), point)
+    """
+    half = np.sqrt(c) / 2.0
+    i2 = len(branches) - 1
+    s2 = branches[i2]
+
+    def on_s2(psi):
+        psi = np.asarray(psi, dtype=float)
+        return _wrap_into(s2.lo, s2.period, np.where(critical_r(m, psi) > 0, psi, psi + np.pi))
+
+    links = [((b1, s), (i2, float(on_s2(s)))) for b1, s in meets]
+    crossings = []
+    for p, q in _s2_self_crossings(m, half):
+        p, q = _wrap_into(s2.lo, s2.period, [p, q])
+        crossings.append(((i2, float(p)), (i2, float(q)), s2.func(np.array([p]))[0]))
+    tt = on_s2(touches) if len(touches) else np.empty(0)
+    ends = np.array([x for (_, x) in (lk[1] for lk in links) if not np.any(np.abs(x - tt) < _PARAM_TOL)])
+    whole = _Branch("S1", s1, float(cusp_angles(m)[0]), float(cusp_angles(m)[0]) + np.pi, True)
+    for x, psi_c, point in zip(*_s2_c_crossings(m, half, s2, whole, ends, tt), strict=True):
+        on = _on_s1(branches[:i2], psi_c)
+        if on is not None:
+            crossings.append((on, (i2, float(x)), point))
+    return links, crossings
+
+
