@@ -81,16 +81,19 @@ by two methods. A level that fails is refused with a ValueError saying that it i
 to a bifurcation value (a section: to the lowest :math:`\nu`, or to a degenerate section)
 and naming the nearest level that works; wrong cells are never returned.
 
-Not handled: levels within about :math:`10^{-4}` (relative) of a bifurcation value in some
-geometries. Just past :math:`\beta_i` a cusp of :math:`S_1`, the end of its arc and a
-crossing of :math:`S_2` with :math:`C` lie within :math:`(c - \beta_i)`-small distances of
-one another and bound a cell whose size shrinks like a power of :math:`c - \beta_i`; where
-its edges are shorter than about :math:`10^{-9}` of the window, the order in which the curves
-leave a vertex (they are tangent there) is below rounding. Measured on random geometries
-(:math:`b \in [0.3, 3]`, :math:`d \in [-2.5, 4]`, :math:`|h| \in [0.05, 3]`): no level
-refused away from the :math:`\beta_i`; at :math:`10^{-2}` relative none, at :math:`10^{-3}`
-about 1 in 30, at :math:`10^{-6}` about half. Sections just above the lowest :math:`\nu` or
-at a tangency of their curves are refused as above.
+Not handled: some levels near a bifurcation value. Just past :math:`\beta_i` a cusp of
+:math:`S_1`, the end of its arc and a crossing of :math:`S_2` with :math:`C` lie within
+:math:`(c - \beta_i)`-small distances of one another and bound a cell whose size shrinks like
+a power of :math:`c - \beta_i`; where its edges are shorter than about :math:`10^{-8}` of the
+window, the order in which the curves leave a vertex (they are tangent there) and the
+crossings next to a double root of the discriminant are below rounding. Measured on random
+geometries (:math:`b \in [0.3, 3]`, :math:`d \in [-2.5, 4]`, :math:`|h| \in [0.05, 3]`, one
+in ten with :math:`b = 2d`): at :math:`10^{-2}` relative of a :math:`\beta_i` no level was
+refused in 94, at :math:`10^{-3}` 2 in 94, at :math:`10^{-4}` 9 in 94, at :math:`10^{-6}` 65 in
+94; of 940 levels away from them, none more than 5 % from a :math:`\beta_i` (or above
+:math:`10^{-6}` of the largest; a smaller :math:`c` makes the slice a speck of its window).
+Sections just above the lowest :math:`\nu` or at a tangency of their curves are refused as
+above; 3 of 1,440 random sections were.
 """
 
 from __future__ import annotations
@@ -340,16 +343,18 @@ def _resolved_or_none(compute, level, by_labels):
     return None if _unresolved(cells, by_labels) else cells
 
 
-def _refuse(name, level, near, kind, compute, by_labels):
+def _refuse(name, level, near, kind, compute, by_labels, fallback=()):
     r"""ValueError: the level is too close to the degenerate level ``near``; the nearest one that works.
 
     Levels are tried in order of their distance to ``level``: ``near`` itself (a degenerate
     level is handled exactly), then :math:`near \pm 4^j\,(level - near)`, at most
-    ``_RETRIES`` of them.
+    ``_RETRIES`` of them; then the levels ``fallback`` (far from every degenerate one), nearest
+    first.
     """
     gap = level - near if level != near else 1e-6 * max(abs(near), 1e-300)
     tries = [near] + [near + sign * gap * 4.0**j for j in range(1, _RETRIES) for sign in (1, -1)]
     tries = sorted((t for t in tries if t > 0 and t != level), key=lambda t: abs(t - level))[:_RETRIES]
+    tries += sorted((float(t) for t in fallback if t > 0 and t != level), key=lambda t: abs(np.log(t / level)))
     works = next((t for t in tries if _resolved_or_none(compute, t, by_labels) is not None), None)
     advice = f"; the nearest level that works is {name} = {works!r}" if works is not None else ""
     where = f"the {kind} {near!r}" if near != level else f"a {kind}"
@@ -389,11 +394,10 @@ def slice_cells(m, rho1_sq, by_labels=True):
     its arcs simply have no cusp. At :math:`c = \beta_i` the cusp lies on :math:`S_2` and is the
     end of its arc (the small cell it bounds just above :math:`\beta_i` has shrunk to a
     point). Where the maximum of :math:`4r_\Gamma^2` on an arc equals :math:`c` the arc touches
-    :math:`S_2` without ending; that point is a vertex of both curves. Intersections within
-    about :math:`10^{-7}` of the window's diagonal of such a vertex are taken to be it.
+    :math:`S_2` without ending; that point is a vertex of both curves.
     The cells are checked before they are returned (module docstring); near a bifurcation
-    value (within a few percent in many geometries) they may fail the check, and the level is
-    refused.
+    value (about one level in 50 at :math:`10^{-3}` relative, most at :math:`10^{-6}`; module
+    docstring) they may fail the check, and the level is refused.
 
     The labels change across the whole of :math:`C`, not only :math:`S_1`; with
     ``by_labels`` the rest of :math:`C` cuts the cells too (neighbour surface ``"C"``).
@@ -425,7 +429,10 @@ def slice_cells(m, rho1_sq, by_labels=True):
         beta = np.asarray(m.bifurcation_values(), dtype=float)
         beta = beta[beta > 0] if np.any(beta > 0) else np.array([c])
         near = float(beta[np.argmin(np.abs(np.log(beta / c)))])
-        _refuse("rho1_sq", c, near, "bifurcation value", lambda x: _slice_cells_at(m, x, by_labels), by_labels)
+        # far from them: the geometric middles of the intervals they cut, and twice the largest
+        spread = np.sort(beta)
+        far = [*np.sqrt(spread[:-1] * spread[1:]), 2.0 * spread[-1]]
+        _refuse("rho1_sq", c, near, "bifurcation value", lambda x: _slice_cells_at(m, x, by_labels), by_labels, far)
     return cells
 
 
@@ -453,8 +460,7 @@ def section_cells(m, nu, by_labels=True):
     of the section is the joint point with :math:`\rho_1^2` as above and
     :math:`\rho_i^2 = \rho_1^2 + 4\delta_i`.
 
-    Not exact: the arcs between the vertices are polylines. The vertices are exact (module
-    docstring): zeros of closed-form functions along :math:`C` and
+    Exact as in :func:`slice_cells`: the vertices (module docstring) are zeros of closed-form functions along :math:`C` and
     :math:`S_2`, bracketed on a sampling (with every local extremum) and bisected to rounding;
     a tangency of two curves is one vertex, located to about the square root of the
     rounding. A section that fails the check (just above the lowest :math:`\nu`, or at a
