@@ -11,6 +11,7 @@ from collections import Counter
 import matplotlib.colors as mcolors
 import numpy as np
 import pytest
+from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.patches import PathPatch
 from matplotlib.text import Annotation
 
@@ -227,3 +228,25 @@ def test_no_text_smaller_than_9_css_px_in_the_book(make):
     sizes = {t.get_text(): t.get_fontsize() * scale for t in visible_texts(fig)}
     smallest = min(sizes, key=sizes.get)
     assert sizes[smallest] >= plotting.style.MIN_TEXT_PX, (smallest, sizes[smallest])
+
+
+@pytest.mark.parametrize("make", [lambda: plotting.fig_cells_slice(rho1_sq=1.0),
+                                  lambda: plotting.fig_cells_section(nu=8.0),
+                                  lambda: plotting.fig_cell_transitions(DISTINCT)],
+                         ids=["fig-cells-5", "fig-cells-8", "transitions"])
+def test_the_legend_covers_no_axis_label(make):
+    """The figure legend below the panels overlaps none of their tick labels or axis labels
+    (the transitions figure once put its legend over the x-labels of its last row)."""
+    fig = make()
+    renderer = FigureCanvasAgg(fig).get_renderer()
+    fig.draw(renderer)
+    legends = [leg.get_window_extent(renderer) for leg in fig.legends]
+    assert legends
+    for ax in fig.axes:
+        if not ax.axison:
+            continue
+        texts = [ax.xaxis.label, *ax.get_xticklabels()]
+        for text in texts:
+            if text.get_text() and text.get_visible():
+                box = text.get_window_extent(renderer)
+                assert not any(box.overlaps(leg) for leg in legends), text.get_text()

@@ -403,9 +403,10 @@ def fig_cell_transitions(m=None, levels=None):
     beta = np.asarray(bifurcation_values(m), float)
     ncols = 2 if len(levels) in (2, 4) else min(3, len(levels))
     nrows = int(np.ceil(len(levels) / ncols))
-    height = 3.0 * nrows + 0.9
+    height = 3.0 * nrows + 1.3
     fig = new_figure(height)
-    fig.subplots_adjust(left=0.08, right=0.98, bottom=0.75 / height, top=1.0 - 0.75 / height,
+    # bottom: the tick labels and x-labels of the last row, then the two rows of the legend
+    fig.subplots_adjust(left=0.08, right=0.98, bottom=1.15 / height, top=1.0 - 0.75 / height,
                         wspace=0.28, hspace=0.5)
     axes = fig.subplots(nrows, ncols, squeeze=False).ravel()
     for ax, c in zip(axes, levels, strict=False):
