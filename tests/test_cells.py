@@ -7,6 +7,7 @@ from hypothesis import strategies as st
 
 from symmetric3rpr import Manipulator
 from symmetric3rpr._arrangement import _inside
+from symmetric3rpr._cell_curves import _slice_curves
 from symmetric3rpr.assembly_modes import assembly_mode_label
 from symmetric3rpr.cells import check_cell_structure, section_cells, slice_cells, solution_count
 from symmetric3rpr.coordinates import joint_from_nu_delta
@@ -425,12 +426,17 @@ def _check_or_refused(m, compute, level, to_joint, name):
             assert sum(c.area for c in cells) == pytest.approx(_window_area(cells), rel=1e-9)
 
 
-def _near_degenerate(m, level):
-    """Within 5 % of a bifurcation value, or below 1e-6 of the largest (the slice is then a
-    speck of its window): where the cells' smallest features may fall below rounding."""
-    beta = np.asarray(m.bifurcation_values(), dtype=float)
-    beta = beta[beta > 0]
-    return bool(np.min(np.abs(level / beta - 1.0)) < 0.05 or level < 1e-6 * np.max(beta))
+def _closest_vertices(m, level, by_labels):
+    """The smallest distance between two vertices of the slice (arc ends, crossings, cusps and
+    other knots, from cells' curves), over the size of the curves' box."""
+    branches, (links, crossings) = _slice_curves(m, level, by_labels)
+    points = [branches[b].func(np.array([s]))[0] for (b, s), _ in links] + [p for *_, p in crossings]
+    points += [br.func(np.array([k]))[0] for br in branches for k in br.knots]
+    points = np.unique(np.round(np.array(points), 15), axis=0)
+    box = np.concatenate([br.func(np.linspace(br.lo, br.hi, 400)) for br in branches])
+    gaps = np.hypot(*(points[:, None] - points[None]).transpose(2, 0, 1))
+    gaps[np.arange(len(points)), np.arange(len(points))] = np.inf
+    return float(np.min(gaps)) / float(np.hypot(*np.ptp(box, axis=0)))
 
 
 @settings(max_examples=20)
@@ -438,21 +444,23 @@ def _near_degenerate(m, level):
 def test_slices_of_random_geometries(m, kind, u, which, side):
     """The checks of the harness on slices of random geometries, every family of levels.
 
-    Away from the bifurcation values every level is resolved: a refusal fails the test (four
-    runs of 40 random geometries, 940 levels of these families: no level refused more than 5 %
-    from a bifurcation value, or above 1e-6 of the largest). Near one (e.g. kind "near", 1e-3
-    relative, or between beta_1 and beta_2 when they are close) a cell may be too small for
-    floating point (module docstring); there a refusal is accepted if it names a level whose
-    cells are resolved. Whatever is returned passes every check: wrong cells are never accepted.
+    A level is refused only where two vertices of the slice are closer than 1e-6 of its size
+    (a cusp of S1, an arc end and a crossing of S2 with C clustered near a bifurcation value,
+    or a slice that is a speck of its window): there its smallest cell is below what double
+    precision resolves (module docstring), and the refusal names a level whose cells are
+    resolved. In 940 random levels away from the bifurcation values, and most near them, the
+    cells are returned; whatever is returned passes every check: wrong cells are never accepted.
     """
     level = _level(m, kind, u, which, side)
     if level is None or level <= 0:
         return
-    if _near_degenerate(m, level):
-        _check_or_refused(m, slice_cells, level, _slice_joint, "rho1_sq")
-    else:
-        for by in (True, False):
+    for by in (True, False):
+        try:
             _check_level(m, slice_cells, level, _slice_joint, by)
+        except ValueError as exc:
+            assert _closest_vertices(m, level, by) < 1e-6, str(exc)
+            _check_or_refused(m, slice_cells, level, _slice_joint, "rho1_sq")
+            return
 
 
 def test_a_level_near_a_bifurcation_value_once_refused_is_resolved():

@@ -343,7 +343,7 @@ def _resolved_or_none(compute, level, by_labels):
     return None if _unresolved(cells, by_labels) else cells
 
 
-def _refuse(name, level, near, kind, compute, by_labels, fallback=()):
+def _refuse(name, level, near, kind, compute, by_labels, fallback=(), shortest=None):
     r"""ValueError: the level is too close to the degenerate level ``near``; the nearest one that works.
 
     Levels are tried in order of their distance to ``level``: ``near`` itself (a degenerate
@@ -358,10 +358,20 @@ def _refuse(name, level, near, kind, compute, by_labels, fallback=()):
     works = next((t for t in tries if _resolved_or_none(compute, t, by_labels) is not None), None)
     advice = f"; the nearest level that works is {name} = {works!r}" if works is not None else ""
     where = f"the {kind} {near!r}" if near != level else f"a {kind}"
+    short = f" (its shortest arc is {shortest:.1e} of the drawing's size)" if shortest is not None else ""
     raise ValueError(
         f"{name} = {level!r} is too close to {where}: the cells there (near a cusp on S2, "
-        f"an arc end of S1, a tangency) could not be determined{advice}"
+        f"an arc end of S1, a tangency) could not be determined{short}{advice}"
     )
+
+
+def _shortest_arc(branches, exact, fallback):
+    """The shortest edge of the arrangement (its reach from its start), over the window's diagonal."""
+    if not branches:
+        return None
+    edges, _, _, window = _arrangement(branches, fallback, exact)
+    reach = min(float(np.max(np.hypot(*(e[2] - e[2][0]).T))) for e in edges) if edges else None
+    return None if reach is None else reach / float(np.hypot(*np.ptp(window, axis=0)))
 
 
 @takes_manipulator
@@ -432,7 +442,9 @@ def slice_cells(m, rho1_sq, by_labels=True):
         # far from them: the geometric middles of the intervals they cut, and twice the largest
         spread = np.sort(beta)
         far = [*np.sqrt(spread[:-1] * spread[1:]), 2.0 * spread[-1]]
-        _refuse("rho1_sq", c, near, "bifurcation value", lambda x: _slice_cells_at(m, x, by_labels), by_labels, far)
+        branches, exact = _slice_curves(m, c, by_labels)
+        shortest = _shortest_arc(branches, exact, [[0.0, 0.0], [c, c]])
+        _refuse("rho1_sq", c, near, "bifurcation value", lambda x: _slice_cells_at(m, x, by_labels), by_labels, far, shortest)
     return cells
 
 
