@@ -109,12 +109,12 @@ def _nonpositive_intervals(func, lo, period, n=720):
     nxt = np.roll(np.arange(len(s)), -1)
     s_next = np.where(nxt == 0, s[0] + period, s[nxt])
 
-    # the ends where func itself vanishes (a sample within rounding of 0 counted inside: the
-    # end is that sample)
+    # the ends where func crosses its tolerance: in a slice the arc ends are then a hair inside
+    # S1, where S1 and S2 are not yet tangent (sections move them to the zeros, _exact_ends)
     up = np.flatnonzero(neg & ~neg[nxt])  # interval ends
     down = np.flatnonzero(~neg & neg[nxt])  # interval starts
-    ends = _bisect_boundary(func, s[up], s_next[up])
-    starts = _bisect_boundary(func, s_next[down], s[down])
+    ends = _bisect_boundary(lambda x: func(x) - tol, s[up], s_next[up])
+    starts = _bisect_boundary(lambda x: func(x) - tol, s_next[down], s[down])
     starts, ends = np.sort(_wrap_into(lo, period, starts)), np.sort(_wrap_into(lo, period, ends))
     # pair each start with the first end after it
     ends = np.where(ends <= starts[0], ends + period, ends)
@@ -303,8 +303,54 @@ def _section_curves(m, k, whole_c):
     if not s2:  # below the lowest nu: no pose at all, hence no S1 either
         return [], ([], [])
     branches, meets, touches = _s1_branches(m, s1, excess, whole_c)
+    branches, meets = _exact_ends(branches, meets, excess, touches)
     branches = branches + s2
     return branches, _section_vertices(m, k, branches, meets, poses, locate)
+
+
+def _exact_ends(branches, meets, excess, touches):
+    r"""The arc ends of :math:`S_1` bisected to the sign change of ``excess`` itself.
+
+    :func:`_nonpositive_intervals` puts the ends where ``excess`` crosses its tolerance
+    (:math:`10^{-12}` of its largest value), up to about :math:`10^{-10}` off the point where
+    :math:`4r_\Gamma^2 = \rho_1^2` (:math:`S_1` and :math:`S_2` are tangent there, so the
+    pose found from it would be that far from :math:`S_2`). Each end (not a touching point,
+    a double zero) is bracketed within :math:`10^{-7}` (widened tenfold up to :math:`10^{-4}`,
+    short of the next end) and bisected on the sign; the branches' ends and knots are moved
+    with it.
+
+    Returns
+    -------
+    branches, meets : as from :func:`_s1_branches`
+    """
+    moved = {}
+    for _, x in meets:
+        if any(abs(x - t) <= _PARAM_TOL for t in touches):
+            continue
+        others = [abs(np.mod(x - y + np.pi / 2, np.pi) - np.pi / 2) for _, y in meets if y != x]
+        for step in (1e-7, 1e-6, 1e-5, 1e-4):  # the bracket widened, short of the next end
+            if 2.0 * step >= min(others, default=np.inf):
+                break
+            a, b = np.array([x - step]), np.array([x + step])
+            fa, fb = excess(a)[0], excess(b)[0]
+            if fa * fb < 0:
+                lo, hi = (a, b) if fa <= 0 else (b, a)
+                moved[x] = float(_bisect_boundary(excess, lo, hi, steps=80)[0])
+                break
+    if not moved:
+        return branches, meets
+
+    def new(v):
+        return moved.get(float(v), float(v))
+
+    out = [
+        _Branch(
+            br.surface, br.func, br.lo if br.closed else new(br.lo), br.hi if br.closed else new(br.hi),
+            br.closed, _distinct(new(v) for v in br.knots), br.excess,
+        )
+        for br in branches
+    ]
+    return out, [(b, new(x)) for b, x in meets]
 
 
 # ------------------------------------------------------------------ exact vertices of a section
@@ -754,19 +800,7 @@ def _sign_changes(func, roots, known):
 
 
 _N_SIGN_GRID = 4096  # samples of the discriminant along S2, for the sign changes the fit may lose
-
-
-def _polish_roots(func, x):
-    """Newton's method on ``func`` itself from the roots ``x`` of a fit of it (steps within 1e-3)."""
-    x = np.array(x, dtype=float)
-    for _ in range(12):
-        f = func(x)
-        slope = (func(x + 1e-7) - func(x - 1e-7)) / 2e-7
-        with np.errstate(invalid="ignore", divide="ignore"):
-            step = np.where(slope != 0, f / slope, 0.0)
-        trial = x - np.clip(np.nan_to_num(step), -1e-3, 1e-3)
-        x = np.where(np.abs(func(trial)) <= np.abs(f), trial, x)
-    return x
+_FIT_CHECK = 1e-7  # where (of the period) a root of the fit is checked on the discriminant itself
 
 
 def _s2_c_crossings(m, half, s2, whole, ends, touches):
@@ -778,14 +812,16 @@ def _s2_c_crossings(m, half, s2, whole, ends, touches):
     curve to a curve tangent to the image) and at the touching points (fourfold roots); divided
     by :math:`1 - \cos(\psi - \psi_e)` once or twice for each, its remaining real roots
     (:func:`_trig_roots`) where it changes sign are the crossings (a root that is not is the
-    remainder of a multiple root: a cusp of :math:`C` on :math:`S_2`). Each is then polished
-    by Newton's method on the discriminant itself, and the discriminant's own sign changes on
-    ``_N_SIGN_GRID`` samples of :math:`S_2` (above its rounding, measured as its distance to
-    its own degree-8 fit) add the roots the fit loses where :math:`S_2` runs
-    close to :math:`C` (the discriminant is tiny over a stretch and the deflated fit is
-    inaccurate there). The angle on :math:`C` is the double root of (9) there
-    (:func:`_double_root_angle`), polished by Gauss-Newton; a root where :math:`S_2` is not on
-    :math:`C` within :math:`10^{-9}` of the curves' size is no crossing and is dropped.
+    remainder of a multiple root: a cusp of :math:`C` on :math:`S_2`). Where :math:`S_2` runs
+    close to :math:`C` the discriminant is tiny over a stretch and the deflated fit is off: a
+    root of the fit is dropped where the discriminant itself keeps one sign on both sides of
+    it (``_FIT_CHECK`` of the period away, above its rounding, measured as its distance to its
+    own degree-8 fit), and the discriminant's own sign changes on ``_N_SIGN_GRID`` samples of
+    :math:`S_2`, in brackets that hold no root of the fit, add the roots it missed (bisected).
+    (Polishing the fit's roots by Newton's method on the discriminant made things worse: it
+    moves a crossing next to an arc end onto the arc end's double root.) The angle on
+    :math:`C` is the double root of (9) there (:func:`_double_root_angle`), polished by
+    Gauss-Newton from several starts.
     """
     known = np.concatenate([ends, touches, touches])
     degree = max(8 - len(known), 0)
@@ -803,12 +839,17 @@ def _s2_c_crossings(m, half, s2, whole, ends, touches):
     coef = _trig_coefficients(deflated, degree, offset)
     roots = _wrap_into(s2.lo, s2.period, _trig_roots(coef))
     noise = 64.0 * np.finfo(float).eps * float(np.sum(np.abs(coef)))
-    roots = _polish_roots(along, roots[_sign_changes(lambda psi: (_trig_eval(coef, psi), noise), roots, known)])
+    roots = roots[_sign_changes(lambda psi: (_trig_eval(coef, psi), noise), roots, known)]
     grid = s2.lo + s2.period * np.arange(_N_SIGN_GRID + 1) / _N_SIGN_GRID
     f = along(grid)
     # the rounding of the discriminant, measured: its distance to its own degree-8 fit
     spread = np.abs(f - _trig_eval(_trig_coefficients(along, 8), grid))
     floor = max(16.0 * float(np.max(spread)), 64.0 * np.finfo(float).eps * float(np.max(np.abs(f))))
+    # a root of the fit is dropped where the discriminant itself keeps one sign, above its
+    # rounding, on both sides of it: the fit is off there (S2 running close to C), and the
+    # sign changes on the grid below find the root it missed
+    left, right = along(roots - _FIT_CHECK * s2.period), along(roots + _FIT_CHECK * s2.period)
+    roots = roots[(left * right <= 0) | (np.abs(left) <= floor) | (np.abs(right) <= floor)]
     i = np.flatnonzero((f[:-1] * f[1:] < 0) & (np.abs(f[:-1]) > floor) & (np.abs(f[1:]) > floor))
     held = _wrap_into(grid[0], s2.period, roots)  # brackets that hold a root of the fit need no other
     i = i[~np.any((held[None, :] >= grid[i, None]) & (held[None, :] <= grid[i + 1, None]), axis=1)]
@@ -826,9 +867,7 @@ def _s2_c_crossings(m, half, s2, whole, ends, touches):
     points = s2.func(roots)
     guess = _wrap_into(whole.lo, np.pi, _double_root_angle(m, m.deltas(roots, half)))
     on_c = np.array([_polish_on(whole, g, p) for g, p in zip(guess, points, strict=True)])
-    scale = float(np.max(np.abs(s2.func(grid[::64])))) + 1.0
-    on = np.hypot(*(whole.func(on_c) - points).T) <= 1e-9 * scale if len(roots) else np.zeros(0, dtype=bool)
-    return roots[on], on_c[on], points[on]
+    return roots, on_c, points
 
 
 def _slice_vertices(m, c, branches, meets, touches, s1):

@@ -52,12 +52,13 @@ curve, so that a cell far thinner than a polyline's chord error keeps its area a
 inside it.
 
 The vertices of a slice. The self-crossings of :math:`S_2` in closed form; the arc ends of
-:math:`S_1` on :math:`S_2` (where :math:`4r_\Gamma^2 = c`, bisected to rounding); the cusps
+:math:`S_1` on :math:`S_2` (where :math:`4r_\Gamma^2 = c`, to within :math:`10^{-12}` of the
+largest :math:`|4r_\Gamma^2 - c|`: a hair inside :math:`S_1`, which the arrangement resolves
+better than the exact tangency); the cusps
 (equation (14)); the crossings of :math:`S_2` with :math:`C` as the real roots of the
 discriminant of (9) along :math:`S_2`, a trigonometric polynomial of degree 8 (deflated by
-its double roots at the arc ends, polished by Newton's method on the discriminant itself,
-completed by its sign changes on a fine grid, and kept only where :math:`S_2` is on
-:math:`C`).
+its double roots at the arc ends, each root checked on the discriminant itself, completed by
+the discriminant's sign changes on a fine grid).
 
 The vertices of a section, by bisection of closed-form functions: the arc ends of
 :math:`S_1` (:math:`4r_\Gamma^2 = \rho_1^2`), placed on :math:`S_2` from their pose
