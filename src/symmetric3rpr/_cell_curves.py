@@ -15,7 +15,6 @@ from __future__ import annotations
 import numpy as np
 
 from ._arrangement import _PARAM_TOL, _Branch, _distinct, _wrap_into
-from .assembly_modes import deltoid_discriminant
 from .coordinates import g_squared_from_rho1_sq, rho1_sq_from_nu
 from .cusps import cusp_angles
 from .singularities import critical_r
@@ -109,8 +108,8 @@ def _nonpositive_intervals(func, lo, period, n=720):
     nxt = np.roll(np.arange(len(s)), -1)
     s_next = np.where(nxt == 0, s[0] + period, s[nxt])
 
-    # the ends where func crosses its tolerance: in a slice the arc ends are then a hair inside
-    # S1, where S1 and S2 are not yet tangent (sections move them to the zeros, _exact_ends)
+    # the ends where func crosses its tolerance (the arcs of S1 are then moved to the zeros
+    # of the excess itself, _exact_ends)
     up = np.flatnonzero(neg & ~neg[nxt])  # interval ends
     down = np.flatnonzero(~neg & neg[nxt])  # interval starts
     ends = _bisect_boundary(lambda x: func(x) - tol, s[up], s_next[up])
@@ -192,8 +191,9 @@ def _slice_curves(m, c, whole_c):
         return -g_squared_from_rho1_sq(c, critical_r(m, psi))
 
     branches, meets, touches = _s1_branches(m, s1, excess, whole_c)
+    branches, meets = _exact_ends(branches, meets, excess, touches)
     branches.append(_Branch("S2", s2, -np.pi / 2, 3 * np.pi / 2, closed=True))
-    return branches, _slice_vertices(m, c, branches, meets, np.array(touches, dtype=float), s1)
+    return branches, _slice_vertices(m, c, branches, meets)
 
 
 def _section_s2(m, k):
@@ -637,46 +637,6 @@ def _section_vertices(m, k, branches, meets, poses, locate):
 
 
 # ------------------------------------------------------------------ exact vertices of a slice
-def _trig_coefficients(func, degree, offset=0.0):
-    r"""Coefficients :math:`a_{-n..n}` of a real trigonometric polynomial of degree ``n``, by FFT.
-
-    ``func`` is sampled at :math:`4n + 8` equispaced angles from ``offset``; the coefficients
-    beyond degree ``n`` vanish to rounding when ``func`` is such a polynomial.
-    """
-    n = 4 * degree + 8
-    F = np.fft.fft(func(offset + 2.0 * np.pi * np.arange(n) / n)) / n
-    k = np.arange(-degree, degree + 1)
-    return F[k % n] * np.exp(-1j * k * offset)
-
-
-def _trig_eval(a, psi, derivative=False):
-    r""":math:`\sum_k a_k e^{ik\psi}` (real part) at the angles ``psi``, or its derivative."""
-    k = np.arange(len(a)) - (len(a) - 1) // 2
-    terms = np.exp(1j * np.multiply.outer(np.asarray(psi, dtype=float), k))
-    return np.real(terms @ (1j * k * a if derivative else a))
-
-
-def _trig_roots(a):
-    r"""The real roots in :math:`[0, 2\pi)` of a trigonometric polynomial, from its coefficients.
-
-    :math:`z^n \sum_k a_k z^k` is a polynomial of degree :math:`2n` in :math:`z = e^{i\psi}`:
-    its roots (the eigenvalues of the companion matrix, ``numpy.roots``) near the unit circle
-    are polished by Newton's method on :math:`\psi`; those where the polynomial vanishes to
-    rounding are kept, one per distinct angle.
-    """
-    z = np.roots(a[::-1]) if np.any(a) else np.empty(0)
-    psi = np.angle(z[np.abs(np.abs(z) - 1.0) < 1e-3])
-    for _ in range(_NEWTON_STEPS):
-        f, fp = _trig_eval(a, psi), _trig_eval(a, psi, derivative=True)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            step = np.where(fp != 0, f / fp, 0.0)
-        psi = psi - np.clip(step, -0.05, 0.05)
-    psi = np.sort(np.mod(psi, 2.0 * np.pi))
-    psi = psi[np.abs(_trig_eval(a, psi)) <= 1e-11 * float(np.sum(np.abs(a)))]
-    keep = np.diff(psi, append=psi[:1] + 2.0 * np.pi) > _PARAM_TOL if psi.size else psi.astype(bool)
-    return psi[keep]
-
-
 def _s2_self_crossings(m, half):
     r"""The pairs of angles :math:`\psi_1 \ne \psi_2` where :math:`S_2` of a slice crosses itself.
 
@@ -715,56 +675,6 @@ def _s2_self_crossings(m, half):
     return [(float(p), float(q)) for p, q in pairs]
 
 
-def _double_root_angle(m, delta):
-    r"""The angle of the double root of the cubic (9) at points of :math:`C`, modulo :math:`\pi`.
-
-    With a vanishing discriminant, :math:`a_3 t^3 + a_2 t^2 + a_1 t + a_0` has the double root
-    :math:`t = (9 a_3 a_0 - a_2 a_1) / (2(a_2^2 - 3 a_3 a_1))`, :math:`t = \tan\psi`; the angle
-    is taken by ``arctan2`` so that :math:`\psi = \pi/2` (:math:`a_3 = 0`) is no exception.
-    """
-    a3, a2, a1, a0 = m._cubic(delta[..., 0], delta[..., 1])
-    return np.arctan2(9.0 * a3 * a0 - a2 * a1, 2.0 * (a2 * a2 - 3.0 * a3 * a1))
-
-
-def _derivative(func, s, h=1e-6):
-    """Central difference of a branch function at the parameters ``s``."""
-    return (func(s + h) - func(s - h)) / (2.0 * h)
-
-
-def _polish_on(branch, guess, point):
-    r"""The parameter of the point of ``branch`` nearest to ``point``, a point of it.
-
-    Gauss-Newton on the parameter from the guess and from the eight best local minima of the
-    distance over 4001 samples of the branch: near a cusp of :math:`C` both of its sides pass
-    close to the point, and a single start may settle on the wrong one.
-    """
-    s = branch.lo + branch.period * np.arange(4001) / 4000.0
-    dist = np.sum((branch.func(s) - point) ** 2, axis=-1)
-    minima = np.flatnonzero((dist <= np.roll(dist, 1)) & (dist <= np.roll(dist, -1)))
-    starts = np.concatenate([[float(guess)], s[minima[np.argsort(dist[minima])[:8]]]])
-
-    def gauss_newton(x, steps):
-        for _ in range(steps):
-            d = _derivative(branch.func, x)
-            step = -np.sum((branch.func(x) - point) * d, axis=-1) / np.maximum(np.sum(d * d, axis=-1), 1e-300)
-            x = x + np.clip(step, -0.05, 0.05)
-            if np.all(np.abs(step) < 1e-15 * (1.0 + np.abs(x))):
-                break
-        return x
-
-    starts = gauss_newton(starts, 6)  # every start a few steps, then the nearest to the end
-    best = gauss_newton(starts[[np.argmin(np.hypot(*(branch.func(starts) - point).T))]], _NEWTON_STEPS)
-    return float(_wrap_into(branch.lo, branch.period, best[0]))
-
-
-def _far_offset(ends, n):
-    """An offset of n equispaced angles that keeps them farthest from the angles ``ends``."""
-    offsets = (2.0 * np.pi / n) * np.arange(16) / 16.0
-    grid = offsets[:, None] + 2.0 * np.pi * np.arange(n)[None, :] / n
-    gap = np.abs(np.mod(grid[..., None] - ends + np.pi, 2.0 * np.pi) - np.pi)
-    return float(offsets[np.argmax(gap.min(axis=(1, 2)))])
-
-
 def _on_s1(branches, psi):
     """The S1 branch (index, parameter) holding the angle ``psi`` of C, or None (rest of C)."""
     for i, br in enumerate(branches):
@@ -780,104 +690,14 @@ def _on_s1(branches, psi):
     return None
 
 
-def _sign_changes(func, roots, known):
-    """Which ``roots`` are crossings: ``func`` changes sign across them, above rounding.
-
-    ``func`` returns its values and their rounding errors.
-
-    Each is tested at a third of the gap to the nearest other root or known root (a touching
-    point, where ``func`` keeps its sign); a root whose neighbourhood is all rounding (a
-    multiple root computed as several) is no crossing.
-    """
-    if roots.size == 0:
-        return np.zeros(0, dtype=bool)
-    every = np.concatenate([roots, known])
-    gap = np.abs(np.mod(roots[:, None] - every[None, :] + np.pi, 2.0 * np.pi) - np.pi)
-    gap[np.arange(roots.size), np.arange(roots.size)] = np.inf
-    step = np.minimum(gap.min(axis=1) / 3.0, 1e-2)
-    (left, left_noise), (right, right_noise) = func(roots - step), func(roots + step)
-    return (left * right < 0) & (np.abs(left) > left_noise) & (np.abs(right) > right_noise)
-
-
-_N_SIGN_GRID = 4096  # samples of the discriminant along S2, for the sign changes the fit may lose
-_FIT_CHECK = 1e-7  # where (of the period) a root of the fit is checked on the discriminant itself
-
-
-def _s2_c_crossings(m, half, s2, whole, ends, touches):
-    r"""Where :math:`S_2` of a slice crosses :math:`C`: parameters on :math:`S_2` and on :math:`C`.
-
-    The discriminant of (9) along :math:`S_2` is a trigonometric polynomial of degree 8 in
-    :math:`\psi` (a quartic in :math:`(\delta_2, \delta_3)`, of degree 2). :math:`S_2` touches
-    :math:`C` at the arc ends ``ends`` (double roots: a fold maps a line crossing its fold
-    curve to a curve tangent to the image) and at the touching points (fourfold roots); divided
-    by :math:`1 - \cos(\psi - \psi_e)` once or twice for each, its remaining real roots
-    (:func:`_trig_roots`) where it changes sign are the crossings (a root that is not is the
-    remainder of a multiple root: a cusp of :math:`C` on :math:`S_2`). Where :math:`S_2` runs
-    close to :math:`C` the discriminant is tiny over a stretch and the deflated fit is off: a
-    root of the fit is dropped where the discriminant itself keeps one sign on both sides of
-    it (``_FIT_CHECK`` of the period away, above its rounding, measured as its distance to its
-    own degree-8 fit), and the discriminant's own sign changes on ``_N_SIGN_GRID`` samples of
-    :math:`S_2`, in brackets that hold no root of the fit, add the roots it missed (bisected).
-    (Polishing the fit's roots by Newton's method on the discriminant made things worse: it
-    moves a crossing next to an arc end onto the arc end's double root.) The angle on
-    :math:`C` is the double root of (9) there (:func:`_double_root_angle`), polished by
-    Gauss-Newton from several starts.
-    """
-    known = np.concatenate([ends, touches, touches])
-    degree = max(8 - len(known), 0)
-
-    def along(psi):
-        return deltoid_discriminant(m, m.deltas(psi, half))
-
-    def deflated(psi):
-        out = along(psi)
-        for e in known:
-            out = out / (1.0 - np.cos(psi - e))
-        return out
-
-    offset = _far_offset(known, 4 * degree + 8) if known.size else 0.0
-    coef = _trig_coefficients(deflated, degree, offset)
-    roots = _wrap_into(s2.lo, s2.period, _trig_roots(coef))
-    noise = 64.0 * np.finfo(float).eps * float(np.sum(np.abs(coef)))
-    roots = roots[_sign_changes(lambda psi: (_trig_eval(coef, psi), noise), roots, known)]
-    grid = s2.lo + s2.period * np.arange(_N_SIGN_GRID + 1) / _N_SIGN_GRID
-    f = along(grid)
-    # the rounding of the discriminant, measured: its distance to its own degree-8 fit
-    spread = np.abs(f - _trig_eval(_trig_coefficients(along, 8), grid))
-    floor = max(16.0 * float(np.max(spread)), 64.0 * np.finfo(float).eps * float(np.max(np.abs(f))))
-    # a root of the fit is dropped where the discriminant itself keeps one sign, above its
-    # rounding, on both sides of it: the fit is off there (S2 running close to C), and the
-    # sign changes on the grid below find the root it missed
-    left, right = along(roots - _FIT_CHECK * s2.period), along(roots + _FIT_CHECK * s2.period)
-    roots = roots[(left * right <= 0) | (np.abs(left) <= floor) | (np.abs(right) <= floor)]
-    i = np.flatnonzero((f[:-1] * f[1:] < 0) & (np.abs(f[:-1]) > floor) & (np.abs(f[1:]) > floor))
-    held = _wrap_into(grid[0], s2.period, roots)  # brackets that hold a root of the fit need no other
-    i = i[~np.any((held[None, :] >= grid[i, None]) & (held[None, :] <= grid[i + 1, None]), axis=1)]
-    if i.size:
-        sign = np.sign(f[i + 1])  # sign * along goes from <= 0 to > 0 over each bracket
-        found = _bisect_boundary(lambda x: sign * along(x), grid[i], grid[i + 1])
-        # a bracket may also hold a double root (an arc end) next to rounding: keep a sign change
-        found = found[_sign_changes(lambda x: (along(x), floor), found, np.concatenate([known, roots]))]
-        roots = np.concatenate([roots, found])
-    roots = _wrap_into(s2.lo, s2.period, roots)
-    roots = _distinct(roots) if roots.size else roots
-    roots = np.array(roots, dtype=float)
-    if touches.size:  # a touching point is a root of order 4 or more, computed to ~1e-7
-        roots = roots[np.min(np.abs(np.mod(roots[:, None] - touches + np.pi, 2 * np.pi) - np.pi), axis=1) > 1e-6]
-    points = s2.func(roots)
-    guess = _wrap_into(whole.lo, np.pi, _double_root_angle(m, m.deltas(roots, half)))
-    on_c = np.array([_polish_on(whole, g, p) for g, p in zip(guess, points, strict=True)])
-    return roots, on_c, points
-
-
-def _slice_vertices(m, c, branches, meets, touches, s1):
+def _slice_vertices(m, c, branches, meets):
     r"""Every vertex of a slice, exactly: where S1 meets S2, S2 crosses itself, S2 crosses C.
 
     * Arc ends and touching points (``meets``, where :math:`4r_\Gamma^2 = c`): the pose
       :math:`(\psi, r_\Gamma(\psi), 0)` is on :math:`S_2`, at the angle :math:`\psi` of
       :math:`S_2` if :math:`r_\Gamma > 0`, else :math:`\psi + \pi`.
     * Self-crossings of :math:`S_2`: closed form (:func:`_s2_self_crossings`).
-    * :math:`S_2` crossing :math:`C` (:func:`_s2_c_crossings`), kept where :math:`C` is
+    * :math:`S_2` crossing :math:`C` (:func:`_s2_c_crossings_along_c`), kept where :math:`C` is
       :math:`S_1` or is a branch (with ``by_labels``).
 
     Returns
@@ -898,13 +718,36 @@ def _slice_vertices(m, c, branches, meets, touches, s1):
     for p, q in _s2_self_crossings(m, half):
         p, q = _wrap_into(s2.lo, s2.period, [p, q])
         crossings.append(((i2, float(p)), (i2, float(q)), s2.func(np.array([p]))[0]))
-    tt = on_s2(touches) if len(touches) else np.empty(0)
-    ends = np.array([x for (_, x) in (lk[1] for lk in links) if not np.any(np.abs(x - tt) < _PARAM_TOL)])
-    whole = _Branch("S1", s1, float(cusp_angles(m)[0]), float(cusp_angles(m)[0]) + np.pi, True)
-    for x, psi_c, point in zip(*_s2_c_crossings(m, half, s2, whole, ends, tt), strict=True):
+    for x, psi_c, point in zip(*_s2_c_crossings_along_c(m, c, s2, meets), strict=True):
         on = _on_s1(branches[:i2], psi_c)
         if on is not None:
             crossings.append((on, (i2, float(x)), point))
     return links, crossings
 
 
+def _s2_c_crossings_along_c(m, c, s2, meets):
+    r"""Where :math:`S_2` of a slice crosses :math:`C`, found along :math:`C`: S2 and C parameters, points.
+
+    As in a section (:func:`_s2_c_crossings_section`): :math:`C(\psi_c)` is on :math:`S_2` iff
+    the simple root :math:`(\psi_s, r_s)` of (9) there (:func:`_third_root`) has
+    :math:`4r_s^2 = c`; the zeros of :math:`F(\psi_c) = 4r_s^2 - c` over the period of
+    :math:`C` (:func:`_periodic_zeros`), away from the arc ends (where the double root has
+    :math:`4r_\Gamma^2 = c` instead). :math:`F` keeps its digits where the discriminant of (9)
+    along :math:`S_2` has lost them (small slices: the discriminant is a quartic in the small
+    :math:`\delta`). The parameter on :math:`S_2` is :math:`\psi_s` if :math:`r_s > 0`, else
+    :math:`\psi_s + \pi`.
+    """
+
+    def excess_f(psi_c):
+        _, r_s, _ = _third_root(m, psi_c)
+        return 4.0 * r_s * r_s - c
+
+    lo = float(cusp_angles(m)[0])
+    zeros, _ = _periodic_zeros(excess_f, lo, np.pi)
+    ends = np.array([x for _, x in meets], dtype=float)
+    if ends.size and zeros.size:
+        gap = np.abs(np.mod(zeros[:, None] - ends[None, :] + np.pi / 2, np.pi) - np.pi / 2)
+        zeros = zeros[gap.min(axis=1) > 1e-6]
+    psi_s, r_s, delta = _third_root(m, zeros)
+    on_s2 = _wrap_into(s2.lo, s2.period, np.where(r_s > 0, psi_s, psi_s + np.pi))
+    return on_s2, zeros, c + 4.0 * delta

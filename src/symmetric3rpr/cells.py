@@ -52,13 +52,13 @@ curve, so that a cell far thinner than a polyline's chord error keeps its area a
 inside it.
 
 The vertices of a slice. The self-crossings of :math:`S_2` in closed form; the arc ends of
-:math:`S_1` on :math:`S_2` (where :math:`4r_\Gamma^2 = c`, to within :math:`10^{-12}` of the
-largest :math:`|4r_\Gamma^2 - c|`: a hair inside :math:`S_1`, which the arrangement resolves
-better than the exact tangency); the cusps
-(equation (14)); the crossings of :math:`S_2` with :math:`C` as the real roots of the
-discriminant of (9) along :math:`S_2`, a trigonometric polynomial of degree 8 (deflated by
-its double roots at the arc ends, each root checked on the discriminant itself, completed by
-the discriminant's sign changes on a fine grid).
+:math:`S_1` on :math:`S_2` (where :math:`4r_\Gamma^2 = c`, bisected to rounding); the cusps
+(equation (14)); the crossings of :math:`S_2` with :math:`C`, found along :math:`C`: a point
+of :math:`C` is on :math:`S_2` where the simple root :math:`(\psi_s, r_s)` of (9) there has
+:math:`4r_s^2 = c`, the zeros of a closed-form function of the angle on :math:`C`, bracketed
+on a sampling with every local extremum and bisected to rounding. (The discriminant of (9)
+along :math:`S_2`, a trigonometric polynomial of degree 8 whose roots are these crossings,
+loses its digits in small slices, where it is a quartic in a small :math:`\delta`.)
 
 The vertices of a section, by bisection of closed-form functions: the arc ends of
 :math:`S_1` (:math:`4r_\Gamma^2 = \rho_1^2`), placed on :math:`S_2` from their pose
@@ -82,19 +82,18 @@ by two methods. A level that fails is refused with a ValueError saying that it i
 to a bifurcation value (a section: to the lowest :math:`\nu`, or to a degenerate section)
 and naming the nearest level that works; wrong cells are never returned.
 
-Not handled: some levels near a bifurcation value. Just past :math:`\beta_i` a cusp of
+Not handled: some levels very near a bifurcation value. Just past :math:`\beta_i` a cusp of
 :math:`S_1`, the end of its arc and a crossing of :math:`S_2` with :math:`C` lie within
 :math:`(c - \beta_i)`-small distances of one another and bound a cell whose size shrinks like
-a power of :math:`c - \beta_i`; where its edges are shorter than about :math:`10^{-8}` of the
-window, the order in which the curves leave a vertex (they are tangent there) and the
-crossings next to a double root of the discriminant are below rounding. Measured on random
-geometries (:math:`b \in [0.3, 3]`, :math:`d \in [-2.5, 4]`, :math:`|h| \in [0.05, 3]`, one
-in ten with :math:`b = 2d`): at :math:`10^{-2}` relative of a :math:`\beta_i` no level was
-refused in 94, at :math:`10^{-3}` 2 in 94, at :math:`10^{-4}` 9 in 94, at :math:`10^{-6}` 65 in
-94; of 940 levels away from them, none more than 5 % from a :math:`\beta_i` (or above
-:math:`10^{-6}` of the largest; a smaller :math:`c` makes the slice a speck of its window).
-Sections just above the lowest :math:`\nu` or at a tangency of their curves are refused as
-above; 3 of 1,440 random sections were.
+a power of :math:`c - \beta_i`; where two vertices are closer than about :math:`10^{-7}` of the
+drawing, the order in which the curves leave a vertex (they are tangent there) is below
+rounding. Measured on random geometries (:math:`b \in [0.3, 3]`, :math:`d \in [-2.5, 4]`,
+:math:`|h| \in [0.05, 3]`, one in ten with :math:`b = 2d`), levels refused at
+:math:`10^{-2}`, :math:`10^{-3}`, :math:`10^{-4}` and :math:`10^{-6}` relative of a
+:math:`\beta_i`: 0, 0, 6 and 45 of 94 each; every refusal had two vertices closer than
+:math:`10^{-6}` of the drawing (the tests hold that as the rule). Sections just above the
+lowest :math:`\nu` or at a tangency of their curves are refused as above; 3 of 1,440 random
+sections were.
 """
 
 from __future__ import annotations
@@ -407,8 +406,8 @@ def slice_cells(m, rho1_sq, by_labels=True):
     point). Where the maximum of :math:`4r_\Gamma^2` on an arc equals :math:`c` the arc touches
     :math:`S_2` without ending; that point is a vertex of both curves.
     The cells are checked before they are returned (module docstring); near a bifurcation
-    value (about one level in 50 at :math:`10^{-3}` relative, most at :math:`10^{-6}`; module
-    docstring) they may fail the check, and the level is refused.
+    value (some levels at :math:`10^{-4}` relative, half at :math:`10^{-6}`; module docstring)
+    they may fail the check, and the level is refused.
 
     The labels change across the whole of :math:`C`, not only :math:`S_1`; with
     ``by_labels`` the rest of :math:`C` cuts the cells too (neighbour surface ``"C"``).
