@@ -481,6 +481,35 @@ def _periodic_zeros(func, lo, period, n=720):
     return every[order], np.concatenate([np.zeros(zeros.size, bool), np.ones(touch.size, bool)])[order]
 
 
+def _simple_root_on_s2(m, rho1_sq_at, meets):
+    r"""The points :math:`C(\psi_c)` where the simple root of (9) lies on :math:`\Sigma_2`.
+
+    The zeros of :math:`F(\psi_c) = 4r_s^2 - \rho_1^2` over the period :math:`\pi` of
+    :math:`C`, :math:`(\psi_s, r_s)` the simple root there (:func:`_third_root`) and
+    :math:`\rho_1^2` given by ``rho1_sq_at(delta)`` (a constant in a slice, equation (4);
+    :math:`(\nu - 4(\delta_2 + \delta_3))/3` in a section), bracketed and bisected by
+    :func:`_periodic_zeros`. Zeros within :math:`10^{-6}` of an arc end (``meets``), where the
+    double root has :math:`4r_\Gamma^2 = \rho_1^2` instead, are that arc end and dropped.
+
+    Returns
+    -------
+    zeros, psi_s, r_s, delta : ndarray
+        The angles on :math:`C`, the simple roots there, the points :math:`(\delta_2, \delta_3)`.
+    """
+
+    def excess_f(psi_c):
+        _, r_s, delta = _third_root(m, psi_c)
+        return 4.0 * r_s * r_s - rho1_sq_at(delta)
+
+    zeros, _ = _periodic_zeros(excess_f, float(cusp_angles(m)[0]), np.pi)
+    ends = np.array([x for _, x in meets], dtype=float)
+    if ends.size and zeros.size:
+        gap = np.abs(np.mod(zeros[:, None] - ends[None, :] + np.pi / 2, np.pi) - np.pi / 2)
+        zeros = zeros[gap.min(axis=1) > 1e-6]
+    psi_s, r_s, delta = _third_root(m, zeros)
+    return zeros, psi_s, r_s, delta
+
+
 def _s2_c_crossings_section(m, k, s1_branches, meets, locate):
     r"""Where :math:`S_2` of a section crosses :math:`C` away from the arc ends of :math:`S_1`.
 
@@ -498,17 +527,7 @@ def _s2_c_crossings_section(m, k, s1_branches, meets, locate):
     list of ((b1, s1), (j, s2), point)
         ``j`` the index among the branches of :math:`S_2`.
     """
-    def excess_f(psi_c):
-        _, r_s, delta = _third_root(m, psi_c)
-        return 4.0 * r_s * r_s - rho1_sq_from_nu(k, delta)
-
-    lo = float(cusp_angles(m)[0])
-    zeros, _ = _periodic_zeros(excess_f, lo, np.pi)
-    ends = np.array([x for _, x in meets], dtype=float)
-    if ends.size and zeros.size:
-        gap = np.abs(np.mod(zeros[:, None] - ends[None, :] + np.pi / 2, np.pi) - np.pi / 2)
-        zeros = zeros[gap.min(axis=1) > 1e-6]
-    psi_s, r_s, delta = _third_root(m, zeros)
+    zeros, psi_s, r_s, delta = _simple_root_on_s2(m, lambda delta: rho1_sq_from_nu(k, delta), meets)
     index, s = locate(psi_s, r_s)
     out = []
     for psi_c, j, x, point in zip(zeros, index, s, delta, strict=True):
@@ -738,16 +757,6 @@ def _s2_c_crossings_along_c(m, c, s2, meets):
     :math:`\psi_s + \pi`.
     """
 
-    def excess_f(psi_c):
-        _, r_s, _ = _third_root(m, psi_c)
-        return 4.0 * r_s * r_s - c
-
-    lo = float(cusp_angles(m)[0])
-    zeros, _ = _periodic_zeros(excess_f, lo, np.pi)
-    ends = np.array([x for _, x in meets], dtype=float)
-    if ends.size and zeros.size:
-        gap = np.abs(np.mod(zeros[:, None] - ends[None, :] + np.pi / 2, np.pi) - np.pi / 2)
-        zeros = zeros[gap.min(axis=1) > 1e-6]
-    psi_s, r_s, delta = _third_root(m, zeros)
+    zeros, psi_s, r_s, delta = _simple_root_on_s2(m, lambda delta: c, meets)
     on_s2 = _wrap_into(s2.lo, s2.period, np.where(r_s > 0, psi_s, psi_s + np.pi))
     return on_s2, zeros, c + 4.0 * delta
