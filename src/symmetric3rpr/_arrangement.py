@@ -305,12 +305,6 @@ def _cycles(vertices, edges):
     return polys, cycles
 
 
-def _shoelace(poly):
-    """Signed area of a closed polygon (first point not repeated): positive if counterclockwise."""
-    x, y = poly[:, 0], poly[:, 1]
-    return 0.5 * float(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
-
-
 def _inside(points, poly):
     """Whether points (n, 2) are inside a closed polygon, by the crossing number."""
     x, y = points[:, 0:1], points[:, 1:2]
@@ -320,15 +314,6 @@ def _inside(points, poly):
     with np.errstate(invalid="ignore", divide="ignore"):
         xc = a[..., 0] + (y - ya) * (b[..., 0] - a[..., 0]) / (yb - ya)
     return np.count_nonzero(straddle & (x < xc), axis=1) % 2 == 1
-
-
-def _distance(points, rings):
-    """Distance from points (n, 2) to the closed polygons ``rings``."""
-    a = np.concatenate(rings)
-    d = np.concatenate([np.roll(r, -1, axis=0) for r in rings]) - a
-    w = points[:, None, :] - a[None]
-    t = np.clip(np.sum(w * d, axis=-1) / np.maximum(np.sum(d * d, axis=-1), 1e-300), 0.0, 1.0)
-    return np.min(np.hypot(*(w - t[..., None] * d).transpose(2, 0, 1)), axis=1)
 
 
 def _components(n_vertices, edges):

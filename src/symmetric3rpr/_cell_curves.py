@@ -20,9 +20,6 @@ from .cusps import cusp_angles
 from .singularities import critical_r
 from .surfaces import s2_section_r
 
-_NEWTON_STEPS = 40
-
-
 # ------------------------------------------------------------------ the curves
 
 
