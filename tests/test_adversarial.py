@@ -1,17 +1,26 @@
-"""Issue 13: every public function and method of the mathematics, fed hostile input.
+"""Issues 13, 19, 20: every public function and method of the mathematics, fed hostile input.
 
-Every result is finite (or, where a function documents NaN padding, free of infinities), or the
-call raises a ValueError or TypeError whose message names the parameter; no input array is
-modified. The public API is read from the package's ``__all__`` lists (presentation skipped), so
-a new function is covered, or this file fails until it is given valid arguments below.
-The planner is also run on near-cusp, near-Sigma_1, near-Sigma_2 starts, thin and scaled
-geometries, each plan replayed by the independent continuation of tests/test_planning.py.
+The public API is read from the package: its modules (every public module that is not a
+subpackage: plotting, widgets and symbolic are presentation and proofs), their ``__all__``
+lists and :class:`Manipulator`'s public methods, so a new function is covered, or this file
+fails until it is given valid arguments below. Each call either returns something finite (or,
+where a function documents NaN padding, free of infinities) or raises exactly the exception
+stated for that kind of bad value (:data:`BAD`: a wrong type is a TypeError, a bad value of
+the right type a ValueError), raised by the package (not by numpy), whose message names the
+parameter as a word (``g must ...``, ``rho1_sq = ...``), never "this is a bug"; no input
+array is modified. Every boolean flag of the whole public API (a parameter whose default is a
+bool) refuses what is not a bool with a TypeError naming it. The planner's robustness tests
+are in tests/test_planning.py.
 """
 
 import dataclasses
 import importlib
 import inspect
-import itertools
+import pkgutil
+import re
+import traceback
+from fractions import Fraction
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -19,17 +28,15 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import symmetric3rpr
-from symmetric3rpr import Manipulator, plan_path
-from symmetric3rpr import assembly_modes as am
+from symmetric3rpr import Manipulator, widgets
 from symmetric3rpr import cells as cl
 from symmetric3rpr import singularities as sg
 from symmetric3rpr._validation import GEOMETRY_MAX, GEOMETRY_MIN, MAX_ABS
-from symmetric3rpr.planning import MAX_SAMPLES, plan_scale
+from symmetric3rpr.plotting import fig_deltoid, style
 
-from .test_planning import check_plan, check_route
-
-MODULES = ["coordinates", "kinematics", "singularities", "cusps", "surfaces", "assembly_modes", "cells", "planning",
-           "example", "loops"]
+PACKAGE_DIR = Path(symmetric3rpr.__file__).parent
+MODULES = sorted(info.name for info in pkgutil.iter_modules(symmetric3rpr.__path__)
+                 if not info.ispkg and not info.name.startswith("_"))
 M = Manipulator(1.0, 0.0, 1.0)
 START = np.array(symmetric3rpr.planning.example_start(M))
 GOAL = np.array(symmetric3rpr.example.GOAL_POSE)
@@ -51,18 +58,45 @@ OVERRIDES = {"pose_values": {"pose": GOAL}, "require_regular": {"pose": GOAL, "n
              "classify_pose": {"pose": GOAL}, "plan_path": {"nu": OMIT},
              "cusp_loop": {"rho1_sq": 4.0}, "cusp_loop_table": {"m": ONE_CUSP, "rho1_sq": 0.1}}
 OPTIONAL_M = {"example_start", "is_paper_example", "manipulator_or_example"}  # None is the paper's example
-FLAGS = {"sort", "leading_axis", "polish", "with_scale", "near_double"}  # options, not data
 NAN_PADDED = {"direct_kinematics", "real_cubic_roots", "s1_slice", "s2_slice", "nu_section", "classified_solutions",
               "loop_solutions"}
-NOT_NUMBERS = {"m", "name"}
+OBJECTS = {"m", "plan", "cells"}  # not numbers: every hostile value is a TypeError
+INTEGERS = {name for name, value in VALID.items() if isinstance(value, int) and not isinstance(value, bool)}
+NOT_HOSTILE = {"name"}  # a string naming the pose in the messages
+NONE_IS_DEFAULT = {("paper_example_plan", "margin")}  # passed on to plan_path, where None is the default margin
 
+# Each hostile value with the exception a real-number parameter must raise and the one an
+# integer parameter (INTEGERS) must raise; ACCEPTABLE: the value may also be accepted (a
+# number or array of the right type), and if refused it is a ValueError.
+ACCEPTABLE = "accepted or ValueError"
 BAD = {
-    "nan": np.nan, "inf": np.inf, "-inf": -np.inf, "None": None, "str": "1", "complex": 1 + 1j,
-    "complex array": np.array([1 + 0j, 2 + 0j]), "bool": True, "empty": np.array([]),
-    "shape": np.zeros((2, 2, 5)), "int": 2, "int array": np.array([1, 2, 3]), "float32": np.float32(0.25),
-    "float32 array": np.array([0.1, 0.2, 0.3], dtype=np.float32), "huge": 1e300, "huge int": 10**400,
-    "large": 1e90, "tiny": 1e-300, "object": object(),
+    "nan": (np.nan, ValueError, TypeError),
+    "inf": (np.inf, ValueError, TypeError),
+    "-inf": (-np.inf, ValueError, TypeError),
+    "None": (None, TypeError, TypeError),
+    "str": ("1", TypeError, TypeError),
+    "complex": (1 + 1j, TypeError, TypeError),
+    "complex array": (np.array([1 + 0j, 2 + 0j]), TypeError, TypeError),
+    "bool": (True, TypeError, TypeError),
+    "bool array": (np.array([True, False, True]), TypeError, TypeError),
+    "bool in list": ([True, 0.1, 0.5], TypeError, TypeError),
+    "object": (object(), TypeError, TypeError),
+    "ragged": ([[0.1, 0.2, 0.3], [0.1, 0.2]], ValueError, TypeError),
+    "empty": (np.array([]), ACCEPTABLE, TypeError),
+    "shape": (np.zeros((2, 2, 5)), ACCEPTABLE, TypeError),
+    "int": (2, ACCEPTABLE, ACCEPTABLE),
+    "int array": (np.array([1, 2, 3]), ACCEPTABLE, TypeError),
+    "float32": (np.float32(0.25), ACCEPTABLE, TypeError),
+    "float32 array": (np.array([0.1, 0.2, 0.3], dtype=np.float32), ACCEPTABLE, TypeError),
+    "fraction": (Fraction(1, 4), ACCEPTABLE, TypeError),
+    "huge": (1e300, ValueError, TypeError),
+    "huge int": (10**400, ValueError, ValueError),
+    "large": (1e90, ACCEPTABLE, TypeError),
+    "tiny": (1e-300, ACCEPTABLE, TypeError),
 }
+# What a flag refuses (a TypeError naming it), and what it takes.
+NOT_FLAGS = {"str": "False", "None": None, "nan": np.nan, "int": 2, "zero": 0, "list": [False], "array": np.array(True)}
+FLAGS_TAKEN = (True, False, np.True_, np.False_)
 
 
 def public_functions():
@@ -78,21 +112,29 @@ def public_functions():
     for name, _obj in inspect.getmembers(Manipulator, inspect.isfunction):
         if not name.startswith("_"):
             out.append((f"Manipulator.{name}", getattr(M, name)))
-    for name in symmetric3rpr.__all__:
-        assert hasattr(symmetric3rpr, name)
     return out
 
 
 FUNCTIONS = public_functions()
 
 
+def flags_of(func):
+    """The boolean flags of ``func``: its parameters whose default is a bool."""
+    try:
+        params = inspect.signature(func).parameters.values()
+    except (TypeError, ValueError):
+        return []
+    return [p.name for p in params if isinstance(p.default, bool)]
+
+
 def valid_kwargs(qualname, func):
     short = qualname.split(".")[-1]
     kwargs = {}
+    flags = flags_of(func)
     for p in inspect.signature(func).parameters.values():
         if p.kind in (p.VAR_POSITIONAL, p.VAR_KEYWORD):
             continue
-        if p.name in FLAGS or (p.default is not inspect.Parameter.empty and p.name not in VALID):
+        if p.name in flags or (p.default is not inspect.Parameter.empty and p.name not in VALID):
             continue
         value = OVERRIDES.get(short, {}).get(p.name, VALID[p.name])
         if value is not OMIT:
@@ -125,22 +167,72 @@ def check_result(short, result):
             assert np.all(np.isfinite(arr)), f"{short} returned a non-finite number"
 
 
-def call_checked(qualname, func, kwargs, bad_param=None):
-    """Call; a clean error must name ``bad_param``; a result must be finite; inputs unmodified."""
+def names(message, param):
+    """Whether ``message`` names ``param`` as the messages do: the name as a whole word (``g``
+    is not named by "together" nor by "log"), followed by "must", "=", "/", "is" or the end,
+    or after "|" (``|a2/a3|``)."""
+    word = re.escape(param)
+    return re.search(rf"(?<![\w.|]){word}(?= must\b| =|/| is\b|$)|\|{word}\b", message) is not None
+
+
+def raised_by_the_package(exc):
+    """Whether the innermost frame of ``exc``'s traceback is in the package (not numpy's own error)."""
+    frames = traceback.extract_tb(exc.__traceback__)
+    return bool(frames) and Path(frames[-1].filename).resolve().is_relative_to(PACKAGE_DIR.resolve())
+
+
+def call_checked(qualname, func, kwargs, bad_param=None, expected=None):
+    """Call; an error must be ``expected`` (ValueError if ACCEPTABLE), raised by the package and
+    naming ``bad_param``; a result must be finite, and is only allowed where ``expected`` is
+    ACCEPTABLE; inputs unmodified."""
     copies = {k: v.copy() for k, v in kwargs.items() if isinstance(v, np.ndarray)}
     try:
         result = func(**kwargs)
     except (ValueError, TypeError) as exc:
         if bad_param is None:
             raise
-        assert bad_param in str(exc), f"{qualname}: message {str(exc)!r} does not name {bad_param}"
-        assert "this is a bug" not in str(exc)
+        want = ValueError if expected is ACCEPTABLE else expected
+        message = str(exc)
+        assert type(exc) is want, f"{qualname}({bad_param}=...): {type(exc).__name__} {message!r}, expected {want.__name__}"
+        assert raised_by_the_package(exc), f"{qualname}: {message!r} was raised outside the package"
+        assert names(message, bad_param), f"{qualname}: message {message!r} does not name {bad_param}"
+        assert "this is a bug" not in message
         return None
     finally:
         for k, v in copies.items():
             np.testing.assert_array_equal(kwargs[k], v, err_msg=f"{qualname} modified {k}")
+    assert bad_param is None or expected is ACCEPTABLE, f"{qualname} accepted {bad_param}={kwargs[bad_param]!r}"
     check_result(qualname.split(".")[-1], result)
     return result
+
+
+def expected_error(short, param, bad, default):
+    value, real, integer = BAD[bad]
+    if value is None and (default is None or (short, param) in NONE_IS_DEFAULT):  # None may be taken
+        return ACCEPTABLE
+    if param in OBJECTS:
+        return TypeError
+    return integer if param in INTEGERS else real
+
+
+def test_modules_come_from_the_package():
+    """The modules are found, not listed: every public module of the mathematics, each with __all__."""
+    assert {"coordinates", "kinematics", "cells", "planning", "loops", "example"} <= set(MODULES)
+    for modname in MODULES:
+        mod = importlib.import_module(f"symmetric3rpr.{modname}")
+        assert mod.__all__, modname
+    for name in symmetric3rpr.__all__:
+        assert hasattr(symmetric3rpr, name)
+
+
+def test_names_matches_a_word():
+    """The check of the messages: ``g`` is not named by numpy's broadcasting error (issue 19)."""
+    assert not names("operands could not be broadcast together with shapes (3,1) (2,2,5)", "g")
+    assert not names("log of a negative number", "g")
+    assert names("g must be a number or a 1-D array, got an array of shape (2, 2, 5)", "g")
+    assert names("max_step = 1e-15 is too small", "max_step")
+    assert names("a2/a3 must be at most 1e+50", "a3") and names("got |a2/a3| = 10^90", "a2")
+    assert not names("rho1_sq must be positive", "rho1") and not names("the plan's rho_sq", "rho")
 
 
 @pytest.mark.parametrize("qualname, func", FUNCTIONS, ids=[q for q, _ in FUNCTIONS])
@@ -148,20 +240,78 @@ def test_valid_call_is_finite(qualname, func):
     call_checked(qualname, func, valid_kwargs(qualname, func))
 
 
-CASES = [
-    (q, f, p, b)
-    for q, f in FUNCTIONS
-    for p in valid_kwargs(q, f)
-    if p not in NOT_NUMBERS
-    for b in BAD
-]
+def _cases():
+    for q, f in FUNCTIONS:
+        defaults = {p.name: p.default for p in inspect.signature(f).parameters.values()}
+        for p in valid_kwargs(q, f):
+            if p in NOT_HOSTILE or (p == "m" and q.split(".")[-1] in OPTIONAL_M):
+                continue
+            for b in BAD:
+                yield q, f, p, b, expected_error(q.split(".")[-1], p, b, defaults[p])
 
 
-@pytest.mark.parametrize("qualname, func, param, bad", CASES, ids=[f"{q}-{p}-{b}" for q, _, p, b in CASES])
-def test_hostile_argument(qualname, func, param, bad):
+CASES = list(_cases())
+
+
+@pytest.mark.parametrize("qualname, func, param, bad, expected", CASES,
+                         ids=[f"{q}-{p}-{b}" for q, _, p, b, _ in CASES])
+def test_hostile_argument(qualname, func, param, bad, expected):
     kwargs = valid_kwargs(qualname, func)
-    kwargs[param] = BAD[bad]
-    call_checked(qualname, func, kwargs, bad_param=param)
+    kwargs[param] = BAD[bad][0]
+    call_checked(qualname, func, kwargs, bad_param=param, expected=expected)
+
+
+def _everything_public():
+    """(qualified name, callable) of every public function and class (its constructor) of the whole package."""
+    out = {}
+    for info in pkgutil.walk_packages(symmetric3rpr.__path__, "symmetric3rpr."):
+        if any(part.startswith("_") for part in info.name.split(".")):
+            continue
+        mod = importlib.import_module(info.name)
+        for name in getattr(mod, "__all__", []):
+            obj = getattr(mod, name)
+            if inspect.isfunction(obj):
+                out.setdefault(obj, f"{info.name}.{name}")
+            elif inspect.isclass(obj):
+                out.setdefault(obj, f"{info.name}.{name}")
+                for key, member in vars(obj).items():  # no public method has a flag today
+                    assert key.startswith("_") or not inspect.isfunction(member) or not flags_of(member), key
+    return [(q, f) for f, q in out.items()]
+
+
+FLAG_CASES = [(q, f, p) for q, f in _everything_public() for p in flags_of(f)]
+
+
+def test_every_flag_is_found():
+    """The flags of issue 20 and the plots' are among those checked."""
+    found = {(q.split(".")[-1], p) for q, _, p in FLAG_CASES}
+    assert {("slice_cells", "by_labels"), ("section_cells", "by_labels"), ("real_cubic_roots", "sort"),
+            ("cusp_loop", "encircle"), ("draw_manipulator", "label_points"), ("SliceExplorer", "shade_cells"),
+            ("cubic_discriminant", "with_scale")} <= found
+
+
+@pytest.mark.parametrize("qualname, func, flag", FLAG_CASES, ids=[f"{q}-{p}" for q, _, p in FLAG_CASES])
+def test_flag_is_a_bool(qualname, func, flag):
+    """A flag is True or False (NumPy's too); anything else is a TypeError naming it, checked
+    before any other work (the other arguments are valid ones, or a placeholder)."""
+    params = inspect.signature(func).parameters
+    kwargs = {p.name: VALID.get(p.name, object()) for p in params.values()
+              if p.default is inspect.Parameter.empty and p.kind not in (p.VAR_POSITIONAL, p.VAR_KEYWORD)}
+    for label, bad in NOT_FLAGS.items():
+        with pytest.raises(TypeError, match=rf"^{flag} must be True or False \(a bool\), got ") as info:
+            func(**kwargs, **{flag: bad})
+        assert raised_by_the_package(info.value), label
+
+
+@pytest.mark.parametrize("qualname, func, flag", [c for c in FLAG_CASES if c[0].split(".")[1] in MODULES],
+                         ids=[f"{q}-{p}" for q, _, p in FLAG_CASES if q.split(".")[1] in MODULES])
+def test_flag_takes_numpy_bools(qualname, func, flag):
+    """The mathematics' flags take NumPy's booleans as Python's (the same result)."""
+    kwargs = valid_kwargs(qualname, func)
+    results = [func(**kwargs, **{flag: value}) for value in FLAGS_TAKEN]
+    for python, numpy in ((results[0], results[2]), (results[1], results[3])):
+        for a, b in zip(leaves(python), leaves(numpy), strict=True):
+            np.testing.assert_array_equal(a, b)
 
 
 @pytest.mark.parametrize("bad", [None, "m", (1, 0, 1), 1.0])
@@ -169,20 +319,38 @@ def test_hostile_argument(qualname, func, param, bad):
                                              and q.split(".")[-1] not in OPTIONAL_M],
                          ids=[q for q, f in FUNCTIONS if "m" in valid_kwargs(q, f) and q.split(".")[-1] not in OPTIONAL_M])
 def test_not_a_manipulator(qualname, func, bad):
+    """One rule, one wording, one exception wherever a manipulator enters (issue 19)."""
     kwargs = valid_kwargs(qualname, func)
     kwargs["m"] = bad
-    with pytest.raises(TypeError, match="m must be a Manipulator"):
+    with pytest.raises(TypeError, match=rf"^m must be a Manipulator, got {type(bad).__name__}$"):
         func(**kwargs)
+
+
+def test_not_a_manipulator_in_the_plots_and_explorers():
+    """The plots and the explorers refuse a manipulator with the same TypeError (they were ValueErrors)."""
+    calls = [fig_deltoid, widgets.slice_explorer, widgets.assembly_mode_explorer,
+             symmetric3rpr.example.manipulator_or_example]
+    for call in calls:
+        with pytest.raises(TypeError, match=r"^m must be a Manipulator \(or None for the paper's example\), got str$"):
+            call("paper")
+    with pytest.raises(TypeError, match=r"^m must be a Manipulator, got tuple$"):
+        style.check_manipulator((1, 0, 1))
 
 
 @settings(max_examples=40, deadline=None)
 @given(st.lists(st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.integers(-10**400, 10**400),
                           st.complex_numbers(), st.booleans(), st.none(), st.text(max_size=3)), max_size=4))
 def test_hypothesis_arrays(values):
-    """Arbitrary lists of mixed Python values as the array arguments of the coordinate changes."""
+    """Arbitrary lists of mixed Python values as the array arguments of the coordinate changes:
+    a boolean, string, None or complex number anywhere is a TypeError; a NaN, infinity or
+    integer beyond the bound a ValueError; otherwise the call succeeds."""
+    wrong_type = any(v is None or isinstance(v, (bool, str, complex)) for v in values)
+    bad_value = any(isinstance(v, (int, float)) and not isinstance(v, bool) and not abs(v) <= MAX_ABS for v in values)
+    expected = TypeError if wrong_type else ValueError if bad_value else ACCEPTABLE
     for func, kwargs in ((symmetric3rpr.wrap_psi, {"psi": values}), (M.deltas, {"psi": values, "r": 0.2}),
                          (symmetric3rpr.canonical_pose, {"psi": values, "r": 0.1, "g": 0.2})):
-        call_checked(func.__name__, func, kwargs, bad_param="psi")
+        result = call_checked(func.__name__, func, kwargs, bad_param="psi", expected=expected)
+        assert (result is not None) == (expected is ACCEPTABLE)
 
 
 # ------------------------------------------------------------------ the bounds
@@ -216,96 +384,3 @@ def test_aspect_and_label_on_sigma1_with_huge_g():
         with pytest.raises(ValueError, match="singular"):
             f(psi, r, 1e90)
     assert M.aspect(psi, r + 1.0, 1e90) in (-1, 1)
-
-
-# ---------------------------------------------------------------- the planner
-def _replayed(m, start, goal, **kw):
-    plan = plan_path(m, start, goal, **kw)
-    check_plan(m, plan, start, goal)
-    check_route(m, plan)
-    return plan
-
-
-def test_reproducer_next_to_a_cusp_line():
-    """Issue 13: a start within 1e-7 (in r) of the cusp line psi = -pi/12 of the paper's example."""
-    start = [-0.26179938779914935, -0.17677659529663697, 0.4]
-    goal = [-1.308996938995747, -0.8838834764831844, -0.3]
-    assert abs(start[1] - float(M.critical_r(start[0]))) < 2e-7
-    # the start's joint point is on C to 1e-7: check_route would see a crossing at its first
-    # sample, so only the replay and the labels are checked
-    for a, b in ((start, goal), (goal, start)):
-        plan = plan_path(M, a, b)
-        check_plan(M, plan, a, b)
-        assert plan.labels[0] == M.assembly_mode_label(*a) and plan.labels[-1] == M.assembly_mode_label(*b)
-
-
-@pytest.mark.parametrize("gap", [1e-6, 1e-7])
-def test_starts_near_cusps_sigma1_and_sigma2(gap):
-    rng = np.random.default_rng(3)
-    for psi_c in sg.cusp_angles(M):
-        for side in (1, -1):
-            r = float(M.critical_r(psi_c)) + side * gap
-            start = np.array([psi_c, r, 0.4])
-            goal = am.start_with_label(M, M.aspect(*start), int(rng.integers(0, 4)))
-            _replayed(M, start, goal)
-    psi = 0.9  # near Sigma_1 away from the cusps, and near Sigma_2
-    for start in ([psi, float(M.critical_r(psi)) + gap, 0.5], [psi, 1.3, gap]):
-        goal = am.start_with_label(M, M.aspect(*start), 3)
-        _replayed(M, np.array(start), goal)
-
-
-@pytest.mark.parametrize("h", [1e-3, 1e-4, 1e-6])
-def test_thin_triangles_every_label_pair(h):
-    """Every pair plans, in few samples; replayed (and the route checked) where the replay's
-    absolute tolerances are meaningful: at h = 1e-6, r is about 1e5 and g about 0.3."""
-    m = Manipulator(1.0, 0.3, h)
-    for asp in (1, -1):
-        for ls, lg in itertools.product(range(4), repeat=2):
-            start = am.start_with_label(m, asp, ls)
-            goal = am.start_with_label(m, asp, lg, nu=9.0)
-            plan = plan_path(m, start, goal)
-            assert (plan.start_label, plan.goal_label) == (ls, lg) and len(plan) < 20_000
-            if h >= 1e-3:
-                check_plan(m, plan, start, goal)
-                check_route(m, plan)
-
-
-def test_scaled_manipulator_scales_the_plan():
-    """x 3000: the defaults scale, so the plan is the original one with r, g and delta scaled."""
-    k = 3000.0
-    big = Manipulator(k, 0.0, k)
-    assert plan_scale(big) == pytest.approx(k * plan_scale(M))
-    start, goal = START * [1, k, k], GOAL * [1, k, k]
-    plan = _replayed(big, start, goal)
-    small = plan_path(M, START, GOAL)
-    assert len(plan) == pytest.approx(len(small), rel=0.05)
-    np.testing.assert_allclose(plan.waypoints / k**2, small.waypoints, rtol=1e-6, atol=1e-9)
-
-
-def test_bounds_of_the_planner():
-    with pytest.raises(ValueError, match=r"max_step = 1e-15 is too small.*use max_step >="):
-        plan_path(M, START, GOAL, max_step=1e-15)
-    with pytest.raises(ValueError, match="max_step must be at most"):
-        plan_path(M, START, GOAL, max_step=10.0)
-    with pytest.raises(ValueError, match=r"^nu = 1e\+80 is too large"):
-        plan_path(M, START, GOAL, nu=1e80)
-    with pytest.raises(ValueError, match=r"^margin must be at most"):
-        plan_path(M, START, GOAL, margin=1e50)
-    with pytest.raises(ValueError, match=r"^margin = 100000 is too large"):
-        plan_path(M, START, GOAL, margin=1e5)
-    for bad, err in ((np.inf, ValueError), (np.nan, ValueError), (1j, TypeError), (True, TypeError)):
-        for name in ("nu", "margin", "max_step"):
-            with pytest.raises(err, match=name):
-                plan_path(M, START, GOAL, **{name: bad})
-    # just within the bound on the samples
-    plan = plan_path(M, START, GOAL, max_step=0.0005)
-    assert len(plan) <= MAX_SAMPLES
-
-
-def test_plan_copies_the_callers_arrays():
-    start, goal = START.copy(), GOAL.copy()
-    plan = plan_path(M, start, goal)
-    start[:] = 0.0
-    goal[:] = 0.0
-    np.testing.assert_array_equal(plan.start, START)
-    np.testing.assert_array_equal(plan.goal, GOAL)

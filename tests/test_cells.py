@@ -87,10 +87,16 @@ def test_solution_count_shape_and_direct_kinematics(example):
 
 
 @pytest.mark.parametrize(
-    "bad", [[1j, 1, 1], [True, False, True], ["1", "2", "3"], [1, 2], [[1, 2, 3, 4]], [1, np.nan, 1], [1, -1, 1], 3.0]
+    "bad, err",
+    [([1j, 1, 1], TypeError), ([True, False, True], TypeError), ([True, 2, 3], TypeError),
+     (["1", "2", "3"], TypeError), ([1, 2], ValueError), ([[1, 2, 3, 4]], ValueError),
+     ([[1, 2, 3], [1, 2]], ValueError), ([1, np.nan, 1], ValueError), ([1, -1, 1], ValueError),
+     (3.0, ValueError)],
 )
-def test_solution_count_rejects(example, bad):
-    with pytest.raises(ValueError, match="rho_sq"):
+def test_solution_count_rejects(example, bad, err):
+    """Issue 20: the validation's contract (a wrong type is a TypeError, booleans inside too; a
+    ragged list a ValueError of the package, not numpy's)."""
+    with pytest.raises(err, match=r"^rho_sq must"):
         solution_count(example, bad)
 
 

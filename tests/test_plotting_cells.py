@@ -114,10 +114,10 @@ def test_draw_cells_frames_the_window_the_cells_tile(fig5_cells):
 
 
 def test_draw_cells_rejects_what_is_not_cells(fig5_cells):
-    for bad in ("cells", [], fig5_cells[0], [1, 2]):
-        with pytest.raises(ValueError, match="cells must be"):
+    for bad, err in (("cells", TypeError), ([], ValueError), (fig5_cells[0], TypeError), ([1, 2], TypeError)):
+        with pytest.raises(err, match="^cells must be"):
             plotting.draw_cells(new_axes(), bad)
-    with pytest.raises(ValueError, match="ax"):
+    with pytest.raises(TypeError, match="^ax must be"):
         plotting.draw_cells("axes", fig5_cells)
 
 
@@ -166,9 +166,11 @@ def test_cells_table_counts_change_as_the_structure_says(fig5_cells):
 def test_cells_table_rejects_bad_arguments(fig5_cells):
     with pytest.raises(ValueError, match="plane"):
         plotting.cells_table(fig5_cells, plane="joint")
-    with pytest.raises(ValueError, match="digits"):
+    with pytest.raises(ValueError, match="^digits must be"):
         plotting.cells_table(fig5_cells, digits=0)
-    with pytest.raises(ValueError, match="cells must be"):
+    with pytest.raises(TypeError, match="^digits must be an integer"):
+        plotting.cells_table(fig5_cells, digits=3.0)
+    with pytest.raises(TypeError, match="^cells must be"):
         plotting.cells_table("cells")
 
 

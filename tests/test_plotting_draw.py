@@ -48,9 +48,9 @@ def test_draw_manipulator_rejects_bad_pose(pose):
 def test_draw_manipulator_rejects_bad_arguments():
     with pytest.raises(ValueError, match="alpha"):
         plotting.draw_manipulator(new_axes(), M, (0, 1, 1), alpha=2.0)
-    with pytest.raises(ValueError, match="Manipulator"):
+    with pytest.raises(TypeError, match="^m must be a Manipulator, got str$"):
         plotting.draw_manipulator(new_axes(), "not a manipulator", (0, 1, 1))
-    with pytest.raises(ValueError, match="Axes"):
+    with pytest.raises(TypeError, match="^ax must be a matplotlib Axes"):
         plotting.draw_manipulator(None, M, (0, 1, 1))
 
 
@@ -167,6 +167,6 @@ def test_draw_path_draws_the_plans_path(plan):
     np.testing.assert_allclose(np.ravel(goal.get_data()), M.deltas(np.pi / 4, 1.1))  # (-1.06, -1.06)
     texts = {t.get_gid(): t.get_text() for t in ax.texts}
     assert texts["start_text"] == "Start (label 3)" and texts["goal_text"] == "Goal (label 0)"
-    with pytest.raises(ValueError, match="PathPlan"):
+    with pytest.raises(TypeError, match="^plan must be a PathPlan"):
         plotting.draw_path(ax, plan.delta)
 

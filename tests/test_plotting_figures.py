@@ -105,7 +105,7 @@ def test_fig_nu_section():
 def test_bad_manipulator_is_rejected_by_figures():
     for fn in (plotting.fig_manipulator, plotting.fig_deltoid, plotting.fig_critical_surfaces,
                plotting.fig_nu_section, plotting.fig_assembly_modes, plotting.fig_goal_pose):
-        with pytest.raises(ValueError, match="Manipulator"):
+        with pytest.raises(TypeError, match="^m must be a Manipulator"):
             fn("paper")
 
 
@@ -152,7 +152,7 @@ def test_fig_path_labels_stay_clear_of_the_path(plan):
         if (t.get_gid() or "").startswith(("arc", "region")):
             gap = np.hypot(*(path - np.array(t.get_position())).T).min()
             assert gap > 0.1, t.get_gid()
-    with pytest.raises(ValueError, match="PathPlan"):
+    with pytest.raises(TypeError, match="^plan must be a PathPlan"):
         plotting.fig_path("plan")
 
 

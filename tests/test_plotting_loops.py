@@ -106,12 +106,14 @@ def test_contrast_loop_is_drawn_back_in_its_start(plan):
 
 
 def test_refusals(plan):
-    with pytest.raises(ValueError, match="plan must be a PathPlan"):
+    with pytest.raises(TypeError, match="^plan must be a PathPlan"):
         plotting.fig_cusp_loop("loop")
     with pytest.raises(ValueError, match="plan must be a loop"):
         plotting.animate_cusp_loop(paper_example_plan(), frames=2)
-    with pytest.raises(ValueError, match="solutions must be a LoopSolutions"):
+    with pytest.raises(TypeError, match="^solutions must be a LoopSolutions"):
         plotting.draw_loop_solutions(new_axes(), plan)
-    with pytest.raises(ValueError, match="frames"):
+    with pytest.raises(ValueError, match="^frames must be an integer >= 2"):
         plotting.animate_cusp_loop(plan, frames=1)
+    with pytest.raises(TypeError, match="^frames must be an integer"):
+        plotting.animate_cusp_loop(plan, frames=2.0)
     assert len(plotting.draw_loop_solutions(new_axes(), loop_solutions(plan))) == 3

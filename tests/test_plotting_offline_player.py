@@ -31,7 +31,7 @@ def test_animation_html_is_offline():
 
 
 def test_animation_html_rejects_non_animation():
-    with pytest.raises(ValueError, match="anim"):
+    with pytest.raises(TypeError, match="^anim must be a matplotlib Animation"):
         plotting.animation_html("not an animation")
 
 

@@ -19,13 +19,13 @@ def test_figures_display_themselves_in_jupyter_without_pyplot():
 
 
 def test_argument_checks_name_the_argument():
-    with pytest.raises(ValueError, match="m must be a Manipulator"):
+    with pytest.raises(TypeError, match="^m must be a Manipulator, got str$"):
         style.check_manipulator("paper")
     with pytest.raises(ValueError, match="pose"):
         style.check_pose((0.1, 0.2))
-    with pytest.raises(ValueError, match="ax"):
+    with pytest.raises(TypeError, match="^ax must be a matplotlib Axes"):
         style.check_axes(None)
-    with pytest.raises(ValueError, match="plan must be a PathPlan"):
+    with pytest.raises(TypeError, match="^plan must be a PathPlan"):
         style.plan_or_example("plan")
     assert style.check_pose(np.array([0.1, 0.2, 0.3])) == (0.1, 0.2, 0.3)
 

@@ -97,7 +97,7 @@ def test_assembly_mode_explorer_refuses_values_outside_its_sliders(name, lo, hi)
             wm.assembly_mode_explorer(**{name: value})
     refuses_what_no_control_holds(name, lambda v: wm.AssemblyModeExplorer(**{name: v}),
                                   lambda v: wm.assembly_mode_explorer(**{name: v}))
-    with pytest.raises((TypeError, ValueError), match="m must be a Manipulator"):
+    with pytest.raises(TypeError, match="^m must be a Manipulator"):
         wm.assembly_mode_explorer(m=1.0)
 
 

@@ -95,12 +95,12 @@ def test_slice_explorer_ranges_follow_the_manipulator():
     e = ws.SliceExplorer(m, rho1_sq=2.4 * beta3, nu=7.0 * beta3)
     assert e.controls["rho1_sq"].max >= 2.5 * beta3 > 8.0
     assert e.error is None and e.values()["rho1_sq"] == pytest.approx(2.4 * beta3)
-    with pytest.raises((TypeError, ValueError), match="m must be a Manipulator"):
+    with pytest.raises(TypeError, match="^m must be a Manipulator"):
         ws.slice_explorer(m=(2.0, 0.5, 2.0))
 
 
 def test_slice_player_checks_its_arguments():
-    with pytest.raises((TypeError, ValueError), match="m must be a Manipulator"):
+    with pytest.raises(TypeError, match="^m must be a Manipulator"):
         ws.slice_player(frames=2, m="example")
     with pytest.raises(ValueError, match="frames"):
         ws.slice_player(frames=1)

@@ -9,6 +9,17 @@ What the package accepts (one function here per kind of input):
   finite. Complex
   numbers and arrays, booleans, strings, ``None`` and other objects are refused with a
   TypeError; NaN, infinities and values beyond :data:`MAX_ABS` with a ValueError.
+  Booleans are refused inside arrays and sequences too (``[True, 2, 3]``); a ragged
+  sequence is a ValueError (its shape), a sequence of :class:`fractions.Fraction` or other
+  real numbers is accepted as a single one is.
+* **flags** (:func:`flag`): ``True`` or ``False`` (Python or NumPy booleans); anything else,
+  ``None``, ``0``, ``"False"`` or ``[False]`` included, is a TypeError naming the flag.
+* **manipulators** (:func:`manipulator`, :func:`takes_manipulator`): a
+  :class:`~symmetric3rpr.kinematics.Manipulator`, else a TypeError "m must be a
+  Manipulator, got ..." wherever it enters (the mathematics, the plots, the explorers).
+* **levels** (:func:`level`): a number in a documented range that scales with the
+  manipulator, checked before any work, the message giving the range and the value as
+  received.
 * **counts** (:func:`count`): integers (not booleans) in a stated range.
 * **tolerances** (:func:`tolerance`): nonnegative finite numbers at most 1.
 * **geometries** (:func:`geometry`): :math:`b > 0`, :math:`h \neq 0` and
@@ -22,6 +33,7 @@ from __future__ import annotations
 
 import functools
 import numbers
+import reprlib
 
 import numpy as np
 
@@ -37,33 +49,66 @@ GEOMETRY_MAX = 1e6
 _REAL_KINDS = "iuf"
 
 
-def _type_error(name, value):
-    return TypeError(f"{name} must be a real number or an array of real numbers, got {type(value).__name__}")
+def _type_error(name, value, what=None):
+    what = type(value).__name__ if what is None else what
+    return TypeError(f"{name} must be a real number or an array of real numbers, got {what}")
+
+
+_NOT_REAL = (str, bytes, bool, np.bool_, complex, np.complexfloating)
+
+
+def _bad_item(value, depth=0):
+    """The type name of the first boolean, string, complex or None inside a (nested) list or tuple, or None.
+
+    NumPy turns ``[True, 2, 3]`` into integers and ``[1j, 2]`` into complex numbers; this finds
+    what it would hide. The walk is bounded by the sequence (and by 64 levels of nesting).
+    """
+    if depth > 64:
+        return None
+    for item in value:
+        if item is None or isinstance(item, _NOT_REAL):
+            return type(item).__name__
+        if isinstance(item, np.ndarray) and item.dtype.kind not in _REAL_KINDS + "O":
+            return f"an array of {item.dtype}"
+        if isinstance(item, (list, tuple)):
+            found = _bad_item(item, depth + 1)
+            if found is not None:
+                return found
+    return None
 
 
 def finite_array(name: str, value, max_abs: float = MAX_ABS) -> np.ndarray:
     """Return ``value`` as a float64 array: finite, real, of absolute value at most ``max_abs``.
 
-    TypeError for ``None``, booleans, strings, complex numbers and arrays, and objects that are
-    not numbers; ValueError for NaN, infinities and values beyond ``max_abs``. The result is a
-    new array (the caller's array is never modified through it).
+    TypeError for ``None``, booleans (alone or inside a sequence or array), strings, complex
+    numbers and arrays, and objects that are not numbers; ValueError for a ragged sequence,
+    NaN, infinities and values beyond ``max_abs``. The result is a new array (the caller's
+    array is never modified through it).
     """
     if value is None or isinstance(value, (str, bytes, bool, np.bool_)):
         raise _type_error(name, value)
+    if isinstance(value, (list, tuple)):
+        found = _bad_item(value)
+        if found is not None:
+            raise _type_error(name, value, f"a {type(value).__name__} holding {found}")
     try:
         arr = np.array(value)
-    except (TypeError, ValueError, OverflowError) as exc:  # ragged sequences
-        raise TypeError(f"{name} must be a real number or a (rectangular) array of real numbers") from exc
+    except ValueError as exc:  # ragged sequences
+        raise ValueError(f"{name} must be a rectangular array of real numbers (its rows differ in length)"
+                         ) from exc
+    except (TypeError, OverflowError) as exc:
+        raise _type_error(name, value) from exc
     if arr.dtype.kind == "O":
-        if any(item is None or isinstance(item, (str, bytes, bool, np.bool_, complex))
-               or not isinstance(item, numbers.Real) for item in arr.flat):
-            raise _type_error(name, value)
+        for item in arr.flat:
+            if item is None or isinstance(item, _NOT_REAL) or not isinstance(item, numbers.Real):
+                raise _type_error(name, value, f"an array holding {type(item).__name__}")
         try:
             arr = arr.astype(float)
         except OverflowError as exc:  # a Python int beyond the floats
-            raise ValueError(f"{name} must be at most {max_abs:g} in absolute value") from exc
+            raise ValueError(f"{name} must be at most {max_abs:g} in absolute value, got a number beyond "
+                             "the floats") from exc
     elif arr.dtype.kind not in _REAL_KINDS:
-        raise _type_error(name, value)
+        raise _type_error(name, value, type(value).__name__ if arr.ndim == 0 else f"an array of {arr.dtype}")
     arr = arr.astype(float, copy=False)
     if not np.all(np.isfinite(arr)):
         raise ValueError(f"{name} must be finite (got NaN or infinity)")
@@ -78,6 +123,14 @@ def finite_scalar(name: str, value, max_abs: float = MAX_ABS) -> float:
     if arr.ndim != 0:
         raise ValueError(f"{name} must be a scalar, got an array of shape {arr.shape}")
     return float(arr)
+
+
+def finite_vector(name: str, value, max_abs: float = MAX_ABS) -> np.ndarray:
+    """A number or a 1-D array of numbers, as a 1-D float array (see :func:`finite_array`), or raise."""
+    arr = finite_array(name, value, max_abs)
+    if arr.ndim > 1:
+        raise ValueError(f"{name} must be a number or a 1-D array, got an array of shape {arr.shape}")
+    return np.atleast_1d(arr)
 
 
 def positive_scalar(name: str, value, max_abs: float = MAX_ABS) -> float:
@@ -144,19 +197,81 @@ def geometry(b, d, h) -> tuple[float, float, float]:
     return b, d, h
 
 
+ROOT_BOUNDS = (1e50, 1e100, 1e150)
+"""The largest :math:`|a_2/a_3|`, :math:`|a_1/a_3|`, :math:`|a_0/a_3|` of a cubic accepted by
+:func:`symmetric3rpr.kinematics.real_cubic_roots`: roots up to about 1e50, whose closed form
+(products of up to six monic coefficients' roots) stays within floating point."""
+
+
+def root_bound(a3, a2, a1, a0) -> None:
+    """ValueError naming the coefficients unless ``|a_i| <= ROOT_BOUNDS[k] * |a3|`` (arrays of one shape).
+
+    Checked without dividing (no overflow for any finite coefficients).
+    """
+    scale = np.abs(a3)
+    for name, coef, bound in zip(("a2", "a1", "a0"), (a2, a1, a0), ROOT_BOUNDS, strict=True):
+        bad = np.abs(coef) > bound * scale
+        if np.any(bad):
+            with np.errstate(divide="ignore"):
+                ratio = np.max(np.log10(np.abs(coef[bad])) - np.log10(scale[bad]))
+            raise ValueError(
+                f"{name}/a3 must be at most {bound:g} in absolute value (the roots of the cubic at most "
+                f"about {ROOT_BOUNDS[0]:g}; beyond, its closed form leaves floating point), "
+                f"got |{name}/a3| = 10^{ratio:.1f}"
+            )
+
+
+def flag(name: str, value) -> bool:
+    """``value`` as a bool: ``True`` or ``False`` (NumPy's booleans too), else a TypeError naming ``name``."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{name} must be True or False (a bool), got {type(value).__name__} "
+                        f"{reprlib.repr(value)}")
+    return bool(value)
+
+
+def level(name: str, value, high: float, scale: float, unit: str, low: float = 0.0) -> float:
+    """A positive level at most ``high * scale**2`` (and at least ``low * scale**2``): a range that
+    scales with the manipulator, ``unit`` saying what ``scale`` is (e.g. ``"length_scale(m)"``).
+
+    ValueError naming ``name``, giving the range and the value as received; TypeError as
+    :func:`finite_scalar`.
+    """
+    x = finite_scalar(name, value)
+    lo, hi = low * scale * scale, high * scale * scale
+    if not (x > 0 and lo <= x <= hi):
+        within = (f"between {low:g} * {unit}^2 = {lo:.6g} and" if low > 0 else "positive and at most")
+        raise ValueError(
+            f"{name} must be {within} {high:g} * {unit}^2 = {hi:.6g} (the range where the computation "
+            f"is resolved in floating point), got {name} = {reprlib.repr(value)}"
+        )
+    return x
+
+
 class ManipulatorBase:
     """Base class of :class:`symmetric3rpr.kinematics.Manipulator`, so that every layer can check the type."""
 
     __slots__ = ()
 
 
+def manipulator(value, name: str = "m", or_none: bool = False):
+    """``value`` if it is a Manipulator (or None, with ``or_none``), else a TypeError naming ``name``.
+
+    The one check of a manipulator argument: every entry (the mathematics, the plots, the
+    explorers) raises the same TypeError with the same words.
+    """
+    if value is None and or_none:
+        return None
+    if not isinstance(value, ManipulatorBase):
+        alternative = " (or None for the paper's example)" if or_none else ""
+        raise TypeError(f"{name} must be a Manipulator{alternative}, got {type(value).__name__}")
+    return value
+
+
 def takes_manipulator(func):
-    """Decorator: TypeError naming ``m`` unless the first argument of ``func`` is a Manipulator."""
+    """Decorator: TypeError naming ``m`` (:func:`manipulator`) unless the first argument is a Manipulator."""
 
     @functools.wraps(func)
     def checked(m, *args, **kwargs):
-        if not isinstance(m, ManipulatorBase):
-            raise TypeError(f"m must be a Manipulator, got {type(m).__name__}")
-        return func(m, *args, **kwargs)
+        return func(manipulator(m), *args, **kwargs)
 
     return checked

@@ -70,6 +70,7 @@ from .singularities import (
 from .surfaces import nu_section
 
 __all__ = [
+    "length_scale",
     "characteristic_r",
     "characteristic_partners",
     "arc_label",
@@ -128,6 +129,29 @@ def characteristic_r(m, psi):
     base = ((2 * d + b) * h * np.cos(psi) + (h * h + b * d - d * d) * np.sin(psi)) / (4.0 * h)
     half = _chord_half_length(m)
     return np.stack([base - half, base + half], axis=-1)
+
+
+@takes_manipulator
+def length_scale(m):
+    r"""The length scale of ``m``: the largest of :math:`b`, :math:`|d|`, :math:`|h|` and the half chord.
+
+    The half chord :math:`(c_+ - c_-)/2` of the characteristic curves (:func:`characteristic_r`)
+    is the width in :math:`r` of the regions of the labels (large for thin triangles, where
+    :math:`r_\Gamma` of equation (11) grows like :math:`1/h`). It is 1 for the paper's example
+    and scales with the manipulator (that of :math:`(kb, kd, kh)` is :math:`k` times that of
+    :math:`(b, d, h)`). The levels that :func:`symmetric3rpr.cells.slice_cells`,
+    :func:`symmetric3rpr.cells.section_cells` and the planner accept are relative to its
+    square; the planner's step and margin to it (``planning.plan_scale`` is this scale).
+
+    Parameters
+    ----------
+    m : Manipulator
+
+    Returns
+    -------
+    float
+    """
+    return float(max(m.b, abs(m.d), abs(m.h), _chord_half_length(m)))
 
 
 @takes_manipulator

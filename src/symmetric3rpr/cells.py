@@ -110,8 +110,8 @@ from ._arrangement import (
     _window_point,
 )
 from ._cell_curves import _section_curves, _slice_curves
-from ._validation import finite_scalar, last_axis, takes_manipulator
-from .assembly_modes import assembly_mode_label
+from ._validation import finite_scalar, flag, last_axis, level, takes_manipulator
+from .assembly_modes import assembly_mode_label, length_scale
 from .coordinates import joint_from_nu_delta
 from .singularities import aspect
 from .surfaces import lowest_nu
@@ -120,15 +120,16 @@ __all__ = ["Cell", "solution_count", "slice_cells", "section_cells", "check_cell
 
 _BLOCK = 8192  # joint points counted together (temporaries stay in cache)
 
+LEVELS = (1e-8, 1e10)
+"""The levels :func:`slice_cells` accepts, relative to ``length_scale(m)**2``
+(:func:`symmetric3rpr.assembly_modes.length_scale`); :func:`section_cells` accepts any positive
+level up to the same upper bound. Beyond, the arcs of the curves are below the rounding of the
+drawing's size (tests/test_cells.py checks both ends on several geometries)."""
+
 
 # ------------------------------------------------------------------ the count
 def _joint_points(rho_sq):
-    """``rho_sq`` as a finite, nonnegative float array (..., 3), or ValueError."""
-    kind = np.asarray(rho_sq).dtype.kind
-    if kind not in "iuf":
-        raise ValueError(
-            "rho_sq must hold real numbers (squared leg lengths), not complex, bool, str or objects"
-        )
+    """``rho_sq`` as a finite, nonnegative float array (..., 3): TypeError or ValueError (``_validation``)."""
     rho_sq = last_axis("rho_sq", rho_sq, 3)
     if np.any(rho_sq < 0):
         raise ValueError("rho_sq must be nonnegative (squared leg lengths)")
@@ -416,7 +417,7 @@ def slice_cells(m, rho1_sq, by_labels=True):
     ----------
     m : Manipulator
     rho1_sq : float
-        :math:`c > 0`.
+        :math:`c > 0`, within ``LEVELS`` times ``length_scale(m)**2`` (1e-8 to 1e10 of it).
     by_labels : bool
         Cut the cells by the rest of :math:`C` too, so that the labels are constant in each.
 
@@ -428,12 +429,17 @@ def slice_cells(m, rho1_sq, by_labels=True):
     Raises
     ------
     ValueError
-        ``rho1_sq`` not positive, or too close to a bifurcation value for the cells to be
-        determined (the message names the nearest level that works).
+        ``rho1_sq`` not positive or outside the range above (the message gives the range), or
+        too close to a bifurcation value for the cells to be determined (the message names the
+        nearest level that works).
+    TypeError
+        ``rho1_sq`` not a real number, ``by_labels`` not a bool, ``m`` not a Manipulator.
     """
+    by_labels = flag("by_labels", by_labels)
     c = finite_scalar("rho1_sq", rho1_sq)
     if c <= 0:
         raise ValueError(f"rho1_sq must be positive: the slice rho1^2 = {c:g} has no cells to speak of")
+    c = level("rho1_sq", rho1_sq, LEVELS[1], length_scale(m), "length_scale(m)", LEVELS[0])
     cells = _resolved_or_none(lambda x: _slice_cells_at(m, x, by_labels), c, by_labels)
     if cells is None:
         beta = np.asarray(m.bifurcation_values(), dtype=float)
@@ -482,7 +488,7 @@ def section_cells(m, nu, by_labels=True):
     ----------
     m : Manipulator
     nu : float
-        The level :math:`k > 0` of the section.
+        The level :math:`k > 0` of the section, at most ``LEVELS[1] * length_scale(m)**2``.
     by_labels : bool
         As in :func:`slice_cells`: cut the cells by the rest of :math:`C` too.
 
@@ -494,12 +500,17 @@ def section_cells(m, nu, by_labels=True):
     Raises
     ------
     ValueError
-        ``nu`` not positive, or a section whose cells could not be determined (the message
-        names the nearest level that works).
+        ``nu`` not positive or beyond the bound above (the message gives the range), or a
+        section whose cells could not be determined (the message names the nearest level that
+        works).
+    TypeError
+        ``nu`` not a real number, ``by_labels`` not a bool, ``m`` not a Manipulator.
     """
+    by_labels = flag("by_labels", by_labels)
     k = finite_scalar("nu", nu)
     if k <= 0:
         raise ValueError(f"nu must be positive: the section nu = {k:g} has no cells to speak of")
+    k = level("nu", nu, LEVELS[1], length_scale(m), "length_scale(m)")
     cells = _resolved_or_none(lambda x: _section_cells_at(m, x, by_labels), k, by_labels)
     if cells is None:
         low = float(lowest_nu(m))  # the section that is one point

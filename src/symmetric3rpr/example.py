@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ._validation import manipulator
 from .kinematics import Manipulator
 
 __all__ = [
@@ -63,12 +64,11 @@ def is_paper_example(m):
 
 
 def manipulator_or_example(m=None, name="m"):
-    """``m`` itself, or the paper's example if ``m`` is None; ValueError naming ``name`` otherwise.
+    """``m`` itself, or the paper's example if ``m`` is None; TypeError naming ``name`` otherwise.
 
-    The example of Section III-C: :math:`b = 1`, :math:`d = 0`, :math:`h = 1`.
+    The example of Section III-C: :math:`b = 1`, :math:`d = 0`, :math:`h = 1`. The check is
+    :func:`symmetric3rpr._validation.manipulator`, the one of every entry.
     """
     if m is None:
         return paper_example()
-    if not isinstance(m, Manipulator):
-        raise ValueError(f"{name} must be a Manipulator (or None for the paper's example), got {type(m).__name__}")
-    return m
+    return manipulator(m, name, or_none=True)

@@ -27,8 +27,10 @@ from ._validation import (
     MAX_ABS,
     ManipulatorBase,
     finite_array,
+    flag,
     geometry,
     last_axis,
+    root_bound,
 )
 
 __all__ = ["Manipulator", "real_cubic_roots", "GEOMETRY_MIN", "GEOMETRY_MAX", "MAX_ABS"]
@@ -56,7 +58,11 @@ def real_cubic_roots(a3, a2, a1, a0, sort=True, leading_axis=False, near_double=
     Parameters
     ----------
     a3, a2, a1, a0 : array_like
-        Coefficients, broadcast together; ``a3`` must not vanish.
+        Coefficients, broadcast together; ``a3`` must not vanish, and the roots must be at
+        most about :math:`10^{50}` in size: :math:`|a_2| \le 10^{50}|a_3|`,
+        :math:`|a_1| \le 10^{100}|a_3|`, :math:`|a_0| \le 10^{150}|a_3|`
+        (:func:`symmetric3rpr._validation.root_bound`; beyond, the closed form would overflow:
+        a ValueError naming the coefficients).
     sort : bool
         Sort the roots ascending (NaN last).
     leading_axis : bool
@@ -81,10 +87,13 @@ def real_cubic_roots(a3, a2, a1, a0, sort=True, leading_axis=False, near_double=
     a3, a2, a1, a0 = np.broadcast_arrays(*(finite_array(k, v) for k, v in (("a3", a3), ("a2", a2), ("a1", a1), ("a0", a0))))
     if np.any(a3 == 0):
         raise ValueError("a3 must not vanish: the polynomial must be a cubic")
+    root_bound(a3, a2, a1, a0)
+    sort, leading_axis = flag("sort", sort), flag("leading_axis", leading_axis)
+    polish = flag("polish", polish)
     near_double = finite_array("near_double", near_double)
     if np.any(near_double < 0):
         raise ValueError(f"near_double must be nonnegative, got {near_double!r}")
-    return _real_cubic_roots(a3, a2, a1, a0, bool(sort), bool(leading_axis), near_double, bool(polish))
+    return _real_cubic_roots(a3, a2, a1, a0, sort, leading_axis, near_double, polish)
 
 
 def _real_cubic_roots(a3, a2, a1, a0, sort, leading_axis, near_double, polish):

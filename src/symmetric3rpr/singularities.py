@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import count, finite_array, finite_scalar, last_axis, takes_manipulator, tolerance
+from ._validation import count, finite_array, finite_scalar, flag, last_axis, takes_manipulator, tolerance
 from .coordinates import wrap_psi
 
 SINGULAR_TOL = 1e-7
@@ -350,6 +350,7 @@ def cubic_discriminant(a3, a2, a1, a0, *, with_scale=False):
         If a coefficient is not finite or exceeds 1e75 in absolute value (the terms are
         products of four coefficients, and must stay finite).
     """
+    with_scale = flag("with_scale", with_scale)
     a3, a2, a1, a0 = (finite_array(k, v, 1e75) for k, v in (("a3", a3), ("a2", a2), ("a1", a1), ("a0", a0)))
     return _cubic_discriminant(a3, a2, a1, a0, bool(with_scale))
 

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import count, finite_array, finite_scalar, takes_manipulator
+from ._validation import count, finite_array, finite_scalar, finite_vector, takes_manipulator
 from .coordinates import g_squared_from_rho1_sq, joint_from_nu_delta, nu_from_rho1_sq, rho1_sq_from_nu
 from .singularities import critical_r, cusp_angles, cusp_radii
 
@@ -71,11 +71,17 @@ def cusp_lines(m, g):
 
     Section IV: :math:`\psi_\mathrm{cusp}` from equation (14), :math:`r_\mathrm{cusp}` from equation (11).
 
+    Parameters
+    ----------
+    m : Manipulator
+    g : float or array_like, shape (n,)
+        A number or a 1-D array (else a ValueError naming ``g``).
+
     Returns
     -------
     ndarray, shape (3, len(g), 3)
     """
-    g = np.atleast_1d(finite_array("g", g))
+    g = finite_vector("g", g)
     psi = cusp_angles(m)[:, None] + 0.0 * g
     return np.stack([psi, cusp_radii(m)[:, None] + 0.0 * g, g + 0.0 * psi], axis=-1)
 

@@ -59,7 +59,7 @@ def animation_html(anim):
         HTML (frames embedded as base64 images), with no ``http`` URL.
     """
     if not isinstance(anim, animation.Animation):
-        raise ValueError(f"anim must be a matplotlib Animation, got {type(anim).__name__}")
+        raise TypeError(f"anim must be a matplotlib Animation, got {type(anim).__name__}")
     html = anim.to_jshtml()
     html = re.sub(r"<link[^>]*font-awesome[^>]*>", "", html, flags=re.S)
     html = re.sub(r'<i class="fa ([^"]*)"\s*>\s*</i>', _icon, html)

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 from matplotlib import animation
 
-from .._validation import finite_scalar
+from .._validation import count, finite_scalar
 from ..singularities import jacobian_determinant
 from . import labels as _labels
 from .draw import draw_manipulator, draw_nu_section, draw_path, leg_segments
@@ -60,8 +60,7 @@ def _update_manipulator(artists, m, pose):
 
 def _check_frames(frames, interval, dpi):
     """The arguments of :func:`animate_plan`, checked; ``dpi`` None: the book's content width."""
-    if not isinstance(frames, (int, np.integer)) or frames < 2:
-        raise ValueError(f"frames must be an integer >= 2, got {frames!r}")
+    frames = count("frames", frames, 2)
     interval = finite_scalar("interval", interval)
     if interval <= 0:
         raise ValueError(f"interval must be positive, got {interval}")

@@ -22,7 +22,7 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Patch, PathPatch
 from matplotlib.path import Path
 
-from .._validation import finite_scalar
+from .._validation import count, finite_scalar, flag
 from ..cells import Cell, section_cells, slice_cells
 from ..cusps import bifurcation_values, cusp_count
 from ..example import manipulator_or_example
@@ -41,12 +41,15 @@ PLANES = {"slice": (r"$\rho_2^2$", r"$\rho_3^2$", "(ρ2², ρ3²)"),
 
 
 def _check_cells(cells):
-    """``cells`` as a list of :class:`~symmetric3rpr.cells.Cell`, or ValueError."""
+    """``cells`` as a list of :class:`~symmetric3rpr.cells.Cell`: TypeError (not so), ValueError (empty)."""
     if isinstance(cells, Cell) or not hasattr(cells, "__len__"):
-        raise ValueError(f"cells must be a list of Cell (from slice_cells or section_cells), "
+        raise TypeError(f"cells must be a list of Cell (from slice_cells or section_cells), "
                          f"got {type(cells).__name__}")
     cells = list(cells)
-    if not cells or not all(isinstance(c, Cell) for c in cells):
+    if not all(isinstance(c, Cell) for c in cells):
+        other = next(type(c).__name__ for c in cells if not isinstance(c, Cell))
+        raise TypeError(f"cells must be a list of Cell (from slice_cells or section_cells), got one of {other}")
+    if not cells:
         raise ValueError("cells must be a non-empty list of Cell (from slice_cells or section_cells)")
     return cells
 
@@ -197,6 +200,7 @@ def draw_cells(ax, cells, *, labels=True, callouts=True, fontsize=8, edges=True)
     dict
         ``{index: Text}`` of the texts written.
     """
+    labels, callouts, edges = flag("labels", labels), flag("callouts", callouts), flag("edges", edges)
     ax = check_axes(ax)
     cells = _check_cells(cells)
     for i, cell in enumerate(cells):
@@ -261,8 +265,7 @@ def cells_table(cells, plane="slice", digits=3):
     cells = _check_cells(cells)
     if plane not in PLANES:
         raise ValueError(f"plane must be 'slice' or 'section', got {plane!r}")
-    if isinstance(digits, bool) or not isinstance(digits, (int, np.integer)) or not 1 <= digits <= 12:
-        raise ValueError(f"digits must be an integer in [1, 12], got {digits!r}")
+    digits = count("digits", digits, 1, 12)
     head = ["cell", "solutions", "labels", f"sample {PLANES[plane][2]}", "area", "neighbours (across)"]
     rows = []
     for i, cell in enumerate(cells):

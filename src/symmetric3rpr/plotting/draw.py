@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.lines import Line2D
 
-from .._validation import finite_scalar
+from .._validation import finite_scalar, flag
 from ..assembly_modes import assembly_mode_label, characteristic_r, psi_r_label_positions
 from ..coordinates import g_squared_from_rho1_sq
 from ..cusps import slice_cusps
@@ -80,10 +80,13 @@ def draw_manipulator(ax, m, pose, *, color=None, label_points=True, alpha=1.0, b
 
     Raises
     ------
+    TypeError
+        If ``m`` is not a Manipulator, ``ax`` not an Axes or a flag not a bool.
     ValueError
-        If ``m`` is not a Manipulator, ``pose`` is not a finite triple or
-        ``alpha`` is outside [0, 1].
+        If ``pose`` is not a finite triple or ``alpha`` is outside [0, 1].
     """
+    label_points, base = flag("label_points", label_points), flag("base", base)
+    mathtext = flag("mathtext", mathtext)
     ax = check_axes(ax)
     m = check_manipulator(m)
     psi, r, g = check_pose(pose)
@@ -137,6 +140,7 @@ def _dimension(ax, p, q, text, offset=(0.0, 0.0), *, color="0.1", text_offset=(0
 
 def draw_triangle_dimensions(ax, origin, u, m, sign, off, color="0.1", say_d_zero=True):
     """Mark b, d, h on a triangle with vertex 1 at origin, side 12 along u (unit) (Fig. 1)."""
+    say_d_zero = flag("say_d_zero", say_d_zero)
     v = sign * np.array([-u[1], u[0]])  # towards vertex 3
     p1 = origin
     p2 = origin + m.b * u
@@ -225,6 +229,8 @@ def draw_glide(ax, m, pose, *, show_reflected=True, show_r=True, show_psi=False,
     matplotlib.lines.Line2D
         The axis :math:`\Delta`.
     """
+    show_reflected, show_r = flag("show_reflected", show_reflected), flag("show_r", show_r)
+    show_psi, values = flag("show_psi", show_psi), flag("values", values)
     psi, r, g = pose
     mirror = m.platform(psi, r, 0.0)  # g = 0: the reflection in Delta alone
     B = m.platform(psi, r, g)
@@ -297,6 +303,8 @@ def draw_deltoid(ax, m, *, show_cusps=True, show_circle=False, arc_labels=False,
         ``"curve"`` (the Line2D, data = ``deltoid(m, n)``), ``"cusps"``,
         ``"circle"`` and ``"arc_labels"`` (None or list of artists).
     """
+    show_cusps, show_circle = flag("show_cusps", show_cusps), flag("show_circle", show_circle)
+    arc_labels = flag("arc_labels", arc_labels)
     ax = check_axes(ax)
     m = check_manipulator(m)
     pts = deltoid(m, n)
@@ -358,6 +366,7 @@ def draw_slice(ax, m, rho1_sq, *, n=1201, legend=True):
     int
         The number of cusps drawn (equal to :func:`symmetric3rpr.cusps.cusp_count`).
     """
+    legend = flag("legend", legend)
     ax = check_axes(ax)
     m = check_manipulator(m)
     c = finite_scalar("rho1_sq", rho1_sq)
@@ -483,6 +492,7 @@ def draw_nu_section(ax, m, nu, *, labels=True, n=1201, legend=True, avoid=None):
     NuSection
         What was drawn (:class:`symmetric3rpr.surfaces.NuSection`).
     """
+    labels, legend = flag("labels", labels), flag("legend", legend)
     ax = check_axes(ax)
     m = check_manipulator(m)
     sec = nu_section(m, nu, n)
@@ -546,6 +556,7 @@ def draw_assembly_modes(ax, m, g=0.4, *, n=721, legend=True, shade=True):
     list of tuple (psi, r, label, aspect)
         The labels written.
     """
+    legend, shade = flag("legend", legend), flag("shade", shade)
     ax = check_axes(ax)
     m = check_manipulator(m)
     g = finite_scalar("g", g)
@@ -636,9 +647,10 @@ def draw_path(ax, plan, *, color="k", annotate=True):
     matplotlib.lines.Line2D
         The path (its data is ``plan.delta``).
     """
+    annotate = flag("annotate", annotate)
     ax = check_axes(ax)
     if not isinstance(plan, PathPlan):
-        raise ValueError(f"plan must be a PathPlan, got {type(plan).__name__}")
+        raise TypeError(f"plan must be a PathPlan, got {type(plan).__name__}")
     delta = plan.delta
     (line,) = ax.plot(delta[:, 0], delta[:, 1], color=color, lw=1.6, zorder=7, label="path")
     line.set_gid("path")

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.patches import Patch
 
-from .._validation import finite_scalar
+from .._validation import count, finite_scalar, flag
 from ..assembly_modes import pose_values
 from ..cusps import bifurcation_values_grid
 from ..example import GOAL_POSE, manipulator_or_example
@@ -137,6 +137,7 @@ def fig_deltoid(m=None, *, show_circle=True):
     -------
     matplotlib.figure.Figure
     """
+    show_circle = flag("show_circle", show_circle)
     m = manipulator_or_example(m)
     fig, ax = _single_axes_figure(5.6)
     draw_deltoid(ax, m, show_cusps=True, show_circle=show_circle, arc_labels=True, label="$C$")
@@ -254,8 +255,7 @@ def _check_ranges(b, d_range, h_range, n):
         raise ValueError("d_range and h_range must be increasing pairs")
     if h_lo <= 0 < h_hi or h_lo < 0 <= h_hi:
         raise ValueError("h_range must not contain 0 (h = 0 makes the base flat)")
-    if not isinstance(n, (int, np.integer)) or n < 4:
-        raise ValueError(f"n must be an integer >= 4, got {n!r}")
+    n = count("n", n, 4)
     return b, (d_lo, d_hi), (h_lo, h_hi)
 
 

@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 from matplotlib import animation
 
+from .._validation import flag
 from ..loops import LoopSolutions, example_loop, loop_solutions
 from ..planning import PathPlan
 from ..singularities import jacobian_determinant
@@ -27,7 +28,7 @@ def _loop_and_solutions(plan):
     """``plan`` (the book's loop for None) and its :class:`LoopSolutions`."""
     plan = example_loop() if plan is None else plan
     if not isinstance(plan, PathPlan):
-        raise ValueError(f"plan must be a PathPlan from planning.cusp_loop or None, got {type(plan).__name__}")
+        raise TypeError(f"plan must be a PathPlan from planning.cusp_loop or None, got {type(plan).__name__}")
     return plan, loop_solutions(plan)
 
 
@@ -135,9 +136,10 @@ def draw_loop_solutions(ax, solutions, *, fontsize=9, legend=True):
     list of matplotlib.lines.Line2D
         The manipulator's curve, then the two others (:math:`\psi` in degrees).
     """
+    legend = flag("legend", legend)
     ax = check_axes(ax)
     if not isinstance(solutions, LoopSolutions):
-        raise ValueError(f"solutions must be a LoopSolutions (loops.loop_solutions), got "
+        raise TypeError(f"solutions must be a LoopSolutions (loops.loop_solutions), got "
                          f"{type(solutions).__name__}")
     plan = solutions.plan
     s, cuts = _along(solutions)

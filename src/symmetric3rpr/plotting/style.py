@@ -14,8 +14,7 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 
-from .._validation import last_axis
-from ..kinematics import Manipulator
+from .._validation import flag, last_axis, manipulator
 from ..planning import PathPlan, paper_example_plan
 
 # The paper's colour code.
@@ -66,18 +65,16 @@ def new_figure(height, width=WIDTH, **kwargs):
 
 # --------------------------------------------------------------------- inputs
 def check_manipulator(m):
-    """``m`` if it is a :class:`~symmetric3rpr.kinematics.Manipulator`, else ValueError."""
-    if not isinstance(m, Manipulator):
-        raise ValueError(f"m must be a Manipulator, got {type(m).__name__}")
-    return m
+    """``m`` if it is a :class:`~symmetric3rpr.kinematics.Manipulator`, else TypeError naming m."""
+    return manipulator(m)
 
 
 def plan_or_example(plan):
-    """``plan`` itself, or the paper's example plan for None; ValueError for anything else."""
+    """``plan`` itself, or the paper's example plan for None; TypeError for anything else."""
     if plan is None:
         return paper_example_plan()
     if not isinstance(plan, PathPlan):
-        raise ValueError(f"plan must be a PathPlan (from symmetric3rpr.plan_path) or None, got "
+        raise TypeError(f"plan must be a PathPlan (from symmetric3rpr.plan_path) or None, got "
                          f"{type(plan).__name__}")
     return plan
 
@@ -91,9 +88,9 @@ def check_pose(pose):
 
 
 def check_axes(ax):
-    """``ax`` if it looks like a matplotlib Axes, else ValueError."""
+    """``ax`` if it looks like a matplotlib Axes, else TypeError."""
     if not hasattr(ax, "plot") or not hasattr(ax, "figure"):
-        raise ValueError(f"ax must be a matplotlib Axes, got {type(ax).__name__}")
+        raise TypeError(f"ax must be a matplotlib Axes, got {type(ax).__name__}")
     return ax
 
 
@@ -106,6 +103,7 @@ def few_ticks(ax, n=4):
 
 def nice_axes(ax, xlabel, ylabel, *, equal=True):
     """Axis labels, a light grid and (by default) equal scales on a planar axes."""
+    equal = flag("equal", equal)
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
     if equal:

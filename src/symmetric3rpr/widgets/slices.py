@@ -16,6 +16,7 @@ import ipywidgets as widgets
 import numpy as np
 
 from .. import plotting
+from .._validation import flag
 from ..cells import check_cell_structure, section_cells, slice_cells, solution_count
 from ..coordinates import joint_from_nu_delta
 from ..cusps import bifurcation_values, cusp_count, section_cusps
@@ -63,6 +64,7 @@ class SliceExplorer(Explorer):
     figsize = (9.0, 3.9)
 
     def __init__(self, m=None, rho1_sq=1.0, nu=WORKING_NU, shade_cells=False):
+        shade_cells = flag("shade_cells", shade_cells)
         self.manipulator = manipulator_or_example(m)
         self._cells = {}
         beta3 = float(bifurcation_values(self.manipulator)[2])
