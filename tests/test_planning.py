@@ -10,7 +10,16 @@ from hypothesis import strategies as st
 
 from symmetric3rpr import Manipulator, canonical_pose, paper_example, plan_path
 from symmetric3rpr import assembly_modes as am
-from symmetric3rpr.planning import PathPlan, example_goal, example_start, paper_example_plan
+from symmetric3rpr import singularities as sg
+from symmetric3rpr.example import goal_pose
+from symmetric3rpr.planning import (
+    MAX_SAMPLES,
+    PathPlan,
+    example_goal,
+    example_start,
+    paper_example_plan,
+    plan_scale,
+)
 
 from .conftest import fewer_examples, geometries, pose_distance
 
@@ -347,3 +356,103 @@ def test_same_pose_different_level():
     check_plan(m, plan, start, example_goal())
     np.testing.assert_allclose(plan.delta - plan.delta[0], 0.0, atol=1e-12)
     assert np.all(plan.labels == 0)
+
+
+# ------------------------------------------------- robustness (from test_adversarial)
+# Issue 13: near-cusp, near-Sigma_1, near-Sigma_2 starts, thin and scaled geometries, each plan
+# replayed by the independent continuation above; the planner's bounds and its copies.
+M = Manipulator(1.0, 0.0, 1.0)
+START = np.array(example_start(M))
+GOAL = goal_pose()
+
+
+def _replayed(m, start, goal, **kw):
+    plan = plan_path(m, start, goal, **kw)
+    check_plan(m, plan, start, goal)
+    check_route(m, plan)
+    return plan
+
+
+def test_reproducer_next_to_a_cusp_line():
+    """Issue 13: a start within 1e-7 (in r) of the cusp line psi = -pi/12 of the paper's example."""
+    start = [-0.26179938779914935, -0.17677659529663697, 0.4]
+    goal = [-1.308996938995747, -0.8838834764831844, -0.3]
+    assert abs(start[1] - float(M.critical_r(start[0]))) < 2e-7
+    # the start's joint point is on C to 1e-7: check_route would see a crossing at its first
+    # sample, so only the replay and the labels are checked
+    for a, b in ((start, goal), (goal, start)):
+        plan = plan_path(M, a, b)
+        check_plan(M, plan, a, b)
+        assert plan.labels[0] == M.assembly_mode_label(*a) and plan.labels[-1] == M.assembly_mode_label(*b)
+
+
+@pytest.mark.parametrize("gap", [1e-6, 1e-7])
+def test_starts_near_cusps_sigma1_and_sigma2(gap):
+    rng = np.random.default_rng(3)
+    for psi_c in sg.cusp_angles(M):
+        for side in (1, -1):
+            r = float(M.critical_r(psi_c)) + side * gap
+            start = np.array([psi_c, r, 0.4])
+            goal = am.start_with_label(M, M.aspect(*start), int(rng.integers(0, 4)))
+            _replayed(M, start, goal)
+    psi = 0.9  # near Sigma_1 away from the cusps, and near Sigma_2
+    for start in ([psi, float(M.critical_r(psi)) + gap, 0.5], [psi, 1.3, gap]):
+        goal = am.start_with_label(M, M.aspect(*start), 3)
+        _replayed(M, np.array(start), goal)
+
+
+@pytest.mark.parametrize("h", [1e-3, 1e-4, 1e-6])
+def test_thin_triangles_every_label_pair(h):
+    """Every pair plans, in few samples; replayed (and the route checked) where the replay's
+    absolute tolerances are meaningful: at h = 1e-6, r is about 1e5 and g about 0.3."""
+    m = Manipulator(1.0, 0.3, h)
+    for asp in (1, -1):
+        for ls, lg in itertools.product(range(4), repeat=2):
+            start = am.start_with_label(m, asp, ls)
+            goal = am.start_with_label(m, asp, lg, nu=9.0)
+            plan = plan_path(m, start, goal)
+            assert (plan.start_label, plan.goal_label) == (ls, lg) and len(plan) < 20_000
+            if h >= 1e-3:
+                check_plan(m, plan, start, goal)
+                check_route(m, plan)
+
+
+def test_scaled_manipulator_scales_the_plan():
+    """x 3000: the defaults scale, so the plan is the original one with r, g and delta scaled."""
+    k = 3000.0
+    big = Manipulator(k, 0.0, k)
+    assert plan_scale(big) == pytest.approx(k * plan_scale(M))
+    start, goal = START * [1, k, k], GOAL * [1, k, k]
+    plan = _replayed(big, start, goal)
+    small = plan_path(M, START, GOAL)
+    assert len(plan) == pytest.approx(len(small), rel=0.05)
+    np.testing.assert_allclose(plan.waypoints / k**2, small.waypoints, rtol=1e-6, atol=1e-9)
+
+
+def test_bounds_of_the_planner():
+    with pytest.raises(ValueError, match=r"max_step = 1e-15 is too small.*use max_step >="):
+        plan_path(M, START, GOAL, max_step=1e-15)
+    with pytest.raises(ValueError, match="max_step must be at most"):
+        plan_path(M, START, GOAL, max_step=10.0)
+    with pytest.raises(ValueError, match=r"^nu = 1e\+80 is too large"):
+        plan_path(M, START, GOAL, nu=1e80)
+    with pytest.raises(ValueError, match=r"^margin must be at most"):
+        plan_path(M, START, GOAL, margin=1e50)
+    with pytest.raises(ValueError, match=r"^margin = 100000 is too large"):
+        plan_path(M, START, GOAL, margin=1e5)
+    for bad, err in ((np.inf, ValueError), (np.nan, ValueError), (1j, TypeError), (True, TypeError)):
+        for name in ("nu", "margin", "max_step"):
+            with pytest.raises(err, match=name):
+                plan_path(M, START, GOAL, **{name: bad})
+    # just within the bound on the samples
+    plan = plan_path(M, START, GOAL, max_step=0.0005)
+    assert len(plan) <= MAX_SAMPLES
+
+
+def test_plan_copies_the_callers_arrays():
+    start, goal = START.copy(), GOAL.copy()
+    plan = plan_path(M, start, goal)
+    start[:] = 0.0
+    goal[:] = 0.0
+    np.testing.assert_array_equal(plan.start, START)
+    np.testing.assert_array_equal(plan.goal, GOAL)
