@@ -8,8 +8,8 @@ from hypothesis import strategies as st
 from symmetric3rpr import Manipulator
 from symmetric3rpr._arrangement import _inside
 from symmetric3rpr._cell_curves import _slice_curves
-from symmetric3rpr.assembly_modes import assembly_mode_label
-from symmetric3rpr.cells import check_cell_structure, section_cells, slice_cells, solution_count
+from symmetric3rpr.assembly_modes import assembly_mode_label, length_scale
+from symmetric3rpr.cells import LEVELS, check_cell_structure, section_cells, slice_cells, solution_count
 from symmetric3rpr.coordinates import joint_from_nu_delta
 from symmetric3rpr.singularities import critical_r
 from symmetric3rpr.surfaces import lowest_nu
@@ -460,6 +460,11 @@ def test_slices_of_random_geometries(m, kind, u, which, side):
     """
     level = _level(m, kind, u, which, side)
     if level is None or level <= 0:
+        return
+    s2 = length_scale(m) ** 2
+    if not LEVELS[0] * s2 <= level <= LEVELS[1] * s2:  # outside the documented range: refused up front
+        with pytest.raises(ValueError, match="^rho1_sq must be between"):
+            slice_cells(m, level)
         return
     for by in (True, False):
         try:

@@ -120,11 +120,11 @@ __all__ = ["Cell", "solution_count", "slice_cells", "section_cells", "check_cell
 
 _BLOCK = 8192  # joint points counted together (temporaries stay in cache)
 
-LEVELS = (1e-8, 1e10)
+LEVELS = (1e-10, 1e10)
 """The levels :func:`slice_cells` accepts, relative to ``length_scale(m)**2``
 (:func:`symmetric3rpr.assembly_modes.length_scale`); :func:`section_cells` accepts any positive
 level up to the same upper bound. Beyond, the arcs of the curves are below the rounding of the
-drawing's size (tests/test_cells.py checks both ends on several geometries)."""
+drawing's size (tests/test_validation.py checks both ends on several geometries)."""
 
 
 # ------------------------------------------------------------------ the count
@@ -417,7 +417,7 @@ def slice_cells(m, rho1_sq, by_labels=True):
     ----------
     m : Manipulator
     rho1_sq : float
-        :math:`c > 0`, within ``LEVELS`` times ``length_scale(m)**2`` (1e-8 to 1e10 of it).
+        :math:`c > 0`, within ``LEVELS`` times ``length_scale(m)**2`` (1e-10 to 1e10 of it).
     by_labels : bool
         Cut the cells by the rest of :math:`C` too, so that the labels are constant in each.
 

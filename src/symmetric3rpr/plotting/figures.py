@@ -11,8 +11,9 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.patches import Patch
 
-from .._validation import count, finite_scalar, flag
-from ..assembly_modes import pose_values
+from .._validation import count, finite_scalar, flag, level
+from ..assembly_modes import length_scale, pose_values
+from ..cells import LEVELS
 from ..cusps import bifurcation_values_grid
 from ..example import GOAL_POSE, manipulator_or_example
 from ..surfaces import cusp_lines, sigma1
@@ -220,7 +221,9 @@ def fig_slices(m=None, rho1_sq=1.0):
     ----------
     m : Manipulator, optional
     rho1_sq : float
-        The level :math:`c > 0`.
+        The level :math:`c > 0`, in the range of :func:`symmetric3rpr.cells.slice_cells`
+        (``cells.LEVELS`` times ``length_scale(m)**2``; below, the surfaces of the 3D panel are
+        flat in floating point).
 
     Returns
     -------
@@ -228,9 +231,7 @@ def fig_slices(m=None, rho1_sq=1.0):
         Two axes: a 3D one and a planar one.
     """
     m = manipulator_or_example(m)
-    c = finite_scalar("rho1_sq", rho1_sq)
-    if c <= 0:
-        raise ValueError(f"rho1_sq must be positive (a slice of the joint space), got {c}")
+    c = level("rho1_sq", rho1_sq, LEVELS[1], length_scale(m), "length_scale(m)", LEVELS[0])
     fig = new_figure(3.7, width=WIDTH + 0.5)
     fig.subplots_adjust(left=0.0, right=0.98, bottom=0.13, top=0.92, wspace=0.12)
     ax3 = fig.add_subplot(1, 2, 1, projection="3d")
