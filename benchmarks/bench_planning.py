@@ -23,7 +23,9 @@ import numpy as np
 
 from symmetric3rpr import Manipulator, plan_path
 from symmetric3rpr.assembly_modes import start_with_label
-from symmetric3rpr.planning import cusp_loop, example_goal, example_start
+from symmetric3rpr.example import goal_pose as example_goal
+from symmetric3rpr.example_plan import example_start
+from symmetric3rpr.loops import cusp_loop
 from symmetric3rpr.singularities import arc_label, critical_r, cusp_angles
 
 

@@ -28,10 +28,10 @@ from symmetric3rpr.planning import MAX_SAMPLES, plan_scale
 
 from .test_planning import check_plan, check_route
 
-MODULES = ["coordinates", "kinematics", "singularities", "cusps", "surfaces", "assembly_modes", "cells", "planning",
-           "example", "loops"]
+MODULES = ["coordinates", "kinematics", "singularities", "cusps", "surfaces", "assembly_modes", "cells", "continuation",
+           "planning", "example", "example_plan", "loops"]
 M = Manipulator(1.0, 0.0, 1.0)
-START = np.array(symmetric3rpr.planning.example_start(M))
+START = np.array(symmetric3rpr.example_plan.example_start(M))
 GOAL = np.array(symmetric3rpr.example.GOAL_POSE)
 # A slice with one cusp (beta_1 < rho1^2 < beta_2 = 0.25): cusp_loop_table's cheapest valid call.
 ONE_CUSP = Manipulator(1.0, 1.7, 0.6)
@@ -43,7 +43,8 @@ VALID = {
     "delta2": 0.1, "delta3": 0.2, "pose": np.array([0.3, 0.4, 0.5]), "poses": np.array([[0.3, 0.4, 0.5]]),
     "a3": 1.0, "a2": -2.0, "a1": 0.5, "a0": 0.3, "b": 1.0, "d": 0.0, "h": 1.0, "n": 101, "tol": 1e-9,
     "rtol": 1e-12, "psi_min": 0.0, "psi_max": 6.0, "aspect": 1, "label": 2, "start": START, "goal": GOAL,
-    "margin": 0.1, "max_step": 0.01, "name": "start", "cusp": 1,
+    "margin": 0.1, "max_step": 0.01, "name": "start", "cusp": 1, "scale": 1.0, "g_from": 0.5, "g_to": 0.7,
+    "waypoints": M.deltas(0.3, 0.4) + np.array([[0.0, 0.0], [0.05, 0.02]]),
     "plan": importlib.import_module("symmetric3rpr.loops").example_loop(), "cells": cl.slice_cells(M, 1.0),
 }
 OMIT = object()

@@ -8,7 +8,8 @@ from hypothesis import strategies as st
 from symmetric3rpr import GOAL_POSE, Manipulator, canonical_pose, paper_example
 from symmetric3rpr import assembly_modes as am
 from symmetric3rpr.assembly_modes import start_with_label
-from symmetric3rpr.planning import example_goal, example_start
+from symmetric3rpr.example import goal_pose as example_goal
+from symmetric3rpr.example_plan import example_start
 
 from .conftest import geometries
 

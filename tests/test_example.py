@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 import symmetric3rpr as s3
-from symmetric3rpr import example
-from symmetric3rpr.planning import example_goal, example_start, paper_example_plan
+from symmetric3rpr import example, example_plan, loops, planning
+from symmetric3rpr.example_plan import example_start, paper_example_plan
 
 
 def test_the_papers_numbers():
@@ -20,16 +20,28 @@ def test_the_papers_numbers():
 
 def test_public_names_use_the_example():
     assert s3.paper_example() == example.paper_example()
-    np.testing.assert_array_equal(example_goal(), example.goal_pose())
     m = s3.paper_example()
     start = example_start()
     np.testing.assert_array_equal(start, example_start(m))
     assert m.assembly_mode_label(*start) == example.START_LABEL
-    assert m.aspect(*start) == m.aspect(*example_goal())
+    assert m.aspect(*start) == m.aspect(*example.goal_pose())
     assert m.leg_lengths_squared(*start).sum() == pytest.approx(example.START_NU)
     plan = paper_example_plan()
     assert plan.nu == example.WORKING_NU and plan.manipulator == m
     assert plan.start_label == example.START_LABEL
+
+
+def test_moved_names_still_import_from_planning():
+    # issue 19 moved the cusp loops to loops and the example's plan to example_plan; the old
+    # imports give the same objects, and planning.example_goal (a copy of example.goal_pose) is gone
+    from symmetric3rpr.planning import cusp_loop, cusp_loop_table  # noqa: F401 -- the import is the test
+
+    assert planning.cusp_loop is loops.cusp_loop and planning.cusp_loop_table is loops.cusp_loop_table
+    assert planning.example_start is example_plan.example_start
+    assert planning.paper_example_plan is example_plan.paper_example_plan
+    assert {"cusp_loop", "paper_example_plan"} <= set(dir(planning))
+    with pytest.raises(AttributeError, match="example_goal"):
+        planning.example_goal  # noqa: B018
 
 
 def test_is_paper_example_and_default():

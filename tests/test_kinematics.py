@@ -8,6 +8,7 @@ from hypothesis import strategies as st
 
 from symmetric3rpr import Manipulator, from_rigid_motion
 from symmetric3rpr.kinematics import real_cubic_roots
+from symmetric3rpr.singularities import critical_r
 
 from .conftest import geometries, pose_distance, poses
 
@@ -369,3 +370,44 @@ def test_the_delegations_have_the_module_functions_signatures():
             assert list(method.parameters)[1:] == list(function.parameters)[1:], name
             assert [p.default for p in method.parameters.values()][1:] == \
                 [p.default for p in function.parameters.values()][1:], name
+
+
+# ------------------------------------------------ the public readers of issue 19
+@given(geometries(), st.floats(-10.0, 10.0), st.floats(-5.0, 5.0), st.floats(0.05, 5.0))
+def test_axis_offsets_are_the_terms_of_the_leg_lengths(m, psi, r, g):
+    a2, a3 = m.axis_offsets(psi)
+    # by hand from the base and the mirrored platform: B2 - A2 and B3 - A3 in the pose's frame
+    assert a2 == m.b * np.cos(psi) and a3 == m.d * np.cos(psi) + m.h * np.sin(psi)
+    rho_sq = m.leg_lengths_squared(psi, r, g)
+    size = 4.0 * (r * r + g * g + a2 * a2 + a3 * a3 + 1.0)
+    expected = 4.0 * (np.array([a2, a3]) - r) ** 2 + 4.0 * g * g
+    np.testing.assert_allclose(rho_sq[1:], expected, rtol=0, atol=1e-13 * size)
+    with pytest.raises(TypeError, match="psi"):
+        m.axis_offsets("0.3")
+
+
+@given(geometries(), poses())
+def test_psi_r_solutions_are_those_of_the_direct_kinematics(m, pose):
+    psi, r, g = pose
+    size = m.b + abs(m.d) + abs(m.h)
+    # a simple root of (9): at distance w from Gamma its rounding is about eps * size^2 / (size w)
+    w = abs(r - float(critical_r(m, psi)))
+    assume(w > 1e-3 * size)
+    delta = m.deltas(psi, r)
+    psis, rs = m.psi_r_solutions(delta[0], delta[1])
+    assert psis.shape == (3,) and rs.shape == (3,)
+    # the given (psi, r) is one of them (modulo (psi + pi, -r)), and each solves (7)-(8)
+    ok = np.isfinite(psis)
+    found = m.deltas(psis[ok], rs[ok])
+    scale = 1.0 + np.abs(rs[ok]) * size + size**2
+    assert np.all(np.abs(found - delta) <= 1e-9 * scale[:, None])
+    def turn(x):
+        return abs(np.angle(np.exp(1j * x)))
+
+    dist = [min(turn(p - psi) + abs(q - r), turn(p - psi - np.pi) + abs(q + r))
+            for p, q in zip(psis[ok], rs[ok], strict=True)]
+    assert min(dist) <= 1e-12 * (size + abs(r)) * size / w
+    with pytest.raises(ValueError, match="delta_err"):
+        m.psi_r_solutions(delta[0], delta[1], delta_err=-1.0)
+    with pytest.raises(ValueError, match="delta2"):
+        m.psi_r_solutions(np.nan, delta[1])

@@ -1,19 +1,375 @@
-"""symmetric3rpr.loops: the solutions of one aspect along a loop about a cusp, checked against
-the direct kinematics, the leg lengths (4)-(6) and the jacobian of (4)-(6) by numpy."""
+"""symmetric3rpr.loops: the loops about a cusp (cusp_loop, cusp_loop_table) and the solutions along them.
+
+The loops are verified by an independent replay of every loop made: it continues the pose by
+Newton's method on the full kinematic equations (4)-(6) in (psi, r, g), not on the continuation's
+map Phi; the crossings of S1 and S2 are checked by counting the solutions of the direct kinematics
+along the loop and by a dense sampling of C. The solutions of one aspect along a loop
+(loop_solutions) are checked against the direct kinematics, the leg lengths (4)-(6) and the
+jacobian of (4)-(6) by numpy.
+"""
 
 import functools
+import math
 
 import numpy as np
 import pytest
 
 from symmetric3rpr import Manipulator, canonical_pose, paper_example
-from symmetric3rpr.loops import EXAMPLE_LOOP_CUSP, EXAMPLE_LOOP_RHO1_SQ, example_loop, loop_solutions
-from symmetric3rpr.planning import cusp_loop, paper_example_plan
+from symmetric3rpr.continuation import MAX_SAMPLES
+from symmetric3rpr.example_plan import paper_example_plan
+from symmetric3rpr.loops import (
+    EXAMPLE_LOOP_CUSP,
+    EXAMPLE_LOOP_RHO1_SQ,
+    cusp_loop,
+    cusp_loop_table,
+    example_loop,
+    loop_solutions,
+)
+from symmetric3rpr.planning import PathPlan, plan_scale
 
 from .conftest import pose_distance
-from .test_planning import rho_sq_and_jacobian
+from .test_planning import crossings, newton_step, rho_sq_and_jacobian
+
+MAX_STEP = 0.01  # plan_path's default relative to plan_scale(m), which cusp_loop's follows
 
 
+# --------------------------------------------------------- independent replay
+def _newton(m, guess, target):
+    """Newton's method on rho^2(psi, r, g) = target from guess; (pose, converged)."""
+    y = list(guess)
+    tol = 1e-13 * (1 + max(abs(v) for v in target))
+    for _ in range(30):
+        step, res = newton_step(m, y, target)
+        if res < tol:
+            return y, True
+        y = [a + b for a, b in zip(y, step, strict=True)]
+    return y, newton_step(m, y, target)[1] < 1e2 * tol
+
+
+def replay(m, start, rho_path, scale=1.0):
+    """Continue the pose from ``start`` along the joint path, each interval cut into 1, 2, 4, ...
+    (at most 64) sub-steps until every sub-step converges from a tangent prediction (one linear
+    solve with the jacobian of (4)-(6) at the last pose) with a correction small against the move
+    (a jump to another solution would need a large one), psi weighted by ``scale`` against r and g
+    (the manipulator's size). Returns the poses at the samples."""
+    weight = (scale, 1.0, 1.0)
+    x = [float(v) for v in start]
+    out = [list(x)]
+    for a, b in zip(rho_path[:-1].tolist(), rho_path[1:].tolist(), strict=True):
+        for n in (1, 2, 4, 8, 16, 32, 64):
+            y, ok = list(x), True
+            for i in range(1, n + 1):
+                target = [u + (w - u) * i / n for u, w in zip(a, b, strict=True)]
+                guess = [s + t for s, t in zip(y, newton_step(m, y, target)[0], strict=True)]
+                z, ok = _newton(m, guess, target)
+                move = max(w * abs(s - t) for w, s, t in zip(weight, y, z, strict=True))
+                drift = max(w * abs(s - t) for w, s, t in zip(weight, z, guess, strict=True))
+                if not ok or drift > 0.25 * move + 1e-12 * scale:
+                    ok = False
+                    break
+                y = z
+            if ok:
+                break
+        assert ok, "replay: no sub-stepping converges"
+        x = y
+        out.append(list(x))
+    return np.array(out)
+
+
+@functools.lru_cache(maxsize=None)
+def loop(geometry, c, cusp, label, encircle=True):
+    """cusp_loop, computed once per case."""
+    return cusp_loop(Manipulator(*geometry), c, cusp, start_label=label, encircle=encircle)
+
+
+def arcs_at(cusp):
+    """The arcs of C meeting at cusp k: arc k runs from cusp k to cusp k + 1 (assembly_modes)."""
+    return {cusp, (cusp - 2) % 3 + 1}
+
+
+def check_loop(m, plan, c, cusp, encircle=True, away=0.1):
+    """Everything a loop must satisfy, checked independently of the planner; |det J| stays above
+    ``away`` times its least value at the ends."""
+    assert isinstance(plan, PathPlan)
+    n = len(plan)
+    assert plan.rho_sq.shape == (n, 3) and plan.poses.shape == (n, 3)
+    assert np.all(plan.rho_sq[:, 0] == c) and np.array_equal(plan.rho_sq[-1], plan.rho_sq[0])
+    scale = plan_scale(m)
+    assert plan.max_step == pytest.approx(MAX_STEP * scale) and plan.scale == scale
+    steps = np.abs(np.diff(plan.poses, axis=0))
+    assert np.max(steps[:, 1:]) <= plan.max_step * (1 + 1e-9)
+    assert np.max(steps[:, 0]) <= plan.max_step / scale * (1 + 1e-9)
+    rho = m.leg_lengths_squared(plan.poses[:, 0], plan.poses[:, 1], plan.poses[:, 2])
+    np.testing.assert_allclose(rho, plan.rho_sq, atol=1e-9 * (1 + c))
+    assert plan.nu == np.sum(plan.rho_sq[0]) and np.all(plan.phase == 1)
+    # Replay: arrive at the last pose, a solution of the direct kinematics at the same joint point.
+    poses = replay(m, plan.poses[0], plan.rho_sq, scale)
+    size = 1.0 + np.max(np.abs(poses))
+    np.testing.assert_allclose(poses, plan.poses, atol=1e-7 * size)
+    end, start = np.array(canonical_pose(*poses[-1])), np.array(canonical_pose(*poses[0]))
+    sols = m.direct_kinematics(plan.rho_sq[-1])
+    sols = sols[~np.isnan(sols[:, 0])]
+    assert len(sols) == 6
+    gap = np.sort(pose_distance(sols, start))[1]  # to the nearest other solution
+    # the end is a solution (to the accuracy of the direct kinematics' roots: 1e-8, or on thin
+    # triangles, whose roots in the wedge cluster, far less than the gap between solutions)
+    assert np.min(pose_distance(sols, end)) < max(1e-8 * size, 1e-3 * gap)
+    if encircle:
+        assert pose_distance(end, start) > 0.5 * gap
+    else:
+        assert pose_distance(end, start) < 1e-8 * size
+    # |det J| (the jacobian of (4)-(6), by numpy) bounded away from 0, one aspect all along.
+    dets = np.linalg.det(rho_sq_and_jacobian(m, poses[:, 0], poses[:, 1], poses[:, 2])[1])
+    assert np.all(np.sign(dets) == np.sign(dets[0])) and plan.aspect == np.sign(dets[0]) == 1
+    # No closer to a singularity than a tenth of the ends' |det J| (the loops measured reach 0.27).
+    assert np.min(np.abs(dets)) >= away * min(abs(dets[0]), abs(dets[-1]))
+    assert plan.min_abs_det == pytest.approx(np.min(np.abs(dets)), rel=1e-6)
+    # S2 never met, S1 met twice: six real solutions inside the wedge, two outside, and no other
+    # change of their number (crossing S2 would change it); none with g near 0.
+    all_sols = m.direct_kinematics(plan.rho_sq)
+    count = np.sum(~np.isnan(all_sols[:, :, 0]), axis=1)
+    runs = [int(k) for i, k in enumerate(count) if i == 0 or k != count[i - 1]]
+    assert runs == [6, 2, 6]
+    assert np.nanmin(np.abs(all_sols[:, :, 2])) > 1e-3 * math.sqrt(c)
+    # Through the two arcs that meet at the cusp (a dense sampling of C), out then in.
+    cross = crossings(m, plan)
+    assert [leaving for _, _, leaving in cross] == [True, False]
+    arcs = [arc for _, arc, _ in cross]
+    assert set(arcs) == (arcs_at(cusp) if encircle else {plan.start_label})
+    assert arcs == [plan.start_label, plan.goal_label]
+    assert plan.labels[0] == plan.start_label == m.assembly_mode_label(*start)
+    assert plan.labels[-1] == plan.goal_label == m.assembly_mode_label(*end)
+    assert (plan.goal_label != plan.start_label) == encircle
+
+
+# ----------------------------------------------------------------- the paper
+PAPER = (1.0, 0.0, 1.0)
+PAPER_CASES = [
+    (c, k, label) for c, ks in ((1.0, (1, 2)), (4.0, (1, 2, 3))) for k in ks for label in sorted(arcs_at(k))
+]
+
+
+def test_paper_slices_cusps():
+    """The paper's bifurcation values for its example: beta = (1/8, 1/8, 2) (Section IV), so the
+    slice rho1^2 = 1 has cusps 1 and 2 and rho1^2 = 4 all three; cusp 3 is refused at rho1^2 = 1."""
+    m = paper_example()
+    np.testing.assert_allclose(4 * m.critical_r(m.cusp_angles()) ** 2, [1 / 8, 1 / 8, 2], atol=1e-12)
+    with pytest.raises(ValueError, match="no cusp number 3"):
+        cusp_loop(m, 1.0, 3)
+
+
+@pytest.mark.parametrize(("c", "cusp", "label"), PAPER_CASES)
+def test_paper_example_loops(c, cusp, label):
+    plan = loop(PAPER, c, cusp, label)
+    check_loop(paper_example(), plan, c, cusp)
+    assert plan.start_label == label and plan.goal_label == (arcs_at(cusp) - {label}).pop()
+
+
+@pytest.mark.parametrize(("c", "cusp", "label"), PAPER_CASES)
+def test_paper_example_contrast_loops(c, cusp, label):
+    plan = loop(PAPER, c, cusp, label, False)
+    check_loop(paper_example(), plan, c, cusp, encircle=False)
+    start = loop(PAPER, c, cusp, label)
+    np.testing.assert_array_equal(plan.poses[0], start.poses[0])  # the same start
+
+
+def test_default_start_label():
+    """By default the smaller of the two labels that go round the cusp."""
+    plan = loop(PAPER, 4.0, 3, None)
+    assert plan.start_label == 2
+    np.testing.assert_array_equal(plan.poses, loop(PAPER, 4.0, 3, 2).poses)
+
+
+# ---------------------------------------------------------- other geometries
+def _random_geometries():
+    rng = np.random.default_rng(20240611)
+    named = [(1.0, -0.6, 0.9), (1.0, 1.7, 0.6), (1.3, 0.4, -0.8)]  # d < 0, d > b, h < 0
+    drawn = [(rng.uniform(0.5, 2.0), rng.uniform(-1.5, 2.5), rng.choice([-1, 1]) * rng.uniform(0.3, 2.0))
+             for _ in range(2)]
+    return [tuple(float(v) for v in g) for g in named + drawn]
+
+
+@pytest.mark.parametrize("geometry", _random_geometries())
+def test_random_geometries(geometry):
+    """Every cusp of a slice with three cusps, from every label that goes round it."""
+    m = Manipulator(*geometry)
+    c = 1.5 * float(m.bifurcation_values()[2]) + 0.5 * m.b * m.b
+    for cusp in (1, 2, 3):
+        for label in sorted(arcs_at(cusp)):
+            check_loop(m, loop(geometry, c, cusp, label), c, cusp)
+    check_loop(m, loop(geometry, c, 1, None, False), c, 1, encircle=False)
+
+
+def test_slice_between_bifurcation_values():
+    """A slice with one cusp (beta_1 < c < beta_2): only that cusp has a loop."""
+    m = Manipulator(1.0, 1.7, 0.6)
+    beta = m.bifurcation_values()
+    c = 0.5 * float(beta[0] + beta[1])
+    order = np.argsort(4 * m.critical_r(m.cusp_angles()) ** 2)
+    first = int(order[0]) + 1
+    check_loop(m, loop((1.0, 1.7, 0.6), c, first, None), c, first)
+    for other in order[1:] + 1:
+        with pytest.raises(ValueError, match=f"no cusp number {other}"):
+            cusp_loop(m, c, int(other))
+
+
+# -------------------------------------------------------------- the radius
+def _cusp_and_s2(m, c, cusp):
+    """The cusp point in the slice and its distance to S2 (g = 0), by dense sampling of S2 through
+    the leg lengths (4)-(6) directly: delta_i = (rho_i^2 - rho_1^2)/4."""
+    psi = m.cusp_angles()[cusp - 1]
+    rho = m.leg_lengths_squared(psi, m.critical_r(psi), 0.0)
+    point = (rho[1:] - rho[0]) / 4
+    t = np.linspace(0, 2 * np.pi, 200001)
+    s2 = m.leg_lengths_squared(t, math.sqrt(c) / 2, 0.0)
+    return point, np.min(np.linalg.norm((s2[:, 1:] - s2[:, :1]) / 4 - point, axis=1))
+
+
+def test_radius_meeting_s2_is_refused():
+    m = paper_example()
+    point, to_s2 = _cusp_and_s2(m, 4.0, 3)
+    with pytest.raises(ValueError, match="would meet S2"):
+        cusp_loop(m, 4.0, 3, radius=1.02 * to_s2)
+    plan = cusp_loop(m, 4.0, 3, radius=0.5 * to_s2)
+    check_loop(m, plan, 4.0, 3)
+    np.testing.assert_allclose(np.linalg.norm(plan.waypoints - point, axis=1), 0.5 * to_s2, rtol=1e-9)
+
+
+def test_radius_meeting_another_branch_is_refused():
+    """At rho1^2 = 40, S2 is far; the arc of C opposite the cusp (all in S1 there) is at the
+    distance 4/3 sqrt(9/8) = sqrt(2) (C is a hypocycloid inscribed in the circle of radius
+    sqrt(9/8) about (1/4, 1/4), Section III-C, and the middle of an arc is at a third of it)."""
+    m = paper_example()
+    assert _cusp_and_s2(m, 40.0, 1)[1] > 1.6
+    with pytest.raises(ValueError, match="another branch of S1"):
+        cusp_loop(m, 40.0, 1, radius=1.02 * math.sqrt(2))
+    check_loop(m, cusp_loop(m, 40.0, 1, radius=0.98 * math.sqrt(2)), 40.0, 1)
+
+
+def test_default_radius_keeps_farthest_from_singularities():
+    """The default loop comes no closer to Sigma_1 and Sigma_2 than loops of other radii (below
+    the distance to S2, which limits the radius at rho1^2 = 4 for cusp 3)."""
+    m = paper_example()
+    to_s2 = _cusp_and_s2(m, 4.0, 3)[1]
+
+    def clearance(plan):
+        p = plan.poses
+        return min(np.min(np.abs(p[:, 2])), np.min(np.abs(p[:, 1] - m.critical_r(p[:, 0]))))
+
+    best = clearance(loop(PAPER, 4.0, 3, 2))
+    for f in (0.2, 0.5, 0.8, 0.9):
+        assert best >= clearance(cusp_loop(m, 4.0, 3, radius=f * to_s2)) - 1e-3
+
+
+# --------------------------------------------------------------- refusals
+def test_bad_arguments():
+    m = paper_example()
+    with pytest.raises(TypeError, match="m must be a Manipulator"):
+        cusp_loop((1, 0, 1), 4.0, 1)
+    for kwargs, error, text in [
+        ({"cusp": 4}, ValueError, r"cusp must be one of \(1, 2, 3\)"),
+        ({"cusp": 1.0}, TypeError, "cusp must be an integer"),
+        ({"cusp": True}, TypeError, "cusp must be an integer"),
+        ({"rho1_sq": -1.0}, ValueError, "rho1_sq must be positive"),
+        ({"rho1_sq": "4"}, TypeError, "rho1_sq must be a real number"),
+        ({"rho1_sq": math.nan}, ValueError, "rho1_sq must be finite"),
+        ({"rho1_sq": 1j}, TypeError, "rho1_sq must be a real number"),
+        ({"rho1_sq": 2e10}, ValueError, r"rho1_sq must be at most 1e\+10 \* plan_scale\(m\)\^2"),
+        ({"start_label": 0}, ValueError, "label 0 is outside C"),
+        ({"start_label": 2}, ValueError, "meets Sigma_1 on both branches"),
+        ({"start_label": 5}, ValueError, "start_label must be one of"),
+        ({"start_label": "1"}, TypeError, "start_label must be an integer"),
+        ({"radius": 0.0}, ValueError, "radius must be positive"),
+        ({"radius": [0.1]}, ValueError, "radius must be a scalar"),
+        ({"max_step": -0.01}, ValueError, "max_step must be positive"),
+        ({"max_step": 1.5}, ValueError, r"max_step must be at most plan_scale\(m\) = 1"),
+        ({"max_step": 1e-9}, ValueError, r"max_step = 1e-09 is too small: the loop would need about .* use max_step >="),
+        ({"encircle": "no"}, TypeError, "encircle must be a bool"),
+    ]:
+        args = {"rho1_sq": 4.0, "cusp": 1} | kwargs
+        with pytest.raises(error, match=text):
+            cusp_loop(m, args.pop("rho1_sq"), args.pop("cusp"), **args)
+
+
+# ------------------------------------------------ hard cases (issue 13): a loop or a clean refusal
+def loop_or_refusal(m, c, cusp, label=None, away=0.1):
+    """cusp_loop, checked by check_loop, or None if it refuses with the ValueError that says why."""
+    try:
+        plan = cusp_loop(m, c, cusp, start_label=label)
+    except ValueError as exc:
+        assert f"no loop about cusp {cusp}" in str(exc) and "try" in str(exc).lower()
+        return None
+    check_loop(m, plan, c, cusp, away=away)
+    return plan
+
+
+@pytest.mark.parametrize("h", [1e-3, 1e-4])
+def test_thin_triangles(h):
+    """b = 1, d = 0.3: cusp 1 (its wedge is wide) has its loops, verified by the replay; cusps 2 and
+    3, whose distance to S2 is about 0.005 against joint values of about 1e4 / h, a loop or a
+    ValueError."""
+    m = Manipulator(1.0, 0.3, h)
+    c = 1.5 * float(m.bifurcation_values()[2]) + 0.5
+    # |det J| = 512 b h g (r_Gamma - r) (Section III): at the ends |r - r_Gamma| is of the order of
+    # r_Gamma ~ 1 / h, along the loop of the order of the loop's size, so the floor goes with h
+    # (the loops measured reach 0.033 of the ends' |det J| at h = 1e-3, 0.0071 at h = 1e-4).
+    for label in sorted(arcs_at(1)):
+        assert loop_or_refusal(m, c, 1, label, away=5 * h) is not None
+    for cusp in (2, 3):
+        for label in sorted(arcs_at(cusp)):
+            loop_or_refusal(m, c, cusp, label, away=5 * h)
+
+
+def test_scaled_manipulator():
+    """x 3000: the loop is the paper's with delta scaled by k^2 and r, g by k (the defaults scale)."""
+    k = 3000.0
+    big = Manipulator(k, 0.0, k)
+    for cusp in (1, 3):
+        plan = cusp_loop(big, 4.0 * k * k, cusp)
+        check_loop(big, plan, 4.0 * k * k, cusp)
+        small = loop(PAPER, 4.0, cusp, None)
+        np.testing.assert_allclose(plan.waypoints / k**2, small.waypoints, rtol=1e-6, atol=1e-9)
+        assert len(plan) == pytest.approx(len(small), rel=0.05)
+
+
+@pytest.mark.parametrize("eps", [1e-2, 1e-4, 1e-6, 1e-9])
+def test_slices_just_above_a_bifurcation_value(eps):
+    """c = 4 r_cusp^2 (1 + eps): the cusp is there, but S2 passes within about eps^(3/2) of it."""
+    m = paper_example()
+    beta = 4 * m.critical_r(m.cusp_angles()) ** 2
+    results = [loop_or_refusal(m, float(beta[k - 1]) * (1 + eps), k) for k in (1, 3)]
+    if eps >= 1e-2:
+        assert results[1] is not None  # cusp 3 at rho1^2 = 2.02
+
+
+def test_max_step_bounds_the_samples():
+    """The loop's samples are refused past MAX_SAMPLES, and accepted just within."""
+    m = paper_example()
+    with pytest.raises(ValueError, match="max_step = 1e-300 is too small"):
+        cusp_loop(m, 4.0, 1, max_step=1e-300)
+    plan = cusp_loop(m, 4.0, 3, max_step=0.002)
+    assert 0.002 * (len(plan) - 1) > 1.0 and len(plan) <= MAX_SAMPLES
+
+
+# ------------------------------------------------------------------ the table
+def test_cusp_loop_table_paper_slice_4():
+    """Six loops (three cusps, two labels each); a loop's length in the joint space is that of
+    the 128-gon of its radius in the (delta2, delta3) plane, times 4 (rho_i^2 = rho_1^2 + 4 delta_i)."""
+    m = paper_example()
+    rows = cusp_loop_table(m, 4.0)
+    expected = [(k, label) for k in (1, 2, 3) for label in sorted(arcs_at(k))]
+    assert [(r["cusp"], r["start_label"]) for r in rows] == expected
+    for r in rows:
+        assert {r["start_label"], r["end_label"]} == arcs_at(r["cusp"])
+        polygon = 128 * 2 * r["radius"] * math.sin(math.pi / 128)
+        assert r["loop_length"] == pytest.approx(4 * polygon, rel=1e-9)
+        plan = loop(PAPER, 4.0, r["cusp"], r["start_label"])
+        assert r["loop_min_abs_det"] == plan.min_abs_det
+        assert r["loop_min_abs_g"] == np.min(np.abs(plan.poses[:, 2]))
+        assert r["plan_min_abs_det"] > 0 and r["plan_min_abs_g"] > 0 and r["plan_length"] > 0
+
+
+# ------------------------------------------------- solutions along a loop
 @functools.lru_cache(maxsize=None)
 def case(geometry, c, cusp, encircle=True):
     plan = cusp_loop(Manipulator(*geometry), c, cusp, encircle=encircle)

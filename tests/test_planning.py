@@ -10,7 +10,9 @@ from hypothesis import strategies as st
 
 from symmetric3rpr import Manipulator, canonical_pose, paper_example, plan_path
 from symmetric3rpr import assembly_modes as am
-from symmetric3rpr.planning import PathPlan, example_goal, example_start, paper_example_plan
+from symmetric3rpr.example import goal_pose as example_goal
+from symmetric3rpr.example_plan import example_start, paper_example_plan
+from symmetric3rpr.planning import PathPlan
 
 from .conftest import fewer_examples, geometries, pose_distance
 

@@ -6,7 +6,7 @@ from matplotlib.animation import FuncAnimation
 
 import symmetric3rpr as s3
 from symmetric3rpr import plotting
-from symmetric3rpr.planning import paper_example_plan
+from symmetric3rpr.example_plan import paper_example_plan
 from symmetric3rpr.plotting.style import CONTENT_WIDTH_PX, MIN_TEXT_PX
 
 from ._plotting_helpers import player_fills_width, visible_texts

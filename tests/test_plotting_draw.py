@@ -7,7 +7,7 @@ from matplotlib.path import Path
 
 import symmetric3rpr as s3
 from symmetric3rpr import plotting
-from symmetric3rpr.planning import paper_example_plan
+from symmetric3rpr.example_plan import paper_example_plan
 from symmetric3rpr.surfaces import nu_section, s1_slice, s2_slice
 
 from ._plotting_helpers import line_with_data, new_axes

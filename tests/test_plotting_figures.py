@@ -7,7 +7,7 @@ from matplotlib.figure import Figure
 
 import symmetric3rpr as s3
 from symmetric3rpr import plotting
-from symmetric3rpr.planning import paper_example_plan
+from symmetric3rpr.example_plan import paper_example_plan
 
 from ._plotting_helpers import axes3d, displayed_px_per_point, line_with_data, png_width, texts, visible_texts
 

@@ -5,8 +5,8 @@ import pytest
 from matplotlib.animation import FuncAnimation
 
 from symmetric3rpr import plotting
-from symmetric3rpr.loops import example_loop, loop_solutions
-from symmetric3rpr.planning import cusp_loop, paper_example_plan
+from symmetric3rpr.example_plan import paper_example_plan
+from symmetric3rpr.loops import cusp_loop, example_loop, loop_solutions
 from symmetric3rpr.plotting.style import CONTENT_WIDTH_PX, MIN_TEXT_PX
 
 from ._plotting_helpers import (

@@ -12,7 +12,7 @@ import pytest
 from PIL import Image
 
 from symmetric3rpr import canonical_pose, paper_example
-from symmetric3rpr.planning import example_start
+from symmetric3rpr.example_plan import example_start
 from symmetric3rpr.widgets import path as wp
 
 from .widgets_support import drive, numbers, refuses_what_no_control_holds

@@ -57,10 +57,10 @@ from ._validation import choice, finite_array, finite_scalar, last_axis, takes_m
 from .coordinates import canonical_pose, g_squared_from_nu, nu_delta_from_joint
 from .singularities import (
     SINGULAR_TOL,
-    _cubic_discriminant,
     arc_label,
     aspect,
     critical_r,
+    cubic_discriminant_unchecked,
     cusp_angles,
     cusp_points,
     deltoid_center,
@@ -210,7 +210,7 @@ def inside_deltoid(m, delta):
     delta = finite_array("delta", delta)
     if delta.ndim == 0 or delta.shape[-1] != 2:
         raise ValueError(f"delta must have shape (2,) or (..., 2), got shape {delta.shape}")
-    return _deltoid_discriminant(m, delta) > 0
+    return deltoid_discriminant_unchecked(m, delta) > 0
 
 
 @takes_manipulator
@@ -223,15 +223,27 @@ def deltoid_discriminant(m, delta):
     2 near their largest absolute value, so that its sign is right for any finite ``delta``
     (and along a segment it is still a quartic in the parameter, as the planner needs).
     """
-    return _deltoid_discriminant(m, last_axis("delta", delta, 2))
+    return deltoid_discriminant_unchecked(m, last_axis("delta", delta, 2))
 
 
-def _deltoid_discriminant(m, delta):
-    """:func:`deltoid_discriminant` of a float array (..., 2), unchecked: the planner's inner loop."""
+def deltoid_discriminant_unchecked(m, delta):
+    r""":func:`deltoid_discriminant` without the input checks, for the planner's inner loop.
+
+    Parameters
+    ----------
+    m : Manipulator
+    delta : ndarray, shape (..., 2)
+        Finite :math:`(\delta_2, \delta_3)`, not checked.
+
+    Returns
+    -------
+    ndarray, shape (...)
+        The discriminant of the cubic (9), positive inside :math:`C` (three real roots).
+    """
     coef = np.stack(m._cubic(delta[..., 0], delta[..., 1]))
     size = float(np.max(np.abs(coef), initial=0.0))
     scale = 2.0 ** -np.frexp(size)[1] if size > 1e60 else 1.0
-    return _cubic_discriminant(*(coef * scale))
+    return cubic_discriminant_unchecked(*(coef * scale))
 
 
 # ----------------------------------------------------------------- labels
@@ -442,7 +454,7 @@ def start_with_label(m, aspect, label, nu=6.0):
     the characteristic curve (for label 0, that far again beyond the curve),
     and :math:`g > 0` such that :math:`\nu =` ``nu``, or :math:`g = 0.3` if that
     is lower. For label 3 in the goal's aspect of the paper's example this is
-    :func:`symmetric3rpr.planning.example_start`.
+    :func:`symmetric3rpr.example_plan.example_start`.
 
     Parameters
     ----------

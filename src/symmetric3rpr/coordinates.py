@@ -148,8 +148,21 @@ def _rho1_sq(nu, delta_sum):
     return (nu - 4.0 * delta_sum) / 3.0
 
 
-def _g_squared(nu, delta_sum, r):
-    r""":math:`g^2 = \rho_1^2/4 - r^2` at level :math:`\nu`, unchecked: the planner's inner loop."""
+def g_squared_from_nu_unchecked(nu, delta_sum, r):
+    r""":func:`g_squared_from_nu` without the input checks, from :math:`\delta_2 + \delta_3`.
+
+    :math:`g^2 = \rho_1^2/4 - r^2` at level :math:`\nu` (equation (4)), for the inner loop of
+    :func:`symmetric3rpr.continuation.continue_poses` (scalars there; arrays broadcast).
+
+    Parameters
+    ----------
+    nu, delta_sum, r : float or ndarray
+        :math:`\nu`, :math:`\delta_2 + \delta_3` and :math:`r`, not checked.
+
+    Returns
+    -------
+    float or ndarray
+    """
     return _g_squared_rho1(_rho1_sq(nu, delta_sum), r)
 
 
@@ -226,7 +239,7 @@ def g_squared_from_nu(nu, delta, r):
     -------
     ndarray
     """
-    return _g_squared(finite_array("nu", nu), _delta_sum(delta), finite_array("r", r))
+    return g_squared_from_nu_unchecked(finite_array("nu", nu), _delta_sum(delta), finite_array("r", r))
 
 
 def joint_from_nu_delta(nu, delta):

@@ -4,10 +4,10 @@ The manipulator :math:`b = 1, d = 0, h = 1` (Section III-C, where :math:`C` is a
 hypocycloid), the goal pose :math:`(\psi, r, g) = (\pi/4, 1.1, 0.4)` of Figure 10,
 the label 3 of the start of Section V (the paper gives its label and
 :math:`\nu \le 7.99`, not the pose), the level :math:`\nu = 6` at which
-:func:`symmetric3rpr.planning.example_start` places it and the working level
+:func:`symmetric3rpr.example_plan.example_start` places it and the working level
 :math:`\nu = 8` of the plan of Figure 11. Every default "the paper's example" of the
 package comes from here; the start pose and the plan themselves are computed by
-:mod:`symmetric3rpr.planning`.
+:mod:`symmetric3rpr.example_plan`.
 """
 
 from __future__ import annotations

@@ -15,10 +15,6 @@ term) is an ordinary root.
 
 from __future__ import annotations
 
-import ast
-import importlib
-import inspect
-
 import numpy as np
 
 from ._validation import (
@@ -157,29 +153,6 @@ def _real_cubic_roots(a3, a2, a1, a0, sort, leading_axis, near_double, polish):
 
 
 
-def _delegate(module, name, params, summary):
-    r"""A method of :class:`Manipulator` that calls ``symmetric3rpr.<module>.<name>(self, ...)``.
-
-    For readers (``m.cusp_angles()`` reads like the paper); the module is imported on the
-    first call, since it sits above this one in the layers. ``params`` spells the method's
-    parameters after ``self`` (``"psi, r, g"``, ``"n=301"``) for its signature.
-    """
-    parameters = [inspect.Parameter("self", inspect.Parameter.POSITIONAL_OR_KEYWORD)]
-    for item in filter(None, (p.strip() for p in params.split(","))):
-        key, _, default = item.partition("=")
-        value = ast.literal_eval(default) if default else inspect.Parameter.empty
-        parameters.append(inspect.Parameter(key, inspect.Parameter.POSITIONAL_OR_KEYWORD, default=value))
-
-    def method(self, *args, **kwargs):
-        return getattr(importlib.import_module(f"{__package__}.{module}"), name)(self, *args, **kwargs)
-
-    method.__name__ = name
-    method.__qualname__ = f"Manipulator.{name}"
-    method.__signature__ = inspect.Signature(parameters)
-    method.__doc__ = f"{summary}; see :func:`symmetric3rpr.{module}.{name}`."
-    return method
-
-
 class Manipulator(ManipulatorBase):
     r"""A symmetric planar 3-RPR manipulator.
 
@@ -255,6 +228,23 @@ class Manipulator(ManipulatorBase):
         c, s = np.cos(psi), np.sin(psi)
         return self.b * c, self.d * c + self.h * s
 
+    def axis_offsets(self, psi):
+        r"""The distances :math:`b\cos\psi` and :math:`d\cos\psi + h\sin\psi` of equations (5)-(6).
+
+        The terms :math:`a_2, a_3` with :math:`\rho_2^2 = 4((a_2 - r)^2 + g^2)`,
+        :math:`\rho_3^2 = 4((a_3 - r)^2 + g^2)` and :math:`\delta_i = a_i^2 - 2a_ir` (7)-(8).
+
+        Parameters
+        ----------
+        psi : array_like
+
+        Returns
+        -------
+        a2, a3 : ndarray
+            Shaped as ``psi``.
+        """
+        return self._axis_offsets(finite_array("psi", psi))
+
     @staticmethod
     def _pose(psi, r, g):
         psi = finite_array("psi", psi)
@@ -313,6 +303,35 @@ class Manipulator(ManipulatorBase):
             delta2 * h + (2 * b * d * h - b * b * h),
             common + (b * d * d - b * b * d),
         )
+
+    def psi_r_solutions(self, delta2, delta3, delta_err=0.0):
+        r"""All real :math:`(\psi, r)` with :math:`\Phi(\psi, r) = (\delta_2, \delta_3)`: equations (7)-(10).
+
+        The roots :math:`\psi` of the cubic (9) and :math:`r` of each, by (10) (see
+        :meth:`_psi_r_solutions` for the method); the direct kinematics adds :math:`g` by (4).
+
+        Parameters
+        ----------
+        delta2, delta3 : array_like
+            Broadcast together (``delta_err`` with them).
+        delta_err : float or array_like
+            Non-negative: the absolute rounding of :math:`\delta_2, \delta_3`; a complex pair of roots
+            that a change of :math:`\delta` within it would make real counts as a double root.
+
+        Returns
+        -------
+        psi, r : ndarray, shape (3, ...)
+            NaN where there are fewer than three real solutions.
+        """
+        delta2, delta3 = np.broadcast_arrays(finite_array("delta2", delta2), finite_array("delta3", delta3))
+        delta_err = finite_array("delta_err", delta_err)
+        if np.any(delta_err < 0):
+            raise ValueError("delta_err must be non-negative")
+        shape = delta2.shape
+        if delta_err.ndim:
+            delta_err = np.broadcast_to(delta_err, shape).reshape(-1)
+        psi, r = self._psi_r_solutions(delta2.reshape(-1), delta3.reshape(-1), delta_err)
+        return psi.reshape((3, *shape)), r.reshape((3, *shape))
 
     def _psi_r_solutions(self, delta2, delta3, delta_err=0.0):
         r"""All real :math:`(\psi, r)` with :math:`\Phi(\psi, r) = (\delta_2, \delta_3)`.
@@ -468,21 +487,91 @@ class Manipulator(ManipulatorBase):
                 np.multiply(g, sign, out=out[row, 2])
 
     # ------------------------------------------------------------------------------------
-    # Delegations for readers: one line each, to the functions of the later sections.
-    # Nothing inside the package calls these methods (it calls the module functions); the
-    # later modules are imported when a method is first called (see _delegate).
+    # Delegations for readers: a plain method each, calling the function of a later section.
+    # m.cusp_angles() reads like the paper; inside the package the modules call the module
+    # functions (cusp_angles(m)), never these methods. Each imports its module when called,
+    # since that module sits above this one in the layers (the one function-level import that
+    # tools/check_structure.py allows, and only between these two comment lines).
     # ------------------------------------------------------------------------------------
-    jacobian_determinant = _delegate("singularities", "jacobian_determinant", "psi, r, g",
-                                     r"Jacobian determinant :math:`512\,bh\,g\,(r_\Gamma(\psi) - r)`")
-    aspect = _delegate("singularities", "aspect", "psi, r, g", "Aspect (+1 or -1) of a pose, ValueError if singular")
-    critical_r = _delegate("singularities", "critical_r", "psi", r"The jacobian curve :math:`\Gamma`, equation (11)")
-    deltoid = _delegate("singularities", "deltoid", "n=301", r"Points (n, 2) of the curve :math:`C`, parameterisation (12)")
-    cusp_angles = _delegate("singularities", "cusp_angles", "", r"The three :math:`\psi_\mathrm{cusp}` of equation (14)")
-    bifurcation_values = _delegate("cusps", "bifurcation_values", "",
-                                   r":math:`(\beta_1, \beta_2, \beta_3)` of Section IV")
-    cusp_count = _delegate("cusps", "cusp_count", "rho1_sq",
-                           r"Number of cusps in the slice :math:`\rho_1^2 = c` (Section IV)")
-    assembly_mode_label = _delegate("assembly_modes", "assembly_mode_label", "psi, r, g", "Label 0-3 of a pose (Section V)")
-    characteristic_r = _delegate("assembly_modes", "characteristic_r", "psi",
-                                 r"The characteristic curves :math:`c_\pm` (Section V)")
+    def jacobian_determinant(self, psi, r, g):
+        r"""Jacobian determinant :math:`512\,bh\,g\,(r_\Gamma(\psi) - r)`.
+
+        See :func:`symmetric3rpr.singularities.jacobian_determinant`.
+        """
+        from .singularities import jacobian_determinant
+
+        return jacobian_determinant(self, psi, r, g)
+
+    def aspect(self, psi, r, g):
+        r"""Aspect (+1 or -1) of a pose, ValueError if singular.
+
+        See :func:`symmetric3rpr.singularities.aspect`.
+        """
+        from .singularities import aspect
+
+        return aspect(self, psi, r, g)
+
+    def critical_r(self, psi):
+        r"""The jacobian curve :math:`\Gamma`, equation (11).
+
+        See :func:`symmetric3rpr.singularities.critical_r`.
+        """
+        from .singularities import critical_r
+
+        return critical_r(self, psi)
+
+    def deltoid(self, n=301):
+        r"""Points (n, 2) of the curve :math:`C`, parameterisation (12).
+
+        See :func:`symmetric3rpr.singularities.deltoid`.
+        """
+        from .singularities import deltoid
+
+        return deltoid(self, n)
+
+    def cusp_angles(self):
+        r"""The three :math:`\psi_\mathrm{cusp}` of equation (14).
+
+        See :func:`symmetric3rpr.singularities.cusp_angles`.
+        """
+        from .singularities import cusp_angles
+
+        return cusp_angles(self)
+
+    def bifurcation_values(self):
+        r""":math:`(\beta_1, \beta_2, \beta_3)` of Section IV.
+
+        See :func:`symmetric3rpr.cusps.bifurcation_values`.
+        """
+        from .cusps import bifurcation_values
+
+        return bifurcation_values(self)
+
+    def cusp_count(self, rho1_sq):
+        r"""Number of cusps in the slice :math:`\rho_1^2 = c` (Section IV).
+
+        See :func:`symmetric3rpr.cusps.cusp_count`.
+        """
+        from .cusps import cusp_count
+
+        return cusp_count(self, rho1_sq)
+
+    def assembly_mode_label(self, psi, r, g):
+        r"""Label 0-3 of a pose (Section V).
+
+        See :func:`symmetric3rpr.assembly_modes.assembly_mode_label`.
+        """
+        from .assembly_modes import assembly_mode_label
+
+        return assembly_mode_label(self, psi, r, g)
+
+    def characteristic_r(self, psi):
+        r"""The characteristic curves :math:`c_\pm` (Section V).
+
+        See :func:`symmetric3rpr.assembly_modes.characteristic_r`.
+        """
+        from .assembly_modes import characteristic_r
+
+        return characteristic_r(self, psi)
+
     # ------------------------------------------------------------ end of the delegations

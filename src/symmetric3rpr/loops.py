@@ -1,6 +1,11 @@
-r"""The solutions of the direct kinematics along a loop about a cusp (Section IV).
+r"""Loops about a cusp (Section IV): the non-singular change of assembly mode, and its solutions.
 
-A loop of :func:`symmetric3rpr.planning.cusp_loop` stays in a slice :math:`\rho_1^2 = c`
+:func:`cusp_loop` follows a circle about a cusp of a slice :math:`\rho_1^2 = c` by continuation
+(:mod:`symmetric3rpr.continuation`), the classical non-singular change of assembly mode;
+:func:`cusp_loop_table` sets every such loop of a slice next to the plan of
+:func:`symmetric3rpr.planning.plan_path` between the same poses.
+
+A loop of :func:`cusp_loop` stays in a slice :math:`\rho_1^2 = c`
 and goes once round a cusp of it. At a joint point the direct kinematics has a pair of
 solutions :math:`(\psi, r, \pm g)` for each real root :math:`\psi` of the cubic (9)
 (:math:`r` by (10), :math:`g` by (4)), one in each aspect: three roots inside the cusp's
@@ -17,17 +22,653 @@ what it returns.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
+from ._validation import choice, positive_scalar, takes_manipulator
+from .assembly_modes import (
+    assembly_mode_label,
+    inside_deltoid,
+)
+from .continuation import MAX_SAMPLES, Stalled, TooManySamples, continue_poses
+from .coordinates import (
+    canonical_pose,
+    g_squared_from_rho1_sq,
+)
 from .example import paper_example
-from .planning import PathPlan, cusp_loop
-from .planning import _shifted as _near  # (psi + k pi, (-1)^k r, (-1)^k g) with psi nearest a given one
-from .singularities import jacobian_determinant
+from .planning import DEFAULT_MAX_STEP, PathPlan, plan_path, plan_scale
+from .singularities import (
+    arc_label,
+    critical_r,
+    cusp_angles,
+    cusp_points,
+    cusp_radii,
+    jacobian_determinant,
+    singularity_distances,
+)
 
-__all__ = ["LoopSolutions", "loop_solutions", "example_loop", "EXAMPLE_LOOP_RHO1_SQ", "EXAMPLE_LOOP_CUSP"]
+__all__ = [
+    "cusp_loop",
+    "cusp_loop_table",
+    "LoopSolutions",
+    "loop_solutions",
+    "example_loop",
+    "EXAMPLE_LOOP_RHO1_SQ",
+    "EXAMPLE_LOOP_CUSP",
+]
 
+_TWO_PI = 2.0 * np.pi
+
+
+# ------------------------------------------------------- loops around a cusp
+# A circle about a cusp of a slice rho1^2 = c (Section IV), followed by continuation: the classical
+# non-singular change of assembly mode. Everything below is cusp_loop and its helpers.
+_LOOP_SIDES = 128  # sides of the polygon that stands for a circle about the cusp
+_CURVE_SAMPLES = 3072  # samples of C over a half turn of psi (a multiple of 3: the cusps are samples)
+_SEARCH_SIDES = 64  # samples of the circles of the default radius search
+_RADIUS_GRID = 12  # radii per batch of the default radius search
+_RADIUS_BATCHES = 3  # the first batch spans (0, top]; each next one the neighbours of the best so far
+_RADIUS_TRIES = 3  # radii tried, best first, until a followed loop passes every check
+_RADIUS_CAP = 0.95  # the default radius stays below this fraction of the admissible bound
+_SLICE_MAX = 1e10  # largest rho1_sq, relative to plan_scale(m)**2 (see cusp_loop)
+_STEP_RETRIES = 8  # continuations tried with a shorter step when g moves faster than psi, r
+_STEP_FLOOR = 1e-3  # ... but not below this fraction of max_step (it bounds the number of samples)
+
+
+class _LoopFailed(Exception):
+    """A loop about a cusp could not be made or failed a check; the message says why."""
+
+
+@dataclass(frozen=True, eq=False)
+class _CuspSlice:
+    """Cusp number ``cusp`` of the slice rho1^2 = ``c`` and how large a circle about it may be."""
+
+    c: float
+    cusp: int
+    point: np.ndarray  # the cusp of C in the (delta2, delta3) plane, shape (2,)
+    runs: tuple  # per branch of S1 at the cusp: (psi, distance to the cusp, arc), distance increasing
+    to_s1: float  # distance from the cusp to the rest of S1 in the slice
+    to_s2: float  # distance from the cusp to S2 in the slice
+
+    @property
+    def limit(self):
+        """Circles of a smaller radius meet S1 once on each branch at the cusp, and never S2."""
+        return min(self.to_s1, self.to_s2, self.runs[0][1][-1], self.runs[1][1][-1])
+
+
+def _slice_joint(c, delta):
+    r"""Joint points :math:`(c, c + 4\delta_2, c + 4\delta_3)` of the slice :math:`\rho_1^2 = c` (from (7)-(8)).
+
+    The inverse of ``coordinates.nu_delta_from_joint`` at fixed :math:`\rho_1^2`; not
+    ``joint_from_nu_delta(nu_from_rho1_sq(c, delta), delta)``, which goes through :math:`\nu`
+    and so gives back :math:`c` only to rounding: the loop's first column must be exactly ``c``.
+    """
+    delta = np.asarray(delta, dtype=float)
+    return np.concatenate([np.full(delta.shape[:-1] + (1,), c), c + 4.0 * delta], axis=-1)
+
+
+def _golden_min(f, a, b, steps):
+    """Golden-section search for a minimum of f on [a, b] (``steps`` steps); returns (x, f(x))."""
+    ratio = 0.5 * (math.sqrt(5.0) - 1.0)
+    x1, x2 = b - ratio * (b - a), a + ratio * (b - a)
+    f1, f2 = f(x1), f(x2)
+    for _ in range(steps):
+        if f1 <= f2:
+            b, x2, f2 = x2, x1, f1
+            x1 = b - ratio * (b - a)
+            f1 = f(x1)
+        else:
+            a, x1, f1 = x1, x2, f2
+            x2 = a + ratio * (b - a)
+            f2 = f(x2)
+    return (x1, f1) if f1 <= f2 else (x2, f2)
+
+
+def _nearest(dist, grid, mask=None):
+    """Least of ``dist`` (a function of psi) over the samples ``grid`` where ``mask`` holds,
+    refined by golden sections at an interior local minimum; inf if the mask is empty."""
+    values = dist(grid)
+    if mask is not None:
+        values = np.where(mask, values, np.inf)
+    j = int(np.argmin(values))
+    if not np.isfinite(values[j]):
+        return np.inf
+    if 0 < j < len(grid) - 1 and np.isfinite(values[j - 1]) and np.isfinite(values[j + 1]):
+        return min(float(values[j]), _golden_min(lambda t: float(dist(t)), grid[j - 1], grid[j + 1], 40)[1])
+    return float(values[j])
+
+
+def _cusp_slice(m, c, cusp):
+    r"""The geometry of cusp ``cusp`` in the slice :math:`\rho_1^2 = c` (see :func:`cusp_loop`).
+
+    :math:`S_1` in the slice is :math:`\Phi(\psi, r_\Gamma(\psi))` (equations (7)-(8), (11)) where
+    :math:`4 r_\Gamma^2 \le c` (equation (4) with real :math:`g`); :math:`S_2` is
+    :math:`\Phi(\psi, \sqrt c/2)`, :math:`\psi` over a full turn (:math:`g = 0`). Along each branch
+    of :math:`C` from the cusp the distance to the cusp first increases: the two runs stop where it
+    stops increasing or where :math:`C` leaves the slice; the rest of :math:`S_1` is what remains.
+    """
+    psi_k = float(cusp_angles(m)[cusp - 1])
+    r_k = float(critical_r(m, psi_k))
+    if g_squared_from_rho1_sq(c, r_k) <= 0:
+        raise ValueError(
+            f"the slice rho1_sq = {c:g} has no cusp number {cusp}: its half-line of cusps starts at "
+            f"rho1^2 = 4 r_cusp^2 = {4.0 * r_k * r_k:.6g} (Section IV), so rho1_sq must be larger"
+        )
+    point = m.deltas(psi_k, r_k)
+
+    def dist(psi):
+        return np.linalg.norm(m.deltas(psi, critical_r(m, psi)) - point, axis=-1)
+
+    psi = psi_k + np.linspace(0.0, np.pi, _CURVE_SAMPLES + 1)
+    d = dist(psi)
+    in_slice = g_squared_from_rho1_sq(c, critical_r(m, psi)) >= 0
+
+    def run_length(d, ok):
+        bad = ~((np.diff(d) > 0) & ok[1:])
+        return int(np.argmax(bad)) if bad.any() else len(d) - 1
+
+    i_f = run_length(d, in_slice)
+    i_b = _CURVE_SAMPLES - run_length(d[::-1], in_slice[::-1])
+    rest = in_slice.copy()
+    rest[: i_f + 1] = False
+    rest[i_b:] = False
+    psi2 = np.linspace(0.0, _TWO_PI, 4 * _CURVE_SAMPLES, endpoint=False)
+    half = 0.5 * math.sqrt(c)
+    runs = (
+        (psi[: i_f + 1], d[: i_f + 1], int(arc_label(m, psi[1]))),
+        (psi[i_b:][::-1], d[i_b:][::-1], int(arc_label(m, psi[-2]))),
+    )
+    return _CuspSlice(
+        c=c,
+        cusp=cusp,
+        point=point,
+        runs=runs,
+        to_s1=_nearest(dist, psi, rest),
+        to_s2=_nearest(lambda t: np.linalg.norm(m.deltas(t, half) - point, axis=-1), psi2),
+    )
+
+
+def _branch_points(m, geo, run, radii):
+    """The points of the branch ``run`` of C at the distances ``radii`` (R,) from the cusp (bisection
+    between the samples of the run, 1e-3 apart in psi: 32 halvings leave 2e-13)."""
+    psi, d, _ = run
+    i = np.clip(np.searchsorted(d, radii), 1, len(d) - 1)
+    lo, hi = psi[i - 1], psi[i]
+    for _ in range(32):
+        mid = 0.5 * (lo + hi)
+        near = np.linalg.norm(m.deltas(mid, critical_r(m, mid)) - geo.point, axis=-1) < radii
+        lo, hi = np.where(near, mid, lo), np.where(near, hi, mid)
+    return m.deltas(hi, critical_r(m, hi))
+
+
+def _loop_frames(m, geo, label, radii):
+    """Where the circles of ``radii`` (R,) about the cusp cross its two branches, and their wedges.
+
+    Returns, per radius: the angle of the middle of the wedge (the arc of the circle inside C),
+    its angular width, the turn (+1 or -1) that goes first to the branch of arc ``label``, and
+    whether a point of the circle inside C was found (False: the wedge is thinner than rounding).
+    """
+    angles = {}
+    for run in geo.runs:
+        q = _branch_points(m, geo, run, radii) - geo.point
+        angles[run[2]] = np.arctan2(q[:, 1], q[:, 0])
+    if label not in angles or len(angles) != 2:
+        raise _LoopFailed(f"the branches of C at cusp {geo.cusp} are not resolved in floating point")
+    a, b = (angles[run[2]] for run in geo.runs)
+    width = np.mod(b - a, _TWO_PI)
+    mid = a + 0.5 * width
+
+    def probe(theta):
+        return inside_deltoid(m, geo.point + radii[:, None] * np.stack([np.cos(theta), np.sin(theta)], axis=-1))
+
+    inside, opposite = probe(mid), probe(mid + np.pi)
+    mid, width = np.where(inside, mid, mid + np.pi), np.where(inside, width, _TWO_PI - width)
+    turn = np.where(np.mod(angles[label] - mid + np.pi, _TWO_PI) - np.pi > 0, 1.0, -1.0)
+    return mid, width, turn, inside | opposite
+
+
+def _loop_labels(m, cusp):
+    """The labels of the solutions that can go round cusp ``cusp``: the arcs of C that meet there."""
+    psi_k = float(cusp_angles(m)[cusp - 1])
+    return tuple(sorted(int(arc_label(m, psi_k + s * np.pi / 6)) for s in (1, -1)))
+
+
+def _aspect_solutions(m, c, points):
+    """The solutions of the direct kinematics at ``points`` (..., 2) of the slice, (..., 6, 3), and
+    the mask of those in the aspect det J > 0 (NaN padding excluded)."""
+    sols = m.direct_kinematics(_slice_joint(c, points))
+    real = np.isfinite(sols[..., 0])
+    filled = np.where(real[..., None], sols, 1.0)  # jacobian_determinant refuses NaN
+    return sols, real & (jacobian_determinant(m, filled[..., 0], filled[..., 1], filled[..., 2]) > 0)
+
+
+def _start_picks(m, sols, mine, label):
+    """Per point (rows of ``sols`` (R, 6, 3)), the index of the solution of ``label`` in the aspect
+    det J > 0, and whether there is exactly one (with all six solutions real: inside C)."""
+    labels = np.full(mine.shape, -1)
+    rows, cols = np.nonzero(mine)
+    if len(rows):
+        picked = sols[rows, cols]
+        labels[rows, cols] = assembly_mode_label(m, picked[:, 0], picked[:, 1], picked[:, 2])
+    pick = labels == label
+    return np.argmax(pick, axis=1), (pick.sum(axis=1) == 1) & (np.isfinite(sols[..., 0]).sum(axis=1) == 6)
+
+
+def _shifted(poses, psi):
+    r"""``poses`` (..., 3) written :math:`(\psi + k\pi, (-1)^k r, (-1)^k g)` with :math:`\psi` nearest ``psi``."""
+    k = np.round((psi - poses[..., 0]) / np.pi)
+    sign = 1.0 - 2.0 * np.mod(k, 2.0)
+    return np.stack([poses[..., 0] + k * np.pi, sign * poses[..., 1], sign * poses[..., 2]], axis=-1)
+
+
+def _tracked_loops(m, geo, label, radii, sides):
+    r"""The pose followed along each circle of ``radii`` (R,), from the direct kinematics.
+
+    At ``sides + 1`` points of each circle (from the middle of the wedge, turning as
+    :func:`cusp_loop`'s loop) the direct kinematics (Section II) gives the solutions of the aspect
+    :math:`\det J > 0`; the start is the one of ``label`` and each next pose the solution whose
+    :math:`\psi` (modulo :math:`\pi`) is nearest the linear prediction from the last two (in
+    one aspect, a root of (9) gives one pose). A radius is kept only if every such choice is
+    clear (the nearest less than half as far as the next) and the end is another solution than
+    the start. Returns poses (R, sides + 1, 3) and that mask.
+    """
+    mid, _, turn, ok = _loop_frames(m, geo, label, radii)
+    theta = mid[:, None] + turn[:, None] * np.linspace(0.0, _TWO_PI, sides + 1)
+    sols, mine = _aspect_solutions(m, geo.c, geo.point + radii[:, None, None] * np.stack(
+        [np.cos(theta), np.sin(theta)], axis=-1))
+    rows = np.arange(len(radii))
+    first, picked = _start_picks(m, sols[:, 0], mine[:, 0], label)
+    ok &= picked
+    out = [np.where(ok[:, None], sols[rows, 0, first], 0.0)]
+    for k in range(1, sides + 1):
+        guess = 2.0 * out[-1][:, 0] - out[-2][:, 0] if k > 1 else out[-1][:, 0]  # linear prediction
+        cand = _shifted(np.nan_to_num(sols[:, k]), guess[:, None])
+        dist = np.where(mine[:, k], np.abs(cand[..., 0] - guess[:, None]), np.inf)
+        two = np.sort(dist, axis=1)[:, :2]
+        ok &= np.isfinite(two[:, 0]) & (two[:, 0] < 0.5 * two[:, 1])
+        out.append(cand[rows, np.argmin(dist, axis=1)])
+    poses = np.stack(out, axis=1)
+    ok &= np.abs(_shifted(poses[:, -1], poses[:, 0, 0])[:, 0] - poses[:, 0, 0]) > 1e-9
+    return poses, ok
+
+
+def _loop_measures(m, geo, label, radii, scale):
+    r"""Per radius (R,): the clearance :math:`\min \min(|g|, |r - r_\Gamma(\psi)|)` along the
+    loop by :func:`_tracked_loops` (``-inf`` if not tracked) and its length in the metric of
+    :func:`~symmetric3rpr.continuation.continue_poses` (an estimate of ``max_step`` times the number of samples). A radius not
+    tracked on 64 points is tracked again on 128, then 256 (the pose may move fast in
+    :math:`\psi` where it comes back into the wedge, on thin triangles)."""
+    clear, travel = np.full(len(radii), -np.inf), np.full(len(radii), np.inf)
+    todo = np.arange(len(radii))
+    for sides in (_SEARCH_SIDES, 2 * _SEARCH_SIDES, 4 * _SEARCH_SIDES):
+        poses, ok = _tracked_loops(m, geo, label, radii[todo], sides)
+        done, poses = todo[ok], poses[ok]
+        clear[done] = np.min(singularity_distances(m, poses), axis=(-2, -1))
+        travel[done] = np.sum(np.max(np.abs(np.diff(poses, axis=-2)) * np.array([scale, 1.0, 1.0]), axis=-1), axis=-1)
+        todo = todo[~ok]
+        if not len(todo):
+            break
+    return clear, travel
+
+
+def _best_radii(m, geo, label, scale):
+    r"""The radii of the default loop (see :func:`cusp_loop`), best first, with their lengths by
+    :func:`_loop_measures`: ``_RADIUS_BATCHES`` batches of ``_RADIUS_GRID`` radii, the first
+    spread over :math:`(0, 0.95R]`, each next one between the neighbours of the best so far;
+    the clearance of a radius is :math:`\min \min(|g|, |r - r_\Gamma(\psi)|)` along its loop."""
+    top = _RADIUS_CAP * geo.limit
+    radii = top * np.arange(1, _RADIUS_GRID + 1) / _RADIUS_GRID
+    seen_r, seen_c, seen_t = [], [], []
+    for _ in range(_RADIUS_BATCHES):
+        clear, travel = _loop_measures(m, geo, label, radii, scale)
+        seen_r.append(radii)
+        seen_c.append(clear)
+        seen_t.append(travel)
+        i = int(np.argmax(clear))
+        if not np.isfinite(clear[i]):
+            break
+        lo = radii[i - 1] if i else 0.5 * radii[0]
+        hi = radii[i + 1] if i + 1 < len(radii) else radii[i]
+        radii = np.linspace(lo, hi, _RADIUS_GRID + 2)[1:-1]
+    radii, clear, travel = np.concatenate(seen_r), np.concatenate(seen_c), np.concatenate(seen_t)
+    order = [j for j in np.argsort(-clear, kind="stable") if np.isfinite(clear[j])][:_RADIUS_TRIES]
+    return [(float(radii[j]), float(travel[j])) for j in order]
+
+
+def _loop_waypoints(point, radius, mid, width, turn, encircle, sides=_LOOP_SIDES):
+    """The loop in the (delta2, delta3) plane from the middle of the wedge, turning by ``turn``
+    (+1 or -1): the circle about the cusp, or (``encircle=False``) its arc across one branch to a
+    quarter of the way round the outside of the wedge, closed by the chord back to the start."""
+    sweep = _TWO_PI if encircle else 0.5 * np.pi + 0.25 * width
+    n = max(8, int(np.ceil(sides * sweep / _TWO_PI)))
+    theta = mid + turn * sweep * np.linspace(0.0, 1.0, n + 1)
+    pts = point + radius * np.stack([np.cos(theta), np.sin(theta)], axis=-1)
+    if encircle:
+        pts[-1] = pts[0]
+    else:
+        pts = np.concatenate([pts, pts[:1]])
+    return pts
+
+
+def _follow(m, c, waypoints, start, max_step, scale):
+    r"""Continue the pose along the loop: :math:`(\psi, r)` on :math:`\Phi` (:func:`~symmetric3rpr.continuation.continue_poses`),
+    :math:`g = \pm\sqrt{c/4 - r^2}` (equation (4)) with the start's sign. The step in
+    :math:`(\psi, r)` is shortened (at most ``_STEP_RETRIES`` times) until :math:`g` moves by at
+    most ``max_step`` too, and not below ``_STEP_FLOOR * max_step``, nor so far that the samples
+    would exceed :data:`MAX_SAMPLES`. Returns delta (n, 2) and poses (n, 3)."""
+    sign = math.copysign(1.0, start[2])
+    step = max_step
+    for _ in range(_STEP_RETRIES):
+        try:
+            delta, psi, r = continue_poses(m, waypoints, float(start[0]), float(start[1]), step, scale)
+        except Stalled as exc:
+            raise _LoopFailed("the continuation came within rounding of Sigma_1") from exc
+        except TooManySamples as exc:
+            raise _LoopFailed(f"following it would take more than MAX_SAMPLES = {MAX_SAMPLES} samples") from exc
+        g2 = g_squared_from_rho1_sq(c, r)
+        if np.any(g2 <= 0):
+            raise _LoopFailed("the continued pose reached g = 0 (Sigma_2)")
+        poses = np.stack([psi, r, sign * np.sqrt(g2)], axis=-1)
+        poses[0] = start
+        jump = float(np.max(np.abs(np.diff(poses[:, 2]))))
+        if jump <= max_step:
+            return delta, poses
+        # |dg| = |r dr / g| (equation (4) at fixed rho1^2): a step in r of max_step min|g| / max|r| will do.
+        ratio = float(np.min(np.abs(poses[:, 2])) / np.max(np.abs(r)))
+        new = min(0.9 * step * max_step / jump, 0.95 * max_step * min(1.0, ratio))
+        if new < _STEP_FLOOR * max_step or len(poses) * step / new > MAX_SAMPLES:
+            raise _LoopFailed(
+                f"it comes within |g| = {np.min(np.abs(poses[:, 2])):.3g} of Sigma_2: keeping the steps of g "
+                f"at most max_step = {max_step:g} would take steps in (psi, r) below {new:.3g}"
+            )
+        step = new
+    raise _LoopFailed(f"g still moves by {jump:g} > max_step = {max_step:g} between samples")
+
+
+def _loop_start(m, c, point, label):
+    """The solution of the direct kinematics at ``point`` of the slice with ``label`` in aspect +1."""
+    sols, mine = _aspect_solutions(m, c, np.asarray(point)[None, :])
+    first, ok = _start_picks(m, sols, mine, label)
+    if not ok[0]:
+        raise _LoopFailed(
+            f"the direct kinematics at the loop's start {tuple(point)}, in the cusp's wedge, does not give six "
+            f"real solutions with one of label {label} in the aspect det J > 0: the wedge is not resolved there")
+    return sols[0, first[0]]
+
+
+def _loop_checks(m, geo, label, poses, rho_sq, encircle, step):
+    """Raise :class:`_LoopFailed` unless the followed loop is what :func:`cusp_loop` promises: at
+    the end the leg lengths (4)-(6) of its start, in another pose (the same, ``encircle=False``),
+    labels ``[label, 0, other]`` (``[label, 0, label]``), steps at most ``step = (max_step, scale)``."""
+    max_step, scale = step
+    goal = np.array(canonical_pose(*poses[-1]))
+    size = scale + float(np.max(np.abs(poses[:, 1:])))
+    residual = np.max(np.abs(m.leg_lengths_squared(*goal) - rho_sq[-1]))
+    if residual > 1e-9 * size * size:
+        raise _LoopFailed(f"its last pose misses the leg lengths by {residual:.3g}")
+    gap = np.max(np.abs(_shifted(goal, poses[0, 0]) - poses[0]) * np.array([scale, 1.0, 1.0]))
+    if (gap < 1e-6 * size) == encircle:
+        raise _LoopFailed(f"it {'came back' if encircle else 'did not come back'} to its start pose")
+    labels = np.asarray(assembly_mode_label(m, poses[:, 0], poses[:, 1], poses[:, 2]))
+    runs = [int(k) for i, k in enumerate(labels) if i == 0 or k != labels[i - 1]]
+    if len(runs) != 3 or runs[:2] != [label, 0] or (runs[2] == label) != (not encircle):
+        raise _LoopFailed(f"the labels along it are {runs}, not [{label}, 0, "
+                          f"{'another label' if encircle else label}]")
+    steps = np.abs(np.diff(poses, axis=0)) * np.array([scale, 1.0, 1.0])
+    if float(np.max(steps)) > max_step * (1 + 1e-9):
+        raise _LoopFailed(f"a step of {float(np.max(steps)):g} > max_step = {max_step:g}")
+    return goal, labels
+
+
+def _make_loop(m, geo, label, radius, step, encircle):
+    """The checked loop of ``radius`` from the solution ``label`` in the middle of the wedge."""
+    max_step, scale = step
+    mid, width, turn, ok = _loop_frames(m, geo, label, np.array([radius]))
+    if not ok[0]:
+        raise _LoopFailed(f"no point of the circle of radius {radius:g} is found inside C: the wedge is thinner "
+                          "than rounding")
+    waypoints = _loop_waypoints(geo.point, radius, mid[0], width[0], turn[0], encircle)
+    start = _loop_start(m, geo.c, waypoints[0], label)
+    delta, poses = _follow(m, geo.c, waypoints, start, max_step, scale)
+    delta[-1] = waypoints[-1]
+    rho_sq = _slice_joint(geo.c, delta)
+    goal, labels = _loop_checks(m, geo, label, poses, rho_sq, encircle, step)
+    det = jacobian_determinant(m, poses[:, 0], poses[:, 1], poses[:, 2])
+    return PathPlan(
+        manipulator=m,
+        start=poses[0].copy(),
+        goal=goal,
+        rho_sq=rho_sq,
+        poses=poses,
+        delta=delta,
+        nu_samples=rho_sq.sum(axis=-1),
+        phase=np.ones(len(poses), dtype=int),
+        labels=labels,
+        nu=float(rho_sq[0].sum()),
+        waypoints=waypoints,
+        start_label=int(labels[0]),
+        goal_label=int(labels[-1]),
+        aspect=int(np.sign(det[0])),
+        margin=float(np.min(np.abs(poses[:, 2]))),
+        min_abs_det=float(np.min(np.abs(det))),
+        max_step=max_step,
+        scale=scale,
+    )
+
+
+def _check_loop_inputs(m, rho1_sq, max_step):
+    """The checked slice and ``max_step`` of :func:`cusp_loop` (default as plan_path's), and the scale."""
+    scale = plan_scale(m)
+    c = positive_scalar("rho1_sq", rho1_sq)
+    if c > _SLICE_MAX * scale * scale:
+        raise ValueError(
+            f"rho1_sq must be at most {_SLICE_MAX:g} * plan_scale(m)^2 = {_SLICE_MAX * scale * scale:g}, got {c:g}: "
+            "beyond, the joint points (c, c + 4 delta2, c + 4 delta3) of the slice do not resolve the loop")
+    max_step = DEFAULT_MAX_STEP * scale if max_step is None else positive_scalar("max_step", max_step)
+    if max_step > scale:
+        raise ValueError(f"max_step must be at most plan_scale(m) = {scale:g} (a step of one radian in psi), "
+                         f"got {max_step:g}")
+    return c, max_step, scale
+
+
+def _check_loop_samples(travel, max_step):
+    """ValueError naming max_step if a loop of length ``travel`` (:func:`_loop_measures`) needs more
+    than MAX_SAMPLES samples."""
+    need = travel / max_step
+    if need > MAX_SAMPLES:
+        raise ValueError(f"max_step = {max_step:g} is too small: the loop would need about {need:.3g} samples, "
+                         f"more than MAX_SAMPLES = {MAX_SAMPLES}; use max_step >= {1.01 * need * max_step / MAX_SAMPLES:.3g}")
+
+
+def _loop_radii(m, geo, label, radius, scale):
+    """The radii to try, best first, each with its length by :func:`_loop_measures` (inf: unknown)."""
+    if radius is not None:
+        radius = positive_scalar("radius", radius)
+        if radius >= geo.limit:
+            bound = min((geo.to_s2, "S2"), (geo.to_s1, "another branch of S1"),
+                        (min(geo.runs[0][1][-1], geo.runs[1][1][-1]), "a branch of S1 at the cusp a second time"))
+            raise ValueError(
+                f"radius = {radius:g} is too large: the circle about cusp {geo.cusp} would meet {bound[1]} "
+                f"(S2 is at distance {geo.to_s2:.6g} from the cusp, the rest of S1 at {geo.to_s1:.6g}); "
+                f"radius < {geo.limit:.6g} is needed")
+        return [(radius, float(_loop_measures(m, geo, label, np.array([radius]), scale)[1][0]))]
+    tries = _best_radii(m, geo, label, scale)
+    if not tries:
+        raise _LoopFailed(
+            f"circles about it must have a radius below {geo.limit:.3g} (the distance to S2 and to the rest of "
+            "S1), too small for its wedge to be resolved in floating point")
+    return tries
+
+
+@takes_manipulator
+def cusp_loop(m, rho1_sq, cusp, *, start_label=None, radius=None, max_step=None, encircle=True):
+    r"""A loop about a cusp of the slice :math:`\rho_1^2 = c` that changes the assembly mode (Section IV).
+
+    In the slice :math:`\rho_1^2 = c` of the joint space (coordinates :math:`(\delta_2, \delta_3)`,
+    equations (7)-(8)), :math:`S_1` is the part of the deltoid :math:`C` where
+    :math:`4 r_\Gamma(\psi)^2 \le c` and :math:`S_2` the curve :math:`\Phi(\psi, \sqrt c/2)`
+    (:math:`g = 0`). Cusp number ``cusp`` (numbered as :func:`~symmetric3rpr.cusps.cusp_angles`
+    numbers them, equation (14)) is in the slice when :math:`c > 4 r_\mathrm{cusp}^2`. The loop is
+    a circle about it (a polygon of 128 sides inscribed in it) from the middle of the cusp's
+    wedge (the arc of the circle inside :math:`C`). Inside the wedge the cubic (9) has three
+    roots near the cusp's; of the three solutions of one aspect, the two whose labels are the arcs
+    meeting at the cusp can go round: the solution with label :math:`\ell` leaves the wedge
+    through arc :math:`\ell` (where the other two merge on :math:`\Gamma`), is the one solution
+    outside :math:`C`, and comes back in through the other arc as the outer one of the pair born
+    there: another solution at the same joint point, reached without meeting a singularity. The
+    third solution meets :math:`\Gamma` on both branches and has no such loop.
+
+    The pose is continued, not picked: :math:`(\psi, r)` by Newton's method on
+    :math:`\Phi(\psi, r) = (\delta_2, \delta_3)` (equations (7)-(8)), :math:`g = \pm\sqrt{c/4 - r^2}`
+    (equation (4)) with the start's sign; steps as :func:`plan_path`'s. Then it is checked: at the
+    end the leg lengths of the start in another pose (the start's, ``encircle=False``), labels
+    :math:`\ell`, 0, then the other arc's (:math:`\ell` again), every step at most ``max_step``.
+
+    Parameters
+    ----------
+    m : Manipulator
+    rho1_sq : float
+        The slice :math:`c = \rho_1^2 > 0`, at most :math:`10^{10}` ``plan_scale(m)**2`` (beyond,
+        :math:`c + 4\delta_i` no longer resolves the loop in floating point).
+    cusp : int
+        1, 2 or 3.
+    start_label : int, optional
+        Label (Section V) of the start, one of the two arcs of :math:`C` meeting at the cusp;
+        by default the smaller. The start is the solution with that label in the aspect
+        :math:`\det J > 0`; the loop from the same label in the other aspect is its mirror
+        image :math:`g \mapsto -g`.
+    radius : float, optional
+        Radius of the circle in the :math:`(\delta_2, \delta_3)` plane. It must be less than
+        the bound :math:`R`: the distance from the cusp to :math:`S_2` and to the rest of
+        :math:`S_1` in the slice (all of it but the two branches from the cusp up to where
+        their distance to the cusp stops increasing), so that the circle meets :math:`S_1`
+        once on each branch at the cusp and never meets :math:`S_2`. Both distances are
+        found on 3072 (resp. 12288) samples of the curves, refined by golden sections. By
+        default the radius in :math:`(0, 0.95R]` that maximises the smallest distance of the
+        pose to :math:`\Sigma_1` and :math:`\Sigma_2` along the loop,
+        :math:`\min \min(|g|, |r - r_\Gamma(\psi)|)` (``singularity_distances``), evaluated on
+        64 points of each circle where the pose is the solution of the direct kinematics
+        (Section II) nearest the one before (no continuation): 12 radii :math:`0.95R\,i/12`, then
+        twice 12 radii between the neighbours of the best so far. If the loop of the best radius
+        fails a check, the next best is tried (three at most).
+    max_step : float, optional
+        Largest change of :math:`r` or :math:`g` between samples; :math:`\psi` changes by at most
+        ``max_step / plan_scale(m)``. Positive and at most ``plan_scale(m)``; default
+        ``0.01 * plan_scale(m)``, as :func:`plan_path`'s.
+    encircle : bool
+        False gives the contrast loop, from the same start, which does not enclose the cusp:
+        the arc of the same circle across the start's branch to a quarter of the way round the
+        outside of the wedge, closed by the chord back to the start. It crosses that branch
+        twice and comes back to the start pose.
+
+    Returns
+    -------
+    PathPlan
+        ``rho_sq`` has first column ``rho1_sq`` and last row equal to the first; ``start``
+        and ``goal`` are the first and last poses (``goal`` with :math:`\psi` in
+        :math:`[-\pi/2, \pi/2)`), two solutions of the direct kinematics at the same joint
+        point (the same one with ``encircle=False``); ``labels``, ``min_abs_det``, ``scale`` as
+        for :func:`plan_path`. ``phase`` is 1 throughout, ``nu`` is :math:`\nu` at the start
+        and end (it is not constant in a slice: ``nu_samples``), ``margin`` is :math:`\min |g|`
+        along the loop and ``waypoints`` the polygon in the :math:`(\delta_2, \delta_3)` plane.
+
+    Raises
+    ------
+    TypeError
+        If ``m`` is not a Manipulator or an argument has the wrong type.
+    ValueError
+        If an argument is out of its range (above), if the slice has no cusp number ``cusp``
+        (:math:`c \le 4 r_\mathrm{cusp}^2`), if ``start_label`` has no loop about it, if
+        ``radius`` is not below the bound, if ``max_step`` is so small that the loop would need
+        more than :data:`MAX_SAMPLES` samples (with the least that would do), or if no loop
+        passes its checks: the bound is too small for the wedge to be resolved in floating point
+        (a slice just above :math:`4 r_\mathrm{cusp}^2`, or a cusp of a very thin triangle), or
+        the loop comes so close to :math:`\Sigma_2` that its steps would have to be shorter
+        than ``max_step / 1000``. The message says which, and what to try.
+    """
+    c, max_step, scale = _check_loop_inputs(m, rho1_sq, max_step)
+    cusp = choice("cusp", cusp, (1, 2, 3))
+    if not isinstance(encircle, (bool, np.bool_)):
+        raise TypeError(f"encircle must be a bool, got {type(encircle).__name__}")
+    labels = _loop_labels(m, cusp)
+    label = labels[0] if start_label is None else choice("start_label", start_label, (0, 1, 2, 3))
+    if label not in labels:
+        why = "label 0 is outside C, not in the wedge" if label == 0 else \
+            f"the solution of label {label} meets Sigma_1 on both branches at the cusp"
+        raise ValueError(f"start_label = {label} has no loop about cusp {cusp}: {why}; the labels that go "
+                         f"round it are {labels[0]} and {labels[1]} (the arcs meeting there)")
+    geo = _cusp_slice(m, c, cusp)
+    reasons = []
+    try:
+        tries = _loop_radii(m, geo, label, radius, scale)
+        for r, travel in tries:
+            if np.isfinite(travel):
+                _check_loop_samples(travel, max_step)
+            try:
+                return _make_loop(m, geo, label, r, (max_step, scale), encircle)
+            except _LoopFailed as exc:
+                reasons.append(f"with radius {r:.4g}, {exc}")
+    except _LoopFailed as exc:
+        reasons.append(str(exc))
+    r_k = float(critical_r(m, cusp_angles(m)[cusp - 1]))
+    raise ValueError(
+        f"no loop about cusp {cusp} from label {label} in the slice rho1_sq = {c:g} passed its checks: "
+        f"{'; '.join(reasons)}. Try a slice farther above rho1^2 = 4 r_cusp^2 = {4 * r_k * r_k:.6g}, where the "
+        "cusp's half-line starts" + (", or another radius" if radius is not None else "")
+        + (", or a larger max_step" if "Sigma_2" in " ".join(reasons) else ""))
+
+
+def _joint_length(plan):
+    r"""Length of a plan's path in the joint space, coordinates :math:`(\rho_1^2, \rho_2^2, \rho_3^2)`."""
+    return float(np.sum(np.linalg.norm(np.diff(plan.rho_sq, axis=0), axis=-1)))
+
+
+@takes_manipulator
+def cusp_loop_table(m, rho1_sq, *, max_step=None):
+    r"""Every loop about a cusp of the slice :math:`\rho_1^2 = c` next to :func:`plan_path` between the same poses.
+
+    For each cusp in the slice (Section IV) and each label that goes round it, the default
+    :func:`cusp_loop`, and the paper's plan (Section V, :func:`plan_path`) from the loop's
+    start to its end (same aspect, two labels).
+
+    Parameters
+    ----------
+    m : Manipulator
+    rho1_sq, max_step : float
+        As for :func:`cusp_loop` (both loop and plan use ``max_step``).
+
+    Returns
+    -------
+    list of dict
+        One per loop: ``cusp``, ``start_label``, ``end_label``, ``radius``; and for the
+        loop and the plan (prefixes ``loop_`` and ``plan_``): ``length`` (in the joint space,
+        coordinates :math:`(\rho_1^2, \rho_2^2, \rho_3^2)`), ``min_abs_det``, ``min_abs_g``.
+        Empty if the slice has no cusp (:math:`c` below every :math:`4 r_\mathrm{cusp}^2`).
+
+    Raises
+    ------
+    TypeError, ValueError
+        As :func:`cusp_loop` and :func:`plan_path`.
+    """
+    c, step, _ = _check_loop_inputs(m, rho1_sq, max_step)
+    rows = []
+    for k in np.flatnonzero(g_squared_from_rho1_sq(c, cusp_radii(m)) > 0) + 1:  # as slice_cusps
+        for label in _loop_labels(m, int(k)):
+            loop = cusp_loop(m, c, int(k), start_label=label, max_step=step)
+            plan = plan_path(m, loop.start, loop.goal, max_step=step)
+            row = {"cusp": int(k), "start_label": loop.start_label, "end_label": loop.goal_label,
+                   "radius": float(np.linalg.norm(loop.waypoints[0] - cusp_points(m)[k - 1]))}
+            for name, p in (("loop", loop), ("plan", plan)):
+                row[f"{name}_length"] = _joint_length(p)
+                row[f"{name}_min_abs_det"] = p.min_abs_det
+                row[f"{name}_min_abs_g"] = float(np.min(np.abs(p.poses[:, 2])))
+            rows.append(row)
+    return rows
+
+
+# ------------------------------------------------------- solutions along a loop
 EXAMPLE_LOOP_RHO1_SQ = 4.0
 r"""The slice :math:`\rho_1^2 = 4` of the paper's example, above :math:`\beta_3 = 2`: three cusps."""
 
@@ -42,7 +683,7 @@ class LoopSolutions:
     Attributes
     ----------
     plan : PathPlan
-        The loop (from :func:`~symmetric3rpr.planning.cusp_loop`).
+        The loop (from :func:`cusp_loop`).
     poses : ndarray, shape (N, 3, 3)
         ``poses[i, 0]`` is the pose the manipulator is in (``plan.poses[i]``);
         ``poses[i, 1:]`` are the other solutions of the same aspect at ``plan.rho_sq[i]``
@@ -109,7 +750,7 @@ def loop_solutions(plan):
     Parameters
     ----------
     plan : PathPlan
-        A loop of :func:`symmetric3rpr.planning.cusp_loop` (or its contrast loop).
+        A loop of :func:`cusp_loop` (or its contrast loop).
 
     Returns
     -------
@@ -126,7 +767,7 @@ def loop_solutions(plan):
     plan = _check_loop(plan)
     m = plan.manipulator
     psi_f = plan.poses[:, 0]
-    sols = _near(m.direct_kinematics(plan.rho_sq), psi_f[:, None])  # (N, 6, 3)
+    sols = _shifted(m.direct_kinematics(plan.rho_sq), psi_f[:, None])  # (N, 6, 3)
     real = np.isfinite(sols[..., 0])
     filled = np.where(real[..., None], sols, 1.0)  # jacobian_determinant refuses NaN
     det = jacobian_determinant(m, filled[..., 0], filled[..., 1], filled[..., 2])
@@ -138,7 +779,7 @@ def loop_solutions(plan):
     others[rows, followed] = False
     # The others written with psi in (psi_f, psi_f + pi): distinct roots of (9) keep their
     # cyclic order modulo pi, so this order and these values are continuous along the loop.
-    ahead = _near(sols, psi_f[:, None] + 0.5 * np.pi)
+    ahead = _shifted(sols, psi_f[:, None] + 0.5 * np.pi)
     key = np.where(others, ahead[..., 0], np.inf)
     order = np.argsort(key, axis=1)[:, :2]
     pair = np.take_along_axis(ahead, order[..., None], axis=1)
@@ -148,7 +789,7 @@ def loop_solutions(plan):
     travelled = np.concatenate([[0.0], np.cumsum(steps)])
     count = np.sum(mine, axis=1)
     end = poses[-1, 0]
-    gaps = np.max(np.abs(_near(poses[0], end[0]) - end), axis=-1)  # to each solution of the start
+    gaps = np.max(np.abs(_shifted(poses[0], end[0]) - end), axis=-1)  # to each solution of the start
     return LoopSolutions(
         plan=plan,
         poses=poses,
@@ -161,7 +802,7 @@ def loop_solutions(plan):
 
 
 def example_loop():
-    r"""The book's loop: :func:`~symmetric3rpr.planning.cusp_loop` about cusp 1 of the slice
+    r"""The book's loop: :func:`cusp_loop` about cusp 1 of the slice
 
     Section IV and the introduction: why cusps matter.
     :math:`\rho_1^2 = 4` of the paper's example (:math:`b = 1, d = 0, h = 1`), default start and radius."""

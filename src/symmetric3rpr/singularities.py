@@ -351,11 +351,23 @@ def cubic_discriminant(a3, a2, a1, a0, *, with_scale=False):
         products of four coefficients, and must stay finite).
     """
     a3, a2, a1, a0 = (finite_array(k, v, 1e75) for k, v in (("a3", a3), ("a2", a2), ("a1", a1), ("a0", a0)))
-    return _cubic_discriminant(a3, a2, a1, a0, bool(with_scale))
+    return cubic_discriminant_unchecked(a3, a2, a1, a0, bool(with_scale))
 
 
-def _cubic_discriminant(a3, a2, a1, a0, with_scale=False):
-    """:func:`cubic_discriminant` without the input checks."""
+def cubic_discriminant_unchecked(a3, a2, a1, a0, with_scale=False):
+    """:func:`cubic_discriminant` without the input checks, for inner loops.
+
+    Parameters
+    ----------
+    a3, a2, a1, a0 : ndarray or float
+        Finite coefficients, broadcast together, not checked.
+    with_scale : bool
+        Also return the sum of the absolute values of the five terms.
+
+    Returns
+    -------
+    ndarray, or (ndarray, ndarray) with ``with_scale``
+    """
     terms = (18 * a3 * a2 * a1 * a0, -4 * a2**3 * a0, a2 * a2 * a1 * a1, -4 * a3 * a1**3, -27 * a3 * a3 * a0 * a0)
     disc = sum(terms)
     if with_scale:

@@ -83,7 +83,7 @@ def animate_plan(plan=None, *, frames=60, interval=80, dpi=None):
     Parameters
     ----------
     plan : PathPlan, optional
-        Default :func:`symmetric3rpr.planning.paper_example_plan`.
+        Default :func:`symmetric3rpr.example_plan.paper_example_plan`.
     frames : int
         Number of frames (at least 2), evenly spaced along the plan's samples.
     interval : float

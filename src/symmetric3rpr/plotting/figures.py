@@ -433,7 +433,7 @@ def fig_path(plan=None):
     Parameters
     ----------
     plan : PathPlan, optional
-        Default :func:`symmetric3rpr.planning.paper_example_plan`.
+        Default :func:`symmetric3rpr.example_plan.paper_example_plan`.
 
     Returns
     -------

@@ -1,6 +1,6 @@
 r"""A loop about a cusp (Section IV): the slice with the loop, the solutions along it, an animation.
 
-Draws what :func:`symmetric3rpr.planning.cusp_loop` (the loop, the pose continued along it)
+Draws what :func:`symmetric3rpr.loops.cusp_loop` (the loop, the pose continued along it)
 and :func:`symmetric3rpr.loops.loop_solutions` (the solutions of the direct kinematics of the
 manipulator's aspect at every sample) return: nothing here is computed but where to write.
 """
@@ -53,7 +53,7 @@ def draw_cusp_loop(ax, plan, solutions=None, *, pad=0.35, fontsize=9):
     ----------
     ax : matplotlib.axes.Axes
     plan : PathPlan
-        A loop of :func:`symmetric3rpr.planning.cusp_loop`.
+        A loop of :func:`symmetric3rpr.loops.cusp_loop`.
     solutions : LoopSolutions, optional
         :func:`symmetric3rpr.loops.loop_solutions` of ``plan`` (computed if not given).
     pad : float
@@ -183,7 +183,7 @@ def fig_cusp_loop(plan=None):
     Parameters
     ----------
     plan : PathPlan, optional
-        A loop of :func:`symmetric3rpr.planning.cusp_loop`; default
+        A loop of :func:`symmetric3rpr.loops.cusp_loop`; default
         :func:`symmetric3rpr.loops.example_loop` (cusp 1 of the slice :math:`\rho_1^2 = 4`).
 
     Returns
@@ -217,7 +217,7 @@ def animate_cusp_loop(plan=None, *, frames=60, interval=80, dpi=None):
     Parameters
     ----------
     plan : PathPlan, optional
-        A loop of :func:`symmetric3rpr.planning.cusp_loop`; default
+        A loop of :func:`symmetric3rpr.loops.cusp_loop`; default
         :func:`symmetric3rpr.loops.example_loop`.
     frames : int
         Number of frames (at least 2), evenly spaced along the loop's samples.

@@ -15,8 +15,9 @@ from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 
 from .._validation import last_axis
+from ..example_plan import paper_example_plan
 from ..kinematics import Manipulator
-from ..planning import PathPlan, paper_example_plan
+from ..planning import PathPlan
 
 # The paper's colour code.
 S1_COLOR = "tab:blue"  # Sigma_1, S_1, the curve C

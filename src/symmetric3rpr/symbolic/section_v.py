@@ -7,6 +7,7 @@ import sympy as sp
 
 from ..assembly_modes import aspect_regions, assembly_mode_label, characteristic_r
 from ..kinematics import Manipulator
+from ..singularities import critical_r
 from ._registry import claim, verdict
 from .derivations import (
     EXAMPLE,
@@ -146,7 +147,7 @@ def _labels_of_regions(m):
         lo, hi = region["psi_range"]
         psi = np.linspace(lo, hi, 41)[1:-1]
         edge = characteristic_r(m, psi)[..., 0 if region["side"] == "below" else 1]
-        rG = m.critical_r(psi)
+        rG = critical_r(m, psi)
         ok = True
         for frac in (0.1, 0.5, 0.9):
             labels = assembly_mode_label(m, psi, rG + frac * (edge - rG), 0.5)

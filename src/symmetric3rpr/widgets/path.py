@@ -2,7 +2,7 @@ r"""The path explorer: a planned path (Section V, Figure 11) or a loop about a c
 
 The plan is :func:`symmetric3rpr.planning.plan_path`'s; the start of a given
 label is :func:`symmetric3rpr.assembly_modes.start_with_label`'s; the loop is
-:func:`symmetric3rpr.planning.cusp_loop`'s and the solutions along it
+:func:`symmetric3rpr.loops.cusp_loop`'s and the solutions along it
 :func:`symmetric3rpr.loops.loop_solutions`'; the distances to the critical
 surfaces are :func:`symmetric3rpr.singularities.singularity_distances`'. The
 explorer only chooses which samples to show (at most ``PathExplorer.max_frames``).
@@ -17,8 +17,8 @@ from .. import plotting
 from ..assembly_modes import require_regular, start_with_label
 from ..coordinates import canonical_pose
 from ..example import START_LABEL, manipulator_or_example
-from ..loops import EXAMPLE_LOOP_CUSP, EXAMPLE_LOOP_RHO1_SQ, loop_solutions
-from ..planning import cusp_loop, plan_path
+from ..loops import EXAMPLE_LOOP_CUSP, EXAMPLE_LOOP_RHO1_SQ, cusp_loop, loop_solutions
+from ..planning import plan_path
 from ..singularities import aspect, singularity_distances
 from ._base import (
     DEG,
@@ -56,7 +56,7 @@ class PathExplorer(Explorer):
 
     In the mode ``"loop around a cusp"`` the controls are ``rho1_sq`` (the slice
     :math:`\rho_1^2 = c`), ``cusp`` (1, 2 or 3) and ``start_label`` (one of the two arcs of
-    :math:`C` meeting at the cusp); a change runs :func:`symmetric3rpr.planning.cusp_loop`
+    :math:`C` meeting at the cusp); a change runs :func:`symmetric3rpr.loops.cusp_loop`
     and the middle panel shows the slice with the loop
     (:func:`~symmetric3rpr.plotting.draw_cusp_loop`). The loop ends at its start's leg
     lengths in another assembly mode.

@@ -1,0 +1,274 @@
+r"""Continuation of a pose along a path of the :math:`(\delta_2, \delta_3)` plane (Sections II and V).
+
+At a fixed :math:`\nu` the pose's :math:`(\psi, r)` along a path in the
+:math:`(\delta_2, \delta_3)` plane does not depend on :math:`\nu`: it solves
+:math:`\Phi(\psi, r) = (\delta_2, \delta_3)` (equations (7)-(8)), and
+:math:`g^2 = (\nu - 4(\delta_2 + \delta_3))/12 - r^2`. :func:`continue_poses` follows a
+solution along a polyline by Newton's method on :math:`\Phi` (and its jacobian, whose
+determinant :math:`4bh\,(r_\Gamma(\psi) - r)` tells the side of :math:`\Gamma`) in small steps that never cross :math:`\Gamma`; :func:`lift` samples the moves along
+:math:`(1, 1, 1)` at fixed :math:`(\psi, r)`. The planner (:mod:`symmetric3rpr.planning`) and
+the loops about a cusp (:mod:`symmetric3rpr.loops`) share them. A continuation that cannot go on
+raises a :class:`ContinuationError`: :class:`Stalled`, :class:`TooManySamples` or
+:class:`LevelTooLow`, which the callers turn into a ValueError naming their own parameter.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ._validation import finite_scalar, last_axis, positive_scalar, takes_manipulator
+from .coordinates import g_squared_from_nu, g_squared_from_nu_unchecked
+
+__all__ = [
+    "MAX_SAMPLES",
+    "ContinuationError",
+    "LevelTooLow",
+    "Stalled",
+    "TooManySamples",
+    "continue_poses",
+    "lift",
+]
+
+MAX_SAMPLES = 10**6
+"""The most samples a continuation (and so a plan) may have. :func:`continue_poses` raises
+:class:`TooManySamples` beyond it; :func:`symmetric3rpr.planning.plan_path` refuses a ``max_step``,
+``nu`` or ``margin`` that would need more, with a ValueError naming it."""
+
+
+class ContinuationError(ValueError):
+    """A continuation could not be carried out (a ValueError: the inputs allow no continuation).
+
+    The planner and the loops catch the subclasses and say why in their own terms."""
+
+
+class LevelTooLow(ContinuationError):
+    r""":math:`g^2 \le 0` on the way at the working level ``nu``: the level must be raised."""
+
+
+class Stalled(ContinuationError):
+    """The continuation could not go on: a step would be shorter than rounding (the path meets a
+    singularity, to rounding)."""
+
+
+class TooManySamples(ContinuationError):
+    """The continuation needs more than :data:`MAX_SAMPLES` samples."""
+
+
+def _phi_and_jacobian(m, psi, r):
+    r""":math:`\Phi(\psi, r) = (\delta_2, \delta_3)` (equations (7)-(8)) and its jacobian matrix, as plain floats.
+
+    Unchecked scalar arithmetic, for the inner loop of :func:`continue_poses` (private: nothing else calls it).
+
+    Parameters
+    ----------
+    m : Manipulator
+    psi, r : float
+
+    Returns
+    -------
+    tuple of float
+        ``(d2, d3, j11, j12, j21, j22)``: :math:`\Phi` and the jacobian
+        :math:`\partial(\delta_2, \delta_3)/\partial(\psi, r)`. The determinant
+        :math:`j_{11}j_{22} - j_{12}j_{21} = 4bh\,(r_\Gamma(\psi) - r)` tells the side of
+        :math:`\Gamma` (equation (11)).
+    """
+    c, s = math.cos(psi), math.sin(psi)
+    a2, a3 = m.b * c, m.d * c + m.h * s
+    da2, da3 = -m.b * s, -m.d * s + m.h * c
+    return (a2 * a2 - 2 * a2 * r, a3 * a3 - 2 * a3 * r, 2 * da2 * (a2 - r), -2 * a2, 2 * da3 * (a3 - r), -2 * a3)
+
+
+def _newton_step(m, psi, r, t2, t3):
+    r"""One Newton step on :math:`\Phi(\psi, r) = (t_2, t_3)` (equations (7)-(8)).
+
+    Unchecked scalar arithmetic, for the inner loop of :func:`continue_poses` (private: nothing else calls it).
+
+    Parameters
+    ----------
+    m : Manipulator
+    psi, r : float
+        The current pose.
+    t2, t3 : float
+        The target :math:`(\delta_2, \delta_3)`.
+
+    Returns
+    -------
+    du, dv : float
+        The correction of :math:`(\psi, r)`; 0 on :math:`\Gamma` (``det == 0``).
+    residual : float
+        :math:`\max |(t_2, t_3) - \Phi(\psi, r)|` less what the rounding of Phi's terms
+        :math:`a_i^2` and :math:`2a_ir` and that of :math:`\psi` explains (they may be much
+        larger than Phi itself, on thin triangles, where :math:`r` is large, or far from the
+        origin): at most 0 means converged to rounding.
+    det : float
+        The jacobian determinant of :math:`\Phi` at :math:`(\psi, r)`.
+    """
+    d2, d3, j11, j12, j21, j22 = _phi_and_jacobian(m, psi, r)
+    e2, e3 = t2 - d2, t3 - d3
+    noise = j12 * j12 + j22 * j22 + 2.0 * (abs(j12) + abs(j22)) * abs(r) + (1.0 + abs(psi)) * (abs(j11) + abs(j21))
+    res = max(abs(e2), abs(e3)) - 8e-16 * noise
+    det = j11 * j22 - j12 * j21
+    if det == 0:  # on Gamma: no correction (the caller sees det = 0 and shortens its step)
+        return 0.0, 0.0, res, 0.0
+    return (j22 * e2 - j12 * e3) / det, (j11 * e3 - j21 * e2) / det, res, det
+
+
+def _check_inputs(m, waypoints, psi, r, max_step, scale, nu):
+    """The checked inputs of :func:`continue_poses`."""
+    waypoints = last_axis("waypoints", waypoints, 2)
+    if waypoints.ndim != 2 or len(waypoints) < 1:
+        raise ValueError(f"waypoints must have shape (K, 2) with K >= 1, got shape {waypoints.shape}")
+    psi, r = finite_scalar("psi", psi), finite_scalar("r", r)
+    max_step, scale = positive_scalar("max_step", max_step), positive_scalar("scale", scale)
+    nu = None if nu is None else finite_scalar("nu", nu)
+    res = _newton_step(m, psi, r, float(waypoints[0, 0]), float(waypoints[0, 1]))[2]
+    if not res <= 1e-6 * (1.0 + float(np.max(np.abs(waypoints)))):
+        raise ValueError(f"(psi, r) = ({psi:g}, {r:g}) must solve Phi(psi, r) = waypoints[0] (equations (7)-(8)), "
+                         f"off by {res:.3g}")
+    return waypoints, psi, r, max_step, scale, nu
+
+
+@takes_manipulator
+def continue_poses(m, waypoints, psi, r, max_step, scale, nu=None):
+    r"""Continue :math:`(\psi, r)` along the polyline ``waypoints`` by Newton's method on :math:`\Phi`.
+
+    Each step changes :math:`r` (and :math:`g` at level ``nu`` if given) by at most
+    ``max_step`` and :math:`\psi` by at most ``max_step / scale``. A step is halved if Newton's
+    method does not converge, if its correction is not small against the step (a jump to
+    another solution), or if the pose changes side of :math:`\Gamma` (the sign of the jacobian
+    determinant of :math:`\Phi`); it grows by half after a success. Every corner of the polyline
+    is a sample, and the steps are bounded (:data:`MAX_SAMPLES`, and a least step of the
+    rounding of the segment).
+
+    Parameters
+    ----------
+    m : Manipulator
+    waypoints : array_like, shape (K, 2), K >= 1
+        Corners in the :math:`(\delta_2, \delta_3)` plane; the first is :math:`\Phi(\psi, r)`.
+    psi, r : float
+        The start, a solution of :math:`\Phi(\psi, r) =` ``waypoints[0]`` off :math:`\Gamma`.
+    max_step : float
+        Positive: the largest change of :math:`r` (and :math:`g`) between samples.
+    scale : float
+        Positive length scale: :math:`\psi` changes by at most ``max_step / scale``
+        (:func:`symmetric3rpr.planning.plan_scale`).
+    nu : float, optional
+        A level :math:`\nu` at which :math:`g` is bounded per step too.
+
+    Returns
+    -------
+    delta : ndarray, shape (n, 2)
+        The samples of the polyline.
+    psi, r : ndarray, shape (n,)
+        The continued pose at each sample (:math:`\psi` not wrapped).
+
+    Raises
+    ------
+    Stalled
+        If a step would have to be shorter than rounding.
+    TooManySamples
+        Beyond :data:`MAX_SAMPLES` samples.
+    LevelTooLow
+        If :math:`g^2 \le 0` at level ``nu``.
+    ValueError, TypeError
+        If an input is not as above, or ``(psi, r)`` does not solve :math:`\Phi(\psi, r) =`
+        ``waypoints[0]`` (to 1e-6 relative to the waypoints). The three above are ValueErrors too.
+    """
+    waypoints, psi, r, max_step, scale, nu = _check_inputs(m, waypoints, psi, r, max_step, scale, nu)
+    tol = 1e-13 * (1.0 + float(np.max(np.abs(waypoints))))
+    side = math.copysign(1.0, _newton_step(m, psi, r, 0.0, 0.0)[3])
+    out_d, out_psi, out_r = [np.array(waypoints[0], dtype=float)], [psi], [r]
+    g_now = math.sqrt(max(g_squared_from_nu(nu, waypoints[0], r), 0.0)) if nu is not None else None
+    for a, b in zip(waypoints[:-1], waypoints[1:], strict=True):
+        (a2, a3), (b2, b3) = (float(v) for v in a), (float(v) for v in b)
+        s, ds = 0.0, 0.01
+        # the least step in s: rounding of the points of the segment (and of the pose)
+        ds_min = 1e-15 * (1.0 + max(abs(a2), abs(a3), abs(b2), abs(b3))) / max(abs(b2 - a2), abs(b3 - a3), 1e-300)
+        while s < 1.0:
+            if len(out_psi) > MAX_SAMPLES:
+                raise TooManySamples(f"the continuation along waypoints with max_step = {max_step:g} and scale = "
+                                     f"{scale:g} needs more than MAX_SAMPLES = {MAX_SAMPLES} samples")
+            ds = min(ds, 1.0 - s)
+            last = 1.0 - (s + ds) < 1e-12
+            t = 1.0 if last else s + ds
+            t2, t3 = a2 + t * (b2 - a2), a3 + t * (b3 - a3)
+            u, v, _, _ = _newton_step(m, psi, r, t2, t3)  # tangent predictor
+            x, y = psi + u, r + v
+            ok, det = False, 0.0
+            for _ in range(8):
+                if not (abs(x) < 1e100 and abs(y) < 1e100):  # Newton diverged
+                    break
+                cu, cv, res, det = _newton_step(m, x, y, t2, t3)
+                if res < tol:
+                    ok = True
+                    break
+                x, y = x + cu, y + cv
+            move = max(abs(x - psi) * scale, abs(y - r))
+            drift = max(abs(x - psi - u) * scale, abs(y - r - v))
+            ok = ok and move <= max_step and drift <= 0.25 * move + 1e-12 * scale and det * side > 0
+            if ok and nu is not None:
+                g2 = g_squared_from_nu_unchecked(nu, t2 + t3, y)
+                if g2 <= 0:
+                    raise LevelTooLow(f"g^2 = {g2:.3g} <= 0 at level nu = {nu:g} on the way (at delta = "
+                                      f"({t2:.6g}, {t3:.6g})): nu is too low for these waypoints")
+                ok = abs(math.sqrt(g2) - g_now) <= max_step
+            if not ok:
+                ds *= 0.5
+                if ds < ds_min:
+                    raise Stalled(f"the continuation of (psi, r) = ({psi:.6g}, {r:.6g}) along waypoints stalled at "
+                                  f"delta = ({a2 + s * (b2 - a2):.6g}, {a3 + s * (b3 - a3):.6g}): with max_step = "
+                                  f"{max_step:g} and scale = {scale:g} a step would be shorter than rounding "
+                                  "(the path meets Gamma, to rounding)")
+                continue
+            psi, r, s = x, y, t
+            if nu is not None:
+                g_now = math.sqrt(g_squared_from_nu_unchecked(nu, t2 + t3, r))
+            out_d.append((t2, t3))
+            out_psi.append(psi)
+            out_r.append(r)
+            ds *= 1.5
+    return np.array(out_d, dtype=float).reshape(-1, 2), np.array(out_psi), np.array(out_r)
+
+
+
+def lift(psi, r, g_from, g_to, max_step):
+    r"""Samples of a move along :math:`(1, 1, 1)` in the joint space: :math:`(\psi, r)` fixed.
+
+    Along :math:`(1, 1, 1)` the pose keeps :math:`(\psi, r)` and only :math:`g` changes
+    (Section V, step 1 of the paper's recipe), so no singularity is met while :math:`g` keeps
+    its sign.
+
+    Parameters
+    ----------
+    psi, r : float
+    g_from, g_to : float
+        Both of one sign.
+    max_step : float
+        Positive: the largest step of :math:`g` between samples.
+
+    Returns
+    -------
+    ndarray, shape (n, 3)
+        Poses :math:`(\psi, r, g)` from ``g_from`` to ``g_to`` in equal steps of at most
+        ``max_step``, both ends included (a single sample if they are equal).
+
+    Raises
+    ------
+    ValueError, TypeError
+        If an argument is not a finite real number, ``max_step`` not positive, ``g_from`` and
+        ``g_to`` of different signs, or more than :data:`MAX_SAMPLES` samples needed.
+    """
+    psi, r, g_from, g_to = (finite_scalar(k, v) for k, v in (("psi", psi), ("r", r), ("g_from", g_from), ("g_to", g_to)))
+    max_step = positive_scalar("max_step", max_step)
+    n = int(np.ceil(min(abs(g_to - g_from) / max_step, 2.0 * MAX_SAMPLES) - 1e-9))
+    if n > MAX_SAMPLES:
+        raise ValueError(f"a lift from g_from = {g_from:g} to g_to = {g_to:g} in steps of max_step = {max_step:g} "
+                         f"would take more than MAX_SAMPLES = {MAX_SAMPLES} samples")
+    if g_from * g_to < 0:
+        raise ValueError(f"g_from and g_to must be of one sign (a move along (1, 1, 1) at fixed (psi, r) "
+                         f"keeps the sign of g), got g_from = {g_from:g}, g_to = {g_to:g}")
+    n = max(0, int(np.ceil(abs(g_to - g_from) / max_step - 1e-9)))
+    g = np.linspace(g_from, g_to, n + 1)  # a single sample if there is nothing to do
+    return np.stack([np.full_like(g, psi), np.full_like(g, r), g], axis=-1)
