@@ -501,3 +501,15 @@ def test_pose_values_are_the_papers(example):
     assert v["nu"] == pytest.approx(7.99, abs=0.005)
     np.testing.assert_allclose(v["delta"], [-1.06, -1.06], atol=0.005)
     assert v["label"] == 0 and v["aspect"] == -1
+
+
+def test_deltoid_discriminant_unchecked_is_deltoid_discriminant():
+    m = paper_example()
+    rng = np.random.default_rng(19)
+    delta = rng.uniform(-3, 3, (200, 2))
+    np.testing.assert_array_equal(am.deltoid_discriminant_unchecked(m, delta), am.deltoid_discriminant(m, delta))
+    # its sign is the count of real roots of (9): positive exactly where the direct kinematics has 3 (psi, r)
+    psis, _ = m.psi_r_solutions(delta[:, 0], delta[:, 1])
+    three = np.all(np.isfinite(psis), axis=0)
+    disc = am.deltoid_discriminant_unchecked(m, delta)
+    np.testing.assert_array_equal(disc > 0, three)

@@ -8,6 +8,7 @@ from hypothesis import strategies as st
 from symmetric3rpr import Manipulator, canonical_pose, from_rigid_motion, to_rigid_motion, wrap_psi
 from symmetric3rpr.coordinates import (
     g_squared_from_nu,
+    g_squared_from_nu_unchecked,
     g_squared_from_rho1_sq,
     joint_from_nu_delta,
     nu_delta_from_joint,
@@ -149,3 +150,13 @@ def test_joint_space_coordinates_vectorised():
 def test_joint_space_coordinates_bad_input(call, match):
     with pytest.raises((ValueError, TypeError), match=match):
         call()
+
+
+def test_g_squared_from_nu_unchecked_is_g_squared_from_nu():
+    rng = np.random.default_rng(19)
+    nu, delta, r = rng.uniform(0, 20, 50), rng.uniform(-3, 3, (50, 2)), rng.uniform(-2, 2, 50)
+    # by hand: rho1^2 = (nu - 4 (delta2 + delta3)) / 3, g^2 = rho1^2 / 4 - r^2
+    expected = (nu - 4.0 * delta.sum(-1)) / 12.0 - r * r
+    got = g_squared_from_nu_unchecked(nu, delta.sum(-1), r)
+    np.testing.assert_allclose(got, expected, rtol=1e-13, atol=1e-13)
+    np.testing.assert_array_equal(got, g_squared_from_nu(nu, delta, r))

@@ -461,5 +461,5 @@ def test_example_loop():
 def test_refusals():
     with pytest.raises(TypeError, match="plan must be a PathPlan"):
         loop_solutions("loop")
-    with pytest.raises(ValueError, match="plan must be a loop from planning.cusp_loop"):
+    with pytest.raises(ValueError, match="plan must be a loop from loops.cusp_loop"):
         loop_solutions(paper_example_plan())

@@ -3,10 +3,12 @@
 import numpy as np
 import pytest
 from matplotlib.animation import FuncAnimation
+from matplotlib.figure import Figure
 
 import symmetric3rpr as s3
 from symmetric3rpr import plotting
 from symmetric3rpr.example_plan import paper_example_plan
+from symmetric3rpr.plotting.animation import check_frames, update_manipulator
 from symmetric3rpr.plotting.style import CONTENT_WIDTH_PX, MIN_TEXT_PX
 
 from ._plotting_helpers import player_fills_width, visible_texts
@@ -62,3 +64,22 @@ def test_animation_frames_fill_the_content_width_and_are_legible(plan):
 def test_animate_plan_rejects_bad_dpi(plan):
     with pytest.raises(ValueError, match="dpi"):
         plotting.animate_plan(plan, frames=2, dpi=0)
+
+
+def test_update_manipulator_moves_the_drawn_platform_to_the_pose(plan):
+    ax = Figure().subplots()
+    m = plan.manipulator
+    arts = plotting.draw_manipulator(ax, m, plan.poses[0])
+    pose = plan.poses[len(plan) // 2]
+    update_manipulator(arts, m, pose)
+    B = m.platform(*pose)  # the platform's corners by (1)-(3), drawn closed
+    np.testing.assert_allclose(arts["platform"].get_xy(), np.vstack([B, B[:1]]))
+
+
+def test_check_frames():
+    assert check_frames(2, 80, 100.0) == (2, 80.0, 100.0)
+    assert check_frames(10, 5.0, None)[2] > 0
+    for args, name in (((1, 80, None), "frames"), ((2.5, 80, None), "frames"), ((10, 0, None), "interval"),
+                       ((10, 80, -1.0), "dpi"), ((10, "80", None), "interval")):
+        with pytest.raises((ValueError, TypeError), match=name):
+            check_frames(*args)

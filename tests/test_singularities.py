@@ -278,3 +278,16 @@ def test_direct_kinematics_at_a_cusp_is_singular(example):
     sols = example.direct_kinematics(rho_sq)
     sols = sols[np.isfinite(sols[:, 0])]
     assert any(sg.singular_on(example, p) == "Sigma1" for p in sols)
+
+
+def test_cubic_discriminant_unchecked_is_cubic_discriminant():
+    rng = np.random.default_rng(19)
+    a = rng.normal(size=(4, 40))
+    np.testing.assert_array_equal(sg.cubic_discriminant_unchecked(*a), sg.cubic_discriminant(*a))
+    d, size = sg.cubic_discriminant_unchecked(*a, with_scale=True)
+    d2, size2 = sg.cubic_discriminant(*a, with_scale=True)
+    np.testing.assert_array_equal(d, d2)
+    np.testing.assert_array_equal(size, size2)
+    # (t - 1)^2 (t + 2): a double root, discriminant 0; (t - 1)(t - 2)(t - 3): 1 * 4 * 1 = 4
+    assert sg.cubic_discriminant_unchecked(1.0, 0.0, -3.0, 2.0) == 0.0
+    assert sg.cubic_discriminant_unchecked(1.0, -6.0, 11.0, -6.0) == 4.0

@@ -240,7 +240,7 @@ def deltoid_discriminant_unchecked(m, delta):
     ndarray, shape (...)
         The discriminant of the cubic (9), positive inside :math:`C` (three real roots).
     """
-    coef = np.stack(m._cubic(delta[..., 0], delta[..., 1]))
+    coef = np.moveaxis(m.cubic_coefficients(delta[..., 0], delta[..., 1]), -1, 0)
     size = float(np.max(np.abs(coef), initial=0.0))
     scale = 2.0 ** -np.frexp(size)[1] if size > 1e60 else 1.0
     return cubic_discriminant_unchecked(*(coef * scale))

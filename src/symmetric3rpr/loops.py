@@ -726,10 +726,10 @@ def _check_loop(plan):
     """``plan`` if it is a loop in a slice (first column constant, closed, all at phase 1: a plan of
     ``plan_path`` starts at phase 0), else TypeError/ValueError."""
     if not isinstance(plan, PathPlan):
-        raise TypeError(f"plan must be a PathPlan from planning.cusp_loop, got {type(plan).__name__}")
+        raise TypeError(f"plan must be a PathPlan from loops.cusp_loop, got {type(plan).__name__}")
     rho = plan.rho_sq
     if not (np.all(plan.phase == 1) and np.all(rho[:, 0] == rho[0, 0]) and np.array_equal(rho[0], rho[-1])):
-        raise ValueError("plan must be a loop from planning.cusp_loop: a closed path in a slice "
+        raise ValueError("plan must be a loop from loops.cusp_loop: a closed path in a slice "
                          "rho1^2 = const (a plan of plan_path is not)")
     return plan
 

@@ -204,7 +204,7 @@ def deltoid_normals(m, psi):
     cusps = cusp_angles(m)
 
     def field(angle):
-        a2, a3 = m._axis_offsets(angle)
+        a2, a3 = m.axis_offsets(angle)
         n = np.stack([-a3, a2], axis=-1)
         return n / np.linalg.norm(n, axis=-1, keepdims=True)
 

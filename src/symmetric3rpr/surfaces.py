@@ -238,7 +238,7 @@ def s2_section_r(m, nu, psi):
         :math:`\bar r` and :math:`w`.
     """
     nu = finite_scalar("nu", nu)
-    a2, a3 = m._axis_offsets(finite_array("psi", psi))
+    a2, a3 = m.axis_offsets(psi)
     mid = (a2 + a3) / 3.0
     return mid, mid * mid - (4.0 * (a2 * a2 + a3 * a3) - nu) / 12.0
 

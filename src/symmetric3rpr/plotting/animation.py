@@ -44,8 +44,19 @@ def fit_to_poses(ax, m, poses, *, pad=0.1, labels=("$x$", "$y$")):
     ax.set_ylabel(labels[1])
 
 
-def _update_manipulator(artists, m, pose):
-    """Move the artists of :func:`~symmetric3rpr.plotting.draw_manipulator` to a new pose (no new artists)."""
+def update_manipulator(artists, m, pose):
+    r"""Move the artists of :func:`~symmetric3rpr.plotting.draw_manipulator` to a new pose (no new artists).
+
+    The frame update of the animations (:func:`animate_plan`, :func:`symmetric3rpr.plotting.loops`).
+
+    Parameters
+    ----------
+    artists : dict
+        What :func:`~symmetric3rpr.plotting.draw_manipulator` returned for ``m``.
+    m : Manipulator
+    pose : array_like, shape (3,)
+        :math:`(\psi, r, g)`.
+    """
     A, B = m.base, m.platform(*pose)
     artists["platform"].set_xy(np.vstack([B, B[:1]]))
     legs = leg_segments(A, B)
@@ -58,8 +69,28 @@ def _update_manipulator(artists, m, pose):
             text.set_position(q)
 
 
-def _check_frames(frames, interval, dpi):
-    """The arguments of :func:`animate_plan`, checked; ``dpi`` None: the book's content width."""
+def check_frames(frames, interval, dpi):
+    """The frame arguments of the animations (:func:`animate_plan` and the loop's), checked.
+
+    Parameters
+    ----------
+    frames : int
+        At least 2.
+    interval : float
+        Positive: milliseconds between frames.
+    dpi : float or None
+        Positive; None: the book's content width (``CONTENT_WIDTH_PX`` of
+        :mod:`symmetric3rpr.plotting.style`).
+
+    Returns
+    -------
+    frames, interval, dpi
+
+    Raises
+    ------
+    ValueError, TypeError
+        Naming the argument that is not as above.
+    """
     if not isinstance(frames, (int, np.integer)) or frames < 2:
         raise ValueError(f"frames must be an integer >= 2, got {frames!r}")
     interval = finite_scalar("interval", interval)
@@ -100,7 +131,7 @@ def animate_plan(plan=None, *, frames=60, interval=80, dpi=None):
         :func:`~symmetric3rpr.plotting._offline_player.animation_html`.
     """
     plan = plan_or_example(plan)
-    frames, interval, dpi = _check_frames(frames, interval, dpi)
+    frames, interval, dpi = check_frames(frames, interval, dpi)
     m = plan.manipulator
     index = np.unique(np.linspace(0, len(plan) - 1, frames).round().astype(int))
     poses = plan.poses[index]
@@ -121,7 +152,7 @@ def animate_plan(plan=None, *, frames=60, interval=80, dpi=None):
 
     def update(k):
         i = index[k]
-        _update_manipulator(arts, m, poses[k])
+        update_manipulator(arts, m, poses[k])
         dot.set_data([plan.delta[i, 0]], [plan.delta[i, 1]])
         title.set_text(f"label {plan.labels[i]},  \u03bd = {plan.nu_samples[i]:.2f},  "
                        f"det J = {dets[k]:.3g}   ({phase[int(plan.phase[i])]})")

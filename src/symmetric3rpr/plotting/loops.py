@@ -13,7 +13,7 @@ from matplotlib import animation
 from ..loops import LoopSolutions, example_loop, loop_solutions
 from ..planning import PathPlan
 from ..singularities import jacobian_determinant
-from .animation import _check_frames, _update_manipulator, fit_to_poses
+from .animation import check_frames, fit_to_poses, update_manipulator
 from .draw import draw_manipulator, draw_slice
 from .style import CONTENT_WIDTH_PX, GLIDE_COLOR, PLATFORM_COLOR, S1_COLOR, WIDTH, check_axes, new_figure
 
@@ -27,7 +27,7 @@ def _loop_and_solutions(plan):
     """``plan`` (the book's loop for None) and its :class:`LoopSolutions`."""
     plan = example_loop() if plan is None else plan
     if not isinstance(plan, PathPlan):
-        raise ValueError(f"plan must be a PathPlan from planning.cusp_loop or None, got {type(plan).__name__}")
+        raise ValueError(f"plan must be a PathPlan from loops.cusp_loop or None, got {type(plan).__name__}")
     return plan, loop_solutions(plan)
 
 
@@ -232,7 +232,7 @@ def animate_cusp_loop(plan=None, *, frames=60, interval=80, dpi=None):
         The artists are drawn once and moved in place at every frame.
     """
     plan, sols = _loop_and_solutions(plan)
-    frames, interval, dpi = _check_frames(frames, interval, dpi)
+    frames, interval, dpi = check_frames(frames, interval, dpi)
     m = plan.manipulator
     index = np.unique(np.linspace(0, len(plan) - 1, frames).round().astype(int))
     poses = plan.poses[index]
@@ -261,7 +261,7 @@ def animate_cusp_loop(plan=None, *, frames=60, interval=80, dpi=None):
 
     def update(k):
         i = index[k]
-        _update_manipulator(arts, m, poses[k])
+        update_manipulator(arts, m, poses[k])
         dot.set_data([plan.rho_sq[i, 1]], [plan.rho_sq[i, 2]])
         now.set_data([along[i]], [shown[i]])
         where = "back at the start's leg lengths" if k == len(index) - 1 else \
