@@ -307,8 +307,9 @@ class Manipulator(ManipulatorBase):
     def psi_r_solutions(self, delta2, delta3, delta_err=0.0):
         r"""All real :math:`(\psi, r)` with :math:`\Phi(\psi, r) = (\delta_2, \delta_3)`: equations (7)-(10).
 
-        The roots :math:`\psi` of the cubic (9) and :math:`r` of each, by (10) (see
-        :meth:`_psi_r_solutions` for the method); the direct kinematics adds :math:`g` by (4).
+        The roots :math:`\psi` of the cubic (9), solved in a rotated angle so that no root is at
+        infinity, and :math:`r` of each by (10) (the least-squares solution of (7)-(8), exact at
+        :math:`\psi = \pm\pi/2`); the direct kinematics adds :math:`g` by (4).
 
         Parameters
         ----------

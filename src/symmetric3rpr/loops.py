@@ -357,7 +357,7 @@ def _follow(m, c, waypoints, start, max_step, scale):
     :math:`g = \pm\sqrt{c/4 - r^2}` (equation (4)) with the start's sign. The step in
     :math:`(\psi, r)` is shortened (at most ``_STEP_RETRIES`` times) until :math:`g` moves by at
     most ``max_step`` too, and not below ``_STEP_FLOOR * max_step``, nor so far that the samples
-    would exceed :data:`MAX_SAMPLES`. Returns delta (n, 2) and poses (n, 3)."""
+    would exceed :data:`~symmetric3rpr.continuation.MAX_SAMPLES`. Returns delta (n, 2) and poses (n, 3)."""
     sign = math.copysign(1.0, start[2])
     step = max_step
     for _ in range(_STEP_RETRIES):
@@ -522,7 +522,8 @@ def cusp_loop(m, rho1_sq, cusp, *, start_label=None, radius=None, max_step=None,
 
     The pose is continued, not picked: :math:`(\psi, r)` by Newton's method on
     :math:`\Phi(\psi, r) = (\delta_2, \delta_3)` (equations (7)-(8)), :math:`g = \pm\sqrt{c/4 - r^2}`
-    (equation (4)) with the start's sign; steps as :func:`plan_path`'s. Then it is checked: at the
+    (equation (4)) with the start's sign; steps as :func:`~symmetric3rpr.planning.plan_path`'s. Then it is
+    checked: at the
     end the leg lengths of the start in another pose (the start's, ``encircle=False``), labels
     :math:`\ell`, 0, then the other arc's (:math:`\ell` again), every step at most ``max_step``.
 
@@ -556,7 +557,7 @@ def cusp_loop(m, rho1_sq, cusp, *, start_label=None, radius=None, max_step=None,
     max_step : float, optional
         Largest change of :math:`r` or :math:`g` between samples; :math:`\psi` changes by at most
         ``max_step / plan_scale(m)``. Positive and at most ``plan_scale(m)``; default
-        ``0.01 * plan_scale(m)``, as :func:`plan_path`'s.
+        ``0.01 * plan_scale(m)``, as :func:`~symmetric3rpr.planning.plan_path`'s.
     encircle : bool
         False gives the contrast loop, from the same start, which does not enclose the cusp:
         the arc of the same circle across the start's branch to a quarter of the way round the
@@ -570,7 +571,8 @@ def cusp_loop(m, rho1_sq, cusp, *, start_label=None, radius=None, max_step=None,
         and ``goal`` are the first and last poses (``goal`` with :math:`\psi` in
         :math:`[-\pi/2, \pi/2)`), two solutions of the direct kinematics at the same joint
         point (the same one with ``encircle=False``); ``labels``, ``min_abs_det``, ``scale`` as
-        for :func:`plan_path`. ``phase`` is 1 throughout, ``nu`` is :math:`\nu` at the start
+        for :func:`~symmetric3rpr.planning.plan_path`. ``phase`` is 1 throughout, ``nu`` is :math:`\nu` at
+        the start
         and end (it is not constant in a slice: ``nu_samples``), ``margin`` is :math:`\min |g|`
         along the loop and ``waypoints`` the polygon in the :math:`(\delta_2, \delta_3)` plane.
 
@@ -582,7 +584,8 @@ def cusp_loop(m, rho1_sq, cusp, *, start_label=None, radius=None, max_step=None,
         If an argument is out of its range (above), if the slice has no cusp number ``cusp``
         (:math:`c \le 4 r_\mathrm{cusp}^2`), if ``start_label`` has no loop about it, if
         ``radius`` is not below the bound, if ``max_step`` is so small that the loop would need
-        more than :data:`MAX_SAMPLES` samples (with the least that would do), or if no loop
+        more than :data:`~symmetric3rpr.continuation.MAX_SAMPLES` samples (with the least that would do),
+        or if no loop
         passes its checks: the bound is too small for the wedge to be resolved in floating point
         (a slice just above :math:`4 r_\mathrm{cusp}^2`, or a cusp of a very thin triangle), or
         the loop comes so close to :math:`\Sigma_2` that its steps would have to be shorter
@@ -627,10 +630,12 @@ def _joint_length(plan):
 
 @takes_manipulator
 def cusp_loop_table(m, rho1_sq, *, max_step=None):
-    r"""Every loop about a cusp of the slice :math:`\rho_1^2 = c` next to :func:`plan_path` between the same poses.
+    r"""Every loop about a cusp of the slice :math:`\rho_1^2 = c` next to
+    :func:`~symmetric3rpr.planning.plan_path` between the same poses.
 
     For each cusp in the slice (Section IV) and each label that goes round it, the default
-    :func:`cusp_loop`, and the paper's plan (Section V, :func:`plan_path`) from the loop's
+    :func:`cusp_loop`, and the paper's plan (Section V, :func:`~symmetric3rpr.planning.plan_path`) from the
+    loop's
     start to its end (same aspect, two labels).
 
     Parameters
@@ -650,7 +655,7 @@ def cusp_loop_table(m, rho1_sq, *, max_step=None):
     Raises
     ------
     TypeError, ValueError
-        As :func:`cusp_loop` and :func:`plan_path`.
+        As :func:`cusp_loop` and :func:`~symmetric3rpr.planning.plan_path`.
     """
     c, step, _ = _check_loop_inputs(m, rho1_sq, max_step)
     rows = []

@@ -411,7 +411,8 @@ def plan_path(m, start, goal, *, margin=None, nu=None, max_step=None):
         If start or goal is singular, if they are in different aspects (then every path between
         them crosses :math:`\Sigma_1` or :math:`\Sigma_2`), if the given ``nu`` is too low for
         ``margin``, or if ``max_step`` is so small, or ``nu`` or ``margin`` so large, that the
-        plan would need more than :data:`MAX_SAMPLES` samples (refused before the fine samples
+        plan would need more than :data:`~symmetric3rpr.continuation.MAX_SAMPLES` samples (refused before
+        the fine samples
         are computed, with the least ``max_step`` or largest value that would do).
     TypeError
         If an argument is not a Manipulator, a pose or a real number.
