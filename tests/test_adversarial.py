@@ -54,7 +54,7 @@ OVERRIDES = {"pose_values": {"pose": GOAL}, "require_regular": {"pose": GOAL, "n
 OPTIONAL_M = {"example_start", "is_paper_example", "manipulator_or_example"}  # None is the paper's example
 FLAGS = {"sort", "leading_axis", "polish", "with_scale", "near_double"}  # options, not data
 NAN_PADDED = {"direct_kinematics", "real_cubic_roots", "s1_slice", "s2_slice", "nu_section", "classified_solutions",
-              "loop_solutions"}
+              "loop_solutions", "psi_r_solutions"}
 NOT_NUMBERS = {"m", "name"}
 
 BAD = {
