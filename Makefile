@@ -6,7 +6,7 @@ STAMP  := $(VENV)/.installed
 MD_NOTEBOOKS := $(wildcard book/*.md notebooks/*.md)
 JB_FLAGS := -n -W --keep-going
 
-.PHONY: all setup book test lint unit nbmake book-strict browser bench notebooks lab lock clean
+.PHONY: all setup book book-rebuild test lint unit nbmake book-strict browser bench notebooks lab lock clean
 
 all: test
 
@@ -30,6 +30,13 @@ book: $(STAMP)
 	$(BIN)/jupyter-book build . $(JB_FLAGS)
 	@echo "Book: $(CURDIR)/_build/html/index.html"
 
+# A user's sequence: build, then touch every page (as a git checkout or pull that changes them
+# does) and build again, so the pages are read back with their notebooks from the execution cache
+# (another code path than a first build: it once crashed in myst-nb on a rendered thematic break).
+book-rebuild: book
+	touch $(MD_NOTEBOOKS)
+	$(MAKE) --no-print-directory book
+
 lint: $(STAMP)
 	$(BIN)/ruff check src tests benchmarks tools book/_ext
 	$(BIN)/python tools/check_structure.py src
@@ -47,7 +54,7 @@ nbmake: notebooks
 browser: book
 	$(BIN)/python -m pytest -q -p no:cacheprovider tests/browser
 
-test: lint unit nbmake browser
+test: lint unit nbmake book-rebuild browser
 
 notebooks: $(STAMP)
 	$(BIN)/jupytext --quiet --to ipynb $(MD_NOTEBOOKS)
