@@ -9,16 +9,16 @@ from hypothesis import strategies as st
 
 from symmetric3rpr import Manipulator
 
-# Three profiles over the same strategies (so a developer's random draws are ones the thorough runs
-# cover). CI: the same examples every run (a shared, noisy machine must not make a landing flaky);
-# dev (the default, `make unit`): fewer examples, new ones every run, to keep finding edge cases;
-# thorough (`HYPOTHESIS_PROFILE=thorough make unit`): many random examples, to hunt assumptions that
-# do not hold. HYPOTHESIS_PROFILE chooses; otherwise CI set means ci, else dev.
+# Three profiles over the same strategies (so the random draws are ones the thorough runs cover).
+# ci, the default (`make test`, `make unit`, CI): the same 60 examples on every run, so a user's
+# test run never fails at random; dev (`HYPOTHESIS_PROFILE=dev`): 30 new random examples per
+# test on every run, to keep finding edge cases; thorough (`HYPOTHESIS_PROFILE=thorough make
+# unit`): 2,000 new random examples, to hunt assumptions that do not hold, run before a landing.
 _COMMON = {"deadline": None, "suppress_health_check": [HealthCheck.too_slow]}
-settings.register_profile("ci", max_examples=60, derandomize=True, **_COMMON)
+settings.register_profile("ci", max_examples=60, derandomize=True, database=None, **_COMMON)
 settings.register_profile("dev", max_examples=30, **_COMMON)
 settings.register_profile("thorough", max_examples=2000, **_COMMON)
-PROFILE = os.environ.get("HYPOTHESIS_PROFILE") or ("ci" if os.environ.get("CI") else "dev")
+PROFILE = os.environ.get("HYPOTHESIS_PROFILE") or "ci"
 if PROFILE not in ("ci", "dev", "thorough"):
     raise ValueError(f"HYPOTHESIS_PROFILE must be ci, dev or thorough, not {PROFILE!r}")
 settings.load_profile(PROFILE)
