@@ -2,7 +2,11 @@
 
 Each page is served from 127.0.0.1 and must load with no request to another host,
 no console error, no page error, no broken image, all its math typeset by the
-local MathJax, and no table or code block wider than its box at a 1280 px window. Uses Debian's chromium (/usr/bin/chromium) through Playwright; skipped
+local MathJax, no table or code block wider than its box at a 1280 px window, and no
+broken text: no control character in the visible text (an f-string without ``r`` turns
+``\b`` into a backspace) and no visible ``$`` outside code (a ``$`` left on a page is math
+that was not parsed, e.g. a ``|`` inside ``$...$`` that split a Markdown table row). Uses
+Debian's chromium (/usr/bin/chromium) through Playwright; skipped
 only when chromium is absent and the environment variable CI is not set.
 
 Run after ``make book`` (``make browser`` does both).
@@ -66,6 +70,40 @@ MATH_PROBLEMS_JS = r"""
   }
   for (const el of document.querySelectorAll(".MathJax_Error, merror, .merror")) {
     problems.push("MathJax error: " + el.textContent.trim().slice(0, 80));
+  }
+  return problems;
+}
+"""
+
+# Broken text: a control character other than tab and newlines anywhere in the page (visible
+# text, math sources, attributes), and a "$" in the visible text (unparsed math), code, API
+# signatures, scripts and MathJax's own elements excluded.
+TEXT_PROBLEMS_JS = r"""
+() => {
+  const problems = [];
+  const control = /[\u0000-\u0008\u000B\u000C\u000E-\u001F\u007F]/g;
+  const html = document.documentElement.outerHTML;
+  for (const match of html.matchAll(control)) {
+    const around = html.slice(Math.max(0, match.index - 40), match.index + 40);
+    problems.push("control character U+" + match[0].charCodeAt(0).toString(16).padStart(4, "0")
+                  + " in: " + JSON.stringify(around));
+    if (problems.length >= 5) break;
+  }
+  const skip = new Set(["SCRIPT", "STYLE", "PRE", "CODE", "KBD", "SAMP", "TEXTAREA", "NOSCRIPT"]);
+  const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT, {
+    acceptNode(node) {
+      for (let el = node.parentElement; el; el = el.parentElement) {
+        if (skip.has(el.tagName) || el.classList.contains("highlight") || el.classList.contains("sig")
+            || el.classList.contains("MathJax") || el.classList.contains("MathJax_Display")
+            || el.classList.contains("MathJax_Preview")) return NodeFilter.FILTER_REJECT;
+      }
+      return NodeFilter.FILTER_ACCEPT;
+    }
+  });
+  for (let node = walker.nextNode(); node; node = walker.nextNode()) {
+    if (node.textContent.includes("$")) {
+      problems.push("visible $ in: " + JSON.stringify(node.textContent.trim().slice(0, 80)));
+    }
   }
   return problems;
 }
@@ -184,6 +222,7 @@ def test_page(server, browser, page):
         tab.wait_for_load_state("networkidle")
         math_problems = tab.evaluate(MATH_PROBLEMS_JS)
         broken = tab.evaluate(BROKEN_IMAGES_JS)
+        text_problems = tab.evaluate(TEXT_PROBLEMS_JS)
         overflowing = tab.evaluate(OVERFLOW_JS)
     finally:
         context.close()
@@ -195,4 +234,5 @@ def test_page(server, browser, page):
     assert not console, f"{page}: console errors: {console[:5]}"
     assert not broken, f"{page}: broken images: {broken[:5]}"
     assert not math_problems, f"{page}: untypeset math: {math_problems[:5]}"
+    assert not text_problems, f"{page}: broken text: {text_problems[:5]}"
     assert not overflowing, f"{page}: scrolls horizontally at 1280 px: {overflowing[:5]}"
