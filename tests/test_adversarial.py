@@ -38,7 +38,7 @@ PACKAGE_DIR = Path(symmetric3rpr.__file__).parent
 MODULES = sorted(info.name for info in pkgutil.iter_modules(symmetric3rpr.__path__)
                  if not info.ispkg and not info.name.startswith("_"))
 M = Manipulator(1.0, 0.0, 1.0)
-START = np.array(symmetric3rpr.planning.example_start(M))
+START = np.array(symmetric3rpr.example_plan.example_start(M))
 GOAL = np.array(symmetric3rpr.example.GOAL_POSE)
 # A slice with one cusp (beta_1 < rho1^2 < beta_2 = 0.25): cusp_loop_table's cheapest valid call.
 ONE_CUSP = Manipulator(1.0, 1.7, 0.6)
@@ -50,7 +50,8 @@ VALID = {
     "delta2": 0.1, "delta3": 0.2, "pose": np.array([0.3, 0.4, 0.5]), "poses": np.array([[0.3, 0.4, 0.5]]),
     "a3": 1.0, "a2": -2.0, "a1": 0.5, "a0": 0.3, "b": 1.0, "d": 0.0, "h": 1.0, "n": 101, "tol": 1e-9,
     "rtol": 1e-12, "psi_min": 0.0, "psi_max": 6.0, "aspect": 1, "label": 2, "start": START, "goal": GOAL,
-    "margin": 0.1, "max_step": 0.01, "name": "start", "cusp": 1,
+    "margin": 0.1, "max_step": 0.01, "name": "start", "cusp": 1, "scale": 1.0, "g_from": 0.5, "g_to": 0.7,
+    "waypoints": M.deltas(0.3, 0.4) + np.array([[0.0, 0.0], [0.05, 0.02]]),
     "plan": importlib.import_module("symmetric3rpr.loops").example_loop(), "cells": cl.slice_cells(M, 1.0),
 }
 OMIT = object()
@@ -59,7 +60,7 @@ OVERRIDES = {"pose_values": {"pose": GOAL}, "require_regular": {"pose": GOAL, "n
              "cusp_loop": {"rho1_sq": 4.0}, "cusp_loop_table": {"m": ONE_CUSP, "rho1_sq": 0.1}}
 OPTIONAL_M = {"example_start", "is_paper_example", "manipulator_or_example"}  # None is the paper's example
 NAN_PADDED = {"direct_kinematics", "real_cubic_roots", "s1_slice", "s2_slice", "nu_section", "classified_solutions",
-              "loop_solutions"}
+              "loop_solutions", "psi_r_solutions"}
 OBJECTS = {"m", "plan", "cells"}  # not numbers: every hostile value is a TypeError
 INTEGERS = {name for name, value in VALID.items() if isinstance(value, int) and not isinstance(value, bool)}
 NOT_HOSTILE = {"name"}  # a string naming the pose in the messages
@@ -170,9 +171,11 @@ def check_result(short, result):
 def names(message, param):
     """Whether ``message`` names ``param`` as the messages do: the name as a whole word (``g``
     is not named by "together" nor by "log"), followed by "must", "=", "/", "is" or the end,
-    or after "|" (``|a2/a3|``)."""
+    or after "|" (``|a2/a3|``), or in a tuple that is then given (``(psi, r) = (0.3, 2)``)."""
     word = re.escape(param)
-    return re.search(rf"(?<![\w.|]){word}(?= must\b| =|/| is\b|$)|\|{word}\b", message) is not None
+    alone = rf"(?<![\w.|]){word}(?= must\b| =|/| is\b|$)|\|{word}\b"
+    in_tuple = rf"\((?:\w+, )*{word}(?:, \w+)*\) (?:=|must\b)"
+    return re.search(f"{alone}|{in_tuple}", message) is not None
 
 
 def raised_by_the_package(exc):
@@ -193,7 +196,7 @@ def call_checked(qualname, func, kwargs, bad_param=None, expected=None):
             raise
         want = ValueError if expected is ACCEPTABLE else expected
         message = str(exc)
-        assert type(exc) is want, f"{qualname}({bad_param}=...): {type(exc).__name__} {message!r}, expected {want.__name__}"
+        assert isinstance(exc, want), f"{qualname}({bad_param}=...): {exc!r}, not a {want.__name__}"
         assert raised_by_the_package(exc), f"{qualname}: {message!r} was raised outside the package"
         assert names(message, bad_param), f"{qualname}: message {message!r} does not name {bad_param}"
         assert "this is a bug" not in message
@@ -231,6 +234,8 @@ def test_names_matches_a_word():
     assert not names("log of a negative number", "g")
     assert names("g must be a number or a 1-D array, got an array of shape (2, 2, 5)", "g")
     assert names("max_step = 1e-15 is too small", "max_step")
+    assert names("(psi, r) = (2, 0.4) must solve", "r")
+    assert not names("pose must be one pose (psi, r, g), shape (3,)", "g")
     assert names("a2/a3 must be at most 1e+50", "a3") and names("got |a2/a3| = 10^90", "a2")
     assert not names("rho1_sq must be positive", "rho1") and not names("the plan's rho_sq", "rho")
 

@@ -12,14 +12,9 @@ from symmetric3rpr import Manipulator, canonical_pose, paper_example, plan_path
 from symmetric3rpr import assembly_modes as am
 from symmetric3rpr import singularities as sg
 from symmetric3rpr.example import goal_pose
-from symmetric3rpr.planning import (
-    MAX_SAMPLES,
-    PathPlan,
-    example_goal,
-    example_start,
-    paper_example_plan,
-    plan_scale,
-)
+from symmetric3rpr.example import goal_pose as example_goal
+from symmetric3rpr.example_plan import example_start, paper_example_plan
+from symmetric3rpr.planning import MAX_SAMPLES, PathPlan, plan_scale
 
 from .conftest import fewer_examples, geometries, pose_distance
 

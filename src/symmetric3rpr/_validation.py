@@ -229,17 +229,19 @@ def flag(name: str, value) -> bool:
     return bool(value)
 
 
-def level(name: str, value, high: float, scale: float, unit: str, low: float = 0.0) -> float:
-    """A positive level at most ``high * scale**2`` (and at least ``low * scale**2``): a range that
-    scales with the manipulator, ``unit`` saying what ``scale`` is (e.g. ``"length_scale(m)"``).
+def level(name: str, value, high: float, scale: float, unit: str, low: float = 0.0, floor: float = 0.0):
+    """A positive level at most ``high * scale**2`` and at least ``max(low * scale**2, floor)``: a
+    range that scales with the manipulator, ``unit`` saying what ``scale`` is (e.g.
+    ``"length_scale(m)"``), with an absolute ``floor`` where a computation's resolution does not.
 
     ValueError naming ``name``, giving the range and the value as received; TypeError as
     :func:`finite_scalar`.
     """
     x = finite_scalar(name, value)
-    lo, hi = low * scale * scale, high * scale * scale
+    lo, hi = max(low * scale * scale, floor), high * scale * scale
     if not (x > 0 and lo <= x <= hi):
-        within = (f"between {low:g} * {unit}^2 = {lo:.6g} and" if low > 0 else "positive and at most")
+        least = f"max({low:g} * {unit}^2, {floor:g})" if floor > 0 else f"{low:g} * {unit}^2"
+        within = f"between {least} = {lo:.6g} and" if lo > 0 else "positive and at most"
         raise ValueError(
             f"{name} must be {within} {high:g} * {unit}^2 = {hi:.6g} (the range where the computation "
             f"is resolved in floating point), got {name} = {reprlib.repr(value)}"

@@ -116,15 +116,23 @@ from .coordinates import joint_from_nu_delta
 from .singularities import aspect
 from .surfaces import lowest_nu
 
-__all__ = ["Cell", "solution_count", "slice_cells", "section_cells", "check_cell_structure"]
+__all__ = ["Cell", "solution_count", "slice_cells", "section_cells", "check_cell_structure", "LEVELS",
+           "LEVEL_FLOOR"]
 
 _BLOCK = 8192  # joint points counted together (temporaries stay in cache)
 
 LEVELS = (1e-10, 1e10)
 """The levels :func:`slice_cells` accepts, relative to ``length_scale(m)**2``
-(:func:`symmetric3rpr.assembly_modes.length_scale`); :func:`section_cells` accepts any positive
-level up to the same upper bound. Beyond, the arcs of the curves are below the rounding of the
-drawing's size (tests/test_validation.py checks both ends on several geometries)."""
+(:func:`symmetric3rpr.assembly_modes.length_scale`), and at least ``LEVEL_FLOOR``;
+:func:`section_cells` accepts any positive level up to the same upper bound. Beyond, the arcs
+of the curves are below the rounding of the drawing's size (tests/test_validation.py checks
+both ends on thin, skewed and scaled geometries; at 1e-12 of it no slice of five geometries
+is resolved)."""
+
+LEVEL_FLOOR = 1e-9
+"""The least level :math:`\rho_1^2` of :func:`slice_cells`, absolute: some tolerances of the
+cells do not scale with the manipulator, and slices below about 1e-11 (1e-9 for a manipulator
+of size 1e-6) are not resolved (tests/test_validation.py)."""
 
 
 # ------------------------------------------------------------------ the count
@@ -417,7 +425,8 @@ def slice_cells(m, rho1_sq, by_labels=True):
     ----------
     m : Manipulator
     rho1_sq : float
-        :math:`c > 0`, within ``LEVELS`` times ``length_scale(m)**2`` (1e-10 to 1e10 of it).
+        :math:`c > 0`, within ``LEVELS`` times ``length_scale(m)**2`` (1e-10 to 1e10 of it), at least
+        ``LEVEL_FLOOR`` = 1e-9.
     by_labels : bool
         Cut the cells by the rest of :math:`C` too, so that the labels are constant in each.
 
@@ -439,7 +448,7 @@ def slice_cells(m, rho1_sq, by_labels=True):
     c = finite_scalar("rho1_sq", rho1_sq)
     if c <= 0:
         raise ValueError(f"rho1_sq must be positive: the slice rho1^2 = {c:g} has no cells to speak of")
-    c = level("rho1_sq", rho1_sq, LEVELS[1], length_scale(m), "length_scale(m)", LEVELS[0])
+    c = level("rho1_sq", rho1_sq, LEVELS[1], length_scale(m), "length_scale(m)", LEVELS[0], LEVEL_FLOOR)
     cells = _resolved_or_none(lambda x: _slice_cells_at(m, x, by_labels), c, by_labels)
     if cells is None:
         beta = np.asarray(m.bifurcation_values(), dtype=float)

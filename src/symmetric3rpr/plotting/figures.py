@@ -13,7 +13,7 @@ from matplotlib.patches import Patch
 
 from .._validation import count, finite_scalar, flag, level
 from ..assembly_modes import length_scale, pose_values
-from ..cells import LEVELS
+from ..cells import LEVEL_FLOOR, LEVELS
 from ..cusps import bifurcation_values_grid
 from ..example import GOAL_POSE, manipulator_or_example
 from ..surfaces import cusp_lines, sigma1
@@ -222,8 +222,8 @@ def fig_slices(m=None, rho1_sq=1.0):
     m : Manipulator, optional
     rho1_sq : float
         The level :math:`c > 0`, in the range of :func:`symmetric3rpr.cells.slice_cells`
-        (``cells.LEVELS`` times ``length_scale(m)**2``; below, the surfaces of the 3D panel are
-        flat in floating point).
+        (``cells.LEVELS`` times ``length_scale(m)**2``, at least ``cells.LEVEL_FLOOR``; below, the
+        surfaces of the 3D panel are flat in floating point).
 
     Returns
     -------
@@ -231,7 +231,7 @@ def fig_slices(m=None, rho1_sq=1.0):
         Two axes: a 3D one and a planar one.
     """
     m = manipulator_or_example(m)
-    c = level("rho1_sq", rho1_sq, LEVELS[1], length_scale(m), "length_scale(m)", LEVELS[0])
+    c = level("rho1_sq", rho1_sq, LEVELS[1], length_scale(m), "length_scale(m)", LEVELS[0], LEVEL_FLOOR)
     fig = new_figure(3.7, width=WIDTH + 0.5)
     fig.subplots_adjust(left=0.0, right=0.98, bottom=0.13, top=0.92, wspace=0.12)
     ax3 = fig.add_subplot(1, 2, 1, projection="3d")
@@ -434,7 +434,7 @@ def fig_path(plan=None):
     Parameters
     ----------
     plan : PathPlan, optional
-        Default :func:`symmetric3rpr.planning.paper_example_plan`.
+        Default :func:`symmetric3rpr.example_plan.paper_example_plan`.
 
     Returns
     -------
