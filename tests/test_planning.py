@@ -2,6 +2,7 @@
 
 import itertools
 import math
+from fractions import Fraction
 
 import numpy as np
 import pytest
@@ -154,11 +155,27 @@ def check_plan(m, plan, start, goal):
     return poses
 
 
+def exactly_inside_deltoid(m, delta):
+    """Whether points (..., 2) of the (delta2, delta3) plane are strictly inside C, decided exactly:
+    the discriminant of the cubic (9) in rational arithmetic on the floats as given (independent of
+    the package's floating-point `inside_deltoid`, whose sign is rounding next to C)."""
+    b, d, h = (Fraction(float(v)) for v in (m.b, m.d, m.h))
+    flags = []
+    for d2, d3 in np.reshape(delta, (-1, 2)):
+        d2, d3 = Fraction(float(d2)), Fraction(float(d3))
+        c3, c2 = d2 * h, b * h * h - b * d3 + d2 * d
+        c1, c0 = 2 * b * d * h - b * b * h + d2 * h, -b * d3 + d2 * d + b * d * d - b * b * d
+        disc = 18 * c3 * c2 * c1 * c0 - 4 * c2**3 * c0 + c2 * c2 * c1 * c1 - 4 * c3 * c1**3 - 27 * c3 * c3 * c0 * c0
+        flags.append(disc > 0)
+    return np.reshape(flags, np.shape(delta)[:-1])
+
+
 def crossings(m, plan):
     """Points where the plane path at the working level crosses C, and the arc crossed (by a dense
-    sampling of C, independent of the labels): list of (index, arc, leaving)."""
+    sampling of C, independent of the labels; inside or outside decided in exact arithmetic, so a
+    start within rounding of C sees no crossing that is not there): list of (index, arc, leaving)."""
     d = plan.delta[plan.travel]
-    inside = am.inside_deltoid(m, d)
+    inside = exactly_inside_deltoid(m, d)
     out = []
     psi = np.linspace(-np.pi / 2, np.pi / 2, 100001, endpoint=False)
     C = m.deltas(psi, m.critical_r(psi))
@@ -349,3 +366,15 @@ def test_same_pose_different_level():
     check_plan(m, plan, start, example_goal())
     np.testing.assert_allclose(plan.delta - plan.delta[0], 0.0, atol=1e-12)
     assert np.all(plan.labels == 0)
+
+
+def test_exact_inside_deltoid_agrees_with_the_package_away_from_C():
+    """The replay's exact inside-C test against the package's floating-point one, where the
+    discriminant is far above its rounding (both decide the same), on three geometries."""
+    rng = np.random.default_rng(7)
+    for m in (Manipulator(1.0, 0.0, 1.0), Manipulator(1.0, -0.7, 0.4), Manipulator(0.7, 0.35, -1.3)):
+        points = rng.uniform(-2.0, 2.0, size=(400, 2))
+        disc = am.deltoid_discriminant(m, points)
+        clear = np.abs(disc) > 1e-6 * np.max(np.abs(disc))
+        assert clear.sum() > 300 and np.any(disc[clear] > 0) and np.any(disc[clear] < 0)
+        assert np.array_equal(exactly_inside_deltoid(m, points[clear]), am.inside_deltoid(m, points[clear]))
