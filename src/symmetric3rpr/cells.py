@@ -130,7 +130,7 @@ both ends on thin, skewed and scaled geometries; at 1e-12 of it no slice of five
 is resolved)."""
 
 LEVEL_FLOOR = 1e-9
-"""The least level :math:`\rho_1^2` of :func:`slice_cells`, absolute: some tolerances of the
+r"""The least level :math:`\rho_1^2` of :func:`slice_cells`, absolute: some tolerances of the
 cells do not scale with the manipulator, and slices below about 1e-11 (1e-9 for a manipulator
 of size 1e-6) are not resolved (tests/test_validation.py)."""
 

@@ -67,7 +67,7 @@ def manipulator_or_example(m=None, name="m"):
     """``m`` itself, or the paper's example if ``m`` is None; TypeError naming ``name`` otherwise.
 
     The example of Section III-C: :math:`b = 1`, :math:`d = 0`, :math:`h = 1`. The check is
-    :func:`symmetric3rpr._validation.manipulator`, the one of every entry.
+    ``symmetric3rpr._validation.manipulator``, the one of every entry.
     """
     if m is None:
         return paper_example()

@@ -57,7 +57,7 @@ def real_cubic_roots(a3, a2, a1, a0, sort=True, leading_axis=False, near_double=
         Coefficients, broadcast together; ``a3`` must not vanish, and the roots must be at
         most about :math:`10^{50}` in size: :math:`|a_2| \le 10^{50}|a_3|`,
         :math:`|a_1| \le 10^{100}|a_3|`, :math:`|a_0| \le 10^{150}|a_3|`
-        (:func:`symmetric3rpr._validation.root_bound`; beyond, the closed form would overflow:
+        (``_validation.root_bound``; beyond, the closed form would overflow:
         a ValueError naming the coefficients).
     sort : bool
         Sort the roots ascending (NaN last).
