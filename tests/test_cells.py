@@ -8,8 +8,15 @@ from hypothesis import strategies as st
 from symmetric3rpr import Manipulator
 from symmetric3rpr._arrangement import _inside
 from symmetric3rpr._cell_curves import _slice_curves
-from symmetric3rpr.assembly_modes import assembly_mode_label
-from symmetric3rpr.cells import check_cell_structure, section_cells, slice_cells, solution_count
+from symmetric3rpr.assembly_modes import assembly_mode_label, length_scale
+from symmetric3rpr.cells import (
+    LEVEL_FLOOR,
+    LEVELS,
+    check_cell_structure,
+    section_cells,
+    slice_cells,
+    solution_count,
+)
 from symmetric3rpr.coordinates import joint_from_nu_delta
 from symmetric3rpr.singularities import critical_r
 from symmetric3rpr.surfaces import lowest_nu
@@ -87,10 +94,16 @@ def test_solution_count_shape_and_direct_kinematics(example):
 
 
 @pytest.mark.parametrize(
-    "bad", [[1j, 1, 1], [True, False, True], ["1", "2", "3"], [1, 2], [[1, 2, 3, 4]], [1, np.nan, 1], [1, -1, 1], 3.0]
+    "bad, err",
+    [([1j, 1, 1], TypeError), ([True, False, True], TypeError), ([True, 2, 3], TypeError),
+     (["1", "2", "3"], TypeError), ([1, 2], ValueError), ([[1, 2, 3, 4]], ValueError),
+     ([[1, 2, 3], [1, 2]], ValueError), ([1, np.nan, 1], ValueError), ([1, -1, 1], ValueError),
+     (3.0, ValueError)],
 )
-def test_solution_count_rejects(example, bad):
-    with pytest.raises(ValueError, match="rho_sq"):
+def test_solution_count_rejects(example, bad, err):
+    """Issue 20: the validation's contract (a wrong type is a TypeError, booleans inside too; a
+    ragged list a ValueError of the package, not numpy's)."""
+    with pytest.raises(err, match=r"^rho_sq must"):
         solution_count(example, bad)
 
 
@@ -454,6 +467,11 @@ def test_slices_of_random_geometries(m, kind, u, which, side):
     """
     level = _level(m, kind, u, which, side)
     if level is None or level <= 0:
+        return
+    s2 = length_scale(m) ** 2
+    if not max(LEVELS[0] * s2, LEVEL_FLOOR) <= level <= LEVELS[1] * s2:  # outside the documented range
+        with pytest.raises(ValueError, match="^rho1_sq must be between"):
+            slice_cells(m, level)
         return
     for by in (True, False):
         try:

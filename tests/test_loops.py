@@ -284,7 +284,7 @@ def test_bad_arguments():
         ({"max_step": -0.01}, ValueError, "max_step must be positive"),
         ({"max_step": 1.5}, ValueError, r"max_step must be at most plan_scale\(m\) = 1"),
         ({"max_step": 1e-9}, ValueError, r"max_step = 1e-09 is too small: the loop would need about .* use max_step >="),
-        ({"encircle": "no"}, TypeError, "encircle must be a bool"),
+        ({"encircle": "no"}, TypeError, r"^encircle must be True or False \(a bool\)"),
     ]:
         args = {"rho1_sq": 4.0, "cusp": 1} | kwargs
         with pytest.raises(error, match=text):

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import choice, positive_scalar, takes_manipulator
+from ._validation import choice, flag, positive_scalar, takes_manipulator
 from .assembly_modes import (
     assembly_mode_label,
     inside_deltoid,
@@ -57,6 +57,7 @@ __all__ = [
     "example_loop",
     "EXAMPLE_LOOP_RHO1_SQ",
     "EXAMPLE_LOOP_CUSP",
+    "LOOP_MATCH",
 ]
 
 _TWO_PI = 2.0 * np.pi
@@ -593,8 +594,7 @@ def cusp_loop(m, rho1_sq, cusp, *, start_label=None, radius=None, max_step=None,
     """
     c, max_step, scale = _check_loop_inputs(m, rho1_sq, max_step)
     cusp = choice("cusp", cusp, (1, 2, 3))
-    if not isinstance(encircle, (bool, np.bool_)):
-        raise TypeError(f"encircle must be a bool, got {type(encircle).__name__}")
+    encircle = flag("encircle", encircle)
     labels = _loop_labels(m, cusp)
     label = labels[0] if start_label is None else choice("start_label", start_label, (0, 1, 2, 3))
     if label not in labels:
@@ -727,6 +727,14 @@ class LoopSolutions:
     followed_error: float
 
 
+LOOP_MATCH = 1e-6
+"""How closely :func:`loop_solutions` wants the poses of a loop to have its leg lengths
+``rho_sq``, relative to ``size**2`` (``size`` = ``plan_scale(m)`` + the largest :math:`|r|`,
+:math:`|g|` of the poses): far above what the continuation reaches (its poses meet the leg
+lengths to 1e-9 of ``size**2`` and better, :func:`cusp_loop` checks it at the end), far
+below what another slice or loop differs by (tests/test_validation.py)."""
+
+
 def _check_loop(plan):
     """``plan`` if it is a loop in a slice (first column constant, closed, all at phase 1: a plan of
     ``plan_path`` starts at phase 0), else TypeError/ValueError."""
@@ -736,6 +744,13 @@ def _check_loop(plan):
     if not (np.all(plan.phase == 1) and np.all(rho[:, 0] == rho[0, 0]) and np.array_equal(rho[0], rho[-1])):
         raise ValueError("plan must be a loop from loops.cusp_loop: a closed path in a slice "
                          "rho1^2 = const (a plan of plan_path is not)")
+    m = plan.manipulator
+    size = plan_scale(m) + float(np.max(np.abs(plan.poses[:, 1:])))
+    miss = float(np.max(np.abs(m.leg_lengths_squared(*plan.poses.T) - rho)))
+    if miss > LOOP_MATCH * size * size:
+        raise ValueError(f"plan must be a loop whose poses have its leg lengths: they miss plan.rho_sq by "
+                         f"{miss:.3g}, more than LOOP_MATCH * size^2 = {LOOP_MATCH * size * size:.3g} "
+                         "(size = plan_scale(m) + the largest |r|, |g| of its poses)")
     return plan
 
 
@@ -767,7 +782,8 @@ def loop_solutions(plan):
         If ``plan`` is not a PathPlan.
     ValueError
         If ``plan`` is not a closed path in a slice :math:`\rho_1^2 = c` (e.g. a plan of
-        ``plan_path``).
+        ``plan_path``), or its poses do not have its leg lengths ``plan.rho_sq`` (to
+        ``LOOP_MATCH`` of the squared size; e.g. a loop whose ``rho_sq`` was replaced).
     """
     plan = _check_loop(plan)
     m = plan.manipulator

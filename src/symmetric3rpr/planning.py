@@ -48,9 +48,9 @@ from ._validation import finite_scalar, last_axis, positive_scalar, takes_manipu
 from .assembly_modes import (
     arc_midpoints,
     assembly_mode_label,
-    characteristic_r,
     deltoid_discriminant_unchecked,
     inside_deltoid,
+    length_scale,
 )
 from .continuation import MAX_SAMPLES, LevelTooLow, Stalled, TooManySamples, continue_poses, lift
 from .coordinates import (
@@ -367,8 +367,7 @@ def plan_scale(m):
     -------
     float
     """
-    m = _manipulator(m)
-    return float(max(m.b, abs(m.d), abs(m.h), 0.5 * np.ptp(characteristic_r(m, 0.0))))
+    return length_scale(m)
 
 
 @takes_manipulator
@@ -480,12 +479,6 @@ def _assemble(m, start, pg, level, delta, psi, r, max_step):
         poses = np.stack([poses[:, 0] - np.pi, -poses[:, 1], -poses[:, 2]], axis=-1)
     poses[0] = start
     return poses, phase
-
-
-def _manipulator(m):
-    if not isinstance(m, Manipulator):
-        raise TypeError(f"m must be a Manipulator, got {type(m).__name__}")
-    return m
 
 
 def _check_plan_inputs(m, start, goal, margin, max_step):

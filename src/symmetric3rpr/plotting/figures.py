@@ -11,8 +11,9 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.patches import Patch
 
-from .._validation import finite_scalar
-from ..assembly_modes import pose_values
+from .._validation import count, finite_scalar, flag, level
+from ..assembly_modes import length_scale, pose_values
+from ..cells import LEVEL_FLOOR, LEVELS
 from ..cusps import bifurcation_values_grid
 from ..example import GOAL_POSE, manipulator_or_example
 from ..surfaces import cusp_lines, sigma1
@@ -137,6 +138,7 @@ def fig_deltoid(m=None, *, show_circle=True):
     -------
     matplotlib.figure.Figure
     """
+    show_circle = flag("show_circle", show_circle)
     m = manipulator_or_example(m)
     fig, ax = _single_axes_figure(5.6)
     draw_deltoid(ax, m, show_cusps=True, show_circle=show_circle, arc_labels=True, label="$C$")
@@ -219,7 +221,9 @@ def fig_slices(m=None, rho1_sq=1.0):
     ----------
     m : Manipulator, optional
     rho1_sq : float
-        The level :math:`c > 0`.
+        The level :math:`c > 0`, in the range of :func:`symmetric3rpr.cells.slice_cells`
+        (``cells.LEVELS`` times ``length_scale(m)**2``, at least ``cells.LEVEL_FLOOR``; below, the
+        surfaces of the 3D panel are flat in floating point).
 
     Returns
     -------
@@ -227,9 +231,7 @@ def fig_slices(m=None, rho1_sq=1.0):
         Two axes: a 3D one and a planar one.
     """
     m = manipulator_or_example(m)
-    c = finite_scalar("rho1_sq", rho1_sq)
-    if c <= 0:
-        raise ValueError(f"rho1_sq must be positive (a slice of the joint space), got {c}")
+    c = level("rho1_sq", rho1_sq, LEVELS[1], length_scale(m), "length_scale(m)", LEVELS[0], LEVEL_FLOOR)
     fig = new_figure(3.7, width=WIDTH + 0.5)
     fig.subplots_adjust(left=0.0, right=0.98, bottom=0.13, top=0.92, wspace=0.12)
     ax3 = fig.add_subplot(1, 2, 1, projection="3d")
@@ -254,8 +256,7 @@ def _check_ranges(b, d_range, h_range, n):
         raise ValueError("d_range and h_range must be increasing pairs")
     if h_lo <= 0 < h_hi or h_lo < 0 <= h_hi:
         raise ValueError("h_range must not contain 0 (h = 0 makes the base flat)")
-    if not isinstance(n, (int, np.integer)) or n < 4:
-        raise ValueError(f"n must be an integer >= 4, got {n!r}")
+    n = count("n", n, 4)
     return b, (d_lo, d_hi), (h_lo, h_hi)
 
 
