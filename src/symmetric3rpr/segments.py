@@ -1,0 +1,181 @@
+r"""A joint-space path verified on its segments, not only at its samples (issue 20).
+
+A plan is a polyline in the joint space :math:`(\rho_1^2, \rho_2^2, \rho_3^2)` with a pose at each
+sample. Between two samples the manipulator moves along the straight joint segment, and its pose is
+the continuation of the pose at the first sample. :func:`verify_segments` follows that continuation
+along every segment in sub-steps, by Newton's method on the leg lengths (4)-(6) in
+:math:`(\psi, r, g)` (an algorithm independent of the planner's, which continues
+:math:`(\psi, r)` on :math:`\Phi` of (7)-(8)), and checks at each sub-step that
+
+* the pose exists (Newton's method converges to the joint point, to rounding),
+* :math:`\det J = 512\,bh\,g\,(r_\Gamma(\psi) - r)` (Section III) keeps its sign,
+* each factor of :math:`\det J`, :math:`g` and :math:`r_\Gamma(\psi) - r`, keeps its sign and
+  changes by at most half its smaller value at the two ends of the sub-step (so neither can
+  vanish in between unless the pose turns within the sub-step, which the next check excludes),
+* Newton's correction is small against the move (the corrector stays on the predictor's
+  branch: no jump to another solution),
+
+and at the end of each segment that the continued pose is the next sample's pose. Each segment
+has its own sub-step: a quarter of the segment at first, 1.5 times longer after an accepted one,
+halved after a refused one; a segment whose sub-step falls below ``1 / MAX_SUBSTEPS`` of it fails.
+All segments are followed together (vectorised over the segments). :math:`\min |\det J|` over
+the sub-steps is the minimum along the path that a plan reports.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._validation import last_axis, takes_manipulator
+from .singularities import critical_r
+
+__all__ = ["SegmentCheck", "verify_segments", "MAX_SUBSTEPS"]
+
+MAX_SUBSTEPS = 2**20
+"""A sub-step shorter than ``1 / MAX_SUBSTEPS`` of its segment fails the segment."""
+
+_NEWTON = 8  # Newton iterations per sub-step
+_FIRST = 4  # the first sub-step is a quarter of the segment; then x 1.5 when accepted, / 2 when not
+_MAX_ITERATIONS = 100_000  # bound on the rounds of sub-steps (all segments advance together)
+
+
+@dataclass(frozen=True)
+class SegmentCheck:
+    r"""What :func:`verify_segments` found.
+
+    Attributes
+    ----------
+    ok : ndarray of bool, shape (N - 1,)
+        Whether each segment passed.
+    min_abs_det : ndarray, shape (N - 1,)
+        :math:`\min |\det J|` over the sub-steps of each segment (its ends included); NaN where it failed.
+    substeps : ndarray of int, shape (N - 1,)
+        The sub-steps accepted on each segment.
+    """
+
+    ok: np.ndarray
+    min_abs_det: np.ndarray
+    substeps: np.ndarray
+
+    @property
+    def all_ok(self):
+        """Whether every segment passed."""
+        return bool(np.all(self.ok))
+
+    @property
+    def failed(self):
+        """Indices of the segments that failed."""
+        return np.flatnonzero(~self.ok)
+
+
+def _jacobian(m, psi, r, g):
+    """The legs' squares (4)-(6) and their jacobian matrix in (psi, r, g), shapes (n, 3), (n, 3, 3)."""
+    c, s = np.cos(psi), np.sin(psi)
+    a = np.stack([np.zeros_like(psi), m.b * c, m.d * c + m.h * s], axis=-1)
+    da = np.stack([np.zeros_like(psi), -m.b * s, -m.d * s + m.h * c], axis=-1)
+    e = a - r[:, None]
+    legs = 4.0 * (e * e + (g * g)[:, None])
+    jac = np.stack([8.0 * e * da, -8.0 * e, np.broadcast_to(8.0 * g[:, None], e.shape)], axis=-1)
+    return legs, jac
+
+
+def _distance(m, poses):
+    """min(|g|, |r - r_Gamma(psi)|): how far a pose is from Sigma_2 and Sigma_1 (in g and r)."""
+    return np.minimum(np.abs(poses[:, 2]), np.abs(poses[:, 1] - critical_r(m, poses[:, 0])))
+
+
+def _factors(m, poses):
+    """The two factors g and r_Gamma(psi) - r of det J (Section III), shape (n, 2)."""
+    return np.stack([poses[:, 2], critical_r(m, poses[:, 0]) - poses[:, 1]], axis=-1)
+
+
+def _sub_step(m, pose, target, scale, tol):
+    """One predictor-corrector sub-step for each row: the new poses and whether each is accepted."""
+    legs, jac = _jacobian(m, pose[:, 0], pose[:, 1], pose[:, 2])
+    ok = np.abs(np.linalg.det(jac)) > 0
+    jac[~ok] = np.eye(3)
+    predicted = pose + np.linalg.solve(jac, (target - legs)[..., None])[..., 0]
+    new = predicted.copy()
+    for _ in range(_NEWTON):
+        legs, jac = _jacobian(m, new[:, 0], new[:, 1], new[:, 2])
+        good = np.all(np.isfinite(jac), axis=(1, 2)) & (np.abs(np.linalg.det(jac)) > 0)
+        ok &= good
+        jac[~good] = np.eye(3)
+        new = new + np.linalg.solve(jac, np.where(good[:, None], target - legs, 0.0)[..., None])[..., 0]
+    legs, _ = _jacobian(m, new[:, 0], new[:, 1], new[:, 2])
+    ok &= np.max(np.abs(legs - target), axis=1) <= tol
+    move = np.max(np.abs(new - pose) * [scale, 1.0, 1.0], axis=1)
+    drift = np.max(np.abs(new - predicted) * [scale, 1.0, 1.0], axis=1)
+    ok &= drift <= 0.25 * move + 1e-12 * scale
+    f0, f1 = _factors(m, pose), _factors(m, new)
+    ok &= np.all((np.sign(f0) == np.sign(f1)) & (np.abs(f1 - f0) <= 0.5 * np.minimum(np.abs(f0), np.abs(f1))), axis=1)
+    return new, ok
+
+
+def _follow(m, rho_sq, poses, scale):
+    """Follow every segment with its own adaptive sub-step: (ok, min |det J|, sub-steps) per segment."""
+    a, b = rho_sq[:-1], rho_sq[1:]
+    n = len(a)
+    pose = poses[:-1].copy()
+    tol = 1e-11 * np.maximum(np.max(np.abs(a), axis=1), np.max(np.abs(b), axis=1)) + 1e-300
+    s, ds = np.zeros(n), np.full(n, 1.0 / _FIRST)
+    det = np.abs(_det(m, pose))
+    steps = np.zeros(n, dtype=int)
+    active, failed = np.ones(n, dtype=bool), np.zeros(n, dtype=bool)
+    for _ in range(_MAX_ITERATIONS):
+        idx = np.flatnonzero(active)
+        if not len(idx):
+            break
+        t = np.minimum(s[idx] + ds[idx], 1.0)
+        target = np.where((t >= 1.0)[:, None], b[idx], a[idx] + t[:, None] * (b[idx] - a[idx]))
+        new, good = _sub_step(m, pose[idx], target, scale, tol[idx])
+        acc, rej = idx[good], idx[~good]
+        pose[acc], s[acc] = new[good], t[good]
+        det[acc] = np.minimum(det[acc], np.abs(_det(m, new[good])))
+        steps[acc] += 1
+        ds[acc] *= 1.5
+        ds[rej] *= 0.5
+        failed[rej[ds[rej] < 1.0 / MAX_SUBSTEPS]] = True
+        active = ~failed & (s < 1.0)
+    else:
+        failed |= s < 1.0
+    close = np.max(np.abs(pose - poses[1:]) * [scale, 1.0, 1.0], axis=1)
+    ok = ~failed & (close <= 1e-7 * (scale + np.max(np.abs(poses[1:, 1:]), axis=1)))
+    ok &= np.sign(_det(m, pose)) == np.sign(_det(m, poses[:1]))[0]
+    return ok, det, steps
+
+
+def _det(m, poses):
+    return 512.0 * m.b * m.h * poses[:, 2] * (critical_r(m, poses[:, 0]) - poses[:, 1])
+
+
+@takes_manipulator
+def verify_segments(m, rho_sq, poses, *, scale=None):
+    r"""Follow a joint-space polyline from pose to pose, in sub-steps, and check every segment.
+
+    Parameters
+    ----------
+    m : Manipulator
+    rho_sq : array_like, shape (N, 3)
+        The samples :math:`(\rho_1^2, \rho_2^2, \rho_3^2)`; the path is the polyline through them.
+    poses : array_like, shape (N, 3)
+        The pose :math:`(\psi, r, g)` at each sample (:math:`\psi` unwrapped), in one aspect.
+    scale : float, optional
+        The length that converts a change of :math:`\psi` into one of :math:`r` (default:
+        :math:`\max(b, |d|, |h|)`).
+
+    Returns
+    -------
+    SegmentCheck
+        Per segment: passed or not, :math:`\min|\det J|` over its sub-steps, the sub-steps used.
+        See the module docstring for what is checked.
+    """
+    rho_sq = last_axis("rho_sq", rho_sq, 3).reshape(-1, 3)
+    poses = last_axis("poses", poses, 3).reshape(-1, 3)
+    if rho_sq.shape != poses.shape or len(rho_sq) < 1:
+        raise ValueError(f"rho_sq and poses must have the same shape (N, 3), got {rho_sq.shape} and {poses.shape}")
+    scale = float(max(m.b, abs(m.d), abs(m.h))) if scale is None else float(scale)
+    ok, det, steps = _follow(m, rho_sq, poses, scale)
+    return SegmentCheck(ok=ok, min_abs_det=np.where(ok, det, np.nan), substeps=steps)

@@ -1,0 +1,545 @@
+r"""Changing assembly mode within a stroke: the regular poses whose legs stay inside limits.
+
+A robot's legs only extend between limits, :math:`\rho_{\min,i} \le \rho_i \le \rho_{\max,i}`.
+Which assembly modes at a joint point can be joined by a path with :math:`\det J \ne 0` all along
+and every leg inside its limits, and how long must the legs be for a change of assembly mode?
+
+**The reduction to one variable.** Take the representative :math:`g > 0` of each pose (the
+identification :math:`(\psi, r, g) = (\psi + \pi, -r, -g)` of Section II), so that the workspace is
+:math:`\{(\psi, r, g): \psi \in \mathbb{R}/2\pi, g > 0\}`. By Section III,
+:math:`\det J = 512\,bh\,g\,(r_\Gamma(\psi) - r)`, so an aspect is one side of :math:`\Gamma` in the
+:math:`(\psi, r)` cylinder, times :math:`g > 0`. With :math:`a_1 = 0`, :math:`a_2 = b\cos\psi`,
+:math:`a_3 = d\cos\psi + h\sin\psi` and :math:`e_i = a_i - r`, equations (4)-(6) read
+:math:`\rho_i^2/4 = e_i^2 + g^2`. For fixed :math:`(\psi, r)` the admissible :math:`g` form an
+interval, :math:`\max(0, \max_i(\ell_i - e_i^2)) < g^2 < \min_j(u_j - e_j^2)` with
+:math:`\ell_i = \rho_{\min,i}^2/4`, :math:`u_j = \rho_{\max,j}^2/4`; it is not empty if and only if
+
+* :math:`|a_j - r| < \sqrt{u_j}` for each leg :math:`j` (the leg can be short enough), and
+* :math:`e_i^2 - e_j^2 = (a_i - a_j)(a_i + a_j - 2r) > \ell_i - u_j` for :math:`i \ne j`
+  (:math:`e_i^2 - e_1^2 = \delta_i` of (7)-(8)),
+
+all of which, with the side of :math:`\Gamma`, are intervals or half-lines in :math:`r` (the
+products are linear in :math:`r`). So for each :math:`\psi` the admissible :math:`(r, g)` of an
+aspect form a set that projects onto one interval :math:`r_{lo}(\psi) < r < r_{hi}(\psi)` of
+:math:`r` with an interval of :math:`g` over each of its points: it is contractible or empty. The
+admissible set of an aspect therefore deforms onto the set of :math:`\psi` where
+:math:`w(\psi) = r_{hi}(\psi) - r_{lo}(\psi) > 0`, an open subset of the circle, and **its connected
+components are the arcs of that set** (or the whole circle, an annulus). Two assembly modes of an
+aspect can be joined inside the limits exactly when their angles :math:`\psi` lie on one arc.
+
+**Resolution.** :math:`w` is evaluated at :data:`PSI_SAMPLES` equally spaced angles per turn and
+at the angles of the poses asked about. A sample with :math:`w \le 0` cuts the circle there (this
+is exact, to rounding). Between samples with :math:`w > 0`, every discrete local minimum of
+:math:`w` is refined by zooming (33 points over its two neighbouring intervals, then over two spacings
+about the best, six times: to :math:`10^{-10}` rad); a refined minimum :math:`\le 0` cuts the circle too. What can be
+missed is a dip of :math:`w` below 0 in a region where :math:`w` has more than one local minimum
+within one sample interval (:math:`2\pi/4096`); the second method of the tests (a flood fill of a
+three-dimensional grid of the workspace) and the replay of every plan check the answer.
+
+**A path inside the limits.** On an arc, the path keeps :math:`\psi` fixed while
+:math:`\lambda = (r - r_{lo})/w` and :math:`\mu = (g^2 - g^2_{lo})/(g^2_{hi} - g^2_{lo})` go to
+:math:`1/2`, moves :math:`\psi` along the arc on the middle line :math:`\lambda = \mu = 1/2`, then
+sets :math:`\lambda, \mu` to the goal's: every point has its legs strictly inside the limits and
+:math:`\det J` of the aspect's sign.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ._validation import finite_array, last_axis, takes_manipulator
+from .singularities import aspect, critical_r
+
+__all__ = [
+    "PSI_SAMPLES",
+    "StrokeLimits",
+    "stroke_limits",
+    "admissible_r",
+    "admissible_g_squared",
+    "reachable_modes",
+    "same_component",
+    "stroke_path",
+    "least_stroke",
+    "NoStrokePath",
+]
+
+PSI_SAMPLES = 4096
+"""Angles :math:`\\psi` per turn at which :math:`w(\\psi)` is evaluated (see the module docstring)."""
+
+_ZOOM_POINTS = 33  # points of each zoom on a local minimum of w
+_ZOOM_LEVELS = 6  # zooms: the spacing shrinks 16 times per zoom, to 2 pi / 4096 / 16**6 ~ 1e-10
+_TWO_PI = 2.0 * np.pi
+_STROKE_RTOL = 5e-4  # least_stroke brackets the threshold to this relative width (the issue asks 1e-3)
+_DOUBLINGS = 200  # bound on the doublings of rho_max looking for a feasible upper end
+
+
+class NoStrokePath(Exception):
+    """No admissible path: the two poses are on different arcs (see the module docstring)."""
+
+
+class StrokeLimits:
+    r"""Checked leg-length limits, as squares: ``lo_sq`` and ``hi_sq``, arrays of shape (3,).
+
+    Made by :func:`stroke_limits`; ``rho_min`` and ``rho_max`` give the leg lengths.
+    """
+
+    __slots__ = ("lo_sq", "hi_sq")
+
+    def __init__(self, lo_sq, hi_sq):
+        self.lo_sq = np.asarray(lo_sq, dtype=float)
+        self.hi_sq = np.asarray(hi_sq, dtype=float)
+
+    @property
+    def rho_min(self):
+        return np.sqrt(self.lo_sq)
+
+    @property
+    def rho_max(self):
+        return np.sqrt(self.hi_sq)
+
+    def contains(self, rho_sq):
+        """Whether each joint point (..., 3) has every leg inside the limits (bounds included)."""
+        rho_sq = np.asarray(rho_sq, dtype=float)
+        return np.all((rho_sq >= self.lo_sq) & (rho_sq <= self.hi_sq), axis=-1)
+
+    def __repr__(self):
+        return f"StrokeLimits(rho_min={self.rho_min.tolist()}, rho_max={self.rho_max.tolist()})"
+
+
+def stroke_limits(limits, rho_sq=None):
+    r"""Check leg-length limits: ``(rho_min, rho_max)`` for all legs, or (3, 2) per-leg ``[min, max]``.
+
+    Leg lengths, not squares: :math:`0 \le \rho_{\min} \le \rho_{\max}`, :math:`\rho_{\max} > 0`,
+    finite. A :class:`StrokeLimits` is returned as it is. With ``rho_sq`` (joint points,
+    (..., 3)), every point must have its legs inside the limits.
+
+    Raises
+    ------
+    ValueError
+        Naming ``limits``: wrong shape, NaN or infinite, negative, min > max, max = 0, or a joint
+        point of ``rho_sq`` outside them.
+    TypeError
+        If ``limits`` is not made of real numbers.
+    """
+    if isinstance(limits, StrokeLimits):
+        lim = limits
+    else:
+        arr = _limit_array(limits)
+        lim = StrokeLimits(arr[:, 0] ** 2, arr[:, 1] ** 2)
+    if rho_sq is not None:
+        pts = np.asarray(rho_sq, dtype=float).reshape(-1, 3)
+        bad = ~lim.contains(pts)
+        if np.any(bad):
+            legs = np.sqrt(pts[np.flatnonzero(bad)[0]])
+            raise ValueError(f"limits {lim!r} do not contain the joint point: its legs are "
+                             f"{legs.tolist()} (rho, not squared)")
+    return lim
+
+
+def _limit_array(limits):
+    try:
+        arr = finite_array("limits", limits, max_abs=1e50)
+    except ValueError as exc:
+        raise ValueError(f"limits must be finite leg lengths (rho_min, rho_max) or per leg (3, 2): {exc}") from exc
+    if arr.shape == (2,):
+        arr = np.tile(arr, (3, 1))
+    if arr.shape != (3, 2):
+        raise ValueError(f"limits must be (rho_min, rho_max) or an array of shape (3, 2) of per-leg "
+                         f"[min, max], got shape {arr.shape}")
+    if np.any(arr < 0):
+        raise ValueError(f"limits must be nonnegative leg lengths, got {arr.tolist()}")
+    if np.any(arr[:, 0] > arr[:, 1]):
+        raise ValueError(f"limits must have min <= max for each leg, got {arr.tolist()}")
+    if np.any(arr[:, 1] == 0):
+        raise ValueError(f"limits must have a positive rho_max for each leg, got {arr.tolist()}")
+    return arr
+
+
+def _offsets(m, psi):
+    """a_1, a_2, a_3 of the module docstring, shape (3, ...)."""
+    c, s = np.cos(psi), np.sin(psi)
+    return np.stack([np.zeros_like(psi), m.b * c, m.d * c + m.h * s])
+
+
+def _side(m, asp):
+    """+1 if the aspect ``asp`` (with g > 0) is r < r_Gamma, -1 if it is r > r_Gamma."""
+    return int(asp) * int(np.sign(m.b * m.h))
+
+
+@takes_manipulator
+def admissible_r(m, psi, limits, asp):
+    r"""The interval :math:`r_{lo}(\psi) < r < r_{hi}(\psi)` of the admissible poses of an aspect.
+
+    For the representative :math:`g > 0`: the :math:`r` for which some :math:`g > 0` puts every
+    leg strictly inside ``limits``, on the side of :math:`\Gamma` (equation (11)) of aspect
+    ``asp`` (see the module docstring). Empty where ``r_lo >= r_hi``.
+
+    Parameters
+    ----------
+    m : Manipulator
+    psi : array_like
+    limits : limits (see :func:`stroke_limits`)
+    asp : {+1, -1}
+
+    Returns
+    -------
+    r_lo, r_hi : ndarray, shape of ``psi``
+    """
+    lim = stroke_limits(limits)
+    return _interval(m, finite_array("psi", psi), lim, _side(m, asp))
+
+
+_PAIRS = np.array([(i, j) for i in range(3) for j in range(3) if i != j])
+
+
+def _interval(m, psi, lim, side):
+    """admissible_r without the checks, for an array psi and a side of Gamma (+1: r < r_Gamma)."""
+    a = _offsets(m, psi)
+    rg = critical_r(m, psi)
+    half = np.sqrt(lim.hi_sq / 4.0)[:, None]
+    flat = a.reshape(3, -1)
+    ai, aj = flat[_PAIRS[:, 0]], flat[_PAIRS[:, 1]]
+    k = ai - aj
+    c = ((lim.lo_sq[_PAIRS[:, 0]] - lim.hi_sq[_PAIRS[:, 1]]) / 4.0)[:, None]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        bound = 0.5 * (ai + aj - c / k)
+    blocked = (k == 0) & (c >= 0)  # the pair's condition fails whatever r
+    lower = np.max(np.where(k < 0, bound, np.where(blocked, np.inf, -np.inf)), axis=0)
+    upper = np.min(np.where(k > 0, bound, np.inf), axis=0)
+    lower = np.maximum(lower, np.max(flat - half, axis=0)).reshape(psi.shape)
+    upper = np.minimum(upper, np.min(flat + half, axis=0)).reshape(psi.shape)
+    if side < 0:
+        lower = np.maximum(lower, rg)
+    else:
+        upper = np.minimum(upper, rg)
+    return lower, upper
+
+
+def admissible_g_squared(m, psi, r, limits):
+    r"""The interval :math:`g^2_{lo} < g^2 < g^2_{hi}` that puts every leg inside ``limits`` at :math:`(\psi, r)`.
+
+    :math:`g^2_{lo} = \max(0, \max_i(\rho_{\min,i}^2/4 - e_i^2))`,
+    :math:`g^2_{hi} = \min_j(\rho_{\max,j}^2/4 - e_j^2)` (equations (4)-(6)).
+    """
+    lim = stroke_limits(limits)
+    psi, r = np.broadcast_arrays(finite_array("psi", psi), finite_array("r", r))
+    e2 = (_offsets(m, psi) - r) ** 2
+    lo = np.maximum(0.0, np.max(lim.lo_sq[:, None] / 4.0 - e2.reshape(3, -1), axis=0)).reshape(psi.shape)
+    hi = np.min(lim.hi_sq[:, None] / 4.0 - e2.reshape(3, -1), axis=0).reshape(psi.shape)
+    return lo, hi
+
+
+def _width(m, psi, lim, asp):
+    lo, hi = _interval(m, psi, lim, _side(m, asp))
+    return hi - lo
+
+
+def _refined_minima(m, psi, w, lim, asp):
+    """The minima of w near each discrete local minimum i of w: (i, angle, value).
+
+    Zoom: w on :data:`_ZOOM_POINTS` points over [psi[i-1], psi[i+1]], then over the two spacings
+    about the best point, :data:`_ZOOM_LEVELS` times (all minima together).
+    """
+    n = len(psi)
+    left, right = np.roll(w, 1), np.roll(w, -1)
+    idx = np.flatnonzero((w > 0) & (w < left) & (w <= right))
+    if not len(idx):
+        return idx, np.zeros(0), np.zeros(0)
+    lo = psi[idx - 1] - np.where(idx == 0, _TWO_PI, 0.0)
+    hi = psi[(idx + 1) % n] + np.where(idx == n - 1, _TWO_PI, 0.0)
+    frac = np.linspace(0.0, 1.0, _ZOOM_POINTS)
+    best, low = psi[idx], w[idx]
+    for _ in range(_ZOOM_LEVELS):
+        x = lo[:, None] + frac * (hi - lo)[:, None]
+        f = _width(m, x, lim, asp)
+        k = np.argmin(f, axis=1)
+        rows = np.arange(len(idx))
+        better = f[rows, k] < low
+        best, low = np.where(better, x[rows, k], best), np.minimum(low, f[rows, k])
+        spacing = (hi - lo) / (_ZOOM_POINTS - 1)
+        lo, hi = best - spacing, best + spacing
+    return idx, np.mod(best, _TWO_PI), low
+
+
+def _arcs(m, lim, asp, extra):
+    """Arc label of each angle of ``extra`` (radians): equal labels lie on one admissible arc.
+
+    Returns ``(labels, whole, pos)``: ``labels`` -1 where the angle itself is not admissible;
+    ``whole`` if the admissible set is the whole circle (then there is one label); ``pos`` the
+    position of each angle counted from a break of the circle (on one arc, the larger position is
+    reached from the smaller by increasing psi).
+    """
+    extra = np.mod(np.asarray(extra, dtype=float), _TWO_PI)
+    grid = np.arange(PSI_SAMPLES) * (_TWO_PI / PSI_SAMPLES)
+    psi = np.concatenate([grid, extra])
+    order = np.argsort(psi, kind="stable")
+    psi = psi[order]
+    where = np.empty(len(order), dtype=int)
+    where[order] = np.arange(len(order))
+    w = _width(m, psi, lim, asp)
+    open_ = w > 0  # open_[i]: sample i admissible
+    link = open_ & np.roll(open_, -1)  # link[i]: the interval (psi[i], psi[i+1]) stays admissible
+    idx, at, low = _refined_minima(m, psi, w, lim, asp)
+    for i, x, v in zip(idx, at, low, strict=True):
+        if v <= 0:
+            n = len(psi)
+            right = (x - psi[i]) % _TWO_PI < (psi[(i + 1) % n] - psi[i]) % _TWO_PI
+            link[i if right else (i - 1) % n] = False
+    if np.all(link):
+        labels = np.zeros(len(extra), dtype=int)
+        labels[~open_[where[PSI_SAMPLES:]]] = -1
+        return labels, True, where[PSI_SAMPLES:]
+    # label runs of linked samples, starting after a break so that no run wraps
+    start = (int(np.flatnonzero(~link)[0]) + 1) % len(psi)
+    rolled = np.roll(link, -start)
+    run = np.concatenate([[0], np.cumsum(~rolled[:-1])])
+    labels_all = np.roll(run, start)
+    labels = labels_all[where[PSI_SAMPLES:]]
+    labels[~open_[where[PSI_SAMPLES:]]] = -1
+    return labels, False, (where[PSI_SAMPLES:] - start) % len(psi)
+
+
+def _canonical(poses):
+    """The representatives g > 0 of poses (n, 3): (psi + pi, -r, -g) where g < 0."""
+    poses = np.array(poses, dtype=float).reshape(-1, 3)
+    neg = poses[:, 2] < 0
+    poses[neg] = poses[neg] * [1.0, -1.0, -1.0] + [np.pi, 0.0, 0.0]
+    return poses
+
+
+def same_component(m, pose_a, pose_b, limits):
+    """Whether two regular poses of one aspect, both inside ``limits``, can be joined inside them.
+
+    A pose on a limit counts as inside. See the module docstring for the method and its resolution.
+    """
+    lim = stroke_limits(limits)
+    p = _canonical([pose_a, pose_b])
+    asp = aspect(m, p[:, 0], p[:, 1], p[:, 2])
+    if asp[0] != asp[1]:
+        return False
+    labels, _, _ = _arcs(m, lim, asp[0], p[:, 0])
+    return bool(labels[0] == labels[1] and labels[0] >= 0) or _same_psi(p)
+
+
+def _same_psi(p):
+    return bool(abs(np.mod(p[0, 0] - p[1, 0] + np.pi, _TWO_PI) - np.pi) == 0.0)
+
+
+@takes_manipulator
+def reachable_modes(m, rho_sq, limits):
+    r"""The assembly modes at ``rho_sq`` grouped by which can be joined inside leg-length ``limits``.
+
+    Two modes are in one group when a path joins them with no singularity (:math:`\det J \ne 0`
+    all along, Section III) and every leg inside the limits at every point. Decided as the
+    module docstring says: the admissible poses of an aspect deform onto the arcs of angles
+    :math:`\psi` where the admissible interval of :math:`r` is not empty, so two modes of one
+    aspect are joined when their :math:`\psi` lie on one arc; the arcs are found at
+    :data:`PSI_SAMPLES` angles per turn, local minima of the interval's width refined by
+    zooms. Singular modes (on :math:`\Sigma_1` or :math:`\Sigma_2`) are alone.
+
+    Parameters
+    ----------
+    m : Manipulator
+    rho_sq : array_like, shape (3,)
+        The joint point :math:`(\rho_1^2, \rho_2^2, \rho_3^2)`.
+    limits : (rho_min, rho_max) or array_like, shape (3, 2)
+        Leg lengths (not squared): the same for all legs, or per leg ``[min, max]``.
+
+    Returns
+    -------
+    tuple of tuple of int
+        Groups of row indices into the non-NaN rows of ``m.direct_kinematics(rho_sq)`` (in their
+        order), each sorted, the groups sorted by their first index; they partition those rows,
+        and rows of different aspects are never in one group.
+
+    Raises
+    ------
+    ValueError
+        If ``limits`` is malformed or does not contain ``rho_sq``.
+
+    Examples
+    --------
+    >>> from symmetric3rpr import Manipulator, reachable_modes
+    >>> m = Manipulator(1, 0, 1)
+    >>> reachable_modes(m, [4, 4, 4], (0, 2.2))
+    ((0, 3), (1, 2), (4,), (5,))
+    >>> reachable_modes(m, [4, 4, 4], (0, 2.5))
+    ((0, 3, 4), (1, 2, 5))
+    """
+    rho_sq = last_axis("rho_sq", rho_sq, 3)
+    if rho_sq.shape != (3,):
+        raise ValueError(f"rho_sq must be one joint point, shape (3,), got shape {rho_sq.shape}")
+    lim = stroke_limits(limits, rho_sq)
+    sols = m.direct_kinematics(rho_sq)
+    sols = _canonical(sols[~np.isnan(sols[:, 0])])
+    keys = [(-2, i) for i in range(len(sols))]  # singular rows stay alone
+    regular = (sols[:, 2] != 0) & (critical_r(m, sols[:, 0]) != sols[:, 1])
+    for asp in (1, -1):
+        mine = np.flatnonzero(regular)
+        mine = mine[aspect(m, *sols[mine].T) == asp] if len(mine) else mine
+        if not len(mine):
+            continue
+        labels, _, _ = _arcs(m, lim, asp, sols[mine, 0])
+        for row, lab in zip(mine, labels, strict=True):
+            keys[row] = (asp, int(lab)) if lab >= 0 else (-2, int(row))
+    groups = {}
+    for row, key in enumerate(keys):
+        groups.setdefault(key, []).append(row)
+    return tuple(sorted(tuple(g) for g in groups.values()))
+
+
+def _turn(m, lim, asp, psi_s, psi_g):
+    """The signed change of psi from psi_s to psi_g along their common arc; NoStrokePath if none."""
+    labels, whole, pos = _arcs(m, lim, asp, [psi_s, psi_g])
+    ccw = np.mod(psi_g - psi_s, _TWO_PI)
+    if ccw == 0.0:
+        return 0.0
+    if labels[0] < 0 or labels[0] != labels[1]:
+        raise NoStrokePath
+    if whole:
+        return float(ccw if ccw <= np.pi else ccw - _TWO_PI)
+    return float(ccw if pos[1] > pos[0] else ccw - _TWO_PI)
+
+
+def _fractions(m, lim, asp, pose):
+    """(lambda, mu) of a pose g > 0: its place in the admissible intervals of r and g^2."""
+    psi, r, g = pose
+    lo, hi = admissible_r(m, psi, lim, asp)
+    glo, ghi = admissible_g_squared(m, psi, r, lim)
+    lam = (r - lo) / (hi - lo) if hi > lo else 0.5
+    mu = (g * g - glo) / (ghi - glo) if ghi > glo else 0.5
+    return float(np.clip(lam, 0.0, 1.0)), float(np.clip(mu, 0.0, 1.0))
+
+
+def _path_poses(m, lim, asp, knots, t):
+    """Poses (n, 3), g > 0, at parameters t in [0, 3] of the three legs of the module docstring.
+
+    ``knots`` is ``(psi_s, turn, lam_s, mu_s, lam_g, mu_g)``.
+    """
+    psi_s, turn, lam_s, mu_s, lam_g, mu_g = knots
+    a = np.clip(t, 0.0, 1.0)
+    c = np.clip(t - 2.0, 0.0, 1.0)
+    psi = psi_s + turn * np.clip(t - 1.0, 0.0, 1.0)
+    lam = np.where(t <= 1.0, lam_s + a * (0.5 - lam_s), np.where(t < 2.0, 0.5, 0.5 + c * (lam_g - 0.5)))
+    mu = np.where(t <= 1.0, mu_s + a * (0.5 - mu_s), np.where(t < 2.0, 0.5, 0.5 + c * (mu_g - 0.5)))
+    lo, hi = admissible_r(m, psi, lim, asp)
+    r = lo + lam * (hi - lo)
+    glo, ghi = admissible_g_squared(m, psi, r, lim)
+    return np.stack([psi, r, np.sqrt(glo + mu * (ghi - glo))], axis=-1)
+
+
+def _clearance(m, poses):
+    """min(g, |r - r_Gamma(psi)|): the distance of poses (g > 0) to Sigma_2 and Sigma_1."""
+    return np.minimum(poses[:, 2], np.abs(poses[:, 1] - critical_r(m, poses[:, 0])))
+
+
+def _sample(m, lim, asp, knots, max_step, scale):
+    """Parameters t of the samples: each step of the pose at most max_step (psi times scale) and a
+    quarter of the pose's clearance to the singular surfaces."""
+    dense = 512
+    for _ in range(6):
+        t = np.linspace(0.0, 3.0, 3 * dense + 1)
+        poses = _path_poses(m, lim, asp, knots, t)
+        move = np.max(np.abs(np.diff(poses, axis=0)) * [scale, 1.0, 1.0], axis=1)
+        allowed = np.minimum(max_step, 0.25 * np.minimum(_clearance(m, poses[:-1]), _clearance(m, poses[1:])))
+        cost = np.concatenate([[0.0], np.cumsum(move / allowed)])
+        n = int(math.ceil(cost[-1] * 1.25)) + 1
+        t_s = np.interp(np.linspace(0.0, cost[-1], n + 1), cost, t)
+        t_s[0], t_s[-1] = 0.0, 3.0
+        if np.max(move / allowed) <= 0.5:
+            return t_s
+        dense *= 4
+    return t_s
+
+
+@takes_manipulator
+def stroke_path(m, start, goal, limits, max_step, scale):
+    r"""Poses of a path inside ``limits`` from ``start`` to ``goal`` (module docstring), with the start's sign of g.
+
+    Parameters
+    ----------
+    m : Manipulator
+    start, goal : array_like, shape (3,)
+        Regular poses of one aspect with their legs inside the limits.
+    limits : limits (see :func:`stroke_limits`)
+    max_step, scale : float
+        The largest step of :math:`r` and :math:`g` between samples, and the length that multiplies a
+        step of :math:`\psi`; a step is also at most a quarter of the pose's clearance to
+        :math:`\Sigma_1 \cup \Sigma_2`.
+
+    Returns
+    -------
+    ndarray, shape (N, 3)
+        The poses, :math:`\psi` continuous; the first is ``start``, the last is ``goal`` up to the
+        identification :math:`(\psi, r, g) = (\psi + \pi, -r, -g)` and a whole turn of :math:`\psi`.
+
+    Raises
+    ------
+    NoStrokePath
+        If no admissible path joins them (their angles are on different arcs).
+    """
+    lim = stroke_limits(limits)
+    p = _canonical([start, goal])
+    asp = aspect(m, p[0, 0], p[0, 1], p[0, 2])
+    if aspect(m, p[1, 0], p[1, 1], p[1, 2]) != asp:
+        raise NoStrokePath
+    turn = _turn(m, lim, asp, p[0, 0], p[1, 0])
+    knots = (float(p[0, 0]), turn, *_fractions(m, lim, asp, p[0]), *_fractions(m, lim, asp, p[1]))
+    poses = _path_poses(m, lim, asp, knots, _sample(m, lim, asp, knots, max_step, scale))
+    poses[0], poses[-1] = p[0], (p[1, 0] + (poses[-1, 0] - p[1, 0]), p[1, 1], p[1, 2])
+    if np.asarray(start, dtype=float)[2] < 0:
+        poses = poses * [1.0, -1.0, -1.0] - [np.pi, 0.0, 0.0]
+        poses[0] = start
+    return poses
+
+
+def _feasible(m, p, lo_sq, rho_max):
+    lim = StrokeLimits(lo_sq, np.full(3, rho_max * rho_max))
+    asp = aspect(m, p[0, 0], p[0, 1], p[0, 2])
+    labels, _, _ = _arcs(m, lim, asp, p[:, 0])
+    return bool(labels[0] >= 0 and labels[0] == labels[1]) or _same_psi(p)
+
+
+@takes_manipulator
+def least_stroke(m, start, goal, rho_min=0.0):
+    r"""The least common upper limit :math:`
+ho_{\max}` that lets ``start`` reach ``goal`` inside the stroke.
+
+    Bisection on :math:`
+ho_{\max}` (the admissible set grows with it) between the legs of the two
+    poses and the first doubling that joins them, until the bracket's relative width is at most
+    5e-4; every test is :func:`same_component`'s.
+
+    Parameters
+    ----------
+    m : Manipulator
+    start, goal : array_like, shape (3,)
+        Regular poses of one aspect.
+    rho_min : float or array_like, shape (3,)
+        The lower limit of the legs (the same or per leg); the poses' legs must be at least that.
+
+    Returns
+    -------
+    (joined, apart) : tuple of float
+        ``joined`` joins the poses, ``apart`` (smaller, within 5e-4 relative) does not, or equals
+        ``joined`` when the poses' own legs already suffice.
+    """
+    p = _canonical([start, goal])
+    lo_sq = np.broadcast_to(np.asarray(rho_min, dtype=float) ** 2, (3,)).copy()
+    legs_sq = np.maximum(m.leg_lengths_squared(*p[0]), m.leg_lengths_squared(*p[1]))
+    low = float(np.sqrt(np.max(legs_sq)))
+    if _feasible(m, p, lo_sq, low):
+        return low, low
+    high = 2.0 * low
+    for _ in range(_DOUBLINGS):
+        if _feasible(m, p, lo_sq, high):
+            break
+        low, high = high, 2.0 * high
+    else:
+        raise NoStrokePath
+    while high - low > _STROKE_RTOL * high:
+        mid = 0.5 * (low + high)
+        low, high = (low, mid) if _feasible(m, p, lo_sq, mid) else (mid, high)
+    return high, low
