@@ -50,7 +50,7 @@ import math
 import numpy as np
 
 from ._validation import finite_array, last_axis, takes_manipulator
-from .singularities import aspect, critical_r
+from .singularities import SINGULAR_TOL, aspect, critical_r, singularity_distances
 
 __all__ = [
     "PSI_SAMPLES",
@@ -72,6 +72,7 @@ _ZOOM_POINTS = 33  # points of each zoom on a local minimum of w
 _ZOOM_LEVELS = 6  # zooms: the spacing shrinks 16 times per zoom, to 2 pi / 4096 / 16**6 ~ 1e-10
 _TWO_PI = 2.0 * np.pi
 _STROKE_RTOL = 5e-4  # least_stroke brackets the threshold to this relative width (the issue asks 1e-3)
+_MAX_PATH_SAMPLES = 10**6  # the most samples of a stroke path
 _DOUBLINGS = 200  # bound on the doublings of rho_max looking for a feasible upper end
 
 
@@ -301,6 +302,10 @@ def _arcs(m, lim, asp, extra):
     return labels, False, (where[PSI_SAMPLES:] - start) % len(psi)
 
 
+def _size(m):
+    return max(m.b, abs(m.d), abs(m.h))
+
+
 def _canonical(poses):
     """The representatives g > 0 of poses (n, 3): (psi + pi, -r, -g) where g < 0."""
     poses = np.array(poses, dtype=float).reshape(-1, 3)
@@ -337,7 +342,8 @@ def reachable_modes(m, rho_sq, limits):
     :math:`\psi` where the admissible interval of :math:`r` is not empty, so two modes of one
     aspect are joined when their :math:`\psi` lie on one arc; the arcs are found at
     :data:`PSI_SAMPLES` angles per turn, local minima of the interval's width refined by
-    zooms. Singular modes (on :math:`\Sigma_1` or :math:`\Sigma_2`) are alone.
+    zooms. Singular modes (within ``SINGULAR_TOL * max(b, |d|, |h|)`` of :math:`\Sigma_1` or
+    :math:`\Sigma_2`, see :func:`~symmetric3rpr.singularities.singularity_distances`) are alone.
 
     Parameters
     ----------
@@ -375,7 +381,7 @@ def reachable_modes(m, rho_sq, limits):
     sols = m.direct_kinematics(rho_sq)
     sols = _canonical(sols[~np.isnan(sols[:, 0])])
     keys = [(-2, i) for i in range(len(sols))]  # singular rows stay alone
-    regular = (sols[:, 2] != 0) & (critical_r(m, sols[:, 0]) != sols[:, 1])
+    regular = np.all(singularity_distances(m, sols) > SINGULAR_TOL * _size(m), axis=-1)
     for asp in (1, -1):
         mine = np.flatnonzero(regular)
         mine = mine[aspect(m, *sols[mine].T) == asp] if len(mine) else mine
@@ -439,12 +445,17 @@ def _sample(m, lim, asp, knots, max_step, scale):
     """Parameters t of the samples: each step of the pose at most max_step (psi times scale) and a
     quarter of the pose's clearance to the singular surfaces."""
     dense = 512
+    ends = np.geomspace(1e-15, 1.0, 256)  # the clearance may grow from near 0 at an end
     for _ in range(6):
-        t = np.linspace(0.0, 3.0, 3 * dense + 1)
+        t = np.unique(np.concatenate([np.linspace(0.0, 3.0, 3 * dense + 1), ends, 3.0 - ends]))
         poses = _path_poses(m, lim, asp, knots, t)
         move = np.max(np.abs(np.diff(poses, axis=0)) * [scale, 1.0, 1.0], axis=1)
-        allowed = np.minimum(max_step, 0.25 * np.minimum(_clearance(m, poses[:-1]), _clearance(m, poses[1:])))
+        clear = np.minimum(_clearance(m, poses[:-1]), _clearance(m, poses[1:]))
+        allowed = np.maximum(np.minimum(max_step, 0.25 * clear), 1e-300)
         cost = np.concatenate([[0.0], np.cumsum(move / allowed)])
+        if not cost[-1] <= _MAX_PATH_SAMPLES:
+            raise NoStrokePath("the path would need more than MAX_PATH_SAMPLES samples (an end too close to a "
+                               "singularity)")
         n = int(math.ceil(cost[-1] * 1.25)) + 1
         t_s = np.interp(np.linspace(0.0, cost[-1], n + 1), cost, t)
         t_s[0], t_s[-1] = 0.0, 3.0

@@ -1,0 +1,287 @@
+"""Changing assembly mode within a stroke (issue 21): reachable_modes, the stroke path, the least stroke.
+
+Checked against methods that do not use the module's reduction to arcs of psi:
+
+* a flood fill of a three-dimensional grid of the workspace (psi, r, g > 0), whose cells are
+  admissible when m.leg_lengths_squared is inside the limits and m.jacobian_determinant has the
+  aspect's sign: two modes joined on the grid must be joined by reachable_modes;
+* two modes that reachable_modes separates have, in each direction around the circle of psi, an
+  angle where a dense brute-force grid of (r, g) finds no admissible pose (a wall no path crosses);
+* two modes that it joins are joined by a stroke path whose samples are inside the limits (the
+  admissible box is convex in rho^2, so the joint segments are too) and whose every segment is
+  replayed by the independent continuation of tests/test_planning.py.
+"""
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from symmetric3rpr import Manipulator, canonical_pose
+from symmetric3rpr import strokes as sk
+from symmetric3rpr.segments import verify_segments
+
+from .conftest import fewer_examples, geometries, pose_distance
+from .test_planning import replay
+
+TWO_PI = 2 * np.pi
+
+
+# ----------------------------------------------------------- independent methods
+def components(n, u, v):
+    """Connected components of a graph on n nodes with edges (u, v): hooking and pointer jumping."""
+    parent = np.arange(n)
+    for _ in range(10 * n.bit_length() + 10):
+        pu, pv = parent[u], parent[v]
+        lo, hi = np.minimum(pu, pv), np.maximum(pu, pv)
+        if not np.any(lo != hi):
+            return parent
+        np.minimum.at(parent, hi, lo)
+        for _ in range(64):
+            nxt = parent[parent]
+            if np.array_equal(nxt, parent):
+                break
+            parent = nxt
+    raise AssertionError("components: no convergence")
+
+
+def inside(m, poses, lim, asp):
+    """Admissible poses (..., 3): legs strictly inside the limits, det J of the aspect's sign."""
+    rho = m.leg_lengths_squared(poses[..., 0], poses[..., 1], poses[..., 2])
+    legs = np.all((rho > lim.lo_sq) & (rho < lim.hi_sq), axis=-1)
+    return legs & (np.sign(m.jacobian_determinant(poses[..., 0], poses[..., 1], poses[..., 2])) == asp)
+
+
+def grid_groups(m, modes, lim, asp, shape=(192, 64, 32)):
+    """Component of each mode (g > 0 representatives) on a grid of the workspace; -1 if unattached.
+
+    A mode is attached to the admissible corners of its grid cell that the straight segment from
+    it reaches through admissible poses (checked at 16 points)."""
+    half = float(np.max(np.sqrt(lim.hi_sq))) / 2
+    psi = np.arange(shape[0]) * TWO_PI / shape[0]
+    r = np.linspace(-half, half, shape[1])
+    g = np.linspace(half / shape[2], half, shape[2])
+    P, R, G = np.meshgrid(psi, r, g, indexing="ij")
+    ok = inside(m, np.stack([P, R, G], -1), lim, asp)
+    ids = np.arange(ok.size).reshape(shape)
+    u, v = [], []
+    for axis in range(3):
+        other = np.roll(ids, -1, axis=axis)
+        both = ok & np.roll(ok, -1, axis=axis)
+        if axis:  # r and g do not wrap
+            sl = [slice(None)] * 3
+            sl[axis] = slice(-1, None)
+            both[tuple(sl)] = False
+        u.append(ids[both])
+        v.append(other[both])
+    parent = components(ok.size, np.concatenate(u), np.concatenate(v))
+    out = []
+    for p in modes:
+        i = int(np.floor(np.mod(p[0], TWO_PI) / (TWO_PI / shape[0])))
+        j = int(np.clip(np.searchsorted(r, p[1]) - 1, 0, shape[1] - 2))
+        k = int(np.clip(np.searchsorted(g, p[2]) - 1, 0, shape[2] - 2))
+        label = -1
+        for di in (0, 1):
+            for dj in (0, 1):
+                for dk in (0, 1):
+                    c = ((i + di) % shape[0], j + dj, k + dk)
+                    corner = np.array([psi[c[0]] + (TWO_PI if c[0] < i else 0.0), r[c[1]], g[c[2]]])
+                    s = np.linspace(0, 1, 16)[:, None]
+                    if ok[c] and np.all(inside(m, p + s * (corner - p), lim, asp)):
+                        label = int(parent[ids[c]])
+        out.append(label)
+    return out
+
+
+def wall_is_empty(m, psi, lim, asp, n=600):
+    """Brute force: no pose (psi, r, g > 0) on an n x n grid of (r, g) is admissible."""
+    half = float(np.max(np.sqrt(lim.hi_sq))) / 2
+    r = np.linspace(-half, half, n)
+    g = np.linspace(half / n, half, n)
+    R, G = np.meshgrid(r, g, indexing="ij")
+    return not np.any(inside(m, np.stack([np.full_like(R, psi), R, G], -1), lim, asp))
+
+
+def canonical(p):
+    """The representative g > 0 with psi in [0, 2 pi)."""
+    p = np.array(p, dtype=float)
+    p = p * [1, -1, -1] + [np.pi, 0, 0] if p[2] < 0 else p
+    return np.array([np.mod(p[0], TWO_PI), p[1], p[2]])
+
+
+def check_separated(m, a, b, lim, asp):
+    """Each way around the circle from a to b crosses an angle with no admissible pose (brute force)."""
+    for sign in (1, -1):
+        turn = np.mod(sign * (b[0] - a[0]), TWO_PI)
+        psi = a[0] + sign * np.linspace(0, turn, 4097)
+        lo, hi = sk.admissible_r(m, psi, lim, asp)
+        k = int(np.argmin(hi - lo))
+        if hi[k] - lo[k] > 0:  # the wall is between samples: find it more finely
+            fine = a[0] + sign * np.linspace(max(k - 1, 0), min(k + 1, 4096), 4097) * turn / 4096
+            lo, hi = sk.admissible_r(m, fine, lim, asp)
+            k2 = int(np.argmin(hi - lo))
+            psi, k = fine, k2
+        assert hi[k] - lo[k] <= 0, "separated modes, but no wall between them"
+        assert wall_is_empty(m, psi[k], lim, asp), "the wall has an admissible pose (brute force)"
+
+
+def check_stroke_path(m, start, goal, lim, max_step=0.02):
+    """A stroke path: inside the limits at every sample, verified on its segments, replayed."""
+    poses = sk.stroke_path(m, start, goal, lim, max_step, 1.0)
+    rho = m.leg_lengths_squared(poses[:, 0], poses[:, 1], poses[:, 2])
+    slack = 1e-12 * np.max(lim.hi_sq)
+    assert np.all(rho >= lim.lo_sq - slack) and np.all(rho <= lim.hi_sq + slack)
+    assert np.all(np.sign(m.jacobian_determinant(*poses.T)) == m.aspect(*start))
+    np.testing.assert_allclose(poses[0], start)
+    size = 1 + np.max(np.abs(poses))
+    assert pose_distance(np.array(canonical_pose(*poses[-1])), np.array(canonical_pose(*goal))) < 1e-9 * size
+    check = verify_segments(m, rho, poses)
+    assert check.all_ok
+    replayed, _ = replay(m, start, rho, 1.0, 1.0)
+    np.testing.assert_allclose(replayed, poses, atol=1e-7 * size)
+    return poses
+
+
+def modes_of(m, rho_sq):
+    sols = m.direct_kinematics(rho_sq)
+    return sols[~np.isnan(sols[:, 0])]
+
+
+def check_reachable(m, rho_sq, limits, grid=True):
+    """reachable_modes against the grid, the walls and the stroke paths."""
+    lim = sk.stroke_limits(limits)
+    groups = sk.reachable_modes(m, rho_sq, limits)
+    sols = modes_of(m, rho_sq)
+    assert sorted(i for g in groups for i in g) == list(range(len(sols)))
+    label = {i: k for k, g in enumerate(groups) for i in g}
+    # singular rows (to the package's SINGULAR_TOL, scaled) are alone, the others have an aspect
+    dist = np.min(np.abs([sols[:, 2], sols[:, 1] - m.critical_r(sols[:, 0])]), axis=0)
+    singular = dist <= 1e-7 * max(m.b, abs(m.d), abs(m.h))
+    for i in np.flatnonzero(singular):
+        assert groups[label[i]] == (i,)
+    asp = np.where(singular, 0, np.sign(m.jacobian_determinant(sols[:, 0], sols[:, 1], sols[:, 2])))
+    for a in (1, -1):
+        rows = np.flatnonzero(asp == a)
+        if grid and len(rows) > 1:
+            gl = grid_groups(m, [canonical(sols[i]) for i in rows], lim, a)
+            for x in range(len(rows)):
+                for y in range(x):
+                    if gl[x] >= 0 and gl[x] == gl[y]:
+                        assert label[rows[x]] == label[rows[y]], "joined on the grid, apart in reachable_modes"
+        for x in range(len(rows)):
+            for y in range(x):
+                i, j = rows[x], rows[y]
+                if label[i] == label[j]:
+                    check_stroke_path(m, sols[i], sols[j], lim)
+                else:
+                    check_separated(m, canonical(sols[i]), canonical(sols[j]), lim, a)
+    for i in range(len(sols)):
+        for j in range(i):
+            if asp[i] != asp[j] or asp[i] == 0:
+                assert label[i] != label[j]
+    return groups
+
+
+# ------------------------------------------------------------ the paper's example
+def test_confirmation_example():
+    """Issue 21: at rho^2 = (4, 4, 4), legs <= 2.2 split the three solutions of an aspect into two
+    groups, legs <= 2.5 join them. Confirmed by the grid, the walls and the paths."""
+    m = Manipulator(1, 0, 1)
+    sols = modes_of(m, [4, 4, 4])
+    asp = m.aspect(sols[:, 0], sols[:, 1], sols[:, 2])
+    tight = check_reachable(m, [4, 4, 4], (0, 2.2))
+    loose = check_reachable(m, [4, 4, 4], (0, 2.5))
+    for a in (1, -1):
+        rows = set(np.flatnonzero(asp == a).tolist())
+        assert len(rows) == 3
+        assert len([g for g in tight if set(g) <= rows]) == 2
+        assert len([g for g in loose if set(g) <= rows]) == 1
+    # the grid alone joins them at 2.5 (a second method, not only consistent with the first)
+    for a in (1, -1):
+        rows = np.flatnonzero(asp == a)
+        labels = grid_groups(m, [canonical(sols[i]) for i in rows], sk.stroke_limits((0, 2.5)), a)
+        assert min(labels) >= 0 and len(set(labels)) == 1
+
+
+def test_least_stroke_of_the_example():
+    """The least stroke joining the example's two groups is where reachable_modes changes its answer."""
+    m = Manipulator(1, 0, 1)
+    sols = modes_of(m, [4, 4, 4])
+    joined, apart = sk.least_stroke(m, sols[4], sols[0])
+    assert apart < joined <= apart * (1 + 1e-3)
+    assert 2.2 < apart and joined < 2.5
+    assert len(sk.reachable_modes(m, [4, 4, 4], (0, joined))) == 2
+    assert len(sk.reachable_modes(m, [4, 4, 4], (0, apart))) == 4
+    check_stroke_path(m, sols[4], sols[0], sk.stroke_limits((0, joined)))
+
+
+# ------------------------------------------------------------------ random cases
+@st.composite
+def cases(draw):
+    """A geometry, a joint point and limits. Half the joint points are inside C (six solutions when
+    g is large enough): the pose lies between Gamma and a characteristic curve (Section V)."""
+    m = draw(geometries())
+    psi, g = draw(st.floats(-np.pi / 2, np.pi / 2)), draw(st.floats(0.05, 1.5))
+    if draw(st.booleans()):
+        c = m.characteristic_r(psi)[draw(st.sampled_from([0, 1]))]
+        r = m.critical_r(psi) + draw(st.floats(0.05, 0.95)) * (c - m.critical_r(psi))
+    else:
+        r = draw(st.floats(-1.5, 1.5))
+    rho_sq = m.leg_lengths_squared(psi, r, g)
+    legs = np.sqrt(rho_sq)
+    kind = draw(st.sampled_from(["common", "tight", "per-leg", "rho_min"]))
+    grow = draw(st.floats(1e-6, 1.0)) if kind == "tight" else draw(st.floats(0.01, 2.0))
+    if kind == "per-leg":
+        hi = legs * (1 + np.array([grow, draw(st.floats(0.01, 2.0)), draw(st.floats(0.01, 2.0))]))
+        lo = legs * np.array([draw(st.floats(0.0, 0.99)) for _ in range(3)])
+        limits = np.stack([lo, hi], axis=-1)
+    else:
+        top = float(np.max(legs)) * (1 + grow)
+        low = float(np.min(legs)) * draw(st.floats(0.1, 0.999)) if kind == "rho_min" else 0.0
+        limits = (low, top)
+    return m, rho_sq, limits
+
+
+@fewer_examples(20, floor=5)
+@given(cases())
+def test_reachable_modes_against_grid_walls_and_paths(case):
+    m, rho_sq, limits = case
+    check_reachable(m, rho_sq, limits)
+
+
+@fewer_examples(5, floor=8)
+@given(cases())
+def test_least_stroke_is_where_they_join(case):
+    """Joined just above the least stroke (with a verified path), apart just below it."""
+    m, rho_sq, limits = case
+    sols = modes_of(m, rho_sq)
+    dist = np.min(np.abs([sols[:, 2], sols[:, 1] - m.critical_r(sols[:, 0])]), axis=0)
+    sols = sols[dist > 1e-7 * max(m.b, abs(m.d), abs(m.h))]  # the regular ones
+    if not len(sols):
+        return
+    asp = m.aspect(sols[:, 0], sols[:, 1], sols[:, 2])
+    rows = np.flatnonzero(asp == asp[0])
+    rho_min = np.asarray(limits)[..., 0] if np.ndim(limits) == 2 else limits[0]
+    for j in rows[1:]:
+        joined, apart = sk.least_stroke(m, sols[0], sols[j], rho_min)
+        assert joined <= apart * (1 + 1e-3)
+        lo = np.broadcast_to(rho_min, (3,))
+        assert sk.same_component(m, sols[0], sols[j], np.stack([lo, np.full(3, joined)], -1))
+        if apart < joined:
+            assert not sk.same_component(m, sols[0], sols[j], np.stack([lo, np.full(3, apart)], -1))
+        check_stroke_path(m, sols[0], sols[j], sk.stroke_limits(np.stack([lo, np.full(3, joined)], -1)))
+
+
+# ------------------------------------------------------------------ bad limits
+@pytest.mark.parametrize("limits", [(2.0, 1.0), (-1.0, 3.0), (np.nan, 3.0), (0.0, np.inf), (0.0, 0.0),
+                                    [[0, 3], [0, 3]], (0.0, 1.0), (2.1, 3.0), [[0, 3]] * 2 + [[0, 1.5]]])
+def test_bad_limits_name_limits(limits):
+    m = Manipulator(1, 0, 1)
+    with pytest.raises(ValueError, match="limits"):
+        sk.reachable_modes(m, [4, 4, 4], limits)
+
+
+@pytest.mark.parametrize("limits", ["(0, 3)", None, (0, 1j), (True, 3.0)])
+def test_limits_of_the_wrong_type(limits):
+    with pytest.raises(TypeError, match="limits"):
+        sk.reachable_modes(Manipulator(1, 0, 1), [4, 4, 4], limits)
