@@ -63,6 +63,7 @@ __all__ = [
     "stroke_path",
     "least_stroke",
     "NoStrokePath",
+    "stroke_bands",
 ]
 
 PSI_SAMPLES = 4096
@@ -554,3 +555,46 @@ ho_{\max}` (the admissible set grows with it) between the legs of the two
         mid = 0.5 * (low + high)
         low, high = (low, mid) if _feasible(m, p, lo_sq, mid) else (mid, high)
     return high, low
+
+
+@takes_manipulator
+def stroke_bands(m, rho_sq, rho_maxes, asp, *, rho_min=0.0, samples=721):
+    r"""What a figure of the admissible sets of an aspect shows: bands of :math:`(\psi, r)` and the modes.
+
+    For each common upper limit of ``rho_maxes`` (lower limit ``rho_min``), the admissible interval
+    :math:`r_{lo}(\psi) < r < r_{hi}(\psi)` (:func:`admissible_r`) over one turn of :math:`\psi`;
+    with :math:`\Gamma` (equation (11)) and the modes of aspect ``asp`` at ``rho_sq``
+    (representatives :math:`g > 0`, :math:`\psi \in [0, 2\pi)`) with their group of
+    :func:`reachable_modes` at each limit.
+
+    Returns
+    -------
+    dict
+        ``psi`` (samples,), ``r_lo`` and ``r_hi`` (len(rho_maxes), samples) (NaN where empty),
+        ``width`` :math:`w(\psi) = r_{hi} - r_{lo}` (the same shape; clipped to
+        :math:`\pm\max(b, |d|, |h|)`: the arcs are where it is positive),
+        ``critical_r`` (samples,), ``modes`` (k, 2) of :math:`(\psi, r)`, ``rows`` (k,) their rows
+        in ``m.direct_kinematics(rho_sq)`` (non-NaN rows), ``groups`` (len(rho_maxes), k) the
+        index of each mode's group, ``rho_maxes``.
+    """
+    rho_sq = last_axis("rho_sq", rho_sq, 3)
+    psi = np.linspace(0.0, _TWO_PI, samples)
+    sols = m.direct_kinematics(rho_sq)
+    sols = _canonical(sols[~np.isnan(sols[:, 0])])
+    regular = np.all(singularity_distances(m, sols) > SINGULAR_TOL * _size(m), axis=-1)
+    rows = np.flatnonzero(regular)
+    rows = rows[aspect(m, *sols[rows].T) == asp] if len(rows) else rows
+    lows, highs, widths, groups = [], [], [], []
+    for top in rho_maxes:
+        lim = stroke_limits((rho_min, float(top)), rho_sq)
+        lo, hi = _interval(m, psi, lim, _side(m, asp))
+        lows.append(np.where(hi > lo, lo, np.nan))
+        highs.append(np.where(hi > lo, hi, np.nan))
+        widths.append(np.clip(hi - lo, -_size(m), _size(m)))
+        found = reachable_modes(m, rho_sq, lim)
+        groups.append([next(k for k, g in enumerate(found) if row in g) for row in rows])
+    return {"psi": psi, "r_lo": np.array(lows), "r_hi": np.array(highs), "width": np.array(widths),
+            "critical_r": critical_r(m, psi),
+            "modes": np.stack([np.mod(sols[rows, 0], _TWO_PI), sols[rows, 1]], axis=-1), "rows": rows,
+            "groups": np.array(groups, dtype=int).reshape(len(lows), len(rows)),
+            "rho_maxes": np.asarray(rho_maxes, dtype=float)}

@@ -1,0 +1,101 @@
+r"""Planning within a stroke (issue 21): the admissible bands of an aspect and the modes they join.
+
+Draws what :func:`symmetric3rpr.strokes.stroke_bands` returns (the intervals of :math:`r` over
+:math:`\psi` where some :math:`g > 0` puts every leg inside the limits, their widths,
+:math:`\Gamma` and the assembly modes with their groups): nothing here is computed but where to
+write.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..example import paper_example
+from ..strokes import stroke_bands
+from .style import PI_TICKS, S1_COLOR, check_axes, check_manipulator, new_figure
+
+__all__ = ["draw_stroke_bands", "draw_stroke_widths", "fig_stroke_bands"]
+
+_BAND_COLORS = ("#9ecae1", "#08519c")  # the largest stroke light, the smallest dark
+_WIDTH_COLORS = ("tab:red", "tab:orange", "tab:blue", "tab:green")
+_MODE_MARKERS = ("o", "s", "^", "D", "v", "P")
+
+
+def _psi_axis(ax, psi):
+    ax.set_xlim(psi[0], psi[-1])
+    ax.set_xticks(PI_TICKS[0], PI_TICKS[1])
+    ax.set_xlabel(r"$\psi$")
+
+
+def draw_stroke_bands(ax, bands, *, fontsize=9):
+    r"""Draw the admissible bands of the smallest and largest limits of ``bands`` in the :math:`(\psi, r)` plane.
+
+    The band of the largest limit light and underneath, that of the smallest dark (a larger stroke
+    admits more); :math:`\Gamma` (blue, the boundary of the aspect); each mode marked by its group
+    at the smallest limit and named by its row.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    bands : dict
+        From :func:`symmetric3rpr.strokes.stroke_bands`.
+    fontsize : float
+    """
+    check_axes(ax)
+    psi, tops = bands["psi"], bands["rho_maxes"]
+    for color, i in zip(_BAND_COLORS, (int(np.argmax(tops)), int(np.argmin(tops))), strict=True):
+        lo, hi = bands["r_lo"][i], bands["r_hi"][i]
+        ax.fill_between(psi, lo, hi, where=np.isfinite(lo), color=color, lw=0,
+                        label=rf"admissible, $\rho \leq {tops[i]:.4g}$")
+    ax.plot(psi, bands["critical_r"], color=S1_COLOR, lw=1.4, label=r"$\Gamma$")
+    first = bands["groups"][int(np.argmin(tops))]
+    for (x, y), row, grp in zip(bands["modes"], bands["rows"], first, strict=True):
+        ax.plot([x], [y], _MODE_MARKERS[grp % len(_MODE_MARKERS)], color="black", ms=7, mfc="white", mew=1.5,
+                zorder=5)
+        ax.annotate(f"{row}", (x, y), xytext=(6, 4), textcoords="offset points", fontsize=fontsize, zorder=6)
+    _psi_axis(ax, psi)
+    ax.set_ylabel(r"$r$")
+
+
+def draw_stroke_widths(ax, bands, *, fontsize=9):
+    r"""Draw the width :math:`w(\psi)` of the admissible interval of :math:`r` for each limit of ``bands``.
+
+    The arcs of the admissible set are where :math:`w > 0`; the modes' angles are marked on the
+    zero line, so two modes are joined when no dip below zero separates them (both ways round).
+    """
+    check_axes(ax)
+    psi = bands["psi"]
+    for k, (top, w) in enumerate(zip(bands["rho_maxes"], bands["width"], strict=True)):
+        groups = len(set(bands["groups"][k].tolist()))
+        ax.plot(psi, w, color=_WIDTH_COLORS[k % len(_WIDTH_COLORS)], lw=1.3,
+                label=rf"$\rho \leq {top:.4g}$: {groups} group" + ("s" if groups != 1 else ""))
+    ax.axhline(0.0, color="black", lw=0.8)
+    for (x, _), row in zip(bands["modes"], bands["rows"], strict=True):
+        ax.plot([x], [0.0], "|", color="black", ms=12, mew=1.5, zorder=5)
+        ax.annotate(f"{row}", (x, 0.0), xytext=(3, -12), textcoords="offset points", fontsize=fontsize)
+    _psi_axis(ax, psi)
+    ax.set_ylabel(r"width $r_{hi} - r_{lo}$")
+    ax.legend(fontsize=8, loc="upper right")
+
+
+def fig_stroke_bands(m=None, rho_sq=(4.0, 4.0, 4.0), rho_maxes=(2.2, 2.5), *, aspect=1, rho_min=0.0):
+    r"""The admissible bands of one aspect at ``rho_sq`` and their widths for several strokes.
+
+    Default: the paper's example at :math:`\rho^2 = (4, 4, 4)`, aspect +1, legs at most 2.2 and
+    2.5 (issue 21's example): the three modes of the aspect in two groups, then in one.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    m = paper_example() if m is None else check_manipulator(m)
+    bands = stroke_bands(m, rho_sq, rho_maxes, aspect, rho_min=rho_min)
+    fig = new_figure(3.6)
+    left, right = fig.subplots(1, 2)
+    draw_stroke_bands(left, bands)
+    left.legend(fontsize=8, loc="lower left")
+    left.set_title(f"aspect {aspect:+d}: where the legs fit", fontsize=10)
+    draw_stroke_widths(right, bands)
+    right.set_title("width of the admissible interval of r", fontsize=10)
+    fig.tight_layout()
+    return fig
