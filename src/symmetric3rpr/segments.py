@@ -16,7 +16,7 @@ along every segment in sub-steps, by Newton's method on the leg lengths (4)-(6) 
   branch: no jump to another solution),
 
 and at the end of each segment that the continued pose is the next sample's pose. Each segment
-has its own sub-step: a quarter of the segment at first, 1.5 times longer after an accepted one,
+has its own sub-step: the whole segment at first, 1.5 times longer after an accepted one,
 halved after a refused one; a segment whose sub-step falls below ``1 / MAX_SUBSTEPS`` of it fails.
 All segments are followed together (vectorised over the segments). :math:`\min |\det J|` over
 the sub-steps is the minimum along the path that a plan reports.
@@ -37,7 +37,7 @@ MAX_SUBSTEPS = 2**20
 """A sub-step shorter than ``1 / MAX_SUBSTEPS`` of its segment fails the segment."""
 
 _NEWTON = 8  # Newton iterations per sub-step
-_FIRST = 4  # the first sub-step is a quarter of the segment; then x 1.5 when accepted, / 2 when not
+_FIRST = 1  # the first sub-step is the whole segment; then x 1.5 when accepted, / 2 when not
 _MAX_ITERATIONS = 100_000  # bound on the rounds of sub-steps (all segments advance together)
 
 
@@ -100,12 +100,17 @@ def _sub_step(m, pose, target, scale, tol):
     new = predicted.copy()
     for _ in range(_NEWTON):
         legs, jac = _jacobian(m, new[:, 0], new[:, 1], new[:, 2])
+        res = np.max(np.abs(legs - target), axis=1)
+        if np.all(res <= tol):
+            break
         good = np.all(np.isfinite(jac), axis=(1, 2)) & (np.abs(np.linalg.det(jac)) > 0)
         ok &= good
         jac[~good] = np.eye(3)
         new = new + np.linalg.solve(jac, np.where(good[:, None], target - legs, 0.0)[..., None])[..., 0]
-    legs, _ = _jacobian(m, new[:, 0], new[:, 1], new[:, 2])
-    ok &= np.max(np.abs(legs - target), axis=1) <= tol
+    else:
+        legs, _ = _jacobian(m, new[:, 0], new[:, 1], new[:, 2])
+        res = np.max(np.abs(legs - target), axis=1)
+    ok &= res <= tol
     move = np.max(np.abs(new - pose) * [scale, 1.0, 1.0], axis=1)
     drift = np.max(np.abs(new - predicted) * [scale, 1.0, 1.0], axis=1)
     ok &= drift <= 0.25 * move + 1e-12 * scale

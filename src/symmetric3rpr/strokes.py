@@ -483,9 +483,11 @@ def stroke_path(m, start, goal, limits, max_step, scale):
 
     Returns
     -------
-    ndarray, shape (N, 3)
+    poses : ndarray, shape (N, 3)
         The poses, :math:`\psi` continuous; the first is ``start``, the last is ``goal`` up to the
         identification :math:`(\psi, r, g) = (\psi + \pi, -r, -g)` and a whole turn of :math:`\psi`.
+    phase : ndarray of int, shape (N,)
+        0 on the way from the start to the middle line, 1 along it, 2 on the way to the goal.
 
     Raises
     ------
@@ -499,12 +501,13 @@ def stroke_path(m, start, goal, limits, max_step, scale):
         raise NoStrokePath
     turn = _turn(m, lim, asp, p[0, 0], p[1, 0])
     knots = (float(p[0, 0]), turn, *_fractions(m, lim, asp, p[0]), *_fractions(m, lim, asp, p[1]))
-    poses = _path_poses(m, lim, asp, knots, _sample(m, lim, asp, knots, max_step, scale))
-    poses[0], poses[-1] = p[0], (p[1, 0] + (poses[-1, 0] - p[1, 0]), p[1, 1], p[1, 2])
+    t = _sample(m, lim, asp, knots, max_step, scale)
+    poses = _path_poses(m, lim, asp, knots, t)
+    poses[0], poses[-1] = p[0], (poses[-1, 0], p[1, 1], p[1, 2])
     if np.asarray(start, dtype=float)[2] < 0:
         poses = poses * [1.0, -1.0, -1.0] - [np.pi, 0.0, 0.0]
         poses[0] = start
-    return poses
+    return poses, np.where(t < 1.0, 0, np.where(t <= 2.0, 1, 2))
 
 
 def _feasible(m, p, lo_sq, rho_max):
