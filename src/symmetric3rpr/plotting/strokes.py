@@ -14,7 +14,8 @@ from ..example import paper_example
 from ..strokes import stroke_bands
 from .style import PI_TICKS, S1_COLOR, check_axes, check_manipulator, new_figure
 
-__all__ = ["draw_stroke_bands", "draw_stroke_widths", "fig_stroke_bands"]
+__all__ = ["draw_stroke_bands", "draw_stroke_widths", "fig_stroke_bands", "draw_plan_legs", "draw_plan_track",
+           "fig_stroke_plans"]
 
 _BAND_COLORS = ("#9ecae1", "#08519c")  # the largest stroke light, the smallest dark
 _WIDTH_COLORS = ("tab:red", "tab:orange", "tab:blue", "tab:green")
@@ -97,5 +98,63 @@ def fig_stroke_bands(m=None, rho_sq=(4.0, 4.0, 4.0), rho_maxes=(2.2, 2.5), *, as
     left.set_title(f"aspect {aspect:+d}: where the legs fit", fontsize=10)
     draw_stroke_widths(right, bands)
     right.set_title("width of the admissible interval of r", fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def draw_plan_legs(ax, plan, *, color="black", label=None):
+    r"""Draw the three leg lengths :math:`\rho_i` of a plan against the fraction of its samples.
+
+    The longest leg solid, the two others thinner; with the plan's limit (its ``limits``, if any)
+    as a dashed line.
+    """
+    check_axes(ax)
+    x = np.linspace(0.0, 1.0, len(plan))
+    rho = plan.rho
+    ax.plot(x, rho.max(axis=1), color=color, lw=1.8, label=label)
+    ax.plot(x, rho.min(axis=1), color=color, lw=0.8, alpha=0.6)
+    if plan.limits is not None:
+        ax.axhline(float(np.max(plan.limits.rho_max)), color=color, lw=1.0, ls="--")
+    ax.set_xlim(0.0, 1.0)
+    ax.set_xlabel("fraction of the plan's samples")
+    ax.set_ylabel(r"longest and shortest leg $\rho$")
+
+
+def draw_plan_track(ax, plan, *, color="black", label=None):
+    r"""Draw the track :math:`(\psi \bmod 2\pi, r)` of a plan's poses (representatives :math:`g > 0`)."""
+    check_axes(ax)
+    poses = plan.poses
+    flip = poses[:, 2] < 0
+    psi = np.mod(np.where(flip, poses[:, 0] + np.pi, poses[:, 0]), 2 * np.pi)
+    r = np.where(flip, -poses[:, 1], poses[:, 1])
+    jumps = np.flatnonzero(np.abs(np.diff(psi)) > np.pi)
+    for k, part in enumerate(np.split(np.arange(len(psi)), jumps + 1)):
+        ax.plot(psi[part], r[part], color=color, lw=1.6, label=label if k == 0 else None)
+    ax.plot(psi[[0, -1]], r[[0, -1]], "o", color=color, ms=5)
+
+
+def fig_stroke_plans(unlimited, limited, bands):
+    r"""A plan without limits beside one inside a stroke: their legs, and their tracks over the admissible band.
+
+    Parameters
+    ----------
+    unlimited, limited : PathPlan
+        From :func:`symmetric3rpr.plan_path` without and with ``limits``.
+    bands : dict
+        :func:`symmetric3rpr.strokes.stroke_bands` of the limited plan's aspect and stroke.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    fig = new_figure(3.4)
+    left, right = fig.subplots(1, 2)
+    draw_plan_legs(left, unlimited, color="0.5", label="without limits")
+    draw_plan_legs(left, limited, color="tab:blue", label="inside the stroke")
+    left.legend(fontsize=8, loc="upper left")
+    draw_stroke_bands(right, bands)
+    draw_plan_track(right, unlimited, color="0.5")
+    draw_plan_track(right, limited, color="tab:blue")
+    right.legend(fontsize=8, loc="lower left")
     fig.tight_layout()
     return fig
