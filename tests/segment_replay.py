@@ -1,0 +1,63 @@
+"""An independent replay of a plan's segments for the tests (issue 20: verified on its segments).
+
+Every straight joint segment between two samples is followed from the pose at its first sample in
+``pieces`` equal sub-steps by Newton's method on the leg lengths (4)-(6), written out again here
+(Cramer's rule, vectorised over the segments). At every sub-step the pose must exist (Newton
+converges to rounding), and g and r - r_Gamma(psi), the two factors of det J (Section III), must
+keep their signs; at the end of the segment the pose must be the next sample's pose. Fixed equal
+sub-steps, unlike the adaptive ones of symmetric3rpr.segments.
+"""
+
+import numpy as np
+
+
+def _legs_and_jacobian(m, x):
+    psi, r, g = x[:, 0], x[:, 1], x[:, 2]
+    c, s = np.cos(psi), np.sin(psi)
+    a = np.stack([0.0 * psi, m.b * c, m.d * c + m.h * s], -1)
+    da = np.stack([0.0 * psi, -m.b * s, -m.d * s + m.h * c], -1)
+    e = a - r[:, None]
+    legs = 4 * (e * e + (g * g)[:, None])
+    jac = np.stack([8 * e * da, -8 * e, 8 * np.repeat(g[:, None], 3, axis=1)], -1)
+    return legs, jac
+
+
+def _solve3(jac, rhs):
+    """Cramer's rule for stacks of 3 x 3 systems."""
+    det = np.linalg.det(jac)
+    out = np.empty_like(rhs)
+    for k in range(3):
+        jk = jac.copy()
+        jk[:, :, k] = rhs
+        out[:, k] = np.linalg.det(jk) / np.where(det == 0, np.nan, det)
+    return out
+
+
+def replay_segments(m, rho_sq, poses, pieces=16):
+    """Whether each segment of the plan passes the replay (see the module docstring): bool (N - 1,)."""
+    rho_sq, poses = np.asarray(rho_sq, dtype=float), np.asarray(poses, dtype=float)
+    a, b = rho_sq[:-1], rho_sq[1:]
+    x = poses[:-1].copy()
+    size = 1.0 + np.max(np.abs(rho_sq), axis=1)
+    tol = 1e-10 * np.maximum(size[:-1], size[1:])
+
+    def factors(p):
+        return np.sign(p[:, 2]), np.sign(m.critical_r(p[:, 0]) - p[:, 1])
+
+    g0, d0 = factors(x)
+    ok = np.ones(len(a), dtype=bool)
+    for k in range(1, pieces + 1):
+        target = a + (b - a) * (k / pieces)
+        for _ in range(30):
+            legs, jac = _legs_and_jacobian(m, x)
+            if np.all(np.max(np.abs(legs - target), axis=1) <= 0.01 * tol):
+                break
+            step = _solve3(jac, target - legs)
+            x = np.where(np.isfinite(step), x + step, x)
+        legs, _ = _legs_and_jacobian(m, x)
+        ok &= np.max(np.abs(legs - target), axis=1) <= tol
+        g1, d1 = factors(x)
+        ok &= (g1 == g0) & (d1 == d0)
+    scale = max(m.b, abs(m.d), abs(m.h))
+    ok &= np.max(np.abs(x - poses[1:]) * [scale, 1, 1], axis=1) <= 1e-7 * (scale + np.max(np.abs(poses)))
+    return ok
