@@ -74,6 +74,7 @@ _ZOOM_LEVELS = 6  # zooms: the spacing shrinks 16 times per zoom, to 2 pi / 4096
 _TWO_PI = 2.0 * np.pi
 _STROKE_RTOL = 5e-4  # least_stroke brackets the threshold to this relative width (the issue asks 1e-3)
 _MAX_PATH_SAMPLES = 10**6  # the most samples of a stroke path
+_REFINE_ROUNDS = 60  # rounds of refinement of the dense grid of a stroke path
 _DOUBLINGS = 200  # bound on the doublings of rho_max looking for a feasible upper end
 
 
@@ -444,25 +445,30 @@ def _clearance(m, poses):
 
 def _sample(m, lim, asp, knots, max_step, scale):
     """Parameters t of the samples: each step of the pose at most max_step (psi times scale) and a
-    quarter of the pose's clearance to the singular surfaces."""
-    dense = 512
-    ends = np.geomspace(1e-15, 1.0, 256)  # the clearance may grow from near 0 at an end
-    for _ in range(6):
-        t = np.unique(np.concatenate([np.linspace(0.0, 3.0, 3 * dense + 1), ends, 3.0 - ends]))
+    quarter of the pose's clearance to the singular surfaces.
+
+    A dense grid of t (geometric near the ends, where the clearance may grow from near 0) is
+    refined where a step is more than half what is allowed there (at most :data:`_REFINE_ROUNDS`
+    rounds); the samples are then spaced evenly in the cost ``step / allowed``.
+    """
+    ends = np.geomspace(1e-15, 1.0, 256)
+    t = np.unique(np.concatenate([np.linspace(0.0, 3.0, 1537), ends, 3.0 - ends]))
+    for _ in range(_REFINE_ROUNDS):
         poses = _path_poses(m, lim, asp, knots, t)
         move = np.max(np.abs(np.diff(poses, axis=0)) * [scale, 1.0, 1.0], axis=1)
         clear = np.minimum(_clearance(m, poses[:-1]), _clearance(m, poses[1:]))
         allowed = np.maximum(np.minimum(max_step, 0.25 * clear), 1e-300)
-        cost = np.concatenate([[0.0], np.cumsum(move / allowed)])
-        if not cost[-1] <= _MAX_PATH_SAMPLES:
-            raise NoStrokePath("the path would need more than MAX_PATH_SAMPLES samples (an end too close to a "
-                               "singularity)")
-        n = int(math.ceil(cost[-1] * 1.25)) + 1
-        t_s = np.interp(np.linspace(0.0, cost[-1], n + 1), cost, t)
-        t_s[0], t_s[-1] = 0.0, 3.0
-        if np.max(move / allowed) <= 0.5:
-            return t_s
-        dense *= 4
+        bad = np.flatnonzero(move > 0.5 * allowed)
+        if not len(bad):
+            break
+        t = np.sort(np.concatenate([t, 0.5 * (t[bad] + t[bad + 1])]))
+    cost = np.concatenate([[0.0], np.cumsum(move / allowed)])
+    if not cost[-1] <= _MAX_PATH_SAMPLES:
+        raise NoStrokePath("the path would need more than MAX_PATH_SAMPLES samples (an end too close to a "
+                           "singularity)")
+    n = int(math.ceil(cost[-1] * 1.25)) + 1
+    t_s = np.interp(np.linspace(0.0, cost[-1], n + 1), cost, t)
+    t_s[0], t_s[-1] = 0.0, 3.0
     return t_s
 
 
