@@ -34,7 +34,8 @@ def _solve3(jac, rhs):
 
 
 def replay_segments(m, rho_sq, poses, pieces=16):
-    """Whether each segment of the plan passes the replay (see the module docstring): bool (N - 1,)."""
+    """Whether each segment of the plan passes the replay (see the module docstring), bool (N - 1,),
+    and min |det J| (512 |b h g (r_Gamma - r)|, Section III) over the replay's sub-steps and the first sample."""
     rho_sq, poses = np.asarray(rho_sq, dtype=float), np.asarray(poses, dtype=float)
     a, b = rho_sq[:-1], rho_sq[1:]
     x = poses[:-1].copy()
@@ -44,8 +45,12 @@ def replay_segments(m, rho_sq, poses, pieces=16):
     def factors(p):
         return np.sign(p[:, 2]), np.sign(m.critical_r(p[:, 0]) - p[:, 1])
 
+    def det(p):
+        return np.abs(512 * m.b * m.h * p[:, 2] * (m.critical_r(p[:, 0]) - p[:, 1]))
+
     g0, d0 = factors(x)
     ok = np.ones(len(a), dtype=bool)
+    least = float(det(poses[:1])[0])
     for k in range(1, pieces + 1):
         target = a + (b - a) * (k / pieces)
         for _ in range(30):
@@ -58,6 +63,7 @@ def replay_segments(m, rho_sq, poses, pieces=16):
         ok &= np.max(np.abs(legs - target), axis=1) <= tol
         g1, d1 = factors(x)
         ok &= (g1 == g0) & (d1 == d0)
+        least = min(least, float(np.min(det(x), initial=np.inf)))
     scale = max(m.b, abs(m.d), abs(m.h))
     ok &= np.max(np.abs(x - poses[1:]) * [scale, 1, 1], axis=1) <= 1e-7 * (scale + np.max(np.abs(poses)))
-    return ok
+    return ok, least

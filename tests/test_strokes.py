@@ -137,7 +137,7 @@ def check_stroke_path(m, start, goal, lim, max_step=0.05):
     assert pose_distance(np.array(canonical_pose(*poses[-1])), np.array(canonical_pose(*goal))) < 1e-9 * size
     check = verify_segments(m, rho, poses)
     assert check.all_ok
-    assert np.all(replay_segments(m, rho, poses))
+    assert np.all(replay_segments(m, rho, poses)[0])
     return poses
 
 
