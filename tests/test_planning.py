@@ -15,6 +15,7 @@ from symmetric3rpr.example_plan import example_start, paper_example_plan
 from symmetric3rpr.planning import PathPlan
 
 from .conftest import fewer_examples, geometries, pose_distance
+from .segment_replay import replay_segments
 
 
 # --------------------------------------------------------- independent replay
@@ -149,9 +150,28 @@ def check_plan(m, plan, start, goal):
     assert np.all(m.aspect(poses[:, 0], poses[:, 1], poses[:, 2]) == plan.aspect)
     # the poses agree to 1e-7 * size: so do the determinants, to 512 |b h| (max|g| + max dist) 1e-7 size
     det_tol = 512 * abs(m.b * m.h) * (np.max(np.abs(poses[:, 2])) + dist.max()) * 1e-7 * size
-    assert plan.min_abs_det == pytest.approx(min(dets.min(), abs(m.jacobian_determinant(*start))), rel=1e-6,
-                                             abs=det_tol)
+    # min_abs_det is the minimum along the path (issue 20), not only at the samples: at most the samples'
+    # and, each factor of det J moving by at most half its value per sub-step of the planner's check,
+    # at least the minimum over the 16 equal sub-steps of the segment replay over 1.5 ** 2.
+    sampled = min(dets.min(), abs(m.jacobian_determinant(*start)))
+    assert plan.min_abs_det <= sampled * (1 + 1e-6) + det_tol
+    # Every segment replayed in equal sub-steps: the pose exists and det J keeps its sign between samples.
+    segments_ok, least = replay_segments(m, plan.rho_sq, plan.poses)
+    assert np.all(segments_ok), f"segments {np.flatnonzero(~segments_ok)[:5]} fail the replay"
+    assert plan.min_abs_det >= min(least, sampled) / 1.5**2 - det_tol
+    assert plan.max_leg_length == pytest.approx(float(np.sqrt(np.max(plan.rho_sq))), rel=1e-15)
     return poses
+
+
+def test_issue_20_a_plan_is_verified_between_its_samples():
+    """Issue 20, wrong answer 2: with max_step = 0.5 the joint points between samples 10 and 11 of the
+    old plan had no pose at all (a route segment at constant nu), yet min_abs_det was 104, computed at
+    the samples only. Now every segment is verified (and refined until it is) and replayed here."""
+    m = Manipulator(1.2632767875479365, -0.7721615139829081, 0.262674236623507)
+    start = [-1.072167593417245, 3.470157292224643, -0.48367888038974977]
+    goal = [-0.37607013541029244, -0.4038516860291128, 1.4783988912245385]
+    plan = plan_path(m, start, goal, max_step=0.5)
+    check_plan(m, plan, start, goal)
 
 
 def crossings(m, plan):

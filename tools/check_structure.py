@@ -40,6 +40,8 @@ LAYERS = (
     ("assembly_modes",),
     ("cells", "_arrangement", "_cell_curves"),
     ("continuation",),
+    ("segments",),
+    ("strokes",),
     ("planning",),
     ("loops",),
     ("example_plan",),

@@ -14,19 +14,24 @@ from . import (
     kinematics,
     loops,
     planning,
+    segments,
     singularities,
+    strokes,
     surfaces,
 )
 from .coordinates import *  # noqa: F403 -- the names of coordinates.__all__, listed below
 from .example import GOAL_POSE, paper_example
 from .kinematics import Manipulator
-from .planning import PathPlan, plan_path
+from .planning import PathPlan, minimal_stroke, plan_path
+from .strokes import reachable_modes
 
 __all__ = [
     "Manipulator",
     *coordinates.__all__,
     "plan_path",
     "PathPlan",
+    "reachable_modes",
+    "minimal_stroke",
     "paper_example",
     "GOAL_POSE",
     "coordinates",
@@ -37,6 +42,8 @@ __all__ = [
     "assembly_modes",
     "cells",
     "planning",
+    "segments",
+    "strokes",
     "loops",
     "example",
 ]

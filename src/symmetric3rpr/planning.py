@@ -40,11 +40,12 @@ at the end: the continued pose must be the goal, and every step at most
 from __future__ import annotations
 
 import importlib
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._validation import finite_scalar, last_axis, positive_scalar, takes_manipulator
+from ._validation import finite_array, finite_scalar, last_axis, positive_scalar, takes_manipulator
 from .assembly_modes import (
     arc_midpoints,
     assembly_mode_label,
@@ -59,6 +60,7 @@ from .coordinates import (
     nu_from_rho1_sq,
 )
 from .kinematics import Manipulator
+from .segments import verify_segments
 from .singularities import (
     aspect,
     critical_r,
@@ -67,9 +69,12 @@ from .singularities import (
     jacobian_determinant,
 )
 
+from .strokes import PSI_SAMPLES, NoStrokePath, least_stroke, stroke_limits, stroke_path
+
 __all__ = [
     "PathPlan",
     "plan_path",
+    "minimal_stroke",
     "plan_scale",
     "MAX_SAMPLES",
     "DEFAULT_MAX_STEP",
@@ -82,6 +87,7 @@ DEFAULT_MAX_STEP = 0.01
 """The default ``max_step`` of :func:`plan_path` and :func:`symmetric3rpr.loops.cusp_loop`, relative to
 :func:`plan_scale` (the largest step of r or g between samples)."""
 _ROUTE_STEP = 0.05  # the step of the route's continuation, relative to the scale
+_REFINES = 6  # halvings of the step when a segment of a plan fails verify_segments
 
 
 @dataclass(frozen=True, eq=False)
@@ -122,11 +128,14 @@ class PathPlan:
     margin : float
         The lower bound asked for :math:`|g|` at the working level.
     min_abs_det : float
-        :math:`\min |\det J|` over the samples.
+        :math:`\min |\det J|` along the path: over the samples and the sub-steps with which
+        :func:`~symmetric3rpr.segments.verify_segments` followed every segment between them.
     max_step : float
         The largest step of :math:`r` and :math:`g` between samples.
     scale : float
         :func:`plan_scale` of the manipulator: :math:`\psi` steps by at most ``max_step / scale``.
+    limits : StrokeLimits or None
+        The leg-length limits the plan keeps (:func:`symmetric3rpr.strokes.stroke_limits`), or None.
     """
 
     manipulator: Manipulator
@@ -147,6 +156,7 @@ class PathPlan:
     min_abs_det: float
     max_step: float = field(default=0.01)
     scale: float = field(default=1.0)
+    limits: object = field(default=None)
 
     def __len__(self):
         return len(self.rho_sq)
@@ -155,6 +165,12 @@ class PathPlan:
     def rho(self):
         r"""Leg lengths :math:`(\rho_1, \rho_2, \rho_3)`, array (N, 3)."""
         return np.sqrt(self.rho_sq)
+
+    @property
+    def max_leg_length(self):
+        r"""The longest leg :math:`\rho_i` the plan needs: each :math:`\rho_i^2` is linear along a joint
+        segment, so its largest value is at a sample."""
+        return float(np.sqrt(np.max(self.rho_sq)))
 
     @property
     def travel(self):
@@ -372,7 +388,7 @@ def plan_scale(m):
 
 
 @takes_manipulator
-def plan_path(m, start, goal, *, margin=None, nu=None, max_step=None):
+def plan_path(m, start, goal, *, margin=None, nu=None, max_step=None, limits=None):
     r"""Plan a singularity-free path in the joint space from ``start`` to ``goal`` (Section V).
 
     Rise along :math:`(1, 1, 1)` to a working level :math:`\nu`, move at that
@@ -400,10 +416,22 @@ def plan_path(m, start, goal, *, margin=None, nu=None, max_step=None):
         Largest change of :math:`r` or :math:`g` between samples; :math:`\psi` changes by at
         most ``max_step / plan_scale(m)``. Positive and at most ``plan_scale(m)``. Default:
         ``0.01 * plan_scale(m)`` (0.01 for the paper's example).
+    limits : (rho_min, rho_max) or array_like, shape (3, 2), optional
+        Leg-length limits (not squared), the same for all legs or per leg ``[min, max]``. With
+        them the plan keeps every leg inside the limits at every sample (the admissible box is
+        convex in :math:`\rho^2`, so the joint segments between samples are inside too): it
+        follows the admissible poses of :mod:`symmetric3rpr.strokes` (a turn of :math:`\psi`
+        along the arc that holds start and goal, :math:`r` and :math:`g` in the middle of their
+        admissible intervals) instead of the paper's route, so ``margin`` and ``nu`` do not apply;
+        its steps are also at most a quarter of the pose's distance to :math:`\Sigma_1 \cup \Sigma_2`.
 
     Returns
     -------
     PathPlan
+        Verified on its segments, with or without limits: every joint segment between samples is
+        followed by :func:`~symmetric3rpr.segments.verify_segments` (a sub-stepped continuation
+        of the pose, :math:`\det J` of one sign); where a segment fails, the plan is recomputed
+        with half the step (at most 6 times) before a ValueError.
 
     Raises
     ------
@@ -413,11 +441,31 @@ def plan_path(m, start, goal, *, margin=None, nu=None, max_step=None):
         ``margin``, or if ``max_step`` is so small, or ``nu`` or ``margin`` so large, that the
         plan would need more than :data:`~symmetric3rpr.continuation.MAX_SAMPLES` samples (refused before
         the fine samples
-        are computed, with the least ``max_step`` or largest value that would do).
+        are computed, with the least ``max_step`` or largest value that would do). With ``limits``:
+        if they are malformed, do not contain the legs of start or goal, or admit no path
+        between them (the message names ``limits`` and the least common ``rho_max`` that would).
     TypeError
         If an argument is not a Manipulator, a pose or a real number.
     """
+    if limits is not None:
+        return _plan_in_stroke(m, start, goal, limits, margin, nu, max_step)
     start, goal, margin, max_step, scale, asp = _check_plan_inputs(m, start, goal, margin, max_step)
+    step = max_step
+    for _ in range(_REFINES + 1):
+        plan = _route_plan(m, start, goal, margin, nu, (max_step, step, scale), asp)
+        check = verify_segments(m, plan.rho_sq, plan.poses, scale=scale)
+        if check.all_ok:
+            return dataclasses.replace(plan, min_abs_det=min(plan.min_abs_det, float(np.min(check.min_abs_det))))
+        step *= 0.5
+    raise ValueError(
+        f"the plan from start = {tuple(start)} to goal = {tuple(goal)} fails its verification between samples "
+        f"(segments {check.failed[:5].tolist()}) down to max_step = {step:g}: it comes within rounding of a "
+        f"singularity for {m!r}; move the start or the goal away from Sigma_1")
+
+
+def _route_plan(m, start, goal, margin, nu, steps, asp):
+    """The plan of the paper's route with samples ``step`` apart (``steps = (max_step, step, scale)``)."""
+    asked, max_step, scale = steps
     l_s, l_g = (int(assembly_mode_label(m, *p)) for p in (start, goal))
     ps, pg = _positive_g(start), _positive_g(goal)
     d_s, d_g = m.deltas(ps[0], ps[1]), m.deltas(pg[0], pg[1])
@@ -462,7 +510,7 @@ def plan_path(m, start, goal, *, margin=None, nu=None, max_step=None):
         aspect=int(asp),
         margin=margin,
         min_abs_det=float(det.min()),
-        max_step=max_step,
+        max_step=asked,
         scale=scale,
     )
 
@@ -593,6 +641,109 @@ def _working_level(m, route, poses, nu_ends, nu, margin, step):
         if level < need(delta, r)[0] - 1e-9 * (1.0 + level):
             raise too_low(level, need(delta, r)[0])
     return level, delta, psi, r
+
+
+# ---------------------------------------------------------- within a stroke
+def _stroke_limits_for(m, start, goal, limits):
+    """The checked limits, which must contain the legs of start and goal (ValueError naming limits)."""
+    return stroke_limits(limits, np.stack([m.leg_lengths_squared(*start), m.leg_lengths_squared(*goal)]))
+
+
+def _no_stroke_path(m, start, goal, lim):
+    """The ValueError of plan_path when no path inside ``lim`` joins start and goal."""
+    try:
+        needed, _ = least_stroke(m, start, goal, lim.rho_min)
+        hint = (f"; the smallest common rho_max that allows it (with these lower limits) is {needed:.6g} "
+                "(minimal_stroke gives it with its plan)")
+    except NoStrokePath:
+        hint = ""
+    return ValueError(
+        f"no singularity-free path from start = {start.tolist()} to goal = {goal.tolist()} keeps every leg inside "
+        f"limits {lim!r}: in their aspect, the poses with legs inside the limits form arcs of psi "
+        f"(symmetric3rpr.strokes, decided at {PSI_SAMPLES} angles per turn with the narrow passages refined), "
+        f"and the two poses are on different arcs{hint}")
+
+
+def _plan_in_stroke(m, start, goal, limits, margin, nu, max_step):
+    """plan_path with limits: the stroke path of symmetric3rpr.strokes, verified on its segments."""
+    if margin is not None or nu is not None:
+        raise ValueError("margin and nu set the paper's route (rise to a level nu, keep |g| >= margin); with "
+                         "limits the plan follows the admissible poses instead: give limits, or margin and nu")
+    start, goal, _, max_step, scale, asp = _check_plan_inputs(m, start, goal, None, max_step)
+    lim = _stroke_limits_for(m, start, goal, limits)
+    step = max_step
+    for _ in range(_REFINES + 1):
+        try:
+            poses, phase = stroke_path(m, start, goal, lim, step, scale)
+        except NoStrokePath as exc:
+            raise _no_stroke_path(m, start, goal, lim) from exc
+        rho_sq = m.leg_lengths_squared(poses[:, 0], poses[:, 1], poses[:, 2])
+        check = verify_segments(m, rho_sq, poses, scale=scale)
+        if check.all_ok:
+            break
+        step *= 0.5
+    else:
+        raise ValueError(f"the path inside limits {lim!r} could not be verified on its segments down to "
+                         f"max_step = {step:g}: start or goal is too close to a singularity or to a limit")
+    rho_sq = np.clip(rho_sq, lim.lo_sq, lim.hi_sq)  # rounding only: the poses are strictly inside
+    corners = np.flatnonzero(np.diff(phase) != 0)
+    delta = m.deltas(poses[:, 0], poses[:, 1])
+    nu_samples = nu_delta_from_joint(rho_sq)[0]
+    return PathPlan(
+        manipulator=m, start=start, goal=goal, rho_sq=rho_sq, poses=poses, delta=delta,
+        nu_samples=nu_samples, phase=phase.astype(int),
+        labels=np.asarray(assembly_mode_label(m, poses[:, 0], poses[:, 1], poses[:, 2])),
+        nu=float(np.max(nu_samples)),
+        waypoints=delta[np.concatenate([[0], corners + 1, [len(delta) - 1]])],
+        start_label=int(assembly_mode_label(m, *start)), goal_label=int(assembly_mode_label(m, *goal)),
+        aspect=int(asp), margin=float(np.min(np.abs(poses[:, 2]))),
+        min_abs_det=float(np.min(check.min_abs_det)), max_step=max_step, scale=scale, limits=lim)
+
+
+@takes_manipulator
+def minimal_stroke(m, start, goal, *, rho_min=0.0, max_step=None):
+    r"""The smallest common upper limit of the legs that lets ``start`` reach ``goal``, with its plan.
+
+    The least :math:`\rho_{\max}` (relative accuracy 1e-3, from above) for which a path with no
+    singularity and every leg in :math:`[\rho_{\min}, \rho_{\max}]` joins the two poses:
+    :func:`symmetric3rpr.strokes.least_stroke` (a bisection on :math:`\rho_{\max}` of the
+    connectivity test of :mod:`symmetric3rpr.strokes`), and the plan of :func:`plan_path` inside
+    ``limits = (rho_min, rho_max)``, verified on its segments.
+
+    Parameters
+    ----------
+    m : Manipulator
+    start, goal : array_like, shape (3,)
+        Regular poses in the same aspect.
+    rho_min : float or array_like, shape (3,)
+        The lower limit of the legs (leg lengths, not squared; the same for all or per leg), at most
+        the legs of start and goal.
+    max_step : float, optional
+        As for :func:`plan_path`.
+
+    Returns
+    -------
+    rho_max : float
+        Joined with it, and not with ``rho_max * (1 - 1e-3)`` (unless the legs of start or goal
+        already need ``rho_max``: then it is their longest leg).
+    plan : PathPlan
+        The plan within ``(rho_min, rho_max)``.
+
+    Raises
+    ------
+    ValueError
+        As :func:`plan_path`, or if ``rho_min`` is negative or above a leg of start or goal.
+    """
+    start, goal, _, max_step, scale, _ = _check_plan_inputs(m, start, goal, None, max_step)
+    low = np.broadcast_to(finite_array("rho_min", rho_min), (3,)) if np.ndim(rho_min) else \
+        np.full(3, finite_scalar("rho_min", rho_min))
+    legs = np.sqrt(np.minimum(m.leg_lengths_squared(*start), m.leg_lengths_squared(*goal)))
+    if np.any(low < 0) or np.any(low > legs):
+        raise ValueError(f"rho_min must be nonnegative and at most the legs of start and goal "
+                         f"({legs.tolist()}), got {low.tolist()}")
+    rho_max, _ = least_stroke(m, start, goal, low)
+    limits = np.stack([low, np.full(3, rho_max)], axis=-1)
+    return rho_max, plan_path(m, start, goal, limits=limits, max_step=max_step)
 
 
 # ------------------------------------------------------------- moved names

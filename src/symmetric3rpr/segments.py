@@ -111,6 +111,9 @@ def _sub_step(m, pose, target, scale, tol):
         legs, _ = _jacobian(m, new[:, 0], new[:, 1], new[:, 2])
         res = np.max(np.abs(legs - target), axis=1)
     ok &= res <= tol
+    wild = ~np.all(np.isfinite(new) & (np.abs(new) < 1e50), axis=1)  # Newton diverged
+    new[wild], predicted[wild] = pose[wild], pose[wild]
+    ok &= ~wild
     move = np.max(np.abs(new - pose) * [scale, 1.0, 1.0], axis=1)
     drift = np.max(np.abs(new - predicted) * [scale, 1.0, 1.0], axis=1)
     ok &= drift <= 0.25 * move + 1e-12 * scale

@@ -161,9 +161,9 @@ def _limit_array(limits):
 
 
 def _offsets(m, psi):
-    """a_1, a_2, a_3 of the module docstring, shape (3, ...)."""
-    c, s = np.cos(psi), np.sin(psi)
-    return np.stack([np.zeros_like(psi), m.b * c, m.d * c + m.h * s])
+    """a_1 = 0, a_2, a_3 of the module docstring (Manipulator.axis_offsets), shape (3, ...)."""
+    a2, a3 = m.axis_offsets(psi)
+    return np.stack([np.zeros_like(a2), a2, a3])
 
 
 def _side(m, asp):

@@ -16,6 +16,8 @@ Presentation only: the mathematics modules (:mod:`~symmetric3rpr.kinematics`,
   of Figs. 5, 6 and 8 (``fig_cells_*``, :func:`~symmetric3rpr.plotting.cells.fig_cell_transitions`);
 * :mod:`~symmetric3rpr.plotting.animation`: animations that move their artists in place;
 * :mod:`~symmetric3rpr.plotting.loops`: a loop about a cusp (Section IV), its figure and animation;
+* :mod:`~symmetric3rpr.plotting.strokes`: planning within a stroke (issue 21): the admissible bands
+  of an aspect, their widths, and a plan inside the stroke beside the unlimited one;
 * :mod:`~symmetric3rpr.plotting._offline_player`: :func:`~symmetric3rpr.plotting._offline_player.animation_html`, matplotlib's HTML
   player with no network access.
 
@@ -58,6 +60,7 @@ from .figures import (
     goal_pose_values,
 )
 from .loops import animate_cusp_loop, draw_cusp_loop, draw_loop_solutions, fig_cusp_loop
+from .strokes import fig_stroke_bands, fig_stroke_plans
 from .style import (
     ASPECT_LABEL_COLORS,
     BASE_COLOR,
@@ -107,6 +110,8 @@ __all__ = [
     "draw_cusp_loop",
     "draw_loop_solutions",
     "fig_cusp_loop",
+    "fig_stroke_bands",
+    "fig_stroke_plans",
     "animate_cusp_loop",
     "goal_pose_values",
     "animation_html",
