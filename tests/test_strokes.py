@@ -17,7 +17,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from symmetric3rpr import Manipulator, canonical_pose
+from symmetric3rpr import Manipulator, canonical_pose, minimal_stroke, plan_path
 from symmetric3rpr import strokes as sk
 from symmetric3rpr.segments import verify_segments
 
@@ -284,3 +284,61 @@ def test_bad_limits_name_limits(limits):
 def test_limits_of_the_wrong_type(limits):
     with pytest.raises(TypeError, match="limits"):
         sk.reachable_modes(Manipulator(1, 0, 1), [4, 4, 4], limits)
+
+
+# ------------------------------------------------- plan_path(limits) and minimal_stroke
+def check_limited_plan(m, plan, start, goal, lim):
+    """A plan inside limits: samples inside, its segments replayed, its ends the poses asked."""
+    slack = 1e-12 * np.max(lim.hi_sq)
+    assert np.all(plan.rho_sq >= lim.lo_sq - slack) and np.all(plan.rho_sq <= lim.hi_sq + slack)
+    assert plan.max_leg_length <= float(np.max(lim.rho_max)) * (1 + 1e-12)
+    np.testing.assert_allclose(plan.rho_sq, m.leg_lengths_squared(*plan.poses.T), rtol=1e-12, atol=slack)
+    size = 1 + np.max(np.abs(plan.poses))
+    np.testing.assert_allclose(plan.poses[0], start)
+    assert pose_distance(np.array(canonical_pose(*plan.poses[-1])), np.array(canonical_pose(*goal))) < 1e-9 * size
+    ok, least = replay_segments(m, plan.rho_sq, plan.poses)
+    assert ok.all()
+    assert least / 2.25 <= plan.min_abs_det <= least * 2.25  # both sample the minimum along the path
+    steps = np.abs(np.diff(plan.poses, axis=0))
+    assert np.max(steps[:, 1:]) <= plan.max_step * (1 + 1e-9)
+    assert np.max(steps[:, 0]) * plan.scale <= plan.max_step * (1 + 1e-9)
+
+
+def test_plan_path_with_limits_on_the_example():
+    """Issue 21's example: the modes 1 and 5 of (4, 4, 4) are joined inside 2.5, not inside 2.2 (the
+    message names limits and the least stroke, which minimal_stroke then achieves)."""
+    m = Manipulator(1, 0, 1)
+    sols = modes_of(m, [4, 4, 4])
+    plan = plan_path(m, sols[1], sols[5], limits=(0, 2.5))
+    check_limited_plan(m, plan, sols[1], sols[5], sk.stroke_limits((0, 2.5)))
+    with pytest.raises(ValueError, match=r"limits.*smallest common rho_max that allows it .* is 2\.28"):
+        plan_path(m, sols[1], sols[5], limits=(0, 2.2))
+    rho_max, tight = minimal_stroke(m, sols[1], sols[5])
+    assert 2.28 < rho_max < 2.29 and tight.max_leg_length <= rho_max
+    check_limited_plan(m, tight, sols[1], sols[5], sk.stroke_limits((0, rho_max)))
+    assert not sk.same_component(m, sols[1], sols[5], (0, rho_max * (1 - 1e-3)))
+    with pytest.raises(ValueError, match="limits"):
+        plan_path(m, sols[1], sols[5], limits=(0, 1.9))  # the poses' legs (2) are outside
+    with pytest.raises(ValueError, match="margin and nu"):
+        plan_path(m, sols[1], sols[5], limits=(0, 2.5), nu=9.0)
+    with pytest.raises(ValueError, match="rho_min"):
+        minimal_stroke(m, sols[1], sols[5], rho_min=2.1)
+
+
+def test_unlimited_plans_report_their_longest_leg():
+    m = Manipulator(1, 0, 1)
+    plan = plan_path(m, *modes_of(m, [4, 4, 4])[[1, 5]])
+    assert plan.limits is None and plan.max_leg_length == float(np.max(plan.rho))
+
+
+@fewer_examples(10, floor=5)
+@given(cases())
+def test_plan_path_with_random_limits(case):
+    """Random geometries and limits: a plan inside the limits between modes that reachable_modes joins."""
+    m, rho_sq, limits = case
+    lim = sk.stroke_limits(limits)
+    sols = modes_of(m, rho_sq)
+    for group in sk.reachable_modes(m, rho_sq, limits):
+        if len(group) > 1:
+            start, goal = sols[group[0]], sols[group[-1]]
+            check_limited_plan(m, plan_path(m, start, goal, limits=limits), start, goal, lim)

@@ -129,7 +129,9 @@ class PathPlan:
         The lower bound asked for :math:`|g|` at the working level.
     min_abs_det : float
         :math:`\min |\det J|` along the path: over the samples and the sub-steps with which
-        :func:`~symmetric3rpr.segments.verify_segments` followed every segment between them.
+        :func:`~symmetric3rpr.segments.verify_segments` followed every segment between them (each
+        factor of :math:`\det J` moves by at most half its value over a sub-step, so this is, to
+        first order, within a factor 2.25 of the minimum over the continuous path).
     max_step : float
         The largest step of :math:`r` and :math:`g` between samples.
     scale : float
