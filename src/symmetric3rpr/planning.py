@@ -39,8 +39,8 @@ at the end: the continued pose must be the goal, and every step at most
 
 from __future__ import annotations
 
-import importlib
 import dataclasses
+import importlib
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -68,7 +68,6 @@ from .singularities import (
     deltoid_center,
     jacobian_determinant,
 )
-
 from .strokes import PSI_SAMPLES, NoStrokePath, least_stroke, stroke_limits, stroke_path
 
 __all__ = [

@@ -103,9 +103,10 @@ class StrokeLimits:
         return np.sqrt(self.hi_sq)
 
     def contains(self, rho_sq):
-        """Whether each joint point (..., 3) has every leg inside the limits (bounds included)."""
+        """Whether each joint point (..., 3) has every leg inside the limits (bounds included, to the
+        rounding of squaring a leg length: a relative 1e-14)."""
         rho_sq = np.asarray(rho_sq, dtype=float)
-        return np.all((rho_sq >= self.lo_sq) & (rho_sq <= self.hi_sq), axis=-1)
+        return np.all((rho_sq >= self.lo_sq * (1 - 1e-14)) & (rho_sq <= self.hi_sq * (1 + 1e-14)), axis=-1)
 
     def __repr__(self):
         return f"StrokeLimits(rho_min={self.rho_min.tolist()}, rho_max={self.rho_max.tolist()})"
