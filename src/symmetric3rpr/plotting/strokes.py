@@ -20,6 +20,8 @@ __all__ = ["draw_stroke_bands", "draw_stroke_widths", "fig_stroke_bands", "draw_
 _BAND_COLORS = ("#9ecae1", "#08519c")  # the largest stroke light, the smallest dark
 _WIDTH_COLORS = ("tab:red", "tab:orange", "tab:blue", "tab:green")
 _MODE_MARKERS = ("o", "s", "^", "D", "v", "P")
+_FREE_COLOR = "tab:orange"  # a plan without limits
+_LIMITED_COLOR = "tab:red"  # a plan inside a stroke
 
 
 def _psi_axis(ax, psi):
@@ -44,7 +46,8 @@ def draw_stroke_bands(ax, bands, *, fontsize=9):
     """
     check_axes(ax)
     psi, tops = bands["psi"], bands["rho_maxes"]
-    for color, i in zip(_BAND_COLORS, (int(np.argmax(tops)), int(np.argmin(tops))), strict=True):
+    shown = sorted({int(np.argmax(tops)), int(np.argmin(tops))}, key=lambda i: -tops[i])
+    for color, i in zip(_BAND_COLORS[-len(shown):] if len(shown) == 1 else _BAND_COLORS, shown, strict=True):
         lo, hi = bands["r_lo"][i], bands["r_hi"][i]
         ax.fill_between(psi, lo, hi, where=np.isfinite(lo), color=color, lw=0,
                         label=rf"admissible, $\rho \leq {tops[i]:.4g}$")
@@ -129,8 +132,8 @@ def draw_plan_track(ax, plan, *, color="black", label=None):
     r = np.where(flip, -poses[:, 1], poses[:, 1])
     jumps = np.flatnonzero(np.abs(np.diff(psi)) > np.pi)
     for k, part in enumerate(np.split(np.arange(len(psi)), jumps + 1)):
-        ax.plot(psi[part], r[part], color=color, lw=1.6, label=label if k == 0 else None)
-    ax.plot(psi[[0, -1]], r[[0, -1]], "o", color=color, ms=5)
+        ax.plot(psi[part], r[part], color=color, lw=2.0, label=label if k == 0 else None, zorder=7)
+    ax.plot(psi[[0, -1]], r[[0, -1]], "o", color=color, ms=5, zorder=7)
 
 
 def fig_stroke_plans(unlimited, limited, bands):
@@ -149,12 +152,12 @@ def fig_stroke_plans(unlimited, limited, bands):
     """
     fig = new_figure(3.4)
     left, right = fig.subplots(1, 2)
-    draw_plan_legs(left, unlimited, color="0.5", label="without limits")
-    draw_plan_legs(left, limited, color="tab:blue", label="inside the stroke")
+    draw_plan_legs(left, unlimited, color=_FREE_COLOR, label="without limits")
+    draw_plan_legs(left, limited, color=_LIMITED_COLOR, label="inside the stroke")
     left.legend(fontsize=8, loc="upper left")
     draw_stroke_bands(right, bands)
-    draw_plan_track(right, unlimited, color="0.5")
-    draw_plan_track(right, limited, color="tab:blue")
+    draw_plan_track(right, unlimited, color=_FREE_COLOR)
+    draw_plan_track(right, limited, color=_LIMITED_COLOR)
     right.legend(fontsize=8, loc="lower left")
     fig.tight_layout()
     return fig
