@@ -75,6 +75,7 @@ _TWO_PI = 2.0 * np.pi
 _STROKE_RTOL = 5e-4  # least_stroke brackets the threshold to this relative width (the issue asks 1e-3)
 _MAX_PATH_SAMPLES = 10**6  # the most samples of a stroke path
 _REFINE_ROUNDS = 60  # rounds of refinement of the dense grid of a stroke path
+_MAX_DENSE = 2 * 10**6  # the most points of that dense grid
 _DOUBLINGS = 200  # bound on the doublings of rho_max looking for a feasible upper end
 
 
@@ -449,8 +450,10 @@ def _sample(m, lim, asp, knots, max_step, scale):
     quarter of the pose's clearance to the singular surfaces.
 
     A dense grid of t (geometric near the ends, where the clearance may grow from near 0) is
-    refined where a step is more than half what is allowed there (at most :data:`_REFINE_ROUNDS`
-    rounds); the samples are then spaced evenly in the cost ``step / allowed``.
+    refined where a step is more than an eighth of the clearance or a hundredth of ``scale``
+    (at most :data:`_REFINE_ROUNDS` rounds, :data:`_MAX_DENSE` points); the samples are then
+    spaced evenly in the cost ``step / allowed``. ValueError naming max_step if that needs more
+    than :data:`_MAX_PATH_SAMPLES` samples.
     """
     ends = np.geomspace(1e-15, 1.0, 256)
     t = np.unique(np.concatenate([np.linspace(0.0, 3.0, 1537), ends, 3.0 - ends]))
@@ -458,15 +461,18 @@ def _sample(m, lim, asp, knots, max_step, scale):
         poses = _path_poses(m, lim, asp, knots, t)
         move = np.max(np.abs(np.diff(poses, axis=0)) * [scale, 1.0, 1.0], axis=1)
         clear = np.minimum(_clearance(m, poses[:-1]), _clearance(m, poses[1:]))
-        allowed = np.maximum(np.minimum(max_step, 0.25 * clear), 1e-300)
-        bad = np.flatnonzero(move > 0.5 * allowed)
+        bad = np.flatnonzero(move > 0.5 * np.minimum(0.25 * clear, 0.01 * scale))
         if not len(bad):
             break
+        if len(t) + len(bad) > _MAX_DENSE:
+            raise ValueError("start or goal is too close to a singularity for a path inside the limits "
+                             f"(its clearance to Sigma_1 or Sigma_2 is {float(np.min(clear)):.3g})")
         t = np.sort(np.concatenate([t, 0.5 * (t[bad] + t[bad + 1])]))
+    allowed = np.maximum(np.minimum(max_step, 0.25 * clear), 1e-300)
     cost = np.concatenate([[0.0], np.cumsum(move / allowed)])
-    if not cost[-1] <= _MAX_PATH_SAMPLES:
-        raise NoStrokePath("the path would need more than MAX_PATH_SAMPLES samples (an end too close to a "
-                           "singularity)")
+    if not cost[-1] * 1.25 <= _MAX_PATH_SAMPLES:
+        raise ValueError(f"max_step = {max_step:g} is too small: the path inside the limits would need about "
+                         f"{cost[-1] * 1.25:.3g} samples, more than {_MAX_PATH_SAMPLES}; use a larger max_step")
     n = int(math.ceil(cost[-1] * 1.25)) + 1
     t_s = np.interp(np.linspace(0.0, cost[-1], n + 1), cost, t)
     t_s[0], t_s[-1] = 0.0, 3.0
@@ -500,6 +506,9 @@ def stroke_path(m, start, goal, limits, max_step, scale):
     ------
     NoStrokePath
         If no admissible path joins them (their angles are on different arcs).
+    ValueError
+        If the path would need more than a million samples (``max_step`` too small), or an end is
+        too close to a singularity.
     """
     lim = stroke_limits(limits)
     p = _canonical([start, goal])
