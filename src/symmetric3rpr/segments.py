@@ -17,7 +17,9 @@ along every segment in sub-steps, by Newton's method on the leg lengths (4)-(6) 
 
 and at the end of each segment that the continued pose is the next sample's pose. Each segment
 has its own sub-step: the whole segment at first, 1.5 times longer after an accepted one,
-halved after a refused one; a segment whose sub-step falls below ``1 / MAX_SUBSTEPS`` of it fails.
+halved after a refused one; a segment whose sub-step falls below 1e-14 of it (rounding), or that
+is not done after :data:`MAX_SUBSTEPS` rounds, fails. Changes of a factor below its rounding
+(1e-12 of its terms) are not counted.
 All segments are followed together (vectorised over the segments). :math:`\min |\det J|` over
 the sub-steps is the minimum along the path that a plan reports.
 """
@@ -33,12 +35,12 @@ from .singularities import critical_r
 
 __all__ = ["SegmentCheck", "verify_segments", "MAX_SUBSTEPS"]
 
-MAX_SUBSTEPS = 2**20
-"""A sub-step shorter than ``1 / MAX_SUBSTEPS`` of its segment fails the segment."""
+MAX_SUBSTEPS = 10**5
+"""The most rounds of sub-steps: a segment not followed to its end within them fails."""
 
 _NEWTON = 8  # Newton iterations per sub-step
 _FIRST = 1  # the first sub-step is the whole segment; then x 1.5 when accepted, / 2 when not
-_MAX_ITERATIONS = 100_000  # bound on the rounds of sub-steps (all segments advance together)
+_DS_FLOOR = 1e-14  # a sub-step shorter than this fraction of its segment fails it (rounding)
 
 
 @dataclass(frozen=True)
@@ -118,7 +120,11 @@ def _sub_step(m, pose, target, scale, tol):
     drift = np.max(np.abs(new - predicted) * [scale, 1.0, 1.0], axis=1)
     ok &= drift <= 0.25 * move + 1e-12 * scale
     f0, f1 = _factors(m, pose), _factors(m, new)
-    ok &= np.all((np.sign(f0) == np.sign(f1)) & (np.abs(f1 - f0) <= 0.5 * np.minimum(np.abs(f0), np.abs(f1))), axis=1)
+    # rounding of the factors: of g, and of r_Gamma(psi) - r (large terms on thin triangles)
+    noise = 1e-12 * np.stack([np.abs(new[:, 2]) + scale,
+                              np.abs(new[:, 1]) + np.abs(critical_r(m, new[:, 0])) + scale], axis=-1)
+    same = (np.sign(f0) == np.sign(f1)) & (np.minimum(np.abs(f0), np.abs(f1)) > noise)
+    ok &= np.all(same & (np.abs(f1 - f0) <= 0.5 * np.minimum(np.abs(f0), np.abs(f1)) + noise), axis=1)
     return new, ok
 
 
@@ -132,7 +138,7 @@ def _follow(m, rho_sq, poses, scale):
     det = np.abs(_det(m, pose))
     steps = np.zeros(n, dtype=int)
     active, failed = np.ones(n, dtype=bool), np.zeros(n, dtype=bool)
-    for _ in range(_MAX_ITERATIONS):
+    for _ in range(MAX_SUBSTEPS):
         idx = np.flatnonzero(active)
         if not len(idx):
             break
@@ -145,7 +151,7 @@ def _follow(m, rho_sq, poses, scale):
         steps[acc] += 1
         ds[acc] *= 1.5
         ds[rej] *= 0.5
-        failed[rej[ds[rej] < 1.0 / MAX_SUBSTEPS]] = True
+        failed[rej[ds[rej] < _DS_FLOOR]] = True
         active = ~failed & (s < 1.0)
     else:
         failed |= s < 1.0
