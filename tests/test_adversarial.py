@@ -53,6 +53,8 @@ VALID = {
     "margin": 0.1, "max_step": 0.01, "name": "start", "cusp": 1, "scale": 1.0, "g_from": 0.5, "g_to": 0.7,
     "waypoints": M.deltas(0.3, 0.4) + np.array([[0.0, 0.0], [0.05, 0.02]]),
     "plan": importlib.import_module("symmetric3rpr.loops").example_loop(), "cells": cl.slice_cells(M, 1.0),
+    "limits": (0.0, 4.0), "rho_min": 0.0, "pose_a": START, "pose_b": GOAL, "rho_maxes": np.array([2.5, 3.0]),
+    "samples": 181,
 }
 OMIT = object()
 OVERRIDES = {"pose_values": {"pose": GOAL}, "require_regular": {"pose": GOAL, "name": "pose"},

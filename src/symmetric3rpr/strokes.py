@@ -49,8 +49,9 @@ import math
 
 import numpy as np
 
+from . import singularities
 from ._validation import finite_array, last_axis, takes_manipulator
-from .singularities import SINGULAR_TOL, aspect, critical_r, singularity_distances
+from .singularities import SINGULAR_TOL, critical_r, singularity_distances
 
 __all__ = [
     "PSI_SAMPLES",
@@ -174,26 +175,26 @@ def _side(m, asp):
 
 
 @takes_manipulator
-def admissible_r(m, psi, limits, asp):
+def admissible_r(m, psi, limits, aspect):
     r"""The interval :math:`r_{lo}(\psi) < r < r_{hi}(\psi)` of the admissible poses of an aspect.
 
     For the representative :math:`g > 0`: the :math:`r` for which some :math:`g > 0` puts every
     leg strictly inside ``limits``, on the side of :math:`\Gamma` (equation (11)) of aspect
-    ``asp`` (see the module docstring). Empty where ``r_lo >= r_hi``.
+    ``aspect`` (see the module docstring). Empty where ``r_lo >= r_hi``.
 
     Parameters
     ----------
     m : Manipulator
     psi : array_like
     limits : limits (see :func:`stroke_limits`)
-    asp : {+1, -1}
+    aspect : {+1, -1}
 
     Returns
     -------
     r_lo, r_hi : ndarray, shape of ``psi``
     """
     lim = stroke_limits(limits)
-    return _interval(m, finite_array("psi", psi), lim, _side(m, asp))
+    return _interval(m, finite_array("psi", psi), lim, _side(m, aspect))
 
 
 _PAIRS = np.array([(i, j) for i in range(3) for j in range(3) if i != j])
@@ -325,7 +326,7 @@ def same_component(m, pose_a, pose_b, limits):
     """
     lim = stroke_limits(limits)
     p = _canonical([pose_a, pose_b])
-    asp = aspect(m, p[:, 0], p[:, 1], p[:, 2])
+    asp = singularities.aspect(m, p[:, 0], p[:, 1], p[:, 2])
     if asp[0] != asp[1]:
         return False
     labels, _, _ = _arcs(m, lim, asp[0], p[:, 0])
@@ -388,7 +389,7 @@ def reachable_modes(m, rho_sq, limits):
     regular = np.all(singularity_distances(m, sols) > SINGULAR_TOL * _size(m), axis=-1)
     for asp in (1, -1):
         mine = np.flatnonzero(regular)
-        mine = mine[aspect(m, *sols[mine].T) == asp] if len(mine) else mine
+        mine = mine[singularities.aspect(m, *sols[mine].T) == asp] if len(mine) else mine
         if not len(mine):
             continue
         labels, _, _ = _arcs(m, lim, asp, sols[mine, 0])
@@ -512,8 +513,8 @@ def stroke_path(m, start, goal, limits, max_step, scale):
     """
     lim = stroke_limits(limits)
     p = _canonical([start, goal])
-    asp = aspect(m, p[0, 0], p[0, 1], p[0, 2])
-    if aspect(m, p[1, 0], p[1, 1], p[1, 2]) != asp:
+    asp = singularities.aspect(m, p[0, 0], p[0, 1], p[0, 2])
+    if singularities.aspect(m, p[1, 0], p[1, 1], p[1, 2]) != asp:
         raise NoStrokePath
     turn = _turn(m, lim, asp, p[0, 0], p[1, 0])
     knots = (float(p[0, 0]), turn, *_fractions(m, lim, asp, p[0]), *_fractions(m, lim, asp, p[1]))
@@ -528,7 +529,7 @@ def stroke_path(m, start, goal, limits, max_step, scale):
 
 def _feasible(m, p, lo_sq, rho_max):
     lim = StrokeLimits(lo_sq, np.full(3, rho_max * rho_max))
-    asp = aspect(m, p[0, 0], p[0, 1], p[0, 2])
+    asp = singularities.aspect(m, p[0, 0], p[0, 1], p[0, 2])
     labels, _, _ = _arcs(m, lim, asp, p[:, 0])
     return bool(labels[0] >= 0 and labels[0] == labels[1]) or _same_psi(p)
 
@@ -577,12 +578,12 @@ ho_{\max}` (the admissible set grows with it) between the legs of the two
 
 
 @takes_manipulator
-def stroke_bands(m, rho_sq, rho_maxes, asp, *, rho_min=0.0, samples=721):
+def stroke_bands(m, rho_sq, rho_maxes, aspect, *, rho_min=0.0, samples=721):
     r"""What a figure of the admissible sets of an aspect shows: bands of :math:`(\psi, r)` and the modes.
 
     For each common upper limit of ``rho_maxes`` (lower limit ``rho_min``), the admissible interval
     :math:`r_{lo}(\psi) < r < r_{hi}(\psi)` (:func:`admissible_r`) over one turn of :math:`\psi`;
-    with :math:`\Gamma` (equation (11)) and the modes of aspect ``asp`` at ``rho_sq``
+    with :math:`\Gamma` (equation (11)) and the modes of aspect ``aspect`` at ``rho_sq``
     (representatives :math:`g > 0`, :math:`\psi \in [0, 2\pi)`) with their group of
     :func:`reachable_modes` at each limit.
 
@@ -602,11 +603,11 @@ def stroke_bands(m, rho_sq, rho_maxes, asp, *, rho_min=0.0, samples=721):
     sols = _canonical(sols[~np.isnan(sols[:, 0])])
     regular = np.all(singularity_distances(m, sols) > SINGULAR_TOL * _size(m), axis=-1)
     rows = np.flatnonzero(regular)
-    rows = rows[aspect(m, *sols[rows].T) == asp] if len(rows) else rows
+    rows = rows[singularities.aspect(m, *sols[rows].T) == aspect] if len(rows) else rows
     lows, highs, widths, groups = [], [], [], []
     for top in rho_maxes:
         lim = stroke_limits((rho_min, float(top)), rho_sq)
-        lo, hi = _interval(m, psi, lim, _side(m, asp))
+        lo, hi = _interval(m, psi, lim, _side(m, aspect))
         lows.append(np.where(hi > lo, lo, np.nan))
         highs.append(np.where(hi > lo, hi, np.nan))
         widths.append(np.clip(hi - lo, -_size(m), _size(m)))
