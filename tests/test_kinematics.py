@@ -7,9 +7,13 @@ from hypothesis import assume, example, given
 from hypothesis import strategies as st
 
 from symmetric3rpr import Manipulator, from_rigid_motion
-from symmetric3rpr.kinematics import real_cubic_roots
+from symmetric3rpr.assembly_modes import classified_solutions, inside_deltoid
+from symmetric3rpr.cells import solution_count
+from symmetric3rpr.kinematics import EXACT_DISTANCE, real_cubic_roots
+from symmetric3rpr.singularities import deltoid_normals
 
-from .conftest import geometries, pose_distance, poses
+from .conftest import fewer_examples, geometries, pose_distance, poses
+from .kinematics_support import distance_to_c, exact_solutions
 
 REL = 1e-9
 
@@ -219,6 +223,75 @@ def test_near_double_roots(m, psi, g, eps):
     e = 10 * scale
     tol = e + (e * (2 * abs(r) + e) + eta) / g
     assert np.nanmin(pose_distance(sols, np.array([psi, r, g]))) < tol
+
+
+# ------------------------------------------- counts next to C, against an exact counter
+EPS = np.finfo(float).eps
+# offsets along the normal of C, relative to the width of C: 1e-8 to 1e-13, outside and inside
+OFFSETS = [side * 10.0**-k for k in range(8, 14) for side in (1.0, -1.0)]
+COUNTED = {"points": 0, "beyond the bound": 0, "within it": 0}  # reported by the test's docstring
+
+
+def _width_of_c(m):
+    """The larger side of the bounding box of C (the w_C of EXACT_DISTANCE)."""
+    return float(np.max(np.ptp(m.deltoid(3001), axis=0)))
+
+
+def _check_count_near_c(m, rho):
+    """solution_count and direct_kinematics at ``rho`` against the exact counter, as documented:
+    exact beyond EXACT_DISTANCE eps (w_C + max rho^2) from C, else never fewer and at most the
+    four poses of the complex pair's double root more (where the point is outside C)."""
+    exact = exact_solutions(m, rho)
+    counted = int(solution_count(m, rho))
+    poses_ = m.direct_kinematics(rho)
+    assert int(np.sum(np.isfinite(poses_[:, 0]))) == counted
+    rounding = EPS * (_width_of_c(m) + float(np.max(rho)))
+    # a root whose g^2 is within rounding of 0 is on S2, where the count is not promised
+    s2 = [g for g in exact["g2"] if abs(g) <= EXACT_DISTANCE * EPS * float(np.max(rho))]
+    allowed = {exact["count"] + 2 * k for k in range(-len(s2), len(s2) + 1)}
+    point = np.array([(rho[1] - rho[0]) / 4, (rho[2] - rho[0]) / 4])  # correctly rounded
+    distance = distance_to_c(m, point) - 16 * EPS * float(np.max(np.abs(point)))  # a lower bound
+    COUNTED["points"] += 1
+    if distance > EXACT_DISTANCE * rounding:
+        COUNTED["beyond the bound"] += 1
+        assert counted in allowed, (m, rho.tolist(), exact, distance / rounding)
+    else:
+        COUNTED["within it"] += 1
+        more = 4 if exact["sign"] < 0 and exact["pair_g2"] > 0 else 0
+        assert counted in allowed | {c + more for c in allowed}, (m, rho.tolist(), exact)
+
+
+@fewer_examples(4)
+@given(geometries(), st.floats(-np.pi / 2, np.pi / 2, exclude_max=True), st.floats(0.05, 3.0))
+@example(Manipulator(1.0, 0.0, 1.0), 0.3, 0.7071067811865476)  # the reproducer's double root (issue 20)
+@example(Manipulator(0.6704128800046512, 1.1138767476556324, 0.438200971761586), -0.13898462740453266, 1.0)
+def test_counts_near_c_against_an_exact_counter(m, psi, g):
+    """Counts at joint points 1e-8 to 1e-13 (of the width of C) from C, inside and outside.
+
+    The point of C at the angle psi of Gamma, moved along the normal of C (deltoid_normals), at the
+    slice rho1^2 = 4 (r_Gamma^2 + g^2), against exact rational arithmetic on the discriminant of
+    (9) and 60-digit roots (kinematics_support). The second example is 1.3e-4 from a cusp, where
+    the wedge of C is 1e-11 wide: its outer offsets cross the other arc.
+    Measured on the thorough profile (HYPOTHESIS_PROFILE=thorough): see the report of issue 20.
+    """
+    r = float(m.critical_r(psi))
+    on_c, normal = m.deltas(psi, r), deltoid_normals(m, psi)
+    width = _width_of_c(m)
+    rho1 = 4.0 * (r * r + g * g)
+    for offset in OFFSETS:
+        delta = on_c + offset * width * normal
+        _check_count_near_c(m, np.array([rho1, rho1 + 4.0 * delta[0], rho1 + 4.0 * delta[1]]))
+
+
+def test_phantom_solutions_just_outside_c_are_gone():
+    """Issue 20: a joint point 1e-12 outside C had 6 solutions (two roots of (9) that do not exist)."""
+    m = Manipulator(1.0, 0.0, 1.0)
+    rho = np.array([2.4988410700883907, 3.4505460216263204, 2.0132817338981583])
+    assert not inside_deltoid(m, (rho[1:] - rho[0]) / 4)
+    assert exact_solutions(m, rho)["count"] == 2
+    assert solution_count(m, rho) == 2
+    assert np.sum(np.isfinite(m.direct_kinematics(rho)[:, 0])) == 2
+    assert len(classified_solutions(m, rho)) == 2
 
 
 def test_on_sigma2_solutions_are_doubled(example):

@@ -155,9 +155,13 @@ def solution_count(m, rho_sq):
     Returns
     -------
     int or ndarray of int, shape (...)
-        0, 2, 4 or 6. Exact away from :math:`S_1 \cup S_2`; on :math:`S_2` a double
-        solution (:math:`g = 0`) is not counted, on :math:`S_1` the double root of (9)
-        counts as one or two roots depending on rounding.
+        0, 2, 4 or 6, the count of :meth:`~symmetric3rpr.kinematics.Manipulator.direct_kinematics`
+        (whose Notes say how close to :math:`C` it is exact: farther than
+        :data:`~symmetric3rpr.kinematics.EXACT_DISTANCE` :math:`\varepsilon\,(w_C + \max_i \rho_i^2)`).
+        Closer to :math:`C` (on :math:`S_1`) a double root of (9) counts as two roots, and a
+        point outside :math:`C` may be counted as its neighbours inside are (two or four
+        solutions more, never fewer). On :math:`S_2` a double solution (:math:`g = 0`) is
+        not counted.
     """
     rho_sq = _joint_points(rho_sq)
     flat = rho_sq.reshape(-1, 3)
@@ -166,7 +170,9 @@ def solution_count(m, rho_sq):
         block = flat[start : start + _BLOCK].T
         delta2 = (block[1] - block[0]) / 4.0
         delta3 = (block[2] - block[0]) / 4.0
-        _, r = m._psi_r_solutions(delta2, delta3)
+        # delta known to the rounding of the leg lengths, as in Manipulator.direct_kinematics
+        delta_err = np.finfo(float).eps * np.maximum(np.maximum(block[0], block[1]), block[2])
+        _, r = m._psi_r_solutions(delta2, delta3, delta_err)
         # NaN r (no k-th real root) compares False.
         out[start : start + _BLOCK] = 2 * np.count_nonzero(r * r < block[0] / 4.0, axis=0)
     out = out.reshape(rho_sq.shape[:-1])

@@ -31,13 +31,26 @@ from ._validation import (
     last_axis,
 )
 
-__all__ = ["Manipulator", "real_cubic_roots", "GEOMETRY_MIN", "GEOMETRY_MAX", "MAX_ABS"]
+__all__ = ["Manipulator", "real_cubic_roots", "EXACT_DISTANCE", "GEOMETRY_MIN", "GEOMETRY_MAX", "MAX_ABS"]
 
 # Rotations psi0 tried for the cubic; the best conditioned one is kept per point.
 _ROTATIONS = np.array([0.0, np.pi / 4, np.pi / 2, 3 * np.pi / 4])
 _SQRT8 = np.sqrt(8.0)
 _BLOCK = 8192  # points solved together by direct_kinematics (temporaries stay in cache)
 _EPS64 = 64.0 * np.finfo(float).eps
+EXACT_DISTANCE = 1000.0
+r"""Counts of the direct kinematics are exact farther from :math:`C` than this many times the rounding.
+
+At joint points whose :math:`(\delta_2, \delta_3)` lies farther from :math:`C` than
+``EXACT_DISTANCE * eps * (w_C + max(rho_sq))`` (``eps`` the machine epsilon, :math:`w_C` the larger
+side of the bounding box of :math:`C`), :meth:`Manipulator.direct_kinematics` and
+:func:`symmetric3rpr.cells.solution_count` return exactly as many solutions as the leg lengths
+have (off :math:`S_2`). A measured figure, with a margin: the largest distance of a wrong count
+on random geometries was 186 (720 points, before the test); the test
+``tests/test_kinematics.py::test_counts_near_c_against_an_exact_counter`` re-measures it against
+exact rational arithmetic at points 1e-8 to 1e-13 of :math:`w_C` from :math:`C`.
+"""
+_U = 0.5 * np.finfo(float).eps  # unit roundoff
 _TINY = 1e-300
 _HALF_SQRT3 = np.sqrt(3.0) / 2.0
 _COS = np.cos(_ROTATIONS)
@@ -87,7 +100,7 @@ def real_cubic_roots(a3, a2, a1, a0, sort=True, leading_axis=False, near_double=
     return _real_cubic_roots(a3, a2, a1, a0, bool(sort), bool(leading_axis), near_double, bool(polish))
 
 
-def _real_cubic_roots(a3, a2, a1, a0, sort, leading_axis, near_double, polish):
+def _real_cubic_roots(a3, a2, a1, a0, sort, leading_axis, near_double, polish, coef_err=None):
     """:func:`real_cubic_roots` without the input checks (float arrays of one shape)."""
     # Written for speed (this is the inner loop of the direct kinematics): selections
     # are arithmetic on masks where that is exact, np.where only where NaN must pass.
@@ -100,8 +113,14 @@ def _real_cubic_roots(a3, a2, a1, a0, sort, leading_axis, near_double, polish):
     third_p = P * (1.0 / 3.0)
     cube = third_p * third_p * third_p
     hq2 = half_q * half_q
-    disc = hq2 + cube
-    three = disc <= _EPS64 * (hq2 + np.abs(cube))
+    disc = hq2 + cube  # < 0: three distinct real roots, > 0: one (and a complex pair)
+    if coef_err is None:
+        three = disc <= _EPS64 * (hq2 + np.abs(cube))
+    else:
+        # The sign of disc decides wherever it exceeds its error bound; within the bound the
+        # roots are three real ones (a double root), so no real double root is lost.
+        three = disc <= 0.0
+        band = _near_double_band(inv, coef_err, p2, p1, p0, shift, half_q, third_p, hq2, cube, disc)
 
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
         # Three real roots: u = 2 sqrt(-P/3) cos((theta - 2 pi k)/3).
@@ -119,8 +138,13 @@ def _real_cubic_roots(a3, a2, a1, a0, sort, leading_axis, near_double, polish):
     roots = np.empty((3,) + a3.shape)
     roots[0] = single + three * (two_m * ct - single)
     pair = np.nan
-    near_double = np.asarray(near_double, dtype=float)
-    if np.any(near_double > 0):
+    if coef_err is not None:
+        if band.size:
+            # disc > 0 within its bound: the complex pair -u1/2 +- iy (y within rounding of 0)
+            # is returned as the double root -u1/2; disc <= 0 is already three real roots.
+            pair = np.full(three.shape, np.nan)
+            pair.reshape(-1)[band] = -0.5 * single.reshape(-1)[band]
+    elif np.any(near_double > 0):
         # The other roots of u^3 + P u + Q with real root u1: -u1/2 +- i sqrt(3 u1^2/4 + P).
         # re is the pair's real part in the shifted variable u = t + shift; the limit is relative
         # to the real part x = re - shift of the roots themselves.
@@ -155,6 +179,56 @@ def _real_cubic_roots(a3, a2, a1, a0, sort, leading_axis, near_double, polish):
         roots = np.moveaxis(roots, 0, -1)
     return np.sort(roots, axis=0 if leading_axis else -1) if sort else roots
 
+
+
+def _monic_errors(rel, a):
+    """Error bound of a monic coefficient ``a`` (``|a|``) of a cubic whose coefficients are
+    known to ``rel`` times its leading one: to first order ``rel (1 + |a|)``, doubled rounding."""
+    return rel * (1.0 + a) + (2.0 * _U) * a
+
+
+def _discriminant_error(rel, s, a1, a0, half_q, third_p, hq2, cube):
+    r"""Running error bound of :math:`D = (Q/2)^2 + (P/3)^3`, the discriminant of the depressed cubic.
+
+    The monic cubic :math:`t^3 + p_2 t^2 + p_1 t + p_0` is depressed by :math:`t = u - s`,
+    :math:`s = p_2/3`: :math:`P = p_1 - 3s^2`, :math:`Q = 2s^3 - p_1 s + p_0`. Its coefficients
+    are known to :func:`_monic_errors` (``rel`` the error of the cubic's coefficients divided by
+    its leading one); ``s, a1, a0`` are :math:`|s|, |p_1|, |p_0|`. The errors of :math:`P, Q`
+    are their first-order propagation plus the rounding of their own evaluation (``4u`` and
+    ``10u`` times the sum of the absolute values of their terms, ``u`` the unit roundoff); that
+    of :math:`D` is the exact propagation of those (second and third order included) plus
+    ``6u`` (:math:`(Q/2)^2 + |P/3|^3`). Every argument may be a scalar that bounds the array it
+    stands for: the bound then holds for every point.
+    """
+    e2, e1, e0 = _monic_errors(rel, 3.0 * s), _monic_errors(rel, a1), _monic_errors(rel, a0)
+    ss = s * s
+    err_p = e1 + 2.0 * s * e2 + (4.0 * _U) * (a1 + 3.0 * ss)
+    err_q = e0 + s * e1 + (2.0 * ss + a1 / 3.0) * e2 + (10.0 * _U) * (2.0 * ss * s + a1 * s + a0)
+    err_t = err_p / 3.0  # of P/3
+    at = np.abs(third_p)
+    return ((np.abs(half_q) + 0.25 * err_q) * err_q + ((3.0 * at + 3.0 * err_t) * at + err_t * err_t) * err_t
+            + (6.0 * _U) * (hq2 + np.abs(cube)))
+
+
+def _near_double_band(inv, coef_err, p2, p1, p0, shift, half_q, third_p, hq2, cube, disc):
+    r"""Flat indices of the points whose depressed discriminant is positive but within its error bound.
+
+    There (9) has a complex pair that a change of its coefficients within ``coef_err`` (absolute)
+    could make a double real root. The bound is :func:`_discriminant_error`; it is first
+    evaluated with the largest monic coefficients of the block (one bound valid for every point,
+    a cheap filter), then point by point at the few points it leaves, all near :math:`C`.
+    """
+    rel = coef_err * np.abs(inv)
+    rel = rel * (1.0 + 4.0 * rel)  # first order in rel: a margin for the second
+    s, a1, a0 = np.abs(shift), np.abs(p1), np.abs(p0)
+    coarse = _discriminant_error(float(np.max(rel)), float(np.max(s)), float(np.max(a1)), float(np.max(a0)),
+                                 half_q, third_p, hq2, cube)
+    idx = np.flatnonzero((disc > 0.0) & (disc <= coarse))
+    if idx.size:  # rare: only near the curve C
+        take = (rel, s, a1, a0, half_q, third_p, hq2, cube, disc)
+        rel, s, a1, a0, half_q, third_p, hq2, cube, disc = (np.broadcast_to(v, inv.shape).reshape(-1)[idx] for v in take)
+        idx = idx[disc <= _discriminant_error(rel, s, a1, a0, half_q, third_p, hq2, cube)]
+    return idx
 
 
 def _delegate(module, name, params, summary):
@@ -314,6 +388,21 @@ class Manipulator(ManipulatorBase):
             common + (b * d * d - b * b * d),
         )
 
+    def _coefficient_error(self, delta2, delta3, delta_err):
+        r"""An absolute error bound of the coefficients of (9) computed by :meth:`_cubic` (and flipped).
+
+        Each coefficient is :math:`\delta_2, \delta_3` times slopes of absolute sum at most
+        :math:`L = b + |d| + |h|`, plus a constant of the geometry, all terms of absolute sum at
+        most :math:`G = bh^2 + 2b|dh| + b^2|h| + bd^2 + b^2|d|`. So a change of :math:`\delta` by
+        ``delta_err`` changes it by :math:`L` ``delta_err``, and its evaluation (and the flip
+        :math:`\psi_0 = \pi/2` of :meth:`_psi_r_solutions`, which adds two coefficients) rounds by
+        at most :math:`8u\,L(|\delta_2| + |\delta_3|) + 10u\,G`, :math:`u` the unit roundoff.
+        """
+        b, d, h = self.b, abs(self.d), abs(self.h)
+        size = b + d + h
+        constant = b * h * h + 2.0 * b * d * h + b * b * h + b * d * d + b * b * d
+        return size * (delta_err + (8.0 * _U) * (np.abs(delta2) + np.abs(delta3))) + (10.0 * _U) * constant
+
     def _psi_r_solutions(self, delta2, delta3, delta_err=0.0):
         r"""All real :math:`(\psi, r)` with :math:`\Phi(\psi, r) = (\delta_2, \delta_3)`.
 
@@ -325,11 +414,18 @@ class Manipulator(ManipulatorBase):
         (10) when :math:`\cos\psi` is large and stays exact at
         :math:`\psi = \pm\pi/2`.
 
-        ``delta_err`` is the absolute rounding of :math:`\delta_2, \delta_3` (from the leg
-        lengths they were computed from). A complex pair of roots that a change of
-        :math:`\delta` within it would make real is a double root (a point of :math:`C`, where
-        (9) has one): the coefficients of (9) are linear in :math:`\delta`, with slopes
-        :math:`h, d, b`, so they are known to :math:`(b + |d| + |h|)` ``delta_err``.
+        How many real roots: the sign of the discriminant :math:`D` of the depressed monic cubic
+        (negative: three distinct real roots, positive: one) decides wherever :math:`|D|` exceeds
+        its running error bound (:func:`_discriminant_error`), which follows the rounding of every
+        term from :math:`\delta` to :math:`D`, with :math:`\delta_2, \delta_3` known to
+        ``delta_err`` (absolute; the rounding of the leg lengths they come from,
+        :meth:`direct_kinematics` passes :math:`\varepsilon \max_i \rho_i^2`) and the coefficients
+        of (9) to :meth:`_coefficient_error`. Within the bound (:math:`(\delta_2, \delta_3)` on
+        :math:`C` to rounding) the roots are returned as three real ones: with :math:`D \le 0`
+        the three of the closed form, with :math:`D > 0` the real root and the real part of the
+        complex pair twice, a double root. So a real double root (a point of :math:`C`) is never
+        lost, and a point outside :math:`C` gets the pair of its neighbours inside only within
+        the bound.
 
         Returns
         -------
@@ -366,13 +462,12 @@ class Manipulator(ManipulatorBase):
             q1[rotate] = c * (w1 * (cc - 2 * ss) + 3 * w3 * ss) + s * (w2 * (2 * cc - ss) - 3 * w0 * cc)
             q2[rotate] = c * (w2 * (cc - 2 * ss) + 3 * w0 * ss) + s * (w1 * (ss - 2 * cc) + 3 * w3 * cc)
             q3[rotate] = c * (w3 * cc + w1 * ss) - s * (w0 * ss + w2 * cc)
-        # Rounding of the coefficients: 1e-12 of the largest from the arithmetic, or that of
-        # delta (the rotation sums four terms, hence the factor 16 with room); divided by the
-        # leading one for the monic cubic.
-        size = np.maximum(np.maximum(np.abs(q0), np.abs(q1)), np.maximum(np.abs(q2), np.abs(q3)))
-        spread = 16.0 * (self.b + abs(self.d) + abs(self.h)) * delta_err
-        near = np.sqrt(3.0 * np.maximum(1e-12 * size, spread) / (np.abs(q3) + _TINY))
-        t = _real_cubic_roots(q3, q2, q1, q0, False, True, near, False)
+        # Error of the coefficients: that of delta (slopes at most b + |d| + |h|) plus the rounding
+        # of (9) and of the choice of psi0 (_coefficient_error).
+        err = self._coefficient_error(delta2, delta3, delta_err)
+        if rotate.size:  # a rotation mixes the four coefficients: sums of |its entries| <= 2 sqrt(2)
+            err[rotate] = _SQRT8 * err[rotate] + (32.0 * _U) * (np.abs(w0) + np.abs(w1) + np.abs(w2) + np.abs(w3))
+        t = _real_cubic_roots(q3, q2, q1, q0, False, True, 0.0, False, err)
         # Row by row (one root at a time): arrays of one block each stay small enough for
         # the allocator to reuse them, where (3, block) temporaries would be mapped afresh.
         psi = np.empty_like(t)
@@ -418,6 +513,23 @@ class Manipulator(ManipulatorBase):
             (:math:`g = 0`) a solution appears twice.  The array is a (transposed) view
             of a buffer laid out solution by solution, for speed;
             ``np.ascontiguousarray`` gives a C-ordered copy if one is needed.
+
+        Notes
+        -----
+        Exact near :math:`C`: the number of real roots of (9) is decided by the sign of a
+        discriminant against its running error bound (:meth:`_psi_r_solutions`), with
+        :math:`\delta_2, \delta_3` known to :math:`\varepsilon \max_i \rho_i^2` (the rounding
+        that leg lengths computed from a pose carry; :math:`\varepsilon` the machine epsilon).
+        So the solutions are exactly those of the given leg lengths, in number, at every joint
+        point whose :math:`(\delta_2, \delta_3)` is farther from :math:`C` than
+        :data:`EXACT_DISTANCE` :math:`\cdot\, \varepsilon\, (w_C + \max_i \rho_i^2)`,
+        :math:`w_C` the larger side of the bounding box of :math:`C` (and :math:`g^2` not within
+        rounding of 0: off :math:`S_2`). Closer to :math:`C` the sign is not trusted and a
+        complex pair of roots of (9) is returned as a double root (the same pose twice, with
+        each sign of :math:`g`): points inside :math:`C` keep all their solutions, points
+        outside may get the four poses of that double root (:math:`\Sigma_1`) as their
+        neighbours inside have them, never fewer solutions. A pose whose leg lengths were
+        computed (with rounding) is thus found even on :math:`\Sigma_1`.
         """
         rho_sq = last_axis("rho_sq", rho_sq, 3)
         if np.any(rho_sq < 0):
