@@ -7,7 +7,7 @@ deflated by a known root with numpy.roots.
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from symmetric3rpr import Manipulator
@@ -238,11 +238,16 @@ def test_section_self_tangency_at_d_zero():
 
 @settings(max_examples=12)
 @given(geometries(), st.floats(0.05, 4.0), st.booleans())
+# issue 18: an exact crossing within 1e-3 of an arc end, whose polyline crossing the filter of the
+# ends removed (it was then reported missed)
+@example(Manipulator(0.3125, -0.0078125, 2.625), 0.6484375, True)
 def test_slice_vertices_on_both_curves_and_against_polylines(m, scale, by_labels):
     """The exact vertices of a slice (cells._slice_vertices: arc ends, the closed-form
     self-crossings of S2, the crossings of S2 with C from the discriminant along S2): each lies
     on both of its curves, and the crossings of dense polylines of the curves refined by
-    Newton's method are among them (away from the arc ends, where S1 and S2 are tangent)."""
+    Newton's method are among them (away from the arc ends, where S1 and S2 are tangent and the
+    polylines may cross where the curves do not); every exact crossing is among the polylines'
+    (all of them, near the ends too), unless its two curves are nearly tangent there."""
     c = scale * float(np.max(m.bifurcation_values())) + 1e-3
     branches, (links, crossings) = _slice_curves(m, c, by_labels)
     size = _curve_size(branches)
@@ -254,8 +259,8 @@ def test_slice_vertices_on_both_curves_and_against_polylines(m, scale, by_labels
             assert np.hypot(*(branches[b].func(np.array([s]))[0] - point)) <= 1e-9 * size
     exact = np.array([p for *_, p in crossings]).reshape(-1, 2)
     ends = np.array([branches[b].func(np.array([s]))[0] for (b, s), _ in links]).reshape(-1, 2)
-    newton = _polyline_crossings(branches)
-    newton = newton[_far_from(newton, ends, 1e-3 * size)]
+    found = _polyline_crossings(branches)
+    newton = found[_far_from(found, ends, 1e-3 * size)]
     assert not np.any(_far_from(newton, exact, 1e-6 * size))
-    for (first, second, _), missed in zip(crossings, _far_from(exact, newton, 1e-6 * size), strict=True):
+    for (first, second, _), missed in zip(crossings, _far_from(exact, found, 1e-6 * size), strict=True):
         assert not missed or _crossing_angle(branches, first, second) < 0.05
