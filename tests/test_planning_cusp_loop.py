@@ -87,11 +87,11 @@ def check_loop(m, plan, c, cusp, encircle=True, away=0.1):
     assert np.max(steps[:, 1:]) <= plan.max_step * (1 + 1e-9)
     assert np.max(steps[:, 0]) <= plan.max_step / scale * (1 + 1e-9)
     rho = m.leg_lengths_squared(plan.poses[:, 0], plan.poses[:, 1], plan.poses[:, 2])
-    np.testing.assert_allclose(rho, plan.rho_sq, atol=1e-9 * (1 + c))
+    np.testing.assert_allclose(rho, plan.rho_sq, atol=1e-9 * c)  # c = rho1^2 scales with the manipulator
     assert plan.nu == np.sum(plan.rho_sq[0]) and np.all(plan.phase == 1)
     # Replay: arrive at the last pose, a solution of the direct kinematics at the same joint point.
     poses = replay(m, plan.poses[0], plan.rho_sq, scale)
-    size = 1.0 + np.max(np.abs(poses))
+    size = scale + np.max(np.abs(poses))
     np.testing.assert_allclose(poses, plan.poses, atol=1e-7 * size)
     end, start = np.array(canonical_pose(*poses[-1])), np.array(canonical_pose(*poses[0]))
     sols = m.direct_kinematics(plan.rho_sq[-1])
@@ -317,6 +317,49 @@ def test_scaled_manipulator():
         small = loop(PAPER, 4.0, cusp, None)
         np.testing.assert_allclose(plan.waypoints / k**2, small.waypoints, rtol=1e-6, atol=1e-9)
         assert len(plan) == pytest.approx(len(small), rel=0.05)
+
+
+@pytest.mark.parametrize("k", [1e-3, 1e-2])
+def test_small_manipulators(k):
+    """Issue 20: at k = 1e-3 the loop was refused, its last pose missing the leg lengths by 1.56e-14
+    (the continuation's Newton tolerance was 1e-13 absolute, 1e-7 of delta there): the tolerances
+    scale with the manipulator, and the loop is the paper's with delta scaled by k^2."""
+    m = Manipulator(k, 0.0, k)
+    plan = cusp_loop(m, 4.0 * k * k, 1)
+    check_loop(m, plan, 4.0 * k * k, 1)
+    small = loop(PAPER, 4.0, 1, None)
+    np.testing.assert_allclose(plan.waypoints / k**2, small.waypoints, rtol=1e-6, atol=1e-9)
+    assert len(plan) == pytest.approx(len(small), rel=0.05)
+
+
+# Default loops refused as "too small for floating point" (issue 20), 0.5 to 1.7 % above the slice
+# 4 r_cusp^2 where their cusp appears. The arc of S1 from the cusp to S2 was shorter than the samples
+# of C (1e-3 in psi), which gave a bound of 0 on the radius; now it ends where C leaves the slice. The
+# wedge is then far wider than rounding: what fails is the search of the radius, which follows the
+# pose on at most 256 points of each circle (0.025 rad apart) where the wedge spans 2e-4 to 1e-3 rad.
+JUST_ABOVE = [
+    ((0.44561289643047236, -0.008102274894131511, 1.254995955988996), 2, 0.005, 2.26e-8),
+    ((0.4222430235366019, -2.1830748802734075, -1.9744888791845638), 2, 0.017, 7.0e-4),
+]
+
+
+@pytest.mark.parametrize(("geometry", "cusp", "above", "bound"), JUST_ABOVE)
+def test_loops_just_above_their_cusps_slice_are_refused_with_the_true_reason(geometry, cusp, above, bound):
+    m = Manipulator(*geometry)
+    c = 4.0 * float(m.critical_r(m.cusp_angles()[cusp - 1])) ** 2 * (1.0 + above)
+    with pytest.raises(ValueError, match="found no circle on which it is followed") as info:
+        cusp_loop(m, c, cusp)
+    assert f"within {bound:.3g} of the cusp" in str(info.value) and "above twice the distance" in str(info.value)
+
+
+def test_a_wedge_below_floating_point_is_refused_with_its_width():
+    """0.1 % above the slice of cusp 1: S2 passes within 1e-12 of the cusp, so a circle about it has
+    a radius below that, where the wedge is 5e-16 wide: no joint point of it is inside C to
+    rounding, and the refusal says so, with the widths."""
+    m = Manipulator(2.4735078941125264, 2.751615133287209, -0.8931140712600178)
+    c = 4.0 * float(m.critical_r(m.cusp_angles()[0])) ** 2 * 1.001
+    with pytest.raises(ValueError, match=r"must stay within .* of the cusp .* its wedge is .* wide .*, below twice"):
+        cusp_loop(m, c, 1)
 
 
 @pytest.mark.parametrize("eps", [1e-2, 1e-4, 1e-6, 1e-9])

@@ -62,7 +62,7 @@ from .coordinates import (
     nu_delta_from_joint,
     nu_from_rho1_sq,
 )
-from .kinematics import Manipulator
+from .kinematics import EXACT_DISTANCE, Manipulator
 from .singularities import (
     arc_label,
     aspect,
@@ -390,7 +390,10 @@ def _continue(m, waypoints, psi, r, max_step, scale, nu=None):
     :class:`_Stalled` if a step would have to be shorter than rounding, :class:`_TooManySamples`
     beyond :data:`MAX_SAMPLES`, :class:`_LevelTooLow` if :math:`g^2 \le 0` at level ``nu``.
     """
-    tol = 1e-13 * (1.0 + float(np.max(np.abs(waypoints))))
+    # delta is a length squared: the tolerances are relative to the waypoints' and the geometry's
+    # (b + |d| + |h|)^2 (not to 1, which at the scale 1e-3 was 1e-7 of delta)
+    size = (m.b + abs(m.d) + abs(m.h)) ** 2 + float(np.max(np.abs(waypoints)))
+    tol = 1e-13 * size
     side = math.copysign(1.0, _newton_step(m, psi, r, 0.0, 0.0)[3])
     out_d, out_psi, out_r = [np.array(waypoints[0], dtype=float)], [psi], [r]
     g_now = math.sqrt(max(g_squared_from_nu(nu, waypoints[0], r), 0.0)) if nu is not None else None
@@ -398,7 +401,7 @@ def _continue(m, waypoints, psi, r, max_step, scale, nu=None):
         (a2, a3), (b2, b3) = (float(v) for v in a), (float(v) for v in b)
         s, ds = 0.0, 0.01
         # the least step in s: rounding of the points of the segment (and of the pose)
-        ds_min = 1e-15 * (1.0 + max(abs(a2), abs(a3), abs(b2), abs(b3))) / max(abs(b2 - a2), abs(b3 - a3), 1e-300)
+        ds_min = 1e-15 * size / max(abs(b2 - a2), abs(b3 - a3), 1e-300)
         while s < 1.0:
             if len(out_psi) > MAX_SAMPLES:
                 raise _TooManySamples
@@ -888,9 +891,12 @@ def _cusp_slice(m, c, cusp):
     rest[i_b:] = False
     psi2 = np.linspace(0.0, _TWO_PI, 4 * _CURVE_SAMPLES, endpoint=False)
     half = 0.5 * math.sqrt(c)
+    forward = _run_to_slice_end(m, c, dist, psi[: i_f + 2], d[: i_f + 1], in_slice[: i_f + 2])
+    j = max(i_b - 1, 0)
+    backward = _run_to_slice_end(m, c, dist, psi[j:][::-1], d[i_b:][::-1], in_slice[j:][::-1])
     runs = (
-        (psi[: i_f + 1], d[: i_f + 1], int(arc_label(m, psi[1]))),
-        (psi[i_b:][::-1], d[i_b:][::-1], int(arc_label(m, psi[-2]))),
+        (*forward, int(arc_label(m, psi[1]))),
+        (*backward, int(arc_label(m, psi[-2]))),
     )
     return _CuspSlice(
         c=c,
@@ -900,6 +906,32 @@ def _cusp_slice(m, c, cusp):
         to_s1=_nearest(dist, psi, rest),
         to_s2=_nearest(lambda t: np.linalg.norm(m.deltas(t, half) - point, axis=-1), psi2),
     )
+
+
+def _run_to_slice_end(m, c, dist, psi, d, in_slice):
+    r"""A run of samples of :math:`C` from the cusp (angles ``psi``, one more than the distances
+    ``d``), extended to where :math:`C` leaves the slice when it does so before the next sample.
+
+    Just above the slice of the cusp (:math:`c` a little above :math:`4 r_\mathrm{cusp}^2`) the arc
+    of :math:`S_1` from the cusp to its end on :math:`S_2` (:math:`4 r_\Gamma^2 = c`, equation (4)
+    with :math:`g = 0`) is shorter than the step of the samples (1e-3 in :math:`\psi`): that end,
+    found by bisection of :math:`\psi` to rounding, is the run's last point, so that the bound on
+    the radius is the true distance to it, not 0.
+    """
+    n = len(d)
+    if n == len(psi) or in_slice[n]:  # the run stopped where the distance stops increasing
+        return psi[:n], d
+    lo, hi = float(psi[n - 1]), float(psi[n])  # in the slice at lo, not at hi
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        if mid in (lo, hi):
+            break
+        inside = g_squared_from_rho1_sq(c, float(critical_r(m, mid))) >= 0
+        lo, hi = (mid, hi) if inside else (lo, mid)
+    end = float(dist(np.array([lo]))[0])
+    if end <= d[-1]:
+        return psi[:n], d
+    return np.append(psi[:n], lo), np.append(d, end)
 
 
 def _branch_points(m, geo, run, radii):
@@ -1105,7 +1137,8 @@ def _loop_start(m, c, point, label):
     first, ok = _start_picks(m, sols, mine, label)
     if not ok[0]:
         raise _LoopFailed(
-            f"the direct kinematics at the loop's start {tuple(point)}, in the cusp's wedge, does not give six "
+            f"the direct kinematics at the loop's start ({float(point[0]):.6g}, {float(point[1]):.6g}), in the "
+            "cusp's wedge, does not give six "
             f"real solutions with one of label {label} in the aspect det J > 0: the wedge is not resolved there")
     return sols[0, first[0]]
 
@@ -1134,15 +1167,33 @@ def _loop_checks(m, geo, label, poses, rho_sq, encircle, step):
     return goal, labels
 
 
+def _wedge_note(m, geo, radius):
+    r"""Why a wedge is not resolved: its width at ``radius`` (the distance between the points of its
+    two branches there) against the distance from :math:`C` within which the direct kinematics
+    does not decide the count, :data:`~symmetric3rpr.kinematics.EXACT_DISTANCE`
+    :math:`\varepsilon\,(w_C + \max_i\rho_i^2)`. Inside, two solutions of the wedge are one double root."""
+    ends = [_branch_points(m, geo, run, np.array([radius]))[0] for run in geo.runs]
+    width = float(np.hypot(*(ends[0] - ends[1])))
+    curve = m.deltoid(301)
+    rho_max = geo.c + 4.0 * max(0.0, float(np.max(geo.point + radius)))
+    resolution = EXACT_DISTANCE * np.finfo(float).eps * (float(np.max(np.ptp(curve, axis=0))) + rho_max)
+    return (f"the circle must stay within {geo.limit:.3g} of the cusp (the distance to S2 and to the rest of S1), "
+            f"where its wedge is {width:.3g} wide ({width / radius:.2g} rad of the circle), "
+            f"{'below' if width < 2 * resolution else 'above'} twice the distance {resolution:.3g} from C within "
+            "which the direct kinematics does not separate the two solutions that merge on C")
+
+
 def _make_loop(m, geo, label, radius, step, encircle):
     """The checked loop of ``radius`` from the solution ``label`` in the middle of the wedge."""
     max_step, scale = step
     mid, width, turn, ok = _loop_frames(m, geo, label, np.array([radius]))
     if not ok[0]:
-        raise _LoopFailed(f"no point of the circle of radius {radius:g} is found inside C: the wedge is thinner "
-                          "than rounding")
+        raise _LoopFailed(f"no point of the circle of radius {radius:g} is found inside C: {_wedge_note(m, geo, radius)}")
     waypoints = _loop_waypoints(geo.point, radius, mid[0], width[0], turn[0], encircle)
-    start = _loop_start(m, geo.c, waypoints[0], label)
+    try:
+        start = _loop_start(m, geo.c, waypoints[0], label)
+    except _LoopFailed as exc:
+        raise _LoopFailed(f"{exc} ({_wedge_note(m, geo, radius)})") from exc
     delta, poses = _follow(m, geo.c, waypoints, start, max_step, scale)
     delta[-1] = waypoints[-1]
     rho_sq = _slice_joint(geo.c, delta)
@@ -1208,9 +1259,10 @@ def _loop_radii(m, geo, label, radius, scale):
         return [(radius, float(_loop_measures(m, geo, label, np.array([radius]), scale)[1][0]))]
     tries = _best_radii(m, geo, label, scale)
     if not tries:
+        # the search tracks the pose on at most 4 * _SEARCH_SIDES points of each circle
         raise _LoopFailed(
-            f"circles about it must have a radius below {geo.limit:.3g} (the distance to S2 and to the rest of "
-            "S1), too small for its wedge to be resolved in floating point")
+            f"the search of the radius, which follows the pose on {4 * _SEARCH_SIDES} points of each circle, "
+            f"found no circle on which it is followed: {_wedge_note(m, geo, _RADIUS_CAP * geo.limit)}")
     return tries
 
 
