@@ -159,7 +159,7 @@ def solution_count(m, rho_sq):
         (whose Notes say how close to :math:`C` it is exact: farther than
         :data:`~symmetric3rpr.kinematics.EXACT_DISTANCE` :math:`\varepsilon\,(w_C + \max_i \rho_i^2)`).
         Closer to :math:`C` (on :math:`S_1`) a double root of (9) counts as two roots, and a
-        point outside :math:`C` may be counted as its neighbours inside are (two or four
+        point outside :math:`C` may be counted as its neighbours inside are (four
         solutions more, never fewer). On :math:`S_2` a double solution (:math:`g = 0`) is
         not counted.
     """
