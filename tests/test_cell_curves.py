@@ -15,7 +15,7 @@ from symmetric3rpr._cell_curves import _other_roots, _section_curves, _section_s
 from symmetric3rpr.cells import section_cells
 from symmetric3rpr.surfaces import lowest_nu
 
-from .conftest import geometries
+from .conftest import fewer_examples, geometries
 from .test_cells import _check_cells, _section_joint
 
 
@@ -236,7 +236,7 @@ def test_section_self_tangency_at_d_zero():
     _check_cells(Manipulator(1, 0, 0.6), section_cells(Manipulator(1, 0, 0.6), k), _section_joint(k), raster=60)
 
 
-@settings(max_examples=12)
+@fewer_examples(20)  # about 5 s an example: 12 in the ci profile, 100 in the thorough one
 @given(geometries(), st.floats(0.05, 4.0), st.booleans())
 # issue 18: an exact crossing within 1e-3 of an arc end, whose polyline crossing the filter of the
 # ends removed (it was then reported missed)

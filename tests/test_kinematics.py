@@ -68,10 +68,8 @@ def test_direct_kinematics_contains_the_pose(m, pose):
     # NaN rows come last, real solutions have psi in [-pi/2, pi/2)
     assert np.all(valid[: valid.sum()])
     assert np.all((sols[valid, 0] >= -np.pi / 2) & (sols[valid, 0] < np.pi / 2))
-    # the pose itself is found (to the conditioning of the cubic near a double root)
-    det = abs(m.jacobian_determinant(*pose))
-    assume(det > 1e-6)
-    assert np.nanmin(pose_distance(sols, np.array(pose))) < 1e-6
+    # the pose itself is found, to the conditioning of the problem at the pose (pose_tolerance)
+    assert np.nanmin(pose_distance(sols, np.array(pose))) < pose_tolerance(m, pose, rho_sq)
 
 
 @given(geometries(), st.integers(0, 2**32 - 1))
@@ -157,11 +155,11 @@ def test_agrees_with_independent_sympy_solver(seed):
        np.pi / 2 - 1e-9, np.pi / 2 - 1e-13, 0.0, 1e-12]))
 def test_psi_at_and_near_half_pi(m, r, g, psi):
     """delta_2 = 0 (psi = +-pi/2), where (9) loses its leading term, and its neighbourhood."""
-    assume(abs(m.jacobian_determinant(psi, r, g)) > 1e-6)
     rho = m.leg_lengths_squared(psi, r, g)
     sols = m.direct_kinematics(rho)
     assert np.nanmax(residual(m, sols, rho)) < REL
-    assert np.nanmin(pose_distance(sols, np.array([np.mod(psi + np.pi / 2, np.pi) - np.pi / 2, r, g]))) < 1e-6
+    pose = np.array([np.mod(psi + np.pi / 2, np.pi) - np.pi / 2, r, g])
+    assert np.nanmin(pose_distance(sols, pose)) < pose_tolerance(m, (psi, r, g), rho)
 
 
 def test_psi_half_pi_uses_the_paper_formula(example):
@@ -199,6 +197,26 @@ def fold_scale(m, psi, rho_sq):
     return np.sqrt(2 * eta / kappa), eta
 
 
+def pose_tolerance(m, pose, rho_sq):
+    """How far the direct kinematics' solution next to ``pose`` may be from it, from the problem.
+
+    delta is known to eta (fold_scale); (psi, r) solve Phi(psi, r) = delta (7)-(8), so they move by
+    eta |J| / |det J| where Phi is regular (J its jacobian, det J = 4 b h (r_Gamma - r)) and by at most
+    the fold's sqrt(2 eta / kappa) next to Gamma; g^2 = rho1^2 / 4 - r^2 (4) then moves by
+    2 |r| e + e^2 + eta, so g by that over |g|, or its square root next to g = 0. Ten times each.
+    """
+    psi, r, g = (float(v) for v in pose)
+    fold, eta = fold_scale(m, psi, rho_sq)
+    c, s = np.cos(psi), np.sin(psi)
+    a = np.array([m.b * c, m.d * c + m.h * s])
+    da = np.array([-m.b * s, -m.d * s + m.h * c])
+    jac = np.stack([2 * da * (a - r), -2 * a], axis=-1)
+    det = abs(np.linalg.det(jac))
+    e = 10 * min(eta * np.linalg.norm(jac) / det if det > 0 else np.inf, fold)
+    dg2 = 2 * abs(r) * e + e * e + eta
+    return e + 10 * min(dg2 / abs(g) if g else np.inf, np.sqrt(dg2))
+
+
 @given(geometries(), st.floats(-np.pi / 2, np.pi / 2, exclude_max=True), st.floats(0.05, 2.0),
        st.sampled_from([1e-4, 1e-6, -1e-6, 1e-8]))
 # Found by random draws (issue 14): a large r_Gamma on a thin triangle; pairs of roots that rounding
@@ -229,7 +247,9 @@ def test_near_double_roots(m, psi, g, eps):
 EPS = np.finfo(float).eps
 # offsets along the normal of C, relative to the width of C: 1e-8 to 1e-13, outside and inside
 OFFSETS = [side * 10.0**-k for k in range(8, 14) for side in (1.0, -1.0)]
-COUNTED = {"points": 0, "beyond the bound": 0, "within it": 0}  # reported by the test's docstring
+# what the runs saw (printed by a thorough run for the report): points, and the largest distance
+# from C of a count that differed from the exact one, in units of eps (w_C + max rho^2)
+COUNTED = {"points": 0, "beyond the bound": 0, "within it": 0, "wrong within": 0, "farthest wrong": 0.0}
 
 
 def _width_of_c(m):
@@ -257,6 +277,9 @@ def _check_count_near_c(m, rho):
         assert counted in allowed, (m, rho.tolist(), exact, distance / rounding)
     else:
         COUNTED["within it"] += 1
+        if counted not in allowed:
+            COUNTED["wrong within"] += 1
+            COUNTED["farthest wrong"] = max(COUNTED["farthest wrong"], distance / rounding)
         more = 4 if exact["sign"] < 0 and exact["pair_g2"] > 0 else 0
         assert counted in allowed | {c + more for c in allowed}, (m, rho.tolist(), exact)
 
@@ -356,7 +379,19 @@ def test_jacobian_determinant_by_finite_differences(m, pose):
 @given(geometries(), poses())
 def test_aspect_is_invariant_under_identification(m, pose):
     psi, r, g = pose
-    assume(abs(m.jacobian_determinant(psi, r, g)) > 1e-9)
+    # The sign of r_Gamma(psi) - r is invariant up to the rounding of r_Gamma (11) and of psi + pi
+    # (16 eps of the terms, with the slope of r_Gamma): closer to Sigma_1, or on Sigma_2, only
+    # "an aspect or a refusal" is claimed.
+    rg = float(m.critical_r(psi))
+    slope = abs(float(m.critical_r(psi + 1e-6)) - float(m.critical_r(psi - 1e-6))) / 2e-6
+    rounding = 16 * np.finfo(float).eps * (abs(r) + abs(rg) + slope * (abs(psi) + np.pi))
+    if g == 0 or abs(r - rg) <= rounding:
+        for args in ((psi, r, g), (psi + np.pi, -r, -g)):
+            try:
+                assert m.aspect(*args) in (-1, 1)
+            except ValueError as exc:
+                assert "singular" in str(exc)
+        return
     a = m.aspect(psi, r, g)
     assert a in (-1, 1)
     assert m.aspect(psi + np.pi, -r, -g) == a
