@@ -36,7 +36,8 @@ def exact_solutions(m, rho_sq):
     r1, r2, r3 = (Fraction(float(v)) for v in rho_sq)
     d2, d3 = (r2 - r1) / 4, (r3 - r1) / 4
     common = d2 * d - b * d3
-    p3, p2, p1, p0 = d2 * h, common + b * h * h, d2 * h + 2 * b * d * h - b * b * h, common + b * d * d - b * b * d
+    p3, p2 = d2 * h, common + b * h * h
+    p1, p0 = d2 * h + 2 * b * d * h - b * b * h, common + b * d * d - b * b * d
     # the discriminant of p3 t^3 + p2 t^2 + p1 t + p0 (of its homogeneous form when p3 = 0)
     disc = 18 * p3 * p2 * p1 * p0 - 4 * p2**3 * p0 + p2**2 * p1**2 - 4 * p3 * p1**3 - 27 * p3**2 * p0**2
     if disc == 0:

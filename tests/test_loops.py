@@ -362,7 +362,8 @@ def test_loops_just_above_their_cusps_slice_are_refused_with_the_true_reason(geo
     c = 4.0 * float(m.critical_r(m.cusp_angles()[cusp - 1])) ** 2 * (1.0 + above)
     with pytest.raises(ValueError, match="found no circle on which it is followed") as info:
         cusp_loop(m, c, cusp)
-    assert f"within {bound:.3g} of the cusp" in str(info.value) and "above twice the distance" in str(info.value)
+    message = str(info.value)
+    assert f"within {bound:.3g} of the cusp" in message and "above twice the distance" in message
 
 
 def test_a_wedge_below_floating_point_is_refused_with_its_width():
@@ -371,7 +372,7 @@ def test_a_wedge_below_floating_point_is_refused_with_its_width():
     rounding, and the refusal says so, with the widths."""
     m = Manipulator(2.4735078941125264, 2.751615133287209, -0.8931140712600178)
     c = 4.0 * float(m.critical_r(m.cusp_angles()[0])) ** 2 * 1.001
-    with pytest.raises(ValueError, match=r"must stay within .* of the cusp .* its wedge is .* wide .*, below twice"):
+    with pytest.raises(ValueError, match=r"stay within .* of the cusp .* its wedge is .* wide .*, below twice"):
         cusp_loop(m, c, 1)
 
 

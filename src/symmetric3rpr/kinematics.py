@@ -222,7 +222,8 @@ def _near_double_band(inv, coef_err, p2, p1, p0, shift, half_q, third_p, hq2, cu
     idx = np.flatnonzero((disc > 0.0) & (disc <= coarse))
     if idx.size:  # rare: only near the curve C
         take = (rel, s, a1, a0, half_q, third_p, hq2, cube, disc)
-        rel, s, a1, a0, half_q, third_p, hq2, cube, disc = (np.broadcast_to(v, inv.shape).reshape(-1)[idx] for v in take)
+        flat = (np.broadcast_to(v, inv.shape).reshape(-1)[idx] for v in take)
+        rel, s, a1, a0, half_q, third_p, hq2, cube, disc = flat
         idx = idx[disc <= _discriminant_error(rel, s, a1, a0, half_q, third_p, hq2, cube)]
     return idx
 
@@ -489,7 +490,8 @@ class Manipulator(ManipulatorBase):
         # of (9) and of the choice of psi0 (_coefficient_error).
         err = self._coefficient_error(delta2, delta3, delta_err)
         if rotate.size:  # a rotation mixes the four coefficients: sums of |its entries| <= 2 sqrt(2)
-            err[rotate] = _SQRT8 * err[rotate] + (32.0 * _U) * (np.abs(w0) + np.abs(w1) + np.abs(w2) + np.abs(w3))
+            terms = np.abs(w0) + np.abs(w1) + np.abs(w2) + np.abs(w3)
+            err[rotate] = _SQRT8 * err[rotate] + (32.0 * _U) * terms
         t = _real_cubic_roots(q3, q2, q1, q0, False, True, 0.0, False, err)
         # Row by row (one root at a time): arrays of one block each stay small enough for
         # the allocator to reuse them, where (3, block) temporaries would be mapped afresh.

@@ -423,8 +423,8 @@ def _loop_start(m, c, point, label):
     first, ok = _start_picks(m, sols, mine, label)
     if not ok[0]:
         raise _LoopFailed(
-            f"the direct kinematics at the loop's start ({float(point[0]):.6g}, {float(point[1]):.6g}), in the "
-            "cusp's wedge, does not give six "
+            f"the direct kinematics at the loop's start ({float(point[0]):.6g}, {float(point[1]):.6g}), "
+            "in the cusp's wedge, does not give six "
             f"real solutions with one of label {label} in the aspect det J > 0: the wedge is not resolved there")
     return sols[0, first[0]]
 
@@ -463,10 +463,11 @@ def _wedge_note(m, geo, radius):
     curve = m.deltoid(301)
     rho_max = geo.c + 4.0 * max(0.0, float(np.max(geo.point + radius)))
     resolution = EXACT_DISTANCE * np.finfo(float).eps * (float(np.max(np.ptp(curve, axis=0))) + rho_max)
-    return (f"the circle must stay within {geo.limit:.3g} of the cusp (the distance to S2 and to the rest of S1), "
-            f"where its wedge is {width:.3g} wide ({width / radius:.2g} rad of the circle), "
-            f"{'below' if width < 2 * resolution else 'above'} twice the distance {resolution:.3g} from C within "
-            "which the direct kinematics does not separate the two solutions that merge on C")
+    side = "below" if width < 2 * resolution else "above"
+    return (f"the circle must stay within {geo.limit:.3g} of the cusp (the distance to S2 and to the rest "
+            f"of S1), where its wedge is {width:.3g} wide ({width / radius:.2g} rad of the circle), {side} "
+            f"twice the distance {resolution:.3g} from C within which the direct kinematics does not "
+            "separate the two solutions that merge on C")
 
 
 def _make_loop(m, geo, label, radius, step, encircle):
@@ -474,7 +475,8 @@ def _make_loop(m, geo, label, radius, step, encircle):
     max_step, scale = step
     mid, width, turn, ok = _loop_frames(m, geo, label, np.array([radius]))
     if not ok[0]:
-        raise _LoopFailed(f"no point of the circle of radius {radius:g} is found inside C: {_wedge_note(m, geo, radius)}")
+        note = _wedge_note(m, geo, radius)
+        raise _LoopFailed(f"no point of the circle of radius {radius:g} is found inside C: {note}")
     waypoints = _loop_waypoints(geo.point, radius, mid[0], width[0], turn[0], encircle)
     try:
         start = _loop_start(m, geo.c, waypoints[0], label)
