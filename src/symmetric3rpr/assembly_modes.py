@@ -538,6 +538,11 @@ def classified_solutions(m, rho_sq):
         ``pose`` (tuple of 3 floats, :math:`\psi \in [-\pi/2, \pi/2)`), ``aspect``
         (+1, -1 or ``None``), ``label`` (0-3, or ``None`` when singular), ``singular``
         (as :func:`classify_pose`). In the order of the direct kinematics (by :math:`\psi`, then :math:`g`).
+        Exactly the solutions of ``rho_sq`` where its :math:`(\delta_2, \delta_3)` is farther from
+        :math:`C` than :data:`~symmetric3rpr.kinematics.EXACT_DISTANCE`
+        :math:`\varepsilon\,(w_C + \max_i\rho_i^2)` (the Notes of the direct kinematics); closer,
+        a joint point outside :math:`C` may also get the two poses of a double root of (9), on
+        :math:`\Sigma_1` (``singular`` ``"Sigma1"``), as a point of :math:`C` has them.
     """
     rho_sq = last_axis("rho_sq", rho_sq, 3)
     if rho_sq.shape != (3,):
