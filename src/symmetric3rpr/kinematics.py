@@ -217,8 +217,8 @@ def _near_double_band(inv, coef_err, p2, p1, p0, shift, half_q, third_p, hq2, cu
     rel = coef_err * np.abs(inv)
     rel = rel * (1.0 + 4.0 * rel)  # first order in rel: a margin for the second
     s, a1, a0 = np.abs(shift), np.abs(p1), np.abs(p0)
-    coarse = _discriminant_error(float(np.max(rel)), float(np.max(s)), float(np.max(a1)), float(np.max(a0)),
-                                 half_q, third_p, hq2, cube)
+    top = (float(np.max(v, initial=0.0)) for v in (rel, s, a1, a0))  # initial: an empty block
+    coarse = _discriminant_error(*top, half_q, third_p, hq2, cube)
     idx = np.flatnonzero((disc > 0.0) & (disc <= coarse))
     if idx.size:  # rare: only near the curve C
         take = (rel, s, a1, a0, half_q, third_p, hq2, cube, disc)
