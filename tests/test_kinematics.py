@@ -295,8 +295,9 @@ def test_counts_near_c_against_an_exact_counter(m, psi, g):
     slice rho1^2 = 4 (r_Gamma^2 + g^2), against exact rational arithmetic on the discriminant of
     (9) and 60-digit roots (kinematics_support). The second example is 1.3e-4 from a cusp, where
     the wedge of C is 1e-11 wide: its outer offsets cross the other arc.
-    Thorough profile (HYPOTHESIS_PROFILE=thorough): 502 examples, 6,024 points, 4,736 beyond the
-    bound (all exact), 1,288 within it (COUNTED records the farthest wrong count among those).
+    Thorough profile (HYPOTHESIS_PROFILE=thorough): 502 examples, 6,024 points, 4,742 beyond the
+    bound (all exact), 1,282 within it, 9 of them with the pair's four poses more; the farthest
+    of those at 304 eps (w_C + max rho^2) from C (COUNTED records it).
     """
     r = float(m.critical_r(psi))
     on_c, normal = m.deltas(psi, r), deltoid_normals(m, psi)

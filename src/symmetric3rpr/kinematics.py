@@ -42,10 +42,10 @@ At joint points whose :math:`(\delta_2, \delta_3)` lies farther from :math:`C` t
 side of the bounding box of :math:`C`), :meth:`Manipulator.direct_kinematics` and
 :func:`symmetric3rpr.cells.solution_count` return exactly as many solutions as the leg lengths
 have (off :math:`S_2`). A measured figure, with a margin: the largest distance of a wrong count
-on random geometries was 186 (720 points); the test
-``tests/test_kinematics.py::test_counts_near_c_against_an_exact_counter`` re-measures it against
-exact rational arithmetic at points 1e-8 to 1e-13 of :math:`w_C` from :math:`C` (thorough profile:
-6,024 points, 4,736 of them beyond the bound, all exact there).
+on random geometries was 304 (the thorough profile of the test
+``tests/test_kinematics.py::test_counts_near_c_against_an_exact_counter``, which re-measures it
+against exact rational arithmetic at points 1e-8 to 1e-13 of :math:`w_C` from :math:`C`: 6,024
+points, 4,742 of them beyond the bound and all exact there, 9 of the 1,282 within it wrong).
 """
 _U = 0.5 * np.finfo(float).eps  # unit roundoff
 _TINY = 1e-300
