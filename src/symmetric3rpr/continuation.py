@@ -124,7 +124,7 @@ def _check_inputs(m, waypoints, psi, r, max_step, scale, nu):
     max_step, scale = positive_scalar("max_step", max_step), positive_scalar("scale", scale)
     nu = None if nu is None else finite_scalar("nu", nu)
     res = _newton_step(m, psi, r, float(waypoints[0, 0]), float(waypoints[0, 1]))[2]
-    if not res <= 1e-6 * (1.0 + float(np.max(np.abs(waypoints)))):
+    if not res <= 1e-6 * ((m.b + abs(m.d) + abs(m.h)) ** 2 + float(np.max(np.abs(waypoints)))):
         raise ValueError(f"(psi, r) = ({psi:g}, {r:g}) must solve Phi(psi, r) = waypoints[0] (equations (7)-(8)), "
                          f"off by {res:.3g}")
     return waypoints, psi, r, max_step, scale, nu
@@ -174,10 +174,14 @@ def continue_poses(m, waypoints, psi, r, max_step, scale, nu=None):
         If :math:`g^2 \le 0` at level ``nu``.
     ValueError, TypeError
         If an input is not as above, or ``(psi, r)`` does not solve :math:`\Phi(\psi, r) =`
-        ``waypoints[0]`` (to 1e-6 relative to the waypoints). The three above are ValueErrors too.
+        ``waypoints[0]`` (to 1e-6 relative to the waypoints and :math:`(b + |d| + |h|)^2`). The three
+        above are ValueErrors too.
     """
     waypoints, psi, r, max_step, scale, nu = _check_inputs(m, waypoints, psi, r, max_step, scale, nu)
-    tol = 1e-13 * (1.0 + float(np.max(np.abs(waypoints))))
+    # delta is a length squared: the tolerances are relative to the waypoints' and the geometry's
+    # (b + |d| + |h|)^2 (not to 1, which at the scale 1e-3 was 1e-7 of delta)
+    size = (m.b + abs(m.d) + abs(m.h)) ** 2 + float(np.max(np.abs(waypoints)))
+    tol = 1e-13 * size
     side = math.copysign(1.0, _newton_step(m, psi, r, 0.0, 0.0)[3])
     out_d, out_psi, out_r = [np.array(waypoints[0], dtype=float)], [psi], [r]
     g_now = math.sqrt(max(g_squared_from_nu(nu, waypoints[0], r), 0.0)) if nu is not None else None
@@ -185,7 +189,7 @@ def continue_poses(m, waypoints, psi, r, max_step, scale, nu=None):
         (a2, a3), (b2, b3) = (float(v) for v in a), (float(v) for v in b)
         s, ds = 0.0, 0.01
         # the least step in s: rounding of the points of the segment (and of the pose)
-        ds_min = 1e-15 * (1.0 + max(abs(a2), abs(a3), abs(b2), abs(b3))) / max(abs(b2 - a2), abs(b3 - a3), 1e-300)
+        ds_min = 1e-15 * size / max(abs(b2 - a2), abs(b3 - a3), 1e-300)
         while s < 1.0:
             if len(out_psi) > MAX_SAMPLES:
                 raise TooManySamples(f"the continuation along waypoints with max_step = {max_step:g} and scale = "
