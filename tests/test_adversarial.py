@@ -58,7 +58,7 @@ VALID = {
 }
 OMIT = object()
 OVERRIDES = {"pose_values": {"pose": GOAL}, "require_regular": {"pose": GOAL, "name": "pose"},
-             "classify_pose": {"pose": GOAL}, "plan_path": {"nu": OMIT},
+             "classify_pose": {"pose": GOAL}, "plan_path": {"nu": OMIT, "limits": OMIT},
              "cusp_loop": {"rho1_sq": 4.0}, "cusp_loop_table": {"m": ONE_CUSP, "rho1_sq": 0.1}}
 OPTIONAL_M = {"example_start", "is_paper_example", "manipulator_or_example"}  # None is the paper's example
 NAN_PADDED = {"direct_kinematics", "real_cubic_roots", "s1_slice", "s2_slice", "nu_section", "classified_solutions",
