@@ -1,7 +1,9 @@
 """Tests of symmetric3rpr.cells: the count of solutions and the cells of slices and sections."""
 
+import mpmath
 import numpy as np
 import pytest
+import sympy
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -500,3 +502,40 @@ def test_sections_of_random_geometries(m, above, u):
 
 
 # ------------------------------------------------------------------ exact vertices of a section
+
+
+# ------------------------------------------------------------------ counts certain at the samples
+def exact_count(m, rho, digits=50):
+    """Independent count: the real roots of (9) isolated exactly (sympy, rational coefficients
+    from the doubles), each refined to ``digits`` digits, then r of (7)-(8) and g^2 of (4)."""
+    b, d, h, r1, r2, r3 = (sympy.Rational(float(x)) for x in (m.b, m.d, m.h, *rho))
+    d2, d3 = (r2 - r1) / 4, (r3 - r1) / 4
+    t = sympy.Symbol("t")
+    poly = sympy.Poly(d2 * h * t**3 + (b * h * h - b * d3 + d2 * d) * t**2 + (2 * b * d * h - b * b * h + d2 * h) * t
+                      + (-b * d3 + d2 * d + b * d * d - b * b * d), t)
+    with mpmath.workdps(digits + 10):
+        angles = [mpmath.atan(mpmath.mpf(str(root.evalf(digits + 10)))) for root in set(sympy.real_roots(poly))]
+        if poly.degree() < 3:  # psi = pi/2 is a root
+            angles.append(mpmath.pi / 2)
+        b, d, h, r1, d2, d3 = (mpmath.mpf(sympy.Rational(x).p) / sympy.Rational(x).q for x in (b, d, h, r1, d2, d3))
+        count = 0
+        for psi in angles:
+            a2, a3 = b * mpmath.cos(psi), d * mpmath.cos(psi) + h * mpmath.sin(psi)
+            r = (a2 * (a2 * a2 - d2) + a3 * (a3 * a3 - d3)) / (2 * (a2 * a2 + a3 * a3))
+            count += 2 * bool(r1 / 4 - r * r > 0)
+    return count
+
+
+def test_no_cell_with_a_wrong_count_next_to_a_near_triple_root():
+    """Issue 20: 1e-3 below beta_1, a sliver of area 2e-23 between S2 and C next to a cusp had
+    count 0 where its sample has 2 solutions (a near-triple root of (9), which double
+    precision misses). Below resolution, it is merged into its neighbour; every cell's count
+    is the exact count at its sample, and the structure holds."""
+    m = Manipulator(3, 4, -3)
+    for by in (True, False):
+        cells = slice_cells(m, 0.004105045497645147, by_labels=by)
+        total = sum(c.area for c in cells)
+        assert (check_cell_structure(cells) if by else _count_structure(cells)) == []
+        for cell in cells:
+            assert cell.count == exact_count(m, cell.sample)
+        assert sum(c.area for c in cells) == pytest.approx(total)

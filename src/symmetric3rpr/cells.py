@@ -73,6 +73,17 @@ A section where such a function vanishes along a whole stretch (e.g. the example
 :math:`\nu = 4`, where pieces of :math:`S_2` coincide) gives spurious vertices and fails the
 check below.
 
+Counts certain at the samples. Next to a cusp (9) has a near-triple root, which double
+precision locates only to about the cube root of the rounding, so the count of
+:func:`solution_count` at a point within about :math:`10^{-6}` of :math:`C` may be wrong.
+Where the roots at a sample are that close, or a root has :math:`g^2` near 0, the count is
+taken from the 60-digit roots of (9) (:func:`_certified_count`; only there, so ordinary
+cells keep their speed). Cells below resolution, of area under :data:`RESOLUTION`
+(:math:`10^{-18}`) of the total, are not resolved by the vertices in double precision: one
+whose count or labels break the structure below is merged into the neighbour that restores
+it (e.g. :math:`b, d, h = 3, 4, -3`, :math:`c = 0.004105045497645147`: a sliver of area
+:math:`2\times10^{-23}` between :math:`S_2` and :math:`C`).
+
 Degenerate levels. At a bifurcation value :math:`c = \beta_i` the cusp is on :math:`S_2` and
 is the end of its arc; a maximum of :math:`4r_\Gamma^2` equal to :math:`c` is a touching
 point, a vertex of both curves. Every result is checked before it is returned: the
@@ -98,8 +109,9 @@ sections were.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
+import mpmath
 import numpy as np
 
 from ._arrangement import (
@@ -208,6 +220,68 @@ def _aspect_or_zero(m, pose):
         return 0
 
 
+_DOUBT_GAP = 1e-3  # roots of (9) closer than this (chordal, in tan psi) are checked in 60 digits
+_DOUBT_G2 = 1e-6  # a root with g^2 within this (relative) of 0 is checked in 60 digits
+_DIGITS = 60
+
+
+def _count_in_doubt(m, joint):
+    r"""Whether the count of double precision at one joint point may be wrong.
+
+    Near a double or triple root of (9) (near :math:`C` or a cusp) the roots of double
+    precision are off by up to the square or cube root of the rounding (:math:`10^{-8}`,
+    :math:`10^{-5}`), and near :math:`S_2` the sign of :math:`g^2` is in doubt: where two of
+    the three roots (complex ones included) are within ``_DOUBT_GAP`` of each other (the
+    chordal distance of :math:`\tan\psi`, which treats :math:`\psi = \pm\pi/2` as any other),
+    or a real root has :math:`|g^2|` within ``_DOUBT_G2`` of :math:`\rho_1^2/4 + r^2`.
+    """
+    coeffs = m.cubic_coefficients((joint[1] - joint[0]) / 4.0, (joint[2] - joint[0]) / 4.0)
+    roots = np.roots(coeffs) if np.any(coeffs) else np.zeros(0)
+    if len(roots) < 3:  # a root at infinity (psi = pi/2) or a degenerate cubic: no shortcut
+        return True
+    norm = np.sqrt(1.0 + np.abs(roots) ** 2)
+    gap = np.abs(roots[:, None] - roots[None, :]) / (norm[:, None] * norm[None, :])
+    if np.min(gap[np.triu_indices(3, 1)]) < _DOUBT_GAP:
+        return True
+    real = roots[np.abs(roots.imag) <= 1e-9 * norm].real
+    psi = np.arctan(real)
+    a2, a3 = m.b * np.cos(psi), m.d * np.cos(psi) + m.h * np.sin(psi)
+    d2, d3 = (joint[1] - joint[0]) / 4.0, (joint[2] - joint[0]) / 4.0
+    r = (a2 * (a2 * a2 - d2) + a3 * (a3 * a3 - d3)) / (2.0 * (a2 * a2 + a3 * a3))
+    g2 = joint[0] / 4.0 - r * r
+    return bool(np.any(np.abs(g2) < _DOUBT_G2 * (joint[0] / 4.0 + r * r)))
+
+
+def _certified_count(m, joint):
+    r"""The number of real solutions at one joint point from the 60-digit roots of (9).
+
+    The joint point's doubles are exact rationals; the coefficients of (9) in
+    :math:`t = \tan\psi` (:meth:`~symmetric3rpr.kinematics.Manipulator.cubic_coefficients`)
+    are computed from them in 60 digits (exactly), their roots by :func:`mpmath.polyroots`
+    (a root at :math:`\psi = \pi/2` where the leading one vanishes), :math:`r` from (7)-(8)
+    in least squares and each real root counted twice where :math:`g^2 = \rho_1^2/4 - r^2 > 0`.
+    Right unless the point is within about :math:`10^{-25}` of :math:`S_1 \cup S_2`.
+    """
+    with mpmath.workdps(_DIGITS):
+        b, d, h = (mpmath.mpf(float(x)) for x in (m.b, m.d, m.h))
+        r1, r2, r3 = (mpmath.mpf(float(x)) for x in joint)
+        d2, d3 = (r2 - r1) / 4, (r3 - r1) / 4
+        common = d2 * d - b * d3
+        coeffs = [d2 * h, common + b * h * h, d2 * h + (2 * b * d * h - b * b * h), common + (b * d * d - b * b * d)]
+        psis = [mpmath.pi / 2] if coeffs[0] == 0 else []
+        while coeffs and coeffs[0] == 0:
+            coeffs = coeffs[1:]
+        roots = mpmath.polyroots(coeffs, maxsteps=400, extraprec=4 * _DIGITS) if len(coeffs) > 1 else []
+        small = mpmath.mpf(10) ** (-_DIGITS // 2)
+        psis += [mpmath.atan(mpmath.re(t)) for t in roots if abs(mpmath.im(t)) <= small * (1 + abs(t))]
+        count = 0
+        for psi in psis:
+            a2, a3 = b * mpmath.cos(psi), d * mpmath.cos(psi) + h * mpmath.sin(psi)
+            r = (a2 * (a2 * a2 - d2) + a3 * (a3 * a3 - d3)) / (2 * (a2 * a2 + a3 * a3))
+            count += 2 if r1 / 4 - r * r > 0 else 0
+    return count
+
+
 # ------------------------------------------------------------------ records
 @dataclass(frozen=True, eq=False)
 class Cell:
@@ -308,6 +382,10 @@ def _cells(m, branches, to_joint, fallback, exact):
         )
         if count != cells[-1].count:  # a sample within rounding of S1 or S2
             raise _Unresolved("a sample point is within rounding of S1 or S2")
+        if not outside and _count_in_doubt(m, joint):
+            certain = _certified_count(m, joint)
+            if certain != count:  # double precision is wrong there: the count of the 60-digit roots
+                cells[-1] = replace(cells[-1], count=certain)
     return cells
 
 
@@ -335,12 +413,84 @@ def _unresolved(cells, by_labels):
 
 
 def _resolved_or_none(compute, level, by_labels):
-    """The cells at ``level`` if they are resolved (:func:`_unresolved`), else None."""
+    """The cells at ``level`` if they are resolved (:func:`_unresolved`, after
+    :func:`_without_slivers`), else None."""
     try:
         cells = compute(level)
     except _Unresolved:
         return None
-    return None if _unresolved(cells, by_labels) else cells
+    if _unresolved(cells, by_labels):
+        cells = _without_slivers(cells, by_labels)
+    return None if cells is None or _unresolved(cells, by_labels) else cells
+
+
+RESOLUTION = 1e-18  # cells of less area than this fraction of the window's are below resolution
+
+
+def _without_slivers(cells, by_labels):
+    r"""The cells with those below resolution that break the structure merged into a neighbour.
+
+    A cell of area below :data:`RESOLUTION` times the total (a width of about
+    :math:`10^{-9}` of the drawing over its whole length, or a triangle of sides
+    :math:`10^{-9}`) is not resolved by the curves' vertices in double precision, nor is the
+    count at its sample (e.g. a sliver between :math:`S_2` and :math:`C` next to a cusp, where
+    (9) has a near-triple root). Each such cell whose count or labels break the structure
+    (:func:`_unresolved`) is merged, smallest first, into the neighbour that leaves the
+    fewest violations (the arc between them removed; the area added; the sample, position
+    and boundary of the neighbour kept). None if no merge removes the violations.
+    """
+    total = sum(c.area for c in cells)
+    for _ in range(len(cells)):  # each round removes one cell
+        if not _unresolved(cells, by_labels):
+            return cells
+        tiny = sorted((i for i, c in enumerate(cells) if c.bounded and c.area < RESOLUTION * total), key=lambda i: cells[i].area)
+        bad = [i for i in tiny if _unresolved([_alone(cells, i)], by_labels) or _breaks(cells, i, by_labels)]
+        if not bad:
+            return None
+        i = bad[0]
+        options = [_merged(cells, i, j) for j in sorted({j for j, _ in cells[i].neighbours})]
+        if not options:
+            return None
+        cells = min(options, key=lambda cs: _violations(cs, by_labels))
+    return cells
+
+
+def _alone(cells, i):
+    """Cell ``i`` with no neighbours (its own part of the structure)."""
+    return replace(cells[i], neighbours=())
+
+
+def _breaks(cells, i, by_labels):
+    """Whether a neighbour relation of cell ``i`` breaks the structure."""
+    sub = [replace(c, neighbours=tuple(n for n in c.neighbours if k == i or n[0] == i)) for k, c in enumerate(cells)]
+    return _violations(sub, by_labels) > 0
+
+
+def _violations(cells, by_labels):
+    """The number of violations of the structure (:func:`_unresolved`)."""
+    bad = sum(1 for c in cells if not c.area > 0 or c.count != 2 * len(c.labels) or c.labels_minus != c.labels)
+    if by_labels:
+        return bad + len(check_cell_structure(cells))
+    step = {"S1": 4, "S2": 2, "C": 0}
+    return bad + sum(1 for c in cells for j, s in c.neighbours if abs(cells[j].count - c.count) != step[s])
+
+
+def _merged(cells, i, j):
+    """The cells with cell ``i`` merged into its neighbour ``j`` (indices renumbered)."""
+
+    def index(k):
+        k = j if k == i else k
+        return k - (k > i)
+
+    out = []
+    for k, c in enumerate(cells):
+        if k == i:
+            continue
+        neigh = set(c.neighbours) | (set(cells[i].neighbours) if k == j else set())
+        neigh = tuple(sorted({(index(n), s) for n, s in neigh if index(n) != index(k)}))
+        area = c.area + (cells[i].area if k == j else 0.0)
+        out.append(replace(c, neighbours=neigh, area=area))
+    return out
 
 
 def _refuse(name, level, near, kind, compute, by_labels, fallback=(), shortest=None):
