@@ -105,8 +105,26 @@ def test_levels_rejected(example):
 
 
 # ------------------------------------------------------------------ cells
-def _window_area(cells):
-    return float(np.prod(np.ptp(cells[0].boundary[0], axis=0)))
+def _window_area(cells, to_joint):
+    """The area of the window's part of the joint space: the box of the cells' boundaries cut
+    by the half-planes rho_i^2 >= 0 (affine in the plane, read off to_joint), by the shoelace."""
+    pts = np.concatenate([ring for c in cells for ring in c.boundary])
+    (x0, y0), (x1, y1) = pts.min(0), pts.max(0)
+    poly = [np.array(p, float) for p in ((x0, y0), (x1, y0), (x1, y1), (x0, y1))]
+    base = to_joint(np.zeros((1, 2)))[0]
+    grad = np.stack([to_joint(np.eye(2)[k][None])[0] - base for k in range(2)], -1)  # (3, 2)
+    for i in range(3):
+        val = [float(grad[i] @ p + base[i]) for p in poly]
+        out = []
+        for k in range(len(poly)):
+            p, q, fp, fq = poly[k - 1], poly[k], val[k - 1], val[k]
+            if (fp >= 0) != (fq >= 0):
+                out.append(p + (q - p) * fp / (fp - fq))
+            if fq >= 0:
+                out.append(q)
+        poly = out
+    P = np.array(poly)
+    return 0.5 * abs(float(np.sum(P[:, 0] * np.roll(P[:, 1], -1) - np.roll(P[:, 0], -1) * P[:, 1])))
 
 
 def _in_cell(points, cell):
@@ -123,21 +141,25 @@ def _count_structure(cells):
     rules of check_cell_structure: the rest of C can run through a cell.
     """
     return [
-        (i, j, s) for i, c in enumerate(cells) for j, s in c.neighbours if abs(cells[j].count - c.count) != {"S1": 4, "S2": 2}[s]
+        (i, j, s) for i, c in enumerate(cells) for j, s in c.neighbours
+        if j is not None and abs(cells[j].count - c.count) != {"S1": 4, "S2": 2}[s]
     ]
 
 
 def _check_cells(m, cells, to_joint, raster=120, by_labels=True):
-    """Count and labels at the samples, areas, structure and a raster of solution_count."""
+    """Count and labels at the samples, areas, structure and a raster of solution_count.
+
+    The cells tile the window's part of the joint space (rho_i^2 >= 0): their areas add up to
+    its area, every pixel there is in exactly one cell (of the pixel's count, but for a thin
+    border), and every sample is in the joint space.
+    """
     assert (check_cell_structure(cells) if by_labels else _count_structure(cells)) == []
-    assert [c.bounded for c in cells].count(False) == 1 and not cells[0].bounded
-    assert sum(c.area for c in cells) == pytest.approx(_window_area(cells), rel=1e-9)
+    assert not cells[0].bounded or all(c.bounded for c in cells)
+    assert sum(c.area for c in cells) == pytest.approx(_window_area(cells, to_joint), rel=1e-9)
     assert all(c.area > 0 for c in cells)
     for cell in cells:
         assert np.allclose(to_joint(cell.position[None])[0], cell.sample)
-        if np.any(cell.sample < 0):  # a cell outside the joint space: no pose
-            assert cell.count == 0 and cell.labels == cell.labels_minus == ()
-            continue
+        assert np.all(cell.sample >= 0)
         sols = m.direct_kinematics(cell.sample)
         sols = sols[~np.isnan(sols[:, 0])]
         assert len(sols) == cell.count
@@ -146,29 +168,33 @@ def _check_cells(m, cells, to_joint, raster=120, by_labels=True):
             label = np.atleast_1d(assembly_mode_label(m, *sols.T))
             assert tuple(sorted(label[aspect > 0])) == cell.labels
             assert tuple(sorted(label[aspect < 0])) == cell.labels_minus == cell.labels
-    # raster: every pixel of the window inside exactly one cell, of the pixel's count
-    (x0, y0), (x1, y1) = cells[0].boundary[0].min(0), cells[0].boundary[0].max(0)
+    # raster: every pixel of the window in the joint space inside exactly one cell, of its count
+    pts = np.concatenate([ring for c in cells for ring in c.boundary])
+    (x0, y0), (x1, y1) = pts.min(0), pts.max(0)
     X, Y = np.meshgrid(np.linspace(x0, x1, raster + 2)[1:-1], np.linspace(y0, y1, raster + 2)[1:-1])
     P = np.stack([X.ravel(), Y.ravel()], -1)
+    inside = np.all(to_joint(P) >= 0, axis=-1)
     counts = _raster_counts(m, to_joint, P)
     owner = np.full(len(P), -1)
-    for k, cell in enumerate(cells[1:], start=1):
-        inside = _in_cell(P, cell)
-        assert not np.any(inside & (owner >= 0))
-        owner[inside] = k
-    owner[owner < 0] = 0
-    agree = np.array([cells[k].count for k in owner]) == counts
+    for k, cell in enumerate(cells):
+        mine = _in_cell(P, cell)
+        assert not np.any(mine & (owner >= 0))
+        owner[mine] = k
     # pixels within rounding of a curve may disagree: at most a thin border
+    assert np.mean(owner[inside] >= 0) > 0.995
+    # no cell reaches outside the joint space (but for rounding on its boundary lines)
+    assert np.all(to_joint(P[owner >= 0]) >= -1e-12 * np.max(np.abs(to_joint(P))))
+    agree = np.array([cells[k].count if k >= 0 else -1 for k in owner[inside]]) == counts[inside]
     assert np.mean(agree) > 0.995
-    grid = counts.reshape(X.shape)
+    grid = np.where(inside, counts, -1).reshape(X.shape)
     return _components_of(grid, _links(m, to_joint, X, Y, grid)), owner.reshape(X.shape)
 
 
 def _raster_counts(m, to_joint, points):
-    """solution_count at points of the plane; 0 where a rho_i^2 < 0 (no pose there)."""
+    """solution_count at points of the plane; -1 where a rho_i^2 < 0 (outside the joint space)."""
     joint = to_joint(points)
     valid = np.all(joint >= 0, axis=-1)
-    counts = np.zeros(len(points), dtype=int)
+    counts = np.full(len(points), -1)
     counts[valid] = solution_count(m, joint[valid])
     return counts
 
@@ -227,20 +253,30 @@ def _components_of(grid, links):
 
 
 def _raster_regions_hold_cells(components, owner, cells, min_pixels=12):
-    """Every raster region of more than a few pixels lies in one cell (of S1, S2 cells).
+    """Every raster region of the joint space of more than a few pixels lies in one cell, and
+    two such regions lie in two cells (of S1, S2 cells).
 
-    Or in several cells of one count that come within a pixel of each other: where two
-    branches of S2 cross at a small angle, the thin sectors between the opposite sectors, or
-    a neck of another cell between two cells, are narrower than the spacing of the link
-    points near there, and no raster of that resolution separates them (the counts of the
-    pixels are checked against the cells anyway).
+    The raster's regions are joined only through the joint space (_links: a link through a
+    point outside it, some rho_i^2 < 0, joins nothing), so that two regions that meet only
+    through negative values are two regions. A region may lie in several cells of one count
+    that come within a pixel of each other: where two branches of S2 cross at a small angle,
+    the thin sectors between the opposite sectors, or a neck of another cell between two
+    cells, or where S2 touches a line rho_i^2 = 0 (two cells meet at the point), are narrower
+    than the spacing of the link points near there, and no raster of that resolution
+    separates them; and two regions may lie in one cell that is narrower than a pixel between
+    them (the counts of the pixels are checked against the cells anyway; a cell is a face of
+    the curves' graph, connected, and _check_cells finds none of its pixels outside the joint
+    space). Returns the main cell of each region.
     """
-    pixel = float(np.hypot(*(np.ptp(cells[0].boundary[0], axis=0) / components.shape[::-1])))
+    pts = np.concatenate([ring for c in cells for ring in c.boundary])
+    pixel = float(np.hypot(*(np.ptp(pts, axis=0) / components.shape[::-1])))
+    main_of = {}
     for k in range(components.max() + 1):
-        pix = components == k
+        pix = (components == k) & (owner >= 0)
         if pix.sum() < min_pixels:
             continue
         owners, freq = np.unique(owner[pix], return_counts=True)
+        main_of[k] = int(owners[np.argmax(freq)])
         if freq.max() >= 0.9 * pix.sum():
             continue
         main = owners[freq >= 0.05 * pix.sum()]
@@ -248,6 +284,7 @@ def _raster_regions_hold_cells(components, owner, cells, min_pixels=12):
         assert len({cells[i].count for i in main}) == 1
         for i in main[1:]:
             assert _touch(cells[main[0]], cells[i]) < pixel
+    return main_of
 
 
 def _touch(a, b):
@@ -292,8 +329,15 @@ def test_paper_slice_4_deltoid_area(example):
 def test_paper_section_8(example):
     cells = section_cells(example, 8.0)
     _check_cells(example, cells, _section_joint(8.0))
-    # Figure 8: S2 an oval around C; label 0 between them, 1, 2, 3 inside C
-    assert sorted((c.count, c.labels) for c in cells) == [(0, ()), (2, (0,)), (6, (1, 2, 3))]
+    # Figure 8: S2 an oval around C; label 0 between them, 1, 2, 3 inside C; outside S2 no
+    # solution, in four cells: S2 touches each line rho_i^2 = 0 of the triangle (where
+    # r = a_i, rho_i^2 = 4 (r - a_i)^2 on it), that of rho_2^2 and rho_3^2 twice
+    assert sorted((c.count, c.labels) for c in cells) == [(0, ())] * 4 + [(2, (0,)), (6, (1, 2, 3))]
+    assert all((None, "boundary") in c.neighbours for c in cells if c.count == 0)
+    plain = section_cells(example, 8.0, by_labels=False)
+    comps, owner = _check_cells(example, plain, _section_joint(8.0), by_labels=False)
+    total = sum(c.area for c in plain)
+    assert set(_raster_regions_hold_cells(comps, owner, plain).values()) >= {i for i, c in enumerate(plain) if c.area > 0.02 * total}
     inside = next(c for c in cells if c.count == 6)
     assert inside.area == pytest.approx(np.pi / 4, rel=1e-11)
 
@@ -339,7 +383,7 @@ def test_labels_split_by_the_rest_of_c():
     assert any(s == "C" for c in split for _, s in c.neighbours)
     assert not any(s == "C" for c in plain for _, s in c.neighbours)
     assert check_cell_structure(split) == []
-    assert sum(c.area for c in split) == pytest.approx(_window_area(split), rel=1e-9)
+    assert sum(c.area for c in split) == pytest.approx(_window_area(split, _slice_joint(2.4687717846997086)), rel=1e-9)
 
 
 _OTHER = [Manipulator(1, -0.7, 0.9), Manipulator(1, 1.6, 0.8), Manipulator(1.3, 0.4, -0.6), Manipulator(2, 1, 1)]
@@ -363,16 +407,18 @@ def test_slice_at_a_bifurcation_value(example):
     """c = beta_3 = 2 exactly: the cusp at pi/4 lies on S2 (Section IV)."""
     cells = slice_cells(example, 2.0)
     assert check_cell_structure(cells) == []
-    assert sum(c.area for c in cells) == pytest.approx(_window_area(cells), rel=1e-9)
+    assert sum(c.area for c in cells) == pytest.approx(_window_area(cells, _slice_joint(2.0)), rel=1e-9)
 
 
 def test_section_below_the_lowest_nu(example):
     """Below surfaces.lowest_nu (4/3 for the example) there is no pose: one cell, no solution."""
     for k in (1.0, 1e-300):
         cells = section_cells(example, k)
-        assert len(cells) == 1 and cells[0].count == 0 and not cells[0].bounded
-        assert cells[0].area == pytest.approx(_window_area(cells), rel=1e-12)
-        assert solution_count(example, cells[0].sample) == 0 if np.all(cells[0].sample >= 0) else True
+        # the whole triangle rho_i^2 >= 0, corners (0, k/4), (k/4, 0), (-k/4, -k/4), bounded
+        assert len(cells) == 1 and cells[0].count == 0 and cells[0].bounded
+        assert cells[0].neighbours == ((None, "boundary"),)
+        assert cells[0].area == pytest.approx(3 * k * k / 32, rel=1e-12)
+        assert np.all(cells[0].sample >= 0) and solution_count(example, cells[0].sample) == 0
 
 
 def test_check_cell_structure_rejects():
@@ -425,7 +471,7 @@ def _check_or_refused(m, compute, level, to_joint, name):
             # the level named is advice: its cells are resolved (the structure holds)
             cells = compute(m, works, by_labels=by)
             assert (check_cell_structure(cells) if by else _count_structure(cells)) == []
-            assert sum(c.area for c in cells) == pytest.approx(_window_area(cells), rel=1e-9)
+            assert sum(c.area for c in cells) == pytest.approx(_window_area(cells, to_joint(works)), rel=1e-9)
 
 
 def _closest_vertices(m, level, by_labels):
@@ -539,3 +585,30 @@ def test_no_cell_with_a_wrong_count_next_to_a_near_triple_root():
         for cell in cells:
             assert cell.count == exact_count(m, cell.sample)
         assert sum(c.area for c in cells) == pytest.approx(total)
+
+
+# ------------------------------------------------------------------ the boundary of the joint space
+@pytest.mark.parametrize(
+    "m, kind, level, zeros",
+    [
+        # issue 22: by the origin, along rho2^2 = 0, along rho3^2 = 0 and the outer one (one
+        # cell across negative rho^2 before)
+        (Manipulator(1.0, -0.4, 0.6), "slice", 1.8, 4),
+        # the paper's slice (Figure 6): the region between S2 and the corner is its own cell
+        (Manipulator(1.0, 0.0, 1.0), "slice", 4.0, 2),
+        (Manipulator(1.0, 0.3, 0.8), "section", 6.0, 2),
+    ],
+)
+def test_cells_are_regions_of_the_joint_space(m, kind, level, zeros):
+    """Each cell is a connected region of the joint space: the raster of counts, joined only
+    through points where every rho_i^2 >= 0, has one region of more than a few pixels per
+    cell; the areas add up to the window's part of the joint space (_check_cells)."""
+    compute, joint = (slice_cells, _slice_joint) if kind == "slice" else (section_cells, _section_joint)
+    plain = compute(m, level, by_labels=False)
+    comps, owner = _check_cells(m, plain, joint(level), raster=160, by_labels=False)
+    main = _raster_regions_hold_cells(comps, owner, plain)
+    total = sum(c.area for c in plain)
+    assert set(main.values()) >= {i for i, c in enumerate(plain) if c.area > 0.01 * total}
+    assert sum(c.count == 0 for c in plain) == zeros
+    assert all(np.all(c.sample >= 0) for c in plain)
+    _check_cells(m, compute(m, level), joint(level), raster=80)

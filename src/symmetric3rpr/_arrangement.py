@@ -151,8 +151,8 @@ def _graph(branches, samples, links, crossings):
 
     for (b1, s1), (b2, s2) in links:
         add(branches[b1].func(np.array([s1]))[0], (b1, s1), (b2, s2))
-    for (b1, s1), (b2, s2), point in crossings:
-        add(point, (b1, s1), (b2, s2))
+    for w1, w2, point, *more in crossings:  # more: other curves through the same vertex
+        add(point, w1, w2, *more)
     for b, br in enumerate(branches):
         taken = [s for s, _ in entries[b]]
         for k in br.knots:  # cusps and other knots that are not meets
@@ -560,10 +560,13 @@ def _arrangement(branches, fallback, exact):
     """Samples, graph and faces of the curves; the window.
 
     ``exact``: the vertices (links, crossings) of the branches, given by the caller (a slice
-    or a section of :mod:`symmetric3rpr.cells`); their parameters are added to the knots.
+    or a section of :mod:`symmetric3rpr.cells`); their parameters are added to the knots. A
+    link is ``((b1, s1), (b2, s2))``, a vertex at ``branches[b1].func(s1)``; a crossing is
+    ``((b1, s1), (b2, s2), point, *more)``, ``more`` further ``(b, s)`` through the same
+    point (e.g. a self-crossing of a curve on a line of the boundary).
     """
     links, crossings = exact
-    branches = _with_knots(branches, [w for lk in links for w in lk] + [w for cr in crossings for w in cr[:2]])
+    branches = _with_knots(branches, [w for lk in links for w in lk] + [w for cr in crossings for w in (*cr[:2], *cr[3:])])
     coarse = [br.func(np.linspace(br.lo, br.hi, 200)) for br in branches]
     box = np.concatenate(coarse) if coarse else np.asarray(fallback, dtype=float)
     size = float(np.hypot(*np.ptp(box, axis=0))) or 1.0

@@ -757,3 +757,134 @@ def _s2_c_crossings_along_c(m, c, s2, meets):
     zeros, psi_s, r_s, delta = _simple_root_on_s2(m, lambda delta: c, meets)
     on_s2 = _wrap_into(s2.lo, s2.period, np.where(r_s > 0, psi_s, psi_s + np.pi))
     return on_s2, zeros, c + 4.0 * delta
+
+
+# ------------------------------------------------------------------ the boundary of the joint space
+def _clip(polygon, half_planes):
+    """A convex polygon (counterclockwise) clipped by half-planes ``a . p + c >= 0`` (Sutherland-Hodgman)."""
+    for a, c in half_planes:
+        a = np.asarray(a, dtype=float)
+        value = polygon @ a + c
+        out = []
+        for i in range(len(polygon)):
+            p, q, fp, fq = polygon[i - 1], polygon[i], value[i - 1], value[i]
+            if (fp >= 0) != (fq >= 0):  # the edge crosses the line: its point there
+                out.append(p + (q - p) * (fp / (fp - fq)))
+            if fq >= 0:
+                out.append(q)
+        polygon = np.array(out) if out else np.empty((0, 2))
+        if len(polygon) < 3:
+            return np.empty((0, 2))
+    return polygon
+
+
+def _segment(p, q):
+    def func(u):
+        u = np.asarray(u, dtype=float)
+        return p + u[..., None] * (q - p)
+
+    return func
+
+
+def _line_meets(branch, b, p, q, e, size):
+    r"""Where a closed branch meets the segment ``p q`` (edge ``e`` of the domain): crossings.
+
+    The zeros of the signed distance from the branch to the line through ``p`` and ``q``
+    (:func:`_periodic_zeros`: sign changes bisected to rounding; an extremum within rounding
+    of 0 is a tangency, a vertex of both: :math:`S_2` touches every line
+    :math:`\rho_i^2 = 0`, on which :math:`\rho_i^2 = 4(r - a_i)^2` is a square), kept where
+    they fall strictly inside the segment. A branch whose coarse sampling stays farther than
+    a twentieth of the drawing from the line is skipped.
+    """
+    d = q - p
+    length = float(np.hypot(*d))
+
+    def dist(s):
+        x = branch.func(s) - p
+        return (d[0] * x[..., 1] - d[1] * x[..., 0]) / length
+
+    coarse = dist(np.linspace(branch.lo, branch.hi, 400))
+    if np.min(np.abs(coarse)) > 0.05 * size and np.all(np.sign(coarse) == np.sign(coarse[0])):
+        return []
+    zeros, _ = _periodic_zeros(dist, branch.lo, branch.period)
+    out = []
+    for s in zeros:
+        point = branch.func(np.array([s]))[0]
+        u = float(np.dot(point - p, d) / (length * length))
+        if 1e-9 < u < 1.0 - 1e-9:
+            out.append(((b, float(s)), (e, u), point))
+    return out
+
+
+def _with_domain(branches, exact, half_planes, fallback):
+    r"""The curves with the boundary of the window's part of the joint space added as branches.
+
+    The window is the box around the curves (a coarse sampling; ``fallback`` points if there
+    are none) widened by a tenth of its larger side on each side, then clipped by the
+    half-planes :math:`\rho_i^2 \ge 0` (``half_planes``, affine in the plane): a convex
+    polygon, counterclockwise. Each of its edges is an open branch (parameter in [0, 1]),
+    ``"boundary"`` where it lies on a line :math:`\rho_i^2 = 0`, else ``"window"``; its
+    corners link consecutive edges. The closed curves meet only the boundary (the window is
+    wider than they are): where :math:`C` leaves the joint space (its part with no real
+    :math:`g`; :math:`S_1` and :math:`S_2` are images of real poses, :math:`\rho_i^2 \ge 0`
+    on them) and where :math:`S_2` touches a line (:func:`_line_meets`).
+
+    Returns
+    -------
+    branches : list of _Branch, the curves then the polygon's edges
+    exact : (links, crossings), with the corners and the meets added
+    polygon : ndarray (n, 2)
+    """
+    pts = [br.func(np.linspace(br.lo, br.hi, 721)) for br in branches]
+    pts = np.concatenate(pts) if pts else np.asarray(fallback, dtype=float)
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    margin = 0.1 * max(float(np.max(hi - lo)), 1e-3 * max(1.0, float(np.max(np.abs(pts)))))
+    lo, hi = lo - margin, hi + margin
+    box = np.array([[lo[0], lo[1]], [hi[0], lo[1]], [hi[0], hi[1]], [lo[0], hi[1]]])
+    polygon = _clip(box, half_planes)
+    size = float(np.hypot(*(hi - lo)))
+    n = len(branches)
+    links, crossings, meets = list(exact[0]), list(exact[1]), []
+    out = list(branches)
+    for i in range(len(polygon)):
+        p, q = polygon[i], polygon[(i + 1) % len(polygon)]
+        on_line = any(max(abs(p @ np.asarray(a) + c), abs(q @ np.asarray(a) + c)) <= 1e-12 * size * (1.0 + np.hypot(*a))
+                      for a, c in half_planes)
+        out.append(_Branch("boundary" if on_line else "window", _segment(p, q), 0.0, 1.0, False, (0.0, 1.0)))
+        links.append(((n + i, 1.0), (n + (i + 1) % len(polygon), 0.0)))
+        if on_line:
+            for b, br in enumerate(branches):
+                if br.closed:
+                    meets += _line_meets(br, b, p, q, n + i, size)
+    links, crossings = _joined(branches, links, crossings, meets, 1e-7 * size)
+    return out, (links, crossings), polygon
+
+
+def _joined(branches, links, crossings, meets, tol):
+    r"""The meets of the curves with the boundary added to the vertices, one vertex per point.
+
+    A meet within ``tol`` of a vertex already there (e.g. where :math:`S_2` crosses itself on
+    a line :math:`\rho_i^2 = 0`, as when :math:`d(b - d) = h^2`: both branches touch the line
+    there) joins it, with the branches it does not already hold; so does a meet at the point
+    of an earlier meet.
+
+    Returns
+    -------
+    links, crossings : in the format of :func:`symmetric3rpr._arrangement._arrangement`
+    """
+    vertices = [[cr[2], [cr[0], cr[1], *cr[3:]]] for cr in crossings]
+    kept = []
+    for lk in links:
+        if lk[0][0] >= len(branches) and lk[1][0] >= len(branches):  # a corner of the window
+            kept.append(lk)
+        else:
+            (b, s), _ = lk
+            vertices.append([branches[b].func(np.array([s]))[0], list(lk)])
+    for (b, s), (e, u), point in meets:
+        near = next((v for v in vertices if np.hypot(*(v[0] - point)) <= tol), None)
+        if near is None:
+            vertices.append([point, [(b, s), (e, u)]])
+            continue
+        held = {w[0] for w in near[1]}
+        near[1] += [w for w in ((b, s), (e, u)) if w[0] not in held]
+    return kept, [(ws[0], ws[1], point, *ws[2:]) for point, ws in vertices]

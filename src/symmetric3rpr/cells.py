@@ -114,14 +114,8 @@ from dataclasses import dataclass, replace
 import mpmath
 import numpy as np
 
-from ._arrangement import (
-    _arrangement,
-    _face_point,
-    _rectangle,
-    _segment_table,
-    _window_point,
-)
-from ._cell_curves import _section_curves, _slice_curves
+from ._arrangement import _arrangement, _face_point, _segment_table
+from ._cell_curves import _section_curves, _slice_curves, _with_domain
 from ._validation import finite_scalar, last_axis, takes_manipulator
 from .assembly_modes import assembly_mode_label
 from .coordinates import joint_from_nu_delta
@@ -285,7 +279,7 @@ def _certified_count(m, joint):
 # ------------------------------------------------------------------ records
 @dataclass(frozen=True, eq=False)
 class Cell:
-    r"""A cell of a slice or section: a connected region cut by :math:`S_1` and :math:`S_2`.
+    r"""A cell of a slice or section: a connected region of the joint space cut by :math:`S_1` and :math:`S_2`.
 
     Attributes
     ----------
@@ -298,27 +292,29 @@ class Cell:
         solutions of one aspect onto those of the other and keeps the label (module
         docstring).
     sample : ndarray, shape (3,)
-        A joint point :math:`(\rho_1^2, \rho_2^2, \rho_3^2)` strictly inside the cell. A cell
-        wholly outside the joint space (only the rest of :math:`C` reaches there, e.g. the
-        outer cell of a section just above :func:`symmetric3rpr.surfaces.lowest_nu`, whose
-        triangle :math:`\rho_i^2 \ge 0` lies inside :math:`C`) has a point of the plane with
-        some :math:`\rho_i^2 < 0`, count 0 and no labels: (4)-(6) give
-        :math:`\rho_i^2 \ge 0` for every real pose.
+        A joint point :math:`(\rho_1^2, \rho_2^2, \rho_3^2)` strictly inside the cell, every
+        :math:`\rho_i^2 \ge 0`.
     position : ndarray, shape (2,)
         The same point in the plane of the slice :math:`(\rho_2^2, \rho_3^2)` or of the
         section :math:`(\delta_2, \delta_3)`.
     area : float
-        Area in that plane; for the unbounded cell, of its part inside the window.
+        Area in that plane; for a cell that reaches the window's edge, of its part inside the
+        window. The areas of all cells add up to the area of the window's part of the joint
+        space (the window cut by the lines :math:`\rho_i^2 = 0`).
     bounded : bool
-        False for the one outer cell.
+        False for a cell that reaches the window's edge: in a slice the one outer cell (the
+        quadrant is unbounded); in a section those that reach it where the window cuts the
+        triangle (none when the triangle lies inside the window).
     neighbours : tuple of (int, str)
         ``(index, surface)`` for each cell sharing a boundary arc with this one, ``surface``
         ``"S1"`` or ``"S2"`` the curve of that arc, or ``"C"`` for the rest of the curve
-        :math:`C` (no singularity; only the labels change across it).
+        :math:`C` (no singularity; only the labels change across it); last
+        ``(None, "boundary")`` if the cell reaches the boundary of the joint space (a line
+        :math:`\rho_i^2 = 0`, beyond which there is no cell).
     boundary : tuple of ndarray (k, 2)
         Closed polygons (first point not repeated): the outer boundary, counterclockwise,
-        then the boundaries of the holes, clockwise. For the unbounded cell the outer
-        boundary is the window (a rectangle).
+        then the boundaries of the holes, clockwise. Its pieces on the boundary of the joint
+        space and on the window's edge are straight.
     """
 
     count: int
@@ -335,54 +331,68 @@ class Cell:
 # ------------------------------------------------------------------ the cells
 
 
-def _cells(m, branches, to_joint, fallback, exact):
-    """The cells of the arrangement of ``branches``, as :class:`Cell` records (outer one first)."""
-    edges, faces, face_of, window = _arrangement(branches, fallback, exact)
-    # every arc of S1, S2 or C separates two cells (the count or the labels change across
-    # it); an arc with one cell on both sides is a vertex whose order of exits is not resolved
-    if any(face_of[2 * e] == face_of[2 * e + 1] for e in range(len(edges))):
-        raise _Unresolved("an arc has the same cell on both sides")
+_DOMAIN = ("boundary", "window")  # the surfaces of the edges of the window's part of the joint space
+
+
+def _cells(m, branches, to_joint, exact, polygon):
+    """The cells of the arrangement of ``branches`` inside ``polygon``, as :class:`Cell` records.
+
+    ``branches`` end with the edges of ``polygon`` (:func:`_with_domain`), counterclockwise,
+    so that the face on the left of each is inside. Faces outside (beyond the boundary, or
+    bounded by pieces of the rest of :math:`C` outside the joint space, whose sample is
+    outside) are no cells. The cells reaching the window first, then by decreasing area.
+    """
+    edges, faces, face_of, _ = _arrangement(branches, polygon, exact)
 
     def valid(points):
         return np.all(to_joint(points) >= 0.0, axis=-1)
 
-    win_area = float(np.prod(np.ptp(window, axis=0)))
-    segments = _segment_table(edges) if edges else None
-    areas = [f["area"] + (0.0 if f["outer"] is not None else win_area) for f in faces]
-    # outer cell first, then the bounded ones by decreasing area
-    order = [len(faces) - 1] + sorted(range(len(faces) - 1), key=lambda f: -areas[f])
+    segments = _segment_table(edges)
+    domain = [e for e, edge in enumerate(edges) if edge[3] in _DOMAIN]
+    outside = {len(faces) - 1} | {face_of[2 * e + 1] for e in domain}
+    points = {}
+    for f, face in enumerate(faces):
+        if f in outside:
+            continue
+        point = _face_point(face["halfedges"], edges, segments, valid)
+        if point is None:  # a face thinner than rounding
+            raise _Unresolved("a cell is thinner than rounding")
+        if not valid(point[None])[0]:  # bounded by the rest of C outside the joint space
+            outside.add(f)
+            continue
+        points[f] = point
+    # every arc of S1, S2 or C in the joint space separates two cells (the count or the labels
+    # change across it); one with a cell on both sides is a vertex whose order of exits is not
+    # resolved
+    if any(face_of[2 * e] == face_of[2 * e + 1] and face_of[2 * e] not in outside for e in range(len(edges))):
+        raise _Unresolved("an arc has the same cell on both sides")
+    reach = {f: any(edges[h // 2][3] == "window" for h in faces[f]["halfedges"]) for f in points}
+    order = sorted(points, key=lambda f: (not reach[f], -faces[f]["area"]))
     new = {f: i for i, f in enumerate(order)}
     cells = []
     for f in order:
-        face = faces[f]
-        point = _face_point(face["halfedges"], edges, segments, valid) if face["halfedges"] else _window_point(window, valid)
-        if point is None:  # a face thinner than rounding
-            raise _Unresolved("a cell is thinner than rounding")
+        face, point = faces[f], points[f]
         joint = to_joint(point[None])[0]
-        # Outside the joint space (some rho_i^2 < 0) there is no pose: (4)-(6) give
-        # rho_i^2 = 4((r - a_i)^2 + g^2) >= 0 for every real one.
-        outside = bool(np.any(joint < 0))
-        count, plus, minus = (0, (), ()) if outside else _solutions_and_labels(m, joint)
-        neigh = sorted(
-            {(new[face_of[h ^ 1]], edges[h // 2][3]) for h in face["halfedges"] if face_of[h ^ 1] != f}
-        )
-        outer = face["outer"] if face["outer"] is not None else _rectangle(window)
+        count, plus, minus = _solutions_and_labels(m, joint)
+        neigh = sorted({(new[face_of[h ^ 1]], edges[h // 2][3]) for h in face["halfedges"] if face_of[h ^ 1] in new and face_of[h ^ 1] != f})
+        if any(edges[h // 2][3] == "boundary" for h in face["halfedges"]):
+            neigh.append((None, "boundary"))
         cells.append(
             Cell(
-                count=0 if outside else int(solution_count(m, joint)),
+                count=int(solution_count(m, joint)),
                 labels=plus,
                 labels_minus=minus,
                 sample=joint,
                 position=point,
-                area=areas[f],
-                bounded=face["outer"] is not None,
+                area=float(face["area"]),
+                bounded=not reach[f],
                 neighbours=tuple(neigh),
-                boundary=(outer, *face["holes"]),
+                boundary=(face["outer"], *face["holes"]),
             )
         )
         if count != cells[-1].count:  # a sample within rounding of S1 or S2
             raise _Unresolved("a sample point is within rounding of S1 or S2")
-        if not outside and _count_in_doubt(m, joint):
+        if _count_in_doubt(m, joint):
             certain = _certified_count(m, joint)
             if certain != count:  # double precision is wrong there: the count of the 60-digit roots
                 cells[-1] = replace(cells[-1], count=certain)
@@ -404,12 +414,14 @@ def _unresolved(cells, by_labels):
     a cell): every cell has one label per solution of each aspect, and across :math:`S_2`
     the count changes by 2, across :math:`S_1` by 4.
     """
+    if len(cells) == 1 and cells[0].neighbours in ((), ((None, "boundary"),)):  # no curve: nothing to resolve
+        return cells[0].count != 2 * len(cells[0].labels)
     if any(not c.area > 0 or c.count != 2 * len(c.labels) or c.labels_minus != c.labels for c in cells):
         return True  # a sample within rounding of S1 or S2 (a solution of no aspect)
     if by_labels:
         return bool(check_cell_structure(cells))
     step = {"S1": 4, "S2": 2}
-    return any(abs(cells[j].count - c.count) != step[s] for c in cells for j, s in c.neighbours)
+    return any(abs(cells[j].count - c.count) != step[s] for c in cells for j, s in c.neighbours if j is not None)
 
 
 def _resolved_or_none(compute, level, by_labels):
@@ -448,7 +460,7 @@ def _without_slivers(cells, by_labels):
         if not bad:
             return None
         i = bad[0]
-        options = [_merged(cells, i, j) for j in sorted({j for j, _ in cells[i].neighbours})]
+        options = [_merged(cells, i, j) for j in sorted({j for j, _ in cells[i].neighbours if j is not None})]
         if not options:
             return None
         cells = min(options, key=lambda cs: _violations(cs, by_labels))
@@ -472,7 +484,7 @@ def _violations(cells, by_labels):
     if by_labels:
         return bad + len(check_cell_structure(cells))
     step = {"S1": 4, "S2": 2, "C": 0}
-    return bad + sum(1 for c in cells for j, s in c.neighbours if abs(cells[j].count - c.count) != step[s])
+    return bad + sum(1 for c in cells for j, s in c.neighbours if j is not None and abs(cells[j].count - c.count) != step[s])
 
 
 def _merged(cells, i, j):
@@ -487,7 +499,8 @@ def _merged(cells, i, j):
         if k == i:
             continue
         neigh = set(c.neighbours) | (set(cells[i].neighbours) if k == j else set())
-        neigh = tuple(sorted({(index(n), s) for n, s in neigh if index(n) != index(k)}))
+        edge = [(None, "boundary")] if (None, "boundary") in neigh else []
+        neigh = tuple(sorted({(index(n), s) for n, s in neigh if n is not None and index(n) != index(k)}) + edge)
         area = c.area + (cells[i].area if k == j else 0.0)
         out.append(replace(c, neighbours=neigh, area=area))
     return out
@@ -543,9 +556,17 @@ def slice_cells(m, rho1_sq, by_labels=True):
     * ``"C"`` (with ``by_labels``): the rest of :math:`c + 4C`, where the labels change without
       a singularity (module docstring).
 
-    The window is the box around both curves widened by a tenth of its larger side on each
-    side; the unbounded cell is its part outside the curves, and the areas of all cells add
-    up to the window's area.
+    The joint space is the quadrant :math:`\rho_2^2 \ge 0, \rho_3^2 \ge 0` (no leg has a
+    negative squared length). The window is the box around the curves widened by a tenth
+    of its larger side on each side, cut by the lines :math:`\rho_2^2 = 0` and
+    :math:`\rho_3^2 = 0` (neighbour surface ``"boundary"``); the cells are the connected
+    regions of that polygon cut by the curves (two regions that meet only through negative
+    :math:`\rho_i^2` are two cells), the outer cell (``bounded`` False) the one that reaches
+    the window's edge, and the areas of all cells add up to the polygon's area.
+    :math:`S_1` and :math:`S_2` are images of real poses, so they stay in the quadrant; where
+    :math:`r = a_i` on :math:`S_2` it touches the line :math:`\rho_i^2 = 4(r - a_i)^2 = 0`
+    (a vertex of both, where two cells meet at a point); the rest of :math:`C` (no real
+    :math:`g`) leaves the quadrant and crosses the lines.
 
     Exact: every vertex (module docstring); the arcs between are polylines.
 
@@ -573,7 +594,7 @@ def slice_cells(m, rho1_sq, by_labels=True):
     Returns
     -------
     list of Cell
-        The unbounded cell first, then the bounded ones by decreasing area.
+        The outer cell first, then the bounded ones by decreasing area.
 
     Raises
     ------
@@ -605,7 +626,9 @@ def _slice_cells_at(m, c, by_labels):
     def to_joint(xy):
         return np.concatenate([np.full(xy.shape[:-1] + (1,), c), xy], axis=-1)
 
-    return _cells(m, branches, to_joint, fallback=[[0.0, 0.0], [c, c]], exact=exact)
+    # the quadrant rho2^2 >= 0, rho3^2 >= 0
+    branches, exact, polygon = _with_domain(branches, exact, [((1.0, 0.0), 0.0), ((0.0, 1.0), 0.0)], [[0.0, 0.0], [c, c]])
+    return _cells(m, branches, to_joint, exact, polygon)
 
 
 @takes_manipulator
@@ -617,8 +640,14 @@ def section_cells(m, nu, by_labels=True):
     points :math:`\Phi(\psi, r_\pm)` of :func:`symmetric3rpr.surfaces.s2_section_r`
     (as drawn by :func:`symmetric3rpr.surfaces.nu_section`), one closed curve. Below the
     lowest :math:`\nu` (:func:`symmetric3rpr.surfaces.lowest_nu`) there is no pose, and one
-    cell with no solution. The window, the order of the cells, the cut by the rest of
-    :math:`C` (``"C"``) and the check before returning are as in :func:`slice_cells`; a point
+    cell with no solution. The joint space is the triangle where :math:`\rho_1^2, \rho_2^2,
+    \rho_3^2 \ge 0`, corners :math:`(0, k/4)`, :math:`(k/4, 0)`, :math:`(-k/4, -k/4)`; the
+    window (the box around the curves, widened by a tenth) cuts it, and the cells are the
+    regions of that polygon, the boundary, the cut by the rest of :math:`C` (``"C"``) and
+    the check before returning as in :func:`slice_cells`; the cells that reach the window's
+    edge come first (``bounded`` False; none when the triangle lies inside the window), then
+    the others by decreasing area. Below the lowest :math:`\nu` the one cell is the whole
+    triangle. A point
     of the section is the joint point with :math:`\rho_1^2` as above and
     :math:`\rho_i^2 = \rho_1^2 + 4\delta_i`.
 
@@ -665,8 +694,16 @@ def _section_cells_at(m, k, by_labels):
     def to_joint(delta):
         return joint_from_nu_delta(k, delta)
 
-    triangle = [[0.0, k / 4], [k / 4, 0.0], [-k / 4, -k / 4]]  # where the rho_i^2 vanish
-    return _cells(m, branches, to_joint, fallback=triangle, exact=exact)
+    triangle = [[0.0, k / 4], [k / 4, 0.0], [-k / 4, -k / 4]]  # its corners, where two rho_i^2 vanish
+    if not branches:  # below the lowest nu: the triangle, no pose in it
+        corners = np.array(triangle)[::-1]  # counterclockwise
+        centre = corners.mean(axis=0)
+        return [Cell(count=0, labels=(), labels_minus=(), sample=joint_from_nu_delta(k, centre), position=centre,
+                     area=3.0 * k * k / 32.0, bounded=True, neighbours=((None, "boundary"),), boundary=(corners,))]
+    # rho_1^2 = (k - 4 (delta2 + delta3)) / 3 and rho_i^2 = rho_1^2 + 4 delta_i nonnegative
+    planes = [((-4.0 / 3, -4.0 / 3), k / 3), ((8.0 / 3, -4.0 / 3), k / 3), ((-4.0 / 3, 8.0 / 3), k / 3)]
+    branches, exact, polygon = _with_domain(branches, exact, planes, triangle)
+    return _cells(m, branches, to_joint, exact, polygon)
 
 
 # ------------------------------------------------------------------ the structure
@@ -709,6 +746,10 @@ def check_cell_structure(cells):
         if cell.count == 6 and lab != (1, 2, 3):
             problems.append(f"cell {i}: six solutions with labels {lab}")
         for j, surface in cell.neighbours:
+            if surface == "boundary":  # the edge of the joint space: no cell beyond
+                if j is not None:
+                    problems.append(f"cell {i}: boundary neighbour {j!r}, not None")
+                continue
             other = cells[j]
             if (i, surface) not in other.neighbours:
                 problems.append(f"cells {i} and {j}: neighbours one way only")
