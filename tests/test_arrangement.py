@@ -5,7 +5,17 @@ faces are known in closed form: circles that cross (a lens and two crescents), n
 import numpy as np
 import pytest
 
-from symmetric3rpr._arrangement import _arrangement, _Branch, _face_point, _segment_table
+from symmetric3rpr._arrangement import (
+    PARAM_TOL,
+    Branch,
+    arrangement,
+    distinct_values,
+    face_point,
+    point_in_polygon,
+    segment_table,
+    wrap_into,
+)
+from symmetric3rpr._cell_curves import with_domain
 
 
 def _circle(cx, cy, radius):
@@ -13,7 +23,7 @@ def _circle(cx, cy, radius):
         s = np.asarray(s, dtype=float)
         return np.stack([cx + radius * np.cos(s), cy + radius * np.sin(s)], axis=-1)
 
-    return _Branch("S2", func, 0.0, 2 * np.pi, True)
+    return Branch("S2", func, 0.0, 2 * np.pi, True)
 
 
 def _two_circles(distance, r1=1.0, r2=1.0):
@@ -37,10 +47,10 @@ def _in_disc(points, cx, radius):
 
 
 def _faces_and_points(branches, exact):
-    edges, faces, _, _ = _arrangement(branches, [[0, 0], [1, 1]], exact)
-    segments = _segment_table(edges)
+    edges, faces, _, _ = arrangement(branches, [[0, 0], [1, 1]], exact)
+    segments = segment_table(edges)
     everywhere = lambda q: np.ones(len(q), dtype=bool)  # noqa: E731
-    points = [_face_point(f["halfedges"], edges, segments, everywhere) for f in faces]
+    points = [face_point(f["halfedges"], edges, segments, everywhere) for f in faces]
     return faces, points
 
 
@@ -93,3 +103,38 @@ def test_nested_circles_make_an_annulus_with_a_hole():
     annulus = next(i for i, f in enumerate(faces[:-1]) if len(f["holes"]) == 1)
     point = points[annulus]
     assert np.hypot(*point) < 1.0 and np.hypot(point[0] - 0.2, point[1] - 0.1) > 0.5
+
+
+def test_wrap_distinct_and_point_in_polygon():
+    """The small helpers the cells use: parameters of a closed curve wrapped into its range,
+    values within PARAM_TOL merged, and the crossing-number test against a square."""
+    assert np.allclose(wrap_into(1.0, 2.0, [1.0, 3.0, 0.5, -3.5]), [1.0, 1.0, 2.5, 2.5])
+    assert distinct_values([0.3, 0.1, 0.3 + PARAM_TOL / 2, 0.2]) == (0.1, 0.2, 0.3)
+    square = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], float)
+    assert list(point_in_polygon(np.array([[0.5, 0.5], [1.5, 0.5], [0.5, -0.1]]), square)) == [True, False, False]
+
+
+@pytest.mark.parametrize("distance", [0.0, 0.5])
+def test_with_domain_cuts_a_circle_by_the_quadrant(distance):
+    """A circle of radius 1 centred at (distance, distance), cut by the quadrant x, y >= 0: the
+    window (the box widened by 0.2) clipped to the quadrant, the circle's crossings with the
+    axes found, and the faces inside have the areas of the closed form (the part of the disc
+    in the quadrant; the rest of the clipped window)."""
+    branches = [_circle(distance, distance, 1.0)]
+    planes = [((1.0, 0.0), 0.0), ((0.0, 1.0), 0.0)]
+    out, exact, polygon = with_domain(branches, ([], []), planes, [[0, 0], [1, 1]])
+    assert [b.surface for b in out[1:]].count("boundary") == 2 and len(out) == 5
+    lo, hi = distance - 1.2, distance + 1.2
+    assert np.allclose(polygon.min(0), [max(lo, 0), max(lo, 0)]) and np.allclose(polygon.max(0), [hi, hi])
+    edges, faces, face_of, _ = arrangement(out, polygon, exact)
+    domain = [e for e, edge in enumerate(edges) if edge[3] in ("boundary", "window")]
+    outside = {len(faces) - 1} | {face_of[2 * e + 1] for e in domain}
+    inside = sorted(f["area"] for k, f in enumerate(faces) if k not in outside)
+    # the disc's part in the quadrant: a circle centred at (t, t) cut by both axes
+    t = distance
+    xs = np.linspace(0, t + 1, 200001)
+    top = t + np.sqrt(np.clip(1 - (xs - t) ** 2, 0, None))
+    bottom = np.maximum(t - np.sqrt(np.clip(1 - (xs - t) ** 2, 0, None)), 0)
+    disc = float(np.sum(np.where(top > bottom, top - bottom, 0)[:-1] * np.diff(xs)))
+    square = (hi - max(lo, 0)) ** 2
+    assert inside == pytest.approx(sorted([disc, square - disc]), rel=1e-4)

@@ -11,7 +11,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from symmetric3rpr import Manipulator
-from symmetric3rpr._cell_curves import _other_roots, _section_curves, _section_s2, _slice_curves, _third_root
+from symmetric3rpr._cell_curves import other_roots, section_curves, section_s2, slice_curves, third_root
 from symmetric3rpr.cells import section_cells
 from symmetric3rpr.surfaces import lowest_nu
 
@@ -58,7 +58,7 @@ def _crossing_angle(branches, first, second, step=1e-6):
 
 def _check_section_vertices(m, k, by_labels):
     """Every vertex on both of its curves (by both branch functions and by numpy.roots of (9))."""
-    branches, (links, crossings) = _section_curves(m, k, by_labels)
+    branches, (links, crossings) = section_curves(m, k, by_labels)
     if not branches:
         return branches, links, crossings
     size = _curve_size(branches)
@@ -187,7 +187,7 @@ def test_s2_locator_round_trip(m, u, x):
     square root of rounding (at the turning points of a loop r = mid +- sqrt(w) with w = 0,
     and a rounding of psi moves r by its square root)."""
     k = lowest_nu(m) * (1 + 10**u)
-    branches, poses, locate = _section_s2(m, k)
+    branches, poses, locate = section_s2(m, k)
     for br, pose in zip(branches, poses, strict=True):
         s = br.lo + br.period * np.array([x, (x + 0.37) % 1.0, (x + 0.71) % 1.0])
         psi, r = pose(s)
@@ -201,11 +201,11 @@ def test_s2_locator_round_trip(m, u, x):
 @settings(max_examples=20)
 @given(geometries(), st.floats(-np.pi / 2, np.pi / 2), st.floats(-2.0, 2.0))
 def test_deflated_roots_against_numpy_roots(m, psi, r):
-    """cells._other_roots (the cubic (9) deflated by a known root) and cells._third_root (the
+    """cells.other_roots (the cubic (9) deflated by a known root) and cells.third_root (the
     simple root at a point of C) against the roots of (9) by numpy.roots."""
     delta = m.deltas(psi, r)
     want_psi, want_r = _cubic_roots(m, delta)
-    psi_pm, r_pm, _, disc = _other_roots(m, np.array([psi]), np.array([r]))
+    psi_pm, r_pm, _, disc = other_roots(m, np.array([psi]), np.array([r]))
     if len(want_psi) == 3 and disc[0] > 1e-6:  # three distinct real roots
         got = np.concatenate([[psi], psi_pm[:, 0]])
         # as angles mod pi: (psi + pi, -r) is the same pose
@@ -216,7 +216,7 @@ def test_deflated_roots_against_numpy_roots(m, psi, r):
     elif len(want_psi) == 1 and disc[0] < -1e-6:
         assert np.mod(psi - want_psi[0] + np.pi / 2, np.pi) == pytest.approx(np.pi / 2, abs=1e-6)
     # the point of C over psi: the double root psi and the simple one
-    psi_s, r_s, on_c = _third_root(m, np.array([psi]))
+    psi_s, r_s, on_c = third_root(m, np.array([psi]))
     assert np.allclose(m.deltas(psi_s, r_s)[0], on_c[0], atol=1e-9 * (1 + np.max(np.abs(on_c))))
     roots = np.mod(_cubic_roots(m, on_c[0])[0], np.pi)
     gap = np.abs(np.mod(roots - np.mod(psi_s[0], np.pi) + np.pi / 2, np.pi) - np.pi / 2)
@@ -244,7 +244,7 @@ def test_slice_vertices_on_both_curves_and_against_polylines(m, scale, by_labels
     on both of its curves, and the crossings of dense polylines of the curves refined by
     Newton's method are among them (away from the arc ends, where S1 and S2 are tangent)."""
     c = scale * float(np.max(m.bifurcation_values())) + 1e-3
-    branches, (links, crossings) = _slice_curves(m, c, by_labels)
+    branches, (links, crossings) = slice_curves(m, c, by_labels)
     size = _curve_size(branches)
     for (b1, s1), (b2, s2) in links:  # an arc end: the same point of S1 (or C) and of S2
         p, q = branches[b1].func(np.array([s1]))[0], branches[b2].func(np.array([s2]))[0]

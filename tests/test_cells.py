@@ -8,8 +8,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from symmetric3rpr import Manipulator
-from symmetric3rpr._arrangement import _inside
-from symmetric3rpr._cell_curves import _slice_curves
+from symmetric3rpr._arrangement import point_in_polygon
+from symmetric3rpr._cell_curves import slice_curves
 from symmetric3rpr.assembly_modes import assembly_mode_label
 from symmetric3rpr.cells import check_cell_structure, section_cells, slice_cells, solution_count
 from symmetric3rpr.coordinates import joint_from_nu_delta
@@ -128,9 +128,9 @@ def _window_area(cells, to_joint):
 
 
 def _in_cell(points, cell):
-    ok = _inside(points, cell.boundary[0])
+    ok = point_in_polygon(points, cell.boundary[0])
     for hole in cell.boundary[1:]:
-        ok &= ~_inside(points, hole)
+        ok &= ~point_in_polygon(points, hole)
     return ok
 
 
@@ -477,7 +477,7 @@ def _check_or_refused(m, compute, level, to_joint, name):
 def _closest_vertices(m, level, by_labels):
     """The smallest distance between two vertices of the slice (arc ends, crossings, cusps and
     other knots, from cells' curves), over the size of the curves' box."""
-    branches, (links, crossings) = _slice_curves(m, level, by_labels)
+    branches, (links, crossings) = slice_curves(m, level, by_labels)
     points = [branches[b].func(np.array([s]))[0] for (b, s), _ in links] + [p for *_, p in crossings]
     points += [br.func(np.array([k]))[0] for br in branches for k in br.knots]
     points = np.unique(np.round(np.array(points), 15), axis=0)

@@ -2,7 +2,7 @@ r"""The planar arrangement of parametrised curves: their graph, its faces and a 
 
 The cells of a slice or section (:mod:`symmetric3rpr.cells`) are the faces of the planar
 graph drawn by pieces of :math:`S_1`, :math:`S_2` and :math:`C`. This module knows nothing of
-the manipulator: a curve is a ``_Branch``, a function from parameters to points of the
+the manipulator: a curve is a ``Branch``, a function from parameters to points of the
 plane with its parameter range and its *knots* (the parameters that must be vertices: cusps,
 arc ends, crossings given exactly by the caller). From the branches and their vertices it
 builds the graph (every branch cut at its vertices), orders the half-edges around each vertex,
@@ -30,10 +30,10 @@ _TURN = 0.05  # largest turning angle (rad) between consecutive segments, away f
 _GRADE = 0.7  # ratio of the samples graded toward a vertex of a curve (cusp, arc end)
 _GRADE_STEPS = 26  # down to 1e-4 of the sampling step
 _PASSES = 10  # refinement passes
-_PARAM_TOL = 1e-9  # parameters closer than this are one point of a curve
+PARAM_TOL = 1e-9  # parameters closer than this are one point of a curve
 
 @dataclass(frozen=True)
-class _Branch:
+class Branch:
     """A parametrised piece of S1 or S2: ``func`` maps parameters (n,) to points (n, 2)."""
 
     surface: str
@@ -55,17 +55,17 @@ class _Branch:
         return self.hi - self.lo
 
 
-def _wrap_into(branch_lo, period, s):
+def wrap_into(branch_lo, period, s):
     """Parameters of a closed curve reduced into [lo, lo + period)."""
     out = branch_lo + np.mod(np.asarray(s, dtype=float) - branch_lo, period)
     return np.where(out >= branch_lo + period, branch_lo, out)
 
 
-def _distinct(values):
-    """Sorted values with those within ``_PARAM_TOL`` of a previous one removed."""
+def distinct_values(values):
+    """Sorted values with those within ``PARAM_TOL`` of a previous one removed."""
     out = []
     for v in sorted(float(x) for x in values):
-        if not out or v - out[-1] > _PARAM_TOL:
+        if not out or v - out[-1] > PARAM_TOL:
             out.append(v)
     return tuple(out)
 
@@ -73,7 +73,7 @@ def _distinct(values):
 def _canonical(branch, s):
     """Parameters of ``branch``: wrapped into [lo, hi) if closed, clipped to [lo, hi] if not."""
     if branch.closed:
-        return _wrap_into(branch.lo, branch.period, s)
+        return wrap_into(branch.lo, branch.period, s)
     return np.clip(s, branch.lo, branch.hi)
 
 
@@ -127,7 +127,7 @@ def _with_knots(branches, where):
     for b, x in where:
         extra.setdefault(b, []).append(x)
     return [
-        _Branch(br.surface, br.func, br.lo, br.hi, br.closed, _distinct(list(br.knots) + extra.get(b, [])), br.excess)
+        Branch(br.surface, br.func, br.lo, br.hi, br.closed, distinct_values(list(br.knots) + extra.get(b, [])), br.excess)
         for b, br in enumerate(branches)
     ]
 
@@ -156,7 +156,7 @@ def _graph(branches, samples, links, crossings):
     for b, br in enumerate(branches):
         taken = [s for s, _ in entries[b]]
         for k in br.knots:  # cusps and other knots that are not meets
-            if not any(abs(k - t) <= _PARAM_TOL for t in taken):
+            if not any(abs(k - t) <= PARAM_TOL for t in taken):
                 add(br.func(np.array([k]))[0], (b, k))
         if br.closed and not entries[b]:
             add(br.func(np.array([br.lo]))[0], (b, br.lo))
@@ -170,7 +170,7 @@ def _graph(branches, samples, links, crossings):
         for (sa, va), (sb, vb) in pairs:
             ss = np.concatenate([s, s + br.period]) if br.closed else s
             pp = np.concatenate([p, p]) if br.closed else p
-            inner = (ss > sa + _PARAM_TOL) & (ss < sb - _PARAM_TOL)
+            inner = (ss > sa + PARAM_TOL) & (ss < sb - PARAM_TOL)
             poly = np.concatenate([vertices[va][None], pp[inner], vertices[vb][None]])
             params = np.concatenate([[sa], ss[inner], [sb]])
             edges.append((va, vb, poly, br.surface_between(sa, sb), (br.func, sa, sb), params))
@@ -305,7 +305,7 @@ def _cycles(vertices, edges):
     return polys, cycles
 
 
-def _inside(points, poly):
+def point_in_polygon(points, poly):
     """Whether points (n, 2) are inside a closed polygon, by the crossing number."""
     x, y = points[:, 0:1], points[:, 1:2]
     a, b = poly[None, :, :], np.roll(poly, -1, axis=0)[None, :, :]
@@ -395,7 +395,7 @@ def _faces(vertices, edges):
     faces.append({"outer": None, "holes": [], "halfedges": [], "area": 0.0})
     for i in sorted(holes):
         probe = rings[i][:1]
-        hosts = [c for c in bounded if cyc_comp[c] != cyc_comp[i] and _inside(probe, rings[c])[0]]
+        hosts = [c for c in bounded if cyc_comp[c] != cyc_comp[i] and point_in_polygon(probe, rings[c])[0]]
         host = index[min(hosts, key=lambda c: areas[c])] if hosts else len(faces) - 1
         faces[host]["holes"].append(rings[i])
         faces[host]["halfedges"] += cycles[i]
@@ -404,7 +404,7 @@ def _faces(vertices, edges):
     return faces, face_of
 
 
-def _segment_table(edges):
+def segment_table(edges):
     """Every segment of every edge's polyline: its ends, edge, parameters and bulge.
 
     The bulge is the distance from the curve's point at the middle parameter to the chord's
@@ -475,13 +475,13 @@ def _curve_distance(edges, points, edge, start, t0, t1):
     return out
 
 
-def _face_point(halfedges, edges, segments, valid):
+def face_point(halfedges, edges, segments, valid):
     r"""A point strictly inside the face on the left of ``halfedges``, stepped off one of its edges.
 
     Candidates are points :math:`p` of the face's edges, on their curves, with the unit normal
     :math:`n` into the face (the face is on the left of its half-edges). The step is half of a
     lower bound of the distance from :math:`p` to every other piece of curve (the distance to
-    each polyline segment less twice its bulge, :func:`_segment_table`; the segments of the
+    each polyline segment less twice its bulge, :func:`segment_table`; the segments of the
     edge of :math:`p` within two of the one that holds it excluded) and at most a tenth of
     the radius of curvature at :math:`p`: the segment from :math:`p` to :math:`p + t\,n`
     crosses no curve, so it stays in the face, however thin the face is. The candidate with
@@ -556,7 +556,7 @@ def _window(samples, fallback):
     return np.array([lo - margin, hi + margin])
 
 
-def _arrangement(branches, fallback, exact):
+def arrangement(branches, fallback, exact):
     """Samples, graph and faces of the curves; the window.
 
     ``exact``: the vertices (links, crossings) of the branches, given by the caller (a slice

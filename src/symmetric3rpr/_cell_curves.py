@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._arrangement import _PARAM_TOL, _Branch, _distinct, _wrap_into
+from ._arrangement import PARAM_TOL, Branch, distinct_values, wrap_into
 from .coordinates import g_squared_from_rho1_sq, rho1_sq_from_nu
 from .cusps import cusp_angles
 from .singularities import critical_r
@@ -48,7 +48,7 @@ def _bisect_boundary(func, a, b, steps=60):
     return 0.5 * (a + b)
 
 
-def _refined_extrema(func, s, f, step):
+def _refined_extrema(func, s, f, step, small=None):
     """Local extrema of a periodic sampled function, located by golden-section search.
 
     One evaluation a round (the interior point kept from the previous round), 45 rounds: the
@@ -57,6 +57,8 @@ def _refined_extrema(func, s, f, step):
     fp, fn = np.roll(f, 1), np.roll(f, -1)
     is_max = (f >= fp) & (f >= fn)
     idx = np.flatnonzero(is_max | ((f <= fp) & (f <= fn)))
+    if small is not None:  # only the extrema near 0 (where a tangency or a close pair may be)
+        idx = idx[np.abs(f[idx]) <= small]
     if idx.size == 0:
         return np.empty(0), np.empty(0, dtype=bool)
     sign = np.where(is_max[idx], -1.0, 1.0)  # minimise sign * func
@@ -79,7 +81,7 @@ def _nonpositive_intervals(func, lo, period, n=720):
 
     Local extrema are located first, so a gap or a piece narrower than the sampling is
     not lost. A maximum within rounding of 0 is a *touching point*: the two sides are one
-    interval that touches the boundary there; a piece narrower than ``_PARAM_TOL`` is dropped.
+    interval that touches the boundary there; a piece narrower than ``PARAM_TOL`` is dropped.
 
     Returns
     -------
@@ -96,10 +98,10 @@ def _nonpositive_intervals(func, lo, period, n=720):
     scale = max(float(np.max(np.abs(f))), 1e-300)
     tol = 1e-12 * scale
     touches = [float(x) for x, v, mx in zip(ext, fe, is_max, strict=True) if mx and abs(v) <= tol]
-    s = np.sort(np.concatenate([s, _wrap_into(lo, period, ext)]))
+    s = np.sort(np.concatenate([s, wrap_into(lo, period, ext)]))
     neg = func(s) <= tol
     if neg.all():
-        return [(lo, lo + period)], [float(_wrap_into(lo, period, t)) for t in touches], True
+        return [(lo, lo + period)], [float(wrap_into(lo, period, t)) for t in touches], True
     if not neg.any():
         return [], [], False
     nxt = np.roll(np.arange(len(s)), -1)
@@ -111,18 +113,18 @@ def _nonpositive_intervals(func, lo, period, n=720):
     down = np.flatnonzero(~neg & neg[nxt])  # interval starts
     ends = _bisect_boundary(lambda x: func(x) - tol, s[up], s_next[up])
     starts = _bisect_boundary(lambda x: func(x) - tol, s_next[down], s[down])
-    starts, ends = np.sort(_wrap_into(lo, period, starts)), np.sort(_wrap_into(lo, period, ends))
+    starts, ends = np.sort(wrap_into(lo, period, starts)), np.sort(wrap_into(lo, period, ends))
     # pair each start with the first end after it
     ends = np.where(ends <= starts[0], ends + period, ends)
     ends = np.sort(ends)
-    intervals = [(float(a), float(b)) for a, b in zip(starts, ends, strict=True) if b - a > _PARAM_TOL]
+    intervals = [(float(a), float(b)) for a, b in zip(starts, ends, strict=True) if b - a > PARAM_TOL]
     return intervals, touches, False
 
 
 def _in_interval(x, a, b, period):
     """x shifted by a multiple of period into [a, a + period), and whether strictly inside (a, b)."""
     x = a + np.mod(x - a, period)
-    return x, (x > a + _PARAM_TOL) & (x < b - _PARAM_TOL)
+    return x, (x > a + PARAM_TOL) & (x < b - PARAM_TOL)
 
 
 def _s1_branches(m, func, excess, whole_c):
@@ -135,7 +137,7 @@ def _s1_branches(m, func, excess, whole_c):
 
     Returns
     -------
-    branches : list of _Branch
+    branches : list of Branch
     meets : list of (int, float)
         Branch index and parameter of the points where :math:`S_1` meets :math:`S_2` (arc ends
         and touching points).
@@ -150,8 +152,8 @@ def _s1_branches(m, func, excess, whole_c):
     touches = [next((float(k) for k in cusps if abs(np.mod(t - k + np.pi / 2, np.pi) - np.pi / 2) < 1e-6), t) for t in touches]
     if whole_c and not full:
         knots = list(cusps) + touches + [x for ab in intervals for x in ab]
-        whole = _Branch("S1", func, lo, lo + np.pi, True, _distinct(_wrap_into(lo, np.pi, knots)), excess)
-        meets = [(0, float(x)) for x in _wrap_into(lo, np.pi, touches + [x for ab in intervals for x in ab])]
+        whole = Branch("S1", func, lo, lo + np.pi, True, distinct_values(wrap_into(lo, np.pi, knots)), excess)
+        meets = [(0, float(x)) for x in wrap_into(lo, np.pi, touches + [x for ab in intervals for x in ab])]
         return [whole], meets, touches
     branches, meets = [], []
     for a, b in intervals:
@@ -164,16 +166,16 @@ def _s1_branches(m, func, excess, whole_c):
         meets += [(len(branches), float(x)) for x in here]
         if not full:
             knots += [a, b]
-        branches.append(_Branch("S1", func, a, b, closed=full, knots=_distinct(knots)))
+        branches.append(Branch("S1", func, a, b, closed=full, knots=distinct_values(knots)))
     return branches, meets, touches
 
 
-def _slice_curves(m, c, whole_c):
+def slice_curves(m, c, whole_c):
     r"""The branches of :math:`S_1` and :math:`S_2` in the slice :math:`\rho_1^2 = c`, and their vertices.
 
     Returns
     -------
-    branches : list of _Branch
+    branches : list of Branch
     vertices : (links, crossings) of :func:`_slice_vertices`
     """
     half = np.sqrt(c) / 2.0
@@ -189,11 +191,11 @@ def _slice_curves(m, c, whole_c):
 
     branches, meets, touches = _s1_branches(m, s1, excess, whole_c)
     branches, meets = _exact_ends(branches, meets, excess, touches)
-    branches.append(_Branch("S2", s2, -np.pi / 2, 3 * np.pi / 2, closed=True))
+    branches.append(Branch("S2", s2, -np.pi / 2, 3 * np.pi / 2, closed=True))
     return branches, _slice_vertices(m, c, branches, meets)
 
 
-def _section_s2(m, k):
+def section_s2(m, k):
     r"""The branches of :math:`S_2` in the section :math:`\nu = k` (:func:`surfaces.s2_section_r`).
 
     Where :math:`w \ge 0` for every :math:`\psi`, one closed curve :math:`\Phi(\psi, r_+)`,
@@ -206,7 +208,7 @@ def _section_s2(m, k):
 
     Returns
     -------
-    branches : list of _Branch
+    branches : list of Branch
     poses : list of callables
         For each branch, its parameters (n,) to the angles and :math:`r` (two arrays (n,)) of
         the poses :math:`(\psi, r, 0)` over its points.
@@ -239,14 +241,14 @@ def _section_s2(m, k):
         poses = [lambda s, a=a, b=b: loop(s, a, b) for a, b in intervals]
         ranges = [(0.0, 2.0)] * len(intervals)
     branches = [
-        _Branch("S2", lambda s, pose=pose: m.deltas(*pose(s)), lo, hi, closed=True)
+        Branch("S2", lambda s, pose=pose: m.deltas(*pose(s)), lo, hi, closed=True)
         for pose, (lo, hi) in zip(poses, ranges, strict=True)
     ]
     return branches, poses, _s2_locator(m, k, None if full else intervals)
 
 
 def _s2_locator(m, k, intervals):
-    r"""The function mapping poses :math:`(\psi, r, 0)` of :math:`\Sigma_2` to points of :func:`_section_s2`.
+    r"""The function mapping poses :math:`(\psi, r, 0)` of :math:`\Sigma_2` to points of :func:`section_s2`.
 
     :math:`(\psi, r)` and :math:`(\psi + \pi, -r)` are one pose, and
     :math:`r_\mp(\psi + \pi) = -r_\pm(\psi)`. On the closed curve (``intervals`` None) the
@@ -265,7 +267,7 @@ def _s2_locator(m, k, intervals):
         psi, r = psi.ravel(), r.ravel()
         if intervals is None:
             plus = r >= s2_section_r(m, k, psi)[0]
-            return np.zeros(psi.size, dtype=int), _wrap_into(-np.pi / 2, 2 * np.pi, np.where(plus, psi, psi + np.pi))
+            return np.zeros(psi.size, dtype=int), wrap_into(-np.pi / 2, 2 * np.pi, np.where(plus, psi, psi + np.pi))
         index, out = np.zeros(psi.size, dtype=int), np.zeros(psi.size)
         for j, (a, b) in enumerate(intervals):  # one interval per period of w: at most one loop
             turns = np.floor((psi - a) / np.pi)
@@ -275,18 +277,18 @@ def _s2_locator(m, k, intervals):
             here = (x >= a - 1e-6) & (x <= b + 1e-6)
             s = np.arccos(np.clip(1.0 - 2.0 * (x - a) / (b - a), -1.0, 1.0)) / np.pi
             s = np.where(y >= s2_section_r(m, k, x)[0], s, 2.0 - s)
-            index, out = np.where(here, j, index), np.where(here, _wrap_into(0.0, 2.0, s), out)
+            index, out = np.where(here, j, index), np.where(here, wrap_into(0.0, 2.0, s), out)
         return index, out
 
     return locate
 
 
-def _section_curves(m, k, whole_c):
+def section_curves(m, k, whole_c):
     r"""The branches of :math:`S_1` and :math:`S_2` in the section :math:`\nu = k`, and their vertices.
 
     Returns
     -------
-    branches : list of _Branch
+    branches : list of Branch
     vertices : (links, crossings) of :func:`_section_vertices`
     """
 
@@ -296,7 +298,7 @@ def _section_curves(m, k, whole_c):
     def excess(psi):  # -g^2 of (4) on Gamma
         return -g_squared_from_rho1_sq(rho1_sq_from_nu(k, s1(psi)), critical_r(m, psi))
 
-    s2, poses, locate = _section_s2(m, k)
+    s2, poses, locate = section_s2(m, k)
     if not s2:  # below the lowest nu: no pose at all, hence no S1 either
         return [], ([], [])
     branches, meets, touches = _s1_branches(m, s1, excess, whole_c)
@@ -322,7 +324,7 @@ def _exact_ends(branches, meets, excess, touches):
     """
     moved = {}
     for _, x in meets:
-        if any(abs(x - t) <= _PARAM_TOL for t in touches):
+        if any(abs(x - t) <= PARAM_TOL for t in touches):
             continue
         others = [abs(np.mod(x - y + np.pi / 2, np.pi) - np.pi / 2) for _, y in meets if y != x]
         for step in (1e-7, 1e-6, 1e-5, 1e-4):  # the bracket widened, short of the next end
@@ -341,9 +343,9 @@ def _exact_ends(branches, meets, excess, touches):
         return moved.get(float(v), float(v))
 
     out = [
-        _Branch(
+        Branch(
             br.surface, br.func, br.lo if br.closed else new(br.lo), br.hi if br.closed else new(br.hi),
-            br.closed, _distinct(new(v) for v in br.knots), br.excess,
+            br.closed, distinct_values(new(v) for v in br.knots), br.excess,
         )
         for br in branches
     ]
@@ -385,7 +387,7 @@ def _root_r(m, psi, delta):
     return (a2 * (a2 * a2 - delta[..., 0]) + a3 * (a3 * a3 - delta[..., 1])) / (2.0 * (a2 * a2 + a3 * a3))
 
 
-def _third_root(m, psi_c):
+def third_root(m, psi_c):
     r"""The simple root :math:`(\psi_s, r_s)` of (9) at the points :math:`C(\psi_c)`, and those points.
 
     At :math:`C(\psi_c)` (equation (12)) :math:`\psi_c` is a double root of (9), so in the
@@ -400,7 +402,7 @@ def _third_root(m, psi_c):
     return psi_s, _root_r(m, psi_s, delta), delta
 
 
-def _other_roots(m, psi, r):
+def other_roots(m, psi, r):
     r"""The two other roots of (9) at :math:`\Phi(\psi, r)`: angles, :math:`r`, discriminant.
 
     In the angle from the known root :math:`\psi` (:func:`_rotated_cubic`, :math:`q_0 = 0`)
@@ -437,7 +439,7 @@ def _other_roots(m, psi, r):
     return psi_pm, _root_r(m, psi_pm, delta), theta, disc
 
 
-def _periodic_zeros(func, lo, period, n=720):
+def _periodic_zeros(func, lo, period, n=720, near=None):
     r"""The zeros of a smooth periodic function, to rounding.
 
     ``func`` is sampled at ``n`` points and at its local extrema (:func:`_refined_extrema`),
@@ -445,7 +447,9 @@ def _periodic_zeros(func, lo, period, n=720):
     consecutive points is bisected (:func:`_bisect_boundary`). An extremum within rounding of
     0 (:math:`10^{-12}` of the largest value) is a *tangency*, a zero without sign change (or
     two zeros within rounding of each other): it is returned once, and the sign changes within
-    :math:`10^{-5}` of the period of it are dropped.
+    :math:`10^{-5}` of the period of it are dropped. With ``near``, only the extrema within
+    ``near`` times the largest value of 0 are located (fewer evaluations; a pair of zeros
+    between two samples needs an extremum near 0).
 
     Returns
     -------
@@ -457,10 +461,11 @@ def _periodic_zeros(func, lo, period, n=720):
     step = period / n
     s = lo + step * np.arange(n)
     f = func(s)
-    ext, _ = _refined_extrema(func, s, f, step)
-    tol = 1e-12 * max(float(np.max(np.abs(f))), 1e-300)
-    touch = _wrap_into(lo, period, ext[np.abs(func(ext)) <= tol]) if ext.size else np.empty(0)
-    s = np.unique(np.concatenate([s, _wrap_into(lo, period, ext)]))
+    big = max(float(np.max(np.abs(f))), 1e-300)
+    ext, _ = _refined_extrema(func, s, f, step, None if near is None else near * big)
+    tol = 1e-12 * big
+    touch = wrap_into(lo, period, ext[np.abs(func(ext)) <= tol]) if ext.size else np.empty(0)
+    s = np.unique(np.concatenate([s, wrap_into(lo, period, ext)]))
     f = func(s)
     nxt = np.roll(np.arange(len(s)), -1)
     s_next = np.where(nxt == 0, s[0] + period, s[nxt])
@@ -468,11 +473,11 @@ def _periodic_zeros(func, lo, period, n=720):
     change = pos != pos[nxt]
     neg_end = np.where(pos[change], s_next[change], s[change])
     pos_end = np.where(pos[change], s[change], s_next[change])
-    zeros = _wrap_into(lo, period, _bisect_boundary(func, neg_end, pos_end))
+    zeros = wrap_into(lo, period, _bisect_boundary(func, neg_end, pos_end))
     if touch.size and zeros.size:
         gap = np.abs(np.mod(zeros[:, None] - touch[None, :] + period / 2, period) - period / 2)
         zeros = zeros[gap.min(axis=1) > 1e-5 * period]
-    touch = np.array(_distinct(touch))
+    touch = np.array(distinct_values(touch))
     every = np.concatenate([zeros, touch])
     order = np.argsort(every)
     return every[order], np.concatenate([np.zeros(zeros.size, bool), np.ones(touch.size, bool)])[order]
@@ -482,7 +487,7 @@ def _simple_root_on_s2(m, rho1_sq_at, meets):
     r"""The points :math:`C(\psi_c)` where the simple root of (9) lies on :math:`\Sigma_2`.
 
     The zeros of :math:`F(\psi_c) = 4r_s^2 - \rho_1^2` over the period :math:`\pi` of
-    :math:`C`, :math:`(\psi_s, r_s)` the simple root there (:func:`_third_root`) and
+    :math:`C`, :math:`(\psi_s, r_s)` the simple root there (:func:`third_root`) and
     :math:`\rho_1^2` given by ``rho1_sq_at(delta)`` (a constant in a slice, equation (4);
     :math:`(\nu - 4(\delta_2 + \delta_3))/3` in a section), bracketed and bisected by
     :func:`_periodic_zeros`. Zeros within :math:`10^{-6}` of an arc end (``meets``), where the
@@ -495,7 +500,7 @@ def _simple_root_on_s2(m, rho1_sq_at, meets):
     """
 
     def excess_f(psi_c):
-        _, r_s, delta = _third_root(m, psi_c)
+        _, r_s, delta = third_root(m, psi_c)
         return 4.0 * r_s * r_s - rho1_sq_at(delta)
 
     zeros, _ = _periodic_zeros(excess_f, float(cusp_angles(m)[0]), np.pi)
@@ -503,7 +508,7 @@ def _simple_root_on_s2(m, rho1_sq_at, meets):
     if ends.size and zeros.size:
         gap = np.abs(np.mod(zeros[:, None] - ends[None, :] + np.pi / 2, np.pi) - np.pi / 2)
         zeros = zeros[gap.min(axis=1) > 1e-6]
-    psi_s, r_s, delta = _third_root(m, zeros)
+    psi_s, r_s, delta = third_root(m, zeros)
     return zeros, psi_s, r_s, delta
 
 
@@ -512,7 +517,7 @@ def _s2_c_crossings_section(m, k, s1_branches, meets, locate):
 
     A point :math:`C(\psi_c)` is on :math:`S_2` iff a root of (9) there has
     :math:`4r^2 = \rho_1^2`: the double root :math:`(\psi_c, r_\Gamma)` at the arc ends
-    (``meets``), the simple one :math:`(\psi_s, r_s)` (:func:`_third_root`) at the zeros of
+    (``meets``), the simple one :math:`(\psi_s, r_s)` (:func:`third_root`) at the zeros of
     :math:`F(\psi_c) = 4r_s^2 - \rho_1^2(C(\psi_c))` over the period :math:`\pi` of :math:`C`
     (:func:`_periodic_zeros`; a zero within :math:`10^{-6}` of an arc end, where both vanish,
     e.g. a cusp on :math:`S_2` at a bifurcation, is that arc end). A tangency of :math:`S_2`
@@ -538,12 +543,12 @@ def _self_crossing_candidates(m, k, branch, pose):
     r"""Points of one branch of :math:`S_2` where another root of (9) is on :math:`\Sigma_2` too.
 
     Along the branch, the two other roots :math:`(\psi_\pm, r_\pm)` of (9)
-    (:func:`_other_roots`) are real where :math:`D \ge 0`; the zeros of
+    (:func:`other_roots`) are real where :math:`D \ge 0`; the zeros of
     :math:`H_\pm = 4r_\pm^2 - \rho_1^2` there are the self-crossings. :math:`D` changes sign
     where :math:`S_2` crosses :math:`C` (the two other roots merge): over an interval
     :math:`[u, v]` where :math:`D \ge 0`, :math:`H_+` from :math:`u` to :math:`v` then
     :math:`H_-` back is one periodic function of :math:`\tau \in [0, 2)`,
-    :math:`s = u + (v - u)(1 - \cos\pi\tau)/2` (as the loops of :func:`_section_s2`); where
+    :math:`s = u + (v - u)(1 - \cos\pi\tau)/2` (as the loops of :func:`section_s2`); where
     :math:`D > 0` all along, :math:`H_+` and :math:`H_-` each are periodic (three distinct real
     roots over a closed curve return to themselves). Zeros by :func:`_periodic_zeros`; those
     with :math:`|\sin\theta_\pm| \le 10^{-6}` are the known root itself (double where
@@ -556,11 +561,11 @@ def _self_crossing_candidates(m, k, branch, pose):
     """
 
     def disc(s):
-        return _other_roots(m, *pose(s))[3]
+        return other_roots(m, *pose(s))[3]
 
     def h_at(s, which):
         psi, r = pose(s)
-        psi_pm, r_pm, _, _ = _other_roots(m, psi, r)
+        psi_pm, r_pm, _, _ = other_roots(m, psi, r)
         r2 = np.where(which == 0, r_pm[0], r_pm[1])
         return 4.0 * r2 * r2 - rho1_sq_from_nu(k, m.deltas(psi, r)), np.where(which == 0, psi_pm[0], psi_pm[1]), r2
 
@@ -576,7 +581,7 @@ def _self_crossing_candidates(m, k, branch, pose):
         s, which = to_s(zeros)
         _, psi2, r2 = h_at(s, which)
         keep = np.abs(np.sin(psi2 - pose(s)[0])) > 1e-6  # not the known root itself
-        found_s.append(_wrap_into(branch.lo, branch.period, s[keep]))
+        found_s.append(wrap_into(branch.lo, branch.period, s[keep]))
         found_psi.append(psi2[keep])
         found_r.append(r2[keep])
     cat = (np.concatenate(v) if v else np.empty(0) for v in (found_s, found_psi, found_r))
@@ -621,7 +626,7 @@ def _section_vertices(m, k, branches, meets, poses, locate):
 
     In the format of :func:`_slice_vertices`: ``branches`` are those of :math:`S_1`
     (:func:`_s1_branches`) followed by those of :math:`S_2`, with their ``poses`` and
-    ``locate``, in the order of :func:`_section_s2`.
+    ``locate``, in the order of :func:`section_s2`.
 
     * Arc ends and touching points (``meets``, where :math:`4r_\Gamma^2 = \rho_1^2` on
       :math:`C`): the pose :math:`(\psi, r_\Gamma(\psi), 0)` is on :math:`\Sigma_2`; its
@@ -698,10 +703,10 @@ def _on_s1(branches, psi):
             continue
         x = br.lo + np.mod(psi - br.lo, np.pi)
         if br.closed:
-            return i, float(_wrap_into(br.lo, br.period, x))
-        if x <= br.hi + _PARAM_TOL:
+            return i, float(wrap_into(br.lo, br.period, x))
+        if x <= br.hi + PARAM_TOL:
             return i, float(min(x, br.hi))
-        if x >= br.lo + np.pi - _PARAM_TOL:
+        if x >= br.lo + np.pi - PARAM_TOL:
             return i, float(br.lo)
     return None
 
@@ -727,12 +732,12 @@ def _slice_vertices(m, c, branches, meets):
 
     def on_s2(psi):
         psi = np.asarray(psi, dtype=float)
-        return _wrap_into(s2.lo, s2.period, np.where(critical_r(m, psi) > 0, psi, psi + np.pi))
+        return wrap_into(s2.lo, s2.period, np.where(critical_r(m, psi) > 0, psi, psi + np.pi))
 
     links = [((b1, s), (i2, float(on_s2(s)))) for b1, s in meets]
     crossings = []
     for p, q in _s2_self_crossings(m, half):
-        p, q = _wrap_into(s2.lo, s2.period, [p, q])
+        p, q = wrap_into(s2.lo, s2.period, [p, q])
         crossings.append(((i2, float(p)), (i2, float(q)), s2.func(np.array([p]))[0]))
     for x, psi_c, point in zip(*_s2_c_crossings_along_c(m, c, s2, meets), strict=True):
         on = _on_s1(branches[:i2], psi_c)
@@ -745,7 +750,7 @@ def _s2_c_crossings_along_c(m, c, s2, meets):
     r"""Where :math:`S_2` of a slice crosses :math:`C`, found along :math:`C`: S2 and C parameters, points.
 
     As in a section (:func:`_s2_c_crossings_section`): :math:`C(\psi_c)` is on :math:`S_2` iff
-    the simple root :math:`(\psi_s, r_s)` of (9) there (:func:`_third_root`) has
+    the simple root :math:`(\psi_s, r_s)` of (9) there (:func:`third_root`) has
     :math:`4r_s^2 = c`; the zeros of :math:`F(\psi_c) = 4r_s^2 - c` over the period of
     :math:`C` (:func:`_periodic_zeros`), away from the arc ends (where the double root has
     :math:`4r_\Gamma^2 = c` instead). :math:`F` keeps its digits where the discriminant of (9)
@@ -755,7 +760,7 @@ def _s2_c_crossings_along_c(m, c, s2, meets):
     """
 
     zeros, psi_s, r_s, delta = _simple_root_on_s2(m, lambda delta: c, meets)
-    on_s2 = _wrap_into(s2.lo, s2.period, np.where(r_s > 0, psi_s, psi_s + np.pi))
+    on_s2 = wrap_into(s2.lo, s2.period, np.where(r_s > 0, psi_s, psi_s + np.pi))
     return on_s2, zeros, c + 4.0 * delta
 
 
@@ -806,7 +811,7 @@ def _line_meets(branch, b, p, q, e, size):
     coarse = dist(np.linspace(branch.lo, branch.hi, 400))
     if np.min(np.abs(coarse)) > 0.05 * size and np.all(np.sign(coarse) == np.sign(coarse[0])):
         return []
-    zeros, _ = _periodic_zeros(dist, branch.lo, branch.period)
+    zeros, _ = _periodic_zeros(dist, branch.lo, branch.period, near=1e-2)
     out = []
     for s in zeros:
         point = branch.func(np.array([s]))[0]
@@ -816,7 +821,7 @@ def _line_meets(branch, b, p, q, e, size):
     return out
 
 
-def _with_domain(branches, exact, half_planes, fallback):
+def with_domain(branches, exact, half_planes, fallback):
     r"""The curves with the boundary of the window's part of the joint space added as branches.
 
     The window is the box around the curves (a coarse sampling; ``fallback`` points if there
@@ -831,7 +836,7 @@ def _with_domain(branches, exact, half_planes, fallback):
 
     Returns
     -------
-    branches : list of _Branch, the curves then the polygon's edges
+    branches : list of Branch, the curves then the polygon's edges
     exact : (links, crossings), with the corners and the meets added
     polygon : ndarray (n, 2)
     """
@@ -850,7 +855,7 @@ def _with_domain(branches, exact, half_planes, fallback):
         p, q = polygon[i], polygon[(i + 1) % len(polygon)]
         on_line = any(max(abs(p @ np.asarray(a) + c), abs(q @ np.asarray(a) + c)) <= 1e-12 * size * (1.0 + np.hypot(*a))
                       for a, c in half_planes)
-        out.append(_Branch("boundary" if on_line else "window", _segment(p, q), 0.0, 1.0, False, (0.0, 1.0)))
+        out.append(Branch("boundary" if on_line else "window", _segment(p, q), 0.0, 1.0, False, (0.0, 1.0)))
         links.append(((n + i, 1.0), (n + (i + 1) % len(polygon), 0.0)))
         if on_line:
             for b, br in enumerate(branches):
@@ -870,7 +875,7 @@ def _joined(branches, links, crossings, meets, tol):
 
     Returns
     -------
-    links, crossings : in the format of :func:`symmetric3rpr._arrangement._arrangement`
+    links, crossings : in the format of :func:`symmetric3rpr._arrangement.arrangement`
     """
     vertices = [[cr[2], [cr[0], cr[1], *cr[3:]]] for cr in crossings]
     kept = []

@@ -114,8 +114,8 @@ from dataclasses import dataclass, replace
 import mpmath
 import numpy as np
 
-from ._arrangement import _arrangement, _face_point, _segment_table
-from ._cell_curves import _section_curves, _slice_curves, _with_domain
+from ._arrangement import arrangement, face_point, segment_table
+from ._cell_curves import section_curves, slice_curves, with_domain
 from ._validation import finite_scalar, last_axis, takes_manipulator
 from .assembly_modes import assembly_mode_label
 from .coordinates import joint_from_nu_delta
@@ -337,24 +337,24 @@ _DOMAIN = ("boundary", "window")  # the surfaces of the edges of the window's pa
 def _cells(m, branches, to_joint, exact, polygon):
     """The cells of the arrangement of ``branches`` inside ``polygon``, as :class:`Cell` records.
 
-    ``branches`` end with the edges of ``polygon`` (:func:`_with_domain`), counterclockwise,
+    ``branches`` end with the edges of ``polygon`` (:func:`with_domain`), counterclockwise,
     so that the face on the left of each is inside. Faces outside (beyond the boundary, or
     bounded by pieces of the rest of :math:`C` outside the joint space, whose sample is
     outside) are no cells. The cells reaching the window first, then by decreasing area.
     """
-    edges, faces, face_of, _ = _arrangement(branches, polygon, exact)
+    edges, faces, face_of, _ = arrangement(branches, polygon, exact)
 
     def valid(points):
         return np.all(to_joint(points) >= 0.0, axis=-1)
 
-    segments = _segment_table(edges)
+    segments = segment_table(edges)
     domain = [e for e, edge in enumerate(edges) if edge[3] in _DOMAIN]
     outside = {len(faces) - 1} | {face_of[2 * e + 1] for e in domain}
     points = {}
     for f, face in enumerate(faces):
         if f in outside:
             continue
-        point = _face_point(face["halfedges"], edges, segments, valid)
+        point = face_point(face["halfedges"], edges, segments, valid)
         if point is None:  # a face thinner than rounding
             raise _Unresolved("a cell is thinner than rounding")
         if not valid(point[None])[0]:  # bounded by the rest of C outside the joint space
@@ -532,7 +532,7 @@ def _shortest_arc(branches, exact, fallback):
     """The shortest edge of the arrangement (its reach from its start), over the window's diagonal."""
     if not branches:
         return None
-    edges, _, _, window = _arrangement(branches, fallback, exact)
+    edges, _, _, window = arrangement(branches, fallback, exact)
     reach = min(float(np.max(np.hypot(*(e[2] - e[2][0]).T))) for e in edges) if edges else None
     return None if reach is None else reach / float(np.hypot(*np.ptp(window, axis=0)))
 
@@ -613,7 +613,7 @@ def slice_cells(m, rho1_sq, by_labels=True):
         # far from them: the geometric middles of the intervals they cut, and twice the largest
         spread = np.sort(beta)
         far = [*np.sqrt(spread[:-1] * spread[1:]), 2.0 * spread[-1]]
-        branches, exact = _slice_curves(m, c, by_labels)
+        branches, exact = slice_curves(m, c, by_labels)
         shortest = _shortest_arc(branches, exact, [[0.0, 0.0], [c, c]])
         _refuse("rho1_sq", c, near, "bifurcation value", lambda x: _slice_cells_at(m, x, by_labels), by_labels, far, shortest)
     return cells
@@ -621,13 +621,13 @@ def slice_cells(m, rho1_sq, by_labels=True):
 
 def _slice_cells_at(m, c, by_labels):
     """:func:`slice_cells` without the check that they are resolved."""
-    branches, exact = _slice_curves(m, c, by_labels)
+    branches, exact = slice_curves(m, c, by_labels)
 
     def to_joint(xy):
         return np.concatenate([np.full(xy.shape[:-1] + (1,), c), xy], axis=-1)
 
     # the quadrant rho2^2 >= 0, rho3^2 >= 0
-    branches, exact, polygon = _with_domain(branches, exact, [((1.0, 0.0), 0.0), ((0.0, 1.0), 0.0)], [[0.0, 0.0], [c, c]])
+    branches, exact, polygon = with_domain(branches, exact, [((1.0, 0.0), 0.0), ((0.0, 1.0), 0.0)], [[0.0, 0.0], [c, c]])
     return _cells(m, branches, to_joint, exact, polygon)
 
 
@@ -689,7 +689,7 @@ def section_cells(m, nu, by_labels=True):
 
 def _section_cells_at(m, k, by_labels):
     """:func:`section_cells` without the check that they are resolved."""
-    branches, exact = _section_curves(m, k, by_labels)
+    branches, exact = section_curves(m, k, by_labels)
 
     def to_joint(delta):
         return joint_from_nu_delta(k, delta)
@@ -702,7 +702,7 @@ def _section_cells_at(m, k, by_labels):
                      area=3.0 * k * k / 32.0, bounded=True, neighbours=((None, "boundary"),), boundary=(corners,))]
     # rho_1^2 = (k - 4 (delta2 + delta3)) / 3 and rho_i^2 = rho_1^2 + 4 delta_i nonnegative
     planes = [((-4.0 / 3, -4.0 / 3), k / 3), ((8.0 / 3, -4.0 / 3), k / 3), ((-4.0 / 3, 8.0 / 3), k / 3)]
-    branches, exact, polygon = _with_domain(branches, exact, planes, triangle)
+    branches, exact, polygon = with_domain(branches, exact, planes, triangle)
     return _cells(m, branches, to_joint, exact, polygon)
 
 

@@ -36,6 +36,7 @@ __all__ = ["CELL_COUNT_COLORS", "draw_cells", "cells_table", "labels_text", "cel
 # A discrete, sequential scale: more solutions, darker; none of the curves' colours.
 CELL_COUNT_COLORS = {0: "#f4f4f4", 2: "#fbe6a2", 4: "#f2b35b", 6: "#c08a4f"}
 CELL_EDGE_COLOR = "0.45"  # cell boundaries not on S1 or S2 (the rest of C): dotted
+BOUNDARY_COLOR = "0.2"  # the boundary of the joint space, rho_i^2 = 0
 PLANES = {"slice": (r"$\rho_2^2$", r"$\rho_3^2$", "(ρ2², ρ3²)"),
           "section": (r"$\delta_2$", r"$\delta_3$", "(δ2, δ3)")}
 
@@ -174,7 +175,10 @@ def draw_cells(ax, cells, *, labels=True, callouts=True, fontsize=8, edges=True)
     ``CELL_COUNT_COLORS`` ``[cell.count]``; with ``edges`` its boundary is drawn dotted grey,
     which shows the arcs of the rest of :math:`C` (where the labels change and the count does
     not, :mod:`symmetric3rpr.cells`) once the curves :math:`S_1, S_2` are drawn over it. The
-    limits become the window the cells tile, at equal scales. The text of a cell is
+    limits become the window the cells tile, at equal scales. The boundary of the joint space
+    (the lines :math:`\rho_i^2 = 0` in the window) is drawn solid dark grey and the curves
+    already drawn in ``ax`` are clipped to the joint space: outside it (no cell) nothing is
+    drawn or shaded. The text of a cell is
     ``"i: {labels}"`` (its index in ``cells`` and its labels in each aspect, Section V), at the
     point of the cell farthest from its boundary when it fits there, else (``callouts``) to the
     right of the axes with a leader line to that point.
@@ -206,10 +210,53 @@ def draw_cells(ax, cells, *, labels=True, callouts=True, fontsize=8, edges=True)
                                 edgecolor=CELL_EDGE_COLOR if edges else "none", lw=0.7, ls=":",
                                 zorder=0.5, gid=f"cellpatch{i}"))
     x0, x1, y0, y1 = _window(cells)
+    _draw_joint_space(ax, cells, (x0, x1, y0, y1))
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
     ax.set_aspect("equal", adjustable="box")
     return _write_labels(ax, cells, fontsize, callouts) if labels else {}
+
+
+def _half_planes(cells):
+    r"""The lines :math:`\rho_i^2 = 0` of the plane of the cells, as ``(a, c)`` with :math:`\rho_i^2 \propto a \cdot p + c`.
+
+    A slice (position :math:`(\rho_2^2, \rho_3^2)`, the sample's last two coordinates): the
+    axes. A section :math:`\nu = k` (:math:`k` the sum of the sample): the triangle of
+    :func:`symmetric3rpr.cells.section_cells`.
+    """
+    cell = cells[0]
+    if np.allclose(cell.position, cell.sample[1:], rtol=1e-12, atol=0.0):
+        return [((1.0, 0.0), 0.0), ((0.0, 1.0), 0.0)]
+    k = float(np.sum(cell.sample))
+    return [((-4.0, -4.0), k), ((8.0, -4.0), k), ((-4.0, 8.0), k)]
+
+
+def _draw_joint_space(ax, cells, window):
+    """The boundary of the joint space in the window (solid dark grey), and the curves drawn
+    before clipped to it: outside (some rho_i^2 < 0) nothing is drawn."""
+    x0, x1, y0, y1 = window
+    poly = np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]], float)
+    size = max(x1 - x0, y1 - y0)
+    lines = []
+    for a, c in _half_planes(cells):
+        value = poly @ np.asarray(a) + c
+        out = []
+        for i in range(len(poly)):
+            p, q, fp, fq = poly[i - 1], poly[i], value[i - 1], value[i]
+            if (fp >= 0) != (fq >= 0):
+                out.append(p + (q - p) * (fp / (fp - fq)))
+            if fq >= 0:
+                out.append(q)
+        poly = np.array(out)
+        on = np.abs(poly @ np.asarray(a) + c) <= 1e-9 * size * np.hypot(*a)
+        lines += [(poly[i], poly[(i + 1) % len(poly)]) for i in range(len(poly)) if on[i] and on[(i + 1) % len(poly)]]
+    clip = PathPatch(Path(np.vstack([poly, poly[:1]]), closed=True), transform=ax.transData, facecolor="none",
+                     edgecolor="none")
+    for artist in [*ax.lines, *ax.collections]:
+        artist.set_clip_path(clip)
+    for p, q in lines:
+        ax.plot([p[0], q[0]], [p[1], q[1]], color=BOUNDARY_COLOR, lw=1.4, zorder=4, gid="joint-boundary",
+                solid_capstyle="butt")
 
 
 def _count_handles(curves=True, cusps=True):
@@ -219,7 +266,8 @@ def _count_handles(curves=True, cusps=True):
     if curves:
         handles += [Line2D([], [], color=S1_COLOR, lw=1.8, label="$S_1$"),
                     Line2D([], [], color=S2_COLOR, lw=1.8, label="$S_2$"),
-                    Line2D([], [], color=CELL_EDGE_COLOR, lw=1.0, ls=":", label="rest of $C$")]
+                    Line2D([], [], color=CELL_EDGE_COLOR, lw=1.0, ls=":", label="rest of $C$"),
+                    Line2D([], [], color=BOUNDARY_COLOR, lw=1.4, label=r"$\rho_i^2 = 0$")]
     if cusps:
         handles.append(Line2D([], [], ls="", marker="o", color=CUSP_COLOR, ms=5, label="cusps"))
     return handles
@@ -232,6 +280,8 @@ def _neighbours_text(cell):
         idx = sorted(j for j, s in cell.neighbours if s == surface)
         if idx:
             parts.append(f"{surface}: {', '.join(map(str, idx))}")
+    if (None, "boundary") in cell.neighbours:
+        parts.append("boundary")
     return "; ".join(parts) or "none"
 
 
@@ -241,9 +291,10 @@ def cells_table(cells, plane="slice", digits=3):
     One row per cell (its index in ``cells``, as written on the figures of :func:`draw_cells`):
     the number of real solutions, the labels of each aspect (:attr:`Cell.labels`; those of the
     other aspect are the same, :mod:`symmetric3rpr.cells`), the sample point in the plane, the
-    area (for the unbounded cell, "outer": its area is that of its part in the window), and the
-    neighbours grouped by the curve between them: :math:`S_1` (the count changes by 4),
-    :math:`S_2` (by 2) or ``C``, the rest of :math:`C` (only the labels change).
+    area (for a cell that reaches the window's edge, "outer": its area is that of its part in
+    the window), and the neighbours grouped by the curve between them: :math:`S_1` (the count
+    changes by 4), :math:`S_2` (by 2) or ``C``, the rest of :math:`C` (only the labels
+    change), then "boundary" if the cell reaches the boundary of the joint space.
 
     Parameters
     ----------
