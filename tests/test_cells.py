@@ -173,7 +173,9 @@ def _check_cells(m, cells, to_joint, raster=120, by_labels=True):
     (x0, y0), (x1, y1) = pts.min(0), pts.max(0)
     X, Y = np.meshgrid(np.linspace(x0, x1, raster + 2)[1:-1], np.linspace(y0, y1, raster + 2)[1:-1])
     P = np.stack([X.ravel(), Y.ravel()], -1)
-    inside = np.all(to_joint(P) >= 0, axis=-1)
+    joint = to_joint(P)
+    # pixels on a line rho_i^2 = 0 (the grid of a section can run along one) are on no cell's side
+    inside = np.all(joint >= 1e-9 * np.max(np.abs(joint)), axis=-1)
     counts = _raster_counts(m, to_joint, P)
     owner = np.full(len(P), -1)
     for k, cell in enumerate(cells):

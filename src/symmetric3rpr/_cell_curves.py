@@ -791,33 +791,86 @@ def _segment(p, q):
     return func
 
 
-def _line_meets(branch, b, p, q, e, size):
-    r"""Where a closed branch meets the segment ``p q`` (edge ``e`` of the domain): crossings.
+def _line_meets(branch, b, segments, size, n=720):
+    r"""Where a closed branch meets the segments ``(e, p, q)`` (edges of the domain): crossings.
 
-    The zeros of the signed distance from the branch to the line through ``p`` and ``q``
-    (:func:`_periodic_zeros`: sign changes bisected to rounding; an extremum within rounding
-    of 0 is a tangency, a vertex of both: :math:`S_2` touches every line
-    :math:`\rho_i^2 = 0`, on which :math:`\rho_i^2 = 4(r - a_i)^2` is a square), kept where
-    they fall strictly inside the segment. A branch whose coarse sampling stays farther than
-    a twentieth of the drawing from the line is skipped.
+    The zeros of the signed distance from the branch to each line through ``p`` and ``q``,
+    all lines at once: sampled at ``n`` points per period, every sign change bisected to
+    rounding (:func:`_bisect_boundary`), and every local minimum of the distance's size
+    within a hundredth of its largest value located by golden-section search, where an
+    extremum within rounding of 0 (:math:`10^{-12}` of the largest value) is a tangency, a
+    vertex of both (:math:`S_2` touches every line :math:`\rho_i^2 = 0`, on which
+    :math:`\rho_i^2 = 4(r - a_i)^2` is a square), and one past 0 a pair of zeros between two
+    samples (each bisected). Two zeros of one line within :math:`10^{-5}` of the period are a
+    tangency within rounding: one vertex at their middle. Kept where they fall strictly
+    inside the segment.
     """
-    d = q - p
-    length = float(np.hypot(*d))
+    step = branch.period / n
+    s = branch.lo + step * np.arange(n)
+    start = np.array([p for _, p, _ in segments])
+    d = np.array([q - p for _, p, q in segments])
+    length = np.hypot(d[:, 0], d[:, 1])
 
-    def dist(s):
-        x = branch.func(s) - p
-        return (d[0] * x[..., 1] - d[1] * x[..., 0]) / length
+    def dist(x, j):
+        pts = branch.func(x) - start[j]
+        return (d[j, 0] * pts[..., 1] - d[j, 1] * pts[..., 0]) / length[j]
 
-    coarse = dist(np.linspace(branch.lo, branch.hi, 400))
-    if np.min(np.abs(coarse)) > 0.05 * size and np.all(np.sign(coarse) == np.sign(coarse[0])):
+    pts = branch.func(s)
+    f = (d[:, 0, None] * (pts[None, :, 1] - start[:, 1, None]) - d[:, 1, None] * (pts[None, :, 0] - start[:, 0, None])) / length[:, None]
+    big = np.maximum(np.max(np.abs(f), axis=1), 1e-300)
+    pos = f > 0
+    change = pos != np.roll(pos, -1, axis=1)
+    jj, ii = np.nonzero(change)
+    s_next = s[ii] + step
+    zeros = [_bisect_boundary(lambda x: dist(x, jj), np.where(pos[jj, ii], s_next, s[ii]), np.where(pos[jj, ii], s[ii], s_next))] if jj.size else []
+    lines = [jj]
+    # extrema near 0 without a sign change next to them: a tangency, or two zeros between samples
+    size_f = np.abs(f)
+    is_min = (size_f <= np.roll(size_f, 1, axis=1)) & (size_f <= np.roll(size_f, -1, axis=1))
+    is_min &= (size_f <= 1e-2 * big[:, None]) & ~change & ~np.roll(change, 1, axis=1)
+    jm, im = np.nonzero(is_min)
+    if jm.size:
+        sign = np.where(f[jm, im] > 0, 1.0, -1.0)
+        lo, hi = s[im] - step, s[im] + step
+        ratio = (np.sqrt(5.0) - 1.0) / 2.0
+        both = np.concatenate([jm, jm])
+        for _ in range(30):  # golden section on sign * distance (to 1e-6 of the step), one call a round
+            x1, x2 = hi - ratio * (hi - lo), lo + ratio * (hi - lo)
+            f1, f2 = np.split(dist(np.concatenate([x1, x2]), both), 2)
+            lower = sign * f1 < sign * f2
+            lo, hi = np.where(lower, lo, x1), np.where(lower, x2, hi)
+        ext = 0.5 * (lo + hi)
+        value = dist(ext, jm)
+        touch = np.abs(value) <= 1e-12 * big[jm]
+        zeros.append(ext[touch])
+        lines.append(jm[touch])
+        past = ~touch & (sign * value < 0)
+        if past.any():
+            jp, ep, sp = jm[past], ext[past], sign[past]
+            left = _bisect_boundary(lambda x: dist(x, jp), np.where(sp > 0, ep, ep - step), np.where(sp > 0, ep - step, ep))
+            right = _bisect_boundary(lambda x: dist(x, jp), np.where(sp > 0, ep, ep + step), np.where(sp > 0, ep + step, ep))
+            zeros += [left, right]
+            lines += [jp, jp]
+    if not zeros:
         return []
-    zeros, _ = _periodic_zeros(dist, branch.lo, branch.period, near=1e-2)
+    zeros, lines = np.concatenate(zeros), np.concatenate(lines)
     out = []
-    for s in zeros:
-        point = branch.func(np.array([s]))[0]
-        u = float(np.dot(point - p, d) / (length * length))
-        if 1e-9 < u < 1.0 - 1e-9:
-            out.append(((b, float(s)), (e, u), point))
+    for j, (e, p, q) in enumerate(segments):
+        z = np.sort(wrap_into(branch.lo, branch.period, zeros[lines == j]))
+        merged = []
+        for x in z:  # a pair within 1e-5 of the period: a tangency within rounding
+            if merged and x - merged[-1][-1] <= 1e-5 * branch.period:
+                merged[-1].append(x)
+            else:
+                merged.append([x])
+        if len(merged) > 1 and merged[0][0] + branch.period - merged[-1][-1] <= 1e-5 * branch.period:
+            merged[0] = [x - branch.period for x in merged.pop()] + merged[0]
+        for group in merged:
+            x = float(wrap_into(branch.lo, branch.period, 0.5 * (group[0] + group[-1])))
+            point = branch.func(np.array([x]))[0]
+            u = float(np.dot(point - p, q - p) / (length[j] * length[j]))
+            if 1e-9 < u < 1.0 - 1e-9:
+                out.append(((b, x), (e, u), point))
     return out
 
 
@@ -849,7 +902,7 @@ def with_domain(branches, exact, half_planes, fallback):
     polygon = _clip(box, half_planes)
     size = float(np.hypot(*(hi - lo)))
     n = len(branches)
-    links, crossings, meets = list(exact[0]), list(exact[1]), []
+    links, crossings, meets, segments = list(exact[0]), list(exact[1]), [], []
     out = list(branches)
     for i in range(len(polygon)):
         p, q = polygon[i], polygon[(i + 1) % len(polygon)]
@@ -858,9 +911,10 @@ def with_domain(branches, exact, half_planes, fallback):
         out.append(Branch("boundary" if on_line else "window", _segment(p, q), 0.0, 1.0, False, (0.0, 1.0)))
         links.append(((n + i, 1.0), (n + (i + 1) % len(polygon), 0.0)))
         if on_line:
-            for b, br in enumerate(branches):
-                if br.closed:
-                    meets += _line_meets(br, b, p, q, n + i, size)
+            segments.append((n + i, p, q))
+    for b, br in enumerate(branches):
+        if br.closed and segments:
+            meets += _line_meets(br, b, segments, size)
     links, crossings = _joined(branches, links, crossings, meets, 1e-7 * size)
     return out, (links, crossings), polygon
 
