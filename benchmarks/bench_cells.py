@@ -8,12 +8,23 @@ of a level 1e-2 above beta_1 where a cusp, an arc end and a crossing cluster, an
 level 1e-4 above beta_2 of a geometry b = 2d whose smallest cell is below rounding), which tries
 up to a dozen levels before naming one that works.
 
+Then hard levels: 1e-4, 1e-6 and 1e-8 relative above and below every bifurcation value of
+the example and of one random geometry, and at the values themselves: the time of each and
+whether it was refused.
+
+With CELLS_BASELINE set to the `src` directory of another checkout (e.g. `git archive` of
+main), the paper's slices and section are timed with that version too, interleaved in this
+one process (medians and ratios).
+
 Run with `make bench`.
 """
 
 from __future__ import annotations
 
+import importlib.util
+import os
 import statistics
+import sys
 import time
 
 import numpy as np
@@ -70,5 +81,56 @@ def main():
         print(f"slice_cells {name} (b, d, h = {near.b:.3g}, {near.d:.3g}, {near.h:.3g}, "
               f"{rel:g} above beta_{which + 1}): {outcome} in {time.perf_counter() - t0:.3f} s")
 
+def _baseline():
+    """The package of CELLS_BASELINE (a src directory), loaded as ``baseline_symmetric3rpr``, or None."""
+    path = os.environ.get("CELLS_BASELINE")
+    if not path:
+        return None
+    root = os.path.join(path, "symmetric3rpr")
+    spec = importlib.util.spec_from_file_location("baseline_symmetric3rpr", os.path.join(root, "__init__.py"),
+                                                  submodule_search_locations=[root])
+    module = importlib.util.module_from_spec(spec)
+    sys.modules["baseline_symmetric3rpr"] = module
+    spec.loader.exec_module(module)
+    return module, importlib.import_module("baseline_symmetric3rpr.cells")
+
+
+def against_baseline():
+    """The paper's slices and section, this version and the baseline's, interleaved."""
+    base = _baseline()
+    if base is None:
+        return
+    package, cells = base
+    for name, kind, level in (("slice rho1^2 = 1", "slice", 1.0), ("slice rho1^2 = 4", "slice", 4.0),
+                              ("section nu = 8", "section", 8.0)):
+        new, old = [], []
+        for _ in range(5):
+            t0 = time.perf_counter()
+            (slice_cells if kind == "slice" else section_cells)(Manipulator(1, 0, 1), level)
+            t1 = time.perf_counter()
+            getattr(cells, f"{kind}_cells")(package.Manipulator(1, 0, 1), level)
+            new.append(t1 - t0)
+            old.append(time.perf_counter() - t1)
+        a, b = statistics.median(new), statistics.median(old)
+        print(f"{name}: median {a:.3f} s, baseline {b:.3f} s, ratio {a / b:.2f}")
+
+
+def hard_levels():
+    """Levels near every bifurcation value: time and outcome of each."""
+    for m in (Manipulator(1, 0, 1), Manipulator(1.1186260390874414, 0.44773628162423496, -0.445423006879136)):
+        for which, beta in enumerate(m.bifurcation_values()):
+            for rel in (1e-4, -1e-4, 1e-6, -1e-6, 1e-8, -1e-8, 0.0):
+                level = beta * (1 + rel)
+                t0 = time.perf_counter()
+                try:
+                    outcome = f"{len(slice_cells(m, level))} cells"
+                except ValueError:
+                    outcome = "refused"
+                print(f"slice_cells (b, d, h = {m.b:.3g}, {m.d:.3g}, {m.h:.3g}) at beta_{which + 1} "
+                      f"* (1 {rel:+g}): {outcome} in {time.perf_counter() - t0:.3f} s")
+
+
 if __name__ == "__main__":
     main()
+    against_baseline()
+    hard_levels()

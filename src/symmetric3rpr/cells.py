@@ -41,6 +41,15 @@ therefore cut by :math:`S_1`, :math:`S_2` and, by default, by the rest of :math:
 ``by_labels=False`` they are exactly the regions cut by :math:`S_1` and :math:`S_2`, and the
 labels are those at the sample.
 
+The joint space has a boundary: no leg has a negative squared length, so a slice is the
+quadrant :math:`\rho_2^2, \rho_3^2 \ge 0` and a section the triangle where every
+:math:`\rho_i^2 \ge 0`. The cells are the connected regions of the joint space: the window
+(the box around the curves, widened by a tenth) cut by the lines :math:`\rho_i^2 = 0`, then
+by the curves; two regions that meet only through negative :math:`\rho_i^2` are two cells,
+and where :math:`S_2` touches a line (on it :math:`\rho_i^2 = 4(r - a_i)^2`, a square) two
+cells meet at a point. An arc on a line is ``"boundary"`` in :attr:`Cell.neighbours`, with
+no cell beyond; the areas add up to the window's part of the joint space.
+
 The cells are computed from the curves, not from a raster (:func:`slice_cells`,
 :func:`section_cells`): every vertex is computed exactly (below), and the faces of the planar
 graph the curves draw are traced by a half-edge traversal (:mod:`symmetric3rpr._arrangement`).
@@ -723,7 +732,8 @@ def check_cell_structure(cells):
       :math:`C` with real :math:`g`;
     * across the rest of :math:`C` (``"C"``) the count does not change, and the labels are
       both none, or ``(0,)`` on one side and one arc label on the other: the two roots born
-      there have no real :math:`g`, the one root with real :math:`g` enters :math:`C`.
+      there have no real :math:`g`, the one root with real :math:`g` enters :math:`C`;
+    * a neighbour across the boundary of the joint space is ``(None, "boundary")``: no cell.
 
     Parameters
     ----------
