@@ -113,6 +113,36 @@ def test_draw_cells_frames_the_window_the_cells_tile(fig5_cells):
     assert sum(c.area for c in fig5_cells) == pytest.approx(area, rel=1e-3)
 
 
+@pytest.mark.parametrize("kind", ["slice", "section"])
+def test_draw_cells_draws_the_boundary_and_clips_the_curves(kind):
+    """The lines rho_i^2 = 0 in the window are drawn (on the window's edge or inside it, where
+    every rho_i^2 >= 0 on one side), and the curves drawn before are clipped to the joint space."""
+    ax = new_axes()
+    if kind == "slice":
+        m, level = M, 1.0
+        plotting.draw_slice(ax, m, level, legend=False)
+        cells = slice_cells(m, level)
+        to_joint = lambda p: np.concatenate([np.full(p.shape[:-1] + (1,), level), p], axis=-1)  # noqa: E731
+    else:
+        m, level = s3.Manipulator(1.0, 0.3, 0.8), 6.0
+        plotting.draw_nu_section(ax, m, level, labels=False, legend=False)
+        cells = section_cells(m, level)
+        to_joint = lambda d: joint_from_nu_delta(level, d)  # noqa: E731
+    curves = list(ax.lines)
+    plotting.draw_cells(ax, cells, labels=False)
+    edges = [line for line in ax.lines if line.get_gid() == "joint-boundary"]
+    assert edges
+    for line in edges:  # on a line rho_i^2 = 0: one coordinate of the joint point vanishes at both ends
+        ends = to_joint(np.column_stack(line.get_data()))
+        scale = np.max(np.abs(ends))
+        assert np.any(np.all(np.abs(ends) <= 1e-9 * scale, axis=0))
+    assert curves and all(c.get_clip_path() is not None for c in curves)
+    clip = curves[0].get_clip_path().get_fully_transformed_path()  # display coordinates
+    assert clip.contains_points(ax.transData.transform(np.array([c.position for c in cells]))).all()
+    far = np.array([[-1e3, -1e3]])  # some rho_i^2 < 0 there in both planes
+    assert not clip.contains_points(ax.transData.transform(far)).any()
+
+
 def test_draw_cells_rejects_what_is_not_cells(fig5_cells):
     for bad in ("cells", [], fig5_cells[0], [1, 2]):
         with pytest.raises(ValueError, match="cells must be"):
@@ -144,6 +174,10 @@ def test_cells_table_lists_every_cell(kind):
         # Each neighbour under the curve between them; as many as the record has.
         listed = Counter()
         for part in neighbours.split("; "):
+            if part == "boundary":  # the cell reaches the boundary of the joint space
+                assert (None, "boundary") in cell.neighbours
+                listed["boundary"] += 1
+                continue
             surface, idx = part.split(": ")
             for j in idx.split(", "):
                 assert (int(j), surface) in cell.neighbours
@@ -158,6 +192,8 @@ def test_cells_table_counts_change_as_the_structure_says(fig5_cells):
     count = [int(r[1]) for r in rows]
     for i, row in enumerate(rows):
         for part in row[5].split("; "):
+            if part == "boundary":
+                continue
             surface, idx = part.split(": ")
             for j in map(int, idx.split(", ")):
                 assert abs(count[i] - count[j]) == {"S2": 2, "S1": 4, "C": 0}[surface]
