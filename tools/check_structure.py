@@ -49,24 +49,9 @@ LAYERS = (
 )
 
 # Imported private names not yet turned into public API, as (importing module, "module._name")
-# relative to the package. Owned by the helper "jointcells" (issue 19), who removes these entries
-# as the cells' files stop importing private names; nothing else may be added.
-ALLOWED_PRIVATE = frozenset({
-    ("cells", "_arrangement._arrangement"),
-    ("cells", "_arrangement._face_point"),
-    ("cells", "_arrangement._rectangle"),
-    ("cells", "_arrangement._segment_table"),
-    ("cells", "_arrangement._window_point"),
-    ("cells", "_cell_curves._section_curves"),
-    ("cells", "_cell_curves._slice_curves"),
-    ("cells", "kinematics._psi_r_solutions"),
-    ("_cell_curves", "_arrangement._PARAM_TOL"),
-    ("_cell_curves", "_arrangement._Branch"),
-    ("_cell_curves", "_arrangement._distinct"),
-    ("_cell_curves", "_arrangement._wrap_into"),
-    ("_cell_curves", "kinematics._cubic"),
-    ("_cell_curves", "kinematics._axis_offsets"),
-})
+# relative to the package: none left (the cells' files use the public names of the private
+# modules they import); nothing may be added.
+ALLOWED_PRIVATE = frozenset()
 BLOCK_START = "Delegations for readers"
 BLOCK_END = "end of the delegations"
 

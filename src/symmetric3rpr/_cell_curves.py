@@ -357,7 +357,7 @@ def _rotated_cubic(m, delta, psi0):
     r"""The cubic (9) at ``delta`` in the angle :math:`\theta = \psi - \psi_0`.
 
     (9) times :math:`\cos^3\psi` is a homogeneous cubic :math:`P(\cos\psi, \sin\psi)`
-    (:meth:`Manipulator._cubic`); :math:`P(\cos(\psi_0 + \theta), \sin(\psi_0 + \theta)) =
+    (:meth:`Manipulator.cubic_coefficients`); :math:`P(\cos(\psi_0 + \theta), \sin(\psi_0 + \theta)) =
     q_0 c^3 + q_1 c^2 s + q_2 c s^2 + q_3 s^3` with :math:`c, s = \cos\theta, \sin\theta`.
     A root at :math:`\psi_0` makes :math:`q_0 = P(\cos\psi_0, \sin\psi_0)` vanish, a double
     one :math:`q_1` too. Nothing is at infinity: every root is an angle.
@@ -366,7 +366,7 @@ def _rotated_cubic(m, delta, psi0):
     -------
     q0, q1, q2, q3 : ndarray
     """
-    p3, p2, p1, p0 = m._cubic(delta[..., 0], delta[..., 1])
+    p3, p2, p1, p0 = np.moveaxis(m.cubic_coefficients(delta[..., 0], delta[..., 1]), -1, 0)
     c, s = np.cos(psi0), np.sin(psi0)
     cc, ss = c * c, s * s
     q0 = c * (cc * p0 + ss * p2) + s * (cc * p1 + ss * p3)
@@ -383,7 +383,7 @@ def _root_r(m, psi, delta):
     (10) when :math:`a_3` vanishes and exact at :math:`\psi = \pm\pi/2` (as in
     :meth:`Manipulator.direct_kinematics`); :math:`a_2^2 + a_3^2 > 0` for every :math:`\psi`.
     """
-    a2, a3 = m._axis_offsets(psi)
+    a2, a3 = m.axis_offsets(psi)
     return (a2 * (a2 * a2 - delta[..., 0]) + a3 * (a3 * a3 - delta[..., 1])) / (2.0 * (a2 * a2 + a3 * a3))
 
 

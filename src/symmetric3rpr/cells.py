@@ -181,7 +181,7 @@ def solution_count(m, rho_sq):
         block = flat[start : start + _BLOCK].T
         delta2 = (block[1] - block[0]) / 4.0
         delta3 = (block[2] - block[0]) / 4.0
-        _, r = m._psi_r_solutions(delta2, delta3)
+        _, r = m.psi_r_solutions(delta2, delta3)
         # NaN r (no k-th real root) compares False.
         out[start : start + _BLOCK] = 2 * np.count_nonzero(r * r < block[0] / 4.0, axis=0)
     out = out.reshape(rho_sq.shape[:-1])
