@@ -231,8 +231,13 @@ def test_section_self_tangency_at_d_zero():
     branches, links, crossings = _check_section_vertices(Manipulator(1, 0, 0.6), k, False)
     angles = sorted(_crossing_angle(branches, a, b) for a, b, _ in crossings if branches[a[0]].surface == "S2")
     assert len(angles) == 2 and angles[0] < 1e-6 < 1e-2 < angles[1]
-    near = [len(section_cells(Manipulator(1, d, 0.6), k, by_labels=False)) for d in (-1e-3, 0.0, 1e-3)]
-    assert near[0] == near[2] == near[1] + 1
+    near = [section_cells(Manipulator(1, d, 0.6), k, by_labels=False) for d in (-1e-3, 0.0, 1e-3)]
+    # the lens lies on the line rho_i^2 = 0 that both arcs touch there: for d = +-eps it cuts a
+    # second speck (no solution) off the boundary; away from it the cells are those of d = 0
+    assert len(near[0]) == len(near[2]) == len(near[1]) + 2
+    assert sorted(c.count for c in near[0] if c.area < 1e-5) == sorted(c.count for c in near[2] if c.area < 1e-5) == [0, 2]
+    for cells in (near[0], near[2]):
+        assert sorted(c.count for c in cells if c.area >= 1e-5) == sorted(c.count for c in near[1] if c.area >= 1e-5)
     _check_cells(Manipulator(1, 0, 0.6), section_cells(Manipulator(1, 0, 0.6), k), _section_joint(k), raster=60)
 
 

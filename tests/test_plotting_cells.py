@@ -107,8 +107,9 @@ def test_draw_cells_frames_the_window_the_cells_tile(fig5_cells):
     ax = new_axes()
     assert plotting.draw_cells(ax, fig5_cells, labels=False) == {}
     outer = next(c for c in fig5_cells if not c.bounded).boundary[0]
-    np.testing.assert_allclose(ax.get_xlim(), [outer[:, 0].min(), outer[:, 0].max()])
-    np.testing.assert_allclose(ax.get_ylim(), [outer[:, 1].min(), outer[:, 1].max()])
+    size = float(np.max(np.ptp(outer, axis=0)))
+    np.testing.assert_allclose(ax.get_xlim(), [outer[:, 0].min(), outer[:, 0].max()], atol=1e-12 * size)
+    np.testing.assert_allclose(ax.get_ylim(), [outer[:, 1].min(), outer[:, 1].max()], atol=1e-12 * size)
     area = (np.ptp(outer[:, 0]) * np.ptp(outer[:, 1]))
     assert sum(c.area for c in fig5_cells) == pytest.approx(area, rel=1e-3)
 

@@ -359,6 +359,9 @@ def _cells(m, branches, to_joint, exact, polygon):
     segments = segment_table(edges)
     domain = [e for e, edge in enumerate(edges) if edge[3] in _DOMAIN]
     outside = {len(faces) - 1} | {face_of[2 * e + 1] for e in domain}
+    inside = {face_of[2 * e] for e in domain}  # on the left of an edge of the polygon
+    if outside & inside:
+        raise _Unresolved("a face is on both sides of the boundary")
     points = {}
     for f, face in enumerate(faces):
         if f in outside:
@@ -366,8 +369,10 @@ def _cells(m, branches, to_joint, exact, polygon):
         point = face_point(face["halfedges"], edges, segments, valid)
         if point is None:  # a face thinner than rounding
             raise _Unresolved("a cell is thinner than rounding")
-        if not valid(point[None])[0]:  # bounded by the rest of C outside the joint space
-            outside.add(f)
+        if not valid(point[None])[0]:
+            if f in inside:  # a cell of the joint space with its sample outside: not resolved
+                raise _Unresolved("a cell's sample is outside the joint space")
+            outside.add(f)  # bounded by the rest of C outside the joint space
             continue
         points[f] = point
     # every arc of S1, S2 or C in the joint space separates two cells (the count or the labels
@@ -375,6 +380,12 @@ def _cells(m, branches, to_joint, exact, polygon):
     # resolved
     if any(face_of[2 * e] == face_of[2 * e + 1] and face_of[2 * e] not in outside for e in range(len(edges))):
         raise _Unresolved("an arc has the same cell on both sides")
+    # the cells tile the polygon: a face on the wrong side (a curve within rounding of the
+    # boundary, e.g. S1 within rho1^2 of a line in a small slice) breaks the sum
+    x, y = polygon[:, 0] - polygon[0, 0], polygon[:, 1] - polygon[0, 1]
+    whole = 0.5 * float(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
+    if abs(sum(faces[f]["area"] for f in points) - whole) > 1e-9 * whole:
+        raise _Unresolved("the cells do not tile the window's part of the joint space")
     reach = {f: any(edges[h // 2][3] == "window" for h in faces[f]["halfedges"]) for f in points}
     order = sorted(points, key=lambda f: (not reach[f], -faces[f]["area"]))
     new = {f: i for i, f in enumerate(order)}
