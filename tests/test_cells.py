@@ -498,9 +498,7 @@ def test_slices_of_random_geometries(m, kind, u, which, side):
     (a cusp of S1, an arc end and a crossing of S2 with C clustered near a bifurcation value,
     or a slice that is a speck of its window): there its smallest cell is below what double
     precision resolves (module docstring), and the refusal names a level whose cells are
-    resolved (in three runs of 40 random geometries, 820 levels of every family: 4 refused,
-    each with such a pair). Whatever is returned passes every check: wrong cells are never
-    accepted.
+    resolved. Whatever is returned passes every check: wrong cells are never accepted.
     """
     level = _level(m, kind, u, which, side)
     if level is None or level <= 0:

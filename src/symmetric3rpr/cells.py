@@ -107,13 +107,16 @@ Not handled: some levels very near a bifurcation value. Just past :math:`\beta_i
 :math:`(c - \beta_i)`-small distances of one another and bound a cell whose size shrinks like
 a power of :math:`c - \beta_i`; where two vertices are closer than about :math:`10^{-7}` of the
 drawing, the order in which the curves leave a vertex (they are tangent there) is below
-rounding. Measured on random geometries (:math:`b \in [0.3, 3]`, :math:`d \in [-2.5, 4]`,
-:math:`|h| \in [0.05, 3]`, one in ten with :math:`b = 2d`), levels refused at
-:math:`10^{-2}`, :math:`10^{-3}`, :math:`10^{-4}` and :math:`10^{-6}` relative of a
-:math:`\beta_i`: 0, 0, 6 and 45 of 94 each; every refusal had two vertices closer than
-:math:`10^{-6}` of the drawing (the tests hold that as the rule). Sections just above the
-lowest :math:`\nu` or at a tangency of their curves are refused as above; 3 of 1,440 random
-sections were.
+rounding. At :math:`c = \beta_i` itself the cusp is on :math:`S_2` and ends its arc, and the
+cell it bounds just above has shrunk to that point: the cells are those on either side
+without it. Measured with the boundary of the joint space (random geometries as in the
+tests, seed 7, 16 bifurcation values, every returned level checked against a raster of
+counts), levels refused at :math:`10^{-2}`, :math:`10^{-4}`, :math:`10^{-6}` and
+:math:`10^{-8}` relative of a :math:`\beta_i` and at :math:`\beta_i`: 0, 3, 3, 2 and 0 of 16
+each (``benchmarks/bench_cells.py`` times such levels). Very small slices of thin
+geometries (:math:`|h| \approx 0.05`, :math:`c \approx 10^{-8}`, where :math:`S_1` comes
+within :math:`c` of a line :math:`\rho_i^2 = 0`) are refused too. Sections just above the
+lowest :math:`\nu` or at a tangency of their curves are refused as above.
 """
 
 from __future__ import annotations
@@ -597,8 +600,8 @@ def slice_cells(m, rho1_sq, by_labels=True):
     point). Where the maximum of :math:`4r_\Gamma^2` on an arc equals :math:`c` the arc touches
     :math:`S_2` without ending; that point is a vertex of both curves.
     The cells are checked before they are returned (module docstring); near a bifurcation
-    value (some levels at :math:`10^{-4}` relative, half at :math:`10^{-6}`; module docstring)
-    they may fail the check, and the level is refused.
+    value (about one level in five at :math:`10^{-4}` to :math:`10^{-8}` relative; module
+    docstring) they may fail the check, and the level is refused.
 
     The labels change across the whole of :math:`C`, not only :math:`S_1`; with
     ``by_labels`` the rest of :math:`C` cuts the cells too (neighbour surface ``"C"``).
