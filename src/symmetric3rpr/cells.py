@@ -116,8 +116,9 @@ counts), levels refused at :math:`10^{-2}`, :math:`10^{-4}`, :math:`10^{-6}` and
 each (``benchmarks/bench_cells.py`` times such levels). Very small slices of thin
 geometries (:math:`|h| \approx 0.05`, :math:`c \approx 10^{-8}`, where :math:`S_1` comes
 within :math:`c` of a line :math:`\rho_i^2 = 0`) are refused too, and so are some ordinary
-levels of such thin geometries (e.g. :math:`b, d, h = 2.43956, 0, 0.05`,
-:math:`c = 0.16217`: the order of the curves at a vertex on the boundary is not resolved). Sections just above the
+levels of extreme geometries (e.g. :math:`b, d, h = 2.43956, 0, 0.05`, :math:`c = 0.16217`;
+:math:`0.3125, 0, -2.5`, :math:`c = 0.14494`: the order of the curves at a vertex is not
+resolved there). Sections just above the
 lowest :math:`\nu` or at a tangency of their curves are refused as above.
 """
 
