@@ -11,7 +11,7 @@ from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from symmetric3rpr import Manipulator
-from symmetric3rpr._cell_curves import _other_roots, _section_curves, _section_s2, _slice_curves, _third_root
+from symmetric3rpr._cell_curves import other_roots, section_curves, section_s2, slice_curves, third_root
 from symmetric3rpr.cells import section_cells
 from symmetric3rpr.surfaces import lowest_nu
 
@@ -58,7 +58,7 @@ def _crossing_angle(branches, first, second, step=1e-6):
 
 def _check_section_vertices(m, k, by_labels):
     """Every vertex on both of its curves (by both branch functions and by numpy.roots of (9))."""
-    branches, (links, crossings) = _section_curves(m, k, by_labels)
+    branches, (links, crossings) = section_curves(m, k, by_labels)
     if not branches:
         return branches, links, crossings
     size = _curve_size(branches)
@@ -187,7 +187,7 @@ def test_s2_locator_round_trip(m, u, x):
     square root of rounding (at the turning points of a loop r = mid +- sqrt(w) with w = 0,
     and a rounding of psi moves r by its square root)."""
     k = lowest_nu(m) * (1 + 10**u)
-    branches, poses, locate = _section_s2(m, k)
+    branches, poses, locate = section_s2(m, k)
     for br, pose in zip(branches, poses, strict=True):
         s = br.lo + br.period * np.array([x, (x + 0.37) % 1.0, (x + 0.71) % 1.0])
         psi, r = pose(s)
@@ -201,11 +201,11 @@ def test_s2_locator_round_trip(m, u, x):
 @settings(max_examples=20)
 @given(geometries(), st.floats(-np.pi / 2, np.pi / 2), st.floats(-2.0, 2.0))
 def test_deflated_roots_against_numpy_roots(m, psi, r):
-    """cells._other_roots (the cubic (9) deflated by a known root) and cells._third_root (the
+    """cells.other_roots (the cubic (9) deflated by a known root) and cells.third_root (the
     simple root at a point of C) against the roots of (9) by numpy.roots."""
     delta = m.deltas(psi, r)
     want_psi, want_r = _cubic_roots(m, delta)
-    psi_pm, r_pm, _, disc = _other_roots(m, np.array([psi]), np.array([r]))
+    psi_pm, r_pm, _, disc = other_roots(m, np.array([psi]), np.array([r]))
     if len(want_psi) == 3 and disc[0] > 1e-6:  # three distinct real roots
         got = np.concatenate([[psi], psi_pm[:, 0]])
         # as angles mod pi: (psi + pi, -r) is the same pose
@@ -216,7 +216,7 @@ def test_deflated_roots_against_numpy_roots(m, psi, r):
     elif len(want_psi) == 1 and disc[0] < -1e-6:
         assert np.mod(psi - want_psi[0] + np.pi / 2, np.pi) == pytest.approx(np.pi / 2, abs=1e-6)
     # the point of C over psi: the double root psi and the simple one
-    psi_s, r_s, on_c = _third_root(m, np.array([psi]))
+    psi_s, r_s, on_c = third_root(m, np.array([psi]))
     assert np.allclose(m.deltas(psi_s, r_s)[0], on_c[0], atol=1e-9 * (1 + np.max(np.abs(on_c))))
     roots = np.mod(_cubic_roots(m, on_c[0])[0], np.pi)
     gap = np.abs(np.mod(roots - np.mod(psi_s[0], np.pi) + np.pi / 2, np.pi) - np.pi / 2)
@@ -231,8 +231,13 @@ def test_section_self_tangency_at_d_zero():
     branches, links, crossings = _check_section_vertices(Manipulator(1, 0, 0.6), k, False)
     angles = sorted(_crossing_angle(branches, a, b) for a, b, _ in crossings if branches[a[0]].surface == "S2")
     assert len(angles) == 2 and angles[0] < 1e-6 < 1e-2 < angles[1]
-    near = [len(section_cells(Manipulator(1, d, 0.6), k, by_labels=False)) for d in (-1e-3, 0.0, 1e-3)]
-    assert near[0] == near[2] == near[1] + 1
+    near = [section_cells(Manipulator(1, d, 0.6), k, by_labels=False) for d in (-1e-3, 0.0, 1e-3)]
+    # the lens lies on the line rho_i^2 = 0 that both arcs touch there: for d = +-eps it cuts a
+    # second speck (no solution) off the boundary; away from it the cells are those of d = 0
+    assert len(near[0]) == len(near[2]) == len(near[1]) + 2
+    assert sorted(c.count for c in near[0] if c.area < 1e-5) == sorted(c.count for c in near[2] if c.area < 1e-5) == [0, 2]
+    for cells in (near[0], near[2]):
+        assert sorted(c.count for c in cells if c.area >= 1e-5) == sorted(c.count for c in near[1] if c.area >= 1e-5)
     _check_cells(Manipulator(1, 0, 0.6), section_cells(Manipulator(1, 0, 0.6), k), _section_joint(k), raster=60)
 
 
@@ -249,7 +254,7 @@ def test_slice_vertices_on_both_curves_and_against_polylines(m, scale, by_labels
     polylines may cross where the curves do not); every exact crossing is among the polylines'
     (all of them, near the ends too), unless its two curves are nearly tangent there."""
     c = scale * float(np.max(m.bifurcation_values())) + 1e-3
-    branches, (links, crossings) = _slice_curves(m, c, by_labels)
+    branches, (links, crossings) = slice_curves(m, c, by_labels)
     size = _curve_size(branches)
     for (b1, s1), (b2, s2) in links:  # an arc end: the same point of S1 (or C) and of S2
         p, q = branches[b1].func(np.array([s1]))[0], branches[b2].func(np.array([s2]))[0]

@@ -41,6 +41,15 @@ therefore cut by :math:`S_1`, :math:`S_2` and, by default, by the rest of :math:
 ``by_labels=False`` they are exactly the regions cut by :math:`S_1` and :math:`S_2`, and the
 labels are those at the sample.
 
+The joint space has a boundary: no leg has a negative squared length, so a slice is the
+quadrant :math:`\rho_2^2, \rho_3^2 \ge 0` and a section the triangle where every
+:math:`\rho_i^2 \ge 0`. The cells are the connected regions of the joint space: the window
+(the box around the curves, widened by a tenth) cut by the lines :math:`\rho_i^2 = 0`, then
+by the curves; two regions that meet only through negative :math:`\rho_i^2` are two cells,
+and where :math:`S_2` touches a line (on it :math:`\rho_i^2 = 4(r - a_i)^2`, a square) two
+cells meet at a point. An arc on a line is ``"boundary"`` in :attr:`Cell.neighbours`, with
+no cell beyond; the areas add up to the window's part of the joint space.
+
 The cells are computed from the curves, not from a raster (:func:`slice_cells`,
 :func:`section_cells`): every vertex is computed exactly (below), and the faces of the planar
 graph the curves draw are traced by a half-edge traversal (:mod:`symmetric3rpr._arrangement`).
@@ -73,6 +82,17 @@ A section where such a function vanishes along a whole stretch (e.g. the example
 :math:`\nu = 4`, where pieces of :math:`S_2` coincide) gives spurious vertices and fails the
 check below.
 
+Counts certain at the samples. Next to a cusp (9) has a near-triple root, which double
+precision locates only to about the cube root of the rounding, so the count of
+:func:`solution_count` at a point within about :math:`10^{-6}` of :math:`C` may be wrong.
+Where the roots at a sample are that close, or a root has :math:`g^2` near 0, the count is
+taken from the 60-digit roots of (9) (:func:`_certified_count`; only there, so ordinary
+cells keep their speed). Cells below resolution, of area under :data:`RESOLUTION`
+(:math:`10^{-18}`) of the total, are not resolved by the vertices in double precision: one
+whose count or labels break the structure below is merged into the neighbour that restores
+it (e.g. :math:`b, d, h = 3, 4, -3`, :math:`c = 0.004105045497645147`: a sliver of area
+:math:`2\times10^{-23}` between :math:`S_2` and :math:`C`).
+
 Degenerate levels. At a bifurcation value :math:`c = \beta_i` the cusp is on :math:`S_2` and
 is the end of its arc; a maximum of :math:`4r_\Gamma^2` equal to :math:`c` is a touching
 point, a vertex of both curves. Every result is checked before it is returned: the
@@ -87,29 +107,30 @@ Not handled: some levels very near a bifurcation value. Just past :math:`\beta_i
 :math:`(c - \beta_i)`-small distances of one another and bound a cell whose size shrinks like
 a power of :math:`c - \beta_i`; where two vertices are closer than about :math:`10^{-7}` of the
 drawing, the order in which the curves leave a vertex (they are tangent there) is below
-rounding. Measured on random geometries (:math:`b \in [0.3, 3]`, :math:`d \in [-2.5, 4]`,
-:math:`|h| \in [0.05, 3]`, one in ten with :math:`b = 2d`), levels refused at
-:math:`10^{-2}`, :math:`10^{-3}`, :math:`10^{-4}` and :math:`10^{-6}` relative of a
-:math:`\beta_i`: 0, 0, 6 and 45 of 94 each; every refusal had two vertices closer than
-:math:`10^{-6}` of the drawing (the tests hold that as the rule). Sections just above the
-lowest :math:`\nu` or at a tangency of their curves are refused as above; 3 of 1,440 random
-sections were.
+rounding. At :math:`c = \beta_i` itself the cusp is on :math:`S_2` and ends its arc, and the
+cell it bounds just above has shrunk to that point: the cells are those on either side
+without it. Measured with the boundary of the joint space (random geometries as in the
+tests, seed 7, 16 bifurcation values, every returned level checked against a raster of
+counts), levels refused at :math:`10^{-2}`, :math:`10^{-4}`, :math:`10^{-6}` and
+:math:`10^{-8}` relative of a :math:`\beta_i` and at :math:`\beta_i`: 0, 3, 3, 2 and 0 of 16
+each (``benchmarks/bench_cells.py`` times such levels). Very small slices of thin
+geometries (:math:`|h| \approx 0.05`, :math:`c \approx 10^{-8}`, where :math:`S_1` comes
+within :math:`c` of a line :math:`\rho_i^2 = 0`) are refused too, and so are some ordinary
+levels of extreme geometries (e.g. :math:`b, d, h = 2.43956, 0, 0.05`, :math:`c = 0.16217`;
+:math:`0.3125, 0, -2.5`, :math:`c = 0.14494`: the order of the curves at a vertex is not
+resolved there). Sections just above the
+lowest :math:`\nu` or at a tangency of their curves are refused as above.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
+import mpmath
 import numpy as np
 
-from ._arrangement import (
-    _arrangement,
-    _face_point,
-    _rectangle,
-    _segment_table,
-    _window_point,
-)
-from ._cell_curves import _section_curves, _slice_curves
+from ._arrangement import arrangement, face_point, segment_table
+from ._cell_curves import section_curves, slice_curves, with_domain
 from ._validation import finite_scalar, flag, last_axis, level, takes_manipulator
 from .assembly_modes import assembly_mode_label, length_scale
 from .coordinates import joint_from_nu_delta
@@ -181,7 +202,7 @@ def solution_count(m, rho_sq):
         delta3 = (block[2] - block[0]) / 4.0
         # delta known to the rounding of the leg lengths, as in Manipulator.direct_kinematics
         delta_err = np.finfo(float).eps * np.maximum(np.maximum(block[0], block[1]), block[2])
-        _, r = m._psi_r_solutions(delta2, delta3, delta_err)
+        _, r = m.psi_r_solutions(delta2, delta3, delta_err)
         # NaN r (no k-th real root) compares False.
         out[start : start + _BLOCK] = 2 * np.count_nonzero(r * r < block[0] / 4.0, axis=0)
     out = out.reshape(rho_sq.shape[:-1])
@@ -223,10 +244,72 @@ def _aspect_or_zero(m, pose):
         return 0
 
 
+_DOUBT_GAP = 1e-3  # roots of (9) closer than this (chordal, in tan psi) are checked in 60 digits
+_DOUBT_G2 = 1e-6  # a root with g^2 within this (relative) of 0 is checked in 60 digits
+_DIGITS = 60
+
+
+def _count_in_doubt(m, joint):
+    r"""Whether the count of double precision at one joint point may be wrong.
+
+    Near a double or triple root of (9) (near :math:`C` or a cusp) the roots of double
+    precision are off by up to the square or cube root of the rounding (:math:`10^{-8}`,
+    :math:`10^{-5}`), and near :math:`S_2` the sign of :math:`g^2` is in doubt: where two of
+    the three roots (complex ones included) are within ``_DOUBT_GAP`` of each other (the
+    chordal distance of :math:`\tan\psi`, which treats :math:`\psi = \pm\pi/2` as any other),
+    or a real root has :math:`|g^2|` within ``_DOUBT_G2`` of :math:`\rho_1^2/4 + r^2`.
+    """
+    coeffs = m.cubic_coefficients((joint[1] - joint[0]) / 4.0, (joint[2] - joint[0]) / 4.0)
+    roots = np.roots(coeffs) if np.any(coeffs) else np.zeros(0)
+    if len(roots) < 3:  # a root at infinity (psi = pi/2) or a degenerate cubic: no shortcut
+        return True
+    norm = np.sqrt(1.0 + np.abs(roots) ** 2)
+    gap = np.abs(roots[:, None] - roots[None, :]) / (norm[:, None] * norm[None, :])
+    if np.min(gap[np.triu_indices(3, 1)]) < _DOUBT_GAP:
+        return True
+    real = roots[np.abs(roots.imag) <= 1e-9 * norm].real
+    psi = np.arctan(real)
+    a2, a3 = m.b * np.cos(psi), m.d * np.cos(psi) + m.h * np.sin(psi)
+    d2, d3 = (joint[1] - joint[0]) / 4.0, (joint[2] - joint[0]) / 4.0
+    r = (a2 * (a2 * a2 - d2) + a3 * (a3 * a3 - d3)) / (2.0 * (a2 * a2 + a3 * a3))
+    g2 = joint[0] / 4.0 - r * r
+    return bool(np.any(np.abs(g2) < _DOUBT_G2 * (joint[0] / 4.0 + r * r)))
+
+
+def _certified_count(m, joint):
+    r"""The number of real solutions at one joint point from the 60-digit roots of (9).
+
+    The joint point's doubles are exact rationals; the coefficients of (9) in
+    :math:`t = \tan\psi` (:meth:`~symmetric3rpr.kinematics.Manipulator.cubic_coefficients`)
+    are computed from them in 60 digits (exactly), their roots by :func:`mpmath.polyroots`
+    (a root at :math:`\psi = \pi/2` where the leading one vanishes), :math:`r` from (7)-(8)
+    in least squares and each real root counted twice where :math:`g^2 = \rho_1^2/4 - r^2 > 0`.
+    Right unless the point is within about :math:`10^{-25}` of :math:`S_1 \cup S_2`.
+    """
+    with mpmath.workdps(_DIGITS):
+        b, d, h = (mpmath.mpf(float(x)) for x in (m.b, m.d, m.h))
+        r1, r2, r3 = (mpmath.mpf(float(x)) for x in joint)
+        d2, d3 = (r2 - r1) / 4, (r3 - r1) / 4
+        common = d2 * d - b * d3
+        coeffs = [d2 * h, common + b * h * h, d2 * h + (2 * b * d * h - b * b * h), common + (b * d * d - b * b * d)]
+        psis = [mpmath.pi / 2] if coeffs[0] == 0 else []
+        while coeffs and coeffs[0] == 0:
+            coeffs = coeffs[1:]
+        roots = mpmath.polyroots(coeffs, maxsteps=400, extraprec=4 * _DIGITS) if len(coeffs) > 1 else []
+        small = mpmath.mpf(10) ** (-_DIGITS // 2)
+        psis += [mpmath.atan(mpmath.re(t)) for t in roots if abs(mpmath.im(t)) <= small * (1 + abs(t))]
+        count = 0
+        for psi in psis:
+            a2, a3 = b * mpmath.cos(psi), d * mpmath.cos(psi) + h * mpmath.sin(psi)
+            r = (a2 * (a2 * a2 - d2) + a3 * (a3 * a3 - d3)) / (2 * (a2 * a2 + a3 * a3))
+            count += 2 if r1 / 4 - r * r > 0 else 0
+    return count
+
+
 # ------------------------------------------------------------------ records
 @dataclass(frozen=True, eq=False)
 class Cell:
-    r"""A cell of a slice or section: a connected region cut by :math:`S_1` and :math:`S_2`.
+    r"""A cell of a slice or section: a connected region of the joint space cut by :math:`S_1` and :math:`S_2`.
 
     Attributes
     ----------
@@ -239,27 +322,29 @@ class Cell:
         solutions of one aspect onto those of the other and keeps the label (module
         docstring).
     sample : ndarray, shape (3,)
-        A joint point :math:`(\rho_1^2, \rho_2^2, \rho_3^2)` strictly inside the cell. A cell
-        wholly outside the joint space (only the rest of :math:`C` reaches there, e.g. the
-        outer cell of a section just above :func:`symmetric3rpr.surfaces.lowest_nu`, whose
-        triangle :math:`\rho_i^2 \ge 0` lies inside :math:`C`) has a point of the plane with
-        some :math:`\rho_i^2 < 0`, count 0 and no labels: (4)-(6) give
-        :math:`\rho_i^2 \ge 0` for every real pose.
+        A joint point :math:`(\rho_1^2, \rho_2^2, \rho_3^2)` strictly inside the cell, every
+        :math:`\rho_i^2 \ge 0`.
     position : ndarray, shape (2,)
         The same point in the plane of the slice :math:`(\rho_2^2, \rho_3^2)` or of the
         section :math:`(\delta_2, \delta_3)`.
     area : float
-        Area in that plane; for the unbounded cell, of its part inside the window.
+        Area in that plane; for a cell that reaches the window's edge, of its part inside the
+        window. The areas of all cells add up to the area of the window's part of the joint
+        space (the window cut by the lines :math:`\rho_i^2 = 0`).
     bounded : bool
-        False for the one outer cell.
+        False for a cell that reaches the window's edge: in a slice the one outer cell (the
+        quadrant is unbounded); in a section those that reach it where the window cuts the
+        triangle (none when the triangle lies inside the window).
     neighbours : tuple of (int, str)
         ``(index, surface)`` for each cell sharing a boundary arc with this one, ``surface``
         ``"S1"`` or ``"S2"`` the curve of that arc, or ``"C"`` for the rest of the curve
-        :math:`C` (no singularity; only the labels change across it).
+        :math:`C` (no singularity; only the labels change across it); last
+        ``(None, "boundary")`` if the cell reaches the boundary of the joint space (a line
+        :math:`\rho_i^2 = 0`, beyond which there is no cell).
     boundary : tuple of ndarray (k, 2)
         Closed polygons (first point not repeated): the outer boundary, counterclockwise,
-        then the boundaries of the holes, clockwise. For the unbounded cell the outer
-        boundary is the window (a rectangle).
+        then the boundaries of the holes, clockwise. Its pieces on the boundary of the joint
+        space and on the window's edge are straight.
     """
 
     count: int
@@ -276,53 +361,82 @@ class Cell:
 # ------------------------------------------------------------------ the cells
 
 
-def _cells(m, branches, to_joint, fallback, exact):
-    """The cells of the arrangement of ``branches``, as :class:`Cell` records (outer one first)."""
-    edges, faces, face_of, window = _arrangement(branches, fallback, exact)
-    # every arc of S1, S2 or C separates two cells (the count or the labels change across
-    # it); an arc with one cell on both sides is a vertex whose order of exits is not resolved
-    if any(face_of[2 * e] == face_of[2 * e + 1] for e in range(len(edges))):
-        raise _Unresolved("an arc has the same cell on both sides")
+_DOMAIN = ("boundary", "window")  # the surfaces of the edges of the window's part of the joint space
+
+
+def _cells(m, branches, to_joint, exact, polygon):
+    """The cells of the arrangement of ``branches`` inside ``polygon``, as :class:`Cell` records.
+
+    ``branches`` end with the edges of ``polygon`` (:func:`with_domain`), counterclockwise,
+    so that the face on the left of each is inside. Faces outside (beyond the boundary, or
+    bounded by pieces of the rest of :math:`C` outside the joint space, whose sample is
+    outside) are no cells. The cells reaching the window first, then by decreasing area.
+    """
+    edges, faces, face_of, _ = arrangement(branches, polygon, exact)
 
     def valid(points):
         return np.all(to_joint(points) >= 0.0, axis=-1)
 
-    win_area = float(np.prod(np.ptp(window, axis=0)))
-    segments = _segment_table(edges) if edges else None
-    areas = [f["area"] + (0.0 if f["outer"] is not None else win_area) for f in faces]
-    # outer cell first, then the bounded ones by decreasing area
-    order = [len(faces) - 1] + sorted(range(len(faces) - 1), key=lambda f: -areas[f])
+    segments = segment_table(edges)
+    domain = [e for e, edge in enumerate(edges) if edge[3] in _DOMAIN]
+    outside = {len(faces) - 1} | {face_of[2 * e + 1] for e in domain}
+    inside = {face_of[2 * e] for e in domain}  # on the left of an edge of the polygon
+    if outside & inside:
+        raise _Unresolved("a face is on both sides of the boundary")
+    points = {}
+    for f, face in enumerate(faces):
+        if f in outside:
+            continue
+        point = face_point(face["halfedges"], edges, segments, valid)
+        if point is None:  # a face thinner than rounding
+            raise _Unresolved("a cell is thinner than rounding")
+        if not valid(point[None])[0]:
+            if f in inside:  # a cell of the joint space with its sample outside: not resolved
+                raise _Unresolved("a cell's sample is outside the joint space")
+            outside.add(f)  # bounded by the rest of C outside the joint space
+            continue
+        points[f] = point
+    # every arc of S1, S2 or C in the joint space separates two cells (the count or the labels
+    # change across it); one with a cell on both sides is a vertex whose order of exits is not
+    # resolved
+    if any(face_of[2 * e] == face_of[2 * e + 1] and face_of[2 * e] not in outside for e in range(len(edges))):
+        raise _Unresolved("an arc has the same cell on both sides")
+    # the cells tile the polygon: a face on the wrong side (a curve within rounding of the
+    # boundary, e.g. S1 within rho1^2 of a line in a small slice) breaks the sum
+    x, y = polygon[:, 0] - polygon[0, 0], polygon[:, 1] - polygon[0, 1]
+    whole = 0.5 * float(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
+    if abs(sum(faces[f]["area"] for f in points) - whole) > 1e-9 * whole:
+        raise _Unresolved("the cells do not tile the window's part of the joint space")
+    reach = {f: any(edges[h // 2][3] == "window" for h in faces[f]["halfedges"]) for f in points}
+    order = sorted(points, key=lambda f: (not reach[f], -faces[f]["area"]))
     new = {f: i for i, f in enumerate(order)}
     cells = []
     for f in order:
-        face = faces[f]
-        point = _face_point(face["halfedges"], edges, segments, valid) if face["halfedges"] else _window_point(window, valid)
-        if point is None:  # a face thinner than rounding
-            raise _Unresolved("a cell is thinner than rounding")
+        face, point = faces[f], points[f]
         joint = to_joint(point[None])[0]
-        # Outside the joint space (some rho_i^2 < 0) there is no pose: (4)-(6) give
-        # rho_i^2 = 4((r - a_i)^2 + g^2) >= 0 for every real one.
-        outside = bool(np.any(joint < 0))
-        count, plus, minus = (0, (), ()) if outside else _solutions_and_labels(m, joint)
-        neigh = sorted(
-            {(new[face_of[h ^ 1]], edges[h // 2][3]) for h in face["halfedges"] if face_of[h ^ 1] != f}
-        )
-        outer = face["outer"] if face["outer"] is not None else _rectangle(window)
+        count, plus, minus = _solutions_and_labels(m, joint)
+        neigh = sorted({(new[face_of[h ^ 1]], edges[h // 2][3]) for h in face["halfedges"] if face_of[h ^ 1] in new and face_of[h ^ 1] != f})
+        if any(edges[h // 2][3] == "boundary" for h in face["halfedges"]):
+            neigh.append((None, "boundary"))
         cells.append(
             Cell(
-                count=0 if outside else int(solution_count(m, joint)),
+                count=int(solution_count(m, joint)),
                 labels=plus,
                 labels_minus=minus,
                 sample=joint,
                 position=point,
-                area=areas[f],
-                bounded=face["outer"] is not None,
+                area=float(face["area"]),
+                bounded=not reach[f],
                 neighbours=tuple(neigh),
-                boundary=(outer, *face["holes"]),
+                boundary=(face["outer"], *face["holes"]),
             )
         )
         if count != cells[-1].count:  # a sample within rounding of S1 or S2
             raise _Unresolved("a sample point is within rounding of S1 or S2")
+        if _count_in_doubt(m, joint):
+            certain = _certified_count(m, joint)
+            if certain != count:  # double precision is wrong there: the count of the 60-digit roots
+                cells[-1] = replace(cells[-1], count=certain)
     return cells
 
 
@@ -341,21 +455,96 @@ def _unresolved(cells, by_labels):
     a cell): every cell has one label per solution of each aspect, and across :math:`S_2`
     the count changes by 2, across :math:`S_1` by 4.
     """
+    if len(cells) == 1 and cells[0].neighbours in ((), ((None, "boundary"),)):  # no curve: nothing to resolve
+        return cells[0].count != 2 * len(cells[0].labels)
     if any(not c.area > 0 or c.count != 2 * len(c.labels) or c.labels_minus != c.labels for c in cells):
         return True  # a sample within rounding of S1 or S2 (a solution of no aspect)
     if by_labels:
         return bool(check_cell_structure(cells))
     step = {"S1": 4, "S2": 2}
-    return any(abs(cells[j].count - c.count) != step[s] for c in cells for j, s in c.neighbours)
+    return any(abs(cells[j].count - c.count) != step[s] for c in cells for j, s in c.neighbours if j is not None)
 
 
 def _resolved_or_none(compute, level, by_labels):
-    """The cells at ``level`` if they are resolved (:func:`_unresolved`), else None."""
+    """The cells at ``level`` if they are resolved (:func:`_unresolved`, after
+    :func:`_without_slivers`), else None."""
     try:
         cells = compute(level)
     except _Unresolved:
         return None
-    return None if _unresolved(cells, by_labels) else cells
+    if _unresolved(cells, by_labels):
+        cells = _without_slivers(cells, by_labels)
+    return None if cells is None or _unresolved(cells, by_labels) else cells
+
+
+RESOLUTION = 1e-18  # cells of less area than this fraction of the window's are below resolution
+
+
+def _without_slivers(cells, by_labels):
+    r"""The cells with those below resolution that break the structure merged into a neighbour.
+
+    A cell of area below :data:`RESOLUTION` times the total (a width of about
+    :math:`10^{-9}` of the drawing over its whole length, or a triangle of sides
+    :math:`10^{-9}`) is not resolved by the curves' vertices in double precision, nor is the
+    count at its sample (e.g. a sliver between :math:`S_2` and :math:`C` next to a cusp, where
+    (9) has a near-triple root). Each such cell whose count or labels break the structure
+    (:func:`_unresolved`) is merged, smallest first, into the neighbour that leaves the
+    fewest violations (the arc between them removed; the area added; the sample, position
+    and boundary of the neighbour kept). None if no merge removes the violations.
+    """
+    total = sum(c.area for c in cells)
+    for _ in range(len(cells)):  # each round removes one cell
+        if not _unresolved(cells, by_labels):
+            return cells
+        tiny = sorted((i for i, c in enumerate(cells) if c.bounded and c.area < RESOLUTION * total), key=lambda i: cells[i].area)
+        bad = [i for i in tiny if _unresolved([_alone(cells, i)], by_labels) or _breaks(cells, i, by_labels)]
+        if not bad:
+            return None
+        i = bad[0]
+        options = [_merged(cells, i, j) for j in sorted({j for j, _ in cells[i].neighbours if j is not None})]
+        if not options:
+            return None
+        cells = min(options, key=lambda cs: _violations(cs, by_labels))
+    return cells
+
+
+def _alone(cells, i):
+    """Cell ``i`` with no neighbours (its own part of the structure)."""
+    return replace(cells[i], neighbours=())
+
+
+def _breaks(cells, i, by_labels):
+    """Whether a neighbour relation of cell ``i`` breaks the structure."""
+    sub = [replace(c, neighbours=tuple(n for n in c.neighbours if k == i or n[0] == i)) for k, c in enumerate(cells)]
+    return _violations(sub, by_labels) > 0
+
+
+def _violations(cells, by_labels):
+    """The number of violations of the structure (:func:`_unresolved`)."""
+    bad = sum(1 for c in cells if not c.area > 0 or c.count != 2 * len(c.labels) or c.labels_minus != c.labels)
+    if by_labels:
+        return bad + len(check_cell_structure(cells))
+    step = {"S1": 4, "S2": 2, "C": 0}
+    return bad + sum(1 for c in cells for j, s in c.neighbours if j is not None and abs(cells[j].count - c.count) != step[s])
+
+
+def _merged(cells, i, j):
+    """The cells with cell ``i`` merged into its neighbour ``j`` (indices renumbered)."""
+
+    def index(k):
+        k = j if k == i else k
+        return k - (k > i)
+
+    out = []
+    for k, c in enumerate(cells):
+        if k == i:
+            continue
+        neigh = set(c.neighbours) | (set(cells[i].neighbours) if k == j else set())
+        edge = [(None, "boundary")] if (None, "boundary") in neigh else []
+        neigh = tuple(sorted({(index(n), s) for n, s in neigh if n is not None and index(n) != index(k)}) + edge)
+        area = c.area + (cells[i].area if k == j else 0.0)
+        out.append(replace(c, neighbours=neigh, area=area))
+    return out
 
 
 def _refuse(name, level, near, kind, compute, by_labels, fallback=(), shortest=None):
@@ -384,7 +573,7 @@ def _shortest_arc(branches, exact, fallback):
     """The shortest edge of the arrangement (its reach from its start), over the window's diagonal."""
     if not branches:
         return None
-    edges, _, _, window = _arrangement(branches, fallback, exact)
+    edges, _, _, window = arrangement(branches, fallback, exact)
     reach = min(float(np.max(np.hypot(*(e[2] - e[2][0]).T))) for e in edges) if edges else None
     return None if reach is None else reach / float(np.hypot(*np.ptp(window, axis=0)))
 
@@ -408,9 +597,17 @@ def slice_cells(m, rho1_sq, by_labels=True):
     * ``"C"`` (with ``by_labels``): the rest of :math:`c + 4C`, where the labels change without
       a singularity (module docstring).
 
-    The window is the box around both curves widened by a tenth of its larger side on each
-    side; the unbounded cell is its part outside the curves, and the areas of all cells add
-    up to the window's area.
+    The joint space is the quadrant :math:`\rho_2^2 \ge 0, \rho_3^2 \ge 0` (no leg has a
+    negative squared length). The window is the box around the curves widened by a tenth
+    of its larger side on each side, cut by the lines :math:`\rho_2^2 = 0` and
+    :math:`\rho_3^2 = 0` (neighbour surface ``"boundary"``); the cells are the connected
+    regions of that polygon cut by the curves (two regions that meet only through negative
+    :math:`\rho_i^2` are two cells), the outer cell (``bounded`` False) the one that reaches
+    the window's edge, and the areas of all cells add up to the polygon's area.
+    :math:`S_1` and :math:`S_2` are images of real poses, so they stay in the quadrant; where
+    :math:`r = a_i` on :math:`S_2` it touches the line :math:`\rho_i^2 = 4(r - a_i)^2 = 0`
+    (a vertex of both, where two cells meet at a point); the rest of :math:`C` (no real
+    :math:`g`) leaves the quadrant and crosses the lines.
 
     Exact: every vertex (module docstring); the arcs between are polylines.
 
@@ -421,8 +618,8 @@ def slice_cells(m, rho1_sq, by_labels=True):
     point). Where the maximum of :math:`4r_\Gamma^2` on an arc equals :math:`c` the arc touches
     :math:`S_2` without ending; that point is a vertex of both curves.
     The cells are checked before they are returned (module docstring); near a bifurcation
-    value (some levels at :math:`10^{-4}` relative, half at :math:`10^{-6}`; module docstring)
-    they may fail the check, and the level is refused.
+    value (about one level in five at :math:`10^{-4}` to :math:`10^{-8}` relative; module
+    docstring) they may fail the check, and the level is refused.
 
     The labels change across the whole of :math:`C`, not only :math:`S_1`; with
     ``by_labels`` the rest of :math:`C` cuts the cells too (neighbour surface ``"C"``).
@@ -439,7 +636,7 @@ def slice_cells(m, rho1_sq, by_labels=True):
     Returns
     -------
     list of Cell
-        The unbounded cell first, then the bounded ones by decreasing area.
+        The outer cell first, then the bounded ones by decreasing area.
 
     Raises
     ------
@@ -463,7 +660,7 @@ def slice_cells(m, rho1_sq, by_labels=True):
         # far from them: the geometric middles of the intervals they cut, and twice the largest
         spread = np.sort(beta)
         far = [*np.sqrt(spread[:-1] * spread[1:]), 2.0 * spread[-1]]
-        branches, exact = _slice_curves(m, c, by_labels)
+        branches, exact = slice_curves(m, c, by_labels)
         shortest = _shortest_arc(branches, exact, [[0.0, 0.0], [c, c]])
         _refuse("rho1_sq", c, near, "bifurcation value", lambda x: _slice_cells_at(m, x, by_labels), by_labels, far, shortest)
     return cells
@@ -471,12 +668,14 @@ def slice_cells(m, rho1_sq, by_labels=True):
 
 def _slice_cells_at(m, c, by_labels):
     """:func:`slice_cells` without the check that they are resolved."""
-    branches, exact = _slice_curves(m, c, by_labels)
+    branches, exact = slice_curves(m, c, by_labels)
 
     def to_joint(xy):
         return np.concatenate([np.full(xy.shape[:-1] + (1,), c), xy], axis=-1)
 
-    return _cells(m, branches, to_joint, fallback=[[0.0, 0.0], [c, c]], exact=exact)
+    # the quadrant rho2^2 >= 0, rho3^2 >= 0
+    branches, exact, polygon = with_domain(branches, exact, [((1.0, 0.0), 0.0), ((0.0, 1.0), 0.0)], [[0.0, 0.0], [c, c]])
+    return _cells(m, branches, to_joint, exact, polygon)
 
 
 @takes_manipulator
@@ -488,8 +687,14 @@ def section_cells(m, nu, by_labels=True):
     points :math:`\Phi(\psi, r_\pm)` of :func:`symmetric3rpr.surfaces.s2_section_r`
     (as drawn by :func:`symmetric3rpr.surfaces.nu_section`), one closed curve. Below the
     lowest :math:`\nu` (:func:`symmetric3rpr.surfaces.lowest_nu`) there is no pose, and one
-    cell with no solution. The window, the order of the cells, the cut by the rest of
-    :math:`C` (``"C"``) and the check before returning are as in :func:`slice_cells`; a point
+    cell with no solution. The joint space is the triangle where :math:`\rho_1^2, \rho_2^2,
+    \rho_3^2 \ge 0`, corners :math:`(0, k/4)`, :math:`(k/4, 0)`, :math:`(-k/4, -k/4)`; the
+    window (the box around the curves, widened by a tenth) cuts it, and the cells are the
+    regions of that polygon, the boundary, the cut by the rest of :math:`C` (``"C"``) and
+    the check before returning as in :func:`slice_cells`; the cells that reach the window's
+    edge come first (``bounded`` False; none when the triangle lies inside the window), then
+    the others by decreasing area. Below the lowest :math:`\nu` the one cell is the whole
+    triangle. A point
     of the section is the joint point with :math:`\rho_1^2` as above and
     :math:`\rho_i^2 = \rho_1^2 + 4\delta_i`.
 
@@ -536,13 +741,21 @@ def section_cells(m, nu, by_labels=True):
 
 def _section_cells_at(m, k, by_labels):
     """:func:`section_cells` without the check that they are resolved."""
-    branches, exact = _section_curves(m, k, by_labels)
+    branches, exact = section_curves(m, k, by_labels)
 
     def to_joint(delta):
         return joint_from_nu_delta(k, delta)
 
-    triangle = [[0.0, k / 4], [k / 4, 0.0], [-k / 4, -k / 4]]  # where the rho_i^2 vanish
-    return _cells(m, branches, to_joint, fallback=triangle, exact=exact)
+    triangle = [[0.0, k / 4], [k / 4, 0.0], [-k / 4, -k / 4]]  # its corners, where two rho_i^2 vanish
+    if not branches:  # below the lowest nu: the triangle, no pose in it
+        corners = np.array(triangle)[::-1]  # counterclockwise
+        centre = corners.mean(axis=0)
+        return [Cell(count=0, labels=(), labels_minus=(), sample=joint_from_nu_delta(k, centre), position=centre,
+                     area=3.0 * k * k / 32.0, bounded=True, neighbours=((None, "boundary"),), boundary=(corners,))]
+    # rho_1^2 = (k - 4 (delta2 + delta3)) / 3 and rho_i^2 = rho_1^2 + 4 delta_i nonnegative
+    planes = [((-4.0 / 3, -4.0 / 3), k / 3), ((8.0 / 3, -4.0 / 3), k / 3), ((-4.0 / 3, 8.0 / 3), k / 3)]
+    branches, exact, polygon = with_domain(branches, exact, planes, triangle)
+    return _cells(m, branches, to_joint, exact, polygon)
 
 
 # ------------------------------------------------------------------ the structure
@@ -562,7 +775,8 @@ def check_cell_structure(cells):
       :math:`C` with real :math:`g`;
     * across the rest of :math:`C` (``"C"``) the count does not change, and the labels are
       both none, or ``(0,)`` on one side and one arc label on the other: the two roots born
-      there have no real :math:`g`, the one root with real :math:`g` enters :math:`C`.
+      there have no real :math:`g`, the one root with real :math:`g` enters :math:`C`;
+    * a neighbour across the boundary of the joint space is ``(None, "boundary")``: no cell.
 
     Parameters
     ----------
@@ -585,6 +799,10 @@ def check_cell_structure(cells):
         if cell.count == 6 and lab != (1, 2, 3):
             problems.append(f"cell {i}: six solutions with labels {lab}")
         for j, surface in cell.neighbours:
+            if surface == "boundary":  # the edge of the joint space: no cell beyond
+                if j is not None:
+                    problems.append(f"cell {i}: boundary neighbour {j!r}, not None")
+                continue
             other = cells[j]
             if (i, surface) not in other.neighbours:
                 problems.append(f"cells {i} and {j}: neighbours one way only")
