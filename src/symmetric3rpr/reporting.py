@@ -1,0 +1,215 @@
+r"""Numbers, formulas and tables as text for the book's pages: the presentation of results.
+
+Presentation only, beside :mod:`symmetric3rpr.plotting`: the chapters compute with the
+mathematics modules and show what they return through these functions, written once.
+
+* :func:`sci`: a number as LaTeX in scientific notation, :math:`5.6 \times 10^{-17}` (never ``5.6e-17``);
+* :func:`markdown_table` and :func:`table`: a Markdown table whose cells cannot break their row
+  (a ``|`` inside a cell, e.g. in :math:`|A_iB_i|^2`, is escaped);
+* :func:`equations`: aligned equations from LaTeX strings or sympy expressions;
+* :func:`glue_math` and :func:`glue_sci`: glue a formula or a number for ``{glue:md}`name:myst```.
+
+Every text these functions build is refused (ValueError) if it holds a control character: a
+LaTeX string written without ``r`` turns ``\b`` and ``\a`` into backspace and bell, and the page
+would show ``eta`` and ``pprox`` with box glyphs.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+import unicodedata
+
+import sympy as sp
+from IPython.display import Markdown, Math
+
+try:  # the book's builder: only the glue_* functions need it
+    from myst_nb import glue
+except ImportError:  # pragma: no cover - myst_nb ships with jupyter-book
+    glue = None
+
+__all__ = ["sci", "math_text", "markdown_table", "table", "equations", "glue_math", "glue_sci", "check_text"]
+
+
+def check_text(name, text):
+    """Return ``text`` if it is a string free of control characters (a newline allowed), else raise.
+
+    Parameters
+    ----------
+    name : str
+        The parameter's name, for the message.
+    text : str
+
+    Raises
+    ------
+    TypeError
+        If ``text`` is not a string.
+    ValueError
+        If it holds a control character other than a newline.
+    """
+    if not isinstance(text, str):
+        raise TypeError(f"{name} must be a string, got {type(text).__name__}")
+    bad = [(i, ch) for i, ch in enumerate(text) if unicodedata.category(ch) == "Cc" and ch != "\n"]
+    if bad:
+        i, ch = bad[0]
+        raise ValueError(f"{name} must hold no control character, found {ch!r} at {i} in {text!r} "
+                         r"(a LaTeX string needs an r prefix: f'\beta' is a backspace and 'eta')")
+    return text
+
+
+def sci(x, digits=1):
+    r"""``x`` as LaTeX in scientific notation: ``5.6 \times 10^{-17}``, ``0`` for zero.
+
+    Parameters
+    ----------
+    x : real number
+    digits : int, optional
+        Digits after the decimal point of the mantissa (0 to 15).
+
+    Returns
+    -------
+    str
+        LaTeX without the ``$``; the exponent 0 is left out (``3.2``).
+
+    Raises
+    ------
+    TypeError
+        If ``x`` is not a real number or ``digits`` not an integer.
+    ValueError
+        If ``x`` is not finite or ``digits`` is out of range.
+
+    Examples
+    --------
+    >>> sci(5.6e-17)
+    '5.6 \\times 10^{-17}'
+    >>> sci(-1234.5, digits=2)
+    '-1.23 \\times 10^{3}'
+    >>> sci(0.0)
+    '0'
+    """
+    if isinstance(x, bool) or not isinstance(x, numbers.Real):
+        raise TypeError(f"x must be a real number, got {type(x).__name__}")
+    if isinstance(digits, bool) or not isinstance(digits, numbers.Integral):
+        raise TypeError(f"digits must be an integer, got {type(digits).__name__}")
+    if not 0 <= digits <= 15:
+        raise ValueError(f"digits must be between 0 and 15, got {digits}")
+    x = float(x)
+    if not math.isfinite(x):
+        raise ValueError(f"x must be finite, got {x}")
+    if x == 0:
+        return "0"
+    mantissa, exponent = f"{x:.{digits}e}".split("e")
+    return mantissa if int(exponent) == 0 else rf"{mantissa} \times 10^{{{int(exponent)}}}"
+
+
+def math_text(latex):
+    """``latex`` as inline math of Markdown, ``$latex$`` (checked by :func:`check_text`)."""
+    check_text("latex", latex)
+    if "$" in latex:
+        raise ValueError(f"latex must not contain '$' (it is put between two), got {latex!r}")
+    return f"${latex.strip()}$"
+
+
+def _cell(value):
+    """One table cell: a string with every ``|`` escaped, so that it cannot end the cell."""
+    text = check_text("a table cell", value if isinstance(value, str) else str(value))
+    if "\n" in text:
+        raise ValueError(f"a table cell must be one line, got {text!r}")
+    if r"\|" in text:
+        raise ValueError(rf"a table cell must not contain '\|' (write \Vert in LaTeX), got {text!r}")
+    return text.replace("|", r"\|")
+
+
+def markdown_table(header, rows):
+    r"""A Markdown table (MyST's pipe table) whose cells cannot break their row.
+
+    Parameters
+    ----------
+    header : sequence
+        The column titles.
+    rows : iterable of sequences
+        The cells, each converted with :class:`str`; every row has as many cells as ``header``.
+        A ``|`` in a cell (e.g. ``$|A_iB_i|^2$``) is escaped as ``\|``.
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    ValueError
+        If a row has another number of cells than ``header``, ``header`` is empty, or a cell
+        holds a newline, a control character or ``\|``.
+
+    Examples
+    --------
+    >>> print(markdown_table(["check", "error"], [("$|A_iB_i|^2$", 0)]))
+    | check | error |
+    |---|---|
+    | $\|A_iB_i\|^2$ | 0 |
+    """
+    header = [_cell(h) for h in header]
+    if not header:
+        raise ValueError("header must name at least one column")
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for k, row in enumerate(rows):
+        cells = [_cell(v) for v in row]
+        if len(cells) != len(header):
+            raise ValueError(f"rows must have {len(header)} cells like the header, row {k} has {len(cells)}")
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def table(header, rows):
+    """:func:`markdown_table`, displayed as Markdown (rendered by MyST in the book).
+
+    Returns
+    -------
+    IPython.display.Markdown
+    """
+    return Markdown(markdown_table(header, rows))
+
+
+def equations(*rows):
+    r"""Aligned equations ``left = right``, one per row, as displayed math.
+
+    Parameters
+    ----------
+    *rows : pairs ``(left, right)``
+        Each side a LaTeX string or a sympy expression (written with :func:`sympy.latex`).
+
+    Returns
+    -------
+    IPython.display.Math
+        ``\begin{aligned} left &= right,\\ ... \end{aligned}``.
+    """
+    tex = []
+    for k, row in enumerate(rows):
+        if len(row) != 2:
+            raise ValueError(f"rows must be pairs (left, right), row {k} has {len(row)} items")
+        left, right = (check_text("an equation's side", v) if isinstance(v, str) else sp.latex(v) for v in row)
+        tex.append(f"{left} &= {right}")
+    return Math(r"\begin{aligned}" + r",\\ ".join(tex) + r"\end{aligned}")
+
+
+def _glue():
+    if glue is None:  # pragma: no cover - myst_nb ships with jupyter-book
+        raise ImportError("glue_math and glue_sci need myst_nb, installed with jupyter-book")
+    return glue
+
+
+def glue_math(name, latex):
+    """Glue ``$latex$`` as Markdown under ``name``, for ``{glue:md}`name:myst``` in the prose.
+
+    Parameters
+    ----------
+    name : str
+    latex : str
+        Inline LaTeX, checked by :func:`check_text`.
+    """
+    _glue()(check_text("name", name), Markdown(math_text(latex)), display=False)
+
+
+def glue_sci(name, x, digits=1):
+    r"""Glue the number ``x`` as :math:`5.6 \times 10^{-17}` (:func:`sci`), for ``{glue:md}`name:myst```."""
+    glue_math(name, sci(x, digits))
