@@ -7,6 +7,7 @@ finite differences of the parameterisation (12), the numbers printed in the pape
 
 import numpy as np
 import pytest
+import sympy as sp
 from hypothesis import given
 from hypothesis import strategies as st
 
@@ -21,6 +22,7 @@ from symmetric3rpr.singularities import (
     jacobian_phi,
     singularity_distances,
 )
+from symmetric3rpr.symbolic.derivations import b, d, h, stationary_cubic
 
 from .conftest import GEOMETRIES, geometries, poses
 
@@ -278,3 +280,47 @@ def test_direct_kinematics_at_a_cusp_is_singular(example):
     sols = example.direct_kinematics(rho_sq)
     sols = sols[np.isfinite(sols[:, 0])]
     assert any(sg.singular_on(example, p) == "Sigma1" for p in sols)
+
+
+def test_cusp_cubic_coefficients_against_sympy():
+    """(13) as derived by sympy (the gcd of the numerators of the velocity of (12)), at random geometries."""
+    derived = stationary_cubic()
+    rng = np.random.default_rng(13)
+    for bdh in rng.uniform([0.3, -2.0, -2.0], [3.0, 3.0, 2.0], (5, 3)):
+        exact = [float(c.subs(dict(zip((b, d, h), map(sp.Float, bdh), strict=True)))) for c in derived.all_coeffs()]
+        np.testing.assert_allclose(sg.cusp_cubic_coefficients(Manipulator(*bdh)), exact, rtol=1e-12, atol=1e-12)
+
+
+@given(geometries(), st.lists(st.floats(-np.pi / 2, np.pi / 2), min_size=1, max_size=50))
+def test_curve_c_residuals_are_rounding(m, psi):
+    """Every description of C agrees to rounding: a few dozen operations, so 1e3 eps, except the
+    velocity by central differences, whose rounding is eps / step ~ 2e-10 (bound 1e-8)."""
+    res = sg.curve_c_residuals(m, psi)
+    eps = np.finfo(float).eps
+    assert set(res) == {"disc_on_C", "rational", "velocity", "tan3psi", "disc13"}
+    assert res["velocity"] < 1e-8
+    assert max(v for k, v in res.items() if k != "velocity") < 1e3 * eps
+
+
+def test_curve_c_residuals_see_a_wrong_formula(monkeypatch, example):
+    """The residuals compare: a wrong (12) or a wrong (13) shows in them."""
+    psi = np.linspace(-1.4, 1.4, 101)
+    right = sg.deltoid_rational
+    monkeypatch.setattr(sg, "deltoid_rational", lambda m, t: right(m, t) * 1.001)
+    assert sg.curve_c_residuals(example, psi)["rational"] > 1e-4
+    monkeypatch.setattr(sg, "deltoid_rational", right)
+    right13 = sg.cusp_cubic_coefficients
+    monkeypatch.setattr(sg, "cusp_cubic_coefficients", lambda m: right13(m) + np.array([0, 0, 0.01, 0]))
+    res = sg.curve_c_residuals(example, psi)
+    assert min(res["velocity"], res["tan3psi"], res["disc13"]) > 1e-4
+
+
+def test_curvature_sign_changes(monkeypatch):
+    """No inflection on the arcs of C (claim deltoid_shape proves it); a curve with inflections shows them."""
+    assert [sg.curvature_sign_changes(m) for m in GEOMETRIES] == [0] * len(GEOMETRIES)
+    with pytest.raises(ValueError, match=r"\bn\b must be 1 more than a multiple of 3"):
+        sg.curvature_sign_changes(paper_example(), n=101)
+    x = np.linspace(0, 3, 301)  # a wave: its curvature changes sign at each multiple of pi/4 in 4x
+    monkeypatch.setattr(sg, "deltoid", lambda m, n: np.column_stack([x, np.sin(4 * x)]))
+    assert sg.curvature_sign_changes(paper_example(), n=301) == sum(
+        1 for k in range(1, 20) if any(lo < k * np.pi / 4 < hi for lo, hi in ((0.05, 0.95), (1.05, 1.95), (2.05, 2.95))))

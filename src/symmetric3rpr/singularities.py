@@ -48,6 +48,9 @@ __all__ = [
     "cubic_discriminant",
     "is_hypocycloid",
     "singularity_distances",
+    "cusp_cubic_coefficients",
+    "curve_c_residuals",
+    "curvature_sign_changes",
 ]
 
 
@@ -453,3 +456,110 @@ def singularity_distances(m, poses):
     poses = last_axis("poses", poses, 3)
     psi, r, g = poses[..., 0], poses[..., 1], poses[..., 2]
     return np.stack([np.abs(g), np.abs(r - critical_r(m, psi))], axis=-1)
+
+
+@takes_manipulator
+def cusp_cubic_coefficients(m):
+    r"""The coefficients of the cubic (13), whose roots are the parameters :math:`t = \tan\psi` of the cusps.
+
+    .. math::
+        (b - 2d)h\,t^3 + 3(h^2 - d^2 + db)\,t^2 + 3h(2d - b)\,t + d^2 - db - h^2 = 0
+
+    The stationary points of the parameterisation (12) (derived by sympy in
+    :func:`symmetric3rpr.symbolic.derivations.stationary_cubic`, claim ``cusps_cubic``).
+
+    Returns
+    -------
+    ndarray, shape (4,)
+        Highest degree first; the leading one vanishes when :math:`b = 2d` (a cusp at
+        :math:`\psi = \pm\pi/2`).
+    """
+    b, d, h = m.b, m.d, m.h
+    return np.array([(b - 2 * d) * h, 3 * (h * h - d * d + d * b), 3 * h * (2 * d - b), d * d - d * b - h * h])
+
+
+@takes_manipulator
+def curve_c_residuals(m, psi):
+    r"""How well the descriptions of :math:`C` in Section III-A agree for one geometry: the largest errors.
+
+    At the angles ``psi`` (points :math:`\Phi(\psi, r_\Gamma(\psi))` of :math:`C`, equations (7)-(8)
+    and (11)) and at the real roots :math:`t` of (13):
+
+    * ``"disc_on_C"``: the discriminant of the cubic (9) (:func:`cubic_discriminant`) on :math:`C`,
+      over :math:`(|a_3| + |a_2| + |a_1| + |a_0|)^4` (it is homogeneous of degree 4 in the coefficients);
+    * ``"rational"``: the parameterisation (12) (:func:`deltoid_rational`) against :math:`\Phi(\Gamma)`,
+      relative to the size of :math:`C` (the largest :math:`|\delta_i|` on it);
+    * ``"velocity"``: the velocity of (12) at the roots of (13) (central differences, step
+      :math:`h_t = 10^{-6}(1 + |t|)`: a rounding error of order :math:`\varepsilon/h_t \approx 2\cdot 10^{-10}`),
+      relative to the size of :math:`C`;
+    * ``"tan3psi"``: the roots of (13) in (14), as
+      :math:`|\sin 3\psi\,(b - 2d)h - \cos 3\psi\,(d^2 - bd - h^2)|` over :math:`|(b - 2d)h| + |d^2 - bd - h^2|`;
+    * ``"disc13"``: the discriminant of (13) against :math:`108(d^2 + h^2)^2((d - b)^2 + h^2)^2`, relative.
+
+    Each is 0 in exact arithmetic; computed, a few units of rounding (``tests/test_singularities.py``
+    checks both that and that a wrong (12) or (13) shows).
+
+    Parameters
+    ----------
+    m : Manipulator
+    psi : array_like
+        Angles, at least one.
+
+    Returns
+    -------
+    dict of str to float
+    """
+    psi = finite_array("psi", psi).ravel()
+    if psi.size == 0:
+        raise ValueError("psi must hold at least one angle")
+    b, d, h = m.b, m.d, m.h
+    on_c = m.deltas(psi, critical_r(m, psi))
+    cubic = np.moveaxis(m.cubic_coefficients(*on_c.T), -1, 0)
+    disc, size = _cubic_discriminant(*cubic), np.sum(np.abs(cubic), axis=0) ** 4
+    coefficients = cusp_cubic_coefficients(m)
+    roots = np.roots(coefficients)
+    t = roots[np.abs(roots.imag) <= 1e-9 * (1 + np.abs(roots))].real
+    step = 1e-6 * (1 + np.abs(t))
+    velocity = (deltoid_rational(m, t + step) - deltoid_rational(m, t - step)) / (2 * step[:, None])
+    extent = np.max(np.abs(deltoid(m, 301)))
+    angle, a, c = 3 * np.arctan(t), (b - 2 * d) * h, d * d - b * d - h * h
+    closed = 108 * (d * d + h * h) ** 2 * ((d - b) ** 2 + h * h) ** 2
+    return {
+        "disc_on_C": float(np.max(np.abs(disc) / size)),
+        "rational": float(np.max(np.abs(deltoid_rational(m, np.tan(psi)) - on_c)) / extent),
+        "velocity": float(np.max(np.abs(velocity)) / extent),
+        "tan3psi": float(np.max(np.abs(np.sin(angle) * a - np.cos(angle) * c)) / (abs(a) + abs(c))),
+        "disc13": float(abs(_cubic_discriminant(*coefficients) - closed) / closed),
+    }
+
+
+@takes_manipulator
+def curvature_sign_changes(m, n=3001):
+    r"""How many times the turning direction of :math:`C` changes along its three arcs (its inflections).
+
+    :math:`C` is sampled by :func:`deltoid` with ``n`` points (``n - 1`` a multiple of 3, so that the
+    cusps are samples); on each arc, five samples from either cusp are left out, and the sign of
+    :math:`\det(p_{k+1} - p_k, p_{k+2} - p_{k+1})` is followed. The claim ``deltoid_shape`` proves
+    there is no inflection: the count is 0 (book, Section III, step 2 of "When is C a hypocycloid?").
+
+    Parameters
+    ----------
+    m : Manipulator
+    n : int
+        At least 31, with ``n - 1`` a multiple of 3.
+
+    Returns
+    -------
+    int
+    """
+    n = count("n", n, 31)
+    if (n - 1) % 3:
+        raise ValueError(f"n must be 1 more than a multiple of 3 (the cusps are samples then), got {n}")
+    arc = (n - 1) // 3
+    points = deltoid(m, n)
+    changes = 0
+    for k in range(3):  # the three arcs between the cusps
+        step = np.diff(points[arc * k + 5 : arc * (k + 1) - 4], axis=0)
+        turning = step[:-1, 0] * step[1:, 1] - step[:-1, 1] * step[1:, 0]
+        changes += int(np.sum(np.diff(np.sign(turning)) != 0))
+    return changes
