@@ -5,7 +5,7 @@ import pytest
 from hypothesis import assume, example, given
 from hypothesis import strategies as st
 
-from symmetric3rpr import GOAL_POSE, Manipulator, canonical_pose, paper_example
+from symmetric3rpr import GOAL_POSE, Manipulator, canonical_pose, joint_from_nu_delta, paper_example
 from symmetric3rpr import assembly_modes as am
 from symmetric3rpr.assembly_modes import start_with_label
 from symmetric3rpr.planning import example_goal, example_start
@@ -500,3 +500,55 @@ def test_pose_values_are_the_papers(example):
     assert v["nu"] == pytest.approx(7.99, abs=0.005)
     np.testing.assert_allclose(v["delta"], [-1.06, -1.06], atol=0.005)
     assert v["label"] == 0 and v["aspect"] == -1
+
+
+# ------------------------------------------------------------- checks of Section V's description
+@given(geometries(), st.lists(st.floats(-np.pi, np.pi), min_size=1, max_size=30))
+def test_characteristic_discriminant_vanishes_on_the_curves(m, psi):
+    """A homogeneous degree-4 form over (sum |a_k|)^4: a few dozen roundings of order eps."""
+    assert np.max(np.abs(am.characteristic_discriminant(m, psi))) < 1e3 * np.finfo(float).eps
+
+
+def test_characteristic_discriminant_sees_a_wrong_curve(monkeypatch):
+    m = paper_example()
+    psi = np.linspace(-1.4, 1.4, 50)
+    right = am.characteristic_r
+    monkeypatch.setattr(am, "characteristic_r", lambda m, psi: right(m, psi) + 0.05)
+    assert np.max(np.abs(am.characteristic_discriminant(m, psi))) > 1e-6
+
+
+def _section_grid(m, nu, n=41):
+    """Points of the section nu in the positive orthant, 0.02 away from C (where solutions coincide)."""
+    x, y = np.meshgrid(np.linspace(-1.6, 2.2, n), np.linspace(-1.6, 2.2, n))
+    delta = np.column_stack([x.ravel(), y.ravel()])
+    keep = (joint_from_nu_delta(nu, delta) > 0).all(axis=1)
+    curve = m.deltoid(2001)
+    keep &= np.min(np.linalg.norm(delta[:, None] - curve[None], axis=-1), axis=1) > 0.02
+    return delta[keep]
+
+
+def test_section_label_counts_against_classified_solutions():
+    """The vectorised counts against the per-point classification of the package."""
+    m = paper_example()
+    delta = _section_grid(m, 8.0, n=15)
+    counts = am.section_label_counts(m, 8.0, delta)
+    for point, row in zip(delta, counts, strict=True):
+        expected = np.zeros((2, 4), int)
+        for sol in am.classified_solutions(m, joint_from_nu_delta(8.0, point)):
+            if sol["singular"] is None:
+                expected[0 if sol["aspect"] > 0 else 1, sol["label"]] += 1
+        np.testing.assert_array_equal(row, expected)
+    with pytest.raises(ValueError, match="delta must give joint points"):
+        am.section_label_counts(m, 8.0, [[5.0, 5.0]])
+
+
+def test_labels_as_described_on_the_paper_section(monkeypatch):
+    """Section V's description holds at every grid point of nu = 8; a wrong labelling breaks it inside C."""
+    m = paper_example()
+    delta = _section_grid(m, 8.0)
+    inside = am.inside_deltoid(m, delta)
+    assert inside.any() and (~inside).any()
+    assert am.labels_as_described(m, 8.0, delta).all()
+    monkeypatch.setattr(am, "assembly_mode_label", lambda m, psi, r, g: np.zeros(np.shape(psi), int))
+    wrong = am.labels_as_described(m, 8.0, delta)
+    assert not wrong[inside].any() and wrong[~inside].all()

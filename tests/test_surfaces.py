@@ -7,7 +7,7 @@ direct kinematics), and the lowest level of nu against a brute-force minimum.
 import numpy as np
 import pytest
 
-from symmetric3rpr import Manipulator, paper_example
+from symmetric3rpr import Manipulator, paper_example, surfaces
 from symmetric3rpr.surfaces import cusp_half_lines, lowest_nu, nu_section, s1_slice, s2_slice
 
 from .conftest import GEOMETRIES
@@ -85,3 +85,18 @@ def test_lowest_nu_of_the_example():
 def test_bad_input(example, call, match):
     with pytest.raises(ValueError, match=match):
         call(example)
+
+
+@pytest.mark.parametrize("c", [1.0, 4.0])
+def test_s1_slice_double_solutions_on_the_paper_slices(c):
+    double = surfaces.s1_slice_double_solutions(paper_example(), c)
+    assert len(double) > 300 and double.all()
+
+
+def test_s1_slice_double_solutions_off_s1_finds_none(monkeypatch):
+    """Points moved off the slice of S1 (by 0.05 along rho_2^2) have only simple solutions."""
+    right = surfaces.s1_slice
+    monkeypatch.setattr(surfaces, "s1_slice", lambda m, c, n: right(m, c, n) + [0.05, 0.0])
+    assert not surfaces.s1_slice_double_solutions(paper_example(), 4.0).any()
+    with pytest.raises(ValueError, match=r"\bgap\b must be in"):
+        surfaces.s1_slice_double_solutions(paper_example(), 4.0, gap=0.5)

@@ -54,7 +54,7 @@ from __future__ import annotations
 import numpy as np
 
 from ._validation import choice, finite_array, finite_scalar, last_axis, takes_manipulator
-from .coordinates import canonical_pose, g_squared_from_nu, nu_delta_from_joint
+from .coordinates import canonical_pose, g_squared_from_nu, joint_from_nu_delta, nu_delta_from_joint
 from .singularities import (
     SINGULAR_TOL,
     _cubic_discriminant,
@@ -86,6 +86,9 @@ __all__ = [
     "classified_solutions",
     "require_regular",
     "pose_values",
+    "characteristic_discriminant",
+    "section_label_counts",
+    "labels_as_described",
 ]
 
 # arc_label and deltoid_center (arcs and centre of C) live in symmetric3rpr.singularities
@@ -598,3 +601,97 @@ def pose_values(m, pose):
         "label": int(assembly_mode_label(m, psi, r, g)),
         "aspect": int(aspect(m, psi, r, g)),
     }
+
+
+# ----------------------------------------------------------------- checks of Section V's description
+@takes_manipulator
+def characteristic_discriminant(m, psi):
+    r"""The discriminant of the cubic (9) at :math:`\Phi(\psi, c_\pm(\psi))`, normalised: 0 on the characteristic curves.
+
+    The characteristic curves :math:`r = c_\pm(\psi)` (:func:`characteristic_r`) are the poses off
+    :math:`\Gamma` that :math:`\Phi` (equations (7)-(8)) maps onto :math:`C`, where (9) has a double
+    root: its discriminant vanishes there. It is divided by
+    :math:`(|a_3| + |a_2| + |a_1| + |a_0|)^4` (it is homogeneous of degree 4 in the coefficients),
+    so a computed value is a few units of rounding.
+
+    Parameters
+    ----------
+    m : Manipulator
+    psi : array_like
+        Angles, any shape.
+
+    Returns
+    -------
+    ndarray, shape psi.shape + (2,)
+        At :math:`c_-` and at :math:`c_+`.
+    """
+    psi = finite_array("psi", psi)
+    curves = characteristic_r(m, psi)
+    cubic = np.moveaxis(m.cubic_coefficients(*np.moveaxis(m.deltas(psi[..., None], curves), -1, 0)), -1, 0)
+    return _cubic_discriminant(*cubic) / np.sum(np.abs(cubic), axis=0) ** 4
+
+
+@takes_manipulator
+def section_label_counts(m, nu, delta):
+    r"""How many real solutions of each label each aspect has, at points of the section :math:`\nu` (Section V).
+
+    The joint point of :math:`(\nu, \delta_2, \delta_3)` (:func:`~symmetric3rpr.coordinates.joint_from_nu_delta`)
+    is solved by the direct kinematics; each solution off :math:`\Sigma_2` (:math:`|g|` above
+    :data:`~symmetric3rpr.singularities.SINGULAR_TOL`) is sorted by its aspect (the sign of
+    :math:`\det J`) and its label (:func:`assembly_mode_label`).
+
+    Parameters
+    ----------
+    m : Manipulator
+    nu : float
+    delta : array_like, shape (n, 2)
+        Points :math:`(\delta_2, \delta_3)` whose joint points are in the positive orthant.
+
+    Returns
+    -------
+    ndarray of int, shape (n, 2, 4)
+        ``[i, a, k]``: the number of solutions at point ``i`` in aspect ``+1`` (``a = 0``) or
+        ``-1`` (``a = 1``) with label ``k``.
+    """
+    delta = last_axis("delta", delta, 2).reshape(-1, 2)
+    rho_sq = joint_from_nu_delta(finite_scalar("nu", nu), delta)
+    if np.any(rho_sq <= 0):
+        raise ValueError("delta must give joint points with every rho_i^2 > 0 at this nu")
+    solutions = m.direct_kinematics(rho_sq)  # (n, 6, 3), NaN rows where fewer
+    real = ~np.isnan(solutions[..., 0])
+    real[real] = np.abs(solutions[real][:, 2]) > SINGULAR_TOL
+    which = np.zeros(real.shape, int)
+    label = np.zeros(real.shape, int)
+    which[real] = (aspect(m, *solutions[real].T) < 0).astype(int)
+    label[real] = assembly_mode_label(m, *solutions[real].T)
+    counts = np.zeros((len(delta), 2, 4), int)
+    point = np.broadcast_to(np.arange(len(delta))[:, None], real.shape)
+    np.add.at(counts, (point[real], which[real], label[real]), 1)
+    return counts
+
+
+@takes_manipulator
+def labels_as_described(m, nu, delta):
+    r"""Whether each aspect has the solutions Section V describes, at points of the section :math:`\nu`.
+
+    Inside :math:`C` (:func:`inside_deltoid`, the sign of the discriminant of (9)): three solutions
+    in each aspect, labelled 1, 2, 3. Outside: at most one, labelled 0 (between :math:`C` and
+    :math:`S_2` one, beyond :math:`S_2` none). Counted by :func:`section_label_counts`.
+
+    Parameters
+    ----------
+    m : Manipulator
+    nu : float
+    delta : array_like, shape (n, 2)
+        Points off :math:`C` and off :math:`S_2` (on them solutions coincide).
+
+    Returns
+    -------
+    ndarray of bool, shape (n, 2)
+        Per point and aspect (``+1``, ``-1``).
+    """
+    counts = section_label_counts(m, nu, delta)
+    inside = inside_deltoid(m, np.asarray(delta, float).reshape(-1, 2))[:, None]
+    three = np.all(counts == [0, 1, 1, 1], axis=-1)
+    at_most_one_zero = (counts[..., 0] <= 1) & np.all(counts[..., 1:] == 0, axis=-1)
+    return np.where(inside, three, at_most_one_zero)

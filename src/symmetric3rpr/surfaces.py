@@ -19,7 +19,7 @@ import numpy as np
 
 from ._validation import count, finite_array, finite_scalar, takes_manipulator
 from .coordinates import g_squared_from_rho1_sq, joint_from_nu_delta, nu_from_rho1_sq, rho1_sq_from_nu
-from .singularities import critical_r, cusp_angles, cusp_radii
+from .singularities import critical_r, cusp_angles, cusp_points, cusp_radii
 
 __all__ = [
     "sigma1",
@@ -29,6 +29,7 @@ __all__ = [
     "cusp_half_lines",
     "s1_slice",
     "s2_slice",
+    "s1_slice_double_solutions",
     "NuSection",
     "nu_section",
     "s2_section_r",
@@ -127,6 +128,45 @@ def s1_slice(m, rho1_sq, n=1201):
     pts = joint_from_nu_delta(nu_from_rho1_sq(c, delta), delta)[:, 1:]
     pts[g_squared_from_rho1_sq(c, r) < 0] = np.nan
     return pts
+
+
+@takes_manipulator
+def s1_slice_double_solutions(m, rho1_sq, n=401, gap=1e-3):
+    r"""Whether the direct kinematics finds a double solution at each sampled point of a slice of :math:`S_1`.
+
+    The points of :func:`s1_slice` with a real :math:`g`, away from the cusps (farther than
+    :math:`10^{-6}` from :math:`c + 4\,\mathrm{cusp}`, where the root of (9) is triple), are solved
+    by :meth:`~symmetric3rpr.kinematics.Manipulator.direct_kinematics`; a point has a double
+    solution when two of its solutions :math:`(\psi, r)` (one per pair :math:`\pm g`) have angles
+    closer than ``gap``. A double root of (9) is computed to about :math:`\sqrt{\varepsilon}`, so its
+    two copies are about :math:`10^{-8}` apart: ``gap`` separates them from distinct roots.
+
+    Parameters
+    ----------
+    m : Manipulator
+    rho1_sq : float
+        The level :math:`c \ge 0`.
+    n : int
+        Samples of the slice (at least 4).
+    gap : float
+        Largest angle between the two copies of a double solution, in :math:`(0, 0.1]`.
+
+    Returns
+    -------
+    ndarray of bool, shape (k,)
+        One per kept sample; all True is what Section III says.
+    """
+    c = _slice_level(rho1_sq)
+    gap = finite_scalar("gap", gap)
+    if not 0 < gap <= 0.1:
+        raise ValueError(f"gap must be in (0, 0.1], got {gap!r}")
+    curve = s1_slice(m, c, n=n)
+    curve = curve[~np.isnan(curve).any(axis=1)]
+    away = np.min(np.linalg.norm(curve[:, None] - (c + 4 * cusp_points(m)), axis=-1), axis=1) > 1e-6
+    curve = curve[away]
+    found = m.direct_kinematics(np.column_stack([np.full(len(curve), c), curve]))[..., 0]  # (k, 6)
+    gaps = np.abs(np.diff(np.sort(found[:, ::2], axis=1), axis=1))  # one angle per pair +-g
+    return np.nanmin(np.where(np.isnan(gaps), np.inf, gaps), axis=1) < gap
 
 
 @takes_manipulator
