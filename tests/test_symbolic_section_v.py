@@ -11,6 +11,7 @@ from symmetric3rpr import paper_example
 from symmetric3rpr import symbolic as S
 from symmetric3rpr.assembly_modes import aspect_regions, characteristic_r
 from symmetric3rpr.cusps import cusp_points
+from symmetric3rpr.symbolic import derivations as D
 from symmetric3rpr.symbolic import section_v
 
 from .symbolic_support import PSI, check_claim, crosscheck_registry, deltoid_D, lamb, section_claims, sub
@@ -180,3 +181,19 @@ def test_every_claim_of_the_module_has_a_crosscheck():
 @pytest.mark.parametrize("name", CLAIMS)
 def test_claim(name):
     check_claim(CROSSCHECKS, name)
+
+
+def test_signs_are_decided_by_value_not_by_writing():
+    """Issue 23: could_extract_minus_sign() reads how an expression is written (True for both
+    b^2 - h^2 - 5d^2 and -b^2 + h^2). The claims now decide the two signs they need by value: the
+    quartic part of D is an exact negative rational times a square, and -64 b^4 h^2 is shown < 0 by
+    positive_when_admissible, which the two expressions above do not fool."""
+    b, d, h, positive_when_admissible = D.b, D.d, D.h, D.positive_when_admissible
+    for fooled in (b**2 - h**2 - 5 * d**2, -(b**2) + h**2):
+        assert fooled.could_extract_minus_sign()
+        assert not positive_when_admissible(-fooled) and not positive_when_admissible(fooled)
+    assert positive_when_admissible(64 * b**4 * h**2)
+    claims = S.claims_by_name()
+    assert r"-4\," in claims["three_inside_one_outside"].detail
+    assert claims["three_inside_one_outside"].method == "proof"
+    assert claims["labels_inside_outside"].method == "proof"

@@ -12,6 +12,7 @@ from .derivations import (
     EXAMPLE,
     b,
     c,
+    constant_ratio,
     d,
     delta2,
     delta3,
@@ -24,6 +25,7 @@ from .derivations import (
     g,
     h,
     homogenise,
+    positive_when_admissible,
     printed,
     quartic_part,
     r,
@@ -111,21 +113,43 @@ def s2_section_oval():
     return nu_ok and sp.simplify(curvature - b * h / 3) == 0, found
 
 
+def _quartic_part_ratio():
+    r"""The constant :math:`k` with quartic part of :math:`D` :math:`= k\,q^2`, :math:`q = h^2\delta_2^2 + (d\delta_2 - b\delta_3)^2`; None if none.
+
+    :math:`q` is a sum of two squares, zero only at the origin when :math:`h \ne 0`: a negative
+    :math:`k` makes the quartic part negative off the origin (a sign read from the value of an
+    exact rational number, not from how an expression is written).
+    """
+    q = h**2 * delta2**2 + (d * delta2 - b * delta3) ** 2
+    return constant_ratio(quartic_part(deltoid_equation()), q**2, delta2, delta3)
+
+
+def _quotient_leads_negative():
+    r"""Whether the leading coefficient of :math:`D(\Phi(\psi, r))/(h(r - r_\Gamma))^2` in :math:`r` is
+    :math:`< 0` for every :math:`b > 0`, :math:`h \ne 0`: it is :math:`-64b^4h^2`, and its opposite is a
+    positive constant times a power of :math:`b` and an even power of :math:`h`
+    (:func:`~symmetric3rpr.symbolic.derivations.positive_when_admissible`)."""
+    return positive_when_admissible(-_characteristic()[2].LC())
+
+
 @claim("V", r"Inside the curve $C$ there are, in each aspect, three continuous solutions of the DKP and between $C$ "
-       r"and the section of $S_2$ there is in the same aspect one continuous solution.", method="exact",
-       scope=ADMISSIBLE + " for the counts; that the inside of $C$ is one region rests on "
-       "`only_three_singular_points` ($b = 1$, $d = 0$, $h = 1$ and one other)")
+       r"and the section of $S_2$ there is in the same aspect one continuous solution.", method="proof",
+       scope=ADMISSIBLE + "; that the inside of $C$ is one region rests on `hypocycloid_condition` ($C$ is an "
+       "affine image of the standard deltoid, a simple closed curve)")
 def three_inside_one_outside():
-    lead = quartic_part(deltoid_equation())
-    quotient = _characteristic()[2]
+    ratio = _quartic_part_ratio()
     full = derived_jacobian()[1]
-    simple = verdict("only_three_singular_points").holds
-    ok = lead.could_extract_minus_sign() and quotient.LC().could_extract_minus_sign() and simple and \
+    jordan = verdict("hypocycloid_condition").holds
+    ok = ratio is not None and bool(ratio.is_negative) and _quotient_leads_negative() and jordan and \
         sp.expand(full.subs(g, -g) + full) == 0
-    found = (rf"The quartic part of $D = \operatorname{{disc}}(9)$ is ${tex(lead)} \le 0$, so $D < 0$ on the "
-             r"unbounded side of $C$: one real $(\psi, r)$. $D(\Phi(\psi, r)) = -64b^4h^4(r - r_\Gamma)^2((r - m)^2 - "
-             r"R^2)$ is $> 0$ between the characteristic curves, and $C$, closed with no singular point but its "
-             r"cusps, bounds one region, where $D > 0$ and (9) has three real roots. Inside the section of $S_2$ "
+    found = (rf"The quartic part of $D = \operatorname{{disc}}(9)$ is ${tex(ratio)}\,(h^2\delta_2^2 + "
+             r"(d\delta_2 - b\delta_3)^2)^2$, negative off the origin (a sum of two squares, zero only at the "
+             r"origin as $h \ne 0$), so $D < 0$ far from $C$: one real $(\psi, r)$. $D(\Phi(\psi, r)) = "
+             r"-64b^4h^4(r - r_\Gamma)^2((r - m)^2 - R^2)$, with $-64b^4h^2 < 0$, is $> 0$ between the "
+             r"characteristic curves. $C$ is an affine image of the standard deltoid (claim "
+             r"`hypocycloid_condition`), a simple closed curve: its complement has two connected parts, and $D$ "
+             r"vanishes on no other real point but finitely many, so it keeps its sign on each part: $D < 0$ "
+             r"outside, $D > 0$ inside, where (9) has three real roots. Inside the section of $S_2$ "
              r"($\rho_1^2 > 4r^2$) each $(\psi, r)$ gives $\pm g$, one in each aspect ($\det J$ is odd in $g$), "
              r"and they vary continuously where $D \ne 0$.")
     return ok, found
@@ -190,12 +214,12 @@ def characteristic_curves():
 @claim("V", r"The label 0 corresponds to points which are mapped outside the deltoid $C$ in the joint space, and the "
        "labels 1, 2, 3 to points which are mapped inside.", method="proof", scope=ADMISSIBLE)
 def labels_inside_outside():
-    quotient = _characteristic()[2]
-    found = (r"$D(\Phi(\psi, r)) = -64b^4h^4(r - r_\Gamma)^2((r - m)^2 - R^2)$: $\Phi(\psi, r)$ is inside $C$ "
+    found = (r"$D(\Phi(\psi, r)) = -64b^4h^4(r - r_\Gamma)^2((r - m)^2 - R^2)$, with $-64b^4h^2 < 0$ for every "
+             r"$b > 0$, $h \ne 0$: $\Phi(\psi, r)$ is inside $C$ "
              r"($D > 0$) iff $|r - m| < R$, between the characteristic curves, and outside beyond them. $\Gamma$ "
              r"lies between them: $R^2 - (r_\Gamma - m)^2 = \cos^6\psi\,(13)^2/(16h^2) \ge 0$, touching one of "
              r"them exactly at the cusp angles.")
-    return _band_gap() and bool(quotient.LC().could_extract_minus_sign()), found
+    return _band_gap() and _quotient_leads_negative(), found
 
 
 @claim("V", r"The goal position $\psi = \pi/4$, $r = 1.1$, $g = 0.4$ corresponds to $\rho_1 \approx 2.34$, "
