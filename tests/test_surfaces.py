@@ -100,3 +100,20 @@ def test_s1_slice_double_solutions_off_s1_finds_none(monkeypatch):
     assert not surfaces.s1_slice_double_solutions(paper_example(), 4.0).any()
     with pytest.raises(ValueError, match=r"\bgap\b must be in"):
         surfaces.s1_slice_double_solutions(paper_example(), 4.0, gap=0.5)
+
+
+def test_s1_slice_turn_backs_against_the_bifurcation_values():
+    """Counted on the samples, the cusps of the example's slices are those of cusps.cusp_count (0, 2, 3)."""
+    m = paper_example()
+    for c in (0.05, 1.0, 4.0):  # below beta_1 = beta_2 = 1/8, between 1/8 and 2, above beta_3 = 2
+        assert surfaces.s1_slice_turn_backs(m, c) == int(m.cusp_count(c))
+
+
+def test_s1_slice_turn_backs_counts_reversals(monkeypatch):
+    """A zigzag: two reversals inside (at (2, 0) and (1, 2)); closing it back at its start adds the
+    turn across the closing point ((-1, -0.5) then (1, 0) again); NaN samples count for nothing."""
+    path = np.array([[0, 0], [1, 0], [2, 0], [1, 0], [1, 1], [1, 2], [1, 1], [1, 0.5]], float)
+    for curve, expected in ((path, 2), (np.vstack([path, [[0, 0]]]), 3),
+                            (np.vstack([path[:3], [[np.nan, np.nan]], path[4:]]), 1)):
+        monkeypatch.setattr(surfaces, "s1_slice", lambda m, c, n, curve=curve: curve)
+        assert surfaces.s1_slice_turn_backs(paper_example(), 1.0) == expected

@@ -68,9 +68,18 @@ def test_what_the_brief_decided(claims):
         "path_planning_delta_definition": "a wrong formula", "path_ends_at_goal": "a rounding-level gap"}
 
 
+def test_the_book_states_one_claim_of_its_own(claims):
+    """hypocycloid_condition is the book's statement (the paper shows only b = h = 1, d = 0): the
+    paper's claims are the others, and the book's pages count them apart."""
+    assert {c.stated_by for c in claims.values()} == set(S.STATED_BY)
+    assert [n for n, c in claims.items() if c.stated_by == "book"] == ["hypocycloid_condition"]
+    assert "Stated by this book" in claims["hypocycloid_condition"].statement
+
+
 @pytest.mark.parametrize(("section", "kwargs", "word"), [
     ("II", {"method": "guess", "scope": "x"}, "method"), ("II", {"method": "proof", "scope": ""}, "scope"),
     ("II", {"method": "proof", "scope": "x", "weight": "a typo"}, "weight"),
+    ("II", {"method": "proof", "scope": "x", "stated_by": "referee"}, "stated_by"),
     ("VI", {"method": "proof", "scope": "x"}, "section")])
 def test_claim_decorator_rejects_bad_words(section, kwargs, word):
     with pytest.raises(ValueError, match=word):

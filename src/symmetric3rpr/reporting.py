@@ -7,7 +7,8 @@ mathematics modules and show what they return through these functions, written o
 * :func:`markdown_table` and :func:`table`: a Markdown table whose cells cannot break their row
   (a ``|`` inside a cell, e.g. in :math:`|A_iB_i|^2`, is escaped);
 * :func:`equations`: aligned equations from LaTeX strings or sympy expressions;
-* :func:`glue_math` and :func:`glue_sci`: glue a formula or a number for ``{glue:md}`name:myst```.
+* :func:`glue_math` and :func:`glue_sci`: glue a formula or a number, shown in the prose by the MyST
+  role ``glue:md`` with the format ``myst``.
 
 Every text these functions build is refused (ValueError) if it holds a control character: a
 LaTeX string written without ``r`` turns ``\b`` and ``\a`` into backspace and bell, and the page
@@ -176,7 +177,7 @@ def equations(*rows):
     Parameters
     ----------
     *rows : pairs ``(left, right)``
-        Each side a LaTeX string or a sympy expression (written with :func:`sympy.latex`).
+        Each side a LaTeX string or a sympy expression (written with ``sympy.latex``).
 
     Returns
     -------
@@ -199,7 +200,7 @@ def _glue():
 
 
 def glue_math(name, latex):
-    """Glue ``$latex$`` as Markdown under ``name``, for ``{glue:md}`name:myst``` in the prose.
+    """Glue ``$latex$`` as Markdown under ``name``, shown in the prose by the role ``glue:md`` (format ``myst``).
 
     Parameters
     ----------
@@ -211,5 +212,5 @@ def glue_math(name, latex):
 
 
 def glue_sci(name, x, digits=1):
-    r"""Glue the number ``x`` as :math:`5.6 \times 10^{-17}` (:func:`sci`), for ``{glue:md}`name:myst```."""
+    r"""Glue the number ``x`` as :math:`5.6 \times 10^{-17}` (:func:`sci`), shown by the role ``glue:md`` (format ``myst``)."""
     glue_math(name, sci(x, digits))

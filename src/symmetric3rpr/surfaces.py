@@ -30,6 +30,7 @@ __all__ = [
     "s1_slice",
     "s2_slice",
     "s1_slice_double_solutions",
+    "s1_slice_turn_backs",
     "NuSection",
     "nu_section",
     "s2_section_r",
@@ -167,6 +168,35 @@ def s1_slice_double_solutions(m, rho1_sq, n=401, gap=1e-3):
     found = m.direct_kinematics(np.column_stack([np.full(len(curve), c), curve]))[..., 0]  # (k, 6)
     gaps = np.abs(np.diff(np.sort(found[:, ::2], axis=1), axis=1))  # one angle per pair +-g
     return np.nanmin(np.where(np.isnan(gaps), np.inf, gaps), axis=1) < gap
+
+
+@takes_manipulator
+def s1_slice_turn_backs(m, rho1_sq, n=3001):
+    r"""The cusps of a slice of :math:`S_1` counted on its samples: where the sampled curve turns back.
+
+    A count independent of the bifurcation values (:func:`symmetric3rpr.cusps.cusp_count`): the
+    curve :func:`s1_slice` turns back at a cusp, so two successive steps there point in opposite
+    directions (negative dot product). The curve is closed (its first and last samples are the same
+    point), so the step across that point counts too; NaN samples (no real :math:`g`) count for
+    nothing.
+
+    Parameters
+    ----------
+    m : Manipulator
+    rho1_sq : float
+        The level :math:`c \ge 0`.
+    n : int
+        Samples (at least 4).
+
+    Returns
+    -------
+    int
+    """
+    curve = s1_slice(m, rho1_sq, n=n)
+    step = np.diff(curve, axis=0)
+    turn_back = np.sum(step[:-1] * step[1:], axis=-1) < 0  # NaN compares False
+    wrap = np.sum(step[-1] * step[0]) < 0
+    return int(np.sum(turn_back) + wrap)
 
 
 @takes_manipulator

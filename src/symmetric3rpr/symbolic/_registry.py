@@ -16,7 +16,8 @@ import functools
 from collections.abc import Callable
 from dataclasses import dataclass
 
-__all__ = ["Claim", "claim", "registered", "verdict", "paper_claims", "claims_by_name", "METHODS", "SECTIONS", "WEIGHTS"]
+__all__ = ["Claim", "claim", "registered", "verdict", "paper_claims", "claims_by_name", "METHODS", "SECTIONS", "WEIGHTS",
+           "STATED_BY"]
 
 #: How a claim is decided, from the strongest to the weakest.
 METHODS = {
@@ -27,6 +28,8 @@ METHODS = {
 #: The weight of an erratum, in words.
 WEIGHTS = ("a wrong formula", "a slip of wording", "a rounding-level gap")
 SECTIONS = ("II", "III-A", "III-B", "III-C", "IV", "V")
+#: Who states a claim: the paper, or this book (a statement the paper does not make, decided the same way).
+STATED_BY = ("paper", "book")
 
 
 @dataclass(frozen=True)
@@ -56,6 +59,8 @@ class Claim:
         For an erratum, one of ``WEIGHTS``; None for a claim that holds.
     decided_by : str
         The dotted name of the function that decides it.
+    stated_by : str
+        ``"paper"`` for a claim of the paper, ``"book"`` for one this book adds (see ``STATED_BY``).
     """
 
     name: str
@@ -68,6 +73,7 @@ class Claim:
     scope: str = ""
     weight: str | None = None
     decided_by: str = ""
+    stated_by: str = "paper"
 
 
 @dataclass(frozen=True)
@@ -80,12 +86,13 @@ class _Entry:
     scope: str
     weight: str | None
     decide: Callable[[], tuple[bool, str]]
+    stated_by: str = "paper"
 
 
 _REGISTRY: dict[str, _Entry] = {}
 
 
-def claim(section, statement, *, method, scope, equation=None, weight=None):
+def claim(section, statement, *, method, scope, equation=None, weight=None, stated_by="paper"):
     """Register the decorated function as the decision of one claim (its name is the claim's name).
 
     Parameters
@@ -102,11 +109,13 @@ def claim(section, statement, *, method, scope, equation=None, weight=None):
         The paper's equation number.
     weight : str, optional
         For an erratum, one of ``WEIGHTS``.
+    stated_by : str, optional
+        ``"paper"`` (the default) or ``"book"``, for a statement this book adds.
 
     Raises
     ------
     ValueError
-        If ``section``, ``method`` or ``weight`` is not one of the allowed words,
+        If ``section``, ``method``, ``weight`` or ``stated_by`` is not one of the allowed words,
         ``scope`` is empty, or the name is registered already.
     """
     if section not in SECTIONS:
@@ -115,13 +124,16 @@ def claim(section, statement, *, method, scope, equation=None, weight=None):
         raise ValueError(f"method must be one of {tuple(METHODS)}, got {method!r}")
     if weight is not None and weight not in WEIGHTS:
         raise ValueError(f"weight must be None or one of {WEIGHTS}, got {weight!r}")
+    if stated_by not in STATED_BY:
+        raise ValueError(f"stated_by must be one of {STATED_BY}, got {stated_by!r}")
     if not scope:
         raise ValueError("scope must say in words for which geometries the claim is decided")
 
     def register(fn):
         if fn.__name__ in _REGISTRY:
             raise ValueError(f"claim names must be unique, {fn.__name__!r} is registered already")
-        _REGISTRY[fn.__name__] = _Entry(fn.__name__, section, statement, equation, method, scope, weight, fn)
+        _REGISTRY[fn.__name__] = _Entry(fn.__name__, section, statement, equation, method, scope, weight, fn,
+                                        stated_by)
         return fn
 
     return register
@@ -142,7 +154,7 @@ def _decide(name):
     entry = _REGISTRY[name]
     holds, found = entry.decide()
     return Claim(entry.name, entry.section, entry.statement, bool(holds), found, entry.equation, entry.method,
-                 entry.scope, entry.weight, f"{entry.decide.__module__}.{entry.name}")
+                 entry.scope, entry.weight, f"{entry.decide.__module__}.{entry.name}", entry.stated_by)
 
 
 def verdict(name):
@@ -159,7 +171,7 @@ def verdict(name):
 
 
 def paper_claims():
-    r"""Every decidable claim of Sections II-V of the paper, decided by sympy (and numerics where said).
+    r"""Every decidable claim of Sections II-V of the paper, and those the book adds, decided by sympy (and numerics where said).
 
     Each formula is derived from the glide reflection and equations (4)-(6)
     and compared with the printed one (equations (1)-(17), the constant term
@@ -173,6 +185,7 @@ def paper_claims():
     list of Claim
         In the order of the paper. A claim with ``holds=False`` is an erratum;
         its ``detail`` gives the corrected form and its ``weight`` how serious it is.
+        ``stated_by`` tells the paper's claims from the book's own.
     """
     return [_decide(name) for name in _REGISTRY]
 

@@ -381,7 +381,7 @@ def _equilateral_gap():
 
 @claim("III-C", r"$C$ is a hypocycloid with three cusps (a deltoid up to a similarity) exactly when $d = 0$ and "
        r"$|h| = b$. (Stated by this book, not by the paper, which shows the example $b = h = 1$, $d = 0$.)",
-       method="proof", scope=ADMISSIBLE, equation="12")
+       method="proof", scope=ADMISSIBLE, equation="12", stated_by="book")
 def hypocycloid_condition():
     a = _fourier_on_gamma()
     c0, P, Q, R, S = (a[k] for k in (0, 2, -2, 4, -4))
