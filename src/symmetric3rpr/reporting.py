@@ -63,7 +63,8 @@ def sci(x, digits=1):
 
     Parameters
     ----------
-    x : real number
+    x : float
+        A real number (int, float or numpy scalar).
     digits : int, optional
         Digits after the decimal point of the mantissa (0 to 15).
 
@@ -126,9 +127,9 @@ def markdown_table(header, rows):
 
     Parameters
     ----------
-    header : sequence
+    header : list
         The column titles.
-    rows : iterable of sequences
+    rows : list
         The cells, each converted with :class:`str`; every row has as many cells as ``header``.
         A ``|`` in a cell (e.g. ``$|A_iB_i|^2$``) is escaped as ``\|``.
 
@@ -176,8 +177,8 @@ def equations(*rows):
 
     Parameters
     ----------
-    *rows : pairs ``(left, right)``
-        Each side a LaTeX string or a sympy expression (written with ``sympy.latex``).
+    *rows : tuple
+        Pairs ``(left, right)``, each side a LaTeX string or a sympy expression (written with ``sympy.latex``).
 
     Returns
     -------

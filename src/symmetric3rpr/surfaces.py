@@ -184,13 +184,14 @@ def s1_slice_turn_backs(m, rho1_sq, n=3001):
     ----------
     m : Manipulator
     rho1_sq : float
-        The level :math:`c \ge 0`.
+        The slice's level :math:`c \ge 0`.
     n : int
-        Samples (at least 4).
+        How many samples of :func:`s1_slice` (at least 4).
 
     Returns
     -------
     int
+        The number of turn-backs: the cusps of the slice, 0 to 3.
     """
     curve = s1_slice(m, rho1_sq, n=n)
     step = np.diff(curve, axis=0)

@@ -28,7 +28,7 @@ METHODS = {
 #: The weight of an erratum, in words.
 WEIGHTS = ("a wrong formula", "a slip of wording", "a rounding-level gap")
 SECTIONS = ("II", "III-A", "III-B", "III-C", "IV", "V")
-#: Who states a claim: the paper, or this book (a statement the paper does not make, decided the same way).
+#: Who states a claim, the paper or this book (a statement the paper does not make, decided the same way).
 STATED_BY = ("paper", "book")
 
 
