@@ -318,8 +318,7 @@ def test_curve_c_residuals_see_a_wrong_formula(monkeypatch, example):
 def test_curvature_sign_changes(monkeypatch):
     """No inflection on the arcs of C (claim deltoid_shape proves it); a curve with inflections shows them."""
     assert [sg.curvature_sign_changes(m) for m in GEOMETRIES] == [0] * len(GEOMETRIES)
-    with pytest.raises(ValueError, match=r"\bn\b must be 1 more than a multiple of 3"):
-        sg.curvature_sign_changes(paper_example(), n=101)
+    assert sg.curvature_sign_changes(paper_example(), n=100) == 0  # cusps between samples
     x = np.linspace(0, 3, 301)  # a wave: its curvature changes sign at each multiple of pi/4 in 4x
     monkeypatch.setattr(sg, "deltoid", lambda m, n: np.column_stack([x, np.sin(4 * x)]))
     assert sg.curvature_sign_changes(paper_example(), n=301) == sum(

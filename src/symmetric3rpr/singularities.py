@@ -537,29 +537,29 @@ def curve_c_residuals(m, psi):
 def curvature_sign_changes(m, n=3001):
     r"""How many times the turning direction of :math:`C` changes along its three arcs (its inflections).
 
-    :math:`C` is sampled by :func:`deltoid` with ``n`` points (``n - 1`` a multiple of 3, so that the
-    cusps are samples); on each arc, five samples from either cusp are left out, and the sign of
-    :math:`\det(p_{k+1} - p_k, p_{k+2} - p_{k+1})` is followed. The claim ``deltoid_shape`` proves
-    there is no inflection: the count is 0 (book, Section III, step 2 of "When is C a hypocycloid?").
+    :math:`C` is sampled by :func:`deltoid` with ``n`` points, from cusp 1 over one period, so the
+    cusps are at the samples nearest :math:`k(n - 1)/3`, :math:`k = 0, \ldots, 3` (exactly there when
+    ``n - 1`` is a multiple of 3); on each arc, five samples from either cusp are left out, and the
+    sign of :math:`\det(p_{k+1} - p_k, p_{k+2} - p_{k+1})` is followed. The claim ``deltoid_shape``
+    proves there is no inflection: the count is 0 (book, Section III, step 2 of "When is C a
+    hypocycloid?").
 
     Parameters
     ----------
     m : Manipulator
     n : int
-        At least 31, with ``n - 1`` a multiple of 3.
+        At least 31.
 
     Returns
     -------
     int
     """
     n = count("n", n, 31)
-    if (n - 1) % 3:
-        raise ValueError(f"n must be 1 more than a multiple of 3 (the cusps are samples then), got {n}")
-    arc = (n - 1) // 3
     points = deltoid(m, n)
+    ends = np.rint(np.arange(4) * (n - 1) / 3).astype(int)
     changes = 0
-    for k in range(3):  # the three arcs between the cusps
-        step = np.diff(points[arc * k + 5 : arc * (k + 1) - 4], axis=0)
+    for start, stop in zip(ends[:-1], ends[1:], strict=True):  # the three arcs between the cusps
+        step = np.diff(points[start + 5 : stop - 4], axis=0)
         turning = step[:-1, 0] * step[1:, 1] - step[:-1, 1] * step[1:, 0]
         changes += int(np.sum(np.diff(np.sign(turning)) != 0))
     return changes
