@@ -68,9 +68,13 @@ def test_sci_refuses_bad_digits():
 
 def test_table_cells_with_a_bar_keep_their_row():
     """The check table of Section II: the bars of |A_iB_i|^2 must not split the row."""
-    text = reporting.markdown_table(["Check", "Largest error"],
-                                    [("(4)-(6) against the measured $|A_iB_i|^2$", f"${reporting.sci(3e-15)}$"),
-                                     ("the norm $|x|$", "|a|b|")])
+    text = reporting.markdown_table(
+        ["Check", "Largest error"],
+        [
+            ("(4)-(6) against the measured $|A_iB_i|^2$", f"${reporting.sci(3e-15)}$"),
+            ("the norm $|x|$", "|a|b|"),
+        ],
+    )
     rows = _cells(text)
     assert [len(row) for row in rows] == [2, 2, 2]
     maths = [child.content for token in rows[1] for child in token.children if child.type == "math_inline"]
@@ -78,12 +82,16 @@ def test_table_cells_with_a_bar_keep_their_row():
     assert rows[2][1].content == "|a|b|"
 
 
-@given(st.lists(st.text(st.characters(blacklist_categories=("Cc", "Cs")), max_size=12), min_size=1, max_size=4),
-       st.integers(0, 3))
+@given(
+    st.lists(st.text(st.characters(blacklist_categories=("Cc", "Cs")), max_size=12), min_size=1, max_size=4),
+    st.integers(0, 3),
+)
 def test_any_text_stays_in_its_cell(header, n_rows):
     header = [h.replace("\\", "") for h in header]  # a backslash before a bar is refused, see below
     rows = [[f"{h}|{k}" for h in header] for k in range(n_rows)]
-    assert [len(row) for row in _cells(reporting.markdown_table(header, rows))] == [len(header)] * (n_rows + 1)
+    assert [len(row) for row in _cells(reporting.markdown_table(header, rows))] == [len(header)] * (
+        n_rows + 1
+    )
 
 
 def test_table_refusals():

@@ -53,8 +53,10 @@ def check_text(name, text):
     bad = [(i, ch) for i, ch in enumerate(text) if unicodedata.category(ch) == "Cc" and ch != "\n"]
     if bad:
         i, ch = bad[0]
-        raise ValueError(f"{name} must hold no control character, found {ch!r} at {i} in {text!r} "
-                         r"(a LaTeX string needs an r prefix: f'\beta' is a backspace and 'eta')")
+        raise ValueError(
+            f"{name} must hold no control character, found {ch!r} at {i} in {text!r} "
+            r"(a LaTeX string needs an r prefix: f'\beta' is a backspace and 'eta')"
+        )
     return text
 
 
@@ -189,7 +191,9 @@ def equations(*rows):
     for k, row in enumerate(rows):
         if len(row) != 2:
             raise ValueError(f"rows must be pairs (left, right), row {k} has {len(row)} items")
-        left, right = (check_text("an equation's side", v) if isinstance(v, str) else sp.latex(v) for v in row)
+        left, right = (
+            check_text("an equation's side", v) if isinstance(v, str) else sp.latex(v) for v in row
+        )
         tex.append(f"{left} &= {right}")
     return Math(r"\begin{aligned}" + r",\\ ".join(tex) + r"\end{aligned}")
 
