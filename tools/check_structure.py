@@ -46,7 +46,7 @@ LAYERS = (
     ("loops",),
     ("example_plan",),
     ("symbolic",),
-    ("plotting",),
+    ("plotting", "reporting"),
     ("widgets",),
 )
 

@@ -19,7 +19,7 @@ import numpy as np
 
 from ._validation import count, finite_array, finite_scalar, finite_vector, takes_manipulator
 from .coordinates import g_squared_from_rho1_sq, joint_from_nu_delta, nu_from_rho1_sq, rho1_sq_from_nu
-from .singularities import critical_r, cusp_angles, cusp_radii
+from .singularities import critical_r, cusp_angles, cusp_points, cusp_radii
 
 __all__ = [
     "sigma1",
@@ -29,6 +29,8 @@ __all__ = [
     "cusp_half_lines",
     "s1_slice",
     "s2_slice",
+    "s1_slice_double_solutions",
+    "s1_slice_turn_backs",
     "NuSection",
     "nu_section",
     "s2_section_r",
@@ -133,6 +135,75 @@ def s1_slice(m, rho1_sq, n=1201):
     pts = joint_from_nu_delta(nu_from_rho1_sq(c, delta), delta)[:, 1:]
     pts[g_squared_from_rho1_sq(c, r) < 0] = np.nan
     return pts
+
+
+@takes_manipulator
+def s1_slice_double_solutions(m, rho1_sq, n=401, gap=1e-3):
+    r"""Whether the direct kinematics finds a double solution at each sampled point of a slice of :math:`S_1`.
+
+    The points of :func:`s1_slice` with a real :math:`g`, away from the cusps (farther than
+    :math:`10^{-6}` from :math:`c + 4\,\mathrm{cusp}`, where the root of (9) is triple), are solved
+    by :meth:`~symmetric3rpr.kinematics.Manipulator.direct_kinematics`; a point has a double
+    solution when two of its solutions :math:`(\psi, r)` (one per pair :math:`\pm g`) have angles
+    closer than ``gap``. A double root of (9) is computed to about :math:`\sqrt{\varepsilon}`, so its
+    two copies are about :math:`10^{-8}` apart: ``gap`` separates them from distinct roots.
+
+    Parameters
+    ----------
+    m : Manipulator
+    rho1_sq : float
+        The level :math:`c \ge 0`.
+    n : int
+        Samples of the slice (at least 4).
+    gap : float
+        Largest angle between the two copies of a double solution, in :math:`(0, 0.1]`.
+
+    Returns
+    -------
+    ndarray of bool, shape (k,)
+        One per kept sample; all True is what Section III says.
+    """
+    c = _slice_level(rho1_sq)
+    gap = finite_scalar("gap", gap)
+    if not 0 < gap <= 0.1:
+        raise ValueError(f"gap must be in (0, 0.1], got {gap!r}")
+    curve = s1_slice(m, c, n=n)
+    curve = curve[~np.isnan(curve).any(axis=1)]
+    away = np.min(np.linalg.norm(curve[:, None] - (c + 4 * cusp_points(m)), axis=-1), axis=1) > 1e-6
+    curve = curve[away]
+    found = m.direct_kinematics(np.column_stack([np.full(len(curve), c), curve]))[..., 0]  # (k, 6)
+    gaps = np.abs(np.diff(np.sort(found[:, ::2], axis=1), axis=1))  # one angle per pair +-g
+    return np.nanmin(np.where(np.isnan(gaps), np.inf, gaps), axis=1) < gap
+
+
+@takes_manipulator
+def s1_slice_turn_backs(m, rho1_sq, n=3001):
+    r"""The cusps of a slice of :math:`S_1` counted on its samples: where the sampled curve turns back.
+
+    A count independent of the bifurcation values (:func:`symmetric3rpr.cusps.cusp_count`): the
+    curve :func:`s1_slice` turns back at a cusp, so two successive steps there point in opposite
+    directions (negative dot product). The curve is closed (its first and last samples are the same
+    point), so the step across that point counts too; NaN samples (no real :math:`g`) count for
+    nothing.
+
+    Parameters
+    ----------
+    m : Manipulator
+    rho1_sq : float
+        The slice's level :math:`c \ge 0`.
+    n : int
+        How many samples of :func:`s1_slice` (at least 4).
+
+    Returns
+    -------
+    int
+        The number of turn-backs: the cusps of the slice, 0 to 3.
+    """
+    curve = s1_slice(m, rho1_sq, n=n)
+    step = np.diff(curve, axis=0)
+    turn_back = np.sum(step[:-1] * step[1:], axis=-1) < 0  # NaN compares False
+    wrap = np.sum(step[-1] * step[0]) < 0
+    return int(np.sum(turn_back) + wrap)
 
 
 @takes_manipulator
