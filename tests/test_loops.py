@@ -87,6 +87,26 @@ def test_the_other_two_merge_at_each_crossing_and_the_end_is_one_of_them(geometr
     assert np.all(np.diff(sols.fraction) >= 0)
 
 
+@pytest.mark.parametrize(("geometry", "c", "cusp"), CASES)
+def test_det_j_and_g_along_the_loop_never_vanish(geometry, c, cusp):
+    m = Manipulator(*geometry)
+    plan, sols = case(geometry, _level(geometry, c), cusp)
+    # det J / (512 b h) is numpy's determinant of the jacobian of (4)-(6) at the continued pose,
+    # scaled: not the factored form (11) the package uses.
+    jac = rho_sq_and_jacobian(m, *plan.poses.T)[1]
+    det = np.linalg.det(jac) / (512.0 * m.b * m.h)
+    scale = np.max(np.abs(det))
+    np.testing.assert_allclose(sols.det_j, det, rtol=0, atol=1e-9 * scale)
+    np.testing.assert_array_equal(sols.g, plan.poses[:, 2])
+    # Neither vanishes along the loop, though the loop crosses S_1 twice: each keeps one sign,
+    # det J that of the aspect, and both stay away from 0 (the planner's margins).
+    assert np.all(np.sign(sols.det_j) == plan.aspect)
+    assert len(np.unique(np.sign(sols.g))) == 1
+    np.testing.assert_allclose(np.min(np.abs(sols.det_j)) * 512.0 * m.b * m.h, plan.min_abs_det,
+                               rtol=1e-9)
+    np.testing.assert_allclose(np.min(np.abs(sols.g)), plan.margin, rtol=1e-9)
+
+
 @pytest.mark.parametrize(("geometry", "c", "cusp"), CASES[:2])
 def test_contrast_loop_comes_back_to_its_start(geometry, c, cusp):
     plan, sols = case(geometry, _level(geometry, c), cusp, False)

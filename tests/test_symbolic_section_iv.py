@@ -3,8 +3,16 @@
 Verdicts and crosschecks are paired as ``tests/symbolic_support.py`` describes.
 """
 
+import re
+
 import numpy as np
 import pytest
+import sympy as sp
+from sympy.parsing.sympy_parser import (
+    implicit_multiplication_application,
+    parse_expr,
+    standard_transformations,
+)
 
 from symmetric3rpr import Manipulator
 from symmetric3rpr import symbolic as S
@@ -95,3 +103,26 @@ def test_every_claim_of_the_module_has_a_crosscheck():
 @pytest.mark.parametrize("name", CLAIMS)
 def test_claim(name):
     check_claim(CROSSCHECKS, name)
+
+
+def _from_tex(text):
+    """A sympy expression from the plain LaTeX of discriminant_root_parts (no parser in sympy's core)."""
+    for old, new in (("$", " "), (r"\cdot", "*"), (r"\,", " "), (r"\left(", "("), (r"\right)", ")"),
+                     (r"\begin{aligned} Q ={}&", ""), (r"\end{aligned}", ""), (r"\\ &", " ")):
+        text = text.replace(old, new)
+    text = re.sub(r"\^\{(\d+)\}", r"**\1", text)
+    return parse_expr(text, transformations=(*standard_transformations, implicit_multiplication_application),
+                      local_dict={name: sp.Symbol(name, real=True) for name in "bdhQ"})
+
+
+def test_discriminant_root_parts_rebuild_the_discriminant():
+    # The pieces the book prints: P with Q (inline) and Q by powers of b (aligned), read back and
+    # multiplied out, give the discriminant of the bifurcation cubic, computed here again.
+    inline, aligned = section_iv.discriminant_root_parts()
+    assert aligned.count(r"\\") == 4  # Q has degree 4 in b: five lines
+    q = _from_tex(aligned)
+    p = _from_tex(inline).subs(sp.Symbol("Q", real=True), q)
+    cubic = S.bifurcation_cubic()
+    disc = sp.discriminant(cubic.as_expr(), cubic.gens[0])
+    assert sp.expand(1769472 * p**2 - disc.subs({s: sp.Symbol(s.name, real=True) for s in disc.free_symbols})) == 0
+    assert sp.Poly(q, *sorted(q.free_symbols, key=str)).total_degree() == 8

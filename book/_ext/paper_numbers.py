@@ -5,8 +5,8 @@ one after another through the book. Here a display equation labelled
 ``paper-eq-N`` is numbered ``N`` (its number in the paper), in its own
 ``(N)`` tag and in every ``{eq}`` reference to it; a figure named
 ``paper-fig-N`` is numbered ``N``, in its caption and in every ``{numref}``.
-Figures that are not the paper's are numbered after the paper's eleven, so no
-number is shown twice. Only the paper's equations may carry a label (so no
+Figures that are not the paper's have a series of their own, B1, B2, ... in the
+order of the book ("Fig. B1"), so that "Fig. N" always means the paper's Fig. N. Only the paper's equations may carry a label (so no
 second, conflicting equation number appears), and the build warns (an error
 under ``-W``) if any equation (1)-(17) or figure 1-11 of the paper is missing.
 It also loads MathJax on every page (the navigation shows titles with math), removes
@@ -64,9 +64,14 @@ def number_equations(app, doctree):
         domain.equations[label] = (docname, number)
 
 
+BOOK_SERIES = "B"  # the book's own figures: Fig. B1, B2, ...
+
+
 def number_figures(app, env):
-    """Renumber figures after Sphinx has numbered them (env-get-updated, late)."""
-    extra = PAPER_FIGURES
+    """Renumber figures after Sphinx has numbered them (env-get-updated, late): the paper's
+    by their number in the paper, the book's own as B1, B2, ... in the order of the book
+    (Sphinx joins the parts of a number with dots, so a one-part string prints as is)."""
+    extra = 0
     for figtypes in env.toc_fignumbers.values():
         figures = figtypes.get("figure", {})
         for figure_id in figures:
@@ -75,7 +80,7 @@ def number_figures(app, env):
                 figures[figure_id] = (int(match.group(1)),)
             else:
                 extra += 1
-                figures[figure_id] = (extra,)
+                figures[figure_id] = (f"{BOOK_SERIES}{extra}",)
     return []
 
 

@@ -70,6 +70,16 @@ class LoopSolutions:
     followed_error : float
         The largest distance between the manipulator's pose and the nearest solution of the
         direct kinematics: the continued pose is a solution, to this accuracy.
+    det_j : ndarray, shape (N,)
+        :math:`\det J / (512\,bh) = g\,(r_\Gamma(\psi) - r)` (equation (11)) at the
+        manipulator's pose ``poses[:, 0]``: zero on :math:`\Sigma_1` or :math:`\Sigma_2`, of
+        the sign of the loop's aspect everywhere else. Unchanged by the identification
+        :math:`(\psi, r, g) = (\psi + \pi, -r, -g)`.
+    g : ndarray, shape (N,)
+        :math:`g` of the manipulator's pose as continued (``plan.poses[:, 2]``): zero on
+        :math:`\Sigma_2` only. Continued, it keeps its sign along the loop; written in the
+        canonical form (:math:`\psi \in [-\pi/2, \pi/2)`) it may change sign with :math:`r`
+        where :math:`\psi` passes :math:`\pm\pi/2` (the same pose).
     """
 
     plan: PathPlan
@@ -79,6 +89,8 @@ class LoopSolutions:
     fraction: np.ndarray
     arrives_at: int
     followed_error: float
+    det_j: np.ndarray
+    g: np.ndarray
 
 
 def _check_loop(plan):
@@ -157,6 +169,8 @@ def loop_solutions(plan):
         fraction=travelled / travelled[-1],
         arrives_at=int(np.nanargmin(gaps)),
         followed_error=float(np.max(dist[rows, followed])),
+        det_j=jacobian_determinant(m, psi_f, plan.poses[:, 1], plan.poses[:, 2]) / (512.0 * m.b * m.h),
+        g=plan.poses[:, 2].copy(),
     )
 
 

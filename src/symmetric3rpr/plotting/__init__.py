@@ -57,7 +57,7 @@ from .figures import (
     fig_slices,
     goal_pose_values,
 )
-from .loops import animate_cusp_loop, draw_cusp_loop, draw_loop_solutions, fig_cusp_loop
+from .loops import animate_cusp_loop, draw_cusp_loop, draw_loop_margins, draw_loop_solutions, fig_cusp_loop
 from .style import (
     ASPECT_LABEL_COLORS,
     BASE_COLOR,
@@ -106,6 +106,7 @@ __all__ = [
     "animate_plan",
     "draw_cusp_loop",
     "draw_loop_solutions",
+    "draw_loop_margins",
     "fig_cusp_loop",
     "animate_cusp_loop",
     "goal_pose_values",

@@ -17,10 +17,11 @@ from .animation import _check_frames, _update_manipulator, fit_to_poses
 from .draw import draw_manipulator, draw_slice
 from .style import CONTENT_WIDTH_PX, GLIDE_COLOR, PLATFORM_COLOR, S1_COLOR, WIDTH, check_axes, new_figure
 
-__all__ = ["draw_cusp_loop", "draw_loop_solutions", "fig_cusp_loop", "animate_cusp_loop"]
+__all__ = ["draw_cusp_loop", "draw_loop_solutions", "draw_loop_margins", "fig_cusp_loop", "animate_cusp_loop"]
 
 _OTHER_COLOR = "0.45"  # the two other solutions of the aspect
 _END_COLOR = "tab:cyan"  # the manipulator at the end of the loop
+_DET_COLOR = "tab:green"  # det J / (512 b h) along the loop
 
 
 def _loop_and_solutions(plan):
@@ -163,13 +164,65 @@ def draw_loop_solutions(ax, solutions, *, fontsize=9, legend=True):
     return lines
 
 
-def _draw_start_and_end(ax, plan, fontsize):
-    """The manipulator at the start (orange) and at the end (cyan) of the loop: same leg lengths."""
-    m = plan.manipulator
-    draw_manipulator(ax, m, plan.poses[0], label_points=False)
-    draw_manipulator(ax, m, plan.poses[-1], color=_END_COLOR, label_points=False, base=False)
-    fit_to_poses(ax, m, plan.poses[[0, -1]], pad=0.1)
+def draw_loop_margins(ax, solutions, *, fontsize=9, legend=True):
+    r"""Draw :math:`\det J / (512\,bh)` and :math:`g` of the manipulator along a loop, against 0.
+
+    From :func:`symmetric3rpr.loops.loop_solutions` (``det_j`` and ``g``), on the axis of
+    :func:`draw_loop_solutions`: :math:`\det J = 512\,bh\,g\,(r_\Gamma(\psi) - r)` (equation
+    (11)) vanishes on :math:`\Sigma_1` and :math:`\Sigma_2`, :math:`g` on :math:`\Sigma_2`.
+    Neither curve meets the zero line (black), not even where the loop crosses :math:`S_1`
+    (dotted lines): the pose never meets a singularity, though the joint path crosses
+    :math:`S_1` twice. The smallest value of each is marked.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    solutions : LoopSolutions
+    fontsize : float
+    legend : bool
+
+    Returns
+    -------
+    list of matplotlib.lines.Line2D
+        The curves of :math:`\det J / (512\,bh)` and of :math:`g`.
+    """
+    ax = check_axes(ax)
+    if not isinstance(solutions, LoopSolutions):
+        raise ValueError(f"solutions must be a LoopSolutions (loops.loop_solutions), got "
+                         f"{type(solutions).__name__}")
+    plan = solutions.plan
+    s, cuts = _along(solutions)
+    lines = ax.plot(s, solutions.det_j, color=_DET_COLOR, lw=2.0, zorder=5, gid="det_j",
+                    label=r"$\det J\,/\,(512\,bh)$")
+    lines += ax.plot(s, solutions.g, color=GLIDE_COLOR, lw=1.6, ls="--", zorder=5, gid="g", label="$g$")
+    ax.axhline(0.0, color="k", lw=1.0, zorder=3, gid="zero")
+    for x in (cuts or ()):
+        ax.axvline(x, color=S1_COLOR, lw=0.9, ls=":", zorder=2)
+    for line, values in zip(lines, (solutions.det_j, solutions.g), strict=True):
+        i = int(np.argmin(np.abs(values)))
+        ax.plot(s[i], values[i], "o", ms=5, mfc="white", mec=line.get_color(), zorder=6)
+    top = max(float(np.max(np.abs(solutions.det_j))), float(np.max(np.abs(solutions.g))))
+    ax.set_ylim(-0.25 * top, 1.15 * top) if min(np.min(solutions.det_j), np.min(solutions.g)) > 0 \
+        else ax.set_ylim(-1.15 * top, 1.15 * top)
+    ax.set_xlim(-0.04, 1.04)
+    if cuts:
+        ax.set_xticks([0.0, *cuts, 1.0], ["start", f"arc {plan.start_label}", f"arc {plan.goal_label}", "end"])
+    ax.set_xlabel("along the loop (not to scale)", fontsize=fontsize)
     ax.tick_params(labelsize=fontsize)
+    ax.grid(True, axis="y", lw=0.4, alpha=0.4)
+    if legend:
+        ax.legend(loc="lower center", ncol=2, fontsize=fontsize, framealpha=0.9)
+    return lines
+
+
+def _draw_pose(ax, plan, k, color, fontsize):
+    """The manipulator at pose ``k`` of the loop (0: start, -1: end), in the limits of both."""
+    m = plan.manipulator
+    draw_manipulator(ax, m, plan.poses[k], color=color, label_points=False)
+    fit_to_poses(ax, m, plan.poses[[0, -1]], pad=0.08)
+    ax.tick_params(labelsize=fontsize)
+    ax.xaxis.label.set_fontsize(fontsize)
+    ax.yaxis.label.set_fontsize(fontsize)
 
 
 def fig_cusp_loop(plan=None):
@@ -177,8 +230,9 @@ def fig_cusp_loop(plan=None):
 
     (a) The slice :math:`\rho_1^2 = c` with the loop (:func:`draw_cusp_loop`); (b) :math:`\psi` of
     the three solutions of the manipulator's aspect along it (:func:`draw_loop_solutions`);
-    (c) the manipulator at the start and at the end of the loop: the same leg lengths, two
-    assembly modes.
+    (c) :math:`\det J / (512\,bh)` and :math:`g` along it, against zero
+    (:func:`draw_loop_margins`): neither vanishes; (d), (e) the manipulator at the start and
+    at the end of the loop: the same leg lengths, two assembly modes.
 
     Parameters
     ----------
@@ -191,16 +245,27 @@ def fig_cusp_loop(plan=None):
     matplotlib.figure.Figure
     """
     plan, sols = _loop_and_solutions(plan)
-    fig = new_figure(3.1, width=WIDTH + 0.5)
-    fig.subplots_adjust(left=0.07, right=0.99, bottom=0.15, top=0.88, wspace=0.38)
-    ax_s, ax_psi, ax_m = fig.subplots(1, 3, width_ratios=(1.0, 1.1, 1.0))
+    fig = new_figure(6.1, width=WIDTH)
+    fig.subplots_adjust(left=0.1, right=0.985, bottom=0.08, top=0.955, hspace=0.4)
+    top, bottom = fig.add_gridspec(2, 1, height_ratios=(1.1, 1.0))
+    ax_s, ax_psi = (fig.add_subplot(g) for g in top.subgridspec(1, 2, wspace=0.45))
+    left, right = bottom.subgridspec(1, 2, width_ratios=(1.0, 1.25), wspace=0.3)
+    ax_det = fig.add_subplot(left)
+    ax_start, ax_end = (fig.add_subplot(g) for g in right.subgridspec(1, 2, wspace=0.08))
     draw_cusp_loop(ax_s, plan, sols)
     ax_s.tick_params(labelsize=9)
     ax_s.set_title(f"(a) slice $\\rho_1^2 = {plan.rho_sq[0, 0]:g}$", fontsize=10)
     draw_loop_solutions(ax_psi, sols)
+    ax_psi.set_xlabel("")
     ax_psi.set_title("(b) the solutions of its aspect", fontsize=10)
-    _draw_start_and_end(ax_m, plan, 9)
-    ax_m.set_title(f"(c) label {plan.start_label} \u2192 label {plan.goal_label}", fontsize=10)
+    draw_loop_margins(ax_det, sols)
+    ax_det.set_title("(c) neither vanishes", fontsize=10)
+    _draw_pose(ax_start, plan, 0, None, 9)
+    ax_start.set_title(f"(d) start, label {plan.start_label}", fontsize=10)
+    _draw_pose(ax_end, plan, -1, _END_COLOR, 9)
+    ax_end.set_ylabel("")
+    ax_end.tick_params(labelleft=False)
+    ax_end.set_title(f"(e) end, label {plan.goal_label}", fontsize=10)
     return fig
 
 

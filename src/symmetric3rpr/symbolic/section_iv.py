@@ -115,14 +115,61 @@ def _bifurcation_discriminant():
     return const, root, disc
 
 
+@functools.lru_cache(maxsize=None)
+def _discriminant_root_factors():
+    """(constant, the factors of low degree with their multiplicities, the octic Q) of P over Q."""
+    _, root, _ = _bifurcation_discriminant()
+    const, factors = sp.factor_list(root.as_expr())
+    factors = sorted(factors, key=lambda fm: sp.Poly(fm[0], b, d, h).total_degree())
+    *small, (q, q_mult) = factors
+    if q_mult != 1 or sp.Poly(q, b, d, h).total_degree() != 8:
+        raise RuntimeError("the bifurcation discriminant's root no longer has one octic factor")
+    return const, small, q
+
+
+def _factor_tex(f, m):
+    base = tex(f) if f.is_Symbol else rf"\left({tex(f)}\right)"
+    return base if m == 1 else f"{base}^{{{m}}}"
+
+
+def discriminant_root_parts():
+    r"""The square root :math:`P` of the bifurcation cubic's discriminant, in parts a page can hold.
+
+    :math:`P` factors over :math:`\mathbb{Q}` into a power of :math:`h`, five factors of low
+    degree and one octic :math:`Q`; printed whole, it is one formula about 2,600 px wide.
+
+    Returns
+    -------
+    (str, str)
+        Markdown of :math:`P` written with :math:`Q` (two inline formulas, with a space between
+        them where a line may break), and LaTeX of :math:`Q` by powers of :math:`b`, one line
+        per power (an ``aligned`` block, for a display).
+    """
+    const, small, q = _discriminant_root_factors()
+    parts = [_factor_tex(f, m) for f, m in small]
+    if const != 1:
+        parts.insert(0, tex(const))
+    half = (len(parts) + 1) // 2
+    inline = f"${' '.join(parts[:half])}$ $\\cdot {' '.join(parts[half:])}\\,Q$"
+    rows = []
+    for (k,), coeff in zip(sp.Poly(q, b).monoms(), sp.Poly(q, b).coeffs(), strict=True):
+        negative = sp.Poly(coeff, d, h).LC() < 0  # the sign it is written with (layout only)
+        c = sp.factor(-coeff if negative else coeff)
+        power = "" if k == 0 else " b" if k == 1 else f" b^{{{k}}}"
+        term = (rf"\left({tex(c)}\right)" if c.is_Add and k else tex(c)) + power
+        rows.append(("- " if negative else "" if not rows else "+ ") + term)
+    aligned = r" \\ &".join(rows)
+    return inline, rf"\begin{{aligned}} Q ={{}}& {aligned} \end{{aligned}}"
+
+
 @claim("IV", "The discriminant of this third degree polynomial is always nonnegative.", method="proof",
        scope=ADMISSIBLE)
 def bifurcation_discriminant_nonnegative():
     const, root, disc = _bifurcation_discriminant()
     ok = const > 0 and root is not None and (root**2 * const - disc).is_zero
-    P = tex(sp.factor(root.as_expr()))
-    found = (rf"$\operatorname{{disc}} = {tex(const)}\,P^2$ ($= 3\,(768P)^2$) with $P = {P}$: a "
-             r"positive constant times a square.")
+    found = (rf"$\operatorname{{disc}} = {tex(const)}\,P^2$ ($= 3\,(768P)^2$) with $P =$ "
+             rf"{discriminant_root_parts()[0]}, $Q$ an irreducible polynomial of degree 8 (in full in "
+             r"*Checking the paper*, Section IV): a positive constant times a square.")
     return ok, found
 
 
