@@ -17,6 +17,7 @@ from ._plotting_helpers import (
     png_width,
     visible_texts,
 )
+from .test_planning import rho_sq_and_jacobian
 
 
 @pytest.fixture(scope="module")
@@ -32,7 +33,7 @@ def _count_changes(plan):
 
 def test_fig_cusp_loop_draws_the_loop_the_solutions_and_both_ends(plan):
     fig = plotting.fig_cusp_loop(plan)
-    ax_s, ax_psi, ax_m = fig.axes
+    ax_s, ax_psi, ax_det, ax_start, ax_end = fig.axes
     assert 6.0 <= fig.get_figwidth() <= 7.0
     # (a) the loop in the (rho2^2, rho3^2) plane, and its two crossings of S1 where the number
     # of solutions of the direct kinematics changes, named by the labels left and taken.
@@ -57,7 +58,7 @@ def test_fig_cusp_loop_draws_the_loop_the_solutions_and_both_ends(plan):
         assert not np.any(np.isfinite(line.get_ydata())[~six])
     # (c) start and end: the same leg lengths (measured on the drawn platforms), two poses.
     base = plan.manipulator.base
-    start, end = (p.get_xy()[:3] for p in ax_m.patches[1:3])
+    start, end = (ax.patches[1].get_xy()[:3] for ax in (ax_start, ax_end))
     for B in (start, end):
         np.testing.assert_allclose(np.sum((B - base) ** 2, axis=1), plan.rho_sq[0], rtol=1e-9)
     assert np.max(np.abs(start - end)) > 0.1
@@ -101,8 +102,29 @@ def test_animate_cusp_loop_moves_round_and_arrives_in_another_mode(plan):
 def test_contrast_loop_is_drawn_back_in_its_start(plan):
     loop = cusp_loop(plan.manipulator, 4.0, 1, encircle=False)
     fig = plotting.fig_cusp_loop(loop)
-    start, end = (p.get_xy()[:3] for p in fig.axes[2].patches[1:3])
+    start, end = (ax.patches[1].get_xy()[:3] for ax in fig.axes[3:5])
     np.testing.assert_allclose(start, end, atol=1e-8)
+
+
+def test_fig_cusp_loop_panel_c_shows_det_j_and_g_away_from_zero(plan):
+    fig = plotting.fig_cusp_loop(plan)
+    ax_det = fig.axes[2]
+    m = plan.manipulator
+    by_gid = {ln.get_gid(): ln for ln in ax_det.lines if ln.get_gid()}
+    # det J of the continued poses: numpy's determinant of the jacobian of (4)-(6), scaled; and g.
+    jac = rho_sq_and_jacobian(m, *plan.poses.T)[1]
+    expected = np.linalg.det(jac) / (512.0 * m.b * m.h)
+    det = np.asarray(by_gid["det_j"].get_ydata())
+    np.testing.assert_allclose(det, expected, rtol=0, atol=1e-9 * np.max(np.abs(expected)))
+    g = plan.poses[:, 2]
+    np.testing.assert_array_equal(by_gid["g"].get_ydata(), g)
+    # The zero line is drawn and inside the view; both curves stay on one side of it.
+    zero = by_gid["zero"]
+    assert np.all(np.asarray(zero.get_ydata()) == 0.0)
+    lo, hi = ax_det.get_ylim()
+    assert lo < 0.0 < hi
+    assert np.all(det > 0) or np.all(det < 0)
+    assert np.all(g > 0) or np.all(g < 0)
 
 
 def test_refusals(plan):
@@ -115,3 +137,6 @@ def test_refusals(plan):
     with pytest.raises(ValueError, match="frames"):
         plotting.animate_cusp_loop(plan, frames=1)
     assert len(plotting.draw_loop_solutions(new_axes(), loop_solutions(plan))) == 3
+    with pytest.raises(ValueError, match="solutions must be a LoopSolutions"):
+        plotting.draw_loop_margins(new_axes(), plan)
+    assert len(plotting.draw_loop_margins(new_axes(), loop_solutions(plan))) == 2

@@ -2,7 +2,10 @@
 
 Each page is served from 127.0.0.1 and must load with no request to another host,
 no console error, no page error, no broken image, all its math typeset by the
-local MathJax, and no table or code block wider than its box at a 1280 px window. Uses Debian's chromium (/usr/bin/chromium) through Playwright; skipped
+local MathJax, and no table or code block wider than its box at a 1280 px window; no text of
+a figure, player or animation below 9 CSS px as shown at that window (from the size of its
+smallest text that each figure records in its PNG and each player on its frame, scaled by the
+width the page shows the image at), and no formula or table wider than its column. Uses Debian's chromium (/usr/bin/chromium) through Playwright; skipped
 only when chromium is absent and the environment variable CI is not set.
 
 Run after ``make book`` (``make browser`` does both).
@@ -10,15 +13,20 @@ Run after ``make book`` (``make browser`` does both).
 
 from __future__ import annotations
 
+import base64
 import functools
 import http.server
+import io
 import os
 import re
 import threading
 from pathlib import Path
-from urllib.parse import urlparse
+from urllib.parse import unquote, urlparse
 
 import pytest
+from PIL import Image
+
+from symmetric3rpr.plotting.style import MIN_TEXT_KEY, MIN_TEXT_PX
 
 ROOT = Path(__file__).resolve().parents[2]
 HTML = ROOT / "_build" / "html"
@@ -97,6 +105,76 @@ OVERFLOW_JS = """
   return found;
 }
 """
+
+
+# Every image of a page as shown: its source, natural and displayed widths, and the size of its
+# smallest text in pixels of the image where the player records it (data-min-text-px); and the
+# computed font size of every text of a player's controls. Formulas and tables whose box is
+# wider than their column, or reaches past its right edge (an inline formula cannot scroll).
+LEGIBILITY_JS = """
+() => {
+  const images = Array.from(document.querySelectorAll("article img")).map(img => ({
+    src: img.currentSrc || img.src, natural: img.naturalWidth,
+    shown: img.getBoundingClientRect().width, recorded: img.dataset.minTextPx || null}));
+  const controls = [];
+  for (const el of document.querySelectorAll("article .animation *")) {
+    const text = Array.from(el.childNodes).filter(n => n.nodeType === 3).map(n => n.textContent).join("").trim();
+    if (text && el.getBoundingClientRect().width > 0)
+      controls.push([text.slice(0, 30), parseFloat(getComputedStyle(el).fontSize)]);
+  }
+  const wide = [];
+  for (const el of document.querySelectorAll("article .MathJax, article .MathJax_Display, article table")) {
+    const column = el.closest("section, article").getBoundingClientRect();
+    const box = el.getBoundingClientRect();
+    if (box.width > 0 && (box.width > column.width + 1 || box.right > column.right + 1))
+      wide.push(`${el.tagName.toLowerCase()}.${el.className}: ${Math.round(box.width)} px, right edge ${Math.round(box.right)} > ${Math.round(column.right)}: ` + el.textContent.trim().slice(0, 40));
+  }
+  return {images, controls, wide};
+}
+"""
+
+
+def _recorded_min_text_px(image, base_url):
+    """The smallest text of an image in pixels of the image: ``data-min-text-px`` of the player,
+    else the PNG text chunk MIN_TEXT_KEY that the package's figures write; None if neither."""
+    if image["recorded"] is not None:
+        return float(image["recorded"])
+    src = image["src"]
+    if src.startswith("data:image/png;base64,"):
+        data = base64.b64decode(src.split(",", 1)[1])
+    elif src.startswith(base_url):
+        path = HTML / unquote(urlparse(src).path).lstrip("/")
+        if path.suffix.lower() != ".png":
+            return None
+        data = path.read_bytes()
+    else:
+        return None
+    value = Image.open(io.BytesIO(data)).info.get(MIN_TEXT_KEY)
+    return None if value is None else float(value)
+
+
+def legibility_problems(found, base_url):
+    """Texts of the page's figures, players and animations below MIN_TEXT_PX CSS px as shown
+    (for an image: its smallest text in image pixels times shown / natural width), and
+    formulas or tables wider than their column. Returns (problems, the smallest text size)."""
+    problems, smallest = [], float("inf")
+    for image in found["images"]:
+        if not image["natural"]:
+            continue
+        px = _recorded_min_text_px(image, base_url)
+        if px is None:
+            problems.append(f"image with no recorded text size: {image['src'][:60]}")
+            continue
+        shown = px * image["shown"] / image["natural"]
+        smallest = min(smallest, shown)
+        if shown < MIN_TEXT_PX:
+            problems.append(f"text of {shown:.2f} CSS px in {image['src'][:60]} "
+                            f"(shown {image['shown']:.0f} of {image['natural']} px)")
+    for text, size in found["controls"]:
+        smallest = min(smallest, size)
+        if size < MIN_TEXT_PX:
+            problems.append(f"player text {text!r} at {size} CSS px")
+    return problems + [f"wider than its column: {w}" for w in found["wide"]], smallest
 
 
 class _QuietHandler(http.server.SimpleHTTPRequestHandler):
@@ -185,6 +263,7 @@ def test_page(server, browser, page):
         math_problems = tab.evaluate(MATH_PROBLEMS_JS)
         broken = tab.evaluate(BROKEN_IMAGES_JS)
         overflowing = tab.evaluate(OVERFLOW_JS)
+        found = tab.evaluate(LEGIBILITY_JS)
     finally:
         context.close()
 
@@ -196,3 +275,6 @@ def test_page(server, browser, page):
     assert not broken, f"{page}: broken images: {broken[:5]}"
     assert not math_problems, f"{page}: untypeset math: {math_problems[:5]}"
     assert not overflowing, f"{page}: scrolls horizontally at 1280 px: {overflowing[:5]}"
+    legibility, smallest = legibility_problems(found, server)
+    assert not legibility, f"{page}: at 1280 px (smallest text {smallest:.2f} CSS px): {legibility[:5]}"
+    print(f"{page}: smallest text of a figure or player {smallest:.2f} CSS px")  # seen with -s

@@ -11,6 +11,8 @@ import re
 
 from matplotlib import animation
 
+from .style import smallest_text_px
+
 
 def _svg_icon(body):
     """A 1em inline SVG icon (no font, no namespace URL needed inside HTML)."""
@@ -47,7 +49,10 @@ def animation_html(anim):
     style sheet from a CDN for the icons of its buttons. This removes that
     ``<link>`` and replaces each ``<i class="fa ...">`` icon by an inline SVG
     drawing, so the player scrubs in any browser, offline, whatever its fonts;
-    the frames are shown at the full width of the column that holds the player.
+    the frames are shown at the full width of the column that holds the player. The frame
+    ``<img>`` carries ``data-min-text-px``: the size of the smallest text of the figure in
+    pixels of a frame (measured after the last frame is drawn: the texts of a frame keep their
+    sizes from frame to frame), for the browser test to scale by the width it is shown at.
 
     Parameters
     ----------
@@ -65,7 +70,9 @@ def animation_html(anim):
     html = re.sub(r'<i class="fa ([^"]*)"\s*>\s*</i>', _icon, html)
     # The player fills the width of the page's column (its frames are scaled to it).
     html = html.replace('<div class="animation">', '<div class="animation" style="display:block">')
-    html = re.sub(r'<img id="(_anim_img\w*)">', r'<img id="\1" style="width:100%;height:auto">', html)
+    smallest = smallest_text_px(anim._fig)  # laid out: to_jshtml drew every frame
+    html = re.sub(r'<img id="(_anim_img\w*)">',
+                  rf'<img id="\1" style="width:100%;height:auto" data-min-text-px="{smallest:.3f}">', html)
     # Any remaining absolute URL would break offline reading: refuse rather than ship it.
     if re.search(r"https?://", html):
         raise RuntimeError("animation HTML still references a network URL")

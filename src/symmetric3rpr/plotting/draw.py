@@ -447,7 +447,7 @@ def draw_slice_3d(ax, m, c, n_psi=121, n_s=16):
         ax.plot(ln[:, 1], ln[:, 2], ln[:, 0], color=CUSP_COLOR, lw=2.0, zorder=10)
     ax.set_xlabel(r"$\rho_2^2$", labelpad=-4)
     ax.set_ylabel(r"$\rho_3^2$", labelpad=-4)
-    ax.tick_params(labelsize=7, pad=-2)
+    ax.tick_params(labelsize=8.5, pad=-2)
     ax.tick_params(axis="z", pad=0)
     few_ticks(ax, 3)
     ax.view_init(elev=28, azim=-52)

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 from matplotlib.patches import Patch
+from matplotlib.ticker import MaxNLocator
 
 from .._validation import finite_scalar
 from ..assembly_modes import pose_values
@@ -192,7 +193,8 @@ def fig_critical_surfaces(m=None, *, g_max=1.0, n_psi=91, n_g=9):
     ax.set_ylabel(r"$r$")
     ax.set_zlabel(r"$g$")
     ax.set_xticks([-np.pi / 2, -np.pi / 4, 0, np.pi / 4, np.pi / 2],
-                  [r"$-\frac{\pi}{2}$", r"$-\frac{\pi}{4}$", "0", r"$\frac{\pi}{4}$", r"$\frac{\pi}{2}$"])
+                  [r"$-\pi/2$", r"$-\pi/4$", "0", r"$\pi/4$", r"$\pi/2$"])
+    ax.yaxis.set_major_locator(MaxNLocator(4))  # r: few enough ticks not to overlap at this angle
     ax.view_init(elev=22, azim=-58)
     ax.set_proj_type("ortho")
     ax.set_box_aspect((1.6, 1.0, 0.8), zoom=1.15)
@@ -267,8 +269,8 @@ def _bifurcation_axes(a):
     for axis in (a.xaxis, a.yaxis, a.zaxis):
         axis.set_rotate_label(False)
         axis.label.set_rotation(0)
-    a.tick_params(labelsize=7, pad=0)
-    few_ticks(a, 5)
+    a.tick_params(labelsize=8.5, pad=0)
+    few_ticks(a, 4)
     a.view_init(elev=24, azim=-130)
     a.set_box_aspect(None, zoom=0.9)
 

@@ -12,6 +12,7 @@ import io
 
 import numpy as np
 from matplotlib.figure import Figure
+from matplotlib.text import Text
 from matplotlib.ticker import MaxNLocator
 
 from .._validation import last_axis
@@ -39,9 +40,13 @@ WIDTH = 6.5  # inches: every figure is about this wide
 # give 790 px, so 688 is the smallest width a reader at 1280 px or more sees.
 CONTENT_WIDTH_PX = 688
 MIN_TEXT_PX = 9  # no text of a figure smaller than this, as displayed (issue 12)
+# The PNG text chunk where a figure records the size of its smallest text, in pixels of the
+# image: the browser test (tests/browser) reads it and scales it by the width the page shows.
+MIN_TEXT_KEY = "symmetric3rpr:min-text-px"
+PNG_DPI = 110  # the resolution of the PNGs the book shows (PaperFigure._repr_png_)
 PI_TICKS = (np.arange(9) * np.pi / 4,
-            ["0", r"$\frac{\pi}{4}$", r"$\frac{\pi}{2}$", r"$\frac{3\pi}{4}$", r"$\pi$",
-             r"$\frac{5\pi}{4}$", r"$\frac{3\pi}{2}$", r"$\frac{7\pi}{4}$", r"$2\pi$"])
+            ["0", r"$\pi/4$", r"$\pi/2$", r"$3\pi/4$", r"$\pi$",
+             r"$5\pi/4$", r"$3\pi/2$", r"$7\pi/4$", r"$2\pi$"])
 
 
 class PaperFigure(Figure):
@@ -54,9 +59,37 @@ class PaperFigure(Figure):
     """
 
     def _repr_png_(self):
+        # Laid out first (tick labels exist only then), so that the smallest text is measured
+        # on the artists the PNG will show, and recorded in it (MIN_TEXT_KEY).
+        self.draw_without_rendering()
+        smallest = smallest_text_px(self, PNG_DPI)
         buf = io.BytesIO()
-        self.savefig(buf, format="png", dpi=110)
+        self.savefig(buf, format="png", dpi=PNG_DPI, metadata={MIN_TEXT_KEY: f"{smallest:.3f}"})
         return buf.getvalue()
+
+
+def visible_texts(fig):
+    """Every text of a laid-out figure that shows: visible, not empty, in a visible axes."""
+    return [t for t in fig.findobj(Text) if t.get_visible() and t.get_text().strip()
+            and (t.axes is None or t.axes.get_visible())]
+
+
+FRACTION_SHRINK = 0.7  # mathtext sets the numerator and denominator of \\frac at 0.7 of the size
+
+
+def text_px(text, dpi):
+    r"""The size of a text artist in pixels of an image at ``dpi``: font size in points times
+    dpi / 72, times 0.7 for a mathtext ``\frac`` (its parts are set smaller, as a script)."""
+    shrink = FRACTION_SHRINK if r"\frac" in text.get_text() else 1.0
+    return text.get_fontsize() * shrink * dpi / 72.0
+
+
+def smallest_text_px(fig, dpi=None):
+    """The size of the figure's smallest visible text (:func:`text_px`) in pixels of an image at
+    ``dpi`` (default the figure's). The figure must have been laid out (drawn or
+    ``draw_without_rendering``), or its tick labels are not counted. inf if it has no text."""
+    dpi = fig.dpi if dpi is None else dpi
+    return min((text_px(t, dpi) for t in visible_texts(fig)), default=float("inf"))
 
 
 def new_figure(height, width=WIDTH, **kwargs):

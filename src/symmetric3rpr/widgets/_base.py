@@ -33,6 +33,7 @@ from matplotlib.ticker import MaxNLocator
 
 from .. import plotting
 from ..example import GOAL_POSE
+from ..plotting.style import CONTENT_WIDTH_PX
 
 DEG = np.pi / 180.0
 GOAL_DEGREES = (round(GOAL_POSE[0] / DEG, 9), *GOAL_POSE[1:])
@@ -355,7 +356,15 @@ def slider(description, value, lo, hi, step, fmt=".2f"):
 
 
 def player(explorer, frame_values, interval):
-    """An offline jshtml player: ``explorer.render`` at each dict of ``frame_values``."""
+    """An offline jshtml player: ``explorer.render`` at each dict of ``frame_values``.
+
+    The book shows the player at the width of its column (``CONTENT_WIDTH_PX``): a figure wider
+    than that is made that wide (in inches at its dpi, its shape kept), so that its text is
+    shown at its size in points as CSS px, not shrunk with the image.
+    """
+    width, height = explorer.figure.get_size_inches()
+    fit = min(1.0, CONTENT_WIDTH_PX / (width * explorer.figure.dpi))
+    explorer.figure.set_size_inches(width * fit, height)
 
     def frame(i):
         explorer._render_frame(frame_values[i])

@@ -108,7 +108,7 @@ class DeltoidExplorer(Explorer):
         ax.plot(c, cusp_count(m, c), color="k", lw=1.5, drawstyle="steps-post")
         for k, bk in enumerate(beta, start=1):
             ax.axvline(bk, color=plotting.BIFURCATION_COLORS[k - 1], ls="--", lw=1)
-            ax.text(bk, 3.05 + 0.12 * (k - 1), f" β{k}", fontsize=8,
+            ax.text(bk, 3.05 + 0.12 * (k - 1), f" β{k}", fontsize=9,
                     color=plotting.BIFURCATION_COLORS[k - 1], ha="left", va="bottom")
         ax.set_xlim(0.0, top)
         ax.set_ylim(-0.2, 3.4)

@@ -258,7 +258,7 @@ class PathExplorer(Explorer):
         ax_dist.set_ylim(0.0, 1.08 * float(np.max(dist)))
         ax_dist.set_xlim(0, len(plan) - 1)
         ax_dist.set_xlabel("sample")
-        ax_dist.set_title("distances: |g| to Σ2 (red), |r − r_Γ(ψ)| to Σ1 (blue)", fontsize=9)
+        ax_dist.set_title("distances: |g| to Σ2 (red),\n|r − r_Γ(ψ)| to Σ1 (blue)", fontsize=9)
         self._background = None
 
     def _draw_frame(self, plan, frame):
