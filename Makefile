@@ -6,7 +6,7 @@ STAMP  := $(VENV)/.installed
 MD_NOTEBOOKS := $(wildcard book/*.md notebooks/*.md)
 JB_FLAGS := -n -W --keep-going
 
-.PHONY: all setup book test lint unit nbmake book-strict browser bench notebooks lab lock clean
+.PHONY: all setup book pdf test lint unit nbmake book-strict browser bench notebooks lab lock clean
 
 all: test
 
@@ -30,6 +30,11 @@ book: $(STAMP)
 	$(BIN)/jupyter-book build . $(JB_FLAGS)
 	@echo "Book: $(CURDIR)/_build/html/index.html"
 
+# The whole book as one PDF, printed by the chromium of the browser test (offline): the pages
+# in the order of _toc.yml, internal links kept, MathJax typeset, the web pages' numbers.
+pdf: book
+	$(BIN)/python book/_ext/print_pdf.py _build/html _build/pdf/book.pdf
+
 lint: $(STAMP)
 	$(BIN)/ruff check src tests benchmarks tools book/_ext
 	$(BIN)/python tools/check_structure.py src
@@ -43,8 +48,9 @@ nbmake: notebooks
 	    $(MD_NOTEBOOKS:.md=.ipynb)
 
 # Every page of _build/html in headless chromium (/usr/bin/chromium): no request off
-# 127.0.0.1, no console error, no broken image, all math typeset.
-browser: book
+# 127.0.0.1, no console error, no broken image, all math typeset, no text below 9 px; and
+# the PDF (tests/browser/test_pdf.py).
+browser: pdf
 	$(BIN)/python -m pytest -q -p no:cacheprovider tests/browser
 
 test: lint unit nbmake browser

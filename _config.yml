@@ -67,6 +67,8 @@ sphinx:
     - sphinx_exercise
   local_extensions:
     paper_numbers: book/_ext
+    # The bibliography labelled by author and year, as the citations are.
+    author_year_labels: book/_ext
   config:
     # A cell that raises fails the build.
     nb_execution_raise_on_error: true
@@ -133,7 +135,7 @@ sphinx:
       showMathMenu: true
       messageStyle: "none"
     bibtex_reference_style: author_year
-    bibtex_default_style: plain
+    bibtex_default_style: author_year_list
     autodoc_member_order: bysource
     autodoc_typehints: none
     autodoc_default_options:

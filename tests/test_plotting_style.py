@@ -1,8 +1,11 @@
 """Tests of symmetric3rpr.plotting.style: the shared figure class, argument checks and sizes."""
 
+import io
+
 import numpy as np
 import pytest
 from matplotlib.figure import Figure
+from PIL import Image
 
 import symmetric3rpr as s3
 from symmetric3rpr import plotting
@@ -50,3 +53,22 @@ def test_every_public_name_is_importable_from_the_package():
         assert getattr(plotting, name) is not None
     assert plotting.goal_pose_values is s3.assembly_modes.pose_values
     assert plotting.GOAL_POSE == s3.example.GOAL_POSE
+
+
+def test_png_records_the_size_of_its_smallest_text():
+    # The PNG the book shows records its smallest text in pixels of the image (the browser test
+    # scales it by the width shown): 6 pt at 110 dpi is 9.17 px; a \frac is set at 0.7 of that.
+    fig = plotting.style.new_figure(3.0)
+    ax = fig.add_subplot()
+    ax.tick_params(labelsize=12)
+    ax.xaxis.label.set_fontsize(12)
+    ax.set_title("title", fontsize=12)
+    ax.text(0.5, 0.5, "small", fontsize=6)
+    recorded = float(Image.open(io.BytesIO(fig._repr_png_())).info[plotting.style.MIN_TEXT_KEY])
+    assert recorded == pytest.approx(6 * plotting.style.PNG_DPI / 72, abs=1e-3)
+    ax.text(0.2, 0.2, r"$\frac{\pi}{4}$", fontsize=10)
+    recorded = float(Image.open(io.BytesIO(fig._repr_png_())).info[plotting.style.MIN_TEXT_KEY])
+    assert recorded == pytest.approx(min(6, 0.7 * 10) * plotting.style.PNG_DPI / 72, abs=1e-3)
+    ax.texts[0].set_visible(False)  # hidden text is not counted
+    recorded = float(Image.open(io.BytesIO(fig._repr_png_())).info[plotting.style.MIN_TEXT_KEY])
+    assert recorded == pytest.approx(7 * plotting.style.PNG_DPI / 72, abs=1e-3)

@@ -12,7 +12,6 @@ from matplotlib import animation
 
 from ..loops import LoopSolutions, example_loop, loop_solutions
 from ..planning import PathPlan
-from ..singularities import jacobian_determinant
 from .animation import _check_frames, _update_manipulator, fit_to_poses
 from .draw import draw_manipulator, draw_slice
 from .style import CONTENT_WIDTH_PX, GLIDE_COLOR, PLATFORM_COLOR, S1_COLOR, WIDTH, check_axes, new_figure
@@ -276,7 +275,7 @@ def animate_cusp_loop(plan=None, *, frames=60, interval=80, dpi=None):
     copy of its start pose; middle, the slice with the loop (:func:`draw_cusp_loop`) and the
     current joint point; right, :math:`\psi` of the solutions of its aspect
     (:func:`draw_loop_solutions`) with the current sample. The title gives the label, the
-    number of solutions of the aspect and :math:`\det J`, which never vanishes. At the last
+    number of solutions of the aspect and :math:`\det J / (512\,bh)`, which never vanishes. At the last
     frame the leg lengths are those of the first and the pose is another.
 
     Parameters
@@ -322,7 +321,7 @@ def animate_cusp_loop(plan=None, *, frames=60, interval=80, dpi=None):
                      (ax_psi, "\u03c8 of the solutions of its aspect")):
         ax.set_title(name, fontsize=8)
     title = fig.suptitle("", fontsize=9)
-    dets = jacobian_determinant(m, poses[:, 0], poses[:, 1], poses[:, 2])
+    dets = sols.det_j[index]  # det J / (512 b h) of the poses shown
 
     def update(k):
         i = index[k]
@@ -332,7 +331,7 @@ def animate_cusp_loop(plan=None, *, frames=60, interval=80, dpi=None):
         where = "back at the start's leg lengths" if k == len(index) - 1 else \
             f"{sols.count[i]} solution{'s' if sols.count[i] > 1 else ''} in its aspect"
         title.set_text(f"\u03c1\u2081\u00b2 = {plan.rho_sq[i, 0]:g}: label {plan.labels[i]}, "
-                       f"det J = {dets[k]:.3g}  ({where})")
+                       f"det J/(512bh) = {dets[k]:.3f}  ({where})")
         return [arts["platform"], arts["legs"], arts["joints"], dot, now, title]
 
     update(0)
