@@ -6,7 +6,7 @@ STAMP  := $(VENV)/.installed
 MD_NOTEBOOKS := $(wildcard book/*.md notebooks/*.md)
 JB_FLAGS := -n -W --keep-going
 
-.PHONY: all setup book pdf test lint unit nbmake book-strict browser bench notebooks lab lock clean
+.PHONY: all setup book book-rebuild pdf test lint unit nbmake book-strict browser bench notebooks lab lock clean
 
 all: test
 
@@ -35,6 +35,13 @@ book: $(STAMP)
 pdf: book
 	$(BIN)/python book/_ext/print_pdf.py _build/html _build/pdf/book.pdf
 
+# A user's sequence: build, then touch every page (as a git checkout or pull that changes them
+# does) and build again, so the pages are read back with their notebooks from the execution cache
+# (another code path than a first build: it once crashed in myst-nb on a rendered thematic break).
+book-rebuild: book
+	touch $(MD_NOTEBOOKS)
+	$(MAKE) --no-print-directory book
+
 lint: $(STAMP)
 	$(BIN)/ruff check src tests benchmarks tools book/_ext
 	$(BIN)/python tools/check_structure.py src
@@ -53,7 +60,7 @@ nbmake: notebooks
 browser: pdf
 	$(BIN)/python -m pytest -q -p no:cacheprovider tests/browser
 
-test: lint unit nbmake browser
+test: lint unit nbmake book-rebuild browser
 
 notebooks: $(STAMP)
 	$(BIN)/jupytext --quiet --to ipynb $(MD_NOTEBOOKS)

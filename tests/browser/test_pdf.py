@@ -93,7 +93,11 @@ def test_internal_links_land_in_the_document(reader):
                 dangling.append(dest)
     assert links > 100, links
     assert not dangling, dangling[:5]
-    assert len(reader.outline) >= 5  # an outline of the headings
+    assert _outline_size(reader.outline) >= len(_toc_pages())  # an outline of the headings
+
+
+def _outline_size(outline):
+    return sum(_outline_size(item) if isinstance(item, list) else 1 for item in outline)
 
 
 def test_pages_link_to_the_pdf():
