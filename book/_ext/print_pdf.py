@@ -82,7 +82,10 @@ async ([pages, base]) => {
   await new Promise(done => MathJax.Hub.Queue(["Typeset", MathJax.Hub], () => done(true)));
   await Promise.all(Array.from(document.images).map(img => img.complete ? null :
     new Promise(done => { img.onload = img.onerror = done; })));
-  return document.querySelectorAll(".print-chapter").length + 1;
+  const broken = Array.from(document.querySelectorAll("article img"))
+    .filter(img => !img.complete || img.naturalWidth === 0).map(img => img.src.slice(0, 60));
+  return {chapters: document.querySelectorAll(".print-chapter").length + 1,
+          images: document.querySelectorAll("article img").length, broken};
 }
 """
 
@@ -92,6 +95,9 @@ PRINT_CSS = """
 .header-article-items, .bd-search { display: none !important; }
 .bd-main, .bd-content, .bd-article-container, .bd-page-width { max-width: 100% !important; }
 .print-chapter { break-before: page; }
+/* The theme's print style hides each page's first h1 (it prints the title apart): keep the
+   chapters' titles. */
+.bd-main .bd-content .bd-article .print-chapter h1 { display: block !important; }
 figure, img, .MathJax_Display, table { break-inside: avoid; }
 """
 
@@ -111,8 +117,9 @@ class _QuietHandler(http.server.SimpleHTTPRequestHandler):
 
 
 def print_book(html_dir, pdf_path):
-    """Print the book of ``html_dir`` as one PDF at ``pdf_path``; returns the number of pages
-    of the book printed (chapters, explorers and reference pages)."""
+    """Print the book of ``html_dir`` as one PDF at ``pdf_path``; returns ``{"chapters": the
+    number of pages of the book printed, "images": of images, "broken": []}`` (RuntimeError if
+    an image did not load)."""
     html_dir, pdf_path = Path(html_dir), Path(pdf_path)
     pages = toc_pages()
     missing = [p for p in pages if not (html_dir / p).is_file()]
@@ -139,6 +146,8 @@ def print_book(html_dir, pdf_path):
             tab.add_style_tag(content=PRINT_CSS)
             keys = [{"path": page, "key": page.removesuffix(".html").replace("/", "-")} for page in pages]
             printed = tab.evaluate(COMBINE_JS, [keys, base])
+            if printed["broken"]:
+                raise RuntimeError(f"images that did not load: {printed['broken'][:5]}")
             tab.wait_for_load_state("networkidle")
             tab.pdf(path=str(pdf_path), format="A4", print_background=True, outline=True, tagged=True,
                     margin={"top": "15mm", "bottom": "15mm", "left": "12mm", "right": "12mm"})
@@ -153,7 +162,7 @@ def main(argv):
     html_dir = Path(argv[1]) if len(argv) > 1 else ROOT / "_build" / "html"
     pdf_path = Path(argv[2]) if len(argv) > 2 else ROOT / "_build" / "pdf" / "book.pdf"
     printed = print_book(html_dir, pdf_path)
-    print(f"PDF: {pdf_path} ({printed} pages of the book)")
+    print(f"PDF: {pdf_path} ({printed['chapters']} pages of the book, {printed['images']} images)")
 
 
 if __name__ == "__main__":

@@ -54,7 +54,8 @@ def test_every_page_of_the_book_is_in_the_pdf(text):
     for page in pages:
         title = _title(page)
         assert len(title) >= 5, (page, title)
-        assert title in text, f"{page}: title {title!r} not in the PDF"
+        # as extracted: the words, with line breaks and spaces where the PDF's layout puts them
+        assert re.sub(r"\s+", "", title) in re.sub(r"\s+", "", text), f"{page}: title {title!r} not in the PDF"
 
 
 def test_every_figure_is_in_the_pdf(reader, text):
