@@ -145,13 +145,14 @@ OVERFLOW_JS = """
 """
 
 
-# Every image of a page as shown: its source, natural and displayed widths, and the size of its
+# Every image of a figure or cell output (not the theme's icons) as shown: its source, natural and displayed widths, and the size of its
 # smallest text in pixels of the image where the player records it (data-min-text-px); and the
 # computed font size of every text of a player's controls. Formulas and tables whose box is
 # wider than their column, or reaches past its right edge (an inline formula cannot scroll).
 LEGIBILITY_JS = """
 () => {
-  const images = Array.from(document.querySelectorAll("article img")).map(img => ({
+  const shown = document.querySelectorAll("article .cell_output img, article figure img");
+  const images = Array.from(shown).map(img => ({
     src: img.currentSrc || img.src, natural: img.naturalWidth,
     shown: img.getBoundingClientRect().width, recorded: img.dataset.minTextPx || null}));
   const controls = [];
@@ -164,8 +165,13 @@ LEGIBILITY_JS = """
   for (const el of document.querySelectorAll("article .MathJax, article .MathJax_Display, article table")) {
     const column = el.closest("section, article").getBoundingClientRect();
     const box = el.getBoundingClientRect();
-    if (box.width > 0 && (box.width > column.width + 1 || box.right > column.right + 1))
-      wide.push(`${el.tagName.toLowerCase()}.${el.className}: ${Math.round(box.width)} px, right edge ${Math.round(box.right)} > ${Math.round(column.right)}: ` + el.textContent.trim().slice(0, 40));
+    // MathJax clips an inline formula wider than its line to the line: its inner span.math
+    // keeps the formula's real width as its scrollWidth.
+    const width = Math.max(box.width, el.scrollWidth,
+                           ...Array.from(el.querySelectorAll("span.math")).map(m => m.scrollWidth));
+    if (box.width > 0 && (width > column.width + 1 || box.right > column.right + 1))
+      wide.push(`${el.tagName.toLowerCase()}.${el.className}: ${Math.round(width)} px, right edge `
+                + `${Math.round(box.right)} > ${Math.round(column.right)}: ` + el.textContent.trim().slice(0, 40));
   }
   return {images, controls, wide};
 }

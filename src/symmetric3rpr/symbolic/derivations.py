@@ -177,6 +177,22 @@ def tex(expr):
     return sp.latex(expr)
 
 
+def tex_inline_pieces(expr):
+    """Markdown of a long expression as two inline formulas, cut at the top-level sign nearest
+    its middle (``"$a + b$ $- c$"``), so that a line of the page may break between them: an
+    inline formula does not break, and one wider than the column overflows it."""
+    text = sp.latex(expr)
+    depth, cuts = 0, []
+    for i, ch in enumerate(text):
+        depth += (ch in "{(") - (ch in "})")
+        if depth == 0 and text[i:i + 3] in (" + ", " - "):
+            cuts.append(i)
+    if not cuts:
+        return f"${text}$"
+    cut = min(cuts, key=lambda i: abs(i - len(text) / 2))
+    return f"${text[:cut]}$ ${text[cut + 1:]}$"
+
+
 def positive_when_admissible(expr):
     """Whether a rational function of (b, d, h) is visibly > 0 for every b > 0, h != 0 (real d).
 

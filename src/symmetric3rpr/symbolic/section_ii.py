@@ -28,6 +28,7 @@ from .derivations import (
     s,
     t,
     tex,
+    tex_inline_pieces,
     vanishes_on_circle,
 )
 
@@ -92,7 +93,8 @@ def cubic_in_tan_psi():
     cubic = derived_cubic()
     ratio = constant_ratio(cubic.as_expr(), printed()["cubic"], t, delta2, delta3)
     found = (r"The resultant in $r$ of (7) and (8), made homogeneous in $(\cos\psi, \sin\psi)$ and divided by "
-             rf"$\cos^3\psi$, is $-2$ times ${tex(cubic.as_expr())}$, which is the printed (9) (ratio ${tex(ratio)}$).")
+             rf"$\cos^3\psi$, is $-2$ times {tex_inline_pieces(cubic.as_expr())}, which is the printed (9) "
+             rf"(ratio ${tex(ratio)}$).")
     return ratio == 1, found
 
 

@@ -33,6 +33,7 @@ from .derivations import (
     s2_equation,
     t,
     tex,
+    tex_inline_pieces,
     u0,
     vanishes_on_circle,
     vanishes_on_parameterisation,
@@ -261,7 +262,8 @@ def only_three_singular_points():
 def deltoid_shape():
     w12 = _inflection_wronskians()[0]
     ratio = constant_ratio(w12, 4 * b * _stationary().as_expr() ** 2 / (h * (1 + t**2) ** 6), t)
-    found = (rf"$\det(P', P'') = {tex(w12)} = 4b\,(13)^2/(h(1 + t^2)^6)$: it vanishes only at the cusps, so the "
+    found = (rf"$\det(P', P'') =$ {tex_inline_pieces(w12)} $= 4b\,(13)^2/(h(1 + t^2)^6)$: it vanishes only at "
+             r"the cusps, so the "
              r"three arcs have no inflection point and all turn the same way (the sign of $b/h$); $C$ is closed "
              r"(period $\pi$ in $\psi$) with three cusps.")
     return ratio == 1, found
