@@ -56,9 +56,12 @@ async ([pages, base]) => {
     }
     // An animation player shows its first frame (its script does not run once moved here).
     for (const player of root.querySelectorAll(".animation")) {
-      const script = player.parentElement.querySelector("script");
-      const frame = script && script.textContent.match(/frames\[0\]\s*=\s*"([^"]+)"/);
+      // matplotlib's player: a script defines the class, the one after the player fills frames[].
       const img = player.querySelector("img");
+      const script = Array.from(player.parentElement.querySelectorAll("script"))
+        .find(sc => sc.textContent.includes("frames[0]")
+                    && (!img || sc.textContent.includes(img.id.split("--").pop())));
+      const frame = script && script.textContent.match(/frames\[0\]\s*=\s*"([^"]+)"/);
       if (frame && img) img.setAttribute("src", frame[1].replace(/\\\n/g, ""));
     }
   };
