@@ -43,7 +43,9 @@ def text(reader):
 def _title(page):
     """The words of a built page's title before any formula (MathJax's glyphs do not extract)."""
     source = (HTML / page).read_text(encoding="utf-8")
-    h1 = re.search(r"<h1[^>]*>(.*?)</h1>", source, flags=re.S).group(1)
+    # the article's own h1 (with its headerlink), not the theme's print-only title
+    h1 = [h for h in re.findall(r"<h1[^>]*>(.*?)</h1>", source, flags=re.S) if "headerlink" in h][0]
+    h1 = re.split(r'<span class="math', h1)[0]  # MathJax's glyphs extract as other letters
     words = html.unescape(re.sub(r"<[^>]+>", "", h1)).split("\\(")[0]
     return re.sub(r"\s+", " ", words.replace("#", "")).strip(" :")
 
