@@ -6,7 +6,7 @@ STAMP  := $(VENV)/.installed
 MD_NOTEBOOKS := $(wildcard book/*.md notebooks/*.md)
 JB_FLAGS := -n -W --keep-going
 
-.PHONY: all setup book book-rebuild test lint unit nbmake book-strict browser bench notebooks lab lock clean
+.PHONY: all setup book book-rebuild pdf test lint unit nbmake book-strict browser bench notebooks lab lock clean
 
 all: test
 
@@ -30,6 +30,11 @@ book: $(STAMP)
 	$(BIN)/jupyter-book build . $(JB_FLAGS)
 	@echo "Book: $(CURDIR)/_build/html/index.html"
 
+# The whole book as one PDF, printed by the chromium of the browser test (offline): the pages
+# in the order of _toc.yml, internal links kept, MathJax typeset, the web pages' numbers.
+pdf: book
+	$(BIN)/python book/_ext/print_pdf.py _build/html _build/pdf/book.pdf
+
 # A user's sequence: build, then touch every page (as a git checkout or pull that changes them
 # does) and build again, so the pages are read back with their notebooks from the execution cache
 # (another code path than a first build: it once crashed in myst-nb on a rendered thematic break).
@@ -50,8 +55,9 @@ nbmake: notebooks
 	    $(MD_NOTEBOOKS:.md=.ipynb)
 
 # Every page of _build/html in headless chromium (/usr/bin/chromium): no request off
-# 127.0.0.1, no console error, no broken image, all math typeset.
-browser: book
+# 127.0.0.1, no console error, no broken image, all math typeset, no text below 9 px; and
+# the PDF (tests/browser/test_pdf.py).
+browser: pdf
 	$(BIN)/python -m pytest -q -p no:cacheprovider tests/browser
 
 test: lint unit nbmake book-rebuild browser

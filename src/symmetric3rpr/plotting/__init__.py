@@ -59,7 +59,7 @@ from .figures import (
     fig_slices,
     goal_pose_values,
 )
-from .loops import animate_cusp_loop, draw_cusp_loop, draw_loop_solutions, fig_cusp_loop
+from .loops import animate_cusp_loop, draw_cusp_loop, draw_loop_margins, draw_loop_solutions, fig_cusp_loop
 from .strokes import fig_stroke_bands, fig_stroke_plans
 from .style import (
     ASPECT_LABEL_COLORS,
@@ -109,6 +109,7 @@ __all__ = [
     "animate_plan",
     "draw_cusp_loop",
     "draw_loop_solutions",
+    "draw_loop_margins",
     "fig_cusp_loop",
     "fig_stroke_bands",
     "fig_stroke_plans",
