@@ -6,7 +6,7 @@ STAMP  := $(VENV)/.installed
 MD_NOTEBOOKS := $(wildcard book/*.md notebooks/*.md)
 JB_FLAGS := -n -W --keep-going
 
-.PHONY: all setup book book-rebuild test lint unit nbmake book-strict browser bench notebooks lab lock clean
+.PHONY: all setup book book-rebuild test lint doctest unit nbmake book-strict browser bench notebooks lab lock clean
 
 all: test
 
@@ -44,6 +44,10 @@ lint: $(STAMP)
 unit: $(STAMP)
 	$(BIN)/python -m pytest -q tests --ignore=tests/browser
 
+# The Examples sections of the package's docstrings, their printed output checked.
+doctest: $(STAMP)
+	$(BIN)/python -m pytest -q --doctest-modules src/symmetric3rpr
+
 # Execute every notebook (chapters and explorers) from its MyST source.
 nbmake: notebooks
 	SYMMETRIC3RPR_UNDER_TEST=1 $(BIN)/python -m pytest -q --nbmake -p no:cacheprovider \
@@ -54,7 +58,7 @@ nbmake: notebooks
 browser: book
 	$(BIN)/python -m pytest -q -p no:cacheprovider tests/browser
 
-test: lint unit nbmake book-rebuild browser
+test: lint doctest unit nbmake book-rebuild browser
 
 notebooks: $(STAMP)
 	$(BIN)/jupytext --quiet --to ipynb $(MD_NOTEBOOKS)

@@ -282,6 +282,28 @@ def assembly_mode_label(m, psi, r, g):
     ValueError
         If a pose is singular (:math:`g = 0`, on :math:`\Sigma_2`, or
         :math:`r = r_\Gamma(\psi)`, on :math:`\Sigma_1`): it has no aspect.
+
+    Examples
+    --------
+    The goal of Section V has label 0 (it maps outside :math:`C`), the start of the paper's
+    plan label 3:
+
+    >>> import numpy as np
+    >>> from symmetric3rpr import Manipulator
+    >>> from symmetric3rpr.assembly_modes import assembly_mode_label
+    >>> from symmetric3rpr.example_plan import example_start
+    >>> m = Manipulator(1, 0, 1)
+    >>> assembly_mode_label(m, np.pi / 4, 1.1, 0.4)
+    0
+    >>> assembly_mode_label(m, *example_start(m))
+    3
+
+    The six solutions at :math:`\rho^2 = (4, 3, 3)` (inside :math:`C`): labels 1, 2, 3, each in
+    both aspects:
+
+    >>> poses = m.direct_kinematics([4.0, 3.0, 3.0])
+    >>> print(assembly_mode_label(m, *poses.T))  # psi = pi/12, pi/4, 5 pi/12, g < 0 then g > 0
+    [3 3 1 1 2 2]
     """
     psi = finite_array("psi", psi)
     r = finite_array("r", r)

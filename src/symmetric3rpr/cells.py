@@ -158,6 +158,17 @@ def solution_count(m, rho_sq):
         0, 2, 4 or 6. Exact away from :math:`S_1 \cup S_2`; on :math:`S_2` a double
         solution (:math:`g = 0`) is not counted, on :math:`S_1` the double root of (9)
         counts as one or two roots depending on rounding.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from symmetric3rpr import Manipulator
+    >>> from symmetric3rpr.cells import solution_count
+    >>> m = Manipulator(1, 0, 1)
+    >>> solution_count(m, m.leg_lengths_squared(np.pi / 4, 1.1, 0.4))  # the goal of Section V
+    2
+    >>> solution_count(m, [[4.0, 3.0, 3.0], [4.0, 30.0, 30.0]])
+    array([6, 0])
     """
     rho_sq = _joint_points(rho_sq)
     flat = rho_sq.reshape(-1, 3)
@@ -430,6 +441,21 @@ def slice_cells(m, rho1_sq, by_labels=True):
     ValueError
         ``rho1_sq`` not positive, or too close to a bifurcation value for the cells to be
         determined (the message names the nearest level that works).
+
+    Examples
+    --------
+    The slice :math:`\rho_1^2 = 4` of the paper's example (above :math:`\beta_3 = 2`, Figure 6):
+    cells with 0, 2 and 6 solutions. The six-solution cell is the inside of :math:`4 + 4C`,
+    four times the hypocycloid :math:`C` of area :math:`\pi/4`: area :math:`16 \cdot \pi/4 = 4\pi`.
+
+    >>> import numpy as np
+    >>> from symmetric3rpr import Manipulator
+    >>> from symmetric3rpr.cells import slice_cells
+    >>> cells = slice_cells(Manipulator(1, 0, 1), 4.0)
+    >>> [(cell.count, cell.labels) for cell in cells]
+    [(0, ()), (2, (0,)), (6, (1, 2, 3))]
+    >>> round(cells[2].area / np.pi, 6)
+    4.0
     """
     c = finite_scalar("rho1_sq", rho1_sq)
     if c <= 0:
@@ -496,6 +522,20 @@ def section_cells(m, nu, by_labels=True):
     ValueError
         ``nu`` not positive, or a section whose cells could not be determined (the message
         names the nearest level that works).
+
+    Examples
+    --------
+    The section :math:`\nu = 8` of the paper's plan (Figure 11): the six-solution cell is the
+    inside of the hypocycloid :math:`C`, of area :math:`\pi/4`.
+
+    >>> import numpy as np
+    >>> from symmetric3rpr import Manipulator
+    >>> from symmetric3rpr.cells import section_cells
+    >>> cells = section_cells(Manipulator(1, 0, 1), 8.0)
+    >>> [(cell.count, cell.labels) for cell in cells]
+    [(0, ()), (2, (0,)), (6, (1, 2, 3))]
+    >>> round(cells[2].area / np.pi, 6)
+    0.25
     """
     k = finite_scalar("nu", nu)
     if k <= 0:

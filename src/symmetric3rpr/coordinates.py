@@ -103,6 +103,18 @@ def to_rigid_motion(psi, r, g):
         Rotation angle in :math:`[0, 2\pi)`.
     x, y : ndarray
         Translation of the rigid motion (position of :math:`B_1`).
+
+    Examples
+    --------
+    The goal pose of Section V, and back (:func:`from_rigid_motion`):
+
+    >>> import numpy as np
+    >>> from symmetric3rpr import from_rigid_motion, to_rigid_motion
+    >>> phi, x, y = to_rigid_motion(np.pi / 4, 1.1, 0.4)
+    >>> round(float(phi / np.pi), 6), round(float(x), 4), round(float(y), 4)  # phi = 3 pi/2
+    (1.5, 0.9899, 2.1213)
+    >>> print(np.round(from_rigid_motion(phi, x, y), 6))
+    [0.785398 1.1      0.4     ]
     """
     psi = finite_array("psi", psi)
     r = finite_array("r", r)
@@ -256,6 +268,15 @@ def joint_from_nu_delta(nu, delta):
     Returns
     -------
     ndarray, shape (..., 3)
+
+    Examples
+    --------
+    >>> from symmetric3rpr import joint_from_nu_delta, nu_delta_from_joint
+    >>> print(joint_from_nu_delta(10.0, [0.5, -0.25]))  # rho1^2 = (10 - 4 (0.5 - 0.25)) / 3
+    [3. 5. 2.]
+    >>> nu, delta = nu_delta_from_joint([3.0, 5.0, 2.0])
+    >>> float(nu), delta.tolist()
+    (10.0, [0.5, -0.25])
     """
     delta = last_axis("delta", delta, 2)
     rho1_sq = np.asarray(rho1_sq_from_nu(nu, delta))

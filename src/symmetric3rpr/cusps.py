@@ -48,6 +48,15 @@ def bifurcation_values(m):
     Returns
     -------
     ndarray, shape (3,)
+
+    Examples
+    --------
+    The paper's example (Section IV): :math:`\beta = 1/8, 1/8, 2`.
+
+    >>> from symmetric3rpr import Manipulator
+    >>> from symmetric3rpr.cusps import bifurcation_values
+    >>> print(bifurcation_values(Manipulator(1, 0, 1)).round(6))
+    [0.125 0.125 2.   ]
     """
     return _bifurcation_values_of(m.b, m.d, m.h)
 
@@ -97,6 +106,15 @@ def cusp_count(m, rho1_sq):
     Returns
     -------
     int or ndarray of int
+
+    Examples
+    --------
+    The paper's example, :math:`\beta = 1/8, 1/8, 2`:
+
+    >>> from symmetric3rpr import Manipulator
+    >>> from symmetric3rpr.cusps import cusp_count
+    >>> print(cusp_count(Manipulator(1, 0, 1), [0.1, 1.0, 4.0]))
+    [0 2 3]
     """
     c = _nonnegative_level(rho1_sq)
     count = np.sum(bifurcation_values(m) < c[..., None], axis=-1)

@@ -45,12 +45,34 @@ r"""The working level :math:`\nu` of the paper's plan (Section V, Figure 11)."""
 
 
 def paper_example():
-    """The manipulator of the paper's example (Section III-C): b = 1, d = 0, h = 1."""
+    """The manipulator of the paper's example (Section III-C): b = 1, d = 0, h = 1.
+
+    Examples
+    --------
+    >>> from symmetric3rpr import paper_example
+    >>> paper_example()
+    Manipulator(b=1, d=0, h=1)
+    """
     return Manipulator(*GEOMETRY)
 
 
 def goal_pose():
-    r"""The goal pose of Figure 10 as an array (3,): :math:`(\pi/4, 1.1, 0.4)`."""
+    r"""The goal pose of Figure 10 as an array (3,): :math:`(\pi/4, 1.1, 0.4)`.
+
+    Examples
+    --------
+    The paper gives its leg lengths, :math:`\rho_1 \approx 2.34`, :math:`\rho_2 = \rho_3 \approx 1.12`,
+    and :math:`\nu \approx 7.99` (Section V):
+
+    >>> import numpy as np
+    >>> from symmetric3rpr import nu_delta_from_joint, paper_example
+    >>> from symmetric3rpr.example import goal_pose
+    >>> rho_sq = paper_example().leg_lengths_squared(*goal_pose())
+    >>> print(np.sqrt(rho_sq).round(2))
+    [2.34 1.12 1.12]
+    >>> round(float(nu_delta_from_joint(rho_sq)[0]), 2)
+    7.99
+    """
     return np.array(GOAL_POSE)
 
 

@@ -47,6 +47,18 @@ def example_start(m=None):
     -------
     ndarray, shape (3,)
         :math:`(\psi, r, g)` with :math:`\psi \in [-\pi/2, \pi/2)`.
+
+    Examples
+    --------
+    :math:`\psi = -\pi/12`, :math:`r = \sqrt2/8`, :math:`\nu = 6`:
+
+    >>> from symmetric3rpr import nu_delta_from_joint, paper_example
+    >>> from symmetric3rpr.example_plan import example_start
+    >>> start = example_start()
+    >>> print(start.round(3))
+    [-0.262  0.177  0.468]
+    >>> round(float(nu_delta_from_joint(paper_example().leg_lengths_squared(*start))[0]), 6)
+    6.0
     """
     m = example.manipulator_or_example(m)
     return start_with_label(m, aspect(m, *example.GOAL_POSE), example.START_LABEL, nu=example.START_NU)
@@ -59,6 +71,15 @@ def paper_example_plan(margin=0.1):
     :func:`symmetric3rpr.example.goal_pose` (label 0, :math:`\nu \approx 7.99`): rise to
     :math:`\nu = 8`, leave :math:`C` through arc 3, reach
     :math:`(\delta_2, \delta_3) \approx (-1.06, -1.06)`, come down to the goal.
+
+    Examples
+    --------
+    >>> from symmetric3rpr.example_plan import paper_example_plan
+    >>> plan = paper_example_plan()
+    >>> plan.start_label, plan.goal_label, plan.nu
+    (3, 0, 8.0)
+    >>> print(plan.waypoints[-1].round(2))  # the goal's (delta2, delta3)
+    [-1.06 -1.06]
     """
     m = example.paper_example()
     return plan_path(m, example_start(m), example.goal_pose(), margin=margin, nu=example.WORKING_NU)

@@ -73,6 +73,14 @@ def real_cubic_roots(a3, a2, a1, a0, sort=True, leading_axis=False, near_double=
     -------
     ndarray, shape (..., 3)
         The real roots, NaN where there are fewer than three.
+
+    Examples
+    --------
+    >>> from symmetric3rpr.kinematics import real_cubic_roots
+    >>> print(real_cubic_roots(1, -6, 11, -6))  # (t - 1)(t - 2)(t - 3)
+    [1. 2. 3.]
+    >>> print(real_cubic_roots(1, 0, 1, 0))  # t (t^2 + 1): one real root
+    [ 0. nan nan]
     """
     a3, a2, a1, a0 = np.broadcast_arrays(*(finite_array(k, v) for k, v in (("a3", a3), ("a2", a2), ("a1", a1), ("a0", a0))))
     if np.any(a3 == 0):
@@ -181,6 +189,16 @@ class Manipulator(ManipulatorBase):
     >>> m = Manipulator(1.0, 0.0, 1.0)
     >>> m.leg_lengths_squared(np.pi / 4, 1.1, 0.4).round(4)
     array([5.48  , 1.2575, 1.2575])
+
+    The readers of the later sections are methods too (:mod:`symmetric3rpr.singularities`,
+    :mod:`symmetric3rpr.cusps`, :mod:`symmetric3rpr.assembly_modes`):
+
+    >>> m
+    Manipulator(b=1, d=0, h=1)
+    >>> print((m.cusp_angles() * 12 / np.pi).round(6))  # -5 pi/12, -pi/12, pi/4
+    [-5. -1.  3.]
+    >>> print(m.bifurcation_values().round(6))  # 1/8, 1/8, 2
+    [0.125 0.125 2.   ]
     """
 
     def __init__(self, b, d, h):
@@ -263,6 +281,19 @@ class Manipulator(ManipulatorBase):
         Returns
         -------
         ndarray, shape (..., 3)
+
+        Examples
+        --------
+        The goal pose of Section V (Figure 10) has :math:`\rho_1 \approx 2.34` and
+        :math:`\rho_2 = \rho_3 \approx 1.12`:
+
+        >>> import numpy as np
+        >>> from symmetric3rpr import Manipulator
+        >>> m = Manipulator(1, 0, 1)
+        >>> print(np.sqrt(m.leg_lengths_squared(np.pi / 4, 1.1, 0.4)).round(2))
+        [2.34 1.12 1.12]
+        >>> m.leg_lengths_squared([0.0, 0.5], 1.0, 0.2).shape  # two poses
+        (2, 3)
         """
         psi, r, g = self._pose(psi, r, g)
         a2, a3 = self._axis_offsets(psi)
@@ -438,6 +469,32 @@ class Manipulator(ManipulatorBase):
             (:math:`g = 0`) a solution appears twice.  The array is a (transposed) view
             of a buffer laid out solution by solution, for speed;
             ``np.ascontiguousarray`` gives a C-ordered copy if one is needed.
+
+        Examples
+        --------
+        The leg lengths of the goal pose of Section V: two real solutions, the goal
+        :math:`(\pi/4, 1.1, 0.4)` and its mirror image :math:`g \mapsto -g`, then rows of NaN:
+
+        >>> import numpy as np
+        >>> from symmetric3rpr import Manipulator
+        >>> m = Manipulator(1, 0, 1)
+        >>> poses = m.direct_kinematics(m.leg_lengths_squared(np.pi / 4, 1.1, 0.4))
+        >>> poses.shape
+        (6, 3)
+        >>> print(poses[:2].round(6))
+        [[ 0.785398  1.1      -0.4     ]
+         [ 0.785398  1.1       0.4     ]]
+        >>> int(np.isnan(poses[:, 0]).sum())
+        4
+
+        Six real solutions at :math:`\rho^2 = (4, 3, 3)`, at :math:`\psi = \pi/12, \pi/4, 5\pi/12`,
+        all with these leg lengths:
+
+        >>> poses = m.direct_kinematics([4.0, 3.0, 3.0])
+        >>> print((poses[:, 0] * 12 / np.pi).round(6))
+        [1. 1. 3. 3. 5. 5.]
+        >>> bool(np.allclose(m.leg_lengths_squared(*poses.T), [4.0, 3.0, 3.0]))
+        True
         """
         rho_sq = last_axis("rho_sq", rho_sq, 3)
         if np.any(rho_sq < 0):
@@ -507,6 +564,12 @@ class Manipulator(ManipulatorBase):
         r"""Aspect (+1 or -1) of a pose, ValueError if singular.
 
         See :func:`symmetric3rpr.singularities.aspect`.
+
+        Examples
+        --------
+        >>> m = Manipulator(1, 0, 1)
+        >>> m.aspect(np.pi / 4, 1.1, 0.4), m.aspect(np.pi / 4, 1.1, -0.4)  # the goal of Section V
+        (-1, 1)
         """
         from .singularities import aspect
 
@@ -534,6 +597,13 @@ class Manipulator(ManipulatorBase):
         r"""The three :math:`\psi_\mathrm{cusp}` of equation (14).
 
         See :func:`symmetric3rpr.singularities.cusp_angles`.
+
+        Examples
+        --------
+        The paper's example: :math:`-5\pi/12, -\pi/12, \pi/4` (Section III-C).
+
+        >>> print((Manipulator(1, 0, 1).cusp_angles() * 12 / np.pi).round(6))
+        [-5. -1.  3.]
         """
         from .singularities import cusp_angles
 
@@ -543,6 +613,13 @@ class Manipulator(ManipulatorBase):
         r""":math:`(\beta_1, \beta_2, \beta_3)` of Section IV.
 
         See :func:`symmetric3rpr.cusps.bifurcation_values`.
+
+        Examples
+        --------
+        The paper's example: :math:`1/8, 1/8, 2` (Section IV).
+
+        >>> print(Manipulator(1, 0, 1).bifurcation_values().round(6))
+        [0.125 0.125 2.   ]
         """
         from .cusps import bifurcation_values
 
@@ -552,6 +629,15 @@ class Manipulator(ManipulatorBase):
         r"""Number of cusps in the slice :math:`\rho_1^2 = c` (Section IV).
 
         See :func:`symmetric3rpr.cusps.cusp_count`.
+
+        Examples
+        --------
+        Below :math:`\beta_1 = 1/8`, between :math:`\beta_2 = 1/8` and :math:`\beta_3 = 2`, above
+        :math:`\beta_3` (the paper's example):
+
+        >>> m = Manipulator(1, 0, 1)
+        >>> m.cusp_count(0.1), m.cusp_count(1.0), m.cusp_count(4.0)
+        (0, 2, 3)
         """
         from .cusps import cusp_count
 
@@ -561,6 +647,13 @@ class Manipulator(ManipulatorBase):
         r"""Label 0-3 of a pose (Section V).
 
         See :func:`symmetric3rpr.assembly_modes.assembly_mode_label`.
+
+        Examples
+        --------
+        The goal of Section V is labelled 0 (outside :math:`C`):
+
+        >>> Manipulator(1, 0, 1).assembly_mode_label(np.pi / 4, 1.1, 0.4)
+        0
         """
         from .assembly_modes import assembly_mode_label
 

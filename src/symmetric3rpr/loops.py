@@ -590,6 +590,27 @@ def cusp_loop(m, rho1_sq, cusp, *, start_label=None, radius=None, max_step=None,
         (a slice just above :math:`4 r_\mathrm{cusp}^2`, or a cusp of a very thin triangle), or
         the loop comes so close to :math:`\Sigma_2` that its steps would have to be shorter
         than ``max_step / 1000``. The message says which, and what to try.
+
+    Examples
+    --------
+    The book's loop: about cusp 1 of the slice :math:`\rho_1^2 = 4` of the paper's example
+    (above :math:`\beta_3 = 2`, three cusps). It leaves the wedge with label 1, goes round
+    outside :math:`C` (label 0) and comes back with label 3: the same leg lengths, another pose
+    of the same aspect, and no singularity on the way.
+
+    >>> import numpy as np
+    >>> from symmetric3rpr import Manipulator
+    >>> from symmetric3rpr.loops import cusp_loop
+    >>> m = Manipulator(1, 0, 1)
+    >>> loop = cusp_loop(m, 4.0, 1)
+    >>> loop.start_label, loop.goal_label, sorted(set(loop.labels.tolist()))
+    (1, 3, [0, 1, 3])
+    >>> bool(np.allclose(loop.rho_sq[0], loop.rho_sq[-1]))  # back at the start's legs
+    True
+    >>> m.aspect(*loop.start), m.aspect(*loop.goal)
+    (1, 1)
+    >>> bool(loop.min_abs_det > 0)
+    True
     """
     c, max_step, scale = _check_loop_inputs(m, rho1_sq, max_step)
     cusp = choice("cusp", cusp, (1, 2, 3))
@@ -768,6 +789,19 @@ def loop_solutions(plan):
     ValueError
         If ``plan`` is not a closed path in a slice :math:`\rho_1^2 = c` (e.g. a plan of
         ``plan_path``).
+
+    Examples
+    --------
+    Along the book's loop (:func:`example_loop`) the aspect has three solutions inside the
+    wedge and one outside :math:`C`: the count changes twice, and the loop arrives at another
+    solution of the start's leg lengths than the one it left (``arrives_at`` is not 0).
+
+    >>> from symmetric3rpr.loops import example_loop, loop_solutions
+    >>> sols = loop_solutions(example_loop())
+    >>> int(sols.count[0]), int(sols.count.min()), len(sols.crossings)
+    (3, 1, 2)
+    >>> sols.arrives_at != 0
+    True
     """
     plan = _check_loop(plan)
     m = plan.manipulator

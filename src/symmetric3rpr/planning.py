@@ -416,6 +416,25 @@ def plan_path(m, start, goal, *, margin=None, nu=None, max_step=None):
         are computed, with the least ``max_step`` or largest value that would do).
     TypeError
         If an argument is not a Manipulator, a pose or a real number.
+
+    Examples
+    --------
+    The paper's plan (Section V, Figure 11): from a start of label 3
+    (:func:`symmetric3rpr.example_plan.example_start`) to the goal of Figure 10, label 0, at
+    the working level :math:`\nu = 8`, arriving at the goal's legs
+    :math:`\rho \approx (2.34, 1.12, 1.12)`:
+
+    >>> import numpy as np
+    >>> from symmetric3rpr import Manipulator, plan_path
+    >>> from symmetric3rpr.example_plan import example_start
+    >>> m = Manipulator(1, 0, 1)
+    >>> plan = plan_path(m, example_start(m), (np.pi / 4, 1.1, 0.4), nu=8.0)
+    >>> plan.start_label, plan.goal_label, plan.nu
+    (3, 0, 8.0)
+    >>> sorted(set(plan.labels.tolist()))  # leaves C through arc 3: no other label on the way
+    [0, 3]
+    >>> print(plan.rho[-1].round(2))
+    [2.34 1.12 1.12]
     """
     start, goal, margin, max_step, scale, asp = _check_plan_inputs(m, start, goal, margin, max_step)
     l_s, l_g = (int(assembly_mode_label(m, *p)) for p in (start, goal))

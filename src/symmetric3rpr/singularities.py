@@ -104,6 +104,16 @@ def cusp_angles(m):
     -------
     ndarray, shape (3,)
         Ascending, in :math:`[-\pi/2, \pi/2)`.
+
+    Examples
+    --------
+    The paper's example (Section III-C): :math:`-5\pi/12, -\pi/12, \pi/4`.
+
+    >>> import numpy as np
+    >>> from symmetric3rpr import Manipulator
+    >>> from symmetric3rpr.singularities import cusp_angles
+    >>> print((cusp_angles(Manipulator(1, 0, 1)) * 12 / np.pi).round(6))
+    [-5. -1.  3.]
     """
     return cusp_angles_of(m.b, m.d, m.h)
 
