@@ -87,13 +87,11 @@ Not handled: some levels very near a bifurcation value. Just past :math:`\beta_i
 :math:`(c - \beta_i)`-small distances of one another and bound a cell whose size shrinks like
 a power of :math:`c - \beta_i`; where two vertices are closer than about :math:`10^{-7}` of the
 drawing, the order in which the curves leave a vertex (they are tangent there) is below
-rounding. Measured on random geometries (:math:`b \in [0.3, 3]`, :math:`d \in [-2.5, 4]`,
-:math:`|h| \in [0.05, 3]`, one in ten with :math:`b = 2d`), levels refused at
-:math:`10^{-2}`, :math:`10^{-3}`, :math:`10^{-4}` and :math:`10^{-6}` relative of a
-:math:`\beta_i`: 0, 0, 6 and 45 of 94 each; every refusal had two vertices closer than
-:math:`10^{-6}` of the drawing (the tests hold that as the rule). Sections just above the
-lowest :math:`\nu` or at a tangency of their curves are refused as above; 3 of 1,440 random
-sections were.
+rounding. A refused slice has two vertices closer than :math:`10^{-6}` of the drawing (the
+rule ``tests/test_cells.py::test_slices_of_random_geometries`` holds on random geometries).
+Sections just above the lowest :math:`\nu` or at a tangency of their curves are refused as
+above (``test_sections_of_random_geometries``). How many levels were refused at each distance
+from a :math:`\beta_i` when last measured: ``CHANGELOG.md`` (2026-12-15, session 3).
 """
 
 from __future__ import annotations
@@ -417,8 +415,8 @@ def slice_cells(m, rho1_sq, by_labels=True):
     point). Where the maximum of :math:`4r_\Gamma^2` on an arc equals :math:`c` the arc touches
     :math:`S_2` without ending; that point is a vertex of both curves.
     The cells are checked before they are returned (module docstring); near a bifurcation
-    value (some levels at :math:`10^{-4}` relative, half at :math:`10^{-6}`; module docstring)
-    they may fail the check, and the level is refused.
+    value (some levels within :math:`10^{-4}` relative; module docstring) they may fail the
+    check, and the level is refused.
 
     The labels change across the whole of :math:`C`, not only :math:`S_1`; with
     ``by_labels`` the rest of :math:`C` cuts the cells too (neighbour surface ``"C"``).

@@ -10,8 +10,8 @@ paper. :func:`paper_claims` returns one :class:`Claim` per decidable statement;
 a claim that does not hold is an erratum, its ``detail`` gives the corrected
 form and its ``weight`` says how serious it is.
 
-Derivations and verdicts are cached: a fresh :func:`paper_claims` takes about
-10-15 s on one core; later calls are free.
+Derivations and verdicts are cached: a fresh :func:`paper_claims` takes seconds
+(``benchmarks/bench_symbolic.py`` measures it; the README gives the figure); later calls are free.
 """
 
 from . import _registry, derivations, section_ii, section_iii, section_iv, section_v  # noqa: F401  (registers claims)

@@ -166,7 +166,7 @@ def paper_claims():
     and discriminant of the bifurcation cubic of Section IV, the
     characteristic curves and the example's numbers of Section V).
 
-    A fresh call takes about 10-15 s (one core); the result is cached.
+    A fresh call takes seconds (``benchmarks/bench_symbolic.py`` measures it); the result is cached.
 
     Returns
     -------

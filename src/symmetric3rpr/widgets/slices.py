@@ -48,8 +48,8 @@ class SliceExplorer(Explorer):
     The toggle ``shade_cells`` shades the cells
     (:func:`symmetric3rpr.cells.slice_cells`, :func:`~symmetric3rpr.cells.section_cells`)
     by their number of solutions and lists how many cells have each count; the
-    cells of a level are computed once and kept (a few tenths of a second each,
-    so the toggle is off by default: the update then stays within its budget).
+    cells of a level are computed once and kept (a shaded update of a new level can exceed the
+    150 ms budget, ``benchmarks/bench_widgets.py``; so the toggle is off by default).
 
     Raises
     ------
@@ -212,7 +212,7 @@ def slice_player(frames=None, m=None, shade_cells=True):
     m : Manipulator, optional
         By default the paper's example.
     shade_cells : bool
-        Shade the cells by their number of solutions (a few tenths of a second a frame).
+        Shade the cells by their number of solutions (slower: each frame computes the cells of its level).
 
     Returns
     -------
