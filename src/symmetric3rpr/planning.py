@@ -127,6 +127,21 @@ class PathPlan:
         The largest step of :math:`r` and :math:`g` between samples.
     scale : float
         :func:`plan_scale` of the manipulator: :math:`\psi` steps by at most ``max_step / scale``.
+
+    Examples
+    --------
+    The paper's plan (:func:`symmetric3rpr.example_plan.paper_example_plan`): it rises along
+    :math:`(1, 1, 1)`, moves at :math:`\nu = 8`, and comes down by 0.005 to the goal's
+    :math:`\nu \approx 7.99`:
+
+    >>> from symmetric3rpr.example_plan import paper_example_plan
+    >>> plan = paper_example_plan()
+    >>> sorted(set(plan.phase.tolist()))
+    [0, 1, 2]
+    >>> print(plan.nu_samples[plan.travel].round(6).min(), round(float(plan.nu_samples[-1]), 5))
+    8.0 7.99492
+    >>> bool(plan.rho_sq.shape == (len(plan), 3))
+    True
     """
 
     manipulator: Manipulator

@@ -453,6 +453,13 @@ def is_hypocycloid(m, tol=1e-9):
     Returns
     -------
     bool
+
+    Examples
+    --------
+    >>> from symmetric3rpr import Manipulator
+    >>> from symmetric3rpr.singularities import is_hypocycloid
+    >>> is_hypocycloid(Manipulator(1, 0, 1)), is_hypocycloid(Manipulator(1, 0.2, 1))
+    (True, False)
     """
     tol = tolerance("tol", tol)
     scale = max(m.b, abs(m.h), abs(m.d))
