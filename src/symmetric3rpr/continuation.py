@@ -145,8 +145,8 @@ def continue_poses(m, waypoints, psi, r, max_step, scale, nu=None):
     Parameters
     ----------
     m : Manipulator
-    waypoints : array_like, shape (K, 2), K >= 1
-        Corners in the :math:`(\delta_2, \delta_3)` plane; the first is :math:`\Phi(\psi, r)`.
+    waypoints : array_like, shape (K, 2)
+        Corners (:math:`K \ge 1`) in the :math:`(\delta_2, \delta_3)` plane; the first is :math:`\Phi(\psi, r)`.
     psi, r : float
         The start, a solution of :math:`\Phi(\psi, r) =` ``waypoints[0]`` off :math:`\Gamma`.
     max_step : float
