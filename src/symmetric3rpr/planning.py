@@ -137,6 +137,21 @@ class PathPlan:
         :func:`plan_scale` of the manipulator: :math:`\psi` steps by at most ``max_step / scale``.
     limits : StrokeLimits or None
         The leg-length limits the plan keeps (:func:`symmetric3rpr.strokes.stroke_limits`), or None.
+
+    Examples
+    --------
+    The paper's plan (:func:`symmetric3rpr.example_plan.paper_example_plan`): it rises along
+    :math:`(1, 1, 1)`, moves at :math:`\nu = 8`, and comes down by 0.005 to the goal's
+    :math:`\nu \approx 7.99`:
+
+    >>> from symmetric3rpr.example_plan import paper_example_plan
+    >>> plan = paper_example_plan()
+    >>> sorted(set(plan.phase.tolist()))
+    [0, 1, 2]
+    >>> print(plan.nu_samples[plan.travel].round(6).min(), round(float(plan.nu_samples[-1]), 5))
+    8.0 7.99492
+    >>> bool(plan.rho_sq.shape == (len(plan), 3))
+    True
     """
 
     manipulator: Manipulator
@@ -446,6 +461,25 @@ def plan_path(m, start, goal, *, margin=None, nu=None, max_step=None, limits=Non
         between them (the message names ``limits`` and the least common ``rho_max`` that would).
     TypeError
         If an argument is not a Manipulator, a pose or a real number.
+
+    Examples
+    --------
+    The paper's plan (Section V, Figure 11): from a start of label 3
+    (:func:`symmetric3rpr.example_plan.example_start`) to the goal of Figure 10, label 0, at
+    the working level :math:`\nu = 8`, arriving at the goal's legs
+    :math:`\rho \approx (2.34, 1.12, 1.12)`:
+
+    >>> import numpy as np
+    >>> from symmetric3rpr import Manipulator, plan_path
+    >>> from symmetric3rpr.example_plan import example_start
+    >>> m = Manipulator(1, 0, 1)
+    >>> plan = plan_path(m, example_start(m), (np.pi / 4, 1.1, 0.4), nu=8.0)
+    >>> plan.start_label, plan.goal_label, plan.nu
+    (3, 0, 8.0)
+    >>> sorted(set(plan.labels.tolist()))  # leaves C through arc 3: no other label on the way
+    [0, 3]
+    >>> print(plan.rho[-1].round(2))
+    [2.34 1.12 1.12]
     """
     if limits is not None:
         return _plan_in_stroke(m, start, goal, limits, margin, nu, max_step)

@@ -107,6 +107,16 @@ def cusp_angles(m):
     -------
     ndarray, shape (3,)
         Ascending, in :math:`[-\pi/2, \pi/2)`.
+
+    Examples
+    --------
+    The paper's example (Section III-C): :math:`-5\pi/12, -\pi/12, \pi/4`.
+
+    >>> import numpy as np
+    >>> from symmetric3rpr import Manipulator
+    >>> from symmetric3rpr.singularities import cusp_angles
+    >>> print((cusp_angles(Manipulator(1, 0, 1)) * 12 / np.pi).round(6))
+    [-5. -1.  3.]
     """
     return cusp_angles_of(m.b, m.d, m.h)
 
@@ -447,6 +457,13 @@ def is_hypocycloid(m, tol=1e-9):
     Returns
     -------
     bool
+
+    Examples
+    --------
+    >>> from symmetric3rpr import Manipulator
+    >>> from symmetric3rpr.singularities import is_hypocycloid
+    >>> is_hypocycloid(Manipulator(1, 0, 1)), is_hypocycloid(Manipulator(1, 0.2, 1))
+    (True, False)
     """
     tol = tolerance("tol", tol)
     scale = max(m.b, abs(m.h), abs(m.d))
