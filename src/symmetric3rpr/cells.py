@@ -668,10 +668,18 @@ def slice_cells(m, rho1_sq, by_labels=True):
     >>> from symmetric3rpr import Manipulator
     >>> from symmetric3rpr.cells import slice_cells
     >>> cells = slice_cells(Manipulator(1, 0, 1), 4.0)
-    >>> [(cell.count, cell.labels) for cell in cells]
+    >>> sorted({(cell.count, cell.labels) for cell in cells})
     [(0, ()), (2, (0,)), (6, (1, 2, 3))]
-    >>> round(cells[2].area / np.pi, 6)
+    >>> six = next(cell for cell in cells if cell.count == 6)
+    >>> round(six.area / np.pi, 6)
     4.0
+
+    The joint space ends at the lines :math:`\rho_2^2 = 0` and :math:`\rho_3^2 = 0`: besides the
+    outer one, a 0-solution cell lies by the corner, between :math:`S_2` and those lines
+    (neighbour ``"boundary"``):
+
+    >>> sum(cell.count == 0 for cell in cells)
+    2
     """
     by_labels = flag("by_labels", by_labels)
     c = finite_scalar("rho1_sq", rho1_sq)
@@ -761,9 +769,10 @@ def section_cells(m, nu, by_labels=True):
     >>> from symmetric3rpr import Manipulator
     >>> from symmetric3rpr.cells import section_cells
     >>> cells = section_cells(Manipulator(1, 0, 1), 8.0)
-    >>> [(cell.count, cell.labels) for cell in cells]
+    >>> sorted({(cell.count, cell.labels) for cell in cells})
     [(0, ()), (2, (0,)), (6, (1, 2, 3))]
-    >>> round(cells[2].area / np.pi, 6)
+    >>> six = next(cell for cell in cells if cell.count == 6)
+    >>> round(six.area / np.pi, 6)
     0.25
     """
     by_labels = flag("by_labels", by_labels)
