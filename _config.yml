@@ -14,7 +14,7 @@ execute:
   # `make book` empties the cache when the package's source changes.
   execute_notebooks: cache
   cache: .jupyter_cache
-  timeout: 120
+  timeout: 600  # per cell: the claims take about 7 s on a quiet machine, 90 s on a loaded one
   allow_errors: false
   stderr_output: show
 
