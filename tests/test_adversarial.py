@@ -35,8 +35,11 @@ from symmetric3rpr._validation import GEOMETRY_MAX, GEOMETRY_MIN, MAX_ABS
 from symmetric3rpr.plotting import fig_deltoid, style
 
 PACKAGE_DIR = Path(symmetric3rpr.__file__).parent
+# The mathematics: every public module but the presentation layer (the plotting and widgets
+# subpackages, and reporting: text for the book's pages, tested in tests/test_reporting.py).
+PRESENTATION = {"reporting"}
 MODULES = sorted(info.name for info in pkgutil.iter_modules(symmetric3rpr.__path__)
-                 if not info.ispkg and not info.name.startswith("_"))
+                 if not info.ispkg and not info.name.startswith("_") and info.name not in PRESENTATION)
 M = Manipulator(1.0, 0.0, 1.0)
 START = np.array(symmetric3rpr.example_plan.example_start(M))
 GOAL = np.array(symmetric3rpr.example.GOAL_POSE)

@@ -53,7 +53,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import choice, finite_array, finite_scalar, last_axis, takes_manipulator
+from ._validation import choice, finite_array, finite_scalar, last_axis, level, takes_manipulator
 from .coordinates import canonical_pose, g_squared_from_nu, joint_from_nu_delta, nu_delta_from_joint
 from .singularities import (
     SINGULAR_TOL,
@@ -717,7 +717,7 @@ def section_label_counts(m, nu, delta):
         ``-1`` (``a = 1``) with label ``k``.
     """
     delta = last_axis("delta", delta, 2).reshape(-1, 2)
-    rho_sq = joint_from_nu_delta(finite_scalar("nu", nu), delta)
+    rho_sq = joint_from_nu_delta(level("nu", nu, 1e10, length_scale(m), "length_scale(m)"), delta)
     if np.any(rho_sq <= 0):
         raise ValueError("delta must give joint points with every rho_i^2 > 0 at this nu")
     solutions = m.direct_kinematics(rho_sq)  # (n, 6, 3), NaN rows where fewer

@@ -45,7 +45,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._validation import finite_array, finite_scalar, last_axis, positive_scalar, takes_manipulator
+from ._validation import finite_scalar, last_axis, positive_scalar, takes_manipulator
 from .assembly_modes import (
     arc_midpoints,
     assembly_mode_label,
@@ -68,7 +68,7 @@ from .singularities import (
     deltoid_center,
     jacobian_determinant,
 )
-from .strokes import PSI_SAMPLES, NoStrokePath, least_stroke, stroke_limits, stroke_path
+from .strokes import PSI_SAMPLES, NoStrokePath, least_stroke, leg_lower_limits, stroke_limits, stroke_path
 
 __all__ = [
     "PathPlan",
@@ -763,8 +763,7 @@ def minimal_stroke(m, start, goal, *, rho_min=0.0, max_step=None):
         As :func:`plan_path`, or if ``rho_min`` is negative or above a leg of start or goal.
     """
     start, goal, _, max_step, scale, _ = _check_plan_inputs(m, start, goal, None, max_step)
-    low = np.broadcast_to(finite_array("rho_min", rho_min), (3,)) if np.ndim(rho_min) else \
-        np.full(3, finite_scalar("rho_min", rho_min))
+    low = leg_lower_limits(rho_min)
     legs = np.sqrt(np.minimum(m.leg_lengths_squared(*start), m.leg_lengths_squared(*goal)))
     if np.any(low < 0) or np.any(low > legs):
         raise ValueError(f"rho_min must be nonnegative and at most the legs of start and goal "

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import last_axis, takes_manipulator
+from ._validation import last_axis, positive_scalar, takes_manipulator
 from .singularities import critical_r
 
 __all__ = ["SegmentCheck", "verify_segments", "MAX_SUBSTEPS"]
@@ -190,6 +190,6 @@ def verify_segments(m, rho_sq, poses, *, scale=None):
     poses = last_axis("poses", poses, 3).reshape(-1, 3)
     if rho_sq.shape != poses.shape or len(rho_sq) < 1:
         raise ValueError(f"rho_sq and poses must have the same shape (N, 3), got {rho_sq.shape} and {poses.shape}")
-    scale = float(max(m.b, abs(m.d), abs(m.h))) if scale is None else float(scale)
+    scale = float(max(m.b, abs(m.d), abs(m.h))) if scale is None else positive_scalar("scale", scale)
     ok, det, steps = _follow(m, rho_sq, poses, scale)
     return SegmentCheck(ok=ok, min_abs_det=np.where(ok, det, np.nan), substeps=steps)

@@ -50,13 +50,22 @@ import math
 import numpy as np
 
 from . import singularities
-from ._validation import finite_array, last_axis, takes_manipulator
+from ._validation import (
+    choice,
+    count,
+    finite_array,
+    finite_vector,
+    last_axis,
+    positive_scalar,
+    takes_manipulator,
+)
 from .singularities import SINGULAR_TOL, critical_r, singularity_distances
 
 __all__ = [
     "PSI_SAMPLES",
     "StrokeLimits",
     "stroke_limits",
+    "leg_lower_limits",
     "admissible_r",
     "admissible_g_squared",
     "reachable_modes",
@@ -80,8 +89,13 @@ _MAX_DENSE = 2 * 10**6  # the most points of that dense grid
 _DOUBLINGS = 200  # bound on the doublings of rho_max looking for a feasible upper end
 
 
-class NoStrokePath(Exception):
-    """No admissible path: the two poses are on different arcs (see the module docstring)."""
+class NoStrokePath(ValueError):
+    """No admissible path between ``start`` and ``goal``: they are on different arcs (see the module
+    docstring). A ValueError, so that a caller's refusal of bad poses catches it too."""
+
+
+_NOT_JOINED = ("start and goal are not joined inside the limits: their angles psi lie on different arcs "
+               "of the admissible poses, or in different aspects")
 
 
 class StrokeLimits:
@@ -135,13 +149,39 @@ def stroke_limits(limits, rho_sq=None):
         arr = _limit_array(limits)
         lim = StrokeLimits(arr[:, 0] ** 2, arr[:, 1] ** 2)
     if rho_sq is not None:
-        pts = np.asarray(rho_sq, dtype=float).reshape(-1, 3)
+        pts = last_axis("rho_sq", rho_sq, 3).reshape(-1, 3)
         bad = ~lim.contains(pts)
         if np.any(bad):
             legs = np.sqrt(pts[np.flatnonzero(bad)[0]])
             raise ValueError(f"limits {lim!r} do not contain the joint point: its legs are "
                              f"{legs.tolist()} (rho, not squared)")
     return lim
+
+
+def leg_lower_limits(rho_min):
+    r"""The lower limits of the three legs: ``rho_min`` a number (all legs) or of shape (3,), each >= 0.
+
+    Raises
+    ------
+    ValueError
+        Naming ``rho_min``: NaN, infinite, negative or of another shape.
+    TypeError
+        If ``rho_min`` is not made of real numbers.
+    """
+    arr = finite_array("rho_min", rho_min)
+    if arr.shape not in ((), (3,)):
+        raise ValueError(f"rho_min must be a number or an array of shape (3,), got shape {arr.shape}")
+    if np.any(arr < 0):
+        raise ValueError(f"rho_min must be nonnegative, got {arr.tolist()}")
+    return np.broadcast_to(arr, (3,)).astype(float)
+
+
+def _pose(name, value):
+    """A pose (psi, r, g) of shape (3,) as a float array, or a ValueError/TypeError naming it."""
+    arr = finite_array(name, value)
+    if arr.shape != (3,):
+        raise ValueError(f"{name} must be a pose (psi, r, g) of shape (3,), got shape {arr.shape}")
+    return arr
 
 
 def _limit_array(limits):
@@ -194,6 +234,7 @@ def admissible_r(m, psi, limits, aspect):
     r_lo, r_hi : ndarray, shape of ``psi``
     """
     lim = stroke_limits(limits)
+    aspect = choice("aspect", aspect, (1, -1))
     return _interval(m, finite_array("psi", psi), lim, _side(m, aspect))
 
 
@@ -223,6 +264,7 @@ def _interval(m, psi, lim, side):
     return lower, upper
 
 
+@takes_manipulator
 def admissible_g_squared(m, psi, r, limits):
     r"""The interval :math:`g^2_{lo} < g^2 < g^2_{hi}` that puts every leg inside ``limits`` at :math:`(\psi, r)`.
 
@@ -325,7 +367,7 @@ def same_component(m, pose_a, pose_b, limits):
     A pose on a limit counts as inside. See the module docstring for the method and its resolution.
     """
     lim = stroke_limits(limits)
-    p = _canonical([pose_a, pose_b])
+    p = _canonical([_pose("pose_a", pose_a), _pose("pose_b", pose_b)])
     asp = singularities.aspect(m, p[:, 0], p[:, 1], p[:, 2])
     if asp[0] != asp[1]:
         return False
@@ -408,7 +450,7 @@ def _turn(m, lim, asp, psi_s, psi_g):
     if ccw == 0.0:
         return 0.0
     if labels[0] < 0 or labels[0] != labels[1]:
-        raise NoStrokePath
+        raise NoStrokePath(_NOT_JOINED)
     if whole:
         return float(ccw if ccw <= np.pi else ccw - _TWO_PI)
     return float(ccw if pos[1] > pos[0] else ccw - _TWO_PI)
@@ -512,10 +554,18 @@ def stroke_path(m, start, goal, limits, max_step, scale):
         too close to a singularity.
     """
     lim = stroke_limits(limits)
-    p = _canonical([start, goal])
+    p = _canonical([_pose("start", start), _pose("goal", goal)])
+    for name, pose in (("start", p[0]), ("goal", p[1])):
+        if not lim.contains(m.leg_lengths_squared(*pose)):
+            legs = np.sqrt(m.leg_lengths_squared(*pose)).tolist()
+            raise ValueError(f"{name} must have its legs inside limits {lim!r}, got legs {legs}")
+    max_step, scale = positive_scalar("max_step", max_step), positive_scalar("scale", scale)
+    if not 1e-8 * _size(m) <= scale <= 1e8 * _size(m):
+        raise ValueError(f"scale must be between 1e-8 and 1e8 times the manipulator's size "
+                         f"max(b, |d|, |h|) = {_size(m):.6g}, got scale = {scale!r}")
     asp = singularities.aspect(m, p[0, 0], p[0, 1], p[0, 2])
     if singularities.aspect(m, p[1, 0], p[1, 1], p[1, 2]) != asp:
-        raise NoStrokePath
+        raise NoStrokePath(_NOT_JOINED)
     turn = _turn(m, lim, asp, p[0, 0], p[1, 0])
     knots = (float(p[0, 0]), turn, *_fractions(m, lim, asp, p[0]), *_fractions(m, lim, asp, p[1]))
     t = _sample(m, lim, asp, knots, max_step, scale)
@@ -558,8 +608,12 @@ ho_{\max}` (the admissible set grows with it) between the legs of the two
         ``joined`` joins the poses, ``apart`` (smaller, within 5e-4 relative) does not, or equals
         ``joined`` when the poses' own legs already suffice.
     """
-    p = _canonical([start, goal])
-    lo_sq = np.broadcast_to(np.asarray(rho_min, dtype=float) ** 2, (3,)).copy()
+    p = _canonical([_pose("start", start), _pose("goal", goal)])
+    lo_sq = leg_lower_limits(rho_min) ** 2
+    shortest = np.minimum(m.leg_lengths_squared(*p[0]), m.leg_lengths_squared(*p[1]))
+    if np.any(lo_sq > shortest):
+        raise ValueError(f"rho_min must be at most the legs of start and goal, "
+                         f"{np.sqrt(shortest).tolist()}, got {np.sqrt(lo_sq).tolist()}")
     legs_sq = np.maximum(m.leg_lengths_squared(*p[0]), m.leg_lengths_squared(*p[1]))
     low = float(np.sqrt(np.max(legs_sq)))
     if _feasible(m, p, lo_sq, low):
@@ -570,7 +624,7 @@ ho_{\max}` (the admissible set grows with it) between the legs of the two
             break
         low, high = high, 2.0 * high
     else:
-        raise NoStrokePath
+        raise NoStrokePath(_NOT_JOINED)
     while high - low > _STROKE_RTOL * high:
         mid = 0.5 * (low + high)
         low, high = (low, mid) if _feasible(m, p, lo_sq, mid) else (mid, high)
@@ -598,6 +652,20 @@ def stroke_bands(m, rho_sq, rho_maxes, aspect, *, rho_min=0.0, samples=721):
         index of each mode's group, ``rho_maxes``.
     """
     rho_sq = last_axis("rho_sq", rho_sq, 3)
+    aspect = choice("aspect", aspect, (1, -1))
+    rho_maxes = finite_vector("rho_maxes", rho_maxes)
+    if np.any(rho_maxes <= 0) or np.any(rho_maxes > 1e8 * _size(m)):
+        raise ValueError(f"rho_maxes must be positive leg lengths at most 1e8 times the manipulator's "
+                         f"size {_size(m):.6g}, got {rho_maxes.tolist()}")
+    rho_min = leg_lower_limits(rho_min)
+    samples = count("samples", samples, 2, 10**6)
+    legs = np.sqrt(np.max(rho_sq.reshape(-1, 3), axis=0))
+    if np.any(rho_maxes < legs.max()):
+        raise ValueError(f"rho_maxes must be at least the longest leg at rho_sq, {legs.max():.6g}, "
+                         f"got {rho_maxes.tolist()}")
+    if np.any(rho_min > np.sqrt(np.min(rho_sq.reshape(-1, 3), axis=0))):
+        raise ValueError(f"rho_min must be at most the legs at rho_sq, {np.sqrt(rho_sq).tolist()}, "
+                         f"got {rho_min.tolist()}")
     psi = np.linspace(0.0, _TWO_PI, samples)
     sols = m.direct_kinematics(rho_sq)
     sols = _canonical(sols[~np.isnan(sols[:, 0])])
@@ -606,7 +674,7 @@ def stroke_bands(m, rho_sq, rho_maxes, aspect, *, rho_min=0.0, samples=721):
     rows = rows[singularities.aspect(m, *sols[rows].T) == aspect] if len(rows) else rows
     lows, highs, widths, groups = [], [], [], []
     for top in rho_maxes:
-        lim = stroke_limits((rho_min, float(top)), rho_sq)
+        lim = stroke_limits(np.column_stack([rho_min, np.full(3, float(top))]), rho_sq)
         lo, hi = _interval(m, psi, lim, _side(m, aspect))
         lows.append(np.where(hi > lo, lo, np.nan))
         highs.append(np.where(hi > lo, hi, np.nan))

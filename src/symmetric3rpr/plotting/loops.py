@@ -187,6 +187,7 @@ def draw_loop_margins(ax, solutions, *, fontsize=9, legend=True):
     list of matplotlib.lines.Line2D
         The curves of :math:`\det J / (512\,bh)` and of :math:`g`.
     """
+    legend = flag("legend", legend)
     ax = check_axes(ax)
     if not isinstance(solutions, LoopSolutions):
         raise ValueError(f"solutions must be a LoopSolutions (loops.loop_solutions), got "
