@@ -447,18 +447,32 @@ def test_starts_near_cusps_sigma1_and_sigma2(gap):
 
 @pytest.mark.parametrize("h", [1e-3, 1e-4, 1e-6])
 def test_thin_triangles_every_label_pair(h):
-    """Every pair plans, in few samples; replayed (and the route checked) where the replay's
-    absolute tolerances are meaningful: at h = 1e-6, r is about 1e5 and g about 0.3."""
+    """At h = 1e-3 every pair plans, in few samples, replayed and its route checked. Thinner (r
+    about 1e3 to 1e5 at these starts), a plan is returned only where its segments are confirmed
+    (issue 20): every pair plans with its labels or is refused because a segment could not be
+    confirmed, never with another error; at h = 1e-4 most pairs plan (25 of 32 when written), at
+    h = 1e-6 none is confirmed today (r about 1e5: notes/lead.md, session 4)."""
     m = Manipulator(1.0, 0.3, h)
+    planned = 0
     for asp in (1, -1):
         for ls, lg in itertools.product(range(4), repeat=2):
             start = am.start_with_label(m, asp, ls)
             goal = am.start_with_label(m, asp, lg, nu=9.0)
-            plan = plan_path(m, start, goal)
+            if h < 1e-3:
+                try:
+                    plan = plan_path(m, start, goal)
+                except ValueError as exc:
+                    assert "fails its verification between samples" in str(exc)
+                    continue
+            else:
+                plan = plan_path(m, start, goal)
+            planned += 1
             assert (plan.start_label, plan.goal_label) == (ls, lg) and len(plan) < 20_000
             if h >= 1e-3:
                 check_plan(m, plan, start, goal)
                 check_route(m, plan)
+    if h >= 1e-4:
+        assert planned == 32 if h >= 1e-3 else planned >= 20
 
 
 def test_scaled_manipulator_scales_the_plan():

@@ -493,8 +493,9 @@ def plan_path(m, start, goal, *, margin=None, nu=None, max_step=None, limits=Non
         step *= 0.5
     raise ValueError(
         f"the plan from start = {tuple(start)} to goal = {tuple(goal)} fails its verification between samples "
-        f"(segments {check.failed[:5].tolist()}) down to max_step = {step:g}: it comes within rounding of a "
-        f"singularity for {m!r}; move the start or the goal away from Sigma_1")
+        f"(segments {check.failed[:5].tolist()}) down to max_step = {step:g}: the sub-stepped continuation "
+        f"could not confirm that the pose stays in its aspect along them for {m!r} (a plan is returned only "
+        f"when every segment is confirmed); give leg-length limits (limits=) or move the start or the goal")
 
 
 def _route_plan(m, start, goal, margin, nu, steps, asp):
