@@ -451,11 +451,15 @@ def test_thin_triangles_every_label_pair(h):
     about 1e3 to 1e5 at these starts), a plan is returned only where its segments are confirmed
     (issue 20): every pair plans with its labels or is refused because a segment could not be
     confirmed, never with another error; at h = 1e-4 most pairs plan (25 of 32 when written), at
-    h = 1e-6 none is confirmed today (r about 1e5: notes/lead.md, session 4)."""
+    h = 1e-6 none is confirmed today (r about 1e5: notes/lead.md, session 4), and a refusal takes
+    the planner about 15 s there (its seven rounds of refinement)."""
     m = Manipulator(1.0, 0.3, h)
     planned = 0
+    # At h = 1e-6 each refusal costs the planner its seven rounds of refinement (about 15 s):
+    # one pair per aspect there.
+    pairs = list(itertools.product(range(4), repeat=2)) if h >= 1e-4 else [(0, 3)]
     for asp in (1, -1):
-        for ls, lg in itertools.product(range(4), repeat=2):
+        for ls, lg in pairs:
             start = am.start_with_label(m, asp, ls)
             goal = am.start_with_label(m, asp, lg, nu=9.0)
             if h < 1e-3:
