@@ -397,7 +397,7 @@ def reachable_modes(m, rho_sq, limits):
     m : Manipulator
     rho_sq : array_like, shape (3,)
         The joint point :math:`(\rho_1^2, \rho_2^2, \rho_3^2)`.
-    limits : (rho_min, rho_max) or array_like, shape (3, 2)
+    limits : tuple of two floats, or array_like, shape (3, 2)
         Leg lengths (not squared): the same for all legs, or per leg ``[min, max]``.
 
     Returns
