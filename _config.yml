@@ -70,12 +70,6 @@ sphinx:
     # The bibliography labelled by author and year, as the citations are.
     author_year_labels: book/_ext
   config:
-    # Names in numpydoc type fields that are not classes (the stroke's bounds, module constants).
-    nitpick_ignore:
-      - [py:class, rho_min]
-      - [py:class, rho_max]
-      - [py:class, StrokeLimits]
-      - [py:data, RESOLUTION]
     # A cell that raises fails the build.
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true

@@ -87,7 +87,7 @@ precision locates only to about the cube root of the rounding, so the count of
 :func:`solution_count` at a point within about :math:`10^{-6}` of :math:`C` may be wrong.
 Where the roots at a sample are that close, or a root has :math:`g^2` near 0, the count is
 taken from the 60-digit roots of (9) (:func:`_certified_count`; only there, so ordinary
-cells keep their speed). Cells below resolution, of area under :data:`RESOLUTION`
+cells keep their speed). Cells below resolution, of area under ``RESOLUTION``
 (:math:`10^{-18}`) of the total, are not resolved by the vertices in double precision: one
 whose count or labels break the structure below is merged into the neighbour that restores
 it (e.g. :math:`b, d, h = 3, 4, -3`, :math:`c = 0.004105045497645147`: a sliver of area
@@ -494,7 +494,7 @@ RESOLUTION = 1e-18  # cells of less area than this fraction of the window's are 
 def _without_slivers(cells, by_labels):
     r"""The cells with those below resolution that break the structure merged into a neighbour.
 
-    A cell of area below :data:`RESOLUTION` times the total (a width of about
+    A cell of area below ``RESOLUTION`` times the total (a width of about
     :math:`10^{-9}` of the drawing over its whole length, or a triangle of sides
     :math:`10^{-9}`) is not resolved by the curves' vertices in double precision, nor is the
     count at its sample (e.g. a sliver between :math:`S_2` and :math:`C` next to a cusp, where
