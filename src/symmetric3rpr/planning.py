@@ -431,7 +431,7 @@ def plan_path(m, start, goal, *, margin=None, nu=None, max_step=None, limits=Non
         Largest change of :math:`r` or :math:`g` between samples; :math:`\psi` changes by at
         most ``max_step / plan_scale(m)``. Positive and at most ``plan_scale(m)``. Default:
         ``0.01 * plan_scale(m)`` (0.01 for the paper's example).
-    limits : tuple of two floats, or array_like, shape (3, 2), optional
+    limits : tuple of float, or array_like, shape (3, 2), optional
         Leg-length limits (not squared), the same for all legs or per leg ``[min, max]``. With
         them the plan keeps every leg inside the limits at every sample (the admissible box is
         convex in :math:`\rho^2`, so the joint segments between samples are inside too): it

@@ -36,7 +36,7 @@ from .singularities import critical_r
 __all__ = ["SegmentCheck", "verify_segments", "MAX_SUBSTEPS"]
 
 MAX_SUBSTEPS = 10**5
-"""The most rounds of sub-steps: a segment not followed to its end within them fails."""
+"""The most rounds of sub-steps; a segment not followed to its end within them fails."""
 
 _NEWTON = 8  # Newton iterations per sub-step
 _FIRST = 1  # the first sub-step is the whole segment; then x 1.5 when accepted, / 2 when not
@@ -45,15 +45,15 @@ _DS_FLOOR = 1e-14  # a sub-step shorter than this fraction of its segment fails 
 
 @dataclass(frozen=True)
 class SegmentCheck:
-    r"""What :func:`verify_segments` found.
+    r"""What :func:`verify_segments` found, for the M = N - 1 segments of N samples.
 
     Attributes
     ----------
-    ok : ndarray of bool, shape (N - 1,)
+    ok : ndarray of bool, shape (M,)
         Whether each segment passed.
-    min_abs_det : ndarray, shape (N - 1,)
+    min_abs_det : ndarray, shape (M,)
         :math:`\min |\det J|` over the sub-steps of each segment (its ends included); NaN where it failed.
-    substeps : ndarray of int, shape (N - 1,)
+    substeps : ndarray of int, shape (M,)
         The sub-steps accepted on each segment.
     """
 

@@ -397,7 +397,7 @@ def reachable_modes(m, rho_sq, limits):
     m : Manipulator
     rho_sq : array_like, shape (3,)
         The joint point :math:`(\rho_1^2, \rho_2^2, \rho_3^2)`.
-    limits : tuple of two floats, or array_like, shape (3, 2)
+    limits : tuple of float, or array_like, shape (3, 2)
         Leg lengths (not squared): the same for all legs, or per leg ``[min, max]``.
 
     Returns
@@ -586,11 +586,9 @@ def _feasible(m, p, lo_sq, rho_max):
 
 @takes_manipulator
 def least_stroke(m, start, goal, rho_min=0.0):
-    r"""The least common upper limit :math:`
-ho_{\max}` that lets ``start`` reach ``goal`` inside the stroke.
+    r"""The least common upper limit :math:`\rho_{\max}` that lets ``start`` reach ``goal`` inside the stroke.
 
-    Bisection on :math:`
-ho_{\max}` (the admissible set grows with it) between the legs of the two
+    Bisection on :math:`\rho_{\max}` (the admissible set grows with it) between the legs of the two
     poses and the first doubling that joins them, until the bracket's relative width is at most
     5e-4; every test is :func:`same_component`'s.
 
