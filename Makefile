@@ -44,6 +44,7 @@ book-rebuild: book
 
 lint: $(STAMP)
 	$(BIN)/ruff check src tests benchmarks tools book/_ext
+	$(BIN)/ruff format --check src tests benchmarks tools book/_ext
 	$(BIN)/python tools/check_structure.py src
 
 unit: $(STAMP)

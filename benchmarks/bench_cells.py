@@ -78,8 +78,11 @@ def main():
             outcome = f"{len(slice_cells(near, level))} cells"
         except ValueError:
             outcome = "refused"
-        print(f"slice_cells {name} (b, d, h = {near.b:.3g}, {near.d:.3g}, {near.h:.3g}, "
-              f"{rel:g} above beta_{which + 1}): {outcome} in {time.perf_counter() - t0:.3f} s")
+        print(
+            f"slice_cells {name} (b, d, h = {near.b:.3g}, {near.d:.3g}, {near.h:.3g}, "
+            f"{rel:g} above beta_{which + 1}): {outcome} in {time.perf_counter() - t0:.3f} s"
+        )
+
 
 def _baseline():
     """The package of CELLS_BASELINE (a src directory), loaded as ``baseline_symmetric3rpr``, or None."""
@@ -87,8 +90,9 @@ def _baseline():
     if not path:
         return None
     root = os.path.join(path, "symmetric3rpr")
-    spec = importlib.util.spec_from_file_location("baseline_symmetric3rpr", os.path.join(root, "__init__.py"),
-                                                  submodule_search_locations=[root])
+    spec = importlib.util.spec_from_file_location(
+        "baseline_symmetric3rpr", os.path.join(root, "__init__.py"), submodule_search_locations=[root]
+    )
     module = importlib.util.module_from_spec(spec)
     sys.modules["baseline_symmetric3rpr"] = module
     spec.loader.exec_module(module)
@@ -101,8 +105,11 @@ def against_baseline():
     if base is None:
         return
     package, cells = base
-    for name, kind, level in (("slice rho1^2 = 1", "slice", 1.0), ("slice rho1^2 = 4", "slice", 4.0),
-                              ("section nu = 8", "section", 8.0)):
+    for name, kind, level in (
+        ("slice rho1^2 = 1", "slice", 1.0),
+        ("slice rho1^2 = 4", "slice", 4.0),
+        ("section nu = 8", "section", 8.0),
+    ):
         new, old = [], []
         for _ in range(5):
             t0 = time.perf_counter()
@@ -126,8 +133,10 @@ def hard_levels():
                     outcome = f"{len(slice_cells(m, level))} cells"
                 except ValueError:
                     outcome = "refused"
-                print(f"slice_cells (b, d, h = {m.b:.3g}, {m.d:.3g}, {m.h:.3g}) at beta_{which + 1} "
-                      f"* (1 {rel:+g}): {outcome} in {time.perf_counter() - t0:.3f} s")
+                print(
+                    f"slice_cells (b, d, h = {m.b:.3g}, {m.d:.3g}, {m.h:.3g}) at beta_{which + 1} "
+                    f"* (1 {rel:+g}): {outcome} in {time.perf_counter() - t0:.3f} s"
+                )
 
 
 if __name__ == "__main__":

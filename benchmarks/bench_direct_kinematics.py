@@ -29,8 +29,12 @@ def baseline(m, rho_sq):
     for rho1, rho2, rho3 in rho_sq:
         d2, d3 = (rho2 - rho1) / 4, (rho3 - rho1) / 4
         roots = np.roots(
-            [d2 * h, b * h * h - b * d3 + d2 * d, 2 * b * d * h - b * b * h + d2 * h,
-             -b * d3 + d2 * d + b * d * d - b * b * d]
+            [
+                d2 * h,
+                b * h * h - b * d3 + d2 * d,
+                2 * b * d * h - b * b * h + d2 * h,
+                -b * d3 + d2 * d + b * d * d - b * b * d,
+            ]
         )
         for t in roots[np.abs(roots.imag) < 1e-9].real:
             c = np.cos(np.arctan(t))
@@ -61,13 +65,19 @@ def main():
     ours = int(np.sum(~np.isnan(sols[..., 0])))
     fast = statistics.median(fast_times)
     slow = statistics.median(slow_times)
-    print(f"machine: {platform.machine()}, {os.cpu_count()} cores, {platform.processor() or platform.platform()}")
+    print(
+        f"machine: {platform.machine()}, {os.cpu_count()} cores, {platform.processor() or platform.platform()}"
+    )
     print(f"python {platform.python_version()}, numpy {np.__version__}")
     print(f"direct kinematics of {N_POINTS:,} joint points (paper's example b=1, d=0, h=1):")
-    print(f"  per-point numpy.roots baseline: median {slow:.2f} s over {len(slow_times)} runs"
-          f" ({slow / N_POINTS * 1e6:.1f} us per point), {found:,} poses")
-    print(f"  vectorised Manipulator.direct_kinematics: median {fast * 1e3:.1f} ms over {len(fast_times)} runs,"
-          f" {ours:,} poses")
+    print(
+        f"  per-point numpy.roots baseline: median {slow:.2f} s over {len(slow_times)} runs"
+        f" ({slow / N_POINTS * 1e6:.1f} us per point), {found:,} poses"
+    )
+    print(
+        f"  vectorised Manipulator.direct_kinematics: median {fast * 1e3:.1f} ms over {len(fast_times)} runs,"
+        f" {ours:,} poses"
+    )
     print(f"  speed-up (ratio of medians): {slow / fast:.0f}x")
     if abs(ours - found) > 1e-3 * found:
         raise SystemExit(f"the two solvers disagree on the number of poses: {ours} vs {found}")

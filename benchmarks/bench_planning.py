@@ -48,10 +48,19 @@ def loop_cases():
     k = 3000.0
     big = Manipulator(k, 0.0, k)
     thin = [Manipulator(1.0, 0.3, h) for h in (1e-3, 1e-4)]
-    slices = [("cusp_loop: paper, rho1^2 = 4", paper, 4.0, (1, 2, 3)),
-              *[(f"cusp_loop: thin h = {m.h:g}, rho1^2 = 1.5 beta3 + 0.5", m,
-                 1.5 * float(m.bifurcation_values()[2]) + 0.5, (1, 2, 3)) for m in thin],
-              ("cusp_loop: paper x 3000, rho1^2 = 4 k^2", big, 4.0 * k * k, (1, 2, 3))]
+    slices = [
+        ("cusp_loop: paper, rho1^2 = 4", paper, 4.0, (1, 2, 3)),
+        *[
+            (
+                f"cusp_loop: thin h = {m.h:g}, rho1^2 = 1.5 beta3 + 0.5",
+                m,
+                1.5 * float(m.bifurcation_values()[2]) + 0.5,
+                (1, 2, 3),
+            )
+            for m in thin
+        ],
+        ("cusp_loop: paper x 3000, rho1^2 = 4 k^2", big, 4.0 * k * k, (1, 2, 3)),
+    ]
     beta = 4.0 * critical_r(paper, cusp_angles(paper)) ** 2
     for eps in (1e-2, 1e-4, 1e-6):
         slices.append((f"cusp_loop: paper, 4 r_cusp^2 (1 + {eps:g})", paper, None, (1, 3), eps))
@@ -61,8 +70,11 @@ def loop_cases():
             level = c if c is not None else float(beta[cusp - 1]) * (1 + eps[0])
             psi_k = float(cusp_angles(m)[cusp - 1])
             for label in sorted({int(arc_label(m, psi_k + s * np.pi / 6)) for s in (1, -1)}):
-                calls.append(lambda m=m, level=level, cusp=cusp, label=label: cusp_loop(m, level, cusp,
-                                                                                          start_label=label))
+                calls.append(
+                    lambda m=m, level=level, cusp=cusp, label=label: cusp_loop(
+                        m, level, cusp, start_label=label
+                    )
+                )
         yield name, calls
 
 

@@ -88,29 +88,49 @@ def report(title, rows):
             print(f"  {name:46s} {'refused':>9s}")
             continue
         ratio = f"{t / base:7.1f}" if base else "      -"
-        print(f"  {name:46s} {1e3 * t:7.1f}ms {1e3 * base:7.1f}ms {ratio}" if base else
-              f"  {name:46s} {1e3 * t:7.1f}ms {'-':>9s} {ratio}")
+        print(
+            f"  {name:46s} {1e3 * t:7.1f}ms {1e3 * base:7.1f}ms {ratio}"
+            if base
+            else f"  {name:46s} {1e3 * t:7.1f}ms {'-':>9s} {ratio}"
+        )
     times = [t for _, t, _ in rows if t is not None]
     if times:
-        print(f"  median of the cases {1e3 * statistics.median(times):.1f} ms, worst {1e3 * max(times):.1f} ms")
+        print(
+            f"  median of the cases {1e3 * statistics.median(times):.1f} ms, worst {1e3 * max(times):.1f} ms"
+        )
 
 
 def main():
     rm_rows, plan_rows, stroke_rows = [], [], []
     for name, m, rho_sq, limits in [*paper_cases(), *random_cases()]:
-        rm_rows.append((name, timed(lambda m=m, x=rho_sq, lim=limits: reachable_modes(m, x, lim)),
-                        timed(lambda m=m, x=rho_sq: m.direct_kinematics(x))))
+        rm_rows.append(
+            (
+                name,
+                timed(lambda m=m, x=rho_sq, lim=limits: reachable_modes(m, x, lim)),
+                timed(lambda m=m, x=rho_sq: m.direct_kinematics(x)),
+            )
+        )
         groups = reachable_modes(m, rho_sq, limits)
         joined, same_aspect = pairs(m, rho_sq, groups)
         if joined is not None:
             s, g = joined
-            plan_rows.append((name, timed(lambda m=m, s=s, g=g, lim=limits: plan_path(m, s, g, limits=lim)),
-                              timed(lambda m=m, s=s, g=g: plan_path(m, s, g))))
+            plan_rows.append(
+                (
+                    name,
+                    timed(lambda m=m, s=s, g=g, lim=limits: plan_path(m, s, g, limits=lim)),
+                    timed(lambda m=m, s=s, g=g: plan_path(m, s, g)),
+                )
+            )
         if same_aspect is not None and (name.endswith("tight") or name.startswith("paper")):
             s, g = same_aspect
             rho_min = float(np.min(np.asarray(limits)[..., 0]))
-            stroke_rows.append((name, timed(lambda m=m, s=s, g=g, lo=rho_min: minimal_stroke(m, s, g, rho_min=lo),
-                                            repeat=1), None))
+            stroke_rows.append(
+                (
+                    name,
+                    timed(lambda m=m, s=s, g=g, lo=rho_min: minimal_stroke(m, s, g, rho_min=lo), repeat=1),
+                    None,
+                )
+            )
     report("reachable_modes (baseline: direct_kinematics at the joint point); issue's bound 1 s", rm_rows)
     report("plan_path with limits (baseline: plan_path without limits); issue's bound 2 s", plan_rows)
     report("minimal_stroke (one call each); issue's bound 10 s", stroke_rows)

@@ -37,8 +37,14 @@ def old_source():
     """The source of the old single-module symbolic.py, or None when git or the commit is not at hand."""
     root = Path(__file__).resolve().parents[1]
     try:
-        out = subprocess.run(["git", "show", f"{OLD_COMMIT}:{OLD_PATH}"], cwd=root, capture_output=True,
-                             text=True, check=True, timeout=60)
+        out = subprocess.run(
+            ["git", "show", f"{OLD_COMMIT}:{OLD_PATH}"],
+            cwd=root,
+            capture_output=True,
+            text=True,
+            check=True,
+            timeout=60,
+        )
     except (OSError, subprocess.SubprocessError):
         return None
     return out.stdout

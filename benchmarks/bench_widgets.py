@@ -39,8 +39,11 @@ def sweep(explorer, names, n):
         control = explorer.controls[name]
         start = control.value
         if hasattr(control, "options"):
-            values = [v for _, v in control.options] if isinstance(control.options[0], tuple) \
+            values = (
+                [v for _, v in control.options]
+                if isinstance(control.options[0], tuple)
                 else list(control.options)
+            )
             values = (values * per)[:per]
         else:
             values = np.linspace(control.min, control.max, per)
@@ -64,16 +67,20 @@ def sweep(explorer, names, n):
 def report(name, times, cpu):
     median, p95 = np.median(times), np.percentile(times, 95)
     verdict = "under" if p95 < BUDGET else "OVER"
-    print(f"{name:30s} n={len(times):3d}  wall median {1e3 * median:6.1f} ms  p95 {1e3 * p95:6.1f} ms  "
-          f"{verdict} {1e3 * BUDGET:.0f} ms  | CPU median {1e3 * np.median(cpu):6.1f} ms  "
-          f"p95 {1e3 * np.percentile(cpu, 95):6.1f} ms")
+    print(
+        f"{name:30s} n={len(times):3d}  wall median {1e3 * median:6.1f} ms  p95 {1e3 * p95:6.1f} ms  "
+        f"{verdict} {1e3 * BUDGET:.0f} ms  | CPU median {1e3 * np.median(cpu):6.1f} ms  "
+        f"p95 {1e3 * np.percentile(cpu, 95):6.1f} ms"
+    )
     return p95 < BUDGET
 
 
 def main(n=60):
     print(f"load average: {os.getloadavg()[0]:.2f}")
-    print(f"bench_widgets: {platform.python_version()}, matplotlib {matplotlib.__version__}, "
-          f"{os.cpu_count()} CPUs, backend {matplotlib.get_backend()}, {n} updates per explorer")
+    print(
+        f"bench_widgets: {platform.python_version()}, matplotlib {matplotlib.__version__}, "
+        f"{os.cpu_count()} CPUs, backend {matplotlib.get_backend()}, {n} updates per explorer"
+    )
     ok = True
     path = widgets.PathExplorer()
     loop = widgets.PathExplorer(mode="loop around a cusp", start_label=1)
@@ -91,8 +98,10 @@ def main(n=60):
     for name, explorer, names in cases:
         sweep(explorer, names, 4)  # warm up caches and fonts
         ok &= report(name, *sweep(explorer, names, n))
-    print(f"load average at the end: {os.getloadavg()[0]:.2f} (wall times include other processes' load; "
-          "CPU time is this process's)")
+    print(
+        f"load average at the end: {os.getloadavg()[0]:.2f} (wall times include other processes' load; "
+        "CPU time is this process's)"
+    )
     return ok
 
 

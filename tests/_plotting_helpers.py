@@ -39,8 +39,11 @@ def new_axes():
 def visible_texts(fig):
     """Every visible, non-empty text of a drawn figure (titles, labels, ticks, legends, annotations)."""
     FigureCanvasAgg(fig).draw()  # ticks and legends exist once drawn
-    return [t for t in fig.findobj(Text) if t.get_visible() and t.get_text().strip()
-            and all(a.get_visible() for a in _ancestors(t))]
+    return [
+        t
+        for t in fig.findobj(Text)
+        if t.get_visible() and t.get_text().strip() and all(a.get_visible() for a in _ancestors(t))
+    ]
 
 
 def _ancestors(t):
@@ -61,5 +64,7 @@ def png_width(png_bytes):
 
 def player_fills_width(html):
     """Whether the offline player shows its frames at the full width of its column."""
-    return bool(re.search(r'<img id="_anim_img\w*" style="width:100%', html)) and \
-        '<div class="animation" style="display:block">' in html
+    return (
+        bool(re.search(r'<img id="_anim_img\w*" style="width:100%', html))
+        and '<div class="animation" style="display:block">' in html
+    )

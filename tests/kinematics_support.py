@@ -64,8 +64,12 @@ def exact_solutions(m, rho_sq):
 
         gs = [g2(None if z is None else mp.re(z)) for z in roots[:nreal]]
         pair = None if nreal == 3 else float(g2(mp.re(roots[1])))
-    return {"sign": 1 if disc > 0 else -1, "g2": [float(g) for g in gs],
-            "count": 2 * sum(1 for g in gs if g > 0), "pair_g2": pair}
+    return {
+        "sign": 1 if disc > 0 else -1,
+        "g2": [float(g) for g in gs],
+        "count": 2 * sum(1 for g in gs if g > 0),
+        "pair_g2": pair,
+    }
 
 
 def distance_to_c(m, point, n=2048, zooms=8):
@@ -78,8 +82,11 @@ def distance_to_c(m, point, n=2048, zooms=8):
     point = np.asarray(point, dtype=float)
     cusps = cusp_angles(m)
     off = np.logspace(-15, -0.5, 200)
-    psi = np.sort(np.concatenate([cusps[0] + np.linspace(0.0, np.pi, n)]
-                                 + [c + side * off for c in cusps for side in (-1.0, 1.0)]))
+    psi = np.sort(
+        np.concatenate(
+            [cusps[0] + np.linspace(0.0, np.pi, n)] + [c + side * off for c in cusps for side in (-1.0, 1.0)]
+        )
+    )
     psi = np.concatenate([psi[-1:] - np.pi, psi, psi[:1] + np.pi])
 
     def dist(x):

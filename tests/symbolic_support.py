@@ -20,7 +20,12 @@ from symmetric3rpr import Manipulator
 from symmetric3rpr import symbolic as S
 
 #: The claims that do not hold as printed (errata), over every section.
-ERRATA = {"s1_is_cylinder_in_joint_space", "lift_along_111", "path_planning_delta_definition", "path_ends_at_goal"}
+ERRATA = {
+    "s1_is_cylinder_in_joint_space",
+    "lift_along_111",
+    "path_planning_delta_definition",
+    "path_ends_at_goal",
+}
 
 RNG = np.random.default_rng(20240611)
 
@@ -51,6 +56,7 @@ def crosscheck_registry():
             assert name not in checks, name
             checks[name] = fn
             return fn
+
         return register
 
     return checks, crosscheck
@@ -58,7 +64,9 @@ def crosscheck_registry():
 
 def section_claims(module):
     """The names of the registered claims whose deciding function is defined in ``module`` (without deciding them)."""
-    return [n for n in S.registered() if getattr(getattr(module, n, None), "__module__", None) == module.__name__]
+    return [
+        n for n in S.registered() if getattr(getattr(module, n, None), "__module__", None) == module.__name__
+    ]
 
 
 def manipulator_for(name):

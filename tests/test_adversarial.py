@@ -38,8 +38,11 @@ PACKAGE_DIR = Path(symmetric3rpr.__file__).parent
 # The mathematics: every public module but the presentation layer (the plotting and widgets
 # subpackages, and reporting: text for the book's pages, tested in tests/test_reporting.py).
 PRESENTATION = {"reporting"}
-MODULES = sorted(info.name for info in pkgutil.iter_modules(symmetric3rpr.__path__)
-                 if not info.ispkg and not info.name.startswith("_") and info.name not in PRESENTATION)
+MODULES = sorted(
+    info.name
+    for info in pkgutil.iter_modules(symmetric3rpr.__path__)
+    if not info.ispkg and not info.name.startswith("_") and info.name not in PRESENTATION
+)
 M = Manipulator(1.0, 0.0, 1.0)
 START = np.array(symmetric3rpr.example_plan.example_start(M))
 GOAL = np.array(symmetric3rpr.example.GOAL_POSE)
@@ -48,28 +51,81 @@ ONE_CUSP = Manipulator(1.0, 1.7, 0.6)
 
 # Valid arguments by parameter name; functions with other needs are in OVERRIDES.
 VALID = {
-    "m": M, "psi": 0.3, "r": 0.4, "g": 0.5, "phi": 1.0, "x": 0.2, "y": -0.3, "t": 0.7, "nu": 9.0,
-    "rho1_sq": 2.0, "delta": np.array([0.1, 0.2]), "rho_sq": np.array([5.48, 1.2575, 1.2575]),
-    "delta2": 0.1, "delta3": 0.2, "pose": np.array([0.3, 0.4, 0.5]), "poses": np.array([[0.3, 0.4, 0.5]]),
-    "a3": 1.0, "a2": -2.0, "a1": 0.5, "a0": 0.3, "b": 1.0, "d": 0.0, "h": 1.0, "n": 101, "tol": 1e-9,
-    "rtol": 1e-12, "psi_min": 0.0, "psi_max": 6.0, "aspect": 1, "label": 2, "start": START, "goal": GOAL,
-    "margin": 0.1, "max_step": 0.01, "name": "start", "cusp": 1, "scale": 1.0, "g_from": 0.5, "g_to": 0.7,
+    "m": M,
+    "psi": 0.3,
+    "r": 0.4,
+    "g": 0.5,
+    "phi": 1.0,
+    "x": 0.2,
+    "y": -0.3,
+    "t": 0.7,
+    "nu": 9.0,
+    "rho1_sq": 2.0,
+    "delta": np.array([0.1, 0.2]),
+    "rho_sq": np.array([5.48, 1.2575, 1.2575]),
+    "delta2": 0.1,
+    "delta3": 0.2,
+    "pose": np.array([0.3, 0.4, 0.5]),
+    "poses": np.array([[0.3, 0.4, 0.5]]),
+    "a3": 1.0,
+    "a2": -2.0,
+    "a1": 0.5,
+    "a0": 0.3,
+    "b": 1.0,
+    "d": 0.0,
+    "h": 1.0,
+    "n": 101,
+    "tol": 1e-9,
+    "rtol": 1e-12,
+    "psi_min": 0.0,
+    "psi_max": 6.0,
+    "aspect": 1,
+    "label": 2,
+    "start": START,
+    "goal": GOAL,
+    "margin": 0.1,
+    "max_step": 0.01,
+    "name": "start",
+    "cusp": 1,
+    "scale": 1.0,
+    "g_from": 0.5,
+    "g_to": 0.7,
     "waypoints": M.deltas(0.3, 0.4) + np.array([[0.0, 0.0], [0.05, 0.02]]),
-    "plan": importlib.import_module("symmetric3rpr.loops").example_loop(), "cells": cl.slice_cells(M, 1.0),
-    "limits": (0.0, 4.0), "rho_min": 0.0, "pose_a": START, "pose_b": GOAL, "rho_maxes": np.array([2.5, 3.0]),
+    "plan": importlib.import_module("symmetric3rpr.loops").example_loop(),
+    "cells": cl.slice_cells(M, 1.0),
+    "limits": (0.0, 4.0),
+    "rho_min": 0.0,
+    "pose_a": START,
+    "pose_b": GOAL,
+    "rho_maxes": np.array([2.5, 3.0]),
     "samples": 181,
 }
 OMIT = object()
-OVERRIDES = {"pose_values": {"pose": GOAL}, "require_regular": {"pose": GOAL, "name": "pose"},
-             "classify_pose": {"pose": GOAL}, "plan_path": {"nu": OMIT, "limits": OMIT},
-             "cusp_loop": {"rho1_sq": 4.0}, "cusp_loop_table": {"m": ONE_CUSP, "rho1_sq": 0.1}}
+OVERRIDES = {
+    "pose_values": {"pose": GOAL},
+    "require_regular": {"pose": GOAL, "name": "pose"},
+    "classify_pose": {"pose": GOAL},
+    "plan_path": {"nu": OMIT, "limits": OMIT},
+    "cusp_loop": {"rho1_sq": 4.0},
+    "cusp_loop_table": {"m": ONE_CUSP, "rho1_sq": 0.1},
+}
 OPTIONAL_M = {"example_start", "is_paper_example", "manipulator_or_example"}  # None is the paper's example
-NAN_PADDED = {"direct_kinematics", "real_cubic_roots", "s1_slice", "s2_slice", "nu_section", "classified_solutions",
-              "loop_solutions", "psi_r_solutions"}
+NAN_PADDED = {
+    "direct_kinematics",
+    "real_cubic_roots",
+    "s1_slice",
+    "s2_slice",
+    "nu_section",
+    "classified_solutions",
+    "loop_solutions",
+    "psi_r_solutions",
+}
 OBJECTS = {"m", "plan", "cells"}  # not numbers: every hostile value is a TypeError
 INTEGERS = {name for name, value in VALID.items() if isinstance(value, int) and not isinstance(value, bool)}
 NOT_HOSTILE = {"name"}  # a string naming the pose in the messages
-NONE_IS_DEFAULT = {("paper_example_plan", "margin")}  # passed on to plan_path, where None is the default margin
+NONE_IS_DEFAULT = {
+    ("paper_example_plan", "margin")
+}  # passed on to plan_path, where None is the default margin
 
 # Each hostile value with the exception a real-number parameter must raise and the one an
 # integer parameter (INTEGERS) must raise; ACCEPTABLE: the value may also be accepted (a
@@ -101,7 +157,15 @@ BAD = {
     "tiny": (1e-300, ACCEPTABLE, TypeError),
 }
 # What a flag refuses (a TypeError naming it), and what it takes.
-NOT_FLAGS = {"str": "False", "None": None, "nan": np.nan, "int": 2, "zero": 0, "list": [False], "array": np.array(True)}
+NOT_FLAGS = {
+    "str": "False",
+    "None": None,
+    "nan": np.nan,
+    "int": 2,
+    "zero": 0,
+    "list": [False],
+    "array": np.array(True),
+}
 FLAGS_TAKEN = (True, False, np.True_, np.False_)
 
 
@@ -109,7 +173,9 @@ def public_functions():
     """(qualified name, callable) of every public function and Manipulator method of the mathematics."""
     seen, out = set(), []
     for modname in MODULES:
-        mod = importlib.import_module(f"symmetric3rpr.{modname}")  # not every module is imported by the package
+        mod = importlib.import_module(
+            f"symmetric3rpr.{modname}"
+        )  # not every module is imported by the package
         for name in mod.__all__:
             obj = getattr(mod, name)
             if inspect.isfunction(obj) and obj not in seen:
@@ -209,7 +275,9 @@ def call_checked(qualname, func, kwargs, bad_param=None, expected=None):
     finally:
         for k, v in copies.items():
             np.testing.assert_array_equal(kwargs[k], v, err_msg=f"{qualname} modified {k}")
-    assert bad_param is None or expected is ACCEPTABLE, f"{qualname} accepted {bad_param}={kwargs[bad_param]!r}"
+    assert bad_param is None or expected is ACCEPTABLE, (
+        f"{qualname} accepted {bad_param}={kwargs[bad_param]!r}"
+    )
     check_result(qualname.split(".")[-1], result)
     return result
 
@@ -263,8 +331,9 @@ def _cases():
 CASES = list(_cases())
 
 
-@pytest.mark.parametrize("qualname, func, param, bad, expected", CASES,
-                         ids=[f"{q}-{p}-{b}" for q, _, p, b, _ in CASES])
+@pytest.mark.parametrize(
+    "qualname, func, param, bad, expected", CASES, ids=[f"{q}-{p}-{b}" for q, _, p, b, _ in CASES]
+)
 def test_hostile_argument(qualname, func, param, bad, expected):
     kwargs = valid_kwargs(qualname, func)
     kwargs[param] = BAD[bad][0]
@@ -295,9 +364,15 @@ FLAG_CASES = [(q, f, p) for q, f in _everything_public() for p in flags_of(f)]
 def test_every_flag_is_found():
     """The flags of issue 20 and the plots' are among those checked."""
     found = {(q.split(".")[-1], p) for q, _, p in FLAG_CASES}
-    assert {("slice_cells", "by_labels"), ("section_cells", "by_labels"), ("real_cubic_roots", "sort"),
-            ("cusp_loop", "encircle"), ("draw_manipulator", "label_points"), ("SliceExplorer", "shade_cells"),
-            ("cubic_discriminant", "with_scale")} <= found
+    assert {
+        ("slice_cells", "by_labels"),
+        ("section_cells", "by_labels"),
+        ("real_cubic_roots", "sort"),
+        ("cusp_loop", "encircle"),
+        ("draw_manipulator", "label_points"),
+        ("SliceExplorer", "shade_cells"),
+        ("cubic_discriminant", "with_scale"),
+    } <= found
 
 
 @pytest.mark.parametrize("qualname, func, flag", FLAG_CASES, ids=[f"{q}-{p}" for q, _, p in FLAG_CASES])
@@ -305,16 +380,22 @@ def test_flag_is_a_bool(qualname, func, flag):
     """A flag is True or False (NumPy's too); anything else is a TypeError naming it, checked
     before any other work (the other arguments are valid ones, or a placeholder)."""
     params = inspect.signature(func).parameters
-    kwargs = {p.name: VALID.get(p.name, object()) for p in params.values()
-              if p.default is inspect.Parameter.empty and p.kind not in (p.VAR_POSITIONAL, p.VAR_KEYWORD)}
+    kwargs = {
+        p.name: VALID.get(p.name, object())
+        for p in params.values()
+        if p.default is inspect.Parameter.empty and p.kind not in (p.VAR_POSITIONAL, p.VAR_KEYWORD)
+    }
     for label, bad in NOT_FLAGS.items():
         with pytest.raises(TypeError, match=rf"^{flag} must be True or False \(a bool\), got ") as info:
             func(**kwargs, **{flag: bad})
         assert raised_by_the_package(info.value), label
 
 
-@pytest.mark.parametrize("qualname, func, flag", [c for c in FLAG_CASES if c[0].split(".")[1] in MODULES],
-                         ids=[f"{q}-{p}" for q, _, p in FLAG_CASES if q.split(".")[1] in MODULES])
+@pytest.mark.parametrize(
+    "qualname, func, flag",
+    [c for c in FLAG_CASES if c[0].split(".")[1] in MODULES],
+    ids=[f"{q}-{p}" for q, _, p in FLAG_CASES if q.split(".")[1] in MODULES],
+)
 def test_flag_takes_numpy_bools(qualname, func, flag):
     """The mathematics' flags take NumPy's booleans as Python's (the same result)."""
     kwargs = valid_kwargs(qualname, func)
@@ -325,9 +406,11 @@ def test_flag_takes_numpy_bools(qualname, func, flag):
 
 
 @pytest.mark.parametrize("bad", [None, "m", (1, 0, 1), 1.0])
-@pytest.mark.parametrize("qualname, func", [(q, f) for q, f in FUNCTIONS if "m" in valid_kwargs(q, f)
-                                             and q.split(".")[-1] not in OPTIONAL_M],
-                         ids=[q for q, f in FUNCTIONS if "m" in valid_kwargs(q, f) and q.split(".")[-1] not in OPTIONAL_M])
+@pytest.mark.parametrize(
+    "qualname, func",
+    [(q, f) for q, f in FUNCTIONS if "m" in valid_kwargs(q, f) and q.split(".")[-1] not in OPTIONAL_M],
+    ids=[q for q, f in FUNCTIONS if "m" in valid_kwargs(q, f) and q.split(".")[-1] not in OPTIONAL_M],
+)
 def test_not_a_manipulator(qualname, func, bad):
     """One rule, one wording, one exception wherever a manipulator enters (issue 19)."""
     kwargs = valid_kwargs(qualname, func)
@@ -338,38 +421,68 @@ def test_not_a_manipulator(qualname, func, bad):
 
 def test_not_a_manipulator_in_the_plots_and_explorers():
     """The plots and the explorers refuse a manipulator with the same TypeError (they were ValueErrors)."""
-    calls = [fig_deltoid, widgets.slice_explorer, widgets.assembly_mode_explorer,
-             symmetric3rpr.example.manipulator_or_example]
+    calls = [
+        fig_deltoid,
+        widgets.slice_explorer,
+        widgets.assembly_mode_explorer,
+        symmetric3rpr.example.manipulator_or_example,
+    ]
     for call in calls:
-        with pytest.raises(TypeError, match=r"^m must be a Manipulator \(or None for the paper's example\), got str$"):
+        with pytest.raises(
+            TypeError, match=r"^m must be a Manipulator \(or None for the paper's example\), got str$"
+        ):
             call("paper")
     with pytest.raises(TypeError, match=r"^m must be a Manipulator, got tuple$"):
         style.check_manipulator((1, 0, 1))
 
 
 @settings(max_examples=40, deadline=None)
-@given(st.lists(st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.integers(-10**400, 10**400),
-                          st.complex_numbers(), st.booleans(), st.none(), st.text(max_size=3)), max_size=4))
+@given(
+    st.lists(
+        st.one_of(
+            st.floats(allow_nan=True, allow_infinity=True),
+            st.integers(-(10**400), 10**400),
+            st.complex_numbers(),
+            st.booleans(),
+            st.none(),
+            st.text(max_size=3),
+        ),
+        max_size=4,
+    )
+)
 def test_hypothesis_arrays(values):
     """Arbitrary lists of mixed Python values as the array arguments of the coordinate changes:
     a boolean, string, None or complex number anywhere is a TypeError; a NaN, infinity or
     integer beyond the bound a ValueError; otherwise the call succeeds."""
     wrong_type = any(v is None or isinstance(v, (bool, str, complex)) for v in values)
-    bad_value = any(isinstance(v, (int, float)) and not isinstance(v, bool) and not abs(v) <= MAX_ABS for v in values)
+    bad_value = any(
+        isinstance(v, (int, float)) and not isinstance(v, bool) and not abs(v) <= MAX_ABS for v in values
+    )
     expected = TypeError if wrong_type else ValueError if bad_value else ACCEPTABLE
-    for func, kwargs in ((symmetric3rpr.wrap_psi, {"psi": values}), (M.deltas, {"psi": values, "r": 0.2}),
-                         (symmetric3rpr.canonical_pose, {"psi": values, "r": 0.1, "g": 0.2})):
+    for func, kwargs in (
+        (symmetric3rpr.wrap_psi, {"psi": values}),
+        (M.deltas, {"psi": values, "r": 0.2}),
+        (symmetric3rpr.canonical_pose, {"psi": values, "r": 0.1, "g": 0.2}),
+    ):
         result = call_checked(func.__name__, func, kwargs, bad_param="psi", expected=expected)
         assert (result is not None) == (expected is ACCEPTABLE)
 
 
 # ------------------------------------------------------------------ the bounds
 def test_geometry_bounds_both_sides():
-    for b, d, h in ((GEOMETRY_MIN, 0.0, 1.0), (GEOMETRY_MAX, GEOMETRY_MAX, -GEOMETRY_MAX), (1.0, 0.3, GEOMETRY_MIN)):
+    for b, d, h in (
+        (GEOMETRY_MIN, 0.0, 1.0),
+        (GEOMETRY_MAX, GEOMETRY_MAX, -GEOMETRY_MAX),
+        (1.0, 0.3, GEOMETRY_MIN),
+    ):
         m = Manipulator(b, d, h)
         assert np.all(np.isfinite(sg.cusp_points(m))) and np.all(np.isfinite(m.bifurcation_values()))
-    for (b, d, h), name in (((GEOMETRY_MIN / 2, 0, 1), "b"), ((1, 2 * GEOMETRY_MAX, 1), "d"),
-                            ((1, 0, GEOMETRY_MIN / 2), "h"), ((1, 0, -2 * GEOMETRY_MAX), "h")):
+    for (b, d, h), name in (
+        ((GEOMETRY_MIN / 2, 0, 1), "b"),
+        ((1, 2 * GEOMETRY_MAX, 1), "d"),
+        ((1, 0, GEOMETRY_MIN / 2), "h"),
+        ((1, 0, -2 * GEOMETRY_MAX), "h"),
+    ):
         with pytest.raises(ValueError, match=f"^{name} must"):
             Manipulator(b, d, h)
     with pytest.raises(TypeError, match="b must be a real number"):

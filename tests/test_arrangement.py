@@ -31,7 +31,10 @@ def _two_circles(distance, r1=1.0, r2=1.0):
     x = (distance**2 + r1**2 - r2**2) / (2 * distance)
     a1, a2 = np.arccos(x / r1), np.arccos((x - distance) / r2)
     y = r1 * np.sin(a1)
-    crossings = [((0, a1), (1, a2), np.array([x, y])), ((0, 2 * np.pi - a1), (1, 2 * np.pi - a2), np.array([x, -y]))]
+    crossings = [
+        ((0, a1), (1, a2), np.array([x, y])),
+        ((0, 2 * np.pi - a1), (1, 2 * np.pi - a2), np.array([x, -y])),
+    ]
     return [_circle(0, 0, r1), _circle(distance, 0, r2)], ([], crossings)
 
 
@@ -65,7 +68,9 @@ def test_two_crossing_circles_make_a_lens_and_two_crescents(distance, r1, r2):
     lens = _lens_area(distance, r1, r2)
     assert len(faces) == 4 and faces[-1]["outer"] is None  # three bounded faces, the unbounded one last
     bounded = sorted(f["area"] for f in faces[:-1])
-    np.testing.assert_allclose(bounded, sorted([lens, np.pi * r1**2 - lens, np.pi * r2**2 - lens]), rtol=0, atol=1e-11)
+    np.testing.assert_allclose(
+        bounded, sorted([lens, np.pi * r1**2 - lens, np.pi * r2**2 - lens]), rtol=0, atol=1e-11
+    )
     # each face's point lies where its area says: the lens in both discs, a crescent in one, outside in none
     for face, point in zip(faces, points, strict=True):
         inside = (_in_disc(point, 0.0, r1), _in_disc(point, distance, r2))
@@ -111,7 +116,11 @@ def test_wrap_distinct_and_point_in_polygon():
     assert np.allclose(wrap_into(1.0, 2.0, [1.0, 3.0, 0.5, -3.5]), [1.0, 1.0, 2.5, 2.5])
     assert distinct_values([0.3, 0.1, 0.3 + PARAM_TOL / 2, 0.2]) == (0.1, 0.2, 0.3)
     square = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], float)
-    assert list(point_in_polygon(np.array([[0.5, 0.5], [1.5, 0.5], [0.5, -0.1]]), square)) == [True, False, False]
+    assert list(point_in_polygon(np.array([[0.5, 0.5], [1.5, 0.5], [0.5, -0.1]]), square)) == [
+        True,
+        False,
+        False,
+    ]
 
 
 @pytest.mark.parametrize("distance", [0.0, 0.5])

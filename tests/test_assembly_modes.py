@@ -196,7 +196,9 @@ def test_characteristic_curves_paper_example(example):
 def test_characteristic_symmetry_and_touching(m):
     """c_+(psi + pi) = -c_-(psi); each curve touches Gamma at three of the six cusp angles in [0, 2 pi)."""
     psi = np.linspace(-np.pi, np.pi, 41)
-    np.testing.assert_allclose(m.characteristic_r(psi + np.pi)[:, 1], -m.characteristic_r(psi)[:, 0], atol=1e-12)
+    np.testing.assert_allclose(
+        m.characteristic_r(psi + np.pi)[:, 1], -m.characteristic_r(psi)[:, 0], atol=1e-12
+    )
     cusps = np.concatenate([m.cusp_angles(), m.cusp_angles() + np.pi])
     gap = m.characteristic_r(cusps) - m.critical_r(cusps)[:, None]
     scale = 1 + np.max(np.abs(gap))
@@ -243,7 +245,12 @@ def test_inside_deltoid_agrees_with_solution_count(m, seed):
 
 def test_deltoid_is_star_shaped_about_its_centre():
     """The planner relies on it: the polar angle about the centre is monotone along C."""
-    for m in (Manipulator(1, 0, 1), Manipulator(1.3, 0.4, -0.7), Manipulator(0.4, 3.5, 0.05), Manipulator(3, -2.5, 2)):
+    for m in (
+        Manipulator(1, 0, 1),
+        Manipulator(1.3, 0.4, -0.7),
+        Manipulator(0.4, 3.5, 0.05),
+        Manipulator(3, -2.5, 2),
+    ):
         C = m.deltoid(20001)
         o = am.deltoid_center(m)
         ang = np.unwrap(np.arctan2(C[:, 1] - o[1], C[:, 0] - o[0]))
@@ -507,7 +514,9 @@ def test_deltoid_discriminant_unchecked_is_deltoid_discriminant():
     m = paper_example()
     rng = np.random.default_rng(19)
     delta = rng.uniform(-3, 3, (200, 2))
-    np.testing.assert_array_equal(am.deltoid_discriminant_unchecked(m, delta), am.deltoid_discriminant(m, delta))
+    np.testing.assert_array_equal(
+        am.deltoid_discriminant_unchecked(m, delta), am.deltoid_discriminant(m, delta)
+    )
     # its sign is the count of real roots of (9): positive exactly where the direct kinematics has 3 (psi, r)
     psis, _ = m.psi_r_solutions(delta[:, 0], delta[:, 1])
     three = np.all(np.isfinite(psis), axis=0)

@@ -27,7 +27,12 @@ def _cubic_roots(m, delta, double=False):
     """
     b, d, h = m.b, m.d, m.h
     d2, d3 = delta
-    coeffs = [d2 * h, b * h * h - b * d3 + d2 * d, 2 * b * d * h - b * b * h + d2 * h, -b * d3 + d2 * d + b * d * d - b * b * d]
+    coeffs = [
+        d2 * h,
+        b * h * h - b * d3 + d2 * d,
+        2 * b * d * h - b * b * h + d2 * h,
+        -b * d3 + d2 * d + b * d * d - b * b * d,
+    ]
     roots = np.roots(coeffs)
     psi = np.arctan(roots[np.abs(roots.imag) <= (1e-3 if double else 1e-6) * (1 + np.abs(roots))].real)
     if abs(coeffs[0]) < 1e-14 * max(map(abs, coeffs)):  # degree drop: psi = pi/2 is a root
@@ -82,7 +87,9 @@ def _check_section_vertices(m, k, by_labels):
         assert np.all(res[: 2 if branches[b1].surface == "S2" else 1] < 1e-9)
         if branches[b1].surface == "S1":  # on C: a double root of (9)
             tangents = np.tan(_cubic_roots(m, point)[0])
-            assert len(tangents) >= 2 and np.min(np.abs(np.diff(np.sort(tangents)))) < 1e-5 * (1 + np.max(np.abs(tangents)))
+            assert len(tangents) >= 2 and np.min(np.abs(np.diff(np.sort(tangents)))) < 1e-5 * (
+                1 + np.max(np.abs(tangents))
+            )
     return branches, links, crossings
 
 
@@ -107,7 +114,9 @@ def _polyline_crossings(branches, n=1500):
                 gap = np.abs(np.arange(n)[:, None] - np.arange(n)[None, :])
                 hit &= (gap > 1) & (gap < n - 1) & (np.arange(n)[:, None] < np.arange(n)[None, :])
             for a, c in zip(*np.nonzero(hit), strict=True):
-                found.append((bi, si[a] + t[a, c] * (si[a + 1] - si[a]), bj, sj[c] + u[a, c] * (sj[c + 1] - sj[c])))
+                found.append(
+                    (bi, si[a] + t[a, c] * (si[a + 1] - si[a]), bj, sj[c] + u[a, c] * (sj[c + 1] - sj[c]))
+                )
     out = []
     for bi, x, bj, y in found:  # Newton on f_i(x) = f_j(y)
         fi, fj = branches[bi].func, branches[bj].func
@@ -173,7 +182,10 @@ def test_section_vertex_at_a_small_angle():
     (b1, s1), (b2, s2), point = selfs[0]
     f1, f2 = branches[b1].func, branches[b2].func
     tangent = f2(np.array([s2 + 1e-3]))[0] - f2(np.array([s2 - 1e-3]))[0]
-    side = [np.cross(np.append(tangent, 0.0), np.append(f1(np.array([s1 + e]))[0] - point, 0.0))[2] for e in (-1e-3, 1e-3)]
+    side = [
+        np.cross(np.append(tangent, 0.0), np.append(f1(np.array([s1 + e]))[0] - point, 0.0))[2]
+        for e in (-1e-3, 1e-3)
+    ]
     assert side[0] * side[1] < 0  # the first arc passes from one side of the second to the other
     assert 1e-3 < _crossing_angle(branches, (b1, s1), (b2, s2)) < 1e-2
     _check_cells(m, section_cells(m, k, by_labels=False), _section_joint(k), raster=60, by_labels=False)
@@ -209,7 +221,10 @@ def test_deflated_roots_against_numpy_roots(m, psi, r):
     if len(want_psi) == 3 and disc[0] > 1e-6:  # three distinct real roots
         got = np.concatenate([[psi], psi_pm[:, 0]])
         # as angles mod pi: (psi + pi, -r) is the same pose
-        gap = np.abs(np.mod(np.sort(np.mod(got, np.pi))[:, None] - np.mod(want_psi, np.pi)[None, :] + np.pi / 2, np.pi) - np.pi / 2)
+        gap = np.abs(
+            np.mod(np.sort(np.mod(got, np.pi))[:, None] - np.mod(want_psi, np.pi)[None, :] + np.pi / 2, np.pi)
+            - np.pi / 2
+        )
         assert np.all(gap.min(axis=1) < 1e-6)
         for p, q in zip(psi_pm[:, 0], r_pm[:, 0], strict=True):
             assert np.allclose(m.deltas(p, q), delta, atol=1e-9 * (1 + np.max(np.abs(delta))))
@@ -229,16 +244,26 @@ def test_section_self_tangency_at_d_zero():
     of d = 1e-3 without the lens: the two cells on either side of it touch but stay apart."""
     k = 3 * lowest_nu(Manipulator(1, 0, 0.6))
     branches, links, crossings = _check_section_vertices(Manipulator(1, 0, 0.6), k, False)
-    angles = sorted(_crossing_angle(branches, a, b) for a, b, _ in crossings if branches[a[0]].surface == "S2")
+    angles = sorted(
+        _crossing_angle(branches, a, b) for a, b, _ in crossings if branches[a[0]].surface == "S2"
+    )
     assert len(angles) == 2 and angles[0] < 1e-6 < 1e-2 < angles[1]
     near = [section_cells(Manipulator(1, d, 0.6), k, by_labels=False) for d in (-1e-3, 0.0, 1e-3)]
     # the lens lies on the line rho_i^2 = 0 that both arcs touch there: for d = +-eps it cuts a
     # second speck (no solution) off the boundary; away from it the cells are those of d = 0
     assert len(near[0]) == len(near[2]) == len(near[1]) + 2
-    assert sorted(c.count for c in near[0] if c.area < 1e-5) == sorted(c.count for c in near[2] if c.area < 1e-5) == [0, 2]
+    assert (
+        sorted(c.count for c in near[0] if c.area < 1e-5)
+        == sorted(c.count for c in near[2] if c.area < 1e-5)
+        == [0, 2]
+    )
     for cells in (near[0], near[2]):
-        assert sorted(c.count for c in cells if c.area >= 1e-5) == sorted(c.count for c in near[1] if c.area >= 1e-5)
-    _check_cells(Manipulator(1, 0, 0.6), section_cells(Manipulator(1, 0, 0.6), k), _section_joint(k), raster=60)
+        assert sorted(c.count for c in cells if c.area >= 1e-5) == sorted(
+            c.count for c in near[1] if c.area >= 1e-5
+        )
+    _check_cells(
+        Manipulator(1, 0, 0.6), section_cells(Manipulator(1, 0, 0.6), k), _section_joint(k), raster=60
+    )
 
 
 @fewer_examples(20)  # about 5 s an example: 12 in the ci profile, 100 in the thorough one

@@ -34,7 +34,12 @@ def roots_count(m, rho):
     """
     b, d, h = m.b, m.d, m.h
     d2, d3 = (rho[1] - rho[0]) / 4, (rho[2] - rho[0]) / 4
-    coeffs = [d2 * h, b * h * h - b * d3 + d2 * d, 2 * b * d * h - b * b * h + d2 * h, -b * d3 + d2 * d + b * d * d - b * b * d]
+    coeffs = [
+        d2 * h,
+        b * h * h - b * d3 + d2 * d,
+        2 * b * d * h - b * b * h + d2 * h,
+        -b * d3 + d2 * d + b * d * d - b * b * d,
+    ]
     roots = np.roots(coeffs)
     count, margin = 0, np.inf
     for i in range(len(roots)):  # a near-double root: a point near S1
@@ -58,7 +63,9 @@ def roots_count(m, rho):
 @given(geometries(), st.integers(0, 2**32 - 1))
 def test_solution_count_against_numpy_roots(m, seed):
     rng = np.random.default_rng(seed)
-    poses = np.stack([rng.uniform(-np.pi / 2, np.pi / 2, 30), rng.normal(0, 1.5, 30), rng.normal(0, 1.5, 30)], -1)
+    poses = np.stack(
+        [rng.uniform(-np.pi / 2, np.pi / 2, 30), rng.normal(0, 1.5, 30), rng.normal(0, 1.5, 30)], -1
+    )
     rho = np.concatenate([m.leg_lengths_squared(*poses.T), rng.uniform(0, 8, (30, 3))])
     got = solution_count(m, rho)
     for point, n in zip(rho, got, strict=True):
@@ -67,11 +74,16 @@ def test_solution_count_against_numpy_roots(m, seed):
             assert n == want, (m, point)
 
 
-@pytest.mark.parametrize("m", [Manipulator(1, -0.7, 0.9), Manipulator(1, 1.6, 0.8), Manipulator(1.3, 0.4, -0.6), Manipulator(2, 1, 1)])
+@pytest.mark.parametrize(
+    "m",
+    [Manipulator(1, -0.7, 0.9), Manipulator(1, 1.6, 0.8), Manipulator(1.3, 0.4, -0.6), Manipulator(2, 1, 1)],
+)
 def test_solution_count_special_geometries(m):
     """d < 0, d > b, h < 0 and b = 2d, where (9) or (12) degenerate in places."""
     rng = np.random.default_rng(7)
-    poses = np.stack([rng.uniform(-np.pi / 2, np.pi / 2, 400), rng.normal(0, 1.5, 400), rng.normal(0, 1.5, 400)], -1)
+    poses = np.stack(
+        [rng.uniform(-np.pi / 2, np.pi / 2, 400), rng.normal(0, 1.5, 400), rng.normal(0, 1.5, 400)], -1
+    )
     rho = m.leg_lengths_squared(*poses.T)
     got = solution_count(m, rho)
     checked = 0
@@ -97,10 +109,18 @@ def test_solution_count_shape_and_direct_kinematics(example):
 
 @pytest.mark.parametrize(
     "bad, err",
-    [([1j, 1, 1], TypeError), ([True, False, True], TypeError), ([True, 2, 3], TypeError),
-     (["1", "2", "3"], TypeError), ([1, 2], ValueError), ([[1, 2, 3, 4]], ValueError),
-     ([[1, 2, 3], [1, 2]], ValueError), ([1, np.nan, 1], ValueError), ([1, -1, 1], ValueError),
-     (3.0, ValueError)],
+    [
+        ([1j, 1, 1], TypeError),
+        ([True, False, True], TypeError),
+        ([True, 2, 3], TypeError),
+        (["1", "2", "3"], TypeError),
+        ([1, 2], ValueError),
+        ([[1, 2, 3, 4]], ValueError),
+        ([[1, 2, 3], [1, 2]], ValueError),
+        ([1, np.nan, 1], ValueError),
+        ([1, -1, 1], ValueError),
+        (3.0, ValueError),
+    ],
 )
 def test_solution_count_rejects(example, bad, err):
     """Issue 20: the validation's contract (a wrong type is a TypeError, booleans inside too; a
@@ -154,7 +174,9 @@ def _count_structure(cells):
     rules of check_cell_structure: the rest of C can run through a cell.
     """
     return [
-        (i, j, s) for i, c in enumerate(cells) for j, s in c.neighbours
+        (i, j, s)
+        for i, c in enumerate(cells)
+        for j, s in c.neighbours
         if j is not None and abs(cells[j].count - c.count) != {"S1": 4, "S2": 2}[s]
     ]
 
@@ -352,7 +374,9 @@ def test_paper_section_8(example):
     plain = section_cells(example, 8.0, by_labels=False)
     comps, owner = _check_cells(example, plain, _section_joint(8.0), by_labels=False)
     total = sum(c.area for c in plain)
-    assert set(_raster_regions_hold_cells(comps, owner, plain).values()) >= {i for i, c in enumerate(plain) if c.area > 0.02 * total}
+    assert set(_raster_regions_hold_cells(comps, owner, plain).values()) >= {
+        i for i, c in enumerate(plain) if c.area > 0.02 * total
+    }
     inside = next(c for c in cells if c.count == 6)
     assert inside.area == pytest.approx(np.pi / 4, rel=1e-11)
 
@@ -398,10 +422,19 @@ def test_labels_split_by_the_rest_of_c():
     assert any(s == "C" for c in split for _, s in c.neighbours)
     assert not any(s == "C" for c in plain for _, s in c.neighbours)
     assert check_cell_structure(split) == []
-    assert sum(c.area for c in split) == pytest.approx(_window_area(split, _slice_joint(2.4687717846997086)), rel=1e-9)
+    assert sum(c.area for c in split) == pytest.approx(
+        _window_area(split, _slice_joint(2.4687717846997086)), rel=1e-9
+    )
 
 
-_OTHER = [Manipulator(1, -0.7, 0.9), Manipulator(1, 1.6, 0.8), Manipulator(1.3, 0.4, -0.6), Manipulator(2, 1, 1)]
+_OTHER = [
+    Manipulator(1, -0.7, 0.9),
+    Manipulator(1, 1.6, 0.8),
+    Manipulator(1.3, 0.4, -0.6),
+    Manipulator(2, 1, 1),
+]
+
+
 @pytest.mark.parametrize(
     "m, where",
     [(m, w) for m in _OTHER for w in ("below", "between", "above")],
@@ -409,7 +442,9 @@ _OTHER = [Manipulator(1, -0.7, 0.9), Manipulator(1, 1.6, 0.8), Manipulator(1.3, 
 def test_other_geometries(m, where):
     """Geometries not tuned to: slices below beta_1 (beta_2 if beta_1 = 0), between, above beta_3."""
     beta = m.bifurcation_values()
-    c = {"below": 0.5 * beta[0] + 1e-2, "between": 0.5 * (beta[1] + beta[2]), "above": 1.5 * beta[2] + 0.1}[where]
+    c = {"below": 0.5 * beta[0] + 1e-2, "between": 0.5 * (beta[1] + beta[2]), "above": 1.5 * beta[2] + 0.1}[
+        where
+    ]
     _check_cells(m, slice_cells(m, c), _slice_joint(c), raster=60)
 
 
@@ -551,7 +586,9 @@ def test_refused_where_a_cell_is_below_rounding():
     level whose cells are resolved."""
     m = Manipulator(2.4735078941125264, 1.2367539470562632, 1.570210405074319)
     level = m.bifurcation_values()[1] * (1 + 1e-4)
-    with pytest.raises(ValueError, match=r"rho1_sq = .* too close to the bifurcation value .*nearest level that works"):
+    with pytest.raises(
+        ValueError, match=r"rho1_sq = .* too close to the bifurcation value .*nearest level that works"
+    ):
         slice_cells(m, level)
     _check_or_refused(m, slice_cells, level, _slice_joint, "rho1_sq")
 
@@ -579,13 +616,22 @@ def exact_count(m, rho, digits=50):
     b, d, h, r1, r2, r3 = (sympy.Rational(float(x)) for x in (m.b, m.d, m.h, *rho))
     d2, d3 = (r2 - r1) / 4, (r3 - r1) / 4
     t = sympy.Symbol("t")
-    poly = sympy.Poly(d2 * h * t**3 + (b * h * h - b * d3 + d2 * d) * t**2 + (2 * b * d * h - b * b * h + d2 * h) * t
-                      + (-b * d3 + d2 * d + b * d * d - b * b * d), t)
+    poly = sympy.Poly(
+        d2 * h * t**3
+        + (b * h * h - b * d3 + d2 * d) * t**2
+        + (2 * b * d * h - b * b * h + d2 * h) * t
+        + (-b * d3 + d2 * d + b * d * d - b * b * d),
+        t,
+    )
     with mpmath.workdps(digits + 10):
-        angles = [mpmath.atan(mpmath.mpf(str(root.evalf(digits + 10)))) for root in set(sympy.real_roots(poly))]
+        angles = [
+            mpmath.atan(mpmath.mpf(str(root.evalf(digits + 10)))) for root in set(sympy.real_roots(poly))
+        ]
         if poly.degree() < 3:  # psi = pi/2 is a root
             angles.append(mpmath.pi / 2)
-        b, d, h, r1, d2, d3 = (mpmath.mpf(sympy.Rational(x).p) / sympy.Rational(x).q for x in (b, d, h, r1, d2, d3))
+        b, d, h, r1, d2, d3 = (
+            mpmath.mpf(sympy.Rational(x).p) / sympy.Rational(x).q for x in (b, d, h, r1, d2, d3)
+        )
         count = 0
         for psi in angles:
             a2, a3 = b * mpmath.cos(psi), d * mpmath.cos(psi) + h * mpmath.sin(psi)

@@ -105,7 +105,7 @@ def test_a_branch_that_folds_on_c_stalls_and_the_survivor_lands_outside():
         else:
             ends.append((psis[-1], rs[-1]))
     assert stalled == 2 and len(ends) == 1
-    (psi, r), = ends
+    ((psi, r),) = ends
     nu_out = level_for(m, outer, r, 1.0)
     g = math.sqrt(float(g_squared_from_nu(nu_out, outer, r)))
     sols = solutions_at(m, nu_out, outer)
@@ -141,19 +141,22 @@ def test_lift():
     assert len(down) == 5 and down[-1, 2] == -1.0
 
 
-@pytest.mark.parametrize(("kwargs", "exc", "name"), [
-    ({"waypoints": np.zeros(2)}, ValueError, "waypoints"),
-    ({"waypoints": np.zeros((0, 2))}, ValueError, "waypoints"),
-    ({"waypoints": np.zeros((2, 3))}, ValueError, "waypoints"),
-    ({"waypoints": np.array([[0.0, 0.0], [np.nan, 1.0]])}, ValueError, "waypoints"),
-    ({"waypoints": "ab"}, TypeError, "waypoints"),
-    ({"psi": np.inf}, ValueError, "psi"),
-    ({"r": None}, TypeError, "r"),
-    ({"max_step": 0.0}, ValueError, "max_step"),
-    ({"scale": -1.0}, ValueError, "scale"),
-    ({"nu": np.nan}, ValueError, "nu"),
-    ({"m": (1.0, 0.0, 1.0)}, TypeError, "m"),
-])
+@pytest.mark.parametrize(
+    ("kwargs", "exc", "name"),
+    [
+        ({"waypoints": np.zeros(2)}, ValueError, "waypoints"),
+        ({"waypoints": np.zeros((0, 2))}, ValueError, "waypoints"),
+        ({"waypoints": np.zeros((2, 3))}, ValueError, "waypoints"),
+        ({"waypoints": np.array([[0.0, 0.0], [np.nan, 1.0]])}, ValueError, "waypoints"),
+        ({"waypoints": "ab"}, TypeError, "waypoints"),
+        ({"psi": np.inf}, ValueError, "psi"),
+        ({"r": None}, TypeError, "r"),
+        ({"max_step": 0.0}, ValueError, "max_step"),
+        ({"scale": -1.0}, ValueError, "scale"),
+        ({"nu": np.nan}, ValueError, "nu"),
+        ({"m": (1.0, 0.0, 1.0)}, TypeError, "m"),
+    ],
+)
 def test_bad_input_is_refused(kwargs, exc, name):
     m = paper_example()
     psi, r = start_off_gamma(m, 0.3)

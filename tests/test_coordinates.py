@@ -74,10 +74,12 @@ def test_glide_reflection_geometry(m, pose):
     mid = (A + B) / 2
     np.testing.assert_allclose(mid @ n, r, atol=1e-12)
     np.testing.assert_allclose((B - A) @ u, 2 * g, atol=1e-12)
+
     # The platform is congruent to the base by an indirect isometry: same side lengths, opposite orientation.
     def area(P):
         (u1, u2), (v1, v2) = P[1] - P[0], P[2] - P[0]
         return u1 * v2 - u2 * v1
+
     assert area(B) == pytest.approx(-area(A), abs=1e-12)
 
 

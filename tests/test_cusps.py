@@ -58,9 +58,6 @@ def test_bifurcation_grid_matches_the_scalar_function():
         bifurcation_values_grid(1.0, 0.0, 0.0)
 
 
-
-
-
 @pytest.mark.parametrize("m", GEOMETRIES, ids=repr)
 def test_slice_cusps_are_cusps_of_the_slice(m):
     """Count against cusp_count, rho1^2 = c, and each point over a cusp of C: a triple root of (9)."""
@@ -96,6 +93,7 @@ def test_section_cusps_by_the_half_lines(m):
     for k in np.concatenate([nu_origin - 1e-6, nu_origin + 1e-6, [0.0, 50.0]]):
         np.testing.assert_array_equal(cu.section_cusps(m, k), nu_origin <= k)
     assert cu.section_cusps(m, np.array([0.0, 50.0])).shape == (2, 3)
+
 
 @pytest.mark.parametrize(
     "call, match",

@@ -51,5 +51,7 @@ def test_is_paper_example_and_default():
     assert example.manipulator_or_example(None) == s3.Manipulator(1, 0, 1)
     m = s3.Manipulator(2, 0, 1)
     assert example.manipulator_or_example(m) is m
-    with pytest.raises(TypeError, match=r"^m must be a Manipulator \(or None for the paper's example\), got str$"):
+    with pytest.raises(
+        TypeError, match=r"^m must be a Manipulator \(or None for the paper's example\), got str$"
+    ):
         example.manipulator_or_example("paper")

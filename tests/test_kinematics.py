@@ -151,8 +151,12 @@ def test_agrees_with_independent_sympy_solver(seed):
 
 
 # ------------------------------------------------------------- hard cases
-@given(geometries(), st.floats(-3, 3), st.floats(0.05, 3), st.sampled_from([-np.pi / 2, -np.pi / 2 + 1e-9,
-       np.pi / 2 - 1e-9, np.pi / 2 - 1e-13, 0.0, 1e-12]))
+@given(
+    geometries(),
+    st.floats(-3, 3),
+    st.floats(0.05, 3),
+    st.sampled_from([-np.pi / 2, -np.pi / 2 + 1e-9, np.pi / 2 - 1e-9, np.pi / 2 - 1e-13, 0.0, 1e-12]),
+)
 def test_psi_at_and_near_half_pi(m, r, g, psi):
     """delta_2 = 0 (psi = +-pi/2), where (9) loses its leading term, and its neighbourhood."""
     rho = m.leg_lengths_squared(psi, r, g)
@@ -217,15 +221,27 @@ def pose_tolerance(m, pose, rho_sq):
     return e + 10 * min(dg2 / abs(g) if g else np.inf, np.sqrt(dg2))
 
 
-@given(geometries(), st.floats(-np.pi / 2, np.pi / 2, exclude_max=True), st.floats(0.05, 2.0),
-       st.sampled_from([1e-4, 1e-6, -1e-6, 1e-8]))
+@given(
+    geometries(),
+    st.floats(-np.pi / 2, np.pi / 2, exclude_max=True),
+    st.floats(0.05, 2.0),
+    st.sampled_from([1e-4, 1e-6, -1e-6, 1e-8]),
+)
 # Found by random draws (issue 14): a large r_Gamma on a thin triangle; pairs of roots that rounding
 # made complex beyond a fixed limit (the poses were lost), one of them next to a cusp.
 @example(Manipulator(3.0, 0.75, 0.0625), 0.75, 0.0625, 1e-8)
-@example(Manipulator(0.47015023412712953, 3.1254915190449992, -0.05911648331424596), -0.4310140050011477,
-         1.9553890050884197, 1e-8)
-@example(Manipulator(0.49187611239636164, -2.0692961788914035, -0.058035323319455594), -0.5044978863456884,
-         1.1578517314201873, -1e-6)
+@example(
+    Manipulator(0.47015023412712953, 3.1254915190449992, -0.05911648331424596),
+    -0.4310140050011477,
+    1.9553890050884197,
+    1e-8,
+)
+@example(
+    Manipulator(0.49187611239636164, -2.0692961788914035, -0.058035323319455594),
+    -0.5044978863456884,
+    1.1578517314201873,
+    -1e-6,
+)
 def test_near_double_roots(m, psi, g, eps):
     """Poses just off Sigma_1 (r = r_Gamma + eps): the cubic has a near-double root.
 
@@ -343,7 +359,7 @@ def test_real_cubic_roots_against_numpy():
         rts = np.roots(row)
         real = np.sort(rts[np.abs(rts.imag) < 1e-7].real)
         np.testing.assert_allclose(got[: len(real)], real, rtol=1e-7, atol=1e-9)
-        assert np.isnan(got[len(real):]).all()
+        assert np.isnan(got[len(real) :]).all()
 
 
 def test_real_cubic_roots_multiple():
@@ -374,7 +390,11 @@ def test_jacobian_determinant_by_finite_differences(m, pose):
     size = np.sqrt(m.b**2 + m.d**2 + m.h**2)
     err = 10 * (np.finfo(float).eps * (1 + rho_max) / eps + eps**2 / 6 * 32 * size * (size + abs(pose[1])))
     norms = np.linalg.norm(np.stack(cols, axis=-1), axis=0)
-    tol = err * (norms[0] * norms[1] + norms[1] * norms[2] + norms[0] * norms[2]) + 3 * err**2 * norms.max() + err**3
+    tol = (
+        err * (norms[0] * norms[1] + norms[1] * norms[2] + norms[0] * norms[2])
+        + 3 * err**2 * norms.max()
+        + err**3
+    )
     assert abs(m.jacobian_determinant(*pose) - fd) <= tol
 
 
@@ -458,7 +478,9 @@ def test_the_delegations_are_the_module_functions(example):
     np.testing.assert_array_equal(example.bifurcation_values(), cusps.bifurcation_values(example))
     assert example.cusp_count(1.0) == cusps.cusp_count(example, 1.0)
     assert example.assembly_mode_label(*pose) == assembly_modes.assembly_mode_label(example, *pose)
-    np.testing.assert_array_equal(example.characteristic_r(psi), assembly_modes.characteristic_r(example, psi))
+    np.testing.assert_array_equal(
+        example.characteristic_r(psi), assembly_modes.characteristic_r(example, psi)
+    )
     assert example.jacobian_determinant(*pose) == singularities.jacobian_determinant(example, *pose)
     assert example.aspect(*pose) == singularities.aspect(example, *pose)
 
@@ -469,16 +491,18 @@ def test_the_delegations_have_the_module_functions_signatures():
 
     from symmetric3rpr import Manipulator, assembly_modes, cusps, singularities
 
-    for module, names in ((singularities, ["jacobian_determinant", "aspect", "critical_r", "deltoid",
-                                           "cusp_angles"]),
-                          (cusps, ["bifurcation_values", "cusp_count"]),
-                          (assembly_modes, ["assembly_mode_label", "characteristic_r"])):
+    for module, names in (
+        (singularities, ["jacobian_determinant", "aspect", "critical_r", "deltoid", "cusp_angles"]),
+        (cusps, ["bifurcation_values", "cusp_count"]),
+        (assembly_modes, ["assembly_mode_label", "characteristic_r"]),
+    ):
         for name in names:
             method = inspect.signature(getattr(Manipulator, name))
             function = inspect.signature(getattr(module, name))
             assert list(method.parameters)[1:] == list(function.parameters)[1:], name
-            assert [p.default for p in method.parameters.values()][1:] == \
-                [p.default for p in function.parameters.values()][1:], name
+            assert [p.default for p in method.parameters.values()][1:] == [
+                p.default for p in function.parameters.values()
+            ][1:], name
 
 
 # ------------------------------------------------ the public readers of issue 19
@@ -510,11 +534,14 @@ def test_psi_r_solutions_are_those_of_the_direct_kinematics(m, pose):
     found = m.deltas(psis[ok], rs[ok])
     scale = 1.0 + np.abs(rs[ok]) * size + size**2
     assert np.all(np.abs(found - delta) <= 1e-9 * scale[:, None])
+
     def turn(x):
         return abs(np.angle(np.exp(1j * x)))
 
-    dist = [min(turn(p - psi) + abs(q - r), turn(p - psi - np.pi) + abs(q + r))
-            for p, q in zip(psis[ok], rs[ok], strict=True)]
+    dist = [
+        min(turn(p - psi) + abs(q - r), turn(p - psi - np.pi) + abs(q + r))
+        for p, q in zip(psis[ok], rs[ok], strict=True)
+    ]
     assert min(dist) <= 1e-12 * (size + abs(r)) * size / w
     with pytest.raises(ValueError, match="delta_err"):
         m.psi_r_solutions(delta[0], delta[1], delta_err=-1.0)

@@ -184,8 +184,10 @@ def test_default_start_label():
 def _random_geometries():
     rng = np.random.default_rng(20240611)
     named = [(1.0, -0.6, 0.9), (1.0, 1.7, 0.6), (1.3, 0.4, -0.8)]  # d < 0, d > b, h < 0
-    drawn = [(rng.uniform(0.5, 2.0), rng.uniform(-1.5, 2.5), rng.choice([-1, 1]) * rng.uniform(0.3, 2.0))
-             for _ in range(2)]
+    drawn = [
+        (rng.uniform(0.5, 2.0), rng.uniform(-1.5, 2.5), rng.choice([-1, 1]) * rng.uniform(0.3, 2.0))
+        for _ in range(2)
+    ]
     return [tuple(float(v) for v in g) for g in named + drawn]
 
 
@@ -283,7 +285,11 @@ def test_bad_arguments():
         ({"radius": [0.1]}, ValueError, "radius must be a scalar"),
         ({"max_step": -0.01}, ValueError, "max_step must be positive"),
         ({"max_step": 1.5}, ValueError, r"max_step must be at most plan_scale\(m\) = 1"),
-        ({"max_step": 1e-9}, ValueError, r"max_step = 1e-09 is too small: the loop would need about .* use max_step >="),
+        (
+            {"max_step": 1e-9},
+            ValueError,
+            r"max_step = 1e-09 is too small: the loop would need about .* use max_step >=",
+        ),
         ({"encircle": "no"}, TypeError, r"^encircle must be True or False \(a bool\)"),
     ]:
         args = {"rho1_sq": 4.0, "cusp": 1} | kwargs
@@ -372,7 +378,9 @@ def test_a_wedge_below_floating_point_is_refused_with_its_width():
     rounding, and the refusal says so, with the widths."""
     m = Manipulator(2.4735078941125264, 2.751615133287209, -0.8931140712600178)
     c = 4.0 * float(m.critical_r(m.cusp_angles()[0])) ** 2 * 1.001
-    with pytest.raises(ValueError, match=r"stay within .* of the cusp .* its wedge is .* wide .*, below twice"):
+    with pytest.raises(
+        ValueError, match=r"stay within .* of the cusp .* its wedge is .* wide .*, below twice"
+    ):
         cusp_loop(m, c, 1)
 
 
@@ -420,7 +428,10 @@ def case(geometry, c, cusp, encircle=True):
     return plan, loop_solutions(plan)
 
 
-CASES = [((1.0, 0.0, 1.0), 4.0, k) for k in (1, 2, 3)] + [((1.0, 0.0, 1.0), 1.0, 2), ((1.0, -0.6, 0.9), None, 2)]
+CASES = [((1.0, 0.0, 1.0), 4.0, k) for k in (1, 2, 3)] + [
+    ((1.0, 0.0, 1.0), 1.0, 2),
+    ((1.0, -0.6, 0.9), None, 2),
+]
 
 
 def _level(geometry, c):
@@ -470,12 +481,12 @@ def test_the_other_two_merge_at_each_crossing_and_the_end_is_one_of_them(geometr
     plan, sols = case(geometry, _level(geometry, c), cusp)
     first, second = sols.crossings
     assert len(sols.crossings) == 2
-    assert sols.count[0] == sols.count[-1] == 3 and np.all(sols.count[first + 1:second + 1] == 1)
+    assert sols.count[0] == sols.count[-1] == 3 and np.all(sols.count[first + 1 : second + 1] == 1)
     # The roots of the two others come together where they vanish and where they are born (a
     # double root of (9)), with opposite g (each meets the mirror image of the other).
     pair_gap = np.abs(sols.poses[:, 1, :2] - sols.poses[:, 2, :2]).max(axis=-1)  # (psi, r)
-    assert pair_gap[first] == np.min(pair_gap[:first + 1]) < 0.5 * pair_gap[0]
-    assert pair_gap[second + 1] == np.min(pair_gap[second + 1:]) < 0.5 * pair_gap[-1]
+    assert pair_gap[first] == np.min(pair_gap[: first + 1]) < 0.5 * pair_gap[0]
+    assert pair_gap[second + 1] == np.min(pair_gap[second + 1 :]) < 0.5 * pair_gap[-1]
     for i in (first, second + 1):
         assert np.sign(sols.poses[i, 1, 2]) == -np.sign(sols.poses[i, 2, 2])
     # The end is the start's solution number arrives_at, not the start: the mode has changed.
@@ -502,8 +513,7 @@ def test_det_j_and_g_along_the_loop_never_vanish(geometry, c, cusp):
     # det J that of the aspect, and both stay away from 0 (the planner's margins).
     assert np.all(np.sign(sols.det_j) == plan.aspect)
     assert len(np.unique(np.sign(sols.g))) == 1
-    np.testing.assert_allclose(np.min(np.abs(sols.det_j)) * 512.0 * m.b * m.h, plan.min_abs_det,
-                               rtol=1e-9)
+    np.testing.assert_allclose(np.min(np.abs(sols.det_j)) * 512.0 * m.b * m.h, plan.min_abs_det, rtol=1e-9)
     np.testing.assert_allclose(np.min(np.abs(sols.g)), plan.margin, rtol=1e-9)
 
 

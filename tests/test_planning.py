@@ -31,7 +31,11 @@ def rho_sq_and_jacobian(m, psi, r, g):
     z = 0.0 * psi
     rho = 4 * np.stack([r * r + g * g, (a2 - r) ** 2 + g * g, (a3 - r) ** 2 + g * g], axis=-1)
     jac = 8 * np.stack(
-        [np.stack([z, r, g], -1), np.stack([(a2 - r) * da2, r - a2, g], -1), np.stack([(a3 - r) * da3, r - a3, g], -1)],
+        [
+            np.stack([z, r, g], -1),
+            np.stack([(a2 - r) * da2, r - a2, g], -1),
+            np.stack([(a3 - r) * da3, r - a3, g], -1),
+        ],
         axis=-2,
     )
     return rho, jac
@@ -48,7 +52,11 @@ def newton_step(m, x, target):
         target[1] - 4 * ((a2 - r) ** 2 + g * g),
         target[2] - 4 * ((a3 - r) ** 2 + g * g),
     )
-    J = ((0.0, 8 * r, 8 * g), (8 * (a2 - r) * da2, 8 * (r - a2), 8 * g), (8 * (a3 - r) * da3, 8 * (r - a3), 8 * g))
+    J = (
+        (0.0, 8 * r, 8 * g),
+        (8 * (a2 - r) * da2, 8 * (r - a2), 8 * g),
+        (8 * (a3 - r) * da3, 8 * (r - a3), 8 * g),
+    )
 
     def det3(A):
         return (
@@ -108,8 +116,10 @@ def replay(m, start, rho_path, scale=1.0, jump=0.02):
     rows = rho_path.tolist()
     velocity = [0.0, 0.0, 0.0]
     for a, b in zip(rows[:-1], rows[1:], strict=True):
-        y = next((y for n in (2**k for k in range(9))
-                  if (y := _sub_steps(m, x, a, b, n, velocity)) is not None), None)
+        y = next(
+            (y for n in (2**k for k in range(9)) if (y := _sub_steps(m, x, a, b, n, velocity)) is not None),
+            None,
+        )
         assert y is not None, "replay: no subdivision of the step follows the pose without a jump"
         moved = [abs(y[0] - x[0]) * scale, abs(y[1] - x[1]), abs(y[2] - x[2])]
         assert max(moved) < jump, "replay: the pose jumped"
@@ -187,7 +197,13 @@ def exactly_inside_deltoid(m, delta):
         d2, d3 = Fraction(float(d2)), Fraction(float(d3))
         c3, c2 = d2 * h, b * h * h - b * d3 + d2 * d
         c1, c0 = 2 * b * d * h - b * b * h + d2 * h, -b * d3 + d2 * d + b * d * d - b * b * d
-        disc = 18 * c3 * c2 * c1 * c0 - 4 * c2**3 * c0 + c2 * c2 * c1 * c1 - 4 * c3 * c1**3 - 27 * c3 * c3 * c0 * c0
+        disc = (
+            18 * c3 * c2 * c1 * c0
+            - 4 * c2**3 * c0
+            + c2 * c2 * c1 * c1
+            - 4 * c3 * c1**3
+            - 27 * c3 * c3 * c0 * c0
+        )
         flags.append(disc > 0)
     return np.reshape(flags, np.shape(delta)[:-1])
 

@@ -47,7 +47,6 @@ def test_animation_html_of_a_plan_is_offline(plan):
     assert html.count("data:image/png;base64") == 2
 
 
-
 def test_animation_frames_fill_the_content_width_and_are_legible(plan):
     anim = plotting.animate_plan(plan, frames=3)
     fig = anim._fig
@@ -79,7 +78,12 @@ def test_update_manipulator_moves_the_drawn_platform_to_the_pose(plan):
 def test_check_frames():
     assert check_frames(2, 80, 100.0) == (2, 80.0, 100.0)
     assert check_frames(10, 5.0, None)[2] > 0
-    for args, name in (((1, 80, None), "frames"), ((2.5, 80, None), "frames"), ((10, 0, None), "interval"),
-                       ((10, 80, -1.0), "dpi"), ((10, "80", None), "interval")):
+    for args, name in (
+        ((1, 80, None), "frames"),
+        ((2.5, 80, None), "frames"),
+        ((10, 0, None), "interval"),
+        ((10, 80, -1.0), "dpi"),
+        ((10, "80", None), "interval"),
+    ):
         with pytest.raises((ValueError, TypeError), match=name):
             check_frames(*args)

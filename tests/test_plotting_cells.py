@@ -47,7 +47,9 @@ def _colour_at(patches, points):
     return out
 
 
-@pytest.mark.parametrize(("kind", "level"), [("slice", 1.0), ("slice", 4.0), ("slice", 0.5), ("section", 8.0)])
+@pytest.mark.parametrize(
+    ("kind", "level"), [("slice", 1.0), ("slice", 4.0), ("slice", 0.5), ("section", 8.0)]
+)
 def test_shading_is_the_number_of_solutions(kind, level):
     cells = (slice_cells if kind == "slice" else section_cells)(M, level)
     ax = new_axes()
@@ -57,7 +59,9 @@ def test_shading_is_the_number_of_solutions(kind, level):
     (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
     X, Y = np.meshgrid(np.linspace(x0, x1, 83)[1:-1], np.linspace(y0, y1, 79)[1:-1])
     xy = np.column_stack([X.ravel(), Y.ravel()])
-    joint = np.column_stack([np.full(len(xy), level), xy]) if kind == "slice" else joint_from_nu_delta(level, xy)
+    joint = (
+        np.column_stack([np.full(len(xy), level), xy]) if kind == "slice" else joint_from_nu_delta(level, xy)
+    )
     keep = (joint >= 0).all(axis=1)
     counts = solution_count(M, joint[keep])
     drawn = _colour_at(patches, xy[keep])
@@ -110,7 +114,7 @@ def test_draw_cells_frames_the_window_the_cells_tile(fig5_cells):
     size = float(np.max(np.ptp(outer, axis=0)))
     np.testing.assert_allclose(ax.get_xlim(), [outer[:, 0].min(), outer[:, 0].max()], atol=1e-12 * size)
     np.testing.assert_allclose(ax.get_ylim(), [outer[:, 1].min(), outer[:, 1].max()], atol=1e-12 * size)
-    area = (np.ptp(outer[:, 0]) * np.ptp(outer[:, 1]))
+    area = np.ptp(outer[:, 0]) * np.ptp(outer[:, 1])
     assert sum(c.area for c in fig5_cells) == pytest.approx(area, rel=1e-3)
 
 
@@ -212,9 +216,14 @@ def test_cells_table_rejects_bad_arguments(fig5_cells):
 
 
 # ------------------------------------------------------------------ the figures
-@pytest.mark.parametrize(("fn", "level", "cells"), [("fig_cells_slice", 1.0, slice_cells),
-                                                    ("fig_cells_slice", 4.0, slice_cells),
-                                                    ("fig_cells_section", 8.0, section_cells)])
+@pytest.mark.parametrize(
+    ("fn", "level", "cells"),
+    [
+        ("fig_cells_slice", 1.0, slice_cells),
+        ("fig_cells_slice", 4.0, slice_cells),
+        ("fig_cells_section", 8.0, section_cells),
+    ],
+)
 def test_companion_figures_say_how_many_cells(fn, level, cells):
     fig = getattr(plotting, fn)(None, level)
     n = len(cells(M, level))
@@ -253,12 +262,17 @@ def test_fig_cell_transitions_panels():
         plotting.fig_cell_transitions(levels=np.linspace(0.1, 1, 7))
 
 
-@pytest.mark.parametrize("make", [lambda: plotting.fig_cells_slice(rho1_sq=1.0),
-                                  lambda: plotting.fig_cells_slice(rho1_sq=4.0),
-                                  lambda: plotting.fig_cells_slice(rho1_sq=0.05),
-                                  lambda: plotting.fig_cells_section(nu=8.0),
-                                  lambda: plotting.fig_cell_transitions(DISTINCT)],
-                         ids=["fig-cells-5", "fig-cells-6", "thin", "fig-cells-8", "transitions"])
+@pytest.mark.parametrize(
+    "make",
+    [
+        lambda: plotting.fig_cells_slice(rho1_sq=1.0),
+        lambda: plotting.fig_cells_slice(rho1_sq=4.0),
+        lambda: plotting.fig_cells_slice(rho1_sq=0.05),
+        lambda: plotting.fig_cells_section(nu=8.0),
+        lambda: plotting.fig_cell_transitions(DISTINCT),
+    ],
+    ids=["fig-cells-5", "fig-cells-6", "thin", "fig-cells-8", "transitions"],
+)
 def test_no_text_smaller_than_9_css_px_in_the_book(make):
     # As tests/test_plotting_figures.py: the PNG is shown at its width, shrunk to the content column.
     fig = make()
@@ -269,10 +283,15 @@ def test_no_text_smaller_than_9_css_px_in_the_book(make):
     assert sizes[smallest] >= plotting.style.MIN_TEXT_PX, (smallest, sizes[smallest])
 
 
-@pytest.mark.parametrize("make", [lambda: plotting.fig_cells_slice(rho1_sq=1.0),
-                                  lambda: plotting.fig_cells_section(nu=8.0),
-                                  lambda: plotting.fig_cell_transitions(DISTINCT)],
-                         ids=["fig-cells-5", "fig-cells-8", "transitions"])
+@pytest.mark.parametrize(
+    "make",
+    [
+        lambda: plotting.fig_cells_slice(rho1_sq=1.0),
+        lambda: plotting.fig_cells_section(nu=8.0),
+        lambda: plotting.fig_cell_transitions(DISTINCT),
+    ],
+    ids=["fig-cells-5", "fig-cells-8", "transitions"],
+)
 def test_the_legend_covers_no_axis_label(make):
     """The figure legend below the panels overlaps none of their tick labels or axis labels
     (the transitions figure once put its legend over the x-labels of its last row)."""

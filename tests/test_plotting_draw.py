@@ -33,9 +33,16 @@ def test_draw_manipulator_draws_base_platform_and_legs():
         np.testing.assert_allclose(legs[3 * i + 1], M.platform(*pose)[i])
         # each leg's length is rho_i (equations (4)-(6))
         assert np.hypot(*(legs[3 * i + 1] - legs[3 * i])) == pytest.approx(
-            np.sqrt(M.leg_lengths_squared(*pose)[i]))
+            np.sqrt(M.leg_lengths_squared(*pose)[i])
+        )
     assert sorted(t.get_text() for t in out["labels"]) == [
-        "$A_1$", "$A_2$", "$A_3$", "$B_1$", "$B_2$", "$B_3$"]
+        "$A_1$",
+        "$A_2$",
+        "$A_3$",
+        "$B_1$",
+        "$B_2$",
+        "$B_3$",
+    ]
     assert len(ax.figure.axes) == 1  # no new figure or axes
 
 
@@ -169,4 +176,3 @@ def test_draw_path_draws_the_plans_path(plan):
     assert texts["start_text"] == "Start (label 3)" and texts["goal_text"] == "Goal (label 0)"
     with pytest.raises(TypeError, match="^plan must be a PathPlan"):
         plotting.draw_path(ax, plan.delta)
-

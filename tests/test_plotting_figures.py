@@ -103,8 +103,14 @@ def test_fig_nu_section():
 
 
 def test_bad_manipulator_is_rejected_by_figures():
-    for fn in (plotting.fig_manipulator, plotting.fig_deltoid, plotting.fig_critical_surfaces,
-               plotting.fig_nu_section, plotting.fig_assembly_modes, plotting.fig_goal_pose):
+    for fn in (
+        plotting.fig_manipulator,
+        plotting.fig_deltoid,
+        plotting.fig_critical_surfaces,
+        plotting.fig_nu_section,
+        plotting.fig_assembly_modes,
+        plotting.fig_goal_pose,
+    ):
         with pytest.raises(TypeError, match="^m must be a Manipulator"):
             fn("paper")
 
@@ -156,15 +162,24 @@ def test_fig_path_labels_stay_clear_of_the_path(plan):
         plotting.fig_path("plan")
 
 
-
 def test_figures_are_about_6_to_7_inches_wide():
     for name in FIGURES:
         assert 6.0 <= getattr(plotting, name)().get_figwidth() <= 7.0, name
 
 
 # ------------------------------------------------------------- legibility
-FIGURES = ["fig_manipulator", "fig_glide_reflection", "fig_deltoid", "fig_critical_surfaces", "fig_slices",
-           "fig_bifurcation_values", "fig_nu_section", "fig_assembly_modes", "fig_goal_pose", "fig_path"]
+FIGURES = [
+    "fig_manipulator",
+    "fig_glide_reflection",
+    "fig_deltoid",
+    "fig_critical_surfaces",
+    "fig_slices",
+    "fig_bifurcation_values",
+    "fig_nu_section",
+    "fig_assembly_modes",
+    "fig_goal_pose",
+    "fig_path",
+]
 
 
 @pytest.mark.parametrize("name", FIGURES)
@@ -216,7 +231,7 @@ def test_fig_7a_shows_beta1_and_beta2_and_labels_are_upright():
     img = np.asarray(fig.canvas.buffer_rgba())[..., :3] / 255.0
     a = fig.axes[0]
     box = a.get_window_extent()
-    panel = img[int(img.shape[0] - box.y1):int(img.shape[0] - box.y0), int(box.x0):int(box.x1)]
+    panel = img[int(img.shape[0] - box.y1) : int(img.shape[0] - box.y0), int(box.x0) : int(box.x1)]
     hsv = matplotlib.colors.rgb_to_hsv(panel)
     for k, colour in enumerate(plotting.BIFURCATION_COLORS[:2]):
         hue = matplotlib.colors.rgb_to_hsv(np.array(matplotlib.colors.to_rgb(colour)))[0]

@@ -40,8 +40,11 @@ def test_fig_cusp_loop_draws_the_loop_the_solutions_and_both_ends(plan):
     assert line_with_data(ax_s, plan.rho_sq[:, 1:]) is not None
     shown = {t.get_text() for t in ax_s.texts}
     assert {f"arc {plan.start_label}", f"arc {plan.goal_label}"} <= shown
-    marks = [np.column_stack(ln.get_data())[0] for ln in ax_s.lines if ln.get_marker() == "o"
-             and len(ln.get_xdata()) == 1]
+    marks = [
+        np.column_stack(ln.get_data())[0]
+        for ln in ax_s.lines
+        if ln.get_marker() == "o" and len(ln.get_xdata()) == 1
+    ]
     for i in _count_changes(plan):
         mid = 0.5 * (plan.rho_sq[i, 1:] + plan.rho_sq[i + 1, 1:])
         assert min(np.hypot(*(q - mid)) for q in marks) < 1e-12

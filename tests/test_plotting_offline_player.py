@@ -35,7 +35,6 @@ def test_animation_html_rejects_non_animation():
         plotting.animation_html("not an animation")
 
 
-
 def test_player_fills_the_width_of_its_column():
     fig = Figure(figsize=(2, 1), dpi=20)
     (line,) = fig.add_subplot().plot([0, 1], [0, 0])

@@ -19,8 +19,10 @@ def test_fig_stroke_bands_draws_the_bands_widths_and_modes():
     # Gamma and the three modes of the aspect, each at its (psi, r)
     assert line_with_data(left, np.column_stack([bands["psi"], bands["critical_r"]])) is not None
     for x, y in bands["modes"]:
-        assert any(np.size(line.get_xdata()) == 1 and np.allclose(np.ravel(line.get_data()), [x, y])
-                   for line in left.lines)
+        assert any(
+            np.size(line.get_xdata()) == 1 and np.allclose(np.ravel(line.get_data()), [x, y])
+            for line in left.lines
+        )
     assert len(bands["modes"]) == 3
     # the two bands, and a width curve per limit; the legend says how many groups
     assert len(left.collections) == 2
@@ -35,10 +37,14 @@ def test_fig_stroke_bands_draws_the_bands_widths_and_modes():
 def test_draw_stroke_widths_marks_the_modes_on_the_zero_line():
     m = Manipulator(1.0, -0.7, 0.4)
     rho_sq = m.leg_lengths_squared(0.3, m.critical_r(0.3) + 0.1, 0.8)
-    bands = stroke_bands(m, rho_sq, (1.5 * float(np.sqrt(rho_sq.max())),), m.aspect(0.3, m.critical_r(0.3) + 0.1, 0.8))
+    bands = stroke_bands(
+        m, rho_sq, (1.5 * float(np.sqrt(rho_sq.max())),), m.aspect(0.3, m.critical_r(0.3) + 0.1, 0.8)
+    )
     ax = new_axes()
     draw_stroke_widths(ax, bands)
     for x, _ in bands["modes"]:
-        assert any(np.size(line.get_xdata()) == 1 and np.allclose(np.ravel(line.get_data()), [x, 0.0])
-                   for line in ax.lines)
+        assert any(
+            np.size(line.get_xdata()) == 1 and np.allclose(np.ravel(line.get_data()), [x, 0.0])
+            for line in ax.lines
+        )
     assert plotting.strokes.fig_stroke_bands is fig_stroke_bands

@@ -20,7 +20,6 @@ def test_figures_display_themselves_in_jupyter_without_pyplot():
     assert png[:8] == b"\x89PNG\r\n\x1a\n"
 
 
-
 def test_argument_checks_name_the_argument():
     with pytest.raises(TypeError, match="^m must be a Manipulator, got str$"):
         style.check_manipulator("paper")

@@ -29,8 +29,11 @@ def test_a_jump_to_another_solution_fails():
     poses = np.array([[0.3, 0.1, 0.8], [0.32, 0.1, 0.8]])
     rho = m.leg_lengths_squared(*poses.T)
     sols = m.direct_kinematics(rho[1])
-    other = next(p for p in sols if np.isfinite(p[0]) and np.max(np.abs(p - poses[1])) > 0.1
-                 and m.aspect(*p) == m.aspect(*poses[1]))
+    other = next(
+        p
+        for p in sols
+        if np.isfinite(p[0]) and np.max(np.abs(p - poses[1])) > 0.1 and m.aspect(*p) == m.aspect(*poses[1])
+    )
     assert verify_segments(m, rho, poses).all_ok
     assert not verify_segments(m, rho, np.array([poses[0], other])).all_ok
 

@@ -96,9 +96,12 @@ def test_deltoid_is_the_discriminant_locus(m):
     cusps = cusp_points(m)
     far = np.min(np.linalg.norm(C[:, None, :] - cusps[None], axis=-1), axis=1) > 0.1 * np.ptp(C, axis=0).max()
     eps = 1e-5 * np.ptp(C, axis=0).max()
-    counts = np.stack([real_root_count(m, C[far] + eps * normal[far]),
-                       real_root_count(m, C[far] - eps * normal[far])], -1)
-    assert np.all(np.sort(counts, axis=-1) == [1, 3]), np.sort(counts, axis=-1)[~np.all(np.sort(counts, axis=-1) == [1, 3], axis=1)]
+    counts = np.stack(
+        [real_root_count(m, C[far] + eps * normal[far]), real_root_count(m, C[far] - eps * normal[far])], -1
+    )
+    assert np.all(np.sort(counts, axis=-1) == [1, 3]), np.sort(counts, axis=-1)[
+        ~np.all(np.sort(counts, axis=-1) == [1, 3], axis=1)
+    ]
 
 
 @pytest.mark.parametrize("m", GEOMETRIES, ids=repr)
@@ -143,11 +146,13 @@ def test_cusps_are_triple_roots_of_the_cubic(m):
     for psi, delta in zip(m.cusp_angles(), cusp_points(m), strict=True):
         a3, a2, a1, a0 = m.cubic_coefficients(*delta)
         c, s = np.cos(psi), np.sin(psi)
+
         # P(c, s) = a0 c^3 + a1 c^2 s + a2 c s^2 + a3 s^3 has (s cos - c sin)^3 as a factor:
         # check P and its first two derivatives along the circle vanish at psi.
         def P(x, a3=a3, a2=a2, a1=a1, a0=a0):
             cx, sx = np.cos(x), np.sin(x)
             return a0 * cx**3 + a1 * cx**2 * sx + a2 * cx * sx**2 + a3 * sx**3
+
         h = 1e-3
         vals = [P(psi), (P(psi + h) - P(psi - h)) / (2 * h), (P(psi + h) - 2 * P(psi) + P(psi - h)) / h**2]
         third = (P(psi + 2 * h) - 2 * P(psi + h) + 2 * P(psi - h) - P(psi - 2 * h)) / (2 * h**3)
@@ -170,8 +175,16 @@ def _harmonics(m, n=1201):
 
 @pytest.mark.parametrize(
     "bdh, expected",
-    [((1, 0, 1), True), ((2, 0, 2), True), ((0.7, 0, -0.7), True), ((1, 0.05, 1), False),
-     ((1, 0, 1.05), False), ((1, 1, 1), False), ((1, 0.5, np.sqrt(3) / 2), False), ((1, 0.3, 0.7), False)],
+    [
+        ((1, 0, 1), True),
+        ((2, 0, 2), True),
+        ((0.7, 0, -0.7), True),
+        ((1, 0.05, 1), False),
+        ((1, 0, 1.05), False),
+        ((1, 1, 1), False),
+        ((1, 0.5, np.sqrt(3) / 2), False),
+        ((1, 0.3, 0.7), False),
+    ],
 )
 def test_is_hypocycloid_against_harmonics(bdh, expected):
     """A three-cusped hypocycloid has only two harmonics, e^{-i t} and e^{2i t} (or their mirror)."""
@@ -213,8 +226,9 @@ def test_deltoid_normals_against_the_rational_parameterisation(m):
     """Normal to the tangent of (12) by finite differences, and pointing out of C (discriminant of (9))."""
     cusps = m.cusp_angles()
     frac = np.linspace(0.05, 0.95, 7)
-    psi = np.concatenate([c + frac * (n - c) for c, n in zip(cusps, np.append(cusps[1:], cusps[0] + np.pi),
-                                                              strict=True)])
+    psi = np.concatenate(
+        [c + frac * (n - c) for c, n in zip(cusps, np.append(cusps[1:], cusps[0] + np.pi), strict=True)]
+    )
     psi = np.concatenate([psi, psi + np.pi, psi - 2 * np.pi])  # any turn
     normals = sg.deltoid_normals(m, psi)
     np.testing.assert_allclose(np.linalg.norm(normals, axis=-1), 1.0, rtol=1e-12)
@@ -300,8 +314,12 @@ def test_cusp_cubic_coefficients_against_sympy():
     derived = stationary_cubic()
     rng = np.random.default_rng(13)
     for bdh in rng.uniform([0.3, -2.0, -2.0], [3.0, 3.0, 2.0], (5, 3)):
-        exact = [float(c.subs(dict(zip((b, d, h), map(sp.Float, bdh), strict=True)))) for c in derived.all_coeffs()]
-        np.testing.assert_allclose(sg.cusp_cubic_coefficients(Manipulator(*bdh)), exact, rtol=1e-12, atol=1e-12)
+        exact = [
+            float(c.subs(dict(zip((b, d, h), map(sp.Float, bdh), strict=True)))) for c in derived.all_coeffs()
+        ]
+        np.testing.assert_allclose(
+            sg.cusp_cubic_coefficients(Manipulator(*bdh)), exact, rtol=1e-12, atol=1e-12
+        )
 
 
 @given(geometries(), st.lists(st.floats(-np.pi / 2, np.pi / 2), min_size=1, max_size=50))
@@ -335,4 +353,7 @@ def test_curvature_sign_changes(monkeypatch):
     x = np.linspace(0, 3, 301)  # a wave: its curvature changes sign at each multiple of pi/4 in 4x
     monkeypatch.setattr(sg, "deltoid", lambda m, n: np.column_stack([x, np.sin(4 * x)]))
     assert sg.curvature_sign_changes(paper_example(), n=301) == sum(
-        1 for k in range(1, 20) if any(lo < k * np.pi / 4 < hi for lo, hi in ((0.05, 0.95), (1.05, 1.95), (2.05, 2.95))))
+        1
+        for k in range(1, 20)
+        if any(lo < k * np.pi / 4 < hi for lo, hi in ((0.05, 0.95), (1.05, 1.95), (2.05, 2.95)))
+    )

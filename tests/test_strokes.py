@@ -166,7 +166,9 @@ def check_reachable(m, rho_sq, limits, grid=True):
             for x in range(len(rows)):
                 for y in range(x):
                     if gl[x] >= 0 and gl[x] == gl[y]:
-                        assert label[rows[x]] == label[rows[y]], "joined on the grid, apart in reachable_modes"
+                        assert label[rows[x]] == label[rows[y]], (
+                            "joined on the grid, apart in reachable_modes"
+                        )
         for x in range(len(rows)):
             for y in range(x):
                 i, j = rows[x], rows[y]
@@ -272,8 +274,20 @@ def test_least_stroke_is_where_they_join(case):
 
 
 # ------------------------------------------------------------------ bad limits
-@pytest.mark.parametrize("limits", [(2.0, 1.0), (-1.0, 3.0), (np.nan, 3.0), (0.0, np.inf), (0.0, 0.0),
-                                    [[0, 3], [0, 3]], (0.0, 1.0), (2.1, 3.0), [[0, 3]] * 2 + [[0, 1.5]]])
+@pytest.mark.parametrize(
+    "limits",
+    [
+        (2.0, 1.0),
+        (-1.0, 3.0),
+        (np.nan, 3.0),
+        (0.0, np.inf),
+        (0.0, 0.0),
+        [[0, 3], [0, 3]],
+        (0.0, 1.0),
+        (2.1, 3.0),
+        [[0, 3]] * 2 + [[0, 1.5]],
+    ],
+)
 def test_bad_limits_name_limits(limits):
     m = Manipulator(1, 0, 1)
     with pytest.raises(ValueError, match="limits"):
@@ -295,7 +309,10 @@ def check_limited_plan(m, plan, start, goal, lim):
     np.testing.assert_allclose(plan.rho_sq, m.leg_lengths_squared(*plan.poses.T), rtol=1e-12, atol=slack)
     size = 1 + np.max(np.abs(plan.poses))
     np.testing.assert_allclose(plan.poses[0], start)
-    assert pose_distance(np.array(canonical_pose(*plan.poses[-1])), np.array(canonical_pose(*goal))) < 1e-9 * size
+    assert (
+        pose_distance(np.array(canonical_pose(*plan.poses[-1])), np.array(canonical_pose(*goal)))
+        < 1e-9 * size
+    )
     ok, least = replay_segments(m, plan.rho_sq, plan.poses)
     assert ok.all()
     assert least / 2.25 <= plan.min_abs_det <= least * 2.25  # both sample the minimum along the path

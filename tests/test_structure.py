@@ -42,11 +42,15 @@ def test_the_structure_checker_passes_on_the_package_and_catches_a_violation(tmp
     (bad / "__init__.py").write_text("")
     (bad / "a.py").write_text("from . import b\n")
     body = "".join(f"    x{i} = {i}\n" for i in range(85))
-    (bad / "b.py").write_text(textwrap.dedent("""\
+    (bad / "b.py").write_text(
+        textwrap.dedent("""\
         def f():
             from . import a
             return a
-        """) + "\n\ndef long():\n" + body)
+        """)
+        + "\n\ndef long():\n"
+        + body
+    )
     found = "\n".join(checker.check(bad.parent))
     assert "long" in found and "import" in found and "cycle" in found.lower()
 
@@ -62,10 +66,19 @@ def _plant(tmp_path, files):
 
 def test_the_checker_catches_an_upward_import(tmp_path):
     checker = _checker()
-    src = _plant(tmp_path, {"coordinates": "from .kinematics import Manipulator\n",
-                            "kinematics": "class Manipulator:\n    pass\n"})
+    src = _plant(
+        tmp_path,
+        {
+            "coordinates": "from .kinematics import Manipulator\n",
+            "kinematics": "class Manipulator:\n    pass\n",
+        },
+    )
     found = checker.check(src)
-    assert len(found) == 1 and "higher layer" in found[0] and "pkg.coordinates imports pkg.kinematics" in found[0]
+    assert (
+        len(found) == 1
+        and "higher layer" in found[0]
+        and "pkg.coordinates imports pkg.kinematics" in found[0]
+    )
     # downwards is fine, and so is the package facade importing everything
     ok = _plant(tmp_path / "ok", {"coordinates": "X = 1\n", "kinematics": "from .coordinates import X\n"})
     assert checker.check(ok) == []
@@ -73,9 +86,11 @@ def test_the_checker_catches_an_upward_import(tmp_path):
 
 def test_the_checker_catches_an_imported_private_name(tmp_path):
     checker = _checker()
-    src = _plant(tmp_path, {
-        "coordinates": "def _helper():\n    return 1\n\n\nclass M:\n    def _secret(self):\n        return 2\n",
-        "kinematics": """\
+    src = _plant(
+        tmp_path,
+        {
+            "coordinates": "def _helper():\n    return 1\n\n\nclass M:\n    def _secret(self):\n        return 2\n",
+            "kinematics": """\
             from . import coordinates
             from .coordinates import M, _helper
 
@@ -88,7 +103,8 @@ def test_the_checker_catches_an_imported_private_name(tmp_path):
                 def _own(self):
                     return self._own
             """,
-    })
+        },
+    )
     found = "\n".join(checker.check(src))
     assert found.count("a private name of another module") == 3, found
     for name in ("pkg.coordinates._helper", "pkg.coordinates._secret"):

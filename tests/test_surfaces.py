@@ -31,8 +31,11 @@ def test_slices_are_singular(m):
             curve = curve[~np.isnan(curve[:, 0])]
             rho = np.column_stack([np.full(len(curve), c), curve])
             sols = m.direct_kinematics(rho)
-            det = np.abs(m.jacobian_determinant(np.nan_to_num(sols[..., 0]), np.nan_to_num(sols[..., 1]),
-                                                np.nan_to_num(sols[..., 2])))
+            det = np.abs(
+                m.jacobian_determinant(
+                    np.nan_to_num(sols[..., 0]), np.nan_to_num(sols[..., 1]), np.nan_to_num(sols[..., 2])
+                )
+            )
             det = np.where(np.isnan(sols[..., 0]), np.inf, det)
             assert np.all(np.min(det, axis=-1) < 1e-5 * (1 + c) ** 2)
 
@@ -46,7 +49,9 @@ def test_nu_section_points_are_singular(example):
         assert np.allclose(rho.sum(axis=-1), 8.0)
         sols = example.direct_kinematics(rho)
         # distance of the nearest solution to Sigma_2 (g = 0) or Sigma_1 (r = r_Gamma(psi))
-        off = np.minimum(np.abs(sols[..., 2]), np.abs(sols[..., 1] - example.critical_r(np.nan_to_num(sols[..., 0]))))
+        off = np.minimum(
+            np.abs(sols[..., 2]), np.abs(sols[..., 1] - example.critical_r(np.nan_to_num(sols[..., 0])))
+        )
         assert np.all(np.nanmin(off, axis=-1) < 1e-6)
 
 
@@ -70,7 +75,6 @@ def test_lowest_nu_is_the_minimum_of_nu(bdh):
 def test_lowest_nu_of_the_example():
     # b = h = 1, d = 0: 8/3 times the least eigenvalue 1/2 of [[1, -1/2], [-1/2, 1]].
     assert lowest_nu(paper_example()) == pytest.approx(4.0 / 3.0)
-
 
 
 @pytest.mark.parametrize(
@@ -113,7 +117,10 @@ def test_s1_slice_turn_backs_counts_reversals(monkeypatch):
     """A zigzag: two reversals inside (at (2, 0) and (1, 2)); closing it back at its start adds the
     turn across the closing point ((-1, -0.5) then (1, 0) again); NaN samples count for nothing."""
     path = np.array([[0, 0], [1, 0], [2, 0], [1, 0], [1, 1], [1, 2], [1, 1], [1, 0.5]], float)
-    for curve, expected in ((path, 2), (np.vstack([path, [[0, 0]]]), 3),
-                            (np.vstack([path[:3], [[np.nan, np.nan]], path[4:]]), 1)):
+    for curve, expected in (
+        (path, 2),
+        (np.vstack([path, [[0, 0]]]), 3),
+        (np.vstack([path[:3], [[np.nan, np.nan]], path[4:]]), 1),
+    ):
         monkeypatch.setattr(surfaces, "s1_slice", lambda m, c, n, curve=curve: curve)
         assert surfaces.s1_slice_turn_backs(paper_example(), 1.0) == expected

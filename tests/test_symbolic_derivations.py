@@ -39,8 +39,11 @@ def test_exact_rational_geometry():
     """Exact: (12) and (13) at a rational geometry, against the package at the same rational point."""
     b, d, h = GEOMETRIES[0]
     m = MANIPULATORS[0]
-    sub = {S.b: sp.Rational(b.numerator, b.denominator), S.d: sp.Rational(d.numerator, d.denominator),
-           S.h: sp.Rational(h.numerator, h.denominator)}
+    sub = {
+        S.b: sp.Rational(b.numerator, b.denominator),
+        S.d: sp.Rational(d.numerator, d.denominator),
+        S.h: sp.Rational(h.numerator, h.denominator),
+    }
     t0 = sp.Rational(3, 7)
     exact = [e.subs(sub).subs(S.t, t0) for e in S.derived_deltoid()]
     assert all(v.is_Rational for v in exact)

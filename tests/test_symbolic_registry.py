@@ -47,7 +47,10 @@ def test_records(claims):
         for text in (cl.statement, cl.detail, cl.scope):
             assert text.count("$") % 2 == 0, (cl.name, text)
             # no ASCII mathematics (rho1^2, -b**2*s**2, sqrt(...), [True, True]) outside typeset math
-            assert not re.search(r"\^|\w\*\*\w|sqrt\(|\bTrue\b|\bFalse\b|\w_\w", _outside_math(text)), (cl.name, text)
+            assert not re.search(r"\^|\w\*\*\w|sqrt\(|\bTrue\b|\bFalse\b|\w_\w", _outside_math(text)), (
+                cl.name,
+                text,
+            )
         with pytest.raises(AttributeError):
             cl.holds = not cl.holds  # frozen
     sections = [cl.section for cl in S.paper_claims()]
@@ -64,8 +67,11 @@ def test_what_the_brief_decided(claims):
     assert claims["cusp_angle_formula"].method == "proof"
     assert claims["stationary_cubic_discriminant"].method == "proof"
     assert {n: claims[n].weight for n in ERRATA} == {
-        "s1_is_cylinder_in_joint_space": "a slip of wording", "lift_along_111": "a slip of wording",
-        "path_planning_delta_definition": "a wrong formula", "path_ends_at_goal": "a rounding-level gap"}
+        "s1_is_cylinder_in_joint_space": "a slip of wording",
+        "lift_along_111": "a slip of wording",
+        "path_planning_delta_definition": "a wrong formula",
+        "path_ends_at_goal": "a rounding-level gap",
+    }
 
 
 def test_the_book_states_one_claim_of_its_own(claims):
@@ -76,11 +82,16 @@ def test_the_book_states_one_claim_of_its_own(claims):
     assert "Stated by this book" in claims["hypocycloid_condition"].statement
 
 
-@pytest.mark.parametrize(("section", "kwargs", "word"), [
-    ("II", {"method": "guess", "scope": "x"}, "method"), ("II", {"method": "proof", "scope": ""}, "scope"),
-    ("II", {"method": "proof", "scope": "x", "weight": "a typo"}, "weight"),
-    ("II", {"method": "proof", "scope": "x", "stated_by": "referee"}, "stated_by"),
-    ("VI", {"method": "proof", "scope": "x"}, "section")])
+@pytest.mark.parametrize(
+    ("section", "kwargs", "word"),
+    [
+        ("II", {"method": "guess", "scope": "x"}, "method"),
+        ("II", {"method": "proof", "scope": ""}, "scope"),
+        ("II", {"method": "proof", "scope": "x", "weight": "a typo"}, "weight"),
+        ("II", {"method": "proof", "scope": "x", "stated_by": "referee"}, "stated_by"),
+        ("VI", {"method": "proof", "scope": "x"}, "section"),
+    ],
+)
 def test_claim_decorator_rejects_bad_words(section, kwargs, word):
     with pytest.raises(ValueError, match=word):
         S.claim(section, "x", **kwargs)

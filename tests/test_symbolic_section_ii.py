@@ -47,8 +47,10 @@ def chk_leg_lengths(m):
 def chk_delta_formulas(m):
     rho = m.leg_lengths_squared(PSI, 0.2, 1.3)
     assert np.allclose((rho[:, 1:] - rho[:, :1]) / 4, m.deltas(PSI, 0.2))
-    assert np.allclose(m.deltas(PSI, 0.2), (m.leg_lengths_squared(PSI, 0.2, -0.1)[:, 1:]
-                                            - m.leg_lengths_squared(PSI, 0.2, -0.1)[:, :1]) / 4)
+    assert np.allclose(
+        m.deltas(PSI, 0.2),
+        (m.leg_lengths_squared(PSI, 0.2, -0.1)[:, 1:] - m.leg_lengths_squared(PSI, 0.2, -0.1)[:, :1]) / 4,
+    )
 
 
 @crosscheck("cubic_in_tan_psi")

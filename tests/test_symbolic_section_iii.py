@@ -39,7 +39,9 @@ def chk_singular_set_factorisation(m):
         dp[k] = eps
         J[:, k] = (m.leg_lengths_squared(*(pose + dp)) - m.leg_lengths_squared(*(pose - dp))) / (2 * eps)
     assert np.isclose(np.linalg.det(J), m.jacobian_determinant(*pose), rtol=1e-5)
-    assert np.isclose(512 * m.b * m.h * pose[2] * (m.critical_r(pose[0]) - pose[1]), m.jacobian_determinant(*pose))
+    assert np.isclose(
+        512 * m.b * m.h * pose[2] * (m.critical_r(pose[0]) - pose[1]), m.jacobian_determinant(*pose)
+    )
 
 
 @crosscheck("s1_is_cylinder_in_joint_space")
@@ -207,7 +209,9 @@ def chk_example_hypocycloid(m):
     ex = paper_example()
     z = ex.deltoid(3001) - 0.25
     rad = np.hypot(z[:, 0], z[:, 1])
-    assert np.isclose(rad.max(), np.sqrt(9 / 8), rtol=1e-6) and np.isclose(rad.min(), np.sqrt(1 / 8), rtol=1e-5)
+    assert np.isclose(rad.max(), np.sqrt(9 / 8), rtol=1e-6) and np.isclose(
+        rad.min(), np.sqrt(1 / 8), rtol=1e-5
+    )
     cz = ex.deltas(ex.cusp_angles(), ex.critical_r(ex.cusp_angles())) - 0.25
     assert np.allclose(np.hypot(cz[:, 0], cz[:, 1]), np.sqrt(9 / 8))
     # hypocycloid: |z|^2 = R^2 (5 + 4 cos 3 theta) with R = sqrt(2)/4 and theta = polar angle of a rolling point
@@ -224,7 +228,9 @@ def _numeric_hypocycloid(m):
     centre = cusp.mean(axis=0)
     radius = np.linalg.norm(cusp[0] - centre)
     turn = np.arctan2(*(cusp[0] - centre)[::-1])
-    rotated = (m.deltoid(601) - centre) @ np.array([[np.cos(turn), -np.sin(turn)], [np.sin(turn), np.cos(turn)]])
+    rotated = (m.deltoid(601) - centre) @ np.array(
+        [[np.cos(turn), -np.sin(turn)], [np.sin(turn), np.cos(turn)]]
+    )
     x, y = (3 / radius) * rotated.T  # a cusp at (3, 0): the deltoid 2e^{it} + e^{-2it}, a quartic
     return bool(np.abs((x**2 + y**2) ** 2 + 18 * (x**2 + y**2) - 27 - 8 * (x**3 - 3 * x * y**2)).max() < 1e-8)
 
@@ -238,14 +244,20 @@ def chk_hypocycloid_condition(m):
     assert all(abs(a[k]) < 1e-12 * abs(a[1]) for k in (-5, -4, -3, 3, 4, 5))
     P, Q, R, S_ = a[1], a[-1], a[2], a[-2]
     # an affine image of the deltoid 2e^{iT} + e^{-2iT}: |P| = 2|S|, |Q| = 2|R|, PQ = 4RS
-    assert np.isclose(abs(P), 2 * abs(S_)) and np.isclose(abs(Q), 2 * abs(R)) and np.isclose(P * Q, 4 * R * S_)
+    assert (
+        np.isclose(abs(P), 2 * abs(S_)) and np.isclose(abs(Q), 2 * abs(R)) and np.isclose(P * Q, 4 * R * S_)
+    )
     b, d, h = m.b, m.d, m.h
     common = (d * d + h * h) * ((b - d) ** 2 + h * h) / (16 * h * h)
     assert np.isclose(abs(P) ** 2, common * ((b - h) ** 2 + d * d))
     assert np.isclose(abs(Q) ** 2, common * ((b + h) ** 2 + d * d))
     # is_hypocycloid against the curve itself, on m and on both signs of h, with d = 0 or not, |h| = b or not
-    special = [Manipulator(bb, dd, sign * bb * k) for bb in (1.0, 0.7) for sign in (1, -1)
-               for dd, k in ((0.0, 1.0), (0.05, 1.0), (0.0, 1.3))]
+    special = [
+        Manipulator(bb, dd, sign * bb * k)
+        for bb in (1.0, 0.7)
+        for sign in (1, -1)
+        for dd, k in ((0.0, 1.0), (0.05, 1.0), (0.0, 1.3))
+    ]
     for q in [m, *special]:
         expected = q.d == 0 and abs(q.h) == q.b
         assert is_hypocycloid(q) is expected is _numeric_hypocycloid(q), (q.b, q.d, q.h)

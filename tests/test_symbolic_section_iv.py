@@ -55,14 +55,21 @@ def chk_triple_solutions_over_cusps(m):
         rho1 = 4 * m.critical_r(psi) ** 2 + 1.0
         sol = m.direct_kinematics([rho1, rho1 + 4 * d2, rho1 + 4 * d3])
         real = sol[~np.isnan(sol[:, 0])]
-        assert np.allclose(real[:, 0], psi, atol=1e-3) or np.allclose(np.abs(real[:, 0]), np.pi / 2, atol=1e-3)
+        assert np.allclose(real[:, 0], psi, atol=1e-3) or np.allclose(
+            np.abs(real[:, 0]), np.pi / 2, atol=1e-3
+        )
 
 
 @crosscheck("bifurcation_cubic_constant_term")
 def chk_bifurcation_cubic_constant_term(m):
     b, d, h = m.b, m.d, m.h
-    printed = 4 * h**2 * (b - 2 * d) ** 2 * (d**3 - 2 * b * d**2 + h**2 * d + b**2 * d - 2 * b * h**2) ** 2 * (
-        -(h**2) + 2 * b * d - d**2) ** 2
+    printed = (
+        4
+        * h**2
+        * (b - 2 * d) ** 2
+        * (d**3 - 2 * b * d**2 + h**2 * d + b**2 * d - 2 * b * h**2) ** 2
+        * (-(h**2) + 2 * b * d - d**2) ** 2
+    )
     lead = 256 * h**4 * (d * d + h * h) * ((d - b) ** 2 + h * h)
     beta = m.bifurcation_values()
     assert np.isclose(np.prod(beta), printed / lead)
@@ -107,12 +114,23 @@ def test_claim(name):
 
 def _from_tex(text):
     """A sympy expression from the plain LaTeX of discriminant_root_parts (no parser in sympy's core)."""
-    for old, new in (("$", " "), (r"\cdot", "*"), (r"\,", " "), (r"\left(", "("), (r"\right)", ")"),
-                     (r"\begin{aligned} Q ={}&", ""), (r"\end{aligned}", ""), (r"\\ &", " ")):
+    for old, new in (
+        ("$", " "),
+        (r"\cdot", "*"),
+        (r"\,", " "),
+        (r"\left(", "("),
+        (r"\right)", ")"),
+        (r"\begin{aligned} Q ={}&", ""),
+        (r"\end{aligned}", ""),
+        (r"\\ &", " "),
+    ):
         text = text.replace(old, new)
     text = re.sub(r"\^\{(\d+)\}", r"**\1", text)
-    return parse_expr(text, transformations=(*standard_transformations, implicit_multiplication_application),
-                      local_dict={name: sp.Symbol(name, real=True) for name in "bdhQ"})
+    return parse_expr(
+        text,
+        transformations=(*standard_transformations, implicit_multiplication_application),
+        local_dict={name: sp.Symbol(name, real=True) for name in "bdhQ"},
+    )
 
 
 def test_discriminant_root_parts_rebuild_the_discriminant():
@@ -124,5 +142,8 @@ def test_discriminant_root_parts_rebuild_the_discriminant():
     p = _from_tex(inline).subs(sp.Symbol("Q", real=True), q)
     cubic = S.bifurcation_cubic()
     disc = sp.discriminant(cubic.as_expr(), cubic.gens[0])
-    assert sp.expand(1769472 * p**2 - disc.subs({s: sp.Symbol(s.name, real=True) for s in disc.free_symbols})) == 0
+    assert (
+        sp.expand(1769472 * p**2 - disc.subs({s: sp.Symbol(s.name, real=True) for s in disc.free_symbols}))
+        == 0
+    )
     assert sp.Poly(q, *sorted(q.free_symbols, key=str)).total_degree() == 8

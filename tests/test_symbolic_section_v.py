@@ -26,7 +26,8 @@ def chk_lift_along_111(m):
     lifted = m.leg_lengths_squared(psi, r, np.sqrt(g * g + lam * lam / 4))
     assert np.allclose(lifted, m.leg_lengths_squared(psi, r, g) + lam**2)
     assert np.sign(m.jacobian_determinant(psi, r, g)) == np.sign(
-        m.jacobian_determinant(psi, r, np.sqrt(g * g + lam * lam / 4)))
+        m.jacobian_determinant(psi, r, np.sqrt(g * g + lam * lam / 4))
+    )
 
 
 @crosscheck("new_solutions_one_in_each_aspect")
@@ -92,10 +93,14 @@ def chk_labels_connected_regions(m):
             u_mid = 0.5 if label else 1.5
             path_r = np.linspace(r0, rG + u_mid * (edge - rG), 30)
             if label:
-                (reg,) = [x for x in regions if x["side"] == ("below" if below else "above") and x["label"] == label]
+                (reg,) = [
+                    x for x in regions if x["side"] == ("below" if below else "above") and x["label"] == label
+                ]
                 a, b = reg["psi_range"]
                 k = np.floor((psi0 - a) / (2 * np.pi))
-                assert a + 2 * np.pi * k <= psi0 <= b + 2 * np.pi * k  # the pose lies in that region's psi range
+                assert (
+                    a + 2 * np.pi * k <= psi0 <= b + 2 * np.pi * k
+                )  # the pose lies in that region's psi range
                 path_psi = np.linspace(psi0, (a + b) / 2 + 2 * np.pi * k, 60)
             else:
                 path_psi = np.linspace(psi0, psi0 + 2 * np.pi, 120)

@@ -79,8 +79,11 @@ def test_booleans_inside_arrays_are_refused():
         solution_count(M, [True, 2, 3])
     with pytest.raises(TypeError, match=r"^start must be a real number .* got a list holding bool$"):
         plan_path(M, [True, 0.1, 0.5], goal_pose())
-    for bad in ([[1.0, 2.0, 3.0], [np.True_, 2.0, 3.0]], ([1.0, 2.0, 3.0], [1.0, False, 3.0]),
-                [np.array([1.0, 2.0, 3.0]), np.array([True, False, True])]):
+    for bad in (
+        [[1.0, 2.0, 3.0], [np.True_, 2.0, 3.0]],
+        ([1.0, 2.0, 3.0], [1.0, False, 3.0]),
+        [np.array([1.0, 2.0, 3.0]), np.array([True, False, True])],
+    ):
         with pytest.raises(TypeError, match="^rho_sq must be a real number"):
             M.direct_kinematics(bad)
     with pytest.raises(TypeError, match="got a list holding complex$"):
@@ -103,8 +106,17 @@ def test_rho_sq_contract():
     assert finite_scalar("x", Fraction(1, 3)) == 1 / 3
 
 
-@pytest.mark.parametrize("m, value", [(Manipulator(2, 1, -0.7), 1e100), (M, 1e100), (M, 1e-300), (M, 1e-10),
-                                      (Manipulator(1e-6, 0, 1e-6), 1e-11), (Manipulator(1, 0.3, 1e-3), 1e4)])
+@pytest.mark.parametrize(
+    "m, value",
+    [
+        (Manipulator(2, 1, -0.7), 1e100),
+        (M, 1e100),
+        (M, 1e-300),
+        (M, 1e-10),
+        (Manipulator(1e-6, 0, 1e-6), 1e-11),
+        (Manipulator(1, 0.3, 1e-3), 1e4),
+    ],
+)
 def test_slice_levels_out_of_range_say_so(m, value):
     """A level outside the documented range is refused up front with the range and the value as
     received: 1e100 was 'too close to the bifurcation value 11.08' or 'got 4e+100' (issue 20)."""
@@ -118,8 +130,10 @@ def test_slice_levels_out_of_range_say_so(m, value):
         slice_cells(m, value)
     message = str(info.value)
     least = f"max({LEVELS[0]:g} * length_scale(m)^2, {LEVEL_FLOOR:g})"
-    assert message.startswith(f"rho1_sq must be between {least} = "
-                              f"{low:.6g} and {LEVELS[1]:g} * length_scale(m)^2 = {LEVELS[1] * s * s:.6g}")
+    assert message.startswith(
+        f"rho1_sq must be between {least} = "
+        f"{low:.6g} and {LEVELS[1]:g} * length_scale(m)^2 = {LEVELS[1] * s * s:.6g}"
+    )
     assert message.endswith(f"got rho1_sq = {value!r}") and "bifurcation" not in message
 
 
@@ -131,8 +145,11 @@ def test_level_beyond_the_numbers_bound():
 
 def test_section_level_out_of_range_says_so():
     """'must be at most 1e+100 ... got 1e+100' (issue 20): the range the section holds, and the value."""
-    with pytest.raises(ValueError, match=r"^nu must be positive and at most 1e\+10 \* length_scale\(m\)\^2 = 1e\+10 "
-                                         r".*got nu = 1e\+100$"):
+    with pytest.raises(
+        ValueError,
+        match=r"^nu must be positive and at most 1e\+10 \* length_scale\(m\)\^2 = 1e\+10 "
+        r".*got nu = 1e\+100$",
+    ):
         section_cells(M, 1e100)
     assert len(section_cells(M, 1e-300)) == 1  # below the lowest nu: one cell without a solution
 
@@ -146,17 +163,25 @@ def test_tiny_slice_of_the_figure_refused_without_a_warning():
 # Refused today since the cells are cut by the boundary of the joint space (issue 22, part 2, open):
 # the small end of the range, where S1 comes within the level of a line rho_i^2 = 0. Strict: a fix
 # that resolves them makes this test fail until the marks go.
-_REFUSED_AT_AN_END = pytest.mark.xfail(strict=True, raises=ValueError,
-                                       reason="issue 22 part 2: a level at an end of the range refused")
+_REFUSED_AT_AN_END = pytest.mark.xfail(
+    strict=True, raises=ValueError, reason="issue 22 part 2: a level at an end of the range refused"
+)
 
 
-@pytest.mark.parametrize("geometry", [(1, 0, 1), pytest.param((2, 1, -0.7), marks=_REFUSED_AT_AN_END),
-                                      (1, 1.7, 0.6), (3, 4, -3),
-                                      pytest.param((1, 0.3, 1e-3), marks=_REFUSED_AT_AN_END),
-                                      pytest.param((1e-3, 0, 1e-3), marks=_REFUSED_AT_AN_END),
-                                      (1e-6, 0, 1e-6),
-                                      pytest.param((1e-3, 3e-4, 1e-6), marks=_REFUSED_AT_AN_END),
-                                      pytest.param((1e3, -500, 2e3), marks=_REFUSED_AT_AN_END)])
+@pytest.mark.parametrize(
+    "geometry",
+    [
+        (1, 0, 1),
+        pytest.param((2, 1, -0.7), marks=_REFUSED_AT_AN_END),
+        (1, 1.7, 0.6),
+        (3, 4, -3),
+        pytest.param((1, 0.3, 1e-3), marks=_REFUSED_AT_AN_END),
+        pytest.param((1e-3, 0, 1e-3), marks=_REFUSED_AT_AN_END),
+        (1e-6, 0, 1e-6),
+        pytest.param((1e-3, 3e-4, 1e-6), marks=_REFUSED_AT_AN_END),
+        pytest.param((1e3, -500, 2e3), marks=_REFUSED_AT_AN_END),
+    ],
+)
 def test_levels_hold_at_both_ends(geometry):
     """The documented range (cells.LEVELS) is resolved at its ends, on thin, scaled and skewed
     geometries: the cells are returned and pass their own structure check."""
@@ -179,7 +204,9 @@ def test_length_scale_is_the_planners():
 
 def test_cusp_lines_refuses_g_of_the_wrong_shape():
     """A (2, 2, 5) g raised numpy's broadcasting error (issue 19)."""
-    with pytest.raises(ValueError, match=r"^g must be a number or a 1-D array, got an array of shape \(2, 2, 5\)$"):
+    with pytest.raises(
+        ValueError, match=r"^g must be a number or a 1-D array, got an array of shape \(2, 2, 5\)$"
+    ):
         cusp_lines(M, np.zeros((2, 2, 5)))
     assert cusp_lines(M, 0.5).shape == (3, 1, 3) and cusp_lines(M, [0.1, 0.2]).shape == (3, 2, 3)
 
@@ -190,7 +217,9 @@ def test_not_a_manipulator_one_rule():
         with pytest.raises(TypeError, match=rf"^m must be a Manipulator, got {type(bad).__name__}$"):
             manipulator(bad)
     assert manipulator(None, or_none=True) is None and manipulator(M) is M
-    with pytest.raises(TypeError, match=r"^start must be a Manipulator \(or None for the paper's example\), got int$"):
+    with pytest.raises(
+        TypeError, match=r"^start must be a Manipulator \(or None for the paper's example\), got int$"
+    ):
         manipulator(1, "start", or_none=True)
 
 
@@ -238,8 +267,12 @@ def test_real_cubic_roots_within_the_bounds_never_overflow():
 
 
 def test_real_cubic_roots_beyond_the_bounds_are_refused():
-    for coefficients, name in (((1e-300, -2.0, 0.5, 0.3), "a2"), ((1.0, 1e90, 0.5, 0.3), "a2"),
-                               ((1e-100, 0.0, 1e1, 0.3), "a1"), ((1e-100, 0.0, 0.0, 1e100), "a0")):
+    for coefficients, name in (
+        ((1e-300, -2.0, 0.5, 0.3), "a2"),
+        ((1.0, 1e90, 0.5, 0.3), "a2"),
+        ((1e-100, 0.0, 1e1, 0.3), "a1"),
+        ((1e-100, 0.0, 0.0, 1e100), "a0"),
+    ):
         with pytest.raises(ValueError, match=rf"^{name}/a3 must be at most .* got \|{name}/a3\| = 10\^"):
             real_cubic_roots(*coefficients)
 
@@ -252,7 +285,10 @@ def test_loop_solutions_checks_rho_sq_against_the_poses(k):
     m = Manipulator(k, 0.0, k)
     plan = example_loop() if k == 1.0 else cusp_loop(m, 4.0 * k * k, 1)
     assert loop_solutions(plan).followed_error < LOOP_MATCH * k
-    for rho in (plan.rho_sq * (1 + 1e-4), plan.rho_sq + np.array([0.0, 1e-4, 0.0]) * k * k,
-                plan.rho_sq + 0.01 * k * k):
+    for rho in (
+        plan.rho_sq * (1 + 1e-4),
+        plan.rho_sq + np.array([0.0, 1e-4, 0.0]) * k * k,
+        plan.rho_sq + 0.01 * k * k,
+    ):
         with pytest.raises(ValueError, match=r"^plan must be a loop whose poses have its leg lengths: they"):
             loop_solutions(dataclasses.replace(plan, rho_sq=rho))

@@ -39,8 +39,10 @@ def test_players_are_offline_and_scrub(player):
 
 
 @pytest.mark.parametrize("player", PLAYERS)
-@pytest.mark.parametrize("frames, error", [(1, ValueError), (501, ValueError), (True, TypeError),
-                                           (3.0, TypeError), ("3", TypeError)])
+@pytest.mark.parametrize(
+    "frames, error",
+    [(1, ValueError), (501, ValueError), (True, TypeError), (3.0, TypeError), ("3", TypeError)],
+)
 def test_players_refuse_bad_frames(player, frames, error):
     with pytest.raises(error, match="frames must be an integer"):
         getattr(w, player)(frames=frames)
@@ -51,4 +53,3 @@ def test_players_keep_short_under_test(monkeypatch):
     assert w.deltoid_player().data.count("data:image/png;base64") == 6
     monkeypatch.setenv("SYMMETRIC3RPR_UNDER_TEST", "0")
     assert w.running_under_test() is False
-

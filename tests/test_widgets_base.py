@@ -108,8 +108,9 @@ class _Counter(_base.Explorer):
 
     def __init__(self):
         self.renders = 0
-        super().__init__({"x": _base.slider("x", 0.5, -1.0, 1.0, 0.1),
-                          "k": ipywidgets.IntSlider(value=1, min=0, max=3)})
+        super().__init__(
+            {"x": _base.slider("x", 0.5, -1.0, 1.0, 0.1), "k": ipywidgets.IntSlider(value=1, min=0, max=3)}
+        )
 
     def _make_axes(self, fig):
         return [fig.add_subplot()]

@@ -107,16 +107,15 @@ def test_png_changes_with_the_controls(deltoid):
     deltoid.set(d=0.0)
 
 
-
-
 @pytest.mark.parametrize("name, lo, hi", [("b", 0.0, 2.0), ("d", -2.0, 2.0), ("h", 0.0, 2.0)])
 def test_deltoid_explorer_refuses_values_outside_its_sliders(name, lo, hi):
     """Out of range: a ValueError naming the parameter and the range, never a clamp."""
     for value in (lo - 0.01, hi + 1e-9, 5.0, -5.0):
         with pytest.raises(ValueError, match=rf"{name} must be a number in \[{lo:g}, {hi:g}\]"):
             wd.deltoid_explorer(**{name: value})
-    refuses_what_no_control_holds(name, lambda v: wd.DeltoidExplorer(**{name: v}),
-                                  lambda v: wd.deltoid_explorer(**{name: v}))
+    refuses_what_no_control_holds(
+        name, lambda v: wd.DeltoidExplorer(**{name: v}), lambda v: wd.deltoid_explorer(**{name: v})
+    )
     e = wd.DeltoidExplorer(**{name: hi})  # the ends of the range are accepted, as they are
     assert e.controls[name].value == hi
 

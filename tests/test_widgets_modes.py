@@ -88,15 +88,14 @@ def test_assembly_mode_explorer_on_sigma1(modes):
     assert modes.error is None
 
 
-
-
 @pytest.mark.parametrize("name, lo, hi", [("psi", -90.0, 89.0), ("r", -2.0, 2.0), ("g", -2.0, 2.0)])
 def test_assembly_mode_explorer_refuses_values_outside_its_sliders(name, lo, hi):
     for value in (lo - 1.0, hi + 0.001, 1e300):
         with pytest.raises(ValueError, match=rf"{name} must be a number in \[{lo:g}, {hi:g}\]"):
             wm.assembly_mode_explorer(**{name: value})
-    refuses_what_no_control_holds(name, lambda v: wm.AssemblyModeExplorer(**{name: v}),
-                                  lambda v: wm.assembly_mode_explorer(**{name: v}))
+    refuses_what_no_control_holds(
+        name, lambda v: wm.AssemblyModeExplorer(**{name: v}), lambda v: wm.assembly_mode_explorer(**{name: v})
+    )
     with pytest.raises(TypeError, match="^m must be a Manipulator"):
         wm.assembly_mode_explorer(m=1.0)
 

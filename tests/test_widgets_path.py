@@ -175,8 +175,9 @@ def test_path_explorer_start_sliders_open_on_the_labelled_start():
     """The start-pose sliders open on the start of the chosen label (the paper's start for label 3)."""
     e = wp.PathExplorer(start_label=3)
     v = e.values()
-    np.testing.assert_allclose([v["start_psi"] * np.pi / 180, v["start_r"], v["start_g"]],
-                               example_start(paper_example()), atol=1e-6)
+    np.testing.assert_allclose(
+        [v["start_psi"] * np.pi / 180, v["start_r"], v["start_g"]], example_start(paper_example()), atol=1e-6
+    )
     e.set(start_by="pose")  # the same start given as a pose: the same plan
     assert e.message is None and e.plan.start_label == 3
 
@@ -235,7 +236,9 @@ def test_loop_mode_frames_follow_the_loop(looping):
         marker = [ln for ln in looping.axes[1].lines if ln in looping._dynamic][0]
         np.testing.assert_allclose(marker.get_xydata()[0], plan.rho_sq[i, 1:])
         platform = [a for a in looping._dynamic if a.axes is looping.axes[0] and hasattr(a, "get_xy")][-1]
-        np.testing.assert_allclose(platform.get_xy()[:3], paper_example().platform(*plan.poses[i]), atol=1e-12)
+        np.testing.assert_allclose(
+            platform.get_xy()[:3], paper_example().platform(*plan.poses[i]), atol=1e-12
+        )
 
 
 def test_loop_mode_over_cusps_labels_and_slices(looping):

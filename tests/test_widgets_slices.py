@@ -76,16 +76,15 @@ def test_slice_explorer_section_of_figure_8(slices):
     assert {"0", "1", "2", "3"} <= texts
 
 
-
-
 @pytest.mark.parametrize("name", ["rho1_sq", "nu"])
 def test_slice_explorer_refuses_values_outside_its_sliders(slices, name):
     hi = slices.controls[name].max  # 8 for rho1^2, 24 for nu (the paper's example)
     for value in (-0.1, hi + 0.5, 1e6):
         with pytest.raises(ValueError, match=rf"{name} must be a number in \[0, {hi:g}\]"):
             ws.slice_explorer(**{name: value})
-    refuses_what_no_control_holds(name, lambda v: ws.SliceExplorer(**{name: v}),
-                                  lambda v: ws.slice_explorer(**{name: v}))
+    refuses_what_no_control_holds(
+        name, lambda v: ws.SliceExplorer(**{name: v}), lambda v: ws.slice_explorer(**{name: v})
+    )
 
 
 def test_slice_explorer_ranges_follow_the_manipulator():
@@ -138,8 +137,9 @@ def test_toggle_shades_the_cells_and_lists_their_counts():
     m = paper_example()
     for ax, cells in ((e.axes[0], slice_cells(m, 1.0)), (e.axes[1], section_cells(m, 8.0))):
         patches = [p for p in ax.patches if (p.get_gid() or "").startswith("cellpatch")]
-        assert sorted(mcolors.to_hex(p.get_facecolor()) for p in patches) == \
-            sorted(mcolors.to_hex(CELL_COUNT_COLORS[c.count]) for c in cells)
+        assert sorted(mcolors.to_hex(p.get_facecolor()) for p in patches) == sorted(
+            mcolors.to_hex(CELL_COUNT_COLORS[c.count]) for c in cells
+        )
         counts = Counter(c.count for c in cells)
         listed = ", ".join(f"{counts[n]} with {n}" for n in sorted(counts))
         assert f"{len(cells)} cells ({listed} solutions)" in e.status_text

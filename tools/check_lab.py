@@ -121,7 +121,8 @@ PROBLEMS_JS = r"""
 """
 
 BENIGN_AT_START = re.compile(
-    r"^kernel stderr: No such comm( target registered: jupyter\.widget\.control|: [0-9a-f-]{32,36})\s*$")
+    r"^kernel stderr: No such comm( target registered: jupyter\.widget\.control|: [0-9a-f-]{32,36})\s*$"
+)
 
 CELLS_DONE_JS = r"""
 () => {
@@ -192,14 +193,16 @@ def start_server(tmp, fast):
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(json.dumps(values))
     log = open(tmp / "server.log", "w")
-    proc = subprocess.Popen(cmd, cwd=ROOT, env=env, stdout=log, stderr=subprocess.STDOUT,
-                            start_new_session=True)
+    proc = subprocess.Popen(
+        cmd, cwd=ROOT, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True
+    )
     url = f"http://{HOST}:{port}"
     deadline = time.monotonic() + SERVER_TIMEOUT_S
     while True:
         if proc.poll() is not None:
-            raise RuntimeError(f"jupyter-lab exited with {proc.returncode}:\n"
-                               + (tmp / "server.log").read_text()[-3000:])
+            raise RuntimeError(
+                f"jupyter-lab exited with {proc.returncode}:\n" + (tmp / "server.log").read_text()[-3000:]
+            )
         try:
             with urllib.request.urlopen(f"{url}/api/status", timeout=2) as response:
                 if response.status == 200:
@@ -285,12 +288,11 @@ def _kernel_message(payload):
         if isinstance(payload, str):
             return json.loads(payload)
         n = int.from_bytes(payload[:8], "little")
-        offsets = [int.from_bytes(payload[8 * (i + 1):8 * (i + 2)], "little") for i in range(n)]
-        parts = [payload[offsets[i]:offsets[i + 1]] for i in range(n - 1)]
+        offsets = [int.from_bytes(payload[8 * (i + 1) : 8 * (i + 2)], "little") for i in range(n)]
+        parts = [payload[offsets[i] : offsets[i + 1]] for i in range(n - 1)]
         if len(parts) < 5:
             return None
-        return {"channel": parts[0].decode(), "header": json.loads(parts[1]),
-                "content": json.loads(parts[4])}
+        return {"channel": parts[0].decode(), "header": json.loads(parts[1]), "content": json.loads(parts[4])}
     except (ValueError, UnicodeDecodeError, IndexError):
         return None
 
@@ -388,9 +390,12 @@ def check_notebook(browser, url, name, moves, result):
         result.step("Run > Run All Cells")
         root = page.locator(".jp-OutputArea-output", has=page.locator("img.widget-image")).first
         root.wait_for(state="visible", timeout=CHANGE_TIMEOUT_MS)
-        page.wait_for_function("(r) => { const i = r.querySelector('img.widget-image');"
-                               " return i && i.complete && i.naturalWidth > 0; }",
-                               arg=root.element_handle(), timeout=CHANGE_TIMEOUT_MS)
+        page.wait_for_function(
+            "(r) => { const i = r.querySelector('img.widget-image');"
+            " return i && i.complete && i.naturalWidth > 0; }",
+            arg=root.element_handle(),
+            timeout=CHANGE_TIMEOUT_MS,
+        )
         before = state(root)
         result.step(f"explorer shown: image {before['imgSize']}, status {_short(before['status'])!r}")
         check = {"deltoid_explorer": cusp_angle_mismatch, "path_explorer": path_sample_mismatch}.get(name)
@@ -412,15 +417,19 @@ def check_notebook(browser, url, name, moves, result):
             if not after["imgOk"]:
                 result.fail(f"after moving {description!r} the image does not load")
             if after["readouts"].get(description) != readout:
-                result.fail(f"moving {description!r}: readout {after['readouts'].get(description)!r}, "
-                            f"expected {readout!r}")
+                result.fail(
+                    f"moving {description!r}: readout {after['readouts'].get(description)!r}, "
+                    f"expected {readout!r}"
+                )
             if name == "deltoid_explorer" and cusp_angle_mismatch(after):
                 result.fail(f"moving {description!r}: {cusp_angle_mismatch(after)}")
             if name == "path_explorer" and path_sample_mismatch(after):
                 result.fail(f"moving {description!r}: {path_sample_mismatch(after)}")
             if status is not None and status not in (after["status"] or ""):
-                result.fail(f"moving {description!r}: the status line does not contain {status!r}: "
-                            f"{after['status']!r}")
+                result.fail(
+                    f"moving {description!r}: the status line does not contain {status!r}: "
+                    f"{after['status']!r}"
+                )
             before = after
         if name == "path_explorer":
             _play(page, root, before, result)
@@ -445,8 +454,10 @@ def check_notebook(browser, url, name, moves, result):
         problems = watch.take()
         for text in problems:
             result.fail(text)
-        result.step(f"watched {watch.requests} requests (all to {HOST}: {not watch.offsite_total}) and "
-                    f"{watch.messages} kernel messages; {len(problems)} problems at the end")
+        result.step(
+            f"watched {watch.requests} requests (all to {HOST}: {not watch.offsite_total}) and "
+            f"{watch.messages} kernel messages; {len(problems)} problems at the end"
+        )
         context.close()
         result.seconds["total"] = time.monotonic() - t0
 
@@ -460,8 +471,13 @@ def _wait_change(page, root, before, description):
               const st = h.length ? h[h.length - 1].innerText : null;
               return i && i.complete && i.naturalWidth > 0 && (i.getAttribute('src') !== src || st !== status);
             }""",
-            arg=[root.element_handle(), before["src"], before["status"], description,
-                 before["readouts"].get(description)],
+            arg=[
+                root.element_handle(),
+                before["src"],
+                before["status"],
+                description,
+                before["readouts"].get(description),
+            ],
             timeout=CHANGE_TIMEOUT_MS,
         )
         return True
@@ -507,8 +523,10 @@ def cusp_angle_mismatch(st):
     residual = np.abs(den * np.sin(3 * psi) - num * np.cos(3 * psi)) / np.hypot(num, den)
     spacing = np.degrees(np.diff(np.sort(psi)))
     if len(psi) != 3 or residual.max() > 1e-3 or not np.allclose(spacing, 60.0, atol=0.02):
-        return (f"cusp angles {np.degrees(psi).round(2).tolist()} do not solve equation (14) for "
-                f"b, d, h = {b:g}, {d:g}, {h:g} (residual {residual.max():.2g})")
+        return (
+            f"cusp angles {np.degrees(psi).round(2).tolist()} do not solve equation (14) for "
+            f"b, d, h = {b:g}, {d:g}, {h:g} (residual {residual.max():.2g})"
+        )
     return None
 
 
@@ -551,13 +569,17 @@ def _play(page, root, before, result):
     end = settle(page, root)
     frames = [x[0] for x in seen]
     result.seconds["play"] = time.monotonic() - t
-    result.step(f"Play pressed: frame readout went {' '.join(dict.fromkeys(frames))}; "
-                f"{len({x[1] for x in seen})} distinct images, {len({x[2] for x in seen})} distinct "
-                f"'sample k:' lines; Play pressed again (pause) at frame {end['readouts'].get('sample')}: "
-                f"{end['status'].splitlines()[-1] if end['status'] else ''!r}")
+    result.step(
+        f"Play pressed: frame readout went {' '.join(dict.fromkeys(frames))}; "
+        f"{len({x[1] for x in seen})} distinct images, {len({x[2] for x in seen})} distinct "
+        f"'sample k:' lines; Play pressed again (pause) at frame {end['readouts'].get('sample')}: "
+        f"{end['status'].splitlines()[-1] if end['status'] else ''!r}"
+    )
     if len({x[0] for x in seen}) < 3 or len({x[1] for x in seen}) < 3 or len({x[2] for x in seen}) < 3:
-        result.fail(f"Play: the frame did not advance in the kernel (frames {frames}, "
-                    f"{len({x[1] for x in seen})} images, {len({x[2] for x in seen})} status lines)")
+        result.fail(
+            f"Play: the frame did not advance in the kernel (frames {frames}, "
+            f"{len({x[1] for x in seen})} images, {len({x[2] for x in seen})} status lines)"
+        )
     if end["readouts"].get("sample") in (None, "0"):
         result.fail(f"Play then Pause: frame {end['readouts'].get('sample')!r} (expected > 0)")
     mismatch = path_sample_mismatch(end)
@@ -593,7 +615,9 @@ def _check_player(page, result):
         result.fail("player: no image in the second cell's output")
         return
     if not info["ok"] or info["buttons"] < 9:
-        result.fail(f"player: image shown {info['ok']}, {info['buttons']} buttons (matplotlib's jshtml has 9)")
+        result.fail(
+            f"player: image shown {info['ok']}, {info['buttons']} buttons (matplotlib's jshtml has 9)"
+        )
         return
     # pause it first (it plays on load), then step
     out = page.locator(".jp-OutputArea-output", has=page.locator('button[title="Next frame"]')).first
@@ -602,8 +626,10 @@ def _check_player(page, result):
     out.locator('button[title="Next frame"]').click()
     page.wait_for_timeout(200)
     after = page.evaluate(PLAYER_JS)["src"]
-    result.step(f"player shown: frame {info['w']} px wide, {info['buttons']} buttons; "
-                f"Pause then Next frame: {'another frame' if after != before else 'SAME frame'}")
+    result.step(
+        f"player shown: frame {info['w']} px wide, {info['buttons']} buttons; "
+        f"Pause then Next frame: {'another frame' if after != before else 'SAME frame'}"
+    )
     if after == before:
         result.fail("player: Next frame did not change the frame")
 
@@ -672,9 +698,11 @@ def main(argv=None):
             shutil.copy(log, SHOTS / "server.log")
         shutil.rmtree(tmp, ignore_errors=True)
     ok = len(results) == len(names) and all(r.ok for r in results)
-    print(f"{'OK' if ok else 'FAIL'}: {sum(r.ok for r in results)}/{len(names)} explorers "
-          f"work in JupyterLab ({time.monotonic() - t0:.0f} s); screenshots and server.log "
-          f"in {SHOTS}/")
+    print(
+        f"{'OK' if ok else 'FAIL'}: {sum(r.ok for r in results)}/{len(names)} explorers "
+        f"work in JupyterLab ({time.monotonic() - t0:.0f} s); screenshots and server.log "
+        f"in {SHOTS}/"
+    )
     return 0 if ok else 1
 
 

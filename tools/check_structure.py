@@ -61,8 +61,12 @@ BLOCK_END = "end of the delegations"
 def _body_lines(node):
     """Lines of a function from its first statement after the docstring to its end."""
     body = node.body
-    if body and isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant) \
-            and isinstance(body[0].value.value, str):
+    if (
+        body
+        and isinstance(body[0], ast.Expr)
+        and isinstance(body[0].value, ast.Constant)
+        and isinstance(body[0].value.value, str)
+    ):
         body = body[1:]
     if not body:
         return 0
@@ -200,19 +204,24 @@ def check(src):
                     if isinstance(inner, (ast.Import, ast.ImportFrom)):
                         targets = [t for t in _imported(inner, name, is_package, modules) if t in modules]
                         if targets and not is_package and inner.lineno not in block:
-                            problems.append(f"{path}:{inner.lineno}: function-level import of "
-                                            f"{', '.join(sorted(set(targets)))} in {node.name}")
+                            problems.append(
+                                f"{path}:{inner.lineno}: function-level import of "
+                                f"{', '.join(sorted(set(targets)))} in {node.name}"
+                            )
             if isinstance(node, (ast.Import, ast.ImportFrom)) and node.lineno not in block:
                 for target in _imported(node, name, is_package, modules):
                     if target in modules and target != name:
                         graph[name].add(target)
                         up = _layer(target)
                         if layer not in (None, -1) and up not in (None, -1) and up > layer:
-                            problems.append(f"{path}:{node.lineno}: {name} imports {target}, a higher layer "
-                                            f"({LAYERS[up][0]} above {LAYERS[layer][0]})")
+                            problems.append(
+                                f"{path}:{node.lineno}: {name} imports {target}, a higher layer "
+                                f"({LAYERS[up][0]} above {LAYERS[layer][0]})"
+                            )
                         elif layer not in (None, -1) and up is None:
-                            problems.append(f"{path}:{node.lineno}: {name} imports the package {target}, "
-                                            "the top layer")
+                            problems.append(
+                                f"{path}:{node.lineno}: {name} imports the package {target}, the top layer"
+                            )
         for line, target in _private_uses(name, tree, is_package, modules, defined):
             if (_short(name), _short(target)) not in ALLOWED_PRIVATE:
                 problems.append(f"{path}:{line}: {name} uses {target}, a private name of another module")
@@ -230,7 +239,7 @@ def _cycles(graph):
         stack.append(node)
         for nxt in sorted(graph[node]):
             if state.get(nxt) == 1:
-                found.append(stack[stack.index(nxt):] + [nxt])
+                found.append(stack[stack.index(nxt) :] + [nxt])
             elif nxt not in state:
                 visit(nxt)
         stack.pop()

@@ -25,7 +25,7 @@ def _family(person):
 
 
 def author_year_label(entry):
-    """"Family 1983", "Family and Other 1993", "Family et al. 2016" (editors if no author)."""
+    """ "Family 1983", "Family and Other 1993", "Family et al. 2016" (editors if no author)."""
     people = entry.persons.get("author") or entry.persons.get("editor") or []
     names = [_family(p) for p in people]
     if not names:

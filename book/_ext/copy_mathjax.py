@@ -22,8 +22,17 @@ import jupyter_server_mathjax
 # What the book uses: TeX input, HTML-CSS output, STIX-Web fonts, the extensions
 # MathJax loads on demand (menu, zoom, AMS, ...) and the menu's translations
 # (loaded for a reader whose browser is not in English). The SVG output is left out.
-KEEP = ("MathJax.js", "LICENSE", "config", "extensions", "fonts", "localization", "jax/input",
-        "jax/element", "jax/output/HTML-CSS")
+KEEP = (
+    "MathJax.js",
+    "LICENSE",
+    "config",
+    "extensions",
+    "fonts",
+    "localization",
+    "jax/input",
+    "jax/element",
+    "jax/output/HTML-CSS",
+)
 
 
 def main(argv: list[str]) -> int:

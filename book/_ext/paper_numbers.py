@@ -57,8 +57,9 @@ def number_equations(app, doctree):
             continue
         number = int(match.group(1))
         if not 1 <= number <= PAPER_EQUATIONS:
-            logger.warning("equation label %r: the paper has equations (1)-(%d)", label,
-                           PAPER_EQUATIONS, location=node)
+            logger.warning(
+                "equation label %r: the paper has equations (1)-(%d)", label, PAPER_EQUATIONS, location=node
+            )
             continue
         node["number"] = number
         domain.equations[label] = (docname, number)
@@ -89,13 +90,13 @@ def check_complete(app, env):
     equations = env.get_domain("math").equations
     missing = [n for n in range(1, PAPER_EQUATIONS + 1) if f"paper-eq-{n}" not in equations]
     if missing:
-        logger.warning("equations of the paper missing from the book: %s",
-                       ", ".join(f"({n})" for n in missing))
+        logger.warning(
+            "equations of the paper missing from the book: %s", ", ".join(f"({n})" for n in missing)
+        )
     labels = env.get_domain("std").anonlabels
     missing = [n for n in range(1, PAPER_FIGURES + 1) if f"paper-fig-{n}" not in labels]
     if missing:
-        logger.warning("figures of the paper missing from the book: %s",
-                       ", ".join(str(n) for n in missing))
+        logger.warning("figures of the paper missing from the book: %s", ", ".join(str(n) for n in missing))
 
 
 def unique_scripts(app, pagename, templatename, context, doctree):
@@ -120,12 +121,25 @@ def unique_scripts(app, pagename, templatename, context, doctree):
 # References the API pages cannot resolve to a page of this book.
 PACKAGE = "symmetric3rpr"
 # Other libraries have no pages here (no intersphinx: the book builds offline).
-EXTERNAL = ("matplotlib", "mpl_toolkits", "numpy", "np", "sympy", "ipywidgets", "IPython",
-            "functools", "dataclasses", "typing", "collections")
+EXTERNAL = (
+    "matplotlib",
+    "mpl_toolkits",
+    "numpy",
+    "np",
+    "sympy",
+    "ipywidgets",
+    "IPython",
+    "functools",
+    "dataclasses",
+    "typing",
+    "collections",
+)
 # Words of numpydoc type specifications ("ndarray, shape (N, 3)", "{0, 1, 2, 3}", "int or
 # ndarray of int", "color", "optional"): napoleon turns each into a class reference.
-TYPE_WORDS = re.compile(r"(array_like|array-like|ndarray|array|scalar|optional|default|shape|"
-                        r"color|callable|of|or|and|\W.*|.*\W|[A-Za-z]|[0-9]+|[a-z]+_like)")
+TYPE_WORDS = re.compile(
+    r"(array_like|array-like|ndarray|array|scalar|optional|default|shape|"
+    r"color|callable|of|or|and|\W.*|.*\W|[A-Za-z]|[0-9]+|[a-z]+_like)"
+)
 
 
 def _lookup(path):
@@ -153,9 +167,21 @@ def _canonical(target, module):
     of its class (a dataclass field) is kept as written.
     """
     modules = [module] if module else []
-    modules += [PACKAGE] + [f"{PACKAGE}.{name}" for name in
-                            ("kinematics", "coordinates", "singularities", "cusps", "surfaces",
-                             "assembly_modes", "planning", "symbolic", "plotting", "widgets")]
+    modules += [PACKAGE] + [
+        f"{PACKAGE}.{name}"
+        for name in (
+            "kinematics",
+            "coordinates",
+            "singularities",
+            "cusps",
+            "surfaces",
+            "assembly_modes",
+            "planning",
+            "symbolic",
+            "plotting",
+            "widgets",
+        )
+    ]
     parts = target.split(".")
     for prefix in [""] + [m + "." for m in modules]:
         for keep in (len(parts), len(parts) - 1):
@@ -193,8 +219,7 @@ def resolve_references(app, env, node, contnode):
     domain = env.get_domain("py")
     if canonical not in domain.objects:
         return None
-    return domain.resolve_xref(env, node["refdoc"], app.builder, node["reftype"], canonical,
-                               node, contnode)
+    return domain.resolve_xref(env, node["refdoc"], app.builder, node["reftype"], canonical, node, contnode)
 
 
 def setup(app):

@@ -137,11 +137,19 @@ def print_book(html_dir, pdf_path):
     pdf_path.parent.mkdir(parents=True, exist_ok=True)
     try:
         with sync_playwright() as p:
-            browser = p.chromium.launch(executable_path=str(CHROMIUM), args=[
-                "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking"])
+            browser = p.chromium.launch(
+                executable_path=str(CHROMIUM),
+                args=["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking"],
+            )
             context = browser.new_context(viewport={"width": 1280, "height": 900})
-            context.route("**/*", lambda route: route.continue_() if route.request.url.startswith(
-                (base, "data:", "blob:", "about:")) else route.abort())
+            context.route(
+                "**/*",
+                lambda route: (
+                    route.continue_()
+                    if route.request.url.startswith((base, "data:", "blob:", "about:"))
+                    else route.abort()
+                ),
+            )
             tab = context.new_page()
             tab.set_default_timeout(TYPESET_TIMEOUT_MS)
             tab.goto(base + pages[0], wait_until="load")
@@ -152,8 +160,14 @@ def print_book(html_dir, pdf_path):
             if printed["broken"]:
                 raise RuntimeError(f"images that did not load: {printed['broken'][:5]}")
             tab.wait_for_load_state("networkidle")
-            tab.pdf(path=str(pdf_path), format="A4", print_background=True, outline=True, tagged=True,
-                    margin={"top": "15mm", "bottom": "15mm", "left": "12mm", "right": "12mm"})
+            tab.pdf(
+                path=str(pdf_path),
+                format="A4",
+                print_background=True,
+                outline=True,
+                tagged=True,
+                margin={"top": "15mm", "bottom": "15mm", "left": "12mm", "right": "12mm"},
+            )
             browser.close()
     finally:
         httpd.shutdown()

@@ -32,6 +32,7 @@ _GRADE_STEPS = 26  # down to 1e-4 of the sampling step
 _PASSES = 10  # refinement passes
 PARAM_TOL = 1e-9  # parameters closer than this are one point of a curve
 
+
 @dataclass(frozen=True)
 class Branch:
     """A parametrised piece of S1 or S2: ``func`` maps parameters (n,) to points (n, 2)."""
@@ -127,7 +128,15 @@ def _with_knots(branches, where):
     for b, x in where:
         extra.setdefault(b, []).append(x)
     return [
-        Branch(br.surface, br.func, br.lo, br.hi, br.closed, distinct_values(list(br.knots) + extra.get(b, [])), br.excess)
+        Branch(
+            br.surface,
+            br.func,
+            br.lo,
+            br.hi,
+            br.closed,
+            distinct_values(list(br.knots) + extra.get(b, [])),
+            br.excess,
+        )
         for b, br in enumerate(branches)
     ]
 
@@ -351,7 +360,9 @@ def _cycle_area(cycle, edges, inner):
         p0, p1 = poly[:-1], poly[1:]
 
         def path(*points):
-            return 0.5 * sum(a[:, 0] * b[:, 1] - b[:, 0] * a[:, 1] for a, b in zip(points[:-1], points[1:], strict=True))
+            return 0.5 * sum(
+                a[:, 0] * b[:, 1] - b[:, 0] * a[:, 1] for a, b in zip(points[:-1], points[1:], strict=True)
+            )
 
         one, two, four = path(p0, p1), path(p0, mid, p1), path(p0, q1, mid, q3, p1)
         r1, r2 = (4.0 * two - one) / 3.0, (4.0 * four - two) / 3.0
@@ -391,7 +402,9 @@ def _faces(vertices, edges):
     holes = set(outer.values())
     bounded = [i for i in range(len(cycles)) if i not in holes]
     index = {c: f for f, c in enumerate(bounded)}
-    faces = [{"outer": rings[c], "holes": [], "halfedges": list(cycles[c]), "area": areas[c]} for c in bounded]
+    faces = [
+        {"outer": rings[c], "holes": [], "halfedges": list(cycles[c]), "area": areas[c]} for c in bounded
+    ]
     faces.append({"outer": None, "holes": [], "halfedges": [], "area": 0.0})
     for i in sorted(holes):
         probe = rings[i][:1]
@@ -451,7 +464,11 @@ def _steps_off(halfedges, edges):
             kappa = np.abs(tangent[:, 0] * second[:, 1] - tangent[:, 1] * second[:, 0]) / speed**3
             normal = np.stack([-tangent[:, 1], tangent[:, 0]], axis=-1) / speed[:, None]  # to the left
         t = edges[h // 2][5]
-        k = np.clip(np.searchsorted(t, s) - 1 if t[-1] > t[0] else len(t) - 1 - np.searchsorted(t[::-1], s), 0, len(t) - 2)
+        k = np.clip(
+            np.searchsorted(t, s) - 1 if t[-1] > t[0] else len(t) - 1 - np.searchsorted(t[::-1], s),
+            0,
+            len(t) - 2,
+        )
         rows.append((p, normal, kappa, np.full(len(s), h // 2), k))
     if not rows:
         return np.empty((0, 2)), np.empty((0, 2)), np.empty(0), np.empty(0, dtype=int), np.empty(0, dtype=int)
@@ -511,7 +528,9 @@ def face_point(halfedges, edges, segments, valid):
         rows = np.argsort(-np.minimum(0.5 * np.min(raw, axis=1), limit))[:4]
         sub = dist[rows]
         i, j = np.nonzero(sub < np.min(raw[rows], axis=1, keepdims=True))
-        sub[i, j] = _curve_distance(edges, p[rows][i], seg_edge[j], t0[j] + u[rows][i, j] * (t1[j] - t0[j]), t0[j], t1[j])
+        sub[i, j] = _curve_distance(
+            edges, p[rows][i], seg_edge[j], t0[j] + u[rows][i, j] * (t1[j] - t0[j]), t0[j], t1[j]
+        )
         refined = _best_steps(sub, limit[rows], p[rows], normal[rows], valid)
         step = step if refined is None or (step is not None and step[0] >= refined[0]) else refined
     return None if step is None else step[2]
@@ -566,7 +585,9 @@ def arrangement(branches, fallback, exact):
     point (e.g. a self-crossing of a curve on a line of the boundary).
     """
     links, crossings = exact
-    branches = _with_knots(branches, [w for lk in links for w in lk] + [w for cr in crossings for w in (*cr[:2], *cr[3:])])
+    branches = _with_knots(
+        branches, [w for lk in links for w in lk] + [w for cr in crossings for w in (*cr[:2], *cr[3:])]
+    )
     coarse = [br.func(np.linspace(br.lo, br.hi, 200)) for br in branches]
     box = np.concatenate(coarse) if coarse else np.asarray(fallback, dtype=float)
     size = float(np.hypot(*np.ptp(box, axis=0))) or 1.0
@@ -576,5 +597,3 @@ def arrangement(branches, fallback, exact):
     window = _window(samples, fallback)
     faces, face_of = _faces(vertices, edges)
     return edges, faces, face_of, window
-
-

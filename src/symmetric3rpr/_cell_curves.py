@@ -71,8 +71,12 @@ def _refined_extrema(func, s, f, step, small=None):
         a, b = np.where(lower, a, x1), np.where(lower, x2, b)
         new = np.where(lower, b - ratio * (b - a), a + ratio * (b - a))
         fnew = sign * func(new)
-        x1, x2, f1, f2 = (np.where(lower, new, x2), np.where(lower, x1, new),
-                          np.where(lower, fnew, f2), np.where(lower, f1, fnew))
+        x1, x2, f1, f2 = (
+            np.where(lower, new, x2),
+            np.where(lower, x1, new),
+            np.where(lower, fnew, f2),
+            np.where(lower, f1, fnew),
+        )
     return 0.5 * (a + b), is_max[idx]
 
 
@@ -149,7 +153,10 @@ def _s1_branches(m, func, excess, whole_c):
     intervals, touches, full = _nonpositive_intervals(excess, lo, np.pi)
     # a touching point is located to about sqrt(rounding): at a cusp (c a bifurcation value
     # where the cusp is an extremum of r_Gamma) it is the cusp
-    touches = [next((float(k) for k in cusps if abs(np.mod(t - k + np.pi / 2, np.pi) - np.pi / 2) < 1e-6), t) for t in touches]
+    touches = [
+        next((float(k) for k in cusps if abs(np.mod(t - k + np.pi / 2, np.pi) - np.pi / 2) < 1e-6), t)
+        for t in touches
+    ]
     if whole_c and not full:
         knots = list(cusps) + touches + [x for ab in intervals for x in ab]
         whole = Branch("S1", func, lo, lo + np.pi, True, distinct_values(wrap_into(lo, np.pi, knots)), excess)
@@ -267,7 +274,9 @@ def _s2_locator(m, k, intervals):
         psi, r = psi.ravel(), r.ravel()
         if intervals is None:
             plus = r >= s2_section_r(m, k, psi)[0]
-            return np.zeros(psi.size, dtype=int), wrap_into(-np.pi / 2, 2 * np.pi, np.where(plus, psi, psi + np.pi))
+            return np.zeros(psi.size, dtype=int), wrap_into(
+                -np.pi / 2, 2 * np.pi, np.where(plus, psi, psi + np.pi)
+            )
         index, out = np.zeros(psi.size, dtype=int), np.zeros(psi.size)
         for j, (a, b) in enumerate(intervals):  # one interval per period of w: at most one loop
             turns = np.floor((psi - a) / np.pi)
@@ -344,8 +353,13 @@ def _exact_ends(branches, meets, excess, touches):
 
     out = [
         Branch(
-            br.surface, br.func, br.lo if br.closed else new(br.lo), br.hi if br.closed else new(br.hi),
-            br.closed, distinct_values(new(v) for v in br.knots), br.excess,
+            br.surface,
+            br.func,
+            br.lo if br.closed else new(br.lo),
+            br.hi if br.closed else new(br.hi),
+            br.closed,
+            distinct_values(new(v) for v in br.knots),
+            br.excess,
         )
         for br in branches
     ]
@@ -567,14 +581,27 @@ def _self_crossing_candidates(m, k, branch, pose):
         psi, r = pose(s)
         psi_pm, r_pm, _, _ = other_roots(m, psi, r)
         r2 = np.where(which == 0, r_pm[0], r_pm[1])
-        return 4.0 * r2 * r2 - rho1_sq_from_nu(k, m.deltas(psi, r)), np.where(which == 0, psi_pm[0], psi_pm[1]), r2
+        return (
+            4.0 * r2 * r2 - rho1_sq_from_nu(k, m.deltas(psi, r)),
+            np.where(which == 0, psi_pm[0], psi_pm[1]),
+            r2,
+        )
 
     intervals, _, full = _nonpositive_intervals(lambda s: -disc(s), branch.lo, branch.period)
     maps = []  # periodic parametrisations: (lo, period, tau -> (s, which))
     if full:
         maps = [(branch.lo, branch.period, lambda t, w=w: (t, np.full(np.shape(t), w))) for w in (0, 1)]
-    for u, v in ([] if full else intervals):
-        maps.append((0.0, 2.0, lambda t, u=u, v=v: (u + (v - u) * (1.0 - np.cos(np.pi * t)) / 2.0, (np.sin(np.pi * t) < 0).astype(int))))
+    for u, v in [] if full else intervals:
+        maps.append(
+            (
+                0.0,
+                2.0,
+                lambda t, u=u, v=v: (
+                    u + (v - u) * (1.0 - np.cos(np.pi * t)) / 2.0,
+                    (np.sin(np.pi * t) < 0).astype(int),
+                ),
+            )
+        )
     found_s, found_psi, found_r = [], [], []
     for lo, period, to_s in maps:
         zeros, _ = _periodic_zeros(lambda t, to_s=to_s: h_at(*to_s(t))[0], lo, period)
@@ -605,7 +632,10 @@ def _s2_self_crossings_section(m, k, s2_branches, poses, locate):
     for j, (branch, pose) in enumerate(zip(s2_branches, poses, strict=True)):
         s, psi, r = _self_crossing_candidates(m, k, branch, pose)
         other_j, other_s = locate(psi, r)
-        found += [(j, x, int(oj), float(os_), branch.func(np.array([x]))[0]) for x, oj, os_ in zip(s, other_j, other_s, strict=True)]
+        found += [
+            (j, x, int(oj), float(os_), branch.func(np.array([x]))[0])
+            for x, oj, os_ in zip(s, other_j, other_s, strict=True)
+        ]
     if not found:
         return []
     size = 1.0 + max(float(np.max(np.abs(f[4]))) for f in found)
@@ -613,7 +643,14 @@ def _s2_self_crossings_section(m, k, s2_branches, poses, locate):
     for i, (j, x, oj, os_, point) in enumerate(found):
         if i in used:
             continue
-        mate = next((q for q in range(i + 1, len(found)) if q not in used and np.hypot(*(found[q][4] - point)) < 1e-7 * size), None)
+        mate = next(
+            (
+                q
+                for q in range(i + 1, len(found))
+                if q not in used and np.hypot(*(found[q][4] - point)) < 1e-7 * size
+            ),
+            None,
+        )
         if mate is not None:
             used.add(mate)
             oj, os_ = found[mate][0], found[mate][1]
@@ -650,8 +687,12 @@ def _section_vertices(m, k, branches, meets, poses, locate):
     if meets:
         psi = np.array([x for _, x in meets], dtype=float)
         index, s = locate(psi, critical_r(m, psi))
-        links = [((b1, float(s1)), (n1 + int(j), float(x))) for (b1, s1), j, x in zip(meets, index, s, strict=True)]
-    crossings = [(on, (n1 + j, x), p) for on, (j, x), p in _s2_c_crossings_section(m, k, s1_branches, meets, locate)]
+        links = [
+            ((b1, float(s1)), (n1 + int(j), float(x))) for (b1, s1), j, x in zip(meets, index, s, strict=True)
+        ]
+    crossings = [
+        (on, (n1 + j, x), p) for on, (j, x), p in _s2_c_crossings_section(m, k, s1_branches, meets, locate)
+    ]
     for (j1, x1), (j2, x2), p in _s2_self_crossings_section(m, k, s2_branches, poses, locate):
         crossings.append(((n1 + j1, x1), (n1 + j2, x2), p))
     return links, crossings
@@ -791,6 +832,46 @@ def _segment(p, q):
     return func
 
 
+def _near_zero_extrema(dist, f, s, step, big, change):
+    """The zeros that :func:`_line_meets` finds at local minima of ``|f|`` without a sign change.
+
+    An extremum within rounding of 0 is a tangency (one zero); one past 0 is a pair of zeros
+    between two samples (each bisected). Returns the lists of zeros and of their lines.
+    """
+    zeros, lines = [], []
+    size_f = np.abs(f)
+    is_min = (size_f <= np.roll(size_f, 1, axis=1)) & (size_f <= np.roll(size_f, -1, axis=1))
+    is_min &= (size_f <= 1e-2 * big[:, None]) & ~change & ~np.roll(change, 1, axis=1)
+    jm, im = np.nonzero(is_min)
+    if jm.size:
+        sign = np.where(f[jm, im] > 0, 1.0, -1.0)
+        lo, hi = s[im] - step, s[im] + step
+        ratio = (np.sqrt(5.0) - 1.0) / 2.0
+        both = np.concatenate([jm, jm])
+        for _ in range(30):  # golden section on sign * distance (to 1e-6 of the step), one call a round
+            x1, x2 = hi - ratio * (hi - lo), lo + ratio * (hi - lo)
+            f1, f2 = np.split(dist(np.concatenate([x1, x2]), both), 2)
+            lower = sign * f1 < sign * f2
+            lo, hi = np.where(lower, lo, x1), np.where(lower, x2, hi)
+        ext = 0.5 * (lo + hi)
+        value = dist(ext, jm)
+        touch = np.abs(value) <= 1e-12 * big[jm]
+        zeros.append(ext[touch])
+        lines.append(jm[touch])
+        past = ~touch & (sign * value < 0)
+        if past.any():
+            jp, ep, sp = jm[past], ext[past], sign[past]
+            left = _bisect_boundary(
+                lambda x: dist(x, jp), np.where(sp > 0, ep, ep - step), np.where(sp > 0, ep - step, ep)
+            )
+            right = _bisect_boundary(
+                lambda x: dist(x, jp), np.where(sp > 0, ep, ep + step), np.where(sp > 0, ep + step, ep)
+            )
+            zeros += [left, right]
+            lines += [jp, jp]
+    return zeros, lines
+
+
 def _line_meets(branch, b, segments, size, n=720):
     r"""Where a closed branch meets the segments ``(e, p, q)`` (edges of the domain): crossings.
 
@@ -816,41 +897,30 @@ def _line_meets(branch, b, segments, size, n=720):
         return (d[j, 0] * pts[..., 1] - d[j, 1] * pts[..., 0]) / length[j]
 
     pts = branch.func(s)
-    f = (d[:, 0, None] * (pts[None, :, 1] - start[:, 1, None]) - d[:, 1, None] * (pts[None, :, 0] - start[:, 0, None])) / length[:, None]
+    f = (
+        d[:, 0, None] * (pts[None, :, 1] - start[:, 1, None])
+        - d[:, 1, None] * (pts[None, :, 0] - start[:, 0, None])
+    ) / length[:, None]
     big = np.maximum(np.max(np.abs(f), axis=1), 1e-300)
     pos = f > 0
     change = pos != np.roll(pos, -1, axis=1)
     jj, ii = np.nonzero(change)
     s_next = s[ii] + step
-    zeros = [_bisect_boundary(lambda x: dist(x, jj), np.where(pos[jj, ii], s_next, s[ii]), np.where(pos[jj, ii], s[ii], s_next))] if jj.size else []
+    zeros = (
+        [
+            _bisect_boundary(
+                lambda x: dist(x, jj),
+                np.where(pos[jj, ii], s_next, s[ii]),
+                np.where(pos[jj, ii], s[ii], s_next),
+            )
+        ]
+        if jj.size
+        else []
+    )
     lines = [jj]
-    # extrema near 0 without a sign change next to them: a tangency, or two zeros between samples
-    size_f = np.abs(f)
-    is_min = (size_f <= np.roll(size_f, 1, axis=1)) & (size_f <= np.roll(size_f, -1, axis=1))
-    is_min &= (size_f <= 1e-2 * big[:, None]) & ~change & ~np.roll(change, 1, axis=1)
-    jm, im = np.nonzero(is_min)
-    if jm.size:
-        sign = np.where(f[jm, im] > 0, 1.0, -1.0)
-        lo, hi = s[im] - step, s[im] + step
-        ratio = (np.sqrt(5.0) - 1.0) / 2.0
-        both = np.concatenate([jm, jm])
-        for _ in range(30):  # golden section on sign * distance (to 1e-6 of the step), one call a round
-            x1, x2 = hi - ratio * (hi - lo), lo + ratio * (hi - lo)
-            f1, f2 = np.split(dist(np.concatenate([x1, x2]), both), 2)
-            lower = sign * f1 < sign * f2
-            lo, hi = np.where(lower, lo, x1), np.where(lower, x2, hi)
-        ext = 0.5 * (lo + hi)
-        value = dist(ext, jm)
-        touch = np.abs(value) <= 1e-12 * big[jm]
-        zeros.append(ext[touch])
-        lines.append(jm[touch])
-        past = ~touch & (sign * value < 0)
-        if past.any():
-            jp, ep, sp = jm[past], ext[past], sign[past]
-            left = _bisect_boundary(lambda x: dist(x, jp), np.where(sp > 0, ep, ep - step), np.where(sp > 0, ep - step, ep))
-            right = _bisect_boundary(lambda x: dist(x, jp), np.where(sp > 0, ep, ep + step), np.where(sp > 0, ep + step, ep))
-            zeros += [left, right]
-            lines += [jp, jp]
+    more_zeros, more_lines = _near_zero_extrema(dist, f, s, step, big, change)
+    zeros += more_zeros
+    lines += more_lines
     if not zeros:
         return []
     zeros, lines = np.concatenate(zeros), np.concatenate(lines)
@@ -906,8 +976,10 @@ def with_domain(branches, exact, half_planes, fallback):
     out = list(branches)
     for i in range(len(polygon)):
         p, q = polygon[i], polygon[(i + 1) % len(polygon)]
-        on_line = any(max(abs(p @ np.asarray(a) + c), abs(q @ np.asarray(a) + c)) <= 1e-12 * size * (1.0 + np.hypot(*a))
-                      for a, c in half_planes)
+        on_line = any(
+            max(abs(p @ np.asarray(a) + c), abs(q @ np.asarray(a) + c)) <= 1e-12 * size * (1.0 + np.hypot(*a))
+            for a, c in half_planes
+        )
         out.append(Branch("boundary" if on_line else "window", _segment(p, q), 0.0, 1.0, False, (0.0, 1.0)))
         links.append(((n + i, 1.0), (n + (i + 1) % len(polygon), 0.0)))
         if on_line:

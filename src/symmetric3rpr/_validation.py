@@ -94,8 +94,9 @@ def finite_array(name: str, value, max_abs: float = MAX_ABS) -> np.ndarray:
     try:
         arr = np.array(value)
     except ValueError as exc:  # ragged sequences
-        raise ValueError(f"{name} must be a rectangular array of real numbers (its rows differ in length)"
-                         ) from exc
+        raise ValueError(
+            f"{name} must be a rectangular array of real numbers (its rows differ in length)"
+        ) from exc
     except (TypeError, OverflowError) as exc:
         raise _type_error(name, value) from exc
     if arr.dtype.kind == "O":
@@ -105,8 +106,9 @@ def finite_array(name: str, value, max_abs: float = MAX_ABS) -> np.ndarray:
         try:
             arr = arr.astype(float)
         except OverflowError as exc:  # a Python int beyond the floats
-            raise ValueError(f"{name} must be at most {max_abs:g} in absolute value, got a number beyond "
-                             "the floats") from exc
+            raise ValueError(
+                f"{name} must be at most {max_abs:g} in absolute value, got a number beyond the floats"
+            ) from exc
     elif arr.dtype.kind not in _REAL_KINDS:
         raise _type_error(name, value, type(value).__name__ if arr.ndim == 0 else f"an array of {arr.dtype}")
     arr = arr.astype(float, copy=False)
@@ -145,9 +147,7 @@ def last_axis(name: str, value, size: int) -> np.ndarray:
     """Return a finite float array whose last axis has length ``size``."""
     arr = finite_array(name, value)
     if arr.ndim == 0 or arr.shape[-1] != size:
-        raise ValueError(
-            f"{name} must have shape ({size},) or (..., {size}), got shape {arr.shape}"
-        )
+        raise ValueError(f"{name} must have shape ({size},) or (..., {size}), got shape {arr.shape}")
     return arr
 
 
@@ -224,8 +224,9 @@ def root_bound(a3, a2, a1, a0) -> None:
 def flag(name: str, value) -> bool:
     """``value`` as a bool: ``True`` or ``False`` (NumPy's booleans too), else a TypeError naming ``name``."""
     if not isinstance(value, (bool, np.bool_)):
-        raise TypeError(f"{name} must be True or False (a bool), got {type(value).__name__} "
-                        f"{reprlib.repr(value)}")
+        raise TypeError(
+            f"{name} must be True or False (a bool), got {type(value).__name__} {reprlib.repr(value)}"
+        )
     return bool(value)
 
 

@@ -395,8 +395,12 @@ def aspect_regions(m):
             mid = 0.5 * (a + b)
             exit_psi = characteristic_partners(m, mid)[col]
             out.append(
-                {"aspect": int(asp), "side": side, "psi_range": (float(a), float(b)),
-                 "label": int(arc_label(m, exit_psi))}
+                {
+                    "aspect": int(asp),
+                    "side": side,
+                    "psi_range": (float(a), float(b)),
+                    "label": int(arc_label(m, exit_psi)),
+                }
             )
     return out
 
@@ -631,8 +635,10 @@ def require_regular(m, name, pose):
         raise ValueError(f"the {name} pose is singular: r = r_Γ(ψ), on Σ1 (Sigma_1). Move r")
     psi, r, _ = canonical_pose(*pose)
     if np.min(np.abs(characteristic_r(m, psi) - r)) < SINGULAR_TOL:
-        raise ValueError(f"the {name} pose is on a characteristic surface: its joint point is on S1 "
-                         f"(the curve C), the boundary between two labels. Move r or ψ")
+        raise ValueError(
+            f"the {name} pose is on a characteristic surface: its joint point is on S1 "
+            f"(the curve C), the boundary between two labels. Move r or ψ"
+        )
 
 
 @takes_manipulator

@@ -137,8 +137,15 @@ from .coordinates import joint_from_nu_delta
 from .singularities import aspect
 from .surfaces import lowest_nu
 
-__all__ = ["Cell", "solution_count", "slice_cells", "section_cells", "check_cell_structure", "LEVELS",
-           "LEVEL_FLOOR"]
+__all__ = [
+    "Cell",
+    "solution_count",
+    "slice_cells",
+    "section_cells",
+    "check_cell_structure",
+    "LEVELS",
+    "LEVEL_FLOOR",
+]
 
 _BLOCK = 8192  # joint points counted together (temporaries stay in cache)
 
@@ -241,7 +248,9 @@ def _solutions_and_labels(m, joint):
     except ValueError:  # a solution with det J = 0 in floating point: of no aspect
         side = np.array([_aspect_or_zero(m, pose) for pose in poses])
     regular = side != 0
-    labels = np.atleast_1d(assembly_mode_label(m, *poses[regular].T)) if regular.any() else np.zeros(0, dtype=int)
+    labels = (
+        np.atleast_1d(assembly_mode_label(m, *poses[regular].T)) if regular.any() else np.zeros(0, dtype=int)
+    )
     plus = tuple(sorted(int(v) for v in labels[side[regular] > 0]))
     minus = tuple(sorted(int(v) for v in labels[side[regular] < 0]))
     return len(poses), plus, minus
@@ -302,7 +311,12 @@ def _certified_count(m, joint):
         r1, r2, r3 = (mpmath.mpf(float(x)) for x in joint)
         d2, d3 = (r2 - r1) / 4, (r3 - r1) / 4
         common = d2 * d - b * d3
-        coeffs = [d2 * h, common + b * h * h, d2 * h + (2 * b * d * h - b * b * h), common + (b * d * d - b * b * d)]
+        coeffs = [
+            d2 * h,
+            common + b * h * h,
+            d2 * h + (2 * b * d * h - b * b * h),
+            common + (b * d * d - b * b * d),
+        ]
         psis = [mpmath.pi / 2] if coeffs[0] == 0 else []
         while coeffs and coeffs[0] == 0:
             coeffs = coeffs[1:]
@@ -426,7 +440,13 @@ def _cells(m, branches, to_joint, exact, polygon):
         face, point = faces[f], points[f]
         joint = to_joint(point[None])[0]
         count, plus, minus = _solutions_and_labels(m, joint)
-        neigh = sorted({(new[face_of[h ^ 1]], edges[h // 2][3]) for h in face["halfedges"] if face_of[h ^ 1] in new and face_of[h ^ 1] != f})
+        neigh = sorted(
+            {
+                (new[face_of[h ^ 1]], edges[h // 2][3])
+                for h in face["halfedges"]
+                if face_of[h ^ 1] in new and face_of[h ^ 1] != f
+            }
+        )
         if any(edges[h // 2][3] == "boundary" for h in face["halfedges"]):
             neigh.append((None, "boundary"))
         cells.append(
@@ -473,7 +493,9 @@ def _unresolved(cells, by_labels):
     if by_labels:
         return bool(check_cell_structure(cells))
     step = {"S1": 4, "S2": 2}
-    return any(abs(cells[j].count - c.count) != step[s] for c in cells for j, s in c.neighbours if j is not None)
+    return any(
+        abs(cells[j].count - c.count) != step[s] for c in cells for j, s in c.neighbours if j is not None
+    )
 
 
 def _resolved_or_none(compute, level, by_labels):
@@ -507,7 +529,10 @@ def _without_slivers(cells, by_labels):
     for _ in range(len(cells)):  # each round removes one cell
         if not _unresolved(cells, by_labels):
             return cells
-        tiny = sorted((i for i, c in enumerate(cells) if c.bounded and c.area < RESOLUTION * total), key=lambda i: cells[i].area)
+        tiny = sorted(
+            (i for i, c in enumerate(cells) if c.bounded and c.area < RESOLUTION * total),
+            key=lambda i: cells[i].area,
+        )
         bad = [i for i in tiny if _unresolved([_alone(cells, i)], by_labels) or _breaks(cells, i, by_labels)]
         if not bad:
             return None
@@ -526,17 +551,27 @@ def _alone(cells, i):
 
 def _breaks(cells, i, by_labels):
     """Whether a neighbour relation of cell ``i`` breaks the structure."""
-    sub = [replace(c, neighbours=tuple(n for n in c.neighbours if k == i or n[0] == i)) for k, c in enumerate(cells)]
+    sub = [
+        replace(c, neighbours=tuple(n for n in c.neighbours if k == i or n[0] == i))
+        for k, c in enumerate(cells)
+    ]
     return _violations(sub, by_labels) > 0
 
 
 def _violations(cells, by_labels):
     """The number of violations of the structure (:func:`_unresolved`)."""
-    bad = sum(1 for c in cells if not c.area > 0 or c.count != 2 * len(c.labels) or c.labels_minus != c.labels)
+    bad = sum(
+        1 for c in cells if not c.area > 0 or c.count != 2 * len(c.labels) or c.labels_minus != c.labels
+    )
     if by_labels:
         return bad + len(check_cell_structure(cells))
     step = {"S1": 4, "S2": 2, "C": 0}
-    return bad + sum(1 for c in cells for j, s in c.neighbours if j is not None and abs(cells[j].count - c.count) != step[s])
+    return bad + sum(
+        1
+        for c in cells
+        for j, s in c.neighbours
+        if j is not None and abs(cells[j].count - c.count) != step[s]
+    )
 
 
 def _merged(cells, i, j):
@@ -552,7 +587,9 @@ def _merged(cells, i, j):
             continue
         neigh = set(c.neighbours) | (set(cells[i].neighbours) if k == j else set())
         edge = [(None, "boundary")] if (None, "boundary") in neigh else []
-        neigh = tuple(sorted({(index(n), s) for n, s in neigh if n is not None and index(n) != index(k)}) + edge)
+        neigh = tuple(
+            sorted({(index(n), s) for n, s in neigh if n is not None and index(n) != index(k)}) + edge
+        )
         area = c.area + (cells[i].area if k == j else 0.0)
         out.append(replace(c, neighbours=neigh, area=area))
     return out
@@ -569,7 +606,9 @@ def _refuse(name, level, near, kind, compute, by_labels, fallback=(), shortest=N
     gap = level - near if level != near else 1e-6 * max(abs(near), 1e-300)
     tries = [near] + [near + sign * gap * 4.0**j for j in range(1, _RETRIES) for sign in (1, -1)]
     tries = sorted((t for t in tries if t > 0 and t != level), key=lambda t: abs(t - level))[:_RETRIES]
-    tries += sorted((float(t) for t in fallback if t > 0 and t != level), key=lambda t: abs(np.log(t / level)))
+    tries += sorted(
+        (float(t) for t in fallback if t > 0 and t != level), key=lambda t: abs(np.log(t / level))
+    )
     works = next((t for t in tries if _resolved_or_none(compute, t, by_labels) is not None), None)
     advice = f"; the nearest level that works is {name} = {works!r}" if works is not None else ""
     where = f"the {kind} {near!r}" if near != level else f"a {kind}"
@@ -696,7 +735,16 @@ def slice_cells(m, rho1_sq, by_labels=True):
         far = [*np.sqrt(spread[:-1] * spread[1:]), 2.0 * spread[-1]]
         branches, exact = slice_curves(m, c, by_labels)
         shortest = _shortest_arc(branches, exact, [[0.0, 0.0], [c, c]])
-        _refuse("rho1_sq", c, near, "bifurcation value", lambda x: _slice_cells_at(m, x, by_labels), by_labels, far, shortest)
+        _refuse(
+            "rho1_sq",
+            c,
+            near,
+            "bifurcation value",
+            lambda x: _slice_cells_at(m, x, by_labels),
+            by_labels,
+            far,
+            shortest,
+        )
     return cells
 
 
@@ -708,7 +756,9 @@ def _slice_cells_at(m, c, by_labels):
         return np.concatenate([np.full(xy.shape[:-1] + (1,), c), xy], axis=-1)
 
     # the quadrant rho2^2 >= 0, rho3^2 >= 0
-    branches, exact, polygon = with_domain(branches, exact, [((1.0, 0.0), 0.0), ((0.0, 1.0), 0.0)], [[0.0, 0.0], [c, c]])
+    branches, exact, polygon = with_domain(
+        branches, exact, [((1.0, 0.0), 0.0), ((0.0, 1.0), 0.0)], [[0.0, 0.0], [c, c]]
+    )
     return _cells(m, branches, to_joint, exact, polygon)
 
 
@@ -799,8 +849,19 @@ def _section_cells_at(m, k, by_labels):
     if not branches:  # below the lowest nu: the triangle, no pose in it
         corners = np.array(triangle)[::-1]  # counterclockwise
         centre = corners.mean(axis=0)
-        return [Cell(count=0, labels=(), labels_minus=(), sample=joint_from_nu_delta(k, centre), position=centre,
-                     area=3.0 * k * k / 32.0, bounded=True, neighbours=((None, "boundary"),), boundary=(corners,))]
+        return [
+            Cell(
+                count=0,
+                labels=(),
+                labels_minus=(),
+                sample=joint_from_nu_delta(k, centre),
+                position=centre,
+                area=3.0 * k * k / 32.0,
+                bounded=True,
+                neighbours=((None, "boundary"),),
+                boundary=(corners,),
+            )
+        ]
     # rho_1^2 = (k - 4 (delta2 + delta3)) / 3 and rho_i^2 = rho_1^2 + 4 delta_i nonnegative
     planes = [((-4.0 / 3, -4.0 / 3), k / 3), ((8.0 / 3, -4.0 / 3), k / 3), ((-4.0 / 3, 8.0 / 3), k / 3)]
     branches, exact, polygon = with_domain(branches, exact, planes, triangle)
@@ -837,7 +898,9 @@ def check_cell_structure(cells):
         Empty when the structure holds.
     """
     if not isinstance(cells, (list, tuple)) or not all(isinstance(c, Cell) for c in cells):
-        raise TypeError(f"cells must be a list of Cell records (from slice_cells or section_cells), got {type(cells).__name__}")
+        raise TypeError(
+            f"cells must be a list of Cell records (from slice_cells or section_cells), got {type(cells).__name__}"
+        )
     problems = []
     for i, cell in enumerate(cells):
         lab = cell.labels
@@ -869,6 +932,8 @@ def check_cell_structure(cells):
                     problems.append(f"cells {i} and {j} across S1: {small.labels} and {big.labels}")
             else:
                 pair = sorted((cell.labels, other.labels))
-                if cell.count != other.count or not (pair[0] == pair[1] == () or (pair[0] == (0,) and pair[1] in ((1,), (2,), (3,)))):
+                if cell.count != other.count or not (
+                    pair[0] == pair[1] == () or (pair[0] == (0,) and pair[1] in ((1,), (2,), (3,)))
+                ):
                     problems.append(f"cells {i} and {j} across C: {cell.labels} and {other.labels}")
     return problems

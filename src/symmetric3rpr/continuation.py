@@ -77,7 +77,14 @@ def _phi_and_jacobian(m, psi, r):
     c, s = math.cos(psi), math.sin(psi)
     a2, a3 = m.b * c, m.d * c + m.h * s
     da2, da3 = -m.b * s, -m.d * s + m.h * c
-    return (a2 * a2 - 2 * a2 * r, a3 * a3 - 2 * a3 * r, 2 * da2 * (a2 - r), -2 * a2, 2 * da3 * (a3 - r), -2 * a3)
+    return (
+        a2 * a2 - 2 * a2 * r,
+        a3 * a3 - 2 * a3 * r,
+        2 * da2 * (a2 - r),
+        -2 * a2,
+        2 * da3 * (a3 - r),
+        -2 * a3,
+    )
 
 
 def _newton_step(m, psi, r, t2, t3):
@@ -107,7 +114,12 @@ def _newton_step(m, psi, r, t2, t3):
     """
     d2, d3, j11, j12, j21, j22 = _phi_and_jacobian(m, psi, r)
     e2, e3 = t2 - d2, t3 - d3
-    noise = j12 * j12 + j22 * j22 + 2.0 * (abs(j12) + abs(j22)) * abs(r) + (1.0 + abs(psi)) * (abs(j11) + abs(j21))
+    noise = (
+        j12 * j12
+        + j22 * j22
+        + 2.0 * (abs(j12) + abs(j22)) * abs(r)
+        + (1.0 + abs(psi)) * (abs(j11) + abs(j21))
+    )
     res = max(abs(e2), abs(e3)) - 8e-16 * noise
     det = j11 * j22 - j12 * j21
     if det == 0:  # on Gamma: no correction (the caller sees det = 0 and shortens its step)
@@ -125,8 +137,10 @@ def _check_inputs(m, waypoints, psi, r, max_step, scale, nu):
     nu = None if nu is None else finite_scalar("nu", nu)
     res = _newton_step(m, psi, r, float(waypoints[0, 0]), float(waypoints[0, 1]))[2]
     if not res <= 1e-6 * ((m.b + abs(m.d) + abs(m.h)) ** 2 + float(np.max(np.abs(waypoints)))):
-        raise ValueError(f"(psi, r) = ({psi:g}, {r:g}) must solve Phi(psi, r) = waypoints[0] (equations (7)-(8)), "
-                         f"off by {res:.3g}")
+        raise ValueError(
+            f"(psi, r) = ({psi:g}, {r:g}) must solve Phi(psi, r) = waypoints[0] (equations (7)-(8)), "
+            f"off by {res:.3g}"
+        )
     return waypoints, psi, r, max_step, scale, nu
 
 
@@ -192,8 +206,10 @@ def continue_poses(m, waypoints, psi, r, max_step, scale, nu=None):
         ds_min = 1e-15 * size / max(abs(b2 - a2), abs(b3 - a3), 1e-300)
         while s < 1.0:
             if len(out_psi) > MAX_SAMPLES:
-                raise TooManySamples(f"the continuation along waypoints with max_step = {max_step:g} and scale = "
-                                     f"{scale:g} needs more than MAX_SAMPLES = {MAX_SAMPLES} samples")
+                raise TooManySamples(
+                    f"the continuation along waypoints with max_step = {max_step:g} and scale = "
+                    f"{scale:g} needs more than MAX_SAMPLES = {MAX_SAMPLES} samples"
+                )
             ds = min(ds, 1.0 - s)
             last = 1.0 - (s + ds) < 1e-12
             t = 1.0 if last else s + ds
@@ -215,16 +231,20 @@ def continue_poses(m, waypoints, psi, r, max_step, scale, nu=None):
             if ok and nu is not None:
                 g2 = g_squared_from_nu_unchecked(nu, t2 + t3, y)
                 if g2 <= 0:
-                    raise LevelTooLow(f"g^2 = {g2:.3g} <= 0 at level nu = {nu:g} on the way (at delta = "
-                                      f"({t2:.6g}, {t3:.6g})): nu is too low for these waypoints")
+                    raise LevelTooLow(
+                        f"g^2 = {g2:.3g} <= 0 at level nu = {nu:g} on the way (at delta = "
+                        f"({t2:.6g}, {t3:.6g})): nu is too low for these waypoints"
+                    )
                 ok = abs(math.sqrt(g2) - g_now) <= max_step
             if not ok:
                 ds *= 0.5
                 if ds < ds_min:
-                    raise Stalled(f"the continuation of (psi, r) = ({psi:.6g}, {r:.6g}) along waypoints stalled at "
-                                  f"delta = ({a2 + s * (b2 - a2):.6g}, {a3 + s * (b3 - a3):.6g}): with max_step = "
-                                  f"{max_step:g} and scale = {scale:g} a step would be shorter than rounding "
-                                  "(the path meets Gamma, to rounding)")
+                    raise Stalled(
+                        f"the continuation of (psi, r) = ({psi:.6g}, {r:.6g}) along waypoints stalled at "
+                        f"delta = ({a2 + s * (b2 - a2):.6g}, {a3 + s * (b3 - a3):.6g}): with max_step = "
+                        f"{max_step:g} and scale = {scale:g} a step would be shorter than rounding "
+                        "(the path meets Gamma, to rounding)"
+                    )
                 continue
             psi, r, s = x, y, t
             if nu is not None:
@@ -234,7 +254,6 @@ def continue_poses(m, waypoints, psi, r, max_step, scale, nu=None):
             out_r.append(r)
             ds *= 1.5
     return np.array(out_d, dtype=float).reshape(-1, 2), np.array(out_psi), np.array(out_r)
-
 
 
 def lift(psi, r, g_from, g_to, max_step):
@@ -264,15 +283,21 @@ def lift(psi, r, g_from, g_to, max_step):
         If an argument is not a finite real number, ``max_step`` not positive, ``g_from`` and
         ``g_to`` of different signs, or more than :data:`MAX_SAMPLES` samples needed.
     """
-    psi, r, g_from, g_to = (finite_scalar(k, v) for k, v in (("psi", psi), ("r", r), ("g_from", g_from), ("g_to", g_to)))
+    psi, r, g_from, g_to = (
+        finite_scalar(k, v) for k, v in (("psi", psi), ("r", r), ("g_from", g_from), ("g_to", g_to))
+    )
     max_step = positive_scalar("max_step", max_step)
     n = int(np.ceil(min(abs(g_to - g_from) / max_step, 2.0 * MAX_SAMPLES) - 1e-9))
     if n > MAX_SAMPLES:
-        raise ValueError(f"a lift from g_from = {g_from:g} to g_to = {g_to:g} in steps of max_step = {max_step:g} "
-                         f"would take more than MAX_SAMPLES = {MAX_SAMPLES} samples")
+        raise ValueError(
+            f"a lift from g_from = {g_from:g} to g_to = {g_to:g} in steps of max_step = {max_step:g} "
+            f"would take more than MAX_SAMPLES = {MAX_SAMPLES} samples"
+        )
     if g_from * g_to < 0:
-        raise ValueError(f"g_from and g_to must be of one sign (a move along (1, 1, 1) at fixed (psi, r) "
-                         f"keeps the sign of g), got g_from = {g_from:g}, g_to = {g_to:g}")
+        raise ValueError(
+            f"g_from and g_to must be of one sign (a move along (1, 1, 1) at fixed (psi, r) "
+            f"keeps the sign of g), got g_from = {g_from:g}, g_to = {g_to:g}"
+        )
     n = max(0, int(np.ceil(abs(g_to - g_from) / max_step - 1e-9)))
     g = np.linspace(g_from, g_to, n + 1)  # a single sample if there is nothing to do
     return np.stack([np.full_like(g, psi), np.full_like(g, r), g], axis=-1)

@@ -74,11 +74,15 @@ def bifurcation_values_grid(b, d, h):
         Geometries, broadcast together, in the range of :class:`~symmetric3rpr.kinematics.Manipulator`
         (:math:`10^{-6} \le b, |h| \le 10^6`, :math:`|d| \le 10^6`).
     """
-    b, d, h = np.broadcast_arrays(*(finite_array(k, v, GEOMETRY_MAX) for k, v in (("b", b), ("d", d), ("h", h))))
+    b, d, h = np.broadcast_arrays(
+        *(finite_array(k, v, GEOMETRY_MAX) for k, v in (("b", b), ("d", d), ("h", h)))
+    )
     if np.any(b < GEOMETRY_MIN):
         raise ValueError(f"b must be positive (the length A1A2), at least {GEOMETRY_MIN:g}")
     if np.any(np.abs(h) < GEOMETRY_MIN):
-        raise ValueError(f"h must be nonzero (h = 0 makes the base triangle flat), |h| at least {GEOMETRY_MIN:g}")
+        raise ValueError(
+            f"h must be nonzero (h = 0 makes the base triangle flat), |h| at least {GEOMETRY_MIN:g}"
+        )
     return _bifurcation_values_of(b, d, h)
 
 

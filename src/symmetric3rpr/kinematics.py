@@ -102,7 +102,9 @@ def real_cubic_roots(a3, a2, a1, a0, sort=True, leading_axis=False, near_double=
     >>> print(real_cubic_roots(1, 0, 1, 0))  # t (t^2 + 1): one real root
     [ 0. nan nan]
     """
-    a3, a2, a1, a0 = np.broadcast_arrays(*(finite_array(k, v) for k, v in (("a3", a3), ("a2", a2), ("a1", a1), ("a0", a0))))
+    a3, a2, a1, a0 = np.broadcast_arrays(
+        *(finite_array(k, v) for k, v in (("a3", a3), ("a2", a2), ("a1", a1), ("a0", a0)))
+    )
     if np.any(a3 == 0):
         raise ValueError("a3 must not vanish: the polynomial must be a cubic")
     root_bound(a3, a2, a1, a0)
@@ -197,7 +199,6 @@ def _real_cubic_roots(a3, a2, a1, a0, sort, leading_axis, near_double, polish, c
     return np.sort(roots, axis=0 if leading_axis else -1) if sort else roots
 
 
-
 def _monic_errors(rel, a):
     """Error bound of a monic coefficient ``a`` (``|a|``) of a cubic whose coefficients are
     known to ``rel`` times its leading one: to first order ``rel (1 + |a|)``, doubled rounding."""
@@ -223,8 +224,11 @@ def _discriminant_error(rel, s, a1, a0, half_q, third_p, hq2, cube):
     err_q = e0 + s * e1 + (2.0 * ss + a1 / 3.0) * e2 + (10.0 * _U) * (2.0 * ss * s + a1 * s + a0)
     err_t = err_p / 3.0  # of P/3
     at = np.abs(third_p)
-    return ((np.abs(half_q) + 0.25 * err_q) * err_q + ((3.0 * at + 3.0 * err_t) * at + err_t * err_t) * err_t
-            + (6.0 * _U) * (hq2 + np.abs(cube)))
+    return (
+        (np.abs(half_q) + 0.25 * err_q) * err_q
+        + ((3.0 * at + 3.0 * err_t) * at + err_t * err_t) * err_t
+        + (6.0 * _U) * (hq2 + np.abs(cube))
+    )
 
 
 def _near_double_band(inv, coef_err, p2, p1, p0, shift, half_q, third_p, hq2, cube, disc):

@@ -252,7 +252,9 @@ def _loop_frames(m, geo, label, radii):
     mid = a + 0.5 * width
 
     def probe(theta):
-        return inside_deltoid(m, geo.point + radii[:, None] * np.stack([np.cos(theta), np.sin(theta)], axis=-1))
+        return inside_deltoid(
+            m, geo.point + radii[:, None] * np.stack([np.cos(theta), np.sin(theta)], axis=-1)
+        )
 
     inside, opposite = probe(mid), probe(mid + np.pi)
     mid, width = np.where(inside, mid, mid + np.pi), np.where(inside, width, _TWO_PI - width)
@@ -307,8 +309,9 @@ def _tracked_loops(m, geo, label, radii, sides):
     """
     mid, _, turn, ok = _loop_frames(m, geo, label, radii)
     theta = mid[:, None] + turn[:, None] * np.linspace(0.0, _TWO_PI, sides + 1)
-    sols, mine = _aspect_solutions(m, geo.c, geo.point + radii[:, None, None] * np.stack(
-        [np.cos(theta), np.sin(theta)], axis=-1))
+    sols, mine = _aspect_solutions(
+        m, geo.c, geo.point + radii[:, None, None] * np.stack([np.cos(theta), np.sin(theta)], axis=-1)
+    )
     rows = np.arange(len(radii))
     first, picked = _start_picks(m, sols[:, 0], mine[:, 0], label)
     ok &= picked
@@ -337,7 +340,9 @@ def _loop_measures(m, geo, label, radii, scale):
         poses, ok = _tracked_loops(m, geo, label, radii[todo], sides)
         done, poses = todo[ok], poses[ok]
         clear[done] = np.min(singularity_distances(m, poses), axis=(-2, -1))
-        travel[done] = np.sum(np.max(np.abs(np.diff(poses, axis=-2)) * np.array([scale, 1.0, 1.0]), axis=-1), axis=-1)
+        travel[done] = np.sum(
+            np.max(np.abs(np.diff(poses, axis=-2)) * np.array([scale, 1.0, 1.0]), axis=-1), axis=-1
+        )
         todo = todo[~ok]
         if not len(todo):
             break
@@ -397,7 +402,9 @@ def _follow(m, c, waypoints, start, max_step, scale):
         except Stalled as exc:
             raise _LoopFailed("the continuation came within rounding of Sigma_1") from exc
         except TooManySamples as exc:
-            raise _LoopFailed(f"following it would take more than MAX_SAMPLES = {MAX_SAMPLES} samples") from exc
+            raise _LoopFailed(
+                f"following it would take more than MAX_SAMPLES = {MAX_SAMPLES} samples"
+            ) from exc
         g2 = g_squared_from_rho1_sq(c, r)
         if np.any(g2 <= 0):
             raise _LoopFailed("the continued pose reached g = 0 (Sigma_2)")
@@ -426,7 +433,8 @@ def _loop_start(m, c, point, label):
         raise _LoopFailed(
             f"the direct kinematics at the loop's start ({float(point[0]):.6g}, {float(point[1]):.6g}), "
             "in the cusp's wedge, does not give six "
-            f"real solutions with one of label {label} in the aspect det J > 0: the wedge is not resolved there")
+            f"real solutions with one of label {label} in the aspect det J > 0: the wedge is not resolved there"
+        )
     return sols[0, first[0]]
 
 
@@ -446,8 +454,9 @@ def _loop_checks(m, geo, label, poses, rho_sq, encircle, step):
     labels = np.asarray(assembly_mode_label(m, poses[:, 0], poses[:, 1], poses[:, 2]))
     runs = [int(k) for i, k in enumerate(labels) if i == 0 or k != labels[i - 1]]
     if len(runs) != 3 or runs[:2] != [label, 0] or (runs[2] == label) != (not encircle):
-        raise _LoopFailed(f"the labels along it are {runs}, not [{label}, 0, "
-                          f"{'another label' if encircle else label}]")
+        raise _LoopFailed(
+            f"the labels along it are {runs}, not [{label}, 0, {'another label' if encircle else label}]"
+        )
     steps = np.abs(np.diff(poses, axis=0)) * np.array([scale, 1.0, 1.0])
     if float(np.max(steps)) > max_step * (1 + 1e-9):
         raise _LoopFailed(f"a step of {float(np.max(steps)):g} > max_step = {max_step:g}")
@@ -465,10 +474,12 @@ def _wedge_note(m, geo, radius):
     rho_max = geo.c + 4.0 * max(0.0, float(np.max(geo.point + radius)))
     resolution = EXACT_DISTANCE * np.finfo(float).eps * (float(np.max(np.ptp(curve, axis=0))) + rho_max)
     side = "below" if width < 2 * resolution else "above"
-    return (f"the circle must stay within {geo.limit:.3g} of the cusp (the distance to S2 and to the rest "
-            f"of S1), where its wedge is {width:.3g} wide ({width / radius:.2g} rad of the circle), {side} "
-            f"twice the distance {resolution:.3g} from C within which the direct kinematics does not "
-            "separate the two solutions that merge on C")
+    return (
+        f"the circle must stay within {geo.limit:.3g} of the cusp (the distance to S2 and to the rest "
+        f"of S1), where its wedge is {width:.3g} wide ({width / radius:.2g} rad of the circle), {side} "
+        f"twice the distance {resolution:.3g} from C within which the direct kinematics does not "
+        "separate the two solutions that merge on C"
+    )
 
 
 def _make_loop(m, geo, label, radius, step, encircle):
@@ -517,11 +528,14 @@ def _check_loop_inputs(m, rho1_sq, max_step):
     if c > _SLICE_MAX * scale * scale:
         raise ValueError(
             f"rho1_sq must be at most {_SLICE_MAX:g} * plan_scale(m)^2 = {_SLICE_MAX * scale * scale:g}, got {c:g}: "
-            "beyond, the joint points (c, c + 4 delta2, c + 4 delta3) of the slice do not resolve the loop")
+            "beyond, the joint points (c, c + 4 delta2, c + 4 delta3) of the slice do not resolve the loop"
+        )
     max_step = DEFAULT_MAX_STEP * scale if max_step is None else positive_scalar("max_step", max_step)
     if max_step > scale:
-        raise ValueError(f"max_step must be at most plan_scale(m) = {scale:g} (a step of one radian in psi), "
-                         f"got {max_step:g}")
+        raise ValueError(
+            f"max_step must be at most plan_scale(m) = {scale:g} (a step of one radian in psi), "
+            f"got {max_step:g}"
+        )
     return c, max_step, scale
 
 
@@ -530,8 +544,10 @@ def _check_loop_samples(travel, max_step):
     than MAX_SAMPLES samples."""
     need = travel / max_step
     if need > MAX_SAMPLES:
-        raise ValueError(f"max_step = {max_step:g} is too small: the loop would need about {need:.3g} samples, "
-                         f"more than MAX_SAMPLES = {MAX_SAMPLES}; use max_step >= {1.01 * need * max_step / MAX_SAMPLES:.3g}")
+        raise ValueError(
+            f"max_step = {max_step:g} is too small: the loop would need about {need:.3g} samples, "
+            f"more than MAX_SAMPLES = {MAX_SAMPLES}; use max_step >= {1.01 * need * max_step / MAX_SAMPLES:.3g}"
+        )
 
 
 def _loop_radii(m, geo, label, radius, scale):
@@ -539,19 +555,24 @@ def _loop_radii(m, geo, label, radius, scale):
     if radius is not None:
         radius = positive_scalar("radius", radius)
         if radius >= geo.limit:
-            bound = min((geo.to_s2, "S2"), (geo.to_s1, "another branch of S1"),
-                        (min(geo.runs[0][1][-1], geo.runs[1][1][-1]), "a branch of S1 at the cusp a second time"))
+            bound = min(
+                (geo.to_s2, "S2"),
+                (geo.to_s1, "another branch of S1"),
+                (min(geo.runs[0][1][-1], geo.runs[1][1][-1]), "a branch of S1 at the cusp a second time"),
+            )
             raise ValueError(
                 f"radius = {radius:g} is too large: the circle about cusp {geo.cusp} would meet {bound[1]} "
                 f"(S2 is at distance {geo.to_s2:.6g} from the cusp, the rest of S1 at {geo.to_s1:.6g}); "
-                f"radius < {geo.limit:.6g} is needed")
+                f"radius < {geo.limit:.6g} is needed"
+            )
         return [(radius, float(_loop_measures(m, geo, label, np.array([radius]), scale)[1][0]))]
     tries = _best_radii(m, geo, label, scale)
     if not tries:
         # the search tracks the pose on at most 4 * _SEARCH_SIDES points of each circle
         raise _LoopFailed(
             f"the search of the radius, which follows the pose on {4 * _SEARCH_SIDES} points of each circle, "
-            f"found no circle on which it is followed: {_wedge_note(m, geo, _RADIUS_CAP * geo.limit)}")
+            f"found no circle on which it is followed: {_wedge_note(m, geo, _RADIUS_CAP * geo.limit)}"
+        )
     return tries
 
 
@@ -671,10 +692,15 @@ def cusp_loop(m, rho1_sq, cusp, *, start_label=None, radius=None, max_step=None,
     labels = _loop_labels(m, cusp)
     label = labels[0] if start_label is None else choice("start_label", start_label, (0, 1, 2, 3))
     if label not in labels:
-        why = "label 0 is outside C, not in the wedge" if label == 0 else \
-            f"the solution of label {label} meets Sigma_1 on both branches at the cusp"
-        raise ValueError(f"start_label = {label} has no loop about cusp {cusp}: {why}; the labels that go "
-                         f"round it are {labels[0]} and {labels[1]} (the arcs meeting there)")
+        why = (
+            "label 0 is outside C, not in the wedge"
+            if label == 0
+            else f"the solution of label {label} meets Sigma_1 on both branches at the cusp"
+        )
+        raise ValueError(
+            f"start_label = {label} has no loop about cusp {cusp}: {why}; the labels that go "
+            f"round it are {labels[0]} and {labels[1]} (the arcs meeting there)"
+        )
     geo = _cusp_slice(m, c, cusp)
     reasons = []
     try:
@@ -692,8 +718,10 @@ def cusp_loop(m, rho1_sq, cusp, *, start_label=None, radius=None, max_step=None,
     raise ValueError(
         f"no loop about cusp {cusp} from label {label} in the slice rho1_sq = {c:g} passed its checks: "
         f"{'; '.join(reasons)}. Try a slice farther above rho1^2 = 4 r_cusp^2 = {4 * r_k * r_k:.6g}, where the "
-        "cusp's half-line starts" + (", or another radius" if radius is not None else "")
-        + (", or a larger max_step" if "Sigma_2" in " ".join(reasons) else ""))
+        "cusp's half-line starts"
+        + (", or another radius" if radius is not None else "")
+        + (", or a larger max_step" if "Sigma_2" in " ".join(reasons) else "")
+    )
 
 
 def _joint_length(plan):
@@ -736,8 +764,12 @@ def cusp_loop_table(m, rho1_sq, *, max_step=None):
         for label in _loop_labels(m, int(k)):
             loop = cusp_loop(m, c, int(k), start_label=label, max_step=step)
             plan = plan_path(m, loop.start, loop.goal, max_step=step)
-            row = {"cusp": int(k), "start_label": loop.start_label, "end_label": loop.goal_label,
-                   "radius": float(np.linalg.norm(loop.waypoints[0] - cusp_points(m)[k - 1]))}
+            row = {
+                "cusp": int(k),
+                "start_label": loop.start_label,
+                "end_label": loop.goal_label,
+                "radius": float(np.linalg.norm(loop.waypoints[0] - cusp_points(m)[k - 1])),
+            }
             for name, p in (("loop", loop), ("plan", plan)):
                 row[f"{name}_length"] = _joint_length(p)
                 row[f"{name}_min_abs_det"] = p.min_abs_det
@@ -827,15 +859,19 @@ def _check_loop(plan):
         raise TypeError(f"plan must be a PathPlan from loops.cusp_loop, got {type(plan).__name__}")
     rho = plan.rho_sq
     if not (np.all(plan.phase == 1) and np.all(rho[:, 0] == rho[0, 0]) and np.array_equal(rho[0], rho[-1])):
-        raise ValueError("plan must be a loop from loops.cusp_loop: a closed path in a slice "
-                         "rho1^2 = const (a plan of plan_path is not)")
+        raise ValueError(
+            "plan must be a loop from loops.cusp_loop: a closed path in a slice "
+            "rho1^2 = const (a plan of plan_path is not)"
+        )
     m = plan.manipulator
     size = plan_scale(m) + float(np.max(np.abs(plan.poses[:, 1:])))
     miss = float(np.max(np.abs(m.leg_lengths_squared(*plan.poses.T) - rho)))
     if miss > LOOP_MATCH * size * size:
-        raise ValueError(f"plan must be a loop whose poses have its leg lengths: they miss plan.rho_sq by "
-                         f"{miss:.3g}, more than LOOP_MATCH * size^2 = {LOOP_MATCH * size * size:.3g} "
-                         "(size = plan_scale(m) + the largest |r|, |g| of its poses)")
+        raise ValueError(
+            f"plan must be a loop whose poses have its leg lengths: they miss plan.rho_sq by "
+            f"{miss:.3g}, more than LOOP_MATCH * size^2 = {LOOP_MATCH * size * size:.3g} "
+            "(size = plan_scale(m) + the largest |r|, |g| of its poses)"
+        )
     return plan
 
 

@@ -276,8 +276,10 @@ def _outside_options(m, x, y):
         ring = [px] + [v for _, v in corners] + [py]
         if _all(m, ring, False):
             return options + [[x] + ring + [y]]
-    raise ValueError(f"the curve C of {m!r} is too close to degenerate in floating point for the planner "
-                     "(no ring around it is clear of it): choose a less extreme geometry")
+    raise ValueError(
+        f"the curve C of {m!r} is too close to degenerate in floating point for the planner "
+        "(no ring around it is clear of it): choose a less extreme geometry"
+    )
 
 
 def _inside_options(m, x, y):
@@ -300,8 +302,10 @@ def _arc_gate(m, k):
         once = len(_segment_crossings(m, inner, outer)) == 1
         if once and inside_deltoid(m, inner) and not inside_deltoid(m, outer):
             return inner, outer
-    raise ValueError(f"the curve C of {m!r} is too close to degenerate in floating point for the planner "
-                     f"(no gate through arc {k} crosses it once): choose a less extreme geometry")
+    raise ValueError(
+        f"the curve C of {m!r} is too close to degenerate in floating point for the planner "
+        f"(no gate through arc {k} crosses it once): choose a less extreme geometry"
+    )
 
 
 def _clearance(m, psi, r):
@@ -489,13 +493,16 @@ def plan_path(m, start, goal, *, margin=None, nu=None, max_step=None, limits=Non
         plan = _route_plan(m, start, goal, margin, nu, (max_step, step, scale), asp)
         check = verify_segments(m, plan.rho_sq, plan.poses, scale=scale)
         if check.all_ok:
-            return dataclasses.replace(plan, min_abs_det=min(plan.min_abs_det, float(np.min(check.min_abs_det))))
+            return dataclasses.replace(
+                plan, min_abs_det=min(plan.min_abs_det, float(np.min(check.min_abs_det)))
+            )
         step *= 0.5
     raise ValueError(
         f"the plan from start = {tuple(start)} to goal = {tuple(goal)} fails its verification between samples "
         f"(segments {check.failed[:5].tolist()}) down to max_step = {step:g}: the sub-stepped continuation "
         f"could not confirm that the pose stays in its aspect along them for {m!r} (a plan is returned only "
-        f"when every segment is confirmed); give leg-length limits (limits=) or move the start or the goal")
+        f"when every segment is confirmed); give leg-length limits (limits=) or move the start or the goal"
+    )
 
 
 def _route_plan(m, start, goal, margin, nu, steps, asp):
@@ -511,10 +518,13 @@ def _route_plan(m, start, goal, margin, nu, steps, asp):
     except Stalled as exc:
         raise ValueError(
             f"no path from start = {tuple(start)} to goal = {tuple(goal)} could be continued: it comes within "
-            f"rounding of a singularity for {m!r}. Move the start or the goal away from Sigma_1") from exc
+            f"rounding of a singularity for {m!r}. Move the start or the goal away from Sigma_1"
+        ) from exc
     except TooManySamples as exc:
-        raise ValueError(f"max_step = {max_step:g} is too small: the plan would need more than MAX_SAMPLES = "
-                         f"{MAX_SAMPLES} samples; use a larger max_step") from exc
+        raise ValueError(
+            f"max_step = {max_step:g} is too small: the plan would need more than MAX_SAMPLES = "
+            f"{MAX_SAMPLES} samples; use a larger max_step"
+        ) from exc
 
     # The continued pose must be the goal (psi modulo 2 pi, with g > 0).
     turns = np.round((psi[-1] - pg[0]) / _TWO_PI)
@@ -572,12 +582,16 @@ def _check_plan_inputs(m, start, goal, margin, max_step):
     goal = _pose("goal", goal)
     margin = 0.1 * scale if margin is None else positive_scalar("margin", margin)
     if margin > 1e6 * scale:
-        raise ValueError(f"margin must be at most 1e6 * plan_scale(m) = {1e6 * scale:g} (a level nu beyond "
-                         f"1e12 times the manipulator's size squared), got {margin:g}")
+        raise ValueError(
+            f"margin must be at most 1e6 * plan_scale(m) = {1e6 * scale:g} (a level nu beyond "
+            f"1e12 times the manipulator's size squared), got {margin:g}"
+        )
     max_step = DEFAULT_MAX_STEP * scale if max_step is None else positive_scalar("max_step", max_step)
     if max_step > scale:
-        raise ValueError(f"max_step must be at most plan_scale(m) = {scale:g} (a step of one radian in psi), "
-                         f"got {max_step:g}")
+        raise ValueError(
+            f"max_step must be at most plan_scale(m) = {scale:g} (a step of one radian in psi), "
+            f"got {max_step:g}"
+        )
     asp_s, asp_g = _aspect(m, "start", start), _aspect(m, "goal", goal)
     if asp_s != asp_g:
         raise ValueError(
@@ -603,12 +617,16 @@ def _check_samples(m, poses, delta, psi, r, level, step, who):
     if need <= MAX_SAMPLES:
         return
     if who[0] == "max_step":
-        raise ValueError(f"max_step = {max_step:g} is too small: the plan would need about {need:.3g} samples, "
-                         f"more than MAX_SAMPLES = {MAX_SAMPLES}; use max_step >= {1.01 * need * max_step / MAX_SAMPLES:.3g}")
+        raise ValueError(
+            f"max_step = {max_step:g} is too small: the plan would need about {need:.3g} samples, "
+            f"more than MAX_SAMPLES = {MAX_SAMPLES}; use max_step >= {1.01 * need * max_step / MAX_SAMPLES:.3g}"
+        )
     name, value = who
-    raise ValueError(f"{name} = {value:g} is too large: the plan would rise "
-                     f"by {lifts:.3g} in g, about {need:.3g} samples of max_step = {max_step:g}, more than "
-                     f"MAX_SAMPLES = {MAX_SAMPLES}; lower {name} or raise max_step")
+    raise ValueError(
+        f"{name} = {value:g} is too large: the plan would rise "
+        f"by {lifts:.3g} in g, about {need:.3g} samples of max_step = {max_step:g}, more than "
+        f"MAX_SAMPLES = {MAX_SAMPLES}; lower {name} or raise max_step"
+    )
 
 
 def _working_level(m, route, poses, nu_ends, nu, margin, step):
@@ -682,22 +700,27 @@ def _no_stroke_path(m, start, goal, lim):
     """The ValueError of plan_path when no path inside ``lim`` joins start and goal."""
     try:
         needed, _ = least_stroke(m, start, goal, lim.rho_min)
-        hint = (f"; the smallest common rho_max that allows it (with these lower limits) is {needed:.6g} "
-                "(minimal_stroke gives it with its plan)")
+        hint = (
+            f"; the smallest common rho_max that allows it (with these lower limits) is {needed:.6g} "
+            "(minimal_stroke gives it with its plan)"
+        )
     except NoStrokePath:
         hint = ""
     return ValueError(
         f"no singularity-free path from start = {start.tolist()} to goal = {goal.tolist()} keeps every leg inside "
         f"limits {lim!r}: in their aspect, the poses with legs inside the limits form arcs of psi "
         f"(symmetric3rpr.strokes, decided at {PSI_SAMPLES} angles per turn with the narrow passages refined), "
-        f"and the two poses are on different arcs{hint}")
+        f"and the two poses are on different arcs{hint}"
+    )
 
 
 def _plan_in_stroke(m, start, goal, limits, margin, nu, max_step):
     """plan_path with limits: the stroke path of symmetric3rpr.strokes, verified on its segments."""
     if margin is not None or nu is not None:
-        raise ValueError("margin and nu set the paper's route (rise to a level nu, keep |g| >= margin); with "
-                         "limits the plan follows the admissible poses instead: give limits, or margin and nu")
+        raise ValueError(
+            "margin and nu set the paper's route (rise to a level nu, keep |g| >= margin); with "
+            "limits the plan follows the admissible poses instead: give limits, or margin and nu"
+        )
     start, goal, _, max_step, scale, asp = _check_plan_inputs(m, start, goal, None, max_step)
     lim = _stroke_limits_for(m, start, goal, limits)
     step = max_step
@@ -712,21 +735,35 @@ def _plan_in_stroke(m, start, goal, limits, margin, nu, max_step):
             break
         step *= 0.5
     else:
-        raise ValueError(f"the path inside limits {lim!r} could not be verified on its segments down to "
-                         f"max_step = {step:g}: start or goal is too close to a singularity or to a limit")
+        raise ValueError(
+            f"the path inside limits {lim!r} could not be verified on its segments down to "
+            f"max_step = {step:g}: start or goal is too close to a singularity or to a limit"
+        )
     rho_sq = np.clip(rho_sq, lim.lo_sq, lim.hi_sq)  # rounding only: the poses are strictly inside
     corners = np.flatnonzero(np.diff(phase) != 0)
     delta = m.deltas(poses[:, 0], poses[:, 1])
     nu_samples = nu_delta_from_joint(rho_sq)[0]
     return PathPlan(
-        manipulator=m, start=start, goal=goal, rho_sq=rho_sq, poses=poses, delta=delta,
-        nu_samples=nu_samples, phase=phase.astype(int),
+        manipulator=m,
+        start=start,
+        goal=goal,
+        rho_sq=rho_sq,
+        poses=poses,
+        delta=delta,
+        nu_samples=nu_samples,
+        phase=phase.astype(int),
         labels=np.asarray(assembly_mode_label(m, poses[:, 0], poses[:, 1], poses[:, 2])),
         nu=float(np.max(nu_samples)),
         waypoints=delta[np.concatenate([[0], corners + 1, [len(delta) - 1]])],
-        start_label=int(assembly_mode_label(m, *start)), goal_label=int(assembly_mode_label(m, *goal)),
-        aspect=int(asp), margin=float(np.min(np.abs(poses[:, 2]))),
-        min_abs_det=float(np.min(check.min_abs_det)), max_step=max_step, scale=scale, limits=lim)
+        start_label=int(assembly_mode_label(m, *start)),
+        goal_label=int(assembly_mode_label(m, *goal)),
+        aspect=int(asp),
+        margin=float(np.min(np.abs(poses[:, 2]))),
+        min_abs_det=float(np.min(check.min_abs_det)),
+        max_step=max_step,
+        scale=scale,
+        limits=lim,
+    )
 
 
 @takes_manipulator
@@ -767,8 +804,10 @@ def minimal_stroke(m, start, goal, *, rho_min=0.0, max_step=None):
     low = leg_lower_limits(rho_min)
     legs = np.sqrt(np.minimum(m.leg_lengths_squared(*start), m.leg_lengths_squared(*goal)))
     if np.any(low < 0) or np.any(low > legs):
-        raise ValueError(f"rho_min must be nonnegative and at most the legs of start and goal "
-                         f"({legs.tolist()}), got {low.tolist()}")
+        raise ValueError(
+            f"rho_min must be nonnegative and at most the legs of start and goal "
+            f"({legs.tolist()}), got {low.tolist()}"
+        )
     rho_max, _ = least_stroke(m, start, goal, low)
     limits = np.stack([low, np.full(3, rho_max)], axis=-1)
     return rho_max, plan_path(m, start, goal, limits=limits, max_step=max_step)

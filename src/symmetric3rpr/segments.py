@@ -121,8 +121,9 @@ def _sub_step(m, pose, target, scale, tol):
     ok &= drift <= 0.25 * move + 1e-12 * scale
     f0, f1 = _factors(m, pose), _factors(m, new)
     # rounding of the factors: of g, and of r_Gamma(psi) - r (large terms on thin triangles)
-    noise = 1e-12 * np.stack([np.abs(new[:, 2]) + scale,
-                              np.abs(new[:, 1]) + np.abs(critical_r(m, new[:, 0])) + scale], axis=-1)
+    noise = 1e-12 * np.stack(
+        [np.abs(new[:, 2]) + scale, np.abs(new[:, 1]) + np.abs(critical_r(m, new[:, 0])) + scale], axis=-1
+    )
     same = (np.sign(f0) == np.sign(f1)) & (np.minimum(np.abs(f0), np.abs(f1)) > noise)
     ok &= np.all(same & (np.abs(f1 - f0) <= 0.5 * np.minimum(np.abs(f0), np.abs(f1)) + noise), axis=1)
     return new, ok
@@ -189,7 +190,9 @@ def verify_segments(m, rho_sq, poses, *, scale=None):
     rho_sq = last_axis("rho_sq", rho_sq, 3).reshape(-1, 3)
     poses = last_axis("poses", poses, 3).reshape(-1, 3)
     if rho_sq.shape != poses.shape or len(rho_sq) < 1:
-        raise ValueError(f"rho_sq and poses must have the same shape (N, 3), got {rho_sq.shape} and {poses.shape}")
+        raise ValueError(
+            f"rho_sq and poses must have the same shape (N, 3), got {rho_sq.shape} and {poses.shape}"
+        )
     scale = float(max(m.b, abs(m.d), abs(m.h))) if scale is None else positive_scalar("scale", scale)
     ok, det, steps = _follow(m, rho_sq, poses, scale)
     return SegmentCheck(ok=ok, min_abs_det=np.where(ok, det, np.nan), substeps=steps)

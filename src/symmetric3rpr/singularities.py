@@ -251,10 +251,12 @@ def deltoid_circle(m, rtol=1e-12):
     if abs(dd) <= rtol * size * size:
         raise ValueError(f"the cusps of C for {m!r} are collinear: no circle passes through them")
     sa, sb, sc = ax * ax + ay * ay, bx * bx + by * by, cx * cx + cy * cy
-    centre = np.array([
-        (sa * (by - cy) + sb * (cy - ay) + sc * (ay - by)) / dd,
-        (sa * (cx - bx) + sb * (ax - cx) + sc * (bx - ax)) / dd,
-    ])
+    centre = np.array(
+        [
+            (sa * (by - cy) + sb * (cy - ay) + sc * (ay - by)) / dd,
+            (sa * (cx - bx) + sb * (ax - cx) + sc * (bx - ax)) / dd,
+        ]
+    )
     return centre, float(np.hypot(ax - centre[0], ay - centre[1]))
 
 
@@ -382,7 +384,13 @@ def cubic_discriminant_unchecked(a3, a2, a1, a0, with_scale=False):
     -------
     ndarray, or (ndarray, ndarray) with ``with_scale``
     """
-    terms = (18 * a3 * a2 * a1 * a0, -4 * a2**3 * a0, a2 * a2 * a1 * a1, -4 * a3 * a1**3, -27 * a3 * a3 * a0 * a0)
+    terms = (
+        18 * a3 * a2 * a1 * a0,
+        -4 * a2**3 * a0,
+        a2 * a2 * a1 * a1,
+        -4 * a3 * a1**3,
+        -27 * a3 * a3 * a0 * a0,
+    )
     disc = sum(terms)
     if with_scale:
         return disc, sum(np.abs(term) for term in terms)
@@ -505,7 +513,9 @@ def cusp_cubic_coefficients(m):
         :math:`\psi = \pm\pi/2`).
     """
     b, d, h = m.b, m.d, m.h
-    return np.array([(b - 2 * d) * h, 3 * (h * h - d * d + d * b), 3 * h * (2 * d - b), d * d - d * b - h * h])
+    return np.array(
+        [(b - 2 * d) * h, 3 * (h * h - d * d + d * b), 3 * h * (2 * d - b), d * d - d * b - h * h]
+    )
 
 
 @takes_manipulator

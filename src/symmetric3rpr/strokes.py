@@ -94,8 +94,10 @@ class NoStrokePath(ValueError):
     docstring). A ValueError, so that a caller's refusal of bad poses catches it too."""
 
 
-_NOT_JOINED = ("start and goal are not joined inside the limits: their angles psi lie on different arcs "
-               "of the admissible poses, or in different aspects")
+_NOT_JOINED = (
+    "start and goal are not joined inside the limits: their angles psi lie on different arcs "
+    "of the admissible poses, or in different aspects"
+)
 
 
 class StrokeLimits:
@@ -153,8 +155,10 @@ def stroke_limits(limits, rho_sq=None):
         bad = ~lim.contains(pts)
         if np.any(bad):
             legs = np.sqrt(pts[np.flatnonzero(bad)[0]])
-            raise ValueError(f"limits {lim!r} do not contain the joint point: its legs are "
-                             f"{legs.tolist()} (rho, not squared)")
+            raise ValueError(
+                f"limits {lim!r} do not contain the joint point: its legs are "
+                f"{legs.tolist()} (rho, not squared)"
+            )
     return lim
 
 
@@ -188,12 +192,16 @@ def _limit_array(limits):
     try:
         arr = finite_array("limits", limits, max_abs=1e50)
     except ValueError as exc:
-        raise ValueError(f"limits must be finite leg lengths (rho_min, rho_max) or per leg (3, 2): {exc}") from exc
+        raise ValueError(
+            f"limits must be finite leg lengths (rho_min, rho_max) or per leg (3, 2): {exc}"
+        ) from exc
     if arr.shape == (2,):
         arr = np.tile(arr, (3, 1))
     if arr.shape != (3, 2):
-        raise ValueError(f"limits must be (rho_min, rho_max) or an array of shape (3, 2) of per-leg "
-                         f"[min, max], got shape {arr.shape}")
+        raise ValueError(
+            f"limits must be (rho_min, rho_max) or an array of shape (3, 2) of per-leg "
+            f"[min, max], got shape {arr.shape}"
+        )
     if np.any(arr < 0):
         raise ValueError(f"limits must be nonnegative leg lengths, got {arr.tolist()}")
     if np.any(arr[:, 0] > arr[:, 1]):
@@ -508,14 +516,18 @@ def _sample(m, lim, asp, knots, max_step, scale):
         if not len(bad):
             break
         if len(t) + len(bad) > _MAX_DENSE:
-            raise ValueError("start or goal is too close to a singularity for a path inside the limits "
-                             f"(its clearance to Sigma_1 or Sigma_2 is {float(np.min(clear)):.3g})")
+            raise ValueError(
+                "start or goal is too close to a singularity for a path inside the limits "
+                f"(its clearance to Sigma_1 or Sigma_2 is {float(np.min(clear)):.3g})"
+            )
         t = np.sort(np.concatenate([t, 0.5 * (t[bad] + t[bad + 1])]))
     allowed = np.maximum(np.minimum(max_step, 0.25 * clear), 1e-300)
     cost = np.concatenate([[0.0], np.cumsum(move / allowed)])
     if not cost[-1] * 1.25 <= _MAX_PATH_SAMPLES:
-        raise ValueError(f"max_step = {max_step:g} is too small: the path inside the limits would need about "
-                         f"{cost[-1] * 1.25:.3g} samples, more than {_MAX_PATH_SAMPLES}; use a larger max_step")
+        raise ValueError(
+            f"max_step = {max_step:g} is too small: the path inside the limits would need about "
+            f"{cost[-1] * 1.25:.3g} samples, more than {_MAX_PATH_SAMPLES}; use a larger max_step"
+        )
     n = int(math.ceil(cost[-1] * 1.25)) + 1
     t_s = np.interp(np.linspace(0.0, cost[-1], n + 1), cost, t)
     t_s[0], t_s[-1] = 0.0, 3.0
@@ -561,8 +573,10 @@ def stroke_path(m, start, goal, limits, max_step, scale):
             raise ValueError(f"{name} must have its legs inside limits {lim!r}, got legs {legs}")
     max_step, scale = positive_scalar("max_step", max_step), positive_scalar("scale", scale)
     if not 1e-8 * _size(m) <= scale <= 1e8 * _size(m):
-        raise ValueError(f"scale must be between 1e-8 and 1e8 times the manipulator's size "
-                         f"max(b, |d|, |h|) = {_size(m):.6g}, got scale = {scale!r}")
+        raise ValueError(
+            f"scale must be between 1e-8 and 1e8 times the manipulator's size "
+            f"max(b, |d|, |h|) = {_size(m):.6g}, got scale = {scale!r}"
+        )
     asp = singularities.aspect(m, p[0, 0], p[0, 1], p[0, 2])
     if singularities.aspect(m, p[1, 0], p[1, 1], p[1, 2]) != asp:
         raise NoStrokePath(_NOT_JOINED)
@@ -610,8 +624,10 @@ def least_stroke(m, start, goal, rho_min=0.0):
     lo_sq = leg_lower_limits(rho_min) ** 2
     shortest = np.minimum(m.leg_lengths_squared(*p[0]), m.leg_lengths_squared(*p[1]))
     if np.any(lo_sq > shortest):
-        raise ValueError(f"rho_min must be at most the legs of start and goal, "
-                         f"{np.sqrt(shortest).tolist()}, got {np.sqrt(lo_sq).tolist()}")
+        raise ValueError(
+            f"rho_min must be at most the legs of start and goal, "
+            f"{np.sqrt(shortest).tolist()}, got {np.sqrt(lo_sq).tolist()}"
+        )
     legs_sq = np.maximum(m.leg_lengths_squared(*p[0]), m.leg_lengths_squared(*p[1]))
     low = float(np.sqrt(np.max(legs_sq)))
     if _feasible(m, p, lo_sq, low):
@@ -653,17 +669,22 @@ def stroke_bands(m, rho_sq, rho_maxes, aspect, *, rho_min=0.0, samples=721):
     aspect = choice("aspect", aspect, (1, -1))
     rho_maxes = finite_vector("rho_maxes", rho_maxes)
     if np.any(rho_maxes <= 0) or np.any(rho_maxes > 1e8 * _size(m)):
-        raise ValueError(f"rho_maxes must be positive leg lengths at most 1e8 times the manipulator's "
-                         f"size {_size(m):.6g}, got {rho_maxes.tolist()}")
+        raise ValueError(
+            f"rho_maxes must be positive leg lengths at most 1e8 times the manipulator's "
+            f"size {_size(m):.6g}, got {rho_maxes.tolist()}"
+        )
     rho_min = leg_lower_limits(rho_min)
     samples = count("samples", samples, 2, 10**6)
     legs = np.sqrt(np.max(rho_sq.reshape(-1, 3), axis=0))
     if np.any(rho_maxes < legs.max()):
-        raise ValueError(f"rho_maxes must be at least the longest leg at rho_sq, {legs.max():.6g}, "
-                         f"got {rho_maxes.tolist()}")
+        raise ValueError(
+            f"rho_maxes must be at least the longest leg at rho_sq, {legs.max():.6g}, "
+            f"got {rho_maxes.tolist()}"
+        )
     if np.any(rho_min > np.sqrt(np.min(rho_sq.reshape(-1, 3), axis=0))):
-        raise ValueError(f"rho_min must be at most the legs at rho_sq, {np.sqrt(rho_sq).tolist()}, "
-                         f"got {rho_min.tolist()}")
+        raise ValueError(
+            f"rho_min must be at most the legs at rho_sq, {np.sqrt(rho_sq).tolist()}, got {rho_min.tolist()}"
+        )
     psi = np.linspace(0.0, _TWO_PI, samples)
     sols = m.direct_kinematics(rho_sq)
     sols = _canonical(sols[~np.isnan(sols[:, 0])])
@@ -679,8 +700,14 @@ def stroke_bands(m, rho_sq, rho_maxes, aspect, *, rho_min=0.0, samples=721):
         widths.append(np.clip(hi - lo, -_size(m), _size(m)))
         found = reachable_modes(m, rho_sq, lim)
         groups.append([next(k for k, g in enumerate(found) if row in g) for row in rows])
-    return {"psi": psi, "r_lo": np.array(lows), "r_hi": np.array(highs), "width": np.array(widths),
-            "critical_r": critical_r(m, psi),
-            "modes": np.stack([np.mod(sols[rows, 0], _TWO_PI), sols[rows, 1]], axis=-1), "rows": rows,
-            "groups": np.array(groups, dtype=int).reshape(len(lows), len(rows)),
-            "rho_maxes": np.asarray(rho_maxes, dtype=float)}
+    return {
+        "psi": psi,
+        "r_lo": np.array(lows),
+        "r_hi": np.array(highs),
+        "width": np.array(widths),
+        "critical_r": critical_r(m, psi),
+        "modes": np.stack([np.mod(sols[rows, 0], _TWO_PI), sols[rows, 1]], axis=-1),
+        "rows": rows,
+        "groups": np.array(groups, dtype=int).reshape(len(lows), len(rows)),
+        "rho_maxes": np.asarray(rho_maxes, dtype=float),
+    }

@@ -106,9 +106,7 @@ def cusp_half_lines(m, g):
 def _slice_level(c):
     c = finite_scalar("rho1_sq", c)
     if c < 0:
-        raise ValueError(
-            f"rho1_sq must be nonnegative: the slice rho1^2 = {c:g} is outside the joint space"
-        )
+        raise ValueError(f"rho1_sq must be nonnegative: the slice rho1^2 = {c:g} is outside the joint space")
     return c
 
 

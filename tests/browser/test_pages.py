@@ -42,13 +42,19 @@ PAGE_TIMEOUT_MS = 30_000
 if not CHROMIUM.exists():
     if os.environ.get("CI"):
         raise RuntimeError(f"CI is set but {CHROMIUM} is missing: the browser test must run in CI")
-    pytest.skip(f"{CHROMIUM} not found (install chromium to run the browser test)",
-                allow_module_level=True)
+    pytest.skip(f"{CHROMIUM} not found (install chromium to run the browser test)", allow_module_level=True)
 
 from playwright.sync_api import sync_playwright  # noqa: E402 (after the skip: chromium first)
 
-PAGES = sorted(p.relative_to(HTML).as_posix() for p in HTML.rglob("*.html")
-               if "_static" not in p.parts and "_sources" not in p.parts) if HTML.is_dir() else []
+PAGES = (
+    sorted(
+        p.relative_to(HTML).as_posix()
+        for p in HTML.rglob("*.html")
+        if "_static" not in p.parts and "_sources" not in p.parts
+    )
+    if HTML.is_dir()
+    else []
+)
 
 # In the browser, after MathJax has finished: what is left untypeset on the page.
 # MathJax 2 replaces each \( \) or \[ \] of a .math element by a <script type="math/tex">
@@ -212,8 +218,10 @@ def legibility_problems(found, base_url):
         shown = px * image["shown"] / image["natural"]
         smallest = min(smallest, shown)
         if shown < MIN_TEXT_PX:
-            problems.append(f"text of {shown:.2f} CSS px in {image['src'][:60]} "
-                            f"(shown {image['shown']:.0f} of {image['natural']} px)")
+            problems.append(
+                f"text of {shown:.2f} CSS px in {image['src'][:60]} "
+                f"(shown {image['shown']:.0f} of {image['natural']} px)"
+            )
     for text, size in found["controls"]:
         smallest = min(smallest, size)
         if size < MIN_TEXT_PX:
@@ -253,8 +261,17 @@ def browser():
 def test_pages_were_built():
     assert HTML.is_dir(), "run `make book` first"
     names = set(PAGES)
-    for chapter in ("intro", "coordinates", "singularities", "cusps", "assembly_modes",
-                    "conclusions", "checking", "api", "references"):
+    for chapter in (
+        "intro",
+        "coordinates",
+        "singularities",
+        "cusps",
+        "assembly_modes",
+        "conclusions",
+        "checking",
+        "api",
+        "references",
+    ):
         assert f"book/{chapter}.html" in names, f"book/{chapter}.html was not built"
 
 
@@ -291,8 +308,10 @@ def test_page(server, browser, page):
     tab = context.new_page()
     tab.set_default_timeout(PAGE_TIMEOUT_MS)
     tab.on("request", on_request)
-    tab.on("requestfailed", lambda r: failed.append(f"{r.url} ({r.failure})")
-           if r.url.startswith("http") else None)
+    tab.on(
+        "requestfailed",
+        lambda r: failed.append(f"{r.url} ({r.failure})") if r.url.startswith("http") else None,
+    )
     tab.on("response", lambda r: missing.append(f"{r.url} ({r.status})") if r.status >= 400 else None)
     tab.on("console", lambda m: console.append(m.text) if m.type == "error" else None)
     tab.on("pageerror", lambda e: errors.append(str(e)))
@@ -300,8 +319,9 @@ def test_page(server, browser, page):
         tab.goto(f"{server}/{page}", wait_until="load")
         has_math = tab.evaluate("() => document.querySelector('.math.notranslate') !== null")
         if has_math:
-            tab.wait_for_function("() => window.MathJax && window.MathJax.isReady === true",
-                                  timeout=MATHJAX_TIMEOUT_MS)
+            tab.wait_for_function(
+                "() => window.MathJax && window.MathJax.isReady === true", timeout=MATHJAX_TIMEOUT_MS
+            )
             tab.evaluate("() => new Promise(done => MathJax.Hub.Queue(() => done(true)))")
         tab.wait_for_load_state("networkidle")
         math_problems = tab.evaluate(MATH_PROBLEMS_JS)

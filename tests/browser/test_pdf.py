@@ -57,7 +57,9 @@ def test_every_page_of_the_book_is_in_the_pdf(text):
         title = _title(page)
         assert len(title) >= 5, (page, title)
         # as extracted: the words, with line breaks and spaces where the PDF's layout puts them
-        assert re.sub(r"\s+", "", title) in re.sub(r"\s+", "", text), f"{page}: title {title!r} not in the PDF"
+        assert re.sub(r"\s+", "", title) in re.sub(r"\s+", "", text), (
+            f"{page}: title {title!r} not in the PDF"
+        )
 
 
 def test_every_figure_is_in_the_pdf(reader, text):
@@ -66,8 +68,9 @@ def test_every_figure_is_in_the_pdf(reader, text):
     assert max(numbers) == 11  # the book's own figures are B1, B2, ..., not 12, 13, ...
     assert {"Fig. B1", "Fig. B2"} <= set(re.findall(r"Fig\. B\d+", text))
     # As many images as the web pages show (each figure and each player's first frame).
-    shown = sum(len(re.findall(r"<img\b", (HTML / page).read_text(encoding="utf-8")))
-                for page in _toc_pages())
+    shown = sum(
+        len(re.findall(r"<img\b", (HTML / page).read_text(encoding="utf-8"))) for page in _toc_pages()
+    )
     printed = sum(len(page.images) for page in reader.pages)
     assert printed >= shown > 11, (printed, shown)
 

@@ -155,10 +155,11 @@ def animate_plan(plan=None, *, frames=60, interval=80, dpi=None):
         i = index[k]
         update_manipulator(arts, m, poses[k])
         dot.set_data([plan.delta[i, 0]], [plan.delta[i, 1]])
-        title.set_text(f"label {plan.labels[i]},  \u03bd = {plan.nu_samples[i]:.2f},  "
-                       f"det J = {dets[k]:.3g}   ({phase[int(plan.phase[i])]})")
+        title.set_text(
+            f"label {plan.labels[i]},  \u03bd = {plan.nu_samples[i]:.2f},  "
+            f"det J = {dets[k]:.3g}   ({phase[int(plan.phase[i])]})"
+        )
         return [arts["platform"], arts["legs"], arts["joints"], dot, title, *arts["labels"]]
 
     update(0)
-    return animation.FuncAnimation(fig, update, frames=len(index), interval=interval, blit=False,
-                                   repeat=True)
+    return animation.FuncAnimation(fig, update, frames=len(index), interval=interval, blit=False, repeat=True)

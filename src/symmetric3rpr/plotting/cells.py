@@ -30,26 +30,39 @@ from .draw import draw_nu_section, draw_slice
 from .labels import clearance, thin
 from .style import CUSP_COLOR, S1_COLOR, S2_COLOR, check_axes, geometry_text, new_figure
 
-__all__ = ["CELL_COUNT_COLORS", "draw_cells", "cells_table", "labels_text", "cell_transition_levels",
-           "fig_cells_slice", "fig_cells_section", "fig_cell_transitions"]
+__all__ = [
+    "CELL_COUNT_COLORS",
+    "draw_cells",
+    "cells_table",
+    "labels_text",
+    "cell_transition_levels",
+    "fig_cells_slice",
+    "fig_cells_section",
+    "fig_cell_transitions",
+]
 
 # A discrete, sequential scale: more solutions, darker; none of the curves' colours.
 CELL_COUNT_COLORS = {0: "#f4f4f4", 2: "#fbe6a2", 4: "#f2b35b", 6: "#c08a4f"}
 CELL_EDGE_COLOR = "0.45"  # cell boundaries not on S1 or S2 (the rest of C): dotted
 BOUNDARY_COLOR = "0.2"  # the boundary of the joint space, rho_i^2 = 0
-PLANES = {"slice": (r"$\rho_2^2$", r"$\rho_3^2$", "(ρ2², ρ3²)"),
-          "section": (r"$\delta_2$", r"$\delta_3$", "(δ2, δ3)")}
+PLANES = {
+    "slice": (r"$\rho_2^2$", r"$\rho_3^2$", "(ρ2², ρ3²)"),
+    "section": (r"$\delta_2$", r"$\delta_3$", "(δ2, δ3)"),
+}
 
 
 def _check_cells(cells):
     """``cells`` as a list of :class:`~symmetric3rpr.cells.Cell`: TypeError (not so), ValueError (empty)."""
     if isinstance(cells, Cell) or not hasattr(cells, "__len__"):
-        raise TypeError(f"cells must be a list of Cell (from slice_cells or section_cells), "
-                         f"got {type(cells).__name__}")
+        raise TypeError(
+            f"cells must be a list of Cell (from slice_cells or section_cells), got {type(cells).__name__}"
+        )
     cells = list(cells)
     if not all(isinstance(c, Cell) for c in cells):
         other = next(type(c).__name__ for c in cells if not isinstance(c, Cell))
-        raise TypeError(f"cells must be a list of Cell (from slice_cells or section_cells), got one of {other}")
+        raise TypeError(
+            f"cells must be a list of Cell (from slice_cells or section_cells), got one of {other}"
+        )
     if not cells:
         raise ValueError("cells must be a non-empty list of Cell (from slice_cells or section_cells)")
     return cells
@@ -81,8 +94,10 @@ def _densified(ring, n=400):
     closed = np.vstack([ring, ring[:1]])
     edge = np.hypot(*np.diff(closed, axis=0).T)
     step = max(float(edge.sum()) / n, 1e-12)
-    pieces = [a + np.linspace(0.0, 1.0, int(np.ceil(e / step)), endpoint=False)[:, None] * (b - a)
-              for a, b, e in zip(closed[:-1], closed[1:], edge, strict=True)]
+    pieces = [
+        a + np.linspace(0.0, 1.0, int(np.ceil(e / step)), endpoint=False)[:, None] * (b - a)
+        for a, b, e in zip(closed[:-1], closed[1:], edge, strict=True)
+    ]
     return np.concatenate(pieces)
 
 
@@ -151,9 +166,20 @@ def _write_labels(ax, cells, fontsize, callouts):
         # One line, else the index above the labels; about 0.6 em a glyph, and a margin.
         for shown, lines in ((text, 1), (f"{i}\n{labels_text(cell.labels)}", 2)):
             width = max(len(part) for part in shown.split("\n"))
-            if _fits(cell, point, (0.3 * width + 0.3) * fontsize * per_x, (0.6 * lines + 0.2) * fontsize * per_y):
-                written[i] = ax.text(point[0], point[1], shown, ha="center", va="center", fontsize=fontsize,
-                                     zorder=7, gid=f"cell{i}", linespacing=1.1)
+            if _fits(
+                cell, point, (0.3 * width + 0.3) * fontsize * per_x, (0.6 * lines + 0.2) * fontsize * per_y
+            ):
+                written[i] = ax.text(
+                    point[0],
+                    point[1],
+                    shown,
+                    ha="center",
+                    va="center",
+                    fontsize=fontsize,
+                    zorder=7,
+                    gid=f"cell{i}",
+                    linespacing=1.1,
+                )
                 break
         if i not in written and callouts:
             outside.append((i, text, point))
@@ -165,9 +191,19 @@ def _write_labels(ax, cells, fontsize, callouts):
     gap = 1.5 * fontsize * per_y / (y1 - y0)
     for (i, text, point), y in zip(outside, _spread(targets, gap), strict=True):
         written[i] = ax.annotate(
-            text, xy=point, xycoords="data", xytext=(1.04, y), textcoords="axes fraction",
-            ha="left", va="center", fontsize=fontsize, zorder=7, gid=f"cell{i}", annotation_clip=False,
-            arrowprops={"arrowstyle": "-", "color": "0.25", "lw": 0.6, "shrinkA": 1, "shrinkB": 0})
+            text,
+            xy=point,
+            xycoords="data",
+            xytext=(1.04, y),
+            textcoords="axes fraction",
+            ha="left",
+            va="center",
+            fontsize=fontsize,
+            zorder=7,
+            gid=f"cell{i}",
+            annotation_clip=False,
+            arrowprops={"arrowstyle": "-", "color": "0.25", "lw": 0.6, "shrinkA": 1, "shrinkB": 0},
+        )
     return written
 
 
@@ -210,9 +246,17 @@ def draw_cells(ax, cells, *, labels=True, callouts=True, fontsize=8, edges=True)
     for i, cell in enumerate(cells):
         # add_artist, not add_patch: the limits are set to the window below, and add_patch's
         # update of the data limits walks every vertex of every polygon in Python
-        ax.add_artist(PathPatch(_cell_path(cell), facecolor=CELL_COUNT_COLORS.get(cell.count, "w"),
-                                edgecolor=CELL_EDGE_COLOR if edges else "none", lw=0.7, ls=":",
-                                zorder=0.5, gid=f"cellpatch{i}"))
+        ax.add_artist(
+            PathPatch(
+                _cell_path(cell),
+                facecolor=CELL_COUNT_COLORS.get(cell.count, "w"),
+                edgecolor=CELL_EDGE_COLOR if edges else "none",
+                lw=0.7,
+                ls=":",
+                zorder=0.5,
+                gid=f"cellpatch{i}",
+            )
+        )
     x0, x1, y0, y1 = _window(cells)
     _draw_joint_space(ax, cells, (x0, x1, y0, y1))
     ax.set_xlim(x0, x1)
@@ -253,25 +297,44 @@ def _draw_joint_space(ax, cells, window):
                 out.append(q)
         poly = np.array(out)
         on = np.abs(poly @ np.asarray(a) + c) <= 1e-9 * size * np.hypot(*a)
-        lines += [(poly[i], poly[(i + 1) % len(poly)]) for i in range(len(poly)) if on[i] and on[(i + 1) % len(poly)]]
-    clip = PathPatch(Path(np.vstack([poly, poly[:1]]), closed=True), transform=ax.transData, facecolor="none",
-                     edgecolor="none")
+        lines += [
+            (poly[i], poly[(i + 1) % len(poly)])
+            for i in range(len(poly))
+            if on[i] and on[(i + 1) % len(poly)]
+        ]
+    clip = PathPatch(
+        Path(np.vstack([poly, poly[:1]]), closed=True),
+        transform=ax.transData,
+        facecolor="none",
+        edgecolor="none",
+    )
     for artist in [*ax.lines, *ax.collections]:
         artist.set_clip_path(clip)
     for p, q in lines:
-        ax.plot([p[0], q[0]], [p[1], q[1]], color=BOUNDARY_COLOR, lw=1.4, zorder=4, gid="joint-boundary",
-                solid_capstyle="butt")
+        ax.plot(
+            [p[0], q[0]],
+            [p[1], q[1]],
+            color=BOUNDARY_COLOR,
+            lw=1.4,
+            zorder=4,
+            gid="joint-boundary",
+            solid_capstyle="butt",
+        )
 
 
 def _count_handles(curves=True, cusps=True):
     """Legend entries: the four counts, then the curves drawn over them."""
-    handles = [Patch(facecolor=CELL_COUNT_COLORS[n], edgecolor="0.5", lw=0.5, label=f"{n} solutions")
-               for n in sorted(CELL_COUNT_COLORS)]
+    handles = [
+        Patch(facecolor=CELL_COUNT_COLORS[n], edgecolor="0.5", lw=0.5, label=f"{n} solutions")
+        for n in sorted(CELL_COUNT_COLORS)
+    ]
     if curves:
-        handles += [Line2D([], [], color=S1_COLOR, lw=1.8, label="$S_1$"),
-                    Line2D([], [], color=S2_COLOR, lw=1.8, label="$S_2$"),
-                    Line2D([], [], color=CELL_EDGE_COLOR, lw=1.0, ls=":", label="rest of $C$"),
-                    Line2D([], [], color=BOUNDARY_COLOR, lw=1.4, label=r"$\rho_i^2 = 0$")]
+        handles += [
+            Line2D([], [], color=S1_COLOR, lw=1.8, label="$S_1$"),
+            Line2D([], [], color=S2_COLOR, lw=1.8, label="$S_2$"),
+            Line2D([], [], color=CELL_EDGE_COLOR, lw=1.0, ls=":", label="rest of $C$"),
+            Line2D([], [], color=BOUNDARY_COLOR, lw=1.4, label=r"$\rho_i^2 = 0$"),
+        ]
     if cusps:
         handles.append(Line2D([], [], ls="", marker="o", color=CUSP_COLOR, ms=5, label="cusps"))
     return handles
@@ -322,12 +385,20 @@ def cells_table(cells, plane="slice", digits=3):
     for i, cell in enumerate(cells):
         x, y = cell.position
         area = f"{cell.area:.{digits}g}" if cell.bounded else "outer"
-        row = [str(i), str(cell.count), labels_text(cell.labels), f"({x:.{digits}g}, {y:.{digits}g})",
-               area, _neighbours_text(cell)]
+        row = [
+            str(i),
+            str(cell.count),
+            labels_text(cell.labels),
+            f"({x:.{digits}g}, {y:.{digits}g})",
+            area,
+            _neighbours_text(cell),
+        ]
         rows.append("<tr>" + "".join(f"<td>{html.escape(v)}</td>" for v in row) + "</tr>")
     header = "<tr>" + "".join(f"<th>{html.escape(h)}</th>" for h in head) + "</tr>"
-    return ('<table class="cells-table" style="font-size:0.85em; max-width:100%">'
-            f"<thead>{header}</thead><tbody>{''.join(rows)}</tbody></table>")
+    return (
+        '<table class="cells-table" style="font-size:0.85em; max-width:100%">'
+        f"<thead>{header}</thead><tbody>{''.join(rows)}</tbody></table>"
+    )
 
 
 # ------------------------------------------------------------------ figures
@@ -340,8 +411,14 @@ def _cells_figure(cells, draw_curves, plane, title):
     ax.set_xlabel(PLANES[plane][0])
     ax.set_ylabel(PLANES[plane][1])
     ax.grid(False)
-    fig.legend(handles=_count_handles(cusps=plane == "slice"), loc="lower center", ncols=4,
-               fontsize=8, frameon=False, bbox_to_anchor=(0.45, 0.0))
+    fig.legend(
+        handles=_count_handles(cusps=plane == "slice"),
+        loc="lower center",
+        ncols=4,
+        fontsize=8,
+        frameon=False,
+        bbox_to_anchor=(0.45, 0.0),
+    )
     ax.set_title(title, fontsize=10)
     return fig
 
@@ -367,8 +444,12 @@ def fig_cells_slice(m=None, rho1_sq=1.0):
     m = manipulator_or_example(m)
     c = finite_scalar("rho1_sq", rho1_sq)
     cells = slice_cells(m, c)
-    return _cells_figure(cells, lambda ax: draw_slice(ax, m, c, legend=False), "slice",
-                         f"The {len(cells)} cells of the slice $\\rho_1^2 = {c:g}$ ({geometry_text(m)})")
+    return _cells_figure(
+        cells,
+        lambda ax: draw_slice(ax, m, c, legend=False),
+        "slice",
+        f"The {len(cells)} cells of the slice $\\rho_1^2 = {c:g}$ ({geometry_text(m)})",
+    )
 
 
 def fig_cells_section(m=None, nu=8.0):
@@ -392,8 +473,12 @@ def fig_cells_section(m=None, nu=8.0):
     m = manipulator_or_example(m)
     k = finite_scalar("nu", nu)
     cells = section_cells(m, k)
-    return _cells_figure(cells, lambda ax: draw_nu_section(ax, m, k, labels=False, legend=False), "section",
-                         f"The {len(cells)} cells of the section $\\nu = {k:g}$ ({geometry_text(m)})")
+    return _cells_figure(
+        cells,
+        lambda ax: draw_nu_section(ax, m, k, labels=False, legend=False),
+        "section",
+        f"The {len(cells)} cells of the section $\\nu = {k:g}$ ({geometry_text(m)})",
+    )
 
 
 def cell_transition_levels(m):
@@ -412,12 +497,15 @@ def cell_transition_levels(m):
     m = manipulator_or_example(m)
     beta = np.asarray(bifurcation_values(m), float)
     beta = beta[beta > 0]
-    distinct = beta[np.concatenate([[True], np.diff(beta) > 1e-9 * max(1.0, beta[-1])])] if len(beta) else beta
+    distinct = (
+        beta[np.concatenate([[True], np.diff(beta) > 1e-9 * max(1.0, beta[-1])])] if len(beta) else beta
+    )
     if len(distinct) == 0:
         return np.array([1.0])
     last_gap = distinct[-1] - distinct[-2] if len(distinct) > 1 else distinct[-1]
-    return np.concatenate([[distinct[0] / 2], (distinct[:-1] + distinct[1:]) / 2,
-                           [distinct[-1] + last_gap / 2]])
+    return np.concatenate(
+        [[distinct[0] / 2], (distinct[:-1] + distinct[1:]) / 2, [distinct[-1] + last_gap / 2]]
+    )
 
 
 def _interval_text(c, beta):
@@ -452,7 +540,12 @@ def fig_cell_transitions(m=None, levels=None):
     """
     m = manipulator_or_example(m)
     levels = cell_transition_levels(m) if levels is None else np.atleast_1d(np.asarray(levels, float))
-    if levels.ndim != 1 or not 1 <= len(levels) <= 6 or not np.all(np.isfinite(levels)) or np.any(levels <= 0):
+    if (
+        levels.ndim != 1
+        or not 1 <= len(levels) <= 6
+        or not np.all(np.isfinite(levels))
+        or np.any(levels <= 0)
+    ):
         raise ValueError("levels must be 1 to 6 finite positive values of rho1^2")
     beta = np.asarray(bifurcation_values(m), float)
     ncols = 2 if len(levels) in (2, 4) else min(3, len(levels))
@@ -460,8 +553,9 @@ def fig_cell_transitions(m=None, levels=None):
     height = 3.0 * nrows + 1.3
     fig = new_figure(height)
     # bottom: the tick labels and x-labels of the last row, then the two rows of the legend
-    fig.subplots_adjust(left=0.08, right=0.98, bottom=1.15 / height, top=1.0 - 0.75 / height,
-                        wspace=0.28, hspace=0.5)
+    fig.subplots_adjust(
+        left=0.08, right=0.98, bottom=1.15 / height, top=1.0 - 0.75 / height, wspace=0.28, hspace=0.5
+    )
     axes = fig.subplots(nrows, ncols, squeeze=False).ravel()
     for ax, c in zip(axes, levels, strict=False):
         cells = slice_cells(m, float(c))
@@ -472,11 +566,12 @@ def fig_cell_transitions(m=None, levels=None):
         ax.set_xlabel(r"$\rho_2^2$", fontsize=9, labelpad=1)
         ax.set_ylabel(r"$\rho_3^2$", fontsize=9, labelpad=1)
         k = cusp_count(m, float(c))
-        ax.set_title(f"$c = {c:.3g}$, {_interval_text(c, beta)}\n{len(cells)} cells, "
-                     f"{k} cusp{'s' if k != 1 else ''}", fontsize=9)
-    for ax in axes[len(levels):]:
+        ax.set_title(
+            f"$c = {c:.3g}$, {_interval_text(c, beta)}\n{len(cells)} cells, {k} cusp{'s' if k != 1 else ''}",
+            fontsize=9,
+        )
+    for ax in axes[len(levels) :]:
         ax.set_axis_off()
     fig.legend(handles=_count_handles(), loc="lower center", ncols=4, fontsize=8, frameon=False)
     fig.suptitle(f"Cells of the slices $\\rho_1^2 = c$ ({geometry_text(m)})", fontsize=10)
     return fig
-

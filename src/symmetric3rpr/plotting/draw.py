@@ -43,8 +43,9 @@ from .style import (
 
 
 # ------------------------------------------------------------ Figs. 1, 2, 10
-def draw_manipulator(ax, m, pose, *, color=None, label_points=True, alpha=1.0, base=True,
-                     fontsize=10, mathtext=True):
+def draw_manipulator(
+    ax, m, pose, *, color=None, label_points=True, alpha=1.0, base=True, fontsize=10, mathtext=True
+):
     r"""Draw the manipulator at a pose: base :math:`A_1A_2A_3`, platform :math:`B_1B_2B_3`, legs.
 
     The platform is :meth:`Manipulator.platform` (the glide reflection of
@@ -98,23 +99,26 @@ def draw_manipulator(ax, m, pose, *, color=None, label_points=True, alpha=1.0, b
     B = m.platform(psi, r, g)
     out = {"labels": [], "base": None}
     if base:
-        (out["base"],) = ax.fill(A[:, 0], A[:, 1], fc="0.85", ec=BASE_COLOR, lw=1.5, alpha=alpha,
-                                 zorder=2)
-    (out["platform"],) = ax.fill(B[:, 0], B[:, 1], fc=color, ec="k", lw=1.2, alpha=0.55 * alpha,
-                                 zorder=3)
+        (out["base"],) = ax.fill(A[:, 0], A[:, 1], fc="0.85", ec=BASE_COLOR, lw=1.5, alpha=alpha, zorder=2)
+    (out["platform"],) = ax.fill(B[:, 0], B[:, 1], fc=color, ec="k", lw=1.2, alpha=0.55 * alpha, zorder=3)
     legs = leg_segments(A, B)
-    (out["legs"],) = ax.plot(legs[:, 0], legs[:, 1], color=LEG_COLOR, lw=2.2, alpha=alpha,
-                             solid_capstyle="round", zorder=4)
+    (out["legs"],) = ax.plot(
+        legs[:, 0], legs[:, 1], color=LEG_COLOR, lw=2.2, alpha=alpha, solid_capstyle="round", zorder=4
+    )
     joints = np.concatenate([A, B])
-    (out["joints"],) = ax.plot(joints[:, 0], joints[:, 1], "o", ms=4.5, mfc="white", mec="k",
-                               alpha=alpha, zorder=5)
+    (out["joints"],) = ax.plot(
+        joints[:, 0], joints[:, 1], "o", ms=4.5, mfc="white", mec="k", alpha=alpha, zorder=5
+    )
     if label_points:
         scale = 0.09 * extent(joints)
         for name, pts in (("A", A), ("B", B)):
             for i, q in enumerate(_labels.away_from_centre(pts, scale)):
                 text = f"${name}_{i + 1}$" if mathtext else name + "\u2081\u2082\u2083"[i]
-                out["labels"].append(ax.text(q[0], q[1], text, ha="center", va="center",
-                                             fontsize=fontsize, alpha=alpha, zorder=6))
+                out["labels"].append(
+                    ax.text(
+                        q[0], q[1], text, ha="center", va="center", fontsize=fontsize, alpha=alpha, zorder=6
+                    )
+                )
     return out
 
 
@@ -125,17 +129,34 @@ def leg_segments(A, B):
     return legs
 
 
-def _dimension(ax, p, q, text, offset=(0.0, 0.0), *, color="0.1", text_offset=(0.0, 0.0),
-               fontsize=11):
+def _dimension(ax, p, q, text, offset=(0.0, 0.0), *, color="0.1", text_offset=(0.0, 0.0), fontsize=11):
     """A dimension line with arrows at both ends between p and q, shifted by offset."""
     p = np.asarray(p, float) + offset
     q = np.asarray(q, float) + offset
-    ax.annotate("", xy=q, xytext=p,
-                arrowprops={"arrowstyle": "<|-|>", "color": color, "lw": 1.0,
-                            "shrinkA": 0, "shrinkB": 0, "mutation_scale": 9})
+    ax.annotate(
+        "",
+        xy=q,
+        xytext=p,
+        arrowprops={
+            "arrowstyle": "<|-|>",
+            "color": color,
+            "lw": 1.0,
+            "shrinkA": 0,
+            "shrinkB": 0,
+            "mutation_scale": 9,
+        },
+    )
     mid = 0.5 * (p + q) + text_offset
-    return ax.text(mid[0], mid[1], text, ha="center", va="center", fontsize=fontsize, color=color,
-                   bbox={"fc": "white", "ec": "none", "pad": 0.5, "alpha": 0.8})
+    return ax.text(
+        mid[0],
+        mid[1],
+        text,
+        ha="center",
+        va="center",
+        fontsize=fontsize,
+        color=color,
+        bbox={"fc": "white", "ec": "none", "pad": 0.5, "alpha": 0.8},
+    )
 
 
 def draw_triangle_dimensions(ax, origin, u, m, sign, off, color="0.1", say_d_zero=True):
@@ -191,8 +212,15 @@ def _draw_psi_r(ax, pose, size, show_r, show_psi, values):
         ax.plot(rad * np.cos(th), rad * np.sin(th), color=GLIDE_COLOR, lw=0.9)
         ax.plot([0.0, 1.4 * rad], [0.0, 0.0], color=GLIDE_COLOR, lw=0.9)
         where = 1.25 * rad * np.array([np.cos(psi / 2), np.sin(psi / 2)])
-        ax.text(where[0], where[1], f"$\\psi = {np.degrees(psi):.3g}^\\circ$", color=GLIDE_COLOR,
-                fontsize=10, ha="left", va="center")
+        ax.text(
+            where[0],
+            where[1],
+            f"$\\psi = {np.degrees(psi):.3g}^\\circ$",
+            color=GLIDE_COLOR,
+            fontsize=10,
+            ha="left",
+            va="center",
+        )
     if show_r:
         # The normal from A_1 to Delta, of length r, with its right angle.
         ax.plot([0.0, foot[0]], [0.0, foot[1]], color=GLIDE_COLOR, lw=1.0)
@@ -200,8 +228,15 @@ def _draw_psi_r(ax, pose, size, show_r, show_psi, values):
         sq = np.stack([foot - e * n, foot - e * n + e * t, foot + e * t])
         ax.plot(sq[:, 0], sq[:, 1], color=GLIDE_COLOR, lw=0.8)
         mid = 0.62 * foot - 0.05 * size * t
-        ax.text(mid[0], mid[1], f"$r = {r:.3g}$" if values else "$r$", color=GLIDE_COLOR,
-                fontsize=11, ha="right" if t[0] > 0 else "left", va="center")
+        ax.text(
+            mid[0],
+            mid[1],
+            f"$r = {r:.3g}$" if values else "$r$",
+            color=GLIDE_COLOR,
+            fontsize=11,
+            ha="right" if t[0] > 0 else "left",
+            va="center",
+        )
 
 
 def draw_glide(ax, m, pose, *, show_reflected=True, show_r=True, show_psi=False, values=False):
@@ -241,17 +276,26 @@ def draw_glide(ax, m, pose, *, show_reflected=True, show_r=True, show_psi=False,
     p, q = _axis_delta(psi, r, 0.75 * size, 0.5 * (pts.mean(axis=0) + r * n))
     (line,) = ax.plot([p[0], q[0]], [p[1], q[1]], "--", color=GLIDE_COLOR, lw=1.3, zorder=1)
     tip = q - 0.04 * size * t
-    ax.text(*(tip + 0.05 * size * n), r"$\Delta$", color=GLIDE_COLOR, fontsize=12, ha="center",
-            va="center")
+    ax.text(*(tip + 0.05 * size * n), r"$\Delta$", color=GLIDE_COLOR, fontsize=12, ha="center", va="center")
     _draw_mirror(ax, mirror, size, n, show_reflected)
     # The translation 2g(-sin psi, cos psi) carries A'_1 to B_1.
-    ax.annotate("", xy=B[0], xytext=mirror[0],
-                arrowprops={"arrowstyle": "-|>", "color": GLIDE_COLOR, "lw": 1.4,
-                            "shrinkA": 0, "shrinkB": 0})
+    ax.annotate(
+        "",
+        xy=B[0],
+        xytext=mirror[0],
+        arrowprops={"arrowstyle": "-|>", "color": GLIDE_COLOR, "lw": 1.4, "shrinkA": 0, "shrinkB": 0},
+    )
     side = n * np.sign(r if r else 1.0)
     mid = 0.5 * (B[0] + mirror[0]) + 0.05 * size * side
-    ax.text(mid[0], mid[1], f"$2g$, $g = {g:.3g}$" if values else "$2g$", color=GLIDE_COLOR,
-            fontsize=11, ha="left" if side[0] > 0 else "right", va="bottom" if side[1] > 0 else "top")
+    ax.text(
+        mid[0],
+        mid[1],
+        f"$2g$, $g = {g:.3g}$" if values else "$2g$",
+        color=GLIDE_COLOR,
+        fontsize=11,
+        ha="left" if side[0] > 0 else "right",
+        va="bottom" if side[1] > 0 else "top",
+    )
     _draw_psi_r(ax, pose, size, show_r, show_psi, values)
     return line
 
@@ -264,14 +308,23 @@ def draw_leg_lengths(ax, m, pose, rho, *, fontsize=10):
         mid = 0.5 * (A[i] + B[i])
         u = (B[i] - A[i]) / max(np.hypot(*(B[i] - A[i])), 1e-12)
         q = mid + 0.06 * size * np.array([u[1], -u[0]])
-        ax.text(q[0], q[1], f"{rho[i]:.2f}", fontsize=fontsize, ha="center", va="center",
-                color=LEG_COLOR, gid=f"rho{i + 1}",
-                bbox={"fc": "lightyellow", "ec": "0.6", "pad": 1.5, "lw": 0.5})
+        ax.text(
+            q[0],
+            q[1],
+            f"{rho[i]:.2f}",
+            fontsize=fontsize,
+            ha="center",
+            va="center",
+            color=LEG_COLOR,
+            gid=f"rho{i + 1}",
+            bbox={"fc": "lightyellow", "ec": "0.6", "pad": 1.5, "lw": 0.5},
+        )
 
 
 # ------------------------------------------------------------------- Fig. 3
-def draw_deltoid(ax, m, *, show_cusps=True, show_circle=False, arc_labels=False, n=301,
-                 color=None, label=None, lw=1.8):
+def draw_deltoid(
+    ax, m, *, show_cusps=True, show_circle=False, arc_labels=False, n=301, color=None, label=None, lw=1.8
+):
     r"""Draw the curve :math:`C` in the :math:`(\delta_2, \delta_3)` plane (Fig. 3).
 
     :math:`C = \Phi(\Gamma)` is the base of the cylinder :math:`S_1`
@@ -314,15 +367,25 @@ def draw_deltoid(ax, m, *, show_cusps=True, show_circle=False, arc_labels=False,
     out = {"curve": curve, "cusps": None, "circle": None, "arc_labels": None}
     cusps = cusp_points(m)
     if show_cusps:
-        (out["cusps"],) = ax.plot(cusps[:, 0], cusps[:, 1], "o", color=CUSP_COLOR, ms=5, zorder=4,
-                                  label="cusps")
+        (out["cusps"],) = ax.plot(
+            cusps[:, 0], cusps[:, 1], "o", color=CUSP_COLOR, ms=5, zorder=4, label="cusps"
+        )
     if show_circle:
         out["circle"] = _draw_cusp_circle(ax, m)
     if arc_labels:
         _, where = _labels.arc_label_points(m, 0.07 * extent(pts))
         out["arc_labels"] = [
-            ax.text(x, y, str(k + 1), ha="center", va="center", fontsize=11, color=color,
-                    fontweight="bold", zorder=6)
+            ax.text(
+                x,
+                y,
+                str(k + 1),
+                ha="center",
+                va="center",
+                fontsize=11,
+                color=color,
+                fontweight="bold",
+                zorder=6,
+            )
             for k, (x, y) in enumerate(where)
         ]
     return out
@@ -335,8 +398,15 @@ def _draw_cusp_circle(ax, m):
     except ValueError:
         return None
     th = np.linspace(0.0, 2.0 * np.pi, 200)
-    (circle,) = ax.plot(centre[0] + radius * np.cos(th), centre[1] + radius * np.sin(th),
-                        color="0.5", lw=0.9, ls="--", zorder=2, label="circle through the cusps")
+    (circle,) = ax.plot(
+        centre[0] + radius * np.cos(th),
+        centre[1] + radius * np.sin(th),
+        color="0.5",
+        lw=0.9,
+        ls="--",
+        zorder=2,
+        label="circle through the cusps",
+    )
     ax.plot(*centre, "+", color="0.5", ms=7)
     return circle
 
@@ -441,14 +511,24 @@ def draw_slice_3d(ax, m, c, n_psi=121, n_s=16):
     pts = s1_points(m, P, G)
     pts[:, np.isnan(g_top)] = np.nan
     # Drawn with rho_1^2 vertical, so that the cut is the top face.
-    ax.plot_surface(pts[..., 1], pts[..., 2], pts[..., 0], color=S1_COLOR, alpha=0.7, lw=0,
-                    rstride=1, cstride=1, shade=True)
+    ax.plot_surface(
+        pts[..., 1],
+        pts[..., 2],
+        pts[..., 0],
+        color=S1_COLOR,
+        alpha=0.7,
+        lw=0,
+        rstride=1,
+        cstride=1,
+        shade=True,
+    )
     # S2, parameterised by (psi, r) with g = 0: rho1^2 = 4 r^2 <= c.
     Rr = np.linspace(-1.0, 1.0, 2 * n_s) * np.sqrt(c) / 2.0
     P2, R2 = np.meshgrid(psi, Rr)
     q = s2_points(m, P2, R2)
-    ax.plot_surface(q[..., 1], q[..., 2], q[..., 0], color=S2_COLOR, alpha=0.3, lw=0,
-                    rstride=1, cstride=1, shade=True)
+    ax.plot_surface(
+        q[..., 1], q[..., 2], q[..., 0], color=S2_COLOR, alpha=0.3, lw=0, rstride=1, cstride=1, shade=True
+    )
     # Half-lines of cusps, from their origins up to the cut.
     g2 = g_squared_from_rho1_sq(c, cusp_radii(m))
     for k in np.flatnonzero(g2 > 0):
@@ -496,8 +576,15 @@ def draw_nu_section(ax, m, nu, *, labels=True, n=1201, legend=True, avoid=None):
     ax = check_axes(ax)
     m = check_manipulator(m)
     sec = nu_section(m, nu, n)
-    ax.plot(sec.deltoid[:, 0], sec.deltoid[:, 1], ls=":", color="0.55", lw=1.0, zorder=2,
-            label="$C$ outside the joint space" if np.isnan(sec.s1).any() else None)
+    ax.plot(
+        sec.deltoid[:, 0],
+        sec.deltoid[:, 1],
+        ls=":",
+        color="0.55",
+        lw=1.0,
+        zorder=2,
+        label="$C$ outside the joint space" if np.isnan(sec.s1).any() else None,
+    )
     (s2_line,) = ax.plot(sec.s2[:, 0], sec.s2[:, 1], color=S2_COLOR, lw=1.8, label="$S_2$", zorder=3)
     s2_line.set_gid("s2")
     (s1_line,) = ax.plot(sec.s1[:, 0], sec.s1[:, 1], color=S1_COLOR, lw=1.8, label="$S_1$", zorder=4)
@@ -505,12 +592,32 @@ def draw_nu_section(ax, m, nu, *, labels=True, n=1201, legend=True, avoid=None):
     if labels:
         _, where = _labels.arc_label_points(m, 0.07 * extent(sec.deltoid), avoid)
         for k, (x, y) in enumerate(where):
-            ax.text(x, y, str(k + 1), ha="center", va="center", fontsize=12, color=S1_COLOR,
-                    fontweight="bold", zorder=6, gid=f"arc{k + 1}")
+            ax.text(
+                x,
+                y,
+                str(k + 1),
+                ha="center",
+                va="center",
+                fontsize=12,
+                color=S1_COLOR,
+                fontweight="bold",
+                zorder=6,
+                gid=f"arc{k + 1}",
+            )
         zero = _labels.between_curves_point(sec.deltoid, sec.s2, avoid)
         if zero is not None:
-            ax.text(zero[0], zero[1], "0", ha="center", va="center", fontsize=12, color="k",
-                    fontweight="bold", zorder=6, gid="region0")
+            ax.text(
+                zero[0],
+                zero[1],
+                "0",
+                ha="center",
+                va="center",
+                fontsize=12,
+                color="k",
+                fontweight="bold",
+                zorder=6,
+                gid="region0",
+            )
     nice_axes(ax, r"$\delta_2$", r"$\delta_3$")
     if legend:
         ax.legend(loc="upper right", fontsize=8, framealpha=0.9)
@@ -520,12 +627,20 @@ def draw_nu_section(ax, m, nu, *, labels=True, n=1201, legend=True, avoid=None):
 def _aspect_legend(ax):
     """The legend of Fig. 9: the curves drawn and the colours of the labels of each aspect."""
     handles = ax.get_legend_handles_labels()[0] + [
-        Line2D([], [], ls="", marker="$0$", color=ASPECT_LABEL_COLORS[a], ms=7,
-               label=f"labels, aspect $\\det J {'>' if a > 0 else '<'} 0$")
+        Line2D(
+            [],
+            [],
+            ls="",
+            marker="$0$",
+            color=ASPECT_LABEL_COLORS[a],
+            ms=7,
+            label=f"labels, aspect $\\det J {'>' if a > 0 else '<'} 0$",
+        )
         for a in (1, -1)
     ]
-    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncols=2,
-              fontsize=8, frameon=False)
+    ax.legend(
+        handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncols=2, fontsize=8, frameon=False
+    )
 
 
 def draw_assembly_modes(ax, m, g=0.4, *, n=721, legend=True, shade=True):
@@ -575,8 +690,13 @@ def draw_assembly_modes(ax, m, g=0.4, *, n=721, legend=True, shade=True):
     (gamma,) = ax.plot(psi, rg, color=S1_COLOR, lw=2.0, label=r"$\Gamma$ (section of $\Sigma_1$)")
     gamma.set_gid("gamma")
     for j in range(2):
-        (line,) = ax.plot(psi, chars[:, j], color=CHARACTERISTIC_COLOR, lw=1.6,
-                          label="characteristic curves" if j == 0 else None)
+        (line,) = ax.plot(
+            psi,
+            chars[:, j],
+            color=CHARACTERISTIC_COLOR,
+            lw=1.6,
+            label="characteristic curves" if j == 0 else None,
+        )
         line.set_gid(f"characteristic{j}")
     written = []
     for p, r, _, _ in psi_r_label_positions(m, 0.0, 2.0 * np.pi):
@@ -584,9 +704,18 @@ def draw_assembly_modes(ax, m, g=0.4, *, n=721, legend=True, shade=True):
             p, r = np.mod(p + np.pi, 2.0 * np.pi), -r
         label = int(assembly_mode_label(m, p, r, g))
         sign = int(aspect(m, p, r, g))
-        ax.text(p, r, str(label), ha="center", va="center", fontsize=12, fontweight="bold",
-                color=ASPECT_LABEL_COLORS[sign], zorder=6,
-                bbox={"fc": "white", "ec": "none", "pad": 0.6, "alpha": 0.75})
+        ax.text(
+            p,
+            r,
+            str(label),
+            ha="center",
+            va="center",
+            fontsize=12,
+            fontweight="bold",
+            color=ASPECT_LABEL_COLORS[sign],
+            zorder=6,
+            bbox={"fc": "white", "ec": "none", "pad": 0.6, "alpha": 0.75},
+        )
         written.append((float(p), float(r), label, sign))
     ax.set_xlim(0.0, 2.0 * np.pi)
     ax.set_ylim(lo, hi)
@@ -607,9 +736,13 @@ def _direction_arrows(ax, plan, color):
     for frac in (0.25, 0.5, 0.75):
         i = int(np.searchsorted(length, frac * length[-1]))
         i = min(max(i, 1), len(seg) - 1)
-        ax.annotate("", xy=seg[i], xytext=seg[i - 1],
-                    arrowprops={"arrowstyle": "-|>", "color": color, "lw": 1.2,
-                                "mutation_scale": 14}, zorder=7)
+        ax.annotate(
+            "",
+            xy=seg[i],
+            xytext=seg[i - 1],
+            arrowprops={"arrowstyle": "-|>", "color": color, "lw": 1.2, "mutation_scale": 14},
+            zorder=7,
+        )
 
 
 def _name_ends(ax, plan):
@@ -621,9 +754,18 @@ def _name_ends(ax, plan):
     ends = (("Start", plan.delta[0], plan.start_label), ("Goal", plan.delta[-1], plan.goal_label))
     for name, pt, lab in ends:
         q = _labels.farthest_from(pt + ring, drawn)
-        ax.annotate(f"{name} (label {lab})", xy=pt, xytext=q, fontsize=9, ha="center",
-                    va="center", color=GLIDE_COLOR, zorder=9, gid=name.lower() + "_text",
-                    bbox={"fc": "white", "ec": "none", "pad": 1, "alpha": 0.85})
+        ax.annotate(
+            f"{name} (label {lab})",
+            xy=pt,
+            xytext=q,
+            fontsize=9,
+            ha="center",
+            va="center",
+            color=GLIDE_COLOR,
+            zorder=9,
+            gid=name.lower() + "_text",
+            bbox={"fc": "white", "ec": "none", "pad": 1, "alpha": 0.85},
+        )
 
 
 def draw_path(ax, plan, *, color="k", annotate=True):

@@ -120,7 +120,8 @@ def fig_glide_reflection(m=None, pose=None):
     draw_glide(ax, m, pose)
     ax.set_title(
         f"Glide reflection $(\\psi, r, g) = ({np.degrees(pose[0]):.0f}^\\circ, {pose[1]:g}, {pose[2]:g})$",
-        fontsize=11)
+        fontsize=11,
+    )
     nice_axes(ax, "$x$", "$y$")
     ax.margins(x=0.08, y=0.1)
     return fig
@@ -182,26 +183,47 @@ def fig_critical_surfaces(m=None, *, g_max=1.0, n_psi=91, n_g=9):
     psi = np.linspace(-np.pi / 2, np.pi / 2, n_psi)
     P, G = np.meshgrid(psi, np.linspace(-g_max, g_max, n_g))
     s1 = sigma1(m, P, G)
-    ax.plot_surface(s1[..., 0], s1[..., 1], s1[..., 2], color=S1_COLOR, alpha=0.6, lw=0.15,
-                    edgecolor="navy", rstride=2, cstride=2, shade=True)
+    ax.plot_surface(
+        s1[..., 0],
+        s1[..., 1],
+        s1[..., 2],
+        color=S1_COLOR,
+        alpha=0.6,
+        lw=0.15,
+        edgecolor="navy",
+        rstride=2,
+        cstride=2,
+        shade=True,
+    )
     r_lo, r_hi = float(s1[..., 1].min()), float(s1[..., 1].max())
     pad = 0.25 * (r_hi - r_lo)
     PP, RR = np.meshgrid(psi, np.linspace(r_lo - pad, r_hi + pad, 9))
-    ax.plot_surface(PP, RR, 0.0 * PP, color=S2_COLOR, alpha=0.35, lw=0.2, edgecolor="darkred",
-                    rstride=2, cstride=6, shade=False)
+    ax.plot_surface(
+        PP,
+        RR,
+        0.0 * PP,
+        color=S2_COLOR,
+        alpha=0.35,
+        lw=0.2,
+        edgecolor="darkred",
+        rstride=2,
+        cstride=6,
+        shade=False,
+    )
     for ln in cusp_lines(m, np.linspace(-g_max, g_max, 2)):
         ax.plot(ln[:, 0], ln[:, 1], ln[:, 2], color=CUSP_COLOR, lw=2.4, zorder=10)
     ax.set_xlabel(r"$\psi$")
     ax.set_ylabel(r"$r$")
     ax.set_zlabel(r"$g$")
-    ax.set_xticks([-np.pi / 2, -np.pi / 4, 0, np.pi / 4, np.pi / 2],
-                  [r"$-\pi/2$", r"$-\pi/4$", "0", r"$\pi/4$", r"$\pi/2$"])
+    ax.set_xticks(
+        [-np.pi / 2, -np.pi / 4, 0, np.pi / 4, np.pi / 2],
+        [r"$-\pi/2$", r"$-\pi/4$", "0", r"$\pi/4$", r"$\pi/2$"],
+    )
     ax.yaxis.set_major_locator(MaxNLocator(4))  # r: few enough ticks not to overlap at this angle
     ax.view_init(elev=22, azim=-58)
     ax.set_proj_type("ortho")
     ax.set_box_aspect((1.6, 1.0, 0.8), zoom=1.15)
-    fig.suptitle(r"$\Sigma_1$ (blue), $\Sigma_2$ (red) and the lines of cusps (black)", fontsize=10,
-                 y=0.97)
+    fig.suptitle(r"$\Sigma_1$ (blue), $\Sigma_2$ (red) and the lines of cusps (black)", fontsize=10, y=0.97)
     return fig
 
 
@@ -314,8 +336,18 @@ def fig_bifurcation_values(b=1.0, *, d_range=(-0.5, 1.5), h_range=(0.25, 2.0), n
     # beta_2 and beta_3 translucent, so that the surfaces below them show through.
     for k, alpha in enumerate((0.95, 0.6, 0.3)):
         z = np.where(beta[..., k] <= z_max, beta[..., k], np.nan)
-        ax.plot_surface(H, D, z, color=BIFURCATION_COLORS[k], alpha=alpha, lw=0.1, edgecolor="0.3",
-                        rstride=3, cstride=3, shade=True)
+        ax.plot_surface(
+            H,
+            D,
+            z,
+            color=BIFURCATION_COLORS[k],
+            alpha=alpha,
+            lw=0.1,
+            edgecolor="0.3",
+            rstride=3,
+            cstride=3,
+            shade=True,
+        )
     ax.set_zlim(0.0, z_max)
     ax.set_title(f"(a) $b = {b:g}$", fontsize=10)
     # (b): detail of beta_1 and beta_2 for 0 <= d <= b.
@@ -323,13 +355,28 @@ def fig_bifurcation_values(b=1.0, *, d_range=(-0.5, 1.5), h_range=(0.25, 2.0), n
     H2, D2 = np.meshgrid(np.linspace(h_lo, h_hi, n), np.linspace(0.0, b, n))
     beta2 = bifurcation_values_grid(b, D2, H2)
     for k in range(2):
-        axb.plot_surface(H2, D2, beta2[..., k], color=BIFURCATION_COLORS[k], alpha=0.85, lw=0.15,
-                         edgecolor="0.3", rstride=3, cstride=3, shade=True)
+        axb.plot_surface(
+            H2,
+            D2,
+            beta2[..., k],
+            color=BIFURCATION_COLORS[k],
+            alpha=0.85,
+            lw=0.15,
+            edgecolor="0.3",
+            rstride=3,
+            cstride=3,
+            shade=True,
+        )
     axb.set_title(f"(b) $\\beta_1, \\beta_2$ for $0 \\leq d \\leq {b:g}$", fontsize=10)
     for a in (ax, axb):
         _bifurcation_axes(a)
-    fig.legend(handles=[Patch(color=c_, label=rf"$\beta_{k + 1}$") for k, c_ in enumerate(BIFURCATION_COLORS)],
-               loc="lower center", ncols=3, fontsize=9, frameon=False)
+    fig.legend(
+        handles=[Patch(color=c_, label=rf"$\beta_{k + 1}$") for k, c_ in enumerate(BIFURCATION_COLORS)],
+        loc="lower center",
+        ncols=3,
+        fontsize=9,
+        frameon=False,
+    )
     return fig
 
 
@@ -380,13 +427,15 @@ goal_pose_values = pose_values
 
 def _values_text(v):
     """The joint-space values of Fig. 10 as lines of mathtext."""
-    return "\n".join([
-        rf"$\rho_1 \approx {v['rho'][0]:.2f}$",
-        rf"$\rho_2 \approx {v['rho'][1]:.2f}$, $\rho_3 \approx {v['rho'][2]:.2f}$",
-        rf"$\nu \approx {v['nu']:.2f}$",
-        rf"$\delta_2 \approx {v['delta'][0]:.2f}$, $\delta_3 \approx {v['delta'][1]:.2f}$",
-        f"label {v['label']}, aspect {'+' if v['aspect'] > 0 else '-'}1",
-    ])
+    return "\n".join(
+        [
+            rf"$\rho_1 \approx {v['rho'][0]:.2f}$",
+            rf"$\rho_2 \approx {v['rho'][1]:.2f}$, $\rho_3 \approx {v['rho'][2]:.2f}$",
+            rf"$\nu \approx {v['nu']:.2f}$",
+            rf"$\delta_2 \approx {v['delta'][0]:.2f}$, $\delta_3 \approx {v['delta'][1]:.2f}$",
+            f"label {v['label']}, aspect {'+' if v['aspect'] > 0 else '-'}1",
+        ]
+    )
 
 
 def fig_goal_pose(m=None, pose=GOAL_POSE):
@@ -411,14 +460,24 @@ def fig_goal_pose(m=None, pose=GOAL_POSE):
     draw_glide(ax, m, pose, show_reflected=False, show_r=True, show_psi=True, values=True)
     draw_leg_lengths(ax, m, pose, v["rho"])
     ax_text.axis("off")
-    ax_text.text(0.0, 0.5, _values_text(v), transform=ax_text.transAxes, ha="left", va="center",
-                 fontsize=9.5, gid="values", linespacing=1.8,
-                 bbox={"fc": "white", "ec": "0.5", "pad": 5})
+    ax_text.text(
+        0.0,
+        0.5,
+        _values_text(v),
+        transform=ax_text.transAxes,
+        ha="left",
+        va="center",
+        fontsize=9.5,
+        gid="values",
+        linespacing=1.8,
+        bbox={"fc": "white", "ec": "0.5", "pad": 5},
+    )
     nice_axes(ax, "$x$", "$y$")
     ax.margins(x=0.06, y=0.1)
     psi, r, g = pose
-    fig.suptitle(f"The goal position $\\psi = {np.degrees(psi):.3g}^\\circ$, $r = {r:g}$, $g = {g:g}$",
-                 fontsize=11)
+    fig.suptitle(
+        f"The goal position $\\psi = {np.degrees(psi):.3g}^\\circ$, $r = {r:g}$, $g = {g:g}$", fontsize=11
+    )
     return fig
 
 
@@ -447,6 +506,9 @@ def fig_path(plan=None):
     fig, ax = _single_axes_figure(5.6)
     draw_nu_section(ax, m, plan.nu, avoid=plan.delta[plan.travel])
     draw_path(ax, plan)
-    ax.set_title(f"A path from a start (label {plan.start_label}) to the goal (label {plan.goal_label}), "
-                 f"$\\nu = {plan.nu:g}$", fontsize=11)
+    ax.set_title(
+        f"A path from a start (label {plan.start_label}) to the goal (label {plan.goal_label}), "
+        f"$\\nu = {plan.nu:g}$",
+        fontsize=11,
+    )
     return fig

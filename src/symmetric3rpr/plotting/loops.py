@@ -36,9 +36,13 @@ def _loop_arrows(ax, points, color, fractions=(0.3, 0.55, 0.8)):
     """Arrows along a polyline at the given fractions of its samples (the direction of travel)."""
     for f in fractions:
         i = max(1, int(f * (len(points) - 1)))
-        ax.annotate("", xy=points[i], xytext=points[i - 1],
-                    arrowprops={"arrowstyle": "-|>", "color": color, "lw": 1.2, "mutation_scale": 13},
-                    zorder=8)
+        ax.annotate(
+            "",
+            xy=points[i],
+            xytext=points[i - 1],
+            arrowprops={"arrowstyle": "-|>", "color": color, "lw": 1.2, "mutation_scale": 13},
+            zorder=8,
+        )
 
 
 def draw_cusp_loop(ax, plan, solutions=None, *, pad=0.35, fontsize=9):
@@ -82,9 +86,17 @@ def draw_cusp_loop(ax, plan, solutions=None, *, pad=0.35, fontsize=9):
         ax.plot(*q, "o", ms=5, mfc="white", mec=S1_COLOR, zorder=9)
         left = q[0] <= max(e[0] for e in ends) and len(ends) == 2 and q[0] < ends[1 - k][0]
         t = q + np.array([-0.06 if left else 0.06, -0.06]) * size
-        ax.text(t[0], t[1], f"arc {names[k]}", color=S1_COLOR, fontsize=fontsize,
-                ha="right" if left else "left", va="top", zorder=9,
-                bbox={"fc": "white", "ec": "none", "pad": 0.5, "alpha": 0.8})
+        ax.text(
+            t[0],
+            t[1],
+            f"arc {names[k]}",
+            color=S1_COLOR,
+            fontsize=fontsize,
+            ha="right" if left else "left",
+            va="top",
+            zorder=9,
+            bbox={"fc": "white", "ec": "none", "pad": 0.5, "alpha": 0.8},
+        )
     ax.set_xlim(lo[0] - pad * size, hi[0] + pad * size)
     ax.set_ylim(lo[1] - pad * size, hi[1] + pad * size)
     ax.set_aspect("equal", adjustable="box")
@@ -139,23 +151,27 @@ def draw_loop_solutions(ax, solutions, *, fontsize=9, legend=True):
     legend = flag("legend", legend)
     ax = check_axes(ax)
     if not isinstance(solutions, LoopSolutions):
-        raise TypeError(f"solutions must be a LoopSolutions (loops.loop_solutions), got "
-                         f"{type(solutions).__name__}")
+        raise TypeError(
+            f"solutions must be a LoopSolutions (loops.loop_solutions), got {type(solutions).__name__}"
+        )
     plan = solutions.plan
     s, cuts = _along(solutions)
     psi = _modulo_half_turn(np.degrees(solutions.poses[..., 0]))
     lines = ax.plot(s, psi[:, 0], color=PLATFORM_COLOR, lw=2.4, zorder=5, label="manipulator")
     for j in (1, 2):
-        lines += ax.plot(s, psi[:, j], color=_OTHER_COLOR, lw=1.3, ls="--", zorder=4,
-                         label="other two" if j == 1 else None)
-    for x in (cuts or ()):
+        lines += ax.plot(
+            s, psi[:, j], color=_OTHER_COLOR, lw=1.3, ls="--", zorder=4, label="other two" if j == 1 else None
+        )
+    for x in cuts or ():
         ax.axvline(x, color=S1_COLOR, lw=0.9, ls=":", zorder=2)
     ax.plot(np.zeros(3), psi[0], "o", ms=5, mfc="white", mec="k", zorder=6)
     ax.axhline(psi[0, solutions.arrives_at], color=GLIDE_COLOR, lw=0.8, ls="-.", zorder=1)
     ax.plot(1.0, psi[-1, 0], "*", color=GLIDE_COLOR, ms=10, zorder=6)
     ax.set_xlim(-0.04, 1.04)
     if cuts:
-        ax.set_xticks([0.0, *cuts, 1.0], ["start", f"arc {plan.start_label}", f"arc {plan.goal_label}", "end"])
+        ax.set_xticks(
+            [0.0, *cuts, 1.0], ["start", f"arc {plan.start_label}", f"arc {plan.goal_label}", "end"]
+        )
     ax.set_xlabel("along the loop (not to scale)", fontsize=fontsize)
     ax.set_ylabel("ψ (degrees, modulo 180)", fontsize=fontsize)
     ax.tick_params(labelsize=fontsize)
@@ -190,25 +206,30 @@ def draw_loop_margins(ax, solutions, *, fontsize=9, legend=True):
     legend = flag("legend", legend)
     ax = check_axes(ax)
     if not isinstance(solutions, LoopSolutions):
-        raise ValueError(f"solutions must be a LoopSolutions (loops.loop_solutions), got "
-                         f"{type(solutions).__name__}")
+        raise ValueError(
+            f"solutions must be a LoopSolutions (loops.loop_solutions), got {type(solutions).__name__}"
+        )
     plan = solutions.plan
     s, cuts = _along(solutions)
-    lines = ax.plot(s, solutions.det_j, color=_DET_COLOR, lw=2.0, zorder=5, gid="det_j",
-                    label=r"$\det J\,/\,(512\,bh)$")
+    lines = ax.plot(
+        s, solutions.det_j, color=_DET_COLOR, lw=2.0, zorder=5, gid="det_j", label=r"$\det J\,/\,(512\,bh)$"
+    )
     lines += ax.plot(s, solutions.g, color=GLIDE_COLOR, lw=1.6, ls="--", zorder=5, gid="g", label="$g$")
     ax.axhline(0.0, color="k", lw=1.0, zorder=3, gid="zero")
-    for x in (cuts or ()):
+    for x in cuts or ():
         ax.axvline(x, color=S1_COLOR, lw=0.9, ls=":", zorder=2)
     for line, values in zip(lines, (solutions.det_j, solutions.g), strict=True):
         i = int(np.argmin(np.abs(values)))
         ax.plot(s[i], values[i], "o", ms=5, mfc="white", mec=line.get_color(), zorder=6)
     top = max(float(np.max(np.abs(solutions.det_j))), float(np.max(np.abs(solutions.g))))
-    ax.set_ylim(-0.25 * top, 1.15 * top) if min(np.min(solutions.det_j), np.min(solutions.g)) > 0 \
-        else ax.set_ylim(-1.15 * top, 1.15 * top)
+    ax.set_ylim(-0.25 * top, 1.15 * top) if min(
+        np.min(solutions.det_j), np.min(solutions.g)
+    ) > 0 else ax.set_ylim(-1.15 * top, 1.15 * top)
     ax.set_xlim(-0.04, 1.04)
     if cuts:
-        ax.set_xticks([0.0, *cuts, 1.0], ["start", f"arc {plan.start_label}", f"arc {plan.goal_label}", "end"])
+        ax.set_xticks(
+            [0.0, *cuts, 1.0], ["start", f"arc {plan.start_label}", f"arc {plan.goal_label}", "end"]
+        )
     ax.set_xlabel("along the loop (not to scale)", fontsize=fontsize)
     ax.tick_params(labelsize=fontsize)
     ax.grid(True, axis="y", lw=0.4, alpha=0.4)
@@ -318,10 +339,14 @@ def animate_cusp_loop(plan=None, *, frames=60, interval=80, dpi=None):
     (dot,) = ax_s.plot(*plan.rho_sq[index[0], 1:], "o", color="tab:orange", mec="k", ms=7, zorder=10)
     along = _along(sols)[0]
     shown = ax_psi.lines[0].get_ydata()  # the manipulator's psi as drawn (modulo 180 degrees)
-    (now,) = ax_psi.plot([along[index[0]]], [shown[index[0]]], "o", color="tab:orange",
-                         mec="k", ms=7, zorder=10)
-    for ax, name in ((ax_m, "the manipulator (start: faint)"), (ax_s, f"slice \u03c1\u2081\u00b2 = {plan.rho_sq[0, 0]:g}"),
-                     (ax_psi, "\u03c8 of the solutions of its aspect")):
+    (now,) = ax_psi.plot(
+        [along[index[0]]], [shown[index[0]]], "o", color="tab:orange", mec="k", ms=7, zorder=10
+    )
+    for ax, name in (
+        (ax_m, "the manipulator (start: faint)"),
+        (ax_s, f"slice \u03c1\u2081\u00b2 = {plan.rho_sq[0, 0]:g}"),
+        (ax_psi, "\u03c8 of the solutions of its aspect"),
+    ):
         ax.set_title(name, fontsize=8)
     title = fig.suptitle("", fontsize=9)
     dets = sols.det_j[index]  # det J / (512 b h) of the poses shown
@@ -331,12 +356,16 @@ def animate_cusp_loop(plan=None, *, frames=60, interval=80, dpi=None):
         update_manipulator(arts, m, poses[k])
         dot.set_data([plan.rho_sq[i, 1]], [plan.rho_sq[i, 2]])
         now.set_data([along[i]], [shown[i]])
-        where = "back at the start's leg lengths" if k == len(index) - 1 else \
-            f"{sols.count[i]} solution{'s' if sols.count[i] > 1 else ''} in its aspect"
-        title.set_text(f"\u03c1\u2081\u00b2 = {plan.rho_sq[i, 0]:g}: label {plan.labels[i]}, "
-                       f"det J/(512bh) = {dets[k]:.3f}  ({where})")
+        where = (
+            "back at the start's leg lengths"
+            if k == len(index) - 1
+            else f"{sols.count[i]} solution{'s' if sols.count[i] > 1 else ''} in its aspect"
+        )
+        title.set_text(
+            f"\u03c1\u2081\u00b2 = {plan.rho_sq[i, 0]:g}: label {plan.labels[i]}, "
+            f"det J/(512bh) = {dets[k]:.3f}  ({where})"
+        )
         return [arts["platform"], arts["legs"], arts["joints"], dot, now, title]
 
     update(0)
-    return animation.FuncAnimation(fig, update, frames=len(index), interval=interval, blit=False,
-                                   repeat=True)
+    return animation.FuncAnimation(fig, update, frames=len(index), interval=interval, blit=False, repeat=True)

@@ -14,8 +14,14 @@ from ..example import paper_example
 from ..strokes import stroke_bands
 from .style import PI_TICKS, S1_COLOR, check_axes, check_manipulator, new_figure
 
-__all__ = ["draw_stroke_bands", "draw_stroke_widths", "fig_stroke_bands", "draw_plan_legs", "draw_plan_track",
-           "fig_stroke_plans"]
+__all__ = [
+    "draw_stroke_bands",
+    "draw_stroke_widths",
+    "fig_stroke_bands",
+    "draw_plan_legs",
+    "draw_plan_track",
+    "fig_stroke_plans",
+]
 
 _BAND_COLORS = ("#9ecae1", "#08519c")  # the largest stroke light, the smallest dark
 _WIDTH_COLORS = ("tab:red", "tab:orange", "tab:blue", "tab:green")
@@ -47,15 +53,30 @@ def draw_stroke_bands(ax, bands, *, fontsize=9):
     check_axes(ax)
     psi, tops = bands["psi"], bands["rho_maxes"]
     shown = sorted({int(np.argmax(tops)), int(np.argmin(tops))}, key=lambda i: -tops[i])
-    for color, i in zip(_BAND_COLORS[-len(shown):] if len(shown) == 1 else _BAND_COLORS, shown, strict=True):
+    for color, i in zip(_BAND_COLORS[-len(shown) :] if len(shown) == 1 else _BAND_COLORS, shown, strict=True):
         lo, hi = bands["r_lo"][i], bands["r_hi"][i]
-        ax.fill_between(psi, lo, hi, where=np.isfinite(lo), color=color, lw=0,
-                        label=rf"admissible, $\rho \leq {tops[i]:.4g}$")
+        ax.fill_between(
+            psi,
+            lo,
+            hi,
+            where=np.isfinite(lo),
+            color=color,
+            lw=0,
+            label=rf"admissible, $\rho \leq {tops[i]:.4g}$",
+        )
     ax.plot(psi, bands["critical_r"], color=S1_COLOR, lw=1.4, label=r"$\Gamma$")
     first = bands["groups"][int(np.argmin(tops))]
     for (x, y), row, grp in zip(bands["modes"], bands["rows"], first, strict=True):
-        ax.plot([x], [y], _MODE_MARKERS[grp % len(_MODE_MARKERS)], color="black", ms=7, mfc="white", mew=1.5,
-                zorder=5)
+        ax.plot(
+            [x],
+            [y],
+            _MODE_MARKERS[grp % len(_MODE_MARKERS)],
+            color="black",
+            ms=7,
+            mfc="white",
+            mew=1.5,
+            zorder=5,
+        )
         ax.annotate(f"{row}", (x, y), xytext=(6, 4), textcoords="offset points", fontsize=fontsize, zorder=6)
     _psi_axis(ax, psi)
     ax.set_ylabel(r"$r$")
@@ -71,8 +92,13 @@ def draw_stroke_widths(ax, bands, *, fontsize=9):
     psi = bands["psi"]
     for k, (top, w) in enumerate(zip(bands["rho_maxes"], bands["width"], strict=True)):
         groups = len(set(bands["groups"][k].tolist()))
-        ax.plot(psi, w, color=_WIDTH_COLORS[k % len(_WIDTH_COLORS)], lw=1.3,
-                label=rf"$\rho \leq {top:.4g}$: {groups} group" + ("s" if groups != 1 else ""))
+        ax.plot(
+            psi,
+            w,
+            color=_WIDTH_COLORS[k % len(_WIDTH_COLORS)],
+            lw=1.3,
+            label=rf"$\rho \leq {top:.4g}$: {groups} group" + ("s" if groups != 1 else ""),
+        )
     ax.axhline(0.0, color="black", lw=0.8)
     for (x, _), row in zip(bands["modes"], bands["rows"], strict=True):
         ax.plot([x], [0.0], "|", color="black", ms=12, mew=1.5, zorder=5)

@@ -44,9 +44,10 @@ MIN_TEXT_PX = 9  # no text of a figure smaller than this, as displayed (issue 12
 # image: the browser test (tests/browser) reads it and scales it by the width the page shows.
 MIN_TEXT_KEY = "symmetric3rpr:min-text-px"
 PNG_DPI = 110  # the resolution of the PNGs the book shows (PaperFigure._repr_png_)
-PI_TICKS = (np.arange(9) * np.pi / 4,
-            ["0", r"$\pi/4$", r"$\pi/2$", r"$3\pi/4$", r"$\pi$",
-             r"$5\pi/4$", r"$3\pi/2$", r"$7\pi/4$", r"$2\pi$"])
+PI_TICKS = (
+    np.arange(9) * np.pi / 4,
+    ["0", r"$\pi/4$", r"$\pi/2$", r"$3\pi/4$", r"$\pi$", r"$5\pi/4$", r"$3\pi/2$", r"$7\pi/4$", r"$2\pi$"],
+)
 
 
 class PaperFigure(Figure):
@@ -70,8 +71,11 @@ class PaperFigure(Figure):
 
 def visible_texts(fig):
     """Every text of a laid-out figure that shows: visible, not empty, in a visible axes."""
-    return [t for t in fig.findobj(Text) if t.get_visible() and t.get_text().strip()
-            and (t.axes is None or t.axes.get_visible())]
+    return [
+        t
+        for t in fig.findobj(Text)
+        if t.get_visible() and t.get_text().strip() and (t.axes is None or t.axes.get_visible())
+    ]
 
 
 FRACTION_SHRINK = 0.7  # mathtext sets the numerator and denominator of \\frac at 0.7 of the size
@@ -108,8 +112,9 @@ def plan_or_example(plan):
     if plan is None:
         return paper_example_plan()
     if not isinstance(plan, PathPlan):
-        raise TypeError(f"plan must be a PathPlan (from symmetric3rpr.plan_path) or None, got "
-                         f"{type(plan).__name__}")
+        raise TypeError(
+            f"plan must be a PathPlan (from symmetric3rpr.plan_path) or None, got {type(plan).__name__}"
+        )
     return plan
 
 

@@ -16,8 +16,18 @@ import functools
 from collections.abc import Callable
 from dataclasses import dataclass
 
-__all__ = ["Claim", "claim", "registered", "verdict", "paper_claims", "claims_by_name", "METHODS", "SECTIONS", "WEIGHTS",
-           "STATED_BY"]
+__all__ = [
+    "Claim",
+    "claim",
+    "registered",
+    "verdict",
+    "paper_claims",
+    "claims_by_name",
+    "METHODS",
+    "SECTIONS",
+    "WEIGHTS",
+    "STATED_BY",
+]
 
 #: How a claim is decided, from the strongest to the weakest.
 METHODS = {
@@ -132,8 +142,9 @@ def claim(section, statement, *, method, scope, equation=None, weight=None, stat
     def register(fn):
         if fn.__name__ in _REGISTRY:
             raise ValueError(f"claim names must be unique, {fn.__name__!r} is registered already")
-        _REGISTRY[fn.__name__] = _Entry(fn.__name__, section, statement, equation, method, scope, weight, fn,
-                                        stated_by)
+        _REGISTRY[fn.__name__] = _Entry(
+            fn.__name__, section, statement, equation, method, scope, weight, fn, stated_by
+        )
         return fn
 
     return register
@@ -153,8 +164,19 @@ def registered():
 def _decide(name):
     entry = _REGISTRY[name]
     holds, found = entry.decide()
-    return Claim(entry.name, entry.section, entry.statement, bool(holds), found, entry.equation, entry.method,
-                 entry.scope, entry.weight, f"{entry.decide.__module__}.{entry.name}", entry.stated_by)
+    return Claim(
+        entry.name,
+        entry.section,
+        entry.statement,
+        bool(holds),
+        found,
+        entry.equation,
+        entry.method,
+        entry.scope,
+        entry.weight,
+        f"{entry.decide.__module__}.{entry.name}",
+        entry.stated_by,
+    )
 
 
 def verdict(name):

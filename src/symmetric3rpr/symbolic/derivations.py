@@ -44,7 +44,9 @@ __all__ = [
 b, d, h = sp.symbols("b d h", real=True)
 c, s, t, r, g = sp.symbols("c s t r g", real=True)
 delta2, delta3 = sp.symbols("delta2 delta3", real=True)
-X, Y, Z = sp.symbols("X Y Z", real=True)  # rho_1^2, rho_2^2, rho_3^2; X is also the unknown of the bifurcation cubic
+X, Y, Z = sp.symbols(
+    "X Y Z", real=True
+)  # rho_1^2, rho_2^2, rho_3^2; X is also the unknown of the bifurcation cubic
 u0 = sp.symbols("t0", real=True)
 CIRCLE = c**2 + s**2 - 1
 EXAMPLE = {b: 1, d: 0, h: 1}
@@ -96,8 +98,10 @@ def composition_vanishes_on_circle(poly, values):
     """
     if len(values) != len(poly.gens):
         raise ValueError(f"values must give one polynomial per generator of poly, got {len(values)}")
-    others = sorted(set().union(*(sp.sympify(v).free_symbols for v in values), poly.free_symbols_in_domain)
-                    - {c, s}, key=str)
+    others = sorted(
+        set().union(*(sp.sympify(v).free_symbols for v in values), poly.free_symbols_in_domain) - {c, s},
+        key=str,
+    )
     gens = (c, s, *others)
     vals = [sp.Poly(v, *gens) for v in values]
     powers = [{0: sp.Poly(1, *gens)} for _ in vals]
@@ -185,12 +189,12 @@ def tex_inline_pieces(expr):
     depth, cuts = 0, []
     for i, ch in enumerate(text):
         depth += (ch in "{(") - (ch in "})")
-        if depth == 0 and text[i:i + 3] in (" + ", " - "):
+        if depth == 0 and text[i : i + 3] in (" + ", " - "):
             cuts.append(i)
     if not cuts:
         return f"${text}$"
     cut = min(cuts, key=lambda i: abs(i - len(text) / 2))
-    return f"${text[:cut]}$ ${text[cut + 1:]}$"
+    return f"${text[:cut]}$ ${text[cut + 1 :]}$"
 
 
 def positive_when_admissible(expr):
@@ -211,8 +215,13 @@ def _positive_polynomial(expr):
         if f == b or (f == h and mult % 2 == 0):
             continue
         rest = sp.factor(f - h**2)
-        square = rest == 0 or (rest.is_Pow and rest.exp % 2 == 0) or (
-            rest.is_Mul and all(x.is_Pow and x.exp % 2 == 0 or (x.is_number and x > 0) for x in rest.args))
+        square = (
+            rest == 0
+            or (rest.is_Pow and rest.exp % 2 == 0)
+            or (
+                rest.is_Mul and all(x.is_Pow and x.exp % 2 == 0 or (x.is_number and x > 0) for x in rest.args)
+            )
+        )
         if not square:
             return False
     return True
@@ -434,7 +443,9 @@ def characteristic_curves():
 def s2_resultant():
     """Resultant in t of (9) and the equation for 4 r^2 (Section III-B), as a Poly in delta2."""
     cubic = derived_cubic().as_expr()
-    eq = sp.expand(X * b**2 * (1 + t**2) - (delta2**2 * (1 + t**2) ** 2 - 2 * delta2 * b**2 * (1 + t**2) + b**4))
+    eq = sp.expand(
+        X * b**2 * (1 + t**2) - (delta2**2 * (1 + t**2) ** 2 - 2 * delta2 * b**2 * (1 + t**2) + b**4)
+    )
     return sp.Poly(sp.resultant(cubic, eq, t), delta2)
 
 
@@ -464,28 +475,39 @@ def printed():
     return {
         "rho": (4 * (r**2 + g**2), 4 * ((b * c - r) ** 2 + g**2), 4 * ((d * c + h * s - r) ** 2 + g**2)),
         "delta": (-2 * b * c * r + b**2 * c**2, (d * c + h * s) ** 2 - 2 * r * (d * c + h * s)),
-        "cubic": delta2 * h * t**3 + (b * h**2 - b * delta3 + delta2 * d) * t**2
-        + (2 * b * d * h - b**2 * h + delta2 * h) * t - b * delta3 + delta2 * d + b * d**2 - b**2 * d,
+        "cubic": delta2 * h * t**3
+        + (b * h**2 - b * delta3 + delta2 * d) * t**2
+        + (2 * b * d * h - b**2 * h + delta2 * h) * t
+        - b * delta3
+        + delta2 * d
+        + b * d**2
+        - b**2 * d,
         "r": (b * c - delta2 / (b * c)) / 2,
         "critical_r": c / h * ((h**2 + b * d - d**2) * c * s + (2 * d - b) * h * c**2 + (b - d) * h),
         "deltoid": (
-            b * ((2 * d - b) * h * t**2 + (2 * d**2 - 2 * b * d - 2 * h**2) * t + (b - 2 * d) * h)
+            b
+            * ((2 * d - b) * h * t**2 + (2 * d**2 - 2 * b * d - 2 * h**2) * t + (b - 2 * d) * h)
             / ((1 + t**2) ** 2 * h),
             (h * t + d) ** 2 * (h * t**2 + 2 * (d - b) * t - h) / ((1 + t**2) ** 2 * h),
         ),
-        "stationary": (b - 2 * d) * h * t**3 + 3 * (h**2 - d**2 + d * b) * t**2 + 3 * h * (2 * d - b) * t
-        + d**2 - d * b - h**2,
+        "stationary": (b - 2 * d) * h * t**3
+        + 3 * (h**2 - d**2 + d * b) * t**2
+        + 3 * h * (2 * d - b) * t
+        + d**2
+        - d * b
+        - h**2,
         "stationary_disc": 108 * (d**2 + h**2) ** 2 * ((d - b) ** 2 + h**2) ** 2,
         "tan3psi": (d**2 - b * d - h**2) / ((b - 2 * d) * h),
         "four_r2": delta2**2 * (1 + t**2) / b**2 - 2 * delta2 + b**2 / (1 + t**2),
-        "bif_const": 4 * h**2 * (-2 * d + b) ** 2 * (d**3 - 2 * b * d**2 + h**2 * d + b**2 * d - 2 * b * h**2) ** 2
+        "bif_const": 4
+        * h**2
+        * (-2 * d + b) ** 2
+        * (d**3 - 2 * b * d**2 + h**2 * d + b**2 * d - 2 * b * h**2) ** 2
         * (-(h**2) + 2 * b * d - d**2) ** 2,
         "char_centre": (h * (2 * d + b) * c + (h**2 + b * d - d**2) * s) / (4 * h),
         "char_half_sq": (h**2 + d**2) * (h**2 + d**2 + b**2 - 2 * b * d) / (16 * h**2),
         "sigma1_example": -c * (-1 - s * c + c**2),
     }
-
-
 
 
 @functools.lru_cache(maxsize=None)

@@ -84,8 +84,10 @@ def real_number(name, value, accepted):
     if isinstance(value, np.ndarray) and value.dtype.kind in "iuf" and value.ndim == 0:
         value = value.item()
     if isinstance(value, (list, tuple, np.ndarray)):
-        raise ValueError(f"{name} must be a single number {accepted}, got a sequence of shape "
-                         f"{np.shape(value) if isinstance(value, np.ndarray) else (len(value),)}")
+        raise ValueError(
+            f"{name} must be a single number {accepted}, got a sequence of shape "
+            f"{np.shape(value) if isinstance(value, np.ndarray) else (len(value),)}"
+        )
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
         raise TypeError(f"{name} must be a real number {accepted}, got {value!r}")
     try:
@@ -118,10 +120,11 @@ def numbers_in_ranges(name, value, ranges, what):
         raise TypeError(f"{name} must be a sequence of {len(ranges)} numbers {what}, got {value!r}")
     shape = value.shape if isinstance(value, np.ndarray) else (len(value),)
     if shape != (len(ranges),):
-        raise ValueError(f"{name} must be a sequence of {len(ranges)} numbers {what}, "
-                         f"got shape {shape}")
-    return tuple(number_in_range(f"{name}[{i}]", v, lo, hi)
-                 for i, (v, (lo, hi)) in enumerate(zip(value, ranges, strict=True)))
+        raise ValueError(f"{name} must be a sequence of {len(ranges)} numbers {what}, got shape {shape}")
+    return tuple(
+        number_in_range(f"{name}[{i}]", v, lo, hi)
+        for i, (v, (lo, hi)) in enumerate(zip(value, ranges, strict=True))
+    )
 
 
 def checked_value(name, control, value):
@@ -148,8 +151,10 @@ def checked_value(name, control, value):
         if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
             raise TypeError(f"{name} must be an integer in [{control.min}, {control.max}], got {value!r}")
         if not control.min <= value <= control.max:
-            raise ValueError(f"{name} must be an integer in [{control.min}, {control.max}] "
-                             f"(the range of its control), got {value!r}")
+            raise ValueError(
+                f"{name} must be an integer in [{control.min}, {control.max}] "
+                f"(the range of its control), got {value!r}"
+            )
         return int(value)
     return number_in_range(name, value, control.min, control.max)
 
@@ -161,8 +166,7 @@ def set_checked(controls, values, names=None):
     messages; by default the control's own name).
     """
     names = names or {}
-    checked = {key: checked_value(names.get(key, key), controls[key], value)
-               for key, value in values.items()}
+    checked = {key: checked_value(names.get(key, key), controls[key], value) for key, value in values.items()}
     for key, value in checked.items():
         controls[key].value = value
 
@@ -279,8 +283,14 @@ class Explorer:
         for ax in self.axes:
             ax.set_axis_off()
         self.axes[0].text(
-            0.0, 0.5, "\n".join(wrap(text, 60)), transform=self.axes[0].transAxes,
-            ha="left", va="center", fontsize=10, color="darkred",
+            0.0,
+            0.5,
+            "\n".join(wrap(text, 60)),
+            transform=self.axes[0].transAxes,
+            ha="left",
+            va="center",
+            fontsize=10,
+            color="darkred",
         )
 
     def update(self):
@@ -349,9 +359,15 @@ def wrap(text, width):
 def slider(description, value, lo, hi, step, fmt=".2f"):
     """A FloatSlider of the explorers' look."""
     return widgets.FloatSlider(
-        value=value, min=lo, max=hi, step=step, description=description,
-        readout_format=fmt, continuous_update=True,
-        style={"description_width": "initial"}, layout=widgets.Layout(width="260px"),
+        value=value,
+        min=lo,
+        max=hi,
+        step=step,
+        description=description,
+        readout_format=fmt,
+        continuous_update=True,
+        style={"description_width": "initial"},
+        layout=widgets.Layout(width="260px"),
     )
 
 
@@ -370,8 +386,9 @@ def player(explorer, frame_values, interval):
         explorer._render_frame(frame_values[i])
         return []
 
-    anim = FuncAnimation(explorer.figure, frame, frames=len(frame_values), interval=interval,
-                         blit=False, repeat=True)
+    anim = FuncAnimation(
+        explorer.figure, frame, frames=len(frame_values), interval=interval, blit=False, repeat=True
+    )
     return HTML(plotting.animation_html(anim))
 
 

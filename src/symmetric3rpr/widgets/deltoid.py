@@ -73,8 +73,12 @@ class DeltoidExplorer(Explorer):
         beta = bifurcation_values(m)
         self._draw_cusp_count(ax_count, m, beta)
 
-        self.shown = {"cusps": cusp_points(m), "cusp_angles": angles, "bifurcation_values": beta,
-                      "hypocycloid": hypo}
+        self.shown = {
+            "cusps": cusp_points(m),
+            "cusp_angles": angles,
+            "bifurcation_values": beta,
+            "hypocycloid": hypo,
+        }
         lines = [
             f"b = {m.b:g}, d = {m.d:g}, h = {m.h:g}: cusp angles ψ = "
             + ", ".join(f"{a / DEG:.2f}°" for a in angles),
@@ -83,8 +87,10 @@ class DeltoidExplorer(Explorer):
         if hypo:
             centre, radius = deltoid_circle(m)
             self.shown["circle"] = (centre, radius)
-            lines.append(f"C is a hypocycloid inscribed in the circle of centre "
-                         f"({centre[0]:.4g}, {centre[1]:.4g}) and radius {radius:.4g}")
+            lines.append(
+                f"C is a hypocycloid inscribed in the circle of centre "
+                f"({centre[0]:.4g}, {centre[1]:.4g}) and radius {radius:.4g}"
+            )
         return lines
 
     @staticmethod
@@ -94,8 +100,7 @@ class DeltoidExplorer(Explorer):
         ax.plot(psi, critical_r(m, psi), color=plotting.S1_COLOR, lw=1.5)
         ax.plot(angles, cusp_radii(m), "ko", ms=4)
         ax.set_xlim(-np.pi / 2, np.pi / 2)
-        ax.set_xticks([-np.pi / 2, -np.pi / 4, 0, np.pi / 4, np.pi / 2],
-                      ["-π/2", "-π/4", "0", "π/4", "π/2"])
+        ax.set_xticks([-np.pi / 2, -np.pi / 4, 0, np.pi / 4, np.pi / 2], ["-π/2", "-π/4", "0", "π/4", "π/2"])
         ax.set_xlabel("ψ")
         ax.set_ylabel("r")
         ax.set_title("Γ: r = r_Γ(ψ), cusp angles (14)", fontsize=10)
@@ -108,8 +113,15 @@ class DeltoidExplorer(Explorer):
         ax.plot(c, cusp_count(m, c), color="k", lw=1.5, drawstyle="steps-post")
         for k, bk in enumerate(beta, start=1):
             ax.axvline(bk, color=plotting.BIFURCATION_COLORS[k - 1], ls="--", lw=1)
-            ax.text(bk, 3.05 + 0.12 * (k - 1), f" β{k}", fontsize=9,
-                    color=plotting.BIFURCATION_COLORS[k - 1], ha="left", va="bottom")
+            ax.text(
+                bk,
+                3.05 + 0.12 * (k - 1),
+                f" β{k}",
+                fontsize=9,
+                color=plotting.BIFURCATION_COLORS[k - 1],
+                ha="left",
+                va="bottom",
+            )
         ax.set_xlim(0.0, top)
         ax.set_ylim(-0.2, 3.4)
         ax.set_yticks([0, 1, 2, 3])

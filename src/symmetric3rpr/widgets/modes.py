@@ -87,17 +87,21 @@ class AssemblyModeExplorer(Explorer):
             ax.set_title(head + ": singular", fontsize=10, color="darkred")
         else:
             ax.set_title(f"{head}\naspect {aspect:+d}, label {label}", fontsize=10)
-        lines = [f"pose (ψ, r, g) = ({values['psi']:.0f}°, {r:.3g}, {g:.3g}): "
-                 f"ρ² = ({rho_sq[0]:.4g}, {rho_sq[1]:.4g}, {rho_sq[2]:.4g}), ν = {nu:.4g}, "
-                 f"(δ2, δ3) = ({delta[0]:.4g}, {delta[1]:.4g})"]
+        lines = [
+            f"pose (ψ, r, g) = ({values['psi']:.0f}°, {r:.3g}, {g:.3g}): "
+            f"ρ² = ({rho_sq[0]:.4g}, {rho_sq[1]:.4g}, {rho_sq[2]:.4g}), ν = {nu:.4g}, "
+            f"(δ2, δ3) = ({delta[0]:.4g}, {delta[1]:.4g})"
+        ]
         if aspect is not None:
             lines.append(f"aspect {aspect:+d}, label {label}")
         p = canonical_pose(psi, r, g)
         on_characteristic = bool(np.min(np.abs(characteristic_r(m, p[0]) - p[1])) < SINGULAR_TOL)
         self.shown["on_characteristic"] = on_characteristic
         if on_characteristic and aspect is not None:
-            lines.append("the pose is on a characteristic surface, the boundary between two labels "
-                         "(its joint point is on S1): the label there is a convention")
+            lines.append(
+                "the pose is on a characteristic surface, the boundary between two labels "
+                "(its joint point is on S1): the label there is a convention"
+            )
         return lines
 
     def _render_section(self, nu, delta):
@@ -113,34 +117,55 @@ class AssemblyModeExplorer(Explorer):
         """Every solution of the direct kinematics, tagged with its label and aspect; the status line."""
         m, ax = self.manipulator, self.axes[2]
         current = np.array(canonical_pose(*pose), dtype=float)
-        solutions = [{**s, "current": bool(np.allclose(s["pose"], current, atol=_SAME_POSE))}
-                     for s in solutions]
+        solutions = [
+            {**s, "current": bool(np.allclose(s["pose"], current, atol=_SAME_POSE))} for s in solutions
+        ]
         self.shown["solutions"] = solutions
         self.shown["joint_point_singular"] = any(s["aspect"] is None for s in solutions)
         for i, s in enumerate(solutions):
             colour = _LABEL_COLOURS[s["label"]] if s["label"] is not None else "k"
-            plotting.draw_manipulator(ax, m, s["pose"], color=colour, label_points=False,
-                                      alpha=1.0 if s["current"] else 0.45, base=i == 0)
+            plotting.draw_manipulator(
+                ax,
+                m,
+                s["pose"],
+                color=colour,
+                label_points=False,
+                alpha=1.0 if s["current"] else 0.45,
+                base=i == 0,
+            )
             centre = m.platform(*s["pose"]).mean(axis=0)
             tag = "S" if s["aspect"] is None else f"{s['label']}{'+' if s['aspect'] > 0 else '−'}"
-            ax.text(*centre, tag, ha="center", va="center", fontsize=9,
-                    fontweight="bold" if s["current"] else "normal", color=colour)
+            ax.text(
+                *centre,
+                tag,
+                ha="center",
+                va="center",
+                fontsize=9,
+                fontweight="bold" if s["current"] else "normal",
+                color=colour,
+            )
         ax.set_title(f"{len(solutions)} assembly modes at these leg lengths", fontsize=10)
         plural = "" if len(solutions) == 1 else "s"
         return f"{len(solutions)} solution{plural} of the direct kinematics: " + "; ".join(
             f"ψ = {s['pose'][0] / DEG:.1f}°, r = {s['pose'][1] + 0.0:.3g}, g = {s['pose'][2] + 0.0:.3g} → "
             + ("singular" if s["aspect"] is None else f"aspect {s['aspect']:+d}, label {s['label']}")
             + (" (this pose)" if s["current"] else "")
-            for s in solutions)
+            for s in solutions
+        )
 
     def _classify(self, m, psi, r, g):
         """(label, aspect) of a pose (:func:`classify_pose`), or (None, None) with a message if singular."""
         c = classify_pose(m, (psi, r, g))
         if c["singular"] is not None:
-            where = ("on Σ2 (g = 0)" if c["singular"] == "Sigma2" else
-                     f"on Σ1 (r = r_Γ(ψ) = {critical_r(m, psi):.4g})")
-            self.message = (f"this pose is singular, {where}: it belongs to no aspect and has no "
-                            f"label; the direct kinematics has a multiple solution here")
+            where = (
+                "on Σ2 (g = 0)"
+                if c["singular"] == "Sigma2"
+                else f"on Σ1 (r = r_Γ(ψ) = {critical_r(m, psi):.4g})"
+            )
+            self.message = (
+                f"this pose is singular, {where}: it belongs to no aspect and has no "
+                f"label; the direct kinematics has a multiple solution here"
+            )
         return c["label"], c["aspect"]
 
 

@@ -37,7 +37,16 @@ __all__ = ["PathExplorer", "path_explorer", "path_player"]
 _GOAL_RANGES = [(-90.0, 89.0), (-2.0, 2.0), (-2.0, 2.0)]  # the goal sliders: psi (degrees), r, g
 _GOAL_WHAT = "(psi in degrees in [-90, 89], r in [-2, 2], g in [-2, 2])"
 PLAN, LOOP = "plan", "loop around a cusp"  # the two modes
-_PLAN_CONTROLS = ("start_by", "start_label", "start_psi", "start_r", "start_g", "goal_psi", "goal_r", "goal_g")
+_PLAN_CONTROLS = (
+    "start_by",
+    "start_label",
+    "start_psi",
+    "start_r",
+    "start_g",
+    "goal_psi",
+    "goal_r",
+    "goal_g",
+)
 _LOOP_CONTROLS = ("rho1_sq", "cusp", "start_label")
 
 
@@ -90,8 +99,16 @@ class PathExplorer(Explorer):
     figsize = (11.0, 3.6)
     max_frames = 120
 
-    def __init__(self, m=None, start_label=START_LABEL, goal=GOAL_DEGREES, *, mode=PLAN,
-                 rho1_sq=EXAMPLE_LOOP_RHO1_SQ, cusp=EXAMPLE_LOOP_CUSP):
+    def __init__(
+        self,
+        m=None,
+        start_label=START_LABEL,
+        goal=GOAL_DEGREES,
+        *,
+        mode=PLAN,
+        rho1_sq=EXAMPLE_LOOP_RHO1_SQ,
+        cusp=EXAMPLE_LOOP_CUSP,
+    ):
         self.manipulator = m = manipulator_or_example(m)
         goal = numbers_in_ranges("goal", goal, _GOAL_RANGES, _GOAL_WHAT)
         self.plan = None
@@ -114,24 +131,29 @@ class PathExplorer(Explorer):
     def _controls(goal):
         """The controls, at the goal ``(psi in degrees, r, g)``."""
         controls = {
-            "mode": widgets.ToggleButtons(options=[PLAN, LOOP], value=PLAN, description="mode",
-                                          style={"button_width": "130px"}),
+            "mode": widgets.ToggleButtons(
+                options=[PLAN, LOOP], value=PLAN, description="mode", style={"button_width": "130px"}
+            ),
             "rho1_sq": slider("slice ρ1²", EXAMPLE_LOOP_RHO1_SQ, 0.5, 10.0, 0.1),
-            "cusp": widgets.ToggleButtons(options=[1, 2, 3], value=EXAMPLE_LOOP_CUSP, description="cusp",
-                                          style={"button_width": "36px"}),
-            "start_by": widgets.ToggleButtons(options=["label", "pose"], value="label",
-                                              description="start by", style={"button_width": "60px"}),
-            "start_label": widgets.ToggleButtons(options=[0, 1, 2, 3], value=3,
-                                                 description="start label",
-                                                 style={"button_width": "36px"}),
+            "cusp": widgets.ToggleButtons(
+                options=[1, 2, 3], value=EXAMPLE_LOOP_CUSP, description="cusp", style={"button_width": "36px"}
+            ),
+            "start_by": widgets.ToggleButtons(
+                options=["label", "pose"],
+                value="label",
+                description="start by",
+                style={"button_width": "60px"},
+            ),
+            "start_label": widgets.ToggleButtons(
+                options=[0, 1, 2, 3], value=3, description="start label", style={"button_width": "36px"}
+            ),
             "start_psi": slider("start ψ (°)", 0.0, -90.0, 89.0, 1.0, ".0f"),
             "start_r": slider("start r", 0.5, -2.0, 2.0, 0.01),
             "start_g": slider("start g", 0.5, -2.0, 2.0, 0.01),
             "goal_psi": slider("goal ψ (°)", goal[0], -90.0, 89.0, 1.0, ".0f"),
             "goal_r": slider("goal r", goal[1], -2.0, 2.0, 0.05),
             "goal_g": slider("goal g", goal[2], -2.0, 2.0, 0.05),
-            "frame": widgets.IntSlider(value=0, min=0, max=1, description="sample",
-                                       continuous_update=True),
+            "frame": widgets.IntSlider(value=0, min=0, max=1, description="sample", continuous_update=True),
         }
         for name in ("start_psi", "start_r", "start_g", "goal_psi", "goal_r", "goal_g", "rho1_sq"):
             controls[name].continuous_update = False  # re-plan when the slider is released
@@ -149,8 +171,10 @@ class PathExplorer(Explorer):
         except ValueError:
             return 0.0, 0.5, 0.5
         psi, r, g = (float(v) for v in canonical_pose(*start))
-        return (float(np.clip(round(psi / DEG, 6), -90.0, 89.0)),
-                *(float(np.clip(v, -2.0, 2.0)) for v in (r, g)))
+        return (
+            float(np.clip(round(psi / DEG, 6), -90.0, 89.0)),
+            *(float(np.clip(v, -2.0, 2.0)) for v in (r, g)),
+        )
 
     def planning_controls(self):
         """The names of the controls whose change re-plans."""
@@ -196,8 +220,9 @@ class PathExplorer(Explorer):
     def _loop(self, values):
         """The loop of the current controls (cusp_loop); its refusals (ValueError) become the message."""
         self._enable(LOOP, True)
-        return cusp_loop(self.manipulator, values["rho1_sq"], int(values["cusp"]),
-                         start_label=int(values["start_label"]))
+        return cusp_loop(
+            self.manipulator, values["rho1_sq"], int(values["cusp"]), start_label=int(values["start_label"])
+        )
 
     def render(self, values):
         loop = values["mode"] == LOOP
@@ -275,31 +300,51 @@ class PathExplorer(Explorer):
         self._dynamic += ax_plane.plot(*self._plane_points[i], "o", color="k", ms=7, zorder=10)
         self._dynamic.append(ax_dist.axvline(i, color="k", lw=1.0))
         loop = self.solutions is not None
-        phase = f"{self.solutions.count[i]} solution(s) of its aspect" if loop else \
-            ("rising along (1, 1, 1)", "at the working level", "coming down")[plan.phase[i]]
-        self._dynamic.append(ax_pose.text(  # a title that moves with the frames
-            0.5, 1.02, f"sample {i + 1}/{len(plan)}: label {plan.labels[i]}, {phase}",
-            transform=ax_pose.transAxes, ha="center", va="bottom", fontsize=10))
+        phase = (
+            f"{self.solutions.count[i]} solution(s) of its aspect"
+            if loop
+            else ("rising along (1, 1, 1)", "at the working level", "coming down")[plan.phase[i]]
+        )
+        self._dynamic.append(
+            ax_pose.text(  # a title that moves with the frames
+                0.5,
+                1.02,
+                f"sample {i + 1}/{len(plan)}: label {plan.labels[i]}, {phase}",
+                transform=ax_pose.transAxes,
+                ha="center",
+                va="bottom",
+                fontsize=10,
+            )
+        )
         dist = self.distances
-        self.shown = {"sample": i, "pose": pose, "label": int(plan.labels[i]),
-                      "min_distances": dist.min(axis=0), "plan": plan}
+        self.shown = {
+            "sample": i,
+            "pose": pose,
+            "label": int(plan.labels[i]),
+            "min_distances": dist.min(axis=0),
+            "plan": plan,
+        }
         return [
             self._summary(plan),
             f"smallest distances along the way: |g| ≥ {dist[:, 0].min():.3g} (to Σ2), "
             f"|r − r_Γ(ψ)| ≥ {dist[:, 1].min():.3g} (to Σ1); min |det J| = {plan.min_abs_det:.3g}",
             f"sample {i + 1}: ψ = {pose[0] / DEG:.1f}°, r = {pose[1]:.3f}, g = {pose[2]:.3f}, "
-            f"label {plan.labels[i]}, " + (f"ρ1² = {plan.rho_sq[i, 0]:.4g}" if loop else
-                                           f"ν = {plan.nu_samples[i]:.4g}"),
+            f"label {plan.labels[i]}, "
+            + (f"ρ1² = {plan.rho_sq[i, 0]:.4g}" if loop else f"ν = {plan.nu_samples[i]:.4g}"),
         ]
 
     def _summary(self, plan):
         """The first status line: what is shown."""
         if self.solutions is None:
-            return (f"plan: start label {plan.start_label} → goal label {plan.goal_label}, aspect "
-                    f"{plan.aspect:+d}, working level ν = {plan.nu:.4g}, {len(plan)} samples")
-        return (f"loop around cusp {self.values()['cusp']} of the slice ρ1² = {plan.rho_sq[0, 0]:.4g}: "
-                f"label {plan.start_label} → label {plan.goal_label} at the same leg lengths, aspect "
-                f"{plan.aspect:+d}, {len(plan)} samples")
+            return (
+                f"plan: start label {plan.start_label} → goal label {plan.goal_label}, aspect "
+                f"{plan.aspect:+d}, working level ν = {plan.nu:.4g}, {len(plan)} samples"
+            )
+        return (
+            f"loop around cusp {self.values()['cusp']} of the slice ρ1² = {plan.rho_sq[0, 0]:.4g}: "
+            f"label {plan.start_label} → label {plan.goal_label} at the same leg lengths, aspect "
+            f"{plan.aspect:+d}, {len(plan)} samples"
+        )
 
     def _clear(self):
         super()._clear()
@@ -341,8 +386,9 @@ def _draw_plan_in_plane(ax, m, plan):
     plotting.draw_path(ax, plan, annotate=False)
     ax.set_xlabel("δ2")
     ax.set_ylabel("δ3")
-    ax.set_title(f"ν = {plan.nu:.4g}: start ■ (label {plan.start_label}), goal ★ (label {plan.goal_label})",
-                 fontsize=9)
+    ax.set_title(
+        f"ν = {plan.nu:.4g}: start ■ (label {plan.start_label}), goal ★ (label {plan.goal_label})", fontsize=9
+    )
 
 
 def _draw_loop_in_slice(ax, plan, solutions):
@@ -350,8 +396,9 @@ def _draw_loop_in_slice(ax, plan, solutions):
     plotting.draw_cusp_loop(ax, plan, solutions)
     ax.set_xlabel("ρ2²")
     ax.set_ylabel("ρ3²")
-    ax.set_title(f"slice ρ1² = {plan.rho_sq[0, 0]:.4g}: label {plan.start_label} → {plan.goal_label} at ■",
-                 fontsize=9)
+    ax.set_title(
+        f"slice ρ1² = {plan.rho_sq[0, 0]:.4g}: label {plan.start_label} → {plan.goal_label} at ■", fontsize=9
+    )
 
 
 def path_explorer(m=None, start_label=START_LABEL, goal=GOAL_DEGREES, **loop):

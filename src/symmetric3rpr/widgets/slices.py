@@ -73,8 +73,9 @@ class SliceExplorer(Explorer):
         controls = {
             "rho1_sq": slider("ρ1²", 0.0, 0.0, c_max, 0.05),
             "nu": slider("ν", 0.0, 0.0, nu_max, 0.1),
-            "shade_cells": widgets.Checkbox(value=False, description="shade cells", indent=False,
-                                            layout=widgets.Layout(width="120px")),
+            "shade_cells": widgets.Checkbox(
+                value=False, description="shade cells", indent=False, layout=widgets.Layout(width="120px")
+            ),
         }
         set_checked(controls, {"rho1_sq": rho1_sq, "nu": nu, "shade_cells": shade_cells})
         super().__init__(controls)
@@ -147,16 +148,19 @@ class SliceExplorer(Explorer):
         self.shown.update(cusps_drawn=drawn, cusp_count=expected)
         ax.set_title(f"ρ1² = {c:.2f}: {drawn} cusp{'s' if drawn != 1 else ''}", fontsize=10)
         at_beta = np.isclose(c, beta, rtol=1e-9, atol=1e-12)
-        line = (f"slice ρ1² = {c:.3g} (S1 blue, S2 red): {drawn} cusp(s) drawn; "
-                f"Section IV counts {expected} "
-                f"(β = {', '.join(f'{v:.4g}' for v in beta)})")
+        line = (
+            f"slice ρ1² = {c:.3g} (S1 blue, S2 red): {drawn} cusp(s) drawn; "
+            f"Section IV counts {expected} "
+            f"(β = {', '.join(f'{v:.4g}' for v in beta)})"
+        )
         if at_beta.any():
             line += "; c is a bifurcation value: the cusp there is the origin of its half-line"
         elif drawn != expected:
             line += " — MISMATCH"
         n, count_line = self._count_at(ax, "slice", lambda xy: np.array([c, xy[0], xy[1]]))
-        ax.set_title(f"ρ1² = {c:.2f}: {drawn} cusp{'s' if drawn != 1 else ''}, {n} solutions at +",
-                     fontsize=10)
+        ax.set_title(
+            f"ρ1² = {c:.2f}: {drawn} cusp{'s' if drawn != 1 else ''}, {n} solutions at +", fontsize=10
+        )
         lines = [line, count_line]
         if shade:
             lines.append(self._shade(ax, "slice", c))
@@ -169,10 +173,20 @@ class SliceExplorer(Explorer):
         self.shown["lowest_nu"] = nu_min
         if k < nu_min:
             ax.set_axis_off()
-            text = (f"ν = {k:.3g} is below the joint space: every pose has "
-                    f"ρ1² + ρ2² + ρ3² ≥ {nu_min:.4g}, so the section is empty")
-            ax.text(0.5, 0.5, "\n".join(wrap(text, 40)), transform=ax.transAxes,
-                    ha="center", va="center", color="darkred", fontsize=10)
+            text = (
+                f"ν = {k:.3g} is below the joint space: every pose has "
+                f"ρ1² + ρ2² + ρ3² ≥ {nu_min:.4g}, so the section is empty"
+            )
+            ax.text(
+                0.5,
+                0.5,
+                "\n".join(wrap(text, 40)),
+                transform=ax.transAxes,
+                ha="center",
+                va="center",
+                color="darkred",
+                fontsize=10,
+            )
             self.shown["section_empty"] = True
             self.message = text
             return []
@@ -183,8 +197,11 @@ class SliceExplorer(Explorer):
         self.shown.update(section_empty=False, cusps_in_section=inside)
         n, count_line = self._count_at(ax, "section", lambda xy: joint_from_nu_delta(k, xy))
         ax.set_title(f"section ν = {k:.2f}: {n} solutions at +", fontsize=10)
-        lines = [f"section ν = {k:.3g}: {inside} of the 3 cusps of C lie in the joint space "
-                 f"(ν ≥ {nu_min:.4g} is needed for a section to exist)", count_line]
+        lines = [
+            f"section ν = {k:.3g}: {inside} of the 3 cusps of C lie in the joint space "
+            f"(ν ≥ {nu_min:.4g} is needed for a section to exist)",
+            count_line,
+        ]
         if shade:
             lines.append(self._shade(ax, "section", k))
         return lines
@@ -226,5 +243,8 @@ def slice_player(frames=None, m=None, shade_cells=True):
     cs = np.linspace(0.0, 0.75 * c_max, n)
     nus = np.linspace(2.0, 14.0, n)
     shade = explorer.values()["shade_cells"]
-    return player(explorer, [{"rho1_sq": float(c), "nu": float(k), "shade_cells": shade}
-                             for c, k in zip(cs, nus, strict=True)], interval=200)
+    return player(
+        explorer,
+        [{"rho1_sq": float(c), "nu": float(k), "shade_cells": shade} for c, k in zip(cs, nus, strict=True)],
+        interval=200,
+    )
