@@ -104,3 +104,24 @@ def distance_to_c(m, point, n=2048, zooms=8):
             best = min(best, float(v[j]))
             lo, hi = x[max(j - 1, 0)], x[min(j + 1, 100)]
     return best
+
+
+def exactly_inside_deltoid(m, delta):
+    """Whether points (..., 2) of the (delta2, delta3) plane are strictly inside C, decided exactly:
+    the discriminant of the cubic (9) in rational arithmetic on the floats as given (independent of
+    the package's floating-point `inside_deltoid`, whose sign is rounding next to C)."""
+    b, d, h = (Fraction(float(v)) for v in (m.b, m.d, m.h))
+    flags = []
+    for d2, d3 in np.reshape(delta, (-1, 2)):
+        d2, d3 = Fraction(float(d2)), Fraction(float(d3))
+        c3, c2 = d2 * h, b * h * h - b * d3 + d2 * d
+        c1, c0 = 2 * b * d * h - b * b * h + d2 * h, -b * d3 + d2 * d + b * d * d - b * b * d
+        disc = (
+            18 * c3 * c2 * c1 * c0
+            - 4 * c2**3 * c0
+            + c2 * c2 * c1 * c1
+            - 4 * c3 * c1**3
+            - 27 * c3 * c3 * c0 * c0
+        )
+        flags.append(disc > 0)
+    return np.reshape(flags, np.shape(delta)[:-1])

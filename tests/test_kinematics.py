@@ -13,7 +13,7 @@ from symmetric3rpr.kinematics import EXACT_DISTANCE, real_cubic_roots
 from symmetric3rpr.singularities import critical_r, deltoid_normals
 
 from .conftest import fewer_examples, geometries, pose_distance, poses
-from .kinematics_support import distance_to_c, exact_solutions
+from .kinematics_support import distance_to_c, exact_solutions, exactly_inside_deltoid
 
 REL = 1e-9
 
@@ -288,6 +288,8 @@ def _check_count_near_c(m, rho):
     point = np.array([(rho[1] - rho[0]) / 4, (rho[2] - rho[0]) / 4])  # correctly rounded
     distance = distance_to_c(m, point) - 16 * EPS * float(np.max(np.abs(point)))  # a lower bound
     COUNTED["points"] += 1
+    # inside_deltoid is exact for the floats as given (its docstring), at every distance
+    assert bool(inside_deltoid(m, point)) == bool(exactly_inside_deltoid(m, point)), (m, rho.tolist())
     if distance > EXACT_DISTANCE * rounding:
         COUNTED["beyond the bound"] += 1
         assert counted in allowed, (m, rho.tolist(), exact, distance / rounding)

@@ -2,7 +2,6 @@
 
 import itertools
 import math
-from fractions import Fraction
 
 import numpy as np
 import pytest
@@ -18,6 +17,7 @@ from symmetric3rpr.example_plan import example_start, paper_example_plan
 from symmetric3rpr.planning import MAX_SAMPLES, PathPlan, plan_scale
 
 from .conftest import fewer_examples, geometries, pose_distance
+from .kinematics_support import exactly_inside_deltoid
 from .segment_replay import replay_segments
 
 
@@ -185,27 +185,6 @@ def test_issue_20_a_plan_is_verified_between_its_samples():
     goal = [-0.37607013541029244, -0.4038516860291128, 1.4783988912245385]
     plan = plan_path(m, start, goal, max_step=0.5)
     check_plan(m, plan, start, goal)
-
-
-def exactly_inside_deltoid(m, delta):
-    """Whether points (..., 2) of the (delta2, delta3) plane are strictly inside C, decided exactly:
-    the discriminant of the cubic (9) in rational arithmetic on the floats as given (independent of
-    the package's floating-point `inside_deltoid`, whose sign is rounding next to C)."""
-    b, d, h = (Fraction(float(v)) for v in (m.b, m.d, m.h))
-    flags = []
-    for d2, d3 in np.reshape(delta, (-1, 2)):
-        d2, d3 = Fraction(float(d2)), Fraction(float(d3))
-        c3, c2 = d2 * h, b * h * h - b * d3 + d2 * d
-        c1, c0 = 2 * b * d * h - b * b * h + d2 * h, -b * d3 + d2 * d + b * d * d - b * b * d
-        disc = (
-            18 * c3 * c2 * c1 * c0
-            - 4 * c2**3 * c0
-            + c2 * c2 * c1 * c1
-            - 4 * c3 * c1**3
-            - 27 * c3 * c3 * c0 * c0
-        )
-        flags.append(disc > 0)
-    return np.reshape(flags, np.shape(delta)[:-1])
 
 
 def crossings(m, plan):

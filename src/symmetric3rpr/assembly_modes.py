@@ -51,6 +51,8 @@ and against a dense sampling of :math:`C`.
 
 from __future__ import annotations
 
+from fractions import Fraction
+
 import numpy as np
 
 from ._validation import choice, finite_array, finite_scalar, last_axis, level, takes_manipulator
@@ -221,7 +223,13 @@ def inside_deltoid(m, delta):
 
     Inside :math:`C` the cubic (9) has three distinct real roots, outside one:
     the sign of the discriminant of its homogeneous form (which has no root at
-    infinity to worry about) decides.
+    infinity to worry about) decides. The sign is decided exactly for the floats as given:
+    the discriminant in floating point where it exceeds a bound of its rounding (that of the
+    coefficients of (9), carried through the discriminant's partial derivatives, plus that of
+    its five terms), and in rational arithmetic (:class:`fractions.Fraction`) at the other
+    points, which lie within rounding of :math:`C`, or next to a cusp, where the discriminant's
+    gradient vanishes (there, 1e4 roundings from :math:`C`, the floating-point sign alone can
+    be wrong).
 
     Parameters
     ----------
@@ -237,7 +245,62 @@ def inside_deltoid(m, delta):
     delta = finite_array("delta", delta)
     if delta.ndim == 0 or delta.shape[-1] != 2:
         raise ValueError(f"delta must have shape (2,) or (..., 2), got shape {delta.shape}")
-    return deltoid_discriminant_unchecked(m, delta) > 0
+    disc, bound = _discriminant_and_bound(m, delta)
+    inside = np.asarray(disc > 0)
+    doubt = np.abs(disc) <= bound
+    if np.any(doubt):
+        inside[doubt] = [_exactly_inside(m, point) for point in delta[doubt]]
+    return inside[()] if inside.ndim == 0 else inside
+
+
+def _discriminant_and_bound(m, delta):
+    """The discriminant of (9) at ``delta`` (..., 2) and a bound of its rounding error.
+
+    The coefficients of (9) (:meth:`Manipulator.cubic_coefficients`) are sums of at most four
+    products, each rounded: they are within ``8u`` times the sum of the absolute values of their
+    terms (``u`` the unit roundoff) of the exact ones. That error moves the discriminant by at
+    most its partial derivatives, taken in absolute values at ``|a_i| + e_i`` (a bound over the
+    box), times the errors; its own evaluation rounds by at most ``16u`` times the sum of its
+    five terms. The bound is twice the total. All are divided by a power of 2 when the
+    coefficients are huge (as :func:`deltoid_discriminant` does; exact).
+    """
+    d2, d3 = np.abs(delta[..., 0]), np.abs(delta[..., 1])
+    b, d, h = m.b, abs(m.d), abs(m.h)
+    coef = np.moveaxis(m.cubic_coefficients(delta[..., 0], delta[..., 1]), -1, 0)
+    sums = np.stack(
+        [
+            d2 * h,
+            d2 * d + b * d3 + b * h * h,
+            d2 * h + 2 * b * d * h + b * b * h,
+            d2 * d + b * d3 + b * d * d + b * b * d,
+        ]
+    )
+    size = float(np.max(sums, initial=0.0))
+    scale = 2.0 ** -np.frexp(size)[1] if size > 1e60 else 1.0
+    coef, sums = coef * scale, sums * scale
+    disc, terms = cubic_discriminant_unchecked(*coef, with_scale=True)
+    u = 0.5 * np.finfo(float).eps
+    err = 8 * u * sums
+    a3, a2, a1, a0 = np.abs(coef) + err
+    partial = (
+        18 * a2 * a1 * a0 + 4 * a1**3 + 54 * a3 * a0 * a0,
+        18 * a3 * a1 * a0 + 12 * a2 * a2 * a0 + 2 * a2 * a1 * a1,
+        18 * a3 * a2 * a0 + 2 * a2 * a2 * a1 + 12 * a3 * a1 * a1,
+        18 * a3 * a2 * a1 + 4 * a2**3 + 54 * a3 * a3 * a0,
+    )
+    return disc, 2.0 * (sum(p * e for p, e in zip(partial, err, strict=True)) + 16 * u * terms)
+
+
+def _exactly_inside(m, point):
+    """Whether ``point`` (2,) is strictly inside C: the discriminant of (9) in rational arithmetic."""
+    b, d, h = (Fraction(float(v)) for v in (m.b, m.d, m.h))
+    d2, d3 = (Fraction(float(v)) for v in point)
+    c3, c2 = d2 * h, d2 * d - b * d3 + b * h * h
+    c1, c0 = d2 * h + 2 * b * d * h - b * b * h, d2 * d - b * d3 + b * d * d - b * b * d
+    disc = (
+        18 * c3 * c2 * c1 * c0 - 4 * c2**3 * c0 + c2 * c2 * c1 * c1 - 4 * c3 * c1**3 - 27 * c3 * c3 * c0 * c0
+    )
+    return disc > 0
 
 
 @takes_manipulator
