@@ -549,3 +549,34 @@ def test_psi_r_solutions_are_those_of_the_direct_kinematics(m, pose):
         m.psi_r_solutions(delta[0], delta[1], delta_err=-1.0)
     with pytest.raises(ValueError, match="delta2"):
         m.psi_r_solutions(np.nan, delta[1])
+
+
+@given(
+    geometries(),
+    st.floats(-np.pi / 2, np.pi / 2, exclude_max=True),
+    st.floats(-2.0, 2.0),
+    st.sampled_from([-1e-6, -1e-8, -1e-10, 1e-10, 1e-8]),
+    st.sampled_from([-12, -6, 6, 12]),
+)
+@example(Manipulator(1.0, 0.0, 1.0), 0.3, 0.5, -1e-8, -12)
+def test_counts_do_not_depend_on_the_unit(m, psi, r, g2_rel, k):
+    """Direct kinematics is equivariant under a change of unit (issue 20: a fixed term in the
+    S2 test made a tiny manipulator see real solutions that its unit-size twin has not).
+
+    The joint point of (psi, r) with g^2 = g2_rel (r^2 + rho1^2 / 4) (complex g where negative,
+    next to S2), and the same point for the manipulator scaled by 2**k (exact in floating point,
+    so every relative rounding is the same): the counts agree, and the solutions scale exactly.
+    """
+    c, s = np.cos(psi), np.sin(psi)
+    a = np.array([0.0, m.b * c, m.d * c + m.h * s])
+    e2 = (a - r) ** 2
+    g2 = g2_rel * (r * r + float(e2.max()))
+    rho = 4.0 * (e2 + g2)
+    assume(np.all(rho > 0))
+    unit = 2.0**k
+    twin = Manipulator(m.b * unit, m.d * unit, m.h * unit)
+    sols, twin_sols = m.direct_kinematics(rho), twin.direct_kinematics(rho * unit * unit)
+    assert np.array_equal(np.isnan(sols[:, 0]), np.isnan(twin_sols[:, 0])), (sols, twin_sols)
+    real = ~np.isnan(sols[:, 0])
+    np.testing.assert_array_equal(twin_sols[real, 0], sols[real, 0])
+    np.testing.assert_array_equal(twin_sols[real, 1:] / unit, sols[real, 1:])
