@@ -10,7 +10,9 @@ up to a dozen levels before naming one that works.
 
 Then hard levels: 1e-4, 1e-6 and 1e-8 relative above and below every bifurcation value of
 the example and of one random geometry, and at the values themselves: the time of each and
-whether it was refused.
+whether it was refused. Last, the refusals that cells' module docstring states: random geometries
+in the ranges of the tests' strategy (numpy seed 7) until 16 positive bifurcation values, each
+level 1e-2, 1e-4, 1e-6, 1e-8 relative above a value and at it; how many of the 16 were refused.
 
 With CELLS_BASELINE set to the `src` directory of another checkout (e.g. `git archive` of
 main), the paper's slices and section are timed with that version too, interleaved in this
@@ -139,7 +141,31 @@ def hard_levels():
                 )
 
 
+def refusals_near_bifurcations(count=16, seed=7):
+    """How many levels near bifurcation values slice_cells refuses (cells' module docstring)."""
+    rng = np.random.default_rng(seed)
+    betas = []
+    for _ in range(1000):  # a bound: far more draws than 16 values need
+        if len(betas) >= count:
+            break
+        h = rng.uniform(0.05, 3.0) * rng.choice([-1.0, 1.0])
+        m = Manipulator(rng.uniform(0.3, 3.0), rng.uniform(-2.5, 4.0), h)
+        betas += [(m, float(v)) for v in m.bifurcation_values() if v > 0][: count - len(betas)]
+    for rel in (1e-2, 1e-4, 1e-6, 1e-8, 0.0):
+        refused, t0 = 0, time.perf_counter()
+        for m, beta in betas:
+            try:
+                slice_cells(m, beta * (1 + rel))
+            except ValueError:
+                refused += 1
+        print(
+            f"slice_cells at beta * (1 + {rel:g}), {len(betas)} bifurcation values of random "
+            f"geometries (seed {seed}): {refused} refused, {time.perf_counter() - t0:.1f} s"
+        )
+
+
 if __name__ == "__main__":
     main()
     against_baseline()
     hard_levels()
+    refusals_near_bifurcations()

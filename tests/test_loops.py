@@ -28,6 +28,7 @@ from symmetric3rpr.loops import (
 from symmetric3rpr.planning import PathPlan, plan_scale
 
 from .conftest import pose_distance
+from .segment_replay import replay_segments
 from .test_planning import crossings, newton_step, rho_sq_and_jacobian
 
 MAX_STEP = 0.01  # plan_path's default relative to plan_scale(m), which cusp_loop's follows
@@ -123,7 +124,14 @@ def check_loop(m, plan, c, cusp, encircle=True, away=0.1):
     assert np.all(np.sign(dets) == np.sign(dets[0])) and plan.aspect == np.sign(dets[0]) == 1
     # No closer to a singularity than a tenth of the ends' |det J| (the loops measured reach 0.27).
     assert np.min(np.abs(dets)) >= away * min(abs(dets[0]), abs(dets[-1]))
-    assert plan.min_abs_det == pytest.approx(np.min(np.abs(dets)), rel=1e-6)
+    # min_abs_det is the minimum along the loop (issue 20): at most the samples', at least the
+    # minimum over the equal sub-steps of the independent segment replay over 1.5 ** 2 (each factor
+    # of det J moves by at most half its value per sub-step of the package's check)
+    sampled = float(np.min(np.abs(dets)))
+    assert plan.min_abs_det <= sampled * (1 + 1e-6)
+    segments_ok, least = replay_segments(m, plan.rho_sq, plan.poses)
+    assert np.all(segments_ok), f"segments {np.flatnonzero(~segments_ok)[:5]} fail the replay"
+    assert plan.min_abs_det >= min(least, sampled) / 1.5**2 * (1 - 1e-6)
     # S2 never met, S1 met twice: six real solutions inside the wedge, two outside, and no other
     # change of their number (crossing S2 would change it); none with g near 0.
     all_sols = m.direct_kinematics(plan.rho_sq)

@@ -40,6 +40,7 @@ from .coordinates import (
 from .example import paper_example
 from .kinematics import EXACT_DISTANCE
 from .planning import DEFAULT_MAX_STEP, PathPlan, plan_path, plan_scale
+from .segments import verify_segments
 from .singularities import (
     arc_label,
     critical_r,
@@ -499,6 +500,9 @@ def _make_loop(m, geo, label, radius, step, encircle):
     rho_sq = _slice_joint(geo.c, delta)
     goal, labels = _loop_checks(m, geo, label, poses, rho_sq, encircle, step)
     det = jacobian_determinant(m, poses[:, 0], poses[:, 1], poses[:, 2])
+    check = verify_segments(m, rho_sq, poses, scale=scale)
+    if not check.all_ok:
+        raise _LoopFailed(f"segment {int(check.failed[0])} fails its verification between samples")
     return PathPlan(
         manipulator=m,
         start=poses[0].copy(),
@@ -515,7 +519,7 @@ def _make_loop(m, geo, label, radius, step, encircle):
         goal_label=int(labels[-1]),
         aspect=int(np.sign(det[0])),
         margin=float(np.min(np.abs(poses[:, 2]))),
-        min_abs_det=float(np.min(np.abs(det))),
+        min_abs_det=min(float(np.min(np.abs(det))), float(np.min(check.min_abs_det))),
         max_step=max_step,
         scale=scale,
     )
