@@ -109,11 +109,11 @@ a power of :math:`c - \beta_i`; where two vertices are closer than about :math:`
 drawing, the order in which the curves leave a vertex (they are tangent there) is below
 rounding. At :math:`c = \beta_i` itself the cusp is on :math:`S_2` and ends its arc, and the
 cell it bounds just above has shrunk to that point: the cells are those on either side
-without it. Measured with the boundary of the joint space (random geometries as in the
-tests, seed 7, 16 bifurcation values, every returned level checked against a raster of
-counts), levels refused at :math:`10^{-2}`, :math:`10^{-4}`, :math:`10^{-6}` and
-:math:`10^{-8}` relative of a :math:`\beta_i` and at :math:`\beta_i`: 0, 3, 3, 2 and 0 of 16
-each (``benchmarks/bench_cells.py`` times such levels). Very small slices of thin
+without it. Measured (``benchmarks/bench_cells.py``, ``refusals_near_bifurcations``, which
+re-measures it: random geometries in the ranges of the tests' strategy, numpy seed 7, 16
+positive bifurcation values), levels refused at :math:`10^{-2}`, :math:`10^{-4}`,
+:math:`10^{-6}` and :math:`10^{-8}` relative above a :math:`\beta_i` and at :math:`\beta_i`:
+0, 4, 10, 10 and 2 of 16 (2026-12-21). Very small slices of thin
 geometries (:math:`|h| \approx 0.05`, :math:`c \approx 10^{-8}`, where :math:`S_1` comes
 within :math:`c` of a line :math:`\rho_i^2 = 0`) are refused too, and so are some ordinary
 levels of extreme geometries (e.g. :math:`b, d, h = 2.43956, 0, 0.05`, :math:`c = 0.16217`;
