@@ -446,12 +446,12 @@ def test_thin_triangles_every_label_pair(h):
     about 1e3 to 1e5 at these starts), a plan is returned only where its segments are confirmed
     (issue 20): every pair plans with its labels or is refused because a segment could not be
     confirmed, never with another error; at h = 1e-4 most pairs plan (25 of 32 when written), at
-    h = 1e-6 none is confirmed today (r about 1e5: notes/lead.md, session 4), and a refusal takes
-    the planner about 15 s there (its seven rounds of refinement)."""
+    h = 1e-6 none is confirmed today (r about 1e5: notes/lead.md, session 4): there most segments
+    fail, so the planner stops refining after two rounds and says that a finer step does not help."""
     m = Manipulator(1.0, 0.3, h)
     planned = 0
-    # At h = 1e-6 each refusal costs the planner its seven rounds of refinement (about 15 s):
-    # one pair per aspect there.
+    # At h = 1e-6 each refusal costs the planner two rounds of planning and checking: one pair
+    # per aspect there.
     pairs = list(itertools.product(range(4), repeat=2)) if h >= 1e-4 else [(0, 3)]
     for asp in (1, -1):
         for ls, lg in pairs:
@@ -462,6 +462,7 @@ def test_thin_triangles_every_label_pair(h):
                     plan = plan_path(m, start, goal)
                 except ValueError as exc:
                     assert "fails its verification between samples" in str(exc)
+                    assert h >= 1e-4 or "a finer step does not help" in str(exc)
                     continue
             else:
                 plan = plan_path(m, start, goal)

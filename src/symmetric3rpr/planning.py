@@ -488,7 +488,7 @@ def plan_path(m, start, goal, *, margin=None, nu=None, max_step=None, limits=Non
     if limits is not None:
         return _plan_in_stroke(m, start, goal, limits, margin, nu, max_step)
     start, goal, margin, max_step, scale, asp = _check_plan_inputs(m, start, goal, margin, max_step)
-    step = max_step
+    step, failing = max_step, []
     for _ in range(_REFINES + 1):
         plan = _route_plan(m, start, goal, margin, nu, (max_step, step, scale), asp)
         check = verify_segments(m, plan.rho_sq, plan.poses, scale=scale)
@@ -496,13 +496,35 @@ def plan_path(m, start, goal, *, margin=None, nu=None, max_step=None, limits=Non
             return dataclasses.replace(
                 plan, min_abs_det=min(plan.min_abs_det, float(np.min(check.min_abs_det)))
             )
+        failing.append(len(check.failed) / len(check.ok))
+        if _everywhere(failing):
+            break
         step *= 0.5
     raise ValueError(
-        f"the plan from start = {tuple(start)} to goal = {tuple(goal)} fails its verification between samples "
-        f"(segments {check.failed[:5].tolist()}) down to max_step = {step:g}: the sub-stepped continuation "
-        f"could not confirm that the pose stays in its aspect along them for {m!r} (a plan is returned only "
-        f"when every segment is confirmed); give leg-length limits (limits=) or move the start or the goal"
+        f"the plan from start = {start.tolist()} to goal = {goal.tolist()} fails its verification between samples "
+        f"(segments {check.failed[:5].tolist()}, {failing[-1]:.0%} of them) at max_step = {step:g}: the "
+        f"sub-stepped continuation could not confirm that the pose stays in its aspect along them for "
+        f"{m!r} (a plan is returned only when every segment is confirmed)"
+        + (_EVERYWHERE if _everywhere(failing) else "")
+        + "; give leg-length limits (limits=) or move the start or the goal"
     )
+
+
+_EVERYWHERE = (
+    "; most segments fail at two steps in a row, so a finer step does not help: along this route "
+    "the leg lengths determine the pose only to far more than the check's rounding (thin triangles "
+    "far out in r)"
+)
+
+
+def _everywhere(failing):
+    """Whether refining stops: more than half the segments failed in each of the last two rounds.
+
+    A pose that leaves its aspect between two samples fails a few segments, and halving the step
+    finds a route or keeps failing a few; failures all along the path are the conditioning of
+    the poses (the legs far longer than the triangle is high), which a finer step does not cure.
+    """
+    return len(failing) >= 2 and min(failing[-2:]) > 0.5
 
 
 def _route_plan(m, start, goal, margin, nu, steps, asp):
@@ -517,7 +539,7 @@ def _route_plan(m, start, goal, margin, nu, steps, asp):
         level, delta, psi, r = _working_level(m, route, (ps, pg), (nu_s, nu_g), nu, margin, (max_step, scale))
     except Stalled as exc:
         raise ValueError(
-            f"no path from start = {tuple(start)} to goal = {tuple(goal)} could be continued: it comes within "
+            f"no path from start = {np.asarray(start).tolist()} to goal = {np.asarray(goal).tolist()} could be continued: it comes within "
             f"rounding of a singularity for {m!r}. Move the start or the goal away from Sigma_1"
         ) from exc
     except TooManySamples as exc:
@@ -723,7 +745,7 @@ def _plan_in_stroke(m, start, goal, limits, margin, nu, max_step):
         )
     start, goal, _, max_step, scale, asp = _check_plan_inputs(m, start, goal, None, max_step)
     lim = _stroke_limits_for(m, start, goal, limits)
-    step = max_step
+    step, failing = max_step, []
     for _ in range(_REFINES + 1):
         try:
             poses, phase = stroke_path(m, start, goal, lim, step, scale)
@@ -733,11 +755,15 @@ def _plan_in_stroke(m, start, goal, limits, margin, nu, max_step):
         check = verify_segments(m, rho_sq, poses, scale=scale)
         if check.all_ok:
             break
+        failing.append(len(check.failed) / len(check.ok))
+        if _everywhere(failing):
+            break
         step *= 0.5
-    else:
+    if not check.all_ok:
         raise ValueError(
-            f"the path inside limits {lim!r} could not be verified on its segments down to "
+            f"the path inside limits {lim!r} could not be verified on its segments at "
             f"max_step = {step:g}: start or goal is too close to a singularity or to a limit"
+            + (_EVERYWHERE if _everywhere(failing) else "")
         )
     rho_sq = np.clip(rho_sq, lim.lo_sq, lim.hi_sq)  # rounding only: the poses are strictly inside
     corners = np.flatnonzero(np.diff(phase) != 0)
