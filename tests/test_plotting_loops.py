@@ -142,6 +142,6 @@ def test_refusals(plan):
     with pytest.raises(TypeError, match="^frames must be an integer"):
         plotting.animate_cusp_loop(plan, frames=2.0)
     assert len(plotting.draw_loop_solutions(new_axes(), loop_solutions(plan))) == 3
-    with pytest.raises(ValueError, match="solutions must be a LoopSolutions"):
+    with pytest.raises(TypeError, match="^solutions must be a LoopSolutions"):
         plotting.draw_loop_margins(new_axes(), plan)
     assert len(plotting.draw_loop_margins(new_axes(), loop_solutions(plan))) == 2

@@ -124,6 +124,29 @@ def _modulo_half_turn(psi_deg):
     return out
 
 
+def _loop_axis(ax, solutions):
+    """The checked axes and solutions of a drawing along a loop, its plan, abscissae and cuts."""
+    ax = check_axes(ax)
+    if not isinstance(solutions, LoopSolutions):
+        raise TypeError(
+            f"solutions must be a LoopSolutions (loops.loop_solutions), got {type(solutions).__name__}"
+        )
+    s, cuts = _along(solutions)
+    return ax, solutions.plan, s, cuts
+
+
+def _along_the_loop(ax, plan, cuts, fontsize):
+    """The abscissa along a loop (start, the two arcs crossed, end), its label, ticks and grid."""
+    ax.set_xlim(-0.04, 1.04)
+    if cuts:
+        ax.set_xticks(
+            [0.0, *cuts, 1.0], ["start", f"arc {plan.start_label}", f"arc {plan.goal_label}", "end"]
+        )
+    ax.set_xlabel("along the loop (not to scale)", fontsize=fontsize)
+    ax.tick_params(labelsize=fontsize)
+    ax.grid(True, axis="y", lw=0.4, alpha=0.4)
+
+
 def draw_loop_solutions(ax, solutions, *, fontsize=9, legend=True):
     r"""Draw :math:`\psi` of the three solutions of the manipulator's aspect along a loop.
 
@@ -149,13 +172,7 @@ def draw_loop_solutions(ax, solutions, *, fontsize=9, legend=True):
         The manipulator's curve, then the two others (:math:`\psi` in degrees).
     """
     legend = flag("legend", legend)
-    ax = check_axes(ax)
-    if not isinstance(solutions, LoopSolutions):
-        raise TypeError(
-            f"solutions must be a LoopSolutions (loops.loop_solutions), got {type(solutions).__name__}"
-        )
-    plan = solutions.plan
-    s, cuts = _along(solutions)
+    ax, plan, s, cuts = _loop_axis(ax, solutions)
     psi = _modulo_half_turn(np.degrees(solutions.poses[..., 0]))
     lines = ax.plot(s, psi[:, 0], color=PLATFORM_COLOR, lw=2.4, zorder=5, label="manipulator")
     for j in (1, 2):
@@ -167,15 +184,8 @@ def draw_loop_solutions(ax, solutions, *, fontsize=9, legend=True):
     ax.plot(np.zeros(3), psi[0], "o", ms=5, mfc="white", mec="k", zorder=6)
     ax.axhline(psi[0, solutions.arrives_at], color=GLIDE_COLOR, lw=0.8, ls="-.", zorder=1)
     ax.plot(1.0, psi[-1, 0], "*", color=GLIDE_COLOR, ms=10, zorder=6)
-    ax.set_xlim(-0.04, 1.04)
-    if cuts:
-        ax.set_xticks(
-            [0.0, *cuts, 1.0], ["start", f"arc {plan.start_label}", f"arc {plan.goal_label}", "end"]
-        )
-    ax.set_xlabel("along the loop (not to scale)", fontsize=fontsize)
+    _along_the_loop(ax, plan, cuts, fontsize)
     ax.set_ylabel("ψ (degrees, modulo 180)", fontsize=fontsize)
-    ax.tick_params(labelsize=fontsize)
-    ax.grid(True, axis="y", lw=0.4, alpha=0.4)
     if legend:
         ax.legend(loc="center left", bbox_to_anchor=(0.0, 0.32), fontsize=fontsize, framealpha=0.9)
     return lines
@@ -204,13 +214,7 @@ def draw_loop_margins(ax, solutions, *, fontsize=9, legend=True):
         The curves of :math:`\det J / (512\,bh)` and of :math:`g`.
     """
     legend = flag("legend", legend)
-    ax = check_axes(ax)
-    if not isinstance(solutions, LoopSolutions):
-        raise ValueError(
-            f"solutions must be a LoopSolutions (loops.loop_solutions), got {type(solutions).__name__}"
-        )
-    plan = solutions.plan
-    s, cuts = _along(solutions)
+    ax, plan, s, cuts = _loop_axis(ax, solutions)
     lines = ax.plot(
         s, solutions.det_j, color=_DET_COLOR, lw=2.0, zorder=5, gid="det_j", label=r"$\det J\,/\,(512\,bh)$"
     )
@@ -225,14 +229,7 @@ def draw_loop_margins(ax, solutions, *, fontsize=9, legend=True):
     ax.set_ylim(-0.25 * top, 1.15 * top) if min(
         np.min(solutions.det_j), np.min(solutions.g)
     ) > 0 else ax.set_ylim(-1.15 * top, 1.15 * top)
-    ax.set_xlim(-0.04, 1.04)
-    if cuts:
-        ax.set_xticks(
-            [0.0, *cuts, 1.0], ["start", f"arc {plan.start_label}", f"arc {plan.goal_label}", "end"]
-        )
-    ax.set_xlabel("along the loop (not to scale)", fontsize=fontsize)
-    ax.tick_params(labelsize=fontsize)
-    ax.grid(True, axis="y", lw=0.4, alpha=0.4)
+    _along_the_loop(ax, plan, cuts, fontsize)
     if legend:
         ax.legend(loc="lower center", ncol=2, fontsize=fontsize, framealpha=0.9)
     return lines
