@@ -542,11 +542,11 @@ def _closest_vertices(m, level, by_labels):
 def test_slices_of_random_geometries(m, kind, u, which, side):
     """The checks of the harness on slices of random geometries, every family of levels.
 
-    A level is refused only where two vertices of the slice are closer than 1e-6 of its size
-    (a cusp of S1, an arc end and a crossing of S2 with C clustered near a bifurcation value,
-    or a slice that is a speck of its window): there its smallest cell is below what double
-    precision resolves (module docstring), and the refusal names a level whose cells are
-    resolved. Whatever is returned passes every check: wrong cells are never accepted.
+    A level may be refused where the module docstring says so (vertices clustered near a
+    bifurcation value, a slice that is a speck of its window, some ordinary levels of extreme
+    geometries); the refusal says it is too close to a degenerate level and names a level that
+    passes every check. Whatever is returned passes every check: wrong cells are never accepted.
+    (Twenty examples in every profile: each costs two slices with every check and a raster.)
     """
     level = _level(m, kind, u, which, side)
     if level is None or level <= 0:
