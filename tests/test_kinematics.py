@@ -578,5 +578,7 @@ def test_counts_do_not_depend_on_the_unit(m, psi, r, g2_rel, k):
     sols, twin_sols = m.direct_kinematics(rho), twin.direct_kinematics(rho * unit * unit)
     assert np.array_equal(np.isnan(sols[:, 0]), np.isnan(twin_sols[:, 0])), (sols, twin_sols)
     real = ~np.isnan(sols[:, 0])
-    np.testing.assert_array_equal(twin_sols[real, 0], sols[real, 0])
-    np.testing.assert_array_equal(twin_sols[real, 1:] / unit, sols[real, 1:])
+    # equal, but for numbers that a scaling takes into the subnormal range (below tiny, 2**-1022)
+    tiny = np.finfo(float).tiny
+    np.testing.assert_allclose(twin_sols[real, 0], sols[real, 0], rtol=0, atol=tiny)
+    np.testing.assert_allclose(twin_sols[real, 1:] / unit, sols[real, 1:], rtol=0, atol=tiny / min(unit, 1.0))

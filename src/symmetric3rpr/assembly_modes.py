@@ -110,8 +110,10 @@ def characteristic_r(m, psi):
     r"""The two characteristic curves of Section V, :math:`r = c_\pm(\psi)`.
 
     .. math::
-        c_\pm(\psi) = \frac{h(2d + b)\cos\psi + (h^2 + bd - d^2)\sin\psi}{4h}
-            \pm \frac{\sqrt{(h^2 + d^2)(h^2 + d^2 + b^2 - 2bd)}}{4|h|}
+        \begin{aligned}
+        c_\pm(\psi) &= \frac{h(2d + b)\cos\psi + (h^2 + bd - d^2)\sin\psi}{4h} \\
+            &\qquad \pm \frac{\sqrt{(h^2 + d^2)(h^2 + d^2 + b^2 - 2bd)}}{4|h|}
+        \end{aligned}
 
     (the paper writes :math:`4h` in the second term, assuming :math:`h > 0`).
     They are the points of the :math:`(\psi, r)` plane off :math:`\Gamma` that
@@ -226,7 +228,7 @@ def inside_deltoid(m, delta):
     infinity to worry about) decides. The sign is decided exactly for the floats as given:
     the discriminant in floating point where it exceeds a bound of its rounding (that of the
     coefficients of (9), carried through the discriminant's partial derivatives, plus that of
-    its five terms), and in rational arithmetic (:class:`fractions.Fraction`) at the other
+    its five terms), and in rational arithmetic (``fractions.Fraction``) at the other
     points, which lie within rounding of :math:`C`, or next to a cusp, where the discriminant's
     gradient vanishes (there, 1e4 roundings from :math:`C`, the floating-point sign alone can
     be wrong).

@@ -653,8 +653,9 @@ class Manipulator(ManipulatorBase):
         delta_err = np.finfo(float).eps * np.maximum(np.maximum(rho_sq[0], rho_sq[1]), rho_sq[2])
         psi, r = self._psi_r_solutions(delta2, delta3, delta_err)
         quarter = rho_sq[0] / 4.0
-        # r is known to the rounding of the problem's lengths: of the legs and of the triangle
-        size_sq = self.b * self.b + self.d * self.d + self.h * self.h
+        # r is known to the rounding of the problem's lengths (the triangle's among them), so
+        # r^2 to |r| times that: g^2 = rho1^2/4 - r^2 is 0 within 1e-12 of its terms and of |r| size
+        size = self.b + abs(self.d) + abs(self.h)
         # Per root k: g^2 from (4), within rounding of 0 it is 0 (on Sigma_2: relative to its terms,
         # so that a change of unit changes nothing, issue 20); the key is
         # psi where g is real, +inf elsewhere (NaN psi: no real root k).
@@ -662,7 +663,7 @@ class Manipulator(ManipulatorBase):
         for k in range(3):
             rr = r[k] * r[k]
             g2 = quarter - rr
-            real = g2 >= -1e-12 * (quarter + rr + size_sq)
+            real = g2 >= -1e-12 * (quarter + rr + np.abs(r[k]) * size)
             keys.append(np.where(real, psi[k], np.inf))
             rs.append(r[k])
             g2s.append(np.maximum(g2, 0.0))
