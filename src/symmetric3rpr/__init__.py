@@ -23,7 +23,7 @@ from .coordinates import *  # noqa: F403 -- the names of coordinates.__all__, li
 from .example import GOAL_POSE, paper_example
 from .kinematics import Manipulator
 from .planning import PathPlan, minimal_stroke, plan_path
-from .strokes import reachable_modes
+from .strokes import mode_change_stroke, reachable_modes
 
 __all__ = [
     "Manipulator",
@@ -32,6 +32,7 @@ __all__ = [
     "PathPlan",
     "reachable_modes",
     "minimal_stroke",
+    "mode_change_stroke",
     "paper_example",
     "GOAL_POSE",
     "coordinates",

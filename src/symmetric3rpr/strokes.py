@@ -41,6 +41,31 @@ three-dimensional grid of the workspace) and the replay of every plan check the 
 :math:`1/2`, moves :math:`\psi` along the arc on the middle line :math:`\lambda = \mu = 1/2`, then
 sets :math:`\lambda, \mu` to the goal's: every point has its legs strictly inside the limits and
 :math:`\det J` of the aspect's sign.
+
+**The least stroke of a change of assembly mode** (:func:`mode_change_stroke`). With
+:math:`\rho_{\min} = 0` and one upper limit :math:`\rho_{\max} = R` for all legs
+(:math:`\ell_i = 0`, :math:`u_j = R^2/4`), the conditions above reduce to
+:math:`\max_j |a_j(\psi) - r| < R/2` (the pair conditions follow from it:
+:math:`e_j^2 - e_i^2 \le e_j^2 < u`), with :math:`r` on the aspect's side of
+:math:`r_\Gamma(\psi)` (equation (11)). So an angle :math:`\psi` is admissible exactly when
+:math:`R > \rho_\star(\psi) = 2\inf_r \max_j |a_j(\psi) - r|` over that side: a one-dimensional
+minimax whose minimiser is the mid-range of the :math:`a_j`, or the boundary :math:`r_\Gamma`
+when the mid-range is on the other side. In closed form (:func:`admissible_stroke`),
+:math:`\rho_\star = \max(\max_j a_j - \min_j a_j,\ 2(\max_j a_j - r_\Gamma))` where the aspect is
+:math:`r < r_\Gamma`, and :math:`\max(\max_j a_j - \min_j a_j,\ 2(r_\Gamma - \min_j a_j))` where it is
+:math:`r > r_\Gamma`; it depends on the geometry and the aspect only, not on the joint point. Two
+modes of an aspect at a joint point with longest leg :math:`L` (all its modes have the same legs)
+are joined inside :math:`[0, R]` exactly when :math:`R \ge L` and :math:`\rho_\star < R` all along
+one of the two arcs of the circle between their angles. A mode's own angle has
+:math:`\rho_\star < L` (its :math:`g > 0`), so the arc's maximum that matters is at an interior local
+maximum of :math:`\rho_\star`, and the least stroke of the pair is
+:math:`\max(L, \min_{\text{arcs}} \max_{\text{peaks on the arc}} \rho_\star)`: joined for every
+:math:`R` above it, for none below. The peaks (local maxima) of :math:`\rho_\star` are found on the
+:data:`PSI_SAMPLES` angles and refined by the zooms above (to :math:`10^{-10}` rad), once per
+aspect for any number of joint points. :math:`\rho_\star` is a maximum of smooth functions of
+:math:`\psi`, so its peaks are smooth maxima and their values are exact to rounding. What can be
+missed is a peak within one sample interval of a higher one (the zoom keeps the higher), which
+matters only for a mode whose angle lies between the two.
 """
 
 from __future__ import annotations
@@ -55,10 +80,12 @@ from ._validation import (
     count,
     finite_array,
     finite_vector,
+    flag,
     last_axis,
     positive_scalar,
     takes_manipulator,
 )
+from .cells import slice_cells, solution_count
 from .singularities import SINGULAR_TOL, critical_r, singularity_distances
 
 __all__ = [
@@ -74,6 +101,10 @@ __all__ = [
     "least_stroke",
     "NoStrokePath",
     "stroke_bands",
+    "admissible_stroke",
+    "mode_pair_strokes",
+    "mode_change_stroke",
+    "mode_change_chart",
 ]
 
 PSI_SAMPLES = 4096
@@ -643,6 +674,315 @@ def least_stroke(m, start, goal, rho_min=0.0):
         mid = 0.5 * (low + high)
         low, high = (low, mid) if _feasible(m, p, lo_sq, mid) else (mid, high)
     return high, low
+
+
+@takes_manipulator
+def admissible_stroke(m, psi, aspect):
+    r"""The least common upper limit :math:`\rho_\star(\psi)` of the legs at which the angle ``psi`` is admissible.
+
+    With :math:`\rho_{\min} = 0`: the angle :math:`\psi` carries an admissible pose of aspect
+    ``aspect`` (some :math:`r` on its side of :math:`\Gamma`, equation (11), and :math:`g > 0` with
+    every leg of (4)-(6) below :math:`\rho_{\max}`) exactly when :math:`\rho_{\max} > \rho_\star(\psi)`
+    (module docstring):
+
+    .. math::
+        \rho_\star(\psi) = 2 \inf_{r} \max_j |a_j(\psi) - r|
+        = \max\big(\max_j a_j - \min_j a_j,\ 2 s\,(m_s - r_\Gamma(\psi))\big),
+
+    the infimum over the aspect's side, :math:`s = +1` and :math:`m_s = \max_j a_j` where the side
+    is :math:`r < r_\Gamma`, :math:`s = -1` and :math:`m_s = \min_j a_j` where it is
+    :math:`r > r_\Gamma`.
+
+    Parameters
+    ----------
+    m : Manipulator
+    psi : array_like
+        Angles (the representatives :math:`g > 0` of the poses), any shape.
+    aspect : {+1, -1}
+
+    Returns
+    -------
+    ndarray
+        :math:`\rho_\star(\psi)`, shaped as ``psi``; :math:`\rho_\star(\psi + \pi)` of one aspect is
+        :math:`\rho_\star(\psi)` of the other.
+    """
+    aspect = choice("aspect", aspect, (1, -1))
+    return _admissible_stroke(m, finite_array("psi", psi), _side(m, aspect))
+
+
+def _admissible_stroke(m, psi, side):
+    a = _offsets(m, psi)
+    top, bottom = np.max(a, axis=0), np.min(a, axis=0)
+    wall = 2.0 * (top - critical_r(m, psi)) if side > 0 else 2.0 * (critical_r(m, psi) - bottom)
+    return np.maximum(top - bottom, wall)
+
+
+def _stroke_peaks(m, side):
+    r"""The peaks (local maxima) of :math:`\rho_\star` over one turn: angles in [0, 2 pi) and values.
+
+    The discrete local maxima on :data:`PSI_SAMPLES` angles, each refined as the minima of the
+    width are (:func:`_refined_minima`): :data:`_ZOOM_POINTS` points over its two neighbouring
+    intervals, then over two spacings about the best, :data:`_ZOOM_LEVELS` times.
+    """
+    step = _TWO_PI / PSI_SAMPLES
+    grid = np.arange(PSI_SAMPLES) * step
+    f = _admissible_stroke(m, grid, side)
+    idx = np.flatnonzero((f >= np.roll(f, 1)) & (f > np.roll(f, -1)))
+    best, high = grid[idx], f[idx]
+    lo, hi = best - step, best + step
+    frac = np.linspace(0.0, 1.0, _ZOOM_POINTS)
+    rows = np.arange(len(idx))
+    for _ in range(_ZOOM_LEVELS if len(idx) else 0):
+        x = lo[:, None] + frac * (hi - lo)[:, None]
+        v = _admissible_stroke(m, x, side)
+        k = np.argmax(v, axis=1)
+        better = v[rows, k] > high
+        best, high = np.where(better, x[rows, k], best), np.maximum(high, v[rows, k])
+        spacing = (hi - lo) / (_ZOOM_POINTS - 1)
+        lo, hi = best - spacing, best + spacing
+    return np.mod(best, _TWO_PI), high
+
+
+def _regular_modes(m, rho_sq):
+    """The solutions (n, 6, 3), representatives g > 0, and the aspect of each row (0: NaN or singular)."""
+    sols = m.direct_kinematics(rho_sq).reshape(-1, 6, 3)
+    neg = sols[..., 2] < 0
+    sols = np.where(neg[..., None], sols * [1.0, -1.0, -1.0] + [np.pi, 0.0, 0.0], sols)
+    gap = critical_r(m, np.nan_to_num(sols[..., 0])) - sols[..., 1]
+    with np.errstate(invalid="ignore"):
+        regular = (sols[..., 2] > SINGULAR_TOL * _size(m)) & (np.abs(gap) > SINGULAR_TOL * _size(m))
+    asp = np.where(regular, np.sign(m.b * m.h) * np.sign(np.nan_to_num(gap)), 0).astype(int)
+    return sols, asp
+
+
+_UPPER = np.array([(i, j) for i in range(6) for j in range(i + 1, 6)])  # the 15 pairs of rows
+
+
+def _pair_strokes(m, rho_sq):
+    """mode_pair_strokes without the checks: (n, 15) over the pairs _UPPER, for points (n, 3)."""
+    sols, asp = _regular_modes(m, rho_sq)
+    peaks = [_stroke_peaks(m, _side(m, a)) for a in (1, -1)]
+    width = max(1, max(len(x) for x, _ in peaks))
+    at = np.full((2, width), np.nan)
+    value = np.full((2, width), -np.inf)
+    for k, (x, v) in enumerate(peaks):
+        at[k, : len(x)], value[k, : len(x)] = x, v
+    legs = np.sqrt(np.max(rho_sq, axis=-1))[:, None]
+    i, j = _UPPER[:, 0], _UPPER[:, 1]
+    same = (asp[:, i] != 0) & (asp[:, i] == asp[:, j])
+    table = np.where(asp[:, i] > 0, 0, 1)[..., None]  # (n, 15, 1): the aspect's row of the peaks
+    start = np.nan_to_num(sols[:, i, 0])[..., None]
+    turn = np.mod(np.nan_to_num(sols[:, j, 0])[..., None] - start, _TWO_PI)
+    ahead = np.mod(at[table[..., 0]] - start, _TWO_PI) < turn  # the peak on the counterclockwise arc
+    vals = value[table[..., 0]]
+    ccw = np.max(np.where(ahead, vals, -np.inf), axis=-1)
+    cw = np.max(np.where(ahead, -np.inf, vals), axis=-1)
+    return np.where(same, np.maximum(legs, np.minimum(ccw, cw)), np.nan)
+
+
+_CHUNK = 8192  # joint points per block of mode_pair_strokes (its temporaries are (block, 15, peaks))
+
+
+def _joint(rho_sq):
+    rho_sq = last_axis("rho_sq", rho_sq, 3)
+    if np.any(rho_sq < 0):
+        raise ValueError(f"rho_sq must be nonnegative (squared leg lengths), got a minimum {rho_sq.min()!r}")
+    return rho_sq
+
+
+@takes_manipulator
+def mode_pair_strokes(m, rho_sq):
+    r"""The least stroke that joins each pair of assembly modes at joint points, with :math:`\rho_{\min} = 0`.
+
+    For two regular modes of one aspect at a joint point whose longest leg is :math:`L`: the
+    infimum of the common upper limits :math:`\rho_{\max}` for which a path joins them with no
+    singularity and every leg in :math:`[0, \rho_{\max}]`,
+
+    .. math::
+        \max\Big(L,\ \min_{\text{two arcs } A} \max_{\psi \in A} \rho_\star(\psi)\Big),
+
+    :math:`A` the two arcs of the circle of :math:`\psi` between their angles and :math:`\rho_\star`
+    of :func:`admissible_stroke` (module docstring: the admissible set deforms onto the arcs where
+    :math:`\rho_\star < \rho_{\max}`). They are joined for every :math:`\rho_{\max}` above it and
+    for none below; at the value itself, only when it is :math:`L` with the arc's maximum below
+    :math:`L` (the pose's own legs are then the binding limit). Resolution: the peaks of
+    :math:`\rho_\star` on :data:`PSI_SAMPLES` angles, refined to :math:`10^{-10}` rad (module
+    docstring), so the values are exact to rounding but for a peak hidden within one sample
+    interval of a higher one. :func:`least_stroke` (bisection on :func:`same_component`) finds the
+    same within its 5e-4 (tests/test_strokes_chart.py).
+
+    Parameters
+    ----------
+    m : Manipulator
+    rho_sq : array_like, shape (3,) or (..., 3)
+        Joint points :math:`(\rho_1^2, \rho_2^2, \rho_3^2)`, nonnegative.
+
+    Returns
+    -------
+    ndarray, shape (..., 6, 6)
+        Symmetric, indexed by the rows of ``m.direct_kinematics(rho_sq)`` (NaN rows included); NaN
+        on the diagonal, for rows of different aspects, NaN rows and singular modes (within
+        ``SINGULAR_TOL * max(b, |d|, |h|)`` of :math:`\Sigma_1` or :math:`\Sigma_2`, which
+        :func:`reachable_modes` leaves alone).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from symmetric3rpr import Manipulator
+    >>> from symmetric3rpr.strokes import mode_pair_strokes
+    >>> strokes = mode_pair_strokes(Manipulator(1, 0, 1), [4, 4, 4])
+    >>> print(np.round(strokes[1, 2], 4), np.round(strokes[1, 5], 4), strokes[0, 1])
+    2.0 2.286 nan
+    """
+    rho_sq = _joint(rho_sq)
+    flat = rho_sq.reshape(-1, 3)
+    upper = np.concatenate(
+        [_pair_strokes(m, flat[k : k + _CHUNK]) for k in range(0, len(flat), _CHUNK)] or [np.zeros((0, 15))]
+    )
+    out = np.full((len(flat), 6, 6), np.nan)
+    out[:, _UPPER[:, 0], _UPPER[:, 1]] = upper
+    out[:, _UPPER[:, 1], _UPPER[:, 0]] = upper
+    return out.reshape(rho_sq.shape[:-1] + (6, 6))
+
+
+@takes_manipulator
+def mode_change_stroke(m, rho_sq, *, every=False):
+    r"""The least stroke that allows a change of assembly mode at joint points, with :math:`\rho_{\min} = 0`.
+
+    The least of :func:`mode_pair_strokes` over the pairs of modes of one aspect: the infimum of
+    the common upper limits :math:`\rho_{\max}` of the legs for which some two assembly modes at
+    the joint point are joined by a path with no singularity (:math:`\det J \ne 0`, Section III)
+    and every leg in :math:`[0, \rho_{\max}]`. With ``every``, the greatest over those pairs
+    instead: the least stroke at which every mode can reach every other mode of its aspect (on
+    one arc, joining is transitive: the pairs of three modes have two equal largest values).
+    Never less than the point's longest leg :math:`L` (the modes' own legs); equal to it where the
+    modes join as soon as the legs reach the point. Same resolution as :func:`mode_pair_strokes`;
+    vectorised (the peaks of :math:`\rho_\star` are computed once per call, then each point costs
+    its direct kinematics and a few comparisons; benchmarks/bench_strokes.py).
+
+    Parameters
+    ----------
+    m : Manipulator
+    rho_sq : array_like, shape (3,) or (..., 3)
+        Joint points, nonnegative.
+    every : bool
+        The stroke that joins every pair of modes of an aspect, not only some pair.
+
+    Returns
+    -------
+    float or ndarray, shape (...)
+        NaN where no aspect has two regular modes.
+
+    Examples
+    --------
+    The paper's example at :math:`\rho^2 = (4, 4, 4)`, all legs 2: two modes of each aspect are
+    joined with legs at most 2 (:func:`reachable_modes` groups them at 2.2), the third joins them
+    between 2.2 and 2.5:
+
+    >>> from symmetric3rpr import Manipulator, mode_change_stroke
+    >>> m = Manipulator(1, 0, 1)
+    >>> print(mode_change_stroke(m, [4, 4, 4]), round(mode_change_stroke(m, [4, 4, 4], every=True), 5))
+    2.0 2.28597
+    """
+    every = flag("every", every)
+    pairs = mode_pair_strokes(m, rho_sq)
+    flat = pairs.reshape(-1, 36)
+    reduce = np.fmax.reduce if every else np.fmin.reduce
+    out = reduce(flat, axis=-1) if flat.shape[0] else np.zeros(0)
+    out = out.reshape(pairs.shape[:-2])
+    return float(out) if out.ndim == 0 else out
+
+
+@takes_manipulator
+def mode_change_chart(m, rho1_sq, *, samples=161):
+    r"""A design chart: :func:`mode_change_stroke` over the six-solution cells of the slice :math:`\rho_1^2 = c`.
+
+    The cells of the slice (:func:`symmetric3rpr.cells.slice_cells`) with six solutions (three
+    assembly modes in each aspect), sampled on a ``samples`` x ``samples`` grid of the
+    :math:`(\rho_2^2, \rho_3^2)` plane over their bounding box; the grid points inside them (their
+    polygons, holes excluded, and six solutions by :func:`~symmetric3rpr.cells.solution_count`:
+    the polygons' chords may cut a sliver off the cell or add one) get the least stroke that allows a change of assembly mode, and
+    the least stroke that joins every mode of an aspect to every other.
+
+    Parameters
+    ----------
+    m : Manipulator
+    rho1_sq : float
+        The slice, as for :func:`~symmetric3rpr.cells.slice_cells`.
+    samples : int
+        Grid points per axis, 2 to 2001.
+
+    Returns
+    -------
+    dict
+        ``rho2_sq``, ``rho3_sq`` (samples,) the grid's axes; ``stroke`` (samples, samples),
+        indexed ``[rho3 index, rho2 index]``, :func:`mode_change_stroke`, NaN outside the cells;
+        ``every`` the same with ``every=True``; ``legs`` the longest leg :math:`L` of each grid point
+        (NaN outside); ``legs_suffice`` and ``every_legs_suffice`` where ``stroke``, ``every`` are
+        :math:`L` itself (no leg beyond the point's own); ``inside`` the grid points in the cells;
+        ``boundaries`` the cells' polygons (:attr:`~symmetric3rpr.cells.Cell.boundary`);
+        ``rho1_sq``.
+
+    Raises
+    ------
+    ValueError
+        If the slice has no six-solution cell (naming ``rho1_sq``), or as ``slice_cells``.
+    """
+    samples = count("samples", samples, 2, 2001)
+    six = [cell for cell in slice_cells(m, rho1_sq) if cell.count == 6]
+    if not six:
+        raise ValueError(f"rho1_sq = {rho1_sq!r} gives a slice with no six-solution cell")
+    outer = np.concatenate([cell.boundary[0] for cell in six])
+    lo, hi = outer.min(axis=0), outer.max(axis=0)
+    x, y = np.linspace(lo[0], hi[0], samples), np.linspace(lo[1], hi[1], samples)
+    xy = np.stack(np.meshgrid(x, y), axis=-1).reshape(-1, 2)
+    inside = np.zeros((samples, samples), dtype=bool)
+    for cell in six:
+        inside |= _in_cell(x, y, cell.boundary)
+    inside = inside.reshape(-1)
+    inside[inside] = (
+        solution_count(m, np.column_stack([np.full(int(inside.sum()), float(rho1_sq)), xy[inside]])) == 6
+    )
+    pts = np.column_stack([np.full(int(inside.sum()), float(rho1_sq)), xy[inside]])
+    pairs = mode_pair_strokes(m, pts).reshape(-1, 36)
+    out = {key: np.full(len(xy), np.nan) for key in ("stroke", "every", "legs")}
+    if len(pts):
+        out["stroke"][inside] = np.fmin.reduce(pairs, axis=-1)
+        out["every"][inside] = np.fmax.reduce(pairs, axis=-1)
+        out["legs"][inside] = np.sqrt(np.max(pts, axis=-1))
+    shape = (samples, samples)
+    out = {key: value.reshape(shape) for key, value in out.items()}
+    return {
+        "rho2_sq": x,
+        "rho3_sq": y,
+        **out,
+        "legs_suffice": out["stroke"] == out["legs"],
+        "every_legs_suffice": out["every"] == out["legs"],
+        "inside": inside.reshape(shape),
+        "boundaries": [cell.boundary for cell in six],
+        "rho1_sq": float(rho1_sq),
+    }
+
+
+def _grid_in_polygon(x, y, poly):
+    """Whether the points of the grid x (n,) by y (k,) are inside a closed polygon: (k, n), by the
+    crossing number (the rule of ``point_in_polygon``), one sorted row of crossings per y."""
+    a, b = poly, np.roll(poly, -1, axis=0)
+    straddle = (a[:, 1][:, None] > y) != (b[:, 1][:, None] > y)  # (edges, k)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        xc = a[:, 0][:, None] + (y - a[:, 1][:, None]) * ((b[:, 0] - a[:, 0]) / (b[:, 1] - a[:, 1]))[:, None]
+    xc = np.sort(np.where(straddle, xc, np.inf), axis=0)  # (edges, k), the crossings of each row first
+    total = np.count_nonzero(straddle, axis=0)
+    beyond = np.stack([total[row] - np.searchsorted(xc[:, row], x, side="right") for row in range(len(y))])
+    return beyond % 2 == 1
+
+
+def _in_cell(x, y, boundary):
+    """Whether the grid points x (n,) by y (k,) are inside a cell's outer polygon and outside its holes."""
+    inside = _grid_in_polygon(x, y, boundary[0])
+    for hole in boundary[1:]:
+        inside &= ~_grid_in_polygon(x, y, hole)
+    return inside
 
 
 @takes_manipulator
