@@ -289,7 +289,7 @@ def _interval(m, psi, lim, side):
     ai, aj = flat[_PAIRS[:, 0]], flat[_PAIRS[:, 1]]
     k = ai - aj
     c = ((lim.lo_sq[_PAIRS[:, 0]] - lim.hi_sq[_PAIRS[:, 1]]) / 4.0)[:, None]
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # a tiny k: no bound (+-inf)
         bound = 0.5 * (ai + aj - c / k)
     blocked = (k == 0) & (c >= 0)  # the pair's condition fails whatever r
     lower = np.max(np.where(k < 0, bound, np.where(blocked, np.inf, -np.inf)), axis=0)
@@ -918,7 +918,8 @@ def mode_change_chart(m, rho1_sq, *, samples=161):
         ``rho2_sq``, ``rho3_sq`` (samples,) the grid's axes; ``stroke`` (samples, samples),
         indexed ``[rho3 index, rho2 index]``, :func:`mode_change_stroke`, NaN outside the cells;
         ``every`` the same with ``every=True``; ``legs`` the longest leg :math:`L` of each grid point
-        (NaN outside); ``legs_suffice`` and ``every_legs_suffice`` where ``stroke``, ``every`` are
+        (NaN outside); ``stroke_ratio`` and ``every_ratio`` the strokes over :math:`L` (what a design
+        adds to the point's legs); ``legs_suffice`` and ``every_legs_suffice`` where ``stroke``, ``every`` are
         :math:`L` itself (no leg beyond the point's own); ``inside`` the grid points in the cells;
         ``boundaries`` the cells' polygons (:attr:`~symmetric3rpr.cells.Cell.boundary`);
         ``rho1_sq``.
@@ -956,6 +957,8 @@ def mode_change_chart(m, rho1_sq, *, samples=161):
         "rho2_sq": x,
         "rho3_sq": y,
         **out,
+        "stroke_ratio": out["stroke"] / out["legs"],
+        "every_ratio": out["every"] / out["legs"],
         "legs_suffice": out["stroke"] == out["legs"],
         "every_legs_suffice": out["every"] == out["legs"],
         "inside": inside.reshape(shape),

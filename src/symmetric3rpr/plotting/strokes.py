@@ -3,21 +3,25 @@ r"""Planning within a stroke (issue 21): the admissible bands of an aspect and t
 Draws what :func:`symmetric3rpr.strokes.stroke_bands` returns (the intervals of :math:`r` over
 :math:`\psi` where some :math:`g > 0` puts every leg inside the limits, their widths,
 :math:`\Gamma` and the assembly modes with their groups): nothing here is computed but where to
-write.
+write. The design chart (:func:`fig_mode_change_chart`) shades what
+:func:`symmetric3rpr.strokes.mode_change_chart` returns.
 """
 
 from __future__ import annotations
 
 import numpy as np
+from matplotlib.colors import Normalize
 
 from ..example import paper_example
-from ..strokes import stroke_bands
+from ..strokes import mode_change_chart, stroke_bands
 from .style import PI_TICKS, S1_COLOR, check_axes, check_manipulator, new_figure
 
 __all__ = [
     "draw_stroke_bands",
     "draw_stroke_widths",
     "fig_stroke_bands",
+    "draw_mode_change_chart",
+    "fig_mode_change_chart",
     "draw_plan_legs",
     "draw_plan_track",
     "fig_stroke_plans",
@@ -28,6 +32,8 @@ _WIDTH_COLORS = ("tab:red", "tab:orange", "tab:blue", "tab:green")
 _MODE_MARKERS = ("o", "s", "^", "D", "v", "P")
 _FREE_COLOR = "tab:orange"  # a plan without limits
 _LIMITED_COLOR = "tab:red"  # a plan inside a stroke
+_CHART_CMAP = "viridis"  # the design chart's least strokes
+_RATIO_LEVELS = (1.02, 1.05, 1.1, 1.2, 1.3, 1.5, 2.0)  # contours of stroke / the point's longest leg
 
 
 def _psi_axis(ax, psi):
@@ -128,6 +134,76 @@ def fig_stroke_bands(m=None, rho_sq=(4.0, 4.0, 4.0), rho_maxes=(2.2, 2.5), *, as
     draw_stroke_widths(right, bands)
     right.set_title("width of the admissible interval of r", fontsize=10)
     fig.tight_layout()
+    return fig
+
+
+def draw_mode_change_chart(ax, chart, key="stroke", *, norm=None, fontsize=8):
+    r"""Shade one map of :func:`symmetric3rpr.strokes.mode_change_chart` over the :math:`(\rho_2^2, \rho_3^2)` plane.
+
+    ``key`` ``"stroke"`` (the least stroke that allows some change of assembly mode) or ``"every"``
+    (that joins every mode of an aspect to every other); the cells' outlines; where the stroke
+    exceeds the point's own longest leg, contours of the ratio stroke / leg (what a design must
+    add to its legs). Returns the mesh (for a colour bar).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    chart : dict
+        From :func:`symmetric3rpr.strokes.mode_change_chart`.
+    key : {"stroke", "every"}
+    norm : matplotlib.colors.Normalize or None
+        The colour scale (shared by two maps); by default that of the values.
+    fontsize : float
+    """
+    check_axes(ax)
+    if key not in ("stroke", "every"):
+        raise ValueError(f'key must be "stroke" or "every", got {key!r}')
+    x, y, value = chart["rho2_sq"], chart["rho3_sq"], chart[key]
+    mesh = ax.pcolormesh(x, y, value, cmap=_CHART_CMAP, norm=norm, shading="nearest", rasterized=True)
+    for boundary in chart["boundaries"]:
+        for ring in boundary:
+            closed = np.vstack([ring, ring[:1]])
+            ax.plot(closed[:, 0], closed[:, 1], color="black", lw=1.0)
+    ratio = chart[f"{key}_ratio"]
+    levels = [lev for lev in _RATIO_LEVELS if np.nanmax(ratio, initial=1.0) > lev]
+    if levels:
+        lines = ax.contour(x, y, ratio, levels=levels, colors="white", linewidths=0.8)
+        ax.clabel(lines, fmt=lambda v: f"x{v:.2f}", fontsize=fontsize)
+    ax.set_xlabel(r"$\rho_2^2$")
+    ax.set_ylabel(r"$\rho_3^2$")
+    return mesh
+
+
+def fig_mode_change_chart(m=None, rho1_sq=(1.0, 4.0), *, samples=161):
+    r"""The design chart: the least stroke of a change of assembly mode over the six-solution cells of slices.
+
+    One row per slice :math:`\rho_1^2` of ``rho1_sq`` (a number or a sequence of at most four).
+    Left, the least common upper limit of the legs (:math:`\rho_{\min} = 0`) that lets some two
+    modes of an aspect join; right, the one that joins every mode of the aspect to every other;
+    one colour scale, white contours of the ratio to the point's own longest leg. Default: the
+    paper's example, the slices of Figures 5 and 6 (:math:`\rho_1^2 = 4` holds
+    :math:`\rho^2 = (4, 4, 4)`).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    m = paper_example() if m is None else check_manipulator(m)
+    levels = np.atleast_1d(np.asarray(rho1_sq, dtype=float)) if not isinstance(rho1_sq, str) else None
+    if levels is None or levels.ndim != 1 or not 1 <= len(levels) <= 4:
+        raise ValueError(f"rho1_sq must be a number or a sequence of one to four levels, got {rho1_sq!r}")
+    charts = [mode_change_chart(m, float(c), samples=samples) for c in levels]
+    norm = Normalize(min(np.nanmin(c["legs"]) for c in charts), max(np.nanmax(c["every"]) for c in charts))
+    fig = new_figure(2.6 * len(charts) + 0.3)
+    axes = np.atleast_2d(fig.subplots(len(charts), 2))
+    for (left, right), chart in zip(axes, charts, strict=True):
+        mesh = draw_mode_change_chart(left, chart, "stroke", norm=norm)
+        left.set_title(rf"$\rho_1^2 = {chart['rho1_sq']:g}$: some change", fontsize=9)
+        draw_mode_change_chart(right, chart, "every", norm=norm)
+        right.set_title(rf"$\rho_1^2 = {chart['rho1_sq']:g}$: every change", fontsize=9)
+    fig.tight_layout(rect=(0.0, 0.0, 0.86, 1.0))
+    bar = fig.add_axes((0.88, 0.12, 0.025, 0.76))
+    fig.colorbar(mesh, cax=bar, label=r"least stroke $\rho_{\max}$")
     return fig
 
 
