@@ -11,6 +11,13 @@ two modes of an aspect. Side by side in the same run: the unlimited plan_path be
 poses (the baseline), and direct_kinematics at the joint point (what reachable_modes costs on top
 of the solutions). Prints the median and the worst of each case over its calls, and the ratios.
 
+The design chart (strokes.mode_change_chart, mode_change_stroke): the chart of the paper's slices
+rho1^2 = 1 and 4 (161 x 161 grid), and, side by side on the same joint points (every 16th point
+of the six-solution cell of rho1^2 = 1 on a 41 x 41 grid, where some changes need more than the
+points' own legs), mode_change_stroke against its baseline:
+least_stroke (bisection on same_component) on every pair of modes of one aspect, the least of
+them per point.
+
 Run with `make bench`.
 """
 
@@ -21,7 +28,9 @@ import time
 
 import numpy as np
 
-from symmetric3rpr import Manipulator, minimal_stroke, plan_path, reachable_modes
+from symmetric3rpr import Manipulator, minimal_stroke, mode_change_stroke, plan_path, reachable_modes
+from symmetric3rpr.cells import slice_cells
+from symmetric3rpr.strokes import least_stroke, mode_change_chart
 
 GEOMETRIES = 8  # random geometries (seed 21)
 
@@ -100,6 +109,43 @@ def report(title, rows):
         )
 
 
+def baseline_stroke(m, rho_sq):
+    """The least stroke of some change of assembly mode by least_stroke on every pair of one aspect."""
+    sols = m.direct_kinematics(rho_sq)
+    sols = sols[~np.isnan(sols[:, 0])]
+    asp = np.sign(m.jacobian_determinant(sols[:, 0], sols[:, 1], sols[:, 2]))
+    pairs = [(i, j) for i in range(len(sols)) for j in range(i) if asp[i] == asp[j]]
+    return min(least_stroke(m, sols[i], sols[j])[0] for i, j in pairs)
+
+
+def chart_report():
+    m = Manipulator(1.0, 0.0, 1.0)
+    print("\nthe design chart, paper's example (medians of 3)")
+    for c in (1.0, 4.0):
+        t = timed(lambda c=c: mode_change_chart(m, c, samples=161))
+        cells = timed(lambda c=c: slice_cells(m, c))
+        chart = mode_change_chart(m, c, samples=161)
+        x, y = np.meshgrid(chart["rho2_sq"], chart["rho3_sq"])
+        pts = np.stack([np.full_like(x, c), x, y], axis=-1)[chart["inside"]]
+        alone = timed(lambda p=pts: mode_change_stroke(m, p))
+        print(
+            f"  mode_change_chart rho1^2 = {c:g}, 161 x 161 grid ({len(pts)} points in the cell): "
+            f"{1e3 * t:.1f} ms, of which slice_cells {1e3 * cells:.1f} ms; "
+            f"mode_change_stroke alone on those points {1e3 * alone:.1f} ms"
+        )
+    chart = mode_change_chart(m, 1.0, samples=41)
+    x, y = np.meshgrid(chart["rho2_sq"], chart["rho3_sq"])
+    pts = np.stack([np.full_like(x, 1.0), x, y], axis=-1)[chart["inside"]][::16]
+    fast = timed(lambda: mode_change_stroke(m, pts))
+    slow = timed(lambda: [baseline_stroke(m, p) for p in pts], repeat=1)
+    ours, theirs = mode_change_stroke(m, pts), np.array([baseline_stroke(m, p) for p in pts])
+    print(
+        f"  {len(pts)} joint points: mode_change_stroke {1e3 * fast:.1f} ms, least_stroke on every pair "
+        f"{1e3 * slow:.0f} ms: {slow / fast:.0f}x; largest relative difference {np.max(np.abs(ours / theirs - 1)):.1e} "
+        f"(least_stroke's bracket is 5e-4); {int(np.sum(ours > np.sqrt(pts.max(axis=1))))} need more than their legs"
+    )
+
+
 def main():
     rm_rows, plan_rows, stroke_rows = [], [], []
     for name, m, rho_sq, limits in [*paper_cases(), *random_cases()]:
@@ -134,6 +180,7 @@ def main():
     report("reachable_modes (baseline: direct_kinematics at the joint point); issue's bound 1 s", rm_rows)
     report("plan_path with limits (baseline: plan_path without limits); issue's bound 2 s", plan_rows)
     report("minimal_stroke (one call each); issue's bound 10 s", stroke_rows)
+    chart_report()
 
 
 if __name__ == "__main__":

@@ -119,6 +119,9 @@ NAN_PADDED = {
     "classified_solutions",
     "loop_solutions",
     "psi_r_solutions",
+    "mode_pair_strokes",  # NaN where two rows are not modes of one aspect
+    "mode_change_stroke",  # NaN where no aspect has two modes
+    "mode_change_chart",  # NaN outside the six-solution cells
 }
 OBJECTS = {"m", "plan", "cells"}  # not numbers: every hostile value is a TypeError
 INTEGERS = {name for name, value in VALID.items() if isinstance(value, int) and not isinstance(value, bool)}
