@@ -13,7 +13,7 @@ from symmetric3rpr.kinematics import EXACT_DISTANCE, real_cubic_roots
 from symmetric3rpr.singularities import critical_r, deltoid_normals
 
 from .conftest import fewer_examples, geometries, pose_distance, poses
-from .kinematics_support import distance_to_c, exact_solutions
+from .kinematics_support import distance_to_c, exact_solutions, exactly_inside_deltoid
 
 REL = 1e-9
 
@@ -288,6 +288,8 @@ def _check_count_near_c(m, rho):
     point = np.array([(rho[1] - rho[0]) / 4, (rho[2] - rho[0]) / 4])  # correctly rounded
     distance = distance_to_c(m, point) - 16 * EPS * float(np.max(np.abs(point)))  # a lower bound
     COUNTED["points"] += 1
+    # inside_deltoid is exact for the floats as given (its docstring), at every distance
+    assert bool(inside_deltoid(m, point)) == bool(exactly_inside_deltoid(m, point)), (m, rho.tolist())
     if distance > EXACT_DISTANCE * rounding:
         COUNTED["beyond the bound"] += 1
         assert counted in allowed, (m, rho.tolist(), exact, distance / rounding)
@@ -547,3 +549,34 @@ def test_psi_r_solutions_are_those_of_the_direct_kinematics(m, pose):
         m.psi_r_solutions(delta[0], delta[1], delta_err=-1.0)
     with pytest.raises(ValueError, match="delta2"):
         m.psi_r_solutions(np.nan, delta[1])
+
+
+@given(
+    geometries(),
+    st.floats(-np.pi / 2, np.pi / 2, exclude_max=True),
+    st.floats(-2.0, 2.0),
+    st.sampled_from([-1e-6, -1e-8, -1e-10, 1e-10, 1e-8]),
+    st.sampled_from([-12, -6, 6, 12]),
+)
+@example(Manipulator(1.0, 0.0, 1.0), 0.3, 0.5, -1e-8, -12)
+def test_counts_do_not_depend_on_the_unit(m, psi, r, g2_rel, k):
+    """Direct kinematics is equivariant under a change of unit (issue 20: a fixed term in the
+    S2 test made a tiny manipulator see real solutions that its unit-size twin has not).
+
+    The joint point of (psi, r) with g^2 = g2_rel (r^2 + rho1^2 / 4) (complex g where negative,
+    next to S2), and the same point for the manipulator scaled by 2**k (exact in floating point,
+    so every relative rounding is the same): the counts agree, and the solutions scale exactly.
+    """
+    c, s = np.cos(psi), np.sin(psi)
+    a = np.array([0.0, m.b * c, m.d * c + m.h * s])
+    e2 = (a - r) ** 2
+    g2 = g2_rel * (r * r + float(e2.max()))
+    rho = 4.0 * (e2 + g2)
+    assume(np.all(rho > 0))
+    unit = 2.0**k
+    twin = Manipulator(m.b * unit, m.d * unit, m.h * unit)
+    sols, twin_sols = m.direct_kinematics(rho), twin.direct_kinematics(rho * unit * unit)
+    assert np.array_equal(np.isnan(sols[:, 0]), np.isnan(twin_sols[:, 0])), (sols, twin_sols)
+    real = ~np.isnan(sols[:, 0])
+    np.testing.assert_array_equal(twin_sols[real, 0], sols[real, 0])
+    np.testing.assert_array_equal(twin_sols[real, 1:] / unit, sols[real, 1:])
