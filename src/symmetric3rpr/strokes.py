@@ -763,7 +763,7 @@ def _pair_strokes(m, rho_sq):
     sols, asp = _regular_modes(m, rho_sq)
     peaks = [_stroke_peaks(m, _side(m, a)) for a in (1, -1)]
     width = max(1, max(len(x) for x, _ in peaks))
-    at = np.full((2, width), np.nan)
+    at = np.zeros((2, width))  # padding: value -inf, never the maximum
     value = np.full((2, width), -np.inf)
     for k, (x, v) in enumerate(peaks):
         at[k, : len(x)], value[k, : len(x)] = x, v
