@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..example import paper_example
-from ..strokes import stroke_bands
+from ..strokes import stroke_bands, stroke_limits
 from .style import PI_TICKS, S1_COLOR, check_axes, check_manipulator, new_figure
 
 __all__ = [
@@ -187,3 +187,122 @@ def fig_stroke_plans(unlimited, limited, bands):
     right.legend(fontsize=8, loc="lower left")
     fig.tight_layout()
     return fig
+
+
+# ------------------------------------------------- the path explorer's stroke (issue 21)
+_LEG_COLORS = ("tab:green", "tab:purple", "tab:brown")  # legs 1, 2, 3
+_STROKE_FILL = "#c7e9c0"  # the admissible band of the legs, the shadow of the admissible box
+
+
+def stroke_box_shadow(limits):
+    r"""The shadow of the admissible box of ``limits`` in the :math:`(\delta_2, \delta_3)` plane: a hexagon.
+
+    The box :math:`\rho_{\min,i}^2 \le \rho_i^2 \le \rho_{\max,i}^2` projected along
+    :math:`(1, 1, 1)` by :math:`\delta_i = (\rho_i^2 - \rho_1^2)/4` (equations (7)-(8)): the
+    :math:`(\delta_2, \delta_3)` of the joint points with every leg inside the limits at some level
+    :math:`\nu`. A linear image of a box is the convex hull of the images of its eight corners (a
+    zonotope: the slabs of :math:`\delta_2`, :math:`\delta_3` and :math:`\delta_3 - \delta_2`).
+
+    Parameters
+    ----------
+    limits : tuple of float, array_like of shape (3, 2), or StrokeLimits
+        As :func:`symmetric3rpr.strokes.stroke_limits` takes them.
+
+    Returns
+    -------
+    ndarray, shape (K, 2)
+        The corners of the hexagon, counter-clockwise, the first not repeated (K <= 6; fewer when
+        the box is degenerate).
+    """
+    lim = stroke_limits(limits)
+    corners = np.array([[a, b, c] for a in (0, 1) for b in (0, 1) for c in (0, 1)])  # which end of each leg
+    ends = np.stack([lim.lo_sq, lim.hi_sq])  # (2, 3)
+    rho_sq = ends[corners, np.arange(3)]  # (8, 3)
+    return _convex_hull((rho_sq[:, 1:] - rho_sq[:, :1]) / 4.0)
+
+
+def _convex_hull(points):
+    """The convex hull of points (n, 2), counter-clockwise (Andrew's monotone chain)."""
+    pts = np.unique(np.round(np.asarray(points, dtype=float), 15), axis=0)
+    if len(pts) <= 2:
+        return pts
+
+    def half(seq):
+        out = []
+        for p in seq:
+            while len(out) >= 2 and _turn(out[-2], out[-1], p) <= 0:
+                out.pop()
+            out.append(p)
+        return out[:-1]
+
+    return np.array(half(pts) + half(pts[::-1]))
+
+
+def _turn(o, a, b):
+    """The cross product of a - o and b - o: positive for a left turn."""
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+
+def draw_stroke_box(ax, limits, *, label="legs inside the stroke (any ν)"):
+    r"""Draw the shadow of the admissible box (:func:`stroke_box_shadow`) in the :math:`(\delta_2, \delta_3)` plane.
+
+    Shaded, with a dashed outline, under everything else; it does not change the limits of ``ax``.
+
+    Returns
+    -------
+    matplotlib.patches.Polygon
+    """
+    check_axes(ax)
+    corners = stroke_box_shadow(limits)
+    auto = ax.get_autoscale_on()
+    ax.set_autoscale_on(False)
+    (patch,) = ax.fill(corners[:, 0], corners[:, 1], facecolor=_STROKE_FILL, edgecolor="0.3", lw=1.0)
+    patch.set_linestyle("--")
+    patch.set_zorder(0.5)
+    patch.set_label(label)
+    patch.set_gid("stroke box")
+    ax.set_autoscale_on(auto)
+    return patch
+
+
+def draw_legs_in_stroke(ax, plan, limits=None):
+    r"""Draw the leg lengths :math:`\rho_1, \rho_2, \rho_3` of a plan sample by sample, over the stroke's band.
+
+    The band :math:`[\rho_{\min}, \rho_{\max}]` shaded with dashed edges (per leg, in the leg's
+    colour, when the legs' limits differ); ``limits`` by default the plan's own
+    (:attr:`~symmetric3rpr.planning.PathPlan.limits`), none drawn if it has none. The vertical axis
+    holds the legs and the band.
+
+    Returns
+    -------
+    list of matplotlib.lines.Line2D
+        The three legs' lines (their data: sample index, ``plan.rho[:, i]``).
+    """
+    check_axes(ax)
+    limits = plan.limits if limits is None else limits
+    s = np.arange(len(plan))
+    rho = plan.rho
+    top = float(np.max(rho))
+    if limits is not None:
+        lim = stroke_limits(limits)
+        lo, hi = lim.rho_min, lim.rho_max
+        if np.all(lo == lo[0]) and np.all(hi == hi[0]):
+            ax.axhspan(lo[0], hi[0], color=_STROKE_FILL, lw=0, zorder=0.5, label="the stroke")
+            for y in (lo[0], hi[0]):
+                ax.axhline(y, color="0.3", lw=1.0, ls="--", zorder=1)
+        else:
+            for i in range(3):
+                for y in (lo[i], hi[i]):
+                    ax.axhline(y, color=_LEG_COLORS[i], lw=1.0, ls="--", zorder=1)
+        top = max(top, float(np.max(hi)))
+    lines = [
+        ax.plot(s, rho[:, i], color=_LEG_COLORS[i], lw=1.5, label=rf"$\rho_{i + 1}$", zorder=3)[0]
+        for i in range(3)
+    ]
+    ax.set_xlim(0, max(len(plan) - 1, 1))
+    ax.set_ylim(0.0, 1.08 * top)
+    ax.set_xlabel("sample")
+    return lines
+
+
+__all__ += ["stroke_box_shadow", "draw_stroke_box", "draw_legs_in_stroke"]

@@ -4,22 +4,31 @@ The plan is :func:`symmetric3rpr.planning.plan_path`'s; the start of a given
 label is :func:`symmetric3rpr.assembly_modes.start_with_label`'s; the loop is
 :func:`symmetric3rpr.loops.cusp_loop`'s and the solutions along it
 :func:`symmetric3rpr.loops.loop_solutions`'; the distances to the critical
-surfaces are :func:`symmetric3rpr.singularities.singularity_distances`'. The
-explorer only chooses which samples to show (at most ``PathExplorer.max_frames``).
+surfaces are :func:`symmetric3rpr.singularities.singularity_distances`'. With the
+stroke limited, the plan is ``plan_path(..., limits=(rho_min, rho_max))``'s, whether start and
+goal can be joined inside the stroke is :func:`symmetric3rpr.strokes.same_component`'s and the
+smallest stroke that would join them :func:`symmetric3rpr.strokes.least_stroke`'s. The
+explorer only chooses which samples to show (at most ``PathExplorer.max_frames``) and keeps the
+last plans it computed (``PathExplorer.cached_plans`` of them).
 """
 
 from __future__ import annotations
+
+import math
+from collections import OrderedDict
 
 import ipywidgets as widgets
 import numpy as np
 
 from .. import plotting
-from ..assembly_modes import require_regular, start_with_label
+from ..assembly_modes import assembly_mode_label, require_regular, start_with_label
 from ..coordinates import canonical_pose
 from ..example import START_LABEL, manipulator_or_example
 from ..loops import EXAMPLE_LOOP_CUSP, EXAMPLE_LOOP_RHO1_SQ, cusp_loop, loop_solutions
 from ..planning import plan_path
+from ..plotting.strokes import draw_legs_in_stroke, draw_stroke_box
 from ..singularities import aspect, singularity_distances
+from ..strokes import PSI_SAMPLES, NoStrokePath, least_stroke, same_component, stroke_limits
 from ._base import (
     DEG,
     GOAL_DEGREES,
@@ -46,8 +55,13 @@ _PLAN_CONTROLS = (
     "goal_psi",
     "goal_r",
     "goal_g",
+    "limit_stroke",
+    "rho_min",
+    "rho_max",
 )
 _LOOP_CONTROLS = ("rho1_sq", "cusp", "start_label")
+_STROKE_STEP = 0.05  # the step of the stroke sliders (leg lengths)
+_STROKE_DEFAULT = (0.0, 2.5)  # where the stroke sliders open (the paper's example: every label joins)
 
 
 class PathExplorer(Explorer):
@@ -70,6 +84,20 @@ class PathExplorer(Explorer):
     (:func:`~symmetric3rpr.plotting.draw_cusp_loop`). The loop ends at its start's leg
     lengths in another assembly mode.
 
+    The stroke (mode ``"plan"``): ``limit_stroke`` (off by default: the paper's route, no bound
+    on the legs), ``rho_min`` and ``rho_max`` (leg lengths, not squared, the same for the three
+    legs, in steps of 0.05). With it on, the plan is ``plan_path(m, start, goal, limits=(rho_min,
+    rho_max))``: every sample has its legs inside the stroke. The middle panel adds the shadow of
+    the admissible box in the :math:`(\delta_2, \delta_3)` plane
+    (:func:`~symmetric3rpr.plotting.strokes.draw_stroke_box`) and the right panel shows the three
+    legs along the path over the band of the stroke
+    (:func:`~symmetric3rpr.plotting.strokes.draw_legs_in_stroke`) instead of the distances (still
+    in the status line). When no path stays inside the stroke the message says so with the
+    smallest ``rho_max`` that would allow it (:func:`~symmetric3rpr.strokes.least_stroke`, kept as
+    ``needed_rho_max``); an empty stroke (``rho_min > rho_max``) or one that does not hold the
+    legs of the start or the goal gets a message too. The last :attr:`cached_plans` plans (and
+    refusals) are kept, by start, goal and stroke: coming back to a stroke is not recomputed.
+
     Parameters
     ----------
     m : Manipulator, optional
@@ -84,6 +112,10 @@ class PathExplorer(Explorer):
         The slice of the loop, in [0.5, 10].
     cusp : int
         The cusp of the loop, 1, 2 or 3.
+    limits : tuple of float, optional
+        ``(rho_min, rho_max)``: open with the stroke limited to it (each in the range of its slider,
+        from 0 to a little more than the longest leg a pose of the sliders can have); None (the
+        default) for no limit.
 
     Raises
     ------
@@ -92,12 +124,16 @@ class PathExplorer(Explorer):
         ``goal`` not a sequence of real numbers.
     ValueError
         ``start_label`` not a label, ``goal`` of the wrong length or outside the ranges,
-        ``mode``, ``rho1_sq`` or ``cusp`` not a value of its control.
+        ``mode``, ``rho1_sq`` or ``cusp`` not a value of its control, ``limits`` not two numbers
+        in the range of the stroke sliders (an empty stroke, ``rho_min > rho_max``, is a message).
+    TypeError
+        ``limits`` not a sequence of two real numbers.
     """
 
     title = "Planning a non-singular change of assembly mode (Section V, Figure 11)"
     figsize = (11.0, 3.6)
     max_frames = 120
+    cached_plans = 64
 
     def __init__(
         self,
@@ -108,16 +144,27 @@ class PathExplorer(Explorer):
         mode=PLAN,
         rho1_sq=EXAMPLE_LOOP_RHO1_SQ,
         cusp=EXAMPLE_LOOP_CUSP,
+        limits=None,
     ):
         self.manipulator = m = manipulator_or_example(m)
         goal = numbers_in_ranges("goal", goal, _GOAL_RANGES, _GOAL_WHAT)
+        top = _longest_leg(m)
+        if limits is not None:
+            limits = numbers_in_ranges(
+                "limits", limits, [(0.0, top), (_STROKE_STEP, top)], f"(rho_min in [0, {top:g}], rho_max)"
+            )
         self.plan = None
+        self.needed_rho_max = None  # the least stroke, when no path stays inside the stroke
+        self._plans = OrderedDict()  # (start, goal, limits) -> PathPlan or the message of a refusal
         self.solutions = None  # loop mode: loops.loop_solutions of the loop shown
         self._plan_key = None
         self._dynamic = []
         self._background = None  # the static panels, rendered, for the frames to be drawn over
         self.play = widgets.Play(value=0, min=0, max=1, step=1, interval=80, description="play")
-        controls = self._controls(goal)
+        controls = self._controls(goal, top)
+        if limits is not None:
+            controls["limit_stroke"].value = True
+            controls["rho_min"].value, controls["rho_max"].value = limits
         controls["start_label"].value = checked_value("start_label", controls["start_label"], start_label)
         for name, value in (("mode", mode), ("rho1_sq", rho1_sq), ("cusp", cusp)):
             controls[name].value = checked_value(name, controls[name], value)
@@ -128,8 +175,8 @@ class PathExplorer(Explorer):
         super().__init__(controls)
 
     @staticmethod
-    def _controls(goal):
-        """The controls, at the goal ``(psi in degrees, r, g)``."""
+    def _controls(goal, top):
+        """The controls, at the goal ``(psi in degrees, r, g)``; the stroke sliders up to ``top``."""
         controls = {
             "mode": widgets.ToggleButtons(
                 options=[PLAN, LOOP], value=PLAN, description="mode", style={"button_width": "130px"}
@@ -153,9 +200,22 @@ class PathExplorer(Explorer):
             "goal_psi": slider("goal ψ (°)", goal[0], -90.0, 89.0, 1.0, ".0f"),
             "goal_r": slider("goal r", goal[1], -2.0, 2.0, 0.05),
             "goal_g": slider("goal g", goal[2], -2.0, 2.0, 0.05),
+            "limit_stroke": widgets.Checkbox(value=False, description="limit the stroke", indent=False),
+            "rho_min": slider("ρ min", min(_STROKE_DEFAULT[0], top), 0.0, top, _STROKE_STEP),
+            "rho_max": slider("ρ max", min(_STROKE_DEFAULT[1], top), _STROKE_STEP, top, _STROKE_STEP),
             "frame": widgets.IntSlider(value=0, min=0, max=1, description="sample", continuous_update=True),
         }
-        for name in ("start_psi", "start_r", "start_g", "goal_psi", "goal_r", "goal_g", "rho1_sq"):
+        for name in (
+            "start_psi",
+            "start_r",
+            "start_g",
+            "goal_psi",
+            "goal_r",
+            "goal_g",
+            "rho1_sq",
+            "rho_min",
+            "rho_max",
+        ):
             controls[name].continuous_update = False  # re-plan when the slider is released
         return controls
 
@@ -187,6 +247,7 @@ class PathExplorer(Explorer):
             widgets.HBox([c["start_by"], c["start_label"]]),
             widgets.HBox([c["start_psi"], c["start_r"], c["start_g"]]),
             widgets.HBox([c["goal_psi"], c["goal_r"], c["goal_g"]]),
+            widgets.HBox([c["limit_stroke"], c["rho_min"], c["rho_max"]]),
             widgets.HBox([self.play, c["frame"]]),
         ]
 
@@ -199,7 +260,7 @@ class PathExplorer(Explorer):
         m = self.manipulator
         goal = np.array([values["goal_psi"] * DEG, values["goal_r"], values["goal_g"]])
         by_label = values["start_by"] == "label"
-        self._enable(PLAN, by_label)
+        self._enable(PLAN, by_label, values["limit_stroke"])
         if by_label:
             # ValueError (a message) if the goal is singular
             start = start_with_label(m, aspect(m, *goal), int(values["start_label"]))
@@ -209,11 +270,12 @@ class PathExplorer(Explorer):
             require_regular(m, name, pose)
         return start, goal
 
-    def _enable(self, mode, by_label):
-        """Disable the controls the current mode (and way of giving the start) does not use."""
+    def _enable(self, mode, by_label, limited=False):
+        """Disable the controls the current mode (way of giving the start, stroke) does not use."""
         used = set(_LOOP_CONTROLS if mode == LOOP else _PLAN_CONTROLS)
         if mode == PLAN:
             used -= {"start_psi", "start_r", "start_g"} if by_label else {"start_label"}
+            used -= set() if limited else {"rho_min", "rho_max"}
         for name in (*_PLAN_CONTROLS, *_LOOP_CONTROLS):
             self.controls[name].disabled = name not in used
 
@@ -227,9 +289,12 @@ class PathExplorer(Explorer):
     def render(self, values):
         loop = values["mode"] == LOOP
         names = ("mode", *(_LOOP_CONTROLS if loop else _PLAN_CONTROLS))
+        if not values["limit_stroke"]:
+            names = tuple(name for name in names if name not in ("rho_min", "rho_max"))
         key = tuple(values[name] for name in names)
         if key != self._plan_key or self.plan is None:
             self._plan_key, self.plan, self.solutions = key, None, None
+            self.needed_rho_max = None
             self._clear()
             self._dynamic = []
             try:
@@ -237,7 +302,7 @@ class PathExplorer(Explorer):
                     self.plan = self._loop(values)
                     self.solutions = loop_solutions(self.plan)
                 else:
-                    self.plan = plan_path(self.manipulator, *self._start_and_goal(values))
+                    self.plan = self._plan(values)
             except ValueError:
                 self._plan_key = None  # try again on the next change
                 raise
@@ -245,6 +310,48 @@ class PathExplorer(Explorer):
             self._set_frames(len(self.plan))
             values = self.values()
         return self._draw_frame(self.plan, int(values["frame"]))
+
+    def _plan(self, values):
+        """The plan of the current controls: kept from before, or computed; a refusal is a ValueError."""
+        start, goal = self._start_and_goal(values)
+        limits = None
+        if values["limit_stroke"]:
+            limits = (float(values["rho_min"]), float(values["rho_max"]))
+            if limits[0] > limits[1]:
+                raise ValueError(
+                    f"the stroke is empty: ρ min = {limits[0]:.2f} is above ρ max = {limits[1]:.2f}; "
+                    "move ρ min below ρ max (or ρ max above ρ min)"
+                )
+        key = (tuple(start.tolist()), tuple(goal.tolist()), limits)
+        found = self._plans.get(key)
+        if found is None:
+            found = self._plans[key] = self._compute_plan(start, goal, limits)
+            while len(self._plans) > max(self.cached_plans, 0):
+                self._plans.popitem(last=False)
+        else:
+            self._plans.move_to_end(key)
+        if isinstance(found, tuple):  # a refusal: (message, least stroke or None)
+            self.needed_rho_max = found[1]
+            raise ValueError(found[0])
+        return found
+
+    def forget_plans(self):
+        """Drop the plans kept so far: the next update computes its plan (the benchmark's cold updates)."""
+        self._plans.clear()
+
+    def _compute_plan(self, start, goal, limits):
+        """plan_path's plan, or a refusal ``(message, least stroke or None)``."""
+        m = self.manipulator
+        try:
+            if limits is None:
+                return plan_path(m, start, goal)
+            lim = stroke_limits(limits)
+            _require_inside(m, lim, start, goal)
+            if aspect(m, *start) == aspect(m, *goal) and not same_component(m, start, goal, lim):
+                return _no_path_in_stroke(m, start, goal, limits, _longest_leg(m))
+            return plan_path(m, start, goal, limits=limits)
+        except ValueError as exc:
+            return str(exc), None
 
     def _set_frames(self, n_samples):
         n = min(n_samples, self.max_frames)
@@ -275,6 +382,11 @@ class PathExplorer(Explorer):
         ax_plane.set_autoscale_on(False)  # fixed limits: the frames are drawn over a saved background
         dist = singularity_distances(m, plan.poses)
         self.distances = dist
+        self._background = None
+        if plan.limits is not None:
+            draw_stroke_box(ax_plane, plan.limits)
+            _draw_legs_panel(ax_dist, plan, changes)
+            return
         s = np.arange(len(plan))
         ax_dist.plot(s, dist[:, 0], color=plotting.S2_COLOR, lw=1.5)
         ax_dist.plot(s, dist[:, 1], color=plotting.S1_COLOR, lw=1.5)
@@ -284,7 +396,6 @@ class PathExplorer(Explorer):
         ax_dist.set_xlim(0, len(plan) - 1)
         ax_dist.set_xlabel("sample")
         ax_dist.set_title("distances: |g| to Σ2 (red),\n|r − r_Γ(ψ)| to Σ1 (blue)", fontsize=9)
-        self._background = None
 
     def _draw_frame(self, plan, frame):
         m = self.manipulator
@@ -300,11 +411,8 @@ class PathExplorer(Explorer):
         self._dynamic += ax_plane.plot(*self._plane_points[i], "o", color="k", ms=7, zorder=10)
         self._dynamic.append(ax_dist.axvline(i, color="k", lw=1.0))
         loop = self.solutions is not None
-        phase = (
-            f"{self.solutions.count[i]} solution(s) of its aspect"
-            if loop
-            else ("rising along (1, 1, 1)", "at the working level", "coming down")[plan.phase[i]]
-        )
+        phases = _STROKE_PHASES if plan.limits is not None else _ROUTE_PHASES
+        phase = f"{self.solutions.count[i]} solution(s) of its aspect" if loop else phases[plan.phase[i]]
         self._dynamic.append(
             ax_pose.text(  # a title that moves with the frames
                 0.5,
@@ -322,23 +430,37 @@ class PathExplorer(Explorer):
             "pose": pose,
             "label": int(plan.labels[i]),
             "min_distances": dist.min(axis=0),
+            "legs": plan.rho[i],
             "plan": plan,
         }
+        legs = ", ".join(f"{v:.3f}" for v in plan.rho[i])
         return [
             self._summary(plan),
             f"smallest distances along the way: |g| ≥ {dist[:, 0].min():.3g} (to Σ2), "
             f"|r − r_Γ(ψ)| ≥ {dist[:, 1].min():.3g} (to Σ1); min |det J| = {plan.min_abs_det:.3g}",
             f"sample {i + 1}: ψ = {pose[0] / DEG:.1f}°, r = {pose[1]:.3f}, g = {pose[2]:.3f}, "
             f"label {plan.labels[i]}, "
-            + (f"ρ1² = {plan.rho_sq[i, 0]:.4g}" if loop else f"ν = {plan.nu_samples[i]:.4g}"),
+            + (
+                f"ρ1² = {plan.rho_sq[i, 0]:.4g}"
+                if loop
+                else f"ν = {plan.nu_samples[i]:.4g}, legs ρ = ({legs})"
+            ),
         ]
 
     def _summary(self, plan):
         """The first status line: what is shown."""
+        if self.solutions is None and plan.limits is not None:
+            lo, hi = (float(np.max(v)) for v in (plan.limits.rho_min, plan.limits.rho_max))
+            return (
+                f"plan inside the stroke {lo:.2f} ≤ ρ ≤ {hi:.2f}: start label {plan.start_label} → goal label "
+                f"{plan.goal_label}, aspect {plan.aspect:+d}, legs from {float(np.min(plan.rho)):.4g} to "
+                f"{plan.max_leg_length:.4g}, {len(plan)} samples"
+            )
         if self.solutions is None:
             return (
                 f"plan: start label {plan.start_label} → goal label {plan.goal_label}, aspect "
-                f"{plan.aspect:+d}, working level ν = {plan.nu:.4g}, {len(plan)} samples"
+                f"{plan.aspect:+d}, working level ν = {plan.nu:.4g}, longest leg {plan.max_leg_length:.4g}, "
+                f"{len(plan)} samples"
             )
         return (
             f"loop around cusp {self.values()['cusp']} of the slice ρ1² = {plan.rho_sq[0, 0]:.4g}: "
@@ -352,7 +474,7 @@ class PathExplorer(Explorer):
         self._background = None
 
     def _fail(self, text):
-        self.plan = None
+        self.plan = None  # (needed_rho_max stays: it belongs to the message)
         self.solutions = None
         self._plan_key = None
         super()._fail(text)
@@ -386,9 +508,86 @@ def _draw_plan_in_plane(ax, m, plan):
     plotting.draw_path(ax, plan, annotate=False)
     ax.set_xlabel("δ2")
     ax.set_ylabel("δ3")
-    ax.set_title(
-        f"ν = {plan.nu:.4g}: start ■ (label {plan.start_label}), goal ★ (label {plan.goal_label})", fontsize=9
+    ends = f"start ■ (label {plan.start_label}), goal ★ (label {plan.goal_label})"
+    if plan.limits is None:
+        ax.set_title(f"ν = {plan.nu:.4g}: {ends}", fontsize=9)
+    else:  # the stroke path is at no one level: S2 of its highest; the box's shadow shaded
+        ax.set_title(f"{ends}\nshaded: legs inside the stroke; S2 at ν = {plan.nu:.4g}", fontsize=9)
+
+
+def _draw_legs_panel(ax, plan, changes):
+    """The right panel with a stroke: the three legs along the plan over the band of the stroke."""
+    draw_legs_in_stroke(ax, plan)
+    for k in changes:
+        ax.axvline(k + 0.5, color="0.6", lw=0.8, ls=":")
+    ax.set_ylabel("leg length ρ")
+    ax.set_title("legs ρ1 (green), ρ2 (purple), ρ3 (brown)\ninside the stroke (shaded)", fontsize=9)
+
+
+_ROUTE_PHASES = ("rising along (1, 1, 1)", "at the working level", "coming down")
+_STROKE_PHASES = ("to the middle of the stroke", "turning ψ in the middle", "to the goal")
+
+
+def _longest_leg(m):
+    r"""The top of the stroke sliders: above the longest leg of any pose the sliders reach, to 0.05.
+
+    With :math:`|r|, |g| \le 2` and :math:`|a_i| \le A = \max(|b|, \sqrt{d^2 + h^2})`
+    (:math:`a_1 = 0`, :math:`a_2 = b\cos\psi`, :math:`a_3 = d\cos\psi + h\sin\psi`), equations (4)-(6)
+    give :math:`\rho_i^2 = 4((a_i - r)^2 + g^2) \le 4((A + 2)^2 + 4)`.
+    """
+    bound = 2.0 * math.sqrt((max(abs(m.b), math.hypot(m.d, m.h)) + 2.0) ** 2 + 4.0)
+    return math.ceil(bound / _STROKE_STEP) * _STROKE_STEP
+
+
+def _stroke_text(limits):
+    return f"[{limits[0]:.2f}, {limits[1]:.2f}]"
+
+
+def _require_inside(m, lim, start, goal):
+    """ValueError (the message) unless the legs of start and goal are inside the stroke ``lim``."""
+    rho_sq = {"start": m.leg_lengths_squared(*start), "goal": m.leg_lengths_squared(*goal)}
+    outside = [name for name, legs in rho_sq.items() if not lim.contains(legs)]
+    if not outside:
+        return
+    legs = {name: ", ".join(f"{v:.3f}" for v in np.sqrt(v)) for name, v in rho_sq.items()}
+    both = np.sqrt(np.stack(list(rho_sq.values())))
+    limits = (float(lim.rho_min[0]), float(lim.rho_max[0]))
+    raise ValueError(
+        f"the stroke {_stroke_text(limits)} does not hold the legs of the {' and of the '.join(outside)}: "
+        f"ρ = ({legs['start']}) at the start, ({legs['goal']}) at the goal; a stroke that holds both needs "
+        f"ρ min ≤ {float(both.min()):.4g} and ρ max ≥ {float(both.max()):.4g}"
     )
+
+
+def _no_path_in_stroke(m, start, goal, limits, top):
+    """The refusal ``(message, least rho_max)`` when start and goal are on different admissible arcs."""
+    lo = limits[0]
+    labels = tuple(int(assembly_mode_label(m, *p)) for p in (start, goal))
+    text = (
+        f"no singularity-free path from the start (label {labels[0]}) to the goal (label {labels[1]}) keeps "
+        f"every leg inside the stroke {_stroke_text(limits)}: in their aspect, the poses with their legs "
+        "inside it form separate arcs of ψ and the two lie on different ones (symmetric3rpr.strokes, "
+        f"{PSI_SAMPLES} angles per turn, narrow passages refined)"
+    )
+    try:
+        needed, _ = least_stroke(m, start, goal, lo)
+    except NoStrokePath:
+        return f"{text}; no ρ max joins them with ρ min = {lo:.2f}", None
+    step_up = math.ceil(needed / _STROKE_STEP - 1e-9) * _STROKE_STEP
+    text += (
+        f". The smallest ρ max that allows this motion with ρ min = {lo:.2f} is {needed:.4g} "
+        "(strokes.least_stroke, to 5e-4): "
+        + (
+            f"set ρ max to {step_up:.2f} or more"
+            if step_up <= top
+            else f"beyond this slider (up to {top:.2f})"
+        )
+    )
+    if lo > 0:
+        free, _ = least_stroke(m, start, goal, 0.0)
+        if free < needed * (1 - 1e-3):
+            text += f"; with ρ min = 0 it would be {free:.4g}"
+    return text, float(needed)
 
 
 def _draw_loop_in_slice(ax, plan, solutions):
