@@ -11,7 +11,9 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from symmetric3rpr import canonical_pose, paper_example
+from symmetric3rpr import Manipulator, canonical_pose, paper_example, plan_path
+from symmetric3rpr.assembly_modes import start_with_label
+from symmetric3rpr.example import GOAL_POSE
 from symmetric3rpr.example_plan import example_start
 from symmetric3rpr.widgets import path as wp
 
@@ -276,3 +278,199 @@ def test_loop_player():
 
 def s3_canonical(pose):
     return canonical_pose(*pose)
+
+
+# ------------------------------------------------------------ the stroke (issue 21)
+def _start_goal(explorer):
+    """The start and goal of the plan shown, as the explorer's controls give them."""
+    return explorer.plan.start, explorer.plan.goal
+
+
+def _inside(m, plan, lo, hi):
+    """Every sample's legs, recomputed from its pose, inside [lo, hi] (to the rounding of squaring)."""
+    legs_sq = m.leg_lengths_squared(*plan.poses.T)
+    tol = 1e-9 * hi * hi
+    return bool(np.all(legs_sq >= lo * lo - tol) and np.all(legs_sq <= hi * hi + tol))
+
+
+@pytest.fixture(scope="module")
+def stroke():
+    return wp.path_explorer(limits=(0.0, 2.5)).explorer
+
+
+def test_the_stroke_is_off_by_default_and_the_plan_is_todays(path):
+    m = paper_example()
+    assert path.controls["limit_stroke"].value is False
+    assert path.controls["rho_min"].disabled and path.controls["rho_max"].disabled
+    plan = path.plan
+    assert plan.limits is None
+    today = plan_path(m, plan.start, plan.goal)
+    np.testing.assert_array_equal(plan.rho_sq, today.rho_sq)
+    # moving the (disabled) stroke sliders with the stroke off changes nothing
+    path.set(rho_max=2.0)
+    assert path.message is None and path.plan is plan
+    path.set(rho_max=2.5)
+    # the right panel shows the distances, not the legs
+    assert "distances" in path.axes[2].get_title()
+
+
+def test_the_stroke_on_plans_inside_it_and_draws_it(stroke):
+    m = paper_example()
+    assert not stroke.controls["rho_min"].disabled
+    for lo, hi in [(0.0, 2.5), (0.5, 3.0), (1.0, 4.0), (0.0, 6.0)]:
+        stroke.set(rho_min=lo, rho_max=hi)
+        assert stroke.message is None and stroke.error is None
+        plan = stroke.plan
+        np.testing.assert_allclose(plan.limits.rho_min, lo)
+        np.testing.assert_allclose(plan.limits.rho_max, hi)
+        assert _inside(m, plan, lo, hi)
+        assert np.all(np.sign(m.jacobian_determinant(*plan.poses.T)) == plan.aspect)
+        goal = plan.goal
+        assert np.allclose(plan.poses[-1, 1:], goal[1:]) or np.allclose(plan.poses[-1, 1:], -goal[1:])
+        # drawn: the legs over the band (right), the shadow of the box (middle)
+        legs = np.sqrt(m.leg_lengths_squared(*plan.poses.T))
+        for i in range(3):
+            assert any(
+                np.size(ln.get_ydata()) == len(plan) and np.allclose(ln.get_ydata(), legs[:, i])
+                for ln in stroke.axes[2].lines
+            )
+        for y in (lo, hi):
+            assert any(np.allclose(ln.get_ydata(), [y, y]) for ln in stroke.axes[2].lines)
+        box = [p for p in stroke.axes[1].patches if p.get_gid() == "stroke box"]
+        assert len(box) == 1
+        d = (hi * hi - lo * lo) / 4
+        assert np.max(np.abs(box[0].get_xy())) == pytest.approx(d)
+        assert f"{lo:.2f} ≤ ρ ≤ {hi:.2f}" in stroke.status_text
+        printed = numbers(stroke.status_lines[0].split("legs from")[1])
+        assert printed[:2] == pytest.approx([legs.min(), legs.max()], rel=1e-3)
+    stroke.set(rho_min=0.0, rho_max=2.5)
+
+
+def test_the_stroke_frames_show_the_legs(stroke):
+    m = paper_example()
+    for k in drive(stroke, "frame"):
+        i = stroke.frames[k]
+        np.testing.assert_allclose(
+            stroke.shown["legs"], np.sqrt(m.leg_lengths_squared(*stroke.plan.poses[i]))
+        )
+        assert numbers(stroke.status_lines[2].split("legs ρ =")[1]) == pytest.approx(
+            stroke.shown["legs"], abs=1e-3
+        )
+
+
+def test_the_stroke_over_the_range_of_rho_max(stroke):
+    m = paper_example()
+    for hi in drive(stroke, "rho_max"):
+        legs = np.sqrt(
+            np.concatenate([m.leg_lengths_squared(*p) for p in (example_start(m), np.array(GOAL_POSE))])
+        )
+        if hi < legs.max():
+            assert "does not hold the legs" in stroke.message and stroke.plan is None
+        else:
+            assert stroke.message is None and _inside(m, stroke.plan, 0.0, hi)
+
+
+def test_the_stroke_without_a_path_says_so_with_the_stroke_needed(stroke):
+    """Label 1 to the goal with legs in [1, 2.4]: no path; the message gives the least rho_max, which is
+    checked independently: plan_path finds a verified plan inside [1, needed] and none just below it."""
+    m = paper_example()
+    stroke.set(start_label=1, rho_min=1.0, rho_max=2.4)
+    assert stroke.plan is None and stroke.error is None
+    assert "no singularity-free path" in stroke.message and "[1.00, 2.40]" in stroke.message
+    needed = stroke.needed_rho_max
+    assert 2.4 < needed < 2.6
+    assert f"is {needed:.4g}" in stroke.message and "set ρ max to 2.50 or more" in stroke.message
+    start = start_with_label(m, m.aspect(*GOAL_POSE), 1)
+    plan = plan_path(m, start, GOAL_POSE, limits=(1.0, needed))
+    assert _inside(m, plan, 1.0, needed)
+    with pytest.raises(ValueError, match="limits"):
+        plan_path(m, start, GOAL_POSE, limits=(1.0, needed * (1 - 1e-3)))
+    # the lower limit matters here: without it the legs of start and goal suffice
+    free_needed = float(
+        np.sqrt(max(m.leg_lengths_squared(*start).max(), m.leg_lengths_squared(*GOAL_POSE).max()))
+    )
+    assert f"with ρ min = 0 it would be {free_needed:.4g}" in stroke.message
+    # the stroke the message asks for gives a plan
+    stroke.set(rho_max=2.5)
+    assert stroke.message is None and stroke.needed_rho_max is None and _inside(m, stroke.plan, 1.0, 2.5)
+    stroke.set(start_label=3, rho_min=0.0, rho_max=2.5)
+
+
+def test_the_stroke_refuses_bad_combinations_with_a_message(stroke):
+    m = paper_example()
+    stroke.set(rho_min=2.0, rho_max=1.5)
+    assert stroke.plan is None and stroke.error is None and "the stroke is empty" in stroke.message
+    legs = np.sqrt(np.stack([m.leg_lengths_squared(*p) for p in (example_start(m), np.array(GOAL_POSE))]))
+    # rho_min above the start's shortest leg, rho_max below the goal's longest, both: named, with the stroke that holds both
+    for lo, hi, who in [(1.05, 3.0, "start"), (0.0, 2.0, "goal"), (1.2, 3.0, "start and of the goal")]:
+        stroke.set(rho_min=lo, rho_max=hi)
+        assert stroke.plan is None and stroke.error is None
+        assert f"does not hold the legs of the {who}" in stroke.message
+        assert f"ρ min ≤ {legs.min():.4g} and ρ max ≥ {legs.max():.4g}" in stroke.message
+    stroke.set(rho_min=0.0, rho_max=2.5)
+    assert stroke.message is None
+
+
+def test_the_stroke_controls_follow_the_mode(stroke):
+    stroke.set(mode="loop around a cusp")
+    assert stroke.message is None and stroke.plan.limits is None
+    assert all(stroke.controls[n].disabled for n in ("limit_stroke", "rho_min", "rho_max"))
+    stroke.set(mode="plan")
+    assert not any(stroke.controls[n].disabled for n in ("limit_stroke", "rho_min", "rho_max"))
+    stroke.set(limit_stroke=False)
+    assert stroke.plan.limits is None and stroke.controls["rho_max"].disabled
+    stroke.set(limit_stroke=True)
+    assert stroke.plan.limits is not None
+
+
+def test_the_stroke_keeps_its_plans_and_forgets_them():
+    e = wp.PathExplorer(limits=(0.0, 2.5))
+    first = e.plan
+    e.set(rho_max=3.0)
+    e.set(rho_max=2.5)
+    assert e.plan is first  # kept
+    e.forget_plans()
+    e.set(rho_max=3.0)
+    e.set(rho_max=2.5)
+    assert e.plan is not first and np.array_equal(e.plan.rho_sq, first.rho_sq)  # recomputed, the same
+    e.cached_plans = 1
+    kept = e.plan
+    e.set(rho_max=3.0)
+    e.set(rho_max=2.5)
+    assert e.plan is not kept
+
+
+def test_the_stroke_limits_argument_is_checked():
+    with pytest.raises(ValueError, match=r"limits must be a sequence of 2 numbers"):
+        wp.path_explorer(limits=(2.5,))
+    with pytest.raises(ValueError, match=r"limits\[1\] must be a number in"):
+        wp.path_explorer(limits=(0.0, 100.0))
+    with pytest.raises(ValueError, match=r"limits\[0\] must be a number in"):
+        wp.path_explorer(limits=(-1.0, 2.0))
+    with pytest.raises(TypeError, match="limits"):
+        wp.path_explorer(limits=("0", 2.0))
+    with pytest.raises(TypeError, match="limits"):
+        wp.path_explorer(limits=2.5)
+    e = wp.PathExplorer(limits=(3.0, 2.0))  # in range, but empty: a message
+    assert e.plan is None and "the stroke is empty" in e.message
+    refuses_what_no_control_holds("rho_max", lambda v: e.set(rho_max=v))
+    with pytest.raises(TypeError, match="limit_stroke must be True or False"):
+        e.set(limit_stroke=1)
+
+
+def test_the_stroke_sliders_reach_every_leg_of_the_sliders_poses():
+    """The top of the stroke sliders holds the longest leg of any pose of the start and goal sliders
+    (brute force over the corners and a grid of psi), for the paper's example and a larger manipulator."""
+    for m in (paper_example(), Manipulator(3.0, 1.0, 2.0)):
+        e = wp.PathExplorer(m)
+        psi = np.linspace(-np.pi / 2, np.pi / 2, 721)
+        r, g = np.meshgrid([-2.0, 2.0], [-2.0, 2.0])
+        legs = np.sqrt(m.leg_lengths_squared(psi[:, None], r.ravel()[None], g.ravel()[None]))
+        assert legs.max() <= e.controls["rho_max"].max < legs.max() + 0.05 + 0.5
+
+
+def test_the_stroke_player():
+    html = wp.path_player(frames=2, limits=(0.0, 2.5)).data
+    assert html.count("data:image/png;base64") == 2
+    with pytest.raises(ValueError, match="no plan to play: no singularity-free path"):
+        wp.path_player(frames=2, start_label=1, limits=(1.0, 2.4))

@@ -326,10 +326,9 @@ class PathExplorer(Explorer):
         found = self._plans.get(key)
         if found is None:
             found = self._plans[key] = self._compute_plan(start, goal, limits)
-            while len(self._plans) > max(self.cached_plans, 0):
-                self._plans.popitem(last=False)
-        else:
-            self._plans.move_to_end(key)
+        self._plans.move_to_end(key)
+        while len(self._plans) > max(self.cached_plans, 0):  # the oldest first
+            self._plans.popitem(last=False)
         if isinstance(found, tuple):  # a refusal: (message, least stroke or None)
             self.needed_rho_max = found[1]
             raise ValueError(found[0])
