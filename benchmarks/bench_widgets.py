@@ -8,7 +8,15 @@ not included. Prints the median and the 95th percentile of the wall time (and of
 time, which is what the update costs without the load of other processes) per explorer and whether the 95th
 percentile is under the 150 ms budget. For the path explorer, frame updates (the play control)
 and re-planning updates (a start or goal control) are reported separately, and so are those of
-its mode "loop around a cusp" (frames, and a new loop: slice level or cusp).
+its mode "loop around a cusp" (frames, and a new loop: slice level or cusp). The path explorer keeps
+the plans it computed (by start, goal and stroke): its re-planning rows are measured cold (the kept
+plans forgotten before each update, as a first visit is) and, for comparison, warm (the same sweep
+again, every plan kept). Its stroke control (issue 21: "limit the stroke", rho min, rho max) has rows
+of its own, cold: the whole range of each stroke control and the toggle (most of rho min's range
+refuses the start's or the goal's legs: a message, no plan); new plans only (rho max from the
+goal's longest leg up); no path (start label 1, legs >= 1, rho max below the least stroke: the
+message with strokes.least_stroke's number); re-planning with the stroke on (start and goal
+controls); and warm.
 
 Run with `make bench` or `.venv/bin/python benchmarks/bench_widgets.py [N] [--strict]` (with
 --strict the exit status is 1 if an explorer misses the budget).
@@ -21,6 +29,7 @@ import platform
 import sys
 import time
 
+import ipywidgets
 import matplotlib
 import numpy as np
 
@@ -31,26 +40,39 @@ from symmetric3rpr import widgets  # noqa: E402
 BUDGET = 0.150  # seconds, at the 95th percentile
 
 
-def sweep(explorer, names, n):
-    """Wall and CPU times of ``n`` updates spread over the ranges of the controls ``names``."""
+def _values(control, per):
+    """``per`` values spread over the range of a control (its options, both states of a toggle)."""
+    if isinstance(control, ipywidgets.Checkbox):
+        return ([not control.value, control.value] * per)[:per]
+    if hasattr(control, "options"):
+        values = (
+            [v for _, v in control.options]
+            if isinstance(control.options[0], tuple)
+            else list(control.options)
+        )
+        return (values * per)[:per]
+    values = np.linspace(control.min, control.max, per)
+    if isinstance(control.value, int):
+        values = np.round(values).astype(int)
+    return values
+
+
+def sweep(explorer, names, n, cold=False, values=None):
+    """Wall and CPU times of ``n`` updates spread over the ranges of the controls ``names``.
+
+    ``values`` maps a control to the values to sweep instead of its range; with ``cold`` the
+    explorer's kept plans are forgotten before each update (``forget_plans``).
+    """
     times, cpu = [], []
     per = max(2, n // len(names))
     for name in names:
         control = explorer.controls[name]
         start = control.value
-        if hasattr(control, "options"):
-            values = (
-                [v for _, v in control.options]
-                if isinstance(control.options[0], tuple)
-                else list(control.options)
-            )
-            values = (values * per)[:per]
-        else:
-            values = np.linspace(control.min, control.max, per)
-            if isinstance(control.value, int):
-                values = np.round(values).astype(int)
-        for value in values:
+        chosen = (values or {}).get(name)
+        for value in _values(control, per) if chosen is None else np.linspace(*chosen, per):
             value = value.item() if hasattr(value, "item") else value
+            if cold:
+                explorer.forget_plans()
             c0 = time.process_time()
             if control.value == value:
                 explorer.update()
@@ -84,6 +106,11 @@ def main(n=60):
     ok = True
     path = widgets.PathExplorer()
     loop = widgets.PathExplorer(mode="loop around a cusp", start_label=1)
+    stroke = widgets.PathExplorer(limits=(0.0, 2.5))
+    no_path = widgets.PathExplorer(start_label=1, limits=(1.0, 2.4))
+    stroke_names = ["limit_stroke", "rho_min", "rho_max"]
+    old = [name for name in path.planning_controls() if name not in stroke_names]
+    longest = 2.35  # above the longest leg of the paper's start (label 3) and goal, 2.341
     cases = [
         ("deltoid (b, d, h)", widgets.DeltoidExplorer(), ["b", "d", "h"]),
         ("slice (rho1^2, nu)", widgets.SliceExplorer(), ["rho1_sq", "nu"]),
@@ -91,13 +118,34 @@ def main(n=60):
         ("slice, cells shaded", widgets.SliceExplorer(shade_cells=True), ["rho1_sq", "nu"]),
         ("assembly_mode (psi, r, g)", widgets.AssemblyModeExplorer(), ["psi", "r", "g"]),
         ("path: frames (play)", path, ["frame"]),
-        ("path: re-planning", path, path.planning_controls()),
+        ("path: re-planning (cold)", path, old, {"cold": True}),
+        ("path: re-planning (warm)", path, old, {}),
+        ("path stroke: frames (play)", stroke, ["frame"]),
+        ("path stroke: new stroke (cold)", stroke, stroke_names, {"cold": True}),
+        (
+            "path stroke: new plan (cold)",
+            stroke,
+            ["rho_max"],
+            {"cold": True, "values": {"rho_max": (longest, 7.0)}},
+        ),
+        (
+            "path stroke: no path (cold)",
+            no_path,
+            ["rho_max"],
+            {"cold": True, "values": {"rho_max": (2.35, 2.45)}},
+        ),
+        ("path stroke: re-planning (cold)", stroke, old, {"cold": True}),
+        ("path stroke: new stroke (warm)", stroke, stroke_names, {}),
         ("path loop: frames (play)", loop, ["frame"]),
         ("path loop: new loop", loop, ["rho1_sq", "cusp"]),
     ]
-    for name, explorer, names in cases:
-        sweep(explorer, names, 4)  # warm up caches and fonts
-        ok &= report(name, *sweep(explorer, names, n))
+    for name, explorer, names, *options in cases:
+        options = options[0] if options else {}
+        if name.endswith("(warm)"):
+            sweep(explorer, names, n)  # the same sweep once before: every plan of it is kept
+        else:
+            sweep(explorer, names, 4)  # warm up caches and fonts
+        ok &= report(name, *sweep(explorer, names, n, **options))
     print(
         f"load average at the end: {os.getloadavg()[0]:.2f} (wall times include other processes' load; "
         "CPU time is this process's)"
