@@ -564,31 +564,31 @@ def _no_path_in_stroke(m, start, goal, limits, top):
     """The refusal ``(message, least rho_max)`` when start and goal are on different admissible arcs."""
     lo = limits[0]
     labels = tuple(int(assembly_mode_label(m, *p)) for p in (start, goal))
-    text = (
+    head = (
         f"no singularity-free path from the start (label {labels[0]}) to the goal (label {labels[1]}) keeps "
-        f"every leg inside the stroke {_stroke_text(limits)}: in their aspect, the poses with their legs "
-        "inside it form separate arcs of ψ and the two lie on different ones (symmetric3rpr.strokes, "
-        f"{PSI_SAMPLES} angles per turn, narrow passages refined)"
+        f"every leg inside the stroke {_stroke_text(limits)}"
+    )
+    why = (
+        "In their aspect the poses with their legs inside the stroke form separate arcs of ψ, and the two "
+        f"lie on different ones (symmetric3rpr.strokes, {PSI_SAMPLES} angles per turn, narrow passages refined)."
     )
     try:
         needed, _ = least_stroke(m, start, goal, lo)
     except NoStrokePath:
-        return f"{text}; no ρ max joins them with ρ min = {lo:.2f}", None
+        return f"{head}, and no ρ max joins them with ρ min = {lo:.2f}. {why}", None
     step_up = math.ceil(needed / _STROKE_STEP - 1e-9) * _STROKE_STEP
-    text += (
-        f". The smallest ρ max that allows this motion with ρ min = {lo:.2f} is {needed:.4g} "
-        "(strokes.least_stroke, to 5e-4): "
-        + (
-            f"set ρ max to {step_up:.2f} or more"
-            if step_up <= top
-            else f"beyond this slider (up to {top:.2f})"
-        )
+    advice = (
+        f"set ρ max to {step_up:.2f} or more" if step_up <= top else f"beyond this slider (up to {top:.2f})"
+    )
+    text = (
+        f"{head}. The smallest ρ max that allows this motion with ρ min = {lo:.2f} is {needed:.4g} "
+        f"(strokes.least_stroke, to 5e-4): {advice}"
     )
     if lo > 0:
         free, _ = least_stroke(m, start, goal, 0.0)
         if free < needed * (1 - 1e-3):
             text += f"; with ρ min = 0 it would be {free:.4g}"
-    return text, float(needed)
+    return f"{text}. {why}", float(needed)
 
 
 def _draw_loop_in_slice(ax, plan, solutions):
@@ -603,7 +603,7 @@ def _draw_loop_in_slice(ax, plan, solutions):
 
 def path_explorer(m=None, start_label=START_LABEL, goal=GOAL_DEGREES, **loop):
     """Live explorer of planned paths and loops; see :class:`PathExplorer`. ``goal`` is (psi in
-    degrees, r, g); ``loop`` holds ``mode``, ``rho1_sq``, ``cusp``.
+    degrees, r, g); ``loop`` holds ``mode``, ``rho1_sq``, ``cusp`` and ``limits`` (the stroke).
 
     Returns
     -------
@@ -617,7 +617,8 @@ def path_player(frames=None, m=None, start_label=START_LABEL, goal=GOAL_DEGREES,
     """Offline player of a planned path (by default the paper's example, Figure 11), sample by sample.
 
     With ``mode="loop around a cusp"`` (and ``rho1_sq``, ``cusp``, as :class:`PathExplorer`), the
-    loop about that cusp instead (by default cusp 1 of the slice ρ1² = 4).
+    loop about that cusp instead (by default cusp 1 of the slice ρ1² = 4). With ``limits=(rho_min,
+    rho_max)``, the plan inside that stroke, its legs shown over the stroke's band.
 
     Returns
     -------
@@ -626,7 +627,8 @@ def path_player(frames=None, m=None, start_label=START_LABEL, goal=GOAL_DEGREES,
     Raises
     ------
     ValueError
-        As :class:`PathExplorer`, or if there is no plan between the start and the goal (why not).
+        As :class:`PathExplorer`, or if there is no plan between the start and the goal (why not:
+        with ``limits``, the message with the smallest ``rho_max`` that would allow one).
     """
     n = player_frames(frames)
     explorer = PathExplorer(m, start_label, goal, **loop)
