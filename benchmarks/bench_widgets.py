@@ -15,7 +15,8 @@ again, every plan kept). Its stroke control (issue 21: "limit the stroke", rho m
 of its own, cold: the whole range of each stroke control and the toggle (most of rho min's range
 refuses the start's or the goal's legs: a message, no plan); new plans only (rho max from the
 goal's longest leg up); no path (start label 1, legs >= 1, rho max below the least stroke: the
-message with strokes.least_stroke's number); re-planning with the stroke on (start and goal
+message with strokes.least_stroke's number; and, not cold, a new rho max each time with rho min
+kept: the least stroke is kept by start, goal and rho min); re-planning with the stroke on (start and goal
 controls); and warm.
 
 Run with `make bench` or `.venv/bin/python benchmarks/bench_widgets.py [N] [--strict]` (with
@@ -134,6 +135,8 @@ def main(n=60):
             ["rho_max"],
             {"cold": True, "values": {"rho_max": (2.35, 2.45)}},
         ),
+        # a new rho max each time, rho min kept: the least stroke (not a function of rho max) is kept, the plans are new
+        ("path stroke: no path, new rho max", no_path, ["rho_max"], {"values": {"rho_max": (2.36, 2.44)}}),
         ("path stroke: re-planning (cold)", stroke, old, {"cold": True}),
         ("path stroke: new stroke (warm)", stroke, stroke_names, {}),
         ("path loop: frames (play)", loop, ["frame"]),

@@ -390,6 +390,9 @@ def test_the_stroke_without_a_path_says_so_with_the_stroke_needed(stroke):
         np.sqrt(max(m.leg_lengths_squared(*start).max(), m.leg_lengths_squared(*GOAL_POSE).max()))
     )
     assert f"with ρ min = 0 it would be {free_needed:.4g}" in stroke.message
+    # another rho_max below it: the same least stroke (kept: it does not depend on rho_max)
+    stroke.set(rho_max=2.45)
+    assert stroke.plan is None and stroke.needed_rho_max == needed and "[1.00, 2.45]" in stroke.message
     # the stroke the message asks for gives a plan
     stroke.set(rho_max=2.5)
     assert stroke.message is None and stroke.needed_rho_max is None and _inside(m, stroke.plan, 1.0, 2.5)

@@ -96,7 +96,8 @@ class PathExplorer(Explorer):
     smallest ``rho_max`` that would allow it (:func:`~symmetric3rpr.strokes.least_stroke`, kept as
     ``needed_rho_max``); an empty stroke (``rho_min > rho_max``) or one that does not hold the
     legs of the start or the goal gets a message too. The last :attr:`cached_plans` plans (and
-    refusals) are kept, by start, goal and stroke: coming back to a stroke is not recomputed.
+    refusals) are kept, by start, goal and stroke: coming back to a stroke is not recomputed; so are
+    the least strokes, by start, goal and ``rho_min`` (moving ``rho_max`` does not change them).
 
     Parameters
     ----------
@@ -156,6 +157,9 @@ class PathExplorer(Explorer):
         self.plan = None
         self.needed_rho_max = None  # the least stroke, when no path stays inside the stroke
         self._plans = OrderedDict()  # (start, goal, limits) -> PathPlan or the message of a refusal
+        self._least = (
+            OrderedDict()
+        )  # (start, goal, rho_min) -> least_stroke's rho_max (not a function of rho_max)
         self.solutions = None  # loop mode: loops.loop_solutions of the loop shown
         self._plan_key = None
         self._dynamic = []
@@ -337,8 +341,9 @@ class PathExplorer(Explorer):
         return found
 
     def forget_plans(self):
-        """Drop the plans kept so far: the next update computes its plan (the benchmark's cold updates)."""
+        """Drop the plans (and least strokes) kept so far: the next update computes its own (the benchmark's cold updates)."""
         self._plans.clear()
+        self._least.clear()
 
     def _compute_plan(self, start, goal, limits):
         """plan_path's plan, or a refusal ``(message, least stroke or None)``."""
@@ -349,10 +354,23 @@ class PathExplorer(Explorer):
             lim = stroke_limits(limits)
             _require_inside(m, lim, start, goal)
             if aspect(m, *start) == aspect(m, *goal) and not same_component(m, start, goal, lim):
-                return _no_path_in_stroke(m, start, goal, limits, _longest_leg(m))
+                return _no_path_in_stroke(m, start, goal, limits, _longest_leg(m), self._least_stroke)
             return plan_path(m, start, goal, limits=limits)
         except ValueError as exc:
             return str(exc), None
+
+    def _least_stroke(self, start, goal, rho_min):
+        """least_stroke's smallest rho_max (or None: no rho_max joins them), kept by (start, goal, rho_min)."""
+        key = (tuple(start.tolist()), tuple(goal.tolist()), rho_min)
+        if key not in self._least:
+            try:
+                self._least[key] = least_stroke(self.manipulator, start, goal, rho_min)[0]
+            except NoStrokePath:
+                self._least[key] = None
+        self._least.move_to_end(key)
+        while len(self._least) > max(self.cached_plans, 0):
+            self._least.popitem(last=False)
+        return self._least.get(key)
 
     def _set_frames(self, n_samples):
         n = min(n_samples, self.max_frames)
@@ -560,8 +578,12 @@ def _require_inside(m, lim, start, goal):
     )
 
 
-def _no_path_in_stroke(m, start, goal, limits, top):
-    """The refusal ``(message, least rho_max)`` when start and goal are on different admissible arcs."""
+def _no_path_in_stroke(m, start, goal, limits, top, least):
+    """The refusal ``(message, least rho_max)`` when start and goal are on different admissible arcs.
+
+    ``least(start, goal, rho_min)`` is :func:`~symmetric3rpr.strokes.least_stroke`'s smallest
+    ``rho_max``, or None if no ``rho_max`` joins them.
+    """
     lo = limits[0]
     labels = tuple(int(assembly_mode_label(m, *p)) for p in (start, goal))
     head = (
@@ -572,9 +594,8 @@ def _no_path_in_stroke(m, start, goal, limits, top):
         "In their aspect the poses with their legs inside the stroke form separate arcs of ψ, and the two "
         f"lie on different ones (symmetric3rpr.strokes, {PSI_SAMPLES} angles per turn, narrow passages refined)."
     )
-    try:
-        needed, _ = least_stroke(m, start, goal, lo)
-    except NoStrokePath:
+    needed = least(start, goal, lo)
+    if needed is None:
         return f"{head}, and no ρ max joins them with ρ min = {lo:.2f}. {why}", None
     step_up = math.ceil(needed / _STROKE_STEP - 1e-9) * _STROKE_STEP
     advice = (
@@ -585,8 +606,8 @@ def _no_path_in_stroke(m, start, goal, limits, top):
         f"(strokes.least_stroke, to 5e-4): {advice}"
     )
     if lo > 0:
-        free, _ = least_stroke(m, start, goal, 0.0)
-        if free < needed * (1 - 1e-3):
+        free = least(start, goal, 0.0)
+        if free is not None and free < needed * (1 - 1e-3):
             text += f"; with ρ min = 0 it would be {free:.4g}"
     return f"{text}. {why}", float(needed)
 
