@@ -215,10 +215,12 @@ def pose_tolerance(m, pose, rho_sq):
     a = np.array([m.b * c, m.d * c + m.h * s])
     da = np.array([-m.b * s, -m.d * s + m.h * c])
     jac = np.stack([2 * da * (a - r), -2 * a], axis=-1)
-    det = abs(np.linalg.det(jac))
-    e = 10 * min(eta * np.linalg.norm(jac) / det if det > 0 else np.inf, fold)
-    dg2 = 2 * abs(r) * e + e * e + eta
-    return e + 10 * min(dg2 / abs(g) if g else np.inf, np.sqrt(dg2))
+    # subnormal inputs (hypothesis draws 5e-324) make a quotient overflow: inf, the other bound holds
+    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
+        det = abs(np.linalg.det(jac))
+        e = 10 * min(eta * np.linalg.norm(jac) / det if det > 0 else np.inf, fold)
+        dg2 = 2 * abs(r) * e + e * e + eta
+        return e + 10 * min(dg2 / abs(g) if g else np.inf, np.sqrt(dg2))
 
 
 @given(
