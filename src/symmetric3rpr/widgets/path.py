@@ -95,7 +95,7 @@ class PathExplorer(Explorer):
     in the status line). When no path stays inside the stroke the message says so with the
     smallest ``rho_max`` that would allow it (:func:`~symmetric3rpr.strokes.least_stroke`, kept as
     ``needed_rho_max``); an empty stroke (``rho_min > rho_max``) or one that does not hold the
-    legs of the start or the goal gets a message too. The last :attr:`cached_plans` plans (and
+    legs of the start or the goal gets a message too. The last ``cached_plans`` plans (and
     refusals) are kept, by start, goal and stroke: coming back to a stroke is not recomputed; so are
     the least strokes, by start, goal and ``rho_min`` (moving ``rho_max`` does not change them).
 
