@@ -253,7 +253,9 @@ def test_reachable_modes_against_grid_walls_and_paths(case):
 @fewer_examples(10, floor=5)
 @given(cases())
 def test_least_stroke_is_where_they_join(case):
-    """Joined just above the least stroke (with a verified path), apart just below it."""
+    """Joined at the least stroke, apart just below it; minimal_stroke's verified plan just above it
+    (at the threshold the admissible poses join through a singular pose: the passage just above
+    it is narrow, so the plan may need a stroke up to 4.8e-4 higher, its docstring)."""
     m, rho_sq, limits = case
     sols = modes_of(m, rho_sq)
     dist = np.min(np.abs([sols[:, 2], sols[:, 1] - m.critical_r(sols[:, 0])]), axis=0)
@@ -270,7 +272,12 @@ def test_least_stroke_is_where_they_join(case):
         assert sk.same_component(m, sols[0], sols[j], np.stack([lo, np.full(3, joined)], -1))
         if apart < joined:
             assert not sk.same_component(m, sols[0], sols[j], np.stack([lo, np.full(3, apart)], -1))
-        check_stroke_path(m, sols[0], sols[j], sk.stroke_limits(np.stack([lo, np.full(3, joined)], -1)))
+        rho_max, plan = minimal_stroke(m, sols[0], sols[j], rho_min=lo)
+        assert joined <= rho_max <= joined * (1 + 4.8e-4 + 1e-12)
+        assert rho_max <= apart * (1 + 1e-3) or apart == joined
+        slack = 1e-12 * rho_max**2
+        assert np.all(plan.rho_sq <= rho_max**2 + slack) and np.all(plan.rho_sq >= lo**2 - slack)
+        assert np.all(replay_segments(m, plan.rho_sq, plan.poses)[0])
 
 
 # ------------------------------------------------------------------ bad limits

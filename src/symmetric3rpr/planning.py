@@ -762,8 +762,9 @@ def _plan_in_stroke(m, start, goal, limits, margin, nu, max_step):
     if not check.all_ok:
         raise ValueError(
             f"the path inside limits {lim!r} could not be verified on its segments at "
-            f"max_step = {step:g}: start or goal is too close to a singularity or to a limit"
-            + (_EVERYWHERE if _everywhere(failing) else "")
+            f"max_step = {step:g}: it passes too close to a singularity or to a limit (start or "
+            f"goal, or a narrow passage of the admissible poses just above the least stroke: a "
+            f"larger rho_max widens it)" + (_EVERYWHERE if _everywhere(failing) else "")
         )
     rho_sq = np.clip(rho_sq, lim.lo_sq, lim.hi_sq)  # rounding only: the poses are strictly inside
     corners = np.flatnonzero(np.diff(phase) != 0)
@@ -792,6 +793,9 @@ def _plan_in_stroke(m, start, goal, limits, margin, nu, max_step):
     )
 
 
+_STROKE_BUMP, _STROKE_BUMPS = 1.6e-4, 3  # least_stroke's bracket (5e-4) plus 4.8e-4 stays below 1e-3
+
+
 @takes_manipulator
 def minimal_stroke(m, start, goal, *, rho_min=0.0, max_step=None):
     r"""The smallest common upper limit of the legs that lets ``start`` reach ``goal``, with its plan.
@@ -812,6 +816,11 @@ def minimal_stroke(m, start, goal, *, rho_min=0.0, max_step=None):
         the legs of start and goal.
     max_step : float, optional
         As for :func:`plan_path`.
+
+    Just above the threshold the poses join through a narrow passage next to a singularity (the
+    admissible set closes at a singular pose there), where the plan's segments may not verify:
+    ``rho_max`` is then raised by steps of 1.6e-4 (relative), at most three times, staying within
+    the accuracy.
 
     Returns
     -------
@@ -834,9 +843,20 @@ def minimal_stroke(m, start, goal, *, rho_min=0.0, max_step=None):
             f"rho_min must be nonnegative and at most the legs of start and goal "
             f"({legs.tolist()}), got {low.tolist()}"
         )
-    rho_max, _ = least_stroke(m, start, goal, low)
-    limits = np.stack([low, np.full(3, rho_max)], axis=-1)
-    return rho_max, plan_path(m, start, goal, limits=limits, max_step=max_step)
+    joined, _ = least_stroke(m, start, goal, low)
+    for k in range(_STROKE_BUMPS + 1):
+        rho_max = joined * (1.0 + k * _STROKE_BUMP)
+        try:
+            plan = plan_path(
+                m, start, goal, limits=np.stack([low, np.full(3, rho_max)], -1), max_step=max_step
+            )
+        except NoStrokePath:
+            raise
+        except ValueError:  # not verified: the passage is narrow just above the threshold
+            if k == _STROKE_BUMPS:
+                raise
+            continue
+        return rho_max, plan
 
 
 # ------------------------------------------------------------- moved names

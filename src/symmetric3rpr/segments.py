@@ -156,10 +156,37 @@ def _follow(m, rho_sq, poses, scale):
         active = ~failed & (s < 1.0)
     else:
         failed |= s < 1.0
-    close = np.max(np.abs(pose - poses[1:]) * [scale, 1.0, 1.0], axis=1)
-    ok = ~failed & (close <= 1e-7 * (scale + np.max(np.abs(poses[1:, 1:]), axis=1)))
+    ok = ~failed & _ends_match(m, pose, b, poses[1:], scale)
     ok &= np.sign(_det(m, pose)) == np.sign(_det(m, poses[:1]))[0]
     return ok, det, steps
+
+
+def _ends_match(m, pose, target, sample, scale):
+    """Whether the continued poses at the segments' ends are the next samples' poses.
+
+    The continued pose meets its joint point only to the sub-steps' tolerance (1e-11 of the legs),
+    which next to a singularity (a narrow passage inside a stroke) moves the pose by that times
+    the inverse jacobian: a few Newton steps first bring it to rounding. It must then be within
+    1e-7 of the problem's size of the sample, or within ten times its residual through the
+    inverse jacobian (the pose's own conditioning).
+    """
+    end = pose.copy()
+    for _ in range(_NEWTON):
+        legs, jac = _jacobian(m, end[:, 0], end[:, 1], end[:, 2])
+        good = np.all(np.isfinite(jac), axis=(1, 2)) & (np.abs(np.linalg.det(jac)) > 0)
+        jac[~good] = np.eye(3)
+        step = np.linalg.solve(jac, np.where(good[:, None], target - legs, 0.0)[..., None])[..., 0]
+        end = np.where(np.all(np.isfinite(step), axis=1)[:, None], end + step, end)
+    legs, jac = _jacobian(m, end[:, 0], end[:, 1], end[:, 2])
+    good = np.all(np.isfinite(jac), axis=(1, 2)) & (np.abs(np.linalg.det(jac)) > 0)
+    jac[~good] = np.eye(3)
+    weighted = np.linalg.inv(jac) * np.array([scale, 1.0, 1.0])[:, None]
+    spread = np.where(good, np.max(np.sum(np.abs(weighted), axis=2), axis=1), np.inf)
+    residual = np.max(np.abs(legs - target), axis=1)
+    close = np.max(np.abs(end - sample) * [scale, 1.0, 1.0], axis=1)
+    size = scale + np.max(np.abs(sample[:, 1:]), axis=1)
+    moved = np.max(np.abs(end - pose) * [scale, 1.0, 1.0], axis=1)
+    return good & (moved <= 1e-3 * size) & (close <= np.maximum(1e-7 * size, 10.0 * spread * residual))
 
 
 def _det(m, poses):
