@@ -253,6 +253,13 @@ def test_near_double_roots(m, psi, g, eps):
     rho = m.leg_lengths_squared(psi, r, g)
     sols = m.direct_kinematics(rho)
     assert np.nanmax(residual(m, sols, rho)) < REL
+    exact = exact_solutions(m, rho)
+    if exact["sign"] < 0 and exact["pair_g2"] < 0:
+        # The rounded leg lengths lie outside C, and the complex pair that stands for the pose
+        # and its twin has a negative g^2 there (far out in r, g^2 is a small difference of large
+        # squares): exactly, the pose is no solution of them. Then the count is the exact one.
+        assert int(np.sum(~np.isnan(sols[:, 0]))) == exact["count"], (sols, exact)
+        return
     # (psi, r) to a few times the fold's conditioning; g from g^2 = rho1^2 / 4 - r^2 (4), whose error
     # 2 |r| e + e^2 + eta gives |dg| <= that / g: thin triangles have a large r_Gamma (issue 14).
     scale, eta = fold_scale(m, psi, rho)
