@@ -196,10 +196,21 @@ def crossings(m, plan):
     out = []
     psi = np.linspace(-np.pi / 2, np.pi / 2, 100001, endpoint=False)
     C = m.deltas(psi, m.critical_r(psi))
+    C = np.concatenate([C, C[:1]])  # closed
     for i in np.flatnonzero(np.diff(inside.astype(int))):
-        mid = 0.5 * (d[i] + d[i + 1])
-        j = np.argmin(np.sum((C - mid) ** 2, axis=1))
-        out.append((i, int(am.arc_label(m, psi[j])), bool(inside[i])))
+        # the sides of C crossed by the segment d[i] -> d[i + 1] (a long step of a thin triangle's
+        # plan can pass near another arc): the first one when leaving C, the last when entering
+        p, q = d[i], d[i + 1]
+        u = q - p
+        side = u[0] * (C[:, 1] - p[1]) - u[1] * (C[:, 0] - p[0])
+        k = np.flatnonzero(np.sign(side[:-1]) != np.sign(side[1:]))
+        e = C[k + 1] - C[k]
+        w = C[k] - p
+        t = (w[:, 0] * e[:, 1] - w[:, 1] * e[:, 0]) / (u[0] * e[:, 1] - u[1] * e[:, 0])
+        hits = k[(t >= 0) & (t <= 1)]
+        ts = t[(t >= 0) & (t <= 1)]
+        j = hits[np.argmin(ts)] if inside[i] else hits[np.argmax(ts)]
+        out.append((i, int(am.arc_label(m, psi[j % len(psi)])), bool(inside[i])))
     return out
 
 
