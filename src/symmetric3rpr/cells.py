@@ -834,7 +834,11 @@ def section_cells(m, nu, by_labels=True):
     if cells is None:
         low = float(lowest_nu(m))  # the section that is one point
         near, kind = (low, "lowest nu") if abs(k / low - 1.0) < 0.1 else (k, "degenerate section")
-        _refuse("nu", k, near, kind, lambda x: _section_cells_at(m, x, by_labels), by_labels)
+        # then levels farther away (1 % to a factor 2), and above the lowest nu (the section's
+        # degenerate levels are isolated: one of them is far from all)
+        fallback = [k * f for f in (0.99, 1.01, 0.95, 1.05, 0.8, 1.25, 0.5, 2.0)] + [low * 1.5, low * 3.0]
+        fallback = [f for f in fallback if f <= LEVELS[1] * length_scale(m) ** 2]
+        _refuse("nu", k, near, kind, lambda x: _section_cells_at(m, x, by_labels), by_labels, fallback)
     return cells
 
 
