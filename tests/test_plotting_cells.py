@@ -107,6 +107,26 @@ def test_thin_cells_get_a_leader_line_and_wide_ones_do_not():
     assert np.min(np.diff(y)) > 0.02  # the callouts do not overlap
 
 
+def test_a_text_that_fits_somewhere_in_its_cell_is_written_there():
+    """Issue 23: the six-solution cell of fig-cells-6 was labelled outside on a long leader, its
+    text being too wide at the point farthest from the boundary though it fits lower down. Now
+    each text goes to the first point (farthest first) where its box lies inside the cell: the
+    corners of the text's rendered box are inside the cell."""
+    cells = slice_cells(M, 4.0)
+    fig = plotting.fig_cells_slice(rho1_sq=4.0)
+    ax = fig.axes[0]
+    FigureCanvasAgg(fig).draw()
+    renderer = fig.canvas.get_renderer()
+    six = next(i for i, c in enumerate(cells) if c.count == 6)
+    texts = {t.get_gid(): t for t in ax.texts}
+    assert not isinstance(texts[f"cell{six}"], Annotation)
+    for gid, t in texts.items():
+        if gid and gid.startswith("cell") and not isinstance(t, Annotation):
+            box = t.get_window_extent(renderer).transformed(ax.transData.inverted())
+            corners = np.array([[box.x0, box.y0], [box.x0, box.y1], [box.x1, box.y0], [box.x1, box.y1]])
+            assert pc._inside(cells[int(gid[4:])], corners).all(), gid
+
+
 def test_draw_cells_frames_the_window_the_cells_tile(fig5_cells):
     ax = new_axes()
     assert plotting.draw_cells(ax, fig5_cells, labels=False) == {}

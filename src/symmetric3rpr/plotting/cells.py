@@ -109,10 +109,10 @@ def _inside(cell, points):
     return inside
 
 
-def _label_point(cell, n=24):
-    """Where a cell's text goes: the point of a grid inside the cell farthest from its boundary.
+def _label_points(cell, n=24, most=40):
+    """Where a cell's text may go: points of a grid inside the cell, farthest from its boundary first.
 
-    The sample itself when no grid point is inside.
+    At most ``most`` of them; the sample itself when no grid point is inside.
     """
     outer = cell.boundary[0]
     rings = thin(np.concatenate([_densified(ring) for ring in cell.boundary]), 1200)
@@ -121,8 +121,8 @@ def _label_point(cell, n=24):
     cand = np.vstack([np.column_stack([X.ravel(), Y.ravel()]), cell.position[None, :]])
     cand = cand[_inside(cell, cand)]
     if len(cand) == 0:
-        return np.asarray(cell.position, float)
-    return cand[int(np.argmax(clearance(cand, rings)))]
+        return np.asarray(cell.position, float)[None, :]
+    return cand[np.argsort(-clearance(cand, rings), kind="stable")[:most]]
 
 
 def _fits(cell, point, half_w, half_h):
@@ -162,16 +162,18 @@ def _write_labels(ax, cells, fontsize, callouts):
     written = {}
     for i, cell in enumerate(cells):
         text = f"{i}: {labels_text(cell.labels)}"
-        point = _label_point(cell)
-        # One line, else the index above the labels; about 0.6 em a glyph, and a margin.
+        points = _label_points(cell)
+        point = points[0]  # the farthest from the boundary: the leader's end
+        # One line, else the index above the labels; about 0.6 em a glyph, and a margin; at the
+        # first of the points (farthest from the boundary first) where the text fits
         for shown, lines in ((text, 1), (f"{i}\n{labels_text(cell.labels)}", 2)):
             width = max(len(part) for part in shown.split("\n"))
-            if _fits(
-                cell, point, (0.3 * width + 0.3) * fontsize * per_x, (0.6 * lines + 0.2) * fontsize * per_y
-            ):
+            half = ((0.3 * width + 0.3) * fontsize * per_x, (0.6 * lines + 0.2) * fontsize * per_y)
+            at = next((q for q in points if _fits(cell, q, *half)), None)
+            if at is not None:
                 written[i] = ax.text(
-                    point[0],
-                    point[1],
+                    at[0],
+                    at[1],
                     shown,
                     ha="center",
                     va="center",
