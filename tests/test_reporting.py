@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 from markdown_it import MarkdownIt
 from mdit_py_plugins.dollarmath import dollarmath_plugin
 
-from symmetric3rpr import reporting
+from symmetric3rpr import reporting, symbolic
 
 # The parser of the book: MyST reads Markdown with markdown-it-py, pipe tables and dollar math.
 PARSER = MarkdownIt("commonmark").enable("table").use(dollarmath_plugin)
@@ -137,3 +137,33 @@ def test_glue_math_and_sci_glue_markdown(monkeypatch):
     assert glued == [("ii-goal", r"$\rho_1 = 2.34$", False), ("iii-err", r"$5.6 \times 10^{-17}$", False)]
     with pytest.raises(ValueError, match="control character"):
         reporting.glue_math("x", "\x07pprox")
+
+
+# ------------------------------------------------------------------ claim cards
+def test_claim_cards_show_every_claim_of_a_section_and_no_thematic_break():
+    """One card per claim of the section, in order, with its name, statement, verdict and test;
+    no thematic break (an hr token) anywhere: it broke the rebuild from the cache (issue 18)."""
+    claims = symbolic.paper_claims()
+    for section in sorted({c.section for c in claims}):
+        mine = [c for c in claims if c.section == section]
+        text = reporting.claim_cards(claims, section).data
+        assert [line for line in text.splitlines() if line.startswith("**`")] == [
+            line
+            for c in mine
+            for line in reporting.claim_cards([c]).data.splitlines()
+            if line.startswith("**`")
+        ]
+        for c in mine:
+            assert f"**`{c.name}`**" in text and c.statement in text
+            assert ("does not hold as printed" in reporting.claim_cards([c]).data) == (not c.holds)
+            assert f"test_claim[{c.name}]" in text
+        tokens = MarkdownIt().use(dollarmath_plugin).parse(text)
+        assert not [t for t in tokens if t.type == "hr"]
+    assert reporting.claim_cards(claims).data.count("**`") == len(claims)
+
+
+def test_claim_cards_refuse_what_is_not_a_claim():
+    with pytest.raises(TypeError, match="^claims must be Claim objects"):
+        reporting.claim_cards(["not a claim"])
+    with pytest.raises(TypeError, match="^section must be a str"):
+        reporting.claim_cards([], section=3)

@@ -8,7 +8,8 @@ mathematics modules and show what they return through these functions, written o
   (a ``|`` inside a cell, e.g. in :math:`|A_iB_i|^2`, is escaped);
 * :func:`equations`: aligned equations from LaTeX strings or sympy expressions;
 * :func:`glue_math` and :func:`glue_sci`: glue a formula or a number, shown in the prose by the MyST
-  role ``glue:md`` with the format ``myst``.
+  role ``glue:md`` with the format ``myst``;
+* :func:`claim_cards`: the claims of :func:`symmetric3rpr.symbolic.paper_claims` as Markdown cards.
 
 Every text these functions build is refused (ValueError) if it holds a control character: a
 LaTeX string written without ``r`` turns ``\b`` and ``\a`` into backspace and bell, and the page
@@ -29,7 +30,17 @@ try:  # the book's builder: only the glue_* functions need it
 except ImportError:  # pragma: no cover - myst_nb ships with jupyter-book
     glue = None
 
-__all__ = ["sci", "math_text", "markdown_table", "table", "equations", "glue_math", "glue_sci", "check_text"]
+__all__ = [
+    "sci",
+    "math_text",
+    "markdown_table",
+    "table",
+    "equations",
+    "glue_math",
+    "glue_sci",
+    "check_text",
+    "claim_cards",
+]
 
 
 def check_text(name, text):
@@ -219,3 +230,68 @@ def glue_math(name, latex):
 def glue_sci(name, x, digits=1):
     r"""Glue the number ``x`` as :math:`5.6 \times 10^{-17}` (:func:`sci`), shown by the role ``glue:md`` (format ``myst``)."""
     glue_math(name, sci(x, digits))
+
+
+_CLAIM_FIELDS = (
+    "name",
+    "section",
+    "statement",
+    "holds",
+    "detail",
+    "equation",
+    "method",
+    "scope",
+    "decided_by",
+)
+
+
+def _claim_card(c):
+    """One claim as a Markdown block: statement, verdict, method and scope, links, what was found."""
+    verdict = "holds" if c.holds else f"**does not hold as printed** ({c.weight})"
+    eq = f" · equation {{eq}}`paper-eq-{c.equation}`" if c.equation else ""
+    test = f"tests/test_symbolic_{c.decided_by.split('.')[-2]}.py::test_claim[{c.name}]"
+    return "\n".join(
+        [
+            f"**`{c.name}`** — {verdict}{eq}",
+            "",
+            f"> {c.statement}",
+            "",
+            f"*Method:* {c.method} · *scope:* {c.scope}  ",
+            f"*Decided by* `{c.decided_by}` · *tested by* `{test}`",
+            "",
+            f"*Found:* {c.detail}",
+            "",
+        ]
+    )
+
+
+def claim_cards(claims, section=None):
+    """The claims as Markdown cards, one after another (those of one ``section`` of the paper, or all).
+
+    Each card: the claim's name and verdict (and equation), its statement as a quotation, its method
+    and scope, the function that decides it and its test, and what the computation found. No
+    thematic break (``---``) separates the cards: read back from the execution cache, a rendered
+    output's transition node lands inside myst-nb's mime bundle and breaks the build
+    (``KeyError: 'mime_type'``, issue 18); each card starts with its bold name line instead.
+
+    Parameters
+    ----------
+    claims : iterable of symmetric3rpr.symbolic.Claim
+    section : str, optional
+        Keep the claims of this section (e.g. ``"III-A"``).
+
+    Returns
+    -------
+    IPython.display.Markdown
+    """
+    claims = list(claims)
+    for k, c in enumerate(claims):
+        missing = [f for f in _CLAIM_FIELDS if not hasattr(c, f)]
+        if missing:
+            raise TypeError(
+                f"claims must be Claim objects (symbolic.paper_claims()), item {k} has no {missing[0]}"
+            )
+    if section is not None and not isinstance(section, str):
+        raise TypeError(f"section must be a str such as 'III-A' or None, got {type(section).__name__}")
+    text = "\n".join(_claim_card(c) for c in claims if section is None or c.section == section)
+    return Markdown(check_text("claim_cards", text))
