@@ -124,3 +124,16 @@ def test_s1_slice_turn_backs_counts_reversals(monkeypatch):
     ):
         monkeypatch.setattr(surfaces, "s1_slice", lambda m, c, n, curve=curve: curve)
         assert surfaces.s1_slice_turn_backs(paper_example(), 1.0) == expected
+
+
+def test_turn_backs_on_random_geometries_compare_the_two_counts(monkeypatch):
+    """The check of Section IV on random geometries: every slice agrees; a turn-back counter that
+    is always wrong agrees on none (the function compares, it does not count slices alone)."""
+    agree, total = surfaces.turn_backs_on_random_geometries(n_geometries=5, seed=1, samples=2000)
+    assert agree == total >= 5
+    monkeypatch.setattr(surfaces, "s1_slice_turn_backs", lambda m, c, n: -1)
+    assert surfaces.turn_backs_on_random_geometries(n_geometries=5, seed=1, samples=2000) == (0, total)
+    with pytest.raises(TypeError, match="^n_geometries must be an integer"):
+        surfaces.turn_backs_on_random_geometries(n_geometries=2.5)
+    with pytest.raises(ValueError, match="^samples must be an integer >= 4"):
+        surfaces.turn_backs_on_random_geometries(samples=3)

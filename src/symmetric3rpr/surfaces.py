@@ -19,6 +19,8 @@ import numpy as np
 
 from ._validation import count, finite_array, finite_scalar, finite_vector, takes_manipulator
 from .coordinates import g_squared_from_rho1_sq, joint_from_nu_delta, nu_from_rho1_sq, rho1_sq_from_nu
+from .cusps import bifurcation_values, cusp_count
+from .kinematics import Manipulator
 from .singularities import critical_r, cusp_angles, cusp_points, cusp_radii
 
 __all__ = [
@@ -31,6 +33,7 @@ __all__ = [
     "s2_slice",
     "s1_slice_double_solutions",
     "s1_slice_turn_backs",
+    "turn_backs_on_random_geometries",
     "NuSection",
     "nu_section",
     "s2_section_r",
@@ -202,6 +205,41 @@ def s1_slice_turn_backs(m, rho1_sq, n=3001):
     turn_back = np.sum(step[:-1] * step[1:], axis=-1) < 0  # NaN compares False
     wrap = np.sum(step[-1] * step[0]) < 0
     return int(np.sum(turn_back) + wrap)
+
+
+def turn_backs_on_random_geometries(n_geometries=40, seed=4, samples=3000):
+    r"""Section IV's count of cusps against the turn-backs of the slices, on random geometries.
+
+    ``n_geometries`` geometries with :math:`b \in [0.5, 2]`, :math:`d \in [-1, 2]`,
+    :math:`h \in [0.3, 2]` (numpy's generator of ``seed``); for each, levels below, between and
+    above its bifurcation values (the middles of the gaps, half the first, 1.5 times the last plus
+    0.1), those within 1e-3 of a value left out. At each level, :func:`s1_slice_turn_backs` with
+    ``samples`` samples against :func:`symmetric3rpr.cusps.cusp_count`.
+
+    Returns
+    -------
+    (agree, total) : tuple of int
+        The slices where the two counts agree, and the slices tried.
+    """
+    n_geometries = count("n_geometries", n_geometries, 1, 10_000)
+    samples = count("samples", samples, 4, 10**6)
+    rng = np.random.default_rng(count("seed", seed, 0, 2**63 - 1))
+    agree = total = 0
+    geometry = zip(
+        rng.uniform(0.5, 2, n_geometries),
+        rng.uniform(-1, 2, n_geometries),
+        rng.uniform(0.3, 2, n_geometries),
+        strict=True,
+    )
+    for b, d, h in geometry:
+        m = Manipulator(b, d, h)
+        betas = bifurcation_values(m)
+        cuts = np.concatenate([[0.5 * betas[0]], (betas[:-1] + betas[1:]) / 2, [1.5 * betas[-1] + 0.1]])
+        cuts = cuts[np.min(np.abs(cuts[:, None] - betas), axis=1) > 1e-3]  # stay off the betas
+        for c in cuts:
+            total += 1
+            agree += s1_slice_turn_backs(m, c, n=samples) == cusp_count(m, c)
+    return int(agree), int(total)
 
 
 @takes_manipulator
