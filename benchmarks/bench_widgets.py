@@ -36,7 +36,11 @@ import numpy as np
 
 matplotlib.use("Agg")
 
+from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
+
 from symmetric3rpr import widgets  # noqa: E402
+
+LOOP_MODE = "loop around a cusp"
 
 BUDGET = 0.150  # seconds, at the 95th percentile
 
@@ -62,36 +66,49 @@ def sweep(explorer, names, n, cold=False, values=None):
     """Wall and CPU times of ``n`` updates spread over the ranges of the controls ``names``.
 
     ``values`` maps a control to the values to sweep instead of its range; with ``cold`` the
-    explorer's kept plans are forgotten before each update (``forget_plans``).
+    explorer's kept plans are forgotten before each update (``forget_plans``). ``explorer`` may be
+    a list of explorers: each value is then given to each in turn (interleaved, under the same
+    load), and the times are one pair of arrays per explorer.
     """
-    times, cpu = [], []
+    explorers = explorer if isinstance(explorer, list) else [explorer]
+    times, cpu = [[] for _ in explorers], [[] for _ in explorers]
     per = max(2, n // len(names))
     for name in names:
-        control = explorer.controls[name]
-        start = control.value
         chosen = (values or {}).get(name)
-        for value in _values(control, per) if chosen is None else np.linspace(*chosen, per):
+        first = explorers[0].controls[name]
+        starts = [e.controls[name].value for e in explorers]
+        for value in _values(first, per) if chosen is None else np.linspace(*chosen, per):
             value = value.item() if hasattr(value, "item") else value
-            if cold:
-                explorer.forget_plans()
-            c0 = time.process_time()
-            if control.value == value:
-                explorer.update()
-            else:
-                control.value = value  # the observer calls update(), as a slider does
-            cpu.append(time.process_time() - c0)
-            times.append(explorer.last_update_seconds)
-            if explorer.error is not None:
-                raise RuntimeError(f"{type(explorer).__name__} {name}={value}: {explorer.error!r}")
-        control.value = start
-    return np.array(times), np.array(cpu)
+            for k, e in enumerate(explorers):
+                cpu[k].append(_one_update(e, name, value, cold))
+                times[k].append(e.last_update_seconds)
+        for e, start in zip(explorers, starts, strict=True):
+            e.controls[name].value = start
+    out = [(np.array(t), np.array(c)) for t, c in zip(times, cpu, strict=True)]
+    return out if isinstance(explorer, list) else out[0]
+
+
+def _one_update(explorer, name, value, cold):
+    """The CPU time of one update of ``explorer`` with its control ``name`` set to ``value``."""
+    control = explorer.controls[name]
+    if cold:
+        explorer.forget_plans()
+    c0 = time.process_time()
+    if control.value == value:
+        explorer.update()
+    else:
+        control.value = value  # the observer calls update(), as a slider does
+    spent = time.process_time() - c0
+    if explorer.error is not None:
+        raise RuntimeError(f"{type(explorer).__name__} {name}={value}: {explorer.error!r}")
+    return spent
 
 
 def report(name, times, cpu):
     median, p95 = np.median(times), np.percentile(times, 95)
     verdict = "under" if p95 < BUDGET else "OVER"
     print(
-        f"{name:30s} n={len(times):3d}  wall median {1e3 * median:6.1f} ms  p95 {1e3 * p95:6.1f} ms  "
+        f"{name:36s} n={len(times):3d}  wall median {1e3 * median:6.1f} ms  p95 {1e3 * p95:6.1f} ms  "
         f"{verdict} {1e3 * BUDGET:.0f} ms  | CPU median {1e3 * np.median(cpu):6.1f} ms  "
         f"p95 {1e3 * np.percentile(cpu, 95):6.1f} ms"
     )
@@ -149,10 +166,46 @@ def main(n=60):
         else:
             sweep(explorer, names, 4)  # warm up caches and fonts
         ok &= report(name, *sweep(explorer, names, n, **options))
+    ok &= compare_text(n, old, stroke_names)
     print(
         f"load average at the end: {os.getloadavg()[0]:.2f} (wall times include other processes' load; "
         "CPU time is this process's)"
     )
+    return ok
+
+
+def compare_text(n, old, stroke_names):
+    """The explorers' kept text (widgets._base.TextCachingCanvas) against Agg's own text drawing.
+
+    Two path explorers built alike, the baseline given matplotlib's FigureCanvasAgg (every string
+    laid out and rendered at each draw); each value of a sweep goes to one then the other (the
+    same load for both), cold (kept plans forgotten). Prints both rows and the ratios of the CPU
+    medians and 95th percentiles.
+    """
+    print("kept text against Agg's own text (the baseline), interleaved update by update, cold:")
+    ok = True
+    cases = [
+        ("path: re-planning", lambda: widgets.PathExplorer(), old),
+        ("path stroke: new stroke", lambda: widgets.PathExplorer(limits=(0.0, 2.5)), stroke_names),
+        (
+            "path loop: new loop",
+            lambda: widgets.PathExplorer(mode=LOOP_MODE, start_label=1),
+            ["rho1_sq", "cusp"],
+        ),
+        ("deltoid", lambda: widgets.DeltoidExplorer(), ["b", "d", "h"]),
+    ]
+    for name, make, names in cases:
+        base, new = make(), make()
+        FigureCanvasAgg(base.figure)  # the baseline: Agg draws every string itself
+        cold = hasattr(new, "forget_plans")
+        sweep([base, new], names, 4)
+        (tb, cb), (tn, cn) = sweep([base, new], names, n, cold=cold)
+        report(f"{name}, Agg text", tb, cb)
+        ok &= report(f"{name}, kept text", tn, cn)
+        print(
+            f"{'':36s} CPU ratio Agg / kept: median {np.median(cb) / np.median(cn):.2f}x, "
+            f"p95 {np.percentile(cb, 95) / np.percentile(cn, 95):.2f}x"
+        )
     return ok
 
 

@@ -152,3 +152,81 @@ def test_impossible_values_and_unexpected_errors_become_the_message():
     e.set(k=0)
     assert e.message is None and e.error is None and e.axes[0].lines
     assert bytes(e.image.value).startswith(b"\x89PNG\r\n\x1a\n")
+
+
+# ------------------------------------------------------------ the text kept by the explorers' renderer
+def _drawn(renderer_class, x, y, text, angle, size=10.0, antialiased=True):
+    """The pixels of one string drawn by a fresh renderer of ``renderer_class`` at (x, y)."""
+    from matplotlib.font_manager import FontProperties
+
+    renderer = renderer_class(160, 120, 72)
+    gc = renderer.new_gc()
+    gc.set_antialiased(antialiased)
+    gc.set_foreground("darkred")
+    renderer.draw_text(gc, x, y, text, FontProperties(size=size), angle)
+    return np.asarray(renderer.buffer_rgba()).copy()
+
+
+@pytest.mark.parametrize("angle", [0.0, 90.0, 30.0])
+@pytest.mark.parametrize("text", ["0", "−0.25", "δ2 ≥ Σ1 (blue)", "a\u0301b"])
+@pytest.mark.parametrize("antialiased", [True, False])
+def test_the_kept_text_is_what_agg_draws_at_the_pixel(text, angle, antialiased):
+    """At an anchor on the pixel grid the kept glyphs are matplotlib's own Agg rendering, pixel for pixel,
+    the first time (rendered) and the next (copied from the cache); off the grid, Agg's rendering at the
+    anchor rounded to the nearest pixel."""
+    from matplotlib.backends.backend_agg import RendererAgg
+
+    _base._TEXT_CACHE.clear()
+    agg = _drawn(RendererAgg, 40.0, 70.0, text, angle, antialiased=antialiased)
+    assert agg[..., 3].any()  # something was drawn
+    for _ in range(2):  # rendered, then kept
+        kept = _drawn(_base.TextCachingRenderer, 40.0, 70.0, text, angle, antialiased=antialiased)
+        np.testing.assert_array_equal(kept, agg)
+    off = _drawn(_base.TextCachingRenderer, 40.4, 69.6, text, angle, antialiased=antialiased)
+    np.testing.assert_array_equal(off, agg)
+    assert not np.array_equal(_drawn(_base.TextCachingRenderer, 41.0, 70.0, text, angle), agg)
+
+
+def test_the_kept_text_is_bounded_and_keyed_by_size(monkeypatch):
+    from matplotlib.backends.backend_agg import RendererAgg
+
+    monkeypatch.setattr(_base, "TEXT_CACHE_SIZE", 3)
+    _base._TEXT_CACHE.clear()
+    for size in (8.0, 9.0, 10.0, 12.0, 14.0):
+        kept = _drawn(_base.TextCachingRenderer, 30.0, 60.0, "0.5", 0.0, size=size)
+        np.testing.assert_array_equal(kept, _drawn(RendererAgg, 30.0, 60.0, "0.5", 0.0, size=size))
+        assert len(_base._TEXT_CACHE) <= 3
+    assert sorted(key[1] for key in _base._TEXT_CACHE) == [10.0, 12.0, 14.0]  # the oldest dropped
+
+
+def test_the_explorers_draw_with_the_kept_text():
+    """An explorer's figure, drawn with the kept text, against plain Agg: only text moves, by less than a pixel."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from symmetric3rpr.widgets import PathExplorer
+
+    e = PathExplorer()
+    assert isinstance(e.figure.canvas, _base.TextCachingCanvas)
+    e.figure.canvas.draw()
+    kept = np.asarray(e.figure.canvas.buffer_rgba()).astype(int)
+    plain = FigureCanvasAgg(e.figure)
+    plain.draw()
+    agg = np.asarray(plain.buffer_rgba()).astype(int)
+    differ = np.any(kept != agg, axis=-1)
+    assert 0 < differ.mean() < 0.05  # text only: a few percent of the pixels
+    # every differing pixel is within a pixel of the texts as plain Agg draws them
+    from matplotlib.text import Text
+
+    renderer = plain.get_renderer()
+    ink = np.zeros(differ.shape, dtype=bool)
+    height = ink.shape[0]
+    for text in e.figure.findobj(Text):
+        if text.get_visible() and text.get_text():
+            box = text.get_window_extent(renderer)
+            rows = slice(max(int(height - box.y1) - 1, 0), int(height - box.y0) + 2)
+            ink[rows, max(int(box.x0) - 1, 0) : int(box.x1) + 2] = True
+    near = ink.copy()
+    for axis in (0, 1):
+        for step in (1, -1):
+            near |= np.roll(ink, step, axis=axis)
+    assert np.all(near[differ])

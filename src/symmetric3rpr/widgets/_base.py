@@ -18,16 +18,19 @@ from __future__ import annotations
 import contextlib
 import html
 import io
+import math
 import numbers
 import os
 import textwrap
 import time
+from collections import OrderedDict
 
 import ipywidgets as widgets
 import numpy as np
 from IPython.display import HTML, display
+from matplotlib import ft2font
 from matplotlib.animation import FuncAnimation
-from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg, get_hinting_flag
 from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 
@@ -187,7 +190,7 @@ class Explorer:
     def __init__(self, controls):
         self.controls = dict(controls)
         self.figure = Figure(figsize=self.figsize, dpi=self.dpi)
-        FigureCanvasAgg(self.figure)
+        TextCachingCanvas(self.figure)
         self.axes = self._make_axes(self.figure)
         for ax in self.axes:  # few ticks: text is most of the cost of a redraw
             for axis in (ax.xaxis, ax.yaxis):
@@ -390,6 +393,93 @@ def player(explorer, frame_values, interval):
         explorer.figure, frame, frames=len(frame_values), interval=interval, blit=False, repeat=True
     )
     return HTML(plotting.animation_html(anim))
+
+
+# ---------------------------------------------------------------- text rendering, kept
+TEXT_CACHE_SIZE = 4096  # rendered strings kept (a few kB each: the glyphs' coverage bitmaps)
+_TEXT_CACHE = (
+    OrderedDict()
+)  # (font, size, dpi, string, angle, antialiased, hinting, features, language) -> glyphs
+_CACHE_API = all(hasattr(ft2font.FT2Font, name) for name in ("_layout", "_render_glyph", "_set_transform"))
+
+
+class TextCachingRenderer(RendererAgg):
+    """Matplotlib's Agg renderer that keeps the glyph bitmaps of the plain strings it has drawn.
+
+    Text is most of the time of an explorer's redraw (a tick label costs about 1-3 ms to lay out
+    and render, the axes, lines and fills together a few ms); the same strings (tick labels, axis
+    labels) come back at every redraw. A string is laid out and rendered once, at an anchor on
+    the pixel grid, and kept (the last :data:`TEXT_CACHE_SIZE` strings); each later draw copies
+    its glyphs' coverage to the anchor rounded to the nearest pixel (so text may sit up to half a
+    pixel from where Agg alone would put it; nothing else changes). Mathtext, and a matplotlib
+    without the glyph API this relies on, are drawn by :class:`RendererAgg` itself.
+    """
+
+    def draw_text(self, gc, x, y, s, prop, angle, ismath=False, mtext=None):
+        # docstring inherited
+        if ismath or not _CACHE_API:
+            return super().draw_text(gc, x, y, s, prop, angle, ismath=ismath, mtext=mtext)
+        font = self._prepare_font(prop)
+        features = mtext.get_fontfeatures() if mtext is not None else None
+        language = mtext.get_language() if mtext is not None else None
+        flags = get_hinting_flag()
+        key = (
+            font,
+            prop.get_size_in_points(),
+            self.dpi,
+            s,
+            float(angle),
+            bool(gc.get_antialiased()),
+            flags,
+            None if features is None else tuple(features),
+            language,
+        )
+        glyphs = _TEXT_CACHE.get(key)
+        if glyphs is None:
+            glyphs = self._render_string(font, key, features, language)
+            _TEXT_CACHE[key] = glyphs
+            while len(_TEXT_CACHE) > TEXT_CACHE_SIZE:  # the oldest first
+                _TEXT_CACHE.popitem(last=False)
+        else:
+            _TEXT_CACHE.move_to_end(key)
+        left, top = round(x), round(self.height - y)  # the anchor on the pixel grid (y upwards)
+        height = int(self.height)
+        for buffer, dx, dy in glyphs:
+            self._renderer.draw_text_image(buffer, left + dx, height - top - dy + buffer.shape[0], 0, gc)
+
+    def _render_string(self, font, key, features, language):
+        """The glyphs of a string at the anchor (0, 0): a list of (coverage bitmap, left, top) in pixels."""
+        _, size, _, s, angle, antialiased, flags, _, _ = key
+        cos, sin = math.cos(math.radians(angle)), math.sin(math.radians(angle))
+        matrix = (0x10000 * np.array([[cos, -sin], [sin, cos]])).round().astype(int)
+        mode = ft2font.RenderMode.NORMAL if antialiased else ft2font.RenderMode.MONO
+        glyphs = []
+        for item in font._layout(s, flags=flags, features=features, language=language):
+            glyph_font = item.ft_object
+            glyph_font.set_size(size, self.dpi)
+            glyph_font._set_transform(
+                matrix,
+                [round(0x40 * (item.x * cos - item.y * sin)), round(0x40 * (item.x * sin + item.y * cos))],
+            )
+            bitmap = glyph_font._render_glyph(item.glyph_index, flags, mode)
+            buffer = np.array(bitmap.buffer, dtype=np.uint8)  # a copy: the glyph's memory is FreeType's
+            if not antialiased:
+                buffer *= 0xFF
+            glyphs.append((buffer, int(bitmap.left), int(bitmap.top)))
+        return glyphs
+
+
+class TextCachingCanvas(FigureCanvasAgg):
+    """An Agg canvas that draws with :class:`TextCachingRenderer` (the explorers' figures)."""
+
+    def get_renderer(self):
+        # as FigureCanvasAgg.get_renderer, with the renderer that keeps its text
+        w, h = self.get_width_height(physical=True)
+        key = w, h, self.figure.dpi
+        if self._lastKey != key:
+            self.renderer = TextCachingRenderer(w, h, self.figure.dpi)
+            self._lastKey = key
+        return self.renderer
 
 
 def encode_png(rgba):
