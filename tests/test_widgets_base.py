@@ -230,3 +230,22 @@ def test_the_explorers_draw_with_the_kept_text():
         for step in (1, -1):
             near |= np.roll(ink, step, axis=axis)
     assert np.all(near[differ])
+
+
+@pytest.mark.parametrize("size", [6.0, 9.0, 10.0, 17.5])
+@pytest.mark.parametrize("text", ["0", "distances: |g| to Σ2 (red),\n|r − r_Γ(ψ)| to Σ1 (blue)", "a\nb\nc"])
+def test_the_kept_font_metrics_lay_text_out_as_agg(text, size):
+    """Text laid out with the kept font heights (ascent, descent, line gap) has Agg's boxes, line by line."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg
+    from matplotlib.figure import Figure
+
+    _base._FONT_METRICS.clear()
+    fig = Figure(dpi=72)
+    FigureCanvasAgg(fig)
+    for kwargs in ({}, {"linespacing": 1.6}, {"rotation": 30.0}, {"fontweight": "bold"}):
+        artist = fig.text(0.3, 0.4, text, fontsize=size, **kwargs)
+        for _ in range(2):  # computed, then kept
+            kept = artist._get_layout(_base.TextCachingRenderer(300, 200, 72))
+            agg = artist._get_layout(RendererAgg(300, 200, 72))
+            np.testing.assert_array_equal(kept[0].bounds, agg[0].bounds)
+            assert kept[1] == agg[1]

@@ -400,6 +400,7 @@ TEXT_CACHE_SIZE = 4096  # rendered strings kept (a few kB each: the glyphs' cove
 _TEXT_CACHE = (
     OrderedDict()
 )  # (font, size, dpi, string, angle, antialiased, hinting, features, language) -> glyphs
+_FONT_METRICS = {}  # (font, size, dpi) -> (ascent, descent, line gap) in pixels
 _CACHE_API = all(hasattr(ft2font.FT2Font, name) for name in ("_layout", "_render_glyph", "_set_transform"))
 
 
@@ -446,6 +447,28 @@ class TextCachingRenderer(RendererAgg):
         height = int(self.height)
         for buffer, dx, dy in glyphs:
             self._renderer.draw_text_image(buffer, left + dx, height - top - dy + buffer.shape[0], 0, gc)
+
+    def _get_font_height_metrics(self, prop):
+        """The ascent, descent and line gap of ``prop``'s font in pixels, as :class:`matplotlib.text.Text`
+        computes them from the font's tables (OS/2, else hhea), kept by font and size."""
+        font = self._prepare_font(prop)  # matplotlib's own lookup of the font (it keeps its fonts)
+        key = (font, prop.get_size_in_points(), self.dpi)
+        metrics = _FONT_METRICS.get(key)
+        if metrics is None:
+            metrics = (None, None, None)
+            for table_name, gap, ascent, descent in (
+                ("OS/2", "sTypoLineGap", "sTypoAscender", "sTypoDescender"),
+                ("hhea", "lineGap", "ascent", "descent"),
+            ):
+                table = font.get_sfnt_table(table_name)
+                if table is not None:
+                    scale = (
+                        prop.get_size_in_points() * self.dpi / 72 / font.get_sfnt_table("head")["unitsPerEm"]
+                    )
+                    metrics = (table[ascent] * scale, -table[descent] * scale, table[gap] * scale)
+                    break
+            _FONT_METRICS[key] = metrics
+        return metrics
 
     def _render_string(self, font, key, features, language):
         """The glyphs of a string at the anchor (0, 0): a list of (coverage bitmap, left, top) in pixels."""
