@@ -9,15 +9,18 @@ time, which is what the update costs without the load of other processes) per ex
 percentile is under the 150 ms budget. For the path explorer, frame updates (the play control)
 and re-planning updates (a start or goal control) are reported separately, and so are those of
 its mode "loop around a cusp" (frames, and a new loop: slice level or cusp). The path explorer keeps
-the plans it computed (by start, goal and stroke): its re-planning rows are measured cold (the kept
-plans forgotten before each update, as a first visit is) and, for comparison, warm (the same sweep
-again, every plan kept). Its stroke control (issue 21: "limit the stroke", rho min, rho max) has rows
+the plans and loops it computed (by start, goal and stroke; by slice, cusp and label): its re-planning
+and new-loop rows are measured cold (the kept plans and loops forgotten before each update, as a
+first visit is) and, for comparison, warm (the same sweep again, every plan and loop kept). Its stroke control (issue 21: "limit the stroke", rho min, rho max) has rows
 of its own, cold: the whole range of each stroke control and the toggle (most of rho min's range
 refuses the start's or the goal's legs: a message, no plan); new plans only (rho max from the
 goal's longest leg up); no path (start label 1, legs >= 1, rho max below the least stroke: the
 message with strokes.least_stroke's number; and, not cold, a new rho max each time with rho min
 kept: the least stroke is kept by start, goal and rho min); re-planning with the stroke on (start and goal
 controls); and warm.
+
+The explorers draw with widgets._base.TextCachingCanvas (the glyphs of the strings drawn are kept);
+the last rows compare it with matplotlib's own Agg canvas, on two explorers updated in turn.
 
 Run with `make bench` or `.venv/bin/python benchmarks/bench_widgets.py [N] [--strict]` (with
 --strict the exit status is 1 if an explorer misses the budget).
@@ -157,7 +160,8 @@ def main(n=60):
         ("path stroke: re-planning (cold)", stroke, old, {"cold": True}),
         ("path stroke: new stroke (warm)", stroke, stroke_names, {}),
         ("path loop: frames (play)", loop, ["frame"]),
-        ("path loop: new loop", loop, ["rho1_sq", "cusp"]),
+        ("path loop: new loop (cold)", loop, ["rho1_sq", "cusp"], {"cold": True}),
+        ("path loop: new loop (warm)", loop, ["rho1_sq", "cusp"], {}),
     ]
     for name, explorer, names, *options in cases:
         options = options[0] if options else {}

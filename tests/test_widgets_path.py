@@ -477,3 +477,26 @@ def test_the_stroke_player():
     assert html.count("data:image/png;base64") == 2
     with pytest.raises(ValueError, match="no plan to play: no singularity-free path"):
         wp.path_player(frames=2, start_label=1, limits=(1.0, 2.4))
+
+
+def test_the_loops_are_kept_and_forgotten():
+    """A loop (and a refusal) is kept by slice, cusp and label: coming back to it is not recomputed;
+    forget_plans drops it, and the loop recomputed is the same."""
+    e = wp.PathExplorer(mode="loop around a cusp", start_label=1)
+    first, solutions = e.plan, e.solutions
+    e.set(start_label=2)  # label 2 does not go round cusp 1 (arcs 1 and 3 meet there): a refusal, kept too
+    refusal = e.message
+    assert e.plan is None and "has no loop" in refusal
+    e.set(start_label=1)
+    assert e.plan is first and e.solutions is solutions  # kept
+    e.set(start_label=2)
+    assert e.message == refusal
+    e.set(start_label=1)
+    e.set(mode="plan")
+    e.set(mode="loop around a cusp", rho1_sq=4.0)
+    assert e.plan is first
+    e.forget_plans()
+    e.set(rho1_sq=4.1)
+    e.set(rho1_sq=4.0)
+    assert e.plan is not first and np.array_equal(e.plan.rho_sq, first.rho_sq)  # recomputed, the same
+    np.testing.assert_array_equal(e.solutions.count, solutions.count)

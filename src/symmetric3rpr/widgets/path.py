@@ -9,13 +9,14 @@ stroke limited, the plan is ``plan_path(..., limits=(rho_min, rho_max))``'s, whe
 goal can be joined inside the stroke is :func:`symmetric3rpr.strokes.same_component`'s and the
 smallest stroke that would join them :func:`symmetric3rpr.strokes.least_stroke`'s. The
 explorer only chooses which samples to show (at most ``PathExplorer.max_frames``) and keeps the
-last plans it computed (``PathExplorer.cached_plans`` of them).
+last plans and loops it computed (``PathExplorer.cached_plans`` of them).
 """
 
 from __future__ import annotations
 
 import math
 from collections import OrderedDict
+from typing import NamedTuple
 
 import ipywidgets as widgets
 import numpy as np
@@ -95,8 +96,9 @@ class PathExplorer(Explorer):
     in the status line). When no path stays inside the stroke the message says so with the
     smallest ``rho_max`` that would allow it (:func:`~symmetric3rpr.strokes.least_stroke`, kept as
     ``needed_rho_max``); an empty stroke (``rho_min > rho_max``) or one that does not hold the
-    legs of the start or the goal gets a message too. The last ``cached_plans`` plans (and
-    refusals) are kept, by start, goal and stroke: coming back to a stroke is not recomputed; so are
+    legs of the start or the goal gets a message too. The last ``cached_plans`` plans and loops (and
+    refusals) are kept, by start, goal and stroke (a loop by slice, cusp and start label): coming back
+    to a stroke or a slice is not recomputed; so are
     the least strokes, by start, goal and ``rho_min`` (moving ``rho_max`` does not change them).
 
     Parameters
@@ -156,7 +158,8 @@ class PathExplorer(Explorer):
             )
         self.plan = None
         self.needed_rho_max = None  # the least stroke, when no path stays inside the stroke
-        self._plans = OrderedDict()  # (start, goal, limits) -> PathPlan or the message of a refusal
+        # (start, goal, limits) -> PathPlan, or (LOOP, rho1_sq, cusp, label) -> (loop, its solutions); or a _Refusal
+        self._plans = OrderedDict()
         self._least = (
             OrderedDict()
         )  # (start, goal, rho_min) -> least_stroke's rho_max (not a function of rho_max)
@@ -286,11 +289,33 @@ class PathExplorer(Explorer):
             self.controls[name].disabled = name not in used
 
     def _loop(self, values):
-        """The loop of the current controls (cusp_loop); its refusals (ValueError) become the message."""
+        """The loop of the current controls and its solutions: kept from before, or computed (cusp_loop,
+        loop_solutions); a refusal (a ValueError of cusp_loop) is a ValueError, its message."""
         self._enable(LOOP, True)
-        return cusp_loop(
-            self.manipulator, values["rho1_sq"], int(values["cusp"]), start_label=int(values["start_label"])
-        )
+        key = (LOOP, float(values["rho1_sq"]), int(values["cusp"]), int(values["start_label"]))
+        found = self._kept(key, lambda: self._compute_loop(*key[1:]))
+        if isinstance(found, _Refusal):
+            raise ValueError(found.message)
+        return found
+
+    def _compute_loop(self, rho1_sq, cusp, label):
+        """``(cusp_loop's loop, its loop_solutions)``, or a refusal (cusp_loop's message)."""
+        try:
+            plan = cusp_loop(self.manipulator, rho1_sq, cusp, start_label=label)
+        except ValueError as exc:
+            return _Refusal(str(exc), None)
+        return plan, loop_solutions(plan)
+
+    def _kept(self, key, compute):
+        """What is kept under ``key`` (a plan, a loop or a refusal), else ``compute()``'s, kept; the
+        last ``cached_plans`` are kept."""
+        found = self._plans.get(key)
+        if found is None:
+            found = self._plans[key] = compute()
+        self._plans.move_to_end(key)
+        while len(self._plans) > max(self.cached_plans, 0):  # the oldest first
+            self._plans.popitem(last=False)
+        return found
 
     def render(self, values):
         loop = values["mode"] == LOOP
@@ -305,8 +330,7 @@ class PathExplorer(Explorer):
             self._dynamic = []
             try:
                 if loop:
-                    self.plan = self._loop(values)
-                    self.solutions = loop_solutions(self.plan)
+                    self.plan, self.solutions = self._loop(values)
                 else:
                     self.plan = self._plan(values)
             except ValueError:
@@ -329,24 +353,19 @@ class PathExplorer(Explorer):
                     "move ρ min below ρ max (or ρ max above ρ min)"
                 )
         key = (tuple(start.tolist()), tuple(goal.tolist()), limits)
-        found = self._plans.get(key)
-        if found is None:
-            found = self._plans[key] = self._compute_plan(start, goal, limits)
-        self._plans.move_to_end(key)
-        while len(self._plans) > max(self.cached_plans, 0):  # the oldest first
-            self._plans.popitem(last=False)
-        if isinstance(found, tuple):  # a refusal: (message, least stroke or None)
-            self.needed_rho_max = found[1]
-            raise ValueError(found[0])
+        found = self._kept(key, lambda: self._compute_plan(start, goal, limits))
+        if isinstance(found, _Refusal):
+            self.needed_rho_max = found.least
+            raise ValueError(found.message)
         return found
 
     def forget_plans(self):
-        """Drop the plans (and least strokes) kept so far: the next update computes its own (the benchmark's cold updates)."""
+        """Drop the plans, loops (and least strokes) kept so far: the next update computes its own (the benchmark's cold updates)."""
         self._plans.clear()
         self._least.clear()
 
     def _compute_plan(self, start, goal, limits):
-        """plan_path's plan, or a refusal ``(message, least stroke or None)``."""
+        """plan_path's plan, or a refusal (its message, and the least stroke or None)."""
         m = self.manipulator
         try:
             if limits is None:
@@ -354,10 +373,12 @@ class PathExplorer(Explorer):
             lim = stroke_limits(limits)
             _require_inside(m, lim, start, goal)
             if aspect(m, *start) == aspect(m, *goal) and not same_component(m, start, goal, lim):
-                return _no_path_in_stroke(m, start, goal, limits, _longest_leg(m), self._least_stroke)
+                return _Refusal(
+                    *_no_path_in_stroke(m, start, goal, limits, _longest_leg(m), self._least_stroke)
+                )
             return plan_path(m, start, goal, limits=limits)
         except ValueError as exc:
-            return str(exc), None
+            return _Refusal(str(exc), None)
 
     def _least_stroke(self, start, goal, rho_min):
         """least_stroke's smallest rho_max (or None: no rho_max joins them), kept by (start, goal, rho_min)."""
@@ -541,6 +562,13 @@ def _draw_legs_panel(ax, plan, changes):
         ax.axvline(k + 0.5, color="0.6", lw=0.8, ls=":")
     ax.set_ylabel("leg length ρ")
     ax.set_title("legs ρ1 (green), ρ2 (purple), ρ3 (brown)\ninside the stroke (shaded)", fontsize=9)
+
+
+class _Refusal(NamedTuple):
+    """A plan or loop refused, as kept: the message, and the least stroke (rho_max) when it is known."""
+
+    message: str
+    least: float | None
 
 
 _ROUTE_PHASES = ("rising along (1, 1, 1)", "at the working level", "coming down")
