@@ -397,23 +397,27 @@ def player(explorer, frame_values, interval):
 
 # ---------------------------------------------------------------- text rendering, kept
 TEXT_CACHE_SIZE = 4096  # rendered strings kept (a few kB each: the glyphs' coverage bitmaps)
-_TEXT_CACHE = (
-    OrderedDict()
-)  # (font, size, dpi, string, angle, antialiased, hinting, features, language) -> glyphs
+# (font, size, dpi, string, angle, antialiased, hinting, features, language) -> glyphs, the last used last
+_TEXT_CACHE = OrderedDict()
 _FONT_METRICS = {}  # (font, size, dpi) -> (ascent, descent, line gap) in pixels
-_CACHE_API = all(hasattr(ft2font.FT2Font, name) for name in ("_layout", "_render_glyph", "_set_transform"))
+# matplotlib's glyph API of 3.11 (laid out by FT2Font._layout, rendered glyph by glyph)
+_CACHE_API = hasattr(RendererAgg, "_draw_text_glyphs_and_boxes") and all(
+    hasattr(ft2font.FT2Font, name) for name in ("_layout", "_render_glyph", "_set_transform")
+)
 
 
 class TextCachingRenderer(RendererAgg):
     """Matplotlib's Agg renderer that keeps the glyph bitmaps of the plain strings it has drawn.
 
-    Text is most of the time of an explorer's redraw (a tick label costs about 1-3 ms to lay out
-    and render, the axes, lines and fills together a few ms); the same strings (tick labels, axis
-    labels) come back at every redraw. A string is laid out and rendered once, at an anchor on
-    the pixel grid, and kept (the last :data:`TEXT_CACHE_SIZE` strings); each later draw copies
-    its glyphs' coverage to the anchor rounded to the nearest pixel (so text may sit up to half a
+    Text is most of the time of an explorer's redraw (the path explorer's figure: about 40 strings,
+    some 2-3 ms each to lay out and render with Agg, against a few ms for all its lines and fills);
+    the same strings (tick labels, axis labels) come back at every redraw. A string is laid out and
+    rendered once, at an anchor on the pixel grid, and kept (the last :data:`TEXT_CACHE_SIZE`
+    strings); each later draw copies its glyphs' coverage to the anchor rounded to the nearest pixel (so text may sit up to half a
     pixel from where Agg alone would put it; nothing else changes). Mathtext, and a matplotlib
-    without the glyph API this relies on, are drawn by :class:`RendererAgg` itself.
+    without the glyph API this relies on, are drawn by :class:`RendererAgg` itself. The heights of
+    each font (what :class:`matplotlib.text.Text` reads from its tables at every layout) are kept
+    too. ``benchmarks/bench_widgets.py`` times the explorers with it against Agg's own text.
     """
 
     def draw_text(self, gc, x, y, s, prop, angle, ismath=False, mtext=None):
