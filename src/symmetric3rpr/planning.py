@@ -806,6 +806,11 @@ def minimal_stroke(m, start, goal, *, rho_min=0.0, max_step=None):
     connectivity test of :mod:`symmetric3rpr.strokes`), and the plan of :func:`plan_path` inside
     ``limits = (rho_min, rho_max)``, verified on its segments.
 
+    Just above the threshold the poses join through a narrow passage next to a singularity (the
+    admissible set closes at a singular pose there), where the plan's segments may not verify:
+    ``rho_max`` is then raised by steps of 1.6e-4 (relative), at most three times, staying within
+    the accuracy.
+
     Parameters
     ----------
     m : Manipulator
@@ -816,11 +821,6 @@ def minimal_stroke(m, start, goal, *, rho_min=0.0, max_step=None):
         the legs of start and goal.
     max_step : float, optional
         As for :func:`plan_path`.
-
-    Just above the threshold the poses join through a narrow passage next to a singularity (the
-    admissible set closes at a singular pose there), where the plan's segments may not verify:
-    ``rho_max`` is then raised by steps of 1.6e-4 (relative), at most three times, staying within
-    the accuracy.
 
     Returns
     -------

@@ -276,7 +276,7 @@ def claim_cards(claims, section=None):
 
     Parameters
     ----------
-    claims : iterable of symmetric3rpr.symbolic.Claim
+    claims : list of symmetric3rpr.symbolic.Claim
     section : str, optional
         Keep the claims of this section (e.g. ``"III-A"``).
 
