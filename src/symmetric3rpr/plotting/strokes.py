@@ -302,7 +302,9 @@ def stroke_box_shadow(limits):
 
 def _convex_hull(points):
     """The convex hull of points (n, 2), counter-clockwise (Andrew's monotone chain)."""
-    pts = np.unique(np.round(np.asarray(points, dtype=float), 15), axis=0)
+    # exact duplicates only (the corners are computed alike): rounding to fixed decimals would
+    # move the corners of a small box by more than their own rounding
+    pts = np.unique(np.asarray(points, dtype=float), axis=0)
     if len(pts) <= 2:
         return pts
 
