@@ -93,6 +93,14 @@ def _factors(m, poses):
     return np.stack([poses[:, 2], critical_r(m, poses[:, 0]) - poses[:, 1]], axis=-1)
 
 
+def _usable(jac):
+    """Which jacobians (n, 3, 3) are finite and invertible; the others are set to the identity
+    in place, so that a stacked solve runs (its rows are then ignored)."""
+    good = np.all(np.isfinite(jac), axis=(1, 2)) & (np.abs(np.linalg.det(jac)) > 0)
+    jac[~good] = np.eye(3)
+    return good
+
+
 def _sub_step(m, pose, target, scale, tol):
     """One predictor-corrector sub-step for each row: the new poses and whether each is accepted."""
     legs, jac = _jacobian(m, pose[:, 0], pose[:, 1], pose[:, 2])
@@ -105,9 +113,8 @@ def _sub_step(m, pose, target, scale, tol):
         res = np.max(np.abs(legs - target), axis=1)
         if np.all(res <= tol):
             break
-        good = np.all(np.isfinite(jac), axis=(1, 2)) & (np.abs(np.linalg.det(jac)) > 0)
+        good = _usable(jac)
         ok &= good
-        jac[~good] = np.eye(3)
         new = new + np.linalg.solve(jac, np.where(good[:, None], target - legs, 0.0)[..., None])[..., 0]
     else:
         legs, _ = _jacobian(m, new[:, 0], new[:, 1], new[:, 2])
@@ -173,13 +180,11 @@ def _ends_match(m, pose, target, sample, scale):
     end = pose.copy()
     for _ in range(_NEWTON):
         legs, jac = _jacobian(m, end[:, 0], end[:, 1], end[:, 2])
-        good = np.all(np.isfinite(jac), axis=(1, 2)) & (np.abs(np.linalg.det(jac)) > 0)
-        jac[~good] = np.eye(3)
+        good = _usable(jac)
         step = np.linalg.solve(jac, np.where(good[:, None], target - legs, 0.0)[..., None])[..., 0]
         end = np.where(np.all(np.isfinite(step), axis=1)[:, None], end + step, end)
     legs, jac = _jacobian(m, end[:, 0], end[:, 1], end[:, 2])
-    good = np.all(np.isfinite(jac), axis=(1, 2)) & (np.abs(np.linalg.det(jac)) > 0)
-    jac[~good] = np.eye(3)
+    good = _usable(jac)
     weighted = np.linalg.inv(jac) * np.array([scale, 1.0, 1.0])[:, None]
     spread = np.where(good, np.max(np.sum(np.abs(weighted), axis=2), axis=1), np.inf)
     residual = np.max(np.abs(legs - target), axis=1)
