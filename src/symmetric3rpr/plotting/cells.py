@@ -11,21 +11,30 @@ goes.
 Companions of Figures 5, 6 (:func:`fig_cells_slice`) and 8 (:func:`fig_cells_section`), and the
 change of the cells as :math:`\rho_1^2` passes the bifurcation values of Section IV
 (:func:`fig_cell_transitions`).
+
+A cheaper shading, for an explorer's first drawing of a new level: :func:`draw_count_raster`
+colours each pixel of a raster by the number of solutions at its centre
+(:func:`symmetric3rpr.cells.solution_count`, exact at each point), in the window the cells
+would tile; it draws no cell, so it lists no cell either.
 """
 
 from __future__ import annotations
 
 import html
 
+import matplotlib.colors as mcolors
 import numpy as np
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch, PathPatch
 from matplotlib.path import Path
 
 from .._validation import count, finite_scalar, flag
-from ..cells import Cell, section_cells, slice_cells
+from ..cells import Cell, section_cells, slice_cells, solution_count
+from ..coordinates import joint_from_nu_delta
 from ..cusps import bifurcation_values, cusp_count
 from ..example import manipulator_or_example
+from ..singularities import deltoid
+from ..surfaces import s2_section_r, s2_slice
 from .draw import draw_nu_section, draw_slice
 from .labels import clearance, thin
 from .style import CUSP_COLOR, S1_COLOR, S2_COLOR, check_axes, geometry_text, new_figure
@@ -33,6 +42,9 @@ from .style import CUSP_COLOR, S1_COLOR, S2_COLOR, check_axes, geometry_text, ne
 __all__ = [
     "CELL_COUNT_COLORS",
     "draw_cells",
+    "draw_count_raster",
+    "count_window",
+    "RASTER_PIXELS",
     "cells_table",
     "labels_text",
     "cell_transition_levels",
@@ -45,6 +57,7 @@ __all__ = [
 CELL_COUNT_COLORS = {0: "#f4f4f4", 2: "#fbe6a2", 4: "#f2b35b", 6: "#c08a4f"}
 CELL_EDGE_COLOR = "0.45"  # cell boundaries not on S1 or S2 (the rest of C): dotted
 BOUNDARY_COLOR = "0.2"  # the boundary of the joint space, rho_i^2 = 0
+RASTER_PIXELS = 120  # pixels of draw_count_raster along the longer side of the window
 PLANES = {
     "slice": (r"$\rho_2^2$", r"$\rho_3^2$", "(ρ2², ρ3²)"),
     "section": (r"$\delta_2$", r"$\delta_3$", "(δ2, δ3)"),
@@ -260,11 +273,133 @@ def draw_cells(ax, cells, *, labels=True, callouts=True, fontsize=8, edges=True)
             )
         )
     x0, x1, y0, y1 = _window(cells)
-    _draw_joint_space(ax, cells, (x0, x1, y0, y1))
+    _draw_joint_space(ax, _half_planes(cells), (x0, x1, y0, y1))
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
     ax.set_aspect("equal", adjustable="box")
     return _write_labels(ax, cells, fontsize, callouts) if labels else {}
+
+
+def _plane_kind(kind, level):
+    """``kind`` ("slice" or "section") and ``level`` (a positive float) checked."""
+    if not isinstance(kind, str):
+        raise TypeError(f"kind must be 'slice' or 'section', got {type(kind).__name__}")
+    if kind not in PLANES:
+        raise ValueError(f"kind must be 'slice' or 'section', got {kind!r}")
+    name = "rho1_sq" if kind == "slice" else "nu"
+    level = finite_scalar(name, level)
+    if level <= 0:
+        raise ValueError(f"{name} must be positive, got {level!r}")
+    return kind, level
+
+
+def count_window(m, kind, level):
+    r"""The window the cells of a slice or section tile, from the curves alone: (x0, x1, y0, y1).
+
+    As :func:`symmetric3rpr.cells.slice_cells` and :func:`~symmetric3rpr.cells.section_cells`
+    make it, without computing the cells: the box around :math:`C` (shifted, in a slice:
+    :math:`c + 4C`) and :math:`S_2` (both roots :math:`r_\pm` of
+    :func:`symmetric3rpr.surfaces.s2_section_r` in a section), sampled at 721 points each, widened
+    by a tenth of its larger side on each side; then the bounding box of its part in the joint
+    space (:math:`\rho_i^2 \ge 0`).
+
+    Parameters
+    ----------
+    m : Manipulator, optional
+    kind : {"slice", "section"}
+    level : float
+        :math:`\rho_1^2 = c > 0` or :math:`\nu = k > 0`.
+
+    Returns
+    -------
+    tuple of float
+    """
+    m = manipulator_or_example(m)
+    kind, level = _plane_kind(kind, level)
+    curve = deltoid(m, 721)
+    if kind == "slice":
+        pts = [level + 4.0 * curve, s2_slice(m, level, 721)]
+    else:
+        psi = np.linspace(-np.pi / 2, 3 * np.pi / 2, 721)
+        mid, w = s2_section_r(m, level, psi)
+        real = w >= 0
+        root = np.sqrt(np.where(real, w, 0.0))
+        pts = [curve] + [m.deltas(psi[real], (mid + sign * root)[real]) for sign in (1.0, -1.0)]
+    pts = np.concatenate(pts)
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    margin = 0.1 * max(float(np.max(hi - lo)), 1e-3 * max(1.0, float(np.max(np.abs(pts)))))
+    lo, hi = lo - margin, hi + margin
+    poly = _clipped_window((lo[0], hi[0], lo[1], hi[1]), _joint_half_planes(kind, level))
+    (x0, y0), (x1, y1) = poly.min(axis=0), poly.max(axis=0)
+    return float(x0), float(x1), float(y0), float(y1)
+
+
+def draw_count_raster(ax, m, kind, level, *, pixels=RASTER_PIXELS):
+    r"""Shade a slice or section by the number of solutions at the centre of each pixel of a raster.
+
+    A cheap first drawing of a level whose cells are not computed yet: the window of the cells
+    (:func:`count_window`) is cut into square-ish pixels, ``pixels`` along its longer side, and
+    each pixel inside the joint space is filled with ``CELL_COUNT_COLORS`` of
+    :func:`symmetric3rpr.cells.solution_count` at its centre (the joint point
+    :math:`(c, \rho_2^2, \rho_3^2)` of a slice, :func:`~symmetric3rpr.coordinates.joint_from_nu_delta`
+    of a section): exact at that point (up to :data:`~symmetric3rpr.kinematics.EXACT_DISTANCE`
+    from :math:`C`), so only the pixels a curve crosses may show the colour of one side for the
+    other. Pixels whose centre is outside the joint space are left transparent. The limits
+    become the window, at equal scales, and the boundary of the joint space is drawn and the
+    curves already drawn are clipped to it, as in :func:`draw_cells`. No cell, no text.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    m : Manipulator, optional
+    kind : {"slice", "section"}
+    level : float
+        :math:`\rho_1^2 = c > 0` or :math:`\nu = k > 0`.
+    pixels : int
+        Pixels along the longer side, 8 to 2000.
+
+    Returns
+    -------
+    ndarray of int, shape (ny, nx)
+        The counts, row 0 at the bottom (``y0``); -1 outside the joint space.
+    """
+    ax = check_axes(ax)
+    m = manipulator_or_example(m)
+    kind, level = _plane_kind(kind, level)
+    pixels = count("pixels", pixels, 8, 2000)
+    x0, x1, y0, y1 = window = count_window(m, kind, level)
+    side = max(x1 - x0, y1 - y0) / pixels
+    nx, ny = max(1, int(np.ceil((x1 - x0) / side))), max(1, int(np.ceil((y1 - y0) / side)))
+    X, Y = np.meshgrid(
+        x0 + (np.arange(nx) + 0.5) * (x1 - x0) / nx, y0 + (np.arange(ny) + 0.5) * (y1 - y0) / ny
+    )
+    xy = np.stack([X, Y], axis=-1)
+    joint = (
+        np.concatenate([np.full((ny, nx, 1), level), xy], axis=-1)
+        if kind == "slice"
+        else joint_from_nu_delta(level, xy)
+    )
+    inside = np.all(joint >= 0.0, axis=-1)
+    counts = np.full((ny, nx), -1, dtype=int)
+    counts[inside] = solution_count(m, joint[inside])
+    table = np.zeros((7, 4))
+    for n, colour in CELL_COUNT_COLORS.items():
+        table[n] = mcolors.to_rgba(colour)
+    rgba = np.where(inside[..., None], table[np.maximum(counts, 0)], 0.0)
+    ax.imshow(
+        rgba,
+        origin="lower",
+        extent=window,
+        interpolation="nearest",
+        zorder=0.5,
+        gid="count-raster",
+        aspect="equal",
+    )
+    _draw_joint_space(ax, _joint_half_planes(kind, level), window)
+    ax.set_xlim(x0, x1)
+    ax.set_ylim(y0, y1)
+    ax.set_aspect("equal", adjustable="box")
+    return counts
 
 
 def _half_planes(cells):
@@ -276,19 +411,22 @@ def _half_planes(cells):
     """
     cell = cells[0]
     if np.allclose(cell.position, cell.sample[1:], rtol=1e-12, atol=0.0):
+        return _joint_half_planes("slice", None)
+    return _joint_half_planes("section", float(np.sum(cell.sample)))
+
+
+def _joint_half_planes(kind, level):
+    r"""The lines :math:`\rho_i^2 = 0` of a slice (the axes) or of the section :math:`\nu = k` (``level``)."""
+    if kind == "slice":
         return [((1.0, 0.0), 0.0), ((0.0, 1.0), 0.0)]
-    k = float(np.sum(cell.sample))
-    return [((-4.0, -4.0), k), ((8.0, -4.0), k), ((-4.0, 8.0), k)]
+    return [((-4.0, -4.0), level), ((8.0, -4.0), level), ((-4.0, 8.0), level)]
 
 
-def _draw_joint_space(ax, cells, window):
-    """The boundary of the joint space in the window (solid dark grey), and the curves drawn
-    before clipped to it: outside (some rho_i^2 < 0) nothing is drawn."""
+def _clipped_window(window, planes):
+    """The window's rectangle (x0, x1, y0, y1) clipped by the half-planes ``a . p + c >= 0``: a polygon (k, 2)."""
     x0, x1, y0, y1 = window
     poly = np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]], float)
-    size = max(x1 - x0, y1 - y0)
-    lines = []
-    for a, c in _half_planes(cells):
+    for a, c in planes:
         value = poly @ np.asarray(a) + c
         out = []
         for i in range(len(poly)):
@@ -297,7 +435,18 @@ def _draw_joint_space(ax, cells, window):
                 out.append(p + (q - p) * (fp / (fp - fq)))
             if fq >= 0:
                 out.append(q)
-        poly = np.array(out)
+        poly = np.array(out) if out else np.empty((0, 2))
+    return poly
+
+
+def _draw_joint_space(ax, planes, window):
+    """The boundary of the joint space (the lines of ``planes``) in the window (solid dark grey), and
+    the curves drawn before clipped to it: outside (some rho_i^2 < 0) nothing is drawn."""
+    x0, x1, y0, y1 = window
+    size = max(x1 - x0, y1 - y0)
+    poly = _clipped_window(window, planes)
+    lines = []
+    for a, c in planes:
         on = np.abs(poly @ np.asarray(a) + c) <= 1e-9 * size * np.hypot(*a)
         lines += [
             (poly[i], poly[(i + 1) % len(poly)])

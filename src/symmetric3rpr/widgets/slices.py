@@ -10,6 +10,7 @@ shaded by :func:`symmetric3rpr.plotting.cells.draw_cells`).
 
 from __future__ import annotations
 
+import asyncio
 from collections import Counter
 
 import ipywidgets as widgets
@@ -17,15 +18,16 @@ import numpy as np
 
 from .. import plotting
 from .._validation import flag
-from ..cells import check_cell_structure, section_cells, slice_cells, solution_count
+from ..cells import section_cells, slice_cells, solution_count
 from ..coordinates import joint_from_nu_delta
 from ..cusps import bifurcation_values, cusp_count, section_cusps
 from ..example import WORKING_NU, manipulator_or_example
-from ..plotting.cells import draw_cells
+from ..plotting.cells import draw_cells, draw_count_raster
 from ..surfaces import lowest_nu
 from ._base import Explorer, player, player_frames, set_checked, slider, wrap
 
 CACHED_LEVELS = 512  # cells kept per explorer (a slider has at most a few hundred positions)
+REST_SECONDS = 0.3  # the controls still this long: the cells of the levels shown are computed
 
 __all__ = ["SliceExplorer", "slice_explorer", "slice_player"]
 
@@ -48,9 +50,29 @@ class SliceExplorer(Explorer):
     which for the paper's example lies on :math:`S_2` at :math:`c = 1/2` and 1).
     The toggle ``shade_cells`` shades the cells
     (:func:`symmetric3rpr.cells.slice_cells`, :func:`~symmetric3rpr.cells.section_cells`)
-    by their number of solutions and lists how many cells have each count; the
-    cells of a level are computed once and kept (a shaded update of a new level can exceed the
-    150 ms budget, ``benchmarks/bench_widgets.py``; so the toggle is off by default).
+    by their number of solutions and lists how many cells have each count; the cells of a
+    level are computed once and kept. Computing them takes 50-700 ms at a new level (more than
+    the 150 ms budget of an update: ``benchmarks/bench_widgets.py``, "cells at rest"), so with
+    ``cells_at_rest`` an update at a level whose cells are not kept shades instead a raster of
+    the number of solutions at each pixel's centre (:func:`symmetric3rpr.plotting.cells.draw_count_raster`,
+    exact at each point; within the budget, "first drawing"), and says so in the status line;
+    the cells of the levels shown are computed and drawn once the controls have rested for
+    ``REST_SECONDS`` (0.3 s; on the running event loop of a live kernel), or by :meth:`settle`.
+    The toggle is off by default: that computation blocks the kernel for its duration, so a
+    slider moved again within it waits.
+
+    Parameters
+    ----------
+    m : Manipulator, optional
+        By default the paper's example.
+    rho1_sq, nu : float
+        The levels, in the ranges of their sliders.
+    shade_cells : bool
+    cells_at_rest : bool or None
+        True: the raster first, the cells when the controls rest (:meth:`settle`). False: the
+        cells in every update. None (the default): True where an event loop is running (in a
+        live kernel), else False (a script, a test, an offline player: every drawing has its
+        cells).
 
     Raises
     ------
@@ -63,10 +85,15 @@ class SliceExplorer(Explorer):
     title = "Slices rho1^2 = c of S1 and S2 (Figures 5-6) and sections nu = k (Figure 8)"
     figsize = (9.0, 3.9)
 
-    def __init__(self, m=None, rho1_sq=1.0, nu=WORKING_NU, shade_cells=False):
+    def __init__(self, m=None, rho1_sq=1.0, nu=WORKING_NU, shade_cells=False, cells_at_rest=None):
         shade_cells = flag("shade_cells", shade_cells)
+        if cells_at_rest is not None:
+            cells_at_rest = flag("cells_at_rest", cells_at_rest)
+        self.cells_at_rest = cells_at_rest
         self.manipulator = manipulator_or_example(m)
         self._cells = {}
+        self._waiting = set()  # the (kind, level) drawn as a raster, whose cells are still to compute
+        self._timer = None
         beta3 = float(bifurcation_values(self.manipulator)[2])
         c_max = float(np.ceil(max(8.0, 2.5 * beta3)))
         nu_max = float(np.ceil(max(16.0, 3.0 * c_max)))
@@ -89,6 +116,8 @@ class SliceExplorer(Explorer):
         c, k = float(values["rho1_sq"]), float(values["nu"])
         shade = bool(values.get("shade_cells", False))
         self._clear()
+        for ax in self.axes:  # the box around the curves drawn now, not the union with earlier drawings
+            ax.ignore_existing_data_limits = True
         self.shown = {}
         return [*self._render_slice(c, shade), *self._render_section(k, shade)]
 
@@ -97,30 +126,81 @@ class SliceExplorer(Explorer):
 
         Returns the list of :class:`~symmetric3rpr.cells.Cell`, or the message (str) of the
         refusal (:func:`symmetric3rpr.cells.slice_cells`: a level too close to a bifurcation
-        value, naming the nearest one that works).
+        value, naming the nearest one that works). The cells returned satisfy
+        :func:`symmetric3rpr.cells.check_cell_structure`: ``slice_cells`` and ``section_cells``
+        check it before they return.
         """
         key = (kind, float(level))
         if key not in self._cells:
             if len(self._cells) >= CACHED_LEVELS:
                 self._cells.pop(next(iter(self._cells)))
             try:
-                cells = (slice_cells if kind == "slice" else section_cells)(self.manipulator, level)
-                problems = check_cell_structure(cells)
-                self._cells[key] = cells if not problems else f"the structure fails: {problems[0]}"
+                self._cells[key] = (slice_cells if kind == "slice" else section_cells)(
+                    self.manipulator, level
+                )
             except ValueError as exc:  # a level whose cells are refused (the message says why)
                 self._cells[key] = str(exc)
         return self._cells[key]
 
+    def forget_cells(self):
+        """Forget the kept cells (every level is then a first visit: the benchmark's cold updates)."""
+        self._cells.clear()
+
+    def _deferred(self):
+        """Whether a level without kept cells is drawn as a raster first (``cells_at_rest``)."""
+        if self.cells_at_rest is not None:
+            return self.cells_at_rest
+        return _running_loop() is not None
+
     def _shade(self, ax, kind, level):
-        """Shade the cells of a panel; the status line that lists them."""
+        """Shade the cells of a panel (or, at a level whose cells wait, the raster); the status line."""
+        if (kind, float(level)) not in self._cells and self._deferred():
+            counts = draw_count_raster(ax, self.manipulator, kind, level)
+            self._waiting.add((kind, float(level)))
+            self.shown[f"{kind}_cells"] = None
+            self.shown[f"{kind}_raster"] = counts
+            seen = ", ".join(str(n) for n in sorted(set(counts[counts >= 0].tolist())))
+            return (
+                f"{kind} {level:.3g}: shaded by the number of solutions at the centre of each pixel "
+                f"of a {counts.shape[1]} x {counts.shape[0]} raster ({seen} solutions seen); "
+                "the cells follow when the controls rest"
+            )
         cells = self.cells(kind, level)
         self.shown[f"{kind}_cells"] = cells
+        self.shown[f"{kind}_raster"] = None
         if isinstance(cells, str):
             return f"{kind} {level:.3g}: cells not shown ({cells}): the cells could not be determined at this level"
         draw_cells(ax, cells, labels=False, edges=False)
         counts = Counter(cell.count for cell in cells)
         listed = ", ".join(f"{counts[n]} with {n}" for n in sorted(counts))
         return f"{kind} {level:.3g}: {len(cells)} cells ({listed} solutions)"
+
+    def update(self):
+        """Compute and redraw (:meth:`Explorer.update`); where a raster stands for cells, wait for rest.
+
+        On a running event loop the cells are computed (:meth:`settle`) ``REST_SECONDS`` after
+        the last update, each update putting that moment back.
+        """
+        self._waiting = set()
+        super().update()
+        if self._timer is not None:
+            self._timer.cancel()
+            self._timer = None
+        loop = _running_loop()
+        if self._waiting and loop is not None:
+            self._timer = loop.call_later(REST_SECONDS, self._on_rest)
+
+    def _on_rest(self):
+        self._timer = None
+        self.settle()
+
+    def settle(self):
+        """Compute the cells of the levels drawn as a raster and redraw with them; nothing if none waits."""
+        if not self._waiting:
+            return
+        for kind, level in sorted(self._waiting):
+            self.cells(kind, level)
+        self.update()
 
     def _count_at(self, ax, kind, to_joint):
         """Mark the centre of what is drawn (+); the number of solutions there and the status line.
@@ -207,6 +287,14 @@ class SliceExplorer(Explorer):
         return lines
 
 
+def _running_loop():
+    """The running asyncio event loop (a live kernel's), or None (a script, a test)."""
+    try:
+        return asyncio.get_running_loop()
+    except RuntimeError:
+        return None
+
+
 def slice_explorer(m=None, rho1_sq=1.0, nu=WORKING_NU, shade_cells=False):
     """Live explorer of slices rho1^2 = c and sections nu = k; see :class:`SliceExplorer`.
 
@@ -238,7 +326,7 @@ def slice_player(frames=None, m=None, shade_cells=True):
     IPython.display.HTML
     """
     n = player_frames(frames)
-    explorer = SliceExplorer(m, shade_cells=shade_cells)
+    explorer = SliceExplorer(m, shade_cells=shade_cells, cells_at_rest=False)  # every frame its cells
     c_max = explorer.controls["rho1_sq"].max
     cs = np.linspace(0.0, 0.75 * c_max, n)
     nus = np.linspace(2.0, 14.0, n)
