@@ -445,19 +445,32 @@ _OFF_EDGES = 10  # edges of a face tried (the longest in chord)
 def _steps_off(halfedges, edges):
     """Points on the face's edges (on their curves), the unit normals into the face, curvatures.
 
-    At most ``_OFF_EDGES`` half-edges, those whose polylines reach farthest.
+    At most ``_OFF_EDGES`` half-edges, those whose polylines reach farthest. The points of the
+    half-edges on one curve are evaluated together (one call of the curve's function for the
+    points and their neighbours at 1e-4 of the edge's parameter interval).
     """
     reach = [float(np.max(np.hypot(*(edges[h // 2][2] - edges[h // 2][2][0]).T))) for h in halfedges]
-    rows = []
+    chosen = []
     for h in [halfedges[i] for i in np.argsort(reach)[::-1][:_OFF_EDGES]]:
         _, _, _, _, (func, sa, sb), _ = edges[h // 2]
         if h % 2:
             sa, sb = sb, sa
-        s = sa + (sb - sa) * _OFF_FRACTIONS
-        ds = 1e-4 * (sb - sa)
-        if not ds:  # an edge of no length in its parameter: nothing to step off
-            continue
-        p, fwd, back = func(s), func(s + ds), func(s - ds)
+        if sb != sa:  # an edge of no length in its parameter: nothing to step off
+            chosen.append((h, func, sa + (sb - sa) * _OFF_FRACTIONS, 1e-4 * (sb - sa)))
+    if not chosen:
+        return np.empty((0, 2)), np.empty((0, 2)), np.empty(0), np.empty(0, dtype=int), np.empty(0, dtype=int)
+    evaluated = {}  # index in chosen -> (points, points at s + ds, points at s - ds)
+    for func in {id(f): f for _, f, _, _ in chosen}.values():
+        mine = [i for i, (_, f, _, _) in enumerate(chosen) if f is func]
+        s = np.concatenate([chosen[i][2] for i in mine])
+        ds = np.concatenate([np.full(len(chosen[i][2]), chosen[i][3]) for i in mine])
+        blocks = np.split(func(np.concatenate([s, s + ds, s - ds])), 3)
+        cuts = np.cumsum([len(chosen[i][2]) for i in mine])[:-1]
+        for i, *three in zip(mine, *(np.split(block, cuts) for block in blocks), strict=True):
+            evaluated[i] = three
+    rows = []
+    for i, (h, _, s, ds) in enumerate(chosen):
+        p, fwd, back = evaluated[i]
         tangent, second = (fwd - back) / (2.0 * abs(ds)), (fwd - 2.0 * p + back) / (ds * ds)  # along h
         speed = np.hypot(*tangent.T)
         with np.errstate(invalid="ignore", divide="ignore", over="ignore"):  # speed 0: no step there
@@ -470,8 +483,6 @@ def _steps_off(halfedges, edges):
             len(t) - 2,
         )
         rows.append((p, normal, kappa, np.full(len(s), h // 2), k))
-    if not rows:
-        return np.empty((0, 2)), np.empty((0, 2)), np.empty(0), np.empty(0, dtype=int), np.empty(0, dtype=int)
     return tuple(np.concatenate(v) for v in zip(*rows, strict=True))
 
 
@@ -512,10 +523,10 @@ def face_point(halfedges, edges, segments, valid):
     if len(p) == 0:
         return None
     a, b, seg_edge, index, t0, t1, bulge = segments
-    d = b - a
-    w = p[:, None, :] - a[None]
-    u = np.clip(np.sum(w * d, axis=-1) / np.maximum(np.sum(d * d, axis=-1), 1e-300), 0.0, 1.0)
-    raw = np.hypot(*(w - u[..., None] * d).transpose(2, 0, 1))
+    dx, dy = b[:, 0] - a[:, 0], b[:, 1] - a[:, 1]  # x and y apart: (candidates, segments) arrays
+    wx, wy = p[:, 0, None] - a[None, :, 0], p[:, 1, None] - a[None, :, 1]
+    u = np.clip((wx * dx + wy * dy) / np.maximum(dx * dx + dy * dy, 1e-300), 0.0, 1.0)
+    raw = np.hypot(wx - u * dx, wy - u * dy)
     near = (seg_edge[None, :] == edge[:, None]) & (np.abs(index[None, :] - k[:, None]) <= 2)
     raw = np.where(near, np.inf, raw)
     dist = raw - 2.0 * bulge
