@@ -11,8 +11,11 @@ from collections import Counter
 import matplotlib.colors as mcolors
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.patches import PathPatch
+from matplotlib.path import Path
 from matplotlib.text import Annotation
 
 import symmetric3rpr as s3
@@ -20,9 +23,14 @@ from symmetric3rpr import plotting
 from symmetric3rpr.cells import section_cells, slice_cells, solution_count
 from symmetric3rpr.coordinates import joint_from_nu_delta
 from symmetric3rpr.cusps import bifurcation_values, cusp_count
+from symmetric3rpr.kinematics import EXACT_DISTANCE
 from symmetric3rpr.plotting import cells as pc
+from symmetric3rpr.singularities import deltoid
+from symmetric3rpr.surfaces import lowest_nu
 
 from ._plotting_helpers import displayed_px_per_point, new_axes, png_width, visible_texts
+from .conftest import geometries
+from .kinematics_support import distance_to_c, exact_solutions
 
 M = s3.paper_example()
 DISTINCT = s3.Manipulator(1.0, -0.3, 0.8)  # three distinct bifurcation values, of the same order
@@ -328,3 +336,100 @@ def test_the_legend_covers_no_axis_label(make):
             if text.get_text() and text.get_visible():
                 box = text.get_window_extent(renderer)
                 assert not any(box.overlaps(leg) for leg in legends), text.get_text()
+
+
+# ------------------------------------------------------------------ the raster of counts
+def _pixel_centres(window, shape):
+    """The centres (ny, nx, 2) of the pixels of a raster of ``shape`` over ``window``, as draw_count_raster says."""
+    x0, x1, y0, y1 = window
+    ny, nx = shape
+    X, Y = np.meshgrid(
+        x0 + (np.arange(nx) + 0.5) * (x1 - x0) / nx, y0 + (np.arange(ny) + 0.5) * (y1 - y0) / ny
+    )
+    return np.stack([X, Y], axis=-1)
+
+
+def _joint_of(kind, level, xy):
+    if kind == "slice":
+        return np.concatenate([np.full(xy.shape[:-1] + (1,), level), xy], axis=-1)
+    return joint_from_nu_delta(level, xy)
+
+
+@settings(max_examples=max(12, settings.default.max_examples // 6), deadline=None)
+@given(
+    m=geometries(),
+    kind=st.sampled_from(["slice", "section"]),
+    above=st.floats(0.05, 3.0),
+    seed=st.integers(0, 2**32 - 1),
+)
+def test_count_raster_is_the_exact_count_at_each_pixel_centre(m, kind, above, seed):
+    """Against the exact counter of tests/kinematics_support.py (exact discriminant, 60-digit
+    roots), at 25 random pixels inside the joint space: only pixels whose centre is within the
+    bound of EXACT_DISTANCE of C, or with g^2 within rounding of 0 (on S2), are left out."""
+    beta = float(max(np.max(bifurcation_values(m)), 1e-3))
+    level = above * beta if kind == "slice" else lowest_nu(m) * (1.0 + above)
+    ax = new_axes()
+    counts = pc.draw_count_raster(ax, m, kind, level, pixels=40)
+    window = pc.count_window(m, kind, level)
+    assert (ax.get_xlim(), ax.get_ylim()) == ((window[0], window[1]), (window[2], window[3]))
+    joint = _joint_of(kind, level, _pixel_centres(window, counts.shape))
+    inside = np.all(joint >= 0, axis=-1)
+    assert np.array_equal(counts < 0, ~inside)
+    image = next(im for im in ax.images if im.get_gid() == "count-raster")
+    rgba = np.asarray(image.get_array())
+    assert np.all(rgba[~inside][:, 3] == 0.0)  # outside the joint space: transparent
+    for n in np.unique(counts[inside]):
+        assert np.allclose(rgba[counts == n], mcolors.to_rgba(pc.CELL_COUNT_COLORS[int(n)]))
+    w_c = float(np.max(np.ptp(deltoid(m, 721), axis=0)))
+    rng = np.random.default_rng(seed)
+    rows, cols = np.nonzero(inside)
+    checked = 0
+    for i in rng.choice(len(rows), size=min(25, len(rows)), replace=False):
+        point = joint[rows[i], cols[i]]
+        delta = (point[1:] - point[0]) / 4.0
+        bound = EXACT_DISTANCE * np.finfo(float).eps * (w_c + float(np.max(point)))
+        if distance_to_c(m, delta) <= bound:
+            continue
+        exact = exact_solutions(m, point)
+        if any(abs(g) <= 1e3 * np.finfo(float).eps * (point[0] + 1.0) for g in exact["g2"]):
+            continue  # on S2 within rounding
+        assert counts[rows[i], cols[i]] == exact["count"], (m, kind, level, point)
+        checked += 1
+    assert checked >= min(20, len(rows))
+
+
+@pytest.mark.parametrize(("kind", "level"), [("slice", 1.0), ("slice", 4.0), ("section", 8.0)])
+def test_count_raster_agrees_with_the_cells(kind, level):
+    """The raster (a count per point) and the cells (from the curves) give the same count at
+    every pixel centre but those a curve passes through: at least 97 % of 120 x 120."""
+    cells = (slice_cells if kind == "slice" else section_cells)(M, level)
+    counts = pc.draw_count_raster(new_axes(), M, kind, level)
+    assert max(counts.shape) == pc.RASTER_PIXELS
+    window = pc.count_window(M, kind, level)
+    pts = np.concatenate([ring for cell in cells for ring in cell.boundary])  # the cells' window
+    tiled = (pts[:, 0].min(), pts[:, 0].max(), pts[:, 1].min(), pts[:, 1].max())
+    assert np.allclose(window, tiled, rtol=0.0, atol=1e-3 * (window[1] - window[0]))
+    xy = _pixel_centres(window, counts.shape).reshape(-1, 2)
+    of_cell = np.full(len(xy), -1)
+    for cell in cells:  # inside its outer boundary, outside its holes
+        holes = [Path(ring).contains_points(xy) for ring in cell.boundary[1:]]
+        of_cell[Path(cell.boundary[0]).contains_points(xy) & ~np.any(holes, axis=0)] = cell.count
+    inside = counts.ravel() >= 0
+    assert np.mean(of_cell[inside] == counts.ravel()[inside]) > 0.97
+    assert np.all(of_cell[~inside] == -1)  # no cell outside the joint space
+
+
+def test_count_raster_rejects_bad_arguments():
+    ax = new_axes()
+    with pytest.raises(ValueError, match="^kind must be 'slice' or 'section'"):
+        pc.draw_count_raster(ax, M, "cut", 1.0)
+    with pytest.raises(TypeError, match="^kind must be"):
+        pc.draw_count_raster(ax, M, 3, 1.0)
+    with pytest.raises(ValueError, match="^rho1_sq must be positive"):
+        pc.draw_count_raster(ax, M, "slice", 0.0)
+    with pytest.raises(ValueError, match="^nu must be positive"):
+        pc.draw_count_raster(ax, M, "section", -1.0)
+    with pytest.raises(ValueError, match="^pixels"):
+        pc.draw_count_raster(ax, M, "slice", 1.0, pixels=2)
+    with pytest.raises(TypeError, match="^m must be a Manipulator"):
+        pc.draw_count_raster(ax, "example", "slice", 1.0)

@@ -78,6 +78,27 @@ def _canonical(branch, s):
     return np.clip(s, branch.lo, branch.hi)
 
 
+def _on_curves(funcs, params):
+    """``[f(s) for f, s in zip(funcs, params)]``, with one call per distinct function.
+
+    The pieces of one curve (its edges share its function) are evaluated together: the
+    functions are elementwise, so the points are those of separate calls, for a fraction of
+    the calls' overhead. Each result has the shape of its parameters, plus the axis of the
+    two coordinates.
+    """
+    out = [None] * len(funcs)
+    groups = {}
+    for i, func in enumerate(funcs):
+        groups.setdefault(id(func), (func, []))[1].append(i)
+    for func, idx in groups.values():
+        flat = [np.asarray(params[i], dtype=float) for i in idx]
+        points = func(np.concatenate([x.ravel() for x in flat]))
+        cuts = np.cumsum([x.size for x in flat])[:-1]
+        for i, x, piece in zip(idx, flat, np.split(points, cuts), strict=True):
+            out[i] = piece.reshape(x.shape + (2,))
+    return out
+
+
 def _turning(points, closed):
     """Turning angle at every sample (0 at the ends of an open polyline)."""
     seg = np.diff(points, axis=0)
@@ -207,7 +228,7 @@ def _walks(edges):
         params += [sa + (sb - sa) * _EXIT_FRACTIONS, sb + (sa - sb) * _EXIT_FRACTIONS]
         funcs += [func, func]
     params = np.array(params)
-    walks = np.array([f(s) for f, s in zip(funcs, params, strict=True)])
+    walks = np.array(_on_curves(funcs, params))
     return polys, walks, params, funcs
 
 
@@ -391,7 +412,7 @@ def _faces(vertices, edges):
     polys, cycles = _cycles(vertices, edges)
     rings = [np.concatenate([polys[h][:-1] for h in c]) for c in cycles]
     quarters = np.array([0.25, 0.5, 0.75])[:, None]
-    inner = [func(s[:-1] + quarters * np.diff(s)) for _, _, _, _, (func, _, _), s in edges]
+    inner = _on_curves([e[4][0] for e in edges], [s[:-1] + quarters * np.diff(s) for *_, s in edges])
     areas = [_cycle_area(c, edges, inner) for c in cycles]
     comp = _components(len(vertices), edges)
     cyc_comp = [comp[edges[c[0] // 2][c[0] % 2]] for c in cycles]
@@ -424,8 +445,8 @@ def segment_table(edges):
     middle (:func:`_edge_areas`); the curve stays within about it of the chord.
     """
     a, b, edge, index, t0, t1, bulge = [], [], [], [], [], [], []
-    for e, (_, _, poly, _, (func, _, _), t) in enumerate(edges):
-        mid = func(0.5 * (t[:-1] + t[1:]))
+    mids = _on_curves([e[4][0] for e in edges], [0.5 * (e[5][:-1] + e[5][1:]) for e in edges])
+    for e, ((_, _, poly, _, _, t), mid) in enumerate(zip(edges, mids, strict=True)):
         index.append(np.arange(len(poly) - 1))
         a.append(poly[:-1])
         b.append(poly[1:])
@@ -459,18 +480,11 @@ def _steps_off(halfedges, edges):
             chosen.append((h, func, sa + (sb - sa) * _OFF_FRACTIONS, 1e-4 * (sb - sa)))
     if not chosen:
         return np.empty((0, 2)), np.empty((0, 2)), np.empty(0), np.empty(0, dtype=int), np.empty(0, dtype=int)
-    evaluated = {}  # index in chosen -> (points, points at s + ds, points at s - ds)
-    for func in {id(f): f for _, f, _, _ in chosen}.values():
-        mine = [i for i, (_, f, _, _) in enumerate(chosen) if f is func]
-        s = np.concatenate([chosen[i][2] for i in mine])
-        ds = np.concatenate([np.full(len(chosen[i][2]), chosen[i][3]) for i in mine])
-        blocks = np.split(func(np.concatenate([s, s + ds, s - ds])), 3)
-        cuts = np.cumsum([len(chosen[i][2]) for i in mine])[:-1]
-        for i, *three in zip(mine, *(np.split(block, cuts) for block in blocks), strict=True):
-            evaluated[i] = three
+    evaluated = _on_curves(
+        [f for _, f, _, _ in chosen], [np.stack([s, s + ds, s - ds]) for _, _, s, ds in chosen]
+    )
     rows = []
-    for i, (h, _, s, ds) in enumerate(chosen):
-        p, fwd, back = evaluated[i]
+    for (h, _, s, ds), (p, fwd, back) in zip(chosen, evaluated, strict=True):
         tangent, second = (fwd - back) / (2.0 * abs(ds)), (fwd - 2.0 * p + back) / (ds * ds)  # along h
         speed = np.hypot(*tangent.T)
         with np.errstate(invalid="ignore", divide="ignore", over="ignore"):  # speed 0: no step there

@@ -28,6 +28,9 @@ def _bisect_boundary(func, a, b, steps=60):
 
     Regula falsi with the Illinois modification: the bracket is kept, and shrinks
     superlinearly, so that a dozen evaluations usually reach rounding; at most ``steps``.
+    A step is kept at least the final tolerance away from both ends (as in Dekker's and
+    Brent's methods): once an end is within rounding of the zero, the next step lands just
+    across it and closes the bracket, instead of the other end creeping toward it.
     """
     a, b = np.array(a, dtype=float), np.array(b, dtype=float)
     fa, fb = func(a), func(b)
@@ -35,7 +38,12 @@ def _bisect_boundary(func, a, b, steps=60):
     for _ in range(steps):
         with np.errstate(invalid="ignore", divide="ignore"):
             x = np.where(fb != fa, b - fb * (b - a) / (fb - fa), 0.5 * (a + b))
-        x = np.where((x > np.minimum(a, b)) & (x < np.maximum(a, b)), x, 0.5 * (a + b))
+        lo, hi = np.minimum(a, b), np.maximum(a, b)
+        x = np.where(np.isfinite(x), x, 0.5 * (a + b))
+        room = 1.5 * np.finfo(float).eps * (1.0 + np.abs(a))  # within the final tolerance below
+        # past an end only by rounding (the ends' values have opposite signs): just inside it
+        bracketed = (hi - lo > 4.0 * room) & ((fa <= 0) != (fb <= 0))
+        x = np.where(bracketed, np.clip(x, lo + room, hi - room), 0.5 * (a + b))
         fx = func(x)
         low = fx <= 0
         fb = np.where(low & (side == 1), 0.5 * fb, fb)  # the same end kept twice: halve it
@@ -848,13 +856,13 @@ def _near_zero_extrema(dist, f, s, step, big, change):
     if jm.size:
         sign = np.where(f[jm, im] > 0, 1.0, -1.0)
         lo, hi = s[im] - step, s[im] + step
-        ratio = (np.sqrt(5.0) - 1.0) / 2.0
-        both = np.concatenate([jm, jm])
-        for _ in range(30):  # golden section on sign * distance (to 1e-6 of the step), one call a round
-            x1, x2 = hi - ratio * (hi - lo), lo + ratio * (hi - lo)
-            f1, f2 = np.split(dist(np.concatenate([x1, x2]), both), 2)
-            lower = sign * f1 < sign * f2
-            lo, hi = np.where(lower, lo, x1), np.where(lower, x2, hi)
+        frac = np.linspace(0.0, 1.0, _EXTREMUM_GRID + 2)
+        rows, line_of = np.arange(jm.size), np.repeat(jm, frac.size)
+        for _ in range(5):  # a grid search on sign * distance (to 3e-8 of the step), one call a round
+            grid = lo[:, None] + (hi - lo)[:, None] * frac[None, :]
+            values = sign[:, None] * dist(grid.ravel(), line_of).reshape(grid.shape)
+            k = np.clip(np.argmin(np.where(np.isnan(values), np.inf, values), axis=1), 1, _EXTREMUM_GRID)
+            lo, hi = grid[rows, k - 1], grid[rows, k + 1]
         ext = 0.5 * (lo + hi)
         value = dist(ext, jm)
         touch = np.abs(value) <= 1e-12 * big[jm]
@@ -880,7 +888,7 @@ def _line_meets(branch, b, segments, size, n=720):
     The zeros of the signed distance from the branch to each line through ``p`` and ``q``,
     all lines at once: sampled at ``n`` points per period, every sign change bisected to
     rounding (:func:`_bisect_boundary`), and every local minimum of the distance's size
-    within a hundredth of its largest value located by golden-section search, where an
+    within a hundredth of its largest value located by a grid search (:func:`_near_zero_extrema`), where an
     extremum within rounding of 0 (:math:`10^{-12}` of the largest value) is a tangency, a
     vertex of both (:math:`S_2` touches every line :math:`\rho_i^2 = 0`, on which
     :math:`\rho_i^2 = 4(r - a_i)^2` is a square), and one past 0 a pair of zeros between two

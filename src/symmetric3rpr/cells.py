@@ -256,6 +256,33 @@ def _solutions_and_labels(m, joint):
     return len(poses), plus, minus
 
 
+def _solutions_and_labels_of(m, joints):
+    """:func:`_solutions_and_labels` at joint points (n, 3): one call of the direct kinematics,
+    of ``aspect`` and of the labels for all of them (each is elementwise), the points one by
+    one where a solution is singular in floating point. A list of n triples."""
+    poses = [np.unique(p[np.isfinite(p[:, 0])], axis=0) for p in m.direct_kinematics(joints)]
+    flat = np.concatenate([np.empty((0, 3)), *poses])
+    if len(flat) == 0:
+        return [(0, (), ()) for _ in poses]
+    try:
+        side = np.atleast_1d(aspect(m, *flat.T))
+        labels = np.atleast_1d(assembly_mode_label(m, *flat.T))
+    except ValueError:  # a solution with det J = 0 in floating point: each point on its own
+        return [_solutions_and_labels(m, joint) for joint in joints]
+    out, start = [], 0
+    for p in poses:
+        mine, lab = side[start : start + len(p)], labels[start : start + len(p)]
+        start += len(p)
+        out.append(
+            (
+                len(p),
+                tuple(sorted(int(v) for v in lab[mine > 0])),
+                tuple(sorted(int(v) for v in lab[mine < 0])),
+            )
+        )
+    return out
+
+
 def _aspect_or_zero(m, pose):
     """The aspect of one pose, 0 where det J = 0 in floating point."""
     try:
@@ -435,11 +462,14 @@ def _cells(m, branches, to_joint, exact, polygon):
     reach = {f: any(edges[h // 2][3] == "window" for h in faces[f]["halfedges"]) for f in points}
     order = sorted(points, key=lambda f: (not reach[f], -faces[f]["area"]))
     new = {f: i for i, f in enumerate(order)}
+    if not order:
+        return []
+    joints = to_joint(np.array([points[f] for f in order]).reshape(-1, 2))
+    found = _solutions_and_labels_of(m, joints)  # all samples at once (each point's own values)
+    counted = np.atleast_1d(solution_count(m, joints))
     cells = []
-    for f in order:
+    for f, joint, (count, plus, minus), by_count in zip(order, joints, found, counted, strict=True):
         face, point = faces[f], points[f]
-        joint = to_joint(point[None])[0]
-        count, plus, minus = _solutions_and_labels(m, joint)
         neigh = sorted(
             {
                 (new[face_of[h ^ 1]], edges[h // 2][3])
@@ -451,10 +481,10 @@ def _cells(m, branches, to_joint, exact, polygon):
             neigh.append((None, "boundary"))
         cells.append(
             Cell(
-                count=int(solution_count(m, joint)),
+                count=int(by_count),
                 labels=plus,
                 labels_minus=minus,
-                sample=joint,
+                sample=joint.copy(),
                 position=point,
                 area=float(face["area"]),
                 bounded=not reach[f],

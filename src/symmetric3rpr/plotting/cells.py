@@ -368,8 +368,8 @@ def draw_count_raster(ax, m, kind, level, *, pixels=RASTER_PIXELS):
     kind, level = _plane_kind(kind, level)
     pixels = count("pixels", pixels, 8, 2000)
     x0, x1, y0, y1 = window = count_window(m, kind, level)
-    side = max(x1 - x0, y1 - y0) / pixels
-    nx, ny = max(1, int(np.ceil((x1 - x0) / side))), max(1, int(np.ceil((y1 - y0) / side)))
+    longer = max(x1 - x0, y1 - y0)
+    nx, ny = (max(1, int(round(pixels * (side / longer)))) for side in (x1 - x0, y1 - y0))
     X, Y = np.meshgrid(
         x0 + (np.arange(nx) + 0.5) * (x1 - x0) / nx, y0 + (np.arange(ny) + 0.5) * (y1 - y0) / ny
     )
