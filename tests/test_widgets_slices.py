@@ -7,6 +7,7 @@ tests/test_cusps.py, test_surfaces.py and test_cells.py check; the count under t
 with the direct kinematics' own solutions.
 """
 
+import asyncio
 from collections import Counter
 
 import matplotlib.colors as mcolors
@@ -181,3 +182,84 @@ def test_toggle_names_a_level_that_works_where_cells_are_refused():
     e = ws.SliceExplorer(m, rho1_sq=level, shade_cells=True)
     assert e.error is None and e.message is None
     assert "cells not shown (rho1_sq = " in e.status_text and "nearest level that works" in e.status_text
+
+
+# ------------------------------------------------------------------ the first drawing, the cells at rest
+def _cell_patch_count(ax):
+    return sum((p.get_gid() or "").startswith("cellpatch") for p in ax.patches)
+
+
+def test_first_drawing_is_the_raster_then_the_cells_at_rest():
+    """With cells_at_rest, a level whose cells are not kept is shaded by the counts at pixel
+    centres (draw_count_raster, tested against an exact counter in tests/test_plotting_cells.py)
+    and the status says so; settle() computes the cells and draws them as the explorer
+    without cells_at_rest does."""
+    e = ws.SliceExplorer(rho1_sq=1.0, nu=8.0, shade_cells=True, cells_at_rest=True)
+    assert e.error is None and e._timer is None  # no event loop here: nothing scheduled
+    for ax, kind in zip(e.axes, ("slice", "section"), strict=True):
+        assert _cell_patch_count(ax) == 0
+        assert [im.get_gid() for im in ax.images] == ["count-raster"]
+        assert e.shown[f"{kind}_cells"] is None
+        counts = e.shown[f"{kind}_raster"]
+        assert (
+            f"{kind} {1.0 if kind == 'slice' else 8.0:.3g}: shaded by the number of solutions"
+            in e.status_text
+        )
+        assert f"{counts.shape[1]} x {counts.shape[0]} raster" in e.status_text
+    assert "cells (" not in e.status_text
+    e.settle()
+    m = paper_example()
+    for ax, cells in ((e.axes[0], slice_cells(m, 1.0)), (e.axes[1], section_cells(m, 8.0))):
+        assert _cell_patch_count(ax) == len(cells) and not ax.images
+        counts = Counter(c.count for c in cells)
+        listed = ", ".join(f"{counts[n]} with {n}" for n in sorted(counts))
+        assert f"{len(cells)} cells ({listed} solutions)" in e.status_text
+    assert "raster" not in e.status_text
+    # A level visited before is drawn with its kept cells at once; a new one waits again.
+    e.set(rho1_sq=4.0)
+    assert _cell_patch_count(e.axes[1]) > 0 and _cell_patch_count(e.axes[0]) == 0
+    e.set(rho1_sq=1.0)
+    assert _cell_patch_count(e.axes[0]) > 0
+    e.forget_cells()
+    e.update()
+    assert all(_cell_patch_count(ax) == 0 for ax in e.axes)
+
+
+def test_on_a_running_event_loop_the_cells_follow_when_the_controls_rest():
+    """In a live kernel (an asyncio loop runs) the default draws the raster first and computes
+    the cells REST_SECONDS after the last change: of the last level only."""
+
+    async def drag():
+        e = ws.SliceExplorer(rho1_sq=1.0, nu=8.0, shade_cells=True)
+        assert e._deferred() and e._timer is not None
+        e.controls["rho1_sq"].value = 2.5
+        e.controls["rho1_sq"].value = 3.0
+        assert not e._cells and _cell_patch_count(e.axes[0]) == 0
+        for _ in range(100):  # at most 10 s
+            await asyncio.sleep(0.1)
+            if e._timer is None:
+                break
+        return e
+
+    e = asyncio.run(drag())
+    assert e.error is None
+    assert sorted(e._cells) == [("section", 8.0), ("slice", 3.0)]
+    assert _cell_patch_count(e.axes[0]) == len(slice_cells(paper_example(), 3.0))
+    assert "raster" not in e.status_text
+
+
+def test_cells_at_rest_accepts_a_bool_or_none():
+    for value in ("yes", 1):
+        with pytest.raises(TypeError, match="^cells_at_rest must be True or False"):
+            ws.SliceExplorer(cells_at_rest=value)
+    assert ws.SliceExplorer().cells_at_rest is None
+
+
+def test_the_centre_is_that_of_the_curves_drawn_now():
+    """The readout's centre does not depend on the levels shown before (the data limits of the
+    earlier drawings are not kept)."""
+    fresh = ws.SliceExplorer(rho1_sq=0.5, nu=6.0)
+    moved = ws.SliceExplorer(rho1_sq=8.0, nu=20.0, shade_cells=True)
+    moved.set(rho1_sq=0.5, nu=6.0, shade_cells=False)
+    for key in ("slice_centre", "section_centre"):
+        assert np.allclose(moved.shown[key], fresh.shown[key], rtol=1e-12, atol=0.0)
