@@ -135,8 +135,6 @@ def main(n=60):
     cases = [
         ("deltoid (b, d, h)", widgets.DeltoidExplorer(), ["b", "d", "h"]),
         ("slice (rho1^2, nu)", widgets.SliceExplorer(), ["rho1_sq", "nu"]),
-        # The toggle "shade cells" (off by default) adds slice_cells and section_cells at each new level.
-        ("slice, cells shaded", widgets.SliceExplorer(shade_cells=True), ["rho1_sq", "nu"]),
         ("assembly_mode (psi, r, g)", widgets.AssemblyModeExplorer(), ["psi", "r", "g"]),
         ("path: frames (play)", path, ["frame"]),
         ("path: re-planning (cold)", path, old, {"cold": True}),
@@ -170,11 +168,60 @@ def main(n=60):
         else:
             sweep(explorer, names, 4)  # warm up caches and fonts
         ok &= report(name, *sweep(explorer, names, n, **options))
+    ok &= slice_shading(n)
     ok &= compare_text(n, old, stroke_names)
     print(
         f"load average at the end: {os.getloadavg()[0]:.2f} (wall times include other processes' load; "
         "CPU time is this process's)"
     )
+    return ok
+
+
+def slice_shading(n=60):
+    """The slice explorer with "shade cells" on, cold: every update a first visit to its levels.
+
+    Before each update the kept cells are forgotten (``forget_cells``), so that both panels
+    compute theirs, as the first drawing of a level (or a player's frame, which moves both
+    levels) does; ``n`` updates, half over the range of rho1_sq, half over that of nu. Rows: the
+    cells in every update (``cells_at_rest=False``, what a script or a player gets); the first
+    drawing of a live kernel (``cells_at_rest=True``: a raster of solution counts where the
+    cells are not kept); and the cells once the controls rest (``settle()`` after that first
+    drawing: both panels' cells and the redraw). Runs with an older tree too (PYTHONPATH), which
+    has only the first row.
+    """
+    ok = True
+    rows = [("slice, cells shaded (cold)", {"cells_at_rest": False})]
+    if "cells_at_rest" in widgets.SliceExplorer.__init__.__code__.co_varnames:
+        rows.append(("slice, cells shaded: first drawing", {"cells_at_rest": True}))
+    else:
+        rows = [("slice, cells shaded (cold)", {})]
+    for name, options in rows:
+        explorer = widgets.SliceExplorer(shade_cells=True, **options)
+        forget = getattr(explorer, "forget_cells", explorer._cells.clear)  # an older tree: its dict
+        times, cpu, rest, rest_cpu = [], [], [], []
+        for control in ("rho1_sq", "nu"):
+            start = explorer.controls[control].value
+            values = _values(explorer.controls[control], max(2, n // 2))
+            for value in [values[1], values[-2], *values]:  # two to warm up, then the sweep
+                forget()
+                c0 = time.process_time()
+                explorer.controls[control].value = float(value)
+                cpu.append(time.process_time() - c0)
+                times.append(explorer.last_update_seconds)
+                if explorer.error is not None:
+                    raise RuntimeError(f"{name} {control}={value}: {explorer.error!r}")
+                if options.get("cells_at_rest"):
+                    c0, t0 = time.process_time(), time.perf_counter()
+                    explorer.settle()
+                    rest_cpu.append(time.process_time() - c0)
+                    rest.append(time.perf_counter() - t0)
+            del times[-len(values) - 2 : -len(values)], cpu[-len(values) - 2 : -len(values)]
+            if rest:
+                del rest[-len(values) - 2 : -len(values)], rest_cpu[-len(values) - 2 : -len(values)]
+            explorer.controls[control].value = start
+        ok &= report(name, np.array(times), np.array(cpu))
+        if rest:
+            report("slice, cells shaded: at rest", np.array(rest), np.array(rest_cpu))
     return ok
 
 
@@ -214,9 +261,14 @@ def compare_text(n, old, stroke_names):
 
 
 if __name__ == "__main__":
-    args = [a for a in sys.argv[1:] if a != "--strict"]
+    args = [a for a in sys.argv[1:] if a not in ("--strict", "--slices")]
     count = int(args[0]) if args else 60
-    ok = main(count)
+    if "--slices" in sys.argv:  # the slice explorer's shading only
+        print(f"load average: {os.getloadavg()[0]:.2f}")
+        ok = slice_shading(count)
+        print(f"load average at the end: {os.getloadavg()[0]:.2f}")
+    else:
+        ok = main(count)
     print("every explorer under budget (wall p95):", "yes" if ok else "no")
     # Wall times depend on the machine's load: only --strict turns a miss into a failure.
     sys.exit(0 if ok or "--strict" not in sys.argv else 1)

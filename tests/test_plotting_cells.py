@@ -401,7 +401,7 @@ def test_count_raster_is_the_exact_count_at_each_pixel_centre(m, kind, above, se
 @pytest.mark.parametrize(("kind", "level"), [("slice", 1.0), ("slice", 4.0), ("section", 8.0)])
 def test_count_raster_agrees_with_the_cells(kind, level):
     """The raster (a count per point) and the cells (from the curves) give the same count at
-    every pixel centre but those a curve passes through: at least 97 % of 120 x 120."""
+    every pixel centre but those a curve passes through: at least 97 % of 80 x 80."""
     cells = (slice_cells if kind == "slice" else section_cells)(M, level)
     counts = pc.draw_count_raster(new_axes(), M, kind, level)
     assert max(counts.shape) == pc.RASTER_PIXELS

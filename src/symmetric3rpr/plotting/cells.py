@@ -57,7 +57,7 @@ __all__ = [
 CELL_COUNT_COLORS = {0: "#f4f4f4", 2: "#fbe6a2", 4: "#f2b35b", 6: "#c08a4f"}
 CELL_EDGE_COLOR = "0.45"  # cell boundaries not on S1 or S2 (the rest of C): dotted
 BOUNDARY_COLOR = "0.2"  # the boundary of the joint space, rho_i^2 = 0
-RASTER_PIXELS = 120  # pixels of draw_count_raster along the longer side of the window
+RASTER_PIXELS = 80  # pixels of draw_count_raster along the longer side of the window
 PLANES = {
     "slice": (r"$\rho_2^2$", r"$\rho_3^2$", "(ρ2², ρ3²)"),
     "section": (r"$\delta_2$", r"$\delta_3$", "(δ2, δ3)"),
