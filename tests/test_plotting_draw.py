@@ -8,6 +8,7 @@ from matplotlib.path import Path
 import symmetric3rpr as s3
 from symmetric3rpr import plotting
 from symmetric3rpr.example_plan import paper_example_plan
+from symmetric3rpr.plotting import draw
 from symmetric3rpr.surfaces import nu_section, s1_slice, s2_slice
 
 from ._plotting_helpers import line_with_data, new_axes
@@ -176,3 +177,25 @@ def test_draw_path_draws_the_plans_path(plan):
     assert texts["start_text"] == "Start (label 3)" and texts["goal_text"] == "Goal (label 0)"
     with pytest.raises(TypeError, match="^plan must be a PathPlan"):
         plotting.draw_path(ax, plan.delta)
+
+
+def test_draw_arrows_point_along_the_polyline():
+    ax = new_axes()
+    t = np.linspace(0.0, np.pi, 20)
+    points = np.column_stack([np.cos(t), np.sin(t)])
+    draw.draw_arrows(ax, points, [1, 10, 19], "r")
+    arrows = [c for c in ax.texts if getattr(c, "arrow_patch", None) is not None]
+    assert len(arrows) == 3
+    for a, i in zip(arrows, [1, 10, 19], strict=True):
+        assert np.allclose(a.xy, points[i]) and np.allclose(a.xyann, points[i - 1])
+
+
+def test_draw_surface_keeps_the_figures_settings():
+    fig = matplotlib.figure.Figure()
+    ax = fig.add_subplot(projection="3d")
+    X, Y = np.meshgrid(np.linspace(0, 1, 5), np.linspace(0, 1, 4))
+    plain = draw.draw_surface(ax, X, Y, X * Y, "b", alpha=0.3)
+    meshed = draw.draw_surface(ax, X, Y, -X, "r", alpha=0.6, lw=0.5, edgecolor="navy", strides=(2, 2))
+    assert plain.get_alpha() == 0.3 and meshed.get_alpha() == 0.6
+    assert np.allclose(meshed.get_edgecolor()[0][:3], matplotlib.colors.to_rgb("navy"))
+    assert np.allclose(meshed.get_linewidth(), 0.5) and np.allclose(plain.get_linewidth(), 0.0)

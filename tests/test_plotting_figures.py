@@ -1,5 +1,7 @@
 """Tests of symmetric3rpr.plotting.figures: every figure of the paper is drawn, from the package's numbers."""
 
+import inspect
+
 import matplotlib
 import numpy as np
 import pytest
@@ -8,6 +10,7 @@ from matplotlib.figure import Figure
 import symmetric3rpr as s3
 from symmetric3rpr import plotting
 from symmetric3rpr.example_plan import paper_example_plan
+from symmetric3rpr.plotting import figures
 
 from ._plotting_helpers import axes3d, displayed_px_per_point, line_with_data, png_width, texts, visible_texts
 
@@ -168,18 +171,16 @@ def test_figures_are_about_6_to_7_inches_wide():
 
 
 # ------------------------------------------------------------- legibility
+# The paper's figures: every fig_ function of plotting.figures (each draws with no argument).
 FIGURES = [
-    "fig_manipulator",
-    "fig_glide_reflection",
-    "fig_deltoid",
-    "fig_critical_surfaces",
-    "fig_slices",
-    "fig_bifurcation_values",
-    "fig_nu_section",
-    "fig_assembly_modes",
-    "fig_goal_pose",
-    "fig_path",
+    name
+    for name, f in vars(figures).items()
+    if name.startswith("fig_") and inspect.isfunction(f) and f.__module__ == figures.__name__
 ]
+
+
+def test_the_paper_figures_are_all_listed_and_exported():
+    assert len(FIGURES) == 10 and set(FIGURES) <= set(plotting.__all__)
 
 
 @pytest.mark.parametrize("name", FIGURES)

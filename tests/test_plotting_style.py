@@ -71,3 +71,10 @@ def test_png_records_the_size_of_its_smallest_text():
     ax.texts[0].set_visible(False)  # hidden text is not counted
     recorded = float(Image.open(io.BytesIO(fig._repr_png_())).info[plotting.style.MIN_TEXT_KEY])
     assert recorded == pytest.approx(7 * plotting.style.PNG_DPI / 72, abs=1e-3)
+
+
+def test_centred_text_is_centred_at_the_point_with_its_style():
+    ax = Figure().add_subplot()
+    t = style.centred_text(ax, np.array([0.25, 0.75]), "x", 9, color="r", gid="label")
+    assert t.get_position() == (0.25, 0.75) and t.get_fontsize() == 9 and t.get_gid() == "label"
+    assert (t.get_ha(), t.get_va(), t.get_color()) == ("center", "center", "r")

@@ -386,22 +386,9 @@ def _positive_g(pose):
 
 @takes_manipulator
 def plan_scale(m):
-    r"""The length scale of ``m`` for the planner: its step and margin are relative to it.
+    """The length scale of ``m`` to which the planner's step and margin are relative.
 
-    The largest of :math:`b`, :math:`|d|`, :math:`|h|` and the half chord
-    :math:`(c_+ - c_-)/2` of the characteristic curves (Section V), the width in :math:`r` of
-    the regions of the labels (large for thin triangles, where :math:`r_\Gamma` of equation
-    (11) grows like :math:`1/h`). It is 1 for the paper's example, and scales with the
-    manipulator (``plan_scale`` of :math:`(kb, kd, kh)` is :math:`k` times that of
-    :math:`(b, d, h)`).
-
-    Parameters
-    ----------
-    m : Manipulator
-
-    Returns
-    -------
-    float
+    It is :func:`symmetric3rpr.assembly_modes.length_scale` (1 for the paper's example), a float.
     """
     return length_scale(m)
 
@@ -560,6 +547,27 @@ def _route_plan(m, start, goal, margin, nu, steps, asp):
     poses, phase = _assemble(m, start, pg, level, delta, psi, r, max_step)
     rho_sq = m.leg_lengths_squared(poses[:, 0], poses[:, 1], poses[:, 2])
     det = np.abs(jacobian_determinant(m, poses[:, 0], poses[:, 1], poses[:, 2]))
+    return _plan_of(
+        m,
+        (start, goal),
+        poses,
+        rho_sq,
+        phase,
+        nu=level,
+        waypoints=route,
+        start_label=l_s,
+        goal_label=l_g,
+        aspect=int(asp),
+        margin=margin,
+        min_abs_det=float(det.min()),
+        max_step=asked,
+        scale=scale,
+    )
+
+
+def _plan_of(m, ends, poses, rho_sq, phase, **fields):
+    """The PathPlan of ``poses`` at ``rho_sq``: its planes, levels and labels, and the ``fields`` given."""
+    start, goal = ends
     return PathPlan(
         manipulator=m,
         start=start,
@@ -570,15 +578,7 @@ def _route_plan(m, start, goal, margin, nu, steps, asp):
         nu_samples=nu_delta_from_joint(rho_sq)[0],
         phase=phase.astype(int),
         labels=np.asarray(assembly_mode_label(m, poses[:, 0], poses[:, 1], poses[:, 2])),
-        nu=level,
-        waypoints=route,
-        start_label=l_s,
-        goal_label=l_g,
-        aspect=int(asp),
-        margin=margin,
-        min_abs_det=float(det.min()),
-        max_step=asked,
-        scale=scale,
+        **fields,
     )
 
 
@@ -767,21 +767,15 @@ def _plan_in_stroke(m, start, goal, limits, margin, nu, max_step):
             f"larger rho_max widens it)" + (_EVERYWHERE if _everywhere(failing) else "")
         )
     rho_sq = np.clip(rho_sq, lim.lo_sq, lim.hi_sq)  # rounding only: the poses are strictly inside
-    corners = np.flatnonzero(np.diff(phase) != 0)
-    delta = m.deltas(poses[:, 0], poses[:, 1])
-    nu_samples = nu_delta_from_joint(rho_sq)[0]
-    return PathPlan(
-        manipulator=m,
-        start=start,
-        goal=goal,
-        rho_sq=rho_sq,
-        poses=poses,
-        delta=delta,
-        nu_samples=nu_samples,
-        phase=phase.astype(int),
-        labels=np.asarray(assembly_mode_label(m, poses[:, 0], poses[:, 1], poses[:, 2])),
-        nu=float(np.max(nu_samples)),
-        waypoints=delta[np.concatenate([[0], corners + 1, [len(delta) - 1]])],
+    corners = np.concatenate([[0], np.flatnonzero(np.diff(phase) != 0) + 1, [len(poses) - 1]])
+    return _plan_of(
+        m,
+        (start, goal),
+        poses,
+        rho_sq,
+        phase,
+        nu=float(np.max(nu_delta_from_joint(rho_sq)[0])),
+        waypoints=m.deltas(poses[corners, 0], poses[corners, 1]),
         start_label=int(assembly_mode_label(m, *start)),
         goal_label=int(assembly_mode_label(m, *goal)),
         aspect=int(asp),

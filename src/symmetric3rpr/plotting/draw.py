@@ -33,6 +33,7 @@ from .style import (
     PLATFORM_COLOR,
     S1_COLOR,
     S2_COLOR,
+    centred_text,
     check_axes,
     check_manipulator,
     check_pose,
@@ -114,11 +115,7 @@ def draw_manipulator(
         for name, pts in (("A", A), ("B", B)):
             for i, q in enumerate(_labels.away_from_centre(pts, scale)):
                 text = f"${name}_{i + 1}$" if mathtext else name + "\u2081\u2082\u2083"[i]
-                out["labels"].append(
-                    ax.text(
-                        q[0], q[1], text, ha="center", va="center", fontsize=fontsize, alpha=alpha, zorder=6
-                    )
-                )
+                out["labels"].append(centred_text(ax, q, text, fontsize, alpha=alpha, zorder=6))
     return out
 
 
@@ -147,15 +144,8 @@ def _dimension(ax, p, q, text, offset=(0.0, 0.0), *, color="0.1", text_offset=(0
         },
     )
     mid = 0.5 * (p + q) + text_offset
-    return ax.text(
-        mid[0],
-        mid[1],
-        text,
-        ha="center",
-        va="center",
-        fontsize=fontsize,
-        color=color,
-        bbox={"fc": "white", "ec": "none", "pad": 0.5, "alpha": 0.8},
+    return centred_text(
+        ax, mid, text, fontsize, color=color, bbox={"fc": "white", "ec": "none", "pad": 0.5, "alpha": 0.8}
     )
 
 
@@ -192,11 +182,16 @@ def _draw_mirror(ax, mirror, size, n, show_reflected):
     if show_reflected:
         ax.fill(mirror[:, 0], mirror[:, 1], fc="none", ec="0.45", ls=(0, (3, 2)), lw=1.0, zorder=2)
         for i, q in enumerate(_labels.away_from_centre(mirror, 0.07 * size)):
-            ax.text(q[0], q[1], f"$A'_{i + 1}$", fontsize=9, color="0.35", ha="center", va="center")
+            centred_text(ax, q, f"$A'_{i + 1}$", 9, color="0.35")
     else:
         ax.plot(*mirror[0], "o", ms=4, mfc="white", mec=GLIDE_COLOR, zorder=5)
         q = mirror[0] + 0.06 * size * n
-        ax.text(q[0], q[1], "$A'_1$", fontsize=9, color=GLIDE_COLOR, ha="center", va="center")
+        centred_text(ax, q, "$A'_1$", 9, color=GLIDE_COLOR)
+
+
+def _glide_text(ax, xy, text, fontsize, ha, va="center"):
+    """A label of the glide reflection's drawing (psi, r, 2g), in its colour."""
+    ax.text(xy[0], xy[1], text, color=GLIDE_COLOR, fontsize=fontsize, ha=ha, va=va)
 
 
 def _draw_psi_r(ax, pose, size, show_r, show_psi, values):
@@ -212,15 +207,7 @@ def _draw_psi_r(ax, pose, size, show_r, show_psi, values):
         ax.plot(rad * np.cos(th), rad * np.sin(th), color=GLIDE_COLOR, lw=0.9)
         ax.plot([0.0, 1.4 * rad], [0.0, 0.0], color=GLIDE_COLOR, lw=0.9)
         where = 1.25 * rad * np.array([np.cos(psi / 2), np.sin(psi / 2)])
-        ax.text(
-            where[0],
-            where[1],
-            f"$\\psi = {np.degrees(psi):.3g}^\\circ$",
-            color=GLIDE_COLOR,
-            fontsize=10,
-            ha="left",
-            va="center",
-        )
+        _glide_text(ax, where, f"$\\psi = {np.degrees(psi):.3g}^\\circ$", 10, "left")
     if show_r:
         # The normal from A_1 to Delta, of length r, with its right angle.
         ax.plot([0.0, foot[0]], [0.0, foot[1]], color=GLIDE_COLOR, lw=1.0)
@@ -228,15 +215,7 @@ def _draw_psi_r(ax, pose, size, show_r, show_psi, values):
         sq = np.stack([foot - e * n, foot - e * n + e * t, foot + e * t])
         ax.plot(sq[:, 0], sq[:, 1], color=GLIDE_COLOR, lw=0.8)
         mid = 0.62 * foot - 0.05 * size * t
-        ax.text(
-            mid[0],
-            mid[1],
-            f"$r = {r:.3g}$" if values else "$r$",
-            color=GLIDE_COLOR,
-            fontsize=11,
-            ha="right" if t[0] > 0 else "left",
-            va="center",
-        )
+        _glide_text(ax, mid, f"$r = {r:.3g}$" if values else "$r$", 11, "right" if t[0] > 0 else "left")
 
 
 def draw_glide(ax, m, pose, *, show_reflected=True, show_r=True, show_psi=False, values=False):
@@ -276,7 +255,7 @@ def draw_glide(ax, m, pose, *, show_reflected=True, show_r=True, show_psi=False,
     p, q = _axis_delta(psi, r, 0.75 * size, 0.5 * (pts.mean(axis=0) + r * n))
     (line,) = ax.plot([p[0], q[0]], [p[1], q[1]], "--", color=GLIDE_COLOR, lw=1.3, zorder=1)
     tip = q - 0.04 * size * t
-    ax.text(*(tip + 0.05 * size * n), r"$\Delta$", color=GLIDE_COLOR, fontsize=12, ha="center", va="center")
+    centred_text(ax, tip + 0.05 * size * n, r"$\Delta$", 12, color=GLIDE_COLOR)
     _draw_mirror(ax, mirror, size, n, show_reflected)
     # The translation 2g(-sin psi, cos psi) carries A'_1 to B_1.
     ax.annotate(
@@ -287,15 +266,8 @@ def draw_glide(ax, m, pose, *, show_reflected=True, show_r=True, show_psi=False,
     )
     side = n * np.sign(r if r else 1.0)
     mid = 0.5 * (B[0] + mirror[0]) + 0.05 * size * side
-    ax.text(
-        mid[0],
-        mid[1],
-        f"$2g$, $g = {g:.3g}$" if values else "$2g$",
-        color=GLIDE_COLOR,
-        fontsize=11,
-        ha="left" if side[0] > 0 else "right",
-        va="bottom" if side[1] > 0 else "top",
-    )
+    text = f"$2g$, $g = {g:.3g}$" if values else "$2g$"
+    _glide_text(ax, mid, text, 11, "left" if side[0] > 0 else "right", "bottom" if side[1] > 0 else "top")
     _draw_psi_r(ax, pose, size, show_r, show_psi, values)
     return line
 
@@ -374,21 +346,13 @@ def draw_deltoid(
         out["circle"] = _draw_cusp_circle(ax, m)
     if arc_labels:
         _, where = _labels.arc_label_points(m, 0.07 * extent(pts))
-        out["arc_labels"] = [
-            ax.text(
-                x,
-                y,
-                str(k + 1),
-                ha="center",
-                va="center",
-                fontsize=11,
-                color=color,
-                fontweight="bold",
-                zorder=6,
-            )
-            for k, (x, y) in enumerate(where)
-        ]
+        out["arc_labels"] = [_bold_label(ax, xy, str(k + 1), color, 11) for k, xy in enumerate(where)]
     return out
+
+
+def _bold_label(ax, xy, text, color, fontsize, gid=None):
+    """A bold label centred at ``xy`` above the curves (the numbers of arcs and regions)."""
+    return centred_text(ax, xy, text, fontsize, color=color, fontweight="bold", zorder=6, gid=gid)
 
 
 def _draw_cusp_circle(ax, m):
@@ -493,6 +457,35 @@ def draw_tangency_inset(ax, m, rho1_sq, *, bounds=(0.52, 0.3, 0.42, 0.42), n=400
     return inset
 
 
+def draw_surface(ax, x, y, z, color, *, alpha, lw=0.0, edgecolor=None, strides=(1, 1), shade=True):
+    """Draw a surface of the 3D figures (Figs. 4-6) with their settings.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        A 3D axes (``projection="3d"``).
+    x, y, z : numpy.ndarray
+        The points of the surface, grids of one shape.
+    color : str
+    alpha : float
+    lw : float
+        Width of the mesh lines, drawn in ``edgecolor`` (none by default).
+    edgecolor : str, optional
+    strides : tuple of int
+        Rows and columns between mesh lines.
+    shade : bool
+
+    Returns
+    -------
+    mpl_toolkits.mplot3d.art3d.Poly3DCollection
+    """
+    edges = {} if edgecolor is None else {"edgecolor": edgecolor}
+    rstride, cstride = strides
+    return ax.plot_surface(
+        x, y, z, color=color, alpha=alpha, lw=lw, rstride=rstride, cstride=cstride, shade=shade, **edges
+    )
+
+
 def draw_slice_3d(ax, m, c, n_psi=121, n_s=16):
     r"""Draw :math:`S_1` and :math:`S_2` in the joint space for :math:`\rho_1^2 \le c`, :math:`\rho_1^2` vertical (Figs. 5, 6).
 
@@ -511,24 +504,12 @@ def draw_slice_3d(ax, m, c, n_psi=121, n_s=16):
     pts = s1_points(m, P, G)
     pts[:, np.isnan(g_top)] = np.nan
     # Drawn with rho_1^2 vertical, so that the cut is the top face.
-    ax.plot_surface(
-        pts[..., 1],
-        pts[..., 2],
-        pts[..., 0],
-        color=S1_COLOR,
-        alpha=0.7,
-        lw=0,
-        rstride=1,
-        cstride=1,
-        shade=True,
-    )
+    draw_surface(ax, pts[..., 1], pts[..., 2], pts[..., 0], S1_COLOR, alpha=0.7)
     # S2, parameterised by (psi, r) with g = 0: rho1^2 = 4 r^2 <= c.
     Rr = np.linspace(-1.0, 1.0, 2 * n_s) * np.sqrt(c) / 2.0
     P2, R2 = np.meshgrid(psi, Rr)
     q = s2_points(m, P2, R2)
-    ax.plot_surface(
-        q[..., 1], q[..., 2], q[..., 0], color=S2_COLOR, alpha=0.3, lw=0, rstride=1, cstride=1, shade=True
-    )
+    draw_surface(ax, q[..., 1], q[..., 2], q[..., 0], S2_COLOR, alpha=0.3)
     # Half-lines of cusps, from their origins up to the cut.
     g2 = g_squared_from_rho1_sq(c, cusp_radii(m))
     for k in np.flatnonzero(g2 > 0):
@@ -591,33 +572,11 @@ def draw_nu_section(ax, m, nu, *, labels=True, n=1201, legend=True, avoid=None):
     s1_line.set_gid("s1")
     if labels:
         _, where = _labels.arc_label_points(m, 0.07 * extent(sec.deltoid), avoid)
-        for k, (x, y) in enumerate(where):
-            ax.text(
-                x,
-                y,
-                str(k + 1),
-                ha="center",
-                va="center",
-                fontsize=12,
-                color=S1_COLOR,
-                fontweight="bold",
-                zorder=6,
-                gid=f"arc{k + 1}",
-            )
+        for k, xy in enumerate(where):
+            _bold_label(ax, xy, str(k + 1), S1_COLOR, 12, gid=f"arc{k + 1}")
         zero = _labels.between_curves_point(sec.deltoid, sec.s2, avoid)
         if zero is not None:
-            ax.text(
-                zero[0],
-                zero[1],
-                "0",
-                ha="center",
-                va="center",
-                fontsize=12,
-                color="k",
-                fontweight="bold",
-                zorder=6,
-                gid="region0",
-            )
+            _bold_label(ax, zero, "0", "k", 12, gid="region0")
     nice_axes(ax, r"$\delta_2$", r"$\delta_3$")
     if legend:
         ax.legend(loc="upper right", fontsize=8, framealpha=0.9)
@@ -733,15 +692,32 @@ def _direction_arrows(ax, plan, color):
         return
     seg = plan.delta[travel]
     length = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(seg, axis=0).T))])
-    for frac in (0.25, 0.5, 0.75):
-        i = int(np.searchsorted(length, frac * length[-1]))
-        i = min(max(i, 1), len(seg) - 1)
+    at = np.clip(np.searchsorted(length, np.array([0.25, 0.5, 0.75]) * length[-1]), 1, len(seg) - 1)
+    draw_arrows(ax, seg, at, color)
+
+
+def draw_arrows(ax, points, at, color, *, size=14, zorder=7):
+    """Arrowheads along a polyline, from ``points[i - 1]`` to ``points[i]`` for each ``i`` of ``at``.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    points : numpy.ndarray
+        The polyline, shape (N, 2).
+    at : list of int
+        Indices from 1 to N - 1: the direction of travel at these samples.
+    color : str
+    size : float
+        The arrowheads' size in points.
+    zorder : float
+    """
+    for i in at:
         ax.annotate(
             "",
-            xy=seg[i],
-            xytext=seg[i - 1],
-            arrowprops={"arrowstyle": "-|>", "color": color, "lw": 1.2, "mutation_scale": 14},
-            zorder=7,
+            xy=points[i],
+            xytext=points[i - 1],
+            arrowprops={"arrowstyle": "-|>", "color": color, "lw": 1.2, "mutation_scale": size},
+            zorder=zorder,
         )
 
 

@@ -28,6 +28,7 @@ from .draw import (
     draw_path,
     draw_slice,
     draw_slice_3d,
+    draw_surface,
     draw_tangency_inset,
     draw_triangle_dimensions,
 )
@@ -183,32 +184,14 @@ def fig_critical_surfaces(m=None, *, g_max=1.0, n_psi=91, n_g=9):
     psi = np.linspace(-np.pi / 2, np.pi / 2, n_psi)
     P, G = np.meshgrid(psi, np.linspace(-g_max, g_max, n_g))
     s1 = sigma1(m, P, G)
-    ax.plot_surface(
-        s1[..., 0],
-        s1[..., 1],
-        s1[..., 2],
-        color=S1_COLOR,
-        alpha=0.6,
-        lw=0.15,
-        edgecolor="navy",
-        rstride=2,
-        cstride=2,
-        shade=True,
+    draw_surface(
+        ax, s1[..., 0], s1[..., 1], s1[..., 2], S1_COLOR, alpha=0.6, lw=0.15, edgecolor="navy", strides=(2, 2)
     )
     r_lo, r_hi = float(s1[..., 1].min()), float(s1[..., 1].max())
     pad = 0.25 * (r_hi - r_lo)
     PP, RR = np.meshgrid(psi, np.linspace(r_lo - pad, r_hi + pad, 9))
-    ax.plot_surface(
-        PP,
-        RR,
-        0.0 * PP,
-        color=S2_COLOR,
-        alpha=0.35,
-        lw=0.2,
-        edgecolor="darkred",
-        rstride=2,
-        cstride=6,
-        shade=False,
+    draw_surface(
+        ax, PP, RR, 0.0 * PP, S2_COLOR, alpha=0.35, lw=0.2, edgecolor="darkred", strides=(2, 6), shade=False
     )
     for ln in cusp_lines(m, np.linspace(-g_max, g_max, 2)):
         ax.plot(ln[:, 0], ln[:, 1], ln[:, 2], color=CUSP_COLOR, lw=2.4, zorder=10)

@@ -150,6 +150,14 @@ def nice_axes(ax, xlabel, ylabel, *, equal=True):
     ax.grid(True, lw=0.4, alpha=0.4)
 
 
+def centred_text(ax, xy, text, fontsize, **style):
+    """Write ``text`` centred at the point ``xy`` (the labels of points, arcs, regions and cells).
+
+    ``style`` goes to :meth:`matplotlib.axes.Axes.text` (color, zorder, gid, ...).
+    """
+    return ax.text(xy[0], xy[1], text, ha="center", va="center", fontsize=fontsize, **style)
+
+
 def geometry_text(m):
     """The manipulator's :math:`b, d, h` as mathtext, for titles."""
     return f"$b={m.b:g},\\ d={m.d:g},\\ h={m.h:g}$"
