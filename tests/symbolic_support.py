@@ -62,6 +62,14 @@ def crosscheck_registry():
     return checks, crosscheck
 
 
+def section_tests(module):
+    """The claims of a section's ``module`` and a fresh registry for its crosschecks.
+
+    Returns ``(claims, checks, crosscheck)``: :func:`section_claims` and :func:`crosscheck_registry`.
+    """
+    return (section_claims(module), *crosscheck_registry())
+
+
 def section_claims(module):
     """The names of the registered claims whose deciding function is defined in ``module`` (without deciding them)."""
     return [

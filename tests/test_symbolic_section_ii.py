@@ -11,10 +11,9 @@ from symmetric3rpr import to_rigid_motion
 from symmetric3rpr.cusps import cusp_points
 from symmetric3rpr.symbolic import section_ii
 
-from .symbolic_support import PSI, check_claim, crosscheck_registry, deltoid_D, lamb, section_claims, sub
+from .symbolic_support import PSI, check_claim, deltoid_D, lamb, section_tests, sub
 
-CROSSCHECKS, crosscheck = crosscheck_registry()
-CLAIMS = section_claims(section_ii)
+CLAIMS, CROSSCHECKS, crosscheck = section_tests(section_ii)
 
 
 @crosscheck("rigid_motion_relation")

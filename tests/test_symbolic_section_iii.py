@@ -17,16 +17,14 @@ from .symbolic_support import (
     PSI,
     RNG,
     check_claim,
-    crosscheck_registry,
     deltoid_D,
     lamb,
     roots13,
-    section_claims,
+    section_tests,
     sub,
 )
 
-CROSSCHECKS, crosscheck = crosscheck_registry()
-CLAIMS = section_claims(section_iii)
+CLAIMS, CROSSCHECKS, crosscheck = section_tests(section_iii)
 
 
 @crosscheck("singular_set_factorisation")

@@ -20,10 +20,9 @@ from symmetric3rpr.cusps import cusp_radii
 from symmetric3rpr.surfaces import cusp_half_lines
 from symmetric3rpr.symbolic import section_iv
 
-from .symbolic_support import check_claim, crosscheck_registry, roots13, section_claims, sub
+from .symbolic_support import check_claim, roots13, section_tests, sub
 
-CROSSCHECKS, crosscheck = crosscheck_registry()
-CLAIMS = section_claims(section_iv)
+CLAIMS, CROSSCHECKS, crosscheck = section_tests(section_iv)
 
 
 @crosscheck("cusp_half_lines")

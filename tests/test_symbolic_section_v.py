@@ -14,10 +14,9 @@ from symmetric3rpr.cusps import cusp_points
 from symmetric3rpr.symbolic import derivations as D
 from symmetric3rpr.symbolic import section_v
 
-from .symbolic_support import PSI, check_claim, crosscheck_registry, deltoid_D, lamb, section_claims, sub
+from .symbolic_support import PSI, check_claim, deltoid_D, lamb, section_tests, sub
 
-CROSSCHECKS, crosscheck = crosscheck_registry()
-CLAIMS = section_claims(section_v)
+CLAIMS, CROSSCHECKS, crosscheck = section_tests(section_v)
 
 
 @crosscheck("lift_along_111")
