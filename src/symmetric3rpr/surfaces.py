@@ -153,7 +153,7 @@ def s1_slice_double_solutions(m, rho1_sq, n=401, gap=1e-3):
     ----------
     m : Manipulator
     rho1_sq : float
-        The level :math:`c \ge 0`.
+        The level :math:`c \ge 0` of :math:`\rho_1^2`.
     n : int
         Samples of the slice (at least 4).
     gap : float
@@ -298,6 +298,7 @@ def nu_section(m, nu, n=1201):
     nu : float
         The level :math:`k \ge 0`.
     n : int
+        Samples of :math:`C`, and of the turn of :math:`\psi` that traces :math:`S_2`.
 
     Returns
     -------
