@@ -5,7 +5,8 @@ sections, drawn by :mod:`symmetric3rpr.plotting`, and the lowest level
 :func:`~symmetric3rpr.surfaces.lowest_nu`), :mod:`symmetric3rpr.cusps`
 (the bifurcation values and the cusp count of Section IV) and
 :mod:`symmetric3rpr.cells` (the number of solutions at a point, and the cells,
-shaded by :func:`symmetric3rpr.plotting.cells.draw_cells`).
+shaded by :func:`symmetric3rpr.plotting.cells.draw_cells`, or first by the counts at the pixels of
+a raster, :func:`~symmetric3rpr.plotting.cells.draw_count_raster`).
 """
 
 from __future__ import annotations
@@ -51,15 +52,16 @@ class SliceExplorer(Explorer):
     The toggle ``shade_cells`` shades the cells
     (:func:`symmetric3rpr.cells.slice_cells`, :func:`~symmetric3rpr.cells.section_cells`)
     by their number of solutions and lists how many cells have each count; the cells of a
-    level are computed once and kept. Computing them takes 50-700 ms at a new level (more than
-    the 150 ms budget of an update: ``benchmarks/bench_widgets.py``, "cells at rest"), so with
-    ``cells_at_rest`` an update at a level whose cells are not kept shades instead a raster of
-    the number of solutions at each pixel's centre (:func:`symmetric3rpr.plotting.cells.draw_count_raster`,
-    exact at each point; within the budget, "first drawing"), and says so in the status line;
-    the cells of the levels shown are computed and drawn once the controls have rested for
-    ``REST_SECONDS`` (0.3 s; on the running event loop of a live kernel), or by :meth:`settle`.
-    The toggle is off by default: that computation blocks the kernel for its duration, so a
-    slider moved again within it waits.
+    level are computed once and kept. Computing them at a new level takes more than the 150 ms
+    budget of an update (``benchmarks/bench_widgets.py --slices``, rows "cells shaded"; the
+    README has the figures), so with ``cells_at_rest`` an update at a level whose cells are not
+    kept shades instead a raster of the number of solutions at each pixel's centre
+    (:func:`symmetric3rpr.plotting.cells.draw_count_raster`, exact at each point; the row "first
+    drawing", within the budget in CPU time) and says so in the status line; the cells of the
+    levels shown are computed and drawn once the controls have rested for ``REST_SECONDS``
+    (0.3 s; on the running event loop of a live kernel), or by :meth:`settle`. The toggle is off
+    by default: that computation (over the budget, row "at rest") blocks the kernel while it
+    runs, so a slider moved again meanwhile waits for it.
 
     Parameters
     ----------
