@@ -79,7 +79,8 @@ class SliceExplorer(Explorer):
     Raises
     ------
     TypeError
-        ``m`` not a Manipulator (or None), a value that is not a real number.
+        ``m`` not a Manipulator (or None), a value that is not a real number, ``shade_cells``
+        not a bool, ``cells_at_rest`` neither a bool nor None.
     ValueError
         ``rho1_sq`` or ``nu`` outside its slider's range.
     """
