@@ -525,10 +525,30 @@ def test_deltoid_discriminant_unchecked_is_deltoid_discriminant():
 
 
 # ------------------------------------------------------------- checks of Section V's description
+def _characteristic_discriminant_at(m, psi, r):
+    """The discriminant of (9) at Phi(psi, r), over (sum |a_k|)^4 as characteristic_discriminant."""
+    cubic = np.moveaxis(m.cubic_coefficients(*np.moveaxis(m.deltas(psi, r), -1, 0)), -1, 0)
+    return am.cubic_discriminant_unchecked(*cubic) / np.sum(np.abs(cubic), axis=0) ** 4
+
+
 @given(geometries(), st.lists(st.floats(-np.pi, np.pi), min_size=1, max_size=30))
+@example(Manipulator(2, 2, 0.05), [0.0])  # b = 2d, thin: the coefficients of (9) cancel (thorough profile)
 def test_characteristic_discriminant_vanishes_on_the_curves(m, psi):
-    """A homogeneous degree-4 form over (sum |a_k|)^4: a few dozen roundings of order eps."""
-    assert np.max(np.abs(am.characteristic_discriminant(m, psi))) < 1e3 * np.finfo(float).eps
+    """Zero within the rounding of the curves: the discriminant changes sign across C, so on the
+    computed curve it is at most its change over a few roundings of r (r = c_+- rounded by the
+    terms of characteristic_r, which cancel for thin triangles: divided by 4|h|), plus the
+    evaluation's own rounding, a few dozen eps. A wrong curve fails: its value is not a change."""
+    psi = np.asarray(psi, float)
+    b, d, h = m.b, abs(m.d), abs(m.h)
+    curves = am.characteristic_r(m, psi)
+    terms = ((2 * d + b) * h + h * h + b * d + d * d) / (4 * h) + np.abs(curves)
+    e_r = 64 * np.finfo(float).eps * terms
+    change = np.abs(
+        _characteristic_discriminant_at(m, psi[..., None], curves + e_r)
+        - _characteristic_discriminant_at(m, psi[..., None], curves - e_r)
+    )
+    found = np.abs(am.characteristic_discriminant(m, psi))
+    assert np.all(found <= change + 1e3 * np.finfo(float).eps)
 
 
 def test_characteristic_discriminant_sees_a_wrong_curve(monkeypatch):
@@ -574,3 +594,11 @@ def test_labels_as_described_on_the_paper_section(monkeypatch):
     monkeypatch.setattr(am, "assembly_mode_label", lambda m, psi, r, g: np.zeros(np.shape(psi), int))
     wrong = am.labels_as_described(m, 8.0, delta)
     assert not wrong[inside].any() and wrong[~inside].all()
+
+
+def test_characteristic_discriminant_docstring_figure():
+    """The docstring's figure: about 2e3 units of rounding at (2, 2, 0.05), psi = 0 (b = 2d, thin)."""
+    units = (
+        np.max(np.abs(am.characteristic_discriminant(Manipulator(2, 2, 0.05), [0.0]))) / np.finfo(float).eps
+    )
+    assert 1e3 < units < 4e3

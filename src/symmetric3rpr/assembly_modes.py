@@ -746,7 +746,11 @@ def characteristic_discriminant(m, psi):
     :math:`\Gamma` that :math:`\Phi` (equations (7)-(8)) maps onto :math:`C`, where (9) has a double
     root: its discriminant vanishes there. It is divided by
     :math:`(|a_3| + |a_2| + |a_1| + |a_0|)^4` (it is homogeneous of degree 4 in the coefficients),
-    so a computed value is a few units of rounding.
+    so its evaluation rounds by a few units; the rounding of the curve itself adds the change of
+    the discriminant over a few roundings of :math:`r`, large where the terms of :math:`c_\pm`
+    cancel (thin triangles: they are divided by :math:`4|h|`). At :math:`(2, 2, 0.05)` the value is
+    about :math:`2 \cdot 10^3` units of rounding at :math:`\psi = 0` (re-measured and bounded in
+    ``tests/test_assembly_modes.py``).
 
     Parameters
     ----------
