@@ -85,6 +85,14 @@ def finite_array(name: str, value, max_abs: float = MAX_ABS) -> np.ndarray:
     NaN, infinities and values beyond ``max_abs``. The result is a new array (the caller's
     array is never modified through it).
     """
+    if type(value) is np.ndarray and value.dtype == np.float64:  # the common case, checked at once
+        arr = value.copy()
+        top = float(np.max(np.abs(arr))) if arr.size else 0.0  # NaN if any is NaN
+        if top <= max_abs:
+            return arr
+        if not np.all(np.isfinite(arr)):
+            raise ValueError(f"{name} must be finite (got NaN or infinity)")
+        raise ValueError(f"{name} must be at most {max_abs:g} in absolute value, got {top:g}")
     if value is None or isinstance(value, (str, bytes, bool, np.bool_)):
         raise _type_error(name, value)
     if isinstance(value, (list, tuple)):
