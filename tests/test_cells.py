@@ -580,17 +580,15 @@ def test_a_level_near_a_bifurcation_value_once_refused_is_resolved():
         _check_level(m, slice_cells, level, _slice_joint, by, raster=160)
 
 
-def test_refused_where_a_cell_is_below_rounding():
+def test_a_level_whose_cusp_cell_is_below_rounding_is_resolved():
     """b = 2d, 1e-4 relative above beta_2: the cell cut off by the cusp is about 1e-10 wide and
-    its edges leave their vertices in directions 1e-6 apart, below rounding; refused, naming a
-    level whose cells are resolved."""
+    its edges leave their vertices in directions 1e-6 apart, below rounding. Once refused; now
+    the arc end is put at the cusp (the cells of beta_2, without the cell that shrinks to the
+    cusp there), and the cells pass every check of the harness, the raster included."""
     m = Manipulator(2.4735078941125264, 1.2367539470562632, 1.570210405074319)
     level = m.bifurcation_values()[1] * (1 + 1e-4)
-    with pytest.raises(
-        ValueError, match=r"rho1_sq = .* too close to the bifurcation value .*nearest level that works"
-    ):
-        slice_cells(m, level)
-    _check_or_refused(m, slice_cells, level, _slice_joint, "rho1_sq")
+    for by in (True, False):
+        _check_level(m, slice_cells, level, _slice_joint, by, raster=160)
 
 
 @settings(max_examples=10)

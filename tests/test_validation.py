@@ -172,13 +172,13 @@ _REFUSED_AT_AN_END = pytest.mark.xfail(
     "geometry",
     [
         (1, 0, 1),
-        pytest.param((2, 1, -0.7), marks=_REFUSED_AT_AN_END),
+        (2, 1, -0.7),
         (1, 1.7, 0.6),
         (3, 4, -3),
-        pytest.param((1, 0.3, 1e-3), marks=_REFUSED_AT_AN_END),
+        (1, 0.3, 1e-3),
         pytest.param((1e-3, 0, 1e-3), marks=_REFUSED_AT_AN_END),
         (1e-6, 0, 1e-6),
-        pytest.param((1e-3, 3e-4, 1e-6), marks=_REFUSED_AT_AN_END),
+        (1e-3, 3e-4, 1e-6),
         pytest.param((1e3, -500, 2e3), marks=_REFUSED_AT_AN_END),
     ],
 )

@@ -12,6 +12,8 @@ the self-crossings of :math:`S_2` and its crossings with :math:`C` (the module d
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from ._arrangement import PARAM_TOL, Branch, distinct_values, wrap_into
@@ -198,6 +200,7 @@ def slice_curves(m, c, whole_c):
 
     branches, meets, touches = _s1_branches(m, s1, excess, whole_c)
     branches, meets = _exact_ends(branches, meets, excess, touches)
+    branches, meets = _ends_at_cusps(m, branches, meets, touches, s1)
     branches.append(Branch("S2", s2, -np.pi / 2, 3 * np.pi / 2, closed=True))
     return branches, _slice_vertices(m, c, branches, meets)
 
@@ -312,6 +315,7 @@ def section_curves(m, k, whole_c):
         return [], ([], [])
     branches, meets, touches = _s1_branches(m, s1, excess, whole_c)
     branches, meets = _exact_ends(branches, meets, excess, touches)
+    branches, meets = _ends_at_cusps(m, branches, meets, touches, s1)
     branches = branches + s2
     return branches, _section_vertices(m, k, branches, meets, poses, locate)
 
@@ -364,6 +368,74 @@ def _exact_ends(branches, meets, excess, touches):
         for br in branches
     ]
     return out, [(b, new(x)) for b, x in meets]
+
+
+AT_CUSP = 1e-9  # an arc end nearer a cusp than this (of the size of C) is put at the cusp
+
+
+def _ends_at_cusps(m, branches, meets, touches, func):
+    r"""The arc ends of :math:`S_1` within ``AT_CUSP`` of a cusp moved onto it: the level as at its :math:`\beta_i`.
+
+    Just past a bifurcation value :math:`\beta_i` the cusp, an end of its arc (on the
+    branch of the cusp that leaves :math:`S_2`) and a crossing of :math:`S_2` with the other
+    branch bound a cell. In the normal form of the cusp, :math:`(x, y) \mapsto (x, y^3 + xy)`,
+    with :math:`S_2` the image of a line :math:`y = \mu + \lambda x` (:math:`\mu` proportional
+    to :math:`c - \beta_i`), the arc end is at :math:`y = \mu`, the crossing at
+    :math:`y = -\mu/2` of :math:`\Gamma`: the three points lie within :math:`O(\mu^2)` of one
+    another, and the cell between them is :math:`O(\mu^3)` wide, of area :math:`O(\mu^5)`. Where
+    the arc end is within ``AT_CUSP`` of the size of :math:`C` from the cusp, that cell is
+    below rounding (width under about :math:`10^{-13}`, area under :math:`10^{-22}` of the
+    drawing): the arc end is put at the cusp, and the crossing next to it is dropped
+    (:func:`_simple_root_on_s2`), which leaves the cells of :math:`c = \beta_i` itself, the
+    cusp on :math:`S_2` and the end of its arc, without the cell that has shrunk to it. The
+    pose on :math:`S_2` keeps the angle of the arc end (within :math:`O(\mu^2)` of the cusp's
+    point, where the pose at the cusp's angle is :math:`O(\mu)` away).
+
+    Returns
+    -------
+    branches : list of Branch
+    meets : list of (int, float, float)
+        Branch index, parameter on the branch (the cusp's where moved) and the angle
+        :math:`\psi` of the pose :math:`(\psi, r_\Gamma(\psi), 0)` on :math:`S_2` (the arc end's).
+    """
+    cusps = np.asarray(cusp_angles(m), dtype=float)
+    psi = cusps[0] + np.pi * np.arange(181) / 180
+    size = float(np.hypot(*np.ptp(func(psi), axis=0)))
+    moved = {}
+    for _, x in meets:
+        if any(abs(x - t) <= PARAM_TOL for t in touches):
+            continue
+        gap = np.mod(cusps - x + np.pi / 2, np.pi) - np.pi / 2
+        k = int(np.argmin(np.abs(gap)))
+        target = x + float(gap[k])
+        if (
+            abs(gap[k]) < 1e-2
+            and np.hypot(*(func(np.array([target]))[0] - func(np.array([x]))[0])) <= AT_CUSP * size
+        ):
+            moved[x] = target
+    if not moved:
+        return branches, [(b, x, x) for b, x in meets]
+
+    def new(v):
+        return moved.get(float(v), float(v))
+
+    out = [
+        replace(
+            br,
+            lo=br.lo if br.closed else new(br.lo),
+            hi=br.hi if br.closed else new(br.hi),
+            knots=distinct_values(
+                wrap_into(br.lo, br.period, [new(v) for v in br.knots])
+                if br.closed
+                else [new(v) for v in br.knots]
+            ),
+        )
+        for br in branches
+    ]
+    on = [(b, new(x), x) for b, x in meets]
+    return out, [
+        (b, float(wrap_into(out[b].lo, out[b].period, y)) if out[b].closed else y, x) for b, y, x in on
+    ]
 
 
 # ------------------------------------------------------------------ exact vertices of a section
@@ -518,10 +590,14 @@ def _simple_root_on_s2(m, rho1_sq_at, meets):
         return 4.0 * r_s * r_s - rho1_sq_at(delta)
 
     zeros, _ = _periodic_zeros(excess_f, float(cusp_angles(m)[0]), np.pi)
-    ends = np.array([x for _, x in meets], dtype=float)
+    ends = np.array([x for _, x, _ in meets], dtype=float)
+    # an end moved onto its cusp (_ends_at_cusps) by mu: the crossing next to it is mu / 2 past it
+    radius = np.array(
+        [1e-6 + 2.0 * abs(np.mod(x - psi + np.pi / 2, np.pi) - np.pi / 2) for _, x, psi in meets]
+    )
     if ends.size and zeros.size:
         gap = np.abs(np.mod(zeros[:, None] - ends[None, :] + np.pi / 2, np.pi) - np.pi / 2)
-        zeros = zeros[gap.min(axis=1) > 1e-6]
+        zeros = zeros[np.all(gap > radius[None, :], axis=1)]
     psi_s, r_s, delta = third_root(m, zeros)
     return zeros, psi_s, r_s, delta
 
@@ -685,10 +761,11 @@ def _section_vertices(m, k, branches, meets, poses, locate):
     s1_branches, s2_branches = branches[:n1], branches[n1:]
     links = []
     if meets:
-        psi = np.array([x for _, x in meets], dtype=float)
+        psi = np.array([p for _, _, p in meets], dtype=float)
         index, s = locate(psi, critical_r(m, psi))
         links = [
-            ((b1, float(s1)), (n1 + int(j), float(x))) for (b1, s1), j, x in zip(meets, index, s, strict=True)
+            ((b1, float(s1)), (n1 + int(j), float(x)))
+            for (b1, s1, _), j, x in zip(meets, index, s, strict=True)
         ]
     crossings = [
         (on, (n1 + j, x), p) for on, (j, x), p in _s2_c_crossings_section(m, k, s1_branches, meets, locate)
@@ -775,7 +852,7 @@ def _slice_vertices(m, c, branches, meets):
         psi = np.asarray(psi, dtype=float)
         return wrap_into(s2.lo, s2.period, np.where(critical_r(m, psi) > 0, psi, psi + np.pi))
 
-    links = [((b1, s), (i2, float(on_s2(s)))) for b1, s in meets]
+    links = [((b1, s), (i2, float(on_s2(psi)))) for b1, s, psi in meets]
     crossings = []
     for p, q in _s2_self_crossings(m, half):
         p, q = wrap_into(s2.lo, s2.period, [p, q])
@@ -994,10 +1071,15 @@ def with_domain(branches, exact, half_planes, fallback):
 def _joined(branches, links, crossings, meets, tol):
     r"""The meets of the curves with the boundary added to the vertices, one vertex per point.
 
-    A meet within ``tol`` of a vertex already there (e.g. where :math:`S_2` crosses itself on
-    a line :math:`\rho_i^2 = 0`, as when :math:`d(b - d) = h^2`: both branches touch the line
-    there) joins it, with the branches it does not already hold; so does a meet at the point
-    of an earlier meet.
+    A meet within ``tol`` of a vertex already there, at the same point of its curve (within
+    :math:`10^{-6}` of the curve's period: a touching point is located to about the square
+    root of the rounding), joins it, with the branches it does not already hold: e.g. where
+    :math:`S_2` crosses itself on a line :math:`\rho_i^2 = 0`, as when :math:`d(b - d) = h^2`
+    (both branches touch the line there), or a meet found twice. Meets of other points of the
+    curves stay apart however near: next to a bifurcation value a cusp of :math:`C` often
+    lies within :math:`10^{-8}` of the drawing from a line (two crossings of :math:`C` with
+    the line, and :math:`S_2` touching it between them), or :math:`S_2` touches both lines
+    near the corner.
 
     Returns
     -------
@@ -1011,8 +1093,20 @@ def _joined(branches, links, crossings, meets, tol):
         else:
             (b, s), _ = lk
             vertices.append([branches[b].func(np.array([s]))[0], list(lk)])
+
+    def same(w, b, s):  # the point of parameter s of branch b
+        if w[0] != b:
+            return False
+        gap = abs(w[1] - s)
+        if branches[b].closed:
+            gap = abs(np.mod(gap + branches[b].period / 2, branches[b].period) - branches[b].period / 2)
+        return gap <= 1e-6 * branches[b].period
+
     for (b, s), (e, u), point in meets:
-        near = next((v for v in vertices if np.hypot(*(v[0] - point)) <= tol), None)
+        near = next(
+            (v for v in vertices if np.hypot(*(v[0] - point)) <= tol and any(same(w, b, s) for w in v[1])),
+            None,
+        )
         if near is None:
             vertices.append([point, [(b, s), (e, u)]])
             continue
