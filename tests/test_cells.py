@@ -140,7 +140,8 @@ def test_levels_rejected(example):
 # ------------------------------------------------------------------ cells
 def _window_area(cells, to_joint):
     """The area of the window's part of the joint space: the box of the cells' boundaries cut
-    by the half-planes rho_i^2 >= 0 (affine in the plane, read off to_joint), by the shoelace."""
+    by the half-planes rho_i^2 >= 0 (affine in the plane, read off to_joint), by the shoelace
+    (in coordinates from a corner of the polygon)."""
     pts = np.concatenate([ring for c in cells for ring in c.boundary])
     (x0, y0), (x1, y1) = pts.min(0), pts.max(0)
     poly = [np.array(p, float) for p in ((x0, y0), (x1, y0), (x1, y1), (x0, y1))]
@@ -156,7 +157,7 @@ def _window_area(cells, to_joint):
             if fq >= 0:
                 out.append(q)
         poly = out
-    P = np.array(poly)
+    P = np.array(poly) - poly[0]  # from a corner: far from the origin the products cancel
     return 0.5 * abs(float(np.sum(P[:, 0] * np.roll(P[:, 1], -1) - np.roll(P[:, 0], -1) * P[:, 1])))
 
 

@@ -32,6 +32,8 @@ from symmetric3rpr.planning import plan_scale
 from symmetric3rpr.plotting import fig_slices
 from symmetric3rpr.surfaces import cusp_lines
 
+from .test_cells import _check_cells, _section_joint, _slice_joint
+
 M = Manipulator(1.0, 0.0, 1.0)
 
 
@@ -160,14 +162,6 @@ def test_tiny_slice_of_the_figure_refused_without_a_warning():
         fig_slices(rho1_sq=1e-300)
 
 
-# Refused today since the cells are cut by the boundary of the joint space (issue 22, part 2, open):
-# the small end of the range, where S1 comes within the level of a line rho_i^2 = 0. Strict: a fix
-# that resolves them makes this test fail until the marks go.
-_REFUSED_AT_AN_END = pytest.mark.xfail(
-    strict=True, raises=ValueError, reason="issue 22 part 2: a level at an end of the range refused"
-)
-
-
 @pytest.mark.parametrize(
     "geometry",
     [
@@ -176,22 +170,27 @@ _REFUSED_AT_AN_END = pytest.mark.xfail(
         (1, 1.7, 0.6),
         (3, 4, -3),
         (1, 0.3, 1e-3),
-        pytest.param((1e-3, 0, 1e-3), marks=_REFUSED_AT_AN_END),
+        (1e-3, 0, 1e-3),
         (1e-6, 0, 1e-6),
         (1e-3, 3e-4, 1e-6),
-        pytest.param((1e3, -500, 2e3), marks=_REFUSED_AT_AN_END),
+        (1e3, -500, 2e3),
     ],
 )
 def test_levels_hold_at_both_ends(geometry):
     """The documented range (cells.LEVELS) is resolved at its ends, on thin, scaled and skewed
-    geometries: the cells are returned and pass their own structure check."""
+    geometries: the cells are returned, pass their own structure check, and agree with a raster
+    of solution counts restricted to the joint space (tests/test_cells.py; five of these
+    geometries were refused at the small end before issue 22 part 2)."""
     m = Manipulator(*geometry)
     s = length_scale(m)
     for c in (max(LEVELS[0] * s * s, LEVEL_FLOOR), LEVELS[1] * s * s):
         cells = slice_cells(m, c)
         assert cells and check_cell_structure(cells) == []
-    cells = section_cells(m, LEVELS[1] * s * s)
+        _check_cells(m, cells, _slice_joint(c), raster=48)
+    k = LEVELS[1] * s * s
+    cells = section_cells(m, k)
     assert cells and check_cell_structure(cells) == []
+    _check_cells(m, cells, _section_joint(k), raster=48)
 
 
 def test_length_scale_is_the_planners():

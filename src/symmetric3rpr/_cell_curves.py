@@ -959,9 +959,12 @@ def _line_meets(branch, b, segments, size, n=720):
     extremum within rounding of 0 (:math:`10^{-12}` of the largest value) is a tangency, a
     vertex of both (:math:`S_2` touches every line :math:`\rho_i^2 = 0`, on which
     :math:`\rho_i^2 = 4(r - a_i)^2` is a square), and one past 0 a pair of zeros between two
-    samples (each bisected). Two zeros of one line within :math:`10^{-5}` of the period are a
-    tangency within rounding: one vertex at their middle. Kept where they fall strictly
-    inside the segment.
+    samples (each bisected). Two zeros of one line within :math:`10^{-5}` of the period with
+    the curve within rounding of the line between them are a tangency within rounding: one
+    vertex at their middle. A curve that comes farther past the line crosses it twice: e.g.
+    :math:`C` in a small slice, which reaches :math:`\rho_2^2 = c` at :math:`\psi = \pi/2`
+    (where :math:`r_\Gamma = 0`) from outside the quadrant (:math:`b(2d - b) < 0`), within
+    :math:`10^{-5}` of the period. Kept where they fall strictly inside the segment.
     """
     step = branch.period / n
     s = branch.lo + step * np.arange(n)
@@ -1004,13 +1007,19 @@ def _line_meets(branch, b, segments, size, n=720):
     out = []
     for j, (e, p, q) in enumerate(segments):
         z = np.sort(wrap_into(branch.lo, branch.period, zeros[lines == j]))
+
+        def flat(x0, x1, j=j):  # a pair within 1e-5 of the period, the curve within rounding between
+            if x1 - x0 > 1e-5 * branch.period:
+                return False
+            return abs(float(dist(np.array([0.5 * (x0 + x1)]), np.array([j]))[0])) <= 1e-12 * big[j]
+
         merged = []
-        for x in z:  # a pair within 1e-5 of the period: a tangency within rounding
-            if merged and x - merged[-1][-1] <= 1e-5 * branch.period:
+        for x in z:  # a tangency within rounding: one vertex
+            if merged and flat(merged[-1][-1], x):
                 merged[-1].append(x)
             else:
                 merged.append([x])
-        if len(merged) > 1 and merged[0][0] + branch.period - merged[-1][-1] <= 1e-5 * branch.period:
+        if len(merged) > 1 and flat(merged[-1][-1], merged[0][0] + branch.period):
             merged[0] = [x - branch.period for x in merged.pop()] + merged[0]
         for group in merged:
             x = float(wrap_into(branch.lo, branch.period, 0.5 * (group[0] + group[-1])))
@@ -1072,7 +1081,7 @@ def _joined(branches, links, crossings, meets, tol):
     r"""The meets of the curves with the boundary added to the vertices, one vertex per point.
 
     A meet within ``tol`` of a vertex already there, at the same point of its curve (within
-    :math:`10^{-6}` of the curve's period: a touching point is located to about the square
+    :math:`10^{-7}` of the curve's period: a touching point is located to about the square
     root of the rounding), joins it, with the branches it does not already hold: e.g. where
     :math:`S_2` crosses itself on a line :math:`\rho_i^2 = 0`, as when :math:`d(b - d) = h^2`
     (both branches touch the line there), or a meet found twice. Meets of other points of the
@@ -1100,7 +1109,7 @@ def _joined(branches, links, crossings, meets, tol):
         gap = abs(w[1] - s)
         if branches[b].closed:
             gap = abs(np.mod(gap + branches[b].period / 2, branches[b].period) - branches[b].period / 2)
-        return gap <= 1e-6 * branches[b].period
+        return gap <= 1e-7 * branches[b].period
 
     for (b, s), (e, u), point in meets:
         near = next(
