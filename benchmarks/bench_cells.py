@@ -4,9 +4,9 @@ solution_count and Manipulator.direct_kinematics solve the same 200,000 joint po
 paper's example (b = 1, d = 0, h = 1), interleaved in this one process; the script prints the
 median of each and their ratio. Then the time of slice_cells for the paper's slices
 rho1^2 = 1 and 4 and of section_cells for nu = 8 (the issue asks for at most 1 s a slice),
-of a level 1e-2 above beta_1 where a cusp, an arc end and a crossing cluster, and of a refusal (a
-level 1e-4 above beta_2 of a geometry b = 2d whose smallest cell is below rounding), which tries
-up to a dozen levels before naming one that works.
+of a level 1e-2 above beta_1 where a cusp, an arc end and a crossing cluster, and of a level 1e-4
+above beta_2 of a geometry b = 2d whose smallest cell is below rounding (refused before issue 22
+part 2, after trying up to a dozen levels; now the arc end is put at the cusp, as at beta_2).
 
 Then hard levels: 1e-4, 1e-6 and 1e-8 relative above and below every bifurcation value of
 the example and of one random geometry, and at the values themselves: the time of each and
@@ -15,8 +15,9 @@ in the ranges of the tests' strategy (numpy seed 7) until 16 positive bifurcatio
 level 1e-2, 1e-4, 1e-6, 1e-8 relative above a value and at it; how many of the 16 were refused.
 
 With CELLS_BASELINE set to the `src` directory of another checkout (e.g. `git archive` of
-main), the paper's slices and section are timed with that version too, interleaved in this
-one process (medians and ratios).
+main), the paper's slices and section, and ordinary levels of the random geometries of the
+refusals (far from every bifurcation value, and resolved by the baseline too), are timed with that version too, interleaved in this one process (medians and
+ratios).
 
 Run with `make bench`.
 """
@@ -70,7 +71,7 @@ def main():
     cases = (
         # a level 1e-2 above beta_1 where the cusp, an arc end and a crossing of S2 with C cluster
         ("near beta_1", Manipulator(1.1186260390874414, 0.44773628162423496, -0.445423006879136), 0, 1e-2),
-        # b = 2d, 1e-4 above beta_2: the cusp's cell is below rounding; refused after trying levels
+        # b = 2d, 1e-4 above beta_2: the cusp's cell is below rounding (refused before issue 22)
         ("below rounding", Manipulator(2.4735078941125264, 1.2367539470562632, 1.570210405074319), 1, 1e-4),
     )
     for name, near, which, rel in cases:
@@ -122,6 +123,53 @@ def against_baseline():
             old.append(time.perf_counter() - t1)
         a, b = statistics.median(new), statistics.median(old)
         print(f"{name}: median {a:.3f} s, baseline {b:.3f} s, ratio {a / b:.2f}")
+    levels = []
+    for m, c in _ordinary_levels():  # those the baseline resolves too
+        try:
+            cells.slice_cells(package.Manipulator(m.b, m.d, m.h), c)
+            levels.append((m, c))
+        except ValueError:
+            continue
+    new, old = [], []
+    for _ in range(5):
+        t0 = time.perf_counter()
+        for m, c in levels:
+            slice_cells(m, c)
+        t1 = time.perf_counter()
+        for m, c in levels:
+            cells.slice_cells(package.Manipulator(m.b, m.d, m.h), c)
+        new.append(t1 - t0)
+        old.append(time.perf_counter() - t1)
+    a, b = statistics.median(new), statistics.median(old)
+    print(
+        f"ordinary slices ({len(levels)} levels of random geometries, far from their bifurcation "
+        f"values): median {a:.3f} s, baseline {b:.3f} s, ratio {a / b:.2f}"
+    )
+
+
+def _random_bifurcations(count=16, seed=7):
+    """Random geometries in the ranges of the tests' strategy and ``count`` positive bifurcation values."""
+    rng = np.random.default_rng(seed)
+    betas = []
+    for _ in range(1000):  # a bound: far more draws than 16 values need
+        if len(betas) >= count:
+            break
+        h = rng.uniform(0.05, 3.0) * rng.choice([-1.0, 1.0])
+        m = Manipulator(rng.uniform(0.3, 3.0), rng.uniform(-2.5, 4.0), h)
+        betas += [(m, float(v)) for v in m.bifurcation_values() if v > 0][: count - len(betas)]
+    return betas
+
+
+def _ordinary_levels():
+    """Levels of the geometries of :func:`_random_bifurcations` far from their bifurcation values:
+    the geometric middles of the intervals they cut (where the ends are a factor 1.5 apart), and
+    twice the largest."""
+    out = []
+    for m in dict.fromkeys(m for m, _ in _random_bifurcations()):
+        beta = np.sort([v for v in m.bifurcation_values() if v > 0])
+        far = [np.sqrt(lo * hi) for lo, hi in zip(beta[:-1], beta[1:], strict=True) if hi > 1.5 * lo]
+        out += [(m, float(c)) for c in [*far, 2.0 * beta[-1]]]
+    return out
 
 
 def hard_levels():
@@ -143,14 +191,7 @@ def hard_levels():
 
 def refusals_near_bifurcations(count=16, seed=7):
     """How many levels near bifurcation values slice_cells refuses (cells' module docstring)."""
-    rng = np.random.default_rng(seed)
-    betas = []
-    for _ in range(1000):  # a bound: far more draws than 16 values need
-        if len(betas) >= count:
-            break
-        h = rng.uniform(0.05, 3.0) * rng.choice([-1.0, 1.0])
-        m = Manipulator(rng.uniform(0.3, 3.0), rng.uniform(-2.5, 4.0), h)
-        betas += [(m, float(v)) for v in m.bifurcation_values() if v > 0][: count - len(betas)]
+    betas = _random_bifurcations(count, seed)
     for rel in (1e-2, 1e-4, 1e-6, 1e-8, 0.0):
         refused, t0 = 0, time.perf_counter()
         for m, beta in betas:

@@ -478,7 +478,7 @@ def test_check_cell_structure_rejects():
             check_cell_structure(bad)
 
 
-_KINDS = ["below1", "between12", "between23", "above3", "near", "tiny", "large"]
+_KINDS = ["below1", "between12", "between23", "above3", "near", "nearer", "at", "tiny", "large"]
 
 
 def _level(m, kind, u, which, side):
@@ -495,6 +495,12 @@ def _level(m, kind, u, which, side):
     if kind == "near":  # 1e-3 relative of beta_i
         beta = (b1, b2, b3)[which]
         return beta * (1 + side * 1e-3) if beta > 1e-9 else None
+    if kind == "nearer":  # 1e-4 to 1e-12 relative of beta_i (issue 22 part 2)
+        beta = (b1, b2, b3)[which]
+        return beta * (1 + side * 10 ** (-4 - 8 * u)) if beta > 1e-9 else None
+    if kind == "at":  # beta_i itself: a cusp on S2
+        beta = (b1, b2, b3)[which]
+        return beta if beta > 1e-9 else None
     if kind == "tiny":
         return 10 ** (-4 + 2 * u) * max(b3, 1e-3)
     return (5 + 25 * u) * max(b3, 1.0)
@@ -561,10 +567,8 @@ def test_slices_of_random_geometries(m, kind, u, which, side):
         try:
             _check_level(m, slice_cells, level, _slice_joint, by)
         except ValueError as exc:
-            # since the boundary of the joint space some ordinary levels of extreme geometries
-            # (|h| = 0.05; b = 0.3125, h = -2.5, d = 0) are refused too: the order of the curves
-            # at a vertex on a line rho_i^2 = 0 is not resolved (module docstring, not handled;
-            # issue 22 part 2 is open). The refusal must still name a level that works.
+            # a refusal that remains (module docstring, not handled) must still name a level
+            # that works
             assert "too close to" in str(exc), str(exc)
             _check_or_refused(m, slice_cells, level, _slice_joint, "rho1_sq")
             return
@@ -579,6 +583,52 @@ def test_a_level_near_a_bifurcation_value_once_refused_is_resolved():
     level = 1.01 * m.bifurcation_values()[0]
     for by in (True, False):
         _check_level(m, slice_cells, level, _slice_joint, by, raster=160)
+
+
+# levels of bifurcation_values' harness (benchmarks/bench_cells.py, refusals_near_bifurcations:
+# random geometries, seed 7) refused before issue 22 part 2, one of each cause
+_ONCE_REFUSED = [
+    # 1e-8 above beta_3 and at it: the arc end 5e-16 of the drawing from the cusp, the crossing
+    # of S2 with C next to them dropped; at beta_3 the end at the cusp stood apart from it
+    ((1.5634243726780461, -0.530289225674462, -2.4726238342291604), 2, 1e-8),
+    ((1.5634243726780461, -0.530289225674462, -2.4726238342291604), 2, 0.0),
+    # 1e-4 above beta_2: two arcs of 1e-11 of the drawing at the cusp, ordered below rounding
+    ((2.98785076527286, 2.652302474889395, 1.5384173639259624), 1, 1e-4),
+    # 1e-6 above beta_2: arcs of 1e-11 at the cusp, which lies 3e-3 from the line rho2^2 = 0
+    ((0.9881478866661364, 0.3929959882372027, 0.8713555556972814), 1, 1e-6),
+    # 1e-3 above beta_1: the cusp near the corner, S2 touching both lines within 1e-6 of it
+    ((2.6585943025699073, -2.4657755203237643, 0.9354905404881151), 0, 1e-3),
+    # 1e-4 below beta_1: two crossings of C with rho3^2 = 0 and S2 touching it between, 1e-7 apart
+    ((2.3943513636620226, -1.036153265061153, 1.8940316264837678), 0, -1e-4),
+]
+
+
+@pytest.mark.parametrize("geometry, which, rel", _ONCE_REFUSED)
+def test_levels_near_bifurcation_values_once_refused(geometry, which, rel):
+    """Every check of the harness, with and without the labels' cuts: the structure, the count
+    and labels at each sample by the direct kinematics, the areas, and the raster of counts
+    restricted to the joint space (each of its regions of more than a few pixels in one cell)."""
+    m = Manipulator(*geometry)
+    level = m.bifurcation_values()[which] * (1 + rel)
+    for by in (True, False):
+        _check_level(m, slice_cells, level, _slice_joint, by)
+
+
+@pytest.mark.parametrize(
+    "geometry, level",
+    [
+        # ordinary levels of extreme geometries once refused (the module docstring named them)
+        ((2.43956, 0.0, 0.05), 0.16217),
+        ((0.3125, 0.0, -2.5), 0.14494),
+        # a small slice of a thin geometry, S1 within the level of a line rho_i^2 = 0
+        ((2.0, 0.5, -0.05), 1e-8),
+    ],
+)
+def test_levels_of_extreme_geometries_once_refused(geometry, level):
+    """As test_levels_near_bifurcation_values_once_refused: every check, the raster included."""
+    m = Manipulator(*geometry)
+    for by in (True, False):
+        _check_level(m, slice_cells, level, _slice_joint, by)
 
 
 def test_a_level_whose_cusp_cell_is_below_rounding_is_resolved():

@@ -102,24 +102,38 @@ by two methods. A level that fails is refused with a ValueError saying that it i
 to a bifurcation value (a section: to the lowest :math:`\nu`, or to a degenerate section)
 and naming the nearest level that works; wrong cells are never returned.
 
-Not handled: some levels very near a bifurcation value. Just past :math:`\beta_i` a cusp of
-:math:`S_1`, the end of its arc and a crossing of :math:`S_2` with :math:`C` lie within
-:math:`(c - \beta_i)`-small distances of one another and bound a cell whose size shrinks like
-a power of :math:`c - \beta_i`; where two vertices are closer than about :math:`10^{-7}` of the
-drawing, the order in which the curves leave a vertex (they are tangent there) is below
-rounding. At :math:`c = \beta_i` itself the cusp is on :math:`S_2` and ends its arc, and the
-cell it bounds just above has shrunk to that point: the cells are those on either side
-without it. Measured (``benchmarks/bench_cells.py``, ``refusals_near_bifurcations``, which
-re-measures it: random geometries in the ranges of the tests' strategy, numpy seed 7, 16
-positive bifurcation values), levels refused at :math:`10^{-2}`, :math:`10^{-4}`,
-:math:`10^{-6}` and :math:`10^{-8}` relative above a :math:`\beta_i` and at :math:`\beta_i`:
-0, 4, 10, 10 and 2 of 16 (2026-12-21). Very small slices of thin
-geometries (:math:`|h| \approx 0.05`, :math:`c \approx 10^{-8}`, where :math:`S_1` comes
-within :math:`c` of a line :math:`\rho_i^2 = 0`) are refused too, and so are some ordinary
-levels of extreme geometries (e.g. :math:`b, d, h = 2.43956, 0, 0.05`, :math:`c = 0.16217`;
-:math:`0.3125, 0, -2.5`, :math:`c = 0.14494`: the order of the curves at a vertex is not
-resolved there). Sections just above the
-lowest :math:`\nu` or at a tangency of their curves are refused as above.
+Near and at a bifurcation value. Just past :math:`\beta_i` the cusp, the end of its arc (on
+the branch of the cusp that leaves the slice) and a crossing of :math:`S_2` with the other
+branch bound a small cell: in the normal form of the cusp it is :math:`O(\mu^2)` long and
+:math:`O(\mu^3)` wide, :math:`\mu` proportional to :math:`c - \beta_i` (e.g. its vertices
+:math:`10^{-11}` of the drawing apart at :math:`10^{-4}` relative, :math:`10^{-16}` at
+:math:`10^{-8}`: double precision orders neither the curves there nor the vertices).
+Where the arc end is within ``AT_CUSP`` (:math:`10^{-9}`) of the size of :math:`C` from the
+cusp, the cell is below rounding (width under about :math:`10^{-13}`, area under
+:math:`10^{-22}` of the drawing) and the cells are taken as at :math:`\beta_i` itself: the
+arc end is put at the cusp, the crossing next to it dropped. At :math:`c = \beta_i` the cells
+are those on either side of the cusp, which is one vertex: :math:`S_2` passes through it,
+tangent to both branches of the cusp (and between them); the arc of :math:`S_1` ends there
+on one branch, the other branch is the rest of :math:`C` (``"C"`` with ``by_labels``); the
+small cell of the levels just above (and, cut by ``"C"``, just below) has shrunk to that
+point. Near :math:`\beta_i` the cusp often lies close to a line
+:math:`\rho_i^2 = 0`, or to the corner: crossings of :math:`C` with the line and touching
+points of :math:`S_2` on it within :math:`10^{-8}` of the drawing are kept apart (they are
+one vertex only at the same point of their curve). Measured
+(``benchmarks/bench_cells.py``, ``refusals_near_bifurcations``, which re-measures it: random
+geometries in the ranges of the tests' strategy, numpy seed 7, 16 positive bifurcation
+values), levels refused at :math:`10^{-2}`, :math:`10^{-4}`, :math:`10^{-6}` and
+:math:`10^{-8}` relative above a :math:`\beta_i` and at :math:`\beta_i`: 0, 0, 0, 0 and 0 of 16
+(2026-12-21); their cells pass the raster checks of tests/test_cells.py (which checks some of
+them, and the levels at both ends of ``LEVELS`` on thin, scaled and skewed geometries).
+
+Not handled: a section where :math:`S_2` runs along the boundary. For :math:`d = 0`,
+:math:`h = \pm b` (the paper's example) at :math:`\nu = 4b^2`, :math:`r = 0` is a root of the
+quadratic of :func:`symmetric3rpr.surfaces.s2_section_r` at every angle: half of :math:`S_2`
+draws the edge :math:`\rho_1^2 = 0` of the triangle back and forth, :math:`C` meets that edge
+at three points and :math:`S_1` ends on it at the corners; that section is refused (the
+message names a level that works). Sections just above the lowest :math:`\nu` or at a
+tangency of their curves may be refused as above.
 """
 
 from __future__ import annotations
@@ -667,9 +681,10 @@ def slice_cells(m, rho1_sq, by_labels=True):
     end of its arc (the small cell it bounds just above :math:`\beta_i` has shrunk to a
     point). Where the maximum of :math:`4r_\Gamma^2` on an arc equals :math:`c` the arc touches
     :math:`S_2` without ending; that point is a vertex of both curves.
-    The cells are checked before they are returned (module docstring); near a bifurcation
-    value (about one level in five at :math:`10^{-4}` to :math:`10^{-8}` relative; module
-    docstring) they may fail the check, and the level is refused.
+    The cells are checked before they are returned (module docstring). Within ``AT_CUSP``
+    of a bifurcation value (an arc end that near its cusp) the cells are those of the
+    bifurcation value itself, without the cell below rounding that shrinks to the cusp there
+    (module docstring, which says what the cells are at :math:`c = \beta_i`).
 
     The labels change across the whole of :math:`C`, not only :math:`S_1`; with
     ``by_labels`` the rest of :math:`C` cuts the cells too (neighbour surface ``"C"``).
