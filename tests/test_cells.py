@@ -600,6 +600,8 @@ _ONCE_REFUSED = [
     ((2.6585943025699073, -2.4657755203237643, 0.9354905404881151), 0, 1e-3),
     # 1e-4 below beta_1: two crossings of C with rho3^2 = 0 and S2 touching it between, 1e-7 apart
     ((2.3943513636620226, -1.036153265061153, 1.8940316264837678), 0, -1e-4),
+    # at beta_1 (found by a random sweep): resolved with the meets joined by their points
+    ((0.6886116459775067, 0.5221342191779135, 2.428884201628623), 0, 0.0),
 ]
 
 
@@ -629,6 +631,15 @@ def test_levels_of_extreme_geometries_once_refused(geometry, level):
     m = Manipulator(*geometry)
     for by in (True, False):
         _check_level(m, slice_cells, level, _slice_joint, by)
+
+
+def test_a_section_with_an_arc_end_next_to_a_corner():
+    """An arc end of S1, a crossing of C with rho3^2 = 0 and S2 touching that line, 5e-8 of the
+    drawing apart next to the corner (k/4, 0): resolved with the meets joined by their points
+    (with_domain's by_point, tried where the first way fails), with every check of the harness."""
+    m = Manipulator(2.840716185558874, -0.285539856932691, 2.93598835507694)
+    for by in (True, False):
+        _check_level(m, section_cells, 32.08940175462041, _section_joint, by)
 
 
 def test_a_level_whose_cusp_cell_is_below_rounding_is_resolved():

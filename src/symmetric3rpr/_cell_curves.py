@@ -1030,7 +1030,7 @@ def _line_meets(branch, b, segments, size, n=720):
     return out
 
 
-def with_domain(branches, exact, half_planes, fallback):
+def with_domain(branches, exact, half_planes, fallback, by_point=False):
     r"""The curves with the boundary of the window's part of the joint space added as branches.
 
     The window is the box around the curves (a coarse sampling; ``fallback`` points if there
@@ -1073,11 +1073,11 @@ def with_domain(branches, exact, half_planes, fallback):
     for b, br in enumerate(branches):
         if br.closed and segments:
             meets += _line_meets(br, b, segments, size)
-    links, crossings = _joined(branches, links, crossings, meets, 1e-7 * size)
+    links, crossings = _joined(branches, links, crossings, meets, 1e-7 * size, by_point)
     return out, (links, crossings), polygon
 
 
-def _joined(branches, links, crossings, meets, tol):
+def _joined(branches, links, crossings, meets, tol, by_point=False):
     r"""The meets of the curves with the boundary added to the vertices, one vertex per point.
 
     A meet within ``tol`` of a vertex already there, at the same point of its curve (within
@@ -1088,7 +1088,11 @@ def _joined(branches, links, crossings, meets, tol):
     curves stay apart however near: next to a bifurcation value a cusp of :math:`C` often
     lies within :math:`10^{-8}` of the drawing from a line (two crossings of :math:`C` with
     the line, and :math:`S_2` touching it between them), or :math:`S_2` touches both lines
-    near the corner.
+    near the corner. With ``by_point``, a meet within ``tol`` of a vertex joins it whatever
+    its point on the curve: a cluster of such points is one vertex (:mod:`symmetric3rpr.cells`
+    tries it where the first way fails its checks: e.g. an arc end of :math:`S_1`, a crossing
+    of :math:`C` with a line and a touching point of :math:`S_2` on it within
+    :math:`5\times10^{-8}` of the drawing, next to a corner of a section).
 
     Returns
     -------
@@ -1113,7 +1117,11 @@ def _joined(branches, links, crossings, meets, tol):
 
     for (b, s), (e, u), point in meets:
         near = next(
-            (v for v in vertices if np.hypot(*(v[0] - point)) <= tol and any(same(w, b, s) for w in v[1])),
+            (
+                v
+                for v in vertices
+                if np.hypot(*(v[0] - point)) <= tol and (by_point or any(same(w, b, s) for w in v[1]))
+            ),
             None,
         )
         if near is None:

@@ -741,6 +741,8 @@ def slice_cells(m, rho1_sq, by_labels=True):
         raise ValueError(f"rho1_sq must be positive: the slice rho1^2 = {c:g} has no cells to speak of")
     c = level("rho1_sq", rho1_sq, LEVELS[1], length_scale(m), "length_scale(m)", LEVELS[0], LEVEL_FLOOR)
     cells = _resolved_or_none(lambda x: _slice_cells_at(m, x, by_labels), c, by_labels)
+    if cells is None:  # the meets with the boundary joined by their points (with_domain)
+        cells = _resolved_or_none(lambda x: _slice_cells_at(m, x, by_labels, True), c, by_labels)
     if cells is None:
         beta = np.asarray(m.bifurcation_values(), dtype=float)
         beta = beta[beta > 0] if np.any(beta > 0) else np.array([c])
@@ -763,8 +765,8 @@ def slice_cells(m, rho1_sq, by_labels=True):
     return cells
 
 
-def _slice_cells_at(m, c, by_labels):
-    """:func:`slice_cells` without the check that they are resolved."""
+def _slice_cells_at(m, c, by_labels, by_point=False):
+    """:func:`slice_cells` without the check that they are resolved (``by_point``: of :func:`with_domain`)."""
     branches, exact = slice_curves(m, c, by_labels)
 
     def to_joint(xy):
@@ -772,7 +774,7 @@ def _slice_cells_at(m, c, by_labels):
 
     # the quadrant rho2^2 >= 0, rho3^2 >= 0
     branches, exact, polygon = with_domain(
-        branches, exact, [((1.0, 0.0), 0.0), ((0.0, 1.0), 0.0)], [[0.0, 0.0], [c, c]]
+        branches, exact, [((1.0, 0.0), 0.0), ((0.0, 1.0), 0.0)], [[0.0, 0.0], [c, c]], by_point
     )
     return _cells(m, branches, to_joint, exact, polygon)
 
@@ -846,6 +848,8 @@ def section_cells(m, nu, by_labels=True):
         raise ValueError(f"nu must be positive: the section nu = {k:g} has no cells to speak of")
     k = level("nu", nu, LEVELS[1], length_scale(m), "length_scale(m)")
     cells = _resolved_or_none(lambda x: _section_cells_at(m, x, by_labels), k, by_labels)
+    if cells is None:  # the meets with the boundary joined by their points (with_domain)
+        cells = _resolved_or_none(lambda x: _section_cells_at(m, x, by_labels, True), k, by_labels)
     if cells is None:
         low = float(lowest_nu(m))  # the section that is one point
         near, kind = (low, "lowest nu") if abs(k / low - 1.0) < 0.1 else (k, "degenerate section")
@@ -857,8 +861,8 @@ def section_cells(m, nu, by_labels=True):
     return cells
 
 
-def _section_cells_at(m, k, by_labels):
-    """:func:`section_cells` without the check that they are resolved."""
+def _section_cells_at(m, k, by_labels, by_point=False):
+    """:func:`section_cells` without the check that they are resolved (``by_point``: of :func:`with_domain`)."""
     branches, exact = section_curves(m, k, by_labels)
 
     def to_joint(delta):
@@ -883,7 +887,7 @@ def _section_cells_at(m, k, by_labels):
         ]
     # rho_1^2 = (k - 4 (delta2 + delta3)) / 3 and rho_i^2 = rho_1^2 + 4 delta_i nonnegative
     planes = [((-4.0 / 3, -4.0 / 3), k / 3), ((8.0 / 3, -4.0 / 3), k / 3), ((-4.0 / 3, 8.0 / 3), k / 3)]
-    branches, exact, polygon = with_domain(branches, exact, planes, triangle)
+    branches, exact, polygon = with_domain(branches, exact, planes, triangle, by_point)
     return _cells(m, branches, to_joint, exact, polygon)
 
 
