@@ -119,7 +119,9 @@ small cell of the levels just above (and, cut by ``"C"``, just below) has shrunk
 point. Near :math:`\beta_i` the cusp often lies close to a line
 :math:`\rho_i^2 = 0`, or to the corner: crossings of :math:`C` with the line and touching
 points of :math:`S_2` on it within :math:`10^{-8}` of the drawing are kept apart (they are
-one vertex only at the same point of their curve). Measured
+one vertex only at the same point of their curve); where the cells so built fail the checks
+below, the meets within :math:`10^{-7}` of the drawing are joined by their points into one
+vertex and the cells built again (e.g. an arc end next to a corner of a section). Measured
 (``benchmarks/bench_cells.py``, ``refusals_near_bifurcations``, which re-measures it: random
 geometries in the ranges of the tests' strategy, numpy seed 7, 16 positive bifurcation
 values), levels refused at :math:`10^{-2}`, :math:`10^{-4}`, :math:`10^{-6}` and
