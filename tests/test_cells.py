@@ -549,9 +549,9 @@ def _closest_vertices(m, level, by_labels):
 def test_slices_of_random_geometries(m, kind, u, which, side):
     """The checks of the harness on slices of random geometries, every family of levels.
 
-    A level may be refused where the module docstring says so (vertices clustered near a
-    bifurcation value, a slice that is a speck of its window, some ordinary levels of extreme
-    geometries); the refusal says it is too close to a degenerate level and names a level that
+    Levels near and at a bifurcation value ("nearer", "at") are in the families since issue 22
+    part 2. A level whose cells fail their own checks is still refused rather than answered
+    wrongly; the refusal says it is too close to a degenerate level and names a level that
     passes every check. Whatever is returned passes every check: wrong cells are never accepted.
     (Twenty examples in every profile: each costs two slices with every check and a raster.)
     """
