@@ -135,7 +135,11 @@ quadratic of :func:`symmetric3rpr.surfaces.s2_section_r` at every angle: half of
 draws the edge :math:`\rho_1^2 = 0` of the triangle back and forth, :math:`C` meets that edge
 at three points and :math:`S_1` ends on it at the corners; that section is refused (the
 message names a level that works). Sections just above the lowest :math:`\nu` or at a
-tangency of their curves may be refused as above.
+tangency of their curves may be refused as above. So may a bifurcation value whose cusp lies
+on the corner :math:`\rho_2^2 = \rho_3^2 = 0`, one rounding off it: the example's
+:math:`\beta_3` as computed, :math:`2 - 4\times10^{-16}` (:math:`c = 2` itself, and
+:math:`10^{-8}` on either side, are resolved), where a cell by the corner is below rounding
+and its sample's count is not resolved.
 """
 
 from __future__ import annotations
