@@ -140,7 +140,8 @@ def test_levels_rejected(example):
 # ------------------------------------------------------------------ cells
 def _window_area(cells, to_joint):
     """The area of the window's part of the joint space: the box of the cells' boundaries cut
-    by the half-planes rho_i^2 >= 0 (affine in the plane, read off to_joint), by the shoelace."""
+    by the half-planes rho_i^2 >= 0 (affine in the plane, read off to_joint), by the shoelace
+    (in coordinates from a corner of the polygon)."""
     pts = np.concatenate([ring for c in cells for ring in c.boundary])
     (x0, y0), (x1, y1) = pts.min(0), pts.max(0)
     poly = [np.array(p, float) for p in ((x0, y0), (x1, y0), (x1, y1), (x0, y1))]
@@ -156,7 +157,7 @@ def _window_area(cells, to_joint):
             if fq >= 0:
                 out.append(q)
         poly = out
-    P = np.array(poly)
+    P = np.array(poly) - poly[0]  # from a corner: far from the origin the products cancel
     return 0.5 * abs(float(np.sum(P[:, 0] * np.roll(P[:, 1], -1) - np.roll(P[:, 0], -1) * P[:, 1])))
 
 
@@ -477,7 +478,7 @@ def test_check_cell_structure_rejects():
             check_cell_structure(bad)
 
 
-_KINDS = ["below1", "between12", "between23", "above3", "near", "tiny", "large"]
+_KINDS = ["below1", "between12", "between23", "above3", "near", "nearer", "at", "tiny", "large"]
 
 
 def _level(m, kind, u, which, side):
@@ -494,6 +495,12 @@ def _level(m, kind, u, which, side):
     if kind == "near":  # 1e-3 relative of beta_i
         beta = (b1, b2, b3)[which]
         return beta * (1 + side * 1e-3) if beta > 1e-9 else None
+    if kind == "nearer":  # 1e-4 to 1e-12 relative of beta_i (issue 22 part 2)
+        beta = (b1, b2, b3)[which]
+        return beta * (1 + side * 10 ** (-4 - 8 * u)) if beta > 1e-9 else None
+    if kind == "at":  # beta_i itself: a cusp on S2
+        beta = (b1, b2, b3)[which]
+        return beta if beta > 1e-9 else None
     if kind == "tiny":
         return 10 ** (-4 + 2 * u) * max(b3, 1e-3)
     return (5 + 25 * u) * max(b3, 1.0)
@@ -542,9 +549,9 @@ def _closest_vertices(m, level, by_labels):
 def test_slices_of_random_geometries(m, kind, u, which, side):
     """The checks of the harness on slices of random geometries, every family of levels.
 
-    A level may be refused where the module docstring says so (vertices clustered near a
-    bifurcation value, a slice that is a speck of its window, some ordinary levels of extreme
-    geometries); the refusal says it is too close to a degenerate level and names a level that
+    Levels near and at a bifurcation value ("nearer", "at") are in the families since issue 22
+    part 2. A level whose cells fail their own checks is still refused rather than answered
+    wrongly; the refusal says it is too close to a degenerate level and names a level that
     passes every check. Whatever is returned passes every check: wrong cells are never accepted.
     (Twenty examples in every profile: each costs two slices with every check and a raster.)
     """
@@ -560,10 +567,8 @@ def test_slices_of_random_geometries(m, kind, u, which, side):
         try:
             _check_level(m, slice_cells, level, _slice_joint, by)
         except ValueError as exc:
-            # since the boundary of the joint space some ordinary levels of extreme geometries
-            # (|h| = 0.05; b = 0.3125, h = -2.5, d = 0) are refused too: the order of the curves
-            # at a vertex on a line rho_i^2 = 0 is not resolved (module docstring, not handled;
-            # issue 22 part 2 is open). The refusal must still name a level that works.
+            # a refusal that remains (module docstring, not handled) must still name a level
+            # that works
             assert "too close to" in str(exc), str(exc)
             _check_or_refused(m, slice_cells, level, _slice_joint, "rho1_sq")
             return
@@ -580,17 +585,72 @@ def test_a_level_near_a_bifurcation_value_once_refused_is_resolved():
         _check_level(m, slice_cells, level, _slice_joint, by, raster=160)
 
 
-def test_refused_where_a_cell_is_below_rounding():
+# levels of bifurcation_values' harness (benchmarks/bench_cells.py, refusals_near_bifurcations:
+# random geometries, seed 7) refused before issue 22 part 2, one of each cause
+_ONCE_REFUSED = [
+    # 1e-8 above beta_3 and at it: the arc end 5e-16 of the drawing from the cusp, the crossing
+    # of S2 with C next to them dropped; at beta_3 the end at the cusp stood apart from it
+    ((1.5634243726780461, -0.530289225674462, -2.4726238342291604), 2, 1e-8),
+    ((1.5634243726780461, -0.530289225674462, -2.4726238342291604), 2, 0.0),
+    # 1e-4 above beta_2: two arcs of 1e-11 of the drawing at the cusp, ordered below rounding
+    ((2.98785076527286, 2.652302474889395, 1.5384173639259624), 1, 1e-4),
+    # 1e-6 above beta_2: arcs of 1e-11 at the cusp, which lies 3e-3 from the line rho2^2 = 0
+    ((0.9881478866661364, 0.3929959882372027, 0.8713555556972814), 1, 1e-6),
+    # 1e-3 above beta_1: the cusp near the corner, S2 touching both lines within 1e-6 of it
+    ((2.6585943025699073, -2.4657755203237643, 0.9354905404881151), 0, 1e-3),
+    # 1e-4 below beta_1: two crossings of C with rho3^2 = 0 and S2 touching it between, 1e-7 apart
+    ((2.3943513636620226, -1.036153265061153, 1.8940316264837678), 0, -1e-4),
+    # at beta_1 (found by a random sweep): resolved with the meets joined by their points
+    ((0.6886116459775067, 0.5221342191779135, 2.428884201628623), 0, 0.0),
+]
+
+
+@pytest.mark.parametrize("geometry, which, rel", _ONCE_REFUSED)
+def test_levels_near_bifurcation_values_once_refused(geometry, which, rel):
+    """Every check of the harness, with and without the labels' cuts: the structure, the count
+    and labels at each sample by the direct kinematics, the areas, and the raster of counts
+    restricted to the joint space (each of its regions of more than a few pixels in one cell)."""
+    m = Manipulator(*geometry)
+    level = m.bifurcation_values()[which] * (1 + rel)
+    for by in (True, False):
+        _check_level(m, slice_cells, level, _slice_joint, by)
+
+
+@pytest.mark.parametrize(
+    "geometry, level",
+    [
+        # ordinary levels of extreme geometries once refused (the module docstring named them)
+        ((2.43956, 0.0, 0.05), 0.16217),
+        ((0.3125, 0.0, -2.5), 0.14494),
+        # a small slice of a thin geometry, S1 within the level of a line rho_i^2 = 0
+        ((2.0, 0.5, -0.05), 1e-8),
+    ],
+)
+def test_levels_of_extreme_geometries_once_refused(geometry, level):
+    """As test_levels_near_bifurcation_values_once_refused: every check, the raster included."""
+    m = Manipulator(*geometry)
+    for by in (True, False):
+        _check_level(m, slice_cells, level, _slice_joint, by)
+
+
+def test_a_section_with_an_arc_end_next_to_a_corner():
+    """An arc end of S1, a crossing of C with rho3^2 = 0 and S2 touching that line, 5e-8 of the
+    drawing apart next to the corner (k/4, 0): resolved with the meets joined by their points
+    (with_domain's by_point, tried where the first way fails), with every check of the harness."""
+    m = Manipulator(2.840716185558874, -0.285539856932691, 2.93598835507694)
+    for by in (True, False):
+        _check_level(m, section_cells, 32.08940175462041, _section_joint, by)
+
+
+def test_a_level_whose_cusp_cell_is_below_rounding_is_resolved():
     """b = 2d, 1e-4 relative above beta_2: the cell cut off by the cusp is about 1e-10 wide and
-    its edges leave their vertices in directions 1e-6 apart, below rounding; refused, naming a
-    level whose cells are resolved."""
+    its edges leave their vertices in directions 1e-6 apart, below rounding. Once refused; now
+    the arc end is put at the cusp (the cells of beta_2, without the cell that shrinks to the
+    cusp there), and the cells pass every check of the harness, the raster included."""
     m = Manipulator(2.4735078941125264, 1.2367539470562632, 1.570210405074319)
     level = m.bifurcation_values()[1] * (1 + 1e-4)
-    with pytest.raises(
-        ValueError, match=r"rho1_sq = .* too close to the bifurcation value .*nearest level that works"
-    ):
-        slice_cells(m, level)
-    _check_or_refused(m, slice_cells, level, _slice_joint, "rho1_sq")
+    for by in (True, False):
+        _check_level(m, slice_cells, level, _slice_joint, by, raster=160)
 
 
 @settings(max_examples=10)

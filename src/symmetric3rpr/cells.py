@@ -102,24 +102,44 @@ by two methods. A level that fails is refused with a ValueError saying that it i
 to a bifurcation value (a section: to the lowest :math:`\nu`, or to a degenerate section)
 and naming the nearest level that works; wrong cells are never returned.
 
-Not handled: some levels very near a bifurcation value. Just past :math:`\beta_i` a cusp of
-:math:`S_1`, the end of its arc and a crossing of :math:`S_2` with :math:`C` lie within
-:math:`(c - \beta_i)`-small distances of one another and bound a cell whose size shrinks like
-a power of :math:`c - \beta_i`; where two vertices are closer than about :math:`10^{-7}` of the
-drawing, the order in which the curves leave a vertex (they are tangent there) is below
-rounding. At :math:`c = \beta_i` itself the cusp is on :math:`S_2` and ends its arc, and the
-cell it bounds just above has shrunk to that point: the cells are those on either side
-without it. Measured (``benchmarks/bench_cells.py``, ``refusals_near_bifurcations``, which
-re-measures it: random geometries in the ranges of the tests' strategy, numpy seed 7, 16
-positive bifurcation values), levels refused at :math:`10^{-2}`, :math:`10^{-4}`,
-:math:`10^{-6}` and :math:`10^{-8}` relative above a :math:`\beta_i` and at :math:`\beta_i`:
-0, 4, 10, 10 and 2 of 16 (2026-12-21). Very small slices of thin
-geometries (:math:`|h| \approx 0.05`, :math:`c \approx 10^{-8}`, where :math:`S_1` comes
-within :math:`c` of a line :math:`\rho_i^2 = 0`) are refused too, and so are some ordinary
-levels of extreme geometries (e.g. :math:`b, d, h = 2.43956, 0, 0.05`, :math:`c = 0.16217`;
-:math:`0.3125, 0, -2.5`, :math:`c = 0.14494`: the order of the curves at a vertex is not
-resolved there). Sections just above the
-lowest :math:`\nu` or at a tangency of their curves are refused as above.
+Near and at a bifurcation value. Just past :math:`\beta_i` the cusp, the end of its arc (on
+the branch of the cusp that leaves the slice) and a crossing of :math:`S_2` with the other
+branch bound a small cell: in the normal form of the cusp it is :math:`O(\mu^2)` long and
+:math:`O(\mu^3)` wide, :math:`\mu` proportional to :math:`c - \beta_i` (e.g. its vertices
+:math:`10^{-11}` of the drawing apart at :math:`10^{-4}` relative, :math:`10^{-16}` at
+:math:`10^{-8}`: double precision orders neither the curves there nor the vertices).
+Where the arc end is within ``AT_CUSP`` (:math:`10^{-9}`) of the size of :math:`C` from the
+cusp, the cell is below rounding (width under about :math:`10^{-13}`, area under
+:math:`10^{-22}` of the drawing) and the cells are taken as at :math:`\beta_i` itself: the
+arc end is put at the cusp, the crossing next to it dropped. At :math:`c = \beta_i` the cells
+are those on either side of the cusp, which is one vertex: :math:`S_2` passes through it,
+tangent to both branches of the cusp (and between them); the arc of :math:`S_1` ends there
+on one branch, the other branch is the rest of :math:`C` (``"C"`` with ``by_labels``); the
+small cell of the levels just above (and, cut by ``"C"``, just below) has shrunk to that
+point. Near :math:`\beta_i` the cusp often lies close to a line
+:math:`\rho_i^2 = 0`, or to the corner: crossings of :math:`C` with the line and touching
+points of :math:`S_2` on it within :math:`10^{-8}` of the drawing are kept apart (they are
+one vertex only at the same point of their curve); where the cells so built fail the checks
+below, the meets within :math:`10^{-7}` of the drawing are joined by their points into one
+vertex and the cells built again (e.g. an arc end next to a corner of a section). Measured
+(``benchmarks/bench_cells.py``, ``refusals_near_bifurcations``, which re-measures it: random
+geometries in the ranges of the tests' strategy, numpy seed 7, 16 positive bifurcation
+values), levels refused at :math:`10^{-2}`, :math:`10^{-4}`, :math:`10^{-6}` and
+:math:`10^{-8}` relative above a :math:`\beta_i` and at :math:`\beta_i`: 0, 0, 0, 0 and 0 of 16
+(2026-12-21); their cells pass the raster checks of tests/test_cells.py (which checks some of
+them, and the levels at both ends of ``LEVELS`` on thin, scaled and skewed geometries).
+
+Not handled: a section where :math:`S_2` runs along the boundary. For :math:`d = 0`,
+:math:`h = \pm b` (the paper's example) at :math:`\nu = 4b^2`, :math:`r = 0` is a root of the
+quadratic of :func:`symmetric3rpr.surfaces.s2_section_r` at every angle: half of :math:`S_2`
+draws the edge :math:`\rho_1^2 = 0` of the triangle back and forth, :math:`C` meets that edge
+at three points and :math:`S_1` ends on it at the corners; that section is refused (the
+message names a level that works). Sections just above the lowest :math:`\nu` or at a
+tangency of their curves may be refused as above. So may a bifurcation value whose cusp lies
+on the corner :math:`\rho_2^2 = \rho_3^2 = 0`, one rounding off it: the example's
+:math:`\beta_3` as computed, :math:`2 - 4\times10^{-16}` (:math:`c = 2` itself, and
+:math:`10^{-8}` on either side, are resolved), where a cell by the corner is below rounding
+and its sample's count is not resolved.
 """
 
 from __future__ import annotations
@@ -697,9 +717,10 @@ def slice_cells(m, rho1_sq, by_labels=True):
     end of its arc (the small cell it bounds just above :math:`\beta_i` has shrunk to a
     point). Where the maximum of :math:`4r_\Gamma^2` on an arc equals :math:`c` the arc touches
     :math:`S_2` without ending; that point is a vertex of both curves.
-    The cells are checked before they are returned (module docstring); near a bifurcation
-    value (about one level in five at :math:`10^{-4}` to :math:`10^{-8}` relative; module
-    docstring) they may fail the check, and the level is refused.
+    The cells are checked before they are returned (module docstring). Within ``AT_CUSP``
+    of a bifurcation value (an arc end that near its cusp) the cells are those of the
+    bifurcation value itself, without the cell below rounding that shrinks to the cusp there
+    (module docstring, which says what the cells are at :math:`c = \beta_i`).
 
     The labels change across the whole of :math:`C`, not only :math:`S_1`; with
     ``by_labels`` the rest of :math:`C` cuts the cells too (neighbour surface ``"C"``).
@@ -756,6 +777,8 @@ def slice_cells(m, rho1_sq, by_labels=True):
         raise ValueError(f"rho1_sq must be positive: the slice rho1^2 = {c:g} has no cells to speak of")
     c = level("rho1_sq", rho1_sq, LEVELS[1], length_scale(m), "length_scale(m)", LEVELS[0], LEVEL_FLOOR)
     cells = _resolved_or_none(lambda x: _slice_cells_at(m, x, by_labels), c, by_labels)
+    if cells is None:  # the meets with the boundary joined by their points (with_domain)
+        cells = _resolved_or_none(lambda x: _slice_cells_at(m, x, by_labels, True), c, by_labels)
     if cells is None:
         beta = np.asarray(m.bifurcation_values(), dtype=float)
         beta = beta[beta > 0] if np.any(beta > 0) else np.array([c])
@@ -778,8 +801,8 @@ def slice_cells(m, rho1_sq, by_labels=True):
     return cells
 
 
-def _slice_cells_at(m, c, by_labels):
-    """:func:`slice_cells` without the check that they are resolved."""
+def _slice_cells_at(m, c, by_labels, by_point=False):
+    """:func:`slice_cells` without the check that they are resolved (``by_point``: of :func:`with_domain`)."""
     branches, exact = slice_curves(m, c, by_labels)
 
     def to_joint(xy):
@@ -787,7 +810,7 @@ def _slice_cells_at(m, c, by_labels):
 
     # the quadrant rho2^2 >= 0, rho3^2 >= 0
     branches, exact, polygon = with_domain(
-        branches, exact, [((1.0, 0.0), 0.0), ((0.0, 1.0), 0.0)], [[0.0, 0.0], [c, c]]
+        branches, exact, [((1.0, 0.0), 0.0), ((0.0, 1.0), 0.0)], [[0.0, 0.0], [c, c]], by_point
     )
     return _cells(m, branches, to_joint, exact, polygon)
 
@@ -861,6 +884,8 @@ def section_cells(m, nu, by_labels=True):
         raise ValueError(f"nu must be positive: the section nu = {k:g} has no cells to speak of")
     k = level("nu", nu, LEVELS[1], length_scale(m), "length_scale(m)")
     cells = _resolved_or_none(lambda x: _section_cells_at(m, x, by_labels), k, by_labels)
+    if cells is None:  # the meets with the boundary joined by their points (with_domain)
+        cells = _resolved_or_none(lambda x: _section_cells_at(m, x, by_labels, True), k, by_labels)
     if cells is None:
         low = float(lowest_nu(m))  # the section that is one point
         near, kind = (low, "lowest nu") if abs(k / low - 1.0) < 0.1 else (k, "degenerate section")
@@ -872,8 +897,8 @@ def section_cells(m, nu, by_labels=True):
     return cells
 
 
-def _section_cells_at(m, k, by_labels):
-    """:func:`section_cells` without the check that they are resolved."""
+def _section_cells_at(m, k, by_labels, by_point=False):
+    """:func:`section_cells` without the check that they are resolved (``by_point``: of :func:`with_domain`)."""
     branches, exact = section_curves(m, k, by_labels)
 
     def to_joint(delta):
@@ -898,7 +923,7 @@ def _section_cells_at(m, k, by_labels):
         ]
     # rho_1^2 = (k - 4 (delta2 + delta3)) / 3 and rho_i^2 = rho_1^2 + 4 delta_i nonnegative
     planes = [((-4.0 / 3, -4.0 / 3), k / 3), ((8.0 / 3, -4.0 / 3), k / 3), ((-4.0 / 3, 8.0 / 3), k / 3)]
-    branches, exact, polygon = with_domain(branches, exact, planes, triangle)
+    branches, exact, polygon = with_domain(branches, exact, planes, triangle, by_point)
     return _cells(m, branches, to_joint, exact, polygon)
 
 
