@@ -7,7 +7,7 @@ import sympy
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from symmetric3rpr import Manipulator
+from symmetric3rpr import Manipulator, _cell_curves
 from symmetric3rpr._arrangement import point_in_polygon
 from symmetric3rpr._cell_curves import slice_curves
 from symmetric3rpr.assembly_modes import assembly_mode_label, length_scale
@@ -459,6 +459,35 @@ def test_slice_at_a_bifurcation_value(example):
     cells = slice_cells(example, 2.0)
     assert check_cell_structure(cells) == []
     assert sum(c.area for c in cells) == pytest.approx(_window_area(cells, _slice_joint(2.0)), rel=1e-9)
+
+
+@pytest.mark.parametrize("below", [None, 1e-15, 1e-13, 1e-12])
+def test_the_example_just_below_beta_3(example, below):
+    """beta_3 as computed (2 - 4e-16, once refused) and levels up to 1e-12 below 2: the cusp
+    is within 2 - c of the corner rho2^2 = rho3^2 = 0, inside a loop of S2 of that size,
+    below rounding (_cell_curves.TINY_LOOP). The cells are those of c = 2, the corner cell
+    (no solution, between S2 and both lines, area 3.07) apart from its neighbour of two
+    solutions across S2; every check of the harness, the raster of counts included."""
+    level = float(example.bifurcation_values()[2]) if below is None else 2.0 - below
+    at_beta = slice_cells(example, 2.0)
+    for by in (True, False):
+        _check_level(example, slice_cells, level, _slice_joint, by)
+        cells = slice_cells(example, level, by_labels=by)
+        got, want = (sorted((c.count, c.area) for c in cs) for cs in (cells, at_beta))
+        assert [k for k, _ in got] == [k for k, _ in want]
+        assert [a for _, a in got] == pytest.approx([a for _, a in want], rel=1e-9)  # the window moves with c
+    corner = [c for c in cells if c.count == 0 and c.bounded]
+    assert len(corner) == 1 and corner[0].area == pytest.approx(3.0678508759, rel=1e-9)
+    assert {s for _, s in corner[0].neighbours} == {"S2", "boundary"}
+
+
+def test_a_broken_face_is_never_merged(example, monkeypatch):
+    """With the tiny loop kept (TINY_LOOP 0), 1e-13 below beta_3 the faces are traced wrongly
+    (one of negative area); once such a face was merged as if it were a sliver, and the cell
+    of six solutions vanished into its neighbour. Now the level is refused rather than that."""
+    monkeypatch.setattr(_cell_curves, "TINY_LOOP", 0.0)
+    with pytest.raises(ValueError, match="too close to the bifurcation value"):
+        slice_cells(example, 2.0 - 1e-13)
 
 
 def test_section_below_the_lowest_nu(example):

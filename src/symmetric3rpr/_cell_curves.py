@@ -824,6 +824,36 @@ def _s2_self_crossings(m, half):
     return [(float(p), float(q)) for p, q in pairs]
 
 
+TINY_LOOP = 1e-12  # a loop of S2 within this (of the drawing's size) of its self-crossing is no loop
+
+
+def _loops_above_rounding(s2, pairs):
+    r"""The self-crossings ``pairs`` of :math:`S_2` but those whose loop is below rounding.
+
+    The loop of a self-crossing :math:`(\psi_1, \psi_2)` is the shorter piece of :math:`S_2`
+    between them. Where it stays within ``TINY_LOOP`` of the drawing's size (the box of
+    :math:`S_2`) from the crossing, its cells are below rounding (of area under
+    :math:`10^{-24}` of the drawing, under ``RESOLUTION`` of :mod:`symmetric3rpr.cells`) and
+    their vertices cannot be ordered: the crossing is dropped, as at the level where the loop
+    shrinks to a point (e.g. the paper's example just below :math:`\beta_3 = 2`, where
+    :math:`S_2` makes a loop of the size of :math:`2 - c` at the corner, around the cusp:
+    :math:`\beta_3` as computed, :math:`2 - 4\times10^{-16}`, is taken as :math:`c = 2`).
+    """
+    if not pairs:
+        return pairs
+    box = s2.func(np.linspace(s2.lo, s2.hi, 181))
+    size = float(np.hypot(*np.ptp(box, axis=0)))
+    frac = np.linspace(0.0, 1.0, 65)
+    out = []
+    for p, q in pairs:
+        gap = float(np.mod(q - p, s2.period))
+        start, length = (p, gap) if gap <= s2.period / 2 else (q, s2.period - gap)
+        loop = s2.func(start + length * frac)
+        if float(np.max(np.hypot(*(loop - loop[0]).T))) > TINY_LOOP * size:
+            out.append((p, q))
+    return out
+
+
 def _on_s1(branches, psi):
     """The S1 branch (index, parameter) holding the angle ``psi`` of C, or None (rest of C)."""
     for i, br in enumerate(branches):
@@ -864,7 +894,7 @@ def _slice_vertices(m, c, branches, meets):
 
     links = [((b1, s), (i2, float(on_s2(psi)))) for b1, s, psi in meets]
     crossings = []
-    for p, q in _s2_self_crossings(m, half):
+    for p, q in _loops_above_rounding(s2, _s2_self_crossings(m, half)):
         p, q = wrap_into(s2.lo, s2.period, [p, q])
         crossings.append(((i2, float(p)), (i2, float(q)), s2.func(np.array([p]))[0]))
     for x, psi_c, point in zip(*_s2_c_crossings_along_c(m, c, s2, meets), strict=True):

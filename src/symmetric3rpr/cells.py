@@ -580,7 +580,7 @@ def _without_slivers(cells, by_labels):
         if not _unresolved(cells, by_labels):
             return cells
         tiny = sorted(
-            (i for i, c in enumerate(cells) if c.bounded and c.area < RESOLUTION * total),
+            (i for i, c in enumerate(cells) if c.bounded and abs(c.area) < RESOLUTION * total),
             key=lambda i: cells[i].area,
         )
         bad = [i for i in tiny if _unresolved([_alone(cells, i)], by_labels) or _breaks(cells, i, by_labels)]
