@@ -490,6 +490,32 @@ def test_a_broken_face_is_never_merged(example, monkeypatch):
         slice_cells(example, 2.0 - 1e-13)
 
 
+def test_the_example_section_nu_4(example):
+    """nu = 4 of the example (once refused): r = 0 is a root of S2's quadratic at every angle,
+    half of S2 is the edge rho1^2 = 0 of the triangle, traced back and forth, and is part of the
+    boundary; the rest is a loop touching the edge at its middle (1/2, 1/2), where C touches it
+    from outside, and S1 ends at the corners (1, 0) and (0, 1). Every check of the harness (the
+    raster of counts restricted to the triangle included); the cells tile the triangle (inside
+    the window: area 3 k^2 / 32), and the mirror delta2 <-> delta3 of the example (d = 0, h = b)
+    maps them onto one another, labels 2 and 3 exchanged."""
+    for by in (True, False):
+        _check_level(example, section_cells, 4.0, _section_joint, by, raster=160)
+        cells = section_cells(example, 4.0, by_labels=by)
+        assert sum(c.area for c in cells) == pytest.approx(3 * 16 / 32, rel=1e-12)
+        assert sorted(c.count for c in cells) == [0, 0, 0, 2, 4, 4, 6]
+        swap = {1: 1, 2: 3, 3: 2}
+        for c in cells:
+            mirror = [
+                o
+                for o in cells
+                if o.count == c.count
+                and o.labels == tuple(sorted(swap.get(v, v) for v in c.labels))
+                and o.area == pytest.approx(c.area, rel=1e-9)
+                and _in_cell(c.position[None, ::-1], o)[0]
+            ]
+            assert len(mirror) == 1
+
+
 def test_section_below_the_lowest_nu(example):
     """Below surfaces.lowest_nu (4/3 for the example) there is no pose: one cell, no solution."""
     for k in (1.0, 1e-300):

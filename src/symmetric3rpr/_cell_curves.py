@@ -92,12 +92,16 @@ def _refined_extrema(func, s, f, step, small=None):
     return 0.5 * (a + b), is_max[idx]
 
 
-def _nonpositive_intervals(func, lo, period, n=720):
+def _nonpositive_intervals(func, lo, period, n=720, strict=False):
     r"""Where the periodic function ``func`` is :math:`\le 0`, within rounding.
 
     Local extrema are located first, so a gap or a piece narrower than the sampling is
     not lost. A maximum within rounding of 0 is a *touching point*: the two sides are one
     interval that touches the boundary there; a piece narrower than ``PARAM_TOL`` is dropped.
+    With ``strict``, so is a piece where ``func`` stays within rounding of 0 (a minimum of
+    ``func`` within rounding above 0, where it does not change sign: e.g. :math:`C` touching
+    the edge :math:`\rho_1^2 = 0` from outside the triangle in the example's section
+    :math:`\nu = 4`, a piece of about :math:`10^{-6}` of the period).
 
     Returns
     -------
@@ -115,7 +119,8 @@ def _nonpositive_intervals(func, lo, period, n=720):
     tol = 1e-12 * scale
     touches = [float(x) for x, v, mx in zip(ext, fe, is_max, strict=True) if mx and abs(v) <= tol]
     s = np.sort(np.concatenate([s, wrap_into(lo, period, ext)]))
-    neg = func(s) <= tol
+    values = func(s)
+    neg = values <= tol
     if neg.all():
         return [(lo, lo + period)], [float(wrap_into(lo, period, t)) for t in touches], True
     if not neg.any():
@@ -134,6 +139,9 @@ def _nonpositive_intervals(func, lo, period, n=720):
     ends = np.where(ends <= starts[0], ends + period, ends)
     ends = np.sort(ends)
     intervals = [(float(a), float(b)) for a, b in zip(starts, ends, strict=True) if b - a > PARAM_TOL]
+    if strict:  # only the pieces where func is below 0 by more than rounding
+        low = s[values < -tol]
+        intervals = [(a, b) for a, b in intervals if np.any(_in_interval(low, a, b, period)[1])]
     return intervals, touches, False
 
 
@@ -162,7 +170,7 @@ def _s1_branches(m, func, excess, whole_c):
     """
     cusps = cusp_angles(m)
     lo = float(cusps[0])
-    intervals, touches, full = _nonpositive_intervals(excess, lo, np.pi)
+    intervals, touches, full = _nonpositive_intervals(excess, lo, np.pi, strict=True)
     # a touching point is located to about sqrt(rounding): at a cusp (c a bifurcation value
     # where the cusp is an extremum of r_Gamma) it is the cusp
     touches = [
@@ -240,6 +248,9 @@ def section_s2(m, k):
     def minus_w(psi):
         return -s2_section_r(m, k, psi)[1]
 
+    along = _s2_along_the_edge(m, k)
+    if along is not None:
+        return along
     intervals, _, full = _nonpositive_intervals(minus_w, -np.pi / 2, np.pi)
     if full:
 
@@ -265,6 +276,47 @@ def section_s2(m, k):
         for pose, (lo, hi) in zip(poses, ranges, strict=True)
     ]
     return branches, poses, _s2_locator(m, k, None if full else intervals)
+
+
+def _s2_along_the_edge(m, k):
+    r"""The branch of :math:`S_2` of a section where half of it runs along the edge :math:`\rho_1^2 = 0`, or None.
+
+    Where :math:`4(a_2^2 + a_3^2) = k` at every angle (:math:`d = 0`, :math:`h = \pm b`,
+    :math:`k = 4b^2`, within a few roundings), :math:`r = 0` is a root of the quadratic of
+    :func:`surfaces.s2_section_r` at every angle: :math:`w = \bar r^2`, the roots are 0 and
+    :math:`2\bar r`. The poses :math:`(\psi, 0, 0)` have :math:`\rho_1^2 = 0`: they draw the
+    edge of the triangle (:math:`\delta_i = a_i^2`) back and forth, part of the boundary of
+    the joint space, not a curve inside it. The rest is one loop, :math:`r = 2\bar r` over
+    the half-turn :math:`[\psi_a, \psi_a + \pi)` where :math:`\bar r \ge 0`
+    (:math:`\psi_a = \operatorname{atan2}(-(b + d), h)`), closed (:math:`r = 0` at both ends,
+    the middle :math:`(k/8, k/8)` of the edge, where it touches the edge). Its locator maps a
+    pose of the loop to :math:`\psi` brought into that half-turn (:math:`(\psi + \pi, -r)` is
+    the same pose), and a pose on the edge (:math:`r` nearer 0 than :math:`2\bar r`) to the
+    index -1: on no branch, such a vertex is on the boundary.
+
+    Returns
+    -------
+    (branches, poses, locate) as :func:`section_s2`, or None where :math:`r = 0` is not a root
+    at every angle
+    """
+    psi = np.linspace(-np.pi / 2, np.pi / 2, 181)
+    a2, a3 = m.axis_offsets(psi)
+    if np.max(np.abs(4.0 * (a2 * a2 + a3 * a3) - k)) > 16.0 * np.finfo(float).eps * k:
+        return None
+    lo = float(np.arctan2(-(m.b + m.d), m.h))
+
+    def pose(s):
+        s = np.asarray(s, dtype=float)
+        return s, 2.0 * s2_section_r(m, k, s)[0]
+
+    def locate(psi, r):
+        psi, r = np.broadcast_arrays(np.asarray(psi, dtype=float), np.asarray(r, dtype=float))
+        psi, r = psi.ravel(), r.ravel()
+        on_loop = np.abs(r - 2.0 * s2_section_r(m, k, psi)[0]) <= np.abs(r)
+        return np.where(on_loop, 0, -1), wrap_into(lo, np.pi, psi)
+
+    branch = Branch("S2", lambda s: m.deltas(*pose(s)), lo, lo + np.pi, closed=True)
+    return [branch], [pose], locate
 
 
 def _s2_locator(m, k, intervals):
@@ -634,7 +686,7 @@ def _s2_c_crossings_section(m, k, s1_branches, meets, locate):
     out = []
     for psi_c, j, x, point in zip(zeros, index, s, delta, strict=True):
         on = _on_s1(s1_branches, psi_c)
-        if on is not None:
+        if on is not None and j >= 0:  # j -1: a pose on the edge rho1^2 = 0 (_s2_along_the_edge)
             out.append((on, (int(j), float(x)), point))
     return out
 
@@ -721,6 +773,7 @@ def _s2_self_crossings_section(m, k, s2_branches, poses, locate):
         found += [
             (j, x, int(oj), float(os_), branch.func(np.array([x]))[0])
             for x, oj, os_ in zip(s, other_j, other_s, strict=True)
+            if oj >= 0  # -1: the other root on the edge rho1^2 = 0 (_s2_along_the_edge)
         ]
     if not found:
         return []
@@ -773,9 +826,10 @@ def _section_vertices(m, k, branches, meets, poses, locate):
     if meets:
         psi = np.array([p for _, _, p in meets], dtype=float)
         index, s = locate(psi, critical_r(m, psi))
-        links = [
+        links = [  # an arc end on the edge rho1^2 = 0 and on no branch (index -1): on the boundary
             ((b1, float(s1)), (n1 + int(j), float(x)))
             for (b1, s1, _), j, x in zip(meets, index, s, strict=True)
+            if j >= 0
         ]
     crossings = [
         (on, (n1 + j, x), p) for on, (j, x), p in _s2_c_crossings_section(m, k, s1_branches, meets, locate)
@@ -989,7 +1043,7 @@ def _near_zero_extrema(dist, f, s, step, big, change):
     return zeros, lines
 
 
-def _line_meets(branch, b, segments, size, n=720):
+def _line_meets(branch, b, segments, size, n=720, ends=False):
     r"""Where a closed branch meets the segments ``(e, p, q)`` (edges of the domain): crossings.
 
     The zeros of the signed distance from the branch to each line through ``p`` and ``q``,
@@ -1004,7 +1058,8 @@ def _line_meets(branch, b, segments, size, n=720):
     vertex at their middle. A curve that comes farther past the line crosses it twice: e.g.
     :math:`C` in a small slice, which reaches :math:`\rho_2^2 = c` at :math:`\psi = \pi/2`
     (where :math:`r_\Gamma = 0`) from outside the quadrant (:math:`b(2d - b) < 0`), within
-    :math:`10^{-5}` of the period. Kept where they fall strictly inside the segment.
+    :math:`10^{-5}` of the period. Kept where they fall strictly inside the segment (with
+    ``ends``, also at its ends, within :math:`10^{-9}` of its length: a curve through a corner).
     """
     step = branch.period / n
     s = branch.lo + step * np.arange(n)
@@ -1065,8 +1120,31 @@ def _line_meets(branch, b, segments, size, n=720):
             x = float(wrap_into(branch.lo, branch.period, 0.5 * (group[0] + group[-1])))
             point = branch.func(np.array([x]))[0]
             u = float(np.dot(point - p, q - p) / (length[j] * length[j]))
-            if 1e-9 < u < 1.0 - 1e-9:
-                out.append(((b, x), (e, u), point))
+            if 1e-9 < u < 1.0 - 1e-9 or (ends and -1e-9 <= u <= 1.0 + 1e-9):
+                out.append(((b, x), (e, min(max(u, 0.0), 1.0)), point))
+    return out
+
+
+def _ends_on_lines(branches, segments, tol):
+    r"""The ends of the open branches within ``tol`` of a segment ``(e, p, q)``, as meets with it.
+
+    E.g. the arcs of :math:`S_1` of the example's section :math:`\nu = 4`, which end at the
+    corners of the triangle on the edge :math:`\rho_1^2 = 0` (their poses have :math:`r = 0`,
+    on the part of :math:`S_2` that runs along the edge, :func:`_s2_along_the_edge`): the end
+    is a vertex of the boundary.
+    """
+    out = []
+    for b, br in enumerate(branches):
+        if br.closed:
+            continue
+        for x in (br.lo, br.hi):
+            point = br.func(np.array([x]))[0]
+            for e, p, q in segments:
+                d = q - p
+                u = float(np.dot(point - p, d) / np.dot(d, d))
+                gap = abs(d[0] * (point[1] - p[1]) - d[1] * (point[0] - p[0])) / float(np.hypot(*d))
+                if gap <= tol and -1e-9 <= u <= 1.0 + 1e-9:
+                    out.append(((b, float(x)), (e, min(max(u, 0.0), 1.0)), point))
     return out
 
 
@@ -1112,12 +1190,14 @@ def with_domain(branches, exact, half_planes, fallback, by_point=False):
             segments.append((n + i, p, q))
     for b, br in enumerate(branches):
         if br.closed and segments:
-            meets += _line_meets(br, b, segments, size)
-    links, crossings = _joined(branches, links, crossings, meets, 1e-7 * size, by_point)
+            meets += _line_meets(br, b, segments, size, ends=by_point)
+    if by_point and segments:
+        meets += _ends_on_lines(branches, segments, 1e-7 * size)
+    links, crossings = _joined(branches, links, crossings, meets, 1e-7 * size, by_point, out[n:])
     return out, (links, crossings), polygon
 
 
-def _joined(branches, links, crossings, meets, tol, by_point=False):
+def _joined(branches, links, crossings, meets, tol, by_point=False, domain=()):
     r"""The meets of the curves with the boundary added to the vertices, one vertex per point.
 
     A meet within ``tol`` of a vertex already there, at the same point of its curve (within
@@ -1132,7 +1212,10 @@ def _joined(branches, links, crossings, meets, tol, by_point=False):
     its point on the curve: a cluster of such points is one vertex (:mod:`symmetric3rpr.cells`
     tries it where the first way fails its checks: e.g. an arc end of :math:`S_1`, a crossing
     of :math:`C` with a line and a touching point of :math:`S_2` on it within
-    :math:`5\times10^{-8}` of the drawing, next to a corner of a section).
+    :math:`5\times10^{-8}` of the drawing, next to a corner of a section); the corners of the
+    polygon (the links of its edges, ``domain``) are then vertices that a meet joins too (a
+    curve through a corner, as :math:`C` and the ends of :math:`S_1` in the example's section
+    :math:`\nu = 4`).
 
     Returns
     -------
@@ -1142,7 +1225,11 @@ def _joined(branches, links, crossings, meets, tol, by_point=False):
     kept = []
     for lk in links:
         if lk[0][0] >= len(branches) and lk[1][0] >= len(branches):  # a corner of the window
-            kept.append(lk)
+            if by_point:  # a vertex that a curve through the corner joins
+                (e, u), _ = lk
+                vertices.append([domain[e - len(branches)].func(np.array([u]))[0], list(lk)])
+            else:
+                kept.append(lk)
         else:
             (b, s), _ = lk
             vertices.append([branches[b].func(np.array([s]))[0], list(lk)])
