@@ -6,7 +6,9 @@ median of each and their ratio. Then the time of slice_cells for the paper's sli
 rho1^2 = 1 and 4 and of section_cells for nu = 8 (the issue asks for at most 1 s a slice),
 of a level 1e-2 above beta_1 where a cusp, an arc end and a crossing cluster, and of a level 1e-4
 above beta_2 of a geometry b = 2d whose smallest cell is below rounding (refused before issue 22
-part 2, after trying up to a dozen levels; now the arc end is put at the cusp, as at beta_2).
+part 2, after trying up to a dozen levels; now the arc end is put at the cusp, as at beta_2),
+and of the example's section nu = 4 (half of S2 along the edge rho1^2 = 0) and its beta_3 as
+computed (2 - 4e-16), both refused before the second round of issue 22 part 2.
 
 Then hard levels: 1e-4, 1e-6 and 1e-8 relative above and below every bifurcation value of
 the example and of one random geometry, and at the values themselves: the time of each and
@@ -85,6 +87,18 @@ def main():
             f"slice_cells {name} (b, d, h = {near.b:.3g}, {near.d:.3g}, {near.h:.3g}, "
             f"{rel:g} above beta_{which + 1}): {outcome} in {time.perf_counter() - t0:.3f} s"
         )
+    # the example's degenerate levels (refused before issue 22 part 2's second round): the section
+    # where half of S2 runs along the edge rho1^2 = 0, and beta_3 as computed (2 - 4e-16)
+    for name, call in (
+        ("section_cells nu = 4 (S2 along the edge)", lambda: section_cells(m, 4.0)),
+        ("slice_cells beta_3 as computed", lambda: slice_cells(m, float(m.bifurcation_values()[2]))),
+    ):
+        t0 = time.perf_counter()
+        try:
+            outcome = f"{len(call())} cells"
+        except ValueError:
+            outcome = "refused"
+        print(f"{name}: {outcome} in {time.perf_counter() - t0:.3f} s")
 
 
 def _baseline():

@@ -78,9 +78,9 @@ deflated by the known root) has :math:`4r^2 = \rho_1^2`. Only the bracketing is 
 points per period and every local extremum, so that a close pair of zeros is not lost); a
 zero without sign change (an extremum within :math:`10^{-12}` of 0) is a tangency of the two
 curves, taken as one vertex of both and located to about the square root of the rounding.
-A section where such a function vanishes along a whole stretch (e.g. the example at
-:math:`\nu = 4`, where pieces of :math:`S_2` coincide) gives spurious vertices and fails the
-check below.
+Where half of :math:`S_2` runs along the edge :math:`\rho_1^2 = 0` (the example at
+:math:`\nu = 4`, below) these functions would vanish along whole stretches: that half is taken
+as the boundary it lies on, not as a curve.
 
 Counts certain at the samples. Next to a cusp (9) has a near-triple root, which double
 precision locates only to about the cube root of the rounding, so the count of
@@ -129,17 +129,40 @@ values), levels refused at :math:`10^{-2}`, :math:`10^{-4}`, :math:`10^{-6}` and
 (2026-12-21); their cells pass the raster checks of tests/test_cells.py (which checks some of
 them, and the levels at both ends of ``LEVELS`` on thin, scaled and skewed geometries).
 
-Not handled: a section where :math:`S_2` runs along the boundary. For :math:`d = 0`,
-:math:`h = \pm b` (the paper's example) at :math:`\nu = 4b^2`, :math:`r = 0` is a root of the
-quadratic of :func:`symmetric3rpr.surfaces.s2_section_r` at every angle: half of :math:`S_2`
-draws the edge :math:`\rho_1^2 = 0` of the triangle back and forth, :math:`C` meets that edge
-at three points and :math:`S_1` ends on it at the corners; that section is refused (the
-message names a level that works). Sections just above the lowest :math:`\nu` or at a
-tangency of their curves may be refused as above. So may a bifurcation value whose cusp lies
-on the corner :math:`\rho_2^2 = \rho_3^2 = 0`, one rounding off it: the example's
-:math:`\beta_3` as computed, :math:`2 - 4\times10^{-16}` (:math:`c = 2` itself, and
-:math:`10^{-8}` on either side, are resolved), where a cell by the corner is below rounding
-and its sample's count is not resolved.
+S2 along the boundary. For :math:`d = 0`, :math:`h = \pm b` (the paper's example) at
+:math:`\nu = 4b^2`, :math:`r = 0` is a root of the quadratic of
+:func:`symmetric3rpr.surfaces.s2_section_r` at every angle: half of :math:`S_2` draws the edge
+:math:`\rho_1^2 = 0` of the triangle back and forth (poses with :math:`r = g = 0`). That half
+is part of the boundary, not a curve of the joint space: :math:`S_2` is the rest, one loop
+:math:`r = 2\bar r` that touches the edge at its middle :math:`(k/8, k/8)`, where :math:`C`
+touches the edge from outside the triangle; :math:`S_1` ends at the corners :math:`(k/4, 0)`
+and :math:`(0, k/4)`, through which :math:`C` passes, and those ends are vertices of the
+boundary (the meets joined by their points, the corners among them). A piece of :math:`C`
+where :math:`-g^2` only touches 0 from above (there, about :math:`10^{-6}` of its period) is
+no arc of :math:`S_1`. The example's section :math:`\nu = 4` has 7 cells
+(tests/test_cells.py checks them against the raster and the mirror symmetry).
+
+A loop below rounding at a corner. Just below the example's :math:`\beta_3 = 2` the cusp lies
+within :math:`2 - c` of the corner :math:`\rho_2^2 = \rho_3^2 = 0`, inside a loop of :math:`S_2`
+of that size (at :math:`c = 2` the loop has shrunk to the cusp, where :math:`S_2` touches both
+lines). A loop of :math:`S_2` that stays within ``TINY_LOOP`` (:math:`10^{-12}`) of the
+drawing's size of its self-crossing holds only cells below ``RESOLUTION`` (of area under
+:math:`10^{-24}` of the drawing) whose vertices double precision cannot order: the
+self-crossing is dropped, and the cells are those of the level where the loop is a point. So
+:math:`\beta_3` as computed, :math:`2 - 4\times10^{-16}`, and the levels down to
+:math:`2 - 10^{-12}` have the cells of :math:`c = 2` (its corner cell of no solution, area
+3.07, apart from the neighbour of two solutions across :math:`S_2`). A face of negative area
+(a trace that the vertices do not resolve) is never merged as a cell below resolution: the
+level is refused instead (1e-13 below 2 so lost its six-solution cell).
+
+Not handled: the example's sections within about :math:`3\times10^{-4}` (relative) of
+:math:`\nu = 4` (but :math:`\nu = 4` itself), where :math:`S_2` runs within about
+:math:`10^{-10}` of the edge at :math:`10^{-4}` and its vertices near the corners are not
+ordered; and the example's slices from about :math:`2 - 5\times10^{-9}` to
+:math:`2 - 2\times10^{-12}`, where the two arc ends next to the cusp are both put at it
+(``AT_CUSP``) but stay two points of :math:`S_2`, around the loop. They are refused (the message
+names a level that works). Sections just above the lowest :math:`\nu` or at a tangency of
+their curves may be refused as above.
 """
 
 from __future__ import annotations
