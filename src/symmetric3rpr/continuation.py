@@ -19,7 +19,7 @@ import math
 import numpy as np
 
 from ._validation import finite_scalar, last_axis, positive_scalar, takes_manipulator
-from .coordinates import g_squared_from_nu, g_squared_from_nu_unchecked
+from .coordinates import g_squared_from_nu_unchecked
 
 __all__ = [
     "MAX_SAMPLES",
@@ -35,6 +35,9 @@ MAX_SAMPLES = 10**6
 """The most samples a continuation (and so a plan) may have. :func:`continue_poses` raises
 :class:`TooManySamples` beyond it; :func:`symmetric3rpr.planning.plan_path` refuses a ``max_step``,
 ``nu`` or ``margin`` that would need more, with a ValueError naming it."""
+
+
+_FIRST_STEP = 0.01  # the first step of each segment, as a fraction of it (see carry_step)
 
 
 class ContinuationError(ValueError):
@@ -127,32 +130,42 @@ def _newton_step(m, psi, r, t2, t3):
     return (j22 * e2 - j12 * e3) / det, (j11 * e3 - j21 * e2) / det, res, det
 
 
-def _check_inputs(m, waypoints, psi, r, max_step, scale, nu):
-    """The checked inputs of :func:`continue_poses`."""
+def _check_inputs(m, waypoints, psi, r, max_step, scale, nu, rho1_sq):
+    r"""The checked inputs of :func:`continue_poses`, and ``g^2`` as a function of
+    :math:`(\delta_2 + \delta_3, r)` at the level ``nu`` or in the slice ``rho1_sq`` (None if neither)
+    with where that is: ``(function, words, name, value)``."""
     waypoints = last_axis("waypoints", waypoints, 2)
     if waypoints.ndim != 2 or len(waypoints) < 1:
         raise ValueError(f"waypoints must have shape (K, 2) with K >= 1, got shape {waypoints.shape}")
     psi, r = finite_scalar("psi", psi), finite_scalar("r", r)
     max_step, scale = positive_scalar("max_step", max_step), positive_scalar("scale", scale)
-    nu = None if nu is None else finite_scalar("nu", nu)
+    if nu is not None and rho1_sq is not None:
+        raise ValueError("give nu or rho1_sq, not both: g is bounded at one level or in one slice")
+    g_squared = None
+    if nu is not None:
+        nu = finite_scalar("nu", nu)
+        g_squared = (lambda dsum, r: g_squared_from_nu_unchecked(nu, dsum, r), "at level", "nu", nu)
+    elif rho1_sq is not None:
+        c = positive_scalar("rho1_sq", rho1_sq)
+        g_squared = (lambda dsum, r: 0.25 * c - r * r, "in the slice", "rho1_sq", c)  # (4)
     res = _newton_step(m, psi, r, float(waypoints[0, 0]), float(waypoints[0, 1]))[2]
     if not res <= 1e-6 * ((m.b + abs(m.d) + abs(m.h)) ** 2 + float(np.max(np.abs(waypoints)))):
         raise ValueError(
             f"(psi, r) = ({psi:g}, {r:g}) must solve Phi(psi, r) = waypoints[0] (equations (7)-(8)), "
             f"off by {res:.3g}"
         )
-    return waypoints, psi, r, max_step, scale, nu
+    return waypoints, psi, r, max_step, scale, g_squared
 
 
 @takes_manipulator
-def continue_poses(m, waypoints, psi, r, max_step, scale, nu=None):
+def continue_poses(m, waypoints, psi, r, max_step, scale, nu=None, *, rho1_sq=None, carry_step=False):
     r"""Continue :math:`(\psi, r)` along the polyline ``waypoints`` by Newton's method on :math:`\Phi`.
 
-    Each step changes :math:`r` (and :math:`g` at level ``nu`` if given) by at most
+    Each step changes :math:`r` (and :math:`g` at level ``nu``, or in the slice ``rho1_sq``, if given) by at most
     ``max_step`` and :math:`\psi` by at most ``max_step / scale``. A step is halved if Newton's
     method does not converge, if its correction is not small against the step (a jump to
     another solution), or if the pose changes side of :math:`\Gamma` (the sign of the jacobian
-    determinant of :math:`\Phi`); it grows by half after a success. Every corner of the polyline
+    determinant of :math:`\Phi`); it grows by half after a success (see ``carry_step``). Every corner of the polyline
     is a sample, and the steps are bounded (:data:`MAX_SAMPLES`, and a least step of the
     rounding of the segment).
 
@@ -170,6 +183,15 @@ def continue_poses(m, waypoints, psi, r, max_step, scale, nu=None):
         (:func:`symmetric3rpr.planning.plan_scale`).
     nu : float, optional
         A level :math:`\nu` at which :math:`g` is bounded per step too.
+    rho1_sq : float, optional
+        Or a slice :math:`\rho_1^2 = c > 0` in which it is: :math:`g^2 = c/4 - r^2` (equation (4)).
+        Not both.
+    carry_step : bool
+        False (the default): each segment starts with a step of 1 % of it. True: with the step the
+        segment before would have taken next (the same length in the plane), and a step grows only
+        as far as makes the move about ``0.9 * max_step`` (the move is about proportional to the
+        step): fewer samples, and fewer refused steps, along a polyline of many short segments (the
+        loops about a cusp, :mod:`symmetric3rpr.loops`).
 
     Returns
     -------
@@ -185,31 +207,37 @@ def continue_poses(m, waypoints, psi, r, max_step, scale, nu=None):
     TooManySamples
         Beyond :data:`MAX_SAMPLES` samples.
     LevelTooLow
-        If :math:`g^2 \le 0` at level ``nu``.
+        If :math:`g^2 \le 0` at level ``nu`` (in the slice ``rho1_sq``).
     ValueError, TypeError
         If an input is not as above, or ``(psi, r)`` does not solve :math:`\Phi(\psi, r) =`
         ``waypoints[0]`` (to 1e-6 relative to the waypoints and :math:`(b + |d| + |h|)^2`). The three
         above are ValueErrors too.
     """
-    waypoints, psi, r, max_step, scale, nu = _check_inputs(m, waypoints, psi, r, max_step, scale, nu)
+    waypoints, psi, r, max_step, scale, g_squared = _check_inputs(
+        m, waypoints, psi, r, max_step, scale, nu, rho1_sq
+    )
     # delta is a length squared: the tolerances are relative to the waypoints' and the geometry's
     # (b + |d| + |h|)^2 (not to 1, which at the scale 1e-3 was 1e-7 of delta)
     size = (m.b + abs(m.d) + abs(m.h)) ** 2 + float(np.max(np.abs(waypoints)))
     tol = 1e-13 * size
     side = math.copysign(1.0, _newton_step(m, psi, r, 0.0, 0.0)[3])
     out_d, out_psi, out_r = [np.array(waypoints[0], dtype=float)], [psi], [r]
-    g_now = math.sqrt(max(g_squared_from_nu(nu, waypoints[0], r), 0.0)) if nu is not None else None
+    g2_of, *where = g_squared or (None, "", "", 0.0)
+    g_now = math.sqrt(max(g2_of(float(np.sum(waypoints[0])), r), 0.0)) if g2_of else None
+    carried = None  # the step (a length in the plane) the last segment would have taken next
     for a, b in zip(waypoints[:-1], waypoints[1:], strict=True):
         (a2, a3), (b2, b3) = (float(v) for v in a), (float(v) for v in b)
-        s, ds = 0.0, 0.01
+        length = max(abs(b2 - a2), abs(b3 - a3), 1e-300)
+        s, ds = 0.0, _FIRST_STEP if carried is None or not carry_step else min(carried / length, 1.0)
         # the least step in s: rounding of the points of the segment (and of the pose)
-        ds_min = 1e-15 * size / max(abs(b2 - a2), abs(b3 - a3), 1e-300)
+        ds_min = 1e-15 * size / length
         while s < 1.0:
             if len(out_psi) > MAX_SAMPLES:
                 raise TooManySamples(
                     f"the continuation along waypoints with max_step = {max_step:g} and scale = "
                     f"{scale:g} needs more than MAX_SAMPLES = {MAX_SAMPLES} samples"
                 )
+            carried = ds * length
             ds = min(ds, 1.0 - s)
             last = 1.0 - (s + ds) < 1e-12
             t = 1.0 if last else s + ds
@@ -228,12 +256,12 @@ def continue_poses(m, waypoints, psi, r, max_step, scale, nu=None):
             move = max(abs(x - psi) * scale, abs(y - r))
             drift = max(abs(x - psi - u) * scale, abs(y - r - v))
             ok = ok and move <= max_step and drift <= 0.25 * move + 1e-12 * scale and det * side > 0
-            if ok and nu is not None:
-                g2 = g_squared_from_nu_unchecked(nu, t2 + t3, y)
+            if ok and g2_of:
+                g2 = g2_of(t2 + t3, y)
                 if g2 <= 0:
                     raise LevelTooLow(
-                        f"g^2 = {g2:.3g} <= 0 at level nu = {nu:g} on the way (at delta = "
-                        f"({t2:.6g}, {t3:.6g})): nu is too low for these waypoints"
+                        f"g^2 = {g2:.3g} <= 0 {where[0]} {where[1]} = {where[2]:g} on the way (at delta = "
+                        f"({t2:.6g}, {t3:.6g})): {where[1]} is too low for these waypoints"
                     )
                 ok = abs(math.sqrt(g2) - g_now) <= max_step
             if not ok:
@@ -247,12 +275,12 @@ def continue_poses(m, waypoints, psi, r, max_step, scale, nu=None):
                     )
                 continue
             psi, r, s = x, y, t
-            if nu is not None:
-                g_now = math.sqrt(g_squared_from_nu_unchecked(nu, t2 + t3, r))
+            if g2_of:
+                g_now = math.sqrt(g2_of(t2 + t3, r))
             out_d.append((t2, t3))
             out_psi.append(psi)
             out_r.append(r)
-            ds *= 1.5
+            ds *= min(1.5, 0.9 * max_step / move) if carry_step and move > 0 else 1.5  # move ~ step
     return np.array(out_d, dtype=float).reshape(-1, 2), np.array(out_psi), np.array(out_r)
 
 

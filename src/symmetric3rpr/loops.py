@@ -32,7 +32,7 @@ from .assembly_modes import (
     assembly_mode_label,
     inside_deltoid,
 )
-from .continuation import MAX_SAMPLES, Stalled, TooManySamples, continue_poses
+from .continuation import MAX_SAMPLES, LevelTooLow, Stalled, TooManySamples, continue_poses
 from .coordinates import (
     canonical_pose,
     g_squared_from_rho1_sq,
@@ -76,8 +76,9 @@ _RADIUS_BATCHES = 3  # the first batch spans (0, top]; each next one the neighbo
 _RADIUS_TRIES = 3  # radii tried, best first, until a followed loop passes every check
 _RADIUS_CAP = 0.95  # the default radius stays below this fraction of the admissible bound
 _SLICE_MAX = 1e10  # largest rho1_sq, relative to plan_scale(m)**2 (see cusp_loop)
-_STEP_RETRIES = 8  # continuations tried with a shorter step when g moves faster than psi, r
-_STEP_FLOOR = 1e-3  # ... but not below this fraction of max_step (it bounds the number of samples)
+_REFINE = 33  # points per round of the vectorised bisections (_narrow): 32 intervals, 5 halvings
+_MIN_POINTS = 65  # points per round of the vectorised minimum search (_grid_min): the bracket / 32
+_MIN_ROUNDS = 7  # rounds of _grid_min: the bracket of the least sample / 32**7 = 3.4e10
 
 
 class _LoopFailed(Exception):
@@ -112,26 +113,47 @@ def _slice_joint(c, delta):
     return np.concatenate([np.full(delta.shape[:-1] + (1,), c), c + 4.0 * delta], axis=-1)
 
 
-def _golden_min(f, a, b, steps):
-    """Golden-section search for a minimum of f on [a, b] (``steps`` steps); returns (x, f(x))."""
-    ratio = 0.5 * (math.sqrt(5.0) - 1.0)
-    x1, x2 = b - ratio * (b - a), a + ratio * (b - a)
-    f1, f2 = f(x1), f(x2)
-    for _ in range(steps):
-        if f1 <= f2:
-            b, x2, f2 = x2, x1, f1
-            x1 = b - ratio * (b - a)
-            f1 = f(x1)
-        else:
-            a, x1, f1 = x1, x2, f2
-            x2 = a + ratio * (b - a)
-            f2 = f(x2)
-    return (x1, f1) if f1 <= f2 else (x2, f2)
+def _narrow(lo, hi, holds, rounds):
+    """Narrow brackets ``[lo, hi]`` (arrays of one shape) of a change of the predicate ``holds``,
+    taken as True at ``lo`` and False at ``hi``, as a bisection does, but vectorised: each round
+    evaluates ``holds`` (on an array of shape ``lo.shape + (_REFINE,)``) at ``_REFINE`` equally
+    spaced points of each bracket in one call and keeps the interval where it first fails, which
+    divides the width by ``_REFINE - 1 = 32`` (five halvings). Stops after ``rounds`` rounds, or
+    when no bracket narrows any more (rounding). Returns the narrowed ``(lo, hi)``."""
+    lo, hi = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
+    frac = np.linspace(0.0, 1.0, _REFINE)
+    for _ in range(rounds):
+        x = lo[..., None] + (hi - lo)[..., None] * frac
+        x[..., -1] = hi
+        ok = np.asarray(holds(x), dtype=bool).copy()
+        ok[..., 0], ok[..., -1] = True, False
+        j = np.argmin(ok, axis=-1)[..., None]  # the first point where it fails (>= 1)
+        new_lo = np.take_along_axis(x, j - 1, axis=-1)[..., 0]
+        new_hi = np.take_along_axis(x, j, axis=-1)[..., 0]
+        if np.array_equal(new_lo, lo) and np.array_equal(new_hi, hi):
+            break
+        lo, hi = new_lo, new_hi
+    return lo, hi
+
+
+def _grid_min(f, a, b, rounds):
+    """The least value of ``f`` (vectorised) found on ``[a, b]`` by ``rounds`` rounds of
+    ``_MIN_POINTS`` equally spaced points, each round on the two intervals next to the least point
+    of the one before (the bracket of a unimodal minimum shrinks by ``(_MIN_POINTS - 1) / 2 = 32``
+    per round)."""
+    best = np.inf
+    for _ in range(rounds):
+        x = np.linspace(a, b, _MIN_POINTS)
+        values = f(x)
+        j = int(np.argmin(values))
+        best = min(best, float(values[j]))
+        a, b = x[max(j - 1, 0)], x[min(j + 1, _MIN_POINTS - 1)]
+    return best
 
 
 def _nearest(dist, grid, mask=None):
     """Least of ``dist`` (a function of psi) over the samples ``grid`` where ``mask`` holds,
-    refined by golden sections at an interior local minimum; inf if the mask is empty."""
+    refined by :func:`_grid_min` at an interior local minimum; inf if the mask is empty."""
     values = dist(grid)
     if mask is not None:
         values = np.where(mask, values, np.inf)
@@ -139,7 +161,7 @@ def _nearest(dist, grid, mask=None):
     if not np.isfinite(values[j]):
         return np.inf
     if 0 < j < len(grid) - 1 and np.isfinite(values[j - 1]) and np.isfinite(values[j + 1]):
-        return min(float(values[j]), _golden_min(lambda t: float(dist(t)), grid[j - 1], grid[j + 1], 40)[1])
+        return min(float(values[j]), _grid_min(dist, grid[j - 1], grid[j + 1], _MIN_ROUNDS))
     return float(values[j])
 
 
@@ -209,30 +231,35 @@ def _run_to_slice_end(m, c, dist, psi, d, in_slice):
     n = len(d)
     if n == len(psi) or in_slice[n]:  # the run stopped where the distance stops increasing
         return psi[:n], d
-    lo, hi = float(psi[n - 1]), float(psi[n])  # in the slice at lo, not at hi
-    for _ in range(60):
-        mid = 0.5 * (lo + hi)
-        if mid in (lo, hi):
-            break
-        inside = g_squared_from_rho1_sq(c, float(critical_r(m, mid))) >= 0
-        lo, hi = (mid, hi) if inside else (lo, mid)
+    lo, hi = _narrow(  # in the slice at lo, not at hi; 65 halvings at most, to rounding
+        np.array([psi[n - 1]]),
+        np.array([psi[n]]),
+        lambda t: g_squared_from_rho1_sq(c, critical_r(m, t)) >= 0,
+        13,
+    )
+    lo = float(lo[0])
     end = float(dist(np.array([lo]))[0])
     if end <= d[-1]:
         return psi[:n], d
     return np.append(psi[:n], lo), np.append(d, end)
 
 
-def _branch_points(m, geo, run, radii):
-    """The points of the branch ``run`` of C at the distances ``radii`` (R,) from the cusp (bisection
-    between the samples of the run, 1e-3 apart in psi: 32 halvings leave 2e-13)."""
-    psi, d, _ = run
-    i = np.clip(np.searchsorted(d, radii), 1, len(d) - 1)
-    lo, hi = psi[i - 1], psi[i]
-    for _ in range(32):
-        mid = 0.5 * (lo + hi)
-        near = np.linalg.norm(m.deltas(mid, critical_r(m, mid)) - geo.point, axis=-1) < radii
-        lo, hi = np.where(near, mid, lo), np.where(near, hi, mid)
-    return m.deltas(hi, critical_r(m, hi))
+def _branch_points(m, geo, radii):
+    """The points of the two branches of C at the cusp (``geo.runs``) at the distances ``radii`` (R,)
+    from it, shape (2, R, 2): bisection between the samples of each run, 1e-3 apart in psi, by
+    :func:`_narrow` (both branches in one search): 35 halvings leave 3e-14."""
+    lo, hi = [], []
+    for psi, d, _ in geo.runs:
+        i = np.clip(np.searchsorted(d, radii), 1, len(d) - 1)
+        lo.append(psi[i - 1])
+        hi.append(psi[i])
+    both = np.concatenate([radii, radii])[:, None]
+
+    def near(t):
+        return np.linalg.norm(m.deltas(t, critical_r(m, t)) - geo.point, axis=-1) < both
+
+    _, hi = _narrow(np.concatenate(lo), np.concatenate(hi), near, 7)
+    return m.deltas(hi, critical_r(m, hi)).reshape(2, len(radii), 2)
 
 
 def _loop_frames(m, geo, label, radii):
@@ -243,8 +270,8 @@ def _loop_frames(m, geo, label, radii):
     whether a point of the circle inside C was found (False: the wedge is thinner than rounding).
     """
     angles = {}
-    for run in geo.runs:
-        q = _branch_points(m, geo, run, radii) - geo.point
+    for run, points in zip(geo.runs, _branch_points(m, geo, radii), strict=True):
+        q = points - geo.point
         angles[run[2]] = np.arctan2(q[:, 1], q[:, 0])
     if label not in angles or len(angles) != 2:
         raise _LoopFailed(f"the branches of C at cusp {geo.cusp} are not resolved in floating point")
@@ -297,7 +324,7 @@ def _shifted(poses, psi):
     return np.stack([poses[..., 0] + k * np.pi, sign * poses[..., 1], sign * poses[..., 2]], axis=-1)
 
 
-def _tracked_loops(m, geo, label, radii, sides):
+def _tracked_loops(m, geo, label, radii, sides, frames):
     r"""The pose followed along each circle of ``radii`` (R,), from the direct kinematics.
 
     At ``sides + 1`` points of each circle (from the middle of the wedge, turning as
@@ -306,9 +333,11 @@ def _tracked_loops(m, geo, label, radii, sides):
     :math:`\psi` (modulo :math:`\pi`) is nearest the linear prediction from the last two (in
     one aspect, a root of (9) gives one pose). A radius is kept only if every such choice is
     clear (the nearest less than half as far as the next) and the end is another solution than
-    the start. Returns poses (R, sides + 1, 3) and that mask.
+    the start. ``frames`` is :func:`_loop_frames`' for these radii. Returns poses (R, sides + 1, 3)
+    and that mask.
     """
-    mid, _, turn, ok = _loop_frames(m, geo, label, radii)
+    mid, _, turn, ok = frames
+    ok = ok.copy()
     theta = mid[:, None] + turn[:, None] * np.linspace(0.0, _TWO_PI, sides + 1)
     sols, mine = _aspect_solutions(
         m, geo.c, geo.point + radii[:, None, None] * np.stack([np.cos(theta), np.sin(theta)], axis=-1)
@@ -316,15 +345,23 @@ def _tracked_loops(m, geo, label, radii, sides):
     rows = np.arange(len(radii))
     first, picked = _start_picks(m, sols[:, 0], mine[:, 0], label)
     ok &= picked
-    out = [np.where(ok[:, None], sols[rows, 0, first], 0.0)]
+    started = ok.copy()
+    clean = np.nan_to_num(sols)
+    roots = clean[..., 0]  # (R, sides + 1, 6): only psi decides the choice; the poses are taken after
+    pick = np.zeros((len(radii), sides + 1), dtype=int)
+    psi = np.zeros((len(radii), sides + 1))
+    pick[:, 0], psi[:, 0] = first, np.where(ok, roots[rows, 0, first], 0.0)
     for k in range(1, sides + 1):
-        guess = 2.0 * out[-1][:, 0] - out[-2][:, 0] if k > 1 else out[-1][:, 0]  # linear prediction
-        cand = _shifted(np.nan_to_num(sols[:, k]), guess[:, None])
-        dist = np.where(mine[:, k], np.abs(cand[..., 0] - guess[:, None]), np.inf)
-        two = np.sort(dist, axis=1)[:, :2]
+        guess = 2.0 * psi[:, k - 1] - psi[:, k - 2] if k > 1 else psi[:, 0]  # linear prediction
+        cand = roots[:, k] + np.round((guess[:, None] - roots[:, k]) / np.pi) * np.pi  # as _shifted
+        dist = np.where(mine[:, k], np.abs(cand - guess[:, None]), np.inf)
+        two = np.partition(dist, 1, axis=1)[:, :2]
         ok &= np.isfinite(two[:, 0]) & (two[:, 0] < 0.5 * two[:, 1])
-        out.append(cand[rows, np.argmin(dist, axis=1)])
-    poses = np.stack(out, axis=1)
+        pick[:, k] = np.argmin(dist, axis=1)
+        psi[:, k] = cand[rows, pick[:, k]]
+    chosen = np.take_along_axis(clean, pick[..., None, None], axis=2)[:, :, 0]
+    poses = _shifted(chosen, psi)
+    poses[:, 0] = np.where(started[:, None], poses[:, 0], 0.0)
     ok &= np.abs(_shifted(poses[:, -1], poses[:, 0, 0])[:, 0] - poses[:, 0, 0]) > 1e-9
     return poses, ok
 
@@ -337,8 +374,9 @@ def _loop_measures(m, geo, label, radii, scale):
     :math:`\psi` where it comes back into the wedge, on thin triangles)."""
     clear, travel = np.full(len(radii), -np.inf), np.full(len(radii), np.inf)
     todo = np.arange(len(radii))
+    frames = _loop_frames(m, geo, label, radii)
     for sides in (_SEARCH_SIDES, 2 * _SEARCH_SIDES, 4 * _SEARCH_SIDES):
-        poses, ok = _tracked_loops(m, geo, label, radii[todo], sides)
+        poses, ok = _tracked_loops(m, geo, label, radii[todo], sides, tuple(f[todo] for f in frames))
         done, poses = todo[ok], poses[ok]
         clear[done] = np.min(singularity_distances(m, poses), axis=(-2, -1))
         travel[done] = np.sum(
@@ -390,40 +428,30 @@ def _loop_waypoints(point, radius, mid, width, turn, encircle, sides=_LOOP_SIDES
 
 
 def _follow(m, c, waypoints, start, max_step, scale):
-    r"""Continue the pose along the loop: :math:`(\psi, r)` on :math:`\Phi` (:func:`~symmetric3rpr.continuation.continue_poses`),
-    :math:`g = \pm\sqrt{c/4 - r^2}` (equation (4)) with the start's sign. The step in
-    :math:`(\psi, r)` is shortened (at most ``_STEP_RETRIES`` times) until :math:`g` moves by at
-    most ``max_step`` too, and not below ``_STEP_FLOOR * max_step``, nor so far that the samples
-    would exceed :data:`~symmetric3rpr.continuation.MAX_SAMPLES`. Returns delta (n, 2) and poses (n, 3)."""
-    sign = math.copysign(1.0, start[2])
-    step = max_step
-    for _ in range(_STEP_RETRIES):
-        try:
-            delta, psi, r = continue_poses(m, waypoints, float(start[0]), float(start[1]), step, scale)
-        except Stalled as exc:
-            raise _LoopFailed("the continuation came within rounding of Sigma_1") from exc
-        except TooManySamples as exc:
-            raise _LoopFailed(
-                f"following it would take more than MAX_SAMPLES = {MAX_SAMPLES} samples"
-            ) from exc
-        g2 = g_squared_from_rho1_sq(c, r)
-        if np.any(g2 <= 0):
-            raise _LoopFailed("the continued pose reached g = 0 (Sigma_2)")
-        poses = np.stack([psi, r, sign * np.sqrt(g2)], axis=-1)
-        poses[0] = start
-        jump = float(np.max(np.abs(np.diff(poses[:, 2]))))
-        if jump <= max_step:
-            return delta, poses
-        # |dg| = |r dr / g| (equation (4) at fixed rho1^2): a step in r of max_step min|g| / max|r| will do.
-        ratio = float(np.min(np.abs(poses[:, 2])) / np.max(np.abs(r)))
-        new = min(0.9 * step * max_step / jump, 0.95 * max_step * min(1.0, ratio))
-        if new < _STEP_FLOOR * max_step or len(poses) * step / new > MAX_SAMPLES:
-            raise _LoopFailed(
-                f"it comes within |g| = {np.min(np.abs(poses[:, 2])):.3g} of Sigma_2: keeping the steps of g "
-                f"at most max_step = {max_step:g} would take steps in (psi, r) below {new:.3g}"
-            )
-        step = new
-    raise _LoopFailed(f"g still moves by {jump:g} > max_step = {max_step:g} between samples")
+    r"""Continue the pose along the loop: :math:`(\psi, r)` on :math:`\Phi`
+    (:func:`~symmetric3rpr.continuation.continue_poses` in the slice :math:`\rho_1^2 = c`, so that
+    :math:`g` too moves by at most ``max_step`` per step: :math:`|dg| = |r\,dr / g|`, the steps
+    shorten near :math:`\Sigma_2`), :math:`g = \pm\sqrt{c/4 - r^2}` (equation (4)) with the start's
+    sign. Returns delta (n, 2) and poses (n, 3)."""
+    try:
+        delta, psi, r = continue_poses(
+            m, waypoints, float(start[0]), float(start[1]), max_step, scale, rho1_sq=c, carry_step=True
+        )
+    except LevelTooLow as exc:
+        raise _LoopFailed("the continued pose reached g = 0 (Sigma_2)") from exc
+    except Stalled as exc:
+        raise _LoopFailed("the continuation came within rounding of Sigma_1") from exc
+    except TooManySamples as exc:
+        raise _LoopFailed(
+            f"following it would take more than MAX_SAMPLES = {MAX_SAMPLES} samples (near Sigma_2 the "
+            "steps of g bound those of r)"
+        ) from exc
+    g2 = g_squared_from_rho1_sq(c, r)
+    if np.any(g2 <= 0):
+        raise _LoopFailed("the continued pose reached g = 0 (Sigma_2)")
+    poses = np.stack([psi, r, math.copysign(1.0, start[2]) * np.sqrt(g2)], axis=-1)
+    poses[0] = start
+    return delta, poses
 
 
 def _loop_start(m, c, point, label):
@@ -469,7 +497,7 @@ def _wedge_note(m, geo, radius):
     two branches there) against the distance from :math:`C` within which the direct kinematics
     does not decide the count, :data:`~symmetric3rpr.kinematics.EXACT_DISTANCE`
     :math:`\varepsilon\,(w_C + \max_i\rho_i^2)`. Inside, two solutions of the wedge are one double root."""
-    ends = [_branch_points(m, geo, run, np.array([radius]))[0] for run in geo.runs]
+    ends = _branch_points(m, geo, np.array([radius]))[:, 0]
     width = float(np.hypot(*(ends[0] - ends[1])))
     curve = m.deltoid(301)
     rho_max = geo.c + 4.0 * max(0.0, float(np.max(geo.point + radius)))
@@ -624,7 +652,7 @@ def cusp_loop(m, rho1_sq, cusp, *, start_label=None, radius=None, max_step=None,
         :math:`S_1` in the slice (all of it but the two branches from the cusp up to where
         their distance to the cusp stops increasing), so that the circle meets :math:`S_1`
         once on each branch at the cusp and never meets :math:`S_2`. Both distances are
-        found on 3072 (resp. 12288) samples of the curves, refined by golden sections. By
+        found on 3072 (resp. 12288) samples of the curves, refined near the least (rounds of 65 points). By
         default the radius in :math:`(0, 0.95R]` that maximises the smallest distance of the
         pose to :math:`\Sigma_1` and :math:`\Sigma_2` along the loop,
         :math:`\min \min(|g|, |r - r_\Gamma(\psi)|)` (``singularity_distances``), evaluated on
@@ -666,8 +694,9 @@ def cusp_loop(m, rho1_sq, cusp, *, start_label=None, radius=None, max_step=None,
         or if no loop
         passes its checks: the bound is too small for the wedge to be resolved in floating point
         (a slice just above :math:`4 r_\mathrm{cusp}^2`, or a cusp of a very thin triangle), or
-        the loop comes so close to :math:`\Sigma_2` that its steps would have to be shorter
-        than ``max_step / 1000``. The message says which, and what to try.
+        the loop comes so close to :math:`\Sigma_2` that its steps (which keep those of :math:`g`
+        within ``max_step``) would exceed :data:`~symmetric3rpr.continuation.MAX_SAMPLES`. The
+        message says which, and what to try.
 
     Examples
     --------
