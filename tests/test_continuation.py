@@ -176,3 +176,39 @@ def test_a_single_waypoint_is_the_start():
     psi, r = start_off_gamma(m, 0.3)
     delta, psis, rs = ct.continue_poses(m, m.deltas(psi, r)[None, :], psi, r, 0.01, 1.0)
     assert delta.shape == (1, 2) and psis.tolist() == [psi] and rs.tolist() == [r]
+
+
+@pytest.mark.parametrize("geometry", GEOMETRIES)
+def test_a_slice_bounds_g_per_step_and_carry_step_takes_fewer_samples(geometry):
+    """rho1_sq=c bounds the steps of g = sqrt(c/4 - r^2) (equation (4)) by max_step, as nu= does at
+    a level; carry_step=True keeps the step from one segment to the next. Along a polyline of 64
+    short segments both land on the same solution as the plain continuation, with every bound kept."""
+    m = Manipulator(*geometry)
+    scale = max(m.b, abs(m.d), abs(m.h))
+    psi, r = start_off_gamma(m, 0.3)
+    a = m.deltas(psi, r)
+    t = np.linspace(0.0, 1.0, 65)[:, None]
+    waypoints = a + t * np.array([0.3, -0.2]) * scale**2 + np.sin(np.pi * t) * [0.1 * scale**2, 0.0]
+    max_step = 0.01 * scale
+    _, psi0, r0 = ct.continue_poses(m, waypoints, psi, r, max_step, scale)
+    c = 4.0 * (float(np.max(r0 * r0)) + (0.02 * scale) ** 2)  # g falls to 0.02 scale on the way
+    assert np.max(np.abs(np.diff(np.sqrt(c / 4 - r0 * r0)))) > max_step  # unbounded, g moves faster
+    _, psi1, r1 = ct.continue_poses(m, waypoints, psi, r, max_step, scale, rho1_sq=c)
+    assert np.all(np.abs(np.diff(np.sqrt(c / 4 - r1 * r1))) <= max_step * (1 + 1e-12))
+    _, psi2, r2 = ct.continue_poses(m, waypoints, psi, r, max_step, scale, carry_step=True)
+    assert len(psi2) < len(psi0)
+    for ps, rs in ((psi1, r1), (psi2, r2)):
+        assert np.all(np.abs(np.diff(rs)) <= max_step * (1 + 1e-12))
+        assert np.all(np.abs(np.diff(ps)) * scale <= max_step * (1 + 1e-12))
+        assert np.all(rs > critical_r(m, ps))  # the side of Gamma kept
+        # the same solution at the end (to the convergence of Newton's method, 1e-13 of delta)
+        assert abs(ps[-1] - psi0[-1]) * scale <= 1e-9 * scale and abs(rs[-1] - r0[-1]) <= 1e-9 * scale
+    low = 4.0 * (float(np.min(r0 * r0)) + float(np.max(r0 * r0))) / 2  # below r^2 part of the way
+    with pytest.raises(ct.LevelTooLow, match=r"\brho1_sq\b"):
+        ct.continue_poses(m, waypoints, psi, r, max_step, scale, rho1_sq=low)
+    with pytest.raises(ValueError, match="nu or rho1_sq"):
+        ct.continue_poses(m, waypoints, psi, r, max_step, scale, nu=10.0, rho1_sq=c)
+    with pytest.raises(ValueError, match=r"\brho1_sq\b"):
+        ct.continue_poses(m, waypoints, psi, r, max_step, scale, rho1_sq=-1.0)
+    with pytest.raises(TypeError, match=r"\bcarry_step\b"):
+        ct.continue_poses(m, waypoints, psi, r, max_step, scale, carry_step="yes")

@@ -13,8 +13,11 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from symmetric3rpr import Manipulator, canonical_pose, paper_example
+from symmetric3rpr import loops as lp
 from symmetric3rpr.continuation import MAX_SAMPLES
 from symmetric3rpr.example_plan import paper_example_plan
 from symmetric3rpr.loops import (
@@ -27,7 +30,7 @@ from symmetric3rpr.loops import (
 )
 from symmetric3rpr.planning import PathPlan, plan_scale
 
-from .conftest import pose_distance
+from .conftest import fewer_examples, geometries, pose_distance
 from .segment_replay import replay_segments
 from .test_planning import crossings, newton_step, rho_sq_and_jacobian
 
@@ -545,3 +548,95 @@ def test_refusals():
         loop_solutions("loop")
     with pytest.raises(ValueError, match="plan must be a loop from loops.cusp_loop"):
         loop_solutions(paper_example_plan())
+
+
+# ------------------------------------------- the vectorised searches of a loop's geometry
+# cusp_loop's bisections and minimum searches evaluate many points per NumPy call (loops._narrow,
+# loops._grid_min); here they are checked against the scalar searches they replace, one call per
+# halving or golden-section step, written out again.
+def _bisection(holds, lo, hi):
+    """Scalar bisection to rounding: ``holds`` True at lo, False at hi."""
+    for _ in range(80):
+        mid = 0.5 * (lo + hi)
+        if mid in (lo, hi):
+            break
+        lo, hi = (mid, hi) if holds(mid) else (lo, mid)
+    return lo, hi
+
+
+def _golden(f, a, b, steps=80):
+    """Scalar golden-section search: the least value of f found on [a, b]."""
+    ratio = 0.5 * (math.sqrt(5.0) - 1.0)
+    x1, x2 = b - ratio * (b - a), a + ratio * (b - a)
+    f1, f2 = f(x1), f(x2)
+    for _ in range(steps):
+        if f1 <= f2:
+            b, x2, f2 = x2, x1, f1
+            x1 = b - ratio * (b - a)
+            f1 = f(x1)
+        else:
+            a, x1, f1 = x1, x2, f2
+            x2 = a + ratio * (b - a)
+            f2 = f(x2)
+    return min(f1, f2)
+
+
+def _slice_of(m, cusp, above):
+    """A slice with cusp number ``cusp``: c = 4 r_cusp^2 * above plus a hundredth of plan_scale(m)^2."""
+    r_k = float(m.critical_r(m.cusp_angles()[cusp - 1]))
+    return 4.0 * r_k * r_k * above + 0.01 * plan_scale(m) ** 2
+
+
+@fewer_examples(3)
+@given(geometries(), st.integers(1, 3), st.floats(1.02, 4.0), st.floats(0.02, 0.98))
+def test_branch_points_are_those_of_a_scalar_bisection(m, cusp, above, fraction):
+    """The points of the two branches of C at the cusp at a distance from it (loops._branch_points,
+    35 halvings of the run's samples, both branches in one search) are those of a scalar bisection
+    to rounding, to the width of the package's last bracket times the speed of C there, plus the
+    rounding of Phi's terms (a_i^2, 2 a_i r, of size (plan_scale + |r_Gamma|)^2)."""
+    geo = lp._cusp_slice(m, _slice_of(m, cusp, above), cusp)
+    radius = fraction * geo.limit
+    points = lp._branch_points(m, geo, np.array([radius]))[:, 0]
+    eps = np.finfo(float).eps
+    for (psi, d, _), point in zip(geo.runs, points, strict=True):
+        i = int(np.clip(np.searchsorted(d, radius), 1, len(d) - 1))
+
+        def curve(t):
+            return m.deltas(t, m.critical_r(t))
+
+        lo, hi = _bisection(
+            lambda t: float(np.linalg.norm(curve(t) - geo.point)) < radius, psi[i - 1], psi[i]
+        )
+        expected = curve(hi)
+        width = (psi[i] - psi[i - 1]) * 2.0**-35
+        on_bracket = curve(np.linspace(psi[i - 1], psi[i], 9))
+        chord = np.max(np.abs(np.diff(on_bracket, axis=0)))
+        speed = 2.0 * chord / ((psi[i] - psi[i - 1]) / 8)  # twice the largest chord speed on the bracket
+        size = (plan_scale(m) + float(np.max(np.abs(m.critical_r(psi))))) ** 2
+        tol = speed * width + 64 * eps * size
+        assert np.max(np.abs(point - expected)) <= tol
+        assert abs(float(np.linalg.norm(point - geo.point)) - radius) <= tol
+
+
+@fewer_examples(3)
+@given(geometries(), st.integers(1, 3), st.floats(1.02, 4.0))
+def test_distance_to_s2_is_that_of_a_golden_section_search(m, cusp, above):
+    """The distance from the cusp to S2 (g = 0, Phi(psi, sqrt(c)/2) over a turn) that bounds the
+    loop's radius: the least of the same 12288 samples as cusp_loop's, refined at an interior
+    minimum by 80 scalar golden-section steps, to the rounding of Phi's terms (size
+    (plan_scale + sqrt(c)/2)^2)."""
+    c = _slice_of(m, cusp, above)
+    geo = lp._cusp_slice(m, c, cusp)
+    half = 0.5 * math.sqrt(c)
+
+    def dist(t):
+        return np.linalg.norm(m.deltas(t, half) - geo.point, axis=-1)
+
+    grid = np.linspace(0.0, 2.0 * np.pi, 4 * lp._CURVE_SAMPLES, endpoint=False)
+    values = dist(grid)
+    j = int(np.argmin(values))
+    expected = float(values[j])
+    if 0 < j < len(grid) - 1:
+        expected = min(expected, _golden(lambda t: float(dist(t)), grid[j - 1], grid[j + 1]))
+    size = (plan_scale(m) + half) ** 2
+    assert abs(geo.to_s2 - expected) <= 64 * np.finfo(float).eps * size

@@ -18,7 +18,7 @@ import math
 
 import numpy as np
 
-from ._validation import finite_scalar, last_axis, positive_scalar, takes_manipulator
+from ._validation import finite_scalar, flag, last_axis, positive_scalar, takes_manipulator
 from .coordinates import g_squared_from_nu_unchecked
 
 __all__ = [
@@ -216,6 +216,7 @@ def continue_poses(m, waypoints, psi, r, max_step, scale, nu=None, *, rho1_sq=No
     waypoints, psi, r, max_step, scale, g_squared = _check_inputs(
         m, waypoints, psi, r, max_step, scale, nu, rho1_sq
     )
+    carry_step = flag("carry_step", carry_step)
     # delta is a length squared: the tolerances are relative to the waypoints' and the geometry's
     # (b + |d| + |h|)^2 (not to 1, which at the scale 1e-3 was 1e-7 of delta)
     size = (m.b + abs(m.d) + abs(m.h)) ** 2 + float(np.max(np.abs(waypoints)))
