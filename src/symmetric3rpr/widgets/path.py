@@ -212,18 +212,9 @@ class PathExplorer(Explorer):
             "rho_max": slider("ρ max", min(_STROKE_DEFAULT[1], top), _STROKE_STEP, top, _STROKE_STEP),
             "frame": widgets.IntSlider(value=0, min=0, max=1, description="sample", continuous_update=True),
         }
-        for name in (
-            "start_psi",
-            "start_r",
-            "start_g",
-            "goal_psi",
-            "goal_r",
-            "goal_g",
-            "rho1_sq",
-            "rho_min",
-            "rho_max",
-        ):
-            controls[name].continuous_update = False  # re-plan when the slider is released
+        for control in controls.values():  # every slider but the frame's (an IntSlider)
+            if isinstance(control, widgets.FloatSlider):
+                control.continuous_update = False  # re-plan when the slider is released
         return controls
 
     @staticmethod
