@@ -106,6 +106,7 @@ OVERRIDES = {
     "require_regular": {"pose": GOAL, "name": "pose"},
     "classify_pose": {"pose": GOAL},
     "plan_path": {"nu": OMIT, "limits": OMIT},
+    "continue_poses": {"rho1_sq": OMIT},  # nu or rho1_sq, not both (tests/test_continuation.py: rho1_sq)
     "cusp_loop": {"rho1_sq": 4.0},
     "cusp_loop_table": {"m": ONE_CUSP, "rho1_sq": 0.1},
 }
