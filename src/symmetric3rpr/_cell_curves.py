@@ -28,6 +28,9 @@ def _bisect_boundary(func, a, b, steps=60):
 
     Regula falsi with the Illinois modification: the bracket is kept, and shrinks
     superlinearly, so that a dozen evaluations usually reach rounding; at most ``steps``.
+    A step is kept at least the final tolerance away from both ends (as in Dekker's and
+    Brent's methods): once an end is within rounding of the zero, the next step lands just
+    across it and closes the bracket, instead of the other end creeping toward it.
     """
     a, b = np.array(a, dtype=float), np.array(b, dtype=float)
     fa, fb = func(a), func(b)
@@ -35,7 +38,12 @@ def _bisect_boundary(func, a, b, steps=60):
     for _ in range(steps):
         with np.errstate(invalid="ignore", divide="ignore"):
             x = np.where(fb != fa, b - fb * (b - a) / (fb - fa), 0.5 * (a + b))
-        x = np.where((x > np.minimum(a, b)) & (x < np.maximum(a, b)), x, 0.5 * (a + b))
+        lo, hi = np.minimum(a, b), np.maximum(a, b)
+        x = np.where(np.isfinite(x), x, 0.5 * (a + b))
+        room = 1.5 * np.finfo(float).eps * (1.0 + np.abs(a))  # within the final tolerance below
+        # past an end only by rounding (the ends' values have opposite signs): just inside it
+        bracketed = (hi - lo > 4.0 * room) & ((fa <= 0) != (fb <= 0))
+        x = np.where(bracketed, np.clip(x, lo + room, hi - room), 0.5 * (a + b))
         fx = func(x)
         low = fx <= 0
         fb = np.where(low & (side == 1), 0.5 * fb, fb)  # the same end kept twice: halve it
@@ -48,11 +56,19 @@ def _bisect_boundary(func, a, b, steps=60):
     return 0.5 * (a + b)
 
 
-def _refined_extrema(func, s, f, step, small=None):
-    """Local extrema of a periodic sampled function, located by golden-section search.
+_EXTREMUM_GRID = 63  # points of each bracket evaluated in one round of _refined_extrema
+_EXTREMUM_ROUNDS = 7  # rounds: the bracket shrinks by (G + 1) / 2 = 32 a round, to 3e-11 of the step
 
-    One evaluation a round (the interior point kept from the previous round), 45 rounds: the
-    extremum to about 1e-9 of the sampling step, its value to rounding.
+
+def _refined_extrema(func, s, f, step, small=None):
+    """Local extrema of a periodic sampled function, located by a grid search in their brackets.
+
+    Each extremum of the samples is bracketed by its neighbours, ``[s - step, s + step]``; a
+    round evaluates ``func`` once, at ``_EXTREMUM_GRID`` points of every bracket together, and
+    keeps the two grid intervals on either side of the best point (the bracket shrinks 32-fold).
+    After ``_EXTREMUM_ROUNDS`` rounds the extremum is located to about 3e-11 of the sampling
+    step (golden-section search needed 45 rounds, one evaluation each, for 1e-9), its value to
+    rounding.
     """
     fp, fn = np.roll(f, 1), np.roll(f, -1)
     is_max = (f >= fp) & (f >= fn)
@@ -63,20 +79,14 @@ def _refined_extrema(func, s, f, step, small=None):
         return np.empty(0), np.empty(0, dtype=bool)
     sign = np.where(is_max[idx], -1.0, 1.0)  # minimise sign * func
     a, b = s[idx] - step, s[idx] + step
-    ratio = (np.sqrt(5.0) - 1.0) / 2.0
-    x1, x2 = b - ratio * (b - a), a + ratio * (b - a)
-    f1, f2 = sign * func(x1), sign * func(x2)
-    for _ in range(45):
-        lower = f1 < f2  # the minimum is in [a, x2]
-        a, b = np.where(lower, a, x1), np.where(lower, x2, b)
-        new = np.where(lower, b - ratio * (b - a), a + ratio * (b - a))
-        fnew = sign * func(new)
-        x1, x2, f1, f2 = (
-            np.where(lower, new, x2),
-            np.where(lower, x1, new),
-            np.where(lower, fnew, f2),
-            np.where(lower, f1, fnew),
-        )
+    frac = np.linspace(0.0, 1.0, _EXTREMUM_GRID + 2)
+    rows = np.arange(idx.size)
+    for _ in range(_EXTREMUM_ROUNDS):
+        grid = a[:, None] + (b - a)[:, None] * frac[None, :]
+        values = sign[:, None] * func(grid.ravel()).reshape(grid.shape)
+        values = np.where(np.isnan(values), np.inf, values)  # NaN: never the best point
+        j = np.clip(np.argmin(values, axis=1), 1, _EXTREMUM_GRID)
+        a, b = grid[rows, j - 1], grid[rows, j + 1]
     return 0.5 * (a + b), is_max[idx]
 
 
@@ -846,13 +856,13 @@ def _near_zero_extrema(dist, f, s, step, big, change):
     if jm.size:
         sign = np.where(f[jm, im] > 0, 1.0, -1.0)
         lo, hi = s[im] - step, s[im] + step
-        ratio = (np.sqrt(5.0) - 1.0) / 2.0
-        both = np.concatenate([jm, jm])
-        for _ in range(30):  # golden section on sign * distance (to 1e-6 of the step), one call a round
-            x1, x2 = hi - ratio * (hi - lo), lo + ratio * (hi - lo)
-            f1, f2 = np.split(dist(np.concatenate([x1, x2]), both), 2)
-            lower = sign * f1 < sign * f2
-            lo, hi = np.where(lower, lo, x1), np.where(lower, x2, hi)
+        frac = np.linspace(0.0, 1.0, _EXTREMUM_GRID + 2)
+        rows, line_of = np.arange(jm.size), np.repeat(jm, frac.size)
+        for _ in range(5):  # a grid search on sign * distance (to 3e-8 of the step), one call a round
+            grid = lo[:, None] + (hi - lo)[:, None] * frac[None, :]
+            values = sign[:, None] * dist(grid.ravel(), line_of).reshape(grid.shape)
+            k = np.clip(np.argmin(np.where(np.isnan(values), np.inf, values), axis=1), 1, _EXTREMUM_GRID)
+            lo, hi = grid[rows, k - 1], grid[rows, k + 1]
         ext = 0.5 * (lo + hi)
         value = dist(ext, jm)
         touch = np.abs(value) <= 1e-12 * big[jm]
@@ -878,7 +888,7 @@ def _line_meets(branch, b, segments, size, n=720):
     The zeros of the signed distance from the branch to each line through ``p`` and ``q``,
     all lines at once: sampled at ``n`` points per period, every sign change bisected to
     rounding (:func:`_bisect_boundary`), and every local minimum of the distance's size
-    within a hundredth of its largest value located by golden-section search, where an
+    within a hundredth of its largest value located by a grid search (:func:`_near_zero_extrema`), where an
     extremum within rounding of 0 (:math:`10^{-12}` of the largest value) is a tangency, a
     vertex of both (:math:`S_2` touches every line :math:`\rho_i^2 = 0`, on which
     :math:`\rho_i^2 = 4(r - a_i)^2` is a square), and one past 0 a pair of zeros between two
