@@ -203,10 +203,8 @@ def draw_loop_margins(ax, solutions, *, fontsize=9, legend=True):
 
     Parameters
     ----------
-    ax : matplotlib.axes.Axes
-    solutions : LoopSolutions
-    fontsize : float
-    legend : bool
+    ax, solutions, fontsize, legend
+        As for :func:`draw_loop_solutions`.
 
     Returns
     -------
