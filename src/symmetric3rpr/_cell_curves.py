@@ -58,19 +58,14 @@ def _bisect_boundary(func, a, b, steps=60):
     return 0.5 * (a + b)
 
 
-_EXTREMUM_GRID = 63  # points of each bracket evaluated in one round of _refined_extrema
-_EXTREMUM_ROUNDS = 7  # rounds: the bracket shrinks by (G + 1) / 2 = 32 a round, to 3e-11 of the step
+_EXTREMUM_GRID = 63  # points of each bracket evaluated in one round of _near_zero_extrema
 
 
 def _refined_extrema(func, s, f, step, small=None):
-    """Local extrema of a periodic sampled function, located by a grid search in their brackets.
+    """Local extrema of a periodic sampled function, located by golden-section search.
 
-    Each extremum of the samples is bracketed by its neighbours, ``[s - step, s + step]``; a
-    round evaluates ``func`` once, at ``_EXTREMUM_GRID`` points of every bracket together, and
-    keeps the two grid intervals on either side of the best point (the bracket shrinks 32-fold).
-    After ``_EXTREMUM_ROUNDS`` rounds the extremum is located to about 3e-11 of the sampling
-    step (golden-section search needed 45 rounds, one evaluation each, for 1e-9), its value to
-    rounding.
+    One evaluation a round (the interior point kept from the previous round), 45 rounds: the
+    extremum to about 1e-9 of the sampling step, its value to rounding.
     """
     fp, fn = np.roll(f, 1), np.roll(f, -1)
     is_max = (f >= fp) & (f >= fn)
@@ -81,14 +76,20 @@ def _refined_extrema(func, s, f, step, small=None):
         return np.empty(0), np.empty(0, dtype=bool)
     sign = np.where(is_max[idx], -1.0, 1.0)  # minimise sign * func
     a, b = s[idx] - step, s[idx] + step
-    frac = np.linspace(0.0, 1.0, _EXTREMUM_GRID + 2)
-    rows = np.arange(idx.size)
-    for _ in range(_EXTREMUM_ROUNDS):
-        grid = a[:, None] + (b - a)[:, None] * frac[None, :]
-        values = sign[:, None] * func(grid.ravel()).reshape(grid.shape)
-        values = np.where(np.isnan(values), np.inf, values)  # NaN: never the best point
-        j = np.clip(np.argmin(values, axis=1), 1, _EXTREMUM_GRID)
-        a, b = grid[rows, j - 1], grid[rows, j + 1]
+    ratio = (np.sqrt(5.0) - 1.0) / 2.0
+    x1, x2 = b - ratio * (b - a), a + ratio * (b - a)
+    f1, f2 = sign * func(x1), sign * func(x2)
+    for _ in range(45):
+        lower = f1 < f2  # the minimum is in [a, x2]
+        a, b = np.where(lower, a, x1), np.where(lower, x2, b)
+        new = np.where(lower, b - ratio * (b - a), a + ratio * (b - a))
+        fnew = sign * func(new)
+        x1, x2, f1, f2 = (
+            np.where(lower, new, x2),
+            np.where(lower, x1, new),
+            np.where(lower, fnew, f2),
+            np.where(lower, f1, fnew),
+        )
     return 0.5 * (a + b), is_max[idx]
 
 
