@@ -17,6 +17,22 @@ from symmetric3rpr.singularities import critical_r, cusp_angles
 DIGITS = 60
 
 
+def paper_cubic(b, d, h, d2, d3):
+    """The coefficients of (9) in t = tan psi, highest first, written out from the paper: in the
+    number type of the arguments (floats, fractions, sympy rationals), independent of the package."""
+    return (
+        d2 * h,
+        b * h * h - b * d3 + d2 * d,
+        2 * b * d * h - b * b * h + d2 * h,
+        -b * d3 + d2 * d + b * d * d - b * b * d,
+    )
+
+
+def cubic_discriminant(c3, c2, c1, c0):
+    """The discriminant of c3 t^3 + c2 t^2 + c1 t + c0 (of its homogeneous form when c3 = 0)."""
+    return 18 * c3 * c2 * c1 * c0 - 4 * c2**3 * c0 + c2**2 * c1**2 - 4 * c3 * c1**3 - 27 * c3**2 * c0**2
+
+
 def _mp(q):
     return mp.mpf(q.numerator) / q.denominator
 
@@ -35,11 +51,8 @@ def exact_solutions(m, rho_sq):
     b, d, h = Fraction(m.b), Fraction(m.d), Fraction(m.h)
     r1, r2, r3 = (Fraction(float(v)) for v in rho_sq)
     d2, d3 = (r2 - r1) / 4, (r3 - r1) / 4
-    common = d2 * d - b * d3
-    p3, p2 = d2 * h, common + b * h * h
-    p1, p0 = d2 * h + 2 * b * d * h - b * b * h, common + b * d * d - b * b * d
-    # the discriminant of p3 t^3 + p2 t^2 + p1 t + p0 (of its homogeneous form when p3 = 0)
-    disc = 18 * p3 * p2 * p1 * p0 - 4 * p2**3 * p0 + p2**2 * p1**2 - 4 * p3 * p1**3 - 27 * p3**2 * p0**2
+    p3, p2, p1, p0 = paper_cubic(b, d, h, d2, d3)
+    disc = cubic_discriminant(p3, p2, p1, p0)
     if disc == 0:
         raise ValueError("the joint point is exactly on C")
     with mp.workdps(DIGITS):
@@ -114,14 +127,6 @@ def exactly_inside_deltoid(m, delta):
     flags = []
     for d2, d3 in np.reshape(delta, (-1, 2)):
         d2, d3 = Fraction(float(d2)), Fraction(float(d3))
-        c3, c2 = d2 * h, b * h * h - b * d3 + d2 * d
-        c1, c0 = 2 * b * d * h - b * b * h + d2 * h, -b * d3 + d2 * d + b * d * d - b * b * d
-        disc = (
-            18 * c3 * c2 * c1 * c0
-            - 4 * c2**3 * c0
-            + c2 * c2 * c1 * c1
-            - 4 * c3 * c1**3
-            - 27 * c3 * c3 * c0 * c0
-        )
+        disc = cubic_discriminant(*paper_cubic(b, d, h, d2, d3))
         flags.append(disc > 0)
     return np.reshape(flags, np.shape(delta)[:-1])

@@ -16,6 +16,7 @@ from symmetric3rpr.cells import section_cells
 from symmetric3rpr.surfaces import lowest_nu
 
 from .conftest import fewer_examples, geometries
+from .kinematics_support import paper_cubic
 from .test_cells import _check_cells, _section_joint
 
 
@@ -27,12 +28,7 @@ def _cubic_roots(m, delta, double=False):
     """
     b, d, h = m.b, m.d, m.h
     d2, d3 = delta
-    coeffs = [
-        d2 * h,
-        b * h * h - b * d3 + d2 * d,
-        2 * b * d * h - b * b * h + d2 * h,
-        -b * d3 + d2 * d + b * d * d - b * b * d,
-    ]
+    coeffs = paper_cubic(b, d, h, d2, d3)
     roots = np.roots(coeffs)
     psi = np.arctan(roots[np.abs(roots.imag) <= (1e-3 if double else 1e-6) * (1 + np.abs(roots))].real)
     if abs(coeffs[0]) < 1e-14 * max(map(abs, coeffs)):  # degree drop: psi = pi/2 is a root

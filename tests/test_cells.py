@@ -24,6 +24,7 @@ from symmetric3rpr.singularities import critical_r
 from symmetric3rpr.surfaces import lowest_nu
 
 from .conftest import geometries
+from .kinematics_support import paper_cubic
 
 
 def roots_count(m, rho):
@@ -34,13 +35,7 @@ def roots_count(m, rho):
     """
     b, d, h = m.b, m.d, m.h
     d2, d3 = (rho[1] - rho[0]) / 4, (rho[2] - rho[0]) / 4
-    coeffs = [
-        d2 * h,
-        b * h * h - b * d3 + d2 * d,
-        2 * b * d * h - b * b * h + d2 * h,
-        -b * d3 + d2 * d + b * d * d - b * b * d,
-    ]
-    roots = np.roots(coeffs)
+    roots = np.roots(paper_cubic(b, d, h, d2, d3))
     count, margin = 0, np.inf
     for i in range(len(roots)):  # a near-double root: a point near S1
         for j in range(i):
@@ -732,11 +727,7 @@ def exact_count(m, rho, digits=50):
     d2, d3 = (r2 - r1) / 4, (r3 - r1) / 4
     t = sympy.Symbol("t")
     poly = sympy.Poly(
-        d2 * h * t**3
-        + (b * h * h - b * d3 + d2 * d) * t**2
-        + (2 * b * d * h - b * b * h + d2 * h) * t
-        + (-b * d3 + d2 * d + b * d * d - b * b * d),
-        t,
+        sum(c * t**k for c, k in zip(paper_cubic(b, d, h, d2, d3), (3, 2, 1, 0), strict=True)), t
     )
     with mpmath.workdps(digits + 10):
         angles = [
