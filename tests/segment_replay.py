@@ -4,7 +4,8 @@ Every straight joint segment between two samples is followed from the pose at it
 ``pieces`` equal sub-steps by Newton's method on the leg lengths (4)-(6), written out again here
 (Cramer's rule, vectorised over the segments). At every sub-step the pose must exist (Newton
 converges to rounding), and g and r - r_Gamma(psi), the two factors of det J (Section III), must
-keep their signs; at the end of the segment the pose must be the next sample's pose. Fixed equal
+keep their signs; at the end of the segment the pose must be the next sample's pose (to rounding,
+or to the pose's conditioning where J is nearly singular: :func:`_end_tolerance`). Fixed equal
 sub-steps, unlike the adaptive ones of symmetric3rpr.segments.
 """
 
@@ -65,5 +66,19 @@ def replay_segments(m, rho_sq, poses, pieces=16):
         ok &= (g1 == g0) & (d1 == d0)
         least = min(least, float(np.min(det(x), initial=np.inf)))
     scale = max(m.b, abs(m.d), abs(m.h))
-    ok &= np.max(np.abs(x - poses[1:]) * [scale, 1, 1], axis=1) <= 1e-7 * (scale + np.max(np.abs(poses)))
+    ok &= np.max(np.abs(x - poses[1:]) * [scale, 1, 1], axis=1) <= _end_tolerance(m, poses, tol, scale)
     return ok, least
+
+
+def _end_tolerance(m, poses, tol, scale):
+    """How far the replay's end may be from the next sample: 1e-7 of the poses' size, or the pose
+    error that legs known to ``tol`` leave (tol times the row sums of |J^-1|, its conditioning),
+    whichever is larger: two poses whose legs agree to rounding can differ by more when J is
+    nearly singular, as far out in r for thin triangles (legs 3,000 times h). The second never
+    beyond a tenth of the segment's own move, so that an end on another solution still fails."""
+    ends, weight = poses[1:], np.array([scale, 1.0, 1.0])
+    _, jac = _legs_and_jacobian(m, ends)
+    inverse = np.stack([_solve3(jac, np.broadcast_to(np.eye(3)[k], ends.shape)) for k in range(3)], -1)
+    spread = np.nan_to_num(tol * np.max(np.abs(inverse) @ np.ones(3) * weight, axis=1), nan=0.0)
+    move = np.max(np.abs(np.diff(poses, axis=0)) * weight, axis=1)
+    return np.maximum(1e-7 * (scale + np.max(np.abs(poses))), np.minimum(spread, 0.1 * move))
