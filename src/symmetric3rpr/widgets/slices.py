@@ -179,7 +179,7 @@ class SliceExplorer(Explorer):
         return f"{kind} {level:.3g}: {len(cells)} cells ({listed} solutions)"
 
     def update(self):
-        """Compute and redraw (:meth:`Explorer.update`); where a raster stands for cells, wait for rest.
+        """Compute and redraw (``Explorer.update``); where a raster stands for cells, wait for rest.
 
         On a running event loop the cells are computed (:meth:`settle`) ``REST_SECONDS`` after
         the last update, each update putting that moment back.
