@@ -361,17 +361,11 @@ def wrap(text, width):
 
 def slider(description, value, lo, hi, step, fmt=".2f"):
     """A FloatSlider of the explorers' look."""
-    return widgets.FloatSlider(
-        value=value,
-        min=lo,
-        max=hi,
-        step=step,
-        description=description,
-        readout_format=fmt,
-        continuous_update=True,
-        style={"description_width": "initial"},
-        layout=widgets.Layout(width="260px"),
-    )
+    control = widgets.FloatSlider(value=value, min=lo, max=hi, step=step, description=description)
+    control.readout_format, control.continuous_update = fmt, True
+    control.style.description_width = "initial"
+    control.layout.width = "260px"
+    return control
 
 
 def player(explorer, frame_values, interval):
