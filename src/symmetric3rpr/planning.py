@@ -566,8 +566,11 @@ def _route_plan(m, start, goal, margin, nu, steps, asp):
 
 
 def _plan_of(m, ends, poses, rho_sq, phase, **fields):
-    """The PathPlan of ``poses`` at ``rho_sq``: its planes, levels and labels, and the ``fields`` given."""
+    """The PathPlan of ``poses`` at ``rho_sq``: its planes, levels and labels, and the ``fields`` given
+    (``nu`` by default the highest level of the samples)."""
     start, goal = ends
+    nu_samples = nu_delta_from_joint(rho_sq)[0]
+    fields.setdefault("nu", float(np.max(nu_samples)))
     return PathPlan(
         manipulator=m,
         start=start,
@@ -575,7 +578,7 @@ def _plan_of(m, ends, poses, rho_sq, phase, **fields):
         rho_sq=rho_sq,
         poses=poses,
         delta=m.deltas(poses[:, 0], poses[:, 1]),
-        nu_samples=nu_delta_from_joint(rho_sq)[0],
+        nu_samples=nu_samples,
         phase=phase.astype(int),
         labels=np.asarray(assembly_mode_label(m, poses[:, 0], poses[:, 1], poses[:, 2])),
         **fields,
@@ -774,7 +777,6 @@ def _plan_in_stroke(m, start, goal, limits, margin, nu, max_step):
         poses,
         rho_sq,
         phase,
-        nu=float(np.max(nu_delta_from_joint(rho_sq)[0])),
         waypoints=m.deltas(poses[corners, 0], poses[corners, 1]),
         start_label=int(assembly_mode_label(m, *start)),
         goal_label=int(assembly_mode_label(m, *goal)),
