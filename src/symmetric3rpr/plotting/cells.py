@@ -37,7 +37,7 @@ from ..singularities import deltoid
 from ..surfaces import s2_section_r, s2_slice
 from .draw import draw_nu_section, draw_slice
 from .labels import clearance, thin
-from .style import CUSP_COLOR, S1_COLOR, S2_COLOR, check_axes, geometry_text, new_figure
+from .style import CUSP_COLOR, S1_COLOR, S2_COLOR, centred_text, check_axes, geometry_text, new_figure
 
 __all__ = [
     "CELL_COUNT_COLORS",
@@ -184,17 +184,7 @@ def _write_labels(ax, cells, fontsize, callouts):
             half = ((0.3 * width + 0.3) * fontsize * per_x, (0.6 * lines + 0.2) * fontsize * per_y)
             at = next((q for q in points if _fits(cell, q, *half)), None)
             if at is not None:
-                written[i] = ax.text(
-                    at[0],
-                    at[1],
-                    shown,
-                    ha="center",
-                    va="center",
-                    fontsize=fontsize,
-                    zorder=7,
-                    gid=f"cell{i}",
-                    linespacing=1.1,
-                )
+                written[i] = centred_text(ax, at, shown, fontsize, zorder=7, gid=f"cell{i}", linespacing=1.1)
                 break
         if i not in written and callouts:
             outside.append((i, text, point))

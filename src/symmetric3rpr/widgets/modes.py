@@ -135,14 +135,8 @@ class AssemblyModeExplorer(Explorer):
             )
             centre = m.platform(*s["pose"]).mean(axis=0)
             tag = "S" if s["aspect"] is None else f"{s['label']}{'+' if s['aspect'] > 0 else '−'}"
-            ax.text(
-                *centre,
-                tag,
-                ha="center",
-                va="center",
-                fontsize=9,
-                fontweight="bold" if s["current"] else "normal",
-                color=colour,
+            plotting.style.centred_text(
+                ax, centre, tag, 9, fontweight="bold" if s["current"] else "normal", color=colour
             )
         ax.set_title(f"{len(solutions)} assembly modes at these leg lengths", fontsize=10)
         plural = "" if len(solutions) == 1 else "s"
