@@ -51,6 +51,31 @@ def test_finite_array_and_scalar():
         finite_scalar("x", [1.0, 2.0])
 
 
+@pytest.mark.parametrize(
+    "value",
+    [0.0, -0.0, 2.5, -1e-300, 5e-324, MAX_ABS, -MAX_ABS, np.float64(3.25), 0, -7, 2**70, 10**100, -(10**100)],
+)
+def test_plain_numbers_take_the_short_way_to_the_same_result(value):
+    """A Python float, int or NumPy float64 (finite_array's short way) gives what the same number
+    inside a list gives (the general way): a new 0-d float64 array of the same value."""
+    out = finite_array("x", value)
+    assert isinstance(out, np.ndarray) and out.dtype == np.float64 and out.shape == ()
+    general = finite_array("x", [value])[0]
+    assert out == general and np.signbit(out) == np.signbit(general)
+
+
+@pytest.mark.parametrize(
+    ("value", "rule"),
+    [(np.nan, "finite"), (np.inf, "finite"), (-np.inf, "finite"), (1e101, "at most"), (10**101, "at most")],
+)
+def test_plain_numbers_outside_the_rule_are_refused_as_before(value, rule):
+    for given in (value, [value]):  # the short way and the general way: the same rule
+        with pytest.raises(ValueError, match=f"x must be {rule}"):
+            finite_array("x", given)
+    with pytest.raises(TypeError, match="x must be a real number"):
+        finite_array("x", True)  # a bool is not an int here
+
+
 def test_last_axis():
     assert last_axis("p", np.zeros((4, 3)), 3).shape == (4, 3)
     for bad in (1.0, [1.0, 2.0], np.zeros((3, 2))):

@@ -55,6 +55,7 @@ def _type_error(name, value, what=None):
 
 
 _NOT_REAL = (str, bytes, bool, np.bool_, complex, np.complexfloating)
+_PLAIN_NUMBERS = (float, int, np.float64)  # exactly these types (a bool is not an int here)
 
 
 def _bad_item(value, depth=0):
@@ -85,9 +86,11 @@ def finite_array(name: str, value, max_abs: float = MAX_ABS) -> np.ndarray:
     NaN, infinities and values beyond ``max_abs``. The result is a new array (the caller's
     array is never modified through it).
     """
+    if type(value) in _PLAIN_NUMBERS and -max_abs <= value <= max_abs:  # a plain number, no array to walk
+        return np.array(float(value))  # (NaN and infinities fail the test: the general path's messages)
     if type(value) is np.ndarray and value.dtype == np.float64:  # the common case, checked at once
         arr = value.copy()
-        top = float(np.max(np.abs(arr))) if arr.size else 0.0  # NaN if any is NaN
+        top = float(np.abs(arr).max()) if arr.size else 0.0  # NaN if any is NaN
         if top <= max_abs:
             return arr
         if not np.all(np.isfinite(arr)):
