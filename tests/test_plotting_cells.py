@@ -377,9 +377,11 @@ def test_count_raster_is_the_exact_count_at_each_pixel_centre(m, kind, above, se
     assert np.array_equal(counts < 0, ~inside)
     image = next(im for im in ax.images if im.get_gid() == "count-raster")
     rgba = np.asarray(image.get_array())
-    assert np.all(rgba[~inside][:, 3] == 0.0)  # outside the joint space: transparent
-    for n in np.unique(counts[inside]):
-        assert np.allclose(rgba[counts == n], mcolors.to_rgba(pc.CELL_COUNT_COLORS[int(n)]))
+    assert rgba.dtype == np.uint8  # 8-bit RGBA, as Agg draws it
+    assert np.all(rgba[~inside][:, 3] == 0)  # outside the joint space: transparent
+    for n in np.unique(counts[inside]):  # the colour of the count, to the nearest of 256 levels
+        colour = np.array(mcolors.to_rgba(pc.CELL_COUNT_COLORS[int(n)]))
+        assert np.all(np.abs(rgba[counts == n] / 255.0 - colour) <= 0.5 / 255.0)
     w_c = float(np.max(np.ptp(deltoid(m, 721), axis=0)))
     rng = np.random.default_rng(seed)
     rows, cols = np.nonzero(inside)

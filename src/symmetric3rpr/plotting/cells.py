@@ -372,10 +372,10 @@ def draw_count_raster(ax, m, kind, level, *, pixels=RASTER_PIXELS):
     inside = np.all(joint >= 0.0, axis=-1)
     counts = np.full((ny, nx), -1, dtype=int)
     counts[inside] = solution_count(m, joint[inside])
-    table = np.zeros((7, 4))
+    table = np.zeros((7, 4), dtype=np.uint8)  # 8-bit RGBA: what Agg draws, without a float image to convert
     for n, colour in CELL_COUNT_COLORS.items():
-        table[n] = mcolors.to_rgba(colour)
-    rgba = np.where(inside[..., None], table[np.maximum(counts, 0)], 0.0)
+        table[n] = np.round(255.0 * np.array(mcolors.to_rgba(colour)))
+    rgba = np.where(inside[..., None], table[np.maximum(counts, 0)], np.uint8(0))
     ax.imshow(
         rgba,
         origin="lower",
