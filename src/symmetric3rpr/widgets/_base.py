@@ -26,6 +26,7 @@ import time
 from collections import OrderedDict
 
 import ipywidgets as widgets
+import matplotlib
 import numpy as np
 from IPython.display import HTML, display
 from matplotlib import ft2font
@@ -193,6 +194,8 @@ class Explorer:
         TextCachingCanvas(self.figure)
         self.axes = self._make_axes(self.figure)
         for ax in self.axes:  # few ticks: text is most of the cost of a redraw
+            # a fixed title height (no axis on top to clear): no search for it at each draw
+            ax.set_title("", y=1.0)
             for axis in (ax.xaxis, ax.yaxis):
                 if isinstance(axis.get_major_locator(), MaxNLocator):
                     axis.get_major_locator().set_params(nbins=4)
@@ -418,12 +421,11 @@ class TextCachingRenderer(RendererAgg):
         # docstring inherited
         if ismath or not _CACHE_API:
             return super().draw_text(gc, x, y, s, prop, angle, ismath=ismath, mtext=mtext)
-        font = self._prepare_font(prop)
         features = mtext.get_fontfeatures() if mtext is not None else None
         language = mtext.get_language() if mtext is not None else None
         flags = get_hinting_flag()
         key = (
-            font,
+            _font_key(prop),
             prop.get_size_in_points(),
             self.dpi,
             s,
@@ -435,8 +437,8 @@ class TextCachingRenderer(RendererAgg):
         )
         glyphs = _TEXT_CACHE.get(key)
         if glyphs is None:
-            glyphs = self._render_string(font, key, features, language)
-            _TEXT_CACHE[key] = glyphs
+            glyphs = self._render_string(self._prepare_font(prop), key, features, language)
+            _TEXT_CACHE[(_font_key(prop.copy()), *key[1:])] = glyphs  # a copy: the text's own may change
             while len(_TEXT_CACHE) > TEXT_CACHE_SIZE:  # the oldest first
                 _TEXT_CACHE.popitem(last=False)
         else:
@@ -449,10 +451,10 @@ class TextCachingRenderer(RendererAgg):
     def _get_font_height_metrics(self, prop):
         """The ascent, descent and line gap of ``prop``'s font in pixels, as :class:`matplotlib.text.Text`
         computes them from the font's tables (OS/2, else hhea), kept by font and size."""
-        font = self._prepare_font(prop)  # matplotlib's own lookup of the font (it keeps its fonts)
-        key = (font, prop.get_size_in_points(), self.dpi)
+        key = (_font_key(prop), prop.get_size_in_points(), self.dpi)
         metrics = _FONT_METRICS.get(key)
         if metrics is None:
+            font = self._prepare_font(prop)  # matplotlib's own lookup of the font (it keeps its fonts)
             metrics = (None, None, None)
             for table_name, gap, ascent, descent in (
                 ("OS/2", "sTypoLineGap", "sTypoAscender", "sTypoDescender"),
@@ -465,7 +467,7 @@ class TextCachingRenderer(RendererAgg):
                     )
                     metrics = (table[ascent] * scale, -table[descent] * scale, table[gap] * scale)
                     break
-            _FONT_METRICS[key] = metrics
+            _FONT_METRICS[(_font_key(prop.copy()), *key[1:])] = metrics
         return metrics
 
     def _render_string(self, font, key, features, language):
@@ -490,6 +492,15 @@ class TextCachingRenderer(RendererAgg):
         return glyphs
 
 
+_FONT_RC = ("font.serif", "font.sans-serif", "font.cursive", "font.fantasy", "font.monospace")
+
+
+def _font_key(prop):
+    """What picks the font of ``prop``: the properties and the families of the rcParams, as
+    matplotlib's own cache of ``findfont`` keys it (so a kept string skips the font lookup)."""
+    return prop, tuple(tuple(matplotlib.rcParams[name]) for name in _FONT_RC)
+
+
 class TextCachingCanvas(FigureCanvasAgg):
     """An Agg canvas that draws with :class:`TextCachingRenderer` (the explorers' figures)."""
 
@@ -504,9 +515,16 @@ class TextCachingCanvas(FigureCanvasAgg):
 
 
 def encode_png(rgba):
-    """PNG bytes of an RGBA buffer (fast compression: the images are small and short-lived)."""
+    """PNG bytes of an RGBA buffer (fast compression: the images are small and short-lived).
+
+    An opaque buffer (every alpha 255, as an explorer's figure with its white face) is encoded as
+    RGB: the same picture, a quarter fewer bytes to compress (about 25% faster).
+    """
     from PIL import Image  # optional heavy import, only for the blitted path explorer
 
+    pixels = np.asarray(rgba)
+    if pixels.ndim == 3 and pixels.shape[-1] == 4 and bool((pixels[..., 3] == 255).all()):
+        pixels = pixels[..., :3]
     buffer = io.BytesIO()
-    Image.fromarray(np.asarray(rgba)).save(buffer, format="png", compress_level=1)
+    Image.fromarray(pixels).save(buffer, format="png", compress_level=1)
     return buffer.getvalue()

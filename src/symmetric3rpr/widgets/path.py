@@ -252,8 +252,6 @@ class PathExplorer(Explorer):
     def _make_axes(self, fig):
         axes = fig.subplots(1, 3, gridspec_kw={"width_ratios": [1.0, 1.0, 1.1]})
         fig.subplots_adjust(left=0.05, right=0.98, bottom=0.13, top=0.86, wspace=0.3)
-        for ax in axes:  # a fixed title height (no axis on top to clear): no search at each draw
-            ax.set_title("", y=1.0)
         return list(axes)
 
     def _start_and_goal(self, values):
