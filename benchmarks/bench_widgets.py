@@ -22,8 +22,12 @@ controls); and warm.
 The explorers draw with widgets._base.TextCachingCanvas (the glyphs of the strings drawn are kept);
 the last rows compare it with matplotlib's own Agg canvas, on two explorers updated in turn.
 
+The verdict at the end says whether every row printed is under the budget, by wall and by CPU 95th
+percentile, and names the rows over it (the cells in every update and at rest included; the
+baseline rows of Agg's own text, not the package's drawing, are left out).
+
 Run with `make bench` or `.venv/bin/python benchmarks/bench_widgets.py [N] [--strict]` (with
---strict the exit status is 1 if an explorer misses the budget).
+--strict the exit status is 1 if a row's wall p95 misses the budget).
 """
 
 from __future__ import annotations
@@ -107,15 +111,34 @@ def _one_update(explorer, name, value, cold):
     return spent
 
 
-def report(name, times, cpu):
+ROWS = []  # (name, wall p95, CPU p95) of every row reported: the verdict at the end is taken from them
+
+
+def report(name, times, cpu, counted=True):
+    """Print a row; ``counted=False`` for a baseline row (not the package's code), left out of the verdict."""
     median, p95 = np.median(times), np.percentile(times, 95)
+    cpu_p95 = np.percentile(cpu, 95)
     verdict = "under" if p95 < BUDGET else "OVER"
     print(
         f"{name:36s} n={len(times):3d}  wall median {1e3 * median:6.1f} ms  p95 {1e3 * p95:6.1f} ms  "
         f"{verdict} {1e3 * BUDGET:.0f} ms  | CPU median {1e3 * np.median(cpu):6.1f} ms  "
-        f"p95 {1e3 * np.percentile(cpu, 95):6.1f} ms"
+        f"p95 {1e3 * cpu_p95:6.1f} ms{'' if cpu_p95 < BUDGET else '  CPU OVER'}"
     )
+    if counted:
+        ROWS.append((name, float(p95), float(cpu_p95)))
     return p95 < BUDGET
+
+
+def verdict():
+    """Print whether every row reported is within the budget, by wall and by CPU p95, naming those
+    over it; True if every row's wall p95 is under the budget."""
+    for kind, k in (("wall", 1), ("CPU", 2)):
+        over = [f"{row[0]} ({1e3 * row[k]:.0f} ms)" for row in ROWS if not row[k] < BUDGET]
+        print(
+            f"every row under the {1e3 * BUDGET:.0f} ms budget ({kind} p95): "
+            + ("yes" if not over else f"no, {len(over)} of {len(ROWS)} over: " + "; ".join(over))
+        )
+    return all(row[1] < BUDGET for row in ROWS)
 
 
 def main(n=60):
@@ -220,10 +243,9 @@ def slice_shading(n=60):
             if rest:
                 del rest[-len(values) - 2 : -len(values)], rest_cpu[-len(values) - 2 : -len(values)]
             explorer.controls[control].value = start
-        under = report(name, np.array(times), np.array(cpu))
-        ok &= under or not options.get("shade_cells", True) or options.get("cells_at_rest") is False
+        ok &= report(name, np.array(times), np.array(cpu))
         if rest:
-            report("slice, cells shaded: at rest", np.array(rest), np.array(rest_cpu))
+            ok &= report("slice, cells shaded: at rest", np.array(rest), np.array(rest_cpu))
     return ok
 
 
@@ -253,7 +275,7 @@ def compare_text(n, old, stroke_names):
         cold = hasattr(new, "forget_plans")
         sweep([base, new], names, 4)
         (tb, cb), (tn, cn) = sweep([base, new], names, n, cold=cold)
-        report(f"{name}, Agg text", tb, cb)
+        report(f"{name}, Agg text", tb, cb, counted=False)
         ok &= report(f"{name}, kept text", tn, cn)
         print(
             f"{'':36s} CPU ratio Agg / kept: median {np.median(cb) / np.median(cn):.2f}x, "
@@ -270,7 +292,7 @@ if __name__ == "__main__":
         ok = slice_shading(count)
         print(f"load average at the end: {os.getloadavg()[0]:.2f}")
     else:
-        ok = main(count)
-    print("every explorer under budget (wall p95):", "yes" if ok else "no")
+        main(count)
+    ok = verdict()
     # Wall times depend on the machine's load: only --strict turns a miss into a failure.
     sys.exit(0 if ok or "--strict" not in sys.argv else 1)
