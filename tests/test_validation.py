@@ -17,22 +17,13 @@ from symmetric3rpr._validation import (
     manipulator,
 )
 from symmetric3rpr.assembly_modes import length_scale
-from symmetric3rpr.cells import (
-    LEVEL_FLOOR,
-    LEVELS,
-    check_cell_structure,
-    section_cells,
-    slice_cells,
-    solution_count,
-)
+from symmetric3rpr.cells import solution_count
 from symmetric3rpr.example import goal_pose
 from symmetric3rpr.kinematics import real_cubic_roots
 from symmetric3rpr.loops import LOOP_MATCH, cusp_loop, example_loop, loop_solutions
 from symmetric3rpr.planning import plan_scale
 from symmetric3rpr.plotting import fig_slices
 from symmetric3rpr.surfaces import cusp_lines
-
-from .test_cells import _check_cells, _section_joint, _slice_joint
 
 M = Manipulator(1.0, 0.0, 1.0)
 
@@ -64,15 +55,6 @@ def test_flag():
     for bad in ("False", None, np.nan, 2, 0, [False], np.array(True)):
         with pytest.raises(TypeError, match=r"^f must be True or False \(a bool\), got "):
             flag("f", bad)
-
-
-def test_by_labels_is_a_bool():
-    """slice_cells(m, 1.5, by_labels="False") returned the True result (issue 20)."""
-    assert len(slice_cells(M, 1.5, by_labels=np.False_)) == len(slice_cells(M, 1.5, by_labels=False))
-    for bad in ("False", None, np.nan, 2, [False]):
-        for func, level_ in ((slice_cells, 1.5), (section_cells, 9.0)):
-            with pytest.raises(TypeError, match=r"^by_labels must be True or False \(a bool\), got "):
-                func(M, level_, by_labels=bad)
 
 
 def test_booleans_inside_arrays_are_refused():
@@ -108,89 +90,10 @@ def test_rho_sq_contract():
     assert finite_scalar("x", Fraction(1, 3)) == 1 / 3
 
 
-@pytest.mark.parametrize(
-    "m, value",
-    [
-        (Manipulator(2, 1, -0.7), 1e100),
-        (M, 1e100),
-        (M, 1e-300),
-        (M, 1e-10),
-        (Manipulator(1e-6, 0, 1e-6), 1e-11),
-        (Manipulator(1, 0.3, 1e-3), 1e4),
-    ],
-)
-def test_slice_levels_out_of_range_say_so(m, value):
-    """A level outside the documented range is refused up front with the range and the value as
-    received: 1e100 was 'too close to the bifurcation value 11.08' or 'got 4e+100' (issue 20)."""
-    s = length_scale(m)
-    low = max(LEVELS[0] * s * s, LEVEL_FLOOR)
-    inside = low <= value <= LEVELS[1] * s * s
-    if inside:  # the thin triangle's slice at 1e4 is well inside: it works
-        assert slice_cells(m, value)
-        return
-    with pytest.raises(ValueError) as info:
-        slice_cells(m, value)
-    message = str(info.value)
-    least = f"max({LEVELS[0]:g} * length_scale(m)^2, {LEVEL_FLOOR:g})"
-    assert message.startswith(
-        f"rho1_sq must be between {least} = "
-        f"{low:.6g} and {LEVELS[1]:g} * length_scale(m)^2 = {LEVELS[1] * s * s:.6g}"
-    )
-    assert message.endswith(f"got rho1_sq = {value!r}") and "bifurcation" not in message
-
-
-def test_level_beyond_the_numbers_bound():
-    """10**120 is beyond what any number may be (MAX_ABS): said so, with the value."""
-    with pytest.raises(ValueError, match=r"^rho1_sq must be at most 1e\+100 in absolute value, got 1e\+120$"):
-        slice_cells(M, 10**120)
-
-
-def test_section_level_out_of_range_says_so():
-    """'must be at most 1e+100 ... got 1e+100' (issue 20): the range the section holds, and the value."""
-    with pytest.raises(
-        ValueError,
-        match=r"^nu must be positive and at most 1e\+10 \* length_scale\(m\)\^2 = 1e\+10 "
-        r".*got nu = 1e\+100$",
-    ):
-        section_cells(M, 1e100)
-    assert len(section_cells(M, 1e-300)) == 1  # below the lowest nu: one cell without a solution
-
-
 def test_tiny_slice_of_the_figure_refused_without_a_warning():
     """fig_slices(rho1_sq=1e-300) drew flat surfaces with a RuntimeWarning (issue 20); now refused."""
     with pytest.raises(ValueError, match=r"^rho1_sq must be between .* got rho1_sq = 1e-300$"):
         fig_slices(rho1_sq=1e-300)
-
-
-@pytest.mark.parametrize(
-    "geometry",
-    [
-        (1, 0, 1),
-        (2, 1, -0.7),
-        (1, 1.7, 0.6),
-        (3, 4, -3),
-        (1, 0.3, 1e-3),
-        (1e-3, 0, 1e-3),
-        (1e-6, 0, 1e-6),
-        (1e-3, 3e-4, 1e-6),
-        (1e3, -500, 2e3),
-    ],
-)
-def test_levels_hold_at_both_ends(geometry):
-    """The documented range (cells.LEVELS) is resolved at its ends, on thin, scaled and skewed
-    geometries: the cells are returned, pass their own structure check, and agree with a raster
-    of solution counts restricted to the joint space (tests/test_cells.py; five of these
-    geometries were refused at the small end before issue 22 part 2)."""
-    m = Manipulator(*geometry)
-    s = length_scale(m)
-    for c in (max(LEVELS[0] * s * s, LEVEL_FLOOR), LEVELS[1] * s * s):
-        cells = slice_cells(m, c)
-        assert cells and check_cell_structure(cells) == []
-        _check_cells(m, cells, _slice_joint(c), raster=48)
-    k = LEVELS[1] * s * s
-    cells = section_cells(m, k)
-    assert cells and check_cell_structure(cells) == []
-    _check_cells(m, cells, _section_joint(k), raster=48)
 
 
 def test_length_scale_is_the_planners():

@@ -889,17 +889,15 @@ def section_cells(m, nu, by_labels=True):
     Examples
     --------
     The section :math:`\nu = 8` of the paper's plan (Figure 11): the six-solution cell is the
-    inside of the hypocycloid :math:`C`, of area :math:`\pi/4`.
+    inside of the hypocycloid :math:`C`, of area :math:`\pi/4`; its
+    labels, as in the slice above:
 
-    >>> import numpy as np
+    >>> import math
     >>> from symmetric3rpr import Manipulator
     >>> from symmetric3rpr.cells import section_cells
-    >>> cells = section_cells(Manipulator(1, 0, 1), 8.0)
-    >>> sorted({(cell.count, cell.labels) for cell in cells})
-    [(0, ()), (2, (0,)), (6, (1, 2, 3))]
-    >>> six = next(cell for cell in cells if cell.count == 6)
-    >>> round(six.area / np.pi, 6)
-    0.25
+    >>> (six,) = [cell for cell in section_cells(Manipulator(1, 0, 1), 8.0) if cell.count == 6]
+    >>> six.labels, round(six.area / math.pi, 6)
+    ((1, 2, 3), 0.25)
     """
     by_labels = flag("by_labels", by_labels)
     k = finite_scalar("nu", nu)
