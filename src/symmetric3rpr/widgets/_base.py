@@ -414,7 +414,9 @@ class TextCachingRenderer(RendererAgg):
     pixel from where Agg alone would put it; nothing else changes). Mathtext, and a matplotlib
     without the glyph API this relies on, are drawn by :class:`RendererAgg` itself. The heights of
     each font (what :class:`matplotlib.text.Text` reads from its tables at every layout) are kept
-    too. ``benchmarks/bench_widgets.py`` times the explorers with it against Agg's own text.
+    too. Both are keyed by the font properties (and the rcParams' font families), as matplotlib's own
+    cache of ``findfont`` is, so a kept string or height needs no font lookup at all.
+    ``benchmarks/bench_widgets.py`` times the explorers with it against Agg's own text.
     """
 
     def draw_text(self, gc, x, y, s, prop, angle, ismath=False, mtext=None):
