@@ -4,12 +4,14 @@ Each claim's own verdict and numeric crosscheck are tested in the test module of
 its section (tests/test_symbolic_section_*.py).
 """
 
+import pathlib
 import re
+import tomllib
 
 import pytest
 
 from symmetric3rpr import symbolic as S
-from symmetric3rpr.symbolic import section_ii, section_iii, section_iv, section_v
+from symmetric3rpr.symbolic import _registry, section_ii, section_iii, section_iv, section_v
 
 from .symbolic_support import ERRATA, section_claims
 
@@ -105,3 +107,125 @@ def test_claim_decorator_rejects_a_second_name():
         S.claim("II", "x", method="proof", scope="x")(leg_lengths)
     with pytest.raises(ValueError, match="registered"):
         S.verdict("no_such_claim")
+
+
+# ------------------------------------------------------------------ the data file claims.toml
+TABLE = """
+[scopes]
+ALL = '''all $b, d, h$'''
+
+[claims.probe]
+section = "II"
+statement = '''A statement with $\\psi$.'''
+method = "proof"
+scope = '''<<ALL>> (and a note)'''
+found = '''
+Found $<<value>> \\ne 0$
+and <<count>> more.'''
+"""
+
+
+def _raises(exc, call, *words):
+    """``call()`` raises exactly ``exc``, with each of ``words`` in its message."""
+    with pytest.raises(exc) as info:
+        call()
+    assert info.type is exc
+    for word in words:
+        assert word in str(info.value), (word, str(info.value))
+    return info
+
+
+def test_read_claims_folds_lines_resolves_scopes_and_finds_the_fields():
+    scopes, tables = _registry.read_claims(TABLE)
+    assert scopes == {"ALL": "all $b, d, h$"}
+    (probe,) = tables.values()
+    assert probe["scope"] == "all $b, d, h$ (and a note)"
+    assert probe["found"] == r"Found $<<value>> \ne 0$ and <<count>> more."  # backslashes verbatim
+    assert probe["fields"] == {"value", "count"}
+    assert (probe["equation"], probe["weight"], probe["stated_by"]) == (None, None, "paper")
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "words"),
+    [
+        ('method = "proof"', 'method = "guess"', ("'probe'", "method", "'guess'")),
+        ('section = "II"', 'section = "VI"', ("'probe'", "section", "'VI'")),
+        ('method = "proof"', 'method = "proof"\nweight = "a typo"', ("'probe'", "weight")),
+        ('method = "proof"', 'method = "proof"\nstated_by = "referee"', ("'probe'", "stated_by")),
+        ('method = "proof"', 'method = "proof"\nequation = 9', ("'probe'", "string")),
+        ('method = "proof"', 'method = "proof"\nverdict = "yes"', ("'probe'", "unknown ['verdict']")),
+        ('method = "proof"\n', "", ("'probe'", "missing ['method']")),
+        ("<<ALL>>", "<<EVERY>>", ("'probe'", "scope", "['EVERY']")),
+        ("<<value>>", "<<Value>>", ("'probe'", "found", "['Value']")),
+        ("<<count>>", "<<count>", ("'probe'", "found", "unpaired")),
+        ("with $\\psi$", "with <<psi>>", ("'probe'", "statement")),
+    ],
+)
+def test_read_claims_rejects_a_bad_table_naming_the_claim(old, new, words):
+    assert old in TABLE
+    _raises(ValueError, lambda: _registry.read_claims(TABLE.replace(old, new, 1)), *words)
+
+
+def test_a_function_without_a_table_is_refused_by_name():
+    def no_such_claim():
+        return True
+
+    _raises(ValueError, lambda: S.claim(no_such_claim), "'no_such_claim'", "claims.toml")
+    _raises(ValueError, lambda: S.claim()(no_such_claim), "'no_such_claim'", "claims.toml")
+    assert "no_such_claim" not in S.registered()
+
+
+def test_a_table_without_a_function_is_refused_by_name(monkeypatch):
+    _registry.check_complete()  # the package's own data file is complete
+    _, tables = _registry.read_claims(TABLE)
+    monkeypatch.setitem(_registry._DATA, "probe", tables["probe"])
+    _raises(ValueError, _registry.check_complete, "['probe']", "claims.toml")
+
+
+@pytest.fixture
+def probe_table(monkeypatch):
+    """The table ``probe`` of TABLE in the data, and a registry of its own (both restored after the test)."""
+    _, tables = _registry.read_claims(TABLE)
+    monkeypatch.setitem(_registry._DATA, "probe", tables["probe"])
+    monkeypatch.setattr(_registry, "_REGISTRY", dict(_registry._REGISTRY))
+
+
+@pytest.mark.parametrize(
+    ("result", "exc", "words"),
+    [
+        ((True, {"value": "1"}), ValueError, ("'probe'", "missing ['count']", "extra []")),
+        ((True, {"value": "1", "count": "2", "more": "3"}), ValueError, ("'probe'", "extra ['more']")),
+        (True, ValueError, ("'probe'", "missing ['count', 'value']")),
+        ((True, {"value": 1, "count": "2"}), TypeError, ("'probe'", "['value']", "str")),
+        ((True, "Found 1 and 2 more."), TypeError, ("'probe'", "str")),
+    ],
+)
+def test_the_fields_a_claim_returns_must_be_those_of_its_text(probe_table, result, exc, words):
+    def probe():
+        return result
+
+    S.claim(probe)
+    _raises(exc, lambda: S.verdict("probe"), *words)
+
+
+def test_a_claim_of_the_data_file_is_filled_in(probe_table):
+    @S.claim
+    def probe():
+        return 1 > 0, {"value": r"\frac{1}{2}", "count": "{3}"}
+
+    cl = S.verdict("probe")
+    assert cl.holds is True and cl.section == "II" and cl.scope == "all $b, d, h$ (and a note)"
+    assert cl.detail == r"Found $\frac{1}{2} \ne 0$ and {3} more."  # values are put in verbatim
+    assert cl.decided_by == f"{__name__}.probe"
+
+
+def test_the_scopes_are_named_once_and_used():
+    """In claims.toml a named scope's words are written once, in [scopes]; a claim's scope (or
+    another scope) that means them says <<NAME>>, and some claim does."""
+    raw = tomllib.loads((pathlib.Path(_registry.__file__).parent / _registry.DATA_FILE).read_text("utf-8"))
+    claim_scopes = [table["scope"] for table in raw["claims"].values()]
+    for name, words in S.SCOPES.items():
+        others = claim_scopes + [text for other, text in raw["scopes"].items() if other != name]
+        assert not any(words in text for text in others), name
+        assert any(f"<<{name}>>" in text for text in others), name
+    assert all(any(words in cl.scope for cl in S.paper_claims()) for words in S.SCOPES.values())
