@@ -130,7 +130,8 @@ def rational_quartic():
     den = sp.denom(sp.together(dd[0]))
     A = sp.expand(nums[0] * den.subs(t, u0) - nums[0].subs(t, u0) * den)
     B = sp.expand(nums[1] * den.subs(t, u0) - nums[1].subs(t, u0) * den)
-    G = sp.factor(sp.gcd(A, B))
+    G = sp.gcd(A, B)
+    G = sp.factor(sp.cancel(G / sp.Poly(G, t).LC()))  # monic in t: the same text whatever sign sympy picks
     proper = constant_ratio(G, t - u0, t, u0) is not None
     tdeg = max(sp.Poly(e, t).degree() for e in nums + [den])
     return proper and tdeg == 4 and deltoid_equation().total_degree() == 4, {
