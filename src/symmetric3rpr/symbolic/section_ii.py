@@ -1,8 +1,4 @@
-r"""Claims of Section II (alternative coordinates for the workspace): equations (1)-(10).
-
-Each function decides the claim of its name; the claim's words (statement, scope, what was
-found, with ``<<field>>`` for each value the function returns) are its table in ``claims.toml``.
-"""
+r"""Claims of Section II (alternative coordinates for the workspace): equations (1)-(10)."""
 
 from __future__ import annotations
 

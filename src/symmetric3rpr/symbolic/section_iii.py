@@ -1,8 +1,4 @@
-r"""Claims of Section III (singularities): the surfaces S1, S2, the curve C and the example, equations (11)-(17).
-
-Each function decides the claim of its name; the claim's words (statement, scope, what was
-found, with ``<<field>>`` for each value the function returns) are its table in ``claims.toml``.
-"""
+r"""Claims of Section III (singularities): the surfaces S1, S2, the curve C and the example, equations (11)-(17)."""
 
 from __future__ import annotations
 

@@ -1,8 +1,4 @@
-r"""Claims of Section IV (cusps): the half-lines of cusps, equation (14) and the bifurcation cubic.
-
-Each function decides the claim of its name; the claim's words (statement, scope, what was
-found, with ``<<field>>`` for each value the function returns) are its table in ``claims.toml``.
-"""
+r"""Claims of Section IV (cusps): the half-lines of cusps, equation (14) and the bifurcation cubic."""
 
 from __future__ import annotations
 

@@ -1,8 +1,4 @@
-r"""Claims of Section V (sorting assembly modes and motion planning): labels, characteristic curves, the example plan.
-
-Each function decides the claim of its name; the claim's words (statement, scope, what was
-found, with ``<<field>>`` for each value the function returns) are its table in ``claims.toml``.
-"""
+r"""Claims of Section V (sorting assembly modes and motion planning): labels, characteristic curves, the example plan."""
 
 from __future__ import annotations
 
