@@ -259,7 +259,7 @@ def claim(
     the dict of the ``<<name>>`` values of its ``found`` text (module docstring).
 
     With the words given, ``@claim(section, statement, method=..., scope=...)`` registers a claim
-    the data file does not hold (the form of the first releases); the function then returns
+    the data file does not hold; the function then returns
     ``(holds, found)`` with ``found`` the text itself.
 
     Parameters
