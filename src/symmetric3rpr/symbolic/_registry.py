@@ -24,7 +24,7 @@ above it): each geometry's words are written once. A line break in a text, with 
 
 Checked when the package is imported: every table is well formed (known keys, allowed
 words, fields and scope names spelled right), every registered function has a table, and
-every table a function (:func:`check_complete`, called by the package after it has imported
+every table a function (``check_complete``, called by the package after it has imported
 its section modules). When a claim is decided, the fields it returns must be exactly those
 of its text. :func:`paper_claims` runs every registered function once and returns the
 :class:`Claim` records in the order of the paper.
@@ -242,7 +242,7 @@ def _read_table(name, table, scopes):
 
 
 _READ = read_claims(resources.files(__package__).joinpath(DATA_FILE).read_text(encoding="utf-8"))
-#: The words of the named scopes, by name: ``<<NAME>>`` in a claim's scope (the table [scopes] of claims.toml).
+#: The named scopes' words, keyed by name, that ``<<NAME>>`` stands for in a claim's scope (the table [scopes] of claims.toml).
 SCOPES = _READ[0]
 _DATA = _READ[1]
 
