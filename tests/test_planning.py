@@ -15,6 +15,7 @@ from symmetric3rpr.example import goal_pose
 from symmetric3rpr.example import goal_pose as example_goal
 from symmetric3rpr.example_plan import example_start, paper_example_plan
 from symmetric3rpr.planning import MAX_SAMPLES, PathPlan, plan_scale
+from symmetric3rpr.segments import RESOLVED, pose_resolution
 
 from .conftest import fewer_examples, geometries, pose_distance
 from .kinematics_support import exactly_inside_deltoid
@@ -457,8 +458,8 @@ def test_thin_triangles_every_label_pair(h):
     about 1e3 to 1e5 at these starts), a plan is returned only where its segments are confirmed
     (issue 20): every pair plans with its labels or is refused because a segment could not be
     confirmed, never with another error; at h = 1e-4 most pairs plan (25 of 32 when written), at
-    h = 1e-6 none is confirmed today (r about 1e5: notes/lead.md, session 4): there most segments
-    fail, so the planner stops refining after two rounds and says that a finer step does not help."""
+    h = 1e-6 (r about 1e5) the start's legs do not fix its g in double precision (g^2 is lost
+    against r^2), and the planner says so before planning (segments.pose_resolution)."""
     m = Manipulator(1.0, 0.3, h)
     planned = 0
     # At h = 1e-6 each refusal costs the planner two rounds of planning and checking: one pair
@@ -472,8 +473,11 @@ def test_thin_triangles_every_label_pair(h):
                 try:
                     plan = plan_path(m, start, goal)
                 except ValueError as exc:
-                    assert "fails its verification between samples" in str(exc)
-                    assert h >= 1e-4 or "a finer step does not help" in str(exc)
+                    if h >= 1e-4:
+                        assert "fails its verification between samples" in str(exc)
+                    else:  # refused up front, and rightly: the legs cannot fix the start
+                        assert "too close to a singularity for its legs to fix it" in str(exc)
+                        assert pose_resolution(m, start, scale=plan_scale(m)) > RESOLVED
                     continue
             else:
                 plan = plan_path(m, start, goal)

@@ -1,5 +1,8 @@
 """symmetric3rpr.segments: a joint path verified on its segments (issue 20)."""
 
+import itertools
+
+import mpmath
 import numpy as np
 import pytest
 from hypothesis import given
@@ -7,7 +10,7 @@ from hypothesis import strategies as st
 
 from symmetric3rpr import Manipulator
 from symmetric3rpr.example_plan import paper_example_plan
-from symmetric3rpr.segments import verify_segments
+from symmetric3rpr.segments import pose_resolution, verify_segments
 
 from .conftest import fewer_examples, geometries
 from .segment_replay import replay_segments
@@ -54,3 +57,62 @@ def test_bad_shapes():
     m = Manipulator(1, 0, 1)
     with pytest.raises(ValueError, match="same shape"):
         verify_segments(m, np.zeros((3, 3)), np.zeros((2, 3)))
+
+
+# ------------------------------------------------- how finely the legs fix a pose
+def _exact_displacement(m, pose, scale, digits=50):
+    """max over s in {-1, 1}^3 of the weighted move of the pose when its legs' squares move by s
+    times 4 eps of their size: the perturbed systems (4)-(6) solved by Newton's method in mpmath
+    at 50 digits (the plain equations, LU solves)."""
+    with mpmath.workdps(digits):
+        start = mpmath.matrix([float(v) for v in pose])
+        b, d, h = (mpmath.mpf(float(v)) for v in (m.b, m.d, m.h))
+
+        def legs_and_jacobian(x):
+            p, q, w = x[0], x[1], x[2]
+            c, sn = mpmath.cos(p), mpmath.sin(p)
+            a, da = (0, b * c, d * c + h * sn), (0, -b * sn, -d * sn + h * c)
+            legs = mpmath.matrix([4 * ((ai - q) ** 2 + w**2) for ai in a])
+            jac = mpmath.matrix(
+                [[8 * (ai - q) * dai, -8 * (ai - q), 8 * w] for ai, dai in zip(a, da, strict=True)]
+            )
+            return legs, jac
+
+        exact, _ = legs_and_jacobian(start)
+        size = 4 * np.finfo(float).eps * float(max(abs(v) for v in exact))
+        worst = 0.0
+        for signs in itertools.product((-1, 1), repeat=3):
+            target = exact + mpmath.matrix([sgn * mpmath.mpf(size) for sgn in signs])
+            x = start.copy()
+            for _ in range(30):
+                legs, jac = legs_and_jacobian(x)
+                x = x + mpmath.lu_solve(jac, target - legs)
+            legs, _ = legs_and_jacobian(x)
+            assert mpmath.norm(legs - target, mpmath.inf) < mpmath.mpf(10) ** (10 - digits) * (1 + mpmath.norm(exact, mpmath.inf))
+            moved = (abs(x[0] - start[0]) * scale, abs(x[1] - start[1]), abs(x[2] - start[2]))
+            worst = max(worst, float(max(moved)))
+    return worst
+
+
+@pytest.mark.parametrize(
+    "geometry, pose, scale",
+    [
+        ((1, 0, 1), [-0.26179938779914935, -0.17677659529663697, 0.4], 1.0),  # 1e-7 from Sigma_1
+        ((1, 0, 1), [0.3, 1.0, 0.5], 1.0),
+        ((0.3, 3.369696249900616, 0.05), [-0.60835456, 80.65774336, -1.33936402], 51.73),  # far out
+        ((1, 0.3, 1e-4), [-1.570732834735196, -1575.000067592593, -0.3], 1575.0),
+    ],
+)
+def test_pose_resolution_against_exact_perturbed_solves(geometry, pose, scale):
+    """The linear estimate (row sums of |J^-1| from the reduced rows) is the move of the pose that
+    the legs' rounding makes, computed by solving the perturbed legs exactly (to first order: a
+    few per cent, less than half as much again where the move is a tenth of the clearance or more),
+    over the clearance min(|g|, |r_Gamma - r|)."""
+    m = Manipulator(*geometry)
+    clearance = min(abs(pose[2]), abs(pose[1] - float(m.critical_r(pose[0]))))
+    expected = _exact_displacement(m, pose, scale) / clearance
+    estimate = float(pose_resolution(m, pose, scale=scale))
+    if expected < 0.1:  # first order holds
+        assert estimate == pytest.approx(expected, rel=0.05)
+    else:  # a move that is a sizeable part of the clearance: the legs' curvature adds to it
+        assert expected / 1.5 <= estimate <= expected

@@ -280,6 +280,23 @@ def test_least_stroke_is_where_they_join(case):
         assert np.all(replay_segments(m, plan.rho_sq, plan.poses)[0])
 
 
+def test_least_stroke_far_out_on_a_thin_triangle():
+    """Found by the thorough profile: legs about 3,000 times h, the passage just above the least
+    stroke at r about 80 and 0.02 from Sigma_1, where the plain jacobian's condition is 4e9.
+    minimal_stroke refused (no step verified); its plan now verifies and the independent replay
+    (extended precision) passes every segment."""
+    m = Manipulator(0.3, 3.369696249900616, 0.05)
+    hexes = ["0x1.88e508fbacbdbp+14", "0x1.88c4e62c4da83p+14", "0x1.87faed067edaep+14"]
+    sols = modes_of(m, [float.fromhex(x) for x in hexes])
+    asp = m.aspect(sols[:, 0], sols[:, 1], sols[:, 2])
+    j = np.flatnonzero(asp == asp[0])[1]
+    joined, apart = sk.least_stroke(m, sols[0], sols[j])
+    rho_max, plan = minimal_stroke(m, sols[0], sols[j])
+    assert apart < joined <= rho_max <= joined * (1 + 4.8e-4 + 1e-12)
+    assert np.all(plan.rho_sq <= rho_max**2 * (1 + 1e-12))
+    assert np.all(replay_segments(m, plan.rho_sq, plan.poses)[0])
+
+
 # ------------------------------------------------------------------ bad limits
 @pytest.mark.parametrize(
     "limits",

@@ -60,7 +60,7 @@ from .coordinates import (
     nu_from_rho1_sq,
 )
 from .kinematics import Manipulator
-from .segments import verify_segments
+from .segments import RESOLVED, pose_resolution, verify_segments
 from .singularities import (
     aspect,
     critical_r,
@@ -618,6 +618,16 @@ def _check_plan_inputs(m, start, goal, margin, max_step):
             f"got {max_step:g}"
         )
     asp_s, asp_g = _aspect(m, "start", start), _aspect(m, "goal", goal)
+    for name, pose in (("start", start), ("goal", goal)):
+        unresolved = float(pose_resolution(m, pose, scale=scale))
+        if not unresolved <= RESOLVED:
+            raise ValueError(
+                f"{name} = {pose.tolist()} is too close to a singularity for its legs to fix it: in "
+                f"double precision their rounding moves the pose by {unresolved:.3g} times its "
+                f"distance min(|g|, |r_Gamma - r|) to Sigma_1 or Sigma_2 (at most {RESOLVED:g} can "
+                "be verified, symmetric3rpr.segments.pose_resolution); move it away from the "
+                "singular surfaces or nearer the base"
+            )
     if asp_s != asp_g:
         raise ValueError(
             f"start and goal are in different aspects ({asp_s:+d} and {asp_g:+d}: signs of det J). "

@@ -5,7 +5,9 @@ sample. Between two samples the manipulator moves along the straight joint segme
 the continuation of the pose at the first sample. :func:`verify_segments` follows that continuation
 along every segment in sub-steps, by Newton's method on the leg lengths (4)-(6) in
 :math:`(\psi, r, g)` (an algorithm independent of the planner's, which continues
-:math:`(\psi, r)` on :math:`\Phi` of (7)-(8)), and checks at each sub-step that
+:math:`(\psi, r)` on :math:`\Phi` of (7)-(8)); its linear solves take rows 2 and 3 less row 1
+(free of g, linear in r), which keeps them as well conditioned as the pose itself far out in r,
+where the plain jacobian's columns of r and g are nearly parallel. It checks at each sub-step that
 
 * the pose exists (Newton's method converges to the joint point, to rounding),
 * :math:`\det J = 512\,bh\,g\,(r_\Gamma(\psi) - r)` (Section III) keeps its sign,
@@ -13,7 +15,11 @@ along every segment in sub-steps, by Newton's method on the leg lengths (4)-(6) 
   changes by at most half its smaller value at the two ends of the sub-step (so neither can
   vanish in between unless the pose turns within the sub-step, which the next check excludes),
 * Newton's correction is small against the move (the corrector stays on the predictor's
-  branch: no jump to another solution),
+  branch: no jump to another solution), up to the pose's own rounding (the legs' rounding
+  through the inverse jacobian),
+* that rounding is at most half the pose's clearance :math:`\min(|g|, |r_\Gamma - r|)`
+  (next to a singularity far out in r the legs no longer fix the pose to that: the segment fails
+  rather than being passed on numbers that cannot decide it),
 
 and at the end of each segment that the continued pose is the next sample's pose. Each segment
 has its own sub-step: the whole segment at first, 1.5 times longer after an accepted one,
@@ -33,14 +39,19 @@ import numpy as np
 from ._validation import last_axis, positive_scalar, takes_manipulator
 from .singularities import critical_r
 
-__all__ = ["SegmentCheck", "verify_segments", "MAX_SUBSTEPS"]
+__all__ = ["SegmentCheck", "verify_segments", "pose_resolution", "MAX_SUBSTEPS", "RESOLVED"]
 
 MAX_SUBSTEPS = 10**5
 """The most rounds of sub-steps; a segment not followed to its end within them fails."""
 
+RESOLVED = 0.5
+"""The largest :func:`pose_resolution` at which a sub-step is accepted."""
+
 _NEWTON = 8  # Newton iterations per sub-step
 _FIRST = 1  # the first sub-step is the whole segment; then x 1.5 when accepted, / 2 when not
 _DS_FLOOR = 1e-14  # a sub-step shorter than this fraction of its segment fails it (rounding)
+_ROUNDING = 4 * np.finfo(float).eps  # the legs' squares, computed, to about this fraction of their size
+_LESS_ROW_1 = np.array([[1.0, 0.0, 0.0], [-1.0, 1.0, 0.0], [-1.0, 0.0, 1.0]])  # rows 2, 3 less row 1
 
 
 @dataclass(frozen=True)
@@ -72,15 +83,37 @@ class SegmentCheck:
         return np.flatnonzero(~self.ok)
 
 
-def _jacobian(m, psi, r, g):
-    """The legs' squares (4)-(6) and their jacobian matrix in (psi, r, g), shapes (n, 3), (n, 3, 3)."""
+def _newton_system(m, pose, target):
+    r"""The equations legs = target for Newton's method, with rows 2 and 3 less row 1.
+
+    The same equations (4)-(6): with :math:`a_1 = 0`, :math:`\rho_i^2 - \rho_1^2 = 4 a_i (a_i - 2r)`
+    is free of g and linear in r. Far out in r the three legs nearly agree and the columns of r and
+    g in the plain jacobian are nearly parallel (condition 1e9 and more on thin triangles, so that a
+    solve loses most digits); the reduced rows keep the solve as well conditioned as the pose is.
+
+    Returns
+    -------
+    residual : ndarray, shape (n, 3)
+        ``legs - target``, the plain residual (its size is what the tolerance bounds).
+    reduced : ndarray, shape (n, 3)
+        The residual of the reduced rows.
+    jac : ndarray, shape (n, 3, 3)
+        Their jacobian in (psi, r, g).
+    """
+    psi, r, g = pose[:, 0], pose[:, 1], pose[:, 2]
     c, s = np.cos(psi), np.sin(psi)
-    a = np.stack([np.zeros_like(psi), m.b * c, m.d * c + m.h * s], axis=-1)
-    da = np.stack([np.zeros_like(psi), -m.b * s, -m.d * s + m.h * c], axis=-1)
-    e = a - r[:, None]
-    legs = 4.0 * (e * e + (g * g)[:, None])
-    jac = np.stack([8.0 * e * da, -8.0 * e, np.broadcast_to(8.0 * g[:, None], e.shape)], axis=-1)
-    return legs, jac
+    a = np.stack([m.b * c, m.d * c + m.h * s], axis=-1)
+    da = np.stack([-m.b * s, -m.d * s + m.h * c], axis=-1)
+    legs_1 = 4.0 * (r * r + g * g)
+    differences = 4.0 * a * (a - 2.0 * r[:, None])
+    residual = np.concatenate([legs_1[:, None], legs_1[:, None] + differences], axis=1) - target
+    reduced = np.concatenate([residual[:, :1], differences - (target[:, 1:] - target[:, :1])], axis=1)
+    jac = np.empty(pose.shape + (3,))
+    jac[:, 0] = np.stack([np.zeros_like(r), 8.0 * r, 8.0 * g], axis=-1)
+    jac[:, 1:, 0] = 8.0 * da * (a - r[:, None])
+    jac[:, 1:, 1] = -8.0 * a
+    jac[:, 1:, 2] = 0.0
+    return residual, reduced, jac
 
 
 def _distance(m, poses):
@@ -101,37 +134,47 @@ def _usable(jac):
     return good
 
 
+def _spread(jac, scale):
+    """How far a pose moves (psi times scale, r, g) per unit change of the legs' squares: the largest
+    row sum of the plain jacobian's inverse, from the reduced rows' jacobians (usable ones)."""
+    inverse = np.linalg.inv(jac) @ _LESS_ROW_1
+    return np.max(np.sum(np.abs(inverse * np.array([scale, 1.0, 1.0])[:, None]), axis=2), axis=1)
+
+
 def _sub_step(m, pose, target, scale, tol):
     """One predictor-corrector sub-step for each row: the new poses and whether each is accepted."""
-    legs, jac = _jacobian(m, pose[:, 0], pose[:, 1], pose[:, 2])
-    ok = np.abs(np.linalg.det(jac)) > 0
-    jac[~ok] = np.eye(3)
-    predicted = pose + np.linalg.solve(jac, (target - legs)[..., None])[..., 0]
+    _, reduced, jac = _newton_system(m, pose, target)
+    ok = _usable(jac)
+    predicted = pose - np.linalg.solve(jac, reduced[..., None])[..., 0]
     new = predicted.copy()
     for _ in range(_NEWTON):
-        legs, jac = _jacobian(m, new[:, 0], new[:, 1], new[:, 2])
-        res = np.max(np.abs(legs - target), axis=1)
+        residual, reduced, jac = _newton_system(m, new, target)
+        res = np.max(np.abs(residual), axis=1)
         if np.all(res <= tol):
             break
         good = _usable(jac)
         ok &= good
-        new = new + np.linalg.solve(jac, np.where(good[:, None], target - legs, 0.0)[..., None])[..., 0]
+        new = new - np.linalg.solve(jac, np.where(good[:, None], reduced, 0.0)[..., None])[..., 0]
     else:
-        legs, _ = _jacobian(m, new[:, 0], new[:, 1], new[:, 2])
-        res = np.max(np.abs(legs - target), axis=1)
+        residual, _, _ = _newton_system(m, new, target)
+        res = np.max(np.abs(residual), axis=1)
     ok &= res <= tol
     wild = ~np.all(np.isfinite(new) & (np.abs(new) < 1e50), axis=1)  # Newton diverged
     new[wild], predicted[wild] = pose[wild], pose[wild]
     ok &= ~wild
     move = np.max(np.abs(new - pose) * [scale, 1.0, 1.0], axis=1)
     drift = np.max(np.abs(new - predicted) * [scale, 1.0, 1.0], axis=1)
-    ok &= drift <= 0.25 * move + 1e-12 * scale
+    # the pose is only as exact as the legs' rounding through the inverse jacobian (next to a
+    # singularity far out in r, 1e-5 of g and more): a drift within that is not a jump
+    blur = _spread(jac, scale) * _ROUNDING * np.max(np.abs(target), axis=1)
+    ok &= drift <= 0.25 * move + 1e-12 * scale + blur
     f0, f1 = _factors(m, pose), _factors(m, new)
     # rounding of the factors: of g, and of r_Gamma(psi) - r (large terms on thin triangles)
     noise = 1e-12 * np.stack(
         [np.abs(new[:, 2]) + scale, np.abs(new[:, 1]) + np.abs(critical_r(m, new[:, 0])) + scale], axis=-1
     )
     same = (np.sign(f0) == np.sign(f1)) & (np.minimum(np.abs(f0), np.abs(f1)) > noise)
+    ok &= blur <= RESOLVED * np.min(np.abs(f1), axis=1)  # the pose resolved well inside its clearance
     ok &= np.all(same & (np.abs(f1 - f0) <= 0.5 * np.minimum(np.abs(f0), np.abs(f1)) + noise), axis=1)
     return new, ok
 
@@ -179,15 +222,14 @@ def _ends_match(m, pose, target, sample, scale):
     """
     end = pose.copy()
     for _ in range(_NEWTON):
-        legs, jac = _jacobian(m, end[:, 0], end[:, 1], end[:, 2])
+        _, reduced, jac = _newton_system(m, end, target)
         good = _usable(jac)
-        step = np.linalg.solve(jac, np.where(good[:, None], target - legs, 0.0)[..., None])[..., 0]
-        end = np.where(np.all(np.isfinite(step), axis=1)[:, None], end + step, end)
-    legs, jac = _jacobian(m, end[:, 0], end[:, 1], end[:, 2])
+        step = np.linalg.solve(jac, np.where(good[:, None], reduced, 0.0)[..., None])[..., 0]
+        end = np.where(np.all(np.isfinite(step), axis=1)[:, None], end - step, end)
+    plain, _, jac = _newton_system(m, end, target)
     good = _usable(jac)
-    weighted = np.linalg.inv(jac) * np.array([scale, 1.0, 1.0])[:, None]
-    spread = np.where(good, np.max(np.sum(np.abs(weighted), axis=2), axis=1), np.inf)
-    residual = np.max(np.abs(legs - target), axis=1)
+    spread = np.where(good, _spread(jac, scale), np.inf)
+    residual = np.maximum(np.max(np.abs(plain), axis=1), _ROUNDING * np.max(np.abs(target), axis=1))
     close = np.max(np.abs(end - sample) * [scale, 1.0, 1.0], axis=1)
     size = scale + np.max(np.abs(sample[:, 1:]), axis=1)
     moved = np.max(np.abs(end - pose) * [scale, 1.0, 1.0], axis=1)
@@ -196,6 +238,43 @@ def _ends_match(m, pose, target, sample, scale):
 
 def _det(m, poses):
     return 512.0 * m.b * m.h * poses[:, 2] * (critical_r(m, poses[:, 0]) - poses[:, 1])
+
+
+@takes_manipulator
+def pose_resolution(m, poses, *, scale=None):
+    r"""How finely the legs fix each pose in double precision, against its distance to a singularity.
+
+    The legs' squares (4)-(6) are computed to about 4 machine epsilons of their size; through the
+    inverse jacobian that moves the pose (:math:`\psi` times ``scale``, :math:`r`, :math:`g`) by
+    up to the largest row sum of :math:`|J^{-1}|` times it. The ratio of that to the pose's
+    clearance :math:`\min(|g|, |r_\Gamma(\psi) - r|)` says whether its legs can decide it: a
+    segment through poses above :data:`RESOLVED` fails :func:`verify_segments`. It grows next to
+    the singular surfaces (as 1 / clearance squared) and far out in r on thin triangles, where
+    :math:`g^2` is lost against :math:`r^2` in the legs (r about 1e5 at h = 1e-6).
+
+    Parameters
+    ----------
+    m : Manipulator
+    poses : array_like, shape (..., 3)
+        Poses :math:`(\psi, r, g)`.
+    scale : float, optional
+        As for :func:`verify_segments`.
+
+    Returns
+    -------
+    ndarray, shape (...)
+        The ratio (``inf`` on a singular pose).
+    """
+    poses = last_axis("poses", poses, 3)
+    flat = poses.reshape(-1, 3)
+    scale = float(max(m.b, abs(m.d), abs(m.h))) if scale is None else positive_scalar("scale", scale)
+    legs = m.leg_lengths_squared(flat[:, 0], flat[:, 1], flat[:, 2])
+    _, _, jac = _newton_system(m, flat, legs)
+    good = _usable(jac)
+    blur = np.where(good, _spread(jac, scale), np.inf) * _ROUNDING * np.max(np.abs(legs), axis=1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = blur / np.min(np.abs(_factors(m, flat)), axis=1)
+    return np.where(np.isnan(ratio), np.inf, ratio).reshape(poses.shape[:-1])
 
 
 @takes_manipulator
