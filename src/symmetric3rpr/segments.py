@@ -18,8 +18,8 @@ where the plain jacobian's columns of r and g are nearly parallel. It checks at 
   branch: no jump to another solution), up to the pose's own rounding (the legs' rounding
   through the inverse jacobian),
 * that rounding is at most half the pose's clearance :math:`\min(|g|, |r_\Gamma - r|)`
-  (next to a singularity far out in r the legs no longer fix the pose to that: the segment fails
-  rather than being passed on numbers that cannot decide it),
+  (:func:`pose_resolution`; next to a singularity far out in r the legs no longer fix the pose
+  to that: the segment fails rather than being passed on numbers that cannot decide it),
 
 and at the end of each segment that the continued pose is the next sample's pose. Each segment
 has its own sub-step: the whole segment at first, 1.5 times longer after an accepted one,
