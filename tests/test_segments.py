@@ -88,7 +88,9 @@ def _exact_displacement(m, pose, scale, digits=50):
                 legs, jac = legs_and_jacobian(x)
                 x = x + mpmath.lu_solve(jac, target - legs)
             legs, _ = legs_and_jacobian(x)
-            assert mpmath.norm(legs - target, mpmath.inf) < mpmath.mpf(10) ** (10 - digits) * (1 + mpmath.norm(exact, mpmath.inf))
+            assert mpmath.norm(legs - target, mpmath.inf) < mpmath.mpf(10) ** (10 - digits) * (
+                1 + mpmath.norm(exact, mpmath.inf)
+            )
             moved = (abs(x[0] - start[0]) * scale, abs(x[1] - start[1]), abs(x[2] - start[2]))
             worst = max(worst, float(max(moved)))
     return worst
