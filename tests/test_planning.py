@@ -477,7 +477,7 @@ def test_thin_triangles_every_label_pair(h):
                         assert "fails its verification between samples" in str(exc)
                     else:  # refused up front, and rightly: the legs cannot fix the start
                         assert "too close to a singularity for its legs to fix it" in str(exc)
-                        assert pose_resolution(m, start, scale=plan_scale(m)) > RESOLVED
+                        assert pose_resolution(m, start) > RESOLVED
                     continue
             else:
                 plan = plan_path(m, start, goal)

@@ -9,8 +9,10 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from symmetric3rpr import Manipulator
+from symmetric3rpr.assembly_modes import length_scale
 from symmetric3rpr.example_plan import paper_example_plan
 from symmetric3rpr.segments import pose_resolution, verify_segments
+from symmetric3rpr.singularities import singularity_distances
 
 from .conftest import fewer_examples, geometries
 from .segment_replay import replay_segments
@@ -60,10 +62,10 @@ def test_bad_shapes():
 
 
 # ------------------------------------------------- how finely the legs fix a pose
-def _exact_displacement(m, pose, scale, digits=50):
-    """max over s in {-1, 1}^3 of the weighted move of the pose when its legs' squares move by s
-    times 4 eps of their size: the perturbed systems (4)-(6) solved by Newton's method in mpmath
-    at 50 digits (the plain equations, LU solves)."""
+def _exact_factor_moves(m, pose, digits=50):
+    """max over s in {-1, 1}^3 of how far g and r_Gamma(psi) - r move, each over itself, when the
+    legs' squares move by s times 4 eps of their size: the perturbed systems (4)-(6) solved by
+    Newton's method in mpmath at 50 digits (the plain equations, LU solves), r_Gamma by (11)."""
     with mpmath.workdps(digits):
         start = mpmath.matrix([float(v) for v in pose])
         b, d, h = (mpmath.mpf(float(v)) for v in (m.b, m.d, m.h))
@@ -78,9 +80,14 @@ def _exact_displacement(m, pose, scale, digits=50):
             )
             return legs, jac
 
+        def factors(x):
+            c, sn = mpmath.cos(x[0]), mpmath.sin(x[0])
+            r_gamma = c / h * ((h * h + b * d - d * d) * c * sn + (2 * d - b) * h * c * c + (b - d) * h)
+            return x[2], r_gamma - x[1]
+
         exact, _ = legs_and_jacobian(start)
         size = 4 * np.finfo(float).eps * float(max(abs(v) for v in exact))
-        worst = 0.0
+        f0, worst = factors(start), 0.0
         for signs in itertools.product((-1, 1), repeat=3):
             target = exact + mpmath.matrix([sgn * mpmath.mpf(size) for sgn in signs])
             x = start.copy()
@@ -91,30 +98,37 @@ def _exact_displacement(m, pose, scale, digits=50):
             assert mpmath.norm(legs - target, mpmath.inf) < mpmath.mpf(10) ** (10 - digits) * (
                 1 + mpmath.norm(exact, mpmath.inf)
             )
-            moved = (abs(x[0] - start[0]) * scale, abs(x[1] - start[1]), abs(x[2] - start[2]))
-            worst = max(worst, float(max(moved)))
+            worst = max(worst, *(float(abs((f1 - f) / f)) for f1, f in zip(factors(x), f0, strict=True)))
     return worst
 
 
 @pytest.mark.parametrize(
-    "geometry, pose, scale",
+    "geometry, pose",
     [
-        ((1, 0, 1), [-0.26179938779914935, -0.17677659529663697, 0.4], 1.0),  # 1e-7 from Sigma_1
-        ((1, 0, 1), [0.3, 1.0, 0.5], 1.0),
-        ((0.3, 3.369696249900616, 0.05), [-0.60835456, 80.65774336, -1.33936402], 51.73),  # far out
-        ((1, 0.3, 1e-4), [-1.570732834735196, -1575.000067592593, -0.3], 1575.0),
+        ((1, 0, 1), [-0.26179938779914935, -0.17677659529663697, 0.4]),  # 1e-7 from Sigma_1
+        ((1, 0, 1), [0.3, 1.0, 0.5]),
+        ((0.3, 3.369696249900616, 0.05), [-0.60835456, 80.65774336, -1.33936402]),  # far out in r
+        ((1, 0.3, 1e-4), [-1.570732834735196, -1575.000067592593, -0.3]),
+        ((0.3046875, 3.34375, -2.9453125), [-1.0195312499354516, -0.7926283476817645, -1.0000000000792355]),
     ],
 )
-def test_pose_resolution_against_exact_perturbed_solves(geometry, pose, scale):
-    """The linear estimate (row sums of |J^-1| from the reduced rows) is the move of the pose that
-    the legs' rounding makes, computed by solving the perturbed legs exactly (to first order: a
-    few per cent, less than half as much again where the move is a tenth of the clearance or more),
-    over the clearance min(|g|, |r_Gamma - r|)."""
+def test_pose_resolution_against_exact_perturbed_solves(geometry, pose):
+    """The linear estimate (the rounding of the legs carried to the factors of det J through the
+    inverse jacobian of the reduced rows) is what solving the rounded legs exactly moves them by:
+    within 5 % away from the singular surfaces, within a factor 2 next to them, where the legs'
+    second order is of the rounding's size (at 1e-7 from Sigma_1, or 1e-6 from it at legs
+    1e3 times the triangle)."""
     m = Manipulator(*geometry)
-    clearance = min(abs(pose[2]), abs(pose[1] - float(m.critical_r(pose[0]))))
-    expected = _exact_displacement(m, pose, scale) / clearance
-    estimate = float(pose_resolution(m, pose, scale=scale))
-    if expected < 0.1:  # first order holds
+    expected = _exact_factor_moves(m, pose)
+    estimate = float(pose_resolution(m, pose))
+    assert expected / 2 <= estimate <= 2 * expected
+    if np.min(singularity_distances(m, pose)) > 1e-3 * length_scale(m):
         assert estimate == pytest.approx(expected, rel=0.05)
-    else:  # a move that is a sizeable part of the clearance: the legs' curvature adds to it
-        assert expected / 1.5 <= estimate <= expected
+
+
+def test_pose_resolution_of_a_pose_its_legs_cannot_fix():
+    """r = 78750 on the triangle (1, 0.3, 1e-6): 4 g^2 = 0.36 against legs of 2.5e10 rounded to
+    1e-5, and r known from the legs' differences only to 3e-6, so r^2 to 0.4: g is not fixed."""
+    m = Manipulator(1, 0.3, 1e-6)
+    assert pose_resolution(m, [-0.523598140677664, 78750.37527837271, -0.3]) > 1
+    assert pose_resolution(m, [-0.523598140677664, 78750.37527837271, 0.0]) == np.inf

@@ -619,14 +619,14 @@ def _check_plan_inputs(m, start, goal, margin, max_step):
         )
     asp_s, asp_g = _aspect(m, "start", start), _aspect(m, "goal", goal)
     for name, pose in (("start", start), ("goal", goal)):
-        unresolved = float(pose_resolution(m, pose, scale=scale))
+        unresolved = float(pose_resolution(m, pose))
         if not unresolved <= RESOLVED:
             raise ValueError(
                 f"{name} = {pose.tolist()} is too close to a singularity for its legs to fix it: in "
-                f"double precision their rounding moves the pose by {unresolved:.3g} times its "
-                f"distance min(|g|, |r_Gamma - r|) to Sigma_1 or Sigma_2 (at most {RESOLVED:g} can "
-                "be verified, symmetric3rpr.segments.pose_resolution); move it away from the "
-                "singular surfaces or nearer the base"
+                f"double precision their rounding moves g or r_Gamma(psi) - r (the factors of det J, "
+                f"its distances to Sigma_2 and Sigma_1) by {unresolved:.3g} times itself (at most "
+                f"{RESOLVED:g} can be verified, symmetric3rpr.segments.pose_resolution); move it "
+                "away from the singular surfaces or nearer the base"
             )
     if asp_s != asp_g:
         raise ValueError(

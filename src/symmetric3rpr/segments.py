@@ -17,9 +17,9 @@ where the plain jacobian's columns of r and g are nearly parallel. It checks at 
 * Newton's correction is small against the move (the corrector stays on the predictor's
   branch: no jump to another solution), up to the pose's own rounding (the legs' rounding
   through the inverse jacobian),
-* that rounding is at most half the pose's clearance :math:`\min(|g|, |r_\Gamma - r|)`
-  (:func:`pose_resolution`; next to a singularity far out in r the legs no longer fix the pose
-  to that: the segment fails rather than being passed on numbers that cannot decide it),
+* that rounding, carried to the two factors, is at most half of each (:func:`pose_resolution`;
+  next to a singularity far out in r the legs no longer decide the factors' signs: the segment
+  fails rather than being passed on numbers that cannot decide it),
 
 and at the end of each segment that the continued pose is the next sample's pose. Each segment
 has its own sub-step: the whole segment at first, 1.5 times longer after an accepted one,
@@ -141,6 +141,28 @@ def _spread(jac, scale):
     return np.max(np.sum(np.abs(inverse * np.array([scale, 1.0, 1.0])[:, None]), axis=2), axis=1)
 
 
+def _critical_r_slope(m, psi):
+    """d r_Gamma / d psi, from (11): r_Gamma = (A c^2 s + B c^3 + C c) / h."""
+    c, s = np.cos(psi), np.sin(psi)
+    a, b = m.h * m.h + m.b * m.d - m.d * m.d, (2 * m.d - m.b) * m.h
+    return (a * c * (c * c - 2 * s * s) - 3 * b * c * c * s - (m.b - m.d) * m.h * s) / m.h
+
+
+def _unresolved(m, poses, jac, legs_size):
+    """The legs' rounding carried to the two factors g and r_Gamma(psi) - r of det J through the
+    plain jacobian's inverse (from the reduced rows' jac), over the factors: the larger ratio."""
+    inverse = np.linalg.inv(jac) @ _LESS_ROW_1
+    slope = _critical_r_slope(m, poses[:, 0])
+    noise_g = np.sum(np.abs(inverse[:, 2]), axis=1)
+    noise_d = np.sum(np.abs(slope[:, None] * inverse[:, 0] - inverse[:, 1]), axis=1)
+    rounding = _ROUNDING * legs_size
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = (
+            np.maximum(noise_g / np.abs(poses[:, 2]), noise_d / np.abs(_factors(m, poses)[:, 1])) * rounding
+        )
+    return np.where(np.isnan(ratio), np.inf, ratio)
+
+
 def _sub_step(m, pose, target, scale, tol):
     """One predictor-corrector sub-step for each row: the new poses and whether each is accepted."""
     _, reduced, jac = _newton_system(m, pose, target)
@@ -174,7 +196,7 @@ def _sub_step(m, pose, target, scale, tol):
         [np.abs(new[:, 2]) + scale, np.abs(new[:, 1]) + np.abs(critical_r(m, new[:, 0])) + scale], axis=-1
     )
     same = (np.sign(f0) == np.sign(f1)) & (np.minimum(np.abs(f0), np.abs(f1)) > noise)
-    ok &= blur <= RESOLVED * np.min(np.abs(f1), axis=1)  # the pose resolved well inside its clearance
+    ok &= _unresolved(m, new, jac, np.max(np.abs(target), axis=1)) <= RESOLVED  # the legs decide the factors
     ok &= np.all(same & (np.abs(f1 - f0) <= 0.5 * np.minimum(np.abs(f0), np.abs(f1)) + noise), axis=1)
     return new, ok
 
@@ -241,24 +263,24 @@ def _det(m, poses):
 
 
 @takes_manipulator
-def pose_resolution(m, poses, *, scale=None):
+def pose_resolution(m, poses):
     r"""How finely the legs fix each pose in double precision, against its distance to a singularity.
 
-    The legs' squares (4)-(6) are computed to about 4 machine epsilons of their size; through the
-    inverse jacobian that moves the pose (:math:`\psi` times ``scale``, :math:`r`, :math:`g`) by
-    up to the largest row sum of :math:`|J^{-1}|` times it. The ratio of that to the pose's
-    clearance :math:`\min(|g|, |r_\Gamma(\psi) - r|)` says whether its legs can decide it: a
-    segment through poses above :data:`RESOLVED` fails :func:`verify_segments`. It grows next to
-    the singular surfaces (as 1 / clearance squared) and far out in r on thin triangles, where
-    :math:`g^2` is lost against :math:`r^2` in the legs (r about 1e5 at h = 1e-6).
+    The legs' squares (4)-(6) are computed to about 4 machine epsilons of their size. Through the
+    inverse jacobian that moves each factor of :math:`\det J` (Section III), :math:`g` and
+    :math:`r_\Gamma(\psi) - r`, by up to the row sum of :math:`|\nabla f\, J^{-1}|` times it;
+    the larger ratio of that to the factor says whether the legs can decide the pose's side of
+    :math:`\Sigma_2` and :math:`\Sigma_1`. A segment through poses above :data:`RESOLVED` fails
+    :func:`verify_segments`. It grows next to the singular surfaces (as 1 / distance squared) and
+    far out in r on thin triangles, where :math:`g^2` is lost against :math:`r^2` in the legs
+    (r about 1e5 at h = 1e-6). First order in the rounding (the tests compare it with exact
+    solves of the rounded legs: within 5 % below 0.1).
 
     Parameters
     ----------
     m : Manipulator
     poses : array_like, shape (..., 3)
         Poses :math:`(\psi, r, g)`.
-    scale : float, optional
-        As for :func:`verify_segments`.
 
     Returns
     -------
@@ -267,14 +289,11 @@ def pose_resolution(m, poses, *, scale=None):
     """
     poses = last_axis("poses", poses, 3)
     flat = poses.reshape(-1, 3)
-    scale = float(max(m.b, abs(m.d), abs(m.h))) if scale is None else positive_scalar("scale", scale)
     legs = m.leg_lengths_squared(flat[:, 0], flat[:, 1], flat[:, 2])
     _, _, jac = _newton_system(m, flat, legs)
     good = _usable(jac)
-    blur = np.where(good, _spread(jac, scale), np.inf) * _ROUNDING * np.max(np.abs(legs), axis=1)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        ratio = blur / np.min(np.abs(_factors(m, flat)), axis=1)
-    return np.where(np.isnan(ratio), np.inf, ratio).reshape(poses.shape[:-1])
+    ratio = np.where(good, _unresolved(m, flat, jac, np.max(np.abs(legs), axis=1)), np.inf)
+    return ratio.reshape(poses.shape[:-1])
 
 
 @takes_manipulator
