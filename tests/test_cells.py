@@ -476,11 +476,44 @@ def test_the_example_just_below_beta_3(example, below):
     assert {s for _, s in corner[0].neighbours} == {"S2", "boundary"}
 
 
+# 2 - c, the example's slices once refused (2e-12 to 5e-9 below beta_3 = 2: both arc ends next to
+# the cusp put at it stayed two points of S2), the transition to the resolved cells above 5e-9,
+# and levels just above 2
+_NEAR_BETA_3 = [-2e-12, -5e-12, -1.5e-11, -5e-11, -2e-10, -1e-9, -3e-9, -4.5e-9, -7e-9, 1e-11, 1e-9, 5e-9]
+
+
+@pytest.mark.parametrize("gap", _NEAR_BETA_3)
+def test_the_example_next_to_beta_3(example, gap):
+    """Slices c = 2 + gap of the example, the cusp at pi/4 within |gap| of the corner
+    rho2^2 = rho3^2 = 0: every check of the harness (the structure, the count and labels at the
+    samples by the direct kinematics, the areas, a raster of solution_count restricted to the
+    quadrant, each of its regions in one cell). Below 2 the cells shrinking to the corner
+    (counts 2, 4, 4, about |gap| long and |gap|^1.5 wide) are either resolved or, where both
+    arc ends are within AT_CUSP of the cusp, below resolution and the cells are those of
+    c = 2: in both cases every other cell has the count and the area of a cell of c = 2, and
+    the cells that are not (the small ones) have less than RESOLUTION of the total area."""
+    level = 2.0 + gap
+    at_beta = slice_cells(example, 2.0)
+    for by in (True, False):
+        _check_level(example, slice_cells, level, _slice_joint, by)
+    cells = slice_cells(example, level)
+    total = sum(c.area for c in cells)
+    big = sorted((c.count, c.area) for c in cells if c.area > 1e-12 * total)
+    want = sorted((c.count, c.area) for c in at_beta)
+    assert [k for k, _ in big] == [k for k, _ in want]
+    assert [a for _, a in big] == pytest.approx([a for _, a in want], rel=1e-8)  # the window moves with c
+    small = [c for c in cells if c.area <= 1e-12 * total]
+    assert sum(c.area for c in small) < 1e-18 * total
+    assert sorted(c.count for c in small) in ([], [2, 4, 4])
+
+
 def test_a_broken_face_is_never_merged(example, monkeypatch):
-    """With the tiny loop kept (TINY_LOOP 0), 1e-13 below beta_3 the faces are traced wrongly
-    (one of negative area); once such a face was merged as if it were a sliver, and the cell
-    of six solutions vanished into its neighbour. Now the level is refused rather than that."""
+    """With the tiny loop kept (TINY_LOOP 0, and AT_CUSP 0: no loop dropped around a cusp that
+    touches S2), 1e-13 below beta_3 the faces are traced wrongly (one of negative area); once
+    such a face was merged as if it were a sliver, and the cell of six solutions vanished into
+    its neighbour. Now the level is refused rather than that."""
     monkeypatch.setattr(_cell_curves, "TINY_LOOP", 0.0)
+    monkeypatch.setattr(_cell_curves, "AT_CUSP", 0.0)
     with pytest.raises(ValueError, match="too close to the bifurcation value"):
         slice_cells(example, 2.0 - 1e-13)
 

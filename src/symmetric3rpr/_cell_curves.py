@@ -152,7 +152,7 @@ def _in_interval(x, a, b, period):
     return x, (x > a + PARAM_TOL) & (x < b - PARAM_TOL)
 
 
-def _s1_branches(m, func, excess, whole_c):
+def _s1_branches(m, func, excess, whole_c, shut=None):
     r"""The arcs of :math:`S_1` where ``excess`` (:math:`-g^2` of (4) on :math:`\Gamma`) is :math:`\le 0`.
 
     Parameter :math:`\psi` over the period :math:`\pi` of :math:`C` (equation (12)). Knots:
@@ -168,21 +168,29 @@ def _s1_branches(m, func, excess, whole_c):
         and touching points).
     touches : list of float
         The parameters of the touching points.
+    closed : list of (float, ndarray (2,), float)
+        Unless ``shut`` is None (a section), the cusps that touch :math:`S_2`
+        (:func:`_touching_cusps`): angle, point and the radius around it of what shrinks to
+        it. ``shut``: cusps whose gap between two arcs is closed (:func:`_gaps_at_cusps`).
     """
     cusps = cusp_angles(m)
     lo = float(cusps[0])
     intervals, touches, full = _nonpositive_intervals(excess, lo, np.pi, strict=True)
+    if shut and not full:
+        intervals, full, angles = _gaps_at_cusps(intervals, cusps, shut)
+        touches = touches + angles
     # a touching point is located to about sqrt(rounding): at a cusp (c a bifurcation value
     # where the cusp is an extremum of r_Gamma) it is the cusp
     touches = [
         next((float(k) for k in cusps if abs(np.mod(t - k + np.pi / 2, np.pi) - np.pi / 2) < 1e-6), t)
         for t in touches
     ]
+    closed = _touching_cusps(cusps, touches, func) if shut is not None else []
     if whole_c and not full:
         knots = list(cusps) + touches + [x for ab in intervals for x in ab]
         whole = Branch("S1", func, lo, lo + np.pi, True, distinct_values(wrap_into(lo, np.pi, knots)), excess)
         meets = [(0, float(x)) for x in wrap_into(lo, np.pi, touches + [x for ab in intervals for x in ab])]
-        return [whole], meets, touches
+        return [whole], meets, touches, closed
     branches, meets = [], []
     for a, b in intervals:
         c, inside = _in_interval(cusps, a, b, np.pi)
@@ -195,7 +203,95 @@ def _s1_branches(m, func, excess, whole_c):
         if not full:
             knots += [a, b]
         branches.append(Branch("S1", func, a, b, closed=full, knots=distinct_values(knots)))
-    return branches, meets, touches
+    return branches, meets, touches, closed
+
+
+def _gaps_at_cusps(intervals, cusps, shut):
+    r"""The gaps between two arcs of :math:`S_1` that hold a cusp of ``shut``, closed.
+
+    Just below a bifurcation value where the cusp is an extremum of :math:`r_\Gamma` (the
+    paper's example below :math:`\beta_3 = 2`, the cusp at :math:`\psi = \pi/4`) the arcs on
+    both branches of the cusp end on :math:`S_2` near it, and the piece of :math:`C` between
+    them (no real :math:`g`) runs round the cusp. Where both ends are within ``AT_CUSP`` of
+    the size of :math:`C` from the cusp (:func:`_ends_at_cusps` moves both onto it; ``shut``,
+    :func:`_both_ends_at_cusps`), the level is taken as the bifurcation value itself: the two
+    arcs are one, through the cusp, which touches :math:`S_2` (a touching point, one vertex;
+    what shrinks to it there is dropped, :func:`_touching_cusps`).
+
+    Returns
+    -------
+    intervals : list of (a, b)
+    full : bool
+        No gap left: :math:`S_1` is the whole of :math:`C`.
+    angles : list of float
+        The angles of the cusps whose gap is closed (touching points now).
+    """
+    n = len(intervals)
+    lo = float(cusps[0])
+    gone, angles = [], []
+    for k in range(n):  # the gap after interval k: from its end to the next start
+        end, start = intervals[k][1], intervals[(k + 1) % n][0] + (np.pi if k == n - 1 else 0.0)
+        mid, half = 0.5 * (end + start), 0.5 * (start - end)
+        for cusp in shut:  # the ends were located to the tolerance: the cusp within 1e-6 of the gap
+            if abs(np.mod(cusp - mid + np.pi / 2, np.pi) - np.pi / 2) <= half + 1e-6:
+                gone.append(k)
+                angles.append(float(wrap_into(lo, np.pi, cusp)))
+                break
+    if not gone:
+        return intervals, False, []
+    if len(gone) == n:  # no gap left: S1 is the whole of C
+        return [(lo, lo + np.pi)], True, angles
+    first = next(k for k in range(n) if k not in gone) + 1  # after a gap that stays
+    out, run = [], None
+    for i in range(n):  # an interval followed by a closed gap runs on to the end of the next
+        k = (first + i) % n
+        shift = np.pi if first + i >= n else 0.0
+        a, b = intervals[k][0] + shift, intervals[k][1] + shift
+        run = [a, b] if run is None else [run[0], b]
+        if k not in gone:
+            out.append(run)
+            run = None
+    out = [(a - np.pi, b - np.pi) if a >= lo + np.pi else (a, b) for a, b in out]
+    return sorted((float(a), float(b)) for a, b in out), False, angles
+
+
+def _both_ends_at_cusps(meets):
+    """The cusps onto which :func:`_ends_at_cusps` moved two arc ends (both ends of a gap)."""
+    moved = [y for _, y, x in meets if y != x]
+    out = []
+    for k, y in enumerate(moved):
+        if any(abs(np.mod(y - z + np.pi / 2, np.pi) - np.pi / 2) <= PARAM_TOL for z in moved[k + 1 :]):
+            out.append(float(y))
+    return out
+
+
+def _touching_cusps(cusps, touches, func):
+    r"""The cusps among the touching points, with the radius around them of what shrinks to them.
+
+    A cusp that touches :math:`S_2` in a slice is the level taken as its bifurcation value
+    (:func:`_gaps_at_cusps`; or the gap between its arcs within rounding of 0, which
+    :func:`_nonpositive_intervals` does not see). The crossings of :math:`S_2` with :math:`C`
+    and a loop of :math:`S_2` that shrink to the cusp there lie within a few times the
+    distance of the arc ends from it, at most ``AT_CUSP`` of the size of :math:`C` (in the
+    example just below :math:`\beta_3`: the ends at about :math:`1.7\mu`, the loop and the
+    crossings within :math:`2.8\mu` and :math:`4.2\mu`, :math:`\mu = 2 - c`): those within
+    ``4 * AT_CUSP`` of the size are dropped by :func:`_slice_vertices`.
+
+    Returns
+    -------
+    list of (angle, point (2,), radius)
+    """
+    at = [
+        float(k)
+        for k in cusps
+        if any(abs(np.mod(t - k + np.pi / 2, np.pi) - np.pi / 2) <= PARAM_TOL for t in touches)
+    ]
+    if not at:
+        return []
+    psi = cusps[0] + np.pi * np.arange(181) / 180
+    size = float(np.hypot(*np.ptp(func(psi), axis=0)))
+    points = func(np.array(at))
+    return [(k, p, 4.0 * AT_CUSP * size) for k, p in zip(at, points, strict=True)]
 
 
 def slice_curves(m, c, whole_c):
@@ -217,11 +313,16 @@ def slice_curves(m, c, whole_c):
     def excess(psi):  # -g^2 of (4) on Gamma
         return -g_squared_from_rho1_sq(c, critical_r(m, psi))
 
-    branches, meets, touches = _s1_branches(m, s1, excess, whole_c)
-    branches, meets = _exact_ends(branches, meets, excess, touches)
-    branches, meets = _ends_at_cusps(m, branches, meets, touches, s1)
+    shut = []
+    for _ in range(2):  # again with the gaps closed whose both ends went onto their cusp
+        branches, meets, touches, closed = _s1_branches(m, s1, excess, whole_c, shut)
+        branches, meets = _exact_ends(branches, meets, excess, touches)
+        branches, meets = _ends_at_cusps(m, branches, meets, touches, s1)
+        shut = _both_ends_at_cusps(meets)
+        if not shut:
+            break
     branches.append(Branch("S2", s2, -np.pi / 2, 3 * np.pi / 2, closed=True))
-    return branches, _slice_vertices(m, c, branches, meets)
+    return branches, _slice_vertices(m, c, branches, meets, closed)
 
 
 def section_s2(m, k):
@@ -376,7 +477,7 @@ def section_curves(m, k, whole_c):
     s2, poses, locate = section_s2(m, k)
     if not s2:  # below the lowest nu: no pose at all, hence no S1 either
         return [], ([], [])
-    branches, meets, touches = _s1_branches(m, s1, excess, whole_c)
+    branches, meets, touches, _ = _s1_branches(m, s1, excess, whole_c)
     branches, meets = _exact_ends(branches, meets, excess, touches)
     branches, meets = _ends_at_cusps(m, branches, meets, touches, s1)
     branches = branches + s2
@@ -898,15 +999,19 @@ def _loops_above_rounding(s2, pairs):
         return pairs
     box = s2.func(np.linspace(s2.lo, s2.hi, 181))
     size = float(np.hypot(*np.ptp(box, axis=0)))
-    frac = np.linspace(0.0, 1.0, 65)
     out = []
     for p, q in pairs:
-        gap = float(np.mod(q - p, s2.period))
-        start, length = (p, gap) if gap <= s2.period / 2 else (q, s2.period - gap)
-        loop = s2.func(start + length * frac)
+        loop = s2.func(_loop_params(s2, p, q))
         if float(np.max(np.hypot(*(loop - loop[0]).T))) > TINY_LOOP * size:
             out.append((p, q))
     return out
+
+
+def _loop_params(s2, p, q, n=65):
+    """Parameters along the loop of the self-crossing (p, q) of S2: the shorter piece between them."""
+    gap = float(np.mod(q - p, s2.period))
+    start, length = (p, gap) if gap <= s2.period / 2 else (q, s2.period - gap)
+    return start + length * np.linspace(0.0, 1.0, n)
 
 
 def _on_s1(branches, psi):
@@ -924,7 +1029,7 @@ def _on_s1(branches, psi):
     return None
 
 
-def _slice_vertices(m, c, branches, meets):
+def _slice_vertices(m, c, branches, meets, closed=()):
     r"""Every vertex of a slice, exactly: where S1 meets S2, S2 crosses itself, S2 crosses C.
 
     * Arc ends and touching points (``meets``, where :math:`4r_\Gamma^2 = c`): the pose
@@ -933,6 +1038,11 @@ def _slice_vertices(m, c, branches, meets):
     * Self-crossings of :math:`S_2`: closed form (:func:`_s2_self_crossings`).
     * :math:`S_2` crossing :math:`C` (:func:`_s2_c_crossings_along_c`), kept where :math:`C` is
       :math:`S_1` or is a branch (with ``by_labels``).
+
+    Where a gap of :math:`S_1` is closed at a cusp (``closed``, :func:`_gaps_at_cusps`: the
+    level taken as its bifurcation value), the self-crossings whose loop and the crossings
+    with :math:`C` that lie within the radius of that cusp are dropped: at the bifurcation
+    value they have shrunk to it.
 
     Returns
     -------
@@ -949,12 +1059,18 @@ def _slice_vertices(m, c, branches, meets):
 
     links = [((b1, s), (i2, float(on_s2(psi)))) for b1, s, psi in meets]
     crossings = []
+
+    def shrunk(points):  # within the radius of a closed cusp: gone at the bifurcation value
+        return any(np.max(np.hypot(*(points - at).T)) <= radius for _, at, radius in closed)
+
     for p, q in _loops_above_rounding(s2, _s2_self_crossings(m, half)):
         p, q = wrap_into(s2.lo, s2.period, [p, q])
+        if closed and shrunk(s2.func(_loop_params(s2, p, q))):
+            continue
         crossings.append(((i2, float(p)), (i2, float(q)), s2.func(np.array([p]))[0]))
     for x, psi_c, point in zip(*_s2_c_crossings_along_c(m, c, s2, meets), strict=True):
         on = _on_s1(branches[:i2], psi_c)
-        if on is not None:
+        if on is not None and not (closed and shrunk(point[None])):
             crossings.append((on, (i2, float(x)), point))
     return links, crossings
 
