@@ -8,7 +8,8 @@ of a level 1e-2 above beta_1 where a cusp, an arc end and a crossing cluster, an
 above beta_2 of a geometry b = 2d whose smallest cell is below rounding (refused before issue 22
 part 2, after trying up to a dozen levels; now the arc end is put at the cusp, as at beta_2),
 and of the example's section nu = 4 (half of S2 along the edge rho1^2 = 0) and its beta_3 as
-computed (2 - 4e-16), both refused before the second round of issue 22 part 2.
+computed (2 - 4e-16), both refused before the second round of issue 22 part 2, and its slice
+2 - 1e-10 (both arc ends next to the cusp put at it; refused before the third round).
 
 Then hard levels: 1e-4, 1e-6 and 1e-8 relative above and below every bifurcation value of
 the example and of one random geometry, and at the values themselves: the time of each and
@@ -92,6 +93,7 @@ def main():
     for name, call in (
         ("section_cells nu = 4 (S2 along the edge)", lambda: section_cells(m, 4.0)),
         ("slice_cells beta_3 as computed", lambda: slice_cells(m, float(m.bifurcation_values()[2]))),
+        ("slice_cells 2 - 1e-10 (both arc ends at the cusp)", lambda: slice_cells(m, 2.0 - 1e-10)),
     ):
         t0 = time.perf_counter()
         try:

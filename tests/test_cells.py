@@ -544,6 +544,15 @@ def test_the_example_section_nu_4(example):
             assert len(mirror) == 1
 
 
+@pytest.mark.parametrize("rel", [-1e-6, 1e-4, -3e-4])
+def test_the_example_next_to_the_section_nu_4(example, rel):
+    """Sections next to nu = 4 of the example, where the half of S2 that is the edge rho1^2 = 0
+    at nu = 4 runs back and forth close to the edge (cells module docstring, not handled): never
+    a wrong answer, either every check of the harness (the raster included) or a refusal that
+    names a level whose cells are resolved."""
+    _check_or_refused(example, section_cells, 4.0 * (1.0 + rel), _section_joint, "nu")
+
+
 def test_section_below_the_lowest_nu(example):
     """Below surfaces.lowest_nu (4/3 for the example) there is no pose: one cell, no solution."""
     for k in (1.0, 1e-300):

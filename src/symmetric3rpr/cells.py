@@ -155,14 +155,28 @@ self-crossing is dropped, and the cells are those of the level where the loop is
 (a trace that the vertices do not resolve) is never merged as a cell below resolution: the
 level is refused instead (1e-13 below 2 so lost its six-solution cell).
 
+Both arc ends at the cusp. Below the example's :math:`\beta_3` the cusp at :math:`\pi/4` is
+an extremum of :math:`r_\Gamma`: the arcs of :math:`S_1` on both of its branches end on
+:math:`S_2` near it, and the corner holds, besides the loop of :math:`S_2`, cells of 2, 4 and 4
+solutions about :math:`\mu = 2 - c` long and :math:`\mu^{3/2}` wide (their area
+:math:`10^{-20}` of the drawing at :math:`\mu = 10^{-8}`). Where both ends are within
+``AT_CUSP`` of the cusp (from about :math:`\mu = 5\times10^{-9}` down), these cells are below
+resolution and double precision cannot order their vertices; the level is taken as
+:math:`\beta_3`: the gap of :math:`C` between the two ends is closed, the cusp is one point
+where :math:`S_1` touches :math:`S_2`, and the loop of :math:`S_2` and its crossings with
+:math:`C` within four times ``AT_CUSP`` of the cusp, which shrink to it at :math:`c = 2`, are
+dropped. The cells are then those of :math:`c = 2`, each with its count and its area to
+:math:`10^{-8}`, without the small ones (tests/test_cells.py,
+``test_the_example_next_to_beta_3``, checks levels from :math:`2 - 7\times10^{-9}` to
+:math:`2 - 2\times10^{-12}` and just above 2 against the raster and against :math:`c = 2`).
+
 Not handled: the example's sections within about :math:`3\times10^{-4}` (relative) of
-:math:`\nu = 4` (but :math:`\nu = 4` itself), where :math:`S_2` runs within about
-:math:`10^{-10}` of the edge at :math:`10^{-4}` and its vertices near the corners are not
-ordered; and the example's slices from about :math:`2 - 5\times10^{-9}` to
-:math:`2 - 2\times10^{-12}`, where the two arc ends next to the cusp are both put at it
-(``AT_CUSP``) but stay two points of :math:`S_2`, around the loop. They are refused (the message
-names a level that works). Sections just above the lowest :math:`\nu` or at a tangency of
-their curves may be refused as above.
+:math:`\nu = 4` (but :math:`\nu = 4` itself), down to at least :math:`10^{-12}` of it: the half
+of :math:`S_2` that lies on the edge at :math:`\nu = 4` runs back and forth within
+:math:`O(|\nu/4 - 1|)` of the edge, far closer along most of it, so the cells between it and
+the edge are thinner than double precision resolves in the plane, while their area is not
+below ``RESOLUTION`` (they cannot be taken as those of :math:`\nu = 4`). They are refused (the message names a level that works). Sections
+just above the lowest :math:`\nu` or at a tangency of their curves may be refused as above.
 """
 
 from __future__ import annotations
