@@ -476,27 +476,38 @@ def test_the_example_just_below_beta_3(example, below):
     assert {s for _, s in corner[0].neighbours} == {"S2", "boundary"}
 
 
-# 2 - c, the example's slices once refused (2e-12 to 5e-9 below beta_3 = 2: both arc ends next to
-# the cusp put at it stayed two points of S2), the transition to the resolved cells above 5e-9,
-# and levels just above 2
-_NEAR_BETA_3 = [-2e-12, -5e-12, -1.5e-11, -5e-11, -2e-10, -1e-9, -3e-9, -4.5e-9, -7e-9, 1e-11, 1e-9, 5e-9]
+# slices c = beta_3 (1 + rel) of the family d = 0, h = +-b (the example's: beta_3 = 2 b^2, its cusp
+# at pi/4 an extremum of r_Gamma, at the corner rho2^2 = rho3^2 = 0): the example's once refused
+# (2e-12 to 5e-9 below 2: both arc ends next to the cusp put at it stayed two points of S2), the
+# transition to the resolved cells above 5e-9, levels just above, and scaled and mirrored ones
+_EXAMPLE = (1.0, 0.0, 1.0)
+_NEAR_BETA_3 = [(_EXAMPLE, rel / 2.0) for rel in (-2e-12, -5e-12, -1.5e-11, -5e-11, -2e-10, -1e-9, -3e-9)]
+_NEAR_BETA_3 += [(_EXAMPLE, rel / 2.0) for rel in (-4.5e-9, -7e-9, 1e-11, 1e-9, 5e-9)]
+_NEAR_BETA_3 += [
+    ((0.3, 0.0, 0.3), -1e-12),
+    ((0.3, 0.0, 0.3), -1e-10),
+    ((1.0, 0.0, -1.0), -1e-10),
+    ((2.0, 0.0, 2.0), -1e-9),
+]
 
 
-@pytest.mark.parametrize("gap", _NEAR_BETA_3)
-def test_the_example_next_to_beta_3(example, gap):
-    """Slices c = 2 + gap of the example, the cusp at pi/4 within |gap| of the corner
+@pytest.mark.parametrize("geometry, rel", _NEAR_BETA_3)
+def test_slices_next_to_beta_3_with_the_cusp_at_the_corner(geometry, rel):
+    """Slices c = beta_3 (1 + rel), the cusp at pi/4 within |c - beta_3| of the corner
     rho2^2 = rho3^2 = 0: every check of the harness (the structure, the count and labels at the
     samples by the direct kinematics, the areas, a raster of solution_count restricted to the
-    quadrant, each of its regions in one cell). Below 2 the cells shrinking to the corner
-    (counts 2, 4, 4, about |gap| long and |gap|^1.5 wide) are either resolved or, where both
-    arc ends are within AT_CUSP of the cusp, below resolution and the cells are those of
-    c = 2: in both cases every other cell has the count and the area of a cell of c = 2, and
+    quadrant, each of its regions in one cell). Below beta_3 the cells shrinking to the corner
+    (counts 2, 4, 4, about mu = beta_3 - c long and mu^1.5 wide) are either resolved or, where
+    both arc ends are within AT_CUSP of the cusp, below resolution and the cells are those of
+    beta_3: in both cases every other cell has the count and the area of a cell at beta_3, and
     the cells that are not (the small ones) have less than RESOLUTION of the total area."""
-    level = 2.0 + gap
-    at_beta = slice_cells(example, 2.0)
+    m = Manipulator(*geometry)
+    beta = 2.0 * m.b**2  # beta_3 of the family, exactly
+    level = beta * (1.0 + rel)
+    at_beta = slice_cells(m, beta)
     for by in (True, False):
-        _check_level(example, slice_cells, level, _slice_joint, by)
-    cells = slice_cells(example, level)
+        _check_level(m, slice_cells, level, _slice_joint, by)
+    cells = slice_cells(m, level)
     total = sum(c.area for c in cells)
     big = sorted((c.count, c.area) for c in cells if c.area > 1e-12 * total)
     want = sorted((c.count, c.area) for c in at_beta)

@@ -185,6 +185,8 @@ def _s1_branches(m, func, excess, whole_c, shut=None):
         next((float(k) for k in cusps if abs(np.mod(t - k + np.pi / 2, np.pi) - np.pi / 2) < 1e-6), t)
         for t in touches
     ]
+    if shut:  # a closed gap's cusp may also be a touching point found near it: one meet
+        touches = list(distinct_values(touches))
     closed = _touching_cusps(cusps, touches, func) if shut is not None else []
     if whole_c and not full:
         knots = list(cusps) + touches + [x for ab in intervals for x in ab]
@@ -255,13 +257,20 @@ def _gaps_at_cusps(intervals, cusps, shut):
     return sorted((float(a), float(b)) for a, b in out), False, angles
 
 
-def _both_ends_at_cusps(meets):
-    """The cusps onto which :func:`_ends_at_cusps` moved two arc ends (both ends of a gap)."""
-    moved = [y for _, y, x in meets if y != x]
+def _both_ends_at_cusps(m, meets, touches):
+    """The cusps at which two arc ends lie after :func:`_ends_at_cusps` (both ends of a gap).
+
+    An end within rounding of the cusp is not moved by it but counts; the touching points (their
+    parameter that of ``touches``, as given or wrapped into the period of :math:`C`) do not.
+    """
+    cusps = np.asarray(cusp_angles(m), dtype=float)
+    touching = {float(t) for t in touches} | {float(t) for t in wrap_into(cusps[0], np.pi, touches)}
+    ends = [y for _, y, x in meets if y != x or float(x) not in touching]
     out = []
-    for k, y in enumerate(moved):
-        if any(abs(np.mod(y - z + np.pi / 2, np.pi) - np.pi / 2) <= PARAM_TOL for z in moved[k + 1 :]):
-            out.append(float(y))
+    for k in cusps:
+        at = [y for y in ends if abs(np.mod(y - k + np.pi / 2, np.pi) - np.pi / 2) <= PARAM_TOL]
+        if len(at) >= 2:
+            out.append(float(k))
     return out
 
 
@@ -318,7 +327,7 @@ def slice_curves(m, c, whole_c):
         branches, meets, touches, closed = _s1_branches(m, s1, excess, whole_c, shut)
         branches, meets = _exact_ends(branches, meets, excess, touches)
         branches, meets = _ends_at_cusps(m, branches, meets, touches, s1)
-        shut = _both_ends_at_cusps(meets)
+        shut = _both_ends_at_cusps(m, meets, touches)
         if not shut:
             break
     branches.append(Branch("S2", s2, -np.pi / 2, 3 * np.pi / 2, closed=True))

@@ -167,7 +167,7 @@ where :math:`S_1` touches :math:`S_2`, and the loop of :math:`S_2` and its cross
 :math:`C` within four times ``AT_CUSP`` of the cusp, which shrink to it at :math:`c = 2`, are
 dropped. The cells are then those of :math:`c = 2`, each with its count and its area to
 :math:`10^{-8}`, without the small ones (tests/test_cells.py,
-``test_the_example_next_to_beta_3``, checks levels from :math:`2 - 7\times10^{-9}` to
+``test_slices_next_to_beta_3_with_the_cusp_at_the_corner``, checks levels from :math:`2 - 7\times10^{-9}` to
 :math:`2 - 2\times10^{-12}` and just above 2 against the raster and against :math:`c = 2`).
 
 Not handled: the example's sections within about :math:`3\times10^{-4}` (relative) of
