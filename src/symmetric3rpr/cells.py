@@ -167,16 +167,21 @@ where :math:`S_1` touches :math:`S_2`, and the loop of :math:`S_2` and its cross
 :math:`C` within four times ``AT_CUSP`` of the cusp, which shrink to it at :math:`c = 2`, are
 dropped. The cells are then those of :math:`c = 2`, each with its count and its area to
 :math:`10^{-8}`, without the small ones (tests/test_cells.py,
-``test_slices_next_to_beta_3_with_the_cusp_at_the_corner``, checks levels from :math:`2 - 7\times10^{-9}` to
-:math:`2 - 2\times10^{-12}` and just above 2 against the raster and against :math:`c = 2`).
+``test_slices_next_to_beta_3_with_the_cusp_at_the_corner``, checks levels from
+:math:`2 - 7\times10^{-9}` to :math:`2 - 2\times10^{-12}` and just above 2, and the scaled and
+mirrored family :math:`d = 0`, :math:`h = \pm b`, against the raster and against
+:math:`\beta_3`).
 
 Not handled: the example's sections within about :math:`3\times10^{-4}` (relative) of
 :math:`\nu = 4` (but :math:`\nu = 4` itself), down to at least :math:`10^{-12}` of it: the half
 of :math:`S_2` that lies on the edge at :math:`\nu = 4` runs back and forth within
 :math:`O(|\nu/4 - 1|)` of the edge, far closer along most of it, so the cells between it and
 the edge are thinner than double precision resolves in the plane, while their area is not
-below ``RESOLUTION`` (they cannot be taken as those of :math:`\nu = 4`). They are refused (the message names a level that works). Sections
-just above the lowest :math:`\nu` or at a tangency of their curves may be refused as above.
+below ``RESOLUTION`` (they cannot be taken as those of :math:`\nu = 4`); and, without the
+labels' cuts, the example's slice :math:`2 - 5.4\times10^{-8}`, where the sample of a cell in
+the loop of :math:`S_2` falls within rounding of its tip at the corner. They are refused (the
+message names a level that works). Sections just above the lowest :math:`\nu` or at a tangency
+of their curves may be refused as above.
 """
 
 from __future__ import annotations
