@@ -476,11 +476,55 @@ def test_the_example_just_below_beta_3(example, below):
     assert {s for _, s in corner[0].neighbours} == {"S2", "boundary"}
 
 
+# slices c = beta_3 (1 + rel) of the family d = 0, h = +-b (the example's: beta_3 = 2 b^2, its cusp
+# at pi/4 an extremum of r_Gamma, at the corner rho2^2 = rho3^2 = 0): the example's once refused
+# (2e-12 to 5e-9 below 2: both arc ends next to the cusp put at it stayed two points of S2), the
+# transition to the resolved cells above 5e-9, levels just above, and scaled and mirrored ones
+_EXAMPLE = (1.0, 0.0, 1.0)
+_NEAR_BETA_3 = [(_EXAMPLE, rel / 2.0) for rel in (-2e-12, -5e-12, -1.5e-11, -5e-11, -2e-10, -1e-9, -3e-9)]
+_NEAR_BETA_3 += [(_EXAMPLE, rel / 2.0) for rel in (-4.5e-9, -7e-9, 1e-11, 1e-9, 5e-9)]
+_NEAR_BETA_3 += [
+    ((0.3, 0.0, 0.3), -1e-12),
+    ((0.3, 0.0, 0.3), -1e-10),
+    ((1.0, 0.0, -1.0), -1e-10),
+    ((2.0, 0.0, 2.0), -1e-9),
+]
+
+
+@pytest.mark.parametrize("geometry, rel", _NEAR_BETA_3)
+def test_slices_next_to_beta_3_with_the_cusp_at_the_corner(geometry, rel):
+    """Slices c = beta_3 (1 + rel), the cusp at pi/4 within |c - beta_3| of the corner
+    rho2^2 = rho3^2 = 0: every check of the harness (the structure, the count and labels at the
+    samples by the direct kinematics, the areas, a raster of solution_count restricted to the
+    quadrant, each of its regions in one cell). Below beta_3 the cells shrinking to the corner
+    (counts 2, 4, 4, about mu = beta_3 - c long and mu^1.5 wide) are either resolved or, where
+    both arc ends are within AT_CUSP of the cusp, below resolution and the cells are those of
+    beta_3: in both cases every other cell has the count and the area of a cell at beta_3, and
+    the cells that are not (the small ones) have less than RESOLUTION of the total area."""
+    m = Manipulator(*geometry)
+    beta = 2.0 * m.b**2  # beta_3 of the family, exactly
+    level = beta * (1.0 + rel)
+    at_beta = slice_cells(m, beta)
+    for by in (True, False):
+        _check_level(m, slice_cells, level, _slice_joint, by)
+    cells = slice_cells(m, level)
+    total = sum(c.area for c in cells)
+    big = sorted((c.count, c.area) for c in cells if c.area > 1e-12 * total)
+    want = sorted((c.count, c.area) for c in at_beta)
+    assert [k for k, _ in big] == [k for k, _ in want]
+    assert [a for _, a in big] == pytest.approx([a for _, a in want], rel=1e-8)  # the window moves with c
+    small = [c for c in cells if c.area <= 1e-12 * total]
+    assert sum(c.area for c in small) < 1e-18 * total
+    assert sorted(c.count for c in small) in ([], [2, 4, 4])
+
+
 def test_a_broken_face_is_never_merged(example, monkeypatch):
-    """With the tiny loop kept (TINY_LOOP 0), 1e-13 below beta_3 the faces are traced wrongly
-    (one of negative area); once such a face was merged as if it were a sliver, and the cell
-    of six solutions vanished into its neighbour. Now the level is refused rather than that."""
+    """With the tiny loop kept (TINY_LOOP 0, and AT_CUSP 0: no loop dropped around a cusp that
+    touches S2), 1e-13 below beta_3 the faces are traced wrongly (one of negative area); once
+    such a face was merged as if it were a sliver, and the cell of six solutions vanished into
+    its neighbour. Now the level is refused rather than that."""
     monkeypatch.setattr(_cell_curves, "TINY_LOOP", 0.0)
+    monkeypatch.setattr(_cell_curves, "AT_CUSP", 0.0)
     with pytest.raises(ValueError, match="too close to the bifurcation value"):
         slice_cells(example, 2.0 - 1e-13)
 
@@ -509,6 +553,15 @@ def test_the_example_section_nu_4(example):
                 and _in_cell(c.position[None, ::-1], o)[0]
             ]
             assert len(mirror) == 1
+
+
+@pytest.mark.parametrize("rel", [-1e-6, 1e-4, -3e-4])
+def test_the_example_next_to_the_section_nu_4(example, rel):
+    """Sections next to nu = 4 of the example, where the half of S2 that is the edge rho1^2 = 0
+    at nu = 4 runs back and forth close to the edge (cells module docstring, not handled): never
+    a wrong answer, either every check of the harness (the raster included) or a refusal that
+    names a level whose cells are resolved."""
+    _check_or_refused(example, section_cells, 4.0 * (1.0 + rel), _section_joint, "nu")
 
 
 def test_section_below_the_lowest_nu(example):
