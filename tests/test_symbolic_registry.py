@@ -229,3 +229,19 @@ def test_the_scopes_are_named_once_and_used():
         assert not any(words in text for text in others), name
         assert any(f"<<{name}>>" in text for text in others), name
     assert all(any(words in cl.scope for cl in S.paper_claims()) for words in S.SCOPES.values())
+
+
+def test_the_section_modules_scope_names_still_work():
+    """Before the words moved to claims.toml the section modules held them as constants."""
+    from symmetric3rpr.symbolic import SCOPES, section_ii, section_iii, section_iv, section_v
+
+    held = {
+        section_ii: ("ALL", "ADMISSIBLE"),
+        section_iii: ("ALL", "ADMISSIBLE", "GENERIC", "PAPER_EXAMPLE"),
+        section_iv: ("ADMISSIBLE",),
+        section_v: ("ADMISSIBLE", "GOAL"),
+    }
+    for module, names in held.items():
+        assert all(getattr(module, name) == SCOPES[name] for name in names)
+    with pytest.raises(AttributeError, match="GOAL"):
+        section_iv.GOAL  # noqa: B018

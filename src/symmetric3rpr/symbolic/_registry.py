@@ -249,6 +249,21 @@ _DATA = _READ[1]
 _REGISTRY: dict[str, _Entry] = {}
 
 
+def scope_names(*names):
+    """A module ``__getattr__`` (PEP 562) that serves the words of these scopes of ``SCOPES``.
+
+    The section modules held them as constants (``section_iii.ADMISSIBLE``, ...) before the words
+    moved to claims.toml; their names keep working through this.
+    """
+
+    def __getattr__(name):
+        if name in names:
+            return SCOPES[name]
+        raise AttributeError(f"module has no attribute {name!r}")
+
+    return __getattr__
+
+
 def claim(
     section=None, statement=None, *, method=None, scope=None, equation=None, weight=None, stated_by="paper"
 ):

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ._registry import claim
+from ._registry import claim, scope_names
 from .derivations import (
     b,
     c,
@@ -31,6 +31,8 @@ from .derivations import (
     tex_inline_pieces,
     vanishes_on_circle,
 )
+
+__getattr__ = scope_names("ALL", "ADMISSIBLE")  # the scopes' words, now in claims.toml
 
 
 @claim

@@ -6,7 +6,7 @@ import functools
 
 import sympy as sp
 
-from ._registry import claim
+from ._registry import claim, scope_names
 from .derivations import (
     EXAMPLE,
     b,
@@ -39,6 +39,10 @@ from .derivations import (
     vanishes_on_parameterisation,
 )
 from .derivations import stationary_cubic as _stationary
+
+__getattr__ = scope_names(
+    "ALL", "ADMISSIBLE", "GENERIC", "PAPER_EXAMPLE"
+)  # the scopes' words, now in claims.toml
 
 SECOND_GEOMETRY = {b: sp.Rational(3, 2), d: sp.Rational(2, 5), h: sp.Rational(7, 4)}
 

@@ -7,7 +7,7 @@ import operator
 
 import sympy as sp
 
-from ._registry import claim
+from ._registry import claim, scope_names
 from .derivations import (
     b,
     bifurcation_cubic,
@@ -28,6 +28,8 @@ from .derivations import (
     tex,
     u0,
 )
+
+__getattr__ = scope_names("ADMISSIBLE")  # the scopes' words, now in claims.toml
 
 
 def _half_line_steps():

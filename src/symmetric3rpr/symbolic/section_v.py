@@ -8,7 +8,7 @@ import sympy as sp
 from ..assembly_modes import aspect_regions, assembly_mode_label, characteristic_r
 from ..kinematics import Manipulator
 from ..singularities import critical_r
-from ._registry import claim, verdict
+from ._registry import claim, scope_names, verdict
 from .derivations import (
     EXAMPLE,
     b,
@@ -37,6 +37,8 @@ from .derivations import (
     vanishes_on_circle,
 )
 from .derivations import characteristic_curves as _characteristic
+
+__getattr__ = scope_names("ADMISSIBLE", "GOAL")  # the scopes' words, now in claims.toml
 
 #: Geometries of the numeric label check: the paper's example and two others (d < 0 and d > b).
 LABEL_GEOMETRIES = ((1.0, 0.0, 1.0), (1.5, -0.4, 0.8), (1.0, 1.3, -0.6))
