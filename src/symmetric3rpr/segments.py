@@ -270,11 +270,14 @@ def pose_resolution(m, poses):
     inverse jacobian that moves each factor of :math:`\det J` (Section III), :math:`g` and
     :math:`r_\Gamma(\psi) - r`, by up to the row sum of :math:`|\nabla f\, J^{-1}|` times it;
     the larger ratio of that to the factor says whether the legs can decide the pose's side of
-    :math:`\Sigma_2` and :math:`\Sigma_1`. A segment through poses above :data:`RESOLVED` fails
-    :func:`verify_segments`. It grows next to the singular surfaces (as 1 / distance squared) and
-    far out in r on thin triangles, where :math:`g^2` is lost against :math:`r^2` in the legs
-    (r about 1e5 at h = 1e-6). First order in the rounding (the tests compare it with exact
-    solves of the rounded legs: within 5 % below 0.1).
+    :math:`\Sigma_2` and :math:`\Sigma_1`. :func:`verify_segments` refuses a sub-step that ends
+    at a pose above :data:`RESOLVED` (so a segment through such poses fails), and
+    :func:`~symmetric3rpr.planning.plan_path` a start or goal above it. The ratio grows next to
+    the singular surfaces (as 1 / distance squared) and far out in r on thin triangles, where
+    :math:`g^2` is lost against :math:`r^2` in the legs (r about 1e5 at h = 1e-6). It is first
+    order in the rounding: the tests compare it with exact solves of the rounded legs, within 5 %
+    away from the singular surfaces and within a factor 2 next to them (1e-7 from
+    :math:`\Sigma_1`), where the legs' second order is of the rounding's size.
 
     Parameters
     ----------
