@@ -134,11 +134,25 @@ def _usable(jac):
     return good
 
 
+def _plain_inverse(jac):
+    """The plain jacobian's inverse (d pose / d legs) from the reduced rows' jacobians, shape (n, 3, 3);
+    infinite where a jacobian is not finite and invertible."""
+    jac = jac.copy()
+    good = _usable(jac)
+    with np.errstate(all="ignore"):
+        inverse = np.linalg.inv(jac) @ _LESS_ROW_1
+    inverse[~good] = np.inf
+    return inverse
+
+
 def _spread(jac, scale):
     """How far a pose moves (psi times scale, r, g) per unit change of the legs' squares: the largest
-    row sum of the plain jacobian's inverse, from the reduced rows' jacobians (usable ones)."""
-    inverse = np.linalg.inv(jac) @ _LESS_ROW_1
-    return np.max(np.sum(np.abs(inverse * np.array([scale, 1.0, 1.0])[:, None]), axis=2), axis=1)
+    row sum of the plain jacobian's inverse (infinite where it has none)."""
+    with np.errstate(all="ignore"):
+        spread = np.max(
+            np.sum(np.abs(_plain_inverse(jac) * np.array([scale, 1.0, 1.0])[:, None]), axis=2), axis=1
+        )
+    return np.where(np.isnan(spread), np.inf, spread)
 
 
 def _critical_r_slope(m, psi):
@@ -151,15 +165,13 @@ def _critical_r_slope(m, psi):
 def _unresolved(m, poses, jac, legs_size):
     """The legs' rounding carried to the two factors g and r_Gamma(psi) - r of det J through the
     plain jacobian's inverse (from the reduced rows' jac), over the factors: the larger ratio."""
-    inverse = np.linalg.inv(jac) @ _LESS_ROW_1
+    inverse = _plain_inverse(jac)
     slope = _critical_r_slope(m, poses[:, 0])
-    noise_g = np.sum(np.abs(inverse[:, 2]), axis=1)
-    noise_d = np.sum(np.abs(slope[:, None] * inverse[:, 0] - inverse[:, 1]), axis=1)
-    rounding = _ROUNDING * legs_size
-    with np.errstate(divide="ignore", invalid="ignore"):
-        ratio = (
-            np.maximum(noise_g / np.abs(poses[:, 2]), noise_d / np.abs(_factors(m, poses)[:, 1])) * rounding
-        )
+    with np.errstate(all="ignore"):  # a nearly singular pose: an infinite ratio, not resolved
+        noise_g = np.sum(np.abs(inverse[:, 2]), axis=1)
+        noise_d = np.sum(np.abs(slope[:, None] * inverse[:, 0] - inverse[:, 1]), axis=1)
+        factors = np.abs(_factors(m, poses))
+        ratio = np.maximum(noise_g / factors[:, 0], noise_d / factors[:, 1]) * (_ROUNDING * legs_size)
     return np.where(np.isnan(ratio), np.inf, ratio)
 
 
@@ -294,9 +306,7 @@ def pose_resolution(m, poses):
     flat = poses.reshape(-1, 3)
     legs = m.leg_lengths_squared(flat[:, 0], flat[:, 1], flat[:, 2])
     _, _, jac = _newton_system(m, flat, legs)
-    good = _usable(jac)
-    ratio = np.where(good, _unresolved(m, flat, jac, np.max(np.abs(legs), axis=1)), np.inf)
-    return ratio.reshape(poses.shape[:-1])
+    return _unresolved(m, flat, jac, np.max(np.abs(legs), axis=1)).reshape(poses.shape[:-1])
 
 
 @takes_manipulator
