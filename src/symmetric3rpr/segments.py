@@ -145,13 +145,11 @@ def _plain_inverse(jac):
     return inverse
 
 
-def _spread(jac, scale):
+def _spread(inverse, scale):
     """How far a pose moves (psi times scale, r, g) per unit change of the legs' squares: the largest
-    row sum of the plain jacobian's inverse (infinite where it has none)."""
+    row sum of the plain jacobian's inverse (:func:`_plain_inverse`; infinite where it has none)."""
     with np.errstate(all="ignore"):
-        spread = np.max(
-            np.sum(np.abs(_plain_inverse(jac) * np.array([scale, 1.0, 1.0])[:, None]), axis=2), axis=1
-        )
+        spread = np.max(np.sum(np.abs(inverse * np.array([scale, 1.0, 1.0])[:, None]), axis=2), axis=1)
     return np.where(np.isnan(spread), np.inf, spread)
 
 
@@ -162,10 +160,9 @@ def _critical_r_slope(m, psi):
     return (a * c * (c * c - 2 * s * s) - 3 * b * c * c * s - (m.b - m.d) * m.h * s) / m.h
 
 
-def _unresolved(m, poses, jac, legs_size):
+def _unresolved(m, poses, inverse, legs_size):
     """The legs' rounding carried to the two factors g and r_Gamma(psi) - r of det J through the
-    plain jacobian's inverse (from the reduced rows' jac), over the factors: the larger ratio."""
-    inverse = _plain_inverse(jac)
+    plain jacobian's inverse (:func:`_plain_inverse`), over the factors: the larger ratio."""
     slope = _critical_r_slope(m, poses[:, 0])
     with np.errstate(all="ignore"):  # a nearly singular pose: an infinite ratio, not resolved
         noise_g = np.sum(np.abs(inverse[:, 2]), axis=1)
@@ -200,7 +197,8 @@ def _sub_step(m, pose, target, scale, tol):
     drift = np.max(np.abs(new - predicted) * [scale, 1.0, 1.0], axis=1)
     # the pose is only as exact as the legs' rounding through the inverse jacobian (next to a
     # singularity far out in r, 1e-5 of g and more): a drift within that is not a jump
-    blur = _spread(jac, scale) * _ROUNDING * np.max(np.abs(target), axis=1)
+    inverse, size = _plain_inverse(jac), np.max(np.abs(target), axis=1)
+    blur = _spread(inverse, scale) * _ROUNDING * size
     ok &= drift <= 0.25 * move + 1e-12 * scale + blur
     f0, f1 = _factors(m, pose), _factors(m, new)
     # rounding of the factors: of g, and of r_Gamma(psi) - r (large terms on thin triangles)
@@ -208,7 +206,7 @@ def _sub_step(m, pose, target, scale, tol):
         [np.abs(new[:, 2]) + scale, np.abs(new[:, 1]) + np.abs(critical_r(m, new[:, 0])) + scale], axis=-1
     )
     same = (np.sign(f0) == np.sign(f1)) & (np.minimum(np.abs(f0), np.abs(f1)) > noise)
-    ok &= _unresolved(m, new, jac, np.max(np.abs(target), axis=1)) <= RESOLVED  # the legs decide the factors
+    ok &= _unresolved(m, new, inverse, size) <= RESOLVED  # the legs decide the factors
     ok &= np.all(same & (np.abs(f1 - f0) <= 0.5 * np.minimum(np.abs(f0), np.abs(f1)) + noise), axis=1)
     return new, ok
 
@@ -261,8 +259,8 @@ def _ends_match(m, pose, target, sample, scale):
         step = np.linalg.solve(jac, np.where(good[:, None], reduced, 0.0)[..., None])[..., 0]
         end = np.where(np.all(np.isfinite(step), axis=1)[:, None], end - step, end)
     plain, _, jac = _newton_system(m, end, target)
+    spread = _spread(_plain_inverse(jac), scale)  # infinite where jac is not usable
     good = _usable(jac)
-    spread = np.where(good, _spread(jac, scale), np.inf)
     residual = np.maximum(np.max(np.abs(plain), axis=1), _ROUNDING * np.max(np.abs(target), axis=1))
     close = np.max(np.abs(end - sample) * [scale, 1.0, 1.0], axis=1)
     size = scale + np.max(np.abs(sample[:, 1:]), axis=1)
@@ -306,7 +304,7 @@ def pose_resolution(m, poses):
     flat = poses.reshape(-1, 3)
     legs = m.leg_lengths_squared(flat[:, 0], flat[:, 1], flat[:, 2])
     _, _, jac = _newton_system(m, flat, legs)
-    return _unresolved(m, flat, jac, np.max(np.abs(legs), axis=1)).reshape(poses.shape[:-1])
+    return _unresolved(m, flat, _plain_inverse(jac), np.max(np.abs(legs), axis=1)).reshape(poses.shape[:-1])
 
 
 @takes_manipulator
