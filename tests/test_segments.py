@@ -55,12 +55,14 @@ def test_a_segment_across_sigma1_fails(m, psi, g, offset):
     assert not replay_segments(m, rho, poses)[0][0]
 
 
-def test_a_segment_across_sigma1_with_a_tiny_d_fails_without_a_warning():
-    """The thorough profile's case: d = 1.4e-139 at psi = 0 makes a_3 tiny, the jacobian's inverse
-    about 1e139 and its ratio to a factor overflow (a RuntimeWarning, an error in the tests)."""
-    m = Manipulator(1, 1.36079e-139, 1)
-    rg = float(m.critical_r(0.0))
-    poses = np.array([[0.0, rg - 0.5, 1.0], [0.0, rg + 0.5, 1.0]])
+@pytest.mark.parametrize("geometry, psi", [((1, 1.36079e-139, 1), 0.0), ((1, 0, 1), 2.225073858507e-311)])
+def test_a_segment_across_sigma1_with_tiny_terms_fails_without_a_warning(geometry, psi):
+    """The thorough profile's cases: d = 1.4e-139 at psi = 0 makes a_3 tiny, the jacobian's inverse
+    about 1e139 and its ratio to a factor overflow; psi = 2.2e-311 (subnormal) makes the jacobian's
+    determinant divide by zero. Each was a RuntimeWarning, an error in the tests."""
+    m = Manipulator(*geometry)
+    rg = float(m.critical_r(psi))
+    poses = np.array([[psi, rg - 0.5, 1.0], [psi, rg + 0.5, 1.0]])
     check = verify_segments(m, m.leg_lengths_squared(*poses.T), poses)
     assert not check.all_ok and np.isnan(check.min_abs_det[0])
     assert pose_resolution(m, [0.3, 0.2, 0.0]) == np.inf  # on Sigma_2: nothing to resolve

@@ -129,7 +129,11 @@ def _factors(m, poses):
 def _usable(jac):
     """Which jacobians (n, 3, 3) are finite and invertible; the others are set to the identity
     in place, so that a stacked solve runs (its rows are then ignored)."""
-    good = np.all(np.isfinite(jac), axis=(1, 2)) & (np.abs(np.linalg.det(jac)) > 0)
+    finite = np.all(np.isfinite(jac), axis=(1, 2))
+    jac[~finite] = np.eye(3)
+    with np.errstate(all="ignore"):  # subnormal entries (psi about 1e-311): det 0 or not finite
+        det = np.linalg.det(jac)
+    good = finite & np.isfinite(det) & (np.abs(det) > 0)
     jac[~good] = np.eye(3)
     return good
 
