@@ -79,6 +79,7 @@ _SLICE_MAX = 1e10  # largest rho1_sq, relative to plan_scale(m)**2 (see cusp_loo
 _REFINE = 33  # points per round of the vectorised bisections (_narrow): 32 intervals, 5 halvings
 _MIN_POINTS = 65  # points per round of the vectorised minimum search (_grid_min): the bracket / 32
 _MIN_ROUNDS = 7  # rounds of _grid_min: the bracket of the least sample / 32**7 = 3.4e10
+_SWEEPS = 3  # sweeps of the fixed-point iteration of _nearest_roots before it goes step by step
 
 
 class _LoopFailed(Exception):
@@ -113,6 +114,49 @@ def _slice_joint(c, delta):
     return np.concatenate([np.full(delta.shape[:-1] + (1,), c), c + 4.0 * delta], axis=-1)
 
 
+# Unchecked forms of equations (7)-(8) and (11) for the inner loops of the searches below, which
+# call them a few dozen times per loop on arrays they made themselves: the checks of critical_r,
+# deltas and jacobian_determinant cost more than the arithmetic there. Each gives the same floats
+# as the checked form, operation for operation (tests/test_loops.py compares them).
+def _gamma_r(m, c, s):
+    r""":math:`r_\Gamma(\psi)`, equation (11), from ``c, s`` = :math:`\cos\psi, \sin\psi`:
+    ``critical_r(m, psi)``, unchecked."""
+    b, d, h = m.b, m.d, m.h
+    return c / h * ((h * h + b * d - d * d) * c * s + (2 * d - b) * h * c * c + (b - d) * h)
+
+
+def _phi_of(m, c, s, r):
+    r""":math:`\Phi(\psi, r) = (\delta_2, \delta_3)`, equations (7)-(8), from ``c, s`` = :math:`\cos\psi,
+    \sin\psi`, as two arrays: ``m.deltas(psi, r)``, unchecked."""
+    a2, a3 = m.b * c, m.d * c + m.h * s
+    return a2 * a2 - 2.0 * a2 * r, a3 * a3 - 2.0 * a3 * r
+
+
+def _c_coordinates(m, psi):
+    r"""The points :math:`\Phi(\psi, r_\Gamma(\psi))` of :math:`C` at the angles ``psi`` (equations (11),
+    (7)-(8)), as two arrays: ``m.deltas(psi, critical_r(m, psi))``, unchecked."""
+    c, s = np.cos(psi), np.sin(psi)
+    return _phi_of(m, c, s, _gamma_r(m, c, s))
+
+
+def _distances(x, y, point):
+    """Distances from ``point`` (2,) to the points ``(x, y)``: ``np.linalg.norm(points - point, axis=-1)``."""
+    x, y = x - point[0], y - point[1]
+    return np.sqrt(x * x + y * y)
+
+
+def _c_distances(m, psi, point):
+    """Distances from ``point`` (2,) to the points of C at the angles ``psi``, unchecked: the floats of
+    ``np.linalg.norm(m.deltas(psi, critical_r(m, psi)) - point, axis=-1)``."""
+    return _distances(*_c_coordinates(m, psi), point)
+
+
+def _det_sign_positive(m, psi, r, g):
+    r"""Whether :math:`\det J = 512\,bh\,g\,(r_\Gamma(\psi) - r) > 0` (the aspect +1), unchecked: the
+    floats of ``jacobian_determinant(m, psi, r, g) > 0``."""
+    return 512.0 * m.b * m.h * g * (_gamma_r(m, np.cos(psi), np.sin(psi)) - r) > 0
+
+
 def _narrow(lo, hi, holds, rounds):
     """Narrow brackets ``[lo, hi]`` (arrays of one shape) of a change of the predicate ``holds``,
     taken as True at ``lo`` and False at ``hi``, as a bisection does, but vectorised: each round
@@ -122,14 +166,14 @@ def _narrow(lo, hi, holds, rounds):
     when no bracket narrows any more (rounding). Returns the narrowed ``(lo, hi)``."""
     lo, hi = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
     frac = np.linspace(0.0, 1.0, _REFINE)
+    starts = np.arange(lo.size) * _REFINE  # the first point of each bracket in the flattened points
     for _ in range(rounds):
         x = lo[..., None] + (hi - lo)[..., None] * frac
         x[..., -1] = hi
         ok = np.asarray(holds(x), dtype=bool).copy()
         ok[..., 0], ok[..., -1] = True, False
-        j = np.argmin(ok, axis=-1)[..., None]  # the first point where it fails (>= 1)
-        new_lo = np.take_along_axis(x, j - 1, axis=-1)[..., 0]
-        new_hi = np.take_along_axis(x, j, axis=-1)[..., 0]
+        j = starts + ok.reshape(-1, _REFINE).argmin(axis=-1)  # the first point where it fails (>= 1)
+        new_lo, new_hi = x.reshape(-1)[j - 1].reshape(lo.shape), x.reshape(-1)[j].reshape(lo.shape)
         if np.array_equal(new_lo, lo) and np.array_equal(new_hi, hi):
             break
         lo, hi = new_lo, new_hi
@@ -184,11 +228,13 @@ def _cusp_slice(m, c, cusp):
     point = m.deltas(psi_k, r_k)
 
     def dist(psi):
-        return np.linalg.norm(m.deltas(psi, critical_r(m, psi)) - point, axis=-1)
+        return _c_distances(m, psi, point)
 
     psi = psi_k + np.linspace(0.0, np.pi, _CURVE_SAMPLES + 1)
-    d = dist(psi)
-    in_slice = g_squared_from_rho1_sq(c, critical_r(m, psi)) >= 0
+    cos, sin = np.cos(psi), np.sin(psi)
+    r_gamma = _gamma_r(m, cos, sin)
+    d = _distances(*_phi_of(m, cos, sin, r_gamma), point)  # dist(psi)
+    in_slice = g_squared_from_rho1_sq(c, r_gamma) >= 0
 
     def run_length(d, ok):
         bad = ~((np.diff(d) > 0) & ok[1:])
@@ -214,7 +260,7 @@ def _cusp_slice(m, c, cusp):
         point=point,
         runs=runs,
         to_s1=_nearest(dist, psi, rest),
-        to_s2=_nearest(lambda t: np.linalg.norm(m.deltas(t, half) - point, axis=-1), psi2),
+        to_s2=_nearest(lambda t: _distances(*_phi_of(m, np.cos(t), np.sin(t), half), point), psi2),
     )
 
 
@@ -234,7 +280,7 @@ def _run_to_slice_end(m, c, dist, psi, d, in_slice):
     lo, hi = _narrow(  # in the slice at lo, not at hi; 65 halvings at most, to rounding
         np.array([psi[n - 1]]),
         np.array([psi[n]]),
-        lambda t: g_squared_from_rho1_sq(c, critical_r(m, t)) >= 0,
+        lambda t: g_squared_from_rho1_sq(c, _gamma_r(m, np.cos(t), np.sin(t))) >= 0,
         13,
     )
     lo = float(lo[0])
@@ -256,10 +302,10 @@ def _branch_points(m, geo, radii):
     both = np.concatenate([radii, radii])[:, None]
 
     def near(t):
-        return np.linalg.norm(m.deltas(t, critical_r(m, t)) - geo.point, axis=-1) < both
+        return _c_distances(m, t, geo.point) < both
 
     _, hi = _narrow(np.concatenate(lo), np.concatenate(hi), near, 7)
-    return m.deltas(hi, critical_r(m, hi)).reshape(2, len(radii), 2)
+    return np.stack(_c_coordinates(m, hi), axis=-1).reshape(2, len(radii), 2)
 
 
 def _loop_frames(m, geo, label, radii):
@@ -279,12 +325,10 @@ def _loop_frames(m, geo, label, radii):
     width = np.mod(b - a, _TWO_PI)
     mid = a + 0.5 * width
 
-    def probe(theta):
-        return inside_deltoid(
-            m, geo.point + radii[:, None] * np.stack([np.cos(theta), np.sin(theta)], axis=-1)
-        )
-
-    inside, opposite = probe(mid), probe(mid + np.pi)
+    theta = np.stack([mid, mid + np.pi])  # the middle of the arc between the branches, and its opposite
+    inside, opposite = inside_deltoid(
+        m, geo.point + radii[:, None] * np.stack([np.cos(theta), np.sin(theta)], axis=-1)
+    )
     mid, width = np.where(inside, mid, mid + np.pi), np.where(inside, width, _TWO_PI - width)
     turn = np.where(np.mod(angles[label] - mid + np.pi, _TWO_PI) - np.pi > 0, 1.0, -1.0)
     return mid, width, turn, inside | opposite
@@ -302,7 +346,7 @@ def _aspect_solutions(m, c, points):
     sols = m.direct_kinematics(_slice_joint(c, points))
     real = np.isfinite(sols[..., 0])
     filled = np.where(real[..., None], sols, 1.0)  # jacobian_determinant refuses NaN
-    return sols, real & (jacobian_determinant(m, filled[..., 0], filled[..., 1], filled[..., 2]) > 0)
+    return sols, real & _det_sign_positive(m, filled[..., 0], filled[..., 1], filled[..., 2])
 
 
 def _start_picks(m, sols, mine, label):
@@ -322,6 +366,75 @@ def _shifted(poses, psi):
     k = np.round((psi - poses[..., 0]) / np.pi)
     sign = 1.0 - 2.0 * np.mod(k, 2.0)
     return np.stack([poses[..., 0] + k * np.pi, sign * poses[..., 1], sign * poses[..., 2]], axis=-1)
+
+
+def _nearest_roots(roots, mine, first, psi0):
+    r"""The choices of :func:`_tracked_loops`: along each row of ``roots`` (R, N, 6), the :math:`\psi`
+    of the solutions (only those where ``mine`` holds count), from column ``first`` (R,) with
+    :math:`\psi` ``psi0`` (R,), each next one the root whose :math:`\psi` shifted by a multiple of
+    :math:`\pi` (as :func:`_shifted`) is nearest the linear prediction from the last two.
+
+    Returns the picks (R, N), their shifted :math:`\psi` (R, N), and per row whether every choice
+    was clear (the nearest less than half as far as the next).
+
+    Each choice depends on the two before, so the choices are those of a step-by-step walk along
+    the samples. They are found by at most ``_SWEEPS`` sweeps of a fixed-point iteration, each
+    making every choice at once from the predictions of the sweep before (first: :math:`\psi_0`
+    everywhere), and then step by step from where the sweeps stopped. A sweep leaves final every
+    choice up to the first it changed, and that one too (its two before were final): the samples
+    it changed nothing before are those where the choices it started from already agreed with
+    their predictions, as the walk's do. So each sweep makes at least one more choice final, and
+    the result is the walk's, float for float, whatever the number of sweeps (tests/test_loops.py)."""
+    count, n = roots.shape[0], roots.shape[1]
+    flat = np.arange(count) * roots.shape[2]
+    by_sample = np.ascontiguousarray(np.moveaxis(roots, 1, 0))  # (N, R, 6)
+    masked = np.ascontiguousarray(np.moveaxis(np.where(mine, 0.0, np.inf), 1, 0))  # inf: does not count
+    dist = np.empty_like(masked)  # the distances of each final choice's candidates to its prediction
+    picks, psis = np.empty((n, count), dtype=int), np.empty((n, count))
+    picks[:], psis[:] = first, psi0
+    dist[0] = np.inf
+    dist[0].reshape(-1)[flat + first] = 0.0  # the start: chosen, clearly
+    done = 1  # the choices at samples [0, done) are final
+    for _ in range(_SWEEPS):
+        if done >= n:
+            break
+        if done == 1:  # the first prediction is psi0 itself
+            guess = np.concatenate([psis[:1], 2.0 * psis[1 : n - 1] - psis[: n - 2]])
+        else:
+            guess = 2.0 * psis[done - 1 : n - 1] - psis[done - 2 : n - 2]
+        step, pick, psi = _choose(by_sample[done:], masked[done:], guess)
+        agree = np.all((psi == psis[done:]) & (pick == picks[done:]), axis=1)
+        final = len(agree) if agree.all() else int(np.argmin(agree)) + 1
+        dist[done : done + final] = step[:final]
+        picks[done:], psis[done:] = pick, psi
+        done += final
+    for k in range(done, n):  # step by step, from where the sweeps stopped: _choose on one sample
+        guess = (2.0 * psis[k - 1] - psis[k - 2] if k > 1 else psis[0])[:, None]
+        at = by_sample[k]
+        cand = np.rint((guess - at) / np.pi)
+        cand *= np.pi
+        cand += at
+        step = dist[k]
+        np.add(masked[k], np.abs(cand - guess), out=step)
+        picks[k] = step.argmin(axis=1)
+        psis[k] = np.take(cand, flat + picks[k])
+    two = np.sort(dist, axis=-1)[..., :2]
+    clear = np.all(np.isfinite(two[..., 0]) & (two[..., 0] < 0.5 * two[..., 1]), axis=0)
+    return picks.T, psis.T, clear
+
+
+def _choose(at, masked, guess):
+    r"""For samples ``at`` (K, R, 6) (the :math:`\psi` of the roots) and predictions ``guess`` (K, R):
+    each root shifted by the multiple of :math:`\pi` that brings it nearest its prediction (as
+    :func:`_shifted`), its distance to it plus ``masked`` (inf: does not count), and the nearest.
+    Returns the distances (K, R, 6), the index of the nearest (K, R) and its shifted root (K, R)."""
+    guess = guess[..., None]
+    cand = np.rint((guess - at) / np.pi)
+    cand *= np.pi
+    cand += at
+    step = masked + np.abs(cand - guess)
+    pick = step.argmin(axis=-1)
+    return step, pick, np.take_along_axis(cand, pick[..., None], axis=-1)[..., 0]
 
 
 def _tracked_loops(m, geo, label, radii, sides, frames):
@@ -347,18 +460,8 @@ def _tracked_loops(m, geo, label, radii, sides, frames):
     ok &= picked
     started = ok.copy()
     clean = np.nan_to_num(sols)
-    roots = clean[..., 0]  # (R, sides + 1, 6): only psi decides the choice; the poses are taken after
-    pick = np.zeros((len(radii), sides + 1), dtype=int)
-    psi = np.zeros((len(radii), sides + 1))
-    pick[:, 0], psi[:, 0] = first, np.where(ok, roots[rows, 0, first], 0.0)
-    for k in range(1, sides + 1):
-        guess = 2.0 * psi[:, k - 1] - psi[:, k - 2] if k > 1 else psi[:, 0]  # linear prediction
-        cand = roots[:, k] + np.round((guess[:, None] - roots[:, k]) / np.pi) * np.pi  # as _shifted
-        dist = np.where(mine[:, k], np.abs(cand - guess[:, None]), np.inf)
-        two = np.partition(dist, 1, axis=1)[:, :2]
-        ok &= np.isfinite(two[:, 0]) & (two[:, 0] < 0.5 * two[:, 1])
-        pick[:, k] = np.argmin(dist, axis=1)
-        psi[:, k] = cand[rows, pick[:, k]]
+    pick, psi, clear = _nearest_roots(clean[..., 0], mine, first, np.where(ok, clean[rows, 0, first, 0], 0.0))
+    ok &= clear
     chosen = np.take_along_axis(clean, pick[..., None, None], axis=2)[:, :, 0]
     poses = _shifted(chosen, psi)
     poses[:, 0] = np.where(started[:, None], poses[:, 0], 0.0)
@@ -371,8 +474,14 @@ def _loop_measures(m, geo, label, radii, scale):
     loop by :func:`_tracked_loops` (``-inf`` if not tracked) and its length in the metric of
     :func:`~symmetric3rpr.continuation.continue_poses` (an estimate of ``max_step`` times the number of samples). A radius not
     tracked on 64 points is tracked again on 128, then 256 (the pose may move fast in
-    :math:`\psi` where it comes back into the wedge, on thin triangles)."""
+    :math:`\psi` where it comes back into the wedge, on thin triangles).
+
+    Also returns, per radius, what :func:`_make_loop` needs of it and would otherwise compute
+    again: its frame by :func:`_loop_frames` ``(mid, width, turn, ok)`` and the tracked loop's
+    first pose (the solution of ``label`` at the middle of the wedge, as :func:`_loop_start`
+    finds it), None where the loop was not tracked."""
     clear, travel = np.full(len(radii), -np.inf), np.full(len(radii), np.inf)
+    starts = [None] * len(radii)
     todo = np.arange(len(radii))
     frames = _loop_frames(m, geo, label, radii)
     for sides in (_SEARCH_SIDES, 2 * _SEARCH_SIDES, 4 * _SEARCH_SIDES):
@@ -382,25 +491,30 @@ def _loop_measures(m, geo, label, radii, scale):
         travel[done] = np.sum(
             np.max(np.abs(np.diff(poses, axis=-2)) * np.array([scale, 1.0, 1.0]), axis=-1), axis=-1
         )
+        for i, pose in zip(done, poses[:, 0], strict=True):
+            starts[i] = pose.copy()
         todo = todo[~ok]
         if not len(todo):
             break
-    return clear, travel
+    known = [(tuple(f[i] for f in frames), starts[i]) for i in range(len(radii))]
+    return clear, travel, known
 
 
 def _best_radii(m, geo, label, scale):
     r"""The radii of the default loop (see :func:`cusp_loop`), best first, with their lengths by
     :func:`_loop_measures`: ``_RADIUS_BATCHES`` batches of ``_RADIUS_GRID`` radii, the first
     spread over :math:`(0, 0.95R]`, each next one between the neighbours of the best so far;
-    the clearance of a radius is :math:`\min \min(|g|, |r - r_\Gamma(\psi)|)` along its loop."""
+    the clearance of a radius is :math:`\min \min(|g|, |r - r_\Gamma(\psi)|)` along its loop.
+    Each radius comes with what :func:`_loop_measures` knows of its loop for :func:`_make_loop`."""
     top = _RADIUS_CAP * geo.limit
     radii = top * np.arange(1, _RADIUS_GRID + 1) / _RADIUS_GRID
-    seen_r, seen_c, seen_t = [], [], []
+    seen_r, seen_c, seen_t, seen_k = [], [], [], []
     for _ in range(_RADIUS_BATCHES):
-        clear, travel = _loop_measures(m, geo, label, radii, scale)
+        clear, travel, known = _loop_measures(m, geo, label, radii, scale)
         seen_r.append(radii)
         seen_c.append(clear)
         seen_t.append(travel)
+        seen_k.extend(known)
         i = int(np.argmax(clear))
         if not np.isfinite(clear[i]):
             break
@@ -409,7 +523,7 @@ def _best_radii(m, geo, label, scale):
         radii = np.linspace(lo, hi, _RADIUS_GRID + 2)[1:-1]
     radii, clear, travel = np.concatenate(seen_r), np.concatenate(seen_c), np.concatenate(seen_t)
     order = [j for j in np.argsort(-clear, kind="stable") if np.isfinite(clear[j])][:_RADIUS_TRIES]
-    return [(float(radii[j]), float(travel[j])) for j in order]
+    return [(float(radii[j]), float(travel[j]), seen_k[j]) for j in order]
 
 
 def _loop_waypoints(point, radius, mid, width, turn, encircle, sides=_LOOP_SIDES):
@@ -511,18 +625,21 @@ def _wedge_note(m, geo, radius):
     )
 
 
-def _make_loop(m, geo, label, radius, step, encircle):
-    """The checked loop of ``radius`` from the solution ``label`` in the middle of the wedge."""
+def _make_loop(m, geo, label, radius, known, step, encircle):
+    """The checked loop of ``radius`` from the solution ``label`` in the middle of the wedge;
+    ``known`` is what :func:`_loop_measures` found of it: its frame and its start (None: not tracked,
+    found here by :func:`_loop_start`)."""
     max_step, scale = step
-    mid, width, turn, ok = _loop_frames(m, geo, label, np.array([radius]))
-    if not ok[0]:
+    (mid, width, turn, ok), start = known
+    if not ok:
         note = _wedge_note(m, geo, radius)
         raise _LoopFailed(f"no point of the circle of radius {radius:g} is found inside C: {note}")
-    waypoints = _loop_waypoints(geo.point, radius, mid[0], width[0], turn[0], encircle)
-    try:
-        start = _loop_start(m, geo.c, waypoints[0], label)
-    except _LoopFailed as exc:
-        raise _LoopFailed(f"{exc} ({_wedge_note(m, geo, radius)})") from exc
+    waypoints = _loop_waypoints(geo.point, radius, mid, width, turn, encircle)
+    if start is None:
+        try:
+            start = _loop_start(m, geo.c, waypoints[0], label)
+        except _LoopFailed as exc:
+            raise _LoopFailed(f"{exc} ({_wedge_note(m, geo, radius)})") from exc
     delta, poses = _follow(m, geo.c, waypoints, start, max_step, scale)
     delta[-1] = waypoints[-1]
     rho_sq = _slice_joint(geo.c, delta)
@@ -583,7 +700,8 @@ def _check_loop_samples(travel, max_step):
 
 
 def _loop_radii(m, geo, label, radius, scale):
-    """The radii to try, best first, each with its length by :func:`_loop_measures` (inf: unknown)."""
+    """The radii to try, best first, each with its length by :func:`_loop_measures` (inf: unknown) and
+    what that knows of its loop (for :func:`_make_loop`)."""
     if radius is not None:
         radius = positive_scalar("radius", radius)
         if radius >= geo.limit:
@@ -597,7 +715,8 @@ def _loop_radii(m, geo, label, radius, scale):
                 f"(S2 is at distance {geo.to_s2:.6g} from the cusp, the rest of S1 at {geo.to_s1:.6g}); "
                 f"radius < {geo.limit:.6g} is needed"
             )
-        return [(radius, float(_loop_measures(m, geo, label, np.array([radius]), scale)[1][0]))]
+        _, travel, known = _loop_measures(m, geo, label, np.array([radius]), scale)
+        return [(radius, float(travel[0]), known[0])]
     tries = _best_radii(m, geo, label, scale)
     if not tries:
         # the search tracks the pose on at most 4 * _SEARCH_SIDES points of each circle
@@ -738,11 +857,11 @@ def cusp_loop(m, rho1_sq, cusp, *, start_label=None, radius=None, max_step=None,
     reasons = []
     try:
         tries = _loop_radii(m, geo, label, radius, scale)
-        for r, travel in tries:
+        for r, travel, known in tries:
             if np.isfinite(travel):
                 _check_loop_samples(travel, max_step)
             try:
-                return _make_loop(m, geo, label, r, (max_step, scale), encircle)
+                return _make_loop(m, geo, label, r, known, (max_step, scale), encircle)
             except _LoopFailed as exc:
                 reasons.append(f"with radius {r:.4g}, {exc}")
     except _LoopFailed as exc:
