@@ -48,7 +48,6 @@ from .singularities import (
     cusp_points,
     cusp_radii,
     jacobian_determinant,
-    singularity_distances,
 )
 
 __all__ = [
@@ -79,7 +78,8 @@ _SLICE_MAX = 1e10  # largest rho1_sq, relative to plan_scale(m)**2 (see cusp_loo
 _REFINE = 33  # points per round of the vectorised bisections (_narrow): 32 intervals, 5 halvings
 _MIN_POINTS = 65  # points per round of the vectorised minimum search (_grid_min): the bracket / 32
 _MIN_ROUNDS = 7  # rounds of _grid_min: the bracket of the least sample / 32**7 = 3.4e10
-_SWEEPS = 3  # sweeps of the fixed-point iteration of _nearest_roots before it goes step by step
+_SWEEPS = 16  # sweeps of the fixed-point iteration of _nearest_roots at most, then step by step
+_WINDOW = 24  # samples per sweep of _nearest_roots (each window takes two sweeps, typically)
 
 
 class _LoopFailed(Exception):
@@ -149,6 +149,14 @@ def _c_distances(m, psi, point):
     """Distances from ``point`` (2,) to the points of C at the angles ``psi``, unchecked: the floats of
     ``np.linalg.norm(m.deltas(psi, critical_r(m, psi)) - point, axis=-1)``."""
     return _distances(*_c_coordinates(m, psi), point)
+
+
+def _clearance(m, poses):
+    r"""Per loop of ``poses`` (R, N, 3): :math:`\min \min(|g|, |r - r_\Gamma(\psi)|)` along it, unchecked:
+    the floats of ``np.min(singularity_distances(m, poses), axis=(-2, -1))``."""
+    psi, r, g = poses[..., 0], poses[..., 1], poses[..., 2]
+    to_s1 = np.abs(r - _gamma_r(m, np.cos(psi), np.sin(psi)))
+    return np.minimum(np.min(np.abs(g), axis=-1), np.min(to_s1, axis=-1))
 
 
 def _det_sign_positive(m, psi, r, g):
@@ -378,35 +386,39 @@ def _nearest_roots(roots, mine, first, psi0):
     was clear (the nearest less than half as far as the next).
 
     Each choice depends on the two before, so the choices are those of a step-by-step walk along
-    the samples. They are found by at most ``_SWEEPS`` sweeps of a fixed-point iteration, each
-    making every choice at once from the predictions of the sweep before (first: :math:`\psi_0`
-    everywhere), and then step by step from where the sweeps stopped. A sweep leaves final every
-    choice up to the first it changed, and that one too (its two before were final): the samples
-    it changed nothing before are those where the choices it started from already agreed with
-    their predictions, as the walk's do. So each sweep makes at least one more choice final, and
-    the result is the walk's, float for float, whatever the number of sweeps (tests/test_loops.py)."""
+    the samples. They are found by sweeps of a fixed-point iteration over a window of the next
+    ``_WINDOW`` samples, each sweep making every choice of the window at once from the
+    predictions of the sweep before (fresh samples start from the last choice), at most
+    ``_SWEEPS`` sweeps, then step by step from where the sweeps stopped. A sweep leaves final
+    every choice up to the first it changed, and that one too (its two before were final): up
+    to there the choices it started from agreed with their predictions, as the walk's do. So
+    each sweep makes at least one more choice final, and the result is the walk's, float for
+    float, whatever the sweeps (tests/test_loops.py compares them).
+    """
     count, n = roots.shape[0], roots.shape[1]
     flat = np.arange(count) * roots.shape[2]
-    by_sample = np.ascontiguousarray(np.moveaxis(roots, 1, 0))  # (N, R, 6)
-    masked = np.ascontiguousarray(np.moveaxis(np.where(mine, 0.0, np.inf), 1, 0))  # inf: does not count
+    by_sample = np.ascontiguousarray(roots.transpose(1, 0, 2))  # (N, R, 6)
+    masked = np.where(np.ascontiguousarray(mine.transpose(1, 0, 2)), 0.0, np.inf)  # inf: does not count
     dist = np.empty_like(masked)  # the distances of each final choice's candidates to its prediction
     picks, psis = np.empty((n, count), dtype=int), np.empty((n, count))
     picks[:], psis[:] = first, psi0
     dist[0] = np.inf
-    dist[0].reshape(-1)[flat + first] = 0.0  # the start: chosen, clearly
+    dist[0][np.arange(count), first] = 0.0  # the start: chosen, clearly
     done = 1  # the choices at samples [0, done) are final
     for _ in range(_SWEEPS):
         if done >= n:
             break
+        end = min(n, done + _WINDOW)
         if done == 1:  # the first prediction is psi0 itself
-            guess = np.concatenate([psis[:1], 2.0 * psis[1 : n - 1] - psis[: n - 2]])
+            guess = np.concatenate([psis[:1], 2.0 * psis[1 : end - 1] - psis[: end - 2]])
         else:
-            guess = 2.0 * psis[done - 1 : n - 1] - psis[done - 2 : n - 2]
-        step, pick, psi = _choose(by_sample[done:], masked[done:], guess)
-        agree = np.all((psi == psis[done:]) & (pick == picks[done:]), axis=1)
+            guess = 2.0 * psis[done - 1 : end - 1] - psis[done - 2 : end - 2]
+        step, pick, psi = _choose(by_sample[done:end], masked[done:end], guess)
+        agree = np.all((psi == psis[done:end]) & (pick == picks[done:end]), axis=1)
         final = len(agree) if agree.all() else int(np.argmin(agree)) + 1
         dist[done : done + final] = step[:final]
-        picks[done:], psis[done:] = pick, psi
+        picks[done:end], psis[done:end] = pick, psi
+        psis[end:] = psi[-1]  # the samples beyond the window start from the last choice in it
         done += final
     for k in range(done, n):  # step by step, from where the sweeps stopped: _choose on one sample
         guess = (2.0 * psis[k - 1] - psis[k - 2] if k > 1 else psis[0])[:, None]
@@ -459,10 +471,10 @@ def _tracked_loops(m, geo, label, radii, sides, frames):
     first, picked = _start_picks(m, sols[:, 0], mine[:, 0], label)
     ok &= picked
     started = ok.copy()
-    clean = np.nan_to_num(sols)
-    pick, psi, clear = _nearest_roots(clean[..., 0], mine, first, np.where(ok, clean[rows, 0, first, 0], 0.0))
+    roots = np.nan_to_num(sols[..., 0])  # only psi decides the choice; the poses are taken after
+    pick, psi, clear = _nearest_roots(roots, mine, first, np.where(ok, roots[rows, 0, first], 0.0))
     ok &= clear
-    chosen = np.take_along_axis(clean, pick[..., None, None], axis=2)[:, :, 0]
+    chosen = np.nan_to_num(sols[rows[:, None], np.arange(sides + 1), pick])
     poses = _shifted(chosen, psi)
     poses[:, 0] = np.where(started[:, None], poses[:, 0], 0.0)
     ok &= np.abs(_shifted(poses[:, -1], poses[:, 0, 0])[:, 0] - poses[:, 0, 0]) > 1e-9
@@ -476,28 +488,32 @@ def _loop_measures(m, geo, label, radii, scale):
     tracked on 64 points is tracked again on 128, then 256 (the pose may move fast in
     :math:`\psi` where it comes back into the wedge, on thin triangles).
 
-    Also returns, per radius, what :func:`_make_loop` needs of it and would otherwise compute
-    again: its frame by :func:`_loop_frames` ``(mid, width, turn, ok)`` and the tracked loop's
-    first pose (the solution of ``label`` at the middle of the wedge, as :func:`_loop_start`
-    finds it), None where the loop was not tracked."""
+    Also returns what :func:`_make_loop` needs of each radius and would otherwise compute again
+    (see :func:`_known`): the frames by :func:`_loop_frames` ``(mid, width, turn, ok)`` (arrays
+    (R,)) and the tracked loops' first poses (R, 3) (the solution of ``label`` at the middle of
+    the wedge, as :func:`_loop_start` finds it), NaN where the loop was not tracked."""
     clear, travel = np.full(len(radii), -np.inf), np.full(len(radii), np.inf)
-    starts = [None] * len(radii)
+    starts = np.full((len(radii), 3), np.nan)
     todo = np.arange(len(radii))
     frames = _loop_frames(m, geo, label, radii)
     for sides in (_SEARCH_SIDES, 2 * _SEARCH_SIDES, 4 * _SEARCH_SIDES):
         poses, ok = _tracked_loops(m, geo, label, radii[todo], sides, tuple(f[todo] for f in frames))
         done, poses = todo[ok], poses[ok]
-        clear[done] = np.min(singularity_distances(m, poses), axis=(-2, -1))
+        clear[done] = _clearance(m, poses)
         travel[done] = np.sum(
             np.max(np.abs(np.diff(poses, axis=-2)) * np.array([scale, 1.0, 1.0]), axis=-1), axis=-1
         )
-        for i, pose in zip(done, poses[:, 0], strict=True):
-            starts[i] = pose.copy()
+        starts[done] = poses[:, 0]
         todo = todo[~ok]
         if not len(todo):
             break
-    known = [(tuple(f[i] for f in frames), starts[i]) for i in range(len(radii))]
-    return clear, travel, known
+    return clear, travel, frames, starts
+
+
+def _known(frames, starts, j):
+    """What :func:`_loop_measures` found of the radius ``j`` for :func:`_make_loop`: its frame
+    ``(mid, width, turn, ok)`` and its start pose (None: not tracked)."""
+    return tuple(f[j] for f in frames), (starts[j].copy() if np.isfinite(starts[j, 0]) else None)
 
 
 def _best_radii(m, geo, label, scale):
@@ -508,13 +524,14 @@ def _best_radii(m, geo, label, scale):
     Each radius comes with what :func:`_loop_measures` knows of its loop for :func:`_make_loop`."""
     top = _RADIUS_CAP * geo.limit
     radii = top * np.arange(1, _RADIUS_GRID + 1) / _RADIUS_GRID
-    seen_r, seen_c, seen_t, seen_k = [], [], [], []
+    seen_r, seen_c, seen_t, seen_f, seen_s = [], [], [], [], []
     for _ in range(_RADIUS_BATCHES):
-        clear, travel, known = _loop_measures(m, geo, label, radii, scale)
+        clear, travel, frames, starts = _loop_measures(m, geo, label, radii, scale)
         seen_r.append(radii)
         seen_c.append(clear)
         seen_t.append(travel)
-        seen_k.extend(known)
+        seen_f.append(frames)
+        seen_s.append(starts)
         i = int(np.argmax(clear))
         if not np.isfinite(clear[i]):
             break
@@ -522,8 +539,11 @@ def _best_radii(m, geo, label, scale):
         hi = radii[i + 1] if i + 1 < len(radii) else radii[i]
         radii = np.linspace(lo, hi, _RADIUS_GRID + 2)[1:-1]
     radii, clear, travel = np.concatenate(seen_r), np.concatenate(seen_c), np.concatenate(seen_t)
-    order = [j for j in np.argsort(-clear, kind="stable") if np.isfinite(clear[j])][:_RADIUS_TRIES]
-    return [(float(radii[j]), float(travel[j]), seen_k[j]) for j in order]
+    frames = tuple(np.concatenate(f) for f in zip(*seen_f, strict=True))
+    starts = np.concatenate(seen_s)
+    order = np.argsort(-clear, kind="stable")
+    order = order[np.isfinite(clear[order])][:_RADIUS_TRIES]
+    return [(float(radii[j]), float(travel[j]), _known(frames, starts, j)) for j in order]
 
 
 def _loop_waypoints(point, radius, mid, width, turn, encircle, sides=_LOOP_SIDES):
@@ -715,8 +735,8 @@ def _loop_radii(m, geo, label, radius, scale):
                 f"(S2 is at distance {geo.to_s2:.6g} from the cusp, the rest of S1 at {geo.to_s1:.6g}); "
                 f"radius < {geo.limit:.6g} is needed"
             )
-        _, travel, known = _loop_measures(m, geo, label, np.array([radius]), scale)
-        return [(radius, float(travel[0]), known[0])]
+        _, travel, frames, starts = _loop_measures(m, geo, label, np.array([radius]), scale)
+        return [(radius, float(travel[0]), _known(frames, starts, 0))]
     tries = _best_radii(m, geo, label, scale)
     if not tries:
         # the search tracks the pose on at most 4 * _SEARCH_SIDES points of each circle
