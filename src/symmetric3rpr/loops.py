@@ -78,6 +78,8 @@ _SLICE_MAX = 1e10  # largest rho1_sq, relative to plan_scale(m)**2 (see cusp_loo
 _REFINE = 33  # points per round of the vectorised bisections (_narrow): 32 intervals, 5 halvings
 _MIN_POINTS = 65  # points per round of the vectorised minimum search (_grid_min): the bracket / 32
 _MIN_ROUNDS = 7  # rounds of _grid_min: the bracket of the least sample / 32**7 = 3.4e10
+_S2_PSI = np.linspace(0.0, _TWO_PI, 4 * _CURVE_SAMPLES, endpoint=False)  # the samples of S2 (a full turn)
+_S2_COS_SIN = (np.cos(_S2_PSI), np.sin(_S2_PSI))  # the same for every slice: computed once
 _SWEEPS = 16  # sweeps of the fixed-point iteration of _nearest_roots at most, then step by step
 _WINDOW = 24  # samples per sweep of _nearest_roots (each window takes two sweeps, typically)
 
@@ -203,10 +205,11 @@ def _grid_min(f, a, b, rounds):
     return best
 
 
-def _nearest(dist, grid, mask=None):
+def _nearest(dist, grid, mask=None, values=None):
     """Least of ``dist`` (a function of psi) over the samples ``grid`` where ``mask`` holds,
-    refined by :func:`_grid_min` at an interior local minimum; inf if the mask is empty."""
-    values = dist(grid)
+    refined by :func:`_grid_min` at an interior local minimum; inf if the mask is empty.
+    ``values``: ``dist(grid)``, if known."""
+    values = dist(grid) if values is None else values
     if mask is not None:
         values = np.where(mask, values, np.inf)
     j = int(np.argmin(values))
@@ -253,7 +256,6 @@ def _cusp_slice(m, c, cusp):
     rest = in_slice.copy()
     rest[: i_f + 1] = False
     rest[i_b:] = False
-    psi2 = np.linspace(0.0, _TWO_PI, 4 * _CURVE_SAMPLES, endpoint=False)
     half = 0.5 * math.sqrt(c)
     forward = _run_to_slice_end(m, c, dist, psi[: i_f + 2], d[: i_f + 1], in_slice[: i_f + 2])
     j = max(i_b - 1, 0)
@@ -268,7 +270,11 @@ def _cusp_slice(m, c, cusp):
         point=point,
         runs=runs,
         to_s1=_nearest(dist, psi, rest),
-        to_s2=_nearest(lambda t: _distances(*_phi_of(m, np.cos(t), np.sin(t), half), point), psi2),
+        to_s2=_nearest(
+            lambda t: _distances(*_phi_of(m, np.cos(t), np.sin(t), half), point),
+            _S2_PSI,
+            values=_distances(*_phi_of(m, *_S2_COS_SIN, half), point),
+        ),
     )
 
 
@@ -615,7 +621,7 @@ def _loop_checks(m, geo, label, poses, rho_sq, encircle, step):
     if (gap < 1e-6 * size) == encircle:
         raise _LoopFailed(f"it {'came back' if encircle else 'did not come back'} to its start pose")
     labels = np.asarray(assembly_mode_label(m, poses[:, 0], poses[:, 1], poses[:, 2]))
-    runs = [int(k) for i, k in enumerate(labels) if i == 0 or k != labels[i - 1]]
+    runs = labels[np.concatenate([[0], np.flatnonzero(np.diff(labels)) + 1])].tolist()  # label by label
     if len(runs) != 3 or runs[:2] != [label, 0] or (runs[2] == label) != (not encircle):
         raise _LoopFailed(
             f"the labels along it are {runs}, not [{label}, 0, {'another label' if encircle else label}]"
