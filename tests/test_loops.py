@@ -29,8 +29,9 @@ from symmetric3rpr.loops import (
     loop_solutions,
 )
 from symmetric3rpr.planning import PathPlan, plan_scale
+from symmetric3rpr.singularities import singularity_distances
 
-from .conftest import fewer_examples, geometries, pose_distance
+from .conftest import GEOMETRIES, fewer_examples, geometries, pose_distance
 from .segment_replay import replay_segments
 from .test_planning import crossings, newton_step, rho_sq_and_jacobian
 
@@ -640,3 +641,101 @@ def test_distance_to_s2_is_that_of_a_golden_section_search(m, cusp, above):
         expected = min(expected, _golden(lambda t: float(dist(t)), grid[j - 1], grid[j + 1]))
     size = (plan_scale(m) + half) ** 2
     assert abs(geo.to_s2 - expected) <= 64 * np.finfo(float).eps * size
+
+
+# ------------------------------------------- the unchecked forms and the sweeps of the radius search
+# The radius search of cusp_loop evaluates equations (7)-(8) and (11) through unchecked forms
+# (loops._gamma_r, _phi_of, _c_coordinates, _c_distances, _det_sign_positive, _clearance): they
+# must give the floats of the checked functions exactly, so that the loops are those the checked
+# functions would give. And the choices of its tracked loops (loops._nearest_roots, sweeps of a
+# fixed-point iteration) must be those of the step-by-step walk, written out here in scalars.
+@fewer_examples(2)
+@given(
+    geometries(),
+    st.lists(st.floats(-10.0, 10.0), min_size=1, max_size=40),
+    st.floats(-5.0, 5.0),
+    st.floats(-5.0, 5.0),
+    st.tuples(st.floats(-20.0, 20.0), st.floats(-20.0, 20.0)),
+)
+def test_unchecked_forms_give_the_floats_of_the_checked_ones(m, psi, r, g, point):
+    psi = np.array(psi)
+    r_psi = np.full_like(psi, r) + 0.1 * psi  # a different r at each angle
+    g_psi = np.full_like(psi, g) - 0.2 * psi
+    point = np.array(point)
+    c, s = np.cos(psi), np.sin(psi)
+    curve = m.deltas(psi, m.critical_r(psi))
+    np.testing.assert_array_equal(lp._gamma_r(m, c, s), m.critical_r(psi))
+    np.testing.assert_array_equal(np.stack(lp._phi_of(m, c, s, r_psi), axis=-1), m.deltas(psi, r_psi))
+    np.testing.assert_array_equal(np.stack(lp._c_coordinates(m, psi), axis=-1), curve)
+    np.testing.assert_array_equal(lp._c_distances(m, psi, point), np.linalg.norm(curve - point, axis=-1))
+    np.testing.assert_array_equal(
+        lp._det_sign_positive(m, psi, r_psi, g_psi), m.jacobian_determinant(psi, r_psi, g_psi) > 0
+    )
+    poses = np.stack([psi, r_psi, g_psi], axis=-1)[None]
+    np.testing.assert_array_equal(
+        lp._clearance(m, poses), np.min(singularity_distances(m, poses), axis=(-2, -1))
+    )
+
+
+def _walk(roots, mine, first, psi0):
+    """The step-by-step walk of loops._nearest_roots in scalars: per row, from ``first`` at ``psi0``,
+    each next root shifted by the multiple of pi nearest the linear prediction, the nearest chosen
+    (the first of equals); clear if the nearest is less than half as far as the next."""
+    rows, n, width = roots.shape
+    picks, psis, clear = np.zeros((rows, n), dtype=int), np.zeros((rows, n)), np.ones(rows, dtype=bool)
+    for i in range(rows):
+        picks[i, 0], psis[i, 0] = first[i], psi0[i]
+        for k in range(1, n):
+            guess = psis[i, 0] if k == 1 else 2.0 * psis[i, k - 1] - psis[i, k - 2]
+            dist, cand = [], []
+            for j in range(width):
+                root = float(roots[i, k, j])
+                cand.append(root + round((guess - root) / math.pi) * math.pi)
+                dist.append(abs(cand[-1] - guess) if mine[i, k, j] else math.inf)
+            best = min(range(width), key=lambda j: dist[j])
+            second = min((dist[j] for j in range(width) if j != best), default=math.inf)
+            clear[i] &= math.isfinite(dist[best]) and dist[best] < 0.5 * second
+            picks[i, k], psis[i, k] = best, cand[best]
+    return picks, psis, clear
+
+
+@given(
+    st.integers(1, 4),
+    st.integers(2, 90),
+    st.integers(0, 2**32 - 1),
+    st.floats(0.0, 0.5),
+    st.sampled_from([(16, 24), (1, 24), (0, 24), (40, 3), (3, 65)]),
+)
+def test_nearest_roots_are_those_of_the_step_by_step_walk(rows, n, seed, drift, sweeps):
+    """Random roots (smooth tracks plus noise, or jumps: drift 0 is pure noise), masks and starts,
+    with the package's sweeps and window and others (none, few, tiny windows): the same picks and
+    angles float for float, and the same verdicts, as the walk."""
+    rng = np.random.default_rng(seed)
+    tracks = np.cumsum(rng.normal(0.0, drift + 1e-3, (rows, n, 6)), axis=1) + rng.uniform(-1.5, 1.5, 6)
+    roots = np.where(rng.random((rows, n, 6)) < 0.2, rng.uniform(-1.6, 1.6, (rows, n, 6)), tracks)
+    mine = rng.random((rows, n, 6)) < 0.6
+    first = rng.integers(0, 6, rows)
+    psi0 = roots[np.arange(rows), 0, first]
+    saved = lp._SWEEPS, lp._WINDOW
+    try:
+        lp._SWEEPS, lp._WINDOW = sweeps
+        got = lp._nearest_roots(roots, mine, first, psi0)
+    finally:
+        lp._SWEEPS, lp._WINDOW = saved
+    for a, b in zip(got, _walk(roots, mine, first, psi0), strict=True):
+        np.testing.assert_array_equal(a, b)
+
+
+@pytest.mark.parametrize("geometry", [g for g in GEOMETRIES if abs(g.h) > 0.1])  # not the thin one: refusals
+@pytest.mark.parametrize("cusp", [1, 2, 3])
+@pytest.mark.parametrize("which", [0, 1])
+def test_loop_start_is_the_solution_of_its_label_at_its_first_point(geometry, cusp, which):
+    """cusp_loop takes its start from the radius search's tracked loop: it is the solution of the
+    start label in the aspect det J > 0 of the direct kinematics at the loop's first joint point,
+    found again here (loops._loop_start), and that solution has the label (assembly_mode_label)."""
+    m = geometry
+    c = _slice_of(m, cusp, 2.0)
+    label = lp._loop_labels(m, cusp)[which]
+    plan = cusp_loop(m, c, cusp, start_label=label)
+    np.testing.assert_array_equal(plan.start, lp._loop_start(m, c, plan.waypoints[0], label))
+    assert m.assembly_mode_label(*plan.start) == label and m.aspect(*plan.start) == 1
