@@ -260,16 +260,14 @@ def _cusp_slice(m, c, cusp):
     forward = _run_to_slice_end(m, c, dist, psi[: i_f + 2], d[: i_f + 1], in_slice[: i_f + 2])
     j = max(i_b - 1, 0)
     backward = _run_to_slice_end(m, c, dist, psi[j:][::-1], d[i_b:][::-1], in_slice[j:][::-1])
-    runs = (
-        (*forward, int(arc_label(m, psi[1]))),
-        (*backward, int(arc_label(m, psi[-2]))),
-    )
+    arcs = arc_label(m, np.array([psi[1], psi[-2]]))  # of the two branches at the cusp
+    runs = ((*forward, int(arcs[0])), (*backward, int(arcs[1])))
     return _CuspSlice(
         c=c,
         cusp=cusp,
         point=point,
         runs=runs,
-        to_s1=_nearest(dist, psi, rest),
+        to_s1=_nearest(dist, psi, rest, values=d),
         to_s2=_nearest(
             lambda t: _distances(*_phi_of(m, np.cos(t), np.sin(t), half), point),
             _S2_PSI,
@@ -351,7 +349,7 @@ def _loop_frames(m, geo, label, radii):
 def _loop_labels(m, cusp):
     """The labels of the solutions that can go round cusp ``cusp``: the arcs of C that meet there."""
     psi_k = float(cusp_angles(m)[cusp - 1])
-    return tuple(sorted(int(arc_label(m, psi_k + s * np.pi / 6)) for s in (1, -1)))
+    return tuple(sorted(int(k) for k in arc_label(m, psi_k + np.array([1, -1]) * np.pi / 6)))
 
 
 def _aspect_solutions(m, c, points):
@@ -452,7 +450,7 @@ def _choose(at, masked, guess):
     cand += at
     step = masked + np.abs(cand - guess)
     pick = step.argmin(axis=-1)
-    return step, pick, np.take_along_axis(cand, pick[..., None], axis=-1)[..., 0]
+    return step, pick, cand.reshape(-1)[np.arange(0, cand.size, cand.shape[-1]).reshape(pick.shape) + pick]
 
 
 def _tracked_loops(m, geo, label, radii, sides, frames):
@@ -503,7 +501,8 @@ def _loop_measures(m, geo, label, radii, scale):
     todo = np.arange(len(radii))
     frames = _loop_frames(m, geo, label, radii)
     for sides in (_SEARCH_SIDES, 2 * _SEARCH_SIDES, 4 * _SEARCH_SIDES):
-        poses, ok = _tracked_loops(m, geo, label, radii[todo], sides, tuple(f[todo] for f in frames))
+        part = frames if len(todo) == len(radii) else tuple(f[todo] for f in frames)
+        poses, ok = _tracked_loops(m, geo, label, radii[todo], sides, part)
         done, poses = todo[ok], poses[ok]
         clear[done] = _clearance(m, poses)
         travel[done] = np.sum(
