@@ -59,75 +59,58 @@ class TooManySamples(ContinuationError):
     """The continuation needs more than :data:`MAX_SAMPLES` samples."""
 
 
-def _phi_and_jacobian(m, psi, r):
-    r""":math:`\Phi(\psi, r) = (\delta_2, \delta_3)` (equations (7)-(8)) and its jacobian matrix, as plain floats.
+def _stepper(m):
+    r"""One Newton step on :math:`\Phi(\psi, r) = (t_2, t_3)` (equations (7)-(8)) for the geometry ``m``.
 
-    Unchecked scalar arithmetic, for the inner loop of :func:`continue_poses` (private: nothing else calls it).
-
-    Parameters
-    ----------
-    m : Manipulator
-    psi, r : float
-
-    Returns
-    -------
-    tuple of float
-        ``(d2, d3, j11, j12, j21, j22)``: :math:`\Phi` and the jacobian
-        :math:`\partial(\delta_2, \delta_3)/\partial(\psi, r)`. The determinant
-        :math:`j_{11}j_{22} - j_{12}j_{21} = 4bh\,(r_\Gamma(\psi) - r)` tells the side of
-        :math:`\Gamma` (equation (11)).
-    """
-    c, s = math.cos(psi), math.sin(psi)
-    a2, a3 = m.b * c, m.d * c + m.h * s
-    da2, da3 = -m.b * s, -m.d * s + m.h * c
-    return (
-        a2 * a2 - 2 * a2 * r,
-        a3 * a3 - 2 * a3 * r,
-        2 * da2 * (a2 - r),
-        -2 * a2,
-        2 * da3 * (a3 - r),
-        -2 * a3,
-    )
-
-
-def _newton_step(m, psi, r, t2, t3):
-    r"""One Newton step on :math:`\Phi(\psi, r) = (t_2, t_3)` (equations (7)-(8)).
-
-    Unchecked scalar arithmetic, for the inner loop of :func:`continue_poses` (private: nothing else calls it).
+    Unchecked scalar arithmetic with the geometry's numbers bound once, for the inner loop of
+    :func:`continue_poses` (private: nothing else calls it).
 
     Parameters
     ----------
     m : Manipulator
-    psi, r : float
-        The current pose.
-    t2, t3 : float
-        The target :math:`(\delta_2, \delta_3)`.
 
     Returns
     -------
-    du, dv : float
-        The correction of :math:`(\psi, r)`; 0 on :math:`\Gamma` (``det == 0``).
-    residual : float
+    callable
+        ``step(psi, r, t2, t3) -> (du, dv, residual, det)``: at the pose ``(psi, r)`` and the
+        target :math:`(\delta_2, \delta_3) = (t_2, t_3)`, the correction ``(du, dv)`` of
+        :math:`(\psi, r)` (0 on :math:`\Gamma`, ``det == 0``); the residual
         :math:`\max |(t_2, t_3) - \Phi(\psi, r)|` less what the rounding of Phi's terms
         :math:`a_i^2` and :math:`2a_ir` and that of :math:`\psi` explains (they may be much
         larger than Phi itself, on thin triangles, where :math:`r` is large, or far from the
-        origin): at most 0 means converged to rounding.
-    det : float
-        The jacobian determinant of :math:`\Phi` at :math:`(\psi, r)`.
+        origin): at most 0 means converged to rounding; and the jacobian determinant
+        :math:`j_{11}j_{22} - j_{12}j_{21} = 4bh\,(r_\Gamma(\psi) - r)` of :math:`\Phi`, which
+        tells the side of :math:`\Gamma` (equation (11)). The jacobian is
+        :math:`\partial(\delta_2, \delta_3)/\partial(\psi, r)`, with :math:`a_2 = b\cos\psi`,
+        :math:`a_3 = d\cos\psi + h\sin\psi` and :math:`\delta_i = a_i^2 - 2a_ir`.
     """
-    d2, d3, j11, j12, j21, j22 = _phi_and_jacobian(m, psi, r)
-    e2, e3 = t2 - d2, t3 - d3
-    noise = (
-        j12 * j12
-        + j22 * j22
-        + 2.0 * (abs(j12) + abs(j22)) * abs(r)
-        + (1.0 + abs(psi)) * (abs(j11) + abs(j21))
-    )
-    res = max(abs(e2), abs(e3)) - 8e-16 * noise
-    det = j11 * j22 - j12 * j21
-    if det == 0:  # on Gamma: no correction (the caller sees det = 0 and shortens its step)
-        return 0.0, 0.0, res, 0.0
-    return (j22 * e2 - j12 * e3) / det, (j11 * e3 - j21 * e2) / det, res, det
+    b, d, h = float(m.b), float(m.d), float(m.h)
+    cos, sin = math.cos, math.sin
+
+    def step(psi, r, t2, t3):
+        c, s = cos(psi), sin(psi)
+        a2, a3 = b * c, d * c + h * s
+        j11, j12 = 2 * (-b * s) * (a2 - r), -2 * a2
+        j21, j22 = 2 * (-d * s + h * c) * (a3 - r), -2 * a3
+        e2, e3 = t2 - (a2 * a2 - 2 * a2 * r), t3 - (a3 * a3 - 2 * a3 * r)
+        noise = (
+            j12 * j12
+            + j22 * j22
+            + 2.0 * (abs(j12) + abs(j22)) * abs(r)
+            + (1.0 + abs(psi)) * (abs(j11) + abs(j21))
+        )
+        res = max(abs(e2), abs(e3)) - 8e-16 * noise
+        det = j11 * j22 - j12 * j21
+        if det == 0:  # on Gamma: no correction (the caller sees det = 0 and shortens its step)
+            return 0.0, 0.0, res, 0.0
+        return (j22 * e2 - j12 * e3) / det, (j11 * e3 - j21 * e2) / det, res, det
+
+    return step
+
+
+def _newton_step(m, psi, r, t2, t3):
+    """One Newton step of :func:`_stepper` for ``m``: ``(du, dv, residual, det)`` (the tests' entry point)."""
+    return _stepper(m)(psi, r, t2, t3)
 
 
 def _check_inputs(m, waypoints, psi, r, max_step, scale, nu, rho1_sq):
@@ -165,9 +148,10 @@ def continue_poses(m, waypoints, psi, r, max_step, scale, nu=None, *, rho1_sq=No
     ``max_step`` and :math:`\psi` by at most ``max_step / scale``. A step is halved if Newton's
     method does not converge, if its correction is not small against the step (a jump to
     another solution), or if the pose changes side of :math:`\Gamma` (the sign of the jacobian
-    determinant of :math:`\Phi`); it grows by half after a success (see ``carry_step``). Every corner of the polyline
-    is a sample, and the steps are bounded (:data:`MAX_SAMPLES`, and a least step of the
-    rounding of the segment).
+    determinant of :math:`\Phi`); it grows by half after a success (see ``carry_step``). A step
+    whose predicted move is too large to be kept is refused before it is corrected. Every corner of
+    the polyline is a sample, and the steps are bounded (:data:`MAX_SAMPLES`, and a least step of
+    the rounding of the segment).
 
     Parameters
     ----------
@@ -221,7 +205,8 @@ def continue_poses(m, waypoints, psi, r, max_step, scale, nu=None, *, rho1_sq=No
     # (b + |d| + |h|)^2 (not to 1, which at the scale 1e-3 was 1e-7 of delta)
     size = (m.b + abs(m.d) + abs(m.h)) ** 2 + float(np.max(np.abs(waypoints)))
     tol = 1e-13 * size
-    side = math.copysign(1.0, _newton_step(m, psi, r, 0.0, 0.0)[3])
+    step = _stepper(m)
+    side = math.copysign(1.0, step(psi, r, 0.0, 0.0)[3])
     out_d, out_psi, out_r = [np.array(waypoints[0], dtype=float)], [psi], [r]
     g2_of, *where = g_squared or (None, "", "", 0.0)
     g_now = math.sqrt(max(g2_of(float(np.sum(waypoints[0])), r), 0.0)) if g2_of else None
@@ -243,13 +228,16 @@ def continue_poses(m, waypoints, psi, r, max_step, scale, nu=None, *, rho1_sq=No
             last = 1.0 - (s + ds) < 1e-12
             t = 1.0 if last else s + ds
             t2, t3 = a2 + t * (b2 - a2), a3 + t * (b3 - a3)
-            u, v, _, _ = _newton_step(m, psi, r, t2, t3)  # tangent predictor
+            u, v, _, _ = step(psi, r, t2, t3)  # tangent predictor
             x, y = psi + u, r + v
             ok, det = False, 0.0
-            for _ in range(8):
+            # the predicted move is at most move + drift <= 1.25 max_step + 1e-12 scale if the
+            # step is kept: beyond that it is refused without correcting (the same decision)
+            far = max(abs(u) * scale, abs(v)) > (1.25 * max_step + 1e-12 * scale) * (1.0 + 1e-12)
+            for _ in range(0 if far else 8):
                 if not (abs(x) < 1e100 and abs(y) < 1e100):  # Newton diverged
                     break
-                cu, cv, res, det = _newton_step(m, x, y, t2, t3)
+                cu, cv, res, det = step(x, y, t2, t3)
                 if res < tol:
                     ok = True
                     break
