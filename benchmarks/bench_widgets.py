@@ -32,6 +32,7 @@ Run with `make bench` or `.venv/bin/python benchmarks/bench_widgets.py [N] [--st
 
 from __future__ import annotations
 
+import io
 import os
 import platform
 import sys
@@ -193,6 +194,7 @@ def main(n=60):
         ok &= report(name, *sweep(explorer, names, n, **options))
     ok &= slice_shading(n)
     ok &= compare_text(n, old, stroke_names)
+    compare_drawing(n)
     print(
         f"load average at the end: {os.getloadavg()[0]:.2f} (wall times include other processes' load; "
         "CPU time is this process's)"
@@ -282,6 +284,72 @@ def compare_text(n, old, stroke_names):
             f"p95 {np.percentile(cb, 95) / np.percentile(cn, 95):.2f}x"
         )
     return ok
+
+
+def _pillow_png(rgba):
+    """The baseline PNG: Pillow's encoder at its fastest level, on the three channels (what the
+    path explorer used before widgets._base.encode_png)."""
+    from PIL import Image
+
+    buffer = io.BytesIO()
+    Image.fromarray(np.asarray(rgba)[..., :3]).save(buffer, format="png", compress_level=1)
+    return buffer.getvalue()
+
+
+def compare_drawing(n):
+    """Two parts of a redraw against their baselines, interleaved (the same load for both).
+
+    "PNG of a frame": widgets._base.encode_png against Pillow's encoder (_pillow_png) on the path
+    explorer's figure at ``n`` frames of its plan. "draw, labels placed": a full draw of the path
+    explorer's figure (its three panels) with the axis labels placed by
+    widgets._base.place_axis_labels against matplotlib's own placement (which computes the tick
+    labels' boxes at each draw). Prints the CPU medians and their ratio.
+    """
+    from PIL import Image
+
+    explorer = widgets.PathExplorer()
+    canvas = explorer.figure.canvas
+    frames = np.linspace(0, explorer.controls["frame"].max, n).round().astype(int)
+    mine, baseline, sizes = [], [], []
+    for frame in frames:
+        explorer.controls["frame"].value = int(frame)
+        rgba = canvas.buffer_rgba()
+        c0 = time.process_time()
+        ours = widgets._base.encode_png(rgba)
+        c1 = time.process_time()
+        theirs = _pillow_png(rgba)
+        c2 = time.process_time()
+        mine.append(c1 - c0)
+        baseline.append(c2 - c1)
+        sizes.append((len(ours), len(theirs)))
+    same = np.array_equal(np.asarray(Image.open(io.BytesIO(ours))), np.asarray(rgba)[..., :3])
+    size_ratio = np.median([a / b for a, b in sizes])
+    _ratio_row(
+        "PNG of a frame", baseline, mine, f"same pixels: {same}; bytes ours / Pillow's {size_ratio:.2f}"
+    )
+    mine, baseline = [], []
+    for _ in range(n):
+        for ax in explorer.figure.axes:  # matplotlib's own placement, at the draw
+            for axis in (ax.xaxis, ax.yaxis):
+                axis._autolabelpos = True
+        c0 = time.process_time()
+        canvas.draw()
+        c1 = time.process_time()
+        explorer._place_labels()
+        canvas.draw()
+        c2 = time.process_time()
+        baseline.append(c1 - c0)
+        mine.append(c2 - c1)
+    _ratio_row("draw, labels placed", baseline, mine, "a full draw of the path explorer's figure")
+
+
+def _ratio_row(name, baseline, mine, note):
+    """Print the CPU medians of a comparison and their ratio."""
+    b, m = np.median(baseline), np.median(mine)
+    print(
+        f"{name:36s} n={len(mine):3d}  CPU median {1e3 * m:6.2f} ms against {1e3 * b:6.2f} ms (baseline): "
+        f"{b / m:.2f}x; {note}"
+    )
 
 
 if __name__ == "__main__":

@@ -1,5 +1,7 @@
 """symmetric3rpr.widgets._base: the checks of the values given to an explorer, its update machinery."""
 
+import io
+
 import ipywidgets
 import numpy as np
 import pytest
@@ -249,3 +251,124 @@ def test_the_kept_font_metrics_lay_text_out_as_agg(text, size):
             agg = artist._get_layout(RendererAgg(300, 200, 72))
             np.testing.assert_array_equal(kept[0].bounds, agg[0].bounds)
             assert kept[1] == agg[1]
+
+
+@pytest.mark.parametrize("size", [6.0, 10.0, 17.5])
+@pytest.mark.parametrize("text", ["0", "−0.25", "1000", "δ2 ≥ Σ1", "lp"])
+def test_the_kept_text_sizes_are_agg_s(text, size):
+    """The sizes of plain strings the renderer keeps are Agg's, computed then kept, for each size."""
+    from matplotlib.backends.backend_agg import RendererAgg
+    from matplotlib.font_manager import FontProperties
+
+    _base._TEXT_SIZES.clear()
+    prop = FontProperties(size=size)
+    agg = RendererAgg(100, 100, 72).get_text_width_height_descent(text, prop, False)
+    for _ in range(2):  # computed, then kept
+        kept = _base.TextCachingRenderer(100, 100, 72).get_text_width_height_descent(text, prop, False)
+        assert kept == agg
+    assert len(_base._TEXT_SIZES) == 1
+
+
+def _label_positions(fig):
+    """The x and y labels' anchors of every axes of ``fig``, in pixels."""
+    return np.array(
+        [
+            [axis.label.get_transform().transform(axis.label.get_position()) for axis in (ax.xaxis, ax.yaxis)]
+            for ax in fig.axes
+        ]
+    )
+
+
+def _automatic(fig):
+    """Give the labels of ``fig`` back to matplotlib's own placement and draw: their positions then."""
+    for ax in fig.axes:
+        for axis in (ax.xaxis, ax.yaxis):
+            axis._autolabelpos = True
+    fig.canvas.draw()
+    return _label_positions(fig)
+
+
+@pytest.mark.parametrize(
+    "limits",
+    [
+        ((0.0, 1.0), (0.0, 1.0)),
+        ((-2.5, 2.5), (-1e4, 3e4)),  # wide y tick labels, with signs
+        ((0.0, 1e-3), (-0.123, 0.0)),  # an offset or long decimals
+        ((1e6, 1e6 + 1.0), (5.0, 5.0 + 1e-9)),  # the formatter's offset text
+    ],
+)
+@pytest.mark.parametrize("aspect", ["auto", "equal"])
+def test_place_axis_labels_puts_them_where_matplotlib_does(limits, aspect):
+    """place_axis_labels against matplotlib's own placement (from the tick labels' boxes, at the draw), to a
+    tenth of a pixel, on axes of several kinds of tick labels, equal aspect (a box set at the draw), a
+    second font size, ticks inward and no ticks at all."""
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(8.0, 3.0), dpi=72)
+    _base.TextCachingCanvas(fig)
+    axes = fig.subplots(1, 3)
+    for ax in axes:
+        ax.set_xlim(*limits[0])
+        ax.set_ylim(*limits[1])
+        ax.set_aspect(aspect, adjustable="datalim")
+        ax.set_xlabel("x label")
+        ax.set_ylabel("y label")
+    axes[1].tick_params(labelsize=14, direction="in", length=6.0)
+    axes[2].set_xticks([])
+    axes[2].set_yticks([])
+    expected = _automatic(fig)
+    renderer = fig.canvas.get_renderer()
+    for ax in fig.axes:
+        _base.place_axis_labels(ax, renderer)
+    fig.canvas.draw()
+    np.testing.assert_allclose(_label_positions(fig), expected, atol=0.1)
+
+
+def test_the_explorers_place_their_labels_as_matplotlib_does():
+    """Every explorer's axis labels, after an update, where matplotlib's own placement puts them (to a tenth
+    of a pixel); and an axes switched off (a message shown) is left alone."""
+    from symmetric3rpr.widgets import AssemblyModeExplorer, DeltoidExplorer, PathExplorer, SliceExplorer
+
+    for e in (
+        PathExplorer(),
+        PathExplorer(limits=(0.0, 2.5)),
+        PathExplorer(mode="loop around a cusp", start_label=1),
+        DeltoidExplorer(),
+        SliceExplorer(),
+        AssemblyModeExplorer(),
+    ):
+        placed = _label_positions(e.figure)
+        np.testing.assert_allclose(placed, _automatic(e.figure), atol=0.1, err_msg=type(e).__name__)
+    off = PathExplorer(limits=(2.0, 1.0))  # an empty stroke: a message, the axes off
+    assert off.message is not None and not any(ax.axison for ax in off.figure.axes)
+
+
+@pytest.mark.parametrize("shape", [(1, 1), (259, 792), (7, 3)])
+@pytest.mark.parametrize("opaque", [True, False])
+def test_encode_png_is_read_back_pixel_for_pixel(shape, opaque):
+    """encode_png's bytes, decoded by Pillow (an independent decoder), are the buffer: RGB when opaque, RGBA
+    otherwise; and the explorers' frames are (the path explorer's blitted figure)."""
+    from PIL import Image
+
+    rng = np.random.default_rng(sum(shape))
+    rgba = rng.integers(0, 256, (*shape, 4), dtype=np.uint8)
+    if opaque:
+        rgba[..., 3] = 255
+    image = Image.open(io.BytesIO(_base.encode_png(rgba)))
+    assert image.mode == ("RGB" if opaque else "RGBA")
+    np.testing.assert_array_equal(np.asarray(image), rgba[..., :3] if opaque else rgba)
+    from symmetric3rpr.widgets import PathExplorer
+
+    e = PathExplorer()
+    e.controls["frame"].value = 3
+    drawn = np.asarray(e.figure.canvas.buffer_rgba())[..., :3]
+    np.testing.assert_array_equal(np.asarray(Image.open(io.BytesIO(bytes(e.image.value)))), drawn)
+
+
+def test_encode_png_refuses():
+    for bad in (np.zeros((4, 4, 4)), np.zeros((4, 4, 4), dtype=np.uint16), [[["a"] * 4]]):
+        with pytest.raises(TypeError, match="rgba must hold 8-bit unsigned integers"):
+            _base.encode_png(bad)
+    for bad in (np.zeros((4, 4, 3), np.uint8), np.zeros((4, 4), np.uint8), np.zeros((0, 4, 4), np.uint8)):
+        with pytest.raises(ValueError, match=r"rgba must have shape \(height, width, 4\)"):
+            _base.encode_png(bad)

@@ -21,8 +21,10 @@ import io
 import math
 import numbers
 import os
+import struct
 import textwrap
 import time
+import zlib
 from collections import OrderedDict
 
 import ipywidgets as widgets
@@ -32,8 +34,10 @@ from IPython.display import HTML, display
 from matplotlib import ft2font
 from matplotlib.animation import FuncAnimation
 from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg, get_hinting_flag
+from matplotlib.cbook import is_math_text
 from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
+from matplotlib.transforms import IdentityTransform, blended_transform_factory
 
 from .. import plotting
 from ..example import GOAL_POSE
@@ -324,9 +328,16 @@ class Explorer:
 
     def png(self):
         """The figure as PNG bytes (what the Image widget shows)."""
+        self._place_labels()
         buffer = io.BytesIO()
         self.figure.savefig(buffer, format="png", dpi=self.dpi, pil_kwargs={"compress_level": 1})
         return buffer.getvalue()
+
+    def _place_labels(self):
+        """The axis labels placed for the draw to come (:func:`place_axis_labels`: cheaper than matplotlib's search)."""
+        renderer = self.figure.canvas.get_renderer()
+        for ax in self.figure.axes:
+            place_axis_labels(ax, renderer)
 
     @property
     def status_text(self):
@@ -397,6 +408,9 @@ TEXT_CACHE_SIZE = 4096  # rendered strings kept (a few kB each: the glyphs' cove
 # (font, size, dpi, string, angle, antialiased, hinting, features, language) -> glyphs, the last used last
 _TEXT_CACHE = OrderedDict()
 _FONT_METRICS = {}  # (font, size, dpi) -> (ascent, descent, line gap) in pixels
+_TEXT_SIZES = (
+    OrderedDict()
+)  # (font, size, dpi, string) -> (width, height, descent) in pixels, the last used last
 # matplotlib's glyph API of 3.11 (laid out by FT2Font._layout, rendered glyph by glyph)
 _CACHE_API = hasattr(RendererAgg, "_draw_text_glyphs_and_boxes") and all(
     hasattr(ft2font.FT2Font, name) for name in ("_layout", "_render_glyph", "_set_transform")
@@ -414,7 +428,8 @@ class TextCachingRenderer(RendererAgg):
     pixel from where Agg alone would put it; nothing else changes). Mathtext, and a matplotlib
     without the glyph API this relies on, are drawn by :class:`RendererAgg` itself. The heights of
     each font (what :class:`matplotlib.text.Text` reads from its tables at every layout) are kept
-    too. Both are keyed by the font properties (and the rcParams' font families), as matplotlib's own
+    too, and so are the sizes of the plain strings it is asked for (the last :data:`TEXT_CACHE_SIZE`).
+    All are keyed by the font properties (and the rcParams' font families), as matplotlib's own
     cache of ``findfont`` is, so a kept string or height needs no font lookup at all.
     ``benchmarks/bench_widgets.py`` times the explorers with it against Agg's own text.
     """
@@ -449,6 +464,21 @@ class TextCachingRenderer(RendererAgg):
         height = int(self.height)
         for buffer, dx, dy in glyphs:
             self._renderer.draw_text_image(buffer, left + dx, height - top - dy + buffer.shape[0], 0, gc)
+
+    def get_text_width_height_descent(self, s, prop, ismath):
+        # docstring inherited; a plain string's size is kept (place_axis_labels asks for the tick labels' at each draw)
+        if ismath:
+            return super().get_text_width_height_descent(s, prop, ismath)
+        key = (_font_key(prop), prop.get_size_in_points(), self.dpi, s)
+        size = _TEXT_SIZES.get(key)
+        if size is None:
+            size = super().get_text_width_height_descent(s, prop, ismath)
+            _TEXT_SIZES[(_font_key(prop.copy()), *key[1:])] = size  # a copy: the text's own may change
+            while len(_TEXT_SIZES) > TEXT_CACHE_SIZE:  # the oldest first
+                _TEXT_SIZES.popitem(last=False)
+        else:
+            _TEXT_SIZES.move_to_end(key)
+        return size
 
     def _get_font_height_metrics(self, prop):
         """The ascent, descent and line gap of ``prop``'s font in pixels, as :class:`matplotlib.text.Text`
@@ -516,17 +546,115 @@ class TextCachingCanvas(FigureCanvasAgg):
         return self.renderer
 
 
-def encode_png(rgba):
-    """PNG bytes of an RGBA buffer (fast compression: the images are small and short-lived).
+def place_axis_labels(ax, renderer):
+    """Put the x and y labels of ``ax`` where matplotlib puts them, and keep them there.
 
-    An opaque buffer (every alpha 255, as an explorer's figure with its white face) is encoded as
-    RGB: the same picture, a quarter fewer bytes to compress (about 25% faster).
+    matplotlib sets an axis label off the bounding boxes of the tick labels and of the spine at
+    every draw, for every axis, and computes the tick labels' boxes twice a draw to do it: about a
+    third of the path explorer's redraw. The same place comes cheaper from the tick labels'
+    strings: the left label goes ``labelpad`` beyond the widest y tick label, the bottom one
+    beyond the tallest x tick label (at least the font's ``"lp"``, as matplotlib lays out a line),
+    both past the ticks' pad and length. The labels stay there (``Axis.set_label_coords``) until
+    the next call: call it before each draw whose limits may have changed. Only a bottom x label
+    and a left y label are placed (the explorers' axes); an axis whose label is elsewhere, or axes
+    switched off, are left to matplotlib. ``tests/test_widgets_base.py`` compares the result with
+    matplotlib's own placement, to a tenth of a pixel.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    renderer : matplotlib.backend_bases.RendererBase
+        The renderer of the draw to come (its text metrics).
     """
-    from PIL import Image  # optional heavy import, only for the blitted path explorer
+    if not ax.axison:
+        return
+    ax.apply_aspect()  # the box of an equal-aspect axes is set at the draw: set it now
+    box, dpi = ax.bbox, ax.figure.dpi
+    for axis, side in ((ax.xaxis, "bottom"), (ax.yaxis, "left")):
+        if axis.get_label_position() != side or not axis.get_visible():
+            continue
+        shown = _shown_ticks(axis)
+        tick = axis.get_major_ticks(1)[0]
+        out = tick.get_tick_padding() * dpi / 72.0 if shown else 0.0  # the ticks' length outside the axes
+        extent = _tick_label_extent(axis, renderer, shown, tick)  # the tick labels' width (y), height (x)
+        if extent is not None:
+            out = max(out, (tick.get_pad() + tick.get_tick_padding()) * dpi / 72.0 + extent)
+        gap = out + axis.labelpad * dpi / 72.0
+        x, y = axis.label.get_position()
+        if side == "bottom":
+            axis.set_label_coords(
+                x, box.y0 - gap, transform=blended_transform_factory(ax.transAxes, IdentityTransform())
+            )
+        else:
+            axis.set_label_coords(
+                box.x0 - gap, y, transform=blended_transform_factory(IdentityTransform(), ax.transAxes)
+            )
 
+
+def _shown_ticks(axis):
+    """The tick labels' strings of the major ticks ``axis`` draws (those in its view, to rounding)."""
+    locs = axis.get_majorticklocs()
+    texts = axis.get_major_formatter().format_ticks(locs)
+    lo, hi = sorted(axis.get_view_interval())
+    slack = 1e-10 * (hi - lo)  # as matplotlib: the ticks within the view, to rounding
+    return [t for v, t in zip(locs, texts, strict=True) if lo - slack <= v <= hi + slack]
+
+
+def _tick_label_extent(axis, renderer, shown, tick):
+    """The widest (y axis) or tallest (x axis) of the tick labels ``shown``, in pixels, or None."""
+    shown = [t for t in shown if t]
+    if not shown or not tick.label1.get_visible():
+        return None
+    prop = tick.label1.get_fontproperties()
+    sizes = [renderer.get_text_width_height_descent(t, prop, ismath=is_math_text(t)) for t in shown]
+    if axis.axis_name == "y":
+        return max(w for w, _, _ in sizes)
+    lp = renderer.get_text_width_height_descent("lp", prop, ismath=False)[1]
+    return max(max(h, lp) for _, h, _ in sizes)
+
+
+def encode_png(rgba):
+    """PNG bytes of an RGBA buffer of shape (height, width, 4), 8 bits a channel.
+
+    Written here with :mod:`zlib` (fast compression, level 1, and no row filter: the images are
+    small and short-lived, and a figure's flat areas compress as well without one). An opaque
+    buffer (every alpha 255, as an explorer's figure with its white face) is encoded as RGB: the
+    same picture, a quarter fewer bytes to compress. About three times as fast as Pillow's
+    encoder at its fastest level on the path explorer's frames, for files of about the same
+    size (``benchmarks/bench_widgets.py``, the row "PNG of a frame"); tests decode the bytes with
+    Pillow and compare every pixel.
+
+    Raises
+    ------
+    TypeError
+        ``rgba`` not of 8-bit unsigned integers.
+    ValueError
+        ``rgba`` not of shape (height, width, 4) with both sides at least 1.
+    """
     pixels = np.asarray(rgba)
-    if pixels.ndim == 3 and pixels.shape[-1] == 4 and bool((pixels[..., 3] == 255).all()):
-        pixels = pixels[..., :3]
-    buffer = io.BytesIO()
-    Image.fromarray(pixels).save(buffer, format="png", compress_level=1)
-    return buffer.getvalue()
+    if pixels.dtype != np.uint8:
+        raise TypeError(f"rgba must hold 8-bit unsigned integers, got dtype {pixels.dtype}")
+    if pixels.ndim != 3 or pixels.shape[-1] != 4 or 0 in pixels.shape:
+        raise ValueError(
+            f"rgba must have shape (height, width, 4), both sides >= 1; got shape {pixels.shape}"
+        )
+    color_type = 6  # RGBA
+    if bool((pixels[..., 3] == 255).all()):
+        pixels, color_type = pixels[..., :3], 2  # RGB
+    height, width, channels = pixels.shape
+    rows = np.zeros((height, 1 + width * channels), dtype=np.uint8)  # each row: filter type 0, its bytes
+    rows[:, 1:] = pixels.reshape(height, -1)
+    header = struct.pack(">IIBBBBB", width, height, 8, color_type, 0, 0, 0)
+    return b"".join(
+        [
+            b"\x89PNG\r\n\x1a\n",
+            _png_chunk(b"IHDR", header),
+            _png_chunk(b"IDAT", zlib.compress(rows.tobytes(), 1)),
+            _png_chunk(b"IEND", b""),
+        ]
+    )
+
+
+def _png_chunk(kind, data):
+    """A PNG chunk: length, type, data and the CRC-32 of type and data."""
+    return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))

@@ -520,6 +520,7 @@ class PathExplorer(Explorer):
         if self._background is None:
             for artist in self._dynamic:
                 artist.set_visible(False)
+            self._place_labels()
             canvas.draw()
             self._background = canvas.copy_from_bbox(self.figure.bbox)
             for artist in self._dynamic:
