@@ -372,3 +372,16 @@ def test_encode_png_refuses():
     for bad in (np.zeros((4, 4, 3), np.uint8), np.zeros((4, 4), np.uint8), np.zeros((0, 4, 4), np.uint8)):
         with pytest.raises(ValueError, match=r"rgba must have shape \(height, width, 4\)"):
             _base.encode_png(bad)
+
+
+def test_an_explorer_s_png_is_what_savefig_gives():
+    """Explorer.png (the canvas drawn, encode_png) has the pixels of matplotlib's savefig at the figure's dpi."""
+    from PIL import Image
+
+    from symmetric3rpr.widgets import DeltoidExplorer, SliceExplorer
+
+    for e in (DeltoidExplorer(), SliceExplorer()):
+        buffer = io.BytesIO()
+        e.figure.savefig(buffer, format="png", dpi=e.figure.dpi)
+        saved = np.asarray(Image.open(io.BytesIO(buffer.getvalue())).convert("RGB"))
+        np.testing.assert_array_equal(np.asarray(Image.open(io.BytesIO(e.png()))), saved)

@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import contextlib
 import html
-import io
 import math
 import numbers
 import os
@@ -327,11 +326,14 @@ class Explorer:
         self.last_update_seconds = time.perf_counter() - start
 
     def png(self):
-        """The figure as PNG bytes (what the Image widget shows)."""
+        """The figure as PNG bytes (what the Image widget shows): drawn on its canvas, encoded by
+        :func:`encode_png`: the pixels ``Figure.savefig`` gives at the figure's dpi, without its
+        set-up around the draw and Pillow's slower encoder (``tests/test_widgets_base.py`` compares
+        them)."""
         self._place_labels()
-        buffer = io.BytesIO()
-        self.figure.savefig(buffer, format="png", dpi=self.dpi, pil_kwargs={"compress_level": 1})
-        return buffer.getvalue()
+        canvas = self.figure.canvas
+        canvas.draw()
+        return encode_png(canvas.buffer_rgba())
 
     def _place_labels(self):
         """The axis labels placed for the draw to come (:func:`place_axis_labels`: cheaper than matplotlib's search)."""
