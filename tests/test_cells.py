@@ -483,6 +483,9 @@ def test_the_example_just_below_beta_3(example, below):
 _EXAMPLE = (1.0, 0.0, 1.0)
 _NEAR_BETA_3 = [(_EXAMPLE, rel / 2.0) for rel in (-2e-12, -5e-12, -1.5e-11, -5e-11, -2e-10, -1e-9, -3e-9)]
 _NEAR_BETA_3 += [(_EXAMPLE, rel / 2.0) for rel in (-4.5e-9, -7e-9, 1e-11, 1e-9, 5e-9)]
+# without the labels' cuts refused once: the sample of the loop of S2 at the corner (5e-12 wide)
+# fell within rounding of its tip (face_point took the curves' own distances for 4 candidates only)
+_NEAR_BETA_3 += [(_EXAMPLE, rel / 2.0) for rel in (-5.36e-8, -5.42e-8, -5.48e-8)]
 _NEAR_BETA_3 += [
     ((0.3, 0.0, 0.3), -1e-12),
     ((0.3, 0.0, 0.3), -1e-10),
@@ -512,7 +515,8 @@ def test_slices_next_to_beta_3_with_the_cusp_at_the_corner(geometry, rel):
     big = sorted((c.count, c.area) for c in cells if c.area > 1e-12 * total)
     want = sorted((c.count, c.area) for c in at_beta)
     assert [k for k, _ in big] == [k for k, _ in want]
-    assert [a for _, a in big] == pytest.approx([a for _, a in want], rel=1e-8)  # the window moves with c
+    # the window and the curves move with c: the areas by O(|c - beta_3|)
+    assert [a for _, a in big] == pytest.approx([a for _, a in want], rel=max(1e-8, 4.0 * abs(rel)))
     small = [c for c in cells if c.area <= 1e-12 * total]
     assert sum(c.area for c in small) < 1e-18 * total
     assert sorted(c.count for c in small) in ([], [2, 4, 4])

@@ -529,6 +529,14 @@ def face_point(halfedges, edges, segments, valid):
     crosses no curve, so it stays in the face, however thin the face is. The candidate with
     the longest step wins, among valid points (``valid``) first.
 
+    Where the bulges hide the clearance (the best step under a tenth of the room that the
+    polylines leave the best candidate), the distances to the segments that may be nearer
+    than the nearest polyline are taken on the curves themselves (:func:`_curve_distance`),
+    for the candidates in order of their room, ``_REFINE`` at a time, until the step found is
+    at least a tenth of the room of the candidates left (at most every candidate: e.g. the
+    example's slice :math:`\rho_1^2 = 2 - 5.36\times10^{-8}`, a loop of :math:`S_2` 5e-12 wide
+    at the corner, whose candidate nearest the tip had the longest step on the polylines, 1e-16).
+
     Returns
     -------
     ndarray (2,), or None if no candidate has a positive step
@@ -546,19 +554,26 @@ def face_point(halfedges, edges, segments, valid):
     dist = raw - 2.0 * bulge
     with np.errstate(invalid="ignore", divide="ignore"):
         limit = 0.1 / kappa
+        room = np.minimum(0.5 * np.min(raw, axis=1), limit)  # the step if no bulge hid anything
+    room = np.where(np.isfinite(room), room, 0.0)
     step = _best_steps(dist, limit, p, normal, valid)
-    if step is None or step[0] < 0.1 * min(0.5 * float(np.min(raw[step[1]])), float(limit[step[1]])):
-        # the bulges hide the clearance: the curve's own distance to the segments that may be
-        # nearer than the nearest polyline, for the candidates with the most room
-        rows = np.argsort(-np.minimum(0.5 * np.min(raw, axis=1), limit))[:4]
+    order = np.argsort(-room)
+    for start in range(0, len(order), _REFINE):  # bounded: every candidate once at most
+        rows = order[start : start + _REFINE]
+        if not room[rows[0]] > 0 or (step is not None and step[0] >= 0.1 * room[rows[0]]):
+            break
         sub = dist[rows]
         i, j = np.nonzero(sub < np.min(raw[rows], axis=1, keepdims=True))
         sub[i, j] = _curve_distance(
             edges, p[rows][i], seg_edge[j], t0[j] + u[rows][i, j] * (t1[j] - t0[j]), t0[j], t1[j]
         )
         refined = _best_steps(sub, limit[rows], p[rows], normal[rows], valid)
-        step = step if refined is None or (step is not None and step[0] >= refined[0]) else refined
+        if refined is not None and (step is None or refined[0] > step[0]):
+            step = refined
     return None if step is None else step[2]
+
+
+_REFINE = 4  # candidates whose distances face_point takes on the curves at a time
 
 
 def _best_steps(dist, limit, p, normal, valid):
