@@ -14,6 +14,7 @@ from symmetric3rpr.assembly_modes import assembly_mode_label, length_scale
 from symmetric3rpr.cells import (
     LEVEL_FLOOR,
     LEVELS,
+    RESOLUTION,
     check_cell_structure,
     section_cells,
     slice_cells,
@@ -559,12 +560,78 @@ def test_the_example_section_nu_4(example):
             assert len(mirror) == 1
 
 
-@pytest.mark.parametrize("rel", [-1e-6, 1e-4, -3e-4])
-def test_the_example_next_to_the_section_nu_4(example, rel):
-    """Sections next to nu = 4 of the example, where the half of S2 that is the edge rho1^2 = 0
-    at nu = 4 runs back and forth close to the edge (cells module docstring, not handled): never
-    a wrong answer, either every check of the harness (the raster included) or a refusal that
-    names a level whose cells are resolved."""
+# the family d = 0, h = +-b (the example, scaled, mirrored), whose section nu0 = 4 b^2 has half of
+# S2 on the edge rho1^2 = 0
+_EDGE_FAMILY = [(1.0, 0.0, 1.0), (2.0, 0.0, 2.0), (0.3, 0.0, -0.3)]
+_TAKEN = [(_EDGE_FAMILY[0], rel) for rel in (1e-14, -1e-14, 1e-13, -1e-13, 4e-13, -4e-13)]
+_TAKEN += [(g, rel) for g in _EDGE_FAMILY[1:] for rel in (4e-13, -4e-13)]
+
+
+def _cells_of(cells):
+    return sorted((c.count, c.labels) for c in cells)
+
+
+@pytest.mark.parametrize("geometry, rel", _TAKEN)
+def test_the_sections_next_to_nu_4_taken_as_nu_4(geometry, rel):
+    """Within NEAR_EDGE (4e-13, relative) of nu0 = 4 b^2 no refusal: the near-edge half of S2 is
+    taken as the edge (cells module docstring) and the cells pass every check of the harness at
+    the level itself (the structure, the count and labels at each sample by the direct
+    kinematics, the areas adding up to the level's triangle, the raster of solution_count
+    restricted to it); they are those of nu0, with the same counts, labels and areas (to the
+    change of the triangle, 2 |rel| of it). What is dropped is below RESOLUTION: the law of
+    test_the_sections_next_to_nu_4_resolved."""
+    m = Manipulator(*geometry)
+    k0 = 4.0 * m.b**2
+    for by in (True, False):
+        _check_level(m, section_cells, k0 * (1.0 + rel), _section_joint, by, raster=100)
+        cells, at = section_cells(m, k0 * (1.0 + rel), by_labels=by), section_cells(m, k0, by_labels=by)
+        assert _cells_of(cells) == _cells_of(at)
+        total = sum(c.area for c in at)
+        assert sorted(c.area for c in cells) == pytest.approx(sorted(c.area for c in at), abs=1e-11 * total)
+
+
+@pytest.mark.parametrize("geometry", _EDGE_FAMILY)
+@pytest.mark.parametrize("rel", [1e-3, -1e-3, 3e-4, -3e-4, 1e-4, -1e-4])
+def test_the_sections_next_to_nu_4_resolved(geometry, rel):
+    """From EDGE_RESOLVED (1e-4, relative) of nu0 = 4 b^2 on the cells are resolved in double
+    precision: every check of the harness (the raster included), the same cells as at 1e-3 on the
+    same side (counts, labels, how many neighbours and whether on the boundary), and the cells
+    that nu0 does not have (between the near-edge half of S2 and the edge, the smallest) of
+    total area under 3 |rel|^1.5 b^4: the law by which NEAR_EDGE drops them (3 NEAR_EDGE^1.5 is
+    under RESOLUTION of the triangle, 1.5 b^4)."""
+    m = Manipulator(*geometry)
+    k0 = 4.0 * m.b**2
+    assert 3.0 * _cell_curves.NEAR_EDGE**1.5 < RESOLUTION * 1.5
+    for by in (True, False):
+        _check_level(m, section_cells, k0 * (1.0 + rel), _section_joint, by)
+        cells = section_cells(m, k0 * (1.0 + rel), by_labels=by)
+        far = section_cells(m, k0 * (1.0 + np.sign(rel) * 1e-3), by_labels=by)
+
+        def shape(cs):
+            return sorted(
+                (c.count, c.labels, sum(j is not None for j, _ in c.neighbours), c.neighbours[-1][0] is None)
+                for c in cs
+            )
+
+        assert shape(cells) == shape(far)
+        at = _cells_of(section_cells(m, k0, by_labels=by))
+        extra = sorted(cells, key=lambda c: c.area)[: len(cells) - len(at)]
+        assert _cells_of(sorted(cells, key=lambda c: c.area)[len(extra) :]) == at
+        assert sum(c.area for c in extra) < 3.0 * abs(rel) ** 1.5 * m.b**4
+
+
+@pytest.mark.parametrize(
+    "rel", [1e-5, -1e-5, 3e-5, -5e-5, 1e-6, -1e-6, 1e-8, -1e-8, 1e-10, -1e-10, 1e-12, -1e-12]
+)
+def test_the_sections_next_to_nu_4_not_resolved_are_refused(example, rel):
+    """Between NEAR_EDGE and EDGE_RESOLVED of nu = 4 the cells next to the corners are not
+    resolved in double precision (cells module docstring, not handled): refused, with and without
+    the labels' cuts (from 7e-5 down, without them, two cells of no solution were once returned
+    joined through the layer under S2), the message naming a level whose cells are resolved
+    (checked by _check_or_refused)."""
+    for by in (True, False):
+        with pytest.raises(ValueError, match="too close to the degenerate section nu = 4.0"):
+            section_cells(example, 4.0 * (1.0 + rel), by_labels=by)
     _check_or_refused(example, section_cells, 4.0 * (1.0 + rel), _section_joint, "nu")
 
 

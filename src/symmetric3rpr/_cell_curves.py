@@ -389,11 +389,49 @@ def section_s2(m, k):
     return branches, poses, _s2_locator(m, k, None if full else intervals)
 
 
+NEAR_EDGE = 4e-13
+r"""Sections within this (relative) of :func:`edge_level` are taken as that level for :math:`S_2`.
+
+The cells between the near-edge half of :math:`S_2` and the edge (module docstring of
+:mod:`symmetric3rpr.cells`) have areas of about :math:`2.8|\varepsilon|^{3/2}` and
+:math:`0.43\varepsilon^2` times :math:`b^4`, :math:`\varepsilon = \nu/\nu_0 - 1`
+(tests/test_cells.py measures the law): under ``RESOLUTION`` (:math:`10^{-18}`) of the
+triangle's area :math:`1.5\,b^4` for :math:`|\varepsilon| \le 4\times10^{-13}`."""
+
+EDGE_RESOLVED = 1e-4
+r"""Sections of relative distance from :math:`10^{-4}` to :func:`edge_level` are resolved in double precision.
+
+Closer (but farther than ``NEAR_EDGE``) an arc end of :math:`S_1` lies within about
+:math:`|\varepsilon|^3/4` of the drawing from the tip of :math:`S_2` where it touches a line
+:math:`\rho_i^2 = 0` next to a corner (:math:`2.5\times10^{-13}` at :math:`10^{-4}`), which
+double precision does not order: :func:`symmetric3rpr.cells.section_cells` refuses them."""
+
+
+def edge_level(m):
+    r"""The section :math:`\nu_0 = 4(a_2^2 + a_3^2)` where that is the same at every angle, else None.
+
+    :math:`a_2^2 + a_3^2 = b^2\cos^2\psi + (d\cos\psi + h\sin\psi)^2` is constant exactly
+    for :math:`d = 0`, :math:`h = \pm b` (the paper's example; within a few roundings here),
+    :math:`\nu_0 = 4b^2`: there half of :math:`S_2` is the edge :math:`\rho_1^2 = 0`
+    (:func:`_s2_along_the_edge`).
+    """
+    psi = np.linspace(-np.pi / 2, np.pi / 2, 181)
+    a2, a3 = m.axis_offsets(psi)
+    four = 4.0 * (a2 * a2 + a3 * a3)
+    level = float(np.mean(four))
+    return level if np.ptp(four) <= 16.0 * np.finfo(float).eps * level else None
+
+
+def near_edge_level(level, k):
+    """Whether the section ``k`` is within ``NEAR_EDGE`` of :func:`edge_level` ``level`` (a few roundings allowed)."""
+    return abs(k - level) <= (NEAR_EDGE + 8.0 * np.finfo(float).eps) * level
+
+
 def _s2_along_the_edge(m, k):
     r"""The branch of :math:`S_2` of a section where half of it runs along the edge :math:`\rho_1^2 = 0`, or None.
 
     Where :math:`4(a_2^2 + a_3^2) = k` at every angle (:math:`d = 0`, :math:`h = \pm b`,
-    :math:`k = 4b^2`, within a few roundings), :math:`r = 0` is a root of the quadratic of
+    :math:`k = 4b^2`, :func:`edge_level`), :math:`r = 0` is a root of the quadratic of
     :func:`surfaces.s2_section_r` at every angle: :math:`w = \bar r^2`, the roots are 0 and
     :math:`2\bar r`. The poses :math:`(\psi, 0, 0)` have :math:`\rho_1^2 = 0`: they draw the
     edge of the triangle (:math:`\delta_i = a_i^2`) back and forth, part of the boundary of
@@ -405,14 +443,21 @@ def _s2_along_the_edge(m, k):
     the same pose), and a pose on the edge (:math:`r` nearer 0 than :math:`2\bar r`) to the
     index -1: on no branch, such a vertex is on the boundary.
 
+    Within ``NEAR_EDGE`` of that level (:math:`0 < |\varepsilon| \le 4\times10^{-13}`,
+    :math:`k = 4b^2(1 + \varepsilon)`) the same: the small root
+    :math:`r_s = \bar r - \operatorname{sign}(\bar r)\sqrt{\bar r^2 + b^2\varepsilon/3}` has
+    :math:`\rho_1^2 = 4r_s^2 \le 4b^2|\varepsilon|/3` and is taken as the edge, and the
+    loop is that of :math:`\nu_0`, :math:`r = 2\bar r`, which lies within :math:`5|\varepsilon|b^2`
+    of the level's loop :math:`2\bar r - r_s` (in the direction normal to it: the points of
+    one angle are up to :math:`2b|r_s|` apart, along the curve near the middle of the edge).
+
     Returns
     -------
     (branches, poses, locate) as :func:`section_s2`, or None where :math:`r = 0` is not a root
-    at every angle
+    at every angle (within ``NEAR_EDGE``)
     """
-    psi = np.linspace(-np.pi / 2, np.pi / 2, 181)
-    a2, a3 = m.axis_offsets(psi)
-    if np.max(np.abs(4.0 * (a2 * a2 + a3 * a3) - k)) > 16.0 * np.finfo(float).eps * k:
+    level = edge_level(m)
+    if level is None or not near_edge_level(level, k):
         return None
     lo = float(np.arctan2(-(m.b + m.d), m.h))
 

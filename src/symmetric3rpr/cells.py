@@ -192,7 +192,15 @@ import mpmath
 import numpy as np
 
 from ._arrangement import arrangement, face_point, segment_table
-from ._cell_curves import section_curves, slice_curves, with_domain
+from ._cell_curves import (
+    EDGE_RESOLVED,
+    NEAR_EDGE,
+    edge_level,
+    near_edge_level,
+    section_curves,
+    slice_curves,
+    with_domain,
+)
 from ._validation import finite_scalar, flag, last_axis, level, takes_manipulator
 from .assembly_modes import assembly_mode_label, length_scale
 from .coordinates import joint_from_nu_delta
@@ -923,9 +931,14 @@ def section_cells(m, nu, by_labels=True):
     if k <= 0:
         raise ValueError(f"nu must be positive: the section nu = {k:g} has no cells to speak of")
     k = level("nu", nu, LEVELS[1], length_scale(m), "length_scale(m)")
-    cells = _resolved_or_none(lambda x: _section_cells_at(m, x, by_labels), k, by_labels)
-    if cells is None:  # the meets with the boundary joined by their points (with_domain)
-        cells = _resolved_or_none(lambda x: _section_cells_at(m, x, by_labels, True), k, by_labels)
+    edge = edge_level(m)
+    if (
+        edge is not None
+        and not near_edge_level(edge, k)
+        and abs(k - edge) < EDGE_RESOLVED * edge * (1.0 - 1e-9)
+    ):
+        _refuse_next_to_the_edge_level(m, k, edge, by_labels)
+    cells = _section_or_none(m, k, by_labels)
     if cells is None:
         low = float(lowest_nu(m))  # the section that is one point
         near, kind = (low, "lowest nu") if abs(k / low - 1.0) < 0.1 else (k, "degenerate section")
@@ -935,6 +948,36 @@ def section_cells(m, nu, by_labels=True):
         fallback = [f for f in fallback if f <= LEVELS[1] * length_scale(m) ** 2]
         _refuse("nu", k, near, kind, lambda x: _section_cells_at(m, x, by_labels), by_labels, fallback)
     return cells
+
+
+def _section_or_none(m, k, by_labels):
+    """The cells of a section if resolved, first as they are, then with the meets with the
+    boundary joined by their points (:func:`with_domain`); else None."""
+    cells = _resolved_or_none(lambda x: _section_cells_at(m, x, by_labels), k, by_labels)
+    if cells is None:
+        cells = _resolved_or_none(lambda x: _section_cells_at(m, x, by_labels, True), k, by_labels)
+    return cells
+
+
+def _refuse_next_to_the_edge_level(m, k, edge, by_labels):
+    r"""ValueError: a section between ``NEAR_EDGE`` and ``EDGE_RESOLVED`` of :func:`edge_level`.
+
+    There the cells next to the corners of the triangle are not resolved in double precision
+    (module docstring); from :math:`7\times10^{-5}` down they were once returned wrong (two
+    cells of no solution joined through the layer under :math:`S_2`). The nearest of the levels
+    :math:`\nu_0(1 \pm \texttt{NEAR\_EDGE}/2)` and :math:`\nu_0(1 \pm 2\,\texttt{EDGE\_RESOLVED})`
+    whose cells are resolved is named.
+    """
+    tries = [edge * (1.0 + sign * f) for f in (NEAR_EDGE / 2.0, 2.0 * EDGE_RESOLVED) for sign in (1.0, -1.0)]
+    tries.sort(key=lambda t: abs(t - k))
+    works = next((t for t in tries if _section_or_none(m, t, by_labels) is not None), None)
+    advice = f"; the nearest level that works is nu = {works!r}" if works is not None else ""
+    raise ValueError(
+        f"nu = {k!r} is too close to the degenerate section nu = {edge!r} (4 b^2, where half of S2 is the "
+        f"edge rho1^2 = 0): between {NEAR_EDGE:g} and {EDGE_RESOLVED:g} of it (relative) the cells next to "
+        f"the corners of the triangle (an arc end of S1 within about |nu / {edge!r} - 1|^3 / 4 of the "
+        f"drawing from a point where S2 touches the boundary) could not be determined{advice}"
+    )
 
 
 def _section_cells_at(m, k, by_labels, by_point=False):
