@@ -19,8 +19,9 @@ level 1e-2, 1e-4, 1e-6, 1e-8 relative above a value and at it; how many of the 1
 
 With CELLS_BASELINE set to the `src` directory of another checkout (e.g. `git archive` of
 main), the paper's slices and section, and ordinary levels of the random geometries of the
-refusals (far from every bifurcation value, and resolved by the baseline too), are timed with that version too, interleaved in this one process (medians and
-ratios).
+refusals (slices far from every bifurcation value, sections at 2 and 4 times the lowest nu;
+those the baseline resolves too), are timed with that version too, interleaved in this one
+process (medians and ratios).
 
 Run with `make bench`.
 """
@@ -38,6 +39,7 @@ import numpy as np
 from _joint_points import example_joint_points
 from symmetric3rpr import Manipulator
 from symmetric3rpr.cells import section_cells, slice_cells, solution_count
+from symmetric3rpr.surfaces import lowest_nu
 
 N_POINTS = 200_000
 
@@ -94,6 +96,13 @@ def main():
         ("section_cells nu = 4 (S2 along the edge)", lambda: section_cells(m, 4.0)),
         ("slice_cells beta_3 as computed", lambda: slice_cells(m, float(m.bifurcation_values()[2]))),
         ("slice_cells 2 - 1e-10 (both arc ends at the cusp)", lambda: slice_cells(m, 2.0 - 1e-10)),
+        # a loop of S2 5e-12 wide at the corner, its sample once at its tip (refused before the
+        # fourth round)
+        ("slice_cells 2 - 5.36e-8 without the labels' cuts", lambda: slice_cells(m, 2.0 - 5.36e-8, False)),
+        # next to nu = 4: taken as nu = 4 within NEAR_EDGE (refused before the fourth round), and
+        # a level refused between NEAR_EDGE and EDGE_RESOLVED (the time of the refusal)
+        ("section_cells nu = 4 (1 + 1e-13) (taken as nu = 4)", lambda: section_cells(m, 4.0 * (1 + 1e-13))),
+        ("section_cells nu = 4 (1 - 1e-8) (refused)", lambda: section_cells(m, 4.0 * (1 - 1e-8))),
     ):
         t0 = time.perf_counter()
         try:
@@ -160,6 +169,36 @@ def against_baseline():
     print(
         f"ordinary slices ({len(levels)} levels of random geometries, far from their bifurcation "
         f"values): median {a:.3f} s, baseline {b:.3f} s, ratio {a / b:.2f}"
+    )
+    _ordinary_sections_against(package, cells)
+
+
+def _ordinary_sections_against(package, cells):
+    """Sections of the geometries of the refusals at 2 and 4 times their lowest nu (those the
+    baseline resolves), this version and the baseline's, interleaved (medians and ratio)."""
+    levels = []
+    for m in dict.fromkeys(m for m, _ in _random_bifurcations()):
+        for f in (2.0, 4.0):
+            k = f * float(lowest_nu(m))
+            try:
+                cells.section_cells(package.Manipulator(m.b, m.d, m.h), k)
+                levels.append((m, k))
+            except ValueError:
+                continue
+    new, old = [], []
+    for _ in range(5):
+        t0 = time.perf_counter()
+        for m, k in levels:
+            section_cells(m, k)
+        t1 = time.perf_counter()
+        for m, k in levels:
+            cells.section_cells(package.Manipulator(m.b, m.d, m.h), k)
+        new.append(t1 - t0)
+        old.append(time.perf_counter() - t1)
+    a, b = statistics.median(new), statistics.median(old)
+    print(
+        f"ordinary sections ({len(levels)} levels of random geometries, 2 and 4 times their lowest "
+        f"nu): median {a:.3f} s, baseline {b:.3f} s, ratio {a / b:.2f}"
     )
 
 

@@ -142,6 +142,45 @@ where :math:`-g^2` only touches 0 from above (there, about :math:`10^{-6}` of it
 no arc of :math:`S_1`. The example's section :math:`\nu = 4` has 7 cells
 (tests/test_cells.py checks them against the raster and the mirror symmetry).
 
+Next to it, :math:`k = \nu_0(1 + \varepsilon)`, :math:`\nu_0 = 4b^2`
+(:func:`symmetric3rpr._cell_curves.edge_level`). That half of :math:`S_2` (the small root
+:math:`r_s` of the quadratic) runs back and forth along the edge: its first and last passes at
+:math:`\rho_1^2 = 4r_s^2 \approx b^4\varepsilon^2/(9\bar r^2)` but for a hump of height
+:math:`4b^2|\varepsilon|/3` and width about :math:`\sqrt{|\varepsilon|}` at the middle of the
+edge, where it joins the loop; its middle pass, from one corner to the other, at about
+:math:`b^2\varepsilon^2/2`; next to each corner it turns sharply, touching the line
+:math:`\rho_i^2 = 0` there, and the arc of :math:`S_1` ends on it within about
+:math:`|\varepsilon|^3/4` of the drawing from that point. Between that half and the edge lie two
+cells that :math:`\nu_0` does not have (cut into six by the labels' cuts): one of 2 solutions
+between the passes, mostly under the hump, of area about :math:`2.5`-:math:`2.8\,|\varepsilon|^{3/2}b^4`,
+and one of none under the middle pass, about :math:`0.43\,\varepsilon^2 b^4`. Three ranges:
+
+* :math:`|\varepsilon| \ge` ``EDGE_RESOLVED`` (:math:`10^{-4}`): resolved in double precision,
+  with those cells (tests/test_cells.py, ``test_the_sections_next_to_nu_4_resolved``, checks
+  them against the raster, the cells at :math:`10^{-3}` and the law of their area, on the
+  example, scaled and mirrored).
+* :math:`|\varepsilon| \le` ``NEAR_EDGE`` (:math:`4\times10^{-13}`): the level is taken as
+  :math:`\nu_0` for :math:`S_2`: that half is the edge and the loop is that of :math:`\nu_0`,
+  :math:`r = 2\bar r` (within :math:`5|\varepsilon|b^2` of the level's); :math:`S_1`,
+  :math:`C` and the triangle are the level's. The cells between that half and the edge (and
+  the pieces the labels' cuts make of them, and those at the corners within about
+  :math:`\varepsilon^2`) are dropped: by their law under :math:`3|\varepsilon|^{3/2}b^4`,
+  below ``RESOLUTION`` of the triangle's :math:`1.5\,b^4`. The cells are those of
+  :math:`\nu_0`, with their counts, labels and areas to the change of the triangle
+  (``test_the_sections_next_to_nu_4_taken_as_nu_4``, every check of the harness at the level).
+* Between the two: refused, the message naming a level that works
+  (:math:`\nu_0(1 \pm` ``NEAR_EDGE``/2) or :math:`\nu_0(1 \pm 2` ``EDGE_RESOLVED``)). Double
+  precision does not order the vertices at the corners (:math:`|\varepsilon|^3/4` apart:
+  :math:`2.5\times10^{-13}` of the drawing at :math:`10^{-4}`, :math:`2.5\times10^{-19}` at
+  :math:`10^{-6}`), nor the passes along the edge from about :math:`10^{-8}` down, and the cells
+  between that half and the edge are too large to drop (at :math:`10^{-12}`, about
+  :math:`2.5\times10^{-18}b^4`, above ``RESOLUTION``). Without this range's refusal, levels from
+  :math:`7\times10^{-5}` down without the labels' cuts came back wrong: the cell under the middle
+  pass joined to the two cells of no solution at the corners. Resolving them would take
+  coordinates that keep their relative precision at the edge and at both corners at once
+  (:math:`\rho_1^2` with :math:`\rho_3^2` at one corner, with :math:`\rho_2^2` at the other), or
+  extended precision through the arrangement, not only at the vertices.
+
 A loop below rounding at a corner. Just below the example's :math:`\beta_3 = 2` the cusp lies
 within :math:`2 - c` of the corner :math:`\rho_2^2 = \rho_3^2 = 0`, inside a loop of :math:`S_2`
 of that size (at :math:`c = 2` the loop has shrunk to the cusp, where :math:`S_2` touches both
@@ -172,16 +211,10 @@ dropped. The cells are then those of :math:`c = 2`, each with its count and its 
 mirrored family :math:`d = 0`, :math:`h = \pm b`, against the raster and against
 :math:`\beta_3`).
 
-Not handled: the example's sections within about :math:`3\times10^{-4}` (relative) of
-:math:`\nu = 4` (but :math:`\nu = 4` itself), down to at least :math:`10^{-12}` of it: the half
-of :math:`S_2` that lies on the edge at :math:`\nu = 4` runs back and forth within
-:math:`O(|\nu/4 - 1|)` of the edge, far closer along most of it, so the cells between it and
-the edge are thinner than double precision resolves in the plane, while their area is not
-below ``RESOLUTION`` (they cannot be taken as those of :math:`\nu = 4`); and, without the
-labels' cuts, the example's slice :math:`2 - 5.4\times10^{-8}`, where the sample of a cell in
-the loop of :math:`S_2` falls within rounding of its tip at the corner. They are refused (the
-message names a level that works). Sections just above the lowest :math:`\nu` or at a tangency
-of their curves may be refused as above.
+Not handled: the sections of :math:`d = 0`, :math:`h = \pm b` between ``NEAR_EDGE`` and
+``EDGE_RESOLVED`` (relative) of :math:`\nu = 4b^2` (above); they are refused (the message names
+a level that works). Sections just above the lowest :math:`\nu` or at a tangency of their curves
+may be refused as above.
 """
 
 from __future__ import annotations
@@ -889,7 +922,12 @@ def section_cells(m, nu, by_labels=True):
     :math:`S_2`, bracketed on a sampling (with every local extremum) and bisected to rounding;
     a tangency of two curves is one vertex, located to about the square root of the
     rounding. A section that fails the check (just above the lowest :math:`\nu`, or at a
-    tangency of the curves) is refused, naming the nearest level that works.
+    tangency of the curves) is refused, naming the nearest level that works. For :math:`d = 0`,
+    :math:`h = \pm b` (the paper's example) next to :math:`\nu = 4b^2`, where half of
+    :math:`S_2` runs along the edge :math:`\rho_1^2 = 0`: within ``NEAR_EDGE`` (:math:`4\times10^{-13}`,
+    relative) the cells are those of :math:`4b^2`, those between that half and the edge (below
+    ``RESOLUTION``) dropped; from ``EDGE_RESOLVED`` (:math:`10^{-4}`) on they are resolved;
+    between, the section is refused (module docstring).
 
     Parameters
     ----------
