@@ -560,6 +560,20 @@ def test_the_example_section_nu_4(example):
             assert len(mirror) == 1
 
 
+@pytest.mark.parametrize("geometry", [(1.0, 1e-12, 1.0), (1.0, 1e-6, 1.0)])
+@pytest.mark.parametrize("rel", [1e-5, -1e-5])
+def test_the_sections_next_to_nu_4_of_geometries_next_to_the_example_are_refused(geometry, rel):
+    """Next to d = 0, h = b, S2 nearly runs along the edge next to nu = 4: once 7 cells came back,
+    the cell under S2 joined to the two cells of no solution at the corners (the example at
+    these levels has nine, tests above). Within EDGE_RESOLVED of the mean of 4 (a2^2 + a3^2) they
+    are refused, naming a level that works (checked by _check_or_refused)."""
+    m = Manipulator(*geometry)
+    for by in (True, False):
+        with pytest.raises(ValueError, match="too close to the degenerate section"):
+            section_cells(m, 4.0 * (1.0 + rel), by_labels=by)
+    _check_or_refused(m, section_cells, 4.0 * (1.0 + rel), _section_joint, "nu")
+
+
 # the family d = 0, h = +-b (the example, scaled, mirrored), whose section nu0 = 4 b^2 has half of
 # S2 on the edge rho1^2 = 0
 _EDGE_FAMILY = [(1.0, 0.0, 1.0), (2.0, 0.0, 2.0), (0.3, 0.0, -0.3)]

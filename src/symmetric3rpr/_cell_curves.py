@@ -407,19 +407,23 @@ Closer (but farther than ``NEAR_EDGE``) an arc end of :math:`S_1` lies within ab
 double precision does not order: :func:`symmetric3rpr.cells.section_cells` refuses them."""
 
 
-def edge_level(m):
+_ROUNDINGS = 16.0 * np.finfo(float).eps  # a few roundings of 4 (a2^2 + a3^2)
+
+
+def edge_level(m, spread=_ROUNDINGS):
     r"""The section :math:`\nu_0 = 4(a_2^2 + a_3^2)` where that is the same at every angle, else None.
 
     :math:`a_2^2 + a_3^2 = b^2\cos^2\psi + (d\cos\psi + h\sin\psi)^2` is constant exactly
     for :math:`d = 0`, :math:`h = \pm b` (the paper's example; within a few roundings here),
     :math:`\nu_0 = 4b^2`: there half of :math:`S_2` is the edge :math:`\rho_1^2 = 0`
-    (:func:`_s2_along_the_edge`).
+    (:func:`_s2_along_the_edge`). With ``spread``, its mean where it varies by at most that
+    fraction of it (a geometry next to that family, whose :math:`S_2` nearly runs along the edge).
     """
     psi = np.linspace(-np.pi / 2, np.pi / 2, 181)
     a2, a3 = m.axis_offsets(psi)
     four = 4.0 * (a2 * a2 + a3 * a3)
     level = float(np.mean(four))
-    return level if np.ptp(four) <= 16.0 * np.finfo(float).eps * level else None
+    return level if np.ptp(four) <= spread * level else None
 
 
 def near_edge_level(level, k):

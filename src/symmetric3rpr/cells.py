@@ -176,7 +176,12 @@ and one of none under the middle pass, about :math:`0.43\,\varepsilon^2 b^4`. Th
   between that half and the edge are too large to drop (at :math:`10^{-12}`, about
   :math:`2.5\times10^{-18}b^4`, above ``RESOLUTION``). Without this range's refusal, levels from
   :math:`7\times10^{-5}` down without the labels' cuts came back wrong: the cell under the middle
-  pass joined to the two cells of no solution at the corners. Resolving them would take
+  pass joined to the two cells of no solution at the corners; so did those of geometries
+  next to the family (e.g. :math:`d = 10^{-12}` or :math:`10^{-6}`, :math:`h = b`, at
+  :math:`10^{-5}` of :math:`4b^2`), and the sections of a geometry whose :math:`4(a_2^2 + a_3^2)`
+  varies by at most ``EDGE_RESOLVED`` of its mean :math:`\nu_0` are refused within
+  ``EDGE_RESOLVED`` of :math:`\nu_0` too (taken as :math:`\nu_0` only for the family itself;
+  :math:`\nu_0` of such a geometry is refused, as before). Resolving them would take
   coordinates that keep their relative precision at the edge and at both corners at once
   (:math:`\rho_1^2` with :math:`\rho_3^2` at one corner, with :math:`\rho_2^2` at the other), or
   extended precision through the arrangement, not only at the vertices.
@@ -969,11 +974,11 @@ def section_cells(m, nu, by_labels=True):
     if k <= 0:
         raise ValueError(f"nu must be positive: the section nu = {k:g} has no cells to speak of")
     k = level("nu", nu, LEVELS[1], length_scale(m), "length_scale(m)")
-    edge = edge_level(m)
+    edge = edge_level(m, EDGE_RESOLVED)  # d = 0, h = +-b, or within EDGE_RESOLVED of it
     if (
         edge is not None
-        and not near_edge_level(edge, k)
         and abs(k - edge) < EDGE_RESOLVED * edge * (1.0 - 1e-9)
+        and not (edge_level(m) is not None and near_edge_level(edge, k))
     ):
         _refuse_next_to_the_edge_level(m, k, edge, by_labels)
     cells = _section_or_none(m, k, by_labels)
@@ -998,23 +1003,27 @@ def _section_or_none(m, k, by_labels):
 
 
 def _refuse_next_to_the_edge_level(m, k, edge, by_labels):
-    r"""ValueError: a section between ``NEAR_EDGE`` and ``EDGE_RESOLVED`` of :func:`edge_level`.
+    r"""ValueError: a section within ``EDGE_RESOLVED`` of :func:`edge_level` but not taken as it.
 
     There the cells next to the corners of the triangle are not resolved in double precision
     (module docstring); from :math:`7\times10^{-5}` down they were once returned wrong (two
-    cells of no solution joined through the layer under :math:`S_2`). The nearest of the levels
-    :math:`\nu_0(1 \pm \texttt{NEAR\_EDGE}/2)` and :math:`\nu_0(1 \pm 2\,\texttt{EDGE\_RESOLVED})`
+    cells of no solution joined through the layer under :math:`S_2`), and so were those of
+    geometries within :math:`10^{-6}` of :math:`d = 0`, :math:`h = b`. The nearest of the
+    levels :math:`\nu_0(1 \pm \texttt{NEAR\_EDGE}/2)` (for :math:`d = 0`, :math:`h = \pm b`
+    exactly), :math:`\nu_0(1 \pm 2\,\texttt{EDGE\_RESOLVED})` and :math:`\nu_0(1 \pm 10^{-2})`
     whose cells are resolved is named.
     """
-    tries = [edge * (1.0 + sign * f) for f in (NEAR_EDGE / 2.0, 2.0 * EDGE_RESOLVED) for sign in (1.0, -1.0)]
+    factors = ([NEAR_EDGE / 2.0] if edge_level(m) is not None else []) + [2.0 * EDGE_RESOLVED, 1e-2]
+    tries = [edge * (1.0 + sign * f) for f in factors for sign in (1.0, -1.0)]
     tries.sort(key=lambda t: abs(t - k))
     works = next((t for t in tries if _section_or_none(m, t, by_labels) is not None), None)
     advice = f"; the nearest level that works is nu = {works!r}" if works is not None else ""
     raise ValueError(
-        f"nu = {k!r} is too close to the degenerate section nu = {edge!r} (4 b^2, where half of S2 is the "
-        f"edge rho1^2 = 0): between {NEAR_EDGE:g} and {EDGE_RESOLVED:g} of it (relative) the cells next to "
-        f"the corners of the triangle (an arc end of S1 within about |nu / {edge!r} - 1|^3 / 4 of the "
-        f"drawing from a point where S2 touches the boundary) could not be determined{advice}"
+        f"nu = {k!r} is too close to the degenerate section nu = {edge!r} (4 b^2, where half of S2 is, "
+        f"or nearly is, the edge rho1^2 = 0): within {EDGE_RESOLVED:g} of it (relative), but for "
+        f"{NEAR_EDGE:g} of it when d = 0, h = +-b, the cells next to the corners of the triangle (an arc "
+        f"end of S1 within about |nu / {edge!r} - 1|^3 / 4 of the drawing from a point where S2 touches "
+        f"the boundary) could not be determined{advice}"
     )
 
 
