@@ -9,7 +9,9 @@ above beta_2 of a geometry b = 2d whose smallest cell is below rounding (refused
 part 2, after trying up to a dozen levels; now the arc end is put at the cusp, as at beta_2),
 and of the example's section nu = 4 (half of S2 along the edge rho1^2 = 0) and its beta_3 as
 computed (2 - 4e-16), both refused before the second round of issue 22 part 2, and its slice
-2 - 1e-10 (both arc ends next to the cusp put at it; refused before the third round).
+2 - 1e-10 (both arc ends next to the cusp put at it; refused before the third round), its slice
+2 - 5.36e-8 without the labels' cuts and its section 4 (1 + 1e-13) (taken as nu = 4), both
+refused before the fourth round, and the time of refusing 4 (1 - 1e-8).
 
 Then hard levels: 1e-4, 1e-6 and 1e-8 relative above and below every bifurcation value of
 the example and of one random geometry, and at the values themselves: the time of each and
