@@ -640,7 +640,7 @@ def test_the_sections_next_to_nu_4_resolved(geometry, rel):
 def test_the_sections_next_to_nu_4_not_resolved_are_refused(example, rel):
     """Between NEAR_EDGE and EDGE_RESOLVED of nu = 4 the cells next to the corners are not
     resolved in double precision (cells module docstring, not handled): refused, with and without
-    the labels' cuts (from 7e-5 down, without them, two cells of no solution were once returned
+    the labels' cuts (from 5e-5 down, without them, two cells of no solution were once returned
     joined through the layer under S2), the message naming a level whose cells are resolved
     (checked by _check_or_refused)."""
     for by in (True, False):

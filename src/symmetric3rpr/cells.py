@@ -175,8 +175,9 @@ and one of none under the middle pass, about :math:`0.43\,\varepsilon^2 b^4`. Th
   :math:`10^{-6}`), nor the passes along the edge from about :math:`10^{-8}` down, and the cells
   between that half and the edge are too large to drop (at :math:`10^{-12}`, about
   :math:`2.5\times10^{-18}b^4`, above ``RESOLUTION``). Without this range's refusal, levels from
-  :math:`7\times10^{-5}` down without the labels' cuts came back wrong: the cell under the middle
-  pass joined to the two cells of no solution at the corners; so did those of geometries
+  :math:`5\times10^{-5}` down without the labels' cuts came back wrong, the cell under the middle
+  pass joined to the two cells of no solution at the corners (with them, wrong cells at
+  :math:`7\times10^{-5}`, refusals below); so did those of geometries
   next to the family (e.g. :math:`d = 10^{-12}` or :math:`10^{-6}`, :math:`h = b`, at
   :math:`10^{-5}` of :math:`4b^2`), and the sections of a geometry whose :math:`4(a_2^2 + a_3^2)`
   varies by at most ``EDGE_RESOLVED`` of its mean :math:`\nu_0` are refused within
@@ -1006,8 +1007,8 @@ def _refuse_next_to_the_edge_level(m, k, edge, by_labels):
     r"""ValueError: a section within ``EDGE_RESOLVED`` of :func:`edge_level` but not taken as it.
 
     There the cells next to the corners of the triangle are not resolved in double precision
-    (module docstring); from :math:`7\times10^{-5}` down they were once returned wrong (two
-    cells of no solution joined through the layer under :math:`S_2`), and so were those of
+    (module docstring); from :math:`5\times10^{-5}` down (without the labels' cuts) they were
+    once returned wrong (two cells of no solution joined through the layer under :math:`S_2`), and so were those of
     geometries within :math:`10^{-6}` of :math:`d = 0`, :math:`h = b`. The nearest of the
     levels :math:`\nu_0(1 \pm \texttt{NEAR\_EDGE}/2)` (for :math:`d = 0`, :math:`h = \pm b`
     exactly), :math:`\nu_0(1 \pm 2\,\texttt{EDGE\_RESOLVED})` and :math:`\nu_0(1 \pm 10^{-2})`
