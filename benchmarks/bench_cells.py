@@ -9,7 +9,9 @@ above beta_2 of a geometry b = 2d whose smallest cell is below rounding (refused
 part 2, after trying up to a dozen levels; now the arc end is put at the cusp, as at beta_2),
 and of the example's section nu = 4 (half of S2 along the edge rho1^2 = 0) and its beta_3 as
 computed (2 - 4e-16), both refused before the second round of issue 22 part 2, and its slice
-2 - 1e-10 (both arc ends next to the cusp put at it; refused before the third round).
+2 - 1e-10 (both arc ends next to the cusp put at it; refused before the third round), its slice
+2 - 5.36e-8 without the labels' cuts and its section 4 (1 + 1e-13) (taken as nu = 4), both
+refused before the fourth round, and the time of refusing 4 (1 - 1e-8).
 
 Then hard levels: 1e-4, 1e-6 and 1e-8 relative above and below every bifurcation value of
 the example and of one random geometry, and at the values themselves: the time of each and
@@ -19,8 +21,9 @@ level 1e-2, 1e-4, 1e-6, 1e-8 relative above a value and at it; how many of the 1
 
 With CELLS_BASELINE set to the `src` directory of another checkout (e.g. `git archive` of
 main), the paper's slices and section, and ordinary levels of the random geometries of the
-refusals (far from every bifurcation value, and resolved by the baseline too), are timed with that version too, interleaved in this one process (medians and
-ratios).
+refusals (slices far from every bifurcation value, sections at 2 and 4 times the lowest nu;
+those the baseline resolves too), are timed with that version too, interleaved in this one
+process (medians and ratios).
 
 Run with `make bench`.
 """
@@ -38,6 +41,7 @@ import numpy as np
 from _joint_points import example_joint_points
 from symmetric3rpr import Manipulator
 from symmetric3rpr.cells import section_cells, slice_cells, solution_count
+from symmetric3rpr.surfaces import lowest_nu
 
 N_POINTS = 200_000
 
@@ -94,6 +98,13 @@ def main():
         ("section_cells nu = 4 (S2 along the edge)", lambda: section_cells(m, 4.0)),
         ("slice_cells beta_3 as computed", lambda: slice_cells(m, float(m.bifurcation_values()[2]))),
         ("slice_cells 2 - 1e-10 (both arc ends at the cusp)", lambda: slice_cells(m, 2.0 - 1e-10)),
+        # a loop of S2 5e-12 wide at the corner, its sample once at its tip (refused before the
+        # fourth round)
+        ("slice_cells 2 - 5.36e-8 without the labels' cuts", lambda: slice_cells(m, 2.0 - 5.36e-8, False)),
+        # next to nu = 4: taken as nu = 4 within NEAR_EDGE (refused before the fourth round), and
+        # a level refused between NEAR_EDGE and EDGE_RESOLVED (the time of the refusal)
+        ("section_cells nu = 4 (1 + 1e-13) (taken as nu = 4)", lambda: section_cells(m, 4.0 * (1 + 1e-13))),
+        ("section_cells nu = 4 (1 - 1e-8) (refused)", lambda: section_cells(m, 4.0 * (1 - 1e-8))),
     ):
         t0 = time.perf_counter()
         try:
@@ -160,6 +171,36 @@ def against_baseline():
     print(
         f"ordinary slices ({len(levels)} levels of random geometries, far from their bifurcation "
         f"values): median {a:.3f} s, baseline {b:.3f} s, ratio {a / b:.2f}"
+    )
+    _ordinary_sections_against(package, cells)
+
+
+def _ordinary_sections_against(package, cells):
+    """Sections of the geometries of the refusals at 2 and 4 times their lowest nu (those the
+    baseline resolves), this version and the baseline's, interleaved (medians and ratio)."""
+    levels = []
+    for m in dict.fromkeys(m for m, _ in _random_bifurcations()):
+        for f in (2.0, 4.0):
+            k = f * float(lowest_nu(m))
+            try:
+                cells.section_cells(package.Manipulator(m.b, m.d, m.h), k)
+                levels.append((m, k))
+            except ValueError:
+                continue
+    new, old = [], []
+    for _ in range(5):
+        t0 = time.perf_counter()
+        for m, k in levels:
+            section_cells(m, k)
+        t1 = time.perf_counter()
+        for m, k in levels:
+            cells.section_cells(package.Manipulator(m.b, m.d, m.h), k)
+        new.append(t1 - t0)
+        old.append(time.perf_counter() - t1)
+    a, b = statistics.median(new), statistics.median(old)
+    print(
+        f"ordinary sections ({len(levels)} levels of random geometries, 2 and 4 times their lowest "
+        f"nu): median {a:.3f} s, baseline {b:.3f} s, ratio {a / b:.2f}"
     )
 
 

@@ -142,6 +142,51 @@ where :math:`-g^2` only touches 0 from above (there, about :math:`10^{-6}` of it
 no arc of :math:`S_1`. The example's section :math:`\nu = 4` has 7 cells
 (tests/test_cells.py checks them against the raster and the mirror symmetry).
 
+Next to it, :math:`k = \nu_0(1 + \varepsilon)`, :math:`\nu_0 = 4b^2`
+(:func:`symmetric3rpr._cell_curves.edge_level`). That half of :math:`S_2` (the small root
+:math:`r_s` of the quadratic) runs back and forth along the edge: its first and last passes at
+:math:`\rho_1^2 = 4r_s^2 \approx b^4\varepsilon^2/(9\bar r^2)` but for a hump of height
+:math:`4b^2|\varepsilon|/3` and width about :math:`\sqrt{|\varepsilon|}` at the middle of the
+edge, where it joins the loop; its middle pass, from one corner to the other, at about
+:math:`b^2\varepsilon^2/2`; next to each corner it turns sharply, touching the line
+:math:`\rho_i^2 = 0` there, and the arc of :math:`S_1` ends on it within about
+:math:`|\varepsilon|^3/4` of the drawing from that point. Between that half and the edge lie two
+cells that :math:`\nu_0` does not have (cut into six by the labels' cuts): one of 2 solutions
+between the passes, mostly under the hump, of area about :math:`2.5`-:math:`2.8\,|\varepsilon|^{3/2}b^4`,
+and one of none under the middle pass, about :math:`0.43\,\varepsilon^2 b^4`. Three ranges:
+
+* :math:`|\varepsilon| \ge` ``EDGE_RESOLVED`` (:math:`10^{-4}`): resolved in double precision,
+  with those cells (tests/test_cells.py, ``test_the_sections_next_to_nu_4_resolved``, checks
+  them against the raster, the cells at :math:`10^{-3}` and the law of their area, on the
+  example, scaled and mirrored).
+* :math:`|\varepsilon| \le` ``NEAR_EDGE`` (:math:`4\times10^{-13}`): the level is taken as
+  :math:`\nu_0` for :math:`S_2`: that half is the edge and the loop is that of :math:`\nu_0`,
+  :math:`r = 2\bar r` (within :math:`5|\varepsilon|b^2` of the level's); :math:`S_1`,
+  :math:`C` and the triangle are the level's. The cells between that half and the edge (and
+  the pieces the labels' cuts make of them, and those at the corners within about
+  :math:`\varepsilon^2`) are dropped: by their law under :math:`3|\varepsilon|^{3/2}b^4`,
+  below ``RESOLUTION`` of the triangle's :math:`1.5\,b^4`. The cells are those of
+  :math:`\nu_0`, with their counts, labels and areas to the change of the triangle
+  (``test_the_sections_next_to_nu_4_taken_as_nu_4``, every check of the harness at the level).
+* Between the two: refused, the message naming a level that works
+  (:math:`\nu_0(1 \pm` ``NEAR_EDGE``/2) or :math:`\nu_0(1 \pm 2` ``EDGE_RESOLVED``)). Double
+  precision does not order the vertices at the corners (:math:`|\varepsilon|^3/4` apart:
+  :math:`2.5\times10^{-13}` of the drawing at :math:`10^{-4}`, :math:`2.5\times10^{-19}` at
+  :math:`10^{-6}`), nor the passes along the edge from about :math:`10^{-8}` down, and the cells
+  between that half and the edge are too large to drop (at :math:`10^{-12}`, about
+  :math:`2.5\times10^{-18}b^4`, above ``RESOLUTION``). Without this range's refusal, levels from
+  :math:`5\times10^{-5}` down without the labels' cuts came back wrong, the cell under the middle
+  pass joined to the two cells of no solution at the corners (with them, wrong cells at
+  :math:`7\times10^{-5}`, refusals below); so did those of geometries
+  next to the family (e.g. :math:`d = 10^{-12}` or :math:`10^{-6}`, :math:`h = b`, at
+  :math:`10^{-5}` of :math:`4b^2`), and the sections of a geometry whose :math:`4(a_2^2 + a_3^2)`
+  varies by at most ``EDGE_RESOLVED`` of its mean :math:`\nu_0` are refused within
+  ``EDGE_RESOLVED`` of :math:`\nu_0` too (taken as :math:`\nu_0` only for the family itself;
+  :math:`\nu_0` of such a geometry is refused, as before). Resolving them would take
+  coordinates that keep their relative precision at the edge and at both corners at once
+  (:math:`\rho_1^2` with :math:`\rho_3^2` at one corner, with :math:`\rho_2^2` at the other), or
+  extended precision through the arrangement, not only at the vertices.
+
 A loop below rounding at a corner. Just below the example's :math:`\beta_3 = 2` the cusp lies
 within :math:`2 - c` of the corner :math:`\rho_2^2 = \rho_3^2 = 0`, inside a loop of :math:`S_2`
 of that size (at :math:`c = 2` the loop has shrunk to the cusp, where :math:`S_2` touches both
@@ -172,16 +217,10 @@ dropped. The cells are then those of :math:`c = 2`, each with its count and its 
 mirrored family :math:`d = 0`, :math:`h = \pm b`, against the raster and against
 :math:`\beta_3`).
 
-Not handled: the example's sections within about :math:`3\times10^{-4}` (relative) of
-:math:`\nu = 4` (but :math:`\nu = 4` itself), down to at least :math:`10^{-12}` of it: the half
-of :math:`S_2` that lies on the edge at :math:`\nu = 4` runs back and forth within
-:math:`O(|\nu/4 - 1|)` of the edge, far closer along most of it, so the cells between it and
-the edge are thinner than double precision resolves in the plane, while their area is not
-below ``RESOLUTION`` (they cannot be taken as those of :math:`\nu = 4`); and, without the
-labels' cuts, the example's slice :math:`2 - 5.4\times10^{-8}`, where the sample of a cell in
-the loop of :math:`S_2` falls within rounding of its tip at the corner. They are refused (the
-message names a level that works). Sections just above the lowest :math:`\nu` or at a tangency
-of their curves may be refused as above.
+Not handled: the sections of :math:`d = 0`, :math:`h = \pm b` between ``NEAR_EDGE`` and
+``EDGE_RESOLVED`` (relative) of :math:`\nu = 4b^2` (above); they are refused (the message names
+a level that works). Sections just above the lowest :math:`\nu` or at a tangency of their curves
+may be refused as above.
 """
 
 from __future__ import annotations
@@ -192,7 +231,15 @@ import mpmath
 import numpy as np
 
 from ._arrangement import arrangement, face_point, segment_table
-from ._cell_curves import section_curves, slice_curves, with_domain
+from ._cell_curves import (
+    EDGE_RESOLVED,
+    NEAR_EDGE,
+    edge_level,
+    near_edge_level,
+    section_curves,
+    slice_curves,
+    with_domain,
+)
 from ._validation import finite_scalar, flag, last_axis, level, takes_manipulator
 from .assembly_modes import assembly_mode_label, length_scale
 from .coordinates import joint_from_nu_delta
@@ -881,7 +928,12 @@ def section_cells(m, nu, by_labels=True):
     :math:`S_2`, bracketed on a sampling (with every local extremum) and bisected to rounding;
     a tangency of two curves is one vertex, located to about the square root of the
     rounding. A section that fails the check (just above the lowest :math:`\nu`, or at a
-    tangency of the curves) is refused, naming the nearest level that works.
+    tangency of the curves) is refused, naming the nearest level that works. For :math:`d = 0`,
+    :math:`h = \pm b` (the paper's example) next to :math:`\nu = 4b^2`, where half of
+    :math:`S_2` runs along the edge :math:`\rho_1^2 = 0`: within ``NEAR_EDGE`` (:math:`4\times10^{-13}`,
+    relative) the cells are those of :math:`4b^2`, those between that half and the edge (below
+    ``RESOLUTION``) dropped; from ``EDGE_RESOLVED`` (:math:`10^{-4}`) on they are resolved;
+    between, the section is refused (module docstring).
 
     Parameters
     ----------
@@ -923,9 +975,14 @@ def section_cells(m, nu, by_labels=True):
     if k <= 0:
         raise ValueError(f"nu must be positive: the section nu = {k:g} has no cells to speak of")
     k = level("nu", nu, LEVELS[1], length_scale(m), "length_scale(m)")
-    cells = _resolved_or_none(lambda x: _section_cells_at(m, x, by_labels), k, by_labels)
-    if cells is None:  # the meets with the boundary joined by their points (with_domain)
-        cells = _resolved_or_none(lambda x: _section_cells_at(m, x, by_labels, True), k, by_labels)
+    edge = edge_level(m, EDGE_RESOLVED)  # d = 0, h = +-b, or within EDGE_RESOLVED of it
+    if (
+        edge is not None
+        and abs(k - edge) < EDGE_RESOLVED * edge * (1.0 - 1e-9)
+        and not (edge_level(m) is not None and near_edge_level(edge, k))
+    ):
+        _refuse_next_to_the_edge_level(m, k, edge, by_labels)
+    cells = _section_or_none(m, k, by_labels)
     if cells is None:
         low = float(lowest_nu(m))  # the section that is one point
         near, kind = (low, "lowest nu") if abs(k / low - 1.0) < 0.1 else (k, "degenerate section")
@@ -935,6 +992,40 @@ def section_cells(m, nu, by_labels=True):
         fallback = [f for f in fallback if f <= LEVELS[1] * length_scale(m) ** 2]
         _refuse("nu", k, near, kind, lambda x: _section_cells_at(m, x, by_labels), by_labels, fallback)
     return cells
+
+
+def _section_or_none(m, k, by_labels):
+    """The cells of a section if resolved, first as they are, then with the meets with the
+    boundary joined by their points (:func:`with_domain`); else None."""
+    cells = _resolved_or_none(lambda x: _section_cells_at(m, x, by_labels), k, by_labels)
+    if cells is None:
+        cells = _resolved_or_none(lambda x: _section_cells_at(m, x, by_labels, True), k, by_labels)
+    return cells
+
+
+def _refuse_next_to_the_edge_level(m, k, edge, by_labels):
+    r"""ValueError: a section within ``EDGE_RESOLVED`` of :func:`edge_level` but not taken as it.
+
+    There the cells next to the corners of the triangle are not resolved in double precision
+    (module docstring); from :math:`5\times10^{-5}` down (without the labels' cuts) they were
+    once returned wrong (two cells of no solution joined through the layer under :math:`S_2`), and so were those of
+    geometries within :math:`10^{-6}` of :math:`d = 0`, :math:`h = b`. The nearest of the
+    levels :math:`\nu_0(1 \pm \texttt{NEAR\_EDGE}/2)` (for :math:`d = 0`, :math:`h = \pm b`
+    exactly), :math:`\nu_0(1 \pm 2\,\texttt{EDGE\_RESOLVED})` and :math:`\nu_0(1 \pm 10^{-2})`
+    whose cells are resolved is named.
+    """
+    factors = ([NEAR_EDGE / 2.0] if edge_level(m) is not None else []) + [2.0 * EDGE_RESOLVED, 1e-2]
+    tries = [edge * (1.0 + sign * f) for f in factors for sign in (1.0, -1.0)]
+    tries.sort(key=lambda t: abs(t - k))
+    works = next((t for t in tries if _section_or_none(m, t, by_labels) is not None), None)
+    advice = f"; the nearest level that works is nu = {works!r}" if works is not None else ""
+    raise ValueError(
+        f"nu = {k!r} is too close to the degenerate section nu = {edge!r} (4 b^2, where half of S2 is, "
+        f"or nearly is, the edge rho1^2 = 0): within {EDGE_RESOLVED:g} of it (relative), but for "
+        f"{NEAR_EDGE:g} of it when d = 0, h = +-b, the cells next to the corners of the triangle (an arc "
+        f"end of S1 within about |nu / {edge!r} - 1|^3 / 4 of the drawing from a point where S2 touches "
+        f"the boundary) could not be determined{advice}"
+    )
 
 
 def _section_cells_at(m, k, by_labels, by_point=False):
