@@ -383,3 +383,22 @@ def test_plan_path_with_random_limits(case):
         if len(group) > 1:
             start, goal = sols[group[0]], sols[group[-1]]
             check_limited_plan(m, plan_path(m, start, goal, limits=limits), start, goal, lim)
+
+
+def test_the_kept_arcs_are_the_computed_ones(example):
+    """strokes._arcs keeps its last answers by their exact inputs: the same as computed afresh, for
+    other limits, aspects and angles too; copies (a caller's change does not reach the kept one); bounded."""
+    rng = np.random.default_rng(3)
+    sk._ARCS_KEPT.clear()
+    for _ in range(3 * sk._ARCS_KEEP):
+        lim = sk.stroke_limits((rng.uniform(0.0, 1.0), rng.uniform(2.0, 4.0)))
+        asp = int(rng.choice([-1, 1]))
+        angles = rng.uniform(-7.0, 7.0, 2)
+        for _ in range(2):  # computed, then kept
+            labels, whole, pos = sk._arcs(example, lim, asp, angles)
+            fresh = sk._arcs_of(example, lim, asp, np.mod(angles, 2 * np.pi))
+            np.testing.assert_array_equal(labels, fresh[0])
+            assert whole == fresh[1]
+            np.testing.assert_array_equal(pos, fresh[2])
+            labels[:] = 99
+        assert len(sk._ARCS_KEPT) <= sk._ARCS_KEEP

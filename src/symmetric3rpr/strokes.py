@@ -71,6 +71,7 @@ matters only for a mode whose angle lies between the two.
 from __future__ import annotations
 
 import math
+from collections import OrderedDict
 
 import numpy as np
 
@@ -350,15 +351,34 @@ def _refined_minima(m, psi, w, lim, asp):
     return idx, np.mod(best, _TWO_PI), low
 
 
+_ARCS_KEPT = OrderedDict()  # the last _ARCS_KEEP results of _arcs, by geometry, limits, aspect and angles
+_ARCS_KEEP = 8
+
+
 def _arcs(m, lim, asp, extra):
     """Arc label of each angle of ``extra`` (radians): equal labels lie on one admissible arc.
 
     Returns ``(labels, whole, pos)``: ``labels`` -1 where the angle itself is not admissible;
     ``whole`` if the admissible set is the whole circle (then there is one label); ``pos`` the
     position of each angle counted from a break of the circle (on one arc, the larger position is
-    reached from the smaller by increasing psi).
+    reached from the smaller by increasing psi). The last :data:`_ARCS_KEEP` answers are kept, by
+    their exact inputs (:func:`same_component` and then :func:`stroke_path`, as the path explorer
+    and ``plan_path(..., limits=...)`` ask, need the same arcs).
     """
     extra = np.mod(np.asarray(extra, dtype=float), _TWO_PI)
+    key = (m.b, m.d, m.h, lim.lo_sq.tobytes(), lim.hi_sq.tobytes(), int(asp), extra.tobytes())
+    kept = _ARCS_KEPT.get(key)
+    if kept is None:
+        kept = _ARCS_KEPT[key] = _arcs_of(m, lim, asp, extra)
+        while len(_ARCS_KEPT) > _ARCS_KEEP:  # the oldest first
+            _ARCS_KEPT.popitem(last=False)
+    _ARCS_KEPT.move_to_end(key)
+    labels, whole, pos = kept
+    return labels.copy(), whole, pos.copy()
+
+
+def _arcs_of(m, lim, asp, extra):
+    """:func:`_arcs` computed, for the angles ``extra`` in [0, 2 pi)."""
     grid = np.arange(PSI_SAMPLES) * (_TWO_PI / PSI_SAMPLES)
     psi = np.concatenate([grid, extra])
     order = np.argsort(psi, kind="stable")
