@@ -410,9 +410,8 @@ TEXT_CACHE_SIZE = 4096  # rendered strings kept (a few kB each: the glyphs' cove
 # (font, size, dpi, string, angle, antialiased, hinting, features, language) -> glyphs, the last used last
 _TEXT_CACHE = OrderedDict()
 _FONT_METRICS = {}  # (font, size, dpi) -> (ascent, descent, line gap) in pixels
-_TEXT_SIZES = (
-    OrderedDict()
-)  # (font, size, dpi, string) -> (width, height, descent) in pixels, the last used last
+# (font, size, dpi, string) -> (width, height, descent) in pixels, the last used last
+_TEXT_SIZES = OrderedDict()
 # matplotlib's glyph API of 3.11 (laid out by FT2Font._layout, rendered glyph by glyph)
 _CACHE_API = hasattr(RendererAgg, "_draw_text_glyphs_and_boxes") and all(
     hasattr(ft2font.FT2Font, name) for name in ("_layout", "_render_glyph", "_set_transform")
@@ -552,11 +551,12 @@ def place_axis_labels(ax, renderer):
     """Put the x and y labels of ``ax`` where matplotlib puts them, and keep them there.
 
     matplotlib sets an axis label off the bounding boxes of the tick labels and of the spine at
-    every draw, for every axis, and computes the tick labels' boxes twice a draw to do it: about a
-    third of the path explorer's redraw. The same place comes cheaper from the tick labels'
-    strings: the left label goes ``labelpad`` beyond the widest y tick label, the bottom one
-    beyond the tallest x tick label (at least the font's ``"lp"``, as matplotlib lays out a line),
-    both past the ticks' pad and length. The labels stay there (``Axis.set_label_coords``) until
+    every draw, for every axis, and computes the tick labels' boxes twice a draw to do it. The same
+    place comes cheaper from the tick labels' strings (a full draw of the path explorer's figure
+    about 1.2 times faster: ``benchmarks/bench_widgets.py``, the row "draw, labels placed"): the
+    left label goes ``labelpad`` beyond the widest y tick label, the bottom one beyond the tallest
+    x tick label (at least the font's ``"lp"``, as matplotlib lays out a line), both past the
+    ticks' pad and length. The labels stay there (``Axis.set_label_coords``) until
     the next call: call it before each draw whose limits may have changed. Only a bottom x label
     and a left y label are placed (the explorers' axes); an axis whose label is elsewhere, or axes
     switched off, are left to matplotlib. ``tests/test_widgets_base.py`` compares the result with
@@ -621,9 +621,9 @@ def encode_png(rgba):
     Written here with :mod:`zlib` (fast compression, level 1, and no row filter: the images are
     small and short-lived, and a figure's flat areas compress as well without one). An opaque
     buffer (every alpha 255, as an explorer's figure with its white face) is encoded as RGB: the
-    same picture, a quarter fewer bytes to compress. About three times as fast as Pillow's
-    encoder at its fastest level on the path explorer's frames, for files of about the same
-    size (``benchmarks/bench_widgets.py``, the row "PNG of a frame"); tests decode the bytes with
+    same picture, a quarter fewer bytes to compress. About twice as fast as Pillow's encoder at
+    its fastest level on the path explorer's frames, for files of about the same size
+    (``benchmarks/bench_widgets.py``, the row "PNG of a frame"); tests decode the bytes with
     Pillow and compare every pixel.
 
     Raises
