@@ -140,68 +140,45 @@ def against_baseline():
         ("slice rho1^2 = 4", "slice", 4.0),
         ("section nu = 8", "section", 8.0),
     ):
-        new, old = [], []
-        for _ in range(5):
-            t0 = time.perf_counter()
-            (slice_cells if kind == "slice" else section_cells)(Manipulator(1, 0, 1), level)
-            t1 = time.perf_counter()
-            getattr(cells, f"{kind}_cells")(package.Manipulator(1, 0, 1), level)
-            new.append(t1 - t0)
-            old.append(time.perf_counter() - t1)
-        a, b = statistics.median(new), statistics.median(old)
+        a, b, _ = _interleaved_against(package, cells, kind, [(Manipulator(1, 0, 1), level)])
         print(f"{name}: median {a:.3f} s, baseline {b:.3f} s, ratio {a / b:.2f}")
-    levels = []
-    for m, c in _ordinary_levels():  # those the baseline resolves too
+    a, b, n = _interleaved_against(package, cells, "slice", _ordinary_levels())
+    print(
+        f"ordinary slices ({n} levels of random geometries, far from their bifurcation "
+        f"values): median {a:.3f} s, baseline {b:.3f} s, ratio {a / b:.2f}"
+    )
+    geometries = dict.fromkeys(m for m, _ in _random_bifurcations())
+    levels = [(m, f * float(lowest_nu(m))) for m in geometries for f in (2.0, 4.0)]
+    a, b, n = _interleaved_against(package, cells, "section", levels)
+    print(
+        f"ordinary sections ({n} levels of random geometries, 2 and 4 times their lowest "
+        f"nu): median {a:.3f} s, baseline {b:.3f} s, ratio {a / b:.2f}"
+    )
+
+
+def _interleaved_against(package, cells, kind, levels):
+    """This version's ``{kind}_cells`` and the baseline's on the ``levels`` (m, level) the baseline
+    resolves, interleaved, five rounds: (median of ours, median of the baseline's, levels timed)."""
+    theirs = getattr(cells, f"{kind}_cells")
+    ours = slice_cells if kind == "slice" else section_cells
+    kept = []
+    for m, level in levels:
         try:
-            cells.slice_cells(package.Manipulator(m.b, m.d, m.h), c)
-            levels.append((m, c))
+            theirs(package.Manipulator(m.b, m.d, m.h), level)
+            kept.append((m, level))
         except ValueError:
             continue
     new, old = [], []
     for _ in range(5):
         t0 = time.perf_counter()
-        for m, c in levels:
-            slice_cells(m, c)
+        for m, level in kept:
+            ours(m, level)
         t1 = time.perf_counter()
-        for m, c in levels:
-            cells.slice_cells(package.Manipulator(m.b, m.d, m.h), c)
+        for m, level in kept:
+            theirs(package.Manipulator(m.b, m.d, m.h), level)
         new.append(t1 - t0)
         old.append(time.perf_counter() - t1)
-    a, b = statistics.median(new), statistics.median(old)
-    print(
-        f"ordinary slices ({len(levels)} levels of random geometries, far from their bifurcation "
-        f"values): median {a:.3f} s, baseline {b:.3f} s, ratio {a / b:.2f}"
-    )
-    _ordinary_sections_against(package, cells)
-
-
-def _ordinary_sections_against(package, cells):
-    """Sections of the geometries of the refusals at 2 and 4 times their lowest nu (those the
-    baseline resolves), this version and the baseline's, interleaved (medians and ratio)."""
-    levels = []
-    for m in dict.fromkeys(m for m, _ in _random_bifurcations()):
-        for f in (2.0, 4.0):
-            k = f * float(lowest_nu(m))
-            try:
-                cells.section_cells(package.Manipulator(m.b, m.d, m.h), k)
-                levels.append((m, k))
-            except ValueError:
-                continue
-    new, old = [], []
-    for _ in range(5):
-        t0 = time.perf_counter()
-        for m, k in levels:
-            section_cells(m, k)
-        t1 = time.perf_counter()
-        for m, k in levels:
-            cells.section_cells(package.Manipulator(m.b, m.d, m.h), k)
-        new.append(t1 - t0)
-        old.append(time.perf_counter() - t1)
-    a, b = statistics.median(new), statistics.median(old)
-    print(
-        f"ordinary sections ({len(levels)} levels of random geometries, 2 and 4 times their lowest "
-        f"nu): median {a:.3f} s, baseline {b:.3f} s, ratio {a / b:.2f}"
-    )
+    return statistics.median(new), statistics.median(old), len(kept)
 
 
 def _random_bifurcations(count=16, seed=7):
