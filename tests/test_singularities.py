@@ -79,6 +79,15 @@ def test_critical_r_odd_under_half_turn(m, psi):
     assert m.critical_r(psi + np.pi) == pytest.approx(-m.critical_r(psi), abs=1e-9)
 
 
+@given(geometries(), st.lists(st.floats(-1e3, 1e3), min_size=1, max_size=40))
+def test_critical_r_unchecked_gives_the_same_floats(m, psi):
+    """The inner loops' unchecked form: bit for bit the floats of critical_r, on any slice of angles."""
+    psi = np.array(psi)
+    full = sg.critical_r(m, psi)
+    assert full.tobytes() == sg.critical_r_unchecked(m, psi).tobytes()
+    assert full[1::2].tobytes() == sg.critical_r_unchecked(m, psi[1::2]).tobytes()
+
+
 # ---------------------------------------------------------------- curve C
 @pytest.mark.parametrize("m", GEOMETRIES, ids=repr)
 def test_deltoid_is_the_discriminant_locus(m):

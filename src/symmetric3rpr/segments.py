@@ -37,7 +37,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._validation import last_axis, positive_scalar, takes_manipulator
-from .singularities import critical_r
+from .singularities import critical_r_unchecked
 
 __all__ = ["SegmentCheck", "verify_segments", "pose_resolution", "MAX_SUBSTEPS", "RESOLVED"]
 
@@ -100,49 +100,63 @@ def _newton_system(m, pose, target):
     jac : ndarray, shape (n, 3, 3)
         Their jacobian in (psi, r, g).
     """
+    # written into arrays made once (the loops of _sub_step and _ends_match call it 10 times and more
+    # per plan: the allocations of stacks and concatenations cost more than the arithmetic)
+    n = len(pose)
     psi, r, g = pose[:, 0], pose[:, 1], pose[:, 2]
     c, s = np.cos(psi), np.sin(psi)
-    a = np.stack([m.b * c, m.d * c + m.h * s], axis=-1)
-    da = np.stack([-m.b * s, -m.d * s + m.h * c], axis=-1)
-    legs_1 = 4.0 * (r * r + g * g)
-    differences = 4.0 * a * (a - 2.0 * r[:, None])
-    residual = np.concatenate([legs_1[:, None], legs_1[:, None] + differences], axis=1) - target
-    reduced = np.concatenate([residual[:, :1], differences - (target[:, 1:] - target[:, :1])], axis=1)
-    jac = np.empty(pose.shape + (3,))
-    jac[:, 0] = np.stack([np.zeros_like(r), 8.0 * r, 8.0 * g], axis=-1)
-    jac[:, 1:, 0] = 8.0 * da * (a - r[:, None])
+    a, da = np.empty((n, 2)), np.empty((n, 2))
+    a[:, 0], a[:, 1] = m.b * c, m.d * c + m.h * s
+    da[:, 0], da[:, 1] = -m.b * s, -m.d * s + m.h * c
+    rc = r[:, None]
+    differences = 4.0 * a * (a - 2.0 * rc)
+    residual = np.empty((n, 3))
+    residual[:, 0] = 4.0 * (r * r + g * g)
+    np.add(residual[:, :1], differences, out=residual[:, 1:])
+    residual -= target
+    reduced = np.empty((n, 3))
+    reduced[:, 0] = residual[:, 0]
+    np.subtract(differences, target[:, 1:] - target[:, :1], out=reduced[:, 1:])
+    jac = np.zeros((n, 3, 3))
+    jac[:, 0, 1], jac[:, 0, 2] = 8.0 * r, 8.0 * g
+    jac[:, 1:, 0] = 8.0 * da * (a - rc)
     jac[:, 1:, 1] = -8.0 * a
-    jac[:, 1:, 2] = 0.0
     return residual, reduced, jac
 
 
 def _distance(m, poses):
     """min(|g|, |r - r_Gamma(psi)|): how far a pose is from Sigma_2 and Sigma_1 (in g and r)."""
-    return np.minimum(np.abs(poses[:, 2]), np.abs(poses[:, 1] - critical_r(m, poses[:, 0])))
+    return np.minimum(np.abs(poses[:, 2]), np.abs(poses[:, 1] - critical_r_unchecked(m, poses[:, 0])))
 
 
-def _factors(m, poses):
-    """The two factors g and r_Gamma(psi) - r of det J (Section III), shape (n, 2)."""
-    return np.stack([poses[:, 2], critical_r(m, poses[:, 0]) - poses[:, 1]], axis=-1)
+def _factors(m, poses, r_gamma=None):
+    """The two factors g and r_Gamma(psi) - r of det J (Section III), shape (n, 2); ``r_gamma`` is
+    r_Gamma(psi) if the caller has it."""
+    r_gamma = critical_r_unchecked(m, poses[:, 0]) if r_gamma is None else r_gamma
+    return np.stack([poses[:, 2], r_gamma - poses[:, 1]], axis=-1)
 
 
 def _usable(jac):
     """Which jacobians (n, 3, 3) are finite and invertible; the others are set to the identity
     in place, so that a stacked solve runs (its rows are then ignored)."""
     finite = np.all(np.isfinite(jac), axis=(1, 2))
-    jac[~finite] = np.eye(3)
+    if not finite.all():
+        jac[~finite] = np.eye(3)
     with np.errstate(all="ignore"):  # subnormal entries (psi about 1e-311): det 0 or not finite
         det = np.linalg.det(jac)
     good = finite & np.isfinite(det) & (np.abs(det) > 0)
-    jac[~good] = np.eye(3)
+    if not good.all():
+        jac[~good] = np.eye(3)
     return good
 
 
-def _plain_inverse(jac):
+def _plain_inverse(jac, good=None):
     """The plain jacobian's inverse (d pose / d legs) from the reduced rows' jacobians, shape (n, 3, 3);
-    infinite where a jacobian is not finite and invertible."""
-    jac = jac.copy()
-    good = _usable(jac)
+    infinite where a jacobian is not finite and invertible. With ``good``, ``jac`` is already made
+    usable (:func:`_usable`, which returned ``good``)."""
+    if good is None:
+        jac = jac.copy()
+        good = _usable(jac)
     with np.errstate(all="ignore"):
         inverse = np.linalg.inv(jac) @ _LESS_ROW_1
     inverse[~good] = np.inf
@@ -164,20 +178,22 @@ def _critical_r_slope(m, psi):
     return (a * c * (c * c - 2 * s * s) - 3 * b * c * c * s - (m.b - m.d) * m.h * s) / m.h
 
 
-def _unresolved(m, poses, inverse, legs_size):
+def _unresolved(m, poses, inverse, legs_size, factors=None):
     """The legs' rounding carried to the two factors g and r_Gamma(psi) - r of det J through the
-    plain jacobian's inverse (:func:`_plain_inverse`), over the factors: the larger ratio."""
+    plain jacobian's inverse (:func:`_plain_inverse`), over the factors (``factors``, if the caller
+    has them): the larger ratio."""
     slope = _critical_r_slope(m, poses[:, 0])
     with np.errstate(all="ignore"):  # a nearly singular pose: an infinite ratio, not resolved
         noise_g = np.sum(np.abs(inverse[:, 2]), axis=1)
         noise_d = np.sum(np.abs(slope[:, None] * inverse[:, 0] - inverse[:, 1]), axis=1)
-        factors = np.abs(_factors(m, poses))
+        factors = np.abs(_factors(m, poses) if factors is None else factors)
         ratio = np.maximum(noise_g / factors[:, 0], noise_d / factors[:, 1]) * (_ROUNDING * legs_size)
     return np.where(np.isnan(ratio), np.inf, ratio)
 
 
 def _sub_step(m, pose, target, scale, tol):
-    """One predictor-corrector sub-step for each row: the new poses and whether each is accepted."""
+    """One predictor-corrector sub-step for each row: the new poses, whether each is accepted, and
+    det J at the new poses (as :func:`_det`)."""
     _, reduced, jac = _newton_system(m, pose, target)
     ok = _usable(jac)
     predicted = pose - np.linalg.solve(jac, reduced[..., None])[..., 0]
@@ -189,7 +205,7 @@ def _sub_step(m, pose, target, scale, tol):
             break
         good = _usable(jac)
         ok &= good
-        new = new - np.linalg.solve(jac, np.where(good[:, None], reduced, 0.0)[..., None])[..., 0]
+        new = new - np.linalg.solve(jac, _zero_where_not(good, reduced)[..., None])[..., 0]
     else:
         residual, _, _ = _newton_system(m, new, target)
         res = np.max(np.abs(residual), axis=1)
@@ -204,15 +220,21 @@ def _sub_step(m, pose, target, scale, tol):
     inverse, size = _plain_inverse(jac), np.max(np.abs(target), axis=1)
     blur = _spread(inverse, scale) * _ROUNDING * size
     ok &= drift <= 0.25 * move + 1e-12 * scale + blur
-    f0, f1 = _factors(m, pose), _factors(m, new)
+    r_gamma = critical_r_unchecked(m, new[:, 0])
+    f0, f1 = _factors(m, pose), _factors(m, new, r_gamma)
     # rounding of the factors: of g, and of r_Gamma(psi) - r (large terms on thin triangles)
     noise = 1e-12 * np.stack(
-        [np.abs(new[:, 2]) + scale, np.abs(new[:, 1]) + np.abs(critical_r(m, new[:, 0])) + scale], axis=-1
+        [np.abs(new[:, 2]) + scale, np.abs(new[:, 1]) + np.abs(r_gamma) + scale], axis=-1
     )
     same = (np.sign(f0) == np.sign(f1)) & (np.minimum(np.abs(f0), np.abs(f1)) > noise)
-    ok &= _unresolved(m, new, inverse, size) <= RESOLVED  # the legs decide the factors
+    ok &= _unresolved(m, new, inverse, size, f1) <= RESOLVED  # the legs decide the factors
     ok &= np.all(same & (np.abs(f1 - f0) <= 0.5 * np.minimum(np.abs(f0), np.abs(f1)) + noise), axis=1)
-    return new, ok
+    return new, ok, 512.0 * m.b * m.h * new[:, 2] * f1[:, 1]  # _det(m, new), its factors reused
+
+
+def _zero_where_not(good, values):
+    """``np.where(good[:, None], values, 0.0)``: ``values`` itself where every row is good."""
+    return values if good.all() else np.where(good[:, None], values, 0.0)
 
 
 def _follow(m, rho_sq, poses, scale):
@@ -231,10 +253,10 @@ def _follow(m, rho_sq, poses, scale):
             break
         t = np.minimum(s[idx] + ds[idx], 1.0)
         target = np.where((t >= 1.0)[:, None], b[idx], a[idx] + t[:, None] * (b[idx] - a[idx]))
-        new, good = _sub_step(m, pose[idx], target, scale, tol[idx])
+        new, good, det_new = _sub_step(m, pose[idx], target, scale, tol[idx])
         acc, rej = idx[good], idx[~good]
         pose[acc], s[acc] = new[good], t[good]
-        det[acc] = np.minimum(det[acc], np.abs(_det(m, new[good])))
+        det[acc] = np.minimum(det[acc], np.abs(det_new[good]))
         steps[acc] += 1
         ds[acc] *= 1.5
         ds[rej] *= 0.5
@@ -259,12 +281,12 @@ def _ends_match(m, pose, target, sample, scale):
     end = pose.copy()
     for _ in range(_NEWTON):
         _, reduced, jac = _newton_system(m, end, target)
-        good = _usable(jac)
-        step = np.linalg.solve(jac, np.where(good[:, None], reduced, 0.0)[..., None])[..., 0]
-        end = np.where(np.all(np.isfinite(step), axis=1)[:, None], end - step, end)
+        step = np.linalg.solve(jac, _zero_where_not(_usable(jac), reduced)[..., None])[..., 0]
+        finite = np.all(np.isfinite(step), axis=1)
+        end = end - step if finite.all() else np.where(finite[:, None], end - step, end)
     plain, _, jac = _newton_system(m, end, target)
-    spread = _spread(_plain_inverse(jac), scale)  # infinite where jac is not usable
     good = _usable(jac)
+    spread = _spread(_plain_inverse(jac, good), scale)  # infinite where jac is not usable
     residual = np.maximum(np.max(np.abs(plain), axis=1), _ROUNDING * np.max(np.abs(target), axis=1))
     close = np.max(np.abs(end - sample) * [scale, 1.0, 1.0], axis=1)
     size = scale + np.max(np.abs(sample[:, 1:]), axis=1)
@@ -273,7 +295,7 @@ def _ends_match(m, pose, target, sample, scale):
 
 
 def _det(m, poses):
-    return 512.0 * m.b * m.h * poses[:, 2] * (critical_r(m, poses[:, 0]) - poses[:, 1])
+    return 512.0 * m.b * m.h * poses[:, 2] * (critical_r_unchecked(m, poses[:, 0]) - poses[:, 1])
 
 
 @takes_manipulator

@@ -76,6 +76,18 @@ def critical_r(m, psi):
     return critical_r_of(m.b, m.d, m.h, finite_array("psi", psi))
 
 
+def critical_r_unchecked(m, psi):
+    r""":func:`critical_r` without the checks, for a float array ``psi`` made by the caller.
+
+    For the inner loops (:mod:`symmetric3rpr.segments`, :mod:`symmetric3rpr.strokes`), where the
+    checks cost more than the arithmetic: the same floats as :func:`critical_r`, operation for
+    operation (equation (11); tests/test_singularities.py compares them).
+    """
+    b, d, h = m.b, m.d, m.h
+    c, s = np.cos(psi), np.sin(psi)
+    return c / h * ((h * h + b * d - d * d) * c * s + (2 * d - b) * h * c * c + (b - d) * h)
+
+
 def critical_r_of(b, d, h, psi):
     r"""Equation (11) for arrays of geometries :math:`(b, d, h)` and angles, broadcast together.
 
