@@ -87,7 +87,7 @@ from ._validation import (
     takes_manipulator,
 )
 from .cells import slice_cells, solution_count
-from .singularities import SINGULAR_TOL, critical_r, singularity_distances
+from .singularities import SINGULAR_TOL, critical_r, critical_r_unchecked, singularity_distances
 
 __all__ = [
     "PSI_SAMPLES",
@@ -283,25 +283,57 @@ _PAIRS = np.array([(i, j) for i in range(3) for j in range(3) if i != j])
 
 def _interval(m, psi, lim, side):
     """admissible_r without the checks, for an array psi and a side of Gamma (+1: r < r_Gamma)."""
-    a = _offsets(m, psi)
-    rg = critical_r(m, psi)
+    lower, upper = _bounds(_geometry_at(m, psi), lim, side)
+    return lower.reshape(psi.shape), upper.reshape(psi.shape)
+
+
+def _geometry_at(m, psi):
+    """What the interval of r takes from the geometry at the angles ``psi`` (a float array, flattened),
+    unchecked: the offsets a_1 = 0, a_2, a_3 (3, n) (the floats of :func:`_offsets`), r_Gamma (n,)
+    (of ``critical_r``), and per pair (i, j) of :data:`_PAIRS` a_i + a_j and a_i - a_j (6, n)."""
+    flat = np.reshape(psi, -1)
+    c, s = np.cos(flat), np.sin(flat)
+    a = np.stack([np.zeros_like(c), m.b * c, m.d * c + m.h * s])
+    ai, aj = a[_PAIRS[:, 0]], a[_PAIRS[:, 1]]
+    return a, critical_r_unchecked(m, flat), ai + aj, ai - aj
+
+
+def _bounds(geometry, lim, side):
+    """The interval (r_lo, r_hi) (n,) of :func:`_interval` from :func:`_geometry_at`'s arrays."""
+    flat, rg, total, k = geometry
     half = np.sqrt(lim.hi_sq / 4.0)[:, None]
-    flat = a.reshape(3, -1)
-    ai, aj = flat[_PAIRS[:, 0]], flat[_PAIRS[:, 1]]
-    k = ai - aj
     c = ((lim.lo_sq[_PAIRS[:, 0]] - lim.hi_sq[_PAIRS[:, 1]]) / 4.0)[:, None]
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # a tiny k: no bound (+-inf)
-        bound = 0.5 * (ai + aj - c / k)
+        bound = 0.5 * (total - c / k)
     blocked = (k == 0) & (c >= 0)  # the pair's condition fails whatever r
-    lower = np.max(np.where(k < 0, bound, np.where(blocked, np.inf, -np.inf)), axis=0)
-    upper = np.min(np.where(k > 0, bound, np.inf), axis=0)
-    lower = np.maximum(lower, np.max(flat - half, axis=0)).reshape(psi.shape)
-    upper = np.minimum(upper, np.min(flat + half, axis=0)).reshape(psi.shape)
+    # the reductions of np.max and np.min, without their wrappers (called on small arrays by the zooms)
+    lower = np.maximum.reduce(np.where(k < 0, bound, np.where(blocked, np.inf, -np.inf)), axis=0)
+    upper = np.minimum.reduce(np.where(k > 0, bound, np.inf), axis=0)
+    lower = np.maximum(lower, np.maximum.reduce(flat - half, axis=0))
+    upper = np.minimum(upper, np.minimum.reduce(flat + half, axis=0))
     if side < 0:
         lower = np.maximum(lower, rg)
     else:
         upper = np.minimum(upper, rg)
     return lower, upper
+
+
+_GRID_KEPT = OrderedDict()  # _geometry_at of the PSI_SAMPLES angles of the grid, by geometry (the last 8)
+
+
+def _grid_width(m, lim, asp):
+    """:func:`_width` at the :data:`PSI_SAMPLES` angles of the grid of :func:`_arcs_of`, with their
+    geometry's arrays kept (they do not depend on the limits: least_stroke's bisection and a
+    plan's same_component and stroke_path share them)."""
+    key = (m.b, m.d, m.h)
+    geometry = _GRID_KEPT.get(key)
+    if geometry is None:
+        geometry = _GRID_KEPT[key] = _geometry_at(m, np.arange(PSI_SAMPLES) * (_TWO_PI / PSI_SAMPLES))
+        while len(_GRID_KEPT) > _ARCS_KEEP:
+            _GRID_KEPT.popitem(last=False)
+    _GRID_KEPT.move_to_end(key)
+    lower, upper = _bounds(geometry, lim, _side(m, asp))
+    return upper - lower
 
 
 @takes_manipulator
@@ -385,7 +417,8 @@ def _arcs_of(m, lim, asp, extra):
     psi = psi[order]
     where = np.empty(len(order), dtype=int)
     where[order] = np.arange(len(order))
-    w = _width(m, psi, lim, asp)
+    # w at each angle alone (elementwise): the grid's from its kept geometry, then in the order of psi
+    w = np.concatenate([_grid_width(m, lim, asp), _width(m, extra, lim, asp)])[order]
     open_ = w > 0  # open_[i]: sample i admissible
     link = open_ & np.roll(open_, -1)  # link[i]: the interval (psi[i], psi[i+1]) stays admissible
     idx, at, low = _refined_minima(m, psi, w, lim, asp)
@@ -544,7 +577,7 @@ def _path_poses(m, lim, asp, knots, t):
 
 def _clearance(m, poses):
     """min(g, |r - r_Gamma(psi)|): the distance of poses (g > 0) to Sigma_2 and Sigma_1."""
-    return np.minimum(poses[:, 2], np.abs(poses[:, 1] - critical_r(m, poses[:, 0])))
+    return np.minimum(poses[:, 2], np.abs(poses[:, 1] - critical_r_unchecked(m, poses[:, 0])))
 
 
 def _sample(m, lim, asp, knots, max_step, scale):
