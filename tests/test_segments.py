@@ -8,7 +8,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from symmetric3rpr import Manipulator
+from symmetric3rpr import Manipulator, segments
 from symmetric3rpr.assembly_modes import length_scale
 from symmetric3rpr.example_plan import paper_example_plan
 from symmetric3rpr.segments import pose_resolution, verify_segments
@@ -145,3 +145,41 @@ def test_pose_resolution_of_a_pose_its_legs_cannot_fix():
     m = Manipulator(1, 0.3, 1e-6)
     assert pose_resolution(m, [-0.523598140677664, 78750.37527837271, -0.3]) > 1
     assert pose_resolution(m, [-0.523598140677664, 78750.37527837271, 0.0]) == np.inf
+
+
+@given(st.integers(0, 2**32 - 1))
+def test_usable_gives_the_verdict_of_lapack_det(seed):
+    """_usable asks np.linalg.det only where the cofactor determinant cannot decide alone: the same
+    verdict (finite and invertible) on matrices of every scale, nearly singular ones (a row a
+    combination of the others, perturbed by 1e-300 to 1 of its size), singular ones, zeros in the
+    reduced jacobian's places, subnormal, huge and non-finite entries."""
+    rng = np.random.default_rng(seed)
+    n = 300
+    with np.errstate(all="ignore"):  # overflow to inf and underflow are cases too
+        jac = _matrices(rng, n)
+    finite = np.all(np.isfinite(jac), axis=(1, 2))
+    with np.errstate(all="ignore"):
+        det = np.linalg.det(np.where(finite[:, None, None], jac, np.eye(3)))
+    expected = finite & np.isfinite(det) & (np.abs(det) > 0)
+    got = jac.copy()
+    assert np.array_equal(segments._usable(got), expected)
+    assert np.array_equal(got[expected], jac[expected]) and np.all(got[~expected] == np.eye(3))
+
+
+def _matrices(rng, n):
+    """The matrices of test_usable_gives_the_verdict_of_lapack_det."""
+    jac = rng.normal(size=(n, 3, 3)) * 10.0 ** rng.uniform(-320, 300, (n, 1, 1))
+    jac *= 10.0 ** rng.uniform(-40, 40, (n, 3, 3)) * (rng.uniform(size=(n, 1, 1)) < 0.3) + (
+        rng.uniform(size=(n, 1, 1)) >= 0.3
+    )
+    near = rng.uniform(size=n) < 0.4
+    mix = rng.normal(size=(n, 2, 1))
+    jac[near, 2] = (mix[:, 0] * jac[:, 0] + mix[:, 1] * jac[:, 1])[near] * (
+        1 + 10.0 ** rng.uniform(-300, 0, (n, 1)) * rng.normal(size=(n, 3))
+    )[near]
+    jac[rng.uniform(size=n) < 0.1, 2] = 0.0
+    structured = rng.uniform(size=n) < 0.3
+    jac[structured, 0, 0] = 0.0
+    jac[structured, 1:, 2] = 0.0
+    jac[rng.uniform(size=n) < 0.05, 1, 1] = rng.choice([np.inf, -np.inf, np.nan])
+    return jac

@@ -84,28 +84,45 @@ def _stepper(m):
         :math:`\partial(\delta_2, \delta_3)/\partial(\psi, r)`, with :math:`a_2 = b\cos\psi`,
         :math:`a_3 = d\cos\psi + h\sin\psi` and :math:`\delta_i = a_i^2 - 2a_ir`.
     """
+    frame, solve = _frames(m)
+    return lambda psi, r, t2, t3: solve(frame(psi, r), t2, t3)
+
+
+def _frames(m):
+    r""":func:`_stepper`'s step in two parts: what depends on the pose only, and the rest.
+
+    ``frame(psi, r)`` is :math:`\Phi(\psi, r)`, the jacobian and its determinant, and the rounding
+    allowance of the residual at the pose; ``solve(frame, t2, t3)`` the step's
+    ``(du, dv, residual, det)`` to the target. :func:`continue_poses` keeps the frame of the
+    corrector's last iterate, which is the next sample, for the next predictor (the same floats as
+    calling the step again there, which would compute them again).
+    """
     b, d, h = float(m.b), float(m.d), float(m.h)
     cos, sin = math.cos, math.sin
 
-    def step(psi, r, t2, t3):
+    def frame(psi, r):
         c, s = cos(psi), sin(psi)
         a2, a3 = b * c, d * c + h * s
         j11, j12 = 2 * (-b * s) * (a2 - r), -2 * a2
         j21, j22 = 2 * (-d * s + h * c) * (a3 - r), -2 * a3
-        e2, e3 = t2 - (a2 * a2 - 2 * a2 * r), t3 - (a3 * a3 - 2 * a3 * r)
         noise = (
             j12 * j12
             + j22 * j22
             + 2.0 * (abs(j12) + abs(j22)) * abs(r)
             + (1.0 + abs(psi)) * (abs(j11) + abs(j21))
         )
-        res = max(abs(e2), abs(e3)) - 8e-16 * noise
-        det = j11 * j22 - j12 * j21
+        phi2, phi3 = a2 * a2 - 2 * a2 * r, a3 * a3 - 2 * a3 * r
+        return phi2, phi3, j11, j12, j21, j22, 8e-16 * noise, j11 * j22 - j12 * j21
+
+    def solve(f, t2, t3):
+        phi2, phi3, j11, j12, j21, j22, slack, det = f
+        e2, e3 = t2 - phi2, t3 - phi3
+        res = max(abs(e2), abs(e3)) - slack
         if det == 0:  # on Gamma: no correction (the caller sees det = 0 and shortens its step)
             return 0.0, 0.0, res, 0.0
         return (j22 * e2 - j12 * e3) / det, (j11 * e3 - j21 * e2) / det, res, det
 
-    return step
+    return frame, solve
 
 
 def _newton_step(m, psi, r, t2, t3):
@@ -205,8 +222,9 @@ def continue_poses(m, waypoints, psi, r, max_step, scale, nu=None, *, rho1_sq=No
     # (b + |d| + |h|)^2 (not to 1, which at the scale 1e-3 was 1e-7 of delta)
     size = (m.b + abs(m.d) + abs(m.h)) ** 2 + float(np.max(np.abs(waypoints)))
     tol = 1e-13 * size
-    step = _stepper(m)
-    side = math.copysign(1.0, step(psi, r, 0.0, 0.0)[3])
+    frame, solve = _frames(m)
+    here = frame(psi, r)  # the frame of the current sample (see _frames)
+    side = math.copysign(1.0, here[7])
     out_d, out_psi, out_r = [np.array(waypoints[0], dtype=float)], [psi], [r]
     g2_of, *where = g_squared or (None, "", "", 0.0)
     g_now = math.sqrt(max(g2_of(float(np.sum(waypoints[0])), r), 0.0)) if g2_of else None
@@ -228,7 +246,7 @@ def continue_poses(m, waypoints, psi, r, max_step, scale, nu=None, *, rho1_sq=No
             last = 1.0 - (s + ds) < 1e-12
             t = 1.0 if last else s + ds
             t2, t3 = a2 + t * (b2 - a2), a3 + t * (b3 - a3)
-            u, v, _, _ = step(psi, r, t2, t3)  # tangent predictor
+            u, v, _, _ = solve(here, t2, t3)  # tangent predictor
             x, y = psi + u, r + v
             ok, det = False, 0.0
             # the predicted move is at most move + drift <= 1.25 max_step + 1e-12 scale if the
@@ -237,7 +255,8 @@ def continue_poses(m, waypoints, psi, r, max_step, scale, nu=None, *, rho1_sq=No
             for _ in range(0 if far else 8):
                 if not (abs(x) < 1e100 and abs(y) < 1e100):  # Newton diverged
                     break
-                cu, cv, res, det = step(x, y, t2, t3)
+                there = frame(x, y)
+                cu, cv, res, det = solve(there, t2, t3)
                 if res < tol:
                     ok = True
                     break
@@ -263,7 +282,7 @@ def continue_poses(m, waypoints, psi, r, max_step, scale, nu=None, *, rho1_sq=No
                         "(the path meets Gamma, to rounding)"
                     )
                 continue
-            psi, r, s = x, y, t
+            psi, r, s, here = x, y, t, there  # accepted: the corrector stopped at (x, y)
             if g2_of:
                 g_now = math.sqrt(g2_of(t2 + t3, r))
             out_d.append((t2, t3))

@@ -138,16 +138,42 @@ def _factors(m, poses, r_gamma=None):
 
 def _usable(jac):
     """Which jacobians (n, 3, 3) are finite and invertible; the others are set to the identity
-    in place, so that a stacked solve runs (its rows are then ignored)."""
+    in place, so that a stacked solve runs (its rows are then ignored).
+
+    Invertible means what ``np.linalg.det`` (LU with partial pivoting) says: its determinant is
+    finite and not 0. It is asked only where :func:`_clearly_invertible` cannot say yes alone.
+    """
     finite = np.all(np.isfinite(jac), axis=(1, 2))
     if not finite.all():
         jac[~finite] = np.eye(3)
-    with np.errstate(all="ignore"):  # subnormal entries (psi about 1e-311): det 0 or not finite
-        det = np.linalg.det(jac)
-    good = finite & np.isfinite(det) & (np.abs(det) > 0)
+    good = finite & _clearly_invertible(jac)
+    unsure = np.flatnonzero(finite & ~good)
+    if len(unsure):
+        with np.errstate(all="ignore"):  # subnormal entries (psi about 1e-311): det 0 or not finite
+            det = np.linalg.det(jac[unsure])
+        good[unsure] = np.isfinite(det) & (np.abs(det) > 0)
     if not good.all():
         jac[~good] = np.eye(3)
     return good
+
+
+def _clearly_invertible(jac):
+    r"""Finite jacobians (n, 3, 3) for which ``np.linalg.det`` is surely finite and not 0, unasked.
+
+    With :math:`M` the largest entry of a matrix in :math:`[10^{-80}, 10^{80}]` and its cofactor
+    determinant :math:`|D| > 10^{-10} M^3`: LU with partial pivoting computes the exact factors of
+    :math:`A + E`, :math:`|E| \le \gamma_3 |L||U| \le 12 \gamma_3 M` (growth at most 4), which moves the
+    determinant by less than :math:`10^{-13} M^3`, and :math:`D` is computed to :math:`10^{-14} M^3`; so
+    the product of the pivots is within 0.1 % of :math:`D`, between :math:`10^{-250}` and
+    :math:`10^{241}`: finite and not 0 (tests/test_segments.py compares the two verdicts).
+    """
+    with np.errstate(all="ignore"):
+        big = np.max(np.abs(jac), axis=(1, 2))
+        a, b, c = jac[:, 0, 0], jac[:, 0, 1], jac[:, 0, 2]
+        d, e, f = jac[:, 1, 0], jac[:, 1, 1], jac[:, 1, 2]
+        g, h, k = jac[:, 2, 0], jac[:, 2, 1], jac[:, 2, 2]
+        det = a * (e * k - f * h) - b * (d * k - f * g) + c * (d * h - e * g)
+        return (big >= 1e-80) & (big <= 1e80) & (np.abs(det) > 1e-10 * big * big * big)
 
 
 def _plain_inverse(jac, good=None):
