@@ -567,10 +567,18 @@ def _route_plan(m, start, goal, margin, nu, steps, asp):
 
 def _plan_of(m, ends, poses, rho_sq, phase, **fields):
     """The PathPlan of ``poses`` at ``rho_sq``: its planes, levels and labels, and the ``fields`` given
-    (``nu`` by default the highest level of the samples)."""
+    (``nu`` by default the highest level of the samples; ``start_label`` and ``goal_label`` by
+    default those of start and goal, labelled with the samples: the label is elementwise)."""
     start, goal = ends
     nu_samples = nu_delta_from_joint(rho_sq)[0]
     fields.setdefault("nu", float(np.max(nu_samples)))
+    if "start_label" in fields:
+        labels = assembly_mode_label(m, poses[:, 0], poses[:, 1], poses[:, 2])
+    else:
+        every = np.concatenate([poses, [start, goal]])
+        labels = assembly_mode_label(m, every[:, 0], every[:, 1], every[:, 2])
+        fields["start_label"], fields["goal_label"] = int(labels[-2]), int(labels[-1])
+        labels = labels[:-2]
     return PathPlan(
         manipulator=m,
         start=start,
@@ -580,7 +588,7 @@ def _plan_of(m, ends, poses, rho_sq, phase, **fields):
         delta=m.deltas(poses[:, 0], poses[:, 1]),
         nu_samples=nu_samples,
         phase=phase.astype(int),
-        labels=np.asarray(assembly_mode_label(m, poses[:, 0], poses[:, 1], poses[:, 2])),
+        labels=np.asarray(labels),
         **fields,
     )
 
@@ -788,8 +796,6 @@ def _plan_in_stroke(m, start, goal, limits, margin, nu, max_step):
         rho_sq,
         phase,
         waypoints=m.deltas(poses[corners, 0], poses[corners, 1]),
-        start_label=int(assembly_mode_label(m, *start)),
-        goal_label=int(assembly_mode_label(m, *goal)),
         aspect=int(asp),
         margin=float(np.min(np.abs(poses[:, 2]))),
         min_abs_det=float(np.min(check.min_abs_det)),
