@@ -341,6 +341,51 @@ def compare_drawing(n):
         baseline.append(c1 - c0)
         mine.append(c2 - c1)
     _ratio_row("draw, labels placed", baseline, mine, "a full draw of the path explorer's figure")
+    explorer._place_labels()
+    axes = [axis for ax in explorer.figure.axes for axis in (ax.xaxis, ax.yaxis)]
+    mine, baseline = [], []
+    for _ in range(n):
+        for axis in axes:  # matplotlib's own Axis.draw
+            axis.__dict__.pop("draw", None)
+        c0 = time.process_time()
+        canvas.draw()
+        c1 = time.process_time()
+        for axis in axes:
+            widgets._base.quick_axis_draw(axis)
+        canvas.draw()
+        c2 = time.process_time()
+        baseline.append(c1 - c0)
+        mine.append(c2 - c1)
+    _ratio_row(
+        "draw, quick axes", baseline, mine, "a full draw, labels placed, against matplotlib's Axis.draw"
+    )
+    _new_strings(n)
+
+
+def _new_strings(n):
+    """A string not drawn before (a title of a new plan), its glyphs kept from other strings
+    (widgets._base._GLYPHS) against none kept (every glyph rendered, as before)."""
+    renderer = widgets._base.TextCachingRenderer(400, 100, 72)
+    gc = renderer.new_gc()
+    props = [
+        matplotlib.font_manager.FontProperties(size=size) for size in (10, 9)
+    ]  # as the path explorer's titles
+    kept = widgets._base.GLYPH_CACHE_SIZE
+    mine, baseline = [], []
+    try:
+        for k in range(n):
+            for size, times in ((0, baseline), (kept, mine)):
+                widgets._base.GLYPH_CACHE_SIZE = size
+                c0 = time.process_time()
+                for prop in props:
+                    text = f"sample 1/{1000 + 2 * k + (size > 0)}: label 3, to the middle of the stroke"
+                    renderer.draw_text(gc, 10.0, 50.0, text, prop, 0.0)
+                times.append(time.process_time() - c0)
+    finally:
+        widgets._base.GLYPH_CACHE_SIZE = kept
+    _ratio_row(
+        "new strings, glyphs kept", baseline, mine, "two of 50 characters, at 10 and 9 points, no new glyph"
+    )
 
 
 def _ratio_row(name, baseline, mine, note):

@@ -385,3 +385,85 @@ def test_an_explorer_s_png_is_what_savefig_gives():
         e.figure.savefig(buffer, format="png", dpi=e.figure.dpi)
         saved = np.asarray(Image.open(io.BytesIO(buffer.getvalue())).convert("RGB"))
         np.testing.assert_array_equal(np.asarray(Image.open(io.BytesIO(e.png()))), saved)
+
+
+def test_glyphs_kept_from_other_strings_are_what_agg_draws():
+    """A new string whose glyphs were rendered for other strings (at other places, other fractions of a
+    pixel) is drawn from the kept glyphs: matplotlib's own Agg rendering, pixel for pixel; with no glyph
+    kept too; and the glyphs kept are bounded."""
+    from matplotlib.backends.backend_agg import RendererAgg
+
+    _base._GLYPHS.clear()
+    _base._TEXT_CACHE.clear()
+    for text in ("ν = 13.32; label 3", "sample 1/219: label 3, to the middle of the stroke"):
+        _drawn(_base.TextCachingRenderer, 17.0, 50.0, text, 0.0)
+        _drawn(_base.TextCachingRenderer, 20.0, 60.0, text, 30.0)
+    kept = len(_base._GLYPHS)
+    assert kept > 0
+    for text, angle in (("label 3: ν = 31.23", 0.0), ("the stroke 1/912, sample", 0.0), ("ν = 13.32", 30.0)):
+        _base._TEXT_CACHE.clear()  # the string is new: only its glyphs may be kept
+        agg = _drawn(RendererAgg, 40.0, 70.0, text, angle)
+        np.testing.assert_array_equal(_drawn(_base.TextCachingRenderer, 40.0, 70.0, text, angle), agg)
+    assert len(_base._GLYPHS) > kept  # some glyphs were at new fractions of a pixel, some were kept
+
+
+def test_the_kept_glyphs_are_bounded(monkeypatch):
+    monkeypatch.setattr(_base, "GLYPH_CACHE_SIZE", 5)
+    _base._GLYPHS.clear()
+    _base._TEXT_CACHE.clear()
+    from matplotlib.backends.backend_agg import RendererAgg
+
+    text = "bounded glyphs 0.25"
+    np.testing.assert_array_equal(
+        _drawn(_base.TextCachingRenderer, 30.0, 60.0, text, 0.0), _drawn(RendererAgg, 30.0, 60.0, text, 0.0)
+    )
+    assert len(_base._GLYPHS) == 5
+
+
+def _matplotlib_s_axis_draws(fig):
+    """Give the axes of ``fig`` back matplotlib's own ``Axis.draw`` (undo quick_axis_draw)."""
+    for ax in fig.axes:
+        for axis in (ax.xaxis, ax.yaxis):
+            axis.__dict__.pop("draw", None)
+
+
+def test_the_quick_axis_draw_has_matplotlib_s_pixels():
+    """Every explorer drawn with quick_axis_draw (labels placed, no offset) against matplotlib's own Axis.draw:
+    the same pixels; and where there is an offset text, or the labels are matplotlib's to place, or an
+    axis is hidden, the same pixels too (matplotlib's way)."""
+    from matplotlib.figure import Figure
+
+    from symmetric3rpr.widgets import AssemblyModeExplorer, DeltoidExplorer, PathExplorer, SliceExplorer
+
+    explorers = (
+        PathExplorer(),
+        PathExplorer(limits=(0.0, 2.5)),
+        PathExplorer(mode="loop around a cusp", start_label=1),
+        DeltoidExplorer(),
+        SliceExplorer(),
+        AssemblyModeExplorer(),
+    )
+    for e in explorers:
+        assert all("draw" in axis.__dict__ for ax in e.figure.axes for axis in (ax.xaxis, ax.yaxis))
+        quick = np.frombuffer(e.png(), dtype=np.uint8)
+        _matplotlib_s_axis_draws(e.figure)
+        assert np.array_equal(np.frombuffer(e.png(), dtype=np.uint8), quick), type(e).__name__
+    fig = Figure(figsize=(8.0, 3.0), dpi=72)
+    _base.TextCachingCanvas(fig)
+    axes = fig.subplots(1, 3)
+    axes[0].set_xlim(1e6, 1e6 + 1.0)  # an offset text on both axes
+    axes[0].set_ylim(5.0, 5.0 + 1e-9)
+    axes[1].yaxis.set_visible(False)
+    axes[2].set_xlabel("left to matplotlib")
+    for ax in axes:
+        for axis in (ax.xaxis, ax.yaxis):
+            _base.quick_axis_draw(axis)
+    renderer = fig.canvas.get_renderer()
+    for ax in axes[:2]:
+        _base.place_axis_labels(ax, renderer)
+    fig.canvas.draw()
+    assert axes[0].xaxis.offsetText.get_text() and axes[0].yaxis.offsetText.get_text()
+    quick = np.asarray(fig.canvas.buffer_rgba()).copy()
+    _matplotlib_s_axis_draws(fig)
+    fig.canvas.draw()
+    np.testing.assert_array_equal(np.asarray(fig.canvas.buffer_rgba()), quick)

@@ -30,6 +30,7 @@ import ipywidgets as widgets
 import matplotlib
 import numpy as np
 from IPython.display import HTML, display
+from matplotlib import axis as maxis
 from matplotlib import ft2font
 from matplotlib.animation import FuncAnimation
 from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg, get_hinting_flag
@@ -202,6 +203,7 @@ class Explorer:
             for axis in (ax.xaxis, ax.yaxis):
                 if isinstance(axis.get_major_locator(), MaxNLocator):
                     axis.get_major_locator().set_params(nbins=4)
+                quick_axis_draw(axis)
         self.image = widgets.Image(format="png", layout=widgets.Layout(max_width="100%"))
         self.status = widgets.HTML()
         self.message = None  # why something is not shown, or None
@@ -412,6 +414,9 @@ _TEXT_CACHE = OrderedDict()
 _FONT_METRICS = {}  # (font, size, dpi) -> (ascent, descent, line gap) in pixels
 # (font, size, dpi, string) -> (width, height, descent) in pixels, the last used last
 _TEXT_SIZES = OrderedDict()
+GLYPH_CACHE_SIZE = 8192  # rendered glyphs kept (a few hundred bytes each)
+# (font, size, dpi, glyph, hinting, render mode, matrix, sub-pixel offset) -> (coverage, left, top), the last used last
+_GLYPHS = OrderedDict()
 # matplotlib's glyph API of 3.11 (laid out by FT2Font._layout, rendered glyph by glyph)
 _CACHE_API = hasattr(RendererAgg, "_draw_text_glyphs_and_boxes") and all(
     hasattr(ft2font.FT2Font, name) for name in ("_layout", "_render_glyph", "_set_transform")
@@ -426,7 +431,10 @@ class TextCachingRenderer(RendererAgg):
     the same strings (tick labels, axis labels) come back at every redraw. A string is laid out and
     rendered once, at an anchor on the pixel grid, and kept (the last :data:`TEXT_CACHE_SIZE`
     strings); each later draw copies its glyphs' coverage to the anchor rounded to the nearest pixel (so text may sit up to half a
-    pixel from where Agg alone would put it; nothing else changes). Mathtext, and a matplotlib
+    pixel from where Agg alone would put it; nothing else changes). A new string (a title with a new
+    plan's numbers) is laid out, but its glyphs are rendered only at a fraction of a pixel not
+    seen before (the last :data:`GLYPH_CACHE_SIZE` glyphs are kept: two new titles about 1.3 times
+    faster, ``benchmarks/bench_widgets.py``, the row "new strings, glyphs kept"). Mathtext, and a matplotlib
     without the glyph API this relies on, are drawn by :class:`RendererAgg` itself. The heights of
     each font (what :class:`matplotlib.text.Text` reads from its tables at every layout) are kept
     too, and so are the sizes of the plain strings it is asked for (the last :data:`TEXT_CACHE_SIZE`).
@@ -504,25 +512,55 @@ class TextCachingRenderer(RendererAgg):
         return metrics
 
     def _render_string(self, font, key, features, language):
-        """The glyphs of a string at the anchor (0, 0): a list of (coverage bitmap, left, top) in pixels."""
+        """The glyphs of a string at the anchor (0, 0): a list of (coverage bitmap, left, top) in pixels.
+
+        Each glyph is rendered at its place's fraction of a pixel (1/64, FreeType's unit) and kept
+        (the last :data:`GLYPH_CACHE_SIZE`): a glyph at the same fraction elsewhere is the same
+        bitmap moved by whole pixels, so a new string of known glyphs is only laid out.
+        """
         _, size, _, s, angle, antialiased, flags, _, _ = key
         cos, sin = math.cos(math.radians(angle)), math.sin(math.radians(angle))
         matrix = (0x10000 * np.array([[cos, -sin], [sin, cos]])).round().astype(int)
         mode = ft2font.RenderMode.NORMAL if antialiased else ft2font.RenderMode.MONO
         glyphs = []
         for item in font._layout(s, flags=flags, features=features, language=language):
-            glyph_font = item.ft_object
-            glyph_font.set_size(size, self.dpi)
-            glyph_font._set_transform(
-                matrix,
-                [round(0x40 * (item.x * cos - item.y * sin)), round(0x40 * (item.x * sin + item.y * cos))],
+            x = round(0x40 * (item.x * cos - item.y * sin))  # the glyph's place in 1/64 pixel (y up)
+            y = round(0x40 * (item.x * sin + item.y * cos))
+            (whole_x, part_x), (whole_y, part_y) = divmod(x, 0x40), divmod(y, 0x40)
+            glyph_key = (
+                item.ft_object,  # the font object itself: kept alive with its glyphs, never mistaken
+                size,
+                self.dpi,
+                item.glyph_index,
+                flags,
+                mode,
+                matrix.tobytes(),
+                part_x,
+                part_y,
             )
-            bitmap = glyph_font._render_glyph(item.glyph_index, flags, mode)
-            buffer = np.array(bitmap.buffer, dtype=np.uint8)  # a copy: the glyph's memory is FreeType's
-            if not antialiased:
-                buffer *= 0xFF
-            glyphs.append((buffer, int(bitmap.left), int(bitmap.top)))
+            glyph = _GLYPHS.get(glyph_key)
+            if glyph is None:
+                glyph = _GLYPHS[glyph_key] = self._render_glyph(
+                    item, size, matrix, (part_x, part_y), flags, mode
+                )
+                while len(_GLYPHS) > GLYPH_CACHE_SIZE:  # the oldest first
+                    _GLYPHS.popitem(last=False)
+            else:
+                _GLYPHS.move_to_end(glyph_key)
+            buffer, left, top = glyph
+            glyphs.append((buffer, left + whole_x, top + whole_y))
         return glyphs
+
+    def _render_glyph(self, item, size, matrix, offset, flags, mode):
+        """One glyph of a layout rendered at ``offset`` (1/64 pixel): (coverage bitmap, left, top)."""
+        glyph_font = item.ft_object
+        glyph_font.set_size(size, self.dpi)
+        glyph_font._set_transform(matrix, list(offset))
+        bitmap = glyph_font._render_glyph(item.glyph_index, flags, mode)
+        buffer = np.array(bitmap.buffer, dtype=np.uint8)  # a copy: the glyph's memory is FreeType's
+        if mode == ft2font.RenderMode.MONO:
+            buffer *= 0xFF
+        return buffer, int(bitmap.left), int(bitmap.top)
 
 
 _FONT_RC = ("font.serif", "font.sans-serif", "font.cursive", "font.fantasy", "font.monospace")
@@ -591,6 +629,45 @@ def place_axis_labels(ax, renderer):
             axis.set_label_coords(
                 box.x0 - gap, y, transform=blended_transform_factory(IdentityTransform(), ax.transAxes)
             )
+
+
+# matplotlib's Axis of 3.11 (the pieces of Axis.draw, called here in its order)
+_AXIS_API = all(hasattr(maxis.Axis, name) for name in ("_update_ticks", "_get_ticklabel_bboxes"))
+
+
+def quick_axis_draw(axis):
+    """Draw ``axis`` without the tick labels' boxes when nothing needs them: the same pixels, sooner.
+
+    matplotlib's ``Axis.draw`` computes the boxes of every tick label (a text layout each) for two
+    uses: to place the axis label, which :func:`place_axis_labels` has put already (its position
+    frozen), and to place the offset text (``1e5`` above an axis), when there is one. Where the
+    label is frozen and the formatter has no offset, :func:`_draw_axis` draws the same ticks, label
+    and (empty) offset text in the same order without them (a full draw of the path explorer's
+    figure about 1.14 times faster: ``benchmarks/bench_widgets.py``, the row "draw, quick axes");
+    otherwise, and on a matplotlib without those pieces, it is matplotlib's own draw.
+    ``tests/test_widgets_base.py`` compares the pixels with matplotlib's draw on every explorer.
+    """
+    if _AXIS_API:
+        axis.draw = _draw_axis.__get__(axis)
+
+
+def _draw_axis(axis, renderer):
+    """``Axis.draw`` of matplotlib 3.11 without the tick labels' boxes where nothing uses them."""
+    if getattr(axis, "_autolabelpos", True) or not axis.get_visible():
+        return type(axis).draw(axis, renderer)
+    renderer.open_group(maxis.__name__, gid=axis.get_gid())
+    ticks = axis._update_ticks()
+    offset = axis.major.formatter.get_offset()
+    if offset:  # the offset text goes past the tick labels
+        axis._update_offset_text_position(*axis._get_ticklabel_bboxes(ticks, renderer))
+    for tick in ticks:
+        tick.draw(renderer)
+    axis.label.draw(renderer)
+    axis.offsetText.set_text(offset)
+    axis.offsetText.draw(renderer)
+    renderer.close_group(maxis.__name__)
+    axis.stale = False
+    return None
 
 
 def _shown_ticks(axis):
