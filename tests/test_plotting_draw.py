@@ -3,6 +3,8 @@
 import matplotlib
 import numpy as np
 import pytest
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
 from matplotlib.path import Path
 
 import symmetric3rpr as s3
@@ -45,6 +47,39 @@ def test_draw_manipulator_draws_base_platform_and_legs():
         "$B_3$",
     ]
     assert len(ax.figure.axes) == 1  # no new figure or axes
+
+
+@pytest.mark.parametrize("label_points", [False, True])
+def test_move_manipulator_is_drawing_it_anew(label_points):
+    """Drawn at one pose and moved to another: the pixels of drawing it at the second pose (base,
+    platform, legs, joints and vertex names), on a figure of fixed limits."""
+
+    def pixels(poses):
+        fig = Figure(figsize=(3.0, 3.0), dpi=60)
+        FigureCanvasAgg(fig)
+        ax = fig.add_subplot()
+        ax.set_xlim(-3.0, 3.0)
+        ax.set_ylim(-3.0, 3.0)
+        out = plotting.draw_manipulator(ax, M, poses[0], label_points=label_points, mathtext=False)
+        for pose in poses[1:]:
+            plotting.move_manipulator(out, M, pose)
+        fig.canvas.draw()
+        return np.asarray(fig.canvas.buffer_rgba()).copy()
+
+    first, second = (0.3, 1.2, 0.5), (-0.7, -0.4, 0.9)
+    moved = pixels([first, second])
+    np.testing.assert_array_equal(moved, pixels([second]))
+    assert not np.array_equal(moved, pixels([first]))
+
+
+def test_move_manipulator_rejects_bad_arguments():
+    out = plotting.draw_manipulator(new_axes(), M, (0, 1, 1))
+    with pytest.raises(TypeError, match="artists"):
+        plotting.move_manipulator({"legs": None}, M, (0, 1, 1))
+    with pytest.raises(TypeError, match="^m must be a Manipulator"):
+        plotting.move_manipulator(out, "not a manipulator", (0, 1, 1))
+    with pytest.raises(ValueError, match="pose"):
+        plotting.move_manipulator(out, M, (0.1, np.inf, 0.3))
 
 
 @pytest.mark.parametrize("pose", [(0.1, 0.2), (0.1, np.nan, 0.3), [[0.1, 0.2, 0.3]] * 2])

@@ -75,6 +75,26 @@ def test_path_explorer_blitted_frame_equals_full_redraw(path):
     assert np.array_equal(blitted, full)
 
 
+@pytest.mark.parametrize(
+    "options", [{}, {"limits": (0.0, 2.5)}, {"mode": "loop around a cusp", "start_label": 1}]
+)
+def test_the_frames_moved_are_the_frames_drawn_anew(options):
+    """A frame reached by moving the last one's parts (manipulator, point, sample line, title) has the
+    pixels of that frame drawn anew on the plan's figure; and every frame moves the same artists."""
+    e = wp.PathExplorer(**options)
+    moving = list(e._dynamic)
+    for k in (5, 1, len(e.frames) - 1):
+        e.set(frame=k)
+        assert e._dynamic == moving  # moved, not made again
+        moved = _png_array(e.image.value)
+        for artist in e._dynamic:
+            artist.remove()
+        e._dynamic, e._moving, e._background = [], None, None
+        e._draw_frame(e.plan, k)  # made anew
+        assert np.array_equal(_png_array(e.png()), moved)
+        moving = list(e._dynamic)
+
+
 def _png_array(data):
     return np.asarray(Image.open(io.BytesIO(bytes(data))))
 

@@ -43,6 +43,7 @@ from .draw import (
     draw_nu_section,
     draw_path,
     draw_slice,
+    move_manipulator,
 )
 from .figures import (
     DRAWING_POSE,
@@ -84,6 +85,7 @@ __all__ = [
     "BIFURCATION_COLORS",
     "ASPECT_LABEL_COLORS",
     "draw_manipulator",
+    "move_manipulator",
     "draw_deltoid",
     "draw_slice",
     "draw_nu_section",

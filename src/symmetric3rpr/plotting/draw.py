@@ -111,12 +111,55 @@ def draw_manipulator(
         joints[:, 0], joints[:, 1], "o", ms=4.5, mfc="white", mec="k", alpha=alpha, zorder=5
     )
     if label_points:
-        scale = 0.09 * extent(joints)
-        for name, pts in (("A", A), ("B", B)):
-            for i, q in enumerate(_labels.away_from_centre(pts, scale)):
-                text = f"${name}_{i + 1}$" if mathtext else name + "\u2081\u2082\u2083"[i]
-                out["labels"].append(centred_text(ax, q, text, fontsize, alpha=alpha, zorder=6))
+        for i, q in enumerate(_label_points(A, B)):
+            name, k = "AB"[i // 3], i % 3
+            text = f"${name}_{k + 1}$" if mathtext else name + "\u2081\u2082\u2083"[k]
+            out["labels"].append(centred_text(ax, q, text, fontsize, alpha=alpha, zorder=6))
     return out
+
+
+def _label_points(A, B):
+    """Where the names of A1, A2, A3, B1, B2, B3 go: each away from its triangle's centre."""
+    scale = 0.09 * extent(np.concatenate([A, B]))
+    return np.concatenate([_labels.away_from_centre(pts, scale) for pts in (A, B)])
+
+
+def move_manipulator(artists, m, pose):
+    r"""Move what :func:`draw_manipulator` drew to another pose: the same picture as drawing it anew there.
+
+    The platform, the legs, the joints and the names of the vertices (if drawn) take the pose's
+    places (equations (1)-(6)); the base stays. A frame of an animation or an explorer then
+    changes the data of a few artists instead of making new ones.
+
+    Parameters
+    ----------
+    artists : dict
+        What :func:`draw_manipulator` returned.
+    m : Manipulator
+        The manipulator it drew.
+    pose : array_like, shape (3,)
+        :math:`(\psi, r, g)`.
+
+    Raises
+    ------
+    TypeError
+        If ``artists`` is not such a dict or ``m`` not a Manipulator.
+    ValueError
+        If ``pose`` is not a finite triple.
+    """
+    if not isinstance(artists, dict) or not {"platform", "legs", "joints", "labels"} <= artists.keys():
+        raise TypeError("artists must be the dict draw_manipulator returned")
+    m = check_manipulator(m)
+    psi, r, g = check_pose(pose)
+    A, B = m.base, m.platform(psi, r, g)
+    artists["platform"].set_xy(np.concatenate([B, B[:1]]))
+    legs = leg_segments(A, B)
+    artists["legs"].set_data(legs[:, 0], legs[:, 1])
+    joints = np.concatenate([A, B])
+    artists["joints"].set_data(joints[:, 0], joints[:, 1])
+    if artists["labels"]:
+        for text, q in zip(artists["labels"], _label_points(A, B), strict=True):
+            text.set_position(q)
 
 
 def leg_segments(A, B):

@@ -166,6 +166,7 @@ class PathExplorer(Explorer):
         self.solutions = None  # loop mode: loops.loop_solutions of the loop shown
         self._plan_key = None
         self._dynamic = []
+        self._moving = None  # the moving parts of the frames, made at the first frame of a plan
         self._background = None  # the static panels, rendered, for the frames to be drawn over
         self.play = widgets.Play(value=0, min=0, max=1, step=1, interval=80, description="play")
         controls = self._controls(goal, top)
@@ -428,31 +429,20 @@ class PathExplorer(Explorer):
 
     def _draw_frame(self, plan, frame):
         m = self.manipulator
-        ax_pose, ax_plane, ax_dist = self.axes
-        for artist in self._dynamic:
-            artist.remove()
-        self._dynamic = []
         i = int(self.frames[min(max(frame, 0), len(self.frames) - 1)])
         pose = plan.poses[i]
-        before = set(ax_pose.get_children())
-        plotting.draw_manipulator(ax_pose, m, pose, label_points=False)
-        self._dynamic += [a for a in ax_pose.get_children() if a not in before]
-        self._dynamic += ax_plane.plot(*self._plane_points[i], "o", color="k", ms=7, zorder=10)
-        self._dynamic.append(ax_dist.axvline(i, color="k", lw=1.0))
         loop = self.solutions is not None
         phases = _STROKE_PHASES if plan.limits is not None else _ROUTE_PHASES
         phase = f"{self.solutions.count[i]} solution(s) of its aspect" if loop else phases[plan.phase[i]]
-        self._dynamic.append(
-            ax_pose.text(  # a title that moves with the frames
-                0.5,
-                1.02,
-                f"sample {i + 1}/{len(plan)}: label {plan.labels[i]}, {phase}",
-                transform=ax_pose.transAxes,
-                ha="center",
-                va="bottom",
-                fontsize=10,
-            )
-        )
+        title = f"sample {i + 1}/{len(plan)}: label {plan.labels[i]}, {phase}"
+        if self._moving is None:  # the first frame of this plan: its moving parts made
+            self._moving = self._draw_moving(pose, self._plane_points[i], i, title)
+        else:  # moved: the same picture as made anew
+            manipulator, point, now, text = self._moving
+            plotting.move_manipulator(manipulator, m, pose)
+            point.set_data(*([v] for v in self._plane_points[i]))
+            now.set_xdata([i, i])
+            text.set_text(title)
         dist = self.distances
         self.shown = {
             "sample": i,
@@ -475,6 +465,21 @@ class PathExplorer(Explorer):
                 else f"ν = {plan.nu_samples[i]:.4g}, legs ρ = ({legs})"
             ),
         ]
+
+    def _draw_moving(self, pose, point, i, title):
+        """The parts that move with the frames, made (and listed in ``_dynamic``): the manipulator at
+        ``pose``, the point of the path in the middle panel, the sample's line in the right one, the title."""
+        ax_pose, ax_plane, ax_dist = self.axes
+        before = set(ax_pose.get_children())
+        manipulator = plotting.draw_manipulator(ax_pose, self.manipulator, pose, label_points=False)
+        self._dynamic = [a for a in ax_pose.get_children() if a not in before]
+        (marker,) = ax_plane.plot(*point, "o", color="k", ms=7, zorder=10)
+        now = ax_dist.axvline(i, color="k", lw=1.0)
+        text = ax_pose.text(  # a title that moves with the frames
+            0.5, 1.02, title, transform=ax_pose.transAxes, ha="center", va="bottom", fontsize=10
+        )
+        self._dynamic += [marker, now, text]
+        return manipulator, marker, now, text
 
     def _summary(self, plan):
         """The first status line: what is shown."""
@@ -500,6 +505,7 @@ class PathExplorer(Explorer):
     def _clear(self):
         super()._clear()
         self._dynamic = []
+        self._moving = None
         self._background = None
 
     def _fail(self, text):
