@@ -8,7 +8,7 @@ from matplotlib.figure import Figure
 import symmetric3rpr as s3
 from symmetric3rpr import plotting
 from symmetric3rpr.example_plan import paper_example_plan
-from symmetric3rpr.plotting.animation import check_frames, update_manipulator
+from symmetric3rpr.plotting.animation import check_frames
 from symmetric3rpr.plotting.style import CONTENT_WIDTH_PX, MIN_TEXT_PX
 
 from ._plotting_helpers import player_fills_width, visible_texts
@@ -65,12 +65,12 @@ def test_animate_plan_rejects_bad_dpi(plan):
         plotting.animate_plan(plan, frames=2, dpi=0)
 
 
-def test_update_manipulator_moves_the_drawn_platform_to_the_pose(plan):
+def test_move_manipulator_moves_the_drawn_platform_to_the_pose(plan):
     ax = Figure().subplots()
     m = plan.manipulator
     arts = plotting.draw_manipulator(ax, m, plan.poses[0])
     pose = plan.poses[len(plan) // 2]
-    update_manipulator(arts, m, pose)
+    plotting.move_manipulator(arts, m, pose)
     B = m.platform(*pose)  # the platform's corners by (1)-(3), drawn closed
     np.testing.assert_allclose(arts["platform"].get_xy(), np.vstack([B, B[:1]]))
 

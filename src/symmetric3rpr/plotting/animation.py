@@ -12,9 +12,8 @@ from matplotlib import animation
 
 from .._validation import count, finite_scalar
 from ..singularities import jacobian_determinant
-from . import labels as _labels
-from .draw import draw_manipulator, draw_nu_section, draw_path, leg_segments
-from .style import CONTENT_WIDTH_PX, WIDTH, extent, new_figure, plan_or_example
+from .draw import draw_manipulator, draw_nu_section, draw_path, move_manipulator
+from .style import CONTENT_WIDTH_PX, WIDTH, new_figure, plan_or_example
 
 
 def fit_to_poses(ax, m, poses, *, pad=0.1, labels=("$x$", "$y$")):
@@ -44,29 +43,7 @@ def fit_to_poses(ax, m, poses, *, pad=0.1, labels=("$x$", "$y$")):
     ax.set_ylabel(labels[1])
 
 
-def update_manipulator(artists, m, pose):
-    r"""Move the artists of :func:`~symmetric3rpr.plotting.draw_manipulator` to a new pose (no new artists).
-
-    The frame update of the animations (:func:`animate_plan`, :func:`symmetric3rpr.plotting.loops`).
-
-    Parameters
-    ----------
-    artists : dict
-        What :func:`~symmetric3rpr.plotting.draw_manipulator` returned for ``m``.
-    m : Manipulator
-    pose : array_like, shape (3,)
-        :math:`(\psi, r, g)`.
-    """
-    A, B = m.base, m.platform(*pose)
-    artists["platform"].set_xy(np.vstack([B, B[:1]]))
-    legs = leg_segments(A, B)
-    artists["legs"].set_data(legs[:, 0], legs[:, 1])
-    joints = np.concatenate([A, B])
-    artists["joints"].set_data(joints[:, 0], joints[:, 1])
-    names = artists["labels"]
-    if len(names) == 6:
-        for text, q in zip(names[3:], _labels.away_from_centre(B, 0.09 * extent(joints)), strict=True):
-            text.set_position(q)
+update_manipulator = move_manipulator  # its former name here (the animations' frame update)
 
 
 def check_frames(frames, interval, dpi):
@@ -153,7 +130,7 @@ def animate_plan(plan=None, *, frames=60, interval=80, dpi=None):
 
     def update(k):
         i = index[k]
-        update_manipulator(arts, m, poses[k])
+        move_manipulator(arts, m, poses[k])
         dot.set_data([plan.delta[i, 0]], [plan.delta[i, 1]])
         title.set_text(
             f"label {plan.labels[i]},  \u03bd = {plan.nu_samples[i]:.2f},  "

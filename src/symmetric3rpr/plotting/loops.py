@@ -13,8 +13,8 @@ from matplotlib import animation
 from .._validation import flag
 from ..loops import LoopSolutions, example_loop, loop_solutions
 from ..planning import PathPlan
-from .animation import check_frames, fit_to_poses, update_manipulator
-from .draw import draw_manipulator, draw_slice
+from .animation import check_frames, fit_to_poses
+from .draw import draw_manipulator, draw_slice, move_manipulator
 from .style import CONTENT_WIDTH_PX, GLIDE_COLOR, PLATFORM_COLOR, S1_COLOR, WIDTH, check_axes, new_figure
 
 __all__ = ["draw_cusp_loop", "draw_loop_solutions", "draw_loop_margins", "fig_cusp_loop", "animate_cusp_loop"]
@@ -348,7 +348,7 @@ def animate_cusp_loop(plan=None, *, frames=60, interval=80, dpi=None):
 
     def update(k):
         i = index[k]
-        update_manipulator(arts, m, poses[k])
+        move_manipulator(arts, m, poses[k])
         dot.set_data([plan.rho_sq[i, 1]], [plan.rho_sq[i, 2]])
         now.set_data([along[i]], [shown[i]])
         where = (
