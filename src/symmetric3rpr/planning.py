@@ -41,6 +41,7 @@ from __future__ import annotations
 
 import dataclasses
 import importlib
+from collections import OrderedDict
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -240,10 +241,42 @@ def _ray_hit_triangle(o, u, tri):
     return best
 
 
+_ROUTE_KEPT = (
+    OrderedDict()
+)  # by geometry (the last 8): the centre of C, the rings and the gates of the routes
+
+
+def _kept(m, what, compute):
+    """``compute()`` for the geometry ``m``, kept by ``what`` (the route's pieces that depend on the
+    geometry only: every plan of a manipulator would compute them again); its arrays read-only."""
+    key = (m.b, m.d, m.h)
+    table = _ROUTE_KEPT.get(key)
+    if table is None:
+        table = _ROUTE_KEPT[key] = {}
+        while len(_ROUTE_KEPT) > 8:  # the oldest first
+            _ROUTE_KEPT.popitem(last=False)
+    _ROUTE_KEPT.move_to_end(key)
+    if what not in table:
+        found = compute()
+        for array in found if isinstance(found, tuple) else (found,):
+            array.setflags(write=False)
+        table[what] = found
+    return table[what]
+
+
+def _centre(m):
+    """deltoid_center(m), kept."""
+    return _kept(m, "centre", lambda: deltoid_center(m))
+
+
 def _ring(m, factor):
-    """The triangle of the cusps of C scaled by ``factor`` about the centre o of C."""
-    o = deltoid_center(m)
-    return o, o + factor * (cusp_points(m) - o)
+    """The triangle of the cusps of C scaled by ``factor`` about the centre o of C (kept)."""
+
+    def ring():
+        o = deltoid_center(m)
+        return o, o + factor * (cusp_points(m) - o)
+
+    return _kept(m, ("ring", factor), ring)
 
 
 def _outside_options(m, x, y):
@@ -287,14 +320,19 @@ def _inside_options(m, x, y):
     it does, and the way through the centre of C (inside C because C is star-shaped about its
     centre; not checked, since near C a numerical check would see the touching point as a crossing)."""
     options = [[x, y]] if _all(m, [x, y], True) else []
-    return options + [[x, deltoid_center(m), y]]
+    return options + [[x, _centre(m), y]]
 
 
 def _arc_gate(m, k):
-    """Points just inside and just outside the middle of arc k, on the ray from the centre.
+    """Points just inside and just outside the middle of arc k, on the ray from the centre (kept).
 
     Gates closer to the arc are tried if rounding makes the first one meet C other than once.
     """
+    return _kept(m, ("gate", k), lambda: _new_arc_gate(m, k))
+
+
+def _new_arc_gate(m, k):
+    """:func:`_arc_gate` computed."""
     o = deltoid_center(m)
     p = arc_midpoints(m)[1][k - 1]
     for width in _GATES:
@@ -517,7 +555,7 @@ def _everywhere(failing):
 def _route_plan(m, start, goal, margin, nu, steps, asp):
     """The plan of the paper's route with samples ``step`` apart (``steps = (max_step, step, scale)``)."""
     asked, max_step, scale = steps
-    l_s, l_g = (int(assembly_mode_label(m, *p)) for p in (start, goal))
+    l_s, l_g = (int(v) for v in assembly_mode_label(m, *np.stack([start, goal], axis=-1)))  # elementwise
     ps, pg = _positive_g(start), _positive_g(goal)
     d_s, d_g = m.deltas(ps[0], ps[1]), m.deltas(pg[0], pg[1])
     nu_s, nu_g = (float(nu_delta_from_joint(m.leg_lengths_squared(*p))[0]) for p in (start, goal))
@@ -626,8 +664,8 @@ def _check_plan_inputs(m, start, goal, margin, max_step):
             f"got {max_step:g}"
         )
     asp_s, asp_g = _aspect(m, "start", start), _aspect(m, "goal", goal)
-    for name, pose in (("start", start), ("goal", goal)):
-        unresolved = float(pose_resolution(m, pose))
+    both = pose_resolution(m, np.stack([start, goal]))  # elementwise: each pose's own
+    for name, pose, unresolved in (("start", start, float(both[0])), ("goal", goal, float(both[1]))):
         if not unresolved <= RESOLVED:
             raise ValueError(
                 f"{name} = {pose.tolist()} is too close to a singularity for its legs to fix it: in "
