@@ -179,10 +179,15 @@ def characteristic_partners(m, psi):
         :math:`\psi'` in :math:`[-\pi/2, \pi/2)`, for :math:`c_-` and :math:`c_+`.
     """
     psi = finite_array("psi", psi)
+    return _partners(m, psi, characteristic_r(m, psi))
+
+
+def _partners(m, psi, chars_r):
+    """:func:`characteristic_partners` at the float array ``psi`` whose characteristic_r is ``chars_r``."""
     kappa = 1.5 * cusp_angles(m)[0]
     cand = np.stack([-psi / 2 + kappa, -psi / 2 + kappa + np.pi / 2], axis=-1)  # (..., 2)
     img = m.deltas(cand, critical_r(m, cand))  # (..., 2 candidates, 2)
-    chars = m.deltas(psi[..., None], characteristic_r(m, psi))  # (..., 2 curves, 2)
+    chars = m.deltas(psi[..., None], chars_r)  # (..., 2 curves, 2)
     # err[..., i, j]: distance from the point of curve i to candidate j.
     err = np.sum((chars[..., :, None, :] - img[..., None, :, :]) ** 2, axis=-1)
     straight = err[..., 0, 0] + err[..., 1, 1] <= err[..., 0, 1] + err[..., 1, 0]
@@ -408,7 +413,7 @@ def assembly_mode_label(m, psi, r, g):
     r = np.where(flip, -r, r)
     above = r > critical_r(m, psi)  # side of Gamma, with g > 0
     chars = characteristic_r(m, psi)
-    partners = characteristic_partners(m, psi)
+    partners = _partners(m, psi, chars)  # characteristic_partners(m, psi), chars computed once
     c = np.where(above, chars[..., 1], chars[..., 0])
     exit_psi = np.where(above, partners[..., 1], partners[..., 0])
     outside = np.where(above, r >= c, r <= c)
