@@ -229,6 +229,9 @@ def continue_poses(m, waypoints, psi, r, max_step, scale, nu=None, *, rho1_sq=No
     g2_of, *where = g_squared or (None, "", "", 0.0)
     g_now = math.sqrt(max(g2_of(float(np.sum(waypoints[0])), r), 0.0)) if g2_of else None
     carried = None  # the step (a length in the plane) the last segment would have taken next
+    # the predicted move is at most move + drift <= 1.25 max_step + 1e-12 scale if the step is
+    # kept: beyond that it is refused without correcting (the same decision)
+    far_move, slack = (1.25 * max_step + 1e-12 * scale) * (1.0 + 1e-12), 1e-12 * scale
     for a, b in zip(waypoints[:-1], waypoints[1:], strict=True):
         (a2, a3), (b2, b3) = (float(v) for v in a), (float(v) for v in b)
         length = max(abs(b2 - a2), abs(b3 - a3), 1e-300)
@@ -249,21 +252,22 @@ def continue_poses(m, waypoints, psi, r, max_step, scale, nu=None, *, rho1_sq=No
             u, v, _, _ = solve(here, t2, t3)  # tangent predictor
             x, y = psi + u, r + v
             ok, det = False, 0.0
-            # the predicted move is at most move + drift <= 1.25 max_step + 1e-12 scale if the
-            # step is kept: beyond that it is refused without correcting (the same decision)
-            far = max(abs(u) * scale, abs(v)) > (1.25 * max_step + 1e-12 * scale) * (1.0 + 1e-12)
-            for _ in range(0 if far else 8):
+            for _ in range(0 if max(abs(u) * scale, abs(v)) > far_move else 8):
                 if not (abs(x) < 1e100 and abs(y) < 1e100):  # Newton diverged
                     break
-                there = frame(x, y)
-                cu, cv, res, det = solve(there, t2, t3)
-                if res < tol:
+                there = frame(x, y)  # solve(there, t2, t3), written out (the innermost loop)
+                phi2, phi3, j11, j12, j21, j22, allowed, det = there
+                e2, e3 = t2 - phi2, t3 - phi3
+                if max(abs(e2), abs(e3)) - allowed < tol:
                     ok = True
                     break
-                x, y = x + cu, y + cv
+                if det != 0:
+                    x, y = x + (j22 * e2 - j12 * e3) / det, y + (j11 * e3 - j21 * e2) / det
+                else:  # on Gamma: solve's zero correction (x + 0.0 turns -0.0 into 0.0, as it did)
+                    x, y = x + 0.0, y + 0.0
             move = max(abs(x - psi) * scale, abs(y - r))
             drift = max(abs(x - psi - u) * scale, abs(y - r - v))
-            ok = ok and move <= max_step and drift <= 0.25 * move + 1e-12 * scale and det * side > 0
+            ok = ok and move <= max_step and drift <= 0.25 * move + slack and det * side > 0
             if ok and g2_of:
                 g2 = g2_of(t2 + t3, y)
                 if g2 <= 0:
