@@ -68,3 +68,20 @@ def player_fills_width(html):
         bool(re.search(r'<img id="_anim_img\w*" style="width:100%', html))
         and '<div class="animation" style="display:block">' in html
     )
+
+
+def reused_and_fresh_pixels(draw, first, second, limits):
+    """The pixels of ``draw(ax, second, reuse=True)`` over ``draw(ax, first)`` and of ``draw(ax, second)``
+    on a new axes, both at the fixed ``limits`` ((x0, x1), (y0, y1)); and how many artists each left."""
+    out = []
+    for calls in (((first, False), (second, True)), ((second, False),)):
+        fig = Figure(figsize=(4.0, 3.0), dpi=60)
+        FigureCanvasAgg(fig)
+        ax = fig.add_subplot()
+        for value, reuse in calls:
+            draw(ax, value, reuse)
+        ax.set_xlim(*limits[0])
+        ax.set_ylim(*limits[1])
+        fig.canvas.draw()
+        out.append((np.asarray(fig.canvas.buffer_rgba()).copy(), len(ax.get_children())))
+    return out

@@ -13,7 +13,7 @@ from symmetric3rpr.example_plan import paper_example_plan
 from symmetric3rpr.plotting import draw
 from symmetric3rpr.surfaces import nu_section, s1_slice, s2_slice
 
-from ._plotting_helpers import line_with_data, new_axes
+from ._plotting_helpers import line_with_data, new_axes, reused_and_fresh_pixels
 
 M = s3.paper_example()
 
@@ -47,6 +47,25 @@ def test_draw_manipulator_draws_base_platform_and_legs():
         "$B_3$",
     ]
     assert len(ax.figure.axes) == 1  # no new figure or axes
+
+
+@pytest.mark.parametrize("goal_psi", [-0.7, 0.9])
+def test_draw_nu_section_and_draw_path_reused_are_drawn_anew(goal_psi, plan):
+    """A section (its curves and labels) and a path given the artists of an earlier drawing (reuse=True):
+    the pixels of drawing them on a new axes, and as many artists; the picture did change."""
+    other = s3.plan_path(M, plan.start, (goal_psi, *plan.goal[1:]))
+
+    def draw(ax, p, reuse):
+        plotting.draw_nu_section(ax, M, p.nu, legend=False, avoid=p.delta[p.travel], reuse=reuse)
+        plotting.draw_path(ax, p, annotate=False, reuse=reuse)
+
+    limits = ((-8.0, 8.0), (-8.0, 8.0))
+    for first, second in ((plan, other), (other, plan)):
+        (reused, n_reused), (fresh, n_fresh) = reused_and_fresh_pixels(draw, first, second, limits)
+        np.testing.assert_array_equal(reused, fresh)
+        assert n_reused == n_fresh
+        (before, _), _ = reused_and_fresh_pixels(draw, first, first, limits)
+        assert not np.array_equal(before, fresh)
 
 
 @pytest.mark.parametrize("label_points", [False, True])

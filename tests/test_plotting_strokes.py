@@ -7,7 +7,7 @@ from symmetric3rpr.plotting.strokes import draw_stroke_widths, fig_stroke_bands
 from symmetric3rpr.plotting.style import CONTENT_WIDTH_PX, MIN_TEXT_PX
 from symmetric3rpr.strokes import stroke_bands
 
-from ._plotting_helpers import line_with_data, new_axes, visible_texts
+from ._plotting_helpers import line_with_data, new_axes, reused_and_fresh_pixels, visible_texts
 
 
 def test_fig_stroke_bands_draws_the_bands_widths_and_modes():
@@ -48,3 +48,38 @@ def test_draw_stroke_widths_marks_the_modes_on_the_zero_line():
             for line in ax.lines
         )
     assert plotting.strokes.fig_stroke_bands is fig_stroke_bands
+
+
+def test_draw_legs_in_stroke_and_the_box_reused_are_drawn_anew():
+    """The legs over the band, and the box's shadow, given the artists of an earlier drawing (reuse=True),
+    across strokes of the same and of other kinds (one band, per-leg edges, none): the pixels of
+    drawing them on a new axes, and as many artists."""
+    from symmetric3rpr import paper_example, plan_path
+    from symmetric3rpr.example import GOAL_POSE
+    from symmetric3rpr.example_plan import example_start
+
+    m = paper_example()
+    plans = [
+        plan_path(m, example_start(m), GOAL_POSE, limits=limits)
+        for limits in ((0.0, 2.5), (0.3, 4.0), [[0.0, 2.6], [0.1, 2.7], [0.0, 2.8]])
+    ] + [plan_path(m, example_start(m), GOAL_POSE)]
+
+    def legs(ax, plan, reuse):
+        plotting.strokes.draw_legs_in_stroke(ax, plan, reuse=reuse)
+
+    def box(ax, plan, reuse):
+        plotting.strokes.draw_stroke_box(ax, plan.limits, reuse=reuse)
+
+    for first in plans:
+        for second in plans:
+            (reused, n_reused), (fresh, n_fresh) = reused_and_fresh_pixels(
+                legs, first, second, ((0, 300), (0, 5))
+            )
+            np.testing.assert_array_equal(reused, fresh)
+            assert n_reused == n_fresh
+            if first.limits is not None and second.limits is not None:
+                (reused, n_reused), (fresh, n_fresh) = reused_and_fresh_pixels(
+                    box, first, second, ((-4, 10), (-4, 10))
+                )
+                np.testing.assert_array_equal(reused, fresh)
+                assert n_reused == n_fresh

@@ -95,6 +95,46 @@ def test_the_frames_moved_are_the_frames_drawn_anew(options):
         moving = list(e._dynamic)
 
 
+@pytest.mark.parametrize(
+    "options, steps",
+    [
+        (
+            {},
+            [{"goal_psi": -40.0}, {"goal_r": 1.0}, {"start_label": 1}, {"goal_g": -1.5}, {"goal_psi": 60.0}],
+        ),
+        (
+            {"limits": (0.0, 2.5)},
+            [{"rho_max": 4.0}, {"goal_psi": -40.0}, {"rho_min": 0.2}, {"rho_max": 4.5}, {"start_label": 2}],
+        ),
+    ],
+)
+def test_a_new_plan_drawn_over_the_last_is_the_plan_drawn_anew(options, steps):
+    """Each new plan given to the curves, labels and lines of the last (the plotting functions' reuse):
+    the pixels of the same plan drawn on cleared panels, at its first frame and at another; over a
+    run of plans, a refusal in between, the stroke off and on, and the loop mode."""
+    e, fresh = wp.PathExplorer(**options), wp.PathExplorer(**options)
+    steps = [*steps, {"goal_g": 0.0}, {"goal_g": 0.5}, {"limit_stroke": "limits" not in options}]
+    steps += [{"mode": "loop around a cusp"}, {"mode": "plan"}, {"goal_psi": 10.0}]
+    reused = 0
+    for step in steps:
+        kind = e._static_kind
+        e.set(**step)
+        reused += e.plan is not None and kind == e._static_kind
+        fresh.set(**e.values())
+        fresh._clear()
+        fresh.plan = None
+        fresh.update()
+        assert e.status_text == fresh.status_text
+        assert np.array_equal(_png_array(e.image.value), _png_array(fresh.image.value)), step
+        if e.plan is not None:
+            e.set(frame=3)
+            fresh.set(frame=3)
+            assert np.array_equal(_png_array(e.image.value), _png_array(fresh.image.value)), step
+    assert reused >= 5
+    counts = [len(ax.get_children()) for ax in e.axes]
+    assert counts == [len(ax.get_children()) for ax in fresh.axes]  # nothing left behind
+
+
 def _png_array(data):
     return np.asarray(Image.open(io.BytesIO(bytes(data))))
 

@@ -37,6 +37,7 @@ from .style import (
     check_axes,
     check_manipulator,
     check_pose,
+    drawn_with_gid,
     extent,
     few_ticks,
     nice_axes,
@@ -398,6 +399,22 @@ def _bold_label(ax, xy, text, color, fontsize, gid=None):
     return centred_text(ax, xy, text, fontsize, color=color, fontweight="bold", zorder=6, gid=gid)
 
 
+def _bold_labels(ax, names, reused):
+    """The bold labels ``names`` (gid, where, text, colour) at 12 points: those of the gids ``reused``
+    already on ``ax`` moved there (the others of them removed), the rest written."""
+    kept = {gid: drawn_with_gid(ax, gid) for gid in reused}
+    for gid, xy, text, color in names:
+        found = kept.pop(gid, [])
+        if found:
+            found[0].set_position(xy)
+            found[0].set_text(text)
+        else:
+            _bold_label(ax, xy, text, color, 12, gid=gid)
+    for found in kept.values():
+        for artist in found:
+            artist.remove()
+
+
 def _draw_cusp_circle(ax, m):
     """The circle through the cusps of C, dashed, with its centre; None if the cusps are collinear."""
     try:
@@ -568,7 +585,7 @@ def draw_slice_3d(ax, m, c, n_psi=121, n_s=16):
 
 
 # ------------------------------------------------------------- Figs. 8, 11
-def draw_nu_section(ax, m, nu, *, labels=True, n=1201, legend=True, avoid=None):
+def draw_nu_section(ax, m, nu, *, labels=True, n=1201, legend=True, avoid=None, reuse=False):
     r"""Draw the section :math:`\nu = \rho_1^2 + \rho_2^2 + \rho_3^2 = k` in the :math:`(\delta_2, \delta_3)` plane (Fig. 8).
 
     From :func:`symmetric3rpr.surfaces.nu_section`: the section of :math:`S_2`
@@ -590,36 +607,43 @@ def draw_nu_section(ax, m, nu, *, labels=True, n=1201, legend=True, avoid=None):
     legend : bool
     avoid : array_like, shape (K, 2), optional
         Points (e.g. a path) the labels should keep clear of.
+    reuse : bool
+        Give the curves and labels a previous call drew on ``ax`` (found by their gids) the new
+        section's data instead of making new artists: the same picture, sooner (the path
+        explorer's redraws). The data limits of ``ax`` are not updated: call
+        :meth:`~matplotlib.axes.Axes.relim` to autoscale on them.
 
     Returns
     -------
     NuSection
         What was drawn (:class:`symmetric3rpr.surfaces.NuSection`).
     """
-    labels, legend = flag("labels", labels), flag("legend", legend)
+    labels, legend, reuse = flag("labels", labels), flag("legend", legend), flag("reuse", reuse)
     ax = check_axes(ax)
     m = check_manipulator(m)
     sec = nu_section(m, nu, n)
-    ax.plot(
-        sec.deltoid[:, 0],
-        sec.deltoid[:, 1],
-        ls=":",
-        color="0.55",
-        lw=1.0,
-        zorder=2,
-        label="$C$ outside the joint space" if np.isnan(sec.s1).any() else None,
+    outside = "$C$ outside the joint space" if np.isnan(sec.s1).any() else None
+    curves = (
+        ("deltoid", sec.deltoid, {"ls": ":", "color": "0.55", "lw": 1.0, "zorder": 2, "label": outside}),
+        ("s2", sec.s2, {"color": S2_COLOR, "lw": 1.8, "label": "$S_2$", "zorder": 3}),
+        ("s1", sec.s1, {"color": S1_COLOR, "lw": 1.8, "label": "$S_1$", "zorder": 4}),
     )
-    (s2_line,) = ax.plot(sec.s2[:, 0], sec.s2[:, 1], color=S2_COLOR, lw=1.8, label="$S_2$", zorder=3)
-    s2_line.set_gid("s2")
-    (s1_line,) = ax.plot(sec.s1[:, 0], sec.s1[:, 1], color=S1_COLOR, lw=1.8, label="$S_1$", zorder=4)
-    s1_line.set_gid("s1")
+    for gid, points, style in curves:
+        found = drawn_with_gid(ax, gid) if reuse else []
+        if found:
+            found[0].set_data(points[:, 0], points[:, 1])
+            found[0].set_label(style["label"])
+        else:
+            (line,) = ax.plot(points[:, 0], points[:, 1], **style)
+            line.set_gid(gid)
+    names = []  # (gid, where, text, colour) of the labels
     if labels:
         _, where = _labels.arc_label_points(m, 0.07 * extent(sec.deltoid), avoid)
-        for k, xy in enumerate(where):
-            _bold_label(ax, xy, str(k + 1), S1_COLOR, 12, gid=f"arc{k + 1}")
+        names += [(f"arc{k + 1}", xy, str(k + 1), S1_COLOR) for k, xy in enumerate(where)]
         zero = _labels.between_curves_point(sec.deltoid, sec.s2, avoid)
         if zero is not None:
-            _bold_label(ax, zero, "0", "k", 12, gid="region0")
+            names.append(("region0", zero, "0", "k"))
+    _bold_labels(ax, names, ("arc1", "arc2", "arc3", "region0") if reuse else ())
     nice_axes(ax, r"$\delta_2$", r"$\delta_3$")
     if legend:
         ax.legend(loc="upper right", fontsize=8, framealpha=0.9)
@@ -728,15 +752,23 @@ def draw_assembly_modes(ax, m, g=0.4, *, n=721, legend=True, shade=True):
     return written
 
 
-def _direction_arrows(ax, plan, color):
-    """Arrows a quarter, half and three quarters of the way along the plan's travel in the plane."""
+def _direction_arrows(ax, plan, color, reuse=False):
+    """Arrows a quarter, half and three quarters of the way along the plan's travel in the plane
+    (with ``reuse``, those a previous call drew moved there if there are as many)."""
     travel = np.flatnonzero(plan.travel)
-    if len(travel) <= 2:
+    old = drawn_with_gid(ax, "direction") if reuse else []
+    seg, at = plan.delta[travel], []
+    if len(travel) > 2:
+        length = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(seg, axis=0).T))])
+        at = np.clip(np.searchsorted(length, np.array([0.25, 0.5, 0.75]) * length[-1]), 1, len(seg) - 1)
+    if old and len(old) == len(at):
+        for arrow, i in zip(old, at, strict=True):
+            arrow.xy, arrow.xyann = seg[i], seg[i - 1]
         return
-    seg = plan.delta[travel]
-    length = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(seg, axis=0).T))])
-    at = np.clip(np.searchsorted(length, np.array([0.25, 0.5, 0.75]) * length[-1]), 1, len(seg) - 1)
-    draw_arrows(ax, seg, at, color)
+    for arrow in old:
+        arrow.remove()
+    for arrow in draw_arrows(ax, seg, at, color):
+        arrow.set_gid("direction")
 
 
 def draw_arrows(ax, points, at, color, *, size=14, zorder=7):
@@ -753,8 +785,12 @@ def draw_arrows(ax, points, at, color, *, size=14, zorder=7):
     size : float
         The arrowheads' size in points.
     zorder : float
+
+    Returns
+    -------
+    list of matplotlib.text.Annotation
     """
-    for i in at:
+    return [
         ax.annotate(
             "",
             xy=points[i],
@@ -762,6 +798,8 @@ def draw_arrows(ax, points, at, color, *, size=14, zorder=7):
             arrowprops={"arrowstyle": "-|>", "color": color, "lw": 1.2, "mutation_scale": size},
             zorder=zorder,
         )
+        for i in at
+    ]
 
 
 def _name_ends(ax, plan):
@@ -787,7 +825,7 @@ def _name_ends(ax, plan):
         )
 
 
-def draw_path(ax, plan, *, color="k", annotate=True):
+def draw_path(ax, plan, *, color="k", annotate=True, reuse=False):
     r"""Draw a plan's path in the :math:`(\delta_2, \delta_3)` plane, start and goal marked (Fig. 11).
 
     The path is :attr:`PathPlan.delta` (equations (7)-(8) along the plan of
@@ -802,22 +840,38 @@ def draw_path(ax, plan, *, color="k", annotate=True):
     color : color
     annotate : bool
         Write "Start" and "Goal" with their labels.
+    reuse : bool
+        Give the path, its arrows and its ends that a previous call drew on ``ax`` (found by their
+        gids) the new plan's data instead of making new artists: the same picture, sooner (the
+        path explorer's redraws; ``color`` is the first call's). The data limits of ``ax`` are not
+        updated: call :meth:`~matplotlib.axes.Axes.relim` to autoscale on them.
 
     Returns
     -------
     matplotlib.lines.Line2D
         The path (its data is ``plan.delta``).
     """
-    annotate = flag("annotate", annotate)
+    annotate, reuse = flag("annotate", annotate), flag("reuse", reuse)
     ax = check_axes(ax)
     if not isinstance(plan, PathPlan):
         raise TypeError(f"plan must be a PathPlan, got {type(plan).__name__}")
     delta = plan.delta
-    (line,) = ax.plot(delta[:, 0], delta[:, 1], color=color, lw=1.6, zorder=7, label="path")
-    line.set_gid("path")
-    _direction_arrows(ax, plan, color)
-    ax.plot(*delta[0], "s", color=GLIDE_COLOR, ms=7, zorder=8, gid="start")
-    ax.plot(*delta[-1], "*", color=GLIDE_COLOR, ms=12, zorder=8, gid="goal")
+    found = [drawn_with_gid(ax, gid) for gid in ("path", "start", "goal")] if reuse else []
+    if found and all(found):
+        line, start, goal = (artists[0] for artists in found)
+        line.set_data(delta[:, 0], delta[:, 1])
+        _direction_arrows(ax, plan, color, reuse=True)
+        start.set_data([delta[0, 0]], [delta[0, 1]])
+        goal.set_data([delta[-1, 0]], [delta[-1, 1]])
+    else:
+        (line,) = ax.plot(delta[:, 0], delta[:, 1], color=color, lw=1.6, zorder=7, label="path")
+        line.set_gid("path")
+        _direction_arrows(ax, plan, color)
+        ax.plot(*delta[0], "s", color=GLIDE_COLOR, ms=7, zorder=8, gid="start")
+        ax.plot(*delta[-1], "*", color=GLIDE_COLOR, ms=12, zorder=8, gid="goal")
+    if reuse:
+        for artist in drawn_with_gid(ax, "start_text") + drawn_with_gid(ax, "goal_text"):
+            artist.remove()
     if annotate:
         _name_ends(ax, plan)
     return line

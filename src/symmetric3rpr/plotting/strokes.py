@@ -12,9 +12,10 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.colors import Normalize
 
+from .._validation import flag
 from ..example import paper_example
 from ..strokes import mode_change_chart, stroke_bands, stroke_limits
-from .style import PI_TICKS, S1_COLOR, check_axes, check_manipulator, new_figure
+from .style import PI_TICKS, S1_COLOR, check_axes, check_manipulator, drawn_with_gid, new_figure
 
 __all__ = [
     "draw_stroke_bands",
@@ -319,22 +320,60 @@ def _convex_hull(points):
     return np.array(half(pts) + half(pts[::-1]))
 
 
+def _draw_stroke_band(ax, limits, reuse):
+    """The band of the stroke behind the legs (its edges dashed; per leg, in the leg's colour, when
+    the legs' limits differ); with ``reuse``, the band and edges of a previous call moved if of the
+    same kind, else removed and made anew."""
+    band = drawn_with_gid(ax, "stroke band") if reuse else []
+    edges = drawn_with_gid(ax, "stroke edge") if reuse else []
+    if limits is None:
+        for artist in band + edges:
+            artist.remove()
+        return
+    lim = stroke_limits(limits)
+    lo, hi = lim.rho_min, lim.rho_max
+    same = bool(np.all(lo == lo[0]) and np.all(hi == hi[0]))
+    ys = [lo[0], hi[0]] if same else [y for i in range(3) for y in (lo[i], hi[i])]
+    if len(edges) == len(ys) and bool(band) == same:
+        if same:
+            band[0].set_y(lo[0])
+            band[0].set_height(hi[0] - lo[0])
+        for edge, y in zip(edges, ys, strict=True):
+            edge.set_ydata([y, y])
+        return
+    for artist in band + edges:
+        artist.remove()
+    if same:
+        ax.axhspan(lo[0], hi[0], color=_STROKE_FILL, lw=0, zorder=0.5, label="the stroke", gid="stroke band")
+    colors = ["0.3"] * 2 if same else [c for c in _LEG_COLORS for _ in range(2)]
+    for y, color in zip(ys, colors, strict=True):
+        ax.axhline(y, color=color, lw=1.0, ls="--", zorder=1, gid="stroke edge")
+
+
 def _turn(o, a, b):
     """The cross product of a - o and b - o: positive for a left turn."""
     return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
 
 
-def draw_stroke_box(ax, limits, *, label="legs inside the stroke (any ν)"):
+def draw_stroke_box(ax, limits, *, label="legs inside the stroke (any ν)", reuse=False):
     r"""Draw the shadow of the admissible box (:func:`stroke_box_shadow`) in the :math:`(\delta_2, \delta_3)` plane.
 
     Shaded, with a dashed outline, under everything else; it does not change the limits of ``ax``.
+    With ``reuse``, the shadow a previous call drew on ``ax`` (its gid ``"stroke box"``) is given
+    the new corners instead of a new patch being made (the path explorer's redraws).
 
     Returns
     -------
     matplotlib.patches.Polygon
     """
+    reuse = flag("reuse", reuse)
     check_axes(ax)
     corners = stroke_box_shadow(limits)
+    found = drawn_with_gid(ax, "stroke box") if reuse else []
+    if found:
+        found[0].set_xy(corners)
+        found[0].set_label(label)
+        return found[0]
     auto = ax.get_autoscale_on()
     ax.set_autoscale_on(False)
     (patch,) = ax.fill(corners[:, 0], corners[:, 1], facecolor=_STROKE_FILL, edgecolor="0.3", lw=1.0)
@@ -346,40 +385,48 @@ def draw_stroke_box(ax, limits, *, label="legs inside the stroke (any ν)"):
     return patch
 
 
-def draw_legs_in_stroke(ax, plan, limits=None):
+def draw_legs_in_stroke(ax, plan, limits=None, *, reuse=False):
     r"""Draw the leg lengths :math:`\rho_1, \rho_2, \rho_3` of a plan sample by sample, over the stroke's band.
 
     The band :math:`[\rho_{\min}, \rho_{\max}]` shaded with dashed edges (per leg, in the leg's
     colour, when the legs' limits differ); ``limits`` by default the plan's own
     (:attr:`~symmetric3rpr.planning.PathPlan.limits`), none drawn if it has none. The vertical axis
-    holds the legs and the band.
+    holds the legs and the band. With ``reuse``, the lines and band a previous call drew on ``ax``
+    (found by their gids) are given the new plan's data instead of new artists being made (the
+    path explorer's redraws; the band and its edges are made anew when their kind changes).
 
     Returns
     -------
     list of matplotlib.lines.Line2D
         The three legs' lines (their data: sample index, ``plan.rho[:, i]``).
     """
+    reuse = flag("reuse", reuse)
     check_axes(ax)
     limits = plan.limits if limits is None else limits
     s = np.arange(len(plan))
     rho = plan.rho
     top = float(np.max(rho))
     if limits is not None:
-        lim = stroke_limits(limits)
-        lo, hi = lim.rho_min, lim.rho_max
-        if np.all(lo == lo[0]) and np.all(hi == hi[0]):
-            ax.axhspan(lo[0], hi[0], color=_STROKE_FILL, lw=0, zorder=0.5, label="the stroke")
-            for y in (lo[0], hi[0]):
-                ax.axhline(y, color="0.3", lw=1.0, ls="--", zorder=1)
-        else:
-            for i in range(3):
-                for y in (lo[i], hi[i]):
-                    ax.axhline(y, color=_LEG_COLORS[i], lw=1.0, ls="--", zorder=1)
-        top = max(top, float(np.max(hi)))
-    lines = [
-        ax.plot(s, rho[:, i], color=_LEG_COLORS[i], lw=1.5, label=rf"$\rho_{i + 1}$", zorder=3)[0]
-        for i in range(3)
-    ]
+        top = max(top, float(np.max(stroke_limits(limits).rho_max)))
+    _draw_stroke_band(ax, limits, reuse)
+    found = [drawn_with_gid(ax, f"leg {i + 1}") for i in range(3)] if reuse else []
+    if found and all(found):
+        lines = [artists[0] for artists in found]
+        for i, line in enumerate(lines):
+            line.set_data(s, rho[:, i])
+    else:
+        lines = [
+            ax.plot(
+                s,
+                rho[:, i],
+                color=_LEG_COLORS[i],
+                lw=1.5,
+                label=rf"$\rho_{i + 1}$",
+                zorder=3,
+                gid=f"leg {i + 1}",
+            )[0]
+            for i in range(3)
+        ]
     ax.set_xlim(0, max(len(plan) - 1, 1))
     ax.set_ylim(0.0, 1.08 * top)
     ax.set_xlabel("sample")

@@ -150,6 +150,11 @@ def nice_axes(ax, xlabel, ylabel, *, equal=True):
     ax.grid(True, lw=0.4, alpha=0.4)
 
 
+def drawn_with_gid(ax, gid):
+    """The artists of ``ax`` whose gid is ``gid``, in the order they were added."""
+    return [artist for artist in ax.get_children() if artist.get_gid() == gid]
+
+
 def centred_text(ax, xy, text, fontsize, **style):
     """Write ``text`` centred at the point ``xy`` (the labels of points, arcs, regions and cells).
 

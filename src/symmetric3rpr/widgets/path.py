@@ -28,6 +28,7 @@ from ..example import START_LABEL, manipulator_or_example
 from ..loops import EXAMPLE_LOOP_CUSP, EXAMPLE_LOOP_RHO1_SQ, cusp_loop, loop_solutions
 from ..planning import plan_path
 from ..plotting.strokes import draw_legs_in_stroke, draw_stroke_box
+from ..plotting.style import drawn_with_gid
 from ..singularities import aspect, singularity_distances
 from ..strokes import PSI_SAMPLES, NoStrokePath, least_stroke, same_component, stroke_limits
 from ._base import (
@@ -167,6 +168,7 @@ class PathExplorer(Explorer):
         self._plan_key = None
         self._dynamic = []
         self._moving = None  # the moving parts of the frames, made at the first frame of a plan
+        self._static_kind = None  # what the static panels show: "plan", "stroke", "loop" or None
         self._background = None  # the static panels, rendered, for the frames to be drawn over
         self.play = widgets.Play(value=0, min=0, max=1, step=1, interval=80, description="play")
         controls = self._controls(goal, top)
@@ -316,8 +318,6 @@ class PathExplorer(Explorer):
         if key != self._plan_key or self.plan is None:
             self._plan_key, self.plan, self.solutions = key, None, None
             self.needed_rho_max = None
-            self._clear()
-            self._dynamic = []
             try:
                 if loop:
                     self.plan, self.solutions = self._loop(values)
@@ -394,14 +394,21 @@ class PathExplorer(Explorer):
             self.play.value = 0
 
     def _draw_static(self, plan):
+        """The panels that stay while the frames play. A plan after a plan of the same kind (with or
+        without a stroke) gives the curves, labels and lines already drawn its data (``reuse`` of
+        the plotting functions: the same picture as drawn anew, ``tests/test_widgets_path.py``);
+        otherwise, and for a loop, the panels are cleared and drawn."""
         m = self.manipulator
         ax_pose, ax_plane, ax_dist = self.axes
+        kind = "loop" if self.solutions is not None else ("stroke" if plan.limits is not None else "plan")
+        reuse = kind == self._static_kind and kind != "loop"
+        if not reuse:
+            self._clear()
+        self._static_kind = kind
         # Fixed limits for the manipulator: everything it sweeps along the path.
         plotting.fit_to_poses(ax_pose, m, plan.poses, pad=0.08, labels=("x", "y"))
         if self.solutions is None:
-            _draw_plan_in_plane(ax_plane, m, plan)
-            ax_plane.relim()
-            ax_plane.autoscale_view()
+            self._plan_in_plane(plan, reuse)
             self._plane_points = plan.delta
             changes = np.flatnonzero(np.diff(plan.phase))
         else:
@@ -414,18 +421,25 @@ class PathExplorer(Explorer):
         self.distances = dist
         self._background = None
         if plan.limits is not None:
-            draw_stroke_box(ax_plane, plan.limits)
-            _draw_legs_panel(ax_dist, plan, changes)
+            draw_stroke_box(ax_plane, plan.limits, reuse=reuse)
+            _draw_legs_panel(ax_dist, plan, changes, reuse)
             return
-        s = np.arange(len(plan))
-        ax_dist.plot(s, dist[:, 0], color=plotting.S2_COLOR, lw=1.5)
-        ax_dist.plot(s, dist[:, 1], color=plotting.S1_COLOR, lw=1.5)
-        for k in changes:
-            ax_dist.axvline(k + 0.5, color="0.6", lw=0.8, ls=":")
-        ax_dist.set_ylim(0.0, 1.08 * float(np.max(dist)))
-        ax_dist.set_xlim(0, len(plan) - 1)
-        ax_dist.set_xlabel("sample")
-        ax_dist.set_title("distances: |g| to Σ2 (red),\n|r − r_Γ(ψ)| to Σ1 (blue)", fontsize=9)
+        _draw_distances(ax_dist, dist, changes, reuse)
+
+    def _plan_in_plane(self, plan, reuse):
+        """The section and the path in the middle panel, its limits from them (autoscaled as drawn
+        anew: what the last plan left there, the frame's point and the stroke's box, hidden)."""
+        ax = self.axes[1]
+        hidden = [a for a in ax.get_children() if a in self._dynamic or a.get_gid() == "stroke box"]
+        hidden = [a for a in hidden if a.get_visible()]
+        for artist in hidden:
+            artist.set_visible(False)
+        ax.set_autoscale_on(True)
+        _draw_plan_in_plane(ax, self.manipulator, plan, reuse)
+        ax.relim(visible_only=True)
+        ax.autoscale_view()
+        for artist in hidden:
+            artist.set_visible(True)
 
     def _draw_frame(self, plan, frame):
         m = self.manipulator
@@ -506,6 +520,7 @@ class PathExplorer(Explorer):
         super()._clear()
         self._dynamic = []
         self._moving = None
+        self._static_kind = None
         self._background = None
 
     def _fail(self, text):
@@ -538,10 +553,12 @@ class PathExplorer(Explorer):
         return encode_png(canvas.buffer_rgba())
 
 
-def _draw_plan_in_plane(ax, m, plan):
+def _draw_plan_in_plane(ax, m, plan, reuse=False):
     """The section at the plan's working level (Figure 8) and the path in it (Figure 11)."""
-    plotting.draw_nu_section(ax, m, plan.nu, labels=True, legend=False, avoid=plan.delta[plan.travel])
-    plotting.draw_path(ax, plan, annotate=False)
+    plotting.draw_nu_section(
+        ax, m, plan.nu, labels=True, legend=False, avoid=plan.delta[plan.travel], reuse=reuse
+    )
+    plotting.draw_path(ax, plan, annotate=False, reuse=reuse)
     ax.set_xlabel("δ2")
     ax.set_ylabel("δ3")
     ends = f"start ■ (label {plan.start_label}), goal ★ (label {plan.goal_label})"
@@ -551,13 +568,42 @@ def _draw_plan_in_plane(ax, m, plan):
         ax.set_title(f"{ends}\nshaded: legs inside the stroke; S2 at ν = {plan.nu:.4g}", fontsize=9)
 
 
-def _draw_legs_panel(ax, plan, changes):
+def _draw_legs_panel(ax, plan, changes, reuse=False):
     """The right panel with a stroke: the three legs along the plan over the band of the stroke."""
-    draw_legs_in_stroke(ax, plan)
-    for k in changes:
-        ax.axvline(k + 0.5, color="0.6", lw=0.8, ls=":")
+    draw_legs_in_stroke(ax, plan, reuse=reuse)
+    _draw_phase_changes(ax, changes, reuse)
     ax.set_ylabel("leg length ρ")
     ax.set_title("legs ρ1 (green), ρ2 (purple), ρ3 (brown)\ninside the stroke (shaded)", fontsize=9)
+
+
+def _draw_distances(ax, dist, changes, reuse=False):
+    """The right panel without a stroke: the distances |g| and |r - r_Gamma| along the plan."""
+    s = np.arange(len(dist))
+    for k, (gid, color) in enumerate((("distance g", plotting.S2_COLOR), ("distance r", plotting.S1_COLOR))):
+        found = drawn_with_gid(ax, gid) if reuse else []
+        if found:
+            found[0].set_data(s, dist[:, k])
+        else:
+            ax.plot(s, dist[:, k], color=color, lw=1.5, gid=gid)
+    _draw_phase_changes(ax, changes, reuse)
+    ax.set_ylim(0.0, 1.08 * float(np.max(dist)))
+    ax.set_xlim(0, len(dist) - 1)
+    ax.set_xlabel("sample")
+    ax.set_title("distances: |g| to Σ2 (red),\n|r − r_Γ(ψ)| to Σ1 (blue)", fontsize=9)
+
+
+def _draw_phase_changes(ax, changes, reuse=False):
+    """Dotted lines between the samples where the plan's phase changes (those drawn before moved,
+    with ``reuse``, if there are as many)."""
+    old = drawn_with_gid(ax, "phase change") if reuse else []
+    if len(old) == len(changes):
+        for line, k in zip(old, changes, strict=True):
+            line.set_xdata([k + 0.5, k + 0.5])
+        return
+    for line in old:
+        line.remove()
+    for k in changes:
+        ax.axvline(k + 0.5, color="0.6", lw=0.8, ls=":", gid="phase change")
 
 
 class _Refusal(NamedTuple):
