@@ -411,6 +411,18 @@ def test_nu_section_label_positions(example):
 
 
 @given(geometries())
+def test_the_kept_aspect_regions_are_the_computed_ones(m):
+    """aspect_regions keeps its answers by geometry: the same as computed anew, new dicts each call
+    (changing one does not change the next), and a bounded number kept."""
+    first = am.aspect_regions(m)
+    assert first == list(am._regions_of(m))
+    first[0]["label"] = 99
+    first[1]["psi_range"] = None
+    assert am.aspect_regions(m) == list(am._regions_of(m))
+    assert len(am._REGIONS_KEPT) <= am._REGIONS_KEEP
+
+
+@given(geometries())
 def test_aspect_regions_partition_each_aspect(m):
     """In each aspect (g > 0), the band between Gamma and its characteristic curve is cut at three
     cusp angles, 2 pi / 3 apart (equation (14)), into the regions of labels 1, 2, 3."""

@@ -51,6 +51,7 @@ and against a dense sampling of :math:`C`.
 
 from __future__ import annotations
 
+from collections import OrderedDict
 from fractions import Fraction
 
 import numpy as np
@@ -450,7 +451,29 @@ def aspect_regions(m):
         ``"above"`` :math:`\Gamma`), ``psi_range`` (start, end) with
         :math:`0 \le` start :math:`< 2\pi` and end :math:`\le` start :math:`+ 2\pi/3`
         up to rounding (it may exceed :math:`2\pi`: wrap it), and ``label``.
+
+    Notes
+    -----
+    The regions depend on the geometry only: the last :data:`_REGIONS_KEEP` geometries' are kept
+    (each call returns new dicts), so that :func:`start_with_label`, which the path explorer calls
+    at every re-planning, does not find them again.
     """
+    key = (m.b, m.d, m.h)
+    kept = _REGIONS_KEPT.get(key)
+    if kept is None:
+        kept = _REGIONS_KEPT[key] = _regions_of(m)
+        while len(_REGIONS_KEPT) > _REGIONS_KEEP:  # the oldest first
+            _REGIONS_KEPT.popitem(last=False)
+    _REGIONS_KEPT.move_to_end(key)
+    return [dict(region) for region in kept]
+
+
+_REGIONS_KEPT = OrderedDict()  # the last _REGIONS_KEEP answers of aspect_regions, by (b, d, h)
+_REGIONS_KEEP = 8
+
+
+def _regions_of(m):
+    """:func:`aspect_regions` computed: a tuple of dicts (not to be changed: they are kept)."""
     lower, upper = _pinch_angles(m)
     sign_bh = np.sign(m.b * m.h)
     out = []
@@ -467,7 +490,7 @@ def aspect_regions(m):
                     "label": int(arc_label(m, exit_psi)),
                 }
             )
-    return out
+    return tuple(out)
 
 
 @takes_manipulator
