@@ -26,12 +26,17 @@ The verdict at the end says whether every row printed is under the budget, by wa
 percentile, and names the rows over it (the cells in every update and at rest included; the
 baseline rows of Agg's own text, not the package's drawing, are left out).
 
+With WIDGETS_BASELINE set to another checkout's src directory, the path explorer's cold updates
+are also timed against that version's, update by update in turn (ratios of CPU medians and 95th
+percentiles; these rows are left out of the verdict).
+
 Run with `make bench` or `.venv/bin/python benchmarks/bench_widgets.py [N] [--strict]` (with
 --strict the exit status is 1 if a row's wall p95 misses the budget).
 """
 
 from __future__ import annotations
 
+import importlib.util
 import io
 import os
 import platform
@@ -195,6 +200,7 @@ def main(n=60):
     ok &= slice_shading(n)
     ok &= compare_text(n, old, stroke_names)
     compare_drawing(n)
+    against_baseline(n, old, stroke_names)
     print(
         f"load average at the end: {os.getloadavg()[0]:.2f} (wall times include other processes' load; "
         "CPU time is this process's)"
@@ -284,6 +290,51 @@ def compare_text(n, old, stroke_names):
             f"p95 {np.percentile(cb, 95) / np.percentile(cn, 95):.2f}x"
         )
     return ok
+
+
+def _baseline_widgets():
+    """The widgets of the package under WIDGETS_BASELINE (a src directory, e.g. an older checkout's),
+    loaded as ``baseline_symmetric3rpr``; None if the variable is not set."""
+    path = os.environ.get("WIDGETS_BASELINE")
+    if not path:
+        return None
+    root = os.path.join(path, "symmetric3rpr")
+    spec = importlib.util.spec_from_file_location(
+        "baseline_symmetric3rpr", os.path.join(root, "__init__.py"), submodule_search_locations=[root]
+    )
+    module = importlib.util.module_from_spec(spec)
+    sys.modules["baseline_symmetric3rpr"] = module
+    spec.loader.exec_module(module)
+    return importlib.import_module("baseline_symmetric3rpr.widgets")
+
+
+def against_baseline(n, old, stroke_names):
+    """The path explorer's cold updates, this version against the baseline's (WIDGETS_BASELINE),
+    update by update in turn (the same load for both); rows left out of the verdict."""
+    base = _baseline_widgets()
+    if base is None:
+        return
+    print(f"this version against the baseline under {os.environ['WIDGETS_BASELINE']}, interleaved, cold:")
+    longest = 2.35
+    cases = [
+        ("path: re-planning", {}, old, None),
+        ("path stroke: new stroke", {"limits": (0.0, 2.5)}, stroke_names, None),
+        ("path stroke: new plan", {"limits": (0.0, 2.5)}, ["rho_max"], {"rho_max": (longest, 7.0)}),
+        ("path stroke: re-planning", {"limits": (0.0, 2.5)}, old, None),
+        ("path loop: new loop", {"mode": LOOP_MODE, "start_label": 1}, ["rho1_sq", "cusp"], None),
+        ("path: frames (play)", {}, ["frame"], None),
+    ]
+    for name, options, names, values in cases:
+        explorers = [base.PathExplorer(**options), widgets.PathExplorer(**options)]
+        cold = names != ["frame"]
+        sweep(explorers, names, 4, values=values)
+        (tb, cb), (tn, cn) = sweep(explorers, names, n, cold=cold, values=values)
+        report(f"{name}, baseline", tb, cb, counted=False)
+        report(f"{name}, this version", tn, cn, counted=False)
+        print(
+            f"{'':36s} CPU ratio baseline / this: median {np.median(cb) / np.median(cn):.2f}x, "
+            f"p95 {np.percentile(cb, 95) / np.percentile(cn, 95):.2f}x"
+        )
 
 
 def _pillow_png(rgba):
