@@ -58,6 +58,7 @@ def test_draw_nu_section_and_draw_path_reused_are_drawn_anew(goal_psi, plan):
     def draw(ax, p, reuse):
         plotting.draw_nu_section(ax, M, p.nu, legend=False, avoid=p.delta[p.travel], reuse=reuse)
         plotting.draw_path(ax, p, annotate=False, reuse=reuse)
+        ax.relim()  # the equal aspect (adjustable datalim) reads the data limits: as the docstring says
 
     limits = ((-8.0, 8.0), (-8.0, 8.0))
     for first, second in ((plan, other), (other, plan)):

@@ -145,3 +145,39 @@ def test_refusals(plan):
     with pytest.raises(TypeError, match="^solutions must be a LoopSolutions"):
         plotting.draw_loop_margins(new_axes(), plan)
     assert len(plotting.draw_loop_margins(new_axes(), loop_solutions(plan))) == 2
+
+
+def test_draw_cusp_loop_reused_is_drawn_anew():
+    """A loop and its slice given the artists of an earlier loop's drawing (reuse=True), across slices,
+    cusps and a slice with no cusp drawn: the pixels of drawing it on a new axes, and as many artists."""
+    from symmetric3rpr import paper_example
+    from symmetric3rpr.loops import cusp_loop
+
+    from ._plotting_helpers import reused_and_fresh_pixels
+
+    m = paper_example()
+    loops = [cusp_loop(m, 4.0, 1, start_label=1), cusp_loop(m, 6.0, 2), cusp_loop(m, 2.5, 1, start_label=1)]
+
+    def draw(ax, loop, reuse):
+        plotting.draw_cusp_loop(ax, loop, reuse=reuse)
+        ax.set_autoscale_on(False)
+
+    for first in loops:
+        for second in loops:
+            (reused, n_reused), (fresh, n_fresh) = reused_and_fresh_pixels(
+                draw, first, second, ((0, 9), (0, 9))
+            )
+            np.testing.assert_array_equal(reused, fresh)
+            assert n_reused == n_fresh
+
+    def draw_slice(ax, level, reuse):
+        plotting.draw_slice(ax, m, level, legend=False, reuse=reuse)
+        ax.relim()  # the equal aspect (adjustable datalim) reads the data limits: as the docstring says
+
+    for first in (0.1, 1.0, 4.0):  # no cusp (below beta_1 = 0.125), two, three
+        for second in (0.1, 1.0, 4.0):
+            (reused, n_reused), (fresh, n_fresh) = reused_and_fresh_pixels(
+                draw_slice, first, second, ((0, 9), (0, 9))
+            )
+            np.testing.assert_array_equal(reused, fresh)
+            assert n_reused == n_fresh

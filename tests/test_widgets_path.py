@@ -106,6 +106,17 @@ def test_the_frames_moved_are_the_frames_drawn_anew(options):
             {"limits": (0.0, 2.5)},
             [{"rho_max": 4.0}, {"goal_psi": -40.0}, {"rho_min": 0.2}, {"rho_max": 4.5}, {"start_label": 2}],
         ),
+        (
+            {"mode": "loop around a cusp", "start_label": 1},
+            [
+                {"rho1_sq": 6.0},
+                {"cusp": 2},
+                {"rho1_sq": 2.5},
+                {"start_label": 2},
+                {"cusp": 3},
+                {"rho1_sq": 9.0},
+            ],
+        ),
     ],
 )
 def test_a_new_plan_drawn_over_the_last_is_the_plan_drawn_anew(options, steps):
@@ -123,7 +134,8 @@ def test_a_new_plan_drawn_over_the_last_is_the_plan_drawn_anew(options, steps):
         fresh.set(**e.values())
         fresh._clear()
         fresh.plan = None
-        fresh.update()
+        fresh.update()  # drawn anew (at the first frame)
+        fresh.set(frame=e.values()["frame"])  # a step that kept the plan kept its frame
         assert e.status_text == fresh.status_text
         assert np.array_equal(_png_array(e.image.value), _png_array(fresh.image.value)), step
         if e.plan is not None:

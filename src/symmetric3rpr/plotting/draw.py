@@ -436,7 +436,7 @@ def _draw_cusp_circle(ax, m):
 
 
 # -------------------------------------------------------------- Figs. 5, 6
-def draw_slice(ax, m, rho1_sq, *, n=1201, legend=True):
+def draw_slice(ax, m, rho1_sq, *, n=1201, legend=True, reuse=False):
     r"""Draw :math:`S_1` (blue) and :math:`S_2` (red) cut at :math:`\rho_1^2 = c` (Figs. 5 and 6).
 
     The curves are :func:`symmetric3rpr.surfaces.s1_slice` and
@@ -454,23 +454,39 @@ def draw_slice(ax, m, rho1_sq, *, n=1201, legend=True):
     n : int
         Samples of each of the two curves.
     legend : bool
+    reuse : bool
+        Give the curves (and cusps) a previous call drew on ``ax`` (found by their gids) the new
+        slice's data instead of making new artists: the same picture, sooner (the path explorer's
+        loops). The data limits of ``ax`` are not updated.
 
     Returns
     -------
     int
         The number of cusps drawn (equal to :func:`symmetric3rpr.cusps.cusp_count`).
     """
-    legend = flag("legend", legend)
+    legend, reuse = flag("legend", legend), flag("reuse", reuse)
     ax = check_axes(ax)
     m = check_manipulator(m)
     c = finite_scalar("rho1_sq", rho1_sq)
     s1 = s1_slice(m, c, n)
     s2 = s2_slice(m, c, n)
-    ax.plot(s2[:, 0], s2[:, 1], color=S2_COLOR, lw=1.8, label="$S_2$")
-    ax.plot(s1[:, 0], s1[:, 1], color=S1_COLOR, lw=1.8, label="$S_1$")
     cusps = slice_cusps(m, c)
+    curves = [
+        ("slice s2", s2, {"color": S2_COLOR, "lw": 1.8, "label": "$S_2$"}),
+        ("slice s1", s1, {"color": S1_COLOR, "lw": 1.8, "label": "$S_1$"}),
+    ]
     if len(cusps):
-        ax.plot(cusps[:, 1], cusps[:, 2], "o", color=CUSP_COLOR, ms=5, zorder=5, label="cusps")
+        style = {"ls": "", "marker": "o", "color": CUSP_COLOR, "ms": 5, "zorder": 5, "label": "cusps"}
+        curves.append(("slice cusps", cusps[:, 1:], style))
+    elif reuse:
+        for artist in drawn_with_gid(ax, "slice cusps"):
+            artist.remove()
+    for gid, points, style in curves:
+        found = drawn_with_gid(ax, gid) if reuse else []
+        if found:
+            found[0].set_data(points[:, 0], points[:, 1])
+        else:
+            ax.plot(points[:, 0], points[:, 1], gid=gid, **style)
     nice_axes(ax, r"$\rho_2^2$", r"$\rho_3^2$")
     if legend:
         ax.legend(loc="upper right", fontsize=8, framealpha=0.9)

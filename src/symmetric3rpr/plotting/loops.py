@@ -15,7 +15,16 @@ from ..loops import LoopSolutions, example_loop, loop_solutions
 from ..planning import PathPlan
 from .animation import check_frames, fit_to_poses
 from .draw import draw_manipulator, draw_slice, move_manipulator
-from .style import CONTENT_WIDTH_PX, GLIDE_COLOR, PLATFORM_COLOR, S1_COLOR, WIDTH, check_axes, new_figure
+from .style import (
+    CONTENT_WIDTH_PX,
+    GLIDE_COLOR,
+    PLATFORM_COLOR,
+    S1_COLOR,
+    WIDTH,
+    check_axes,
+    drawn_with_gid,
+    new_figure,
+)
 
 __all__ = ["draw_cusp_loop", "draw_loop_solutions", "draw_loop_margins", "fig_cusp_loop", "animate_cusp_loop"]
 
@@ -32,20 +41,29 @@ def _loop_and_solutions(plan):
     return plan, loop_solutions(plan)
 
 
-def _loop_arrows(ax, points, color, fractions=(0.3, 0.55, 0.8)):
-    """Arrows along a polyline at the given fractions of its samples (the direction of travel)."""
-    for f in fractions:
-        i = max(1, int(f * (len(points) - 1)))
+def _loop_arrows(ax, points, color, fractions=(0.3, 0.55, 0.8), reuse=False):
+    """Arrows along a polyline at the given fractions of its samples (the direction of travel);
+    with ``reuse``, those a previous call drew (gid ``"loop direction"``) moved there."""
+    at = [max(1, int(f * (len(points) - 1))) for f in fractions]
+    old = drawn_with_gid(ax, "loop direction") if reuse else []
+    if len(old) == len(at):
+        for arrow, i in zip(old, at, strict=True):
+            arrow.xy, arrow.xyann = points[i], points[i - 1]
+        return
+    for arrow in old:
+        arrow.remove()
+    for i in at:
         ax.annotate(
             "",
             xy=points[i],
             xytext=points[i - 1],
             arrowprops={"arrowstyle": "-|>", "color": color, "lw": 1.2, "mutation_scale": 13},
             zorder=8,
+            gid="loop direction",
         )
 
 
-def draw_cusp_loop(ax, plan, solutions=None, *, pad=0.35, fontsize=9):
+def draw_cusp_loop(ax, plan, solutions=None, *, pad=0.35, fontsize=9, reuse=False):
     r"""Draw the slice :math:`\rho_1^2 = c` of a loop with the loop about its cusp (Section IV).
 
     :math:`S_1` (blue) and :math:`S_2` (red) cut at :math:`\rho_1^2 = c` in the
@@ -64,28 +82,61 @@ def draw_cusp_loop(ax, plan, solutions=None, *, pad=0.35, fontsize=9):
     pad : float
         Margin about the loop, as a fraction of its size.
     fontsize : float
+    reuse : bool
+        Give the slice, the loop and its marks that a previous call drew on ``ax`` (found by their
+        gids) the new loop's data instead of making new artists: the same picture, sooner (the
+        path explorer's loops; ``fontsize`` is the first call's).
 
     Returns
     -------
     matplotlib.lines.Line2D
         The loop (its data is ``plan.rho_sq[:, 1:]``).
     """
+    reuse = flag("reuse", reuse)
     ax = check_axes(ax)
     sols = loop_solutions(plan) if solutions is None else solutions
     c = float(plan.rho_sq[0, 0])
-    draw_slice(ax, plan.manipulator, c, legend=False)
+    draw_slice(ax, plan.manipulator, c, legend=False, reuse=reuse)
     pts = plan.rho_sq[:, 1:]
-    (line,) = ax.plot(pts[:, 0], pts[:, 1], color="k", lw=1.4, zorder=7, gid="loop", label="loop")
-    _loop_arrows(ax, pts, "k")
-    ax.plot(*pts[0], "s", color=GLIDE_COLOR, ms=7, zorder=9, gid="start")
+    found = [drawn_with_gid(ax, gid) for gid in ("loop", "start")] if reuse else []
+    if found and all(found):
+        line, start = found[0][0], found[1][0]
+        line.set_data(pts[:, 0], pts[:, 1])
+        start.set_data([pts[0, 0]], [pts[0, 1]])
+    else:
+        (line,) = ax.plot(pts[:, 0], pts[:, 1], color="k", lw=1.4, zorder=7, gid="loop", label="loop")
+        ax.plot(*pts[0], "s", color=GLIDE_COLOR, ms=7, zorder=9, gid="start")
+    _loop_arrows(ax, pts, "k", reuse=reuse)
     lo, hi = pts.min(axis=0), pts.max(axis=0)
     size = float(np.max(hi - lo))
+    _name_crossings(ax, plan, pts, sols.crossings[:2], size, fontsize, reuse)
+    ax.set_xlim(lo[0] - pad * size, hi[0] + pad * size)
+    ax.set_ylim(lo[1] - pad * size, hi[1] + pad * size)
+    ax.set_aspect("equal", adjustable="box")
+    return line
+
+
+def _name_crossings(ax, plan, pts, crossings, size, fontsize, reuse):
+    """The points where the loop crosses S1, each named by the arc of C it crosses (with ``reuse``,
+    the marks and names a previous call drew moved there if there are as many)."""
     names = (plan.start_label, plan.goal_label)
-    ends = [0.5 * (pts[i] + pts[i + 1]) for i in sols.crossings[:2]]
+    ends = [0.5 * (pts[i] + pts[i + 1]) for i in crossings]
+    marks = drawn_with_gid(ax, "crossing") if reuse else []
+    texts = drawn_with_gid(ax, "crossing name") if reuse else []
+    if len(marks) != len(ends) or len(texts) != len(ends):
+        for artist in marks + texts:
+            artist.remove()
+        marks, texts = [], []
     for k, q in enumerate(ends):
-        ax.plot(*q, "o", ms=5, mfc="white", mec=S1_COLOR, zorder=9)
         left = q[0] <= max(e[0] for e in ends) and len(ends) == 2 and q[0] < ends[1 - k][0]
         t = q + np.array([-0.06 if left else 0.06, -0.06]) * size
+        if marks:
+            marks[k].set_data([q[0]], [q[1]])
+            texts[k].set_position(t)
+            texts[k].set_text(f"arc {names[k]}")
+            texts[k].set_horizontalalignment("right" if left else "left")
+            continue
+        ax.plot(*q, "o", ms=5, mfc="white", mec=S1_COLOR, zorder=9, gid="crossing")
         ax.text(
             t[0],
             t[1],
@@ -96,11 +147,8 @@ def draw_cusp_loop(ax, plan, solutions=None, *, pad=0.35, fontsize=9):
             va="top",
             zorder=9,
             bbox={"fc": "white", "ec": "none", "pad": 0.5, "alpha": 0.8},
+            gid="crossing name",
         )
-    ax.set_xlim(lo[0] - pad * size, hi[0] + pad * size)
-    ax.set_ylim(lo[1] - pad * size, hi[1] + pad * size)
-    ax.set_aspect("equal", adjustable="box")
-    return line
 
 
 def _along(solutions):

@@ -395,13 +395,13 @@ class PathExplorer(Explorer):
 
     def _draw_static(self, plan):
         """The panels that stay while the frames play. A plan after a plan of the same kind (with or
-        without a stroke) gives the curves, labels and lines already drawn its data (``reuse`` of
-        the plotting functions: the same picture as drawn anew, ``tests/test_widgets_path.py``);
-        otherwise, and for a loop, the panels are cleared and drawn."""
+        without a stroke; a loop after a loop) gives the curves, labels and lines already drawn its
+        data (``reuse`` of the plotting functions: the same picture as drawn anew,
+        ``tests/test_widgets_path.py``); otherwise the panels are cleared and drawn."""
         m = self.manipulator
         ax_pose, ax_plane, ax_dist = self.axes
         kind = "loop" if self.solutions is not None else ("stroke" if plan.limits is not None else "plan")
-        reuse = kind == self._static_kind and kind != "loop"
+        reuse = kind == self._static_kind
         if not reuse:
             self._clear()
         self._static_kind = kind
@@ -412,7 +412,7 @@ class PathExplorer(Explorer):
             self._plane_points = plan.delta
             changes = np.flatnonzero(np.diff(plan.phase))
         else:
-            _draw_loop_in_slice(ax_plane, plan, self.solutions)
+            _draw_loop_in_slice(ax_plane, plan, self.solutions, reuse)
             self._plane_points = plan.rho_sq[:, 1:]
             changes = self.solutions.crossings  # where the loop crosses S1
         ax_plane.set_aspect("equal", adjustable="box")
@@ -682,9 +682,9 @@ def _no_path_in_stroke(m, start, goal, limits, top, least):
     return f"{text}. {why}", float(needed)
 
 
-def _draw_loop_in_slice(ax, plan, solutions):
+def _draw_loop_in_slice(ax, plan, solutions, reuse=False):
     """The slice of the loop with the loop about its cusp (Section IV)."""
-    plotting.draw_cusp_loop(ax, plan, solutions)
+    plotting.draw_cusp_loop(ax, plan, solutions, reuse=reuse)
     ax.set_xlabel("ρ2²")
     ax.set_ylabel("ρ3²")
     ax.set_title(
