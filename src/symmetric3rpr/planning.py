@@ -20,7 +20,9 @@ and :math:`g^2 = (\nu - 4(\delta_2 + \delta_3))/12 - r^2` (from (4)-(8)). So the
 plane path is chosen first, :math:`(\psi, r)` is continued along it by Newton's
 method on :math:`\Phi(\psi, r) = (\delta_2, \delta_3)` (equations (7)-(8)) in
 small steps, and then :math:`\nu` is chosen so that :math:`g \ge` ``margin``
-along all of it.
+at all of its samples (between two samples the straight joint segment is verified to keep
+:math:`\det J` of one sign, :func:`~symmetric3rpr.segments.verify_segments`, not to keep
+:math:`|g| \ge` ``margin``).
 
 Routing in the plane uses two facts about :math:`C` (an affine image of a
 deltoid): it is star-shaped about the centroid :math:`o` of its cusps, so the
@@ -126,7 +128,9 @@ class PathPlan:
     aspect : int
         The common aspect (sign of :math:`\det J`) of start and goal.
     margin : float
-        The lower bound asked for :math:`|g|` at the working level.
+        The lower bound asked for :math:`|g|` at the working level, held at its samples (between
+        them only :math:`\det J \ne 0` is verified; far out in :math:`r` on thin triangles a
+        straight joint segment can dip below it).
     min_abs_det : float
         :math:`\min |\det J|` along the path: over the samples and the sub-steps with which
         :func:`~symmetric3rpr.segments.verify_segments` followed every segment between them (each
@@ -454,7 +458,7 @@ def plan_path(m, start, goal, *, margin=None, nu=None, max_step=None, limits=Non
         (0.1 for the paper's example).
     nu : float, optional
         The working level. By default the least level at which :math:`|g| \ge`
-        ``margin`` along the plane path, or the start's or goal's :math:`\nu` if
+        ``margin`` at every sample of the plane path, or the start's or goal's :math:`\nu` if
         higher. The paper's example uses :math:`\nu = 8`.
     max_step : float, optional
         Largest change of :math:`r` or :math:`g` between samples; :math:`\psi` changes by at
