@@ -398,13 +398,22 @@ The cells between the near-edge half of :math:`S_2` and the edge (module docstri
 (tests/test_cells.py measures the law): under ``RESOLUTION`` (:math:`10^{-18}`) of the
 triangle's area :math:`1.5\,b^4` for :math:`|\varepsilon| \le 4\times10^{-13}`."""
 
-EDGE_RESOLVED = 1e-4
-r"""Sections of relative distance from :math:`10^{-4}` to :func:`edge_level` are resolved in double precision.
+EDGE_WINDOW = 1e-4
+r"""Sections within this (relative) of :func:`edge_level` have their meets with the boundary joined to their own scale.
+
+Those of the family :math:`d = 0`, :math:`h = \pm b` and the geometries next to it, from
+``EDGE_RESOLVED`` on (:func:`symmetric3rpr.cells.section_cells`, module docstring there); at
+``EDGE_WINDOW`` and beyond, the ordinary tolerances resolve them."""
+
+EDGE_RESOLVED = 2e-5
+r"""Sections of relative distance from :math:`2\times10^{-5}` to :func:`edge_level` are resolved in double precision.
 
 Closer (but farther than ``NEAR_EDGE``) an arc end of :math:`S_1` lies within about
 :math:`|\varepsilon|^3/4` of the drawing from the tip of :math:`S_2` where it touches a line
-:math:`\rho_i^2 = 0` next to a corner (:math:`2.5\times10^{-13}` at :math:`10^{-4}`), which
-double precision does not order: :func:`symmetric3rpr.cells.section_cells` refuses them."""
+:math:`\rho_i^2 = 0` next to a corner (:math:`2\times10^{-15}` at :math:`2\times10^{-5}`, ten
+roundings of the drawing), which double precision does not order:
+:func:`symmetric3rpr.cells.section_cells` refuses them (the levels down to
+:math:`1.2\times10^{-5}` were resolved, :math:`10^{-5}` was not)."""
 
 
 _ROUNDINGS = 16.0 * np.finfo(float).eps  # a few roundings of 4 (a2^2 + a3^2)
@@ -1218,7 +1227,7 @@ def _near_zero_extrema(dist, f, s, step, big, change):
     return zeros, lines
 
 
-def _line_meets(branch, b, segments, size, n=720, ends=False):
+def _line_meets(branch, b, segments, size, n=720, ends=False, apart=1e-9):
     r"""Where a closed branch meets the segments ``(e, p, q)`` (edges of the domain): crossings.
 
     The zeros of the signed distance from the branch to each line through ``p`` and ``q``,
@@ -1295,7 +1304,7 @@ def _line_meets(branch, b, segments, size, n=720, ends=False):
             x = float(wrap_into(branch.lo, branch.period, 0.5 * (group[0] + group[-1])))
             point = branch.func(np.array([x]))[0]
             u = float(np.dot(point - p, q - p) / (length[j] * length[j]))
-            if 1e-9 < u < 1.0 - 1e-9 or (ends and -1e-9 <= u <= 1.0 + 1e-9):
+            if apart < u < 1.0 - apart or (ends and -1e-9 <= u <= 1.0 + 1e-9):
                 out.append(((b, x), (e, min(max(u, 0.0), 1.0)), point))
     return out
 
@@ -1323,7 +1332,7 @@ def _ends_on_lines(branches, segments, tol):
     return out
 
 
-def with_domain(branches, exact, half_planes, fallback, by_point=False):
+def with_domain(branches, exact, half_planes, fallback, by_point=False, join=None):
     r"""The curves with the boundary of the window's part of the joint space added as branches.
 
     The window is the box around the curves (a coarse sampling; ``fallback`` points if there
@@ -1350,6 +1359,9 @@ def with_domain(branches, exact, half_planes, fallback, by_point=False):
     box = np.array([[lo[0], lo[1]], [hi[0], lo[1]], [hi[0], hi[1]], [lo[0], hi[1]]])
     polygon = _clip(box, half_planes)
     size = float(np.hypot(*(hi - lo)))
+    # meets within tol of each other (and within same of their curve's period) are one vertex:
+    # 1e-7 of the window's size, or as given (next to the edge level, cells module docstring)
+    tol, same = (1e-7 * size, 1e-7) if join is None else join
     n = len(branches)
     links, crossings, meets, segments = list(exact[0]), list(exact[1]), [], []
     out = list(branches)
@@ -1365,14 +1377,14 @@ def with_domain(branches, exact, half_planes, fallback, by_point=False):
             segments.append((n + i, p, q))
     for b, br in enumerate(branches):
         if br.closed and segments:
-            meets += _line_meets(br, b, segments, size, ends=by_point)
+            meets += _line_meets(br, b, segments, size, ends=by_point, apart=min(1e-9, 1e-2 * same))
     if by_point and segments:
-        meets += _ends_on_lines(branches, segments, 1e-7 * size)
-    links, crossings = _joined(branches, links, crossings, meets, 1e-7 * size, by_point, out[n:])
+        meets += _ends_on_lines(branches, segments, tol)
+    links, crossings = _joined(branches, links, crossings, meets, tol, by_point, out[n:], same)
     return out, (links, crossings), polygon
 
 
-def _joined(branches, links, crossings, meets, tol, by_point=False, domain=()):
+def _joined(branches, links, crossings, meets, tol, by_point=False, domain=(), same_point=1e-7):
     r"""The meets of the curves with the boundary added to the vertices, one vertex per point.
 
     A meet within ``tol`` of a vertex already there, at the same point of its curve (within
@@ -1415,7 +1427,7 @@ def _joined(branches, links, crossings, meets, tol, by_point=False, domain=()):
         gap = abs(w[1] - s)
         if branches[b].closed:
             gap = abs(np.mod(gap + branches[b].period / 2, branches[b].period) - branches[b].period / 2)
-        return gap <= 1e-7 * branches[b].period
+        return gap <= same_point * branches[b].period
 
     for (b, s), (e, u), point in meets:
         near = next(

@@ -233,6 +233,7 @@ import numpy as np
 from ._arrangement import arrangement, face_point, segment_table
 from ._cell_curves import (
     EDGE_RESOLVED,
+    EDGE_WINDOW,
     NEAR_EDGE,
     edge_level,
     near_edge_level,
@@ -975,13 +976,17 @@ def section_cells(m, nu, by_labels=True):
     if k <= 0:
         raise ValueError(f"nu must be positive: the section nu = {k:g} has no cells to speak of")
     k = level("nu", nu, LEVELS[1], length_scale(m), "length_scale(m)")
-    edge = edge_level(m, EDGE_RESOLVED)  # d = 0, h = +-b, or within EDGE_RESOLVED of it
+    edge = edge_level(m, EDGE_WINDOW)  # d = 0, h = +-b, or within EDGE_WINDOW of it
+    cells = None
     if (
         edge is not None
-        and abs(k - edge) < EDGE_RESOLVED * edge * (1.0 - 1e-9)
+        and abs(k - edge) < EDGE_WINDOW * edge * (1.0 - 1e-9)
         and not (edge_level(m) is not None and near_edge_level(edge, k))
     ):
-        _refuse_next_to_the_edge_level(m, k, edge, by_labels)
+        cells = _next_to_the_edge_level(m, k, edge, by_labels)
+        if cells is None:
+            _refuse_next_to_the_edge_level(m, k, edge, by_labels)
+        return cells
     cells = _section_or_none(m, k, by_labels)
     if cells is None:
         low = float(lowest_nu(m))  # the section that is one point
@@ -1003,32 +1008,74 @@ def _section_or_none(m, k, by_labels):
     return cells
 
 
-def _refuse_next_to_the_edge_level(m, k, edge, by_labels):
-    r"""ValueError: a section within ``EDGE_RESOLVED`` of :func:`edge_level` but not taken as it.
+_EDGE_JOINS = (2.0, 1.75)  # the meets within |eps|^p (relative) are one vertex, next to the edge level
 
-    There the cells next to the corners of the triangle are not resolved in double precision
-    (module docstring); from :math:`5\times10^{-5}` down (without the labels' cuts) they were
-    once returned wrong (two cells of no solution joined through the layer under :math:`S_2`), and so were those of
-    geometries within :math:`10^{-6}` of :math:`d = 0`, :math:`h = b`. The nearest of the
-    levels :math:`\nu_0(1 \pm \texttt{NEAR\_EDGE}/2)` (for :math:`d = 0`, :math:`h = \pm b`
-    exactly), :math:`\nu_0(1 \pm 2\,\texttt{EDGE\_RESOLVED})` and :math:`\nu_0(1 \pm 10^{-2})`
-    whose cells are resolved is named.
+
+def _next_to_the_edge_level(m, k, edge, by_labels):
+    r"""The cells of a section within ``EDGE_WINDOW`` of :func:`edge_level` (not taken as it), or None.
+
+    Resolved from ``EDGE_RESOLVED`` of it on, for the family :math:`d = 0`, :math:`h = \pm b` and
+    the geometries whose :math:`4(a_2^2 + a_3^2)` varies by at most a fifth of ``EDGE_RESOLVED``
+    (module docstring): the meets of the curves with the boundary within
+    :math:`|\varepsilon|^p k` of each other (and within :math:`|\varepsilon|^p` of their curve's
+    period) are one vertex, :math:`p = 2`, else 1.75 (:func:`with_domain`). That is far below
+    the ordinary :math:`10^{-7}` of the drawing, which joins the crossings of :math:`C` with
+    the edge and with the middle pass of :math:`S_2` (:math:`|\varepsilon|^{3/2}/2` apart) and
+    keeps no touching point of :math:`S_2` nearer a corner than :math:`10^{-9}` of the edge
+    (about :math:`\varepsilon^2/2` here), and far above the :math:`|\varepsilon|^3/4` between an
+    arc end of :math:`S_1` and the touching point next to it, which are one vertex.
     """
-    factors = ([NEAR_EDGE / 2.0] if edge_level(m) is not None else []) + [2.0 * EDGE_RESOLVED, 1e-2]
+    eps = abs(k / edge - 1.0)
+    if eps < EDGE_RESOLVED * (1.0 - 1e-9) or edge_level(m, 0.2 * EDGE_RESOLVED) is None:
+        return None
+    for p in _EDGE_JOINS:
+        join = eps**p
+        cells = _resolved_or_none(
+            lambda x, j=join: _section_cells_at(m, x, by_labels, join=(j * x, j)), k, by_labels
+        )
+        if cells is not None:
+            return cells
+    return None
+
+
+def _refuse_next_to_the_edge_level(m, k, edge, by_labels):
+    r"""ValueError: a section within ``EDGE_WINDOW`` of :func:`edge_level` whose cells are not resolved.
+
+    Below ``EDGE_RESOLVED`` (or within ``EDGE_WINDOW`` for a geometry whose
+    :math:`4(a_2^2 + a_3^2)` varies by more than a fifth of ``EDGE_RESOLVED``) the cells next to
+    the corners of the triangle are not resolved in double precision (module docstring); with
+    the ordinary tolerances, from :math:`7\times10^{-5}` down they were once returned wrong
+    (two cells of no solution joined through the layer under :math:`S_2`, or the piece of it
+    between the crossings of :math:`C` lost), and so were those of geometries within
+    :math:`10^{-6}` of :math:`d = 0`, :math:`h = b`. The nearest of the levels
+    :math:`\nu_0(1 \pm \texttt{NEAR\_EDGE}/2)` (for :math:`d = 0`, :math:`h = \pm b`
+    exactly), :math:`\nu_0(1 \pm 2\,\texttt{EDGE\_RESOLVED})` (where resolved),
+    :math:`\nu_0(1 \pm 2\,\texttt{EDGE\_WINDOW})` and :math:`\nu_0(1 \pm 10^{-2})` whose cells
+    are resolved is named.
+    """
+    factors = ([NEAR_EDGE / 2.0] if edge_level(m) is not None else []) + [2.0 * EDGE_RESOLVED]
+    factors += [2.0 * EDGE_WINDOW, 1e-2]
     tries = [edge * (1.0 + sign * f) for f in factors for sign in (1.0, -1.0)]
     tries.sort(key=lambda t: abs(t - k))
-    works = next((t for t in tries if _section_or_none(m, t, by_labels) is not None), None)
-    advice = f"; the nearest level that works is nu = {works!r}" if works is not None else ""
+
+    def works(t):
+        if abs(t / edge - 1.0) < EDGE_WINDOW and not near_edge_level(edge, t):
+            return _next_to_the_edge_level(m, t, edge, by_labels) is not None
+        return _section_or_none(m, t, by_labels) is not None
+
+    found = next((t for t in tries if works(t)), None)
+    advice = f"; the nearest level that works is nu = {found!r}" if found is not None else ""
+    floor = EDGE_RESOLVED if edge_level(m, 0.2 * EDGE_RESOLVED) is not None else EDGE_WINDOW
     raise ValueError(
         f"nu = {k!r} is too close to the degenerate section nu = {edge!r} (4 b^2, where half of S2 is, "
-        f"or nearly is, the edge rho1^2 = 0): within {EDGE_RESOLVED:g} of it (relative), but for "
+        f"or nearly is, the edge rho1^2 = 0): within {floor:g} of it (relative), but for "
         f"{NEAR_EDGE:g} of it when d = 0, h = +-b, the cells next to the corners of the triangle (an arc "
         f"end of S1 within about |nu / {edge!r} - 1|^3 / 4 of the drawing from a point where S2 touches "
         f"the boundary) could not be determined{advice}"
     )
 
 
-def _section_cells_at(m, k, by_labels, by_point=False):
+def _section_cells_at(m, k, by_labels, by_point=False, join=None):
     """:func:`section_cells` without the check that they are resolved (``by_point``: of :func:`with_domain`)."""
     branches, exact = section_curves(m, k, by_labels)
 
@@ -1054,7 +1101,7 @@ def _section_cells_at(m, k, by_labels, by_point=False):
         ]
     # rho_1^2 = (k - 4 (delta2 + delta3)) / 3 and rho_i^2 = rho_1^2 + 4 delta_i nonnegative
     planes = [((-4.0 / 3, -4.0 / 3), k / 3), ((8.0 / 3, -4.0 / 3), k / 3), ((-4.0 / 3, 8.0 / 3), k / 3)]
-    branches, exact, polygon = with_domain(branches, exact, planes, triangle, by_point)
+    branches, exact, polygon = with_domain(branches, exact, planes, triangle, by_point, join)
     return _cells(m, branches, to_joint, exact, polygon)
 
 
