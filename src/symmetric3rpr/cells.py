@@ -1008,7 +1008,17 @@ def _section_or_none(m, k, by_labels):
     return cells
 
 
-_EDGE_JOINS = (2.0, 1.75)  # the meets within |eps|^p (relative) are one vertex, next to the edge level
+def _edge_joins(eps):
+    r"""The tolerances (relative to the level) within which meets are one vertex next to the edge level.
+
+    Between the :math:`|\varepsilon|^3/4` that separates an arc end of :math:`S_1` from the
+    touching point of :math:`S_2` next to it (one vertex) and the :math:`|\varepsilon|^{3/2}/2`
+    times :math:`b^2 = k/4` between the crossings of :math:`C` with the edge and with the middle
+    pass of :math:`S_2` (kept apart): :math:`\varepsilon^2`, else a quarter of the latter,
+    :math:`|\varepsilon|^{3/2}/32` (where the first leaves apart meets next to a corner that
+    are one vertex).
+    """
+    return (eps * eps, eps**1.5 / 32.0)
 
 
 def _next_to_the_edge_level(m, k, edge, by_labels):
@@ -1016,22 +1026,19 @@ def _next_to_the_edge_level(m, k, edge, by_labels):
 
     Resolved from ``EDGE_RESOLVED`` of it on, for the family :math:`d = 0`, :math:`h = \pm b` and
     the geometries whose :math:`4(a_2^2 + a_3^2)` varies by at most a fifth of ``EDGE_RESOLVED``
-    (module docstring): the meets of the curves with the boundary within
-    :math:`|\varepsilon|^p k` of each other (and within :math:`|\varepsilon|^p` of their curve's
-    period) are one vertex, :math:`p = 2`, else 1.75 (:func:`with_domain`). That is far below
-    the ordinary :math:`10^{-7}` of the drawing, which joins the crossings of :math:`C` with
-    the edge and with the middle pass of :math:`S_2` (:math:`|\varepsilon|^{3/2}/2` apart) and
-    keeps no touching point of :math:`S_2` nearer a corner than :math:`10^{-9}` of the edge
-    (about :math:`\varepsilon^2/2` here), and far above the :math:`|\varepsilon|^3/4` between an
-    arc end of :math:`S_1` and the touching point next to it, which are one vertex.
+    (module docstring): the meets of the curves with the boundary within :math:`qk` of each
+    other (and within :math:`q` of their curve's period) are one vertex (:func:`with_domain`),
+    :math:`q` of :func:`_edge_joins`. The ordinary :math:`10^{-7}` of the drawing joins the
+    crossings of :math:`C` with the edge and with the middle pass of :math:`S_2`, and no touching
+    point of :math:`S_2` is kept nearer a corner than :math:`10^{-9}` of the edge (the one next to
+    each corner is about :math:`\varepsilon^2 b^2` from it).
     """
     eps = abs(k / edge - 1.0)
     if eps < EDGE_RESOLVED * (1.0 - 1e-9) or edge_level(m, 0.2 * EDGE_RESOLVED) is None:
         return None
-    for p in _EDGE_JOINS:
-        join = eps**p
+    for q in _edge_joins(eps):
         cells = _resolved_or_none(
-            lambda x, j=join: _section_cells_at(m, x, by_labels, join=(j * x, j)), k, by_labels
+            lambda x, q=q: _section_cells_at(m, x, by_labels, join=(q * x, q)), k, by_labels
         )
         if cells is not None:
             return cells
@@ -1068,10 +1075,10 @@ def _refuse_next_to_the_edge_level(m, k, edge, by_labels):
     floor = EDGE_RESOLVED if edge_level(m, 0.2 * EDGE_RESOLVED) is not None else EDGE_WINDOW
     raise ValueError(
         f"nu = {k!r} is too close to the degenerate section nu = {edge!r} (4 b^2, where half of S2 is, "
-        f"or nearly is, the edge rho1^2 = 0): within {floor:g} of it (relative), but for "
-        f"{NEAR_EDGE:g} of it when d = 0, h = +-b, the cells next to the corners of the triangle (an arc "
-        f"end of S1 within about |nu / {edge!r} - 1|^3 / 4 of the drawing from a point where S2 touches "
-        f"the boundary) could not be determined{advice}"
+        f"or nearly is, the edge rho1^2 = 0): the cells next to the corners of the triangle (an arc end "
+        f"of S1 within about |nu / {edge!r} - 1|^3 / 4 of the drawing from a point where S2 touches the "
+        f"boundary) could not be determined; within {EDGE_WINDOW:g} of it (relative) they are resolved "
+        f"from {floor:g} of it on at best, and within {NEAR_EDGE:g} of it when d = 0, h = +-b{advice}"
     )
 
 
