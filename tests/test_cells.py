@@ -1,5 +1,7 @@
 """Tests of symmetric3rpr.cells: the count of solutions and the cells of slices and sections."""
 
+import itertools
+
 import mpmath
 import numpy as np
 import pytest
@@ -565,13 +567,34 @@ def test_the_example_section_nu_4(example):
 def test_the_sections_next_to_nu_4_of_geometries_next_to_the_example_are_refused(geometry, rel):
     """Next to d = 0, h = b, S2 nearly runs along the edge next to nu = 4: once 7 cells came back,
     the cell under S2 joined to the two cells of no solution at the corners (the example at
-    these levels has nine, tests above). Within EDGE_RESOLVED of the mean of 4 (a2^2 + a3^2) they
+    these levels has nine, tests above). Below EDGE_RESOLVED of the mean of 4 (a2^2 + a3^2) they
     are refused, naming a level that works (checked by _check_or_refused)."""
     m = Manipulator(*geometry)
+    assert abs(rel) < _cell_curves.EDGE_RESOLVED
     for by in (True, False):
         with pytest.raises(ValueError, match="too close to the degenerate section"):
             section_cells(m, 4.0 * (1.0 + rel), by_labels=by)
     _check_or_refused(m, section_cells, 4.0 * (1.0 + rel), _section_joint, "nu")
+
+
+@pytest.mark.parametrize("geometry", [(1.0, 1e-12, 1.0), (1.0, 1e-6, 1.0)])
+@pytest.mark.parametrize("rel", [5e-5, -5e-5, 3e-5, -3e-5])
+def test_the_sections_next_to_nu_4_of_geometries_next_to_the_example_resolved(geometry, rel):
+    """Issue 22: from EDGE_RESOLVED of their nu0 on, the geometries next to the family (their
+    4 (a2^2 + a3^2) within a fifth of EDGE_RESOLVED of its mean) are resolved as the example:
+    every check of the harness, the regions of the layer along the edge each one cell's
+    (_layer_regions_hold_cells: the cell under the middle pass of S2 and the one between the
+    passes are there, not joined to the corners' cells), and the cells of the example at the
+    same level (counts, labels; the small cells' areas within the change of the geometry)."""
+    m = Manipulator(*geometry)
+    k = _cell_curves.edge_level(m, 1e-4) * (1.0 + rel)
+    for by in (True, False):
+        _check_level(m, section_cells, k, _section_joint, by)
+        cells = section_cells(m, k, by_labels=by)
+        twin = section_cells(Manipulator(1.0, 0.0, 1.0), 4.0 * (1.0 + rel), by_labels=by)
+        assert _cells_of(cells) == _cells_of(twin)
+        if not by:
+            assert _layer_regions_hold_cells(m, k, rel, cells) == []
 
 
 # the family d = 0, h = +-b (the example, scaled, mirrored), whose section nu0 = 4 b^2 has half of
@@ -604,15 +627,28 @@ def test_the_sections_next_to_nu_4_taken_as_nu_4(geometry, rel):
         assert sorted(c.area for c in cells) == pytest.approx(sorted(c.area for c in at), abs=1e-11 * total)
 
 
-@pytest.mark.parametrize("geometry", _EDGE_FAMILY)
-@pytest.mark.parametrize("rel", [1e-3, -1e-3, 3e-4, -3e-4, 1e-4, -1e-4])
+_WINDOW_RELS = [1e-3, -1e-3, 3e-4, -3e-4, 1e-4, -1e-4, 5e-5, -5e-5, 2e-5, -2e-5]
+
+
+@pytest.mark.parametrize(
+    "geometry, rel",
+    [(g, rel) for g in _EDGE_FAMILY for rel in _WINDOW_RELS]
+    + [(g, rel) for g in [(1e-3, 0.0, 1e-3), (1e3, 0.0, -1e3)] for rel in (1e-4, 2e-5, -2e-5)],
+)
 def test_the_sections_next_to_nu_4_resolved(geometry, rel):
-    """From EDGE_RESOLVED (1e-4, relative) of nu0 = 4 b^2 on the cells are resolved in double
-    precision: every check of the harness (the raster included), the same cells as at 1e-3 on the
-    same side (counts, labels, how many neighbours and whether on the boundary), and the cells
-    that nu0 does not have (between the near-edge half of S2 and the edge, the smallest) of
-    total area under 3 |rel|^1.5 b^4: the law by which NEAR_EDGE drops them (3 NEAR_EDGE^1.5 is
-    under RESOLUTION of the triangle, 1.5 b^4)."""
+    """From EDGE_RESOLVED (2e-5, relative) of nu0 = 4 b^2 on the cells are resolved in double
+    precision (below EDGE_WINDOW, 1e-4, with the meets joined to the level's own scale): every
+    check of the harness (the raster included), the same cells as at 1e-3 on the same side
+    (counts, labels, how many neighbours and whether on the boundary), and the cells that nu0
+    does not have (between the near-edge half of S2 and the edge, the smallest) of total area
+    under 3 |rel|^1.5 b^4: the law by which NEAR_EDGE drops them (3 NEAR_EDGE^1.5 is under
+    RESOLUTION of the triangle, 1.5 b^4). Without the labels' cuts, the regions of a raster of
+    the layer along the edge, in rho1^2 itself, each hold one cell's sample, of their count and
+    area (_layer_regions_hold_cells: where the cells came back wrong before, the one under the
+    middle pass was joined to the corners' cells and its region held none); the one under the
+    middle pass has 0.43 rel^2 b^4 (0.40 to 0.46), the one between the passes 2.5 |rel|^1.5 b^4
+    above nu0, 2.8 below (2.4 to 2.9; the module docstring's figures); and for d = 0 the mirror
+    delta2 <-> delta3 maps the cells onto one another (counts, labels 2 and 3 exchanged, areas)."""
     m = Manipulator(*geometry)
     k0 = 4.0 * m.b**2
     assert 3.0 * _cell_curves.NEAR_EDGE**1.5 < RESOLUTION * 1.5
@@ -632,21 +668,104 @@ def test_the_sections_next_to_nu_4_resolved(geometry, rel):
         extra = sorted(cells, key=lambda c: c.area)[: len(cells) - len(at)]
         assert _cells_of(sorted(cells, key=lambda c: c.area)[len(extra) :]) == at
         assert sum(c.area for c in extra) < 3.0 * abs(rel) ** 1.5 * m.b**4
+        assert any(
+            _mirrored(cells, dict(zip((1, 2, 3), p, strict=True))) for p in itertools.permutations((1, 2, 3))
+        )
+        if not by:
+            assert _layer_regions_hold_cells(m, k0 * (1.0 + rel), rel, cells) == []
+            under = [c for c in extra if c.count == 0]
+            between = [c for c in extra if c.count == 2]
+            assert len(under) == len(between) == 1
+            assert 0.40 < under[0].area / (rel * rel * m.b**4) < 0.46
+            assert 2.4 < between[0].area / (abs(rel) ** 1.5 * m.b**4) < 2.9
 
 
-@pytest.mark.parametrize(
-    "rel", [1e-5, -1e-5, 3e-5, -5e-5, 1e-6, -1e-6, 1e-8, -1e-8, 1e-10, -1e-10, 1e-12, -1e-12]
-)
-def test_the_sections_next_to_nu_4_not_resolved_are_refused(example, rel):
-    """Between NEAR_EDGE and EDGE_RESOLVED of nu = 4 the cells next to the corners are not
-    resolved in double precision (cells module docstring, not handled): refused, with and without
-    the labels' cuts (from 5e-5 down, without them, two cells of no solution were once returned
-    joined through the layer under S2), the message naming a level whose cells are resolved
-    (checked by _check_or_refused)."""
-    for by in (True, False):
-        with pytest.raises(ValueError, match="too close to the degenerate section nu = 4.0"):
-            section_cells(example, 4.0 * (1.0 + rel), by_labels=by)
-    _check_or_refused(example, section_cells, 4.0 * (1.0 + rel), _section_joint, "nu")
+def _mirrored(cells, swap):
+    """Whether the mirror delta2 <-> delta3 (the arc labels permuted by ``swap``) maps the cells
+    onto cells: the same count, the labels permuted, the same area (to 1e-6)."""
+    for c in cells:
+        labels = tuple(sorted(swap.get(v, v) for v in c.labels))
+        if not any(
+            o.count == c.count and o.labels == labels and o.area == pytest.approx(c.area, rel=1e-6)
+            for o in cells
+        ):
+            return False
+    return True
+
+
+def _layer_regions_hold_cells(m, k, rel, cells):
+    """The raster of the layer along the edge rho1^2 = 0 against the cells; the problems found.
+
+    Its points are the joint points (y, (1 - s)(k - y), s (k - y)): s along the edge from the
+    corner rho3^2 = 0 to the corner rho2^2 = 0 (500 columns, and 301 within 20 sqrt|rel| of its
+    middle, where the hump of S2 and the crossings of C are), y = rho1^2 itself from 1e-2 rel^2 to
+    3 |rel| times b^2 (160 rows, geometric: the pass of S2 at rel^2 b^2 / 2 and the hump at
+    4 |rel| b^2 / 3 both resolved), every rho_i^2 kept exactly as it is computed (no coordinate
+    of the section near b^2 that would lose them), counted by solution_count. Its regions of one
+    count (4-neighbours) that do not reach the top row lie in the layer; each must hold the
+    sample of exactly one cell (or, a sample outside the raster, e.g. at a corner, be the one
+    cell of its count and area not matched otherwise), of its count and of its area within 15 %
+    (the rows 8 % apart); and a cell whose sample is in such a region is matched to it. A cell
+    that holds two regions of the layer (the wrong cells of before) leaves one without a cell.
+    """
+    half = min(20.0 * np.sqrt(abs(rel)), 0.4)
+    s = np.unique(np.concatenate([np.linspace(1e-3, 1 - 1e-3, 500), 0.5 + half * np.linspace(-1, 1, 301)]))
+    y = m.b**2 * rel * rel * np.geomspace(1e-2, 3.0 / abs(rel), 160)
+    S, Y = np.meshgrid(s, y)
+    joint = np.stack([Y, (1 - S) * (k - Y), S * (k - Y)], -1)
+    counts = np.asarray(solution_count(m, joint.reshape(-1, 3))).reshape(S.shape)
+
+    def bounds(x):
+        mid = 0.5 * (x[1:] + x[:-1])
+        return np.concatenate([[2 * x[0] - mid[0]], mid, [2 * x[-1] - mid[-1]]])
+
+    # the area of a pixel in the section's (delta2, delta3): its Jacobian is 3 (k - y) / 16
+    area = 3.0 * (k - Y) / 16.0 * np.diff(bounds(y))[:, None] * np.diff(bounds(s))[None, :]
+    label = _components_of(counts, [counts[:, 1:] == counts[:, :-1], counts[1:] == counts[:-1]])
+    top = set(np.unique(label[-1]).tolist())
+    regions = [r for r in range(label.max() + 1) if r not in top]
+    samples = np.array([c.sample for c in cells])
+    ss, ys = samples[:, 2] / (samples[:, 1] + samples[:, 2]), samples[:, 0]
+    where = (ys >= y[0]) & (ys <= y[-1]) & (ss >= s[0]) & (ss <= s[-1])
+    rows = np.clip(np.searchsorted(bounds(y), ys) - 1, 0, len(y) - 1)
+    cols = np.clip(np.searchsorted(bounds(s), ss) - 1, 0, len(s) - 1)
+    region_of = {i: int(label[rows[i], cols[i]]) for i in np.flatnonzero(where)}
+    free = [i for i in range(len(cells)) if region_of.get(i) not in regions]
+    problems, matched = [], set()
+    for r in regions:
+        pix = label == r
+        held = [i for i, q in region_of.items() if q == r]
+        count, a = int(counts[pix][0]), float(area[pix].sum())
+        if not held and pix.sum() < 20:  # a few pixels at the top rows, 8 % apart
+            continue
+        if not held:
+            held = [i for i in free if cells[i].count == count and 0.85 < cells[i].area / a < 1.15][:1]
+            free = [i for i in free if i not in held]
+        if len(held) != 1:
+            problems.append(f"region {r} (count {count}, area {a:.3e}) holds the samples of cells {held}")
+            continue
+        matched.add(held[0])
+        if cells[held[0]].count != count or not 0.85 < cells[held[0]].area / a < 1.15:
+            problems.append(f"region {r} (count {count}, area {a:.3e}): cell {held[0]} {cells[held[0]]}")
+    problems += [f"cell {i} not matched" for i, q in region_of.items() if q in regions and i not in matched]
+    return problems
+
+
+@pytest.mark.parametrize("rel", [5e-5, 2e-5, -2e-5])
+def test_the_layer_check_finds_the_wrong_cells_of_before(example, rel, monkeypatch):
+    """The cells of the ordinary way (the meets joined within 1e-7 of the drawing, the levels no
+    longer refused), once returned from 5e-5 down: 7 cells, the one under the middle pass of S2
+    joined to the corners' cells; they pass the structure and the global raster's checks, not
+    _layer_regions_hold_cells (its region holds no cell)."""
+    from symmetric3rpr import cells as module
+
+    monkeypatch.setattr(
+        module, "_next_to_the_edge_level", lambda m, k, edge, by: module._section_or_none(m, k, by)
+    )
+    k = 4.0 * (1.0 + rel)
+    cells = section_cells(example, k, by_labels=False)
+    assert len(cells) == 7 and _count_structure(cells) == []
+    assert _layer_regions_hold_cells(example, k, rel, cells) != []
 
 
 def test_section_below_the_lowest_nu(example):

@@ -398,12 +398,13 @@ The cells between the near-edge half of :math:`S_2` and the edge (module docstri
 (tests/test_cells.py measures the law): under ``RESOLUTION`` (:math:`10^{-18}`) of the
 triangle's area :math:`1.5\,b^4` for :math:`|\varepsilon| \le 4\times10^{-13}`."""
 
-EDGE_WINDOW = 1e-4
+EDGE_WINDOW = 1e-3
 r"""Sections within this (relative) of :func:`edge_level` have their meets with the boundary joined to their own scale.
 
 Those of the family :math:`d = 0`, :math:`h = \pm b` and the geometries next to it, from
 ``EDGE_RESOLVED`` on (:func:`symmetric3rpr.cells.section_cells`, module docstring there); at
-``EDGE_WINDOW`` and beyond, the ordinary tolerances resolve them."""
+``EDGE_WINDOW`` and beyond, the ordinary tolerances resolve them (from :math:`10^{-4}` on but
+for a small manipulator, :math:`b = 10^{-3}` at :math:`10^{-4}`)."""
 
 EDGE_RESOLVED = 2e-5
 r"""Sections of relative distance from :math:`2\times10^{-5}` to :func:`edge_level` are resolved in double precision.

@@ -976,16 +976,11 @@ def section_cells(m, nu, by_labels=True):
     if k <= 0:
         raise ValueError(f"nu must be positive: the section nu = {k:g} has no cells to speak of")
     k = level("nu", nu, LEVELS[1], length_scale(m), "length_scale(m)")
-    edge = edge_level(m, EDGE_WINDOW)  # d = 0, h = +-b, or within EDGE_WINDOW of it
-    cells = None
-    if (
-        edge is not None
-        and abs(k - edge) < EDGE_WINDOW * edge * (1.0 - 1e-9)
-        and not (edge_level(m) is not None and near_edge_level(edge, k))
-    ):
-        cells = _next_to_the_edge_level(m, k, edge, by_labels)
+    window = _edge_window(m, k)  # next to nu0 = 4 b^2 of d = 0, h = +-b, or of a geometry near it
+    if window is not None:
+        cells = _next_to_the_edge_level(m, k, *window, by_labels)
         if cells is None:
-            _refuse_next_to_the_edge_level(m, k, edge, by_labels)
+            _refuse_next_to_the_edge_level(m, k, *window, by_labels)
         return cells
     cells = _section_or_none(m, k, by_labels)
     if cells is None:
@@ -1014,27 +1009,52 @@ def _edge_joins(eps):
     Between the :math:`|\varepsilon|^3/4` that separates an arc end of :math:`S_1` from the
     touching point of :math:`S_2` next to it (one vertex) and the :math:`|\varepsilon|^{3/2}/2`
     times :math:`b^2 = k/4` between the crossings of :math:`C` with the edge and with the middle
-    pass of :math:`S_2` (kept apart): :math:`\varepsilon^2`, else a quarter of the latter,
-    :math:`|\varepsilon|^{3/2}/32` (where the first leaves apart meets next to a corner that
-    are one vertex).
+    pass of :math:`S_2` (kept apart): a quarter of the latter, :math:`|\varepsilon|^{3/2}/32`,
+    else :math:`\varepsilon^2`. The first joins the arc end and the touching point next to
+    each corner in every case tried (with the second, one of them was sometimes kept apart, by
+    an arc of :math:`S_2` below rounding, 13 roundings of the drawing at :math:`2\times10^{-5}`,
+    along which the corner's cell then met the cell between the passes).
     """
-    return (eps * eps, eps**1.5 / 32.0)
+    return (eps**1.5 / 32.0, eps * eps)
 
 
-def _next_to_the_edge_level(m, k, edge, by_labels):
-    r"""The cells of a section within ``EDGE_WINDOW`` of :func:`edge_level` (not taken as it), or None.
+_NEAR_FAMILY = (
+    1e-4  # a geometry whose 4 (a2^2 + a3^2) varies by at most this: its sections within it of nu0 refused
+)
 
-    Resolved from ``EDGE_RESOLVED`` of it on, for the family :math:`d = 0`, :math:`h = \pm b` and
-    the geometries whose :math:`4(a_2^2 + a_3^2)` varies by at most a fifth of ``EDGE_RESOLVED``
-    (module docstring): the meets of the curves with the boundary within :math:`qk` of each
-    other (and within :math:`q` of their curve's period) are one vertex (:func:`with_domain`),
-    :math:`q` of :func:`_edge_joins`. The ordinary :math:`10^{-7}` of the drawing joins the
-    crossings of :math:`C` with the edge and with the middle pass of :math:`S_2`, and no touching
-    point of :math:`S_2` is kept nearer a corner than :math:`10^{-9}` of the edge (the one next to
-    each corner is about :math:`\varepsilon^2 b^2` from it).
+
+def _edge_window(m, k):
+    r"""``(nu0, fine)`` where the section ``k`` is next to the edge level and not taken as it, else None.
+
+    ``fine``: the family :math:`d = 0`, :math:`h = \pm b` and the geometries whose
+    :math:`4(a_2^2 + a_3^2)` varies by at most a fifth of ``EDGE_RESOLVED`` of its mean
+    :math:`\nu_0` (:func:`edge_level`), within ``EDGE_WINDOW`` of it (but for ``NEAR_EDGE`` of
+    the family's): :func:`_next_to_the_edge_level`. Not ``fine``: a geometry whose
+    :math:`4(a_2^2 + a_3^2)` varies by at most :math:`10^{-4}` (but more than that), within
+    :math:`10^{-4}` of its :math:`\nu_0`: refused, as before (not checked there).
+    """
+    edge = edge_level(m, 0.2 * EDGE_RESOLVED)
+    if edge is not None:
+        near = edge_level(m) is not None and near_edge_level(edge, k)
+        return (edge, True) if abs(k - edge) < EDGE_WINDOW * edge * (1.0 - 1e-9) and not near else None
+    edge = edge_level(m, _NEAR_FAMILY)
+    return (edge, False) if edge is not None and abs(k - edge) < _NEAR_FAMILY * edge * (1.0 - 1e-9) else None
+
+
+def _next_to_the_edge_level(m, k, edge, fine, by_labels):
+    r"""The cells of a section next to :func:`edge_level` (:func:`_edge_window`), or None where not resolved.
+
+    Resolved where ``fine``, from ``EDGE_RESOLVED`` of it on (module docstring): the meets of the
+    curves with the boundary within :math:`qk` of each other (and within :math:`q` of their
+    curve's period) are one vertex (:func:`with_domain`), :math:`q` of :func:`_edge_joins`. The
+    ordinary :math:`10^{-7}` of the drawing joins the crossings of :math:`C` with the edge and
+    with the middle pass of :math:`S_2` (in a small manipulator, :math:`b = 10^{-3}`, even at
+    :math:`10^{-4}`: the window is then wider than the curves), and no touching point of
+    :math:`S_2` is kept nearer a corner than :math:`10^{-9}` of the edge (the one next to each
+    corner is about :math:`\varepsilon^2 b^2` from it).
     """
     eps = abs(k / edge - 1.0)
-    if eps < EDGE_RESOLVED * (1.0 - 1e-9) or edge_level(m, 0.2 * EDGE_RESOLVED) is None:
+    if not fine or eps < EDGE_RESOLVED * (1.0 - 1e-9):
         return None
     for q in _edge_joins(eps):
         cells = _resolved_or_none(
@@ -1045,40 +1065,46 @@ def _next_to_the_edge_level(m, k, edge, by_labels):
     return None
 
 
-def _refuse_next_to_the_edge_level(m, k, edge, by_labels):
-    r"""ValueError: a section within ``EDGE_WINDOW`` of :func:`edge_level` whose cells are not resolved.
+def _refuse_next_to_the_edge_level(m, k, edge, fine, by_labels):
+    r"""ValueError: a section next to :func:`edge_level` (:func:`_edge_window`) whose cells are not resolved.
 
-    Below ``EDGE_RESOLVED`` (or within ``EDGE_WINDOW`` for a geometry whose
-    :math:`4(a_2^2 + a_3^2)` varies by more than a fifth of ``EDGE_RESOLVED``) the cells next to
-    the corners of the triangle are not resolved in double precision (module docstring); with
-    the ordinary tolerances, from :math:`7\times10^{-5}` down they were once returned wrong
-    (two cells of no solution joined through the layer under :math:`S_2`, or the piece of it
-    between the crossings of :math:`C` lost), and so were those of geometries within
-    :math:`10^{-6}` of :math:`d = 0`, :math:`h = b`. The nearest of the levels
+    Below ``EDGE_RESOLVED`` (or within :math:`10^{-4}` of a geometry not ``fine``) the cells next
+    to the corners of the triangle are not resolved in double precision (module docstring); with
+    the ordinary tolerances, from :math:`7\times10^{-5}` down they were once returned wrong (two
+    cells of no solution joined through the layer under :math:`S_2`, or the piece of it between
+    the crossings of :math:`C` lost), and so were those of geometries within :math:`10^{-6}` of
+    :math:`d = 0`, :math:`h = b`. The nearest of the levels
     :math:`\nu_0(1 \pm \texttt{NEAR\_EDGE}/2)` (for :math:`d = 0`, :math:`h = \pm b`
-    exactly), :math:`\nu_0(1 \pm 2\,\texttt{EDGE\_RESOLVED})` (where resolved),
-    :math:`\nu_0(1 \pm 2\,\texttt{EDGE\_WINDOW})` and :math:`\nu_0(1 \pm 10^{-2})` whose cells
-    are resolved is named.
+    exactly), :math:`\nu_0(1 \pm 2\,\texttt{EDGE\_RESOLVED})` (where ``fine``),
+    :math:`\nu_0(1 \pm 2\times10^{-4})` and :math:`\nu_0(1 \pm 10^{-2})` whose cells are
+    resolved is named.
     """
-    factors = ([NEAR_EDGE / 2.0] if edge_level(m) is not None else []) + [2.0 * EDGE_RESOLVED]
-    factors += [2.0 * EDGE_WINDOW, 1e-2]
+    factors = ([NEAR_EDGE / 2.0] if edge_level(m) is not None else []) + (
+        [2.0 * EDGE_RESOLVED] if fine else []
+    )
+    factors += [2.0 * _NEAR_FAMILY, 1e-2]
     tries = [edge * (1.0 + sign * f) for f in factors for sign in (1.0, -1.0)]
     tries.sort(key=lambda t: abs(t - k))
 
     def works(t):
-        if abs(t / edge - 1.0) < EDGE_WINDOW and not near_edge_level(edge, t):
-            return _next_to_the_edge_level(m, t, edge, by_labels) is not None
+        window = _edge_window(m, t)
+        if window is not None:
+            return _next_to_the_edge_level(m, t, *window, by_labels) is not None
         return _section_or_none(m, t, by_labels) is not None
 
     found = next((t for t in tries if works(t)), None)
     advice = f"; the nearest level that works is nu = {found!r}" if found is not None else ""
-    floor = EDGE_RESOLVED if edge_level(m, 0.2 * EDGE_RESOLVED) is not None else EDGE_WINDOW
+    where = (
+        f"within {EDGE_WINDOW:g} of it (relative) they are resolved from {EDGE_RESOLVED:g} of it on, "
+        f"and within {NEAR_EDGE:g} of it when d = 0, h = +-b"
+        if fine
+        else f"they are not resolved within {_NEAR_FAMILY:g} of it (relative)"
+    )
     raise ValueError(
         f"nu = {k!r} is too close to the degenerate section nu = {edge!r} (4 b^2, where half of S2 is, "
         f"or nearly is, the edge rho1^2 = 0): the cells next to the corners of the triangle (an arc end "
         f"of S1 within about |nu / {edge!r} - 1|^3 / 4 of the drawing from a point where S2 touches the "
-        f"boundary) could not be determined; within {EDGE_WINDOW:g} of it (relative) they are resolved "
-        f"from {floor:g} of it on at best, and within {NEAR_EDGE:g} of it when d = 0, h = +-b{advice}"
+        f"boundary) could not be determined; {where}{advice}"
     )
 
 
