@@ -760,7 +760,7 @@ def test_the_layer_check_finds_the_wrong_cells_of_before(example, rel, monkeypat
     from symmetric3rpr import cells as module
 
     monkeypatch.setattr(
-        module, "_next_to_the_edge_level", lambda m, k, edge, by: module._section_or_none(m, k, by)
+        module, "_next_to_the_edge_level", lambda m, k, edge, fine, by: module._section_or_none(m, k, by)
     )
     k = 4.0 * (1.0 + rel)
     cells = section_cells(example, k, by_labels=False)
