@@ -409,12 +409,15 @@ for a small manipulator, :math:`b = 10^{-3}` at :math:`10^{-4}`)."""
 EDGE_RESOLVED = 2e-5
 r"""Sections of relative distance from :math:`2\times10^{-5}` to :func:`edge_level` are resolved in double precision.
 
-Closer (but farther than ``NEAR_EDGE``) an arc end of :math:`S_1` lies within about
-:math:`|\varepsilon|^3/4` of the drawing from the tip of :math:`S_2` where it touches a line
-:math:`\rho_i^2 = 0` next to a corner (:math:`2\times10^{-15}` at :math:`2\times10^{-5}`, ten
-roundings of the drawing), which double precision does not order:
-:func:`symmetric3rpr.cells.section_cells` refuses them (the levels down to
-:math:`1.2\times10^{-5}` were resolved, :math:`10^{-5}` was not)."""
+From ``EDGE_WINDOW`` down with the meets joined to the level's own scale
+(:func:`symmetric3rpr.cells.section_cells`, module docstring there). Closer (but farther than
+``NEAR_EDGE``) they are refused: the tip of :math:`S_2` where it touches a line
+:math:`\rho_i^2 = 0` next to a corner is :math:`b^2\varepsilon^2` from the corner, the arc end
+of :math:`S_1` :math:`b^2|\varepsilon|^3/4` from the tip, which double precision does not keep
+apart from what must be apart; below :math:`2\times10^{-5}` some levels tried were resolved
+(the example at :math:`\pm1.2\times10^{-5}`, each checked as above), others not
+(:math:`b, d, h = 0.3, 0, -0.3` at :math:`-1.5\times10^{-5}` with the labels' cuts, the example
+at :math:`10^{-5}`)."""
 
 
 _ROUNDINGS = 16.0 * np.finfo(float).eps  # a few roundings of 4 (a2^2 + a3^2)

@@ -153,39 +153,71 @@ edge, where it joins the loop; its middle pass, from one corner to the other, at
 :math:`|\varepsilon|^3/4` of the drawing from that point. Between that half and the edge lie two
 cells that :math:`\nu_0` does not have (cut into six by the labels' cuts): one of 2 solutions
 between the passes, mostly under the hump, of area about :math:`2.5`-:math:`2.8\,|\varepsilon|^{3/2}b^4`,
-and one of none under the middle pass, about :math:`0.43\,\varepsilon^2 b^4`. Three ranges:
+and one of none under the middle pass, about :math:`0.43\,\varepsilon^2 b^4`.
 
-* :math:`|\varepsilon| \ge` ``EDGE_RESOLVED`` (:math:`10^{-4}`): resolved in double precision,
-  with those cells (tests/test_cells.py, ``test_the_sections_next_to_nu_4_resolved``, checks
-  them against the raster, the cells at :math:`10^{-3}` and the law of their area, on the
-  example, scaled and mirrored).
-* :math:`|\varepsilon| \le` ``NEAR_EDGE`` (:math:`4\times10^{-13}`): the level is taken as
-  :math:`\nu_0` for :math:`S_2`: that half is the edge and the loop is that of :math:`\nu_0`,
-  :math:`r = 2\bar r` (within :math:`5|\varepsilon|b^2` of the level's); :math:`S_1`,
-  :math:`C` and the triangle are the level's. The cells between that half and the edge (and
-  the pieces the labels' cuts make of them, and those at the corners within about
+Near each corner the two passes run together (both at about :math:`b^2\varepsilon^2`) into a
+hairpin whose tip touches the line at :math:`\rho_1^2 = y_T \approx b^2\varepsilon^2`: in
+:math:`(\rho_i^2, \rho_1^2)` it is the parabola :math:`\rho_i^2 \approx (\rho_1^2 - y_T)^2/(b\varepsilon^2)^2`
+(its width :math:`2b\varepsilon^2\sqrt{\rho_i^2}`), and the cell under the middle pass meets
+the corner's cell of no solution only at the tip.
+Four ranges:
+
+* :math:`|\varepsilon| \ge` ``EDGE_WINDOW`` (:math:`10^{-3}`): resolved in double precision as
+  any section.
+* ``EDGE_RESOLVED`` (:math:`2\times10^{-5}`) :math:`\le |\varepsilon| <` ``EDGE_WINDOW``: resolved
+  in double precision with the meets of the curves with the boundary joined to the level's own
+  scale (``_next_to_the_edge_level``): within :math:`|\varepsilon|^{3/2}/32` of the level (else
+  :math:`\varepsilon^2`), not the ordinary :math:`10^{-7}` of the drawing. That joins the arc
+  end of :math:`S_1` and the tip next to it (:math:`b^2|\varepsilon|^3/4` apart: one vertex; the
+  arc of :math:`S_2` between them is below rounding) and keeps apart the crossings of :math:`C`
+  with the edge and with the middle pass (:math:`b^2|\varepsilon|^{3/2}/2` apart, the piece of
+  the cell under the middle pass between them, cut by the labels, lost when they were joined:
+  12 cells for 13 from :math:`9\times10^{-5}` down, and at :math:`10^{-4}` for :math:`b = 10^{-3}`)
+  and the tip from the corner (:math:`b^2\varepsilon^2` apart; no meet nearer a corner than
+  :math:`10^{-9}` of the edge was kept before, and from :math:`5\times10^{-5}` down, without the
+  labels' cuts, the cell under the middle pass came back joined to the corners' two cells of no
+  solution, passing the structure's checks). Also for the geometries
+  whose :math:`4(a_2^2 + a_3^2)` varies by at most a fifth of ``EDGE_RESOLVED`` of its mean
+  (e.g. :math:`d = 10^{-12}` or :math:`10^{-6}`, :math:`h = b`), which may be refused at the
+  lower end (:math:`d = 10^{-6}` at :math:`2\times10^{-5}`). tests/test_cells.py,
+  ``test_the_sections_next_to_nu_4_resolved``, checks them from :math:`2\times10^{-5}` to
+  :math:`10^{-3}` (on the example, scaled by :math:`10^{\pm3}` and mirrored, :math:`h = -b`):
+  the harness's raster, the cells at :math:`10^{-3}`, the mirror, the laws of the two areas
+  above, and a raster of the layer along the edge in :math:`\rho_1^2` itself (from
+  :math:`10^{-2}\varepsilon^2` to :math:`3|\varepsilon|`, geometric), where every region that
+  stays in the layer holds the sample of one cell, of its count and area; the wrong cells of
+  before fail it (``test_the_layer_check_finds_the_wrong_cells_of_before``).
+  ``test_the_sections_next_to_nu_4_of_geometries_next_to_the_example_resolved`` checks
+  :math:`d = 10^{-12}, 10^{-6}` at :math:`\pm3\times10^{-5}`, :math:`\pm5\times10^{-5}`.
+* :math:`|\varepsilon| \le` ``NEAR_EDGE`` (:math:`4\times10^{-13}`, the family only): the level is
+  taken as :math:`\nu_0` for :math:`S_2`: that half is the edge and the loop is that of
+  :math:`\nu_0`, :math:`r = 2\bar r` (within :math:`5|\varepsilon|b^2` of the level's);
+  :math:`S_1`, :math:`C` and the triangle are the level's. The cells between that half and the
+  edge (and the pieces the labels' cuts make of them, and those at the corners within about
   :math:`\varepsilon^2`) are dropped: by their law under :math:`3|\varepsilon|^{3/2}b^4`,
   below ``RESOLUTION`` of the triangle's :math:`1.5\,b^4`. The cells are those of
   :math:`\nu_0`, with their counts, labels and areas to the change of the triangle
   (``test_the_sections_next_to_nu_4_taken_as_nu_4``, every check of the harness at the level).
 * Between the two: refused, the message naming a level that works
   (:math:`\nu_0(1 \pm` ``NEAR_EDGE``/2) or :math:`\nu_0(1 \pm 2` ``EDGE_RESOLVED``)). Double
-  precision does not order the vertices at the corners (:math:`|\varepsilon|^3/4` apart:
-  :math:`2.5\times10^{-13}` of the drawing at :math:`10^{-4}`, :math:`2.5\times10^{-19}` at
-  :math:`10^{-6}`), nor the passes along the edge from about :math:`10^{-8}` down, and the cells
-  between that half and the edge are too large to drop (at :math:`10^{-12}`, about
-  :math:`2.5\times10^{-18}b^4`, above ``RESOLUTION``). Without this range's refusal, levels from
-  :math:`5\times10^{-5}` down without the labels' cuts came back wrong, the cell under the middle
-  pass joined to the two cells of no solution at the corners (with them, wrong cells at
-  :math:`7\times10^{-5}`, refusals below); so did those of geometries
-  next to the family (e.g. :math:`d = 10^{-12}` or :math:`10^{-6}`, :math:`h = b`, at
-  :math:`10^{-5}` of :math:`4b^2`), and the sections of a geometry whose :math:`4(a_2^2 + a_3^2)`
-  varies by at most ``EDGE_RESOLVED`` of its mean :math:`\nu_0` are refused within
-  ``EDGE_RESOLVED`` of :math:`\nu_0` too (taken as :math:`\nu_0` only for the family itself;
-  :math:`\nu_0` of such a geometry is refused, as before). Resolving them would take
+  precision does not order the vertices there: the tip is :math:`b^2\varepsilon^2` from the
+  corner (:math:`10^{-10}` of the drawing at :math:`10^{-5}`) and the arc end
+  :math:`b^2|\varepsilon|^3/4` from the tip (:math:`2.5\times10^{-16}`), the crossings of
+  :math:`C` :math:`b^2|\varepsilon|^{3/2}/2` apart
+  while the meets next to a corner need joining. Below ``EDGE_RESOLVED`` the joins above resolve
+  some levels tried and not others (none at :math:`10^{-5}` above :math:`\nu_0` nor
+  :math:`5\times10^{-6}` below it for :math:`b = 1`), and coarser joins return wrong cells (7 for
+  9, as before, which pass the structure's checks). The cells between that half and the
+  edge are too large to drop (at :math:`10^{-12}`, about :math:`2.5\times10^{-18}b^4`, above
+  ``RESOLUTION``). The sections of a geometry whose :math:`4(a_2^2 + a_3^2)` varies by more than
+  a fifth of ``EDGE_RESOLVED``, at most :math:`10^{-4}`, of its mean :math:`\nu_0` are refused
+  within :math:`10^{-4}` of :math:`\nu_0`, as before (not checked there); :math:`\nu_0` itself
+  of a geometry next to the family (not in it) is refused too. Resolving them would take
   coordinates that keep their relative precision at the edge and at both corners at once
-  (:math:`\rho_1^2` with :math:`\rho_3^2` at one corner, with :math:`\rho_2^2` at the other), or
-  extended precision through the arrangement, not only at the vertices.
+  (:math:`\rho_1^2` with :math:`\rho_3^2` at one corner, with :math:`\rho_2^2` at the other:
+  no one chart of floats does, two glued along the middle of the edge would) and, for the tip
+  and the arc end (their angles :math:`\varepsilon^3` apart at angles of about
+  :math:`\varepsilon`), extended precision from about :math:`10^{-7}` down.
 
 A loop below rounding at a corner. Just below the example's :math:`\beta_3 = 2` the cusp lies
 within :math:`2 - c` of the corner :math:`\rho_2^2 = \rho_3^2 = 0`, inside a loop of :math:`S_2`
@@ -217,9 +249,11 @@ dropped. The cells are then those of :math:`c = 2`, each with its count and its 
 mirrored family :math:`d = 0`, :math:`h = \pm b`, against the raster and against
 :math:`\beta_3`).
 
-Not handled: the sections of :math:`d = 0`, :math:`h = \pm b` between ``NEAR_EDGE`` and
-``EDGE_RESOLVED`` (relative) of :math:`\nu = 4b^2` (above); they are refused (the message names
-a level that works). Sections just above the lowest :math:`\nu` or at a tangency of their curves
+Not handled: the sections of :math:`d = 0`, :math:`h = \pm b` between ``NEAR_EDGE``
+(:math:`4\times10^{-13}`) and ``EDGE_RESOLVED`` (:math:`2\times10^{-5}`, relative) of
+:math:`\nu = 4b^2`, and of the geometries next to that family within ``EDGE_RESOLVED`` (or
+:math:`10^{-4}`) of their :math:`\nu_0` (above); they are refused (the message names a level
+that works). Sections just above the lowest :math:`\nu` or at a tangency of their curves
 may be refused as above.
 """
 
@@ -933,7 +967,8 @@ def section_cells(m, nu, by_labels=True):
     :math:`h = \pm b` (the paper's example) next to :math:`\nu = 4b^2`, where half of
     :math:`S_2` runs along the edge :math:`\rho_1^2 = 0`: within ``NEAR_EDGE`` (:math:`4\times10^{-13}`,
     relative) the cells are those of :math:`4b^2`, those between that half and the edge (below
-    ``RESOLUTION``) dropped; from ``EDGE_RESOLVED`` (:math:`10^{-4}`) on they are resolved;
+    ``RESOLUTION``) dropped; from ``EDGE_RESOLVED`` (:math:`2\times10^{-5}`) on they are resolved
+    (below ``EDGE_WINDOW``, :math:`10^{-3}`, with the meets joined to the level's own scale);
     between, the section is refused (module docstring).
 
     Parameters
