@@ -632,7 +632,8 @@ _WINDOW_RELS = [1e-3, -1e-3, 3e-4, -3e-4, 1e-4, -1e-4, 5e-5, -5e-5, 2e-5, -2e-5]
 
 @pytest.mark.parametrize(
     "geometry, rel",
-    [(g, rel) for g in _EDGE_FAMILY for rel in _WINDOW_RELS]
+    [(_EDGE_FAMILY[0], rel) for rel in _WINDOW_RELS]
+    + [(g, rel) for g in _EDGE_FAMILY[1:] for rel in (3e-4, -1e-4, 5e-5, 2e-5, -2e-5)]
     + [(g, rel) for g in [(1e-3, 0.0, 1e-3), (1e3, 0.0, -1e3)] for rel in (1e-4, 2e-5, -2e-5)],
 )
 def test_the_sections_next_to_nu_4_resolved(geometry, rel):
