@@ -26,12 +26,17 @@ The verdict at the end says whether every row printed is under the budget, by wa
 percentile, and names the rows over it (the cells in every update and at rest included; the
 baseline rows of Agg's own text, not the package's drawing, are left out).
 
+With WIDGETS_BASELINE set to another checkout's src directory, the path explorer's cold updates
+are also timed against that version's, update by update in turn (ratios of CPU medians and 95th
+percentiles; these rows are left out of the verdict).
+
 Run with `make bench` or `.venv/bin/python benchmarks/bench_widgets.py [N] [--strict]` (with
 --strict the exit status is 1 if a row's wall p95 misses the budget).
 """
 
 from __future__ import annotations
 
+import importlib.util
 import io
 import os
 import platform
@@ -195,6 +200,7 @@ def main(n=60):
     ok &= slice_shading(n)
     ok &= compare_text(n, old, stroke_names)
     compare_drawing(n)
+    against_baseline(n, old, stroke_names)
     print(
         f"load average at the end: {os.getloadavg()[0]:.2f} (wall times include other processes' load; "
         "CPU time is this process's)"
@@ -286,6 +292,51 @@ def compare_text(n, old, stroke_names):
     return ok
 
 
+def _baseline_widgets():
+    """The widgets of the package under WIDGETS_BASELINE (a src directory, e.g. an older checkout's),
+    loaded as ``baseline_symmetric3rpr``; None if the variable is not set."""
+    path = os.environ.get("WIDGETS_BASELINE")
+    if not path:
+        return None
+    root = os.path.join(path, "symmetric3rpr")
+    spec = importlib.util.spec_from_file_location(
+        "baseline_symmetric3rpr", os.path.join(root, "__init__.py"), submodule_search_locations=[root]
+    )
+    module = importlib.util.module_from_spec(spec)
+    sys.modules["baseline_symmetric3rpr"] = module
+    spec.loader.exec_module(module)
+    return importlib.import_module("baseline_symmetric3rpr.widgets")
+
+
+def against_baseline(n, old, stroke_names):
+    """The path explorer's cold updates, this version against the baseline's (WIDGETS_BASELINE),
+    update by update in turn (the same load for both); rows left out of the verdict."""
+    base = _baseline_widgets()
+    if base is None:
+        return
+    print(f"this version against the baseline under {os.environ['WIDGETS_BASELINE']}, interleaved, cold:")
+    longest = 2.35
+    cases = [
+        ("path: re-planning", {}, old, None),
+        ("path stroke: new stroke", {"limits": (0.0, 2.5)}, stroke_names, None),
+        ("path stroke: new plan", {"limits": (0.0, 2.5)}, ["rho_max"], {"rho_max": (longest, 7.0)}),
+        ("path stroke: re-planning", {"limits": (0.0, 2.5)}, old, None),
+        ("path loop: new loop", {"mode": LOOP_MODE, "start_label": 1}, ["rho1_sq", "cusp"], None),
+        ("path: frames (play)", {}, ["frame"], None),
+    ]
+    for name, options, names, values in cases:
+        explorers = [base.PathExplorer(**options), widgets.PathExplorer(**options)]
+        cold = names != ["frame"]
+        sweep(explorers, names, 4, values=values)
+        (tb, cb), (tn, cn) = sweep(explorers, names, n, cold=cold, values=values)
+        report(f"{name}, baseline", tb, cb, counted=False)
+        report(f"{name}, this version", tn, cn, counted=False)
+        print(
+            f"{'':36s} CPU ratio baseline / this: median {np.median(cb) / np.median(cn):.2f}x, "
+            f"p95 {np.percentile(cb, 95) / np.percentile(cn, 95):.2f}x"
+        )
+
+
 def _pillow_png(rgba):
     """The baseline PNG: Pillow's encoder at its fastest level, on the three channels (what the
     path explorer used before widgets._base.encode_png)."""
@@ -341,6 +392,51 @@ def compare_drawing(n):
         baseline.append(c1 - c0)
         mine.append(c2 - c1)
     _ratio_row("draw, labels placed", baseline, mine, "a full draw of the path explorer's figure")
+    explorer._place_labels()
+    axes = [axis for ax in explorer.figure.axes for axis in (ax.xaxis, ax.yaxis)]
+    mine, baseline = [], []
+    for _ in range(n):
+        for axis in axes:  # matplotlib's own Axis.draw
+            axis.__dict__.pop("draw", None)
+        c0 = time.process_time()
+        canvas.draw()
+        c1 = time.process_time()
+        for axis in axes:
+            widgets._base.quick_axis_draw(axis)
+        canvas.draw()
+        c2 = time.process_time()
+        baseline.append(c1 - c0)
+        mine.append(c2 - c1)
+    _ratio_row(
+        "draw, quick axes", baseline, mine, "a full draw, labels placed, against matplotlib's Axis.draw"
+    )
+    _new_strings(n)
+
+
+def _new_strings(n):
+    """A string not drawn before (a title of a new plan), its glyphs kept from other strings
+    (widgets._base._GLYPHS) against none kept (every glyph rendered, as before)."""
+    renderer = widgets._base.TextCachingRenderer(400, 100, 72)
+    gc = renderer.new_gc()
+    props = [
+        matplotlib.font_manager.FontProperties(size=size) for size in (10, 9)
+    ]  # as the path explorer's titles
+    kept = widgets._base.GLYPH_CACHE_SIZE
+    mine, baseline = [], []
+    try:
+        for k in range(n):
+            for size, times in ((0, baseline), (kept, mine)):
+                widgets._base.GLYPH_CACHE_SIZE = size
+                c0 = time.process_time()
+                for prop in props:
+                    text = f"sample 1/{1000 + 2 * k + (size > 0)}: label 3, to the middle of the stroke"
+                    renderer.draw_text(gc, 10.0, 50.0, text, prop, 0.0)
+                times.append(time.process_time() - c0)
+    finally:
+        widgets._base.GLYPH_CACHE_SIZE = kept
+    _ratio_row(
+        "new strings, glyphs kept", baseline, mine, "two of 50 characters, at 10 and 9 points, no new glyph"
+    )
 
 
 def _ratio_row(name, baseline, mine, note):

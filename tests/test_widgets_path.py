@@ -75,6 +75,78 @@ def test_path_explorer_blitted_frame_equals_full_redraw(path):
     assert np.array_equal(blitted, full)
 
 
+@pytest.mark.parametrize(
+    "options", [{}, {"limits": (0.0, 2.5)}, {"mode": "loop around a cusp", "start_label": 1}]
+)
+def test_the_frames_moved_are_the_frames_drawn_anew(options):
+    """A frame reached by moving the last one's parts (manipulator, point, sample line, title) has the
+    pixels of that frame drawn anew on the plan's figure; and every frame moves the same artists."""
+    e = wp.PathExplorer(**options)
+    moving = list(e._dynamic)
+    for k in (5, 1, len(e.frames) - 1):
+        e.set(frame=k)
+        assert e._dynamic == moving  # moved, not made again
+        moved = _png_array(e.image.value)
+        for artist in e._dynamic:
+            artist.remove()
+        e._dynamic, e._moving, e._background = [], None, None
+        e._draw_frame(e.plan, k)  # made anew
+        assert np.array_equal(_png_array(e.png()), moved)
+        moving = list(e._dynamic)
+
+
+@pytest.mark.parametrize(
+    "options, steps",
+    [
+        (
+            {},
+            [{"goal_psi": -40.0}, {"goal_r": 1.0}, {"start_label": 1}, {"goal_g": -1.5}, {"goal_psi": 60.0}],
+        ),
+        (
+            {"limits": (0.0, 2.5)},
+            [{"rho_max": 4.0}, {"goal_psi": -40.0}, {"rho_min": 0.2}, {"rho_max": 4.5}, {"start_label": 2}],
+        ),
+        (
+            {"mode": "loop around a cusp", "start_label": 1},
+            [
+                {"rho1_sq": 6.0},
+                {"cusp": 2},
+                {"rho1_sq": 2.5},
+                {"start_label": 2},
+                {"cusp": 3},
+                {"rho1_sq": 9.0},
+            ],
+        ),
+    ],
+)
+def test_a_new_plan_drawn_over_the_last_is_the_plan_drawn_anew(options, steps):
+    """Each new plan given to the curves, labels and lines of the last (the plotting functions' reuse):
+    the pixels of the same plan drawn on cleared panels, at its first frame and at another; over a
+    run of plans, a refusal in between, the stroke off and on, and the loop mode."""
+    e, fresh = wp.PathExplorer(**options), wp.PathExplorer(**options)
+    steps = [*steps, {"goal_g": 0.0}, {"goal_g": 0.5}, {"limit_stroke": "limits" not in options}]
+    steps += [{"mode": "loop around a cusp"}, {"mode": "plan"}, {"goal_psi": 10.0}]
+    reused = 0
+    for step in steps:
+        kind = e._static_kind
+        e.set(**step)
+        reused += e.plan is not None and kind == e._static_kind
+        fresh.set(**e.values())
+        fresh._clear()
+        fresh.plan = None
+        fresh.update()  # drawn anew (at the first frame)
+        fresh.set(frame=e.values()["frame"])  # a step that kept the plan kept its frame
+        assert e.status_text == fresh.status_text
+        assert np.array_equal(_png_array(e.image.value), _png_array(fresh.image.value)), step
+        if e.plan is not None:
+            e.set(frame=3)
+            fresh.set(frame=3)
+            assert np.array_equal(_png_array(e.image.value), _png_array(fresh.image.value)), step
+    assert reused >= 5
+    counts = [len(ax.get_children()) for ax in e.axes]
+    assert counts == [len(ax.get_children()) for ax in fresh.axes]  # nothing left behind
+
+
 def _png_array(data):
     return np.asarray(Image.open(io.BytesIO(bytes(data))))
 

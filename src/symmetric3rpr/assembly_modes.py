@@ -51,6 +51,7 @@ and against a dense sampling of :math:`C`.
 
 from __future__ import annotations
 
+from collections import OrderedDict
 from fractions import Fraction
 
 import numpy as np
@@ -179,10 +180,15 @@ def characteristic_partners(m, psi):
         :math:`\psi'` in :math:`[-\pi/2, \pi/2)`, for :math:`c_-` and :math:`c_+`.
     """
     psi = finite_array("psi", psi)
+    return _partners(m, psi, characteristic_r(m, psi))
+
+
+def _partners(m, psi, chars_r):
+    """:func:`characteristic_partners` at the float array ``psi`` whose characteristic_r is ``chars_r``."""
     kappa = 1.5 * cusp_angles(m)[0]
     cand = np.stack([-psi / 2 + kappa, -psi / 2 + kappa + np.pi / 2], axis=-1)  # (..., 2)
     img = m.deltas(cand, critical_r(m, cand))  # (..., 2 candidates, 2)
-    chars = m.deltas(psi[..., None], characteristic_r(m, psi))  # (..., 2 curves, 2)
+    chars = m.deltas(psi[..., None], chars_r)  # (..., 2 curves, 2)
     # err[..., i, j]: distance from the point of curve i to candidate j.
     err = np.sum((chars[..., :, None, :] - img[..., None, :, :]) ** 2, axis=-1)
     straight = err[..., 0, 0] + err[..., 1, 1] <= err[..., 0, 1] + err[..., 1, 0]
@@ -408,7 +414,7 @@ def assembly_mode_label(m, psi, r, g):
     r = np.where(flip, -r, r)
     above = r > critical_r(m, psi)  # side of Gamma, with g > 0
     chars = characteristic_r(m, psi)
-    partners = characteristic_partners(m, psi)
+    partners = _partners(m, psi, chars)  # characteristic_partners(m, psi), chars computed once
     c = np.where(above, chars[..., 1], chars[..., 0])
     exit_psi = np.where(above, partners[..., 1], partners[..., 0])
     outside = np.where(above, r >= c, r <= c)
@@ -450,7 +456,29 @@ def aspect_regions(m):
         ``"above"`` :math:`\Gamma`), ``psi_range`` (start, end) with
         :math:`0 \le` start :math:`< 2\pi` and end :math:`\le` start :math:`+ 2\pi/3`
         up to rounding (it may exceed :math:`2\pi`: wrap it), and ``label``.
+
+    Notes
+    -----
+    The regions depend on the geometry only: the last :data:`_REGIONS_KEEP` geometries' are kept
+    (each call returns new dicts), so that :func:`start_with_label`, which the path explorer calls
+    at every re-planning, does not find them again.
     """
+    key = (m.b, m.d, m.h)
+    kept = _REGIONS_KEPT.get(key)
+    if kept is None:
+        kept = _REGIONS_KEPT[key] = _regions_of(m)
+        while len(_REGIONS_KEPT) > _REGIONS_KEEP:  # the oldest first
+            _REGIONS_KEPT.popitem(last=False)
+    _REGIONS_KEPT.move_to_end(key)
+    return [dict(region) for region in kept]
+
+
+_REGIONS_KEPT = OrderedDict()  # the last _REGIONS_KEEP answers of aspect_regions, by (b, d, h)
+_REGIONS_KEEP = 8
+
+
+def _regions_of(m):
+    """:func:`aspect_regions` computed: a tuple of dicts (not to be changed: they are kept)."""
     lower, upper = _pinch_angles(m)
     sign_bh = np.sign(m.b * m.h)
     out = []
@@ -467,7 +495,7 @@ def aspect_regions(m):
                     "label": int(arc_label(m, exit_psi)),
                 }
             )
-    return out
+    return tuple(out)
 
 
 @takes_manipulator

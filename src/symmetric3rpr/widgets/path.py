@@ -28,6 +28,7 @@ from ..example import START_LABEL, manipulator_or_example
 from ..loops import EXAMPLE_LOOP_CUSP, EXAMPLE_LOOP_RHO1_SQ, cusp_loop, loop_solutions
 from ..planning import plan_path
 from ..plotting.strokes import draw_legs_in_stroke, draw_stroke_box
+from ..plotting.style import drawn_with_gid
 from ..singularities import aspect, singularity_distances
 from ..strokes import PSI_SAMPLES, NoStrokePath, least_stroke, same_component, stroke_limits
 from ._base import (
@@ -166,6 +167,8 @@ class PathExplorer(Explorer):
         self.solutions = None  # loop mode: loops.loop_solutions of the loop shown
         self._plan_key = None
         self._dynamic = []
+        self._moving = None  # the moving parts of the frames, made at the first frame of a plan
+        self._static_kind = None  # what the static panels show: "plan", "stroke", "loop" or None
         self._background = None  # the static panels, rendered, for the frames to be drawn over
         self.play = widgets.Play(value=0, min=0, max=1, step=1, interval=80, description="play")
         controls = self._controls(goal, top)
@@ -315,8 +318,6 @@ class PathExplorer(Explorer):
         if key != self._plan_key or self.plan is None:
             self._plan_key, self.plan, self.solutions = key, None, None
             self.needed_rho_max = None
-            self._clear()
-            self._dynamic = []
             try:
                 if loop:
                     self.plan, self.solutions = self._loop(values)
@@ -393,18 +394,25 @@ class PathExplorer(Explorer):
             self.play.value = 0
 
     def _draw_static(self, plan):
+        """The panels that stay while the frames play. A plan after a plan of the same kind (with or
+        without a stroke; a loop after a loop) gives the curves, labels and lines already drawn its
+        data (``reuse`` of the plotting functions: the same picture as drawn anew,
+        ``tests/test_widgets_path.py``); otherwise the panels are cleared and drawn."""
         m = self.manipulator
         ax_pose, ax_plane, ax_dist = self.axes
+        kind = "loop" if self.solutions is not None else ("stroke" if plan.limits is not None else "plan")
+        reuse = kind == self._static_kind
+        if not reuse:
+            self._clear()
+        self._static_kind = kind
         # Fixed limits for the manipulator: everything it sweeps along the path.
         plotting.fit_to_poses(ax_pose, m, plan.poses, pad=0.08, labels=("x", "y"))
         if self.solutions is None:
-            _draw_plan_in_plane(ax_plane, m, plan)
-            ax_plane.relim()
-            ax_plane.autoscale_view()
+            self._plan_in_plane(plan, reuse)
             self._plane_points = plan.delta
             changes = np.flatnonzero(np.diff(plan.phase))
         else:
-            _draw_loop_in_slice(ax_plane, plan, self.solutions)
+            _draw_loop_in_slice(ax_plane, plan, self.solutions, reuse)
             self._plane_points = plan.rho_sq[:, 1:]
             changes = self.solutions.crossings  # where the loop crosses S1
         ax_plane.set_aspect("equal", adjustable="box")
@@ -413,46 +421,42 @@ class PathExplorer(Explorer):
         self.distances = dist
         self._background = None
         if plan.limits is not None:
-            draw_stroke_box(ax_plane, plan.limits)
-            _draw_legs_panel(ax_dist, plan, changes)
+            draw_stroke_box(ax_plane, plan.limits, reuse=reuse)
+            _draw_legs_panel(ax_dist, plan, changes, reuse)
             return
-        s = np.arange(len(plan))
-        ax_dist.plot(s, dist[:, 0], color=plotting.S2_COLOR, lw=1.5)
-        ax_dist.plot(s, dist[:, 1], color=plotting.S1_COLOR, lw=1.5)
-        for k in changes:
-            ax_dist.axvline(k + 0.5, color="0.6", lw=0.8, ls=":")
-        ax_dist.set_ylim(0.0, 1.08 * float(np.max(dist)))
-        ax_dist.set_xlim(0, len(plan) - 1)
-        ax_dist.set_xlabel("sample")
-        ax_dist.set_title("distances: |g| to Σ2 (red),\n|r − r_Γ(ψ)| to Σ1 (blue)", fontsize=9)
+        _draw_distances(ax_dist, dist, changes, reuse)
+
+    def _plan_in_plane(self, plan, reuse):
+        """The section and the path in the middle panel, its limits from them (autoscaled as drawn
+        anew: what the last plan left there, the frame's point and the stroke's box, hidden)."""
+        ax = self.axes[1]
+        hidden = [a for a in ax.get_children() if a in self._dynamic or a.get_gid() == "stroke box"]
+        hidden = [a for a in hidden if a.get_visible()]
+        for artist in hidden:
+            artist.set_visible(False)
+        ax.set_autoscale_on(True)
+        _draw_plan_in_plane(ax, self.manipulator, plan, reuse)
+        ax.relim(visible_only=True)
+        ax.autoscale_view()
+        for artist in hidden:
+            artist.set_visible(True)
 
     def _draw_frame(self, plan, frame):
         m = self.manipulator
-        ax_pose, ax_plane, ax_dist = self.axes
-        for artist in self._dynamic:
-            artist.remove()
-        self._dynamic = []
         i = int(self.frames[min(max(frame, 0), len(self.frames) - 1)])
         pose = plan.poses[i]
-        before = set(ax_pose.get_children())
-        plotting.draw_manipulator(ax_pose, m, pose, label_points=False)
-        self._dynamic += [a for a in ax_pose.get_children() if a not in before]
-        self._dynamic += ax_plane.plot(*self._plane_points[i], "o", color="k", ms=7, zorder=10)
-        self._dynamic.append(ax_dist.axvline(i, color="k", lw=1.0))
         loop = self.solutions is not None
         phases = _STROKE_PHASES if plan.limits is not None else _ROUTE_PHASES
         phase = f"{self.solutions.count[i]} solution(s) of its aspect" if loop else phases[plan.phase[i]]
-        self._dynamic.append(
-            ax_pose.text(  # a title that moves with the frames
-                0.5,
-                1.02,
-                f"sample {i + 1}/{len(plan)}: label {plan.labels[i]}, {phase}",
-                transform=ax_pose.transAxes,
-                ha="center",
-                va="bottom",
-                fontsize=10,
-            )
-        )
+        title = f"sample {i + 1}/{len(plan)}: label {plan.labels[i]}, {phase}"
+        if self._moving is None:  # the first frame of this plan: its moving parts made
+            self._moving = self._draw_moving(pose, self._plane_points[i], i, title)
+        else:  # moved: the same picture as made anew
+            manipulator, point, now, text = self._moving
+            plotting.move_manipulator(manipulator, m, pose)
+            point.set_data(*([v] for v in self._plane_points[i]))
+            now.set_xdata([i, i])
+            text.set_text(title)
         dist = self.distances
         self.shown = {
             "sample": i,
@@ -475,6 +479,21 @@ class PathExplorer(Explorer):
                 else f"ν = {plan.nu_samples[i]:.4g}, legs ρ = ({legs})"
             ),
         ]
+
+    def _draw_moving(self, pose, point, i, title):
+        """The parts that move with the frames, made (and listed in ``_dynamic``): the manipulator at
+        ``pose``, the point of the path in the middle panel, the sample's line in the right one, the title."""
+        ax_pose, ax_plane, ax_dist = self.axes
+        before = set(ax_pose.get_children())
+        manipulator = plotting.draw_manipulator(ax_pose, self.manipulator, pose, label_points=False)
+        self._dynamic = [a for a in ax_pose.get_children() if a not in before]
+        (marker,) = ax_plane.plot(*point, "o", color="k", ms=7, zorder=10)
+        now = ax_dist.axvline(i, color="k", lw=1.0)
+        text = ax_pose.text(  # a title that moves with the frames
+            0.5, 1.02, title, transform=ax_pose.transAxes, ha="center", va="bottom", fontsize=10
+        )
+        self._dynamic += [marker, now, text]
+        return manipulator, marker, now, text
 
     def _summary(self, plan):
         """The first status line: what is shown."""
@@ -500,6 +519,8 @@ class PathExplorer(Explorer):
     def _clear(self):
         super()._clear()
         self._dynamic = []
+        self._moving = None
+        self._static_kind = None
         self._background = None
 
     def _fail(self, text):
@@ -532,10 +553,12 @@ class PathExplorer(Explorer):
         return encode_png(canvas.buffer_rgba())
 
 
-def _draw_plan_in_plane(ax, m, plan):
+def _draw_plan_in_plane(ax, m, plan, reuse=False):
     """The section at the plan's working level (Figure 8) and the path in it (Figure 11)."""
-    plotting.draw_nu_section(ax, m, plan.nu, labels=True, legend=False, avoid=plan.delta[plan.travel])
-    plotting.draw_path(ax, plan, annotate=False)
+    plotting.draw_nu_section(
+        ax, m, plan.nu, labels=True, legend=False, avoid=plan.delta[plan.travel], reuse=reuse
+    )
+    plotting.draw_path(ax, plan, annotate=False, reuse=reuse)
     ax.set_xlabel("δ2")
     ax.set_ylabel("δ3")
     ends = f"start ■ (label {plan.start_label}), goal ★ (label {plan.goal_label})"
@@ -545,13 +568,42 @@ def _draw_plan_in_plane(ax, m, plan):
         ax.set_title(f"{ends}\nshaded: legs inside the stroke; S2 at ν = {plan.nu:.4g}", fontsize=9)
 
 
-def _draw_legs_panel(ax, plan, changes):
+def _draw_legs_panel(ax, plan, changes, reuse=False):
     """The right panel with a stroke: the three legs along the plan over the band of the stroke."""
-    draw_legs_in_stroke(ax, plan)
-    for k in changes:
-        ax.axvline(k + 0.5, color="0.6", lw=0.8, ls=":")
+    draw_legs_in_stroke(ax, plan, reuse=reuse)
+    _draw_phase_changes(ax, changes, reuse)
     ax.set_ylabel("leg length ρ")
     ax.set_title("legs ρ1 (green), ρ2 (purple), ρ3 (brown)\ninside the stroke (shaded)", fontsize=9)
+
+
+def _draw_distances(ax, dist, changes, reuse=False):
+    """The right panel without a stroke: the distances |g| and |r - r_Gamma| along the plan."""
+    s = np.arange(len(dist))
+    for k, (gid, color) in enumerate((("distance g", plotting.S2_COLOR), ("distance r", plotting.S1_COLOR))):
+        found = drawn_with_gid(ax, gid) if reuse else []
+        if found:
+            found[0].set_data(s, dist[:, k])
+        else:
+            ax.plot(s, dist[:, k], color=color, lw=1.5, gid=gid)
+    _draw_phase_changes(ax, changes, reuse)
+    ax.set_ylim(0.0, 1.08 * float(np.max(dist)))
+    ax.set_xlim(0, len(dist) - 1)
+    ax.set_xlabel("sample")
+    ax.set_title("distances: |g| to Σ2 (red),\n|r − r_Γ(ψ)| to Σ1 (blue)", fontsize=9)
+
+
+def _draw_phase_changes(ax, changes, reuse=False):
+    """Dotted lines between the samples where the plan's phase changes (those drawn before moved,
+    with ``reuse``, if there are as many)."""
+    old = drawn_with_gid(ax, "phase change") if reuse else []
+    if len(old) == len(changes):
+        for line, k in zip(old, changes, strict=True):
+            line.set_xdata([k + 0.5, k + 0.5])
+        return
+    for line in old:
+        line.remove()
+    for k in changes:
+        ax.axvline(k + 0.5, color="0.6", lw=0.8, ls=":", gid="phase change")
 
 
 class _Refusal(NamedTuple):
@@ -630,9 +682,9 @@ def _no_path_in_stroke(m, start, goal, limits, top, least):
     return f"{text}. {why}", float(needed)
 
 
-def _draw_loop_in_slice(ax, plan, solutions):
+def _draw_loop_in_slice(ax, plan, solutions, reuse=False):
     """The slice of the loop with the loop about its cusp (Section IV)."""
-    plotting.draw_cusp_loop(ax, plan, solutions)
+    plotting.draw_cusp_loop(ax, plan, solutions, reuse=reuse)
     ax.set_xlabel("ρ2²")
     ax.set_ylabel("ρ3²")
     ax.set_title(
