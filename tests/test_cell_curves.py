@@ -5,6 +5,8 @@ search (dense polylines of the branches and Newton's method), and the roots of t
 deflated by a known root with numpy.roots.
 """
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 from hypothesis import example, given, settings
@@ -89,6 +91,20 @@ def _check_section_vertices(m, k, by_labels):
     return branches, links, crossings
 
 
+def _about(branches, ends, steps=1.5):
+    """The two branches of a crossing restricted to ``steps`` of _polyline_crossings' parameter steps
+    about its parameters (within an open branch's range), as branches of their own."""
+    out = []
+    for b, s in ends:
+        br = branches[b]
+        half = steps * br.period / 1500
+        lo, hi = s - half, s + half
+        if not br.closed:
+            lo, hi = max(lo, br.lo), min(hi, br.hi)
+        out.append(replace(br, lo=lo, hi=hi, closed=False))
+    return out
+
+
 def _polyline_crossings(branches, n=1500):
     """Independent: crossings of dense polylines of the branches, refined by Newton's method."""
     polys = []
@@ -162,9 +178,12 @@ def test_section_vertices_on_both_curves_and_against_polylines(m, u, by_labels):
         step = float(np.max(np.hypot(*np.diff(along, axis=0).T)))
         newton = newton[_far_from(newton, along, step + 1e-3 * s2_size)]
     assert not np.any(_far_from(newton, exact, 1e-6 * size))
-    # a crossing the polylines miss has a nearly tangent pair of arcs (as in the next test)
-    for (first, second, _), missed in zip(crossings, _far_from(exact, newton, 1e-6 * size), strict=True):
-        assert not missed or _crossing_angle(branches, first, second) < 0.05
+    # a crossing the polylines miss (their chords' sag reorders two arcs at a small angle, as in
+    # the next test) is found by polylines 100 times finer about it, unless it is a touching point
+    for (first, second, point), missed in zip(crossings, _far_from(exact, newton, 1e-6 * size), strict=True):
+        if missed and _crossing_angle(branches, first, second) > 1e-6:
+            local = _polyline_crossings(_about(branches, (first, second)), n=300)
+            assert not _far_from(point[None], local, 1e-6 * size)[0]
 
 
 def test_section_vertex_at_a_small_angle():
