@@ -34,11 +34,11 @@ from __future__ import annotations
 import importlib.util
 import os
 import statistics
-import sys
 import time
 
 import numpy as np
 
+from _baseline import load_baseline
 from _joint_points import example_joint_points
 from symmetric3rpr import Manipulator
 from symmetric3rpr.cells import section_cells, slice_cells, solution_count
@@ -129,14 +129,7 @@ def _baseline():
     path = os.environ.get("CELLS_BASELINE")
     if not path:
         return None
-    root = os.path.join(path, "symmetric3rpr")
-    spec = importlib.util.spec_from_file_location(
-        "baseline_symmetric3rpr", os.path.join(root, "__init__.py"), submodule_search_locations=[root]
-    )
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["baseline_symmetric3rpr"] = module
-    spec.loader.exec_module(module)
-    return module, importlib.import_module("baseline_symmetric3rpr.cells")
+    return load_baseline(path), importlib.import_module("baseline_symmetric3rpr.cells")
 
 
 def against_baseline():

@@ -25,7 +25,6 @@ Run with `PLANS_BASELINE=/path/to/src .venv/bin/python benchmarks/bench_explorer
 
 from __future__ import annotations
 
-import importlib.util
 import os
 import sys
 import time
@@ -33,22 +32,14 @@ import time
 import numpy as np
 
 import symmetric3rpr
+from _baseline import load_baseline
 
 DEG = np.pi / 180.0
 
 
 def _load(path):
     """The package of the src directory ``path`` as ``baseline_symmetric3rpr``."""
-    root = os.path.join(path, "symmetric3rpr")
-    spec = importlib.util.spec_from_file_location(
-        "baseline_symmetric3rpr", os.path.join(root, "__init__.py"), submodule_search_locations=[root]
-    )
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["baseline_symmetric3rpr"] = module
-    spec.loader.exec_module(module)
-    for name in ("strokes", "loops", "assembly_modes", "example"):
-        importlib.import_module(f"baseline_symmetric3rpr.{name}")
-    return module
+    return load_baseline(path, "strokes", "loops", "assembly_modes", "example")
 
 
 def _poses(pkg, label, goals, limits):

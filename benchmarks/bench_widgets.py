@@ -36,7 +36,6 @@ Run with `make bench` or `.venv/bin/python benchmarks/bench_widgets.py [N] [--st
 
 from __future__ import annotations
 
-import importlib.util
 import io
 import os
 import platform
@@ -51,6 +50,7 @@ matplotlib.use("Agg")
 
 from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
 
+from _baseline import load_baseline  # noqa: E402
 from symmetric3rpr import widgets  # noqa: E402
 
 LOOP_MODE = "loop around a cusp"
@@ -298,14 +298,7 @@ def _baseline_widgets():
     path = os.environ.get("WIDGETS_BASELINE")
     if not path:
         return None
-    root = os.path.join(path, "symmetric3rpr")
-    spec = importlib.util.spec_from_file_location(
-        "baseline_symmetric3rpr", os.path.join(root, "__init__.py"), submodule_search_locations=[root]
-    )
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["baseline_symmetric3rpr"] = module
-    spec.loader.exec_module(module)
-    return importlib.import_module("baseline_symmetric3rpr.widgets")
+    return load_baseline(path, "widgets").widgets
 
 
 def against_baseline(n, old, stroke_names):
