@@ -85,3 +85,11 @@ def reused_and_fresh_pixels(draw, first, second, limits):
         fig.canvas.draw()
         out.append((np.asarray(fig.canvas.buffer_rgba()).copy(), len(ax.get_children())))
     return out
+
+
+def assert_reused_is_drawn_anew(draw, first, second, limits):
+    """``draw(ax, second, reuse=True)`` over ``draw(ax, first)``: the pixels and the number of artists of
+    ``draw(ax, second)`` on a new axes (:func:`reused_and_fresh_pixels`)."""
+    (reused, n_reused), (fresh, n_fresh) = reused_and_fresh_pixels(draw, first, second, limits)
+    np.testing.assert_array_equal(reused, fresh)
+    assert n_reused == n_fresh

@@ -153,7 +153,7 @@ def test_draw_cusp_loop_reused_is_drawn_anew():
     from symmetric3rpr import paper_example
     from symmetric3rpr.loops import cusp_loop
 
-    from ._plotting_helpers import reused_and_fresh_pixels
+    from ._plotting_helpers import assert_reused_is_drawn_anew
 
     m = paper_example()
     loops = [cusp_loop(m, 4.0, 1, start_label=1), cusp_loop(m, 6.0, 2), cusp_loop(m, 2.5, 1, start_label=1)]
@@ -164,11 +164,7 @@ def test_draw_cusp_loop_reused_is_drawn_anew():
 
     for first in loops:
         for second in loops:
-            (reused, n_reused), (fresh, n_fresh) = reused_and_fresh_pixels(
-                draw, first, second, ((0, 9), (0, 9))
-            )
-            np.testing.assert_array_equal(reused, fresh)
-            assert n_reused == n_fresh
+            assert_reused_is_drawn_anew(draw, first, second, ((0, 9), (0, 9)))
 
     def draw_slice(ax, level, reuse):
         plotting.draw_slice(ax, m, level, legend=False, reuse=reuse)
@@ -176,8 +172,4 @@ def test_draw_cusp_loop_reused_is_drawn_anew():
 
     for first in (0.1, 1.0, 4.0):  # no cusp (below beta_1 = 0.125), two, three
         for second in (0.1, 1.0, 4.0):
-            (reused, n_reused), (fresh, n_fresh) = reused_and_fresh_pixels(
-                draw_slice, first, second, ((0, 9), (0, 9))
-            )
-            np.testing.assert_array_equal(reused, fresh)
-            assert n_reused == n_fresh
+            assert_reused_is_drawn_anew(draw_slice, first, second, ((0, 9), (0, 9)))

@@ -7,7 +7,7 @@ from symmetric3rpr.plotting.strokes import draw_stroke_widths, fig_stroke_bands
 from symmetric3rpr.plotting.style import CONTENT_WIDTH_PX, MIN_TEXT_PX
 from symmetric3rpr.strokes import stroke_bands
 
-from ._plotting_helpers import line_with_data, new_axes, reused_and_fresh_pixels, visible_texts
+from ._plotting_helpers import assert_reused_is_drawn_anew, line_with_data, new_axes, visible_texts
 
 
 def test_fig_stroke_bands_draws_the_bands_widths_and_modes():
@@ -72,14 +72,6 @@ def test_draw_legs_in_stroke_and_the_box_reused_are_drawn_anew():
 
     for first in plans:
         for second in plans:
-            (reused, n_reused), (fresh, n_fresh) = reused_and_fresh_pixels(
-                legs, first, second, ((0, 300), (0, 5))
-            )
-            np.testing.assert_array_equal(reused, fresh)
-            assert n_reused == n_fresh
+            assert_reused_is_drawn_anew(legs, first, second, ((0, 300), (0, 5)))
             if first.limits is not None and second.limits is not None:
-                (reused, n_reused), (fresh, n_fresh) = reused_and_fresh_pixels(
-                    box, first, second, ((-4, 10), (-4, 10))
-                )
-                np.testing.assert_array_equal(reused, fresh)
-                assert n_reused == n_fresh
+                assert_reused_is_drawn_anew(box, first, second, ((-4, 10), (-4, 10)))

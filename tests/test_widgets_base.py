@@ -324,19 +324,26 @@ def test_place_axis_labels_puts_them_where_matplotlib_does(limits, aspect):
     np.testing.assert_allclose(_label_positions(fig), expected, atol=0.1)
 
 
-def test_the_explorers_place_their_labels_as_matplotlib_does():
-    """Every explorer's axis labels, after an update, where matplotlib's own placement puts them (to a tenth
-    of a pixel); and an axes switched off (a message shown) is left alone."""
+def _every_explorer():
+    """One explorer of each kind, the path explorer in its three ways (plan, stroke, loop)."""
     from symmetric3rpr.widgets import AssemblyModeExplorer, DeltoidExplorer, PathExplorer, SliceExplorer
 
-    for e in (
+    return (
         PathExplorer(),
         PathExplorer(limits=(0.0, 2.5)),
         PathExplorer(mode="loop around a cusp", start_label=1),
         DeltoidExplorer(),
         SliceExplorer(),
         AssemblyModeExplorer(),
-    ):
+    )
+
+
+def test_the_explorers_place_their_labels_as_matplotlib_does():
+    """Every explorer's axis labels, after an update, where matplotlib's own placement puts them (to a tenth
+    of a pixel); and an axes switched off (a message shown) is left alone."""
+    from symmetric3rpr.widgets import PathExplorer
+
+    for e in _every_explorer():
         placed = _label_positions(e.figure)
         np.testing.assert_allclose(placed, _automatic(e.figure), atol=0.1, err_msg=type(e).__name__)
     off = PathExplorer(limits=(2.0, 1.0))  # an empty stroke: a message, the axes off
@@ -433,17 +440,7 @@ def test_the_quick_axis_draw_has_matplotlib_s_pixels():
     axis is hidden, the same pixels too (matplotlib's way)."""
     from matplotlib.figure import Figure
 
-    from symmetric3rpr.widgets import AssemblyModeExplorer, DeltoidExplorer, PathExplorer, SliceExplorer
-
-    explorers = (
-        PathExplorer(),
-        PathExplorer(limits=(0.0, 2.5)),
-        PathExplorer(mode="loop around a cusp", start_label=1),
-        DeltoidExplorer(),
-        SliceExplorer(),
-        AssemblyModeExplorer(),
-    )
-    for e in explorers:
+    for e in _every_explorer():
         assert all("draw" in axis.__dict__ for ax in e.figure.axes for axis in (ax.xaxis, ax.yaxis))
         quick = np.frombuffer(e.png(), dtype=np.uint8)
         _matplotlib_s_axis_draws(e.figure)
