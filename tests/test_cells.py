@@ -974,6 +974,69 @@ def test_sections_of_random_geometries(m, above, u):
     _check_or_refused(m, section_cells, k, _section_joint, "nu")
 
 
+def _scaled_or_refused(m, compute, level, s):
+    """The cells of ``m`` scaled by ``s`` at the level scaled by ``s**2`` (None where refused)."""
+    scaled = Manipulator(s * m.b, s * m.d, s * m.h)
+    try:
+        return compute(scaled, level * s * s)
+    except ValueError:
+        return None
+
+
+def _assert_scaled(cells, ref, s):
+    """``cells`` are ``ref`` scaled by ``s`` (lengths; s^2 the joint values, s^4 the areas): the
+    same counts, labels, neighbours, and every float scaled to rounding. s is a power of two:
+    the scaling itself is exact, and every computation is homogeneous in the lengths, so only
+    rounding of the computation differs (none in practice: tests pass bit for bit)."""
+    assert len(cells) == len(ref)
+    eps = 16 * np.finfo(float).eps
+    total = sum(c.area for c in ref)
+    size = max(float(np.max(np.abs(np.concatenate([np.ravel(b) for b in c.boundary])))) for c in ref)
+    for got, want in zip(cells, ref, strict=True):
+        assert (got.count, got.labels, got.labels_minus, got.bounded, got.neighbours) == (
+            want.count,
+            want.labels,
+            want.labels_minus,
+            want.bounded,
+            want.neighbours,
+        )
+        assert abs(got.area / s**4 - want.area) <= eps * total
+        for a, b in [(got.sample, want.sample), (got.position, want.position)]:
+            assert np.all(np.abs(np.asarray(a) / (s * s) - b) <= eps * size)
+        assert len(got.boundary) == len(want.boundary)
+        for a, b in zip(got.boundary, want.boundary, strict=True):
+            assert a.shape == b.shape and np.all(np.abs(a / (s * s) - b) <= eps * size)
+
+
+@settings(max_examples=15)
+@given(
+    geometries(),
+    st.sampled_from(_KINDS),
+    st.floats(0, 1),
+    st.integers(0, 2),
+    st.sampled_from([-1, 1]),
+    st.sampled_from([-15, -7, 10]),
+)
+def test_cells_scale_with_the_manipulator(m, kind, u, which, side, e):
+    """Slices and sections of a manipulator scaled by 2**e (from 3e-5 to 1024), at the level
+    scaled by 4**e: the cells scaled, or refused at both scales. Every tolerance must scale with
+    the manipulator: the window's margin was at least 1e-4 and the self-crossings of S2 were
+    paired within 1e-7 of one plus the drawing's size, and a manipulator of size 1e-5 lost cells
+    (regions joined: 4 cells of a section for 6), one of size 1e-3 was refused or given another
+    window."""
+    s = 2.0**e
+    level = _level(m, kind, u, which, side)
+    if level is None or level <= 0:
+        return
+    low = lowest_nu(m)
+    for compute, at in ((slice_cells, level), (section_cells, low * (1.0 + 10 ** (4 * u - 3)))):
+        ref = _scaled_or_refused(m, compute, at, 1.0)
+        got = _scaled_or_refused(m, compute, at, s)
+        assert (got is None) == (ref is None), (compute.__name__, at, s)
+        if ref is not None:
+            _assert_scaled(got, ref, s)
+
+
 # ------------------------------------------------------------------ exact vertices of a section
 
 
@@ -1084,7 +1147,9 @@ def test_slice_levels_out_of_range_say_so(m, value):
     with pytest.raises(ValueError) as info:
         slice_cells(m, value)
     message = str(info.value)
-    least = f"max({LEVELS[0]:g} * length_scale(m)^2, {LEVEL_FLOOR:g})"
+    least = f"{LEVELS[0]:g} * length_scale(m)^2"
+    if LEVEL_FLOOR > 0:
+        least = f"max({least}, {LEVEL_FLOOR:g})"
     assert message.startswith(
         f"rho1_sq must be between {least} = "
         f"{low:.6g} and {LEVELS[1]:g} * length_scale(m)^2 = {LEVELS[1] * s * s:.6g}"

@@ -611,7 +611,7 @@ def _window(samples, fallback):
     """The box around every curve, widened by a tenth of its larger side on each side."""
     pts = np.concatenate([p for _, p in samples]) if samples else np.asarray(fallback, dtype=float)
     lo, hi = pts.min(axis=0), pts.max(axis=0)
-    margin = 0.1 * max(float(np.max(hi - lo)), 1e-3 * max(1.0, float(np.max(np.abs(pts)))))
+    margin = 0.1 * max(float(np.max(hi - lo)), 1e-3 * float(np.max(np.abs(pts))))  # to the drawing's scale
     return np.array([lo - margin, hi + margin])
 
 

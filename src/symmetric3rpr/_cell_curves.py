@@ -403,8 +403,9 @@ r"""Sections within this (relative) of :func:`edge_level` have their meets with 
 
 Those of the family :math:`d = 0`, :math:`h = \pm b` and the geometries next to it, from
 ``EDGE_RESOLVED`` on (:func:`symmetric3rpr.cells.section_cells`, module docstring there); at
-``EDGE_WINDOW`` and beyond, the ordinary tolerances resolve them (from :math:`10^{-4}` on but
-for a small manipulator, :math:`b = 10^{-3}` at :math:`10^{-4}`)."""
+``EDGE_WINDOW`` and beyond, the ordinary tolerances resolve them (from :math:`10^{-4}` on; a
+small manipulator, :math:`b = 10^{-3}`, lost a cell at :math:`10^{-4}` while the window's margin
+had an absolute floor, fixed in session 10)."""
 
 EDGE_RESOLVED = 2e-5
 r"""Sections of relative distance from :math:`2\times10^{-5}` to :func:`edge_level` are resolved in double precision.
@@ -950,7 +951,8 @@ def _s2_self_crossings_section(m, k, s2_branches, poses, locate):
         ]
     if not found:
         return []
-    size = 1.0 + max(float(np.max(np.abs(f[4]))) for f in found)
+    box = np.concatenate([br.func(np.linspace(br.lo, br.hi, 65)) for br in s2_branches])
+    size = float(np.hypot(*np.ptp(box, axis=0)))  # the curves' size (not their distance to 0)
     out, used = [], set()
     for i, (j, x, oj, os_, point) in enumerate(found):
         if i in used:
@@ -1358,7 +1360,7 @@ def with_domain(branches, exact, half_planes, fallback, by_point=False, join=Non
     pts = [br.func(np.linspace(br.lo, br.hi, 721)) for br in branches]
     pts = np.concatenate(pts) if pts else np.asarray(fallback, dtype=float)
     lo, hi = pts.min(axis=0), pts.max(axis=0)
-    margin = 0.1 * max(float(np.max(hi - lo)), 1e-3 * max(1.0, float(np.max(np.abs(pts)))))
+    margin = 0.1 * max(float(np.max(hi - lo)), 1e-3 * float(np.max(np.abs(pts))))  # to the drawing's scale
     lo, hi = lo - margin, hi + margin
     box = np.array([[lo[0], lo[1]], [hi[0], lo[1]], [hi[0], hi[1]], [lo[0], hi[1]]])
     polygon = _clip(box, half_planes)

@@ -172,7 +172,8 @@ Four ranges:
   arc of :math:`S_2` between them is below rounding) and keeps apart the crossings of :math:`C`
   with the edge and with the middle pass (:math:`b^2|\varepsilon|^{3/2}/2` apart, the piece of
   the cell under the middle pass between them, cut by the labels, lost when they were joined:
-  12 cells for 13 from :math:`9\times10^{-5}` down, and at :math:`10^{-4}` for :math:`b = 10^{-3}`)
+  12 cells for 13 from :math:`9\times10^{-5}` down, and at :math:`10^{-4}` for :math:`b = 10^{-3}`
+  while the window's margin had an absolute floor)
   and the tip from the corner (:math:`b^2\varepsilon^2` apart; no meet nearer a corner than
   :math:`10^{-9}` of the edge was kept before, and from :math:`5\times10^{-5}` down, without the
   labels' cuts, the cell under the middle pass came back joined to the corners' two cells of no
@@ -301,10 +302,15 @@ of the curves are below the rounding of the drawing's size (tests/test_validatio
 both ends on thin, skewed and scaled geometries; at 1e-12 of it no slice of five geometries
 is resolved)."""
 
-LEVEL_FLOOR = 1e-9
-r"""The least level :math:`\rho_1^2` of :func:`slice_cells`, absolute: some tolerances of the
-cells do not scale with the manipulator, and slices below about 1e-11 (1e-9 for a manipulator
-of size 1e-6) are not resolved (tests/test_validation.py)."""
+LEVEL_FLOOR = 0.0
+r"""The least level :math:`\rho_1^2` of :func:`slice_cells`, absolute: none (0) since every tolerance
+of the cells scales with the manipulator. It was 1e-9 while three did not (the window's margin,
+in :mod:`symmetric3rpr._cell_curves` and :mod:`symmetric3rpr._arrangement`, at least 1e-4; the
+pairing of the self-crossings of :math:`S_2` within 1e-7 of one plus the drawing's size): below a
+size of about 1e-3 they were relatively coarse, and the cells of a manipulator of size 1e-5 came
+back with regions joined (4 cells of a section for 6). Scaling a manipulator and a level by a
+power of two now scales every float of the cells exactly (tests/test_cells.py,
+``test_cells_scale_with_the_manipulator``)."""
 
 
 # ------------------------------------------------------------------ the count
@@ -853,8 +859,7 @@ def slice_cells(m, rho1_sq, by_labels=True):
     ----------
     m : Manipulator
     rho1_sq : float
-        :math:`c > 0`, within ``LEVELS`` times ``length_scale(m)**2`` (1e-10 to 1e10 of it), at least
-        ``LEVEL_FLOOR`` = 1e-9.
+        :math:`c > 0`, within ``LEVELS`` times ``length_scale(m)**2`` (1e-10 to 1e10 of it).
     by_labels : bool
         Cut the cells by the rest of :math:`C` too, so that the labels are constant in each.
 
@@ -1084,7 +1089,7 @@ def _next_to_the_edge_level(m, k, edge, fine, by_labels):
     curve's period) are one vertex (:func:`with_domain`), :math:`q` of :func:`_edge_joins`. The
     ordinary :math:`10^{-7}` of the drawing joins the crossings of :math:`C` with the edge and
     with the middle pass of :math:`S_2` (in a small manipulator, :math:`b = 10^{-3}`, even at
-    :math:`10^{-4}`: the window is then wider than the curves), and no touching point of
+    :math:`10^{-4}` while the window's margin had an absolute floor), and no touching point of
     :math:`S_2` is kept nearer a corner than :math:`10^{-9}` of the edge (the one next to each
     corner is about :math:`\varepsilon^2 b^2` from it).
     """

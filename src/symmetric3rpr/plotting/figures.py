@@ -229,8 +229,8 @@ def fig_slices(m=None, rho1_sq=1.0):
     m : Manipulator, optional
     rho1_sq : float
         The level :math:`c > 0`, in the range of :func:`symmetric3rpr.cells.slice_cells`
-        (``cells.LEVELS`` times ``length_scale(m)**2``, at least ``cells.LEVEL_FLOOR``; below, the
-        surfaces of the 3D panel are flat in floating point).
+        (``cells.LEVELS`` times ``length_scale(m)**2``; below, the surfaces of the 3D panel are
+        flat in floating point).
 
     Returns
     -------
