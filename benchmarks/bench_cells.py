@@ -18,7 +18,8 @@ Then hard levels: 1e-4, 1e-6 and 1e-8 relative above and below every bifurcation
 the example and of one random geometry, and at the values themselves: the time of each and
 whether it was refused. Last, the refusals that cells' module docstring states: random geometries
 in the ranges of the tests' strategy (numpy seed 7) until 16 positive bifurcation values, each
-level 1e-2, 1e-4, 1e-6, 1e-8 relative above a value and at it; how many of the 16 were refused.
+level 1e-2, 1e-4, 1e-6, 1e-8 relative above a value and at it; how many of the 16 were refused;
+then the same for thin triangles (|h| from 1e-3 to 1e-2, the values in slice_cells' range).
 
 With CELLS_BASELINE set to the `src` directory of another checkout (e.g. `git archive` of
 main), the paper's slices and section, and ordinary levels of the random geometries of the
@@ -41,7 +42,8 @@ import numpy as np
 from _baseline import load_baseline
 from _joint_points import example_joint_points
 from symmetric3rpr import Manipulator
-from symmetric3rpr.cells import section_cells, slice_cells, solution_count
+from symmetric3rpr.assembly_modes import length_scale
+from symmetric3rpr.cells import LEVELS, section_cells, slice_cells, solution_count
 from symmetric3rpr.surfaces import lowest_nu
 
 N_POINTS = 200_000
@@ -184,16 +186,21 @@ def _interleaved_against(package, cells, kind, levels):
     return statistics.median(new), statistics.median(old), len(kept)
 
 
-def _random_bifurcations(count=16, seed=7):
-    """Random geometries in the ranges of the tests' strategy and ``count`` positive bifurcation values."""
+def _random_bifurcations(count=16, seed=7, thin=False):
+    """Random geometries in the ranges of the tests' strategy and ``count`` positive bifurcation values.
+
+    ``thin``: :math:`|h|` from 1e-3 to 1e-2 instead (thin triangles), and only the values in
+    the documented range of slice_cells (at least ``LEVELS[0] * length_scale(m)**2``).
+    """
     rng = np.random.default_rng(seed)
     betas = []
     for _ in range(1000):  # a bound: far more draws than 16 values need
         if len(betas) >= count:
             break
-        h = rng.uniform(0.05, 3.0) * rng.choice([-1.0, 1.0])
+        h = rng.uniform(*((1e-3, 1e-2) if thin else (0.05, 3.0))) * rng.choice([-1.0, 1.0])
         m = Manipulator(rng.uniform(0.3, 3.0), rng.uniform(-2.5, 4.0), h)
-        betas += [(m, float(v)) for v in m.bifurcation_values() if v > 0][: count - len(betas)]
+        least = LEVELS[0] * length_scale(m) ** 2 if thin else 0.0
+        betas += [(m, float(v)) for v in m.bifurcation_values() if v > least][: count - len(betas)]
     return betas
 
 
@@ -227,19 +234,22 @@ def hard_levels():
 
 
 def refusals_near_bifurcations(count=16, seed=7):
-    """How many levels near bifurcation values slice_cells refuses (cells' module docstring)."""
-    betas = _random_bifurcations(count, seed)
-    for rel in (1e-2, 1e-4, 1e-6, 1e-8, 0.0):
-        refused, t0 = 0, time.perf_counter()
-        for m, beta in betas:
-            try:
-                slice_cells(m, beta * (1 + rel))
-            except ValueError:
-                refused += 1
-        print(
-            f"slice_cells at beta * (1 + {rel:g}), {len(betas)} bifurcation values of random "
-            f"geometries (seed {seed}): {refused} refused, {time.perf_counter() - t0:.1f} s"
-        )
+    """How many levels near bifurcation values slice_cells refuses (cells' module docstring): in
+    the ranges of the tests' strategy, then of thin triangles (|h| from 1e-3 to 1e-2)."""
+    for thin in (False, True):
+        betas = _random_bifurcations(count, seed, thin)
+        kind = "thin random geometries (|h| in [1e-3, 1e-2])" if thin else "random geometries"
+        for rel in (1e-2, 1e-4, 1e-6, 1e-8, 0.0):
+            refused, t0 = 0, time.perf_counter()
+            for m, beta in betas:
+                try:
+                    slice_cells(m, beta * (1 + rel))
+                except ValueError:
+                    refused += 1
+            print(
+                f"slice_cells at beta * (1 + {rel:g}), {len(betas)} bifurcation values of {kind} "
+                f"(seed {seed}): {refused} refused, {time.perf_counter() - t0:.1f} s"
+            )
 
 
 if __name__ == "__main__":

@@ -1037,6 +1037,67 @@ def test_cells_scale_with_the_manipulator(m, kind, u, which, side, e):
             _assert_scaled(got, ref, s)
 
 
+def _raster_agrees(m, k, cells, n=100):
+    """Fractions of a raster of the section's triangle in the window (pixels off its edges by more
+    than 1e-6 of k, the grid shifted off the lines through the corners) that some cell holds, and
+    whose count (solution_count, independent of the cells' curves) is that cell's."""
+    to_joint = _section_joint(k)
+    axis = np.linspace(-k / 4, k / 4, n + 2)[1:-1]
+    X, Y = np.meshgrid(axis + 3.7e-4 * k, axis - 2.9e-4 * k)
+    P = np.stack([X.ravel(), Y.ravel()], -1)
+    inside = np.all(to_joint(P) >= 1e-6 * k, axis=-1)
+    # and in the window (a section larger than its curves is cut by their box, widened): the
+    # cells tile the box's part of the triangle, the box is that of the cells' boundaries
+    ring = np.concatenate([r for cell in cells for r in cell.boundary])
+    inside &= np.all((P >= ring.min(axis=0) + 1e-6 * k) & (P <= ring.max(axis=0) - 1e-6 * k), axis=-1)
+    owner = np.full(len(P), -1)
+    for i, cell in enumerate(cells):
+        owner[_in_cell(P, cell)] = i
+    counts = _raster_counts(m, to_joint, P)
+    held = inside & (owner >= 0)
+    agree = np.array([cells[o].count for o in owner[held]]) == counts[held]
+    return float(np.mean(owner[inside] >= 0)), float(np.mean(agree))
+
+
+def test_thin_sections_below_resolution_say_so():
+    """A thin triangle (h = 1e-3) has sections with poses below LEVELS[0] * length_scale(m)^2,
+    where its triangle is under 1e-8 of C: at 1.5 times the lowest nu they came back as one cell
+    of no solution, where the raster finds 2 and 4 solutions in more than half the triangle.
+    Now refused, naming the range; below the lowest nu the one cell of no solution holds (the
+    raster finds none)."""
+    m = Manipulator(1.0, -0.5, 1e-3)
+    low, least = lowest_nu(m), LEVELS[0] * length_scale(m) ** 2
+    assert low < 1.5 * low < least
+    counts = _raster_counts(
+        m, _section_joint(1.5 * low), np.random.default_rng(0).uniform(-1, 1, (4000, 2)) * low
+    )
+    assert np.mean(counts[counts >= 0] > 0) > 0.3  # poses in the triangle
+    with pytest.raises(
+        ValueError, match=r"^nu must be below the lowest nu = .* or at least 1e-10 \* length_scale"
+    ):
+        section_cells(m, 1.5 * low)
+    (cell,) = section_cells(m, 0.5 * low)
+    assert cell.count == 0 and _raster_agrees(m, 0.5 * low, [cell]) == (1.0, 1.0)
+
+
+@settings(max_examples=10)
+@given(st.floats(1e-3, 2e-2), st.floats(-1.0, 2.0), st.floats(0, 1), st.sampled_from([1.0, 0.0]))
+def test_sections_of_thin_triangles(h, d, u, at_least):
+    """Sections of thin triangles (h from 1e-3 to 2e-2, b = 1), from the least level with poses
+    that section_cells takes up by a factor 1e4: the cells hold the raster's pixels (all but a
+    border of 0.5 %), each of its count, or the level is refused as too close to a degenerate
+    one. (The harness's raster is not used: its grid runs along the edges of these triangles.)"""
+    m = Manipulator(1.0, d, h)
+    k = max(LEVELS[0] * length_scale(m) ** 2, 1.01 * lowest_nu(m)) * 10 ** (4 * u * at_least)
+    try:
+        cells = section_cells(m, k)
+    except ValueError as exc:
+        assert "too close to" in str(exc), str(exc)
+        return
+    held, agree = _raster_agrees(m, k, cells)
+    assert held > 0.995 and agree > 0.995, (held, agree)
+
+
 # ------------------------------------------------------------------ exact vertices of a section
 
 

@@ -127,7 +127,11 @@ geometries in the ranges of the tests' strategy, numpy seed 7, 16 positive bifur
 values), levels refused at :math:`10^{-2}`, :math:`10^{-4}`, :math:`10^{-6}` and
 :math:`10^{-8}` relative above a :math:`\beta_i` and at :math:`\beta_i`: 0, 0, 0, 0 and 0 of 16
 (2026-12-21); their cells pass the raster checks of tests/test_cells.py (which checks some of
-them, and the levels at both ends of ``LEVELS`` on thin, scaled and skewed geometries).
+them, and the levels at both ends of ``LEVELS`` on thin, scaled and skewed geometries). Thin
+triangles are not handled as well: with :math:`|h|` from :math:`10^{-3}` to :math:`10^{-2}` (the
+same benchmark, the values in the documented range), 0, 11, 3, 2 and 2 of 16 refused
+(2026-12-21, session 10): the small cell next to the cusp (below) is not put at it there, and
+its vertices are not ordered (refused, never returned wrong).
 
 S2 along the boundary. For :math:`d = 0`, :math:`h = \pm b` (the paper's example) at
 :math:`\nu = 4b^2`, :math:`r = 0` is a root of the quadratic of
@@ -255,7 +259,7 @@ Not handled: the sections of :math:`d = 0`, :math:`h = \pm b` between ``NEAR_EDG
 :math:`\nu = 4b^2`, and of the geometries next to that family within ``EDGE_RESOLVED`` (or
 :math:`10^{-4}`) of their :math:`\nu_0` (above); they are refused (the message names a level
 that works). Sections just above the lowest :math:`\nu` or at a tangency of their curves
-may be refused as above.
+may be refused as above, and so may slices of thin triangles near a bifurcation value (above).
 """
 
 from __future__ import annotations
@@ -297,7 +301,10 @@ _BLOCK = 8192  # joint points counted together (temporaries stay in cache)
 LEVELS = (1e-10, 1e10)
 """The levels :func:`slice_cells` accepts, relative to ``length_scale(m)**2``
 (:func:`symmetric3rpr.assembly_modes.length_scale`), and at least ``LEVEL_FLOOR``;
-:func:`section_cells` accepts any positive level up to the same upper bound. Beyond, the arcs
+:func:`section_cells` accepts any positive level up to the same upper bound, but for the levels
+with poses (above :func:`symmetric3rpr.surfaces.lowest_nu`) below the same lower bound, which
+only thin triangles have (their triangle is then under about 1e-8 of the size of :math:`C`:
+``_below_resolution``). Beyond, the arcs
 of the curves are below the rounding of the drawing's size (tests/test_validation.py checks
 both ends on thin, skewed and scaled geometries; at 1e-12 of it no slice of five geometries
 is resolved)."""
@@ -980,7 +987,9 @@ def section_cells(m, nu, by_labels=True):
     ----------
     m : Manipulator
     nu : float
-        The level :math:`k > 0` of the section, at most ``LEVELS[1] * length_scale(m)**2``.
+        The level :math:`k > 0` of the section, at most ``LEVELS[1] * length_scale(m)**2``; below
+        the lowest :math:`\nu` or at least ``LEVELS[0] * length_scale(m)**2`` (both hold but for
+        thin triangles: their sections between are refused, :func:`_below_resolution`).
     by_labels : bool
         As in :func:`slice_cells`: cut the cells by the rest of :math:`C` too.
 
@@ -992,7 +1001,7 @@ def section_cells(m, nu, by_labels=True):
     Raises
     ------
     ValueError
-        ``nu`` not positive or beyond the bound above (the message gives the range), or a
+        ``nu`` not positive or outside the range above (the message gives the range), or a
         section whose cells could not be determined (the message names the nearest level that
         works).
     TypeError
@@ -1016,6 +1025,7 @@ def section_cells(m, nu, by_labels=True):
     if k <= 0:
         raise ValueError(f"nu must be positive: the section nu = {k:g} has no cells to speak of")
     k = level("nu", nu, LEVELS[1], length_scale(m), "length_scale(m)")
+    _below_resolution(m, k)
     window = _edge_window(m, k)  # next to nu0 = 4 b^2 of d = 0, h = +-b, or of a geometry near it
     if window is not None:
         cells = _next_to_the_edge_level(m, k, *window, by_labels)
@@ -1032,6 +1042,30 @@ def section_cells(m, nu, by_labels=True):
         fallback = [f for f in fallback if f <= LEVELS[1] * length_scale(m) ** 2]
         _refuse("nu", k, near, kind, lambda x: _section_cells_at(m, x, by_labels), by_labels, fallback)
     return cells
+
+
+def _below_resolution(m, k):
+    r"""ValueError for a section with poses below ``LEVELS[0] * length_scale(m)**2``.
+
+    The curve :math:`C` of a section does not depend on its level, the triangle does (its side
+    :math:`k/4`); :math:`C` is about :math:`10^{-3}` to :math:`10^{-1}` of ``length_scale(m)**2``
+    across. Only a thin triangle has sections with poses (above :func:`lowest_nu`) below
+    ``LEVELS[0]`` of it (``length_scale`` grows like :math:`1/h`): there the triangle is under about
+    :math:`10^{-8}` of :math:`C`, below the tolerances of the vertices along it, and its cells were
+    once returned wrong (:math:`b, d, h = 1, -0.5, 10^{-3}`, 1.5 times the lowest :math:`\nu`: one
+    cell of no solution, where a raster of counts finds 2 and 4 in more than half the triangle).
+    Below the lowest :math:`\nu` (no pose, one cell) every level is resolved.
+    """
+    least = LEVELS[0] * length_scale(m) ** 2
+    if k < least:
+        bottom = float(lowest_nu(m))
+        if k >= bottom:
+            raise ValueError(
+                f"nu must be below the lowest nu = {bottom!r} (no pose: one cell) or at least "
+                f"{LEVELS[0]:g} * length_scale(m)^2 = {least:.6g} (the range where the computation is "
+                f"resolved in floating point: below, the triangle is under about 1e-8 of the size of C), "
+                f"got nu = {k!r}"
+            )
 
 
 def _section_or_none(m, k, by_labels):
