@@ -5,13 +5,21 @@ import pytest
 from hypothesis import assume, example, given
 from hypothesis import strategies as st
 
-from symmetric3rpr import GOAL_POSE, Manipulator, canonical_pose, joint_from_nu_delta, paper_example
+from symmetric3rpr import (
+    GOAL_POSE,
+    Manipulator,
+    canonical_pose,
+    joint_from_nu_delta,
+    nu_delta_from_joint,
+    paper_example,
+)
 from symmetric3rpr import assembly_modes as am
 from symmetric3rpr.assembly_modes import start_with_label
 from symmetric3rpr.example import goal_pose as example_goal
 from symmetric3rpr.example_plan import example_start
+from symmetric3rpr.singularities import SINGULAR_TOL
 
-from .conftest import geometries
+from .conftest import geometries, poses
 
 SEEDS = st.integers(0, 2**32 - 1)
 
@@ -614,3 +622,97 @@ def test_characteristic_discriminant_docstring_figure():
         np.max(np.abs(am.characteristic_discriminant(Manipulator(2, 2, 0.05), [0.0]))) / np.finfo(float).eps
     )
     assert 1e3 < units < 4e3
+
+
+# ------------------------------------------------------------- a change of unit changes no verdict
+UNITS = (1e-4, 1e4)  # the manipulator (kb, kd, kh) and its poses (psi, kr, kg): lengths times k
+
+
+def scaled(m, k):
+    return Manipulator(k * m.b, k * m.d, k * m.h)
+
+
+def singular_tol(m):
+    """SINGULAR_TOL times the manipulator's size max(b, |d|, |h|) (as strokes.py uses it)."""
+    return SINGULAR_TOL * max(m.b, abs(m.d), abs(m.h))
+
+
+def off_the_surfaces(m, pose, tolerances):
+    """Whether the pose is farther than ``tolerances`` singular tolerances from Sigma_2, Sigma_1 and
+    the characteristic curves (so that its own verdicts are not at a tolerance's edge)."""
+    psi, r, g = pose
+    gaps = [abs(g), abs(r - float(m.critical_r(psi))), *np.abs(am.characteristic_r(m, psi) - r)]
+    return min(gaps) > tolerances * singular_tol(m)
+
+
+def near_singular_poses(m, pose, factor):
+    """The pose, and poses ``factor`` singular tolerances (:func:`singular_tol`) from Sigma_2, from
+    Sigma_1 and from a characteristic curve."""
+    psi, r, g = pose
+    tol = singular_tol(m)
+    side = 1.0 if g >= 0 else -1.0
+    return np.array(
+        [
+            pose,
+            (psi, r, side * factor * tol),
+            (psi, float(m.critical_r(psi)) + factor * tol, g),
+            (psi, float(am.characteristic_r(m, psi)[0]) + factor * tol, g),
+        ]
+    )
+
+
+def regular_verdict(m, pose):
+    """None if require_regular accepts the pose, else the type of the exception it raises."""
+    try:
+        return am.require_regular(m, "pose", pose)
+    except ValueError as exc:
+        return type(exc)
+
+
+@given(geometries(), poses(), st.sampled_from([0.03, 0.3, 3.0, 30.0]))
+def test_classifications_do_not_change_with_the_unit(m, pose, factor):
+    """classify_pose, require_regular and classified_solutions of the manipulator and poses scaled by
+    k = 1e-4 and 1e4 are those at k = 1 (the poses' distances to the singular surfaces scale with k),
+    at poses 0.03 to 30 singular tolerances from Sigma_2, Sigma_1 and a characteristic curve.
+    The factors stay away from 1 by a factor 3 or more: the distances are computed to rounding
+    (eps |r| at most, 1e-6 of the tolerance), so each verdict is the same at every scale."""
+    assume(off_the_surfaces(m, pose, 1000.0))
+    for k in UNITS:
+        mk, unit = scaled(m, k), np.array([1.0, k, k])
+        for p in near_singular_poses(m, pose, factor):
+            assert am.classify_pose(mk, p * unit) == am.classify_pose(m, p), (k, p)
+            assert regular_verdict(mk, p * unit) == regular_verdict(m, p), (k, p)
+        # the joint points of the first two (Sigma_2 is g = 0 only: their (delta2, delta3) is the
+        # random pose's, off C): the same solutions, in number, aspect, label and singularity. The
+        # legs give g^2 = rho1^2/4 - r^2 to a few eps rho1^2: a g below 10 sqrt(eps) rho1 is not
+        # resolved by them (its two copies +-g are merged or not as rounding has it), not asked
+        for p in near_singular_poses(m, pose, factor)[:2]:
+            rho_sq = m.leg_lengths_squared(*p)
+            if p[2] ** 2 < 100 * np.finfo(float).eps * rho_sq[0]:
+                continue
+            # as sets: next to psi = +-pi/2 rounding may wrap a solution to the other end (and
+            # flip its g), which changes the order of the direct kinematics, not the solutions
+            here = sorted(
+                repr((s["aspect"], s["label"], s["singular"])) for s in am.classified_solutions(m, rho_sq)
+            )
+            there = am.classified_solutions(mk, rho_sq * k * k)
+            assert sorted(repr((s["aspect"], s["label"], s["singular"])) for s in there) == here, (k, p)
+
+
+@given(geometries(), poses(), st.sampled_from([0.03, 0.3, 3.0, 30.0]))
+def test_section_label_counts_do_not_change_with_the_unit(m, pose, factor):
+    """The counts of section_label_counts at the joint point of a pose ``factor`` singular
+    tolerances from Sigma_2 (a |g| below one is not counted) are those at k = 1 for k = 1e-4, 1e4."""
+    assume(off_the_surfaces(m, pose, 1000.0))
+    p = near_singular_poses(m, pose, factor)[1]
+    rho_sq = m.leg_lengths_squared(*p)
+    eps = np.finfo(float).eps
+    # g resolved by the legs (as in the test above), and every leg's square by (nu, delta)
+    assume(p[2] ** 2 >= 100 * eps * rho_sq[0] and np.min(rho_sq) > 1000 * eps * np.sum(rho_sq))
+    nu, delta = nu_delta_from_joint(rho_sq)
+    nu = float(nu)
+    here = am.section_label_counts(m, nu, delta[None])
+    for k in UNITS:
+        np.testing.assert_array_equal(
+            am.section_label_counts(scaled(m, k), nu * k * k, delta[None] * k * k), here
+        )

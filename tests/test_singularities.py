@@ -8,7 +8,7 @@ finite differences of the parameterisation (12), the numbers printed in the pape
 import numpy as np
 import pytest
 import sympy as sp
-from hypothesis import given
+from hypothesis import assume, given
 from hypothesis import strategies as st
 
 from symmetric3rpr import Manipulator, paper_example
@@ -287,13 +287,31 @@ def test_critical_r_and_cusp_angles_of_arrays_of_geometries():
 def test_singular_on_and_aspect(m, pose):
     psi, r, g = pose
     gap_g, gap_r = singularity_distances(m, pose)
-    expected = "Sigma2" if gap_g < sg.SINGULAR_TOL else "Sigma1" if gap_r < sg.SINGULAR_TOL else None
+    tol = sg.SINGULAR_TOL * max(m.b, abs(m.d), abs(m.h))  # relative to the manipulator's size
+    assert sg.singular_tolerance(m) == tol
+    expected = "Sigma2" if gap_g < tol else "Sigma1" if gap_r < tol else None
     assert sg.singular_on(m, pose) == expected
     assert sg.singular_on(m, (psi, r, 0.0)) == "Sigma2"
     assert sg.singular_on(m, (psi, float(m.critical_r(psi)), g + 1.0)) in ("Sigma1", "Sigma2")
     if expected is None:
         # the sign of det J (512 b h g (r_Gamma - r)) from the factors themselves
         assert sg.aspect(m, *pose) == np.sign(m.b * m.h * g * (m.critical_r(psi) - r))
+
+
+@given(geometries(), poses(), st.sampled_from([0.03, 0.3, 3.0, 30.0]), st.sampled_from([1e-4, 1e4]))
+def test_singular_on_does_not_change_with_the_unit(m, pose, factor, k):
+    """singular_on of (kb, kd, kh) at (psi, kr, kg) is that of (b, d, h) at (psi, r, g), for k = 1e-4
+    and 1e4, at poses ``factor`` times SINGULAR_TOL max(b, |d|, |h|) from Sigma_2 and from Sigma_1.
+    The distances are computed to rounding (eps |r|, 1e-6 of the tolerance at most), and the
+    factors stay a factor 3 or more from 1: the verdict is the same at every scale."""
+    psi, r, g = pose
+    size = max(m.b, abs(m.d), abs(m.h))
+    gap = factor * sg.SINGULAR_TOL * size
+    r_gamma = float(m.critical_r(psi))
+    assume(min(abs(g), abs(r - r_gamma)) > 1000 * sg.SINGULAR_TOL * size)  # the pose off both, clearly
+    mk, unit = Manipulator(k * m.b, k * m.d, k * m.h), np.array([1.0, k, k])
+    for p in ((psi, r, g), (psi, r, gap), (psi, r_gamma + gap, g)):
+        assert sg.singular_on(mk, np.array(p) * unit) == sg.singular_on(m, p), p
 
 
 def test_direct_kinematics_at_a_cusp_is_singular(example):

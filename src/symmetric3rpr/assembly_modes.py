@@ -69,6 +69,7 @@ from .singularities import (
     deltoid_center,
     deltoid_normals,
     singular_on,
+    singular_tolerance,
 )
 from .surfaces import nu_section
 
@@ -652,7 +653,7 @@ def classify_pose(m, pose):
     dict
         ``singular``: ``None``, ``"Sigma1"`` or ``"Sigma2"``
         (:func:`symmetric3rpr.singularities.singular_on`, tolerance
-        :data:`~symmetric3rpr.singularities.SINGULAR_TOL`); ``aspect``: +1 or -1
+        :func:`~symmetric3rpr.singularities.singular_tolerance`); ``aspect``: +1 or -1
         (:func:`symmetric3rpr.singularities.aspect`) and ``label``: 0-3
         (:func:`assembly_mode_label`), both ``None`` when the pose is singular.
     """
@@ -696,8 +697,10 @@ def classified_solutions(m, rho_sq):
     poses = m.direct_kinematics(rho_sq)
     poses = poses[np.isfinite(poses[:, 0])]
     distinct = []
+    # the same pose to the tolerance of singular_on: psi to SINGULAR_TOL, r and g to singular_tolerance(m)
+    unit = np.array([SINGULAR_TOL, singular_tolerance(m), singular_tolerance(m)])
     for p in poses:  # at most six
-        if not any(np.max(np.abs(p - q)) <= SINGULAR_TOL for q in distinct):
+        if not any(np.all(np.abs(p - q) <= unit) for q in distinct):
             distinct.append(p)
     return [{"pose": tuple(float(v) for v in p), **classify_pose(m, p)} for p in distinct]
 
@@ -711,7 +714,7 @@ def require_regular(m, name, pose):
     (:math:`r = c_\pm(\psi)`, :func:`characteristic_r`) is regular, but its joint point
     lies on :math:`C`, where another solution of the direct kinematics is singular and
     the label changes: no plan starts or ends there. Both within
-    :data:`~symmetric3rpr.singularities.SINGULAR_TOL`.
+    :func:`~symmetric3rpr.singularities.singular_tolerance` (relative to the manipulator's size).
 
     Parameters
     ----------
@@ -727,7 +730,7 @@ def require_regular(m, name, pose):
     if where == "Sigma1":
         raise ValueError(f"the {name} pose is singular: r = r_Γ(ψ), on Σ1 (Sigma_1). Move r")
     psi, r, _ = canonical_pose(*pose)
-    if np.min(np.abs(characteristic_r(m, psi) - r)) < SINGULAR_TOL:
+    if np.min(np.abs(characteristic_r(m, psi) - r)) < singular_tolerance(m):
         raise ValueError(
             f"the {name} pose is on a characteristic surface: its joint point is on S1 "
             f"(the curve C), the boundary between two labels. Move r or ψ"
@@ -803,7 +806,7 @@ def section_label_counts(m, nu, delta):
 
     The joint point of :math:`(\nu, \delta_2, \delta_3)` (:func:`~symmetric3rpr.coordinates.joint_from_nu_delta`)
     is solved by the direct kinematics; each solution off :math:`\Sigma_2` (:math:`|g|` above
-    :data:`~symmetric3rpr.singularities.SINGULAR_TOL`) is sorted by its aspect (the sign of
+    :func:`~symmetric3rpr.singularities.singular_tolerance`) is sorted by its aspect (the sign of
     :math:`\det J`) and its label (:func:`assembly_mode_label`).
 
     Parameters
@@ -825,7 +828,7 @@ def section_label_counts(m, nu, delta):
         raise ValueError("delta must give joint points with every rho_i^2 > 0 at this nu")
     solutions = m.direct_kinematics(rho_sq)  # (n, 6, 3), NaN rows where fewer
     real = ~np.isnan(solutions[..., 0])
-    real[real] = np.abs(solutions[real][:, 2]) > SINGULAR_TOL
+    real[real] = np.abs(solutions[real][:, 2]) > singular_tolerance(m)
     which = np.zeros(real.shape, int)
     label = np.zeros(real.shape, int)
     which[real] = (aspect(m, *solutions[real].T) < 0).astype(int)

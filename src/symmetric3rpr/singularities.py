@@ -20,11 +20,14 @@ from ._validation import count, finite_array, finite_scalar, flag, last_axis, ta
 from .coordinates import wrap_psi
 
 SINGULAR_TOL = 1e-7
-r"""A pose is singular when :math:`|g|` or :math:`|r - r_\Gamma(\psi)|` is below this.
+r"""A pose is singular when :math:`|g|` or :math:`|r - r_\Gamma(\psi)|` is below this times the
+manipulator's size :math:`\max(b, |d|, |h|)` (:func:`singular_tolerance`).
 
 Solutions of the direct kinematics at a singular joint point are double roots of the
 cubic (9), computed to about :math:`\sqrt{\varepsilon} \approx 1.5\cdot 10^{-8}`
-(:math:`\varepsilon` the machine epsilon): a tolerance below that would call them regular.
+(:math:`\varepsilon` the machine epsilon) relative to the lengths of the problem: a tolerance
+below that would call them regular. Relative, so that a change of unit (the manipulator
+:math:`(kb, kd, kh)` and its poses :math:`(\psi, kr, kg)`) changes no verdict.
 """
 
 __all__ = [
@@ -42,6 +45,7 @@ __all__ = [
     "jacobian_determinant",
     "aspect",
     "singular_on",
+    "singular_tolerance",
     "deltoid",
     "deltoid_rational",
     "jacobian_phi",
@@ -312,19 +316,40 @@ def aspect(m, psi, r, g):
 
 
 @takes_manipulator
+def singular_tolerance(m):
+    r"""The distance to :math:`\Sigma_1` or :math:`\Sigma_2` below which a pose of ``m`` is singular.
+
+    :data:`SINGULAR_TOL` times the manipulator's size :math:`\max(b, |d|, |h|)` (the tolerance
+    scales with the manipulator: that of :math:`(kb, kd, kh)` is :math:`k` times that of
+    :math:`(b, d, h)`); :data:`SINGULAR_TOL` itself for the paper's example.
+
+    Parameters
+    ----------
+    m : Manipulator
+
+    Returns
+    -------
+    float
+    """
+    return SINGULAR_TOL * max(m.b, abs(m.d), abs(m.h))
+
+
+@takes_manipulator
 def singular_on(m, pose, tol=SINGULAR_TOL):
     r"""Which critical surface a pose lies on: ``None``, ``"Sigma1"`` or ``"Sigma2"``.
 
     :math:`\Sigma_2` is :math:`g = 0`, :math:`\Sigma_1` is :math:`r = r_\Gamma(\psi)`
     (equation (11)); a pose is on one when its distance (:func:`singularity_distances`)
-    is below ``tol``. A pose on both is reported on ``"Sigma2"``.
+    is below ``tol`` times the manipulator's size :math:`\max(b, |d|, |h|)` (with the default,
+    :func:`singular_tolerance`). A pose on both is reported on ``"Sigma2"``.
 
     Parameters
     ----------
     m : Manipulator
     pose : array_like, shape (3,)
     tol : float
-        Nonnegative.
+        Nonnegative, relative to :math:`\max(b, |d|, |h|)` (so that the verdict does not change
+        with the unit of length).
 
     Returns
     -------
@@ -337,6 +362,7 @@ def singular_on(m, pose, tol=SINGULAR_TOL):
     if tol < 0:
         raise ValueError(f"tol must be nonnegative, got {tol!r}")
     gap_g, gap_r = singularity_distances(m, pose)
+    tol = tol * max(m.b, abs(m.d), abs(m.h))
     if gap_g < tol:
         return "Sigma2"
     if gap_r < tol:
