@@ -6,11 +6,13 @@ direct kinematics), and the lowest level of nu against a brute-force minimum.
 
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from symmetric3rpr import Manipulator, paper_example, surfaces
 from symmetric3rpr.surfaces import cusp_half_lines, lowest_nu, nu_section, s1_slice, s2_slice
 
-from .conftest import GEOMETRIES
+from .conftest import GEOMETRIES, geometries
 
 
 def test_cusp_half_lines_start_at_bifurcation_values(example):
@@ -137,3 +139,16 @@ def test_turn_backs_on_random_geometries_compare_the_two_counts(monkeypatch):
         surfaces.turn_backs_on_random_geometries(n_geometries=2.5)
     with pytest.raises(ValueError, match="^samples must be an integer >= 4"):
         surfaces.turn_backs_on_random_geometries(samples=3)
+
+
+@given(geometries(), st.floats(0.0, 3.0))
+def test_s1_slice_double_solutions_do_not_change_with_the_unit(m, level):
+    """s1_slice_double_solutions of (kb, kd, kh) at the slice k^2 c is that of (b, d, h) at c, for
+    k = 1e-4 and 1e4: the same samples kept (those near a cusp of the slice left out, at a distance
+    that scales with the joint space's squares) and the same verdicts, for c from 0 to 3 times the
+    last bifurcation value plus max(b, |d|, |h|)^2 (slices with 0 to 3 cusps)."""
+    c = level * (float(m.bifurcation_values()[-1]) + max(m.b, abs(m.d), abs(m.h)) ** 2)
+    here = surfaces.s1_slice_double_solutions(m, c, n=101)
+    for k in (1e-4, 1e4):
+        there = surfaces.s1_slice_double_solutions(Manipulator(k * m.b, k * m.d, k * m.h), c * k * k, n=101)
+        np.testing.assert_array_equal(there, here)

@@ -143,10 +143,12 @@ def s1_slice_double_solutions(m, rho1_sq, n=401, gap=1e-3):
     r"""Whether the direct kinematics finds a double solution at each sampled point of a slice of :math:`S_1`.
 
     The points of :func:`s1_slice` with a real :math:`g`, away from the cusps (farther than
-    :math:`10^{-6}` from :math:`c + 4\,\mathrm{cusp}`, where the root of (9) is triple), are solved
+    :math:`10^{-6} \max(b, |d|, |h|)^2` from :math:`c + 4\,\mathrm{cusp}`, where the root of (9) is
+    triple), are solved
     by :meth:`~symmetric3rpr.kinematics.Manipulator.direct_kinematics`; a point has a double
     solution when two of its solutions :math:`(\psi, r)` (one per pair :math:`\pm g`) have angles
-    closer than ``gap``. A double root of (9) is computed to about :math:`\sqrt{\varepsilon}`, so its
+    closer than ``gap`` modulo :math:`\pi` (the copies of a double root at :math:`\psi = \pm\pi/2`
+    may fall on either side). A double root of (9) is computed to about :math:`\sqrt{\varepsilon}`, so its
     two copies are about :math:`10^{-8}` apart: ``gap`` separates them from distinct roots.
 
     Parameters
@@ -170,10 +172,15 @@ def s1_slice_double_solutions(m, rho1_sq, n=401, gap=1e-3):
         raise ValueError(f"gap must be in (0, 0.1], got {gap!r}")
     curve = s1_slice(m, c, n=n)
     curve = curve[~np.isnan(curve).any(axis=1)]
-    away = np.min(np.linalg.norm(curve[:, None] - (c + 4 * cusp_points(m)), axis=-1), axis=1) > 1e-6
+    near = 1e-6 * max(m.b, abs(m.d), abs(m.h)) ** 2  # the joint space's squares scale with the manipulator's
+    away = np.min(np.linalg.norm(curve[:, None] - (c + 4 * cusp_points(m)), axis=-1), axis=1) > near
     curve = curve[away]
     found = m.direct_kinematics(np.column_stack([np.full(len(curve), c), curve]))[..., 0]  # (k, 6)
-    gaps = np.abs(np.diff(np.sort(found[:, ::2], axis=1), axis=1))  # one angle per pair +-g
+    angles = np.sort(found[:, ::2], axis=1)  # one angle per pair +-g, NaN last
+    gaps = np.diff(angles, axis=1)
+    # psi is an angle modulo pi: two copies of a double root at psi = +-pi/2 are the first and the last
+    last = np.take_along_axis(angles, np.sum(~np.isnan(angles), axis=1, keepdims=True) - 1, axis=1)
+    gaps = np.column_stack([gaps, angles[:, :1] + np.pi - last])
     return np.nanmin(np.where(np.isnan(gaps), np.inf, gaps), axis=1) < gap
 
 
