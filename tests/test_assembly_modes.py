@@ -17,6 +17,7 @@ from symmetric3rpr import assembly_modes as am
 from symmetric3rpr.assembly_modes import start_with_label
 from symmetric3rpr.example import goal_pose as example_goal
 from symmetric3rpr.example_plan import example_start
+from symmetric3rpr.segments import pose_resolution
 from symmetric3rpr.singularities import SINGULAR_TOL
 
 from .conftest import geometries, poses
@@ -683,12 +684,13 @@ def test_classifications_do_not_change_with_the_unit(m, pose, factor):
             assert am.classify_pose(mk, p * unit) == am.classify_pose(m, p), (k, p)
             assert regular_verdict(mk, p * unit) == regular_verdict(m, p), (k, p)
         # the joint points of the first two (Sigma_2 is g = 0 only: their (delta2, delta3) is the
-        # random pose's, off C): the same solutions, in number, aspect, label and singularity. The
-        # legs give g^2 = rho1^2/4 - r^2 to a few eps rho1^2: a g below 10 sqrt(eps) rho1 is not
-        # resolved by them (its two copies +-g are merged or not as rounding has it), not asked
+        # random pose's, off C): the same solutions, in number, aspect, label and singularity.
+        # Where the legs' rounding moves g by more than a tenth of itself (pose_resolution: a g
+        # near sqrt(eps) of the lengths, or a pose next to Sigma_1 too), the two copies +-g are
+        # merged or not as rounding has it: not asked
         for p in near_singular_poses(m, pose, factor)[:2]:
             rho_sq = m.leg_lengths_squared(*p)
-            if p[2] ** 2 < 100 * np.finfo(float).eps * rho_sq[0]:
+            if not pose_resolution(m, p) <= 0.1:
                 continue
             # as sets: next to psi = +-pi/2 rounding may wrap a solution to the other end (and
             # flip its g), which changes the order of the direct kinematics, not the solutions
@@ -706,9 +708,8 @@ def test_section_label_counts_do_not_change_with_the_unit(m, pose, factor):
     assume(off_the_surfaces(m, pose, 1000.0))
     p = near_singular_poses(m, pose, factor)[1]
     rho_sq = m.leg_lengths_squared(*p)
-    eps = np.finfo(float).eps
     # g resolved by the legs (as in the test above), and every leg's square by (nu, delta)
-    assume(p[2] ** 2 >= 100 * eps * rho_sq[0] and np.min(rho_sq) > 1000 * eps * np.sum(rho_sq))
+    assume(pose_resolution(m, p) <= 0.1 and np.min(rho_sq) > 1000 * np.finfo(float).eps * np.sum(rho_sq))
     nu, delta = nu_delta_from_joint(rho_sq)
     nu = float(nu)
     here = am.section_label_counts(m, nu, delta[None])
