@@ -722,14 +722,14 @@ def test_section_label_counts_do_not_change_with_the_unit(m, pose, factor):
 @given(geometries(), st.sampled_from([-1, 1]), st.sampled_from([0, 1, 2, 3]), st.floats(0.0, 20.0))
 def test_start_with_label_scales_with_the_manipulator(m, aspect, label, level):
     """start_with_label of (kb, kd, kh) at the level k^2 nu is (psi, kr, kg) of that of (b, d, h) at nu,
-    for k = 1e-4 and 1e4, nu from 0 (the least g, 0.3 length_scale(m), is taken) to 20 length_scale(m)^2.
-    To rounding: a few units of eps times the lengths (r, and the terms of g^2 = (nu - 4(delta2 +
-    delta3))/12 - r^2 over 2 g >= 0.6 length_scale(m))."""
-    scale = am.length_scale(m)
+    for k = 1e-4 and 1e4, nu from 0 (the least g, 0.3 max(b, |d|, |h|), is taken) to 20
+    length_scale(m)^2. To rounding: a few units of eps times the lengths (r, and the terms of
+    g^2 = (nu - 4(delta2 + delta3))/12 - r^2 over 2 g >= 0.6 max(b, |d|, |h|))."""
+    scale, size = am.length_scale(m), max(m.b, abs(m.d), abs(m.h))
     nu = level * scale * scale
     pose = am.start_with_label(m, aspect, label, nu)
     lengths = scale + abs(pose[1]) + abs(pose[2])
-    tol = 64 * np.finfo(float).eps * lengths * (1.0 + lengths / scale)
+    tol = 64 * np.finfo(float).eps * lengths * (1.0 + lengths / size)
     for k in UNITS:
         there = am.start_with_label(scaled(m, k), aspect, label, nu * k * k) / [1.0, k, k]
         np.testing.assert_allclose(there[0], pose[0], rtol=0, atol=tol / scale)

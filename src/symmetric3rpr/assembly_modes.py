@@ -599,8 +599,8 @@ def start_with_label(m, aspect, label, nu=6.0):
     lies beyond the characteristic curve. The pose takes :math:`\psi` in the
     middle of the region's range and :math:`r` midway between :math:`\Gamma` and
     the characteristic curve (for label 0, that far again beyond the curve),
-    and :math:`g > 0` such that :math:`\nu =` ``nu``, or :math:`g = 0.3\,` :func:`length_scale`
-    (0.3 for the paper's example) if that is lower. For label 3 in the goal's aspect of the paper's example this is
+    and :math:`g > 0` such that :math:`\nu =` ``nu``, or :math:`g = 0.3 \max(b, |d|, |h|)` (0.3 for
+    the paper's example) if that is lower. For label 3 in the goal's aspect of the paper's example this is
     :func:`symmetric3rpr.example_plan.example_start`.
 
     Parameters
@@ -626,7 +626,7 @@ def start_with_label(m, aspect, label, nu=6.0):
     gamma, char = float(critical_r(m, psi)), float(characteristic_r(m, psi)[col])
     r = 0.5 * (gamma + char) if label else char + 0.5 * (char - gamma)
     g2 = float(g_squared_from_nu(nu, m.deltas(psi, r), r))
-    least = 0.3 * length_scale(m)  # off Sigma_2 by a length of the manipulator's, not 0.3 in any unit
+    least = 0.3 * max(m.b, abs(m.d), abs(m.h))  # off Sigma_2 by a length of the manipulator's (its size)
     g = float(np.sqrt(g2)) if g2 > least * least else least
     return np.array([float(v) for v in canonical_pose(psi, r, g)])
 
