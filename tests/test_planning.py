@@ -8,9 +8,10 @@ import pytest
 from hypothesis import example, given
 from hypothesis import strategies as st
 
-from symmetric3rpr import Manipulator, canonical_pose, paper_example, plan_path
+from symmetric3rpr import Manipulator, canonical_pose, paper_example, plan_path, planning
 from symmetric3rpr import assembly_modes as am
 from symmetric3rpr import singularities as sg
+from symmetric3rpr.continuation import LevelTooLow
 from symmetric3rpr.example import goal_pose
 from symmetric3rpr.example import goal_pose as example_goal
 from symmetric3rpr.example_plan import example_start, paper_example_plan
@@ -529,3 +530,101 @@ def test_plan_copies_the_callers_arrays():
     goal[:] = 0.0
     np.testing.assert_array_equal(plan.start, START)
     np.testing.assert_array_equal(plan.goal, GOAL)
+
+
+# ------------------------------------------------------------- a change of unit changes no plan
+UNITS = (1e-4, 1e4)  # the manipulator (kb, kd, kh), its poses (psi, kr, kg), levels k^2 nu
+
+
+def scaled(m, k):
+    return Manipulator(k * m.b, k * m.d, k * m.h)
+
+
+def plan_or_refusal(m, start, goal, k, **kw):
+    """plan_path of (kb, kd, kh) from and to the poses scaled by k (levels in ``kw`` by k^2): the
+    plan's numbers brought back to k = 1, or ``"refused"``."""
+    unit = np.array([1.0, k, k])
+    kw = {key: value * k * k for key, value in kw.items()}
+    try:
+        plan = plan_path(scaled(m, k), np.asarray(start) * unit, np.asarray(goal) * unit, **kw)
+    except ValueError:
+        return "refused"
+    return {
+        "samples": len(plan),
+        "labels": plan.labels.tolist(),
+        "ends": (plan.start_label, plan.goal_label),
+        "nu": plan.nu / k**2,
+        "waypoints": plan.waypoints / k**2,
+    }
+
+
+def assert_same_plan(there, here, m):
+    """The same verdict, and the same plan to rounding: levels and corners (squares of lengths)
+    to 1e-9 of max(b, |d|, |h|)^2 plus themselves (the continuation's Newton steps stop at
+    1e-13 of the problem's size; a 1e-9 margin, and the counts and labels exactly)."""
+    assert (there == "refused") == (here == "refused"), (there, here)
+    if here == "refused":
+        return
+    square = max(m.b, abs(m.d), abs(m.h)) ** 2
+    assert there["samples"] == here["samples"] and there["labels"] == here["labels"]
+    assert there["ends"] == here["ends"]
+    assert abs(there["nu"] - here["nu"]) <= 1e-9 * (square + here["nu"])
+    assert there["waypoints"].shape == here["waypoints"].shape
+    np.testing.assert_allclose(there["waypoints"], here["waypoints"], rtol=1e-9, atol=1e-9 * square)
+
+
+@fewer_examples(5)
+@given(geometries(), st.integers(0, 2**32 - 1), st.sampled_from([1e-3, 1e-5, 1e-7]))
+# a level between what the route's coarse samples need and what its fine samples need: refused
+# at the scale 1, accepted at 1e-4 before the check's slack scaled with the level (a probe's draw)
+@example(Manipulator(0.841638154764887, -0.09801398108565618, 0.061016014053624064), -1, 1e-5)
+def test_plans_and_refusals_do_not_change_with_the_unit(m, seed, below):
+    """plan_path of the manipulator and the poses scaled by k = 1e-4 and 1e4 is that of k = 1 brought
+    to scale (the same samples, labels, level / k^2, corners / k^2), with the default level and
+    with a level ``below`` (relative) under it: refused or not as at k = 1. ``seed = -1`` is the
+    example's pair (labels 1 and 2 from start_with_label at 6 and 9 length_scale(m)^2)."""
+    if seed == -1:
+        scale = am.length_scale(m)
+        start, goal = am.start_with_label(m, 1, 1, 6 * scale**2), am.start_with_label(m, 1, 2, 9 * scale**2)
+    else:
+        rng = np.random.default_rng(seed)
+        aspect = int(rng.choice([-1, 1]))
+        ls, lg = rng.integers(0, 4, 2)
+        start, goal = pose_with_label(m, ls, aspect, rng), pose_with_label(m, lg, aspect, rng)
+    here = plan_or_refusal(m, start, goal, 1.0)
+    for k in UNITS:
+        assert_same_plan(plan_or_refusal(m, start, goal, k), here, m)
+    if here == "refused":
+        return
+    nu = here["nu"] * (1 - below)
+    here = plan_or_refusal(m, start, goal, 1.0, nu=nu)
+    for k in UNITS:
+        assert_same_plan(plan_or_refusal(m, start, goal, k, nu=nu), here, m)
+
+
+def test_a_raised_level_does_not_change_with_the_unit(monkeypatch):
+    """When the fine samples need more than the coarse ones promised (continue_poses raises
+    LevelTooLow below a level), the planner raises the level step by step: by the same amounts
+    relative to the level at every scale (k = 1e-4, 1e4 against 1). Here the continuation refuses
+    every level below 1.003 times the first it is asked (three raises at the paper's example),
+    the pass at the exact level too, so the plan keeps the raised level."""
+    real = planning.continue_poses
+    first = []
+
+    def picky(m, waypoints, psi, r, max_step, scale, nu=None, **kw):
+        if nu is not None:
+            first.append(nu) if not first else None
+            if nu < 1.003 * first[0]:
+                raise LevelTooLow("below the level the test asks")
+        return real(m, waypoints, psi, r, max_step, scale, nu, **kw)
+
+    monkeypatch.setattr(planning, "continue_poses", picky)
+    m = paper_example()
+    levels = []
+    for k in (1.0, *UNITS):
+        first.clear()
+        plan = plan_or_refusal(m, example_start(m), example_goal(), k)
+        assert plan != "refused"
+        levels.append(plan["nu"])
+    assert levels[0] >= 1.003 * first[0] / 1e8  # (first holds the last scale's: k^2 = 1e8)
+    np.testing.assert_allclose(levels[1:], levels[0], rtol=1e-9)

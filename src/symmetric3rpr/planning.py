@@ -747,8 +747,8 @@ def _working_level(m, route, poses, nu_ends, nu, margin, step):
             try:
                 delta, psi, r = continue_poses(m, route, ps[0], ps[1], max_step, scale, nu=level)
                 break
-            except LevelTooLow:
-                level += max(slack, 1e-3 * (1.0 + abs(level))) * 2.0**k
+            except LevelTooLow:  # raised by at least 1e-3 of the level (or of scale^2: nu is a square)
+                level += max(slack, 1e-3 * (scale * scale + abs(level))) * 2.0**k
         else:
             raise ValueError(f"no working level found for margin = {margin:g}: give nu")
         exact = max(need(delta, r)[0], nu_s, nu_g)
@@ -770,7 +770,7 @@ def _working_level(m, route, poses, nu_ends, nu, margin, step):
             delta, psi, r = continue_poses(m, route, ps[0], ps[1], max_step, scale, nu=level)
         except LevelTooLow as exc:
             raise too_low(level, needed + slack) from exc
-        if level < need(delta, r)[0] - 1e-9 * (1.0 + level):
+        if level < need(delta, r)[0] - 1e-9 * (scale * scale + level):  # to rounding, in units of nu
             raise too_low(level, need(delta, r)[0])
     return level, delta, psi, r
 
