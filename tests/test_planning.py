@@ -388,6 +388,15 @@ def test_bad_arguments():
         plan_path((1, 0, 1), s, g)
 
 
+def test_a_plan_from_a_pose_to_itself_is_that_pose():
+    """Start = goal: the plan is the pose alone (no segment to verify; it raised numpy's "zero-size
+    array" ValueError before)."""
+    m = paper_example()
+    plan = plan_path(m, example_start(m), example_start(m))
+    np.testing.assert_array_equal(plan.poses, [example_start(m)])
+    assert plan.min_abs_det == pytest.approx(abs(float(m.jacobian_determinant(*example_start(m)))))
+
+
 def test_same_pose_different_level():
     """Same (psi, r), different g: the plan only moves along (1, 1, 1)."""
     m = paper_example()

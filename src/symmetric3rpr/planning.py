@@ -523,7 +523,7 @@ def plan_path(m, start, goal, *, margin=None, nu=None, max_step=None, limits=Non
         check = verify_segments(m, plan.rho_sq, plan.poses, scale=scale)
         if check.all_ok:
             return dataclasses.replace(
-                plan, min_abs_det=min(plan.min_abs_det, float(np.min(check.min_abs_det)))
+                plan, min_abs_det=min(plan.min_abs_det, float(np.min(check.min_abs_det, initial=np.inf)))
             )
         failing.append(len(check.failed) / len(check.ok))
         if _everywhere(failing):
