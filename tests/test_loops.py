@@ -739,3 +739,36 @@ def test_loop_start_is_the_solution_of_its_label_at_its_first_point(geometry, cu
     plan = cusp_loop(m, c, cusp, start_label=label)
     np.testing.assert_array_equal(plan.start, lp._loop_start(m, c, plan.waypoints[0], label))
     assert m.assembly_mode_label(*plan.start) == label and m.aspect(*plan.start) == 1
+
+
+@fewer_examples(10)
+@given(geometries(), st.sampled_from([1, 2, 3]))
+def test_loops_and_their_solutions_do_not_change_with_the_unit(m, cusp):
+    """cusp_loop and loop_solutions of (kb, kd, kh) in the slice k^2 c are those of (b, d, h) in c
+    brought to scale, for k = 1e-4 and 1e4 (c = 1.5 beta_3 + plan_scale(m)^2 / 2: three cusps):
+    refused or not, the same samples and labels, counts, crossings and end solution, and a
+    followed error (a length) k times that at k = 1 to rounding: within 10 times it plus 1e3 eps
+    times the loop's size (plan_scale(m) and the largest |r|, |g|). Before, the error mixed psi
+    (radians) with r and g: at k = 1e-5 it was 3e4 times k times that at k = 1."""
+    scale = plan_scale(m)
+    c = 1.5 * float(m.bifurcation_values()[2]) + 0.5 * scale * scale
+
+    def loop_and_solutions(k):
+        try:
+            plan = cusp_loop(Manipulator(k * m.b, k * m.d, k * m.h), c * k * k, cusp)
+        except ValueError:
+            return None
+        return plan, loop_solutions(plan)
+
+    here = loop_and_solutions(1.0)
+    for k in (1e-4, 1e4):
+        there = loop_and_solutions(k)
+        assert (there is None) == (here is None)
+        if here is None:
+            continue
+        (plan, sols), (plan_k, sols_k) = here, there
+        assert len(plan_k) == len(plan) and plan_k.labels.tolist() == plan.labels.tolist()
+        assert sols_k.count.tolist() == sols.count.tolist()
+        assert sols_k.crossings.tolist() == sols.crossings.tolist() and sols_k.arrives_at == sols.arrives_at
+        size = scale + float(np.max(np.abs(plan.poses[:, 1:])))
+        assert sols_k.followed_error / k <= 10 * sols.followed_error + 1e3 * np.finfo(float).eps * size

@@ -997,7 +997,10 @@ class LoopSolutions:
         1 or 2 (``poses[0, arrives_at]``, a change of assembly mode).
     followed_error : float
         The largest distance between the manipulator's pose and the nearest solution of the
-        direct kinematics: the continued pose is a solution, to this accuracy.
+        direct kinematics, in the metric of the loop's steps (the largest of :math:`|\Delta\psi|`
+        times ``plan.scale``, :math:`|\Delta r|`, :math:`|\Delta g|`: a length, that of
+        :math:`(kb, kd, kh)` is :math:`k` times that of :math:`(b, d, h)`): the continued pose is a
+        solution, to this accuracy.
     det_j : ndarray, shape (N,)
         :math:`\det J / (512\,bh) = g\,(r_\Gamma(\psi) - r)` (equation (11)) at the
         manipulator's pose ``poses[:, 0]``: zero on :math:`\Sigma_1` or :math:`\Sigma_2`, of
@@ -1061,7 +1064,8 @@ def loop_solutions(plan):
     At each sample the direct kinematics (Section II: the real roots of the cubic (9),
     :math:`r` by (10), :math:`\pm g` by (4)) gives up to six poses; the aspect is the sign
     of :math:`\det J = 512\,bh\,g\,(r_\Gamma(\psi) - r)` (equation (11)). Of those in the
-    loop's aspect, the one nearest the continued pose ``plan.poses[i]`` is the
+    loop's aspect, the one nearest the continued pose ``plan.poses[i]`` (in the metric of the
+    steps, :math:`\psi` times ``plan.scale``) is the
     manipulator's; the others (two inside the wedge, none outside :math:`C`) are the two
     that merge on :math:`\Sigma_1` at each branch of :math:`C`.
 
@@ -1104,7 +1108,9 @@ def loop_solutions(plan):
     filled = np.where(real[..., None], sols, 1.0)  # jacobian_determinant refuses NaN
     det = jacobian_determinant(m, filled[..., 0], filled[..., 1], filled[..., 2])
     mine = real & (np.sign(det) == plan.aspect)
-    dist = np.where(mine, np.max(np.abs(sols - plan.poses[:, None, :]), axis=-1), np.inf)
+    # in the metric of the loop's steps (psi times plan.scale, r, g): lengths at every scale
+    metric = np.array([plan.scale, 1.0, 1.0])
+    dist = np.where(mine, np.max(np.abs(sols - plan.poses[:, None, :]) * metric, axis=-1), np.inf)
     followed = np.argmin(dist, axis=1)
     rows = np.arange(len(plan))
     others = mine.copy()
@@ -1121,7 +1127,7 @@ def loop_solutions(plan):
     travelled = np.concatenate([[0.0], np.cumsum(steps)])
     count = np.sum(mine, axis=1)
     end = poses[-1, 0]
-    gaps = np.max(np.abs(_shifted(poses[0], end[0]) - end), axis=-1)  # to each solution of the start
+    gaps = np.max(np.abs(_shifted(poses[0], end[0]) - end) * metric, axis=-1)  # to each solution of the start
     return LoopSolutions(
         plan=plan,
         poses=poses,
