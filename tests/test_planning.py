@@ -8,7 +8,7 @@ import pytest
 from hypothesis import example, given
 from hypothesis import strategies as st
 
-from symmetric3rpr import Manipulator, canonical_pose, paper_example, plan_path, planning
+from symmetric3rpr import Manipulator, canonical_pose, joint_from_nu_delta, paper_example, plan_path, planning
 from symmetric3rpr import assembly_modes as am
 from symmetric3rpr import singularities as sg
 from symmetric3rpr.continuation import LevelTooLow
@@ -637,3 +637,22 @@ def test_a_raised_level_does_not_change_with_the_unit(monkeypatch):
         levels.append(plan["nu"])
     assert levels[0] >= 1.003 * first[0] / 1e8  # (first holds the last scale's: k^2 = 1e8)
     np.testing.assert_allclose(levels[1:], levels[0], rtol=1e-9)
+
+
+def test_a_corner_next_to_the_start_is_kept_at_every_scale():
+    """A start 1e-6 (relative) from the inner gate of arc 1 (the paper's example, label 1, nu = 8)
+    to a goal of label 0 off the example's axis of symmetry (where the two ways round C are equally
+    long, and rounding chooses): the route's corners at the gate and next to it are 1e-6 of C
+    apart, which at the scale 1e-4 was within the 1e-12 (absolute) under which a repeated corner
+    was dropped: the plan had one corner and 10 samples fewer. Corners are dropped only within
+    1e-12 of plan_scale(m)^2 and their size: the same plan at k = 1e-4, 1e-5 and 1e4 as at 1."""
+    m = paper_example()
+    centre, middle = am.deltoid_center(m), am.arc_midpoints(m)[1][0]
+    inner = centre + 0.8 * (middle - centre)  # the first gate (planning._GATES, 0.2 of the radius)
+    sols = m.direct_kinematics(joint_from_nu_delta(8.0, inner + 1e-6 * (centre - inner)))
+    sols = sols[np.isfinite(sols[:, 0])]
+    start = sols[(am.assembly_mode_label(m, *sols.T) == 1) & (m.aspect(*sols.T) == -1)][0]
+    goal = np.array([0.9, 1.2, 0.5])
+    here = plan_or_refusal(m, start, goal, 1.0)
+    for k in (1e-4, 1e-5, 1e4):
+        assert_same_plan(plan_or_refusal(m, start, goal, k), here, m)

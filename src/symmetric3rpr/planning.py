@@ -383,6 +383,7 @@ def _plane_route(m, pose, d_start, l_start, d_goal, l_goal, step):
     """
     route = [np.asarray(d_start, dtype=float)]
     psi, r = pose
+    square = step[1] * step[1]  # delta is a square: a corner is dropped only if the last one to rounding
     for options in _legs(m, d_start, l_start, d_goal, l_goal):
         runs = []
         for opt in options:
@@ -397,7 +398,7 @@ def _plane_route(m, pose, d_start, l_start, d_goal, l_goal, step):
         best = runs[0] if runs[0][0] >= 0.5 * max(run[0] for run in runs) else max(runs, key=lambda t: t[0])
         _, pts, psi, r = best
         for p in pts[1:]:
-            if np.linalg.norm(p - route[-1]) > 1e-12 * (1.0 + np.linalg.norm(p)):
+            if np.linalg.norm(p - route[-1]) > 1e-12 * (square + np.linalg.norm(p)):
                 route.append(p)
     return np.array(route)
 
