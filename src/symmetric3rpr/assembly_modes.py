@@ -69,6 +69,7 @@ from .singularities import (
     deltoid_center,
     deltoid_normals,
     singular_on,
+    singular_tolerance,
 )
 from .surfaces import nu_section
 
@@ -598,8 +599,8 @@ def start_with_label(m, aspect, label, nu=6.0):
     lies beyond the characteristic curve. The pose takes :math:`\psi` in the
     middle of the region's range and :math:`r` midway between :math:`\Gamma` and
     the characteristic curve (for label 0, that far again beyond the curve),
-    and :math:`g > 0` such that :math:`\nu =` ``nu``, or :math:`g = 0.3` if that
-    is lower. For label 3 in the goal's aspect of the paper's example this is
+    and :math:`g > 0` such that :math:`\nu =` ``nu``, or :math:`g = 0.3 \max(b, |d|, |h|)` (0.3 for
+    the paper's example) if that is lower. For label 3 in the goal's aspect of the paper's example this is
     :func:`symmetric3rpr.example_plan.example_start`.
 
     Parameters
@@ -625,7 +626,8 @@ def start_with_label(m, aspect, label, nu=6.0):
     gamma, char = float(critical_r(m, psi)), float(characteristic_r(m, psi)[col])
     r = 0.5 * (gamma + char) if label else char + 0.5 * (char - gamma)
     g2 = float(g_squared_from_nu(nu, m.deltas(psi, r), r))
-    g = float(np.sqrt(g2)) if g2 > 0.09 else 0.3
+    least = 0.3 * max(m.b, abs(m.d), abs(m.h))  # off Sigma_2 by a length of the manipulator's (its size)
+    g = float(np.sqrt(g2)) if g2 > least * least else least
     return np.array([float(v) for v in canonical_pose(psi, r, g)])
 
 
@@ -652,7 +654,7 @@ def classify_pose(m, pose):
     dict
         ``singular``: ``None``, ``"Sigma1"`` or ``"Sigma2"``
         (:func:`symmetric3rpr.singularities.singular_on`, tolerance
-        :data:`~symmetric3rpr.singularities.SINGULAR_TOL`); ``aspect``: +1 or -1
+        :func:`~symmetric3rpr.singularities.singular_tolerance`); ``aspect``: +1 or -1
         (:func:`symmetric3rpr.singularities.aspect`) and ``label``: 0-3
         (:func:`assembly_mode_label`), both ``None`` when the pose is singular.
     """
@@ -696,8 +698,10 @@ def classified_solutions(m, rho_sq):
     poses = m.direct_kinematics(rho_sq)
     poses = poses[np.isfinite(poses[:, 0])]
     distinct = []
+    # the same pose to the tolerance of singular_on: psi to SINGULAR_TOL, r and g to singular_tolerance(m)
+    unit = np.array([SINGULAR_TOL, singular_tolerance(m), singular_tolerance(m)])
     for p in poses:  # at most six
-        if not any(np.max(np.abs(p - q)) <= SINGULAR_TOL for q in distinct):
+        if not any(np.all(np.abs(p - q) <= unit) for q in distinct):
             distinct.append(p)
     return [{"pose": tuple(float(v) for v in p), **classify_pose(m, p)} for p in distinct]
 
@@ -711,7 +715,7 @@ def require_regular(m, name, pose):
     (:math:`r = c_\pm(\psi)`, :func:`characteristic_r`) is regular, but its joint point
     lies on :math:`C`, where another solution of the direct kinematics is singular and
     the label changes: no plan starts or ends there. Both within
-    :data:`~symmetric3rpr.singularities.SINGULAR_TOL`.
+    :func:`~symmetric3rpr.singularities.singular_tolerance` (relative to the manipulator's size).
 
     Parameters
     ----------
@@ -727,7 +731,7 @@ def require_regular(m, name, pose):
     if where == "Sigma1":
         raise ValueError(f"the {name} pose is singular: r = r_Γ(ψ), on Σ1 (Sigma_1). Move r")
     psi, r, _ = canonical_pose(*pose)
-    if np.min(np.abs(characteristic_r(m, psi) - r)) < SINGULAR_TOL:
+    if np.min(np.abs(characteristic_r(m, psi) - r)) < singular_tolerance(m):
         raise ValueError(
             f"the {name} pose is on a characteristic surface: its joint point is on S1 "
             f"(the curve C), the boundary between two labels. Move r or ψ"
@@ -803,7 +807,7 @@ def section_label_counts(m, nu, delta):
 
     The joint point of :math:`(\nu, \delta_2, \delta_3)` (:func:`~symmetric3rpr.coordinates.joint_from_nu_delta`)
     is solved by the direct kinematics; each solution off :math:`\Sigma_2` (:math:`|g|` above
-    :data:`~symmetric3rpr.singularities.SINGULAR_TOL`) is sorted by its aspect (the sign of
+    :func:`~symmetric3rpr.singularities.singular_tolerance`) is sorted by its aspect (the sign of
     :math:`\det J`) and its label (:func:`assembly_mode_label`).
 
     Parameters
@@ -825,7 +829,7 @@ def section_label_counts(m, nu, delta):
         raise ValueError("delta must give joint points with every rho_i^2 > 0 at this nu")
     solutions = m.direct_kinematics(rho_sq)  # (n, 6, 3), NaN rows where fewer
     real = ~np.isnan(solutions[..., 0])
-    real[real] = np.abs(solutions[real][:, 2]) > SINGULAR_TOL
+    real[real] = np.abs(solutions[real][:, 2]) > singular_tolerance(m)
     which = np.zeros(real.shape, int)
     label = np.zeros(real.shape, int)
     which[real] = (aspect(m, *solutions[real].T) < 0).astype(int)

@@ -383,6 +383,7 @@ def _plane_route(m, pose, d_start, l_start, d_goal, l_goal, step):
     """
     route = [np.asarray(d_start, dtype=float)]
     psi, r = pose
+    square = step[1] * step[1]  # delta is a square: a corner is dropped only if the last one to rounding
     for options in _legs(m, d_start, l_start, d_goal, l_goal):
         runs = []
         for opt in options:
@@ -397,7 +398,7 @@ def _plane_route(m, pose, d_start, l_start, d_goal, l_goal, step):
         best = runs[0] if runs[0][0] >= 0.5 * max(run[0] for run in runs) else max(runs, key=lambda t: t[0])
         _, pts, psi, r = best
         for p in pts[1:]:
-            if np.linalg.norm(p - route[-1]) > 1e-12 * (1.0 + np.linalg.norm(p)):
+            if np.linalg.norm(p - route[-1]) > 1e-12 * (square + np.linalg.norm(p)):
                 route.append(p)
     return np.array(route)
 
@@ -523,7 +524,7 @@ def plan_path(m, start, goal, *, margin=None, nu=None, max_step=None, limits=Non
         check = verify_segments(m, plan.rho_sq, plan.poses, scale=scale)
         if check.all_ok:
             return dataclasses.replace(
-                plan, min_abs_det=min(plan.min_abs_det, float(np.min(check.min_abs_det)))
+                plan, min_abs_det=min(plan.min_abs_det, float(np.min(check.min_abs_det, initial=np.inf)))
             )
         failing.append(len(check.failed) / len(check.ok))
         if _everywhere(failing):
@@ -747,8 +748,8 @@ def _working_level(m, route, poses, nu_ends, nu, margin, step):
             try:
                 delta, psi, r = continue_poses(m, route, ps[0], ps[1], max_step, scale, nu=level)
                 break
-            except LevelTooLow:
-                level += max(slack, 1e-3 * (1.0 + abs(level))) * 2.0**k
+            except LevelTooLow:  # raised by at least 1e-3 of the level (or of scale^2: nu is a square)
+                level += max(slack, 1e-3 * (scale * scale + abs(level))) * 2.0**k
         else:
             raise ValueError(f"no working level found for margin = {margin:g}: give nu")
         exact = max(need(delta, r)[0], nu_s, nu_g)
@@ -770,7 +771,7 @@ def _working_level(m, route, poses, nu_ends, nu, margin, step):
             delta, psi, r = continue_poses(m, route, ps[0], ps[1], max_step, scale, nu=level)
         except LevelTooLow as exc:
             raise too_low(level, needed + slack) from exc
-        if level < need(delta, r)[0] - 1e-9 * (1.0 + level):
+        if level < need(delta, r)[0] - 1e-9 * (scale * scale + level):  # to rounding, in units of nu
             raise too_low(level, need(delta, r)[0])
     return level, delta, psi, r
 
