@@ -17,6 +17,7 @@ from symmetric3rpr.cells import (
     LEVEL_FLOOR,
     LEVELS,
     RESOLUTION,
+    _slice_cells_at,
     check_cell_structure,
     section_cells,
     slice_cells,
@@ -1035,6 +1036,33 @@ def test_cells_scale_with_the_manipulator(m, kind, u, which, side, e):
         assert (got is None) == (ref is None), (compute.__name__, at, s)
         if ref is not None:
             _assert_scaled(got, ref, s)
+
+
+# thin triangles (bench_cells' harness, thin, seed 7) whose slice 1e-4 above a bifurcation value was
+# refused: the small cell next to the cusp below resolution, the arc end farther than AT_CUSP from it
+_SMALL_CELL_AT_A_CUSP = [
+    ((1.5634243726780461, -0.530289225674462, -0.008391055765444896), 1),
+    ((0.9881478866661364, 0.3929959882372027, 0.00350583050890696), 2),
+    ((2.98785076527286, 2.652302474889395, 0.00554093433062158), 1),
+]
+
+
+@pytest.mark.parametrize("geometry, which", _SMALL_CELL_AT_A_CUSP)
+def test_thin_triangles_small_cell_at_a_cusp(geometry, which):
+    """1e-4 above beta_2 (beta_3) of thin triangles: the first computation has a cell below
+    RESOLUTION (3e-23 of the window in the first) whose count breaks the structure, and no merge
+    restores it with the labels' cuts; with the arc end put at its cusp (SMALL_CELL_AT_CUSP) the
+    cells are those of the first without it, and pass every check of the harness (counts and
+    labels at the samples by the direct kinematics, areas, the raster), with and without labels."""
+    m = Manipulator(*geometry)
+    level = m.bifurcation_values()[which] * (1 + 1e-4)
+    first = _slice_cells_at(m, level, True)  # as first computed, before the checks
+    total = sum(c.area for c in first)
+    assert any(c.area < 1e-18 * total for c in first)
+    cells = slice_cells(m, level)
+    assert len(cells) == sum(c.area >= 1e-18 * total for c in first)
+    for by in (True, False):
+        _check_level(m, slice_cells, level, _slice_joint, by, raster=160)
 
 
 def _raster_agrees(m, k, cells, n=100):

@@ -303,8 +303,11 @@ def _touching_cusps(cusps, touches, func):
     return [(k, p, 4.0 * AT_CUSP * size) for k, p in zip(at, points, strict=True)]
 
 
-def slice_curves(m, c, whole_c):
+def slice_curves(m, c, whole_c, at_cusp=None):
     r"""The branches of :math:`S_1` and :math:`S_2` in the slice :math:`\rho_1^2 = c`, and their vertices.
+
+    ``at_cusp``: the distance (of the size of :math:`C`) within which an arc end is put at its
+    cusp (:func:`_ends_at_cusps`; ``AT_CUSP`` if None).
 
     Returns
     -------
@@ -326,7 +329,7 @@ def slice_curves(m, c, whole_c):
     for _ in range(2):  # again with the gaps closed whose both ends went onto their cusp
         branches, meets, touches, closed = _s1_branches(m, s1, excess, whole_c, shut)
         branches, meets = _exact_ends(branches, meets, excess, touches)
-        branches, meets = _ends_at_cusps(m, branches, meets, touches, s1)
+        branches, meets = _ends_at_cusps(m, branches, meets, touches, s1, at_cusp)
         shut = _both_ends_at_cusps(m, meets, touches)
         if not shut:
             break
@@ -607,9 +610,10 @@ def _exact_ends(branches, meets, excess, touches):
 
 
 AT_CUSP = 1e-9  # an arc end nearer a cusp than this (of the size of C) is put at the cusp
+SMALL_CELL_AT_CUSP = 1e-6  # tried where a cell below resolution breaks the structure (cells.slice_cells)
 
 
-def _ends_at_cusps(m, branches, meets, touches, func):
+def _ends_at_cusps(m, branches, meets, touches, func, at_cusp=None):
     r"""The arc ends of :math:`S_1` within ``AT_CUSP`` of a cusp moved onto it: the level as at its :math:`\beta_i`.
 
     Just past a bifurcation value :math:`\beta_i` the cusp, an end of its arc (on the
@@ -627,6 +631,10 @@ def _ends_at_cusps(m, branches, meets, touches, func):
     pose on :math:`S_2` keeps the angle of the arc end (within :math:`O(\mu^2)` of the cusp's
     point, where the pose at the cusp's angle is :math:`O(\mu)` away).
 
+    ``at_cusp`` instead of ``AT_CUSP`` where given (``SMALL_CELL_AT_CUSP``, tried by
+    :func:`symmetric3rpr.cells.slice_cells` where the cell is below resolution but the arc end
+    farther, as in thin triangles).
+
     Returns
     -------
     branches : list of Branch
@@ -634,6 +642,7 @@ def _ends_at_cusps(m, branches, meets, touches, func):
         Branch index, parameter on the branch (the cusp's where moved) and the angle
         :math:`\psi` of the pose :math:`(\psi, r_\Gamma(\psi), 0)` on :math:`S_2` (the arc end's).
     """
+    at_cusp = AT_CUSP if at_cusp is None else at_cusp
     cusps = np.asarray(cusp_angles(m), dtype=float)
     psi = cusps[0] + np.pi * np.arange(181) / 180
     size = float(np.hypot(*np.ptp(func(psi), axis=0)))
@@ -646,7 +655,7 @@ def _ends_at_cusps(m, branches, meets, touches, func):
         target = x + float(gap[k])
         if (
             abs(gap[k]) < 1e-2
-            and np.hypot(*(func(np.array([target]))[0] - func(np.array([x]))[0])) <= AT_CUSP * size
+            and np.hypot(*(func(np.array([target]))[0] - func(np.array([x]))[0])) <= at_cusp * size
         ):
             moved[x] = target
     if not moved:

@@ -129,9 +129,14 @@ values), levels refused at :math:`10^{-2}`, :math:`10^{-4}`, :math:`10^{-6}` and
 (2026-12-21); their cells pass the raster checks of tests/test_cells.py (which checks some of
 them, and the levels at both ends of ``LEVELS`` on thin, scaled and skewed geometries). Thin
 triangles are not handled as well: with :math:`|h|` from :math:`10^{-3}` to :math:`10^{-2}` (the
-same benchmark, the values in the documented range), 0, 11, 3, 2 and 2 of 16 refused
-(2026-12-21, session 10): the small cell next to the cusp (below) is not put at it there, and
-its vertices are not ordered (refused, never returned wrong).
+same benchmark, the values in the documented range), 0, 8, 3, 2 and 2 of 16 refused
+(2026-12-21, session 10; 0, 11, 3, 2, 2 before ``SMALL_CELL_AT_CUSP``): the cusp is sharp
+against the size of :math:`C`, the small cell next to it (below) is below resolution with the
+arc end farther than ``AT_CUSP`` from the cusp. Where such a cell breaks the structure the
+slice is computed again with the arc ends within ``SMALL_CELL_AT_CUSP`` (:math:`10^{-6}`) of a
+cusp put at it, and kept only if its cells are those of the first without the cells below
+resolution (``_small_cells_at_cusps``); the rest are refused (their vertices not ordered),
+never returned wrong.
 
 S2 along the boundary. For :math:`d = 0`, :math:`h = \pm b` (the paper's example) at
 :math:`\nu = 4b^2`, :math:`r = 0` is a root of the quadratic of
@@ -274,6 +279,7 @@ from ._cell_curves import (
     EDGE_RESOLVED,
     EDGE_WINDOW,
     NEAR_EDGE,
+    SMALL_CELL_AT_CUSP,
     edge_level,
     near_edge_level,
     section_curves,
@@ -915,6 +921,8 @@ def slice_cells(m, rho1_sq, by_labels=True):
     cells = _resolved_or_none(lambda x: _slice_cells_at(m, x, by_labels), c, by_labels)
     if cells is None:  # the meets with the boundary joined by their points (with_domain)
         cells = _resolved_or_none(lambda x: _slice_cells_at(m, x, by_labels, True), c, by_labels)
+    if cells is None:  # a cell below resolution next to a cusp, farther than AT_CUSP from it
+        cells = _small_cells_at_cusps(m, c, by_labels)
     if cells is None:
         beta = np.asarray(m.bifurcation_values(), dtype=float)
         beta = beta[beta > 0] if np.any(beta > 0) else np.array([c])
@@ -937,9 +945,54 @@ def slice_cells(m, rho1_sq, by_labels=True):
     return cells
 
 
-def _slice_cells_at(m, c, by_labels, by_point=False):
-    """:func:`slice_cells` without the check that they are resolved (``by_point``: of :func:`with_domain`)."""
-    branches, exact = slice_curves(m, c, by_labels)
+def _small_cells_at_cusps(m, c, by_labels):
+    r"""The cells of a slice whose cells below resolution break the structure, with the arc ends
+    next to a cusp put at it; None where that does not resolve them.
+
+    Next to a bifurcation value the cell between a cusp, the end of its arc and a crossing of
+    :math:`S_2` (module docstring) is below resolution while the arc end is farther than
+    ``AT_CUSP`` from the cusp where the cusp is sharp against the size of :math:`C` (thin
+    triangles: an arc end 1.5e-8 of :math:`C` from its cusp bounds a cell of 3e-23 of the window
+    in :math:`b, d, h = 1.56, -0.53, -0.0084`, 1e-4 above :math:`eta_2`). There the slice is
+    computed again with the arc ends within ``SMALL_CELL_AT_CUSP`` (1e-6) of the size of
+    :math:`C` from a cusp put at it (the cells of the level as at :math:`eta_i`, without the
+    small cells), and kept only if it passes every check and its cells are those of the first
+    computation that are not below resolution (the same counts, labels and reach, areas within
+    ``1e-9`` of the total, the tiling's tolerance): no cell above resolution is dropped.
+    """
+    try:
+        first = _slice_cells_at(m, c, by_labels)
+    except _Unresolved:
+        return None
+    total = sum(x.area for x in first)
+    kept = [x for x in first if not (x.bounded and abs(x.area) < RESOLUTION * total)]
+    if len(kept) == len(first):
+        return None
+    for by_point in (False, True):
+        cells = _resolved_or_none(
+            lambda x, p=by_point: _slice_cells_at(m, x, by_labels, p, SMALL_CELL_AT_CUSP), c, by_labels
+        )
+        if cells is not None and _same_cells(kept, cells, 1e-9 * total):
+            return cells
+    return None
+
+
+def _same_cells(a, b, tol):
+    """Whether two lists of cells have the same counts, labels and reach, and areas within ``tol``."""
+
+    def key(x):
+        return (x.count, x.labels, x.labels_minus, x.bounded)
+
+    a, b = sorted(a, key=lambda x: (key(x), x.area)), sorted(b, key=lambda x: (key(x), x.area))
+    return len(a) == len(b) and all(
+        key(x) == key(y) and abs(x.area - y.area) <= tol for x, y in zip(a, b, strict=True)
+    )
+
+
+def _slice_cells_at(m, c, by_labels, by_point=False, at_cusp=None):
+    """:func:`slice_cells` without the check that they are resolved (``by_point``: of
+    :func:`with_domain`; ``at_cusp``: of :func:`symmetric3rpr._cell_curves.slice_curves`)."""
+    branches, exact = slice_curves(m, c, by_labels, at_cusp)
 
     def to_joint(xy):
         return np.concatenate([np.full(xy.shape[:-1] + (1,), c), xy], axis=-1)
