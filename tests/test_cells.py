@@ -6,7 +6,7 @@ import mpmath
 import numpy as np
 import pytest
 import sympy
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from symmetric3rpr import Manipulator, _cell_curves
@@ -1110,6 +1110,10 @@ def test_thin_sections_below_resolution_say_so():
 
 @settings(max_examples=10)
 @given(st.floats(1e-3, 2e-2), st.floats(-1.0, 2.0), st.floats(0, 1), st.sampled_from([1.0, 0.0]))
+# a thorough run's: a self-crossing of S2 found from both parameters, its points 2e-7 of the
+# curves apart, counted twice (8 cells for 9, 96 % of the raster agreeing) until they were paired
+# by their parameters (_cell_curves._same_crossing)
+@example(h=0.015625, d=0.0, u=0.1649300747802405, at_least=1.0)
 def test_sections_of_thin_triangles(h, d, u, at_least):
     """Sections of thin triangles (h from 1e-3 to 2e-2, b = 1), from the least level with poses
     that section_cells takes up by a factor 1e4: the cells hold the raster's pixels (all but a

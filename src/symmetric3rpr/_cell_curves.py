@@ -936,12 +936,28 @@ def _self_crossing_candidates(m, k, branch, pose):
     return tuple(cat)
 
 
+def _same_crossing(branches, one, other, tol=1e-6):
+    r"""Whether two candidates ``(j, s, j_other, s_other)`` are one self-crossing found from both
+    of its parameters: each one's parameter is the other's located one, within ``tol`` of the
+    branch's period (the candidates' points can be farther apart than :math:`10^{-7}` of the
+    curves: 2e-7 seen in a thin triangle, (1, 0, 1/64) at :math:`\nu = 0.00225`, where the
+    crossing was then counted twice and two cells came back as one)."""
+    (j, s, oj, os_), (q, t, oq, ot) = one, other
+
+    def near(b, u, v):
+        period = branches[b].period
+        return abs(np.mod(u - v + period / 2, period) - period / 2) <= tol * period
+
+    return q == oj and oq == j and near(q, t, os_) and near(j, ot, s)
+
+
 def _s2_self_crossings_section(m, k, s2_branches, poses, locate):
     r"""The self-crossings of :math:`S_2` in a section, each found from both of its parameters.
 
     :func:`_self_crossing_candidates` on every branch; the other parameter from the other
     root's pose (``locate``). A crossing is found twice, once from each parameter: the two
-    are paired by their point (within :math:`10^{-7}` of the curves' size), each keeping the
+    are paired by their point (within :math:`10^{-7}` of the curves' size) or by their
+    parameters (:func:`_same_crossing`), each keeping the
     parameter it was found at; one found once keeps the located one.
 
     Returns
@@ -970,7 +986,11 @@ def _s2_self_crossings_section(m, k, s2_branches, poses, locate):
             (
                 q
                 for q in range(i + 1, len(found))
-                if q not in used and np.hypot(*(found[q][4] - point)) < 1e-7 * size
+                if q not in used
+                and (
+                    np.hypot(*(found[q][4] - point)) < 1e-7 * size
+                    or _same_crossing(s2_branches, (j, x, oj, os_), found[q][:4])
+                )
             ),
             None,
         )
