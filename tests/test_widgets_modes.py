@@ -8,8 +8,9 @@ kinematics (each at the same leg lengths; in an aspect, one solution per label).
 import numpy as np
 import pytest
 
-from symmetric3rpr import paper_example
-from symmetric3rpr.assembly_modes import inside_deltoid
+from symmetric3rpr import Manipulator, paper_example
+from symmetric3rpr.assembly_modes import characteristic_r, inside_deltoid
+from symmetric3rpr.singularities import singular_tolerance
 from symmetric3rpr.widgets import modes as wm
 
 from .widgets_support import drive, refuses_what_no_control_holds
@@ -106,3 +107,66 @@ def test_assembly_mode_player_checks_its_arguments():
     with pytest.raises(TypeError, match="r must be a real number"):
         wm.assembly_mode_player(frames=2, r=1j)
     assert wm.assembly_mode_player(frames=2).data.count("data:image/png;base64") == 2
+
+
+def _verdicts(explorer):
+    """What the explorer tells of its pose: label, aspect, the characteristic surface, the solutions'
+    labels, aspects and which is the pose shown (its markers), and the status line's counts."""
+    shown = explorer.shown
+    solutions = [(s["label"], s["aspect"], s["singular"], s["current"]) for s in shown["solutions"]]
+    text = explorer.status_text
+    return {
+        "pose": (shown["label"], shown["aspect"], shown["on_characteristic"], shown["joint_point_singular"]),
+        "solutions": solutions,
+        "message": explorer.message is None,
+        "this pose": text.count("(this pose)"),
+        "characteristic": "characteristic surface" in text,
+    }
+
+
+def _lower_characteristic_zero(m):
+    r"""An angle where the lower characteristic curve c_-(psi) is 0 (d > 0: it crosses r = 0)."""
+    b, d, h = m.b, m.d, m.h
+    a_cos, a_sin = (2 * d + b) * h, h * h + b * d - d * d
+    half = np.sqrt((h * h + d * d) * (h * h + d * d + b * b - 2 * b * d))  # 4 |h| times the half-chord
+    return float(np.arctan2(a_sin, a_cos) - np.arccos(half / np.hypot(a_cos, a_sin)))
+
+
+@pytest.mark.parametrize("k", [1e-4, 1e4])
+def test_assembly_mode_explorer_verdicts_scale_with_the_manipulator(k):
+    """(kb, kd, kh) at (psi, kr, kg) is shown as (b, d, h) at (psi, r, g): the same label, aspect, the
+    same solutions (to the widget's 1e-6 of the size) marked the pose shown, the characteristic
+    surface said or not. The poses are within a factor 2 of the tolerances (the characteristic
+    surfaces within 0.5 and 2 singular tolerances, g of 2 singular tolerances where both copies
+    +-g are the pose shown, g = 1e-4 where one is), r and g within 2e-4 where k = 1e4 (the sliders
+    reach 2). With the absolute tolerances of before (1e-7, 1e-6), k = 1e-4 and 1e4 differ."""
+    base = Manipulator(1.0, 0.5, 1.0)
+    scaled = Manipulator(k * base.b, k * base.d, k * base.h)
+    psi0 = _lower_characteristic_zero(base)
+    c0 = float(characteristic_r(base, psi0)[0])
+    assert abs(c0) < 1e-12
+    tol = singular_tolerance(base)
+    poses = [
+        (psi0, c0 + 0.5 * tol, 1e-4),  # on the characteristic surface, one copy of g the pose
+        (psi0, c0 + 2.0 * tol, 1e-4),  # off it
+        (psi0, c0 - 2.0 * tol, -1e-4),
+        (np.pi / 6, 1e-4, 2.0 * tol),  # near Sigma2: both copies +-g are the pose shown
+        (np.pi / 4, 1.1, 0.4),  # the goal pose (only where the sliders reach k times it)
+        (-np.pi / 3, -0.3, 0.9),
+    ]
+    poses = [p for p in poses if k * max(abs(p[1]), abs(p[2])) <= 2.0]
+    assert len(poses) >= 4
+    unit, big = wm.AssemblyModeExplorer(base), wm.AssemblyModeExplorer(scaled)
+    seen = set()
+    for psi, r, g in poses:
+        unit.set(psi=np.degrees(psi), r=r, g=g)
+        big.set(psi=np.degrees(psi), r=k * r, g=k * g)
+        assert unit.shown["aspect"] is not None and unit.error is None and big.error is None
+        expected = _verdicts(unit)
+        assert _verdicts(big) == expected, (psi, r, g)
+        seen.add((expected["pose"][2], expected["this pose"]))
+        got = np.array([s["pose"] for s in big.shown["solutions"]]) / [1.0, k, k]
+        want = np.array([s["pose"] for s in unit.shown["solutions"]])
+        np.testing.assert_allclose(got, want, rtol=0, atol=1e-6)
+    # every case the tolerances decide: on the surface or not, one or two copies the pose shown
+    assert {(True, 1), (False, 1), (False, 2)} <= seen

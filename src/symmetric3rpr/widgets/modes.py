@@ -15,12 +15,16 @@ from .. import plotting
 from ..assembly_modes import characteristic_r, classified_solutions, classify_pose
 from ..coordinates import canonical_pose, nu_delta_from_joint
 from ..example import manipulator_or_example
-from ..singularities import SINGULAR_TOL, critical_r
+from ..singularities import critical_r, singular_tolerance
 from ._base import DEG, GOAL_DEGREES, Explorer, player, player_frames, set_checked, slider
 
 __all__ = ["AssemblyModeExplorer", "assembly_mode_explorer", "assembly_mode_player"]
 
-_SAME_POSE = 1e-6  # a solution of the direct kinematics this close to the pose is the pose shown
+# A solution of the direct kinematics this close to the pose is the pose shown: psi to this (in
+# radians), r and g to this times the manipulator's size max(b, |d|, |h|) (and np.allclose's
+# default relative tolerance), so that the manipulator (kb, kd, kh) at (psi, kr, kg) marks the same
+# solutions as (b, d, h) at (psi, r, g).
+_SAME_POSE = 1e-6
 _LABEL_COLOURS = ("tab:gray", "tab:orange", "tab:purple", "tab:brown")
 
 
@@ -33,6 +37,15 @@ class AssemblyModeExplorer(Explorer):
     :math:`(\delta_2, \delta_3)` marked (Section V); every real solution of
     the direct kinematics at the same leg lengths, with its label and aspect.
     A singular pose is said so in the status line.
+
+    The sliders' ranges and steps are absolute: they suit manipulators of size
+    :math:`\max(b, |d|, |h|)` about 1, as the paper's example (the default). Every
+    tolerance is relative to that size (the singular one,
+    :func:`~symmetric3rpr.singularities.singular_tolerance`, also for the characteristic
+    surfaces; the solution that is the pose shown: :math:`\psi` to :math:`10^{-6}`, r and g to
+    :math:`10^{-6}` of the size), so a Manipulator :math:`(kb, kd, kh)` at :math:`(\psi, kr, kg)`
+    is shown with the verdicts of :math:`(b, d, h)` at :math:`(\psi, r, g)` (where the sliders'
+    ranges hold :math:`kr` and :math:`kg`).
 
     Raises
     ------
@@ -95,7 +108,8 @@ class AssemblyModeExplorer(Explorer):
         if aspect is not None:
             lines.append(f"aspect {aspect:+d}, label {label}")
         p = canonical_pose(psi, r, g)
-        on_characteristic = bool(np.min(np.abs(characteristic_r(m, p[0]) - p[1])) < SINGULAR_TOL)
+        # within singular_tolerance(m), as assembly_modes.require_regular: relative to the size of m
+        on_characteristic = bool(np.min(np.abs(characteristic_r(m, p[0]) - p[1])) < singular_tolerance(m))
         self.shown["on_characteristic"] = on_characteristic
         if on_characteristic and aspect is not None:
             lines.append(
@@ -117,9 +131,9 @@ class AssemblyModeExplorer(Explorer):
         """Every solution of the direct kinematics, tagged with its label and aspect; the status line."""
         m, ax = self.manipulator, self.axes[2]
         current = np.array(canonical_pose(*pose), dtype=float)
-        solutions = [
-            {**s, "current": bool(np.allclose(s["pose"], current, atol=_SAME_POSE))} for s in solutions
-        ]
+        size = max(m.b, abs(m.d), abs(m.h))
+        same = _SAME_POSE * np.array([1.0, size, size])  # psi, r, g
+        solutions = [{**s, "current": bool(np.allclose(s["pose"], current, atol=same))} for s in solutions]
         self.shown["solutions"] = solutions
         self.shown["joint_point_singular"] = any(s["aspect"] is None for s in solutions)
         for i, s in enumerate(solutions):
