@@ -2,6 +2,7 @@
 
 import itertools
 import math
+from fractions import Fraction
 
 import numpy as np
 import pytest
@@ -656,3 +657,43 @@ def test_a_corner_next_to_the_start_is_kept_at_every_scale():
     here = plan_or_refusal(m, start, goal, 1.0)
     for k in (1e-4, 1e-5, 1e4):
         assert_same_plan(plan_or_refusal(m, start, goal, k), here, m)
+
+
+def _exact_ray_hit(o, u, tri):
+    """(t, i): the least t > 0 with o + t u on the edge i of tri (from tri[i]), in exact rational
+    arithmetic on the floats."""
+    o, u = [Fraction(float(v)) for v in o], [Fraction(float(v)) for v in u]
+    best = None
+    for i in range(3):
+        p = [Fraction(float(v)) for v in tri[i]]
+        e = [Fraction(float(a)) - b for a, b in zip(tri[(i + 1) % 3], p, strict=True)]
+        det = u[1] * e[0] - u[0] * e[1]  # o + t u = p + s e: t u - s e = p - o, by Cramer's rule
+        if det == 0:
+            continue
+        w = [p[0] - o[0], p[1] - o[1]]
+        t, s = (w[1] * e[0] - w[0] * e[1]) / det, (u[0] * w[1] - u[1] * w[0]) / det
+        if t > 0 and 0 <= s <= 1 and (best is None or t < best[0]):
+            best = t, i
+    return float(best[0]), best[1]
+
+
+@pytest.mark.parametrize("k", [1e-4, 1.0, 1e4])
+def test_ray_hit_triangle_scales_with_the_triangle(k):
+    """planning._ray_hit_triangle, the ring's projection of the way round C: the distance to the
+    boundary of a triangle scaled by k (its lengths are those of the (delta_2, delta_3) plane of a
+    manipulator scaled by sqrt(k)) from a point inside, against the exact intersection of the same
+    floats, to 10 epsilon times the condition number of the 2 x 2 system of the edge hit (its columns
+    of length 1). The last ray meets its edge
+    at an angle of 5e-12 rad: the absolute test |det| < 1e-15 skipped that edge at k = 1e-4
+    (|det| = 5e-16) and found no hit (inf); relative to the edge's length it is kept."""
+    tri = k * np.array([[0.0, 0.0], [1.0, 0.0], [0.5, 1.0]])
+    rays = [(tri.mean(axis=0), np.array([np.cos(a), np.sin(a)])) for a in np.linspace(0.1, 6.2, 13)]
+    tiny = 5e-12
+    rays.append((k * np.array([0.1, 0.5 * tiny]), np.array([1.0, -tiny])))  # grazing: hits [0, 1] x {0}
+    for o, u in rays:
+        got = planning._ray_hit_triangle(o, u, tri)
+        want, i = _exact_ray_hit(o, u, tri)
+        e = tri[(i + 1) % 3] - tri[i]
+        cond = np.linalg.cond(np.column_stack([u / np.linalg.norm(u), e / np.linalg.norm(e)]))
+        assert got == pytest.approx(want, rel=10 * np.finfo(float).eps * cond), (o, u)
+    assert want == pytest.approx(0.5 * k, rel=1e-6)  # the grazing ray: to x = 0.6 k on the edge y = 0

@@ -230,14 +230,19 @@ def _all(m, points, inside):
 
 
 def _ray_hit_triangle(o, u, tri):
-    """Distance t > 0 along the ray o + t u to the boundary of the triangle tri (o inside)."""
+    """Distance t > 0 along the ray o + t u to the boundary of the triangle tri (o inside).
+
+    An edge parallel to u to rounding (the sine of their angle at most 1e-15) is skipped: a test
+    relative to the lengths of u and of the edge, so that the ray and triangle scaled by k (the
+    (delta_2, delta_3) plane of the manipulator scaled by sqrt(k)) give k times the distance.
+    """
     best = np.inf
     for i in range(3):
         p, q = tri[i], tri[(i + 1) % 3]
         e = q - p
         mat = np.array([[u[0], -e[0]], [u[1], -e[1]]])
         det = np.linalg.det(mat)
-        if abs(det) < 1e-15:
+        if abs(det) <= 1e-15 * np.hypot(u[0], u[1]) * np.hypot(e[0], e[1]):
             continue
         t, s = np.linalg.solve(mat, p - o)
         if t > 0 and -1e-12 <= s <= 1 + 1e-12:
