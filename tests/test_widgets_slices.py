@@ -276,3 +276,35 @@ def test_the_centre_is_that_of_the_curves_drawn_now():
     moved.set(rho1_sq=0.5, nu=6.0, shade_cells=False)
     for key in ("slice_centre", "section_centre"):
         assert np.allclose(moved.shown[key], fresh.shown[key], rtol=1e-12, atol=0.0)
+
+
+@pytest.mark.parametrize("k", [1e-4, 1e4])
+@pytest.mark.parametrize("geometry", [(1.0, 0.5, 1.0), (1.0, -0.5, 1.0)])
+def test_bifurcation_values_are_said_at_every_scale(k, geometry):
+    """The slice of (kb, kd, kh) at k^2 c is said to be at a bifurcation value exactly where that of
+    (b, d, h) at c is, with the same cusps drawn and counted (off beta itself). At size 1, within 1e-9 (relative) or
+    1e-12 (absolute) of beta: at beta, 1e-10 (relative) and 5e-13 off it, yes; 1e-6 (relative, beta
+    not about 0) and 1e-6 off it, no. (1, 0.5, 1) has beta_1 = 0 (to 4e-33), where the absolute part
+    decides. With the absolute 1e-12 of before, at k = 1e-4 (beta about 1e-8) c 1e-6 off beta was
+    said to be at it, and at k = 1e4 c = 5e-13 k^2 was not said to be at beta_1 = 0."""
+    base = Manipulator(*geometry)
+    scaled = Manipulator(k * base.b, k * base.d, k * base.h)
+    unit, big = ws.SliceExplorer(base), ws.SliceExplorer(scaled, nu=k * k * 8.0)
+    said = []
+    for beta in base.bifurcation_values():
+        cases = [(0.0, 0.0, True), (1e-10, 0.0, True), (0.0, 5e-13, True), (0.0, 1e-6, False)]
+        if beta > 1e-3:
+            cases += [(-1e-6, 0.0, False), (1e-6, 0.0, False)]
+        for rel, off, expected in cases:
+            c = float(beta * (1.0 + rel) + off)
+            unit.set(rho1_sq=c)
+            big.set(rho1_sq=k * k * c)
+            at = rel == off == 0.0  # at beta itself rounding decides the count of cusps (k^2 beta vs beta)
+            verdicts = [
+                ("bifurcation value" in e.status_text, at or (e.shown["cusps_drawn"], e.shown["cusp_count"]))
+                for e in (unit, big)
+            ]
+            assert verdicts[0] == verdicts[1], (beta, rel, off)
+            assert verdicts[0][0] == expected, (beta, rel, off)
+            said.append(expected)
+    assert True in said and False in said
