@@ -953,9 +953,9 @@ def _small_cells_at_cusps(m, c, by_labels):
     :math:`S_2` (module docstring) is below resolution while the arc end is farther than
     ``AT_CUSP`` from the cusp where the cusp is sharp against the size of :math:`C` (thin
     triangles: an arc end 1.5e-8 of :math:`C` from its cusp bounds a cell of 3e-23 of the window
-    in :math:`b, d, h = 1.56, -0.53, -0.0084`, 1e-4 above :math:`eta_2`). There the slice is
+    in :math:`b, d, h = 1.56, -0.53, -0.0084`, 1e-4 above :math:`\beta_2`). There the slice is
     computed again with the arc ends within ``SMALL_CELL_AT_CUSP`` (1e-6) of the size of
-    :math:`C` from a cusp put at it (the cells of the level as at :math:`eta_i`, without the
+    :math:`C` from a cusp put at it (the cells of the level as at :math:`\beta_i`, without the
     small cells), and kept only if it passes every check and its cells are those of the first
     computation that are not below resolution (the same counts, labels and reach, areas within
     ``1e-9`` of the total, the tiling's tolerance): no cell above resolution is dropped.
