@@ -6,7 +6,7 @@ direct kinematics), and the lowest level of nu against a brute-force minimum.
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import example, given
 from hypothesis import strategies as st
 
 from symmetric3rpr import Manipulator, paper_example, surfaces
@@ -142,13 +142,17 @@ def test_turn_backs_on_random_geometries_compare_the_two_counts(monkeypatch):
 
 
 @given(geometries(), st.floats(0.0, 3.0))
+@example(Manipulator(0.8125, 0.8125, 0.8125), 1.6553278512277502e-18)  # the thorough run's
 def test_s1_slice_double_solutions_do_not_change_with_the_unit(m, level):
     """s1_slice_double_solutions of (kb, kd, kh) at the slice k^2 c is that of (b, d, h) at c, for
-    k = 1e-4 and 1e4: the same samples kept (those near a cusp of the slice left out, at a distance
-    that scales with the joint space's squares) and the same verdicts, for c from 0 to 3 times the
-    last bifurcation value plus max(b, |d|, |h|)^2 (slices with 0 to 3 cusps)."""
+    k = 2^-13 and 2^13 (about 1e-4 and 1e4): the same samples kept (those near a cusp of the slice
+    left out, at a distance that scales with the joint space's squares) and the same verdicts, for
+    c from 0 to 3 times the last bifurcation value plus max(b, |d|, |h|)^2 (slices with 0 to 3
+    cusps). Powers of two scale the inputs exactly, so that the verdicts agree at every level, also
+    where rounding decides them (1e-4 failed a thorough run at c = 1.7e-18 of (0.8125, 0.8125,
+    0.8125), a slice far below what the legs resolve)."""
     c = level * (float(m.bifurcation_values()[-1]) + max(m.b, abs(m.d), abs(m.h)) ** 2)
     here = surfaces.s1_slice_double_solutions(m, c, n=101)
-    for k in (1e-4, 1e4):
+    for k in (2.0**-13, 2.0**13):
         there = surfaces.s1_slice_double_solutions(Manipulator(k * m.b, k * m.d, k * m.h), c * k * k, n=101)
         np.testing.assert_array_equal(there, here)
