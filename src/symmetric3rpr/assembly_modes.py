@@ -626,7 +626,7 @@ def start_with_label(m, aspect, label, nu=6.0):
     gamma, char = float(critical_r(m, psi)), float(characteristic_r(m, psi)[col])
     r = 0.5 * (gamma + char) if label else char + 0.5 * (char - gamma)
     g2 = float(g_squared_from_nu(nu, m.deltas(psi, r), r))
-    least = 0.3 * max(m.b, abs(m.d), abs(m.h))  # off Sigma_2 by a length of the manipulator's (its size)
+    least = 0.3 * m.size  # off Sigma_2 by a length of the manipulator's (its size)
     g = float(np.sqrt(g2)) if g2 > least * least else least
     return np.array([float(v) for v in canonical_pose(psi, r, g)])
 

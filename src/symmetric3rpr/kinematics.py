@@ -309,6 +309,13 @@ class Manipulator(ManipulatorBase):
 
     # ------------------------------------------------------------------ geometry
     @property
+    def size(self):
+        r"""The manipulator's size :math:`\max(b, |d|, |h|)`, a float: the length to which its
+        tolerances are relative (that of :math:`(kb, kd, kh)` is :math:`k` times that of
+        :math:`(b, d, h)`; 1 for the paper's example)."""
+        return max(self.b, abs(self.d), abs(self.h))
+
+    @property
     def base(self):
         """Base vertices :math:`A_1, A_2, A_3`, array (3, 2), in the base frame."""
         return np.array([[0.0, 0.0], [self.b, 0.0], [self.d, self.h]])

@@ -386,6 +386,6 @@ def verify_segments(m, rho_sq, poses, *, scale=None):
         raise ValueError(
             f"rho_sq and poses must have the same shape (N, 3), got {rho_sq.shape} and {poses.shape}"
         )
-    scale = float(max(m.b, abs(m.d), abs(m.h))) if scale is None else positive_scalar("scale", scale)
+    scale = float(m.size) if scale is None else positive_scalar("scale", scale)
     ok, det, steps = _follow(m, rho_sq, poses, scale)
     return SegmentCheck(ok=ok, min_abs_det=np.where(ok, det, np.nan), substeps=steps)

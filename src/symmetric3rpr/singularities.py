@@ -331,7 +331,7 @@ def singular_tolerance(m):
     -------
     float
     """
-    return SINGULAR_TOL * max(m.b, abs(m.d), abs(m.h))
+    return SINGULAR_TOL * m.size
 
 
 @takes_manipulator
@@ -362,7 +362,7 @@ def singular_on(m, pose, tol=SINGULAR_TOL):
     if tol < 0:
         raise ValueError(f"tol must be nonnegative, got {tol!r}")
     gap_g, gap_r = singularity_distances(m, pose)
-    tol = tol * max(m.b, abs(m.d), abs(m.h))
+    tol = tol * m.size
     if gap_g < tol:
         return "Sigma2"
     if gap_r < tol:

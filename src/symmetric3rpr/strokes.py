@@ -441,10 +441,6 @@ def _arcs_of(m, lim, asp, extra):
     return labels, False, (where[PSI_SAMPLES:] - start) % len(psi)
 
 
-def _size(m):
-    return max(m.b, abs(m.d), abs(m.h))
-
-
 def _canonical(poses):
     """The representatives g > 0 of poses (n, 3): (psi + pi, -r, -g) where g < 0."""
     poses = np.array(poses, dtype=float).reshape(-1, 3)
@@ -520,7 +516,7 @@ def reachable_modes(m, rho_sq, limits):
     sols = m.direct_kinematics(rho_sq)
     sols = _canonical(sols[~np.isnan(sols[:, 0])])
     keys = [(-2, i) for i in range(len(sols))]  # singular rows stay alone
-    regular = np.all(singularity_distances(m, sols) > SINGULAR_TOL * _size(m), axis=-1)
+    regular = np.all(singularity_distances(m, sols) > SINGULAR_TOL * m.size, axis=-1)
     for asp in (1, -1):
         mine = np.flatnonzero(regular)
         mine = mine[singularities.aspect(m, *sols[mine].T) == asp] if len(mine) else mine
@@ -656,10 +652,10 @@ def stroke_path(m, start, goal, limits, max_step, scale):
             legs = np.sqrt(m.leg_lengths_squared(*pose)).tolist()
             raise ValueError(f"{name} must have its legs inside limits {lim!r}, got legs {legs}")
     max_step, scale = positive_scalar("max_step", max_step), positive_scalar("scale", scale)
-    if not 1e-8 * _size(m) <= scale <= 1e8 * _size(m):
+    if not 1e-8 * m.size <= scale <= 1e8 * m.size:
         raise ValueError(
             f"scale must be between 1e-8 and 1e8 times the manipulator's size "
-            f"max(b, |d|, |h|) = {_size(m):.6g}, got scale = {scale!r}"
+            f"max(b, |d|, |h|) = {m.size:.6g}, got scale = {scale!r}"
         )
     asp = singularities.aspect(m, p[0, 0], p[0, 1], p[0, 2])
     if singularities.aspect(m, p[1, 0], p[1, 1], p[1, 2]) != asp:
@@ -803,7 +799,7 @@ def _regular_modes(m, rho_sq):
     sols = np.where(neg[..., None], sols * [1.0, -1.0, -1.0] + [np.pi, 0.0, 0.0], sols)
     gap = critical_r(m, np.nan_to_num(sols[..., 0])) - sols[..., 1]
     with np.errstate(invalid="ignore"):
-        regular = (sols[..., 2] > SINGULAR_TOL * _size(m)) & (np.abs(gap) > SINGULAR_TOL * _size(m))
+        regular = (sols[..., 2] > SINGULAR_TOL * m.size) & (np.abs(gap) > SINGULAR_TOL * m.size)
     asp = np.where(regular, np.sign(m.b * m.h) * np.sign(np.nan_to_num(gap)), 0).astype(int)
     return sols, asp
 
@@ -1064,10 +1060,10 @@ def stroke_bands(m, rho_sq, rho_maxes, aspect, *, rho_min=0.0, samples=721):
     rho_sq = last_axis("rho_sq", rho_sq, 3)
     aspect = choice("aspect", aspect, (1, -1))
     rho_maxes = finite_vector("rho_maxes", rho_maxes)
-    if np.any(rho_maxes <= 0) or np.any(rho_maxes > 1e8 * _size(m)):
+    if np.any(rho_maxes <= 0) or np.any(rho_maxes > 1e8 * m.size):
         raise ValueError(
             f"rho_maxes must be positive leg lengths at most 1e8 times the manipulator's "
-            f"size {_size(m):.6g}, got {rho_maxes.tolist()}"
+            f"size {m.size:.6g}, got {rho_maxes.tolist()}"
         )
     rho_min = leg_lower_limits(rho_min)
     samples = count("samples", samples, 2, 10**6)
@@ -1084,7 +1080,7 @@ def stroke_bands(m, rho_sq, rho_maxes, aspect, *, rho_min=0.0, samples=721):
     psi = np.linspace(0.0, _TWO_PI, samples)
     sols = m.direct_kinematics(rho_sq)
     sols = _canonical(sols[~np.isnan(sols[:, 0])])
-    regular = np.all(singularity_distances(m, sols) > SINGULAR_TOL * _size(m), axis=-1)
+    regular = np.all(singularity_distances(m, sols) > SINGULAR_TOL * m.size, axis=-1)
     rows = np.flatnonzero(regular)
     rows = rows[singularities.aspect(m, *sols[rows].T) == aspect] if len(rows) else rows
     lows, highs, widths, groups = [], [], [], []
@@ -1093,7 +1089,7 @@ def stroke_bands(m, rho_sq, rho_maxes, aspect, *, rho_min=0.0, samples=721):
         lo, hi = _interval(m, psi, lim, _side(m, aspect))
         lows.append(np.where(hi > lo, lo, np.nan))
         highs.append(np.where(hi > lo, hi, np.nan))
-        widths.append(np.clip(hi - lo, -_size(m), _size(m)))
+        widths.append(np.clip(hi - lo, -m.size, m.size))
         found = reachable_modes(m, rho_sq, lim)
         groups.append([next(k for k, g in enumerate(found) if row in g) for row in rows])
     return {

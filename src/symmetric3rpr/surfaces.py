@@ -172,7 +172,7 @@ def s1_slice_double_solutions(m, rho1_sq, n=401, gap=1e-3):
         raise ValueError(f"gap must be in (0, 0.1], got {gap!r}")
     curve = s1_slice(m, c, n=n)
     curve = curve[~np.isnan(curve).any(axis=1)]
-    near = 1e-6 * max(m.b, abs(m.d), abs(m.h)) ** 2  # the joint space's squares scale with the manipulator's
+    near = 1e-6 * m.size**2  # the joint space's squares scale with the manipulator's
     away = np.min(np.linalg.norm(curve[:, None] - (c + 4 * cusp_points(m)), axis=-1), axis=1) > near
     curve = curve[away]
     found = m.direct_kinematics(np.column_stack([np.full(len(curve), c), curve]))[..., 0]  # (k, 6)

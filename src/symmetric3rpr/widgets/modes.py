@@ -131,7 +131,7 @@ class AssemblyModeExplorer(Explorer):
         """Every solution of the direct kinematics, tagged with its label and aspect; the status line."""
         m, ax = self.manipulator, self.axes[2]
         current = np.array(canonical_pose(*pose), dtype=float)
-        size = max(m.b, abs(m.d), abs(m.h))
+        size = m.size
         same = _SAME_POSE * np.array([1.0, size, size])  # psi, r, g
         solutions = [{**s, "current": bool(np.allclose(s["pose"], current, atol=same))} for s in solutions]
         self.shown["solutions"] = solutions

@@ -231,7 +231,7 @@ class SliceExplorer(Explorer):
         self.shown.update(cusps_drawn=drawn, cusp_count=expected)
         ax.set_title(f"ρ1² = {c:.2f}: {drawn} cusp{'s' if drawn != 1 else ''}", fontsize=10)
         # c and beta are squared lengths: the absolute part relative to the size max(b, |d|, |h|) squared
-        size = max(m.b, abs(m.d), abs(m.h))
+        size = m.size
         at_beta = np.isclose(c, beta, rtol=1e-9, atol=1e-12 * size * size)
         line = (
             f"slice ρ1² = {c:.3g} (S1 blue, S2 red): {drawn} cusp(s) drawn; "
