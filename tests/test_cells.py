@@ -6,17 +6,18 @@ import mpmath
 import numpy as np
 import pytest
 import sympy
-from hypothesis import example, given, settings
+from hypothesis import assume, example, given, settings
 from hypothesis import strategies as st
 
 from symmetric3rpr import Manipulator, _cell_curves
-from symmetric3rpr._arrangement import point_in_polygon
-from symmetric3rpr._cell_curves import slice_curves
+from symmetric3rpr._arrangement import hull_area_bound, point_in_polygon
+from symmetric3rpr._cell_curves import SMALL_CELL_AT_CUSP, moved_end_regions, slice_curves
 from symmetric3rpr.assembly_modes import assembly_mode_label, length_scale
 from symmetric3rpr.cells import (
     LEVEL_FLOOR,
     LEVELS,
     RESOLUTION,
+    _resolved_or_none,
     _slice_cells_at,
     check_cell_structure,
     section_cells,
@@ -24,6 +25,7 @@ from symmetric3rpr.cells import (
     solution_count,
 )
 from symmetric3rpr.coordinates import joint_from_nu_delta
+from symmetric3rpr.cusps import cusp_angles
 from symmetric3rpr.singularities import critical_r
 from symmetric3rpr.surfaces import lowest_nu
 
@@ -1061,8 +1063,148 @@ def test_thin_triangles_small_cell_at_a_cusp(geometry, which):
     assert any(c.area < 1e-18 * total for c in first)
     cells = slice_cells(m, level)
     assert len(cells) == sum(c.area >= 1e-18 * total for c in first)
+    # the region where the retry differs holds the cells it drops: their area is under its bound
+    bound = sum(
+        hull_area_bound([p for _, p in r]) for r in moved_end_regions(m, level, True, SMALL_CELL_AT_CUSP)
+    )
+    assert sum(c.area for c in first if c.area < 1e-18 * total) <= bound < RESOLUTION * total
     for by in (True, False):
         _check_level(m, slice_cells, level, _slice_joint, by, raster=160)
+
+
+# thin triangles (bench_cells' harness, thin, seed 7) whose slice near a bifurcation value was
+# refused with no cells to compare a retry with: the first computation fails ("an arc has the same
+# cell on both sides", or its cells break the structure), the order of S1 and S2 at the arc end next
+# to the cusp being below rounding
+_ORDER_AT_THE_ARC_END = [
+    ((2.3943513636620226, -1.036153265061153, 0.006625859199442003), 1, 1e-4),
+    ((0.9881478866661364, 0.3929959882372027, 0.00350583050890696), 1, 1e-4),
+    ((2.6585943025699073, -2.4657755203237643, 0.003701496564201029), 2, 1e-6),
+    ((2.6585943025699073, -2.4657755203237643, 0.003701496564201029), 1, 1e-8),
+    ((2.6585943025699073, -2.4657755203237643, 0.003701496564201029), 2, 0.0),
+]
+
+
+@pytest.mark.parametrize("geometry, which, rel", _ORDER_AT_THE_ARC_END)
+def test_thin_triangles_order_at_the_arc_end_below_rounding(geometry, which, rel):
+    """The first computation is not resolved; the slice with the arc end put at its cusp
+    (SMALL_CELL_AT_CUSP) is kept because the region where it differs has an area bound under
+    RESOLUTION, and its cells pass every check of the harness (counts and labels at the samples by
+    the direct kinematics, areas, a raster of 160 by solution_count), with and without labels."""
+    m = Manipulator(*geometry)
+    level = m.bifurcation_values()[which] * (1 + rel)
+    assert _resolved_or_none(lambda x: _slice_cells_at(m, x, True), level, True) is None
+    regions = moved_end_regions(m, level, True, SMALL_CELL_AT_CUSP)
+    total = sum(c.area for c in slice_cells(m, level))
+    assert regions and sum(hull_area_bound([p for _, p in r]) for r in regions) < RESOLUTION * total
+    for by in (True, False):
+        _check_level(m, slice_cells, level, _slice_joint, by, raster=160)
+
+
+@pytest.mark.parametrize("geometry, which, rel", _ORDER_AT_THE_ARC_END)
+def test_moved_end_regions_points_against_mpmath(geometry, which, rel):
+    """The points of the regions (S1 and S2 of the slice at their parameters, equations (4)-(8),
+    (11), (15)-(17)) are within the 16 roundings of their largest coordinate that hull_area_bound
+    allows, against the same formulas in 40 digits."""
+    m = Manipulator(*geometry)
+    c = m.bifurcation_values()[which] * (1 + rel)
+    with mpmath.workdps(40):
+        b, d, h, cm = (mpmath.mpf(float(x)) for x in (m.b, m.d, m.h, c))
+        half = mpmath.sqrt(cm) / 2
+
+        def s1(psi):
+            co, si = mpmath.cos(psi), mpmath.sin(psi)
+            r = co / h * ((h * h + b * d - d * d) * co * si + (2 * d - b) * h * co * co + (b - d) * h)
+            return [cm + 4 * (a * a - 2 * a * r) for a in (b * co, d * co + h * si)]
+
+        def s2(psi):
+            co, si = mpmath.cos(psi), mpmath.sin(psi)
+            return [4 * (a - half) ** 2 for a in (b * co, d * co + h * si)]
+
+        for region in moved_end_regions(m, c, True, SMALL_CELL_AT_CUSP):
+            allowed = 16.0 * np.finfo(float).eps * max(float(np.max(np.abs(p))) for _, p in region)
+            for (psi, points), curve in zip(region, (s1, s2), strict=True):
+                for k in range(0, len(psi), 64):
+                    exact = curve(mpmath.mpf(float(psi[k])))
+                    assert max(abs(float(points[k, i] - exact[i])) for i in (0, 1)) <= allowed
+
+
+def _scan_disagrees(m, c, n=2**21):
+    """Where the arcs of S1 of the slice c, as found (before the arc ends next to a cusp are put
+    at it), and a scan of the sign of g^2 on Gamma (equation (4) at r_Gamma, n points over the
+    period) disagree, more than two points from an arc end."""
+    s1, _, excess = _cell_curves._slice_functions(m, c)
+    branches, meets, touches, _ = _cell_curves._s1_branches(m, s1, excess, False, [])
+    branches, _ = _cell_curves._exact_ends(branches, meets, excess, touches)
+    arcs = [(br.lo, br.hi) for br in branches]
+    lo = float(cusp_angles(m)[0])
+    psi = lo + np.pi * (np.arange(n) + 0.5) / n
+    g2 = c / 4.0 - critical_r(m, psi) ** 2
+    on_s1 = g2 >= 0.0
+    step = np.pi / n
+    inside, near_end = np.zeros(n, bool), np.zeros(n, bool)
+    for a, b in arcs:
+        if b - a >= np.pi - 1e-12:  # the whole of C
+            inside[:] = True
+            continue
+        off = np.mod(psi - a, np.pi)
+        inside |= off <= b - a
+        near_end |= (off <= 2 * step) | (off >= np.pi - 2 * step) | (np.abs(off - (b - a)) <= 2 * step)
+    # the search takes |g^2| within 1e-12 of its largest value as 0 (_nonpositive_intervals' tol):
+    # in thin triangles that hides bumps of S1's gaps next to beta_1 (notes/lead.md, session 11)
+    within_tol = np.abs(g2) <= 1e-12 * np.max(np.abs(g2))
+    return np.flatnonzero((inside != on_s1) & ~near_end & ~within_tol)
+
+
+@settings(max_examples=10)
+@given(
+    st.floats(1e-3, 2e-2),
+    st.sampled_from([1.0, -1.0]),
+    st.floats(0.3, 3.0),
+    st.floats(-2.5, 4.0),
+    st.integers(0, 2),
+    st.sampled_from([1e-2, 1e-4, 1e-6, 0.0, -1e-6, -1e-4, -1e-2]),
+)
+@example(h=0.006599613064970465, sign=1.0, b=2.9701923987410894, d=-1.1004934614686068, which=0, rel=1e-2)
+def test_the_arcs_of_s1_of_thin_triangles_against_a_scan(h, sign, b, d, which, rel):
+    """The arcs of S1 of slices of thin triangles near their bifurcation values, against a scan of
+    2^21 points of the sign of g^2 along Gamma. Next to psi = pi/2 the extrema of r_Gamma^2 lie
+    within about |h/d| of one another, narrower than the 720 samples of the arcs' search: the
+    @example's gap of 1e-3 rad between two of them was lost before _gamma_extrema."""
+    m = Manipulator(b, d, sign * h)
+    beta = m.bifurcation_values()
+    c = float(beta[which]) * (1 + rel)
+    assume(c >= LEVELS[0] * length_scale(m) ** 2)
+    assert _scan_disagrees(m, c).size == 0
+
+
+def test_a_thin_triangle_next_to_beta_1_its_lost_gap():
+    """The slices of (2.97, -1.10, 0.0066) next to beta_1 (1.4e-4): the gap of S1 between two
+    extrema of r_Gamma^2 next to psi = pi/2 (1e-3 rad) was lost (the arcs of the scan test), and
+    the levels +-1e-6 and -1e-4 refused; now they pass the harness's checks."""
+    m = Manipulator(2.9701923987410894, -1.1004934614686068, 0.006599613064970465)
+    beta = m.bifurcation_values()[0]
+    for rel in (1e-6, -1e-6, -1e-4):
+        for by in (True, False):
+            _check_level(m, slice_cells, beta * (1 + rel), _slice_joint, by, raster=120)
+
+
+@given(st.floats(-1e6, 1e6), st.floats(-1e6, 1e6), st.integers(-40, 20), st.integers(3, 2001))
+def test_hull_area_bound_holds_a_disc(x0, y0, e, n):
+    """A disc of radius 2^e sampled by its two halves (n points each), far from the origin: the
+    samples' polygon is smaller than the disc (and rounded), the bound is not, and it exceeds
+    the disc by no more than the band along the perimeter that it adds for the chords' sag and the
+    points' rounding (16 roundings of the largest coordinate)."""
+    radius = 2.0**e
+    t = np.linspace(0.0, np.pi, n)
+    pieces = [np.stack([x0 + radius * np.cos(t), y0 + sign * radius * np.sin(t)], -1) for sign in (1, -1)]
+    bound = hull_area_bound(pieces)
+    disc = np.pi * radius * radius
+    rounding = 16.0 * np.finfo(float).eps * float(np.max(np.abs(np.concatenate(pieces))))
+    sag = radius * (np.pi / (n - 1)) ** 2 / 4 * (1 + 1e-6)  # the bound's quarter of a second difference
+    width = (sag + rounding * 17 / 16) * (1 + 1e-6)  # the second differences carry the points' rounding
+    assert bound >= disc
+    assert bound <= (disc + 2 * np.pi * radius * width + np.pi * width * width) * (1 + 1e-9)
 
 
 def _raster_agrees(m, k, cells, n=100):

@@ -335,6 +335,51 @@ def _cycles(vertices, edges):
     return polys, cycles
 
 
+def hull_area_bound(pieces):
+    r"""An upper bound on the area of any region bounded by pieces of the curves sampled in ``pieces``.
+
+    ``pieces``: arrays (n, 2) of points in order along a smooth curve. The region lies in the
+    convex hull of the curves; the hull of the samples (Andrew's monotone chain, about the
+    samples' middle point) holds the curves but for what lies within a width :math:`w` of it:
+    the curves' deviation from their chords (a quarter of the largest second difference of a
+    piece, twice the :math:`|p''|h^2/8` of a smooth curve) plus the points' error (16 roundings
+    of the largest coordinate; tests/test_cells.py measures the error of the points of
+    :func:`symmetric3rpr._cell_curves.moved_end_regions` against mpmath). Returns the area of
+    the hull widened by :math:`w` (Steiner's formula), :math:`A + Pw + \pi w^2`, :math:`A` and
+    :math:`P` the hull's area and perimeter.
+    """
+    points = np.concatenate(pieces)
+    origin = points[len(points) // 2]
+    local = points - origin
+    rounding = 16.0 * np.finfo(float).eps * float(np.max(np.abs(points)))
+    sag = max(
+        (float(np.max(np.hypot(*np.diff(p, 2, axis=0).T))) / 4.0 for p in pieces if len(p) > 2), default=0.0
+    )
+    local = local[np.lexsort((local[:, 1], local[:, 0]))]
+
+    def chain(pts):  # one half of the hull, turning left
+        out = []
+        for q in pts:
+            while (
+                len(out) >= 2
+                and (out[-1][0] - out[-2][0]) * (q[1] - out[-2][1])
+                - (out[-1][1] - out[-2][1]) * (q[0] - out[-2][0])
+                <= 0
+            ):
+                out.pop()
+            out.append(q)
+        return out[:-1]
+
+    hull = np.array(chain(local) + chain(local[::-1])).reshape(-1, 2)
+    width = sag + rounding
+    if len(hull) == 0:  # the samples are one point
+        return float(np.pi * width * width)
+    x, y = hull[:, 0], hull[:, 1]
+    area = 0.5 * abs(float(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y)))
+    perimeter = float(np.sum(np.hypot(*(np.roll(hull, -1, axis=0) - hull).T)))
+    return area + perimeter * width + float(np.pi * width * width)
+
+
 def point_in_polygon(points, poly):
     """Whether points (n, 2) are inside a closed polygon, by the crossing number."""
     x, y = points[:, 0:1], points[:, 1:2]

@@ -93,8 +93,13 @@ def _refined_extrema(func, s, f, step, small=None):
     return 0.5 * (a + b), is_max[idx]
 
 
-def _nonpositive_intervals(func, lo, period, n=720, strict=False):
-    r"""Where the periodic function ``func`` is :math:`\le 0`, within rounding.
+def _nonpositive_intervals(func, lo, period, n=720, strict=False, extra=()):
+    r"""Where the periodic function ``func`` is :math:`\le 0`, within :math:`10^{-12}` of its largest value.
+
+    That tolerance is relative to the largest value over the period, not to the values near a
+    point: in a thin triangle :math:`r_\Gamma^2` reaches about :math:`1/h^2`, and a gap of
+    :math:`S_1` whose excess stays under it (next to :math:`\beta_1`, bumps of
+    :math:`3\times10^{-8}` for a largest :math:`10^{5}`) is not seen (notes/lead.md, session 11).
 
     Local extrema are located first, so a gap or a piece narrower than the sampling is
     not lost. A maximum within rounding of 0 is a *touching point*: the two sides are one
@@ -103,6 +108,9 @@ def _nonpositive_intervals(func, lo, period, n=720, strict=False):
     ``func`` within rounding above 0, where it does not change sign: e.g. :math:`C` touching
     the edge :math:`\rho_1^2 = 0` from outside the triangle in the example's section
     :math:`\nu = 4`, a piece of about :math:`10^{-6}` of the period).
+
+    ``extra``: parameters sampled as well (where ``func`` has features narrower than the
+    sampling: the extrema of :math:`r_\Gamma^2`, :func:`_gamma_extrema`).
 
     Returns
     -------
@@ -119,7 +127,9 @@ def _nonpositive_intervals(func, lo, period, n=720, strict=False):
     scale = max(float(np.max(np.abs(f))), 1e-300)
     tol = 1e-12 * scale
     touches = [float(x) for x, v, mx in zip(ext, fe, is_max, strict=True) if mx and abs(v) <= tol]
-    s = np.sort(np.concatenate([s, wrap_into(lo, period, ext)]))
+    s = np.sort(
+        np.concatenate([s, wrap_into(lo, period, ext), wrap_into(lo, period, np.asarray(extra, float))])
+    )
     values = func(s)
     neg = values <= tol
     if neg.all():
@@ -152,6 +162,31 @@ def _in_interval(x, a, b, period):
     return x, (x > a + PARAM_TOL) & (x < b - PARAM_TOL)
 
 
+def _gamma_extrema(m):
+    r"""The angles where :math:`r_\Gamma^2` of (11) has an extremum, with the midpoints between them.
+
+    With :math:`r_\Gamma = (A\cos^2\psi\sin\psi + Bh\cos^3\psi + Ch\cos\psi)/h`,
+    :math:`A = h^2 + bd - d^2`, :math:`B = 2d - b`, :math:`C = b - d`, and :math:`t = \tan\psi`:
+    :math:`r_\Gamma = 0` at :math:`\cos\psi = 0` and at the real roots of
+    :math:`Cht^2 + At + (B + C)h`; :math:`r_\Gamma' = 0` at those of
+    :math:`-Cht^3 - 2At^2 - (3B + C)ht + A`. The excess :math:`r_\Gamma^2 - \rho_1^2/4` of a
+    slice (:math:`\rho_1^2` constant) has its extrema exactly there, so with them among the
+    samples :func:`_nonpositive_intervals` sees every change of sign. In a thin triangle these
+    points lie within about :math:`|h/d|` of :math:`\psi = \pi/2`, narrower than the sampling:
+    a gap of :math:`S_1` of :math:`10^{-3}` rad between two of them was once lost
+    (:math:`b, d, h = 2.97, -1.10, 0.0066` next to :math:`\beta_1`). In a section
+    :math:`\rho_1^2` varies with :math:`\psi` too: the points (and the midpoints) are samples
+    where the features of :math:`r_\Gamma` are, not its exact extrema there.
+    """
+    b, d, h = m.b, m.d, m.h
+    a, bb, cc = h * h + b * d - d * d, 2.0 * d - b, b - d
+    roots = [np.roots([cc * h, a, (bb + cc) * h]), np.roots([-cc * h, -2.0 * a, -(3.0 * bb + cc) * h, a])]
+    t = np.concatenate([r[np.abs(r.imag) <= 1e-12 * np.maximum(1.0, np.abs(r.real))].real for r in roots])
+    psi = np.sort(np.mod(np.concatenate([np.arctan(t[np.isfinite(t)]), [np.pi / 2]]), np.pi))
+    middles = 0.5 * (psi + np.roll(psi, -1) + np.where(np.arange(psi.size) == psi.size - 1, np.pi, 0.0))
+    return np.concatenate([psi, middles])
+
+
 def _s1_branches(m, func, excess, whole_c, shut=None):
     r"""The arcs of :math:`S_1` where ``excess`` (:math:`-g^2` of (4) on :math:`\Gamma`) is :math:`\le 0`.
 
@@ -175,7 +210,7 @@ def _s1_branches(m, func, excess, whole_c, shut=None):
     """
     cusps = cusp_angles(m)
     lo = float(cusps[0])
-    intervals, touches, full = _nonpositive_intervals(excess, lo, np.pi, strict=True)
+    intervals, touches, full = _nonpositive_intervals(excess, lo, np.pi, strict=True, extra=_gamma_extrema(m))
     if shut and not full:
         intervals, full, angles = _gaps_at_cusps(intervals, cusps, shut)
         touches = touches + angles
@@ -297,10 +332,31 @@ def _touching_cusps(cusps, touches, func):
     ]
     if not at:
         return []
-    psi = cusps[0] + np.pi * np.arange(181) / 180
-    size = float(np.hypot(*np.ptp(func(psi), axis=0)))
+    size = _size_of_c(cusps, func)
     points = func(np.array(at))
     return [(k, p, 4.0 * AT_CUSP * size) for k, p in zip(at, points, strict=True)]
+
+
+def _size_of_c(cusps, func):
+    r"""The size of the curve ``func`` (:math:`C` shifted or scaled) over the period of :math:`C`."""
+    psi = cusps[0] + np.pi * np.arange(181) / 180
+    return float(np.hypot(*np.ptp(func(psi), axis=0)))
+
+
+def _slice_functions(m, c):
+    r"""The curves of the slice :math:`\rho_1^2 = c`: :math:`S_1` and :math:`S_2` by :math:`\psi`, and the excess on :math:`\Gamma`."""
+    half = np.sqrt(c) / 2.0
+
+    def s1(psi):  # the cylinder S1 over C, equations (4)-(8) with r = r_Gamma(psi)
+        return c + 4.0 * m.deltas(psi, critical_r(m, psi))
+
+    def s2(psi):  # g = 0, rho1 = 2r (equations (15)-(17))
+        return m.leg_lengths_squared(psi, half, 0.0)[..., 1:]
+
+    def excess(psi):  # -g^2 of (4) on Gamma
+        return -g_squared_from_rho1_sq(c, critical_r(m, psi))
+
+    return s1, s2, excess
 
 
 def slice_curves(m, c, whole_c, at_cusp=None):
@@ -314,17 +370,7 @@ def slice_curves(m, c, whole_c, at_cusp=None):
     branches : list of Branch
     vertices : (links, crossings) of :func:`_slice_vertices`
     """
-    half = np.sqrt(c) / 2.0
-
-    def s1(psi):  # the cylinder S1 over C, equations (4)-(8) with r = r_Gamma(psi)
-        return c + 4.0 * m.deltas(psi, critical_r(m, psi))
-
-    def s2(psi):  # g = 0, rho1 = 2r (equations (15)-(17))
-        return m.leg_lengths_squared(psi, half, 0.0)[..., 1:]
-
-    def excess(psi):  # -g^2 of (4) on Gamma
-        return -g_squared_from_rho1_sq(c, critical_r(m, psi))
-
+    s1, s2, excess = _slice_functions(m, c)
     shut = []
     for _ in range(2):  # again with the gaps closed whose both ends went onto their cusp
         branches, meets, touches, closed = _s1_branches(m, s1, excess, whole_c, shut)
@@ -613,6 +659,25 @@ AT_CUSP = 1e-9  # an arc end nearer a cusp than this (of the size of C) is put a
 SMALL_CELL_AT_CUSP = 1e-6  # tried where a cell below resolution breaks the structure (cells.slice_cells)
 
 
+def _moves_to_cusps(m, meets, touches, func, at_cusp):
+    """The arc ends (parameters) within ``at_cusp`` of the size of :math:`C` from a cusp, to the cusp's parameter."""
+    cusps = np.asarray(cusp_angles(m), dtype=float)
+    size = _size_of_c(cusps, func)
+    moved = {}
+    for _, x in meets:
+        if any(abs(x - t) <= PARAM_TOL for t in touches):
+            continue
+        gap = np.mod(cusps - x + np.pi / 2, np.pi) - np.pi / 2
+        k = int(np.argmin(np.abs(gap)))
+        target = x + float(gap[k])
+        if (
+            abs(gap[k]) < 1e-2
+            and np.hypot(*(func(np.array([target]))[0] - func(np.array([x]))[0])) <= at_cusp * size
+        ):
+            moved[x] = target
+    return moved
+
+
 def _ends_at_cusps(m, branches, meets, touches, func, at_cusp=None):
     r"""The arc ends of :math:`S_1` within ``AT_CUSP`` of a cusp moved onto it: the level as at its :math:`\beta_i`.
 
@@ -642,22 +707,7 @@ def _ends_at_cusps(m, branches, meets, touches, func, at_cusp=None):
         Branch index, parameter on the branch (the cusp's where moved) and the angle
         :math:`\psi` of the pose :math:`(\psi, r_\Gamma(\psi), 0)` on :math:`S_2` (the arc end's).
     """
-    at_cusp = AT_CUSP if at_cusp is None else at_cusp
-    cusps = np.asarray(cusp_angles(m), dtype=float)
-    psi = cusps[0] + np.pi * np.arange(181) / 180
-    size = float(np.hypot(*np.ptp(func(psi), axis=0)))
-    moved = {}
-    for _, x in meets:
-        if any(abs(x - t) <= PARAM_TOL for t in touches):
-            continue
-        gap = np.mod(cusps - x + np.pi / 2, np.pi) - np.pi / 2
-        k = int(np.argmin(np.abs(gap)))
-        target = x + float(gap[k])
-        if (
-            abs(gap[k]) < 1e-2
-            and np.hypot(*(func(np.array([target]))[0] - func(np.array([x]))[0])) <= at_cusp * size
-        ):
-            moved[x] = target
+    moved = _moves_to_cusps(m, meets, touches, func, AT_CUSP if at_cusp is None else at_cusp)
     if not moved:
         return branches, [(b, x, x) for b, x in meets]
 
@@ -681,6 +731,58 @@ def _ends_at_cusps(m, branches, meets, touches, func, at_cusp=None):
     return out, [
         (b, float(wrap_into(out[b].lo, out[b].period, y)) if out[b].closed else y, x) for b, y, x in on
     ]
+
+
+_REGION_SAMPLES = 4097  # points of each curve's piece in moved_end_regions
+
+
+def moved_end_regions(m, c, whole_c, at_cusp):
+    r"""Where the slice computed with ``at_cusp`` differs from the slice itself: a set of points per arc end moved.
+
+    :func:`_ends_at_cusps` with ``at_cusp`` moves the arc ends within ``at_cusp`` of the size of
+    :math:`C` from a cusp onto it, and :func:`_simple_root_on_s2` then drops the crossings of
+    :math:`S_2` with :math:`C` within :math:`R = 10^{-6} + 2|x - t|` of the cusp's parameter
+    :math:`t` (:math:`x` the arc end's). For each arc end moved with ``at_cusp`` and not with
+    ``AT_CUSP``, everything that changes lies in the region bounded by :math:`S_1` over
+    :math:`[t - R, t + R]` (the arc end, the cusp and the crossings dropped) and the piece of
+    :math:`S_2` between the arc end's pose and the dropped crossings' poses: the points of those
+    two pieces (``_REGION_SAMPLES`` each, in order along the curve; their convex hull holds the
+    region, :func:`symmetric3rpr._arrangement.hull_area_bound`).
+
+    Returns
+    -------
+    list of [(psi, points), (psi, points)], or None
+        Per arc end moved, the parameters and points of :math:`S_1`, then of :math:`S_2`.
+        None where a gap between two arcs would also be closed at a cusp
+        (:func:`_both_ends_at_cusps`: loops of :math:`S_2` dropped as well, not bounded here).
+    """
+    s1, s2, excess = _slice_functions(m, c)
+    branches, meets, touches, _ = _s1_branches(m, s1, excess, whole_c, [])
+    branches, meets = _exact_ends(branches, meets, excess, touches)
+    ordinary = _moves_to_cusps(m, meets, touches, s1, AT_CUSP)
+    wide = _moves_to_cusps(m, meets, touches, s1, at_cusp)
+    _, moved = _ends_at_cusps(m, branches, meets, touches, s1, at_cusp)
+    if _both_ends_at_cusps(m, moved, touches):
+        return None
+    zeros, psi_s, r_s, _ = _simple_root_on_s2(m, lambda delta: c, [])
+    on_s2 = np.where(r_s > 0, psi_s, psi_s + np.pi)  # the crossings' parameters on S2
+
+    def near(v, at, period):  # v brought within half a period of at
+        return at + np.mod(np.asarray(v, dtype=float) - at + period / 2, period) - period / 2
+
+    regions = []
+    for x, t in wide.items():
+        if x in ordinary:
+            continue
+        radius = 1e-6 + 2.0 * abs(float(near(x, t, np.pi)) - t)
+        dropped = np.abs(near(zeros, t, np.pi) - t) <= radius
+        end = float(x if critical_r(m, np.array([x]))[0] > 0 else x + np.pi)  # the arc end's pose on S2
+        params = near(on_s2[dropped], end, 2.0 * np.pi)
+        lo, hi = min(end, *params, end), max(end, *params, end)
+        on1 = np.linspace(t - radius, t + radius, _REGION_SAMPLES)
+        on2 = np.linspace(lo, hi, _REGION_SAMPLES)
+        regions.append([(on1, s1(on1)), (on2, s2(on2))])
+    return regions
 
 
 # ------------------------------------------------------------------ exact vertices of a section

@@ -274,13 +274,14 @@ from dataclasses import dataclass, replace
 import mpmath
 import numpy as np
 
-from ._arrangement import arrangement, face_point, segment_table
+from ._arrangement import arrangement, face_point, hull_area_bound, segment_table
 from ._cell_curves import (
     EDGE_RESOLVED,
     EDGE_WINDOW,
     NEAR_EDGE,
     SMALL_CELL_AT_CUSP,
     edge_level,
+    moved_end_regions,
     near_edge_level,
     section_curves,
     slice_curves,
@@ -956,23 +957,36 @@ def _small_cells_at_cusps(m, c, by_labels):
     in :math:`b, d, h = 1.56, -0.53, -0.0084`, 1e-4 above :math:`\beta_2`). There the slice is
     computed again with the arc ends within ``SMALL_CELL_AT_CUSP`` (1e-6) of the size of
     :math:`C` from a cusp put at it (the cells of the level as at :math:`\beta_i`, without the
-    small cells), and kept only if it passes every check and its cells are those of the first
-    computation that are not below resolution (the same counts, labels and reach, areas within
-    ``1e-9`` of the total, the tiling's tolerance): no cell above resolution is dropped.
+    small cells). It is kept only if it passes every check and what it leaves out is below
+    resolution: the region where it differs from the slice (bounded by the pieces of
+    :math:`S_1` and :math:`S_2` about each arc end moved, the crossings dropped with it:
+    :func:`symmetric3rpr._cell_curves.moved_end_regions`) has an area under ``RESOLUTION`` of the
+    total (:func:`symmetric3rpr._arrangement.hull_area_bound`, an upper bound), so that no cell
+    above resolution is dropped, and the cells elsewhere are those of the slice. Where the
+    first computation has cells, its cells not below resolution must also be those of the retry
+    (the same counts, labels and reach, areas within ``1e-9`` of the total, the tiling's
+    tolerance). Where it has none below resolution, or none at all (the order of the curves at
+    the arc end, next to the cusp, below rounding: "an arc has the same cell on both sides"), the
+    bound alone decides.
     """
     try:
         first = _slice_cells_at(m, c, by_labels)
     except _Unresolved:
-        return None
-    total = sum(x.area for x in first)
-    kept = [x for x in first if not (x.bounded and abs(x.area) < RESOLUTION * total)]
-    if len(kept) == len(first):
+        first = None
+    regions = moved_end_regions(m, c, by_labels, SMALL_CELL_AT_CUSP)
+    if not regions:  # nothing moved beyond AT_CUSP, or a gap closed as well (not bounded)
         return None
     for by_point in (False, True):
         cells = _resolved_or_none(
             lambda x, p=by_point: _slice_cells_at(m, x, by_labels, p, SMALL_CELL_AT_CUSP), c, by_labels
         )
-        if cells is not None and _same_cells(kept, cells, 1e-9 * total):
+        if cells is None:
+            continue
+        total = sum(x.area for x in cells)
+        if sum(hull_area_bound([points for _, points in r]) for r in regions) >= RESOLUTION * total:
+            return None
+        kept = [] if first is None else [x for x in first if not (x.bounded and x.area < RESOLUTION * total)]
+        if first is None or len(kept) == len(first) or _same_cells(kept, cells, 1e-9 * total):
             return cells
     return None
 
