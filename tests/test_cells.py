@@ -1134,7 +1134,8 @@ def _scan_disagrees(m, c, n=2**21):
     at it), and a scan of the sign of g^2 on Gamma (equation (4) at r_Gamma, n points over the
     period) disagree, more than two points from an arc end."""
     s1, _, excess = _cell_curves._slice_functions(m, c)
-    branches, meets, touches, _ = _cell_curves._s1_branches(m, s1, excess, False, [])
+    size = _cell_curves._excess_size(m, lambda psi: c)
+    branches, meets, touches, _ = _cell_curves._s1_branches(m, s1, excess, False, [], size)
     branches, _ = _cell_curves._exact_ends(branches, meets, excess, touches)
     arcs = [(br.lo, br.hi) for br in branches]
     lo = float(cusp_angles(m)[0])
@@ -1150,9 +1151,8 @@ def _scan_disagrees(m, c, n=2**21):
         off = np.mod(psi - a, np.pi)
         inside |= off <= b - a
         near_end |= (off <= 2 * step) | (off >= np.pi - 2 * step) | (np.abs(off - (b - a)) <= 2 * step)
-    # the search takes |g^2| within 1e-12 of its largest value as 0 (_nonpositive_intervals' tol):
-    # in thin triangles that hides bumps of S1's gaps next to beta_1 (notes/lead.md, session 11)
-    within_tol = np.abs(g2) <= 1e-12 * np.max(np.abs(g2))
+    # the search takes |g^2| within 1e-12 of the size of its terms as 0 (_nonpositive_intervals)
+    within_tol = np.abs(g2) <= 1e-12 * (critical_r(m, psi) ** 2 + c / 4.0)
     return np.flatnonzero((inside != on_s1) & ~near_end & ~within_tol)
 
 
@@ -1166,11 +1166,14 @@ def _scan_disagrees(m, c, n=2**21):
     st.sampled_from([1e-2, 1e-4, 1e-6, 0.0, -1e-6, -1e-4, -1e-2]),
 )
 @example(h=0.006599613064970465, sign=1.0, b=2.9701923987410894, d=-1.1004934614686068, which=0, rel=1e-2)
+@example(h=0.003475615562873154, sign=-1.0, b=2.0652643745818215, d=-1.4231674522042908, which=0, rel=0.0)
 def test_the_arcs_of_s1_of_thin_triangles_against_a_scan(h, sign, b, d, which, rel):
     """The arcs of S1 of slices of thin triangles near their bifurcation values, against a scan of
     2^21 points of the sign of g^2 along Gamma. Next to psi = pi/2 the extrema of r_Gamma^2 lie
     within about |h/d| of one another, narrower than the 720 samples of the arcs' search: the
-    @example's gap of 1e-3 rad between two of them was lost before _gamma_extrema."""
+    first @example's gap of 1e-3 rad between two of them was lost before _gamma_extrema. The
+    second's gap (1.5e-4 rad, g^2 down to -3.4e-8) was within the search's tolerance while that
+    was 1e-12 of the largest excess over the period (about 1/h^2), not of the terms' size there."""
     m = Manipulator(b, d, sign * h)
     beta = m.bifurcation_values()
     c = float(beta[which]) * (1 + rel)

@@ -93,13 +93,15 @@ def _refined_extrema(func, s, f, step, small=None):
     return 0.5 * (a + b), is_max[idx]
 
 
-def _nonpositive_intervals(func, lo, period, n=720, strict=False, extra=()):
-    r"""Where the periodic function ``func`` is :math:`\le 0`, within :math:`10^{-12}` of its largest value.
+def _nonpositive_intervals(func, lo, period, n=720, strict=False, extra=(), magnitude=None):
+    r"""Where the periodic function ``func`` is :math:`\le 0`, within :math:`10^{-12}` of its size.
 
-    That tolerance is relative to the largest value over the period, not to the values near a
-    point: in a thin triangle :math:`r_\Gamma^2` reaches about :math:`1/h^2`, and a gap of
-    :math:`S_1` whose excess stays under it (next to :math:`\beta_1`, bumps of
-    :math:`3\times10^{-8}` for a largest :math:`10^{5}`) is not seen (notes/lead.md, session 11).
+    Its size: ``magnitude(s)``, the size of the terms whose difference ``func`` is at each
+    parameter (:math:`r_\Gamma^2 + \rho_1^2/4` for the excess of :math:`\Gamma`), else its
+    largest value over the period. The latter is no tolerance for a thin triangle, where
+    :math:`r_\Gamma^2` reaches about :math:`1/h^2`: next to :math:`\beta_1` a gap of
+    :math:`S_1` whose excess stays under it (bumps of :math:`3\times10^{-8}` for a largest
+    :math:`10^{5}`) was not seen.
 
     Local extrema are located first, so a gap or a piece narrower than the sampling is
     not lost. A maximum within rounding of 0 is a *touching point*: the two sides are one
@@ -125,13 +127,17 @@ def _nonpositive_intervals(func, lo, period, n=720, strict=False, extra=()):
     ext, is_max = _refined_extrema(func, s, f, step)
     fe = func(ext)
     scale = max(float(np.max(np.abs(f))), 1e-300)
-    tol = 1e-12 * scale
-    touches = [float(x) for x, v, mx in zip(ext, fe, is_max, strict=True) if mx and abs(v) <= tol]
+
+    def tol(x):
+        return 1e-12 * (scale if magnitude is None else np.maximum(magnitude(x), 1e-300))
+
+    at_ext = np.broadcast_to(tol(ext), np.shape(ext))
+    touches = [float(x) for x, v, t, mx in zip(ext, fe, at_ext, is_max, strict=True) if mx and abs(v) <= t]
     s = np.sort(
         np.concatenate([s, wrap_into(lo, period, ext), wrap_into(lo, period, np.asarray(extra, float))])
     )
     values = func(s)
-    neg = values <= tol
+    neg = values <= tol(s)
     if neg.all():
         return [(lo, lo + period)], [float(wrap_into(lo, period, t)) for t in touches], True
     if not neg.any():
@@ -143,15 +149,15 @@ def _nonpositive_intervals(func, lo, period, n=720, strict=False, extra=()):
     # of the excess itself, _exact_ends)
     up = np.flatnonzero(neg & ~neg[nxt])  # interval ends
     down = np.flatnonzero(~neg & neg[nxt])  # interval starts
-    ends = _bisect_boundary(lambda x: func(x) - tol, s[up], s_next[up])
-    starts = _bisect_boundary(lambda x: func(x) - tol, s_next[down], s[down])
+    ends = _bisect_boundary(lambda x: func(x) - tol(x), s[up], s_next[up])
+    starts = _bisect_boundary(lambda x: func(x) - tol(x), s_next[down], s[down])
     starts, ends = np.sort(wrap_into(lo, period, starts)), np.sort(wrap_into(lo, period, ends))
     # pair each start with the first end after it
     ends = np.where(ends <= starts[0], ends + period, ends)
     ends = np.sort(ends)
     intervals = [(float(a), float(b)) for a, b in zip(starts, ends, strict=True) if b - a > PARAM_TOL]
     if strict:  # only the pieces where func is below 0 by more than rounding
-        low = s[values < -tol]
+        low = s[values < -tol(s)]
         intervals = [(a, b) for a, b in intervals if np.any(_in_interval(low, a, b, period)[1])]
     return intervals, touches, False
 
@@ -187,7 +193,7 @@ def _gamma_extrema(m):
     return np.concatenate([psi, middles])
 
 
-def _s1_branches(m, func, excess, whole_c, shut=None):
+def _s1_branches(m, func, excess, whole_c, shut=None, magnitude=None):
     r"""The arcs of :math:`S_1` where ``excess`` (:math:`-g^2` of (4) on :math:`\Gamma`) is :math:`\le 0`.
 
     Parameter :math:`\psi` over the period :math:`\pi` of :math:`C` (equation (12)). Knots:
@@ -210,7 +216,9 @@ def _s1_branches(m, func, excess, whole_c, shut=None):
     """
     cusps = cusp_angles(m)
     lo = float(cusps[0])
-    intervals, touches, full = _nonpositive_intervals(excess, lo, np.pi, strict=True, extra=_gamma_extrema(m))
+    intervals, touches, full = _nonpositive_intervals(
+        excess, lo, np.pi, strict=True, extra=_gamma_extrema(m), magnitude=magnitude
+    )
     if shut and not full:
         intervals, full, angles = _gaps_at_cusps(intervals, cusps, shut)
         touches = touches + angles
@@ -359,6 +367,20 @@ def _slice_functions(m, c):
     return s1, s2, excess
 
 
+def _excess_size(m, rho1_sq_at):
+    r"""The size of the terms of the excess :math:`r_\Gamma^2 - \rho_1^2/4` on :math:`\Gamma`, by :math:`\psi`.
+
+    :math:`r_\Gamma^2 + |\rho_1^2|/4`, with ``rho1_sq_at(psi)`` (or its size) the
+    :math:`\rho_1^2` of the point: the tolerance of :func:`_nonpositive_intervals` is relative to it.
+    """
+
+    def size(psi):
+        r = critical_r(m, psi)
+        return r * r + np.abs(rho1_sq_at(psi)) / 4.0
+
+    return size
+
+
 def slice_curves(m, c, whole_c, at_cusp=None):
     r"""The branches of :math:`S_1` and :math:`S_2` in the slice :math:`\rho_1^2 = c`, and their vertices.
 
@@ -371,9 +393,10 @@ def slice_curves(m, c, whole_c, at_cusp=None):
     vertices : (links, crossings) of :func:`_slice_vertices`
     """
     s1, s2, excess = _slice_functions(m, c)
+    size = _excess_size(m, lambda psi: c)
     shut = []
     for _ in range(2):  # again with the gaps closed whose both ends went onto their cusp
-        branches, meets, touches, closed = _s1_branches(m, s1, excess, whole_c, shut)
+        branches, meets, touches, closed = _s1_branches(m, s1, excess, whole_c, shut, size)
         branches, meets = _exact_ends(branches, meets, excess, touches)
         branches, meets = _ends_at_cusps(m, branches, meets, touches, s1, at_cusp)
         shut = _both_ends_at_cusps(m, meets, touches)
@@ -598,7 +621,12 @@ def section_curves(m, k, whole_c):
     s2, poses, locate = section_s2(m, k)
     if not s2:  # below the lowest nu: no pose at all, hence no S1 either
         return [], ([], [])
-    branches, meets, touches, _ = _s1_branches(m, s1, excess, whole_c)
+
+    def rho1_size(psi):  # the size of (k - 4 (delta2 + delta3)) / 3
+        delta = np.abs(s1(psi))
+        return (abs(k) + 4.0 * (delta[..., 0] + delta[..., 1])) / 3.0
+
+    branches, meets, touches, _ = _s1_branches(m, s1, excess, whole_c, None, _excess_size(m, rho1_size))
     branches, meets = _exact_ends(branches, meets, excess, touches)
     branches, meets = _ends_at_cusps(m, branches, meets, touches, s1)
     branches = branches + s2
@@ -757,7 +785,7 @@ def moved_end_regions(m, c, whole_c, at_cusp):
         (:func:`_both_ends_at_cusps`: loops of :math:`S_2` dropped as well, not bounded here).
     """
     s1, s2, excess = _slice_functions(m, c)
-    branches, meets, touches, _ = _s1_branches(m, s1, excess, whole_c, [])
+    branches, meets, touches, _ = _s1_branches(m, s1, excess, whole_c, [], _excess_size(m, lambda psi: c))
     branches, meets = _exact_ends(branches, meets, excess, touches)
     ordinary = _moves_to_cusps(m, meets, touches, s1, AT_CUSP)
     wide = _moves_to_cusps(m, meets, touches, s1, at_cusp)
