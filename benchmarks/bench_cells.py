@@ -20,6 +20,9 @@ whether it was refused. Last, the refusals that cells' module docstring states: 
 in the ranges of the tests' strategy (numpy seed 7) until 16 positive bifurcation values, each
 level 1e-2, 1e-4, 1e-6, 1e-8 relative above a value and at it; how many of the 16 were refused;
 then the same for thin triangles (|h| from 1e-3 to 1e-2, the values in slice_cells' range).
+And, at those levels (and 1e-2, 1e-4, 1e-6, 1e-8 above, 1e-4 below), with and without the labels'
+cuts: the largest area bound (over the cells' total) of what putting arc ends at their cusp
+(AT_CUSP) changes, which must stay under RESOLUTION (the figure of `_ends_at_cusps`' docstring).
 
 With CELLS_BASELINE set to the `src` directory of another checkout (e.g. `git archive` of
 main), the paper's slices and section, and ordinary levels of the random geometries of the
@@ -41,9 +44,10 @@ import numpy as np
 
 from _baseline import load_baseline
 from _joint_points import example_joint_points
-from symmetric3rpr import Manipulator
+from symmetric3rpr import Manipulator, _cell_curves
+from symmetric3rpr._arrangement import hull_area_bound
 from symmetric3rpr.assembly_modes import length_scale
-from symmetric3rpr.cells import LEVELS, section_cells, slice_cells, solution_count
+from symmetric3rpr.cells import LEVELS, RESOLUTION, section_cells, slice_cells, solution_count
 from symmetric3rpr.surfaces import lowest_nu
 
 N_POINTS = 200_000
@@ -252,8 +256,34 @@ def refusals_near_bifurcations(count=16, seed=7):
             )
 
 
+def at_cusp_bounds(count=16, seed=7):
+    """The largest area bound of what AT_CUSP's moves change, over the levels of the refusals."""
+    worst, moved = (0.0, None), 0
+    for thin in (False, True):
+        for m, beta in _random_bifurcations(count, seed, thin):
+            for rel in (1e-2, 1e-4, 1e-6, 1e-8, 0.0, -1e-4):
+                for by in (False, True):
+                    c = beta * (1 + rel)
+                    regions = _cell_curves.moved_end_regions(m, c, by, _cell_curves.AT_CUSP, beyond=0.0)
+                    if not regions:
+                        continue
+                    try:
+                        total = sum(cell.area for cell in slice_cells(m, c, by_labels=by))
+                    except ValueError:
+                        continue
+                    moved += 1
+                    bound = sum(hull_area_bound([p for _, p in r]) for r in regions) / total
+                    worst = max(worst, (bound, ((m.b, m.d, m.h), rel, by)), key=lambda w: w[0])
+    print(
+        f"arc ends put at their cusp (AT_CUSP) on {moved} levels near bifurcation values (seed {seed}, "
+        f"ordinary and thin geometries): largest area bound {worst[0]:.2g} of the cells' total "
+        f"(RESOLUTION {RESOLUTION:g}) at {worst[1]}"
+    )
+
+
 if __name__ == "__main__":
     main()
     against_baseline()
     hard_levels()
     refusals_near_bifurcations()
+    at_cusp_bounds()

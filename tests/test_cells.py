@@ -1181,6 +1181,38 @@ def test_the_arcs_of_s1_of_thin_triangles_against_a_scan(h, sign, b, d, which, r
     assert _scan_disagrees(m, c).size == 0
 
 
+@settings(max_examples=12)
+@given(
+    st.floats(1e-3, 3.0),
+    st.sampled_from([1.0, -1.0]),
+    st.floats(0.3, 3.0),
+    st.floats(-2.5, 4.0),
+    st.integers(0, 2),
+    st.sampled_from([1e-2, 1e-4, 1e-6, 1e-8, 0.0, -1e-8, -1e-6]),
+    st.booleans(),
+)
+@example(
+    h=0.008391055765444896, sign=-1.0, b=1.5634243726780461, d=-0.530289225674462, which=1, rel=1e-2, by=False
+)
+def test_arc_ends_put_at_their_cusp_leave_out_less_than_resolution(h, sign, b, d, which, rel, by):
+    """Where AT_CUSP puts arc ends at their cusp (the level taken as its bifurcation value), the
+    region of what that changes (moved_end_regions with beyond=0) has an area bound under
+    RESOLUTION of the cells' total: no cell above resolution is left out. Thin triangles too
+    (h from 1e-3). The @example's bound was 8.5e-16 of the window while AT_CUSP was relative to
+    the size of C (1e4 times the drawing without the labels' cuts), now 0 (no end that far moved)."""
+    m = Manipulator(b, d, sign * h)
+    c = float(m.bifurcation_values()[which]) * (1 + rel)
+    assume(c >= LEVELS[0] * length_scale(m) ** 2)
+    regions = moved_end_regions(m, c, by, _cell_curves.AT_CUSP, beyond=0.0)
+    if not regions:  # no end within AT_CUSP of a cusp: nothing put at one
+        return
+    try:
+        total = sum(cell.area for cell in slice_cells(m, c, by_labels=by))
+    except ValueError:  # refused: nothing returned to check
+        return
+    assert sum(hull_area_bound([p for _, p in r]) for r in regions) < RESOLUTION * total
+
+
 def test_a_thin_triangle_next_to_beta_1_its_lost_gap():
     """The slices of (2.97, -1.10, 0.0066) next to beta_1 (1.4e-4): the gap of S1 between two
     extrema of r_Gamma^2 next to psi = pi/2 (1e-3 rad) was lost (the arcs of the scan test), and

@@ -193,7 +193,7 @@ def _gamma_extrema(m):
     return np.concatenate([psi, middles])
 
 
-def _s1_branches(m, func, excess, whole_c, shut=None, magnitude=None):
+def _s1_branches(m, func, excess, whole_c, shut=None, magnitude=None, reach=None):
     r"""The arcs of :math:`S_1` where ``excess`` (:math:`-g^2` of (4) on :math:`\Gamma`) is :math:`\le 0`.
 
     Parameter :math:`\psi` over the period :math:`\pi` of :math:`C` (equation (12)). Knots:
@@ -230,7 +230,7 @@ def _s1_branches(m, func, excess, whole_c, shut=None, magnitude=None):
     ]
     if shut:  # a closed gap's cusp may also be a touching point found near it: one meet
         touches = list(distinct_values(touches))
-    closed = _touching_cusps(cusps, touches, func) if shut is not None else []
+    closed = _touching_cusps(cusps, touches, func, reach) if shut is not None else []
     if whole_c and not full:
         knots = list(cusps) + touches + [x for ab in intervals for x in ab]
         whole = Branch("S1", func, lo, lo + np.pi, True, distinct_values(wrap_into(lo, np.pi, knots)), excess)
@@ -317,7 +317,7 @@ def _both_ends_at_cusps(m, meets, touches):
     return out
 
 
-def _touching_cusps(cusps, touches, func):
+def _touching_cusps(cusps, touches, func, reach=None):
     r"""The cusps among the touching points, with the radius around them of what shrinks to them.
 
     A cusp that touches :math:`S_2` in a slice is the level taken as its bifurcation value
@@ -340,15 +340,30 @@ def _touching_cusps(cusps, touches, func):
     ]
     if not at:
         return []
-    size = _size_of_c(cusps, func)
+    size = _size_of_c(cusps, func, reach)
     points = func(np.array(at))
     return [(k, p, 4.0 * AT_CUSP * size) for k, p in zip(at, points, strict=True)]
 
 
-def _size_of_c(cusps, func):
-    r"""The size of the curve ``func`` (:math:`C` shifted or scaled) over the period of :math:`C`."""
+def _size_of_c(cusps, func, reach=None):
+    r"""The size of the curve ``func`` (:math:`C` shifted or scaled) over the period of :math:`C`, at most ``reach``."""
     psi = cusps[0] + np.pi * np.arange(181) / 180
-    return float(np.hypot(*np.ptp(func(psi), axis=0)))
+    size = float(np.hypot(*np.ptp(func(psi), axis=0)))
+    return size if reach is None else min(size, reach)
+
+
+def _slice_reach(m, c):
+    r"""A bound on the size of the drawing of :math:`S_1` and :math:`S_2` in the slice :math:`\rho_1^2 = c`.
+
+    Both are images of real poses with :math:`4(r^2 + g^2) = c`: :math:`|r| \le \sqrt c/2`, so
+    :math:`0 \le \rho_i^2 = 4((a_i - r)^2 + g^2) \le 4(a + \sqrt c/2)^2 + c` with
+    :math:`a = \max(b, \sqrt{d^2 + h^2}) \ge |a_i|` (equations (4)-(6)): the diagonal of that
+    square. The rest of :math:`C` can be far larger (about :math:`1/h^2` in a thin triangle,
+    where a small slice is :math:`10^{-8}` of it): without it (``whole_c`` False) the distances
+    at the cusps are relative to this where it is smaller than :math:`C`.
+    """
+    side = 4.0 * (max(m.b, float(np.hypot(m.d, m.h))) + np.sqrt(c) / 2.0) ** 2 + c
+    return float(np.sqrt(2.0) * side)
 
 
 def _slice_functions(m, c):
@@ -384,8 +399,9 @@ def _excess_size(m, rho1_sq_at):
 def slice_curves(m, c, whole_c, at_cusp=None):
     r"""The branches of :math:`S_1` and :math:`S_2` in the slice :math:`\rho_1^2 = c`, and their vertices.
 
-    ``at_cusp``: the distance (of the size of :math:`C`) within which an arc end is put at its
-    cusp (:func:`_ends_at_cusps`; ``AT_CUSP`` if None).
+    ``at_cusp``: the distance (of the size of :math:`C`, or of the drawing where smaller without
+    ``whole_c``, :func:`_slice_reach`) within which an arc end is put at its cusp
+    (:func:`_ends_at_cusps`; ``AT_CUSP`` if None).
 
     Returns
     -------
@@ -394,11 +410,12 @@ def slice_curves(m, c, whole_c, at_cusp=None):
     """
     s1, s2, excess = _slice_functions(m, c)
     size = _excess_size(m, lambda psi: c)
+    reach = None if whole_c else _slice_reach(m, c)  # with the whole of C, the drawing is C's
     shut = []
     for _ in range(2):  # again with the gaps closed whose both ends went onto their cusp
-        branches, meets, touches, closed = _s1_branches(m, s1, excess, whole_c, shut, size)
+        branches, meets, touches, closed = _s1_branches(m, s1, excess, whole_c, shut, size, reach)
         branches, meets = _exact_ends(branches, meets, excess, touches)
-        branches, meets = _ends_at_cusps(m, branches, meets, touches, s1, at_cusp)
+        branches, meets = _ends_at_cusps(m, branches, meets, touches, s1, at_cusp, reach)
         shut = _both_ends_at_cusps(m, meets, touches)
         if not shut:
             break
@@ -687,10 +704,10 @@ AT_CUSP = 1e-9  # an arc end nearer a cusp than this (of the size of C) is put a
 SMALL_CELL_AT_CUSP = 1e-6  # tried where a cell below resolution breaks the structure (cells.slice_cells)
 
 
-def _moves_to_cusps(m, meets, touches, func, at_cusp):
+def _moves_to_cusps(m, meets, touches, func, at_cusp, reach=None):
     """The arc ends (parameters) within ``at_cusp`` of the size of :math:`C` from a cusp, to the cusp's parameter."""
     cusps = np.asarray(cusp_angles(m), dtype=float)
-    size = _size_of_c(cusps, func)
+    size = _size_of_c(cusps, func, reach)
     moved = {}
     for _, x in meets:
         if any(abs(x - t) <= PARAM_TOL for t in touches):
@@ -706,7 +723,7 @@ def _moves_to_cusps(m, meets, touches, func, at_cusp):
     return moved
 
 
-def _ends_at_cusps(m, branches, meets, touches, func, at_cusp=None):
+def _ends_at_cusps(m, branches, meets, touches, func, at_cusp=None, reach=None):
     r"""The arc ends of :math:`S_1` within ``AT_CUSP`` of a cusp moved onto it: the level as at its :math:`\beta_i`.
 
     Just past a bifurcation value :math:`\beta_i` the cusp, an end of its arc (on the
@@ -716,14 +733,21 @@ def _ends_at_cusps(m, branches, meets, touches, func, at_cusp=None):
     to :math:`c - \beta_i`), the arc end is at :math:`y = \mu`, the crossing at
     :math:`y = -\mu/2` of :math:`\Gamma`: the three points lie within :math:`O(\mu^2)` of one
     another, and the cell between them is :math:`O(\mu^3)` wide, of area :math:`O(\mu^5)`. Where
-    the arc end is within ``AT_CUSP`` of the size of :math:`C` from the cusp, that cell is
-    below rounding (width under about :math:`10^{-13}`, area under :math:`10^{-22}` of the
-    drawing): the arc end is put at the cusp, and the crossing next to it is dropped
+    the arc end is within ``AT_CUSP`` of the size of :math:`C` (or of the drawing, ``reach``,
+    where that is smaller) from the cusp, that cell is below rounding in the normal form (width
+    under about :math:`10^{-13}`, area under :math:`10^{-22}` of the drawing). Measured, as an
+    upper bound of everything the move changes (:func:`moved_end_regions` with ``beyond=0``):
+    under ``RESOLUTION`` of the cells' total (at most 1.0e-19) on 167 levels of bench_cells'
+    harness near every bifurcation value, thin triangles included, and
+    tests/test_cells.py::test_arc_ends_put_at_their_cusp_leave_out_less_than_resolution
+    (relative to :math:`C` alone, without the labels' cuts, thin triangles gave up to
+    :math:`8.5\times10^{-16}`). The arc end is put at the cusp, and the crossing next to it is dropped
     (:func:`_simple_root_on_s2`), which leaves the cells of :math:`c = \beta_i` itself, the
     cusp on :math:`S_2` and the end of its arc, without the cell that has shrunk to it. The
     pose on :math:`S_2` keeps the angle of the arc end (within :math:`O(\mu^2)` of the cusp's
     point, where the pose at the cusp's angle is :math:`O(\mu)` away).
 
+    ``reach``: the size of the drawing where smaller than :math:`C`'s (:func:`_slice_reach`).
     ``at_cusp`` instead of ``AT_CUSP`` where given (``SMALL_CELL_AT_CUSP``, tried by
     :func:`symmetric3rpr.cells.slice_cells` where the cell is below resolution but the arc end
     farther, as in thin triangles).
@@ -735,7 +759,7 @@ def _ends_at_cusps(m, branches, meets, touches, func, at_cusp=None):
         Branch index, parameter on the branch (the cusp's where moved) and the angle
         :math:`\psi` of the pose :math:`(\psi, r_\Gamma(\psi), 0)` on :math:`S_2` (the arc end's).
     """
-    moved = _moves_to_cusps(m, meets, touches, func, AT_CUSP if at_cusp is None else at_cusp)
+    moved = _moves_to_cusps(m, meets, touches, func, AT_CUSP if at_cusp is None else at_cusp, reach)
     if not moved:
         return branches, [(b, x, x) for b, x in meets]
 
@@ -764,14 +788,14 @@ def _ends_at_cusps(m, branches, meets, touches, func, at_cusp=None):
 _REGION_SAMPLES = 4097  # points of each curve's piece in moved_end_regions
 
 
-def moved_end_regions(m, c, whole_c, at_cusp):
+def moved_end_regions(m, c, whole_c, at_cusp, beyond=None):
     r"""Where the slice computed with ``at_cusp`` differs from the slice itself: a set of points per arc end moved.
 
     :func:`_ends_at_cusps` with ``at_cusp`` moves the arc ends within ``at_cusp`` of the size of
     :math:`C` from a cusp onto it, and :func:`_simple_root_on_s2` then drops the crossings of
     :math:`S_2` with :math:`C` within :math:`R = 10^{-6} + 2|x - t|` of the cusp's parameter
     :math:`t` (:math:`x` the arc end's). For each arc end moved with ``at_cusp`` and not with
-    ``AT_CUSP``, everything that changes lies in the region bounded by :math:`S_1` over
+    ``beyond`` (``AT_CUSP`` if None; 0 for every end ``at_cusp`` moves), everything that changes lies in the region bounded by :math:`S_1` over
     :math:`[t - R, t + R]` (the arc end, the cusp and the crossings dropped) and the piece of
     :math:`S_2` between the arc end's pose and the dropped crossings' poses: the points of those
     two pieces (``_REGION_SAMPLES`` each, in order along the curve; their convex hull holds the
@@ -785,11 +809,14 @@ def moved_end_regions(m, c, whole_c, at_cusp):
         (:func:`_both_ends_at_cusps`: loops of :math:`S_2` dropped as well, not bounded here).
     """
     s1, s2, excess = _slice_functions(m, c)
-    branches, meets, touches, _ = _s1_branches(m, s1, excess, whole_c, [], _excess_size(m, lambda psi: c))
+    reach = None if whole_c else _slice_reach(m, c)
+    branches, meets, touches, _ = _s1_branches(
+        m, s1, excess, whole_c, [], _excess_size(m, lambda psi: c), reach
+    )
     branches, meets = _exact_ends(branches, meets, excess, touches)
-    ordinary = _moves_to_cusps(m, meets, touches, s1, AT_CUSP)
-    wide = _moves_to_cusps(m, meets, touches, s1, at_cusp)
-    _, moved = _ends_at_cusps(m, branches, meets, touches, s1, at_cusp)
+    ordinary = _moves_to_cusps(m, meets, touches, s1, AT_CUSP if beyond is None else beyond, reach)
+    wide = _moves_to_cusps(m, meets, touches, s1, at_cusp, reach)
+    _, moved = _ends_at_cusps(m, branches, meets, touches, s1, at_cusp, reach)
     if _both_ends_at_cusps(m, moved, touches):
         return None
     zeros, psi_s, r_s, _ = _simple_root_on_s2(m, lambda delta: c, [])
