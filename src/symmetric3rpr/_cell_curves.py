@@ -795,8 +795,9 @@ def moved_end_regions(m, c, whole_c, at_cusp, beyond=None):
     :math:`C` from a cusp onto it, and :func:`_simple_root_on_s2` then drops the crossings of
     :math:`S_2` with :math:`C` within :math:`R = 10^{-6} + 2|x - t|` of the cusp's parameter
     :math:`t` (:math:`x` the arc end's). For each arc end moved with ``at_cusp`` and not with
-    ``beyond`` (``AT_CUSP`` if None; 0 for every end ``at_cusp`` moves), everything that changes lies in the region bounded by :math:`S_1` over
-    :math:`[t - R, t + R]` (the arc end, the cusp and the crossings dropped) and the piece of
+    ``beyond`` (``AT_CUSP`` if None; 0 for every end ``at_cusp`` moves), everything that
+    changes lies in the region bounded by :math:`S_1` from the arc end through the cusp to the
+    crossings dropped (the least and the largest of their parameters) and the piece of
     :math:`S_2` between the arc end's pose and the dropped crossings' poses: the points of those
     two pieces (``_REGION_SAMPLES`` each, in order along the curve; their convex hull holds the
     region, :func:`symmetric3rpr._arrangement.hull_area_bound`).
@@ -834,7 +835,8 @@ def moved_end_regions(m, c, whole_c, at_cusp, beyond=None):
         end = float(x if critical_r(m, np.array([x]))[0] > 0 else x + np.pi)  # the arc end's pose on S2
         params = near(on_s2[dropped], end, 2.0 * np.pi)
         lo, hi = min(end, *params, end), max(end, *params, end)
-        on1 = np.linspace(t - radius, t + radius, _REGION_SAMPLES)
+        span = [float(near(x, t, np.pi)), t, *near(zeros[dropped], t, np.pi)]  # arc end, cusp, crossings
+        on1 = np.linspace(min(span), max(span), _REGION_SAMPLES)
         on2 = np.linspace(lo, hi, _REGION_SAMPLES)
         regions.append([(on1, s1(on1)), (on2, s2(on2))])
     return regions
