@@ -568,10 +568,10 @@ def test_the_example_section_nu_4(example):
 def test_the_sections_next_to_nu_4_of_geometries_next_to_the_example_are_refused(geometry, rel):
     """Next to d = 0, h = b, S2 nearly runs along the edge next to nu = 4: once 7 cells came back,
     the cell under S2 joined to the two cells of no solution at the corners (the example at
-    these levels has nine, tests above). Below EDGE_RESOLVED of the mean of 4 (a2^2 + a3^2) they
-    are refused, naming a level that works (checked by _check_or_refused)."""
+    these levels has nine, tests above). Below NEAR_FAMILY_RESOLVED (2e-5) of the mean of
+    4 (a2^2 + a3^2) they are refused, naming a level that works (checked by _check_or_refused)."""
     m = Manipulator(*geometry)
-    assert abs(rel) < _cell_curves.EDGE_RESOLVED
+    assert abs(rel) < _cell_curves.NEAR_FAMILY_RESOLVED
     for by in (True, False):
         with pytest.raises(ValueError, match="too close to the degenerate section"):
             section_cells(m, 4.0 * (1.0 + rel), by_labels=by)
@@ -581,8 +581,8 @@ def test_the_sections_next_to_nu_4_of_geometries_next_to_the_example_are_refused
 @pytest.mark.parametrize("geometry", [(1.0, 1e-12, 1.0), (1.0, 1e-6, 1.0)])
 @pytest.mark.parametrize("rel", [5e-5, -5e-5, 3e-5, -3e-5])
 def test_the_sections_next_to_nu_4_of_geometries_next_to_the_example_resolved(geometry, rel):
-    """Issue 22: from EDGE_RESOLVED of their nu0 on, the geometries next to the family (their
-    4 (a2^2 + a3^2) within a fifth of EDGE_RESOLVED of its mean) are resolved as the example:
+    """Issue 22: from NEAR_FAMILY_RESOLVED (2e-5) of their nu0 on, the geometries next to the
+    family (their 4 (a2^2 + a3^2) within a fifth of that of its mean) are resolved as the example:
     every check of the harness, the regions of the layer along the edge each one cell's
     (_layer_regions_hold_cells: the cell under the middle pass of S2 and the one between the
     passes are there, not joined to the corners' cells), and the cells of the example at the
@@ -629,25 +629,37 @@ def test_the_sections_next_to_nu_4_taken_as_nu_4(geometry, rel):
 
 
 _WINDOW_RELS = [1e-3, -1e-3, 3e-4, -3e-4, 1e-4, -1e-4, 5e-5, -5e-5, 2e-5, -2e-5]
+# issue 22 part 2, refused before (EDGE_RESOLVED was 2e-5): down to EDGE_RESOLVED (5e-7)
+_WINDOW_RELS += [1e-5, -1e-5, 3e-6, -3e-6, 1e-6, -1e-6, 5e-7, -5e-7]
 
 
 @pytest.mark.parametrize(
     "geometry, rel",
     [(_EDGE_FAMILY[0], rel) for rel in _WINDOW_RELS]
-    + [(g, rel) for g in _EDGE_FAMILY[1:] for rel in (3e-4, -1e-4, 5e-5, 2e-5, -2e-5)]
-    + [(g, rel) for g in [(1e-3, 0.0, 1e-3), (1e3, 0.0, -1e3)] for rel in (1e-4, 2e-5, -2e-5)],
+    + [
+        (g, rel)
+        for g in _EDGE_FAMILY[1:]
+        for rel in (3e-4, -1e-4, 5e-5, 2e-5, -2e-5, 3e-6, -1e-6, 5e-7, -5e-7)
+    ]
+    + [
+        (g, rel)
+        for g in [(1e-3, 0.0, 1e-3), (1e3, 0.0, -1e3)]
+        for rel in (1e-4, 2e-5, -2e-5, 1e-6, 5e-7, -5e-7)
+    ],
 )
 def test_the_sections_next_to_nu_4_resolved(geometry, rel):
-    """From EDGE_RESOLVED (2e-5, relative) of nu0 = 4 b^2 on the cells are resolved in double
-    precision (below EDGE_WINDOW, 1e-4, with the meets joined to the level's own scale): every
+    """From EDGE_RESOLVED (5e-7, relative; 2e-5 before) of nu0 = 4 b^2 on the cells are resolved
+    in double precision (below EDGE_WINDOW, 1e-3, with the meets joined to the level's own
+    scale, the touching points of S2 on the lines and its self-crossings found precisely): every
     check of the harness (the raster included), the same cells as at 1e-3 on the same side
     (counts, labels, how many neighbours and whether on the boundary), and the cells that nu0
     does not have (between the near-edge half of S2 and the edge, the smallest) of total area
     under 3 |rel|^1.5 b^4: the law by which NEAR_EDGE drops them (3 NEAR_EDGE^1.5 is under
-    RESOLUTION of the triangle, 1.5 b^4). Without the labels' cuts, the regions of a raster of
-    the layer along the edge, in rho1^2 itself, each hold one cell's sample, of their count and
-    area (_layer_regions_hold_cells: where the cells came back wrong before, the one under the
-    middle pass was joined to the corners' cells and its region held none); the one under the
+    RESOLUTION of the triangle, 1.5 b^4). The regions of a raster of the layer along the edge, in
+    rho1^2 itself, each hold one cell's sample, of their count (with the labels' cuts, and of the
+    labels of the direct kinematics there) and area (_layer_regions_hold_cells: where the cells
+    came back wrong before, the one under the middle pass was joined to the corners' cells and
+    its region held none). Without the labels' cuts, the one under the
     middle pass has 0.43 rel^2 b^4 (0.40 to 0.46), the one between the passes 2.5 |rel|^1.5 b^4
     above nu0, 2.8 below (2.4 to 2.9; the module docstring's figures); and for d = 0 the mirror
     delta2 <-> delta3 maps the cells onto one another (counts, labels 2 and 3 exchanged, areas)."""
@@ -673,8 +685,8 @@ def test_the_sections_next_to_nu_4_resolved(geometry, rel):
         assert any(
             _mirrored(cells, dict(zip((1, 2, 3), p, strict=True))) for p in itertools.permutations((1, 2, 3))
         )
+        assert _layer_regions_hold_cells(m, k0 * (1.0 + rel), rel, cells, by) == []
         if not by:
-            assert _layer_regions_hold_cells(m, k0 * (1.0 + rel), rel, cells) == []
             under = [c for c in extra if c.count == 0]
             between = [c for c in extra if c.count == 2]
             assert len(under) == len(between) == 1
@@ -695,7 +707,20 @@ def _mirrored(cells, swap):
     return True
 
 
-def _layer_regions_hold_cells(m, k, rel, cells):
+def _layer_keys(m, joint):
+    """At joint points (n, 3), the count of solution_count, and with the labels' cuts (``m`` given
+    with ``labels=True``) also the set of labels of the direct kinematics' poses there (as bits):
+    16 * count + sum of 2^label."""
+    counts = np.asarray(solution_count(m, joint)).astype(int)
+    poses = m.direct_kinematics(joint)
+    real = np.isfinite(poses[..., 0])
+    labels = np.zeros(real.shape, dtype=int)
+    labels[real] = np.atleast_1d(assembly_mode_label(m, *poses[real].T))
+    bits = np.bitwise_or.reduce(np.where(real, 1 << labels, 0), axis=-1)
+    return 16 * counts + np.where(counts > 0, bits, 0)
+
+
+def _layer_regions_hold_cells(m, k, rel, cells, by_labels=False):
     """The raster of the layer along the edge rho1^2 = 0 against the cells; the problems found.
 
     Its points are the joint points (y, (1 - s)(k - y), s (k - y)): s along the edge from the
@@ -709,13 +734,22 @@ def _layer_regions_hold_cells(m, k, rel, cells):
     cell of its count and area not matched otherwise), of its count and of its area within 15 %
     (the rows 8 % apart); and a cell whose sample is in such a region is matched to it. A cell
     that holds two regions of the layer (the wrong cells of before) leaves one without a cell.
+    With ``by_labels`` (cells cut by the rest of C too) a pixel's value is its count and the set
+    of labels of the direct kinematics' solutions there (_layer_keys), a region is one of equal
+    values, and a cell of it has its count and labels.
     """
     half = min(20.0 * np.sqrt(abs(rel)), 0.4)
     s = np.unique(np.concatenate([np.linspace(1e-3, 1 - 1e-3, 500), 0.5 + half * np.linspace(-1, 1, 301)]))
     y = m.b**2 * rel * rel * np.geomspace(1e-2, 3.0 / abs(rel), 160)
     S, Y = np.meshgrid(s, y)
     joint = np.stack([Y, (1 - S) * (k - Y), S * (k - Y)], -1)
-    counts = np.asarray(solution_count(m, joint.reshape(-1, 3))).reshape(S.shape)
+    if by_labels:
+        counts = _layer_keys(m, joint.reshape(-1, 3)).reshape(S.shape)
+    else:
+        counts = np.asarray(solution_count(m, joint.reshape(-1, 3))).reshape(S.shape)
+
+    def key(c):  # a cell's value in the raster
+        return 16 * c.count + sum(1 << v for v in c.labels) if by_labels else c.count
 
     def bounds(x):
         mid = 0.5 * (x[1:] + x[:-1])
@@ -731,26 +765,66 @@ def _layer_regions_hold_cells(m, k, rel, cells):
     where = (ys >= y[0]) & (ys <= y[-1]) & (ss >= s[0]) & (ss <= s[-1])
     rows = np.clip(np.searchsorted(bounds(y), ys) - 1, 0, len(y) - 1)
     cols = np.clip(np.searchsorted(bounds(s), ss) - 1, 0, len(s) - 1)
-    region_of = {i: int(label[rows[i], cols[i]]) for i in np.flatnonzero(where)}
-    free = [i for i in range(len(cells)) if region_of.get(i) not in regions]
-    problems, matched = [], set()
+    in_raster = {i: int(label[rows[i], cols[i]]) for i in np.flatnonzero(where)}
+    units = _layer_units(cells, by_labels)
+    problems, region_of = [], {}
+    for u, unit in enumerate(units):
+        held = {in_raster[i] for i in unit if i in in_raster}
+        if len(held) > 1:
+            problems.append(f"cells {unit} (one region of the joint space) in the raster's regions {held}")
+        elif held:
+            region_of[u] = held.pop()
+    value = [key(cells[unit[0]]) for unit in units]
+    size = [sum(cells[i].area for i in unit) for unit in units]
+    free = [u for u in range(len(units)) if region_of.get(u) not in regions]
+    matched = set()
     for r in regions:
         pix = label == r
-        held = [i for i, q in region_of.items() if q == r]
+        held = [u for u, q in region_of.items() if q == r]
         count, a = int(counts[pix][0]), float(area[pix].sum())
         if not held and pix.sum() < 20:  # a few pixels at the top rows, 8 % apart
             continue
         if not held:
-            held = [i for i in free if cells[i].count == count and 0.85 < cells[i].area / a < 1.15][:1]
-            free = [i for i in free if i not in held]
+            held = [u for u in free if value[u] == count and 0.85 < size[u] / a < 1.15][:1]
+            free = [u for u in free if u not in held]
         if len(held) != 1:
-            problems.append(f"region {r} (count {count}, area {a:.3e}) holds the samples of cells {held}")
+            problems.append(
+                f"region {r} (value {count}, area {a:.3e}) holds the samples of {[units[u] for u in held]}"
+            )
             continue
         matched.add(held[0])
-        if cells[held[0]].count != count or not 0.85 < cells[held[0]].area / a < 1.15:
-            problems.append(f"region {r} (count {count}, area {a:.3e}): cell {held[0]} {cells[held[0]]}")
-    problems += [f"cell {i} not matched" for i, q in region_of.items() if q in regions and i not in matched]
+        if value[held[0]] != count or not 0.85 < size[held[0]] / a < 1.15:
+            problems.append(
+                f"region {r} (value {count}, area {a:.3e}): cells {units[held[0]]} {size[held[0]]:.3e}"
+            )
+    problems += [
+        f"cells {units[u]} not matched" for u, q in region_of.items() if q in regions and u not in matched
+    ]
     return problems
+
+
+def _layer_units(cells, by_labels):
+    """The cells as regions of the layer raster: each cell, or with ``by_labels`` the cells of no
+    solution joined across the rest of C (no label changes there: the raster does not see it)."""
+    if not by_labels:
+        return [[i] for i in range(len(cells))]
+    root = list(range(len(cells)))
+
+    def find(i):
+        for _ in range(len(cells)):  # bounded: a path of at most len(cells) links
+            if root[i] == i:
+                break
+            i = root[i]
+        return i
+
+    for i, c in enumerate(cells):
+        for j, surface in c.neighbours:
+            if surface == "C" and c.count == 0 and cells[j].count == 0:
+                root[find(i)] = find(j)
+    groups = {}
+    for i in range(len(cells)):
+        groups.setdefault(find(i), []).append(i)
+    return list(groups.values())
 
 
 @pytest.mark.parametrize("rel", [5e-5, 2e-5, -2e-5])
@@ -768,6 +842,43 @@ def test_the_layer_check_finds_the_wrong_cells_of_before(example, rel, monkeypat
     cells = section_cells(example, k, by_labels=False)
     assert len(cells) == 7 and _count_structure(cells) == []
     assert _layer_regions_hold_cells(example, k, rel, cells) != []
+
+
+@pytest.mark.parametrize(
+    "rel, by, wrong",
+    [(1e-6, False, "apart"), (-1e-6, False, "apart"), (1e-6, True, "coarse"), (5e-7, False, "apart")],
+)
+def test_the_layer_check_finds_wrong_joins_next_to_nu_4(example, rel, by, wrong):
+    """Two ways of joining the meets next to the edge level that return wrong cells passing the
+    structure's checks (and the global raster's): "apart", the touching points of S2 next to the
+    corners (eps^2 / 4 of the edge from them) dropped as at an end of the edge (within a hundredth
+    of the join, as before): 7 cells for 9, the one under the middle pass joined to the corners';
+    "coarse", the meets joined within eps^1.5 / 8 (not / 32): 13 cells of the wrong shape. The
+    layer check finds both."""
+    from symmetric3rpr import cells as module
+
+    eps, k = abs(rel), 4.0 * (1.0 + rel)
+    q = eps**1.5 / (32.0 if wrong == "apart" else 8.0)
+    join = (q * k, q, 1e-2 * q if wrong == "apart" else 1e-2 * eps * eps)
+    cells = module._resolved_or_none(lambda x: module._section_cells_at(example, x, by, join=join), k, by)
+    assert cells is not None
+    assert (check_cell_structure(cells) if by else _count_structure(cells)) == []
+    assert _layer_regions_hold_cells(example, k, rel, cells, by) != []
+
+
+@pytest.mark.parametrize("geometry", [_EDGE_FAMILY[0], _EDGE_FAMILY[2]])
+@pytest.mark.parametrize("rel", [3e-7, -3e-7, 1e-8, -1e-8, 1e-11])
+def test_the_sections_next_to_nu_4_below_edge_resolved_refused(geometry, rel):
+    """Between NEAR_EDGE and EDGE_RESOLVED of nu0 the family's sections are refused, naming a level
+    that works (_check_or_refused checks it): there some levels came back wrong (8 cells for 9 at
+    1.7e-8, passing the structure's checks) or with the area under the middle pass 10 % off."""
+    m = Manipulator(*geometry)
+    k = 4.0 * m.b**2 * (1.0 + rel)
+    assert _cell_curves.NEAR_EDGE < abs(rel) < _cell_curves.EDGE_RESOLVED
+    for by in (True, False):
+        with pytest.raises(ValueError, match="too close to the degenerate section"):
+            section_cells(m, k, by_labels=by)
+    _check_or_refused(m, section_cells, k, _section_joint, "nu")
 
 
 def test_section_below_the_lowest_nu(example):

@@ -410,18 +410,34 @@ Those of the family :math:`d = 0`, :math:`h = \pm b` and the geometries next to 
 small manipulator, :math:`b = 10^{-3}`, lost a cell at :math:`10^{-4}` while the window's margin
 had an absolute floor, fixed in session 10)."""
 
-EDGE_RESOLVED = 2e-5
-r"""Sections of relative distance from :math:`2\times10^{-5}` to :func:`edge_level` are resolved in double precision.
+EDGE_RESOLVED = 5e-7
+r"""Sections of :math:`d = 0`, :math:`h = \pm b` from :math:`5\times10^{-7}` (relative) of :func:`edge_level` on are resolved.
 
-From ``EDGE_WINDOW`` down with the meets joined to the level's own scale
-(:func:`symmetric3rpr.cells.section_cells`, module docstring there). Closer (but farther than
-``NEAR_EDGE``) they are refused: the tip of :math:`S_2` where it touches a line
-:math:`\rho_i^2 = 0` next to a corner is :math:`b^2\varepsilon^2` from the corner, the arc end
-of :math:`S_1` :math:`b^2|\varepsilon|^3/4` from the tip, which double precision does not keep
-apart from what must be apart; below :math:`2\times10^{-5}` some levels tried were resolved
-(the example at :math:`\pm1.2\times10^{-5}`, each checked as above), others not
-(:math:`b, d, h = 0.3, 0, -0.3` at :math:`-1.5\times10^{-5}` with the labels' cuts, the example
-at :math:`10^{-5}`)."""
+From ``EDGE_WINDOW`` down with the meets joined to the level's own scale, the touching points
+of :math:`S_2` on the lines :math:`\rho_i^2 = 0` located as simple zeros of :math:`r - a_i`
+(:func:`s2_touches`) and the self-crossings of :math:`S_2` found with :math:`\rho_1^2 = 4r^2`
+of the pose (:func:`symmetric3rpr.cells.section_cells`, module docstring there). Closer (but
+farther than ``NEAR_EDGE``) they are refused: next to each corner the two passes of
+:math:`S_2` run :math:`2b\varepsilon^2\sqrt{\rho_i^2}` apart, under the rounding of the
+section's coordinates (about :math:`10^{-16}b^2`) within :math:`\varepsilon^2 b^2` of the
+corner from about :math:`\varepsilon = 10^{-7}` up, and the cell under the middle pass
+(:math:`0.43\varepsilon^2 b^4`) has its area from coordinates of size :math:`b^2`. Measured
+(tests/test_cells.py, ``test_the_sections_next_to_nu_4_resolved``, which checks levels down to
+it): on the example, scaled (:math:`b = 10^{-3}, 0.3, 2, 10^3`) and mirrored, every level
+tried from :math:`2\times10^{-5}` down to :math:`3.4\times10^{-7}` on both sides was resolved
+and passed the checks there (the raster of the layer along the edge, the laws of the two small
+areas to a few per cent); below, some levels tried were refused (:math:`b = 10^{-3}` at
+:math:`3\times10^{-7}`, :math:`h = -b` at :math:`3\times10^{-7}` without the labels' cuts),
+and from about :math:`1.3\times10^{-7}` down some came back with the area under the middle
+pass 10 % off, or wrong (8 cells for 9, :math:`1.7\times10^{-8}`) while passing the
+structure's checks: not returned (2026-12-21)."""
+
+NEAR_FAMILY_RESOLVED = 2e-5
+r"""Sections of a geometry next to the family :math:`d = 0`, :math:`h = \pm b` from :math:`2\times10^{-5}` of its :func:`edge_level` on are resolved.
+
+Those whose :math:`4(a_2^2 + a_3^2)` varies by at most a fifth of this of its mean (e.g.
+:math:`d = 10^{-12}` or :math:`10^{-6}`, :math:`h = b`; :func:`symmetric3rpr.cells.section_cells`,
+module docstring there), as ``EDGE_RESOLVED`` was for the family before (not checked closer)."""
 
 
 _ROUNDINGS = 16.0 * np.finfo(float).eps  # a few roundings of 4 (a2^2 + a3^2)
@@ -534,7 +550,43 @@ def _s2_locator(m, k, intervals):
     return locate
 
 
-def section_curves(m, k, whole_c):
+def s2_touches(m, k, first):
+    r"""A function refining the touching points of :math:`S_2` on the lines :math:`\rho_i^2 = 0` of a section.
+
+    On :math:`S_2` (:math:`g = 0`) :math:`\rho_i = 2(r - a_i)` (:math:`a_1 = 0`), so a touching
+    point of the line :math:`\rho_i^2 = 0` is a simple zero of :math:`r - a_i` along the curve,
+    which a bisection locates to rounding (the distance to the line, :math:`\rho_i^2` up to a
+    factor, is a double zero, located to about the square root of the rounding).
+
+    Returns
+    -------
+    callable ``(b, x, i) -> x``: the parameter ``x`` of branch ``b`` (the branches of
+    :math:`S_2` from index ``first`` on, in the order of :func:`section_s2`) moved to the
+    zero of :math:`r - a_i` next to it, or kept where none is bracketed within :math:`10^{-5}`.
+    """
+    _, poses, _ = section_s2(m, k)
+    tol = 1e3 * np.finfo(float).eps * m.size
+
+    def offset(j, s, leg):
+        psi, r = poses[j](s)
+        return r - (0.0 if leg == 0 else m.axis_offsets(psi)[leg - 1])
+
+    def refine(b, x, leg):
+        j = b - first
+        if not 0 <= j < len(poses):
+            return x
+        for w in (1e-12, 1e-10, 1e-8, 1e-6, 1e-5):
+            lo, hi = np.array([x - w]), np.array([x + w])
+            f_lo, f_hi = offset(j, lo, leg)[0], offset(j, hi, leg)[0]
+            if (f_lo <= 0) != (f_hi <= 0):
+                a, c = (lo, hi) if f_lo <= 0 else (hi, lo)
+                return float(_bisect_boundary(lambda y: offset(j, y, leg), a, c, steps=80)[0])
+        return x if abs(offset(j, np.array([x]), leg)[0]) <= tol else None
+
+    return refine
+
+
+def section_curves(m, k, whole_c, precise=False):
     r"""The branches of :math:`S_1` and :math:`S_2` in the section :math:`\nu = k`, and their vertices.
 
     Returns
@@ -556,7 +608,7 @@ def section_curves(m, k, whole_c):
     branches, meets = _exact_ends(branches, meets, excess, touches)
     branches, meets = _ends_at_cusps(m, branches, meets, touches, s1)
     branches = branches + s2
-    return branches, _section_vertices(m, k, branches, meets, poses, locate)
+    return branches, _section_vertices(m, k, branches, meets, poses, locate, precise)
 
 
 def _exact_ends(branches, meets, excess, touches):
@@ -874,7 +926,7 @@ def _s2_c_crossings_section(m, k, s1_branches, meets, locate):
     return out
 
 
-def _self_crossing_candidates(m, k, branch, pose):
+def _self_crossing_candidates(m, k, branch, pose, precise=False):
     r"""Points of one branch of :math:`S_2` where another root of (9) is on :math:`\Sigma_2` too.
 
     Along the branch, the two other roots :math:`(\psi_\pm, r_\pm)` of (9)
@@ -903,7 +955,7 @@ def _self_crossing_candidates(m, k, branch, pose):
         psi_pm, r_pm, _, _ = other_roots(m, psi, r)
         r2 = np.where(which == 0, r_pm[0], r_pm[1])
         return (
-            4.0 * r2 * r2 - rho1_sq_from_nu(k, m.deltas(psi, r)),
+            4.0 * r2 * r2 - (4.0 * r * r if precise else rho1_sq_from_nu(k, m.deltas(psi, r))),
             np.where(which == 0, psi_pm[0], psi_pm[1]),
             r2,
         )
@@ -951,7 +1003,7 @@ def _same_crossing(branches, one, other, tol=1e-6):
     return q == oj and oq == j and near(q, t, os_) and near(j, ot, s)
 
 
-def _s2_self_crossings_section(m, k, s2_branches, poses, locate):
+def _s2_self_crossings_section(m, k, s2_branches, poses, locate, precise=False):
     r"""The self-crossings of :math:`S_2` in a section, each found from both of its parameters.
 
     :func:`_self_crossing_candidates` on every branch; the other parameter from the other
@@ -967,7 +1019,7 @@ def _s2_self_crossings_section(m, k, s2_branches, poses, locate):
     """
     found = []
     for j, (branch, pose) in enumerate(zip(s2_branches, poses, strict=True)):
-        s, psi, r = _self_crossing_candidates(m, k, branch, pose)
+        s, psi, r = _self_crossing_candidates(m, k, branch, pose, precise)
         other_j, other_s = locate(psi, r)
         found += [
             (j, x, int(oj), float(os_), branch.func(np.array([x]))[0])
@@ -1001,7 +1053,7 @@ def _s2_self_crossings_section(m, k, s2_branches, poses, locate):
     return out
 
 
-def _section_vertices(m, k, branches, meets, poses, locate):
+def _section_vertices(m, k, branches, meets, poses, locate, precise=False):
     r"""Every vertex of a section, exactly: where S1 meets S2, S2 crosses C, S2 crosses itself.
 
     In the format of :func:`_slice_vertices`: ``branches`` are those of :math:`S_1`
@@ -1038,7 +1090,7 @@ def _section_vertices(m, k, branches, meets, poses, locate):
     crossings = [
         (on, (n1 + j, x), p) for on, (j, x), p in _s2_c_crossings_section(m, k, s1_branches, meets, locate)
     ]
-    for (j1, x1), (j2, x2), p in _s2_self_crossings_section(m, k, s2_branches, poses, locate):
+    for (j1, x1), (j2, x2), p in _s2_self_crossings_section(m, k, s2_branches, poses, locate, precise):
         crossings.append(((n1 + j1, x1), (n1 + j2, x2), p))
     return links, crossings
 
@@ -1262,7 +1314,7 @@ def _near_zero_extrema(dist, f, s, step, big, change):
     return zeros, lines
 
 
-def _line_meets(branch, b, segments, size, n=720, ends=False, apart=1e-9):
+def _line_meets(branch, b, segments, size, n=720, ends=False, apart=1e-9, refine=None):
     r"""Where a closed branch meets the segments ``(e, p, q)`` (edges of the domain): crossings.
 
     The zeros of the signed distance from the branch to each line through ``p`` and ``q``,
@@ -1337,6 +1389,11 @@ def _line_meets(branch, b, segments, size, n=720, ends=False, apart=1e-9):
             merged[0] = [x - branch.period for x in merged.pop()] + merged[0]
         for group in merged:
             x = float(wrap_into(branch.lo, branch.period, 0.5 * (group[0] + group[-1])))
+            if refine is not None:  # a touching point located by a simple zero (s2_touches)
+                x = refine(b, x, j)
+                if x is None:  # the curve within rounding of the line, not on it
+                    continue
+                x = float(wrap_into(branch.lo, branch.period, x))
             point = branch.func(np.array([x]))[0]
             u = float(np.dot(point - p, q - p) / (length[j] * length[j]))
             if apart < u < 1.0 - apart or (ends and -1e-9 <= u <= 1.0 + 1e-9):
@@ -1367,7 +1424,7 @@ def _ends_on_lines(branches, segments, tol):
     return out
 
 
-def with_domain(branches, exact, half_planes, fallback, by_point=False, join=None):
+def with_domain(branches, exact, half_planes, fallback, by_point=False, join=None, refine=None):
     r"""The curves with the boundary of the window's part of the joint space added as branches.
 
     The window is the box around the curves (a coarse sampling; ``fallback`` points if there
@@ -1379,6 +1436,14 @@ def with_domain(branches, exact, half_planes, fallback, by_point=False, join=Non
     wider than they are): where :math:`C` leaves the joint space (its part with no real
     :math:`g`; :math:`S_1` and :math:`S_2` are images of real poses, :math:`\rho_i^2 \ge 0`
     on them) and where :math:`S_2` touches a line (:func:`_line_meets`).
+
+    ``join``: ``(tol, same, apart)``, the meets within ``tol`` of each other and within ``same``
+    of their curve's period are one vertex (:func:`_joined`), and a meet is kept within
+    ``apart`` (of the edge's length) of an end of its edge (:func:`_line_meets`); by default
+    :math:`10^{-7}` of the window's size, :math:`10^{-7}` and :math:`10^{-9}`. ``refine``: a
+    function ``(b, x, i) -> x`` (:func:`s2_touches`) moving a meet of branch ``b`` at ``x``
+    with the line of half-plane ``i`` onto the curve's touching point there, or None where there
+    is none (the curve within rounding of the line, not on it).
 
     Returns
     -------
@@ -1396,23 +1461,38 @@ def with_domain(branches, exact, half_planes, fallback, by_point=False, join=Non
     size = float(np.hypot(*(hi - lo)))
     # meets within tol of each other (and within same of their curve's period) are one vertex:
     # 1e-7 of the window's size, or as given (next to the edge level, cells module docstring)
-    tol, same = (1e-7 * size, 1e-7) if join is None else join
+    tol, same, apart = (1e-7 * size, 1e-7, 1e-9) if join is None else join
     n = len(branches)
-    links, crossings, meets, segments = list(exact[0]), list(exact[1]), [], []
+    links, crossings, meets, segments, lines = list(exact[0]), list(exact[1]), [], [], []
     out = list(branches)
     for i in range(len(polygon)):
         p, q = polygon[i], polygon[(i + 1) % len(polygon)]
-        on_line = any(
-            max(abs(p @ np.asarray(a) + c), abs(q @ np.asarray(a) + c)) <= 1e-12 * size * (1.0 + np.hypot(*a))
-            for a, c in half_planes
+        line = next(  # the half-plane whose line the edge lies on, if any
+            (
+                j
+                for j, (a, c) in enumerate(half_planes)
+                if max(abs(p @ np.asarray(a) + c), abs(q @ np.asarray(a) + c))
+                <= 1e-12 * size * (1.0 + np.hypot(*a))
+            ),
+            None,
         )
+        on_line = line is not None
         out.append(Branch("boundary" if on_line else "window", _segment(p, q), 0.0, 1.0, False, (0.0, 1.0)))
         links.append(((n + i, 1.0), (n + (i + 1) % len(polygon), 0.0)))
         if on_line:
             segments.append((n + i, p, q))
+            lines.append(line)
     for b, br in enumerate(branches):
         if br.closed and segments:
-            meets += _line_meets(br, b, segments, size, ends=by_point, apart=min(1e-9, 1e-2 * same))
+            meets += _line_meets(
+                br,
+                b,
+                segments,
+                size,
+                ends=by_point,
+                apart=min(apart, 1e-2 * same),
+                refine=None if refine is None else (lambda b, x, j: refine(b, x, lines[j])),
+            )
     if by_point and segments:
         meets += _ends_on_lines(branches, segments, tol)
     links, crossings = _joined(branches, links, crossings, meets, tol, by_point, out[n:], same)

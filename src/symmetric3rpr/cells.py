@@ -279,9 +279,11 @@ from ._cell_curves import (
     EDGE_RESOLVED,
     EDGE_WINDOW,
     NEAR_EDGE,
+    NEAR_FAMILY_RESOLVED,
     SMALL_CELL_AT_CUSP,
     edge_level,
     near_edge_level,
+    s2_touches,
     section_curves,
     slice_curves,
     with_domain,
@@ -1160,7 +1162,7 @@ def _edge_window(m, k):
     :math:`4(a_2^2 + a_3^2)` varies by at most :math:`10^{-4}` (but more than that), within
     :math:`10^{-4}` of its :math:`\nu_0`: refused, as before (not checked there).
     """
-    edge = edge_level(m, 0.2 * EDGE_RESOLVED)
+    edge = edge_level(m, 0.2 * NEAR_FAMILY_RESOLVED)
     if edge is not None:
         near = edge_level(m) is not None and near_edge_level(edge, k)
         return (edge, True) if abs(k - edge) < EDGE_WINDOW * edge * (1.0 - 1e-9) and not near else None
@@ -1181,15 +1183,21 @@ def _next_to_the_edge_level(m, k, edge, fine, by_labels):
     corner is about :math:`\varepsilon^2 b^2` from it).
     """
     eps = abs(k / edge - 1.0)
-    if not fine or eps < EDGE_RESOLVED * (1.0 - 1e-9):
+    if not fine or eps < _resolved_from(m) * (1.0 - 1e-9):
         return None
     for q in _edge_joins(eps):
         cells = _resolved_or_none(
-            lambda x, q=q: _section_cells_at(m, x, by_labels, join=(q * x, q)), k, by_labels
+            lambda x, q=q: _section_cells_at(m, x, by_labels, join=(q * x, q, 1e-2 * eps * eps)), k, by_labels
         )
         if cells is not None:
             return cells
     return None
+
+
+def _resolved_from(m):
+    r"""Where the sections next to the edge level are resolved from (relative): ``EDGE_RESOLVED`` for
+    the family :math:`d = 0`, :math:`h = \pm b`, ``NEAR_FAMILY_RESOLVED`` for a geometry next to it."""
+    return EDGE_RESOLVED if edge_level(m) is not None else NEAR_FAMILY_RESOLVED
 
 
 def _refuse_next_to_the_edge_level(m, k, edge, fine, by_labels):
@@ -1207,7 +1215,7 @@ def _refuse_next_to_the_edge_level(m, k, edge, fine, by_labels):
     resolved is named.
     """
     factors = ([NEAR_EDGE / 2.0] if edge_level(m) is not None else []) + (
-        [2.0 * EDGE_RESOLVED] if fine else []
+        [2.0 * _resolved_from(m)] if fine else []
     )
     factors += [2.0 * _NEAR_FAMILY, 1e-2]
     tries = [edge * (1.0 + sign * f) for f in factors for sign in (1.0, -1.0)]
@@ -1222,8 +1230,9 @@ def _refuse_next_to_the_edge_level(m, k, edge, fine, by_labels):
     found = next((t for t in tries if works(t)), None)
     advice = f"; the nearest level that works is nu = {found!r}" if found is not None else ""
     where = (
-        f"within {EDGE_WINDOW:g} of it (relative) they are resolved from {EDGE_RESOLVED:g} of it on, "
-        f"and within {NEAR_EDGE:g} of it when d = 0, h = +-b"
+        f"within {EDGE_WINDOW:g} of it (relative) they are resolved from {EDGE_RESOLVED:g} of it on "
+        f"when d = 0, h = +-b (and within {NEAR_EDGE:g} of it), from {NEAR_FAMILY_RESOLVED:g} for a "
+        f"geometry next to those"
         if fine
         else f"they are not resolved within {_NEAR_FAMILY:g} of it (relative)"
     )
@@ -1237,7 +1246,7 @@ def _refuse_next_to_the_edge_level(m, k, edge, fine, by_labels):
 
 def _section_cells_at(m, k, by_labels, by_point=False, join=None):
     """:func:`section_cells` without the check that they are resolved (``by_point``: of :func:`with_domain`)."""
-    branches, exact = section_curves(m, k, by_labels)
+    branches, exact = section_curves(m, k, by_labels, join is not None)
 
     def to_joint(delta):
         return joint_from_nu_delta(k, delta)
@@ -1261,7 +1270,8 @@ def _section_cells_at(m, k, by_labels, by_point=False, join=None):
         ]
     # rho_1^2 = (k - 4 (delta2 + delta3)) / 3 and rho_i^2 = rho_1^2 + 4 delta_i nonnegative
     planes = [((-4.0 / 3, -4.0 / 3), k / 3), ((8.0 / 3, -4.0 / 3), k / 3), ((-4.0 / 3, 8.0 / 3), k / 3)]
-    branches, exact, polygon = with_domain(branches, exact, planes, triangle, by_point, join)
+    refine = None if join is None else s2_touches(m, k, sum(br.surface != "S2" for br in branches))
+    branches, exact, polygon = with_domain(branches, exact, planes, triangle, by_point, join, refine)
     return _cells(m, branches, to_joint, exact, polygon)
 
 
