@@ -558,11 +558,18 @@ def s2_touches(m, k, first):
     which a bisection locates to rounding (the distance to the line, :math:`\rho_i^2` up to a
     factor, is a double zero, located to about the square root of the rounding).
 
+    Used next to the edge level (:func:`symmetric3rpr.cells.section_cells`), where the tip of
+    :math:`S_2` next to a corner must be located to rounding, and where the middle pass of
+    :math:`S_2` comes within :math:`10^{-12}` of the edge without touching it.
+
     Returns
     -------
     callable ``(b, x, i) -> x``: the parameter ``x`` of branch ``b`` (the branches of
     :math:`S_2` from index ``first`` on, in the order of :func:`section_s2`) moved to the
-    zero of :math:`r - a_i` next to it, or kept where none is bracketed within :math:`10^{-5}`.
+    zero of :math:`r - a_i` bracketed next to it (within :math:`10^{-5}`), ``i`` = 0, 1, 2 for
+    :math:`\rho_1, \rho_2, \rho_3` (the order of a section's half-planes); kept where
+    :math:`r - a_i` is within about :math:`10^{-13}` of the manipulator's size of 0 there (a
+    zero without sign change), else None (no touching point there); other branches' kept.
     """
     _, poses, _ = section_s2(m, k)
     tol = 1e3 * np.finfo(float).eps * m.size
@@ -1329,8 +1336,11 @@ def _line_meets(branch, b, segments, size, n=720, ends=False, apart=1e-9, refine
     vertex at their middle. A curve that comes farther past the line crosses it twice: e.g.
     :math:`C` in a small slice, which reaches :math:`\rho_2^2 = c` at :math:`\psi = \pi/2`
     (where :math:`r_\Gamma = 0`) from outside the quadrant (:math:`b(2d - b) < 0`), within
-    :math:`10^{-5}` of the period. Kept where they fall strictly inside the segment (with
-    ``ends``, also at its ends, within :math:`10^{-9}` of its length: a curve through a corner).
+    :math:`10^{-5}` of the period. Kept where they fall strictly inside the segment, past
+    ``apart`` of its length from its ends (with ``ends``, also at its ends, within
+    :math:`10^{-9}` of its length: a curve through a corner). With ``refine``
+    (:func:`s2_touches`), each zero ``x`` of the ``j``-th segment's line is moved to
+    ``refine(b, x, j)``, and dropped where that is None.
     """
     step = branch.period / n
     s = branch.lo + step * np.arange(n)

@@ -173,30 +173,46 @@ Four ranges:
 
 * :math:`|\varepsilon| \ge` ``EDGE_WINDOW`` (:math:`10^{-3}`): resolved in double precision as
   any section.
-* ``EDGE_RESOLVED`` (:math:`2\times10^{-5}`) :math:`\le |\varepsilon| <` ``EDGE_WINDOW``: resolved
-  in double precision with the meets of the curves with the boundary joined to the level's own
-  scale (``_next_to_the_edge_level``): within :math:`|\varepsilon|^{3/2}/32` of the level (else
-  :math:`\varepsilon^2`), not the ordinary :math:`10^{-7}` of the drawing. That joins the arc
-  end of :math:`S_1` and the tip next to it (:math:`b^2|\varepsilon|^3/4` apart: one vertex; the
-  arc of :math:`S_2` between them is below rounding) and keeps apart the crossings of :math:`C`
-  with the edge and with the middle pass (:math:`b^2|\varepsilon|^{3/2}/2` apart, the piece of
-  the cell under the middle pass between them, cut by the labels, lost when they were joined:
-  12 cells for 13 from :math:`9\times10^{-5}` down, and at :math:`10^{-4}` for :math:`b = 10^{-3}`
-  while the window's margin had an absolute floor)
-  and the tip from the corner (:math:`b^2\varepsilon^2` apart; no meet nearer a corner than
-  :math:`10^{-9}` of the edge was kept before, and from :math:`5\times10^{-5}` down, without the
-  labels' cuts, the cell under the middle pass came back joined to the corners' two cells of no
-  solution, passing the structure's checks). Also for the geometries
-  whose :math:`4(a_2^2 + a_3^2)` varies by at most a fifth of ``EDGE_RESOLVED`` of its mean
-  (e.g. :math:`d = 10^{-12}` or :math:`10^{-6}`, :math:`h = b`), which may be refused at the
+* ``EDGE_RESOLVED`` (:math:`5\times10^{-7}`; :math:`2\times10^{-5}` before) :math:`\le
+  |\varepsilon| <` ``EDGE_WINDOW``: resolved in double precision (``_next_to_the_edge_level``)
+  with three things done otherwise than at other levels. (1) The meets of the curves with the
+  boundary are joined to the level's own scale: within :math:`|\varepsilon|^{3/2}/32` of the
+  level (else :math:`\varepsilon^2`), not the ordinary :math:`10^{-7}` of the drawing, and kept
+  within a hundredth of :math:`\varepsilon^2` of an end of their edge (not :math:`10^{-9}`, nor a
+  hundredth of the join). That joins the arc end of :math:`S_1` and the tip next to it
+  (:math:`b^2|\varepsilon|^3/4` apart: one vertex; the arc of :math:`S_2` between them is below
+  rounding), keeps apart the crossings of :math:`C` with the edge and with the middle pass
+  (:math:`b^2|\varepsilon|^{3/2}/2` apart, the piece of the cell under the middle pass between
+  them, cut by the labels, lost when they were joined: 12 cells for 13 from
+  :math:`9\times10^{-5}` down, and at :math:`10^{-4}` for :math:`b = 10^{-3}` while the window's
+  margin had an absolute floor), and keeps the tip (:math:`b^2\varepsilon^2` from the corner,
+  :math:`\varepsilon^2/4` of the edge: from :math:`5\times10^{-5}` down with the ordinary
+  tolerances, and from :math:`1.6\times10^{-6}` down when kept only past a hundredth of the join,
+  the cell under the middle pass came back joined to the corners' two cells of no solution, 7
+  cells for 9, passing the structure's checks). (2) A touching point of :math:`S_2` on a line
+  :math:`\rho_i^2 = 0` is located as the simple zero of :math:`r - a_i` along :math:`S_2`
+  (:math:`\rho_i = 2(r - a_i)` on it; :func:`symmetric3rpr._cell_curves.s2_touches`), to
+  rounding, not as a minimum of the distance to the line (a double zero, located to about
+  :math:`10^{-8}` in angle: from :math:`10^{-5}` down the tip was then farther from the arc end
+  than the join); a meet without such a zero next to it (the middle pass within
+  :math:`10^{-12}` of the edge, from about :math:`10^{-6}` down) is no touching point. (3) The
+  self-crossings of :math:`S_2` are the zeros of :math:`4r_\pm^2 - 4r^2` along it, :math:`4r^2`
+  the :math:`\rho_1^2` of the pose itself, not :math:`(k - 4(\delta_2 + \delta_3))/3`, which
+  loses its digits next to the edge (and found crossings of the two passes next to the
+  corners, :math:`2b\varepsilon^2\sqrt{\rho_i^2}` apart, from about :math:`3\times10^{-6}` down).
+  Also for the geometries whose :math:`4(a_2^2 + a_3^2)` varies by at most a fifth of
+  ``NEAR_FAMILY_RESOLVED`` (:math:`2\times10^{-5}`) of its mean (e.g. :math:`d = 10^{-12}` or
+  :math:`10^{-6}`, :math:`h = b`), from ``NEAR_FAMILY_RESOLVED`` on, which may be refused at the
   lower end (:math:`d = 10^{-6}` at :math:`2\times10^{-5}`). tests/test_cells.py,
-  ``test_the_sections_next_to_nu_4_resolved``, checks them from :math:`2\times10^{-5}` to
-  :math:`10^{-3}` (on the example, scaled by :math:`10^{\pm3}` and mirrored, :math:`h = -b`):
-  the harness's raster, the cells at :math:`10^{-3}`, the mirror, the laws of the two areas
-  above, and a raster of the layer along the edge in :math:`\rho_1^2` itself (from
-  :math:`10^{-2}\varepsilon^2` to :math:`3|\varepsilon|`, geometric), where every region that
-  stays in the layer holds the sample of one cell, of its count and area; the wrong cells of
-  before fail it (``test_the_layer_check_finds_the_wrong_cells_of_before``).
+  ``test_the_sections_next_to_nu_4_resolved``, checks them from :math:`5\times10^{-7}` to
+  :math:`10^{-3}` (on the example, scaled by :math:`10^{-3}`, 0.3, 2, :math:`10^{3}` and
+  mirrored, :math:`h = -b`): the harness's raster, the cells at :math:`10^{-3}`, the mirror, the
+  laws of the two areas above, and a raster of the layer along the edge in :math:`\rho_1^2`
+  itself (from :math:`10^{-2}\varepsilon^2` to :math:`3|\varepsilon|`, geometric), where every
+  region that stays in the layer holds the sample of one cell, of its count (with the labels'
+  cuts, and of the labels of the direct kinematics) and area; the wrong cells of before fail it
+  (``test_the_layer_check_finds_the_wrong_cells_of_before``,
+  ``test_the_layer_check_finds_wrong_joins_next_to_nu_4``).
   ``test_the_sections_next_to_nu_4_of_geometries_next_to_the_example_resolved`` checks
   :math:`d = 10^{-12}, 10^{-6}` at :math:`\pm3\times10^{-5}`, :math:`\pm5\times10^{-5}`.
 * :math:`|\varepsilon| \le` ``NEAR_EDGE`` (:math:`4\times10^{-13}`, the family only): the level is
@@ -210,24 +226,26 @@ Four ranges:
   (``test_the_sections_next_to_nu_4_taken_as_nu_4``, every check of the harness at the level).
 * Between the two: refused, the message naming a level that works
   (:math:`\nu_0(1 \pm` ``NEAR_EDGE``/2) or :math:`\nu_0(1 \pm 2` ``EDGE_RESOLVED``)). Double
-  precision does not order the vertices there: the tip is :math:`b^2\varepsilon^2` from the
-  corner (:math:`10^{-10}` of the drawing at :math:`10^{-5}`) and the arc end
-  :math:`b^2|\varepsilon|^3/4` from the tip (:math:`2.5\times10^{-16}`), the crossings of
-  :math:`C` :math:`b^2|\varepsilon|^{3/2}/2` apart
-  while the meets next to a corner need joining. Below ``EDGE_RESOLVED`` the joins above resolve
-  some levels tried and not others (none at :math:`10^{-5}` above :math:`\nu_0` nor
-  :math:`5\times10^{-6}` below it for :math:`b = 1`), and coarser joins return wrong cells (7 for
-  9, as before, which pass the structure's checks). The cells between that half and the
-  edge are too large to drop (at :math:`10^{-12}`, about :math:`2.5\times10^{-18}b^4`, above
-  ``RESOLUTION``). The sections of a geometry whose :math:`4(a_2^2 + a_3^2)` varies by more than
-  a fifth of ``EDGE_RESOLVED``, at most :math:`10^{-4}`, of its mean :math:`\nu_0` are refused
-  within :math:`10^{-4}` of :math:`\nu_0`, as before (not checked there); :math:`\nu_0` itself
-  of a geometry next to the family (not in it) is refused too. Resolving them would take
-  coordinates that keep their relative precision at the edge and at both corners at once
-  (:math:`\rho_1^2` with :math:`\rho_3^2` at one corner, with :math:`\rho_2^2` at the other:
-  no one chart of floats does, two glued along the middle of the edge would) and, for the tip
-  and the arc end (their angles :math:`\varepsilon^3` apart at angles of about
-  :math:`\varepsilon`), extended precision from about :math:`10^{-7}` down.
+  precision does not resolve the section's coordinates there: next to each corner the two
+  passes of :math:`S_2` run :math:`2b\varepsilon^2\sqrt{\rho_i^2}` apart, under the rounding of
+  coordinates of size :math:`b^2` within :math:`\varepsilon^2 b^2` of the corner from about
+  :math:`10^{-7}` up (the order of the curves leaving the tip is lost: some levels refused from
+  :math:`3\times10^{-7}` down, e.g. :math:`b = 10^{-3}`), and the cell under the middle pass,
+  :math:`0.43\varepsilon^2b^4`, has its area from coordinates of size :math:`b^2` (10 % off from
+  about :math:`1.3\times10^{-7}` down); some levels there came back wrong, passing the
+  structure's checks (8 cells for 9 at :math:`1.7\times10^{-8}`, without the labels' cuts).
+  The cells between that half and the edge are too large to drop (at :math:`10^{-12}`, about
+  :math:`2.5\times10^{-18}b^4`, above ``RESOLUTION``). The sections of a geometry whose
+  :math:`4(a_2^2 + a_3^2)` varies by more than a fifth of ``NEAR_FAMILY_RESOLVED``, at most
+  :math:`10^{-4}`, of its mean :math:`\nu_0` are refused within :math:`10^{-4}` of :math:`\nu_0`,
+  as before (not checked there), and those next to the family below ``NEAR_FAMILY_RESOLVED``;
+  :math:`\nu_0` itself of a geometry next to the family (not in it) is refused too. Resolving
+  the rest would take coordinates that keep their relative precision at the edge and at both
+  corners at once (:math:`\rho_1^2` with :math:`\rho_3^2` at one corner, with :math:`\rho_2^2`
+  at the other: no one chart of floats does, two glued along the middle of the edge, or the
+  half of the triangle on one side of the mirror :math:`\delta_2 = \delta_3` in the chart
+  :math:`(\rho_1^2, \rho_2^2)`, would) and, for the tip and the arc end (their angles
+  :math:`\varepsilon^3` apart at angles of about :math:`\varepsilon`), extended precision.
 
 A loop below rounding at a corner. Just below the example's :math:`\beta_3 = 2` the cusp lies
 within :math:`2 - c` of the corner :math:`\rho_2^2 = \rho_3^2 = 0`, inside a loop of :math:`S_2`
@@ -260,10 +278,10 @@ mirrored family :math:`d = 0`, :math:`h = \pm b`, against the raster and against
 :math:`\beta_3`).
 
 Not handled: the sections of :math:`d = 0`, :math:`h = \pm b` between ``NEAR_EDGE``
-(:math:`4\times10^{-13}`) and ``EDGE_RESOLVED`` (:math:`2\times10^{-5}`, relative) of
-:math:`\nu = 4b^2`, and of the geometries next to that family within ``EDGE_RESOLVED`` (or
-:math:`10^{-4}`) of their :math:`\nu_0` (above); they are refused (the message names a level
-that works). Sections just above the lowest :math:`\nu` or at a tangency of their curves
+(:math:`4\times10^{-13}`) and ``EDGE_RESOLVED`` (:math:`5\times10^{-7}`, relative) of
+:math:`\nu = 4b^2`, and of the geometries next to that family within ``NEAR_FAMILY_RESOLVED``
+(:math:`2\times10^{-5}`, or :math:`10^{-4}`) of their :math:`\nu_0` (above); they are refused
+(the message names a level that works). Sections just above the lowest :math:`\nu` or at a tangency of their curves
 may be refused as above, and so may slices of thin triangles near a bifurcation value (above).
 """
 
@@ -1034,7 +1052,7 @@ def section_cells(m, nu, by_labels=True):
     :math:`h = \pm b` (the paper's example) next to :math:`\nu = 4b^2`, where half of
     :math:`S_2` runs along the edge :math:`\rho_1^2 = 0`: within ``NEAR_EDGE`` (:math:`4\times10^{-13}`,
     relative) the cells are those of :math:`4b^2`, those between that half and the edge (below
-    ``RESOLUTION``) dropped; from ``EDGE_RESOLVED`` (:math:`2\times10^{-5}`) on they are resolved
+    ``RESOLUTION``) dropped; from ``EDGE_RESOLVED`` (:math:`5\times10^{-7}`) on they are resolved
     (below ``EDGE_WINDOW``, :math:`10^{-3}`, with the meets joined to the level's own scale);
     between, the section is refused (module docstring).
 
@@ -1156,7 +1174,7 @@ def _edge_window(m, k):
     r"""``(nu0, fine)`` where the section ``k`` is next to the edge level and not taken as it, else None.
 
     ``fine``: the family :math:`d = 0`, :math:`h = \pm b` and the geometries whose
-    :math:`4(a_2^2 + a_3^2)` varies by at most a fifth of ``EDGE_RESOLVED`` of its mean
+    :math:`4(a_2^2 + a_3^2)` varies by at most a fifth of ``NEAR_FAMILY_RESOLVED`` of its mean
     :math:`\nu_0` (:func:`edge_level`), within ``EDGE_WINDOW`` of it (but for ``NEAR_EDGE`` of
     the family's): :func:`_next_to_the_edge_level`. Not ``fine``: a geometry whose
     :math:`4(a_2^2 + a_3^2)` varies by at most :math:`10^{-4}` (but more than that), within
@@ -1173,14 +1191,17 @@ def _edge_window(m, k):
 def _next_to_the_edge_level(m, k, edge, fine, by_labels):
     r"""The cells of a section next to :func:`edge_level` (:func:`_edge_window`), or None where not resolved.
 
-    Resolved where ``fine``, from ``EDGE_RESOLVED`` of it on (module docstring): the meets of the
-    curves with the boundary within :math:`qk` of each other (and within :math:`q` of their
-    curve's period) are one vertex (:func:`with_domain`), :math:`q` of :func:`_edge_joins`. The
-    ordinary :math:`10^{-7}` of the drawing joins the crossings of :math:`C` with the edge and
-    with the middle pass of :math:`S_2` (in a small manipulator, :math:`b = 10^{-3}`, even at
+    Resolved where ``fine``, from :func:`_resolved_from` of it on (module docstring): the meets
+    of the curves with the boundary within :math:`qk` of each other (and within :math:`q` of
+    their curve's period) are one vertex (:func:`with_domain`), :math:`q` of
+    :func:`_edge_joins`, and a meet is kept within a hundredth of :math:`\varepsilon^2` of an end
+    of its edge; the touching points of :math:`S_2` on the lines and its self-crossings are found
+    precisely (``precise`` of :func:`section_curves`, :func:`s2_touches`). The ordinary
+    :math:`10^{-7}` of the drawing joins the crossings of :math:`C` with the edge and with the
+    middle pass of :math:`S_2` (in a small manipulator, :math:`b = 10^{-3}`, even at
     :math:`10^{-4}` while the window's margin had an absolute floor), and no touching point of
     :math:`S_2` is kept nearer a corner than :math:`10^{-9}` of the edge (the one next to each
-    corner is about :math:`\varepsilon^2 b^2` from it).
+    corner is about :math:`\varepsilon^2 b^2` from it, :math:`\varepsilon^2/4` of the edge).
     """
     eps = abs(k / edge - 1.0)
     if not fine or eps < _resolved_from(m) * (1.0 - 1e-9):
@@ -1203,14 +1224,15 @@ def _resolved_from(m):
 def _refuse_next_to_the_edge_level(m, k, edge, fine, by_labels):
     r"""ValueError: a section next to :func:`edge_level` (:func:`_edge_window`) whose cells are not resolved.
 
-    Below ``EDGE_RESOLVED`` (or within :math:`10^{-4}` of a geometry not ``fine``) the cells next
+    Below :func:`_resolved_from` (or within :math:`10^{-4}` of a geometry not ``fine``) the cells next
     to the corners of the triangle are not resolved in double precision (module docstring); with
     the ordinary tolerances, from :math:`7\times10^{-5}` down they were once returned wrong (two
     cells of no solution joined through the layer under :math:`S_2`, or the piece of it between
     the crossings of :math:`C` lost), and so were those of geometries within :math:`10^{-6}` of
     :math:`d = 0`, :math:`h = b`. The nearest of the levels
     :math:`\nu_0(1 \pm \texttt{NEAR\_EDGE}/2)` (for :math:`d = 0`, :math:`h = \pm b`
-    exactly), :math:`\nu_0(1 \pm 2\,\texttt{EDGE\_RESOLVED})` (where ``fine``),
+    exactly), :math:`\nu_0(1 \pm 2\,\texttt{EDGE\_RESOLVED})` (where ``fine``; for a geometry next
+    to the family ``NEAR_FAMILY_RESOLVED``),
     :math:`\nu_0(1 \pm 2\times10^{-4})` and :math:`\nu_0(1 \pm 10^{-2})` whose cells are
     resolved is named.
     """
