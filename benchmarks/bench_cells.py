@@ -11,8 +11,10 @@ and of the example's section nu = 4 (half of S2 along the edge rho1^2 = 0) and i
 computed (2 - 4e-16), both refused before the second round of issue 22 part 2, and its slice
 2 - 1e-10 (both arc ends next to the cusp put at it; refused before the third round), its slice
 2 - 5.36e-8 without the labels' cuts and its section 4 (1 + 1e-13) (taken as nu = 4), both
-refused before the fourth round, the time of refusing 4 (1 - 1e-8), and its sections 4 (1 + 5e-5)
-and 4 (1 +- 2e-5) (refused before the fifth round: between EDGE_RESOLVED and EDGE_WINDOW).
+refused before the fourth round, the time of refusing 4 (1 - 1e-8), its sections 4 (1 + 5e-5)
+and 4 (1 +- 2e-5) (refused before the fifth round: between EDGE_RESOLVED and EDGE_WINDOW), and
+4 (1 + 1e-5), 4 (1 +- 1e-6) and 4 (1 + 5e-7) (refused before the sixth round: EDGE_RESOLVED was
+2e-5, now 5e-7).
 
 Then hard levels: 1e-4, 1e-6 and 1e-8 relative above and below every bifurcation value of
 the example and of one random geometry, and at the values themselves: the time of each and
@@ -116,6 +118,15 @@ def main():
         (
             "section_cells nu = 4 (1 + 2e-5) without the labels' cuts",
             lambda: section_cells(m, 4.0 * (1 + 2e-5), False),
+        ),
+        # next to nu = 4 from the new EDGE_RESOLVED (5e-7) to 2e-5 (refused before the sixth round)
+        ("section_cells nu = 4 (1 + 1e-5)", lambda: section_cells(m, 4.0 * (1 + 1e-5))),
+        ("section_cells nu = 4 (1 + 1e-6)", lambda: section_cells(m, 4.0 * (1 + 1e-6))),
+        ("section_cells nu = 4 (1 - 1e-6)", lambda: section_cells(m, 4.0 * (1 - 1e-6))),
+        ("section_cells nu = 4 (1 + 5e-7)", lambda: section_cells(m, 4.0 * (1 + 5e-7))),
+        (
+            "section_cells nu = 4 (1 + 5e-7) without the labels' cuts",
+            lambda: section_cells(m, 4.0 * (1 + 5e-7), False),
         ),
     ):
         t0 = time.perf_counter()
