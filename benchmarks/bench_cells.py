@@ -22,6 +22,9 @@ whether it was refused. Last, the refusals that cells' module docstring states: 
 in the ranges of the tests' strategy (numpy seed 7) until 16 positive bifurcation values, each
 level 1e-2, 1e-4, 1e-6, 1e-8 relative above a value and at it; how many of the 16 were refused;
 then the same for thin triangles (|h| from 1e-3 to 1e-2, the values in slice_cells' range).
+Then the sections of the family d = 0, h = +-b from 1e-5 to 1e-7 of nu0 = 4 b^2 (relative), with
+EDGE_RESOLVED lowered for the run: how many are refused, and the area of the cell under the
+middle pass of S2 over rel^2 b^4 (0.43 by its law; the figures of EDGE_RESOLVED's docstring).
 
 With CELLS_BASELINE set to the `src` directory of another checkout (e.g. `git archive` of
 main), the paper's slices and section, and ordinary levels of the random geometries of the
@@ -263,8 +266,46 @@ def refusals_near_bifurcations(count=16, seed=7):
             )
 
 
+EDGE_FAMILY = [(1.0, 0.0, 1.0), (0.3, 0.0, -0.3), (1e-3, 0.0, 1e-3), (1e3, 0.0, -1e3)]
+
+
+def refusals_next_to_the_edge_level(rels=(1e-5, 3e-6, 1e-6, 5e-7, 3.4e-7, 2e-7, 1e-7)):
+    """The refusals that EDGE_RESOLVED's docstring states: the sections nu0 (1 +- rel) of the family
+    d = 0, h = +-b (the example, scaled by 0.3, 1e-3 and 1e3, mirrored), with and without the
+    labels' cuts, with EDGE_RESOLVED set to 1e-9 for the run (so that the levels below it are
+    tried, not refused by it): how many of the 16 were refused at each distance."""
+    from symmetric3rpr import cells
+
+    kept = cells.EDGE_RESOLVED
+    cells.EDGE_RESOLVED = 1e-9
+    try:
+        for rel in rels:
+            refused, under, t0 = 0, [], time.perf_counter()
+            for g in EDGE_FAMILY:
+                m = Manipulator(*g)
+                for sign in (1.0, -1.0):
+                    for by in (True, False):
+                        try:
+                            found = section_cells(m, 4.0 * m.b**2 * (1.0 + sign * rel), by_labels=by)
+                        except ValueError:
+                            refused += 1
+                            continue
+                        if not by:  # the cell under the middle pass: the smallest of no solution
+                            least = min(c.area for c in found if c.count == 0)
+                            under.append(least / (rel * rel * m.b**4))
+            spread = f"{min(under):.3f} to {max(under):.3f}" if under else "none"
+            print(
+                f"section_cells at nu0 (1 +- {rel:g}), the family d = 0, h = +-b (4 geometries, with and "
+                f"without the labels' cuts): {refused} of 16 refused, the area under the middle pass "
+                f"{spread} rel^2 b^4 (0.43), {time.perf_counter() - t0:.1f} s"
+            )
+    finally:
+        cells.EDGE_RESOLVED = kept
+
+
 if __name__ == "__main__":
     main()
     against_baseline()
     hard_levels()
     refusals_near_bifurcations()
+    refusals_next_to_the_edge_level()

@@ -871,7 +871,7 @@ def test_the_layer_check_finds_wrong_joins_next_to_nu_4(example, rel, by, wrong)
 def test_the_sections_next_to_nu_4_below_edge_resolved_refused(geometry, rel):
     """Between NEAR_EDGE and EDGE_RESOLVED of nu0 the family's sections are refused, naming a level
     that works (_check_or_refused checks it): there some levels came back wrong (8 cells for 9 at
-    1.7e-8, passing the structure's checks) or with the area under the middle pass 10 % off."""
+    1.7e-8, passing the structure's checks) or with the area under the middle pass 16 % off."""
     m = Manipulator(*geometry)
     k = 4.0 * m.b**2 * (1.0 + rel)
     assert _cell_curves.NEAR_EDGE < abs(rel) < _cell_curves.EDGE_RESOLVED

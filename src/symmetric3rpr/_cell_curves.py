@@ -421,16 +421,19 @@ farther than ``NEAR_EDGE``) they are refused: next to each corner the two passes
 :math:`S_2` run :math:`2b\varepsilon^2\sqrt{\rho_i^2}` apart, under the rounding of the
 section's coordinates (about :math:`10^{-16}b^2`) within :math:`\varepsilon^2 b^2` of the
 corner from about :math:`\varepsilon = 10^{-7}` up, and the cell under the middle pass
-(:math:`0.43\varepsilon^2 b^4`) has its area from coordinates of size :math:`b^2`. Measured
-(tests/test_cells.py, ``test_the_sections_next_to_nu_4_resolved``, which checks levels down to
-it): on the example, scaled (:math:`b = 10^{-3}, 0.3, 2, 10^3`) and mirrored, every level
-tried from :math:`2\times10^{-5}` down to :math:`3.4\times10^{-7}` on both sides was resolved
-and passed the checks there (the raster of the layer along the edge, the laws of the two small
-areas to a few per cent); below, some levels tried were refused (:math:`b = 10^{-3}` at
-:math:`3\times10^{-7}`, :math:`h = -b` at :math:`3\times10^{-7}` without the labels' cuts),
-and from about :math:`1.3\times10^{-7}` down some came back with the area under the middle
-pass 10 % off, or wrong (8 cells for 9, :math:`1.7\times10^{-8}`) while passing the
-structure's checks: not returned (2026-12-21)."""
+(:math:`0.43\varepsilon^2 b^4`) has its area from coordinates of size :math:`b^2`. Checked by
+tests/test_cells.py (``test_the_sections_next_to_nu_4_resolved``) from :math:`2\times10^{-5}`
+down to :math:`5\times10^{-7}` on the example, scaled (:math:`b = 10^{-3}, 0.3, 2, 10^3`) and
+mirrored: the raster of the layer along the edge, with and without the labels' cuts, and the
+laws of the two small areas. Measured (``benchmarks/bench_cells.py``,
+``refusals_next_to_the_edge_level``, which re-measures it: :math:`b = 1, 0.3, 10^{-3}, 10^3`,
+both signs of :math:`h`, with and without the labels' cuts, 16 sections a distance): none
+refused from :math:`10^{-5}` down to :math:`3.4\times10^{-7}`, the area under the middle pass
+0.423 to 0.431 :math:`\varepsilon^2b^4` at :math:`5\times10^{-7}` (0.428 at :math:`10^{-5}`);
+3 of 16 refused at :math:`2\times10^{-7}`, 5 at :math:`1.3\times10^{-7}` with that area from
+0.36 to 0.49 (2026-12-21). Lower, some levels came back wrong while passing the structure's
+checks (8 cells for 9 at :math:`1.7\times10^{-8}`, without the labels' cuts): they are not
+returned."""
 
 NEAR_FAMILY_RESOLVED = 2e-5
 r"""Sections of a geometry next to the family :math:`d = 0`, :math:`h = \pm b` from :math:`2\times10^{-5}` of its :func:`edge_level` on are resolved.
@@ -568,7 +571,7 @@ def s2_touches(m, k, first):
     :math:`S_2` from index ``first`` on, in the order of :func:`section_s2`) moved to the
     zero of :math:`r - a_i` bracketed next to it (within :math:`10^{-5}`), ``i`` = 0, 1, 2 for
     :math:`\rho_1, \rho_2, \rho_3` (the order of a section's half-planes); kept where
-    :math:`r - a_i` is within about :math:`10^{-13}` of the manipulator's size of 0 there (a
+    :math:`r - a_i` is within 1000 roundings of the manipulator's size of 0 there (a
     zero without sign change), else None (no touching point there); other branches' kept.
     """
     _, poses, _ = section_s2(m, k)
@@ -595,6 +598,9 @@ def s2_touches(m, k, first):
 
 def section_curves(m, k, whole_c, precise=False):
     r"""The branches of :math:`S_1` and :math:`S_2` in the section :math:`\nu = k`, and their vertices.
+
+    ``precise`` (next to the edge level): the self-crossings of :math:`S_2` found with the
+    :math:`\rho_1^2 = 4r^2` of each pose (:func:`_self_crossing_candidates`).
 
     Returns
     -------
@@ -946,7 +952,11 @@ def _self_crossing_candidates(m, k, branch, pose, precise=False):
     :math:`D > 0` all along, :math:`H_+` and :math:`H_-` each are periodic (three distinct real
     roots over a closed curve return to themselves). Zeros by :func:`_periodic_zeros`; those
     with :math:`|\sin\theta_\pm| \le 10^{-6}` are the known root itself (double where
-    :math:`S_2` meets an arc end of :math:`S_1`) and are dropped.
+    :math:`S_2` meets an arc end of :math:`S_1`) and are dropped. With ``precise``,
+    :math:`\rho_1^2` is :math:`4r^2` of the pose :math:`(\psi, r, 0)` itself (the same on
+    :math:`S_2`), not :math:`(k - 4(\delta_2 + \delta_3))/3`, which loses its digits where
+    :math:`\rho_1^2` is small (next to the edge level, where it found crossings of the two passes
+    of :math:`S_2` next to the corners, :math:`2b\varepsilon^2\sqrt{\rho_i^2}` apart).
 
     Returns
     -------

@@ -231,8 +231,8 @@ Four ranges:
   coordinates of size :math:`b^2` within :math:`\varepsilon^2 b^2` of the corner from about
   :math:`10^{-7}` up (the order of the curves leaving the tip is lost: some levels refused from
   :math:`3\times10^{-7}` down, e.g. :math:`b = 10^{-3}`), and the cell under the middle pass,
-  :math:`0.43\varepsilon^2b^4`, has its area from coordinates of size :math:`b^2` (10 % off from
-  about :math:`1.3\times10^{-7}` down); some levels there came back wrong, passing the
+  :math:`0.43\varepsilon^2b^4`, has its area from coordinates of size :math:`b^2` (up to 16 %
+  off at :math:`1.3\times10^{-7}`, within 2 % at ``EDGE_RESOLVED``: ``EDGE_RESOLVED``'s figures); some levels there came back wrong, passing the
   structure's checks (8 cells for 9 at :math:`1.7\times10^{-8}`, without the labels' cuts).
   The cells between that half and the edge are too large to drop (at :math:`10^{-12}`, about
   :math:`2.5\times10^{-18}b^4`, above ``RESOLUTION``). The sections of a geometry whose
