@@ -11,8 +11,10 @@ and of the example's section nu = 4 (half of S2 along the edge rho1^2 = 0) and i
 computed (2 - 4e-16), both refused before the second round of issue 22 part 2, and its slice
 2 - 1e-10 (both arc ends next to the cusp put at it; refused before the third round), its slice
 2 - 5.36e-8 without the labels' cuts and its section 4 (1 + 1e-13) (taken as nu = 4), both
-refused before the fourth round, the time of refusing 4 (1 - 1e-8), and its sections 4 (1 + 5e-5)
-and 4 (1 +- 2e-5) (refused before the fifth round: between EDGE_RESOLVED and EDGE_WINDOW).
+refused before the fourth round, the time of refusing 4 (1 - 1e-8), its sections 4 (1 + 5e-5)
+and 4 (1 +- 2e-5) (refused before the fifth round: between EDGE_RESOLVED and EDGE_WINDOW), and
+4 (1 + 1e-5), 4 (1 +- 1e-6) and 4 (1 + 5e-7) (refused before the sixth round: EDGE_RESOLVED was
+2e-5, now 5e-7).
 
 Then hard levels: 1e-4, 1e-6 and 1e-8 relative above and below every bifurcation value of
 the example and of one random geometry, and at the values themselves: the time of each and
@@ -23,6 +25,9 @@ then the same for thin triangles (|h| from 1e-3 to 1e-2, the values in slice_cel
 And, at those levels (and 1e-2, 1e-4, 1e-6, 1e-8 above, 1e-4 below), with and without the labels'
 cuts: the largest area bound (over the cells' total) of what putting arc ends at their cusp
 (AT_CUSP) changes, which must stay under RESOLUTION (the figure of `_ends_at_cusps`' docstring).
+Then the sections of the family d = 0, h = +-b from 1e-5 to 1e-7 of nu0 = 4 b^2 (relative), with
+EDGE_RESOLVED lowered for the run: how many are refused, and the area of the cell under the
+middle pass of S2 over rel^2 b^4 (0.43 by its law; the figures of EDGE_RESOLVED's docstring).
 
 With CELLS_BASELINE set to the `src` directory of another checkout (e.g. `git archive` of
 main), the paper's slices and section, and ordinary levels of the random geometries of the
@@ -45,6 +50,7 @@ import numpy as np
 from _baseline import load_baseline
 from _joint_points import example_joint_points
 from symmetric3rpr import Manipulator, _cell_curves
+from symmetric3rpr import cells as cells_module
 from symmetric3rpr._arrangement import hull_area_bound
 from symmetric3rpr.assembly_modes import length_scale
 from symmetric3rpr.cells import LEVELS, RESOLUTION, section_cells, slice_cells, solution_count
@@ -120,6 +126,15 @@ def main():
         (
             "section_cells nu = 4 (1 + 2e-5) without the labels' cuts",
             lambda: section_cells(m, 4.0 * (1 + 2e-5), False),
+        ),
+        # next to nu = 4 from the new EDGE_RESOLVED (5e-7) to 2e-5 (refused before the sixth round)
+        ("section_cells nu = 4 (1 + 1e-5)", lambda: section_cells(m, 4.0 * (1 + 1e-5))),
+        ("section_cells nu = 4 (1 + 1e-6)", lambda: section_cells(m, 4.0 * (1 + 1e-6))),
+        ("section_cells nu = 4 (1 - 1e-6)", lambda: section_cells(m, 4.0 * (1 - 1e-6))),
+        ("section_cells nu = 4 (1 + 5e-7)", lambda: section_cells(m, 4.0 * (1 + 5e-7))),
+        (
+            "section_cells nu = 4 (1 + 5e-7) without the labels' cuts",
+            lambda: section_cells(m, 4.0 * (1 + 5e-7), False),
         ),
     ):
         t0 = time.perf_counter()
@@ -281,9 +296,45 @@ def at_cusp_bounds(count=16, seed=7):
     )
 
 
+EDGE_FAMILY = [(1.0, 0.0, 1.0), (0.3, 0.0, -0.3), (1e-3, 0.0, 1e-3), (1e3, 0.0, -1e3)]
+
+
+def refusals_next_to_the_edge_level(rels=(1e-5, 3e-6, 1e-6, 5e-7, 3.4e-7, 2e-7, 1e-7)):
+    """The refusals that EDGE_RESOLVED's docstring states: the sections nu0 (1 +- rel) of the family
+    d = 0, h = +-b (the example, scaled by 0.3, 1e-3 and 1e3, mirrored), with and without the
+    labels' cuts, with EDGE_RESOLVED set to 1e-9 for the run (so that the levels below it are
+    tried, not refused by it): how many of the 16 were refused at each distance."""
+    kept = cells_module.EDGE_RESOLVED
+    cells_module.EDGE_RESOLVED = 1e-9
+    try:
+        for rel in rels:
+            refused, under, t0 = 0, [], time.perf_counter()
+            for g in EDGE_FAMILY:
+                m = Manipulator(*g)
+                for sign in (1.0, -1.0):
+                    for by in (True, False):
+                        try:
+                            found = section_cells(m, 4.0 * m.b**2 * (1.0 + sign * rel), by_labels=by)
+                        except ValueError:
+                            refused += 1
+                            continue
+                        if not by:  # the cell under the middle pass: the smallest of no solution
+                            least = min(c.area for c in found if c.count == 0)
+                            under.append(least / (rel * rel * m.b**4))
+            spread = f"{min(under):.3f} to {max(under):.3f}" if under else "none"
+            print(
+                f"section_cells at nu0 (1 +- {rel:g}), the family d = 0, h = +-b (4 geometries, with and "
+                f"without the labels' cuts): {refused} of 16 refused, the area under the middle pass "
+                f"{spread} rel^2 b^4 (0.43), {time.perf_counter() - t0:.1f} s"
+            )
+    finally:
+        cells_module.EDGE_RESOLVED = kept
+
+
 if __name__ == "__main__":
     main()
     against_baseline()
     hard_levels()
     refusals_near_bifurcations()
     at_cusp_bounds()
+    refusals_next_to_the_edge_level()
