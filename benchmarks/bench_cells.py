@@ -25,6 +25,8 @@ then the same for thin triangles (|h| from 1e-3 to 1e-2, the values in slice_cel
 And, at those levels (and 1e-2, 1e-4, 1e-6, 1e-8 above, 1e-4 below), with and without the labels'
 cuts: the largest area bound (over the cells' total) of what putting arc ends at their cusp
 (AT_CUSP) changes, which must stay under RESOLUTION (the figure of `_ends_at_cusps`' docstring).
+Then seeds 1 to 4, ordinary and thin, 8 distances on both sides of every value, with and without
+the labels' cuts (the figures of the cells' module docstring for other seeds).
 Then the sections of the family d = 0, h = +-b from 1e-5 to 1e-7 of nu0 = 4 b^2 (relative), with
 EDGE_RESOLVED lowered for the run: how many are refused, and the area of the cell under the
 middle pass of S2 over rel^2 b^4 (0.43 by its law; the figures of EDGE_RESOLVED's docstring).
@@ -271,6 +273,28 @@ def refusals_near_bifurcations(count=16, seed=7):
             )
 
 
+def refusals_other_seeds(seeds=(1, 2, 3, 4), count=16):
+    """The refusals of the cells' module docstring for other seeds: 16 bifurcation values a seed and
+    kind (ordinary, thin), 8 distances on both sides (1e-2, 1e-4, 1e-6, 1e-8 above, at, 1e-4,
+    1e-6, 1e-8 below), with and without the labels' cuts: 256 levels a seed and kind."""
+    for seed in seeds:
+        for thin in (False, True):
+            refused, t0 = [], time.perf_counter()
+            for m, beta in _random_bifurcations(count, seed, thin):
+                for rel in (1e-2, 1e-4, 1e-6, 1e-8, 0.0, -1e-4, -1e-6, -1e-8):
+                    for by in (True, False):
+                        try:
+                            slice_cells(m, beta * (1 + rel), by_labels=by)
+                        except ValueError:
+                            refused.append(((m.b, m.d, m.h), rel, by))
+            kind = "thin random geometries" if thin else "random geometries"
+            print(
+                f"slice_cells near {count} bifurcation values of {kind} (seed {seed}), 8 distances, with and "
+                f"without the labels' cuts: {len(refused)} of {count * 16} refused "
+                f"{refused[:3]}, {time.perf_counter() - t0:.1f} s"
+            )
+
+
 def at_cusp_bounds(count=16, seed=7):
     """The largest area bound of what AT_CUSP's moves change, over the levels of the refusals."""
     worst, moved = (0.0, None), 0
@@ -336,5 +360,6 @@ if __name__ == "__main__":
     against_baseline()
     hard_levels()
     refusals_near_bifurcations()
+    refusals_other_seeds()
     at_cusp_bounds()
     refusals_next_to_the_edge_level()

@@ -2,6 +2,7 @@
 faces are known in closed form: circles that cross (a lens and two crescents), nested circles
 (a hole), and lenses thinner than the polylines' own error."""
 
+import mpmath
 import numpy as np
 import pytest
 
@@ -147,3 +148,35 @@ def test_with_domain_cuts_a_circle_by_the_quadrant(distance):
     disc = float(np.sum(np.where(top > bottom, top - bottom, 0)[:-1] * np.diff(xs)))
     square = (hi - max(lo, 0)) ** 2
     assert inside == pytest.approx(sorted([disc, square - disc]), rel=1e-4)
+
+
+def _precise_circle(cx, r, knots):
+    """A circle with its mpmath version (the ``precise`` attribute of its function)."""
+    branch = _circle(cx, 0.0, r)
+
+    def precise(s):
+        s = mpmath.mpf(s)
+        return mpmath.mpf(cx) + mpmath.mpf(r) * mpmath.cos(s), mpmath.mpf(r) * mpmath.sin(s)
+
+    branch.func.precise = precise
+    return Branch("S2", branch.func, -np.pi, np.pi, True, tuple(knots))
+
+
+@pytest.mark.parametrize("x", [0.0, 1e3])
+@pytest.mark.parametrize("k", [20, 26, 30])
+def test_circles_tangent_at_a_vertex_are_ordered_by_their_curvature(x, k):
+    """Circles of radii 1 and 1 - 2^-k tangent inside at (x + 1, 0) (exact in floats), with knots
+    1e-4 from the vertex so that the half-edges there are short: three faces, the crescent of area
+    pi (1 - r^2) and the inner disc, in the right order. Where double precision cannot order the
+    half-edges they are ordered in mpmath at equal distances from the vertex (at equal parameters,
+    as first written, the crescent came out of negative area for k = 26 and 30 at x = 0)."""
+    eps = 2.0**-k
+    branches = [_precise_circle(x, 1.0, (-1e-4, 1e-4)), _precise_circle(x + eps, 1.0 - eps, (-1e-4, 1e-4))]
+    exact = ([], [((0, 0.0), (1, 0.0), np.array([x + 1.0, 0.0]))])
+    _, faces, _, _ = arrangement(branches, [[0, 0], [1, 1]], exact)
+    bounded = sorted(f["area"] for f in faces if f["outer"] is not None)
+    r2 = (1.0 - eps) ** 2
+    want = [np.pi * (1.0 - r2), np.pi * r2]
+    assert len(faces) == 3
+    rounding = 16 * np.finfo(float).eps * (1.0 + x) ** 2  # Green's theorem about coordinates of 1 + x
+    np.testing.assert_allclose(bounded, want, rtol=1e-9, atol=rounding)

@@ -9,7 +9,7 @@ import sympy
 from hypothesis import assume, example, given, settings
 from hypothesis import strategies as st
 
-from symmetric3rpr import Manipulator, _cell_curves
+from symmetric3rpr import Manipulator, _arrangement, _cell_curves
 from symmetric3rpr._arrangement import hull_area_bound, point_in_polygon
 from symmetric3rpr._cell_curves import SMALL_CELL_AT_CUSP, moved_end_regions, slice_curves
 from symmetric3rpr.assembly_modes import assembly_mode_label, length_scale
@@ -1322,6 +1322,21 @@ def test_arc_ends_put_at_their_cusp_leave_out_less_than_resolution(h, sign, b, d
     except ValueError:  # refused: nothing returned to check
         return
     assert sum(hull_area_bound([p for _, p in r]) for r in regions) < RESOLUTION * total
+
+
+def test_a_thin_triangle_whose_arc_end_is_ordered_in_mpmath(monkeypatch):
+    """(1.008, 2.377, -0.0028) at 1.01 beta_2 (8.8e-4 above beta_3): at the arc end next to the
+    small cell of beta_3 S1 leaves S2 at an angle of 2e-8, 0.0035 from the vertex in coordinates
+    of 7e5, a separation under their rounding. Ordered in mpmath (_arrangement._precise_cross)
+    the cells pass every check of the harness; in double precision the first computation had an
+    arc with one cell on both sides, and the level was refused."""
+    m = Manipulator(1.0082460191929936, 2.377370372095342, -0.0028310971660853467)
+    level = m.bifurcation_values()[1] * 1.01
+    for by in (True, False):
+        _check_level(m, slice_cells, level, _slice_joint, by, raster=120)
+    monkeypatch.setattr(_arrangement, "_precise_cross", lambda half_a, half_b, eps, cross: cross)
+    with pytest.raises(ValueError):
+        _slice_cells_at(m, level, False)
 
 
 def test_a_thin_triangle_next_to_beta_1_its_lost_gap():

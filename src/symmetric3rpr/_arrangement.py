@@ -23,6 +23,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cmp_to_key
 
+import mpmath
 import numpy as np
 
 _N_BASE = 360  # samples of a curve over a parameter range of length 2 pi, before refinement
@@ -35,7 +36,12 @@ PARAM_TOL = 1e-9  # parameters closer than this are one point of a curve
 
 @dataclass(frozen=True)
 class Branch:
-    """A parametrised piece of S1 or S2: ``func`` maps parameters (n,) to points (n, 2)."""
+    """A parametrised piece of S1 or S2: ``func`` maps parameters (n,) to points (n, 2).
+
+    ``func`` may carry an attribute ``precise``: the same curve in mpmath (a float parameter to
+    two ``mpf``), with which the order of curves tangent at a vertex is decided where double
+    precision cannot (:func:`_around`).
+    """
 
     surface: str
     func: Callable
@@ -233,7 +239,7 @@ def _walks(edges):
 
 
 def _point_at_distance(func, s, walk, eps):
-    """The first point of a half-edge at the distance ``eps`` from its start, located on its curve.
+    """The first point of a half-edge at the distance ``eps`` from its start, located on its curve, and its parameter.
 
     Between the two graded samples that bracket ``eps``, four rounds of 33 evaluations narrow
     the parameter to about :math:`10^{-6}` of the bracket.
@@ -245,7 +251,7 @@ def _point_at_distance(func, s, walk, eps):
         grid = np.linspace(lo, hi, 33)
         j = max(int(np.argmax(np.hypot(*(func(grid) - walk[0]).T) >= eps)), 1)
         lo, hi = grid[j - 1], grid[j]
-    return func(np.array([0.5 * (lo + hi)]))[0]
+    return func(np.array([0.5 * (lo + hi)]))[0], 0.5 * (lo + hi)
 
 
 _TIE = 1e-2  # exit angles closer than this (rad) are compared pairwise (curves tangent at a vertex)
@@ -282,9 +288,14 @@ def _around(vertices, edges):
 
     def ccw(a, b):  # -1 if b is counterclockwise of a, both measured where both are apart
         e = min(reach[a], reach[b]) / 3.0
-        pa = _point_at_distance(funcs[a], params[a], walks[a], e) - walks[a, 0]
-        pb = _point_at_distance(funcs[b], params[b], walks[b], e) - walks[b, 0]
-        return -1 if pa[0] * pb[1] - pa[1] * pb[0] > 0 else 1
+        pa, sa = _point_at_distance(funcs[a], params[a], walks[a], e)
+        pb, sb = _point_at_distance(funcs[b], params[b], walks[b], e)
+        pa, pb = pa - walks[a, 0], pb - walks[b, 0]
+        cross = pa[0] * pb[1] - pa[1] * pb[0]
+        doubt = _DOUBT * float(np.max(np.abs(walks[a, 0]))) * (np.hypot(*pa) + np.hypot(*pb))
+        if abs(cross) <= doubt:  # within the points' rounding: in mpmath where the curves allow
+            cross = _precise_cross((funcs[a], params[a][0], sa), (funcs[b], params[b][0], sb), e, cross)
+        return -1 if cross > 0 else 1
 
     around = {}
     for h in np.lexsort((angles, origin)):
@@ -293,6 +304,49 @@ def _around(vertices, edges):
         if len(hs) > 2:
             around[v] = _break_ties(hs, angles, ccw)
     return polys, around
+
+
+_DOUBT = 16.0 * np.finfo(float).eps  # a cross product under this times |vertex| (|pa| + |pb|) is rounding
+_PRECISE_DIGITS = 40
+
+
+def _precise_cross(half_a, half_b, eps, cross):
+    r"""The cross product of two half-edges' points at the distance ``eps`` from their vertex, in mpmath.
+
+    ``half_a``, ``half_b``: (curve, start parameter, parameter near the distance ``eps``). The
+    vertex is the first curve at its start. Each point is located at the distance ``eps`` itself
+    (60 bisections between the start and twice the given parameter's offset): two curves
+    tangent at the vertex are ordered by their curvatures, and points at distances that differ
+    by more than that (e.g. the same parameter on circles of radii 1 and :math:`1 - 2^{-26}`)
+    would order them by the distances instead. ``_PRECISE_DIGITS`` digits, where both curves
+    carry a ``precise`` version (:class:`Branch`); else ``cross`` as given. An arc of :math:`S_1`
+    ending tangentially on :math:`S_2` in a thin triangle leaves its vertex at an angle of about
+    :math:`2\times10^{-8}` to it, 0.0035 from it in coordinates of :math:`7\times10^5`: a
+    separation under their rounding.
+    """
+    if getattr(half_a[0], "precise", None) is None or getattr(half_b[0], "precise", None) is None:
+        return cross
+    with mpmath.workdps(_PRECISE_DIGITS):
+        vertex = half_a[0].precise(float(half_a[1]))
+        eps = mpmath.mpf(float(eps))
+
+        def at_distance(func, s0, s):  # the point of func at the distance eps from the vertex
+            lo, hi = (
+                mpmath.mpf(float(s0)),
+                mpmath.mpf(float(s0)) + 2 * (mpmath.mpf(float(s)) - mpmath.mpf(float(s0))),
+            )
+            for _ in range(60):  # bisection on the distance, which grows from the vertex
+                mid = (lo + hi) / 2
+                p = func.precise(mid)
+                if mpmath.hypot(p[0] - vertex[0], p[1] - vertex[1]) < eps:
+                    lo = mid
+                else:
+                    hi = mid
+            p = func.precise((lo + hi) / 2)
+            return p[0] - vertex[0], p[1] - vertex[1]
+
+        a, b = at_distance(*half_a), at_distance(*half_b)
+        return float(a[0] * b[1] - a[1] * b[0])
 
 
 def _break_ties(hs, angles, ccw):

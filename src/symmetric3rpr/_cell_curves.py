@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+import mpmath
 import numpy as np
 
 from ._arrangement import PARAM_TOL, Branch, distinct_values, wrap_into
@@ -379,6 +380,23 @@ def _slice_functions(m, c):
     def excess(psi):  # -g^2 of (4) on Gamma
         return -g_squared_from_rho1_sq(c, critical_r(m, psi))
 
+    b, d, h = (mpmath.mpf(float(x)) for x in (m.b, m.d, m.h))
+
+    def offsets(psi):  # a2, a3 of (5)-(6), and cos, sin, in mpmath
+        co, si = mpmath.cos(psi), mpmath.sin(psi)
+        return b * co, d * co + h * si, co, si
+
+    def s1_precise(psi):  # s1 in mpmath (the digits of the caller's context)
+        a2, a3, co, si = offsets(mpmath.mpf(psi))
+        r = co / h * ((h * h + b * d - d * d) * co * si + (2 * d - b) * h * co * co + (b - d) * h)
+        return tuple(mpmath.mpf(float(c)) + 4 * (a * a - 2 * a * r) for a in (a2, a3))
+
+    def s2_precise(psi):  # s2 in mpmath
+        a2, a3, _, _ = offsets(mpmath.mpf(psi))
+        r = mpmath.sqrt(mpmath.mpf(float(c))) / 2
+        return tuple(4 * (a - r) ** 2 for a in (a2, a3))
+
+    s1.precise, s2.precise = s1_precise, s2_precise
     return s1, s2, excess
 
 
@@ -1447,6 +1465,14 @@ def _segment(p, q):
         u = np.asarray(u, dtype=float)
         return p + u[..., None] * (q - p)
 
+    def precise(u):  # the same point in mpmath
+        u = mpmath.mpf(u)
+        return tuple(
+            mpmath.mpf(float(a)) + u * (mpmath.mpf(float(z)) - mpmath.mpf(float(a)))
+            for a, z in zip(p, q, strict=True)
+        )
+
+    func.precise = precise
     return func
 
 

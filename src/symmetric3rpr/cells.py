@@ -128,15 +128,21 @@ values), levels refused at :math:`10^{-2}`, :math:`10^{-4}`, :math:`10^{-6}` and
 :math:`10^{-8}` relative above a :math:`\beta_i` and at :math:`\beta_i`: 0, 0, 0, 0 and 0 of 16
 (2026-12-21); their cells pass the raster checks of tests/test_cells.py (which checks some of
 them, and the levels at both ends of ``LEVELS`` on thin, scaled and skewed geometries). Thin
-triangles are not handled as well: with :math:`|h|` from :math:`10^{-3}` to :math:`10^{-2}` (the
-same benchmark, the values in the documented range), 0, 8, 3, 2 and 2 of 16 refused
-(2026-12-21, session 10; 0, 11, 3, 2, 2 before ``SMALL_CELL_AT_CUSP``): the cusp is sharp
-against the size of :math:`C`, the small cell next to it (below) is below resolution with the
-arc end farther than ``AT_CUSP`` from the cusp. Where such a cell breaks the structure the
-slice is computed again with the arc ends within ``SMALL_CELL_AT_CUSP`` (:math:`10^{-6}`) of a
-cusp put at it, and kept only if its cells are those of the first without the cells below
-resolution (``_small_cells_at_cusps``); the rest are refused (their vertices not ordered),
-never returned wrong.
+triangles (:math:`|h|` from :math:`10^{-3}` to :math:`10^{-2}`, the same benchmark, the values in
+the documented range): 0, 0, 0, 0 and 0 of 16 refused (2026-12-21, session 11; 0, 8, 3, 2, 2 in
+session 10); with other seeds, both sides of :math:`\beta_i` and both settings of ``by_labels``
+(``refusals_other_seeds``), a few are still refused: 1 of 256 levels with seeds 2 and 3, 0 with
+seeds 1 and 4, tiny :math:`1.01\beta_1` slices with the labels' cuts, where the drawing is
+:math:`C`, about :math:`10^8` times the slice's own curves. In a thin triangle the cusp is sharp against the
+size of :math:`C`: the small cell next to it can be below resolution with the arc end farther
+than ``AT_CUSP`` from the cusp. Where the cells break the structure the slice is computed
+again with the arc ends within ``SMALL_CELL_AT_CUSP`` (:math:`10^{-6}`) of a cusp put at it,
+and kept only if an upper bound of the area of everything that changes is under
+``RESOLUTION`` of the total (``_small_cells_at_cusps``); the rest are refused, never returned
+wrong. Where two curves leave a vertex tangent to each other at an angle below the rounding
+of the coordinates (an arc end of :math:`S_1` on :math:`S_2` in a thin triangle, at
+:math:`2\times10^{-8}` rad), their order is decided in mpmath (40 digits) at equal distances
+from the vertex (slices; ``symmetric3rpr._arrangement``).
 
 S2 along the boundary. For :math:`d = 0`, :math:`h = \pm b` (the paper's example) at
 :math:`\nu = 4b^2`, :math:`r = 0` is a root of the quadratic of
@@ -983,8 +989,8 @@ def _small_cells_at_cusps(m, c, by_labels):
     :func:`symmetric3rpr._cell_curves.moved_end_regions`) has an area under ``RESOLUTION`` of the
     total (:func:`symmetric3rpr._arrangement.hull_area_bound`, an upper bound), so that no cell
     above resolution is dropped, and the cells elsewhere are those of the slice. Where the
-    first computation has cells, its cells not below resolution must also be those of the retry
-    (the same counts, labels and reach, areas within ``1e-9`` of the total, the tiling's
+    first computation has cells, its cells not below resolution must also be the retry's not below
+    resolution (the same counts, labels and reach, areas within ``1e-9`` of the total, the tiling's
     tolerance). Where it has none below resolution, or none at all (the order of the curves at
     the arc end, next to the cusp, below rounding: "an arc has the same cell on both sides"), the
     bound alone decides.
@@ -1005,10 +1011,20 @@ def _small_cells_at_cusps(m, c, by_labels):
         total = sum(x.area for x in cells)
         if sum(hull_area_bound([points for _, points in r]) for r in regions) >= RESOLUTION * total:
             return None
-        kept = [] if first is None else [x for x in first if not (x.bounded and x.area < RESOLUTION * total)]
-        if first is None or len(kept) == len(first) or _same_cells(kept, cells, 1e-9 * total):
+
+        kept = [] if first is None else _above_resolution(first, total)
+        if (
+            first is None
+            or len(kept) == len(first)
+            or _same_cells(kept, _above_resolution(cells, total), 1e-9 * total)
+        ):
             return cells
     return None
+
+
+def _above_resolution(cells, total):
+    """The cells but the bounded ones of area under ``RESOLUTION`` of ``total``."""
+    return [x for x in cells if not (x.bounded and x.area < RESOLUTION * total)]
 
 
 def _same_cells(a, b, tol):
