@@ -565,15 +565,18 @@ def test_the_example_section_nu_4(example):
             assert len(mirror) == 1
 
 
-@pytest.mark.parametrize("geometry", [(1.0, 1e-12, 1.0), (1.0, 1e-6, 1.0)])
+@pytest.mark.parametrize("geometry", [(1.0, 1e-7, 1.0), (1.0, 1e-6, 1.0)])
 @pytest.mark.parametrize("rel", [1e-5, -1e-5])
 def test_the_sections_next_to_nu_4_of_geometries_next_to_the_example_are_refused(geometry, rel):
     """Next to d = 0, h = b, S2 nearly runs along the edge next to nu = 4: once 7 cells came back,
     the cell under S2 joined to the two cells of no solution at the corners (the example at
     these levels has nine, tests above). Below NEAR_FAMILY_RESOLVED (2e-5) of the mean of
-    4 (a2^2 + a3^2) they are refused, naming a level that works (checked by _check_or_refused)."""
+    4 (a2^2 + a3^2) they are refused, naming a level that works (checked by _check_or_refused),
+    where that varies by more than NEAR_FAMILY_CLOSE (2.5e-8) of its mean (here 2e-7, 2e-6: with
+    the family's joins d = 1e-6 at 1e-5 came back with a region of the layer holding no cell)."""
     m = Manipulator(*geometry)
     assert abs(rel) < _cell_curves.NEAR_FAMILY_RESOLVED
+    assert _cell_curves.edge_level(m, _cell_curves.NEAR_FAMILY_CLOSE) is None
     for by in (True, False):
         with pytest.raises(ValueError, match="too close to the degenerate section"):
             section_cells(m, 4.0 * (1.0 + rel), by_labels=by)
@@ -598,6 +601,70 @@ def test_the_sections_next_to_nu_4_of_geometries_next_to_the_example_resolved(ge
         assert _cells_of(cells) == _cells_of(twin)
         if not by:
             assert _layer_regions_hold_cells(m, k, rel, cells) == []
+
+
+# next to the family, 4 (a2^2 + a3^2) varying by at most NEAR_FAMILY_CLOSE (2.5e-8) of its mean: 2e-24,
+# 2e-18, 2e-8 (the bound), 2e-8 (h varied), 2e-8 (scaled), 2e-8 (mirrored)
+_CLOSE_TO_THE_FAMILY = [
+    (1.0, 1e-12, 1.0),
+    (1.0, 1e-9, 1.0),
+    (1.0, 1e-8, 1.0),
+    (1.0, 0.0, 1.0 + 1e-8),
+    (2.0, 2e-8, 2.0),
+    (0.3, -3e-9, -0.3),
+]
+
+
+@pytest.mark.parametrize(
+    "geometry, rel",
+    [(g, rel) for g in _CLOSE_TO_THE_FAMILY[:3] for rel in (1e-5, -3e-6, 1e-6, -1e-6, 5e-7, -5e-7)]
+    + [(g, rel) for g in _CLOSE_TO_THE_FAMILY[3:] for rel in (-1e-5, 2e-6, 5e-7, -5e-7)],
+)
+def test_the_sections_next_to_nu_4_close_to_the_family_resolved(geometry, rel):
+    """Issue 22: the geometries whose 4 (a2^2 + a3^2) varies by at most NEAR_FAMILY_CLOSE (2.5e-8)
+    of its mean are resolved as the family from EDGE_RESOLVED (5e-7) of their nu0 on (refused
+    below NEAR_FAMILY_RESOLVED, 2e-5, before): every check of the harness (the raster included),
+    the regions of the layer along the edge each one cell's (_layer_regions_hold_cells, with and
+    without the labels' cuts), the cells of the family (d = 0, h = +-b, same b) at the same level
+    (counts, labels) and the geometry's own at 1e-3 on the same side (counts, labels, how many
+    neighbours and whether on the boundary: the ordinary tolerances resolve those)."""
+    m = Manipulator(*geometry)
+    edge = _cell_curves.edge_level(m, _cell_curves.NEAR_FAMILY_CLOSE)
+    assert edge is not None and _cell_curves.edge_level(m) is None
+    k = edge * (1.0 + rel)
+    family = Manipulator(m.b, 0.0, np.copysign(m.b, m.h))
+
+    def shape(cs):
+        return sorted(
+            (c.count, c.labels, sum(j is not None for j, _ in c.neighbours), c.neighbours[-1][0] is None)
+            for c in cs
+        )
+
+    for by in (True, False):
+        _check_level(m, section_cells, k, _section_joint, by)
+        cells = section_cells(m, k, by_labels=by)
+        assert len(cells) == (13 if by and rel > 0 else 9)
+        assert _cells_of(cells) == _cells_of(section_cells(family, 4.0 * m.b**2 * (1.0 + rel), by_labels=by))
+        assert shape(cells) == shape(section_cells(m, edge * (1.0 + np.sign(rel) * 1e-3), by_labels=by))
+        assert _layer_regions_hold_cells(m, k, rel, cells, by) == []
+
+
+@pytest.mark.parametrize("rel, by", [(1e-6, False), (-1e-6, False), (5e-7, False), (1e-6, True)])
+def test_the_layer_check_finds_wrong_joins_close_to_the_family(rel, by):
+    """The wrong joins of test_the_layer_check_finds_wrong_joins_next_to_nu_4 on d = 1e-9, h = b
+    (close to the family, resolved with the right ones): they return cells passing the structure's
+    checks, and the layer check finds them."""
+    from symmetric3rpr import cells as module
+
+    m = Manipulator(1.0, 1e-9, 1.0)
+    eps = abs(rel)
+    k = _cell_curves.edge_level(m, _cell_curves.NEAR_FAMILY_CLOSE) * (1.0 + rel)
+    q = eps**1.5 / (8.0 if by else 32.0)
+    join = (q * k, q, 1e-2 * eps * eps if by else 1e-2 * q)
+    cells = module._resolved_or_none(lambda x: module._section_cells_at(m, x, by, join=join), k, by)
+    assert cells is not None
+    assert (check_cell_structure(cells) if by else _count_structure(cells)) == []
+    assert _layer_regions_hold_cells(m, k, rel, cells, by) != []
 
 
 # the family d = 0, h = +-b (the example, scaled, mirrored), whose section nu0 = 4 b^2 has half of

@@ -526,7 +526,27 @@ r"""Sections of a geometry next to the family :math:`d = 0`, :math:`h = \pm b` f
 
 Those whose :math:`4(a_2^2 + a_3^2)` varies by at most a fifth of this of its mean (e.g.
 :math:`d = 10^{-12}` or :math:`10^{-6}`, :math:`h = b`; :func:`symmetric3rpr.cells.section_cells`,
-module docstring there), as ``EDGE_RESOLVED`` was for the family before (not checked closer)."""
+module docstring there), as ``EDGE_RESOLVED`` was for the family before (not checked closer);
+those whose variation is at most ``NEAR_FAMILY_CLOSE`` from ``EDGE_RESOLVED`` on."""
+
+NEAR_FAMILY_CLOSE = EDGE_RESOLVED / 20.0
+r"""Sections of a geometry whose :math:`4(a_2^2 + a_3^2)` varies by at most this of its mean are resolved as the family's, from ``EDGE_RESOLVED`` on.
+
+:math:`2.5\times10^{-8}`: such a geometry's own structure next to the corners (of the size of
+the variation) is under :math:`1/20` of :math:`\varepsilon` from ``EDGE_RESOLVED`` on, and its
+cells are the family's (:func:`symmetric3rpr.cells.section_cells`, module docstring there).
+Checked by tests/test_cells.py (``test_the_sections_next_to_nu_4_close_to_the_family_resolved``)
+from :math:`10^{-5}` down to :math:`5\times10^{-7}` for :math:`d = 10^{-12}, 10^{-9}, 10^{-8}`
+(:math:`h = b`, the last at the bound: variation :math:`2\times10^{-8}`),
+:math:`h = b(1 + 10^{-8})`, :math:`b = 2` with :math:`d = 2\times10^{-8}`, and
+:math:`b = 0.3`, :math:`d = -3\times10^{-9}`, :math:`h = -b`: the harness's raster, the layer
+raster along the edge with and without the labels' cuts, the cells of the family at the same
+level and those of the geometry at :math:`10^{-3}`. Farther from the family it fails:
+with the same joins, :math:`d = 10^{-7}` (variation :math:`2\times10^{-7}`) at
+:math:`10^{-6}` and :math:`d = 10^{-6}` at :math:`10^{-5}` (:math:`\varepsilon` five times the
+variation) came back with a region of the layer (with the labels' cuts) holding no cell, and
+:math:`d = 10^{-6}` at :math:`\pm10^{-6}`, :math:`\pm5\times10^{-7}` wrong or refused
+(2026-12-21): those stay refused below ``NEAR_FAMILY_RESOLVED``."""
 
 
 _ROUNDINGS = 16.0 * np.finfo(float).eps  # a few roundings of 4 (a2^2 + a3^2)

@@ -203,7 +203,11 @@ Four ranges:
   Also for the geometries whose :math:`4(a_2^2 + a_3^2)` varies by at most a fifth of
   ``NEAR_FAMILY_RESOLVED`` (:math:`2\times10^{-5}`) of its mean (e.g. :math:`d = 10^{-12}` or
   :math:`10^{-6}`, :math:`h = b`), from ``NEAR_FAMILY_RESOLVED`` on, which may be refused at the
-  lower end (:math:`d = 10^{-6}` at :math:`2\times10^{-5}`). tests/test_cells.py,
+  lower end (:math:`d = 10^{-6}` at :math:`2\times10^{-5}`); those whose variation is at most
+  ``NEAR_FAMILY_CLOSE`` (:math:`2.5\times10^{-8}`, e.g. :math:`d = 10^{-12}, 10^{-9}, 10^{-8}`)
+  from ``EDGE_RESOLVED`` on, as the family (their own structure next to the corners, of the size
+  of the variation, under :math:`\varepsilon/20`; ``NEAR_FAMILY_CLOSE`` has what failed farther
+  from the family). tests/test_cells.py,
   ``test_the_sections_next_to_nu_4_resolved``, checks them from :math:`5\times10^{-7}` to
   :math:`10^{-3}` (on the example, scaled by :math:`10^{-3}`, 0.3, 2, :math:`10^{3}` and
   mirrored, :math:`h = -b`): the harness's raster, the cells at :math:`10^{-3}`, the mirror, the
@@ -214,7 +218,9 @@ Four ranges:
   (``test_the_layer_check_finds_the_wrong_cells_of_before``,
   ``test_the_layer_check_finds_wrong_joins_next_to_nu_4``).
   ``test_the_sections_next_to_nu_4_of_geometries_next_to_the_example_resolved`` checks
-  :math:`d = 10^{-12}, 10^{-6}` at :math:`\pm3\times10^{-5}`, :math:`\pm5\times10^{-5}`.
+  :math:`d = 10^{-12}, 10^{-6}` at :math:`\pm3\times10^{-5}`, :math:`\pm5\times10^{-5}`, and
+  ``test_the_sections_next_to_nu_4_close_to_the_family_resolved`` those within
+  ``NEAR_FAMILY_CLOSE`` from :math:`10^{-5}` down to :math:`5\times10^{-7}`.
 * :math:`|\varepsilon| \le` ``NEAR_EDGE`` (:math:`4\times10^{-13}`, the family only): the level is
   taken as :math:`\nu_0` for :math:`S_2`: that half is the edge and the loop is that of
   :math:`\nu_0`, :math:`r = 2\bar r` (within :math:`5|\varepsilon|b^2` of the level's);
@@ -238,7 +244,8 @@ Four ranges:
   :math:`2.5\times10^{-18}b^4`, above ``RESOLUTION``). The sections of a geometry whose
   :math:`4(a_2^2 + a_3^2)` varies by more than a fifth of ``NEAR_FAMILY_RESOLVED``, at most
   :math:`10^{-4}`, of its mean :math:`\nu_0` are refused within :math:`10^{-4}` of :math:`\nu_0`,
-  as before (not checked there), and those next to the family below ``NEAR_FAMILY_RESOLVED``;
+  as before (not checked there), and those next to the family below ``NEAR_FAMILY_RESOLVED``
+  (but for those within ``NEAR_FAMILY_CLOSE`` of it: below ``EDGE_RESOLVED``);
   :math:`\nu_0` itself of a geometry next to the family (not in it) is refused too. Resolving
   the rest would take coordinates that keep their relative precision at the edge and at both
   corners at once (:math:`\rho_1^2` with :math:`\rho_3^2` at one corner, with :math:`\rho_2^2`
@@ -280,7 +287,8 @@ mirrored family :math:`d = 0`, :math:`h = \pm b`, against the raster and against
 Not handled: the sections of :math:`d = 0`, :math:`h = \pm b` between ``NEAR_EDGE``
 (:math:`4\times10^{-13}`) and ``EDGE_RESOLVED`` (:math:`5\times10^{-7}`, relative) of
 :math:`\nu = 4b^2`, and of the geometries next to that family within ``NEAR_FAMILY_RESOLVED``
-(:math:`2\times10^{-5}`, or :math:`10^{-4}`) of their :math:`\nu_0` (above); they are refused
+(:math:`2\times10^{-5}`, or :math:`10^{-4}`; ``EDGE_RESOLVED`` within ``NEAR_FAMILY_CLOSE`` of it)
+of their :math:`\nu_0` (above); they are refused
 (the message names a level that works). Sections just above the lowest :math:`\nu` or at a tangency of their curves
 may be refused as above, and so may slices of thin triangles near a bifurcation value (above).
 """
@@ -297,6 +305,7 @@ from ._cell_curves import (
     EDGE_RESOLVED,
     EDGE_WINDOW,
     NEAR_EDGE,
+    NEAR_FAMILY_CLOSE,
     NEAR_FAMILY_RESOLVED,
     SMALL_CELL_AT_CUSP,
     edge_level,
@@ -1231,8 +1240,11 @@ def _next_to_the_edge_level(m, k, edge, fine, by_labels):
 
 def _resolved_from(m):
     r"""Where the sections next to the edge level are resolved from (relative): ``EDGE_RESOLVED`` for
-    the family :math:`d = 0`, :math:`h = \pm b`, ``NEAR_FAMILY_RESOLVED`` for a geometry next to it."""
-    return EDGE_RESOLVED if edge_level(m) is not None else NEAR_FAMILY_RESOLVED
+    the family :math:`d = 0`, :math:`h = \pm b` and the geometries whose :math:`4(a_2^2 + a_3^2)`
+    varies by at most ``NEAR_FAMILY_CLOSE`` (:math:`2.5\times10^{-8}`) of its mean,
+    ``NEAR_FAMILY_RESOLVED`` for the other geometries next to it."""
+    close = edge_level(m) is not None or edge_level(m, NEAR_FAMILY_CLOSE) is not None
+    return EDGE_RESOLVED if close else NEAR_FAMILY_RESOLVED
 
 
 def _refuse_next_to_the_edge_level(m, k, edge, fine, by_labels):
@@ -1246,7 +1258,7 @@ def _refuse_next_to_the_edge_level(m, k, edge, fine, by_labels):
     :math:`d = 0`, :math:`h = b`. The nearest of the levels
     :math:`\nu_0(1 \pm \texttt{NEAR\_EDGE}/2)` (for :math:`d = 0`, :math:`h = \pm b`
     exactly), :math:`\nu_0(1 \pm 2\,\texttt{EDGE\_RESOLVED})` (where ``fine``; for a geometry next
-    to the family ``NEAR_FAMILY_RESOLVED``),
+    to the family ``NEAR_FAMILY_RESOLVED``, but within ``NEAR_FAMILY_CLOSE`` of it: :func:`_resolved_from`),
     :math:`\nu_0(1 \pm 2\times10^{-4})` and :math:`\nu_0(1 \pm 10^{-2})` whose cells are
     resolved is named.
     """
@@ -1267,8 +1279,8 @@ def _refuse_next_to_the_edge_level(m, k, edge, fine, by_labels):
     advice = f"; the nearest level that works is nu = {found!r}" if found is not None else ""
     where = (
         f"within {EDGE_WINDOW:g} of it (relative) they are resolved from {EDGE_RESOLVED:g} of it on "
-        f"when d = 0, h = +-b (and within {NEAR_EDGE:g} of it), from {NEAR_FAMILY_RESOLVED:g} for a "
-        f"geometry next to those"
+        f"when d = 0, h = +-b (and within {NEAR_EDGE:g} of it) or 4 (a2^2 + a3^2) varies by at most "
+        f"{NEAR_FAMILY_CLOSE:g} of its mean, from {NEAR_FAMILY_RESOLVED:g} for another geometry next to those"
         if fine
         else f"they are not resolved within {_NEAR_FAMILY:g} of it (relative)"
     )
