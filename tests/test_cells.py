@@ -583,11 +583,14 @@ def test_the_sections_next_to_nu_4_of_geometries_next_to_the_example_are_refused
     _check_or_refused(m, section_cells, 4.0 * (1.0 + rel), _section_joint, "nu")
 
 
-@pytest.mark.parametrize("geometry", [(1.0, 1e-12, 1.0), (1.0, 1e-6, 1.0)])
-@pytest.mark.parametrize("rel", [5e-5, -5e-5, 3e-5, -3e-5])
+@pytest.mark.parametrize(
+    "geometry, rel",
+    [(g, rel) for g in [(1.0, 1e-12, 1.0), (1.0, 1e-6, 1.0)] for rel in (5e-5, -5e-5, 3e-5, -3e-5)]
+    + [((1.0, d, 1.0), rel) for d in (1e-6, 1.05e-6) for rel in (2e-5, 2.2e-5, -2e-5)],
+)
 def test_the_sections_next_to_nu_4_of_geometries_next_to_the_example_resolved(geometry, rel):
     """Issue 22: from NEAR_FAMILY_RESOLVED (2e-5) of their nu0 on, the geometries next to the
-    family (their 4 (a2^2 + a3^2) within a fifth of that of its mean) are resolved as the example:
+    family (their 4 (a2^2 + a3^2) within 0.11 of that of its mean) are resolved as the example:
     every check of the harness, the regions of the layer along the edge each one cell's
     (_layer_regions_hold_cells: the cell under the middle pass of S2 and the one between the
     passes are there, not joined to the corners' cells), and the cells of the example at the
@@ -601,6 +604,26 @@ def test_the_sections_next_to_nu_4_of_geometries_next_to_the_example_resolved(ge
         assert _cells_of(cells) == _cells_of(twin)
         if not by:
             assert _layer_regions_hold_cells(m, k, rel, cells) == []
+
+
+@pytest.mark.parametrize("rel", [2e-5, 2.2e-5])
+def test_the_sections_next_to_nu_4_of_d_1_9e_6_refused(rel, monkeypatch):
+    """d = 1.9e-6, h = b (4 (a2^2 + a3^2) varying by 3.8e-6 of its mean, under a fifth of
+    NEAR_FAMILY_RESOLVED, over 0.11 of it) at 2e-5 and 2.2e-5 of its nu0: the cells with the labels'
+    cuts that the family's joins return (as before the bound was 0.11) have a region of the layer
+    along the edge holding no cell; the level is refused, naming one that works."""
+    from symmetric3rpr import cells as module
+
+    m = Manipulator(1.0, 1.9e-6, 1.0)
+    k = _cell_curves.edge_level(m, 1e-4) * (1.0 + rel)
+    with pytest.raises(ValueError, match="too close to the degenerate section"):
+        section_cells(m, k, by_labels=True)
+    _check_or_refused(m, section_cells, k, _section_joint, "nu")
+    edge = _cell_curves.edge_level(m, 1e-4)
+    monkeypatch.setattr(module, "_edge_window", lambda m, k: (edge, True))
+    cells = section_cells(m, k, by_labels=True)
+    assert check_cell_structure(cells) == []
+    assert _layer_regions_hold_cells(m, k, rel, cells, True) != []
 
 
 # next to the family, 4 (a2^2 + a3^2) varying by at most NEAR_FAMILY_CLOSE (2.5e-8) of its mean: 2e-24,

@@ -524,10 +524,19 @@ returned."""
 NEAR_FAMILY_RESOLVED = 2e-5
 r"""Sections of a geometry next to the family :math:`d = 0`, :math:`h = \pm b` from :math:`2\times10^{-5}` of its :func:`edge_level` on are resolved.
 
-Those whose :math:`4(a_2^2 + a_3^2)` varies by at most a fifth of this of its mean (e.g.
+Those whose :math:`4(a_2^2 + a_3^2)` varies by at most 0.11 of this of its mean (e.g.
 :math:`d = 10^{-12}` or :math:`10^{-6}`, :math:`h = b`; :func:`symmetric3rpr.cells.section_cells`,
 module docstring there), as ``EDGE_RESOLVED`` was for the family before (not checked closer);
-those whose variation is at most ``NEAR_FAMILY_CLOSE`` from ``EDGE_RESOLVED`` on."""
+those whose variation is at most ``NEAR_FAMILY_CLOSE`` from ``EDGE_RESOLVED`` on. 0.11 (it was a
+fifth): with the labels' cuts, the cells of :math:`d = 1.9\times10^{-6}` (variation
+:math:`3.8\times10^{-6}`) at :math:`2\times10^{-5}` and :math:`2.2\times10^{-5}` came back
+with a region of the layer along the edge (count 2, label 1, :math:`3\times10^{-8}b^4`)
+holding no cell, as at every :math:`\varepsilon` of about five times the variation tried
+(:math:`d = 10^{-7}` at :math:`10^{-6}`, :math:`10^{-6}` at :math:`10^{-5}`, :math:`3\times10^{-6}`
+at :math:`3\times10^{-5}`, :math:`5\times10^{-6}` at :math:`5\times10^{-5}`), not at nine
+times or more (:math:`d = 1.1\times10^{-6}`, :math:`1.05\times10^{-6}`, :math:`10^{-6}` at :math:`\pm2\times10^{-5}`,
+:math:`2.2\times10^{-5}`: tests/test_cells.py); such a geometry is refused within
+:math:`10^{-4}` of its :math:`\nu_0` (2026-12-21)."""
 
 NEAR_FAMILY_CLOSE = EDGE_RESOLVED / 20.0
 r"""Sections of a geometry whose :math:`4(a_2^2 + a_3^2)` varies by at most this of its mean are resolved as the family's, from ``EDGE_RESOLVED`` on.

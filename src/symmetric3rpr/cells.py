@@ -200,7 +200,7 @@ Four ranges:
   the :math:`\rho_1^2` of the pose itself, not :math:`(k - 4(\delta_2 + \delta_3))/3`, which
   loses its digits next to the edge (and found crossings of the two passes next to the
   corners, :math:`2b\varepsilon^2\sqrt{\rho_i^2}` apart, from about :math:`3\times10^{-6}` down).
-  Also for the geometries whose :math:`4(a_2^2 + a_3^2)` varies by at most a fifth of
+  Also for the geometries whose :math:`4(a_2^2 + a_3^2)` varies by at most 0.11 of
   ``NEAR_FAMILY_RESOLVED`` (:math:`2\times10^{-5}`) of its mean (e.g. :math:`d = 10^{-12}` or
   :math:`10^{-6}`, :math:`h = b`), from ``NEAR_FAMILY_RESOLVED`` on, which may be refused at the
   lower end (:math:`d = 10^{-6}` at :math:`2\times10^{-5}`); those whose variation is at most
@@ -242,7 +242,7 @@ Four ranges:
   structure's checks (8 cells for 9 at :math:`1.7\times10^{-8}`, without the labels' cuts).
   The cells between that half and the edge are too large to drop (at :math:`10^{-12}`, about
   :math:`2.5\times10^{-18}b^4`, above ``RESOLUTION``). The sections of a geometry whose
-  :math:`4(a_2^2 + a_3^2)` varies by more than a fifth of ``NEAR_FAMILY_RESOLVED``, at most
+  :math:`4(a_2^2 + a_3^2)` varies by more than 0.11 of ``NEAR_FAMILY_RESOLVED``, at most
   :math:`10^{-4}`, of its mean :math:`\nu_0` are refused within :math:`10^{-4}` of :math:`\nu_0`,
   as before (not checked there), and those next to the family below ``NEAR_FAMILY_RESOLVED``
   (but for those within ``NEAR_FAMILY_CLOSE`` of it: below ``EDGE_RESOLVED``);
@@ -1197,13 +1197,13 @@ def _edge_window(m, k):
     r"""``(nu0, fine)`` where the section ``k`` is next to the edge level and not taken as it, else None.
 
     ``fine``: the family :math:`d = 0`, :math:`h = \pm b` and the geometries whose
-    :math:`4(a_2^2 + a_3^2)` varies by at most a fifth of ``NEAR_FAMILY_RESOLVED`` of its mean
+    :math:`4(a_2^2 + a_3^2)` varies by at most 0.11 of ``NEAR_FAMILY_RESOLVED`` (:math:`2.2\times10^{-6}`; a fifth before, which returned wrong cells: its docstring) of its mean
     :math:`\nu_0` (:func:`edge_level`), within ``EDGE_WINDOW`` of it (but for ``NEAR_EDGE`` of
     the family's): :func:`_next_to_the_edge_level`. Not ``fine``: a geometry whose
     :math:`4(a_2^2 + a_3^2)` varies by at most :math:`10^{-4}` (but more than that), within
     :math:`10^{-4}` of its :math:`\nu_0`: refused, as before (not checked there).
     """
-    edge = edge_level(m, 0.2 * NEAR_FAMILY_RESOLVED)
+    edge = edge_level(m, 0.11 * NEAR_FAMILY_RESOLVED)
     if edge is not None:
         near = edge_level(m) is not None and near_edge_level(edge, k)
         return (edge, True) if abs(k - edge) < EDGE_WINDOW * edge * (1.0 - 1e-9) and not near else None
