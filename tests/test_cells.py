@@ -565,26 +565,32 @@ def test_the_example_section_nu_4(example):
             assert len(mirror) == 1
 
 
-@pytest.mark.parametrize("geometry", [(1.0, 1e-12, 1.0), (1.0, 1e-6, 1.0)])
+@pytest.mark.parametrize("geometry", [(1.0, 1e-7, 1.0), (1.0, 1e-6, 1.0)])
 @pytest.mark.parametrize("rel", [1e-5, -1e-5])
 def test_the_sections_next_to_nu_4_of_geometries_next_to_the_example_are_refused(geometry, rel):
     """Next to d = 0, h = b, S2 nearly runs along the edge next to nu = 4: once 7 cells came back,
     the cell under S2 joined to the two cells of no solution at the corners (the example at
     these levels has nine, tests above). Below NEAR_FAMILY_RESOLVED (2e-5) of the mean of
-    4 (a2^2 + a3^2) they are refused, naming a level that works (checked by _check_or_refused)."""
+    4 (a2^2 + a3^2) they are refused, naming a level that works (checked by _check_or_refused),
+    where that varies by more than NEAR_FAMILY_CLOSE (2.5e-8) of its mean (here 2e-7, 2e-6: with
+    the family's joins d = 1e-6 at 1e-5 came back with a region of the layer holding no cell)."""
     m = Manipulator(*geometry)
     assert abs(rel) < _cell_curves.NEAR_FAMILY_RESOLVED
+    assert _cell_curves.edge_level(m, _cell_curves.NEAR_FAMILY_CLOSE) is None
     for by in (True, False):
         with pytest.raises(ValueError, match="too close to the degenerate section"):
             section_cells(m, 4.0 * (1.0 + rel), by_labels=by)
     _check_or_refused(m, section_cells, 4.0 * (1.0 + rel), _section_joint, "nu")
 
 
-@pytest.mark.parametrize("geometry", [(1.0, 1e-12, 1.0), (1.0, 1e-6, 1.0)])
-@pytest.mark.parametrize("rel", [5e-5, -5e-5, 3e-5, -3e-5])
+@pytest.mark.parametrize(
+    "geometry, rel",
+    [(g, rel) for g in [(1.0, 1e-12, 1.0), (1.0, 1e-6, 1.0)] for rel in (5e-5, -5e-5, 3e-5, -3e-5)]
+    + [((1.0, d, 1.0), rel) for d in (1e-6, 1.05e-6) for rel in (2e-5, 2.2e-5, -2e-5)],
+)
 def test_the_sections_next_to_nu_4_of_geometries_next_to_the_example_resolved(geometry, rel):
     """Issue 22: from NEAR_FAMILY_RESOLVED (2e-5) of their nu0 on, the geometries next to the
-    family (their 4 (a2^2 + a3^2) within a fifth of that of its mean) are resolved as the example:
+    family (their 4 (a2^2 + a3^2) within 0.11 of that of its mean) are resolved as the example:
     every check of the harness, the regions of the layer along the edge each one cell's
     (_layer_regions_hold_cells: the cell under the middle pass of S2 and the one between the
     passes are there, not joined to the corners' cells), and the cells of the example at the
@@ -598,6 +604,90 @@ def test_the_sections_next_to_nu_4_of_geometries_next_to_the_example_resolved(ge
         assert _cells_of(cells) == _cells_of(twin)
         if not by:
             assert _layer_regions_hold_cells(m, k, rel, cells) == []
+
+
+@pytest.mark.parametrize("rel", [2e-5, 2.2e-5])
+def test_the_sections_next_to_nu_4_of_d_1_9e_6_refused(rel, monkeypatch):
+    """d = 1.9e-6, h = b (4 (a2^2 + a3^2) varying by 3.8e-6 of its mean, under a fifth of
+    NEAR_FAMILY_RESOLVED, over 0.11 of it) at 2e-5 and 2.2e-5 of its nu0: the cells with the labels'
+    cuts that the family's joins return (as before the bound was 0.11) have a region of the layer
+    along the edge holding no cell; the level is refused, naming one that works."""
+    from symmetric3rpr import cells as module
+
+    m = Manipulator(1.0, 1.9e-6, 1.0)
+    k = _cell_curves.edge_level(m, 1e-4) * (1.0 + rel)
+    with pytest.raises(ValueError, match="too close to the degenerate section"):
+        section_cells(m, k, by_labels=True)
+    _check_or_refused(m, section_cells, k, _section_joint, "nu")
+    edge = _cell_curves.edge_level(m, 1e-4)
+    monkeypatch.setattr(module, "_edge_window", lambda m, k: (edge, True))
+    cells = section_cells(m, k, by_labels=True)
+    assert check_cell_structure(cells) == []
+    assert _layer_regions_hold_cells(m, k, rel, cells, True) != []
+
+
+# next to the family, 4 (a2^2 + a3^2) varying by at most NEAR_FAMILY_CLOSE (2.5e-8) of its mean: 2e-24,
+# 2e-18, 2e-8 (the bound), 2e-8 (h varied), 2e-8 (scaled), 2e-8 (mirrored)
+_CLOSE_TO_THE_FAMILY = [
+    (1.0, 1e-12, 1.0),
+    (1.0, 1e-9, 1.0),
+    (1.0, 1e-8, 1.0),
+    (1.0, 0.0, 1.0 + 1e-8),
+    (2.0, 2e-8, 2.0),
+    (0.3, -3e-9, -0.3),
+]
+
+
+@pytest.mark.parametrize(
+    "geometry, rel",
+    [(g, rel) for g in _CLOSE_TO_THE_FAMILY[:3] for rel in (1e-5, -3e-6, 1e-6, -1e-6, 5e-7, -5e-7)]
+    + [(g, rel) for g in _CLOSE_TO_THE_FAMILY[3:] for rel in (-1e-5, 2e-6, 5e-7, -5e-7)],
+)
+def test_the_sections_next_to_nu_4_close_to_the_family_resolved(geometry, rel):
+    """Issue 22: the geometries whose 4 (a2^2 + a3^2) varies by at most NEAR_FAMILY_CLOSE (2.5e-8)
+    of its mean are resolved as the family from EDGE_RESOLVED (5e-7) of their nu0 on (refused
+    below NEAR_FAMILY_RESOLVED, 2e-5, before): every check of the harness (the raster included),
+    the regions of the layer along the edge each one cell's (_layer_regions_hold_cells, with and
+    without the labels' cuts), the cells of the family (d = 0, h = +-b, same b) at the same level
+    (counts, labels) and the geometry's own at 1e-3 on the same side (counts, labels, how many
+    neighbours and whether on the boundary: the ordinary tolerances resolve those)."""
+    m = Manipulator(*geometry)
+    edge = _cell_curves.edge_level(m, _cell_curves.NEAR_FAMILY_CLOSE)
+    assert edge is not None and _cell_curves.edge_level(m) is None
+    k = edge * (1.0 + rel)
+    family = Manipulator(m.b, 0.0, np.copysign(m.b, m.h))
+
+    def shape(cs):
+        return sorted(
+            (c.count, c.labels, sum(j is not None for j, _ in c.neighbours), c.neighbours[-1][0] is None)
+            for c in cs
+        )
+
+    for by in (True, False):
+        _check_level(m, section_cells, k, _section_joint, by)
+        cells = section_cells(m, k, by_labels=by)
+        assert len(cells) == (13 if by and rel > 0 else 9)
+        assert _cells_of(cells) == _cells_of(section_cells(family, 4.0 * m.b**2 * (1.0 + rel), by_labels=by))
+        assert shape(cells) == shape(section_cells(m, edge * (1.0 + np.sign(rel) * 1e-3), by_labels=by))
+        assert _layer_regions_hold_cells(m, k, rel, cells, by) == []
+
+
+@pytest.mark.parametrize("rel, by", [(1e-6, False), (-1e-6, False), (5e-7, False), (1e-6, True)])
+def test_the_layer_check_finds_wrong_joins_close_to_the_family(rel, by):
+    """The wrong joins of test_the_layer_check_finds_wrong_joins_next_to_nu_4 on d = 1e-9, h = b
+    (close to the family, resolved with the right ones): they return cells passing the structure's
+    checks, and the layer check finds them."""
+    from symmetric3rpr import cells as module
+
+    m = Manipulator(1.0, 1e-9, 1.0)
+    eps = abs(rel)
+    k = _cell_curves.edge_level(m, _cell_curves.NEAR_FAMILY_CLOSE) * (1.0 + rel)
+    q = eps**1.5 / (8.0 if by else 32.0)
+    join = (q * k, q, 1e-2 * eps * eps if by else 1e-2 * q)
+    cells = module._resolved_or_none(lambda x: module._section_cells_at(m, x, by, join=join), k, by)
+    assert cells is not None
+    assert (check_cell_structure(cells) if by else _count_structure(cells)) == []
+    assert _layer_regions_hold_cells(m, k, rel, cells, by) != []
 
 
 # the family d = 0, h = +-b (the example, scaled, mirrored), whose section nu0 = 4 b^2 has half of
