@@ -627,6 +627,9 @@ def test_characteristic_discriminant_docstring_figure():
 
 # ------------------------------------------------------------- a change of unit changes no verdict
 UNITS = (1e-4, 1e4)  # the manipulator (kb, kd, kh) and its poses (psi, kr, kg): lengths times k
+# powers of two, so that scaling rounds nothing (with 1e-4 and 1e4 a thorough run of the start_with_label
+# test differed by 1.4e-13, relative, at its @example: the inputs' rounding)
+EXACT_UNITS = (2.0**-13, 2.0**13)
 
 
 def scaled(m, k):
@@ -720,9 +723,10 @@ def test_section_label_counts_do_not_change_with_the_unit(m, pose, factor):
 
 
 @given(geometries(), st.sampled_from([-1, 1]), st.sampled_from([0, 1, 2, 3]), st.floats(0.0, 20.0))
+@example(Manipulator(3.0, 3.0, 0.0546875), -1, 0, 0.0)
 def test_start_with_label_scales_with_the_manipulator(m, aspect, label, level):
     """start_with_label of (kb, kd, kh) at the level k^2 nu is (psi, kr, kg) of that of (b, d, h) at nu,
-    for k = 1e-4 and 1e4, nu from 0 (the least g, 0.3 max(b, |d|, |h|), is taken) to 20
+    for k = 2^-13 and 2^13, nu from 0 (the least g, 0.3 max(b, |d|, |h|), is taken) to 20
     length_scale(m)^2. To rounding: a few units of eps times the lengths (r, and the terms of
     g^2 = (nu - 4(delta2 + delta3))/12 - r^2 over 2 g >= 0.6 max(b, |d|, |h|))."""
     scale, size = am.length_scale(m), max(m.b, abs(m.d), abs(m.h))
@@ -730,7 +734,7 @@ def test_start_with_label_scales_with_the_manipulator(m, aspect, label, level):
     pose = am.start_with_label(m, aspect, label, nu)
     lengths = scale + abs(pose[1]) + abs(pose[2])
     tol = 64 * np.finfo(float).eps * lengths * (1.0 + lengths / size)
-    for k in UNITS:
+    for k in EXACT_UNITS:
         there = am.start_with_label(scaled(m, k), aspect, label, nu * k * k) / [1.0, k, k]
         np.testing.assert_allclose(there[0], pose[0], rtol=0, atol=tol / scale)
         np.testing.assert_allclose(there[1:], pose[1:], rtol=0, atol=tol)
