@@ -331,10 +331,8 @@ def _precise_cross(half_a, half_b, eps, cross):
         eps = mpmath.mpf(float(eps))
 
         def at_distance(func, s0, s):  # the point of func at the distance eps from the vertex
-            lo, hi = (
-                mpmath.mpf(float(s0)),
-                mpmath.mpf(float(s0)) + 2 * (mpmath.mpf(float(s)) - mpmath.mpf(float(s0))),
-            )
+            lo = mpmath.mpf(float(s0))
+            hi = lo + 2 * (mpmath.mpf(float(s)) - lo)
             for _ in range(60):  # bisection on the distance, which grows from the vertex
                 mid = (lo + hi) / 2
                 p = func.precise(mid)

@@ -386,7 +386,7 @@ def _slice_functions(m, c):
         co, si = mpmath.cos(psi), mpmath.sin(psi)
         return b * co, d * co + h * si, co, si
 
-    def s1_precise(psi):  # s1 in mpmath (the digits of the caller's context)
+    def s1_precise(psi):  # s1 in mpmath (the caller's digits), r_Gamma of equation (11) written out
         a2, a3, co, si = offsets(mpmath.mpf(psi))
         r = co / h * ((h * h + b * d - d * d) * co * si + (2 * d - b) * h * co * co + (b - d) * h)
         return tuple(mpmath.mpf(float(c)) + 4 * (a * a - 2 * a * r) for a in (a2, a3))
