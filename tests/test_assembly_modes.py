@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from hypothesis import assume, example, given
+from hypothesis import assume, example, given, note
 from hypothesis import strategies as st
 
 from symmetric3rpr import (
@@ -707,7 +707,11 @@ def test_classifications_do_not_change_with_the_unit(m, pose, factor):
 @given(geometries(), poses(), st.sampled_from([0.03, 0.3, 3.0, 30.0]))
 def test_section_label_counts_do_not_change_with_the_unit(m, pose, factor):
     """The counts of section_label_counts at the joint point of a pose ``factor`` singular
-    tolerances from Sigma_2 (a |g| below one is not counted) are those at k = 1 for k = 1e-4, 1e4."""
+    tolerances from Sigma_2 (a |g| below one is not counted) are those at k = 1 for k = 1e-4, 1e4
+    (which round the inputs: the verdicts are far enough from their tolerances) and for k = 2^-13,
+    2^13 (exact: every rounding is the same, so a count that changed would be an absolute
+    constant in the computation, whatever the distance to a tolerance)."""
+    note(f"geometry {(m.b, m.d, m.h)!r}, pose {tuple(map(float, pose))!r}")  # full precision
     assume(off_the_surfaces(m, pose, 1000.0))
     p = near_singular_poses(m, pose, factor)[1]
     rho_sq = m.leg_lengths_squared(*p)
@@ -716,9 +720,9 @@ def test_section_label_counts_do_not_change_with_the_unit(m, pose, factor):
     nu, delta = nu_delta_from_joint(rho_sq)
     nu = float(nu)
     here = am.section_label_counts(m, nu, delta[None])
-    for k in UNITS:
+    for k in (*UNITS, *EXACT_UNITS):
         np.testing.assert_array_equal(
-            am.section_label_counts(scaled(m, k), nu * k * k, delta[None] * k * k), here
+            am.section_label_counts(scaled(m, k), nu * k * k, delta[None] * k * k), here, err_msg=f"k = {k!r}"
         )
 
 
