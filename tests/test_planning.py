@@ -544,6 +544,9 @@ def test_plan_copies_the_callers_arrays():
 
 # ------------------------------------------------------------- a change of unit changes no plan
 UNITS = (1e-4, 1e4)  # the manipulator (kb, kd, kh), its poses (psi, kr, kg), levels k^2 nu
+# powers of two: scaling rounds nothing, so every relative rounding is the same and the plan is the
+# same to the last bit (a difference would be an absolute constant somewhere in the planner)
+EXACT_UNITS = (2.0**-13, 2.0**13)
 
 
 def scaled(m, k):
@@ -583,6 +586,17 @@ def assert_same_plan(there, here, m):
     np.testing.assert_allclose(there["waypoints"], here["waypoints"], rtol=1e-9, atol=1e-9 * square)
 
 
+def assert_exactly_the_same_plan(there, here):
+    """The same verdict, and the same plan to the last bit (for a scaling by a power of two)."""
+    assert (there == "refused") == (here == "refused"), (there, here)
+    if here == "refused":
+        return
+    assert {key: there[key] for key in ("samples", "labels", "ends", "nu")} == {
+        key: here[key] for key in ("samples", "labels", "ends", "nu")
+    }
+    np.testing.assert_array_equal(there["waypoints"], here["waypoints"])
+
+
 @fewer_examples(5)
 @given(geometries(), st.integers(0, 2**32 - 1), st.sampled_from([1e-3, 1e-5, 1e-7]))
 # a level between what the route's coarse samples need and what its fine samples need: refused
@@ -591,8 +605,9 @@ def assert_same_plan(there, here, m):
 def test_plans_and_refusals_do_not_change_with_the_unit(m, seed, below):
     """plan_path of the manipulator and the poses scaled by k = 1e-4 and 1e4 is that of k = 1 brought
     to scale (the same samples, labels, level / k^2, corners / k^2), with the default level and
-    with a level ``below`` (relative) under it: refused or not as at k = 1. ``seed = -1`` is the
-    example's pair (labels 1 and 2 from start_with_label at 6 and 9 length_scale(m)^2)."""
+    with a level ``below`` (relative) under it: refused or not as at k = 1. At k = 2^-13 and 2^13
+    (exact) the plan is the same to the last bit. ``seed = -1`` is the example's pair (labels 1 and
+    2 from start_with_label at 6 and 9 length_scale(m)^2)."""
     if seed == -1:
         scale = am.length_scale(m)
         start, goal = am.start_with_label(m, 1, 1, 6 * scale**2), am.start_with_label(m, 1, 2, 9 * scale**2)
@@ -604,18 +619,22 @@ def test_plans_and_refusals_do_not_change_with_the_unit(m, seed, below):
     here = plan_or_refusal(m, start, goal, 1.0)
     for k in UNITS:
         assert_same_plan(plan_or_refusal(m, start, goal, k), here, m)
+    for k in EXACT_UNITS:
+        assert_exactly_the_same_plan(plan_or_refusal(m, start, goal, k), here)
     if here == "refused":
         return
     nu = here["nu"] * (1 - below)
     here = plan_or_refusal(m, start, goal, 1.0, nu=nu)
     for k in UNITS:
         assert_same_plan(plan_or_refusal(m, start, goal, k, nu=nu), here, m)
+    for k in EXACT_UNITS:
+        assert_exactly_the_same_plan(plan_or_refusal(m, start, goal, k, nu=nu), here)
 
 
 def test_a_raised_level_does_not_change_with_the_unit(monkeypatch):
     """When the fine samples need more than the coarse ones promised (continue_poses raises
     LevelTooLow below a level), the planner raises the level step by step: by the same amounts
-    relative to the level at every scale (k = 1e-4, 1e4 against 1). Here the continuation refuses
+    relative to the level at every scale (k = 1e-4, 1e4 against 1; exactly at k = 2^-13, 2^13). Here the continuation refuses
     every level below 1.003 times the first it is asked (three raises at the paper's example),
     the pass at the exact level too, so the plan keeps the raised level."""
     real = planning.continue_poses
@@ -638,6 +657,13 @@ def test_a_raised_level_does_not_change_with_the_unit(monkeypatch):
         levels.append(plan["nu"])
     assert levels[0] >= 1.003 * first[0] / 1e8  # (first holds the last scale's: k^2 = 1e8)
     np.testing.assert_allclose(levels[1:], levels[0], rtol=1e-9)
+    exact = []  # at k = 2^-13 and 2^13 (exact scaling): the same level to the last bit
+    for k in EXACT_UNITS:
+        first.clear()
+        plan = plan_or_refusal(m, example_start(m), example_goal(), k)
+        assert plan != "refused"
+        exact.append(plan["nu"])
+    assert exact == [levels[0]] * len(EXACT_UNITS)
 
 
 def test_a_corner_next_to_the_start_is_kept_at_every_scale():
@@ -646,7 +672,8 @@ def test_a_corner_next_to_the_start_is_kept_at_every_scale():
     long, and rounding chooses): the route's corners at the gate and next to it are 1e-6 of C
     apart, which at the scale 1e-4 was within the 1e-12 (absolute) under which a repeated corner
     was dropped: the plan had one corner and 10 samples fewer. Corners are dropped only within
-    1e-12 of plan_scale(m)^2 and their size: the same plan at k = 1e-4, 1e-5 and 1e4 as at 1."""
+    1e-12 of plan_scale(m)^2 and their size: the same plan at k = 1e-4, 1e-5 and 1e4 as at 1, and
+    to the last bit at k = 2^-13 and 2^13."""
     m = paper_example()
     centre, middle = am.deltoid_center(m), am.arc_midpoints(m)[1][0]
     inner = centre + 0.8 * (middle - centre)  # the first gate (planning._GATES, 0.2 of the radius)
@@ -657,6 +684,8 @@ def test_a_corner_next_to_the_start_is_kept_at_every_scale():
     here = plan_or_refusal(m, start, goal, 1.0)
     for k in (1e-4, 1e-5, 1e4):
         assert_same_plan(plan_or_refusal(m, start, goal, k), here, m)
+    for k in EXACT_UNITS:
+        assert_exactly_the_same_plan(plan_or_refusal(m, start, goal, k), here)
 
 
 def _exact_ray_hit(o, u, tri):
