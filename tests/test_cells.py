@@ -1458,10 +1458,11 @@ def test_hull_area_bound_holds_a_disc(x0, y0, e, n):
     assert bound <= (disc + 2 * np.pi * radius * width + np.pi * width * width) * (1 + 1e-9)
 
 
-def _raster_agrees(m, k, cells, n=100):
+def _raster_agrees(m, k, cells, n=100, labels=False):
     """Fractions of a raster of the section's triangle in the window (pixels off its edges by more
     than 1e-6 of k, the grid shifted off the lines through the corners) that some cell holds, and
-    whose count (solution_count, independent of the cells' curves) is that cell's."""
+    whose count (solution_count, independent of the cells' curves) is that cell's; with
+    ``labels``, whose count and labels (by the direct kinematics, _pixel_keys) are that cell's."""
     to_joint = _section_joint(k)
     axis = np.linspace(-k / 4, k / 4, n + 2)[1:-1]
     X, Y = np.meshgrid(axis + 3.7e-4 * k, axis - 2.9e-4 * k)
@@ -1474,9 +1475,11 @@ def _raster_agrees(m, k, cells, n=100):
     owner = np.full(len(P), -1)
     for i, cell in enumerate(cells):
         owner[_in_cell(P, cell)] = i
-    counts = _raster_counts(m, to_joint, P)
     held = inside & (owner >= 0)
-    agree = np.array([cells[o].count for o in owner[held]]) == counts[held]
+    if labels:
+        agree = np.array([_cell_key(cells[o]) for o in owner[held]]) == _pixel_keys(m, to_joint(P[held]))
+    else:
+        agree = np.array([cells[o].count for o in owner[held]]) == _raster_counts(m, to_joint, P)[held]
     return float(np.mean(owner[inside] >= 0)), float(np.mean(agree))
 
 
@@ -1521,6 +1524,58 @@ def test_sections_of_thin_triangles(h, d, u, at_least):
         return
     held, agree = _raster_agrees(m, k, cells)
     assert held > 0.995 and agree > 0.995, (held, agree)
+
+
+def _refines(fine, coarse):
+    """The largest difference, over the bounded cells of ``coarse`` (the cells without the labels'
+    cuts, inside both windows), between the cell's area and that of the cells of ``fine`` (with
+    the labels' cuts) whose positions lie in it, of the larger total; each of those of its count."""
+    inside = np.zeros(len(coarse))
+    for cell in fine:
+        owners = [j for j, o in enumerate(coarse) if _in_cell(cell.position[None], o)[0]]
+        assert len(owners) <= 1
+        if owners:
+            assert coarse[owners[0]].count == cell.count
+            inside[owners[0]] += cell.area
+    total = max(sum(c.area for c in coarse), sum(c.area for c in fine))  # the larger window's
+    return max((abs(inside[j] - c.area) / total for j, c in enumerate(coarse) if c.bounded), default=0.0)
+
+
+@pytest.mark.parametrize(
+    "geometry, factor",
+    [
+        # wrong on main until session 12 with the labels' cuts (0-cells joined through the points
+        # where S2 touches a line, missed): the areas of the cells without the cuts off by 14 %,
+        # 21 % and 11 % of the total
+        ((2.3943513636620226, -1.036153265061153, 0.006625859199442003), 6.9785418037115035),
+        ((2.3943513636620226, -1.036153265061153, 0.006625859199442003), 9.035992779163966),
+        ((0.9881478866661364, 0.3929959882372027, 0.00350583050890696), 15.750793865088111),
+        # refused until session 12: with the labels' cuts, without them, both
+        ((2.98785076527286, 2.652302474889395, 0.00554093433062158), 2.3947806769646283),
+        ((1.5587562683782807, 3.4615905257535395, 0.005633999382442333), 2.0884264778743487),
+        ((1.0082460191929936, 2.377370372095342, -0.0028310971660853467), 3.023679760001136),
+        ((2.9701923987410894, -1.1004934614686068, 0.006599613064970465), 1.1806466195394811),
+    ],
+)
+def test_sections_of_thin_triangles_touch_their_lines(geometry, factor):
+    """Sections of thin triangles (|h| from 3e-3 to 7e-3, bench_cells' random geometries, levels
+    1.2 to 16 times the lowest nu): the triangle is 1e-5 to 1e-4 across, C about 1e3. With the
+    labels' cuts the window was the box around the whole of C clipped by the triangle's lines,
+    whose corners carried that box's rounding (1e-13), more than S2's distance from the lines it
+    touches, so that the touching points were missed and cells on either side joined. Without
+    them AT_CUSP was of the size of C (1e-6, a tenth of the triangle), and the meets of C with the
+    lines, three in one sample of 720 a period, were not all found. Now: the cells with and without
+    the labels' cuts hold a raster of counts (and labels) as the harness's, and those with the
+    cuts divide each bounded cell without them (the areas within 1e-8 of the total: each list's
+    areas add up to within 1e-9 of its window's, and the cells of S2 split at more vertices differ
+    by up to 4e-9 here; the joined cells were off by 0.1 to 0.2)."""
+    m = Manipulator(*geometry)
+    k = float(lowest_nu(m)) * factor
+    both = {by: section_cells(m, k, by) for by in (True, False)}
+    for by, cells in both.items():
+        held, agree = _raster_agrees(m, k, cells, n=120, labels=by)
+        assert held > 0.995 and agree > 0.995, (by, held, agree)
+    assert _refines(both[True], both[False]) < 1e-8
 
 
 # ------------------------------------------------------------------ exact vertices of a section
@@ -1689,3 +1744,109 @@ def test_levels_hold_at_both_ends(geometry):
     cells = section_cells(m, k)
     assert cells and check_cell_structure(cells) == []
     _check_cells(m, cells, _section_joint(k), raster=48)
+
+
+def _pixel_keys(m, joints):
+    """The count and the labels of aspect +1 (by the direct kinematics) at joint points (n, 3),
+    as one integer each: 16 times the count plus a bit per label (0-3, assembly_mode_label)."""
+    sols = m.direct_kinematics(joints)  # (n, 6, 3), NaN rows for the missing solutions
+    real = ~np.isnan(sols[..., 0])
+    keys = 16 * np.sum(real, axis=1).astype(np.int64)
+    point, _ = np.nonzero(real)
+    flat = sols[real]
+    if len(flat):
+        plus = np.atleast_1d(m.aspect(*flat.T)) > 0
+        bits = 2 ** np.atleast_1d(assembly_mode_label(m, *flat.T)).astype(np.int64)
+        seen = np.zeros((len(joints), 4), dtype=bool)  # the label sets, each label once
+        seen[point[plus], np.log2(bits[plus]).astype(int)] = True
+        keys += seen @ (2 ** np.arange(4))
+    return keys
+
+
+def _cell_key(cell):
+    return 16 * cell.count + sum(2**label for label in set(cell.labels))
+
+
+def _local_raster_holds_cells(m, c, cells, corner, side, n=60):
+    """A raster of the box from ``corner`` (2,) of ``side`` in the slice rho1^2 = c, with
+    the count and the labels of each pixel by the direct kinematics: every pixel is in a cell;
+    a pixel whose cell has another count or labels lies within a pixel of the cells' boundary
+    (the boundary is a polyline along the curves); and every region of the raster of more than
+    a few pixels (equal keys at the pixels and at 15 points between neighbours) has most of its
+    pixels in one cell, of its key. Returns the number of distinct cells so found."""
+    axis = (np.arange(n) + 0.5) * side / n
+    X, Y = np.meshgrid(corner[0] + axis, corner[1] + axis)
+    P = np.stack([X.ravel(), Y.ravel()], -1)
+    keys = _pixel_keys(m, _slice_joint(c)(P))
+    owner = np.full(len(P), -1)
+    for i, cell in enumerate(cells):
+        mine = _in_cell(P, cell)
+        assert not np.any(mine & (owner >= 0))
+        owner[mine] = i
+    assert np.all(owner >= 0)
+    wrong = np.array([_cell_key(cells[o]) for o in owner]) != keys
+    rings = [r for cell in cells for r in cell.boundary]
+    pixel = side / n
+    for p in P[wrong]:
+        gaps = []
+        for r in rings:
+            a, d = r, np.roll(r, -1, axis=0) - r
+            t = np.clip(np.sum((p - a) * d, axis=1) / np.maximum(np.sum(d * d, axis=1), 1e-300), 0.0, 1.0)
+            gaps.append(np.min(np.hypot(*(a + t[:, None] * d - p).T)))
+        assert min(gaps) < pixel
+    grid = keys.reshape(X.shape)
+    links = []
+    for axis_ in (1, 0):
+        a, b = [slice(None)] * 2, [slice(None)] * 2
+        a[axis_], b[axis_] = slice(None, -1), slice(1, None)
+        ax, bx, ay, by = X[tuple(a)], X[tuple(b)], Y[tuple(a)], Y[tuple(b)]
+        px = ax[..., None] + _LINK_POINTS * (bx - ax)[..., None]
+        py = ay[..., None] + _LINK_POINTS * (by - ay)[..., None]
+        between = _pixel_keys(m, _slice_joint(c)(np.stack([px.ravel(), py.ravel()], -1))).reshape(px.shape)
+        here = grid[tuple(a)]
+        links.append((here == grid[tuple(b)]) & np.all(between == here[..., None], axis=-1))
+    regions = _components_of(grid, links).ravel()
+    found = set()
+    for k in range(regions.max() + 1):
+        pix = regions == k
+        if pix.sum() < 12:
+            continue
+        owners, freq = np.unique(owner[pix], return_counts=True)
+        main = int(owners[np.argmax(freq)])
+        assert freq.max() >= 0.9 * pix.sum()
+        assert _cell_key(cells[main]) == keys[pix][0]
+        found.add(main)
+    return len(found)
+
+
+@pytest.mark.parametrize(
+    "geometry, beta",
+    [
+        ((2.2671134223918457, -1.2786430231170776, -0.0064009047336908865), 7.741143931594176e-05),
+        ((1.0903460223337154, -2.490314457192565, 0.007265943970031399), 2.636707349272607e-05),
+    ],
+)
+def test_tiny_slices_of_thin_triangles_with_the_labels_cuts(geometry, beta):
+    """The two levels refused in session 11 (bench_cells.refusals_other_seeds, seeds 2 and 3):
+    1.01 beta_1 of thin triangles, slices of 8e-5 and 3e-5 whose curves S1, S2 are 20-30 across
+    while the whole of C (drawn with the labels' cuts) is 1e4. Two arc ends of S1 lie 3.5e-7
+    and 8.2e-6 from a cusp (5e-6 from the corner), 1e-8 and 3e-7 of the slice's curves:
+    AT_CUSP of the size of C (1e-5) put both at the cusp, closing the gap of S1 between them,
+    and the cells failed their checks. Now AT_CUSP is of the slice's curves (_slice_reach)
+    with the labels' cuts too. The cells pass the harness's checks, and rasters of counts and
+    labels at the corner (3e-3) and about the cusp (3e-5 to 3e-7), where their structure lies,
+    1e-7 to 1e-11 of the drawing. Those of 1.005 and 1.03 beta_1 fail the rasters about the cusp
+    (the check sees a level's structure there)."""
+    m = Manipulator(*geometry)
+    assert m.bifurcation_values()[0] == pytest.approx(beta, rel=1e-12)
+    level = beta * 1.01
+    for by in (True, False):
+        _check_level(m, slice_cells, level, _slice_joint, by, raster=120)
+    psi = np.asarray(cusp_angles(m), dtype=float)
+    cusps = level + 4.0 * m.deltas(psi, critical_r(m, psi))
+    cusp = cusps[np.argmin(np.hypot(*cusps.T))]
+    assert np.all(cusp > 0) and np.hypot(*cusp) < 1e-5
+    cells = slice_cells(m, level)
+    assert _local_raster_holds_cells(m, level, cells, np.zeros(2), 3e-3) >= 4
+    for side in (3e-5, 3e-6, 3e-7):
+        assert _local_raster_holds_cells(m, level, cells, np.maximum(cusp - side / 2, 0.0), side) >= 2

@@ -360,11 +360,28 @@ def _slice_reach(m, c):
     :math:`0 \le \rho_i^2 = 4((a_i - r)^2 + g^2) \le 4(a + \sqrt c/2)^2 + c` with
     :math:`a = \max(b, \sqrt{d^2 + h^2}) \ge |a_i|` (equations (4)-(6)): the diagonal of that
     square. The rest of :math:`C` can be far larger (about :math:`1/h^2` in a thin triangle,
-    where a small slice is :math:`10^{-8}` of it): without it (``whole_c`` False) the distances
-    at the cusps are relative to this where it is smaller than :math:`C`.
+    where a small slice is :math:`10^{-8}` of it): the distances at the cusps are relative to
+    this where it is smaller than :math:`C`, also where the rest of :math:`C` is drawn (the
+    labels' cuts). The cells that a move at a cusp changes lie among the slice's own curves,
+    whatever the size of the drawing: relative to :math:`C` (:math:`10^4` in a thin triangle
+    whose slice's curves are 20 across) two arc ends 3.5e-7 and 8.2e-6 from a cusp were both
+    put at it, which closed the gap of :math:`S_1` between them (session 11's last refusals,
+    tests/test_cells.py::test_tiny_slices_of_thin_triangles_with_the_labels_cuts).
     """
     side = 4.0 * (max(m.b, float(np.hypot(m.d, m.h))) + np.sqrt(c) / 2.0) ** 2 + c
     return float(np.sqrt(2.0) * side)
+
+
+def _section_reach(k):
+    r"""The size of the drawing of :math:`S_1` and :math:`S_2` in the section :math:`\nu = k`: at most the triangle's.
+
+    Both are images of real poses, in the triangle :math:`\rho_i^2 \ge 0` of corners
+    :math:`(0, k/4)`, :math:`(k/4, 0)`, :math:`(-k/4, -k/4)`, whose longest side is
+    :math:`\sqrt 5\,k/4`. :math:`C` does not depend on the level: in a thin triangle it is
+    about :math:`1/h^2` across, and a section with poses can be :math:`10^{-8}` of it (as
+    :func:`_slice_reach` for slices).
+    """
+    return float(np.sqrt(5.0) * k / 4.0)
 
 
 def _slice_functions(m, c):
@@ -417,8 +434,8 @@ def _excess_size(m, rho1_sq_at):
 def slice_curves(m, c, whole_c, at_cusp=None):
     r"""The branches of :math:`S_1` and :math:`S_2` in the slice :math:`\rho_1^2 = c`, and their vertices.
 
-    ``at_cusp``: the distance (of the size of :math:`C`, or of the drawing where smaller without
-    ``whole_c``, :func:`_slice_reach`) within which an arc end is put at its cusp
+    ``at_cusp``: the distance (of the size of :math:`C`, or of the slice's curves where smaller,
+    :func:`_slice_reach`) within which an arc end is put at its cusp
     (:func:`_ends_at_cusps`; ``AT_CUSP`` if None).
 
     Returns
@@ -428,7 +445,7 @@ def slice_curves(m, c, whole_c, at_cusp=None):
     """
     s1, s2, excess = _slice_functions(m, c)
     size = _excess_size(m, lambda psi: c)
-    reach = None if whole_c else _slice_reach(m, c)  # with the whole of C, the drawing is C's
+    reach = _slice_reach(m, c)  # the scale of S1 and S2, also with the whole of C drawn
     shut = []
     for _ in range(2):  # again with the gaps closed whose both ends went onto their cusp
         branches, meets, touches, closed = _s1_branches(m, s1, excess, whole_c, shut, size, reach)
@@ -755,9 +772,12 @@ def section_curves(m, k, whole_c, precise=False):
         delta = np.abs(s1(psi))
         return (abs(k) + 4.0 * (delta[..., 0] + delta[..., 1])) / 3.0
 
-    branches, meets, touches, _ = _s1_branches(m, s1, excess, whole_c, None, _excess_size(m, rho1_size))
+    reach = _section_reach(k)  # the scale of S1 and S2, also with the whole of C drawn
+    branches, meets, touches, _ = _s1_branches(
+        m, s1, excess, whole_c, None, _excess_size(m, rho1_size), reach
+    )
     branches, meets = _exact_ends(branches, meets, excess, touches)
-    branches, meets = _ends_at_cusps(m, branches, meets, touches, s1)
+    branches, meets = _ends_at_cusps(m, branches, meets, touches, s1, None, reach)
     branches = branches + s2
     return branches, _section_vertices(m, k, branches, meets, poses, locate, precise)
 
@@ -845,21 +865,21 @@ def _ends_at_cusps(m, branches, meets, touches, func, at_cusp=None, reach=None):
     to :math:`c - \beta_i`), the arc end is at :math:`y = \mu`, the crossing at
     :math:`y = -\mu/2` of :math:`\Gamma`: the three points lie within :math:`O(\mu^2)` of one
     another, and the cell between them is :math:`O(\mu^3)` wide, of area :math:`O(\mu^5)`. Where
-    the arc end is within ``AT_CUSP`` of the size of :math:`C` (or of the drawing, ``reach``,
-    where that is smaller) from the cusp, that cell is below rounding in the normal form (width
-    under about :math:`10^{-13}`, area under :math:`10^{-22}` of the drawing). Measured, as an
-    upper bound of everything the move changes (:func:`moved_end_regions` with ``beyond=0``):
-    under ``RESOLUTION`` of the cells' total (at most 1.0e-19) on 167 levels of bench_cells'
-    harness near every bifurcation value, thin triangles included, and
+    the arc end is within ``AT_CUSP`` of the size of :math:`C` (or of the slice's curves,
+    ``reach``, where that is smaller) from the cusp, that cell is below rounding in the normal
+    form (width under about :math:`10^{-13}`, area under :math:`10^{-22}` of the drawing).
+    Measured, as an upper bound of everything the move changes (:func:`moved_end_regions` with
+    ``beyond=0``): under ``RESOLUTION`` of the cells' total (at most 3.4e-24) on 163 levels of
+    bench_cells' harness near every bifurcation value, thin triangles included, and
     tests/test_cells.py::test_arc_ends_put_at_their_cusp_leave_out_less_than_resolution
-    (relative to :math:`C` alone, without the labels' cuts, thin triangles gave up to
-    :math:`8.5\times10^{-16}`). The arc end is put at the cusp, and the crossing next to it is dropped
+    (relative to :math:`C` alone, thin triangles gave up to :math:`8.5\times10^{-16}` without
+    the labels' cuts, and with them closed gaps of :math:`S_1`, :func:`_slice_reach`). The arc end is put at the cusp, and the crossing next to it is dropped
     (:func:`_simple_root_on_s2`), which leaves the cells of :math:`c = \beta_i` itself, the
     cusp on :math:`S_2` and the end of its arc, without the cell that has shrunk to it. The
     pose on :math:`S_2` keeps the angle of the arc end (within :math:`O(\mu^2)` of the cusp's
     point, where the pose at the cusp's angle is :math:`O(\mu)` away).
 
-    ``reach``: the size of the drawing where smaller than :math:`C`'s (:func:`_slice_reach`).
+    ``reach``: the size of the slice's curves where smaller than :math:`C`'s (:func:`_slice_reach`).
     ``at_cusp`` instead of ``AT_CUSP`` where given (``SMALL_CELL_AT_CUSP``, tried by
     :func:`symmetric3rpr.cells.slice_cells` where the cell is below resolution but the arc end
     farther, as in thin triangles).
@@ -922,7 +942,7 @@ def moved_end_regions(m, c, whole_c, at_cusp, beyond=None):
         (:func:`_both_ends_at_cusps`: loops of :math:`S_2` dropped as well, not bounded here).
     """
     s1, s2, excess = _slice_functions(m, c)
-    reach = None if whole_c else _slice_reach(m, c)
+    reach = _slice_reach(m, c)
     branches, meets, touches, _ = _s1_branches(
         m, s1, excess, whole_c, [], _excess_size(m, lambda psi: c), reach
     )
@@ -1505,12 +1525,16 @@ def _segment(p, q):
     return func
 
 
-def _near_zero_extrema(dist, f, s, step, big, change):
+def _near_zero_extrema(dist, f, s, period, big, change):
     """The zeros that :func:`_line_meets` finds at local minima of ``|f|`` without a sign change.
 
-    An extremum within rounding of 0 is a tangency (one zero); one past 0 is a pair of zeros
-    between two samples (each bisected). Returns the lists of zeros and of their lines.
+    ``s``: the samples (increasing, over ``period``). The extremum is searched between the
+    sample's neighbours, where the sign is the sample's. One within rounding of 0 is a tangency
+    (one zero); one past 0 is a pair of zeros, each bisected between the extremum and a
+    neighbour. Returns the lists of zeros and of their lines.
     """
+    before = np.concatenate([[s[-1] - period], s[:-1]])  # each sample's neighbours
+    after = np.concatenate([s[1:], [s[0] + period]])
     zeros, lines = [], []
     size_f = np.abs(f)
     is_min = (size_f <= np.roll(size_f, 1, axis=1)) & (size_f <= np.roll(size_f, -1, axis=1))
@@ -1518,7 +1542,8 @@ def _near_zero_extrema(dist, f, s, step, big, change):
     jm, im = np.nonzero(is_min)
     if jm.size:
         sign = np.where(f[jm, im] > 0, 1.0, -1.0)
-        lo, hi = s[im] - step, s[im] + step
+        left, right = before[im], after[im]
+        lo, hi = left, right
         frac = np.linspace(0.0, 1.0, _EXTREMUM_GRID + 2)
         rows, line_of = np.arange(jm.size), np.repeat(jm, frac.size)
         for _ in range(5):  # a grid search on sign * distance (to 3e-8 of the step), one call a round
@@ -1533,12 +1558,10 @@ def _near_zero_extrema(dist, f, s, step, big, change):
         lines.append(jm[touch])
         past = ~touch & (sign * value < 0)
         if past.any():
-            jp, ep, sp = jm[past], ext[past], sign[past]
-            left = _bisect_boundary(
-                lambda x: dist(x, jp), np.where(sp > 0, ep, ep - step), np.where(sp > 0, ep - step, ep)
-            )
+            jp, ep, sp, lp, rp = jm[past], ext[past], sign[past], left[past], right[past]
+            left = _bisect_boundary(lambda x: dist(x, jp), np.where(sp > 0, ep, lp), np.where(sp > 0, lp, ep))
             right = _bisect_boundary(
-                lambda x: dist(x, jp), np.where(sp > 0, ep, ep + step), np.where(sp > 0, ep + step, ep)
+                lambda x: dist(x, jp), np.where(sp > 0, ep, rp), np.where(sp > 0, rp, ep)
             )
             zeros += [left, right]
             lines += [jp, jp]
@@ -1549,7 +1572,10 @@ def _line_meets(branch, b, segments, size, n=720, ends=False, apart=1e-9, refine
     r"""Where a closed branch meets the segments ``(e, p, q)`` (edges of the domain): crossings.
 
     The zeros of the signed distance from the branch to each line through ``p`` and ``q``,
-    all lines at once: sampled at ``n`` points per period, every sign change bisected to
+    all lines at once: sampled at ``n`` points per period and at the branch's knots (cusps, arc
+    ends, touching points) with the middles between them (in a thin triangle :math:`C` crosses a
+    section's line three times within one of the ``n`` steps next to the arcs of :math:`S_1`),
+    every sign change bisected to
     rounding (:func:`_bisect_boundary`), and every local minimum of the distance's size
     within a hundredth of its largest value located by a grid search (:func:`_near_zero_extrema`), where an
     extremum within rounding of 0 (:math:`10^{-12}` of the largest value) is a tangency, a
@@ -1568,6 +1594,10 @@ def _line_meets(branch, b, segments, size, n=720, ends=False, apart=1e-9, refine
     """
     step = branch.period / n
     s = branch.lo + step * np.arange(n)
+    if branch.knots:  # and the knots with the middles between them: where the curve's features are
+        knots = np.unique(wrap_into(branch.lo, branch.period, np.asarray(branch.knots, dtype=float)))
+        middles = 0.5 * (knots + np.append(knots[1:], knots[0] + branch.period))
+        s = np.unique(np.concatenate([s, knots, wrap_into(branch.lo, branch.period, middles)]))
     start = np.array([p for _, p, _ in segments])
     d = np.array([q - p for _, p, q in segments])
     length = np.hypot(d[:, 0], d[:, 1])
@@ -1585,7 +1615,7 @@ def _line_meets(branch, b, segments, size, n=720, ends=False, apart=1e-9, refine
     pos = f > 0
     change = pos != np.roll(pos, -1, axis=1)
     jj, ii = np.nonzero(change)
-    s_next = s[ii] + step
+    s_next = np.append(s[1:], s[0] + branch.period)[ii]
     zeros = (
         [
             _bisect_boundary(
@@ -1598,7 +1628,7 @@ def _line_meets(branch, b, segments, size, n=720, ends=False, apart=1e-9, refine
         else []
     )
     lines = [jj]
-    more_zeros, more_lines = _near_zero_extrema(dist, f, s, step, big, change)
+    more_zeros, more_lines = _near_zero_extrema(dist, f, s, branch.period, big, change)
     zeros += more_zeros
     lines += more_lines
     if not zeros:
@@ -1664,7 +1694,12 @@ def with_domain(branches, exact, half_planes, fallback, by_point=False, join=Non
     The window is the box around the curves (a coarse sampling; ``fallback`` points if there
     are none) widened by a tenth of its larger side on each side, then clipped by the
     half-planes :math:`\rho_i^2 \ge 0` (``half_planes``, affine in the plane): a convex
-    polygon, counterclockwise. Each of its edges is an open branch (parameter in [0, 1]),
+    polygon, counterclockwise. It is clipped twice, the second time in its own box (widened by
+    :math:`10^{-9}`), so that its corners carry the rounding of its own size: with the labels'
+    cuts a section's triangle can be :math:`10^{-8}` of the box around the whole of :math:`C`,
+    and corners clipped from that box lay off their lines by more than :math:`S_2` from the
+    lines it touches (the touching points were missed, and cells on either side joined:
+    tests/test_cells.py::test_sections_of_thin_triangles_touch_their_lines). Each of its edges is an open branch (parameter in [0, 1]),
     ``"boundary"`` where it lies on a line :math:`\rho_i^2 = 0`, else ``"window"``; its
     corners link consecutive edges. The closed curves meet only the boundary (the window is
     wider than they are): where :math:`C` leaves the joint space (its part with no real
@@ -1674,7 +1709,10 @@ def with_domain(branches, exact, half_planes, fallback, by_point=False, join=Non
     ``join``: ``(tol, same, apart)``, the meets within ``tol`` of each other and within ``same``
     of their curve's period are one vertex (:func:`_joined`), and a meet is kept within
     ``apart`` (of the edge's length) of an end of its edge (:func:`_line_meets`); by default
-    :math:`10^{-7}` of the window's size, :math:`10^{-7}` and :math:`10^{-9}`. ``refine``: a
+    :math:`10^{-7}` of the window's size, :math:`10^{-7}` and :math:`10^{-9}`. The window's size
+    is the box's diagonal, or the polygon's where the lines cut the box to under :math:`10^{-3}`
+    of it (a thin triangle's section with the whole of :math:`C`, about :math:`10^{-8}` of it:
+    :math:`10^{-7}` of the box was more than the triangle). ``refine``: a
     function ``(b, x, i) -> x`` (:func:`s2_touches`) moving a meet of branch ``b`` at ``x``
     with the line of half-plane ``i`` onto the curve's touching point there, or None where there
     is none (the curve within rounding of the line, not on it).
@@ -1693,6 +1731,19 @@ def with_domain(branches, exact, half_planes, fallback, by_point=False, join=Non
     box = np.array([[lo[0], lo[1]], [hi[0], lo[1]], [hi[0], hi[1]], [lo[0], hi[1]]])
     polygon = _clip(box, half_planes)
     size = float(np.hypot(*(hi - lo)))
+    # clipped again in its own box, so that its corners carry the rounding of its own size, not
+    # the box's: a section's triangle can be 1e-8 of the box around the whole of C, and its
+    # corners, clipped from that box, were off its lines by more than S2 from the lines it touches
+    # (that box widened by 1e-9 of its size, so that no corner of the polygon is one of its own)
+    lo, hi = polygon.min(axis=0), polygon.max(axis=0)
+    lo, hi = lo - 1e-9 * float(np.hypot(*(hi - lo))), hi + 1e-9 * float(np.hypot(*(hi - lo)))
+    polygon = _clip(np.array([[lo[0], lo[1]], [hi[0], lo[1]], [hi[0], hi[1]], [lo[0], hi[1]]]), half_planes)
+    # the window's size: the box's, or the polygon's where the lines cut the box to under 1e-3 of
+    # it (the whole of C drawn about a thin triangle's section: 1e-8 of C, where 1e-7 of the box
+    # was larger than the triangle)
+    own = float(np.hypot(*(hi - lo)))
+    if own < 1e-3 * size:
+        size = own
     # meets within tol of each other (and within same of their curve's period) are one vertex:
     # 1e-7 of the window's size, or as given (next to the edge level, cells module docstring)
     tol, same, apart = (1e-7 * size, 1e-7, 1e-9) if join is None else join

@@ -108,8 +108,8 @@ branch bound a small cell: in the normal form of the cusp it is :math:`O(\mu^2)`
 :math:`O(\mu^3)` wide, :math:`\mu` proportional to :math:`c - \beta_i` (e.g. its vertices
 :math:`10^{-11}` of the drawing apart at :math:`10^{-4}` relative, :math:`10^{-16}` at
 :math:`10^{-8}`: double precision orders neither the curves there nor the vertices).
-Where the arc end is within ``AT_CUSP`` (:math:`10^{-9}`) of the size of :math:`C` from the
-cusp, the cell is below rounding (width under about :math:`10^{-13}`, area under
+Where the arc end is within ``AT_CUSP`` (:math:`10^{-9}`) of the size of :math:`C` (of
+:math:`S_1` and :math:`S_2` where smaller) from the cusp, the cell is below rounding (width under about :math:`10^{-13}`, area under
 :math:`10^{-22}` of the drawing) and the cells are taken as at :math:`\beta_i` itself: the
 arc end is put at the cusp, the crossing next to it dropped. At :math:`c = \beta_i` the cells
 are those on either side of the cusp, which is one vertex: :math:`S_2` passes through it,
@@ -131,9 +131,11 @@ them, and the levels at both ends of ``LEVELS`` on thin, scaled and skewed geome
 triangles (:math:`|h|` from :math:`10^{-3}` to :math:`10^{-2}`, the same benchmark, the values in
 the documented range): 0, 0, 0, 0 and 0 of 16 refused (2026-12-21, session 11; 0, 8, 3, 2, 2 in
 session 10); with other seeds, both sides of :math:`\beta_i` and both settings of ``by_labels``
-(``refusals_other_seeds``), a few are still refused: 1 of 256 levels with seeds 2 and 3, 0 with
-seeds 1 and 4, tiny :math:`1.01\beta_1` slices with the labels' cuts, where the drawing is
-:math:`C`, about :math:`10^8` times the slice's own curves. In a thin triangle the cusp is sharp against the
+(``refusals_other_seeds``, seeds 1 to 4, 256 levels a seed), 0 refused, ordinary and thin
+(2026-12-21, session 12; 1 of 256 with seeds 2 and 3 before: tiny :math:`1.01\beta_1` slices
+with the labels' cuts, where the drawing is :math:`C`, about 500 times the slice's own curves
+and :math:`10^8` times their structure at the corner, and ``AT_CUSP`` was of :math:`C`; it is
+now of the slice's curves where they are smaller). In a thin triangle the cusp is sharp against the
 size of :math:`C`: the small cell next to it can be below resolution with the arc end farther
 than ``AT_CUSP`` from the cusp. Where the cells break the structure the slice is computed
 again with the arc ends within ``SMALL_CELL_AT_CUSP`` (:math:`10^{-6}`) of a cusp put at it,
