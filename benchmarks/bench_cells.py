@@ -295,6 +295,42 @@ def refusals_other_seeds(seeds=(1, 2, 3, 4), count=16):
             )
 
 
+def section_refusals(seeds=(7, 1), count=8):
+    """How many sections section_cells refuses on ``count`` random geometries a seed and kind
+    (those of :func:`_random_bifurcations`, ordinary and thin): at 1e-2, 1e-4, 1e-6 and 1e-8 above
+    the lowest nu and at 6 random levels from 1 to 20 times it, with and without the labels'
+    cuts (160 levels a seed and kind). The levels outside the documented range (poses below
+    LEVELS[0] * length_scale(m)^2, which thin triangles have) are counted apart."""
+    for seed in seeds:
+        for thin in (False, True):
+            geometries = list(dict.fromkeys(m for m, _ in _random_bifurcations(3 * count, seed, thin)))[
+                :count
+            ]
+            rng = np.random.default_rng(seed + 100)
+            refused, outside, tried, t0 = [], 0, 0, time.perf_counter()
+            for m in geometries:
+                low = float(lowest_nu(m))
+                factors = [1 + r for r in (1e-2, 1e-4, 1e-6, 1e-8)] + list(
+                    np.exp(rng.uniform(0, np.log(20), 6))
+                )
+                for f in factors:
+                    for by in (True, False):
+                        tried += 1
+                        try:
+                            section_cells(m, low * f, by_labels=by)
+                        except ValueError as exc:
+                            if "must be below the lowest nu" in str(exc):
+                                outside += 1
+                            else:
+                                refused.append(((m.b, m.d, m.h), float(f), by))
+            kind = "thin random geometries" if thin else "random geometries"
+            print(
+                f"section_cells of {len(geometries)} {kind} (seed {seed}), 10 levels from the lowest nu, with "
+                f"and without the labels' cuts: {len(refused)} of {tried - outside} refused ({outside} outside "
+                f"the documented range) {refused[:3]}, {time.perf_counter() - t0:.1f} s"
+            )
+
+
 def at_cusp_bounds(count=16, seed=7):
     """The largest area bound of what AT_CUSP's moves change, over the levels of the refusals."""
     worst, moved = (0.0, None), 0
@@ -361,5 +397,6 @@ if __name__ == "__main__":
     hard_levels()
     refusals_near_bifurcations()
     refusals_other_seeds()
+    section_refusals()
     at_cusp_bounds()
     refusals_next_to_the_edge_level()
