@@ -14,7 +14,8 @@ computed (2 - 4e-16), both refused before the second round of issue 22 part 2, a
 refused before the fourth round, the time of refusing 4 (1 - 1e-8), its sections 4 (1 + 5e-5)
 and 4 (1 +- 2e-5) (refused before the fifth round: between EDGE_RESOLVED and EDGE_WINDOW), and
 4 (1 + 1e-5), 4 (1 +- 1e-6) and 4 (1 + 5e-7) (refused before the sixth round: EDGE_RESOLVED was
-2e-5, now 5e-7).
+2e-5, then 5e-7), and 4 (1 + 1e-7), 4 (1 - 2e-7) (refused before the seventh round: EDGE_RESOLVED
+now 1e-7, in the chart (rho3^2, rho1^2) below EDGE_CHART, 5e-7).
 
 Then hard levels: 1e-4, 1e-6 and 1e-8 relative above and below every bifurcation value of
 the example and of one random geometry, and at the values themselves: the time of each and
@@ -27,9 +28,10 @@ cuts: the largest area bound (over the cells' total) of what putting arc ends at
 (AT_CUSP) changes, which must stay under RESOLUTION (the figure of `_ends_at_cusps`' docstring).
 Then seeds 1 to 4, ordinary and thin, 8 distances on both sides of every value, with and without
 the labels' cuts (the figures of the cells' module docstring for other seeds).
-Then the sections of the family d = 0, h = +-b from 1e-5 to 1e-7 of nu0 = 4 b^2 (relative), with
+Then the sections of the family d = 0, h = +-b from 1e-5 to 3e-8 of nu0 = 4 b^2 (relative), with
 EDGE_RESOLVED lowered for the run: how many are refused, and the area of the cell under the
-middle pass of S2 over rel^2 b^4 (0.43 by its law; the figures of EDGE_RESOLVED's docstring).
+middle pass of S2 over rel^2 b^4 (0.43 by its law; the figures of EDGE_RESOLVED's docstring), and
+at 2e-7 and 1e-7 in (delta2, delta3), as before the chart (EDGE_CHART lowered too).
 
 With CELLS_BASELINE set to the `src` directory of another checkout (e.g. `git archive` of
 main), the paper's slices and section, and ordinary levels of the random geometries of the
@@ -137,6 +139,13 @@ def main():
         (
             "section_cells nu = 4 (1 + 5e-7) without the labels' cuts",
             lambda: section_cells(m, 4.0 * (1 + 5e-7), False),
+        ),
+        # next to nu = 4 from EDGE_RESOLVED (1e-7) to EDGE_CHART (5e-7), in the chart (rho3^2, rho1^2)
+        # (refused before the seventh round: EDGE_RESOLVED was 5e-7)
+        ("section_cells nu = 4 (1 + 1e-7)", lambda: section_cells(m, 4.0 * (1 + 1e-7))),
+        (
+            "section_cells nu = 4 (1 - 2e-7) without the labels' cuts",
+            lambda: section_cells(m, 4.0 * (1 - 2e-7), False),
         ),
     ):
         t0 = time.perf_counter()
@@ -323,13 +332,20 @@ def at_cusp_bounds(count=16, seed=7):
 EDGE_FAMILY = [(1.0, 0.0, 1.0), (0.3, 0.0, -0.3), (1e-3, 0.0, 1e-3), (1e3, 0.0, -1e3)]
 
 
-def refusals_next_to_the_edge_level(rels=(1e-5, 3e-6, 1e-6, 5e-7, 3.4e-7, 2e-7, 1e-7)):
+def refusals_next_to_the_edge_level(
+    rels=(1e-5, 3e-6, 1e-6, 5e-7, 3.4e-7, 2e-7, 1e-7, 7e-8, 5e-8, 3e-8), chart=True
+):
     """The refusals that EDGE_RESOLVED's docstring states: the sections nu0 (1 +- rel) of the family
     d = 0, h = +-b (the example, scaled by 0.3, 1e-3 and 1e3, mirrored), with and without the
     labels' cuts, with EDGE_RESOLVED set to 1e-9 for the run (so that the levels below it are
-    tried, not refused by it): how many of the 16 were refused at each distance."""
-    kept = cells_module.EDGE_RESOLVED
+    tried, not refused by it; below EDGE_CHART, 5e-7, in the chart (rho3^2, rho1^2)): how many of
+    the 16 were refused at each distance (below EDGE_RESOLVED, 1e-7, the cells returned are not
+    checked here; some are wrong at 1e-8: tests/test_cells.py). ``chart`` False: in (delta2, delta3)
+    at every distance (EDGE_CHART set to 1e-9 too), as before the chart."""
+    kept, kept_chart = cells_module.EDGE_RESOLVED, cells_module.EDGE_CHART
     cells_module.EDGE_RESOLVED = 1e-9
+    if not chart:
+        cells_module.EDGE_CHART = 1e-9
     try:
         for rel in rels:
             refused, under, t0 = 0, [], time.perf_counter()
@@ -347,12 +363,13 @@ def refusals_next_to_the_edge_level(rels=(1e-5, 3e-6, 1e-6, 5e-7, 3.4e-7, 2e-7, 
                             under.append(least / (rel * rel * m.b**4))
             spread = f"{min(under):.3f} to {max(under):.3f}" if under else "none"
             print(
-                f"section_cells at nu0 (1 +- {rel:g}), the family d = 0, h = +-b (4 geometries, with and "
+                f"section_cells at nu0 (1 +- {rel:g}){'' if chart else ' in (delta2, delta3)'}, the family "
+                f"d = 0, h = +-b (4 geometries, with and "
                 f"without the labels' cuts): {refused} of 16 refused, the area under the middle pass "
                 f"{spread} rel^2 b^4 (0.43), {time.perf_counter() - t0:.1f} s"
             )
     finally:
-        cells_module.EDGE_RESOLVED = kept
+        cells_module.EDGE_RESOLVED, cells_module.EDGE_CHART = kept, kept_chart
 
 
 if __name__ == "__main__":
@@ -363,3 +380,4 @@ if __name__ == "__main__":
     refusals_other_seeds()
     at_cusp_bounds()
     refusals_next_to_the_edge_level()
+    refusals_next_to_the_edge_level(rels=(2e-7, 1e-7), chart=False)

@@ -645,7 +645,7 @@ _CLOSE_TO_THE_FAMILY = [
 )
 def test_the_sections_next_to_nu_4_close_to_the_family_resolved(geometry, rel):
     """Issue 22: the geometries whose 4 (a2^2 + a3^2) varies by at most NEAR_FAMILY_CLOSE (2.5e-8)
-    of its mean are resolved as the family from EDGE_RESOLVED (5e-7) of their nu0 on (refused
+    of its mean are resolved as the family from EDGE_CHART (5e-7; EDGE_RESOLVED before the chart) of their nu0 on (refused
     below NEAR_FAMILY_RESOLVED, 2e-5, before): every check of the harness (the raster included),
     the regions of the layer along the edge each one cell's (_layer_regions_hold_cells, with and
     without the labels' cuts), the cells of the family (d = 0, h = +-b, same b) at the same level
@@ -721,8 +721,10 @@ def test_the_sections_next_to_nu_4_taken_as_nu_4(geometry, rel):
 
 
 _WINDOW_RELS = [1e-3, -1e-3, 3e-4, -3e-4, 1e-4, -1e-4, 5e-5, -5e-5, 2e-5, -2e-5]
-# issue 22 part 2, refused before (EDGE_RESOLVED was 2e-5): down to EDGE_RESOLVED (5e-7)
+# issue 22 part 2, refused before (EDGE_RESOLVED was 2e-5): down to 5e-7
 _WINDOW_RELS += [1e-5, -1e-5, 3e-6, -3e-6, 1e-6, -1e-6, 5e-7, -5e-7]
+# refused before the chart (EDGE_RESOLVED was 5e-7): down to EDGE_RESOLVED (1e-7), in the chart
+_WINDOW_RELS += [3e-7, -2e-7, 1e-7, -1e-7]
 
 
 @pytest.mark.parametrize(
@@ -731,18 +733,19 @@ _WINDOW_RELS += [1e-5, -1e-5, 3e-6, -3e-6, 1e-6, -1e-6, 5e-7, -5e-7]
     + [
         (g, rel)
         for g in _EDGE_FAMILY[1:]
-        for rel in (3e-4, -1e-4, 5e-5, 2e-5, -2e-5, 3e-6, -1e-6, 5e-7, -5e-7)
+        for rel in (3e-4, -1e-4, 5e-5, 2e-5, -2e-5, 3e-6, -1e-6, 5e-7, -5e-7, 1e-7, -1e-7)
     ]
     + [
         (g, rel)
         for g in [(1e-3, 0.0, 1e-3), (1e3, 0.0, -1e3)]
-        for rel in (1e-4, 2e-5, -2e-5, 1e-6, 5e-7, -5e-7)
+        for rel in (1e-4, 2e-5, -2e-5, 1e-6, 5e-7, -5e-7, 1e-7, -1e-7)
     ],
 )
 def test_the_sections_next_to_nu_4_resolved(geometry, rel):
-    """From EDGE_RESOLVED (5e-7, relative; 2e-5 before) of nu0 = 4 b^2 on the cells are resolved
-    in double precision (below EDGE_WINDOW, 1e-3, with the meets joined to the level's own
-    scale, the touching points of S2 on the lines and its self-crossings found precisely): every
+    """From EDGE_RESOLVED (1e-7, relative; 5e-7, and 2e-5, before) of nu0 = 4 b^2 on the cells are
+    resolved in double precision (below EDGE_WINDOW, 1e-3, with the meets joined to the level's own
+    scale, the touching points of S2 on the lines and its self-crossings found precisely; below
+    EDGE_CHART, 5e-7, in the chart (rho3^2, rho1^2) of _cell_curves.edge_chart): every
     check of the harness (the raster included), the same cells as at 1e-3 on the same side
     (counts, labels, how many neighbours and whether on the boundary), and the cells that nu0
     does not have (between the near-edge half of S2 and the edge, the smallest) of total area
@@ -802,12 +805,17 @@ def _mirrored(cells, swap):
 def _layer_keys(m, joint):
     """At joint points (n, 3), the count of solution_count, and with the labels' cuts (``m`` given
     with ``labels=True``) also the set of labels of the direct kinematics' poses there (as bits):
-    16 * count + sum of 2^label."""
+    16 * count + sum of 2^label; a pose singular to rounding (a pixel on S1 or S2) counts as label 7."""
     counts = np.asarray(solution_count(m, joint)).astype(int)
     poses = m.direct_kinematics(joint)
     real = np.isfinite(poses[..., 0])
     labels = np.zeros(real.shape, dtype=int)
-    labels[real] = np.atleast_1d(assembly_mode_label(m, *poses[real].T))
+    # a pose on Sigma_1 or Sigma_2 to rounding (det J = 0: a pixel on S1 or S2) has no label: 7
+    psi, r, g = (np.where(real, poses[..., i], 1.0) for i in range(3))
+    singular = real & ((g == 0.0) | (critical_r(m, psi) == r))
+    labels[singular] = 7
+    ok = real & ~singular
+    labels[ok] = np.atleast_1d(assembly_mode_label(m, *poses[ok].T))
     bits = np.bitwise_or.reduce(np.where(real, 1 << labels, 0), axis=-1)
     return 16 * counts + np.where(counts > 0, bits, 0)
 
@@ -959,11 +967,12 @@ def test_the_layer_check_finds_wrong_joins_next_to_nu_4(example, rel, by, wrong)
 
 
 @pytest.mark.parametrize("geometry", [_EDGE_FAMILY[0], _EDGE_FAMILY[2]])
-@pytest.mark.parametrize("rel", [3e-7, -3e-7, 1e-8, -1e-8, 1e-11])
+@pytest.mark.parametrize("rel", [7e-8, -3e-8, 1e-8, -1e-8, 1e-11])
 def test_the_sections_next_to_nu_4_below_edge_resolved_refused(geometry, rel):
-    """Between NEAR_EDGE and EDGE_RESOLVED of nu0 the family's sections are refused, naming a level
-    that works (_check_or_refused checks it): there some levels came back wrong (8 cells for 9 at
-    1.7e-8, passing the structure's checks) or with the area under the middle pass 16 % off."""
+    """Between NEAR_EDGE and EDGE_RESOLVED (1e-7) of nu0 the family's sections are refused, naming a
+    level that works (_check_or_refused checks it): there some levels came back wrong in the chart
+    (6 to 8 cells for 9 at +-1e-8, passing the structure's checks: the test below), and in
+    (delta2, delta3) (8 cells for 9 at 1.7e-8) or with the area under the middle pass 16 % off."""
     m = Manipulator(*geometry)
     k = 4.0 * m.b**2 * (1.0 + rel)
     assert _cell_curves.NEAR_EDGE < abs(rel) < _cell_curves.EDGE_RESOLVED
@@ -971,6 +980,60 @@ def test_the_sections_next_to_nu_4_below_edge_resolved_refused(geometry, rel):
         with pytest.raises(ValueError, match="too close to the degenerate section"):
             section_cells(m, k, by_labels=by)
     _check_or_refused(m, section_cells, k, _section_joint, "nu")
+
+
+def _in_the_chart(m, k, by):
+    """The cells of the family's section k in the chart (rho3^2, rho1^2), whatever EDGE_RESOLVED says:
+    the joins of _next_to_the_edge_level tried in turn, the first resolved (or None)."""
+    from symmetric3rpr import cells as module
+
+    eps = abs(k / (4.0 * m.b**2) - 1.0)
+    for q in module._edge_joins(eps):
+        cells = module._resolved_or_none(
+            lambda x, q=q: module._section_cells_at(m, x, by, join=(q * x, q, 1e-2 * eps * eps), chart=True),
+            k,
+            by,
+        )
+        if cells is not None:
+            return cells
+    return None
+
+
+@pytest.mark.parametrize("geometry", [*_EDGE_FAMILY, (1e-3, 0.0, 1e-3), (1e3, 0.0, -1e3)])
+def test_the_chart_keeps_the_area_under_the_middle_pass(geometry):
+    """Below EDGE_CHART (5e-7) the family's sections are built in the chart (rho3^2, rho1^2), whose
+    rho1^2 keeps its relative precision along the edge: without the labels' cuts the cell under the
+    middle pass of S2 (the smallest of no solution, 0.43 rel^2 b^4) has the same area over
+    rel^2 b^4 at +-1e-7 and +-2e-7 as at 1e-6 in (delta2, delta3) (to 2 % there: EDGE_CHART), within
+    1 % (in (delta2, delta3) it was 0.36 to 0.45 at +-1e-7: EDGE_RESOLVED's figures)."""
+    m = Manipulator(*geometry)
+    k0 = 4.0 * m.b**2
+
+    def under(rel):
+        cells = section_cells(m, k0 * (1.0 + rel), by_labels=False)
+        return min(c.area for c in cells if c.count == 0) / (rel * rel * m.b**4)
+
+    ref = under(1e-6)
+    for rel in (1e-7, -1e-7, 2e-7, -2e-7):
+        assert under(rel) == pytest.approx(ref, rel=1e-2)
+
+
+@pytest.mark.parametrize(
+    "geometry, rel",
+    [(_EDGE_FAMILY[2], 1e-8), ((1e-3, 0.0, 1e-3), 1e-8), ((1e3, 0.0, -1e3), 1e-8), (_EDGE_FAMILY[0], -1e-8)],
+)
+def test_the_layer_check_finds_the_charts_wrong_cells_below_edge_resolved(geometry, rel):
+    """Why EDGE_RESOLVED is 1e-7: at +-1e-8 the chart (rho3^2, rho1^2), which does not keep rho2^2 at
+    the corner rho1^2 = rho2^2 = 0, returns cells without the labels' cuts that lost the one under
+    the middle pass of S2 (fewer than 9), passing the structure's checks and the harness's
+    (_check_cells: the raster of counts, the samples, the areas); the layer check finds them."""
+    m = Manipulator(*geometry)
+    k = 4.0 * m.b**2 * (1.0 + rel)
+    cells = _in_the_chart(m, k, False)
+    assert cells is not None and len(cells) < 9
+    assert _count_structure(cells) == []
+    _check_cells(m, cells, _section_joint(k), by_labels=False)
+    assert _layer_regions_hold_cells(m, k, rel, cells) != []
 
 
 def test_section_below_the_lowest_nu(example):

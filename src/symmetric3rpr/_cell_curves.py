@@ -509,35 +509,50 @@ EDGE_WINDOW = 1e-3
 r"""Sections within this (relative) of :func:`edge_level` have their meets with the boundary joined to their own scale.
 
 Those of the family :math:`d = 0`, :math:`h = \pm b` and the geometries next to it, from
-``EDGE_RESOLVED`` on (:func:`symmetric3rpr.cells.section_cells`, module docstring there); at
+``EDGE_RESOLVED`` (or ``EDGE_CHART``) on (:func:`symmetric3rpr.cells.section_cells`, module docstring there); at
 ``EDGE_WINDOW`` and beyond, the ordinary tolerances resolve them (from :math:`10^{-4}` on; a
 small manipulator, :math:`b = 10^{-3}`, lost a cell at :math:`10^{-4}` while the window's margin
 had an absolute floor, fixed in session 10)."""
 
-EDGE_RESOLVED = 5e-7
-r"""Sections of :math:`d = 0`, :math:`h = \pm b` from :math:`5\times10^{-7}` (relative) of :func:`edge_level` on are resolved.
+EDGE_RESOLVED = 1e-7
+r"""Sections of :math:`d = 0`, :math:`h = \pm b` from :math:`10^{-7}` (relative) of :func:`edge_level` on are resolved.
 
 From ``EDGE_WINDOW`` down with the meets joined to the level's own scale, the touching points
 of :math:`S_2` on the lines :math:`\rho_i^2 = 0` located as simple zeros of :math:`r - a_i`
 (:func:`s2_touches`) and the self-crossings of :math:`S_2` found with :math:`\rho_1^2 = 4r^2`
-of the pose (:func:`symmetric3rpr.cells.section_cells`, module docstring there). Closer (but
-farther than ``NEAR_EDGE``) they are refused: next to each corner the two passes of
-:math:`S_2` run :math:`2b\varepsilon^2\sqrt{\rho_i^2}` apart, under the rounding of the
-section's coordinates (about :math:`10^{-16}b^2`) within :math:`\varepsilon^2 b^2` of the
-corner from about :math:`\varepsilon = 10^{-7}` up, and the cell under the middle pass
-(:math:`0.43\varepsilon^2 b^4`) has its area from coordinates of size :math:`b^2`. Checked by
-tests/test_cells.py (``test_the_sections_next_to_nu_4_resolved``) from :math:`2\times10^{-5}`
-down to :math:`5\times10^{-7}` on the example, scaled (:math:`b = 10^{-3}, 0.3, 2, 10^3`) and
-mirrored: the raster of the layer along the edge, with and without the labels' cuts, and the
-laws of the two small areas. Measured (``benchmarks/bench_cells.py``,
-``refusals_next_to_the_edge_level``, which re-measures it: :math:`b = 1, 0.3, 10^{-3}, 10^3`,
-both signs of :math:`h`, with and without the labels' cuts, 16 sections a distance): none
-refused from :math:`10^{-5}` down to :math:`3.4\times10^{-7}`, the area under the middle pass
-0.423 to 0.431 :math:`\varepsilon^2b^4` at :math:`5\times10^{-7}` (0.428 at :math:`10^{-5}`);
-3 of 16 refused at :math:`2\times10^{-7}`, 5 at :math:`1.3\times10^{-7}` with that area from
-0.36 to 0.49 (2026-12-21). Lower, some levels came back wrong while passing the structure's
-checks (8 cells for 9 at :math:`1.7\times10^{-8}`, without the labels' cuts): they are not
-returned."""
+of the pose; below ``EDGE_CHART`` built in the chart :math:`(\rho_3^2, \rho_1^2)` (:func:`edge_chart`)
+(:func:`symmetric3rpr.cells.section_cells`, module docstring there). Closer (but farther than
+``NEAR_EDGE``) they are refused: the chart keeps :math:`\rho_1^2` to its relative precision
+along the edge and :math:`\rho_3^2` at one corner, not :math:`\rho_2^2 = k - \rho_3^2 - \rho_1^2`
+at the other, where the structure next to the tip of :math:`S_2` (about
+:math:`\varepsilon^2b^2` across) is under the rounding of :math:`\rho_3^2 \approx k` (about
+:math:`10^{-15}b^2`) from about :math:`3\times10^{-8}` down. Checked by tests/test_cells.py
+(``test_the_sections_next_to_nu_4_resolved``) from :math:`2\times10^{-5}` down to
+:math:`10^{-7}` on the example, scaled (:math:`b = 10^{-3}, 0.3, 2, 10^3`) and mirrored: the
+raster of the layer along the edge, with and without the labels' cuts, and the laws of the two
+small areas. Measured (``benchmarks/bench_cells.py``, ``refusals_next_to_the_edge_level``, which
+re-measures it: :math:`b = 1, 0.3, 10^{-3}, 10^3`, both signs of :math:`h`, with and without
+the labels' cuts, 16 sections a distance): none refused from :math:`10^{-5}` down to
+:math:`10^{-7}`, the area under the middle pass 0.428 :math:`\varepsilon^2b^4` in the chart (from
+:math:`3.4\times10^{-7}` down; 0.423 to 0.431 at :math:`5\times10^{-7}`, in :math:`(\delta_2, \delta_3)`);
+2 of 16 refused at :math:`7\times10^{-8}`, 7 at :math:`5\times10^{-8}`, 11 at :math:`3\times10^{-8}`
+(2026-12-21). In the chart, 20 of 20
+levels at :math:`\pm10^{-7}` (those and :math:`b = 2`) passed the layer raster, the harness and
+the mirror; at :math:`\pm10^{-8}` the cell under the middle pass came back lost (6 to 8 cells
+for 9, without the labels' cuts), the layer raster failing while the harness passed: they are
+not returned (tests/test_cells.py). Before the chart ``EDGE_RESOLVED`` was :math:`5\times10^{-7}`:
+in :math:`(\delta_2, \delta_3)` the area under the middle pass comes from coordinates of size
+:math:`b^2` (the same benchmark, ``chart=False``: 0.417 to 0.455 :math:`\varepsilon^2b^4` at
+:math:`2\times10^{-7}`, 0.358 to 0.446 at :math:`10^{-7}`, 3 of 16 refused at both)."""
+
+EDGE_CHART = 5e-7
+r"""Sections of :math:`d = 0`, :math:`h = \pm b` below this (relative) of :func:`edge_level` are built in the chart :math:`(\rho_3^2, \rho_1^2)`.
+
+(:func:`edge_chart`, :func:`symmetric3rpr.cells.section_cells`.) It was ``EDGE_RESOLVED``
+before the chart; from it on the section's own coordinates :math:`(\delta_2, \delta_3)` resolve
+them (the figures of ``EDGE_RESOLVED`` of then: the area under the middle pass within 2 % at
+:math:`5\times10^{-7}`), and the geometries within ``NEAR_FAMILY_CLOSE`` of the family (whose
+:math:`4(a_2^2 + a_3^2)` is not :math:`4b^2`, which the chart uses) are resolved from it on."""
 
 NEAR_FAMILY_RESOLVED = 2e-5
 r"""Sections of a geometry next to the family :math:`d = 0`, :math:`h = \pm b` from :math:`2\times10^{-5}` of its :func:`edge_level` on are resolved.
@@ -545,7 +560,7 @@ r"""Sections of a geometry next to the family :math:`d = 0`, :math:`h = \pm b` f
 Those whose :math:`4(a_2^2 + a_3^2)` varies by at most 0.11 of this of its mean (e.g.
 :math:`d = 10^{-12}` or :math:`10^{-6}`, :math:`h = b`; :func:`symmetric3rpr.cells.section_cells`,
 module docstring there), as ``EDGE_RESOLVED`` was for the family before (not checked closer);
-those whose variation is at most ``NEAR_FAMILY_CLOSE`` from ``EDGE_RESOLVED`` on. 0.11 (it was a
+those whose variation is at most ``NEAR_FAMILY_CLOSE`` from ``EDGE_CHART`` on. 0.11 (it was a
 fifth): with the labels' cuts, the cells of :math:`d = 1.9\times10^{-6}` (variation
 :math:`3.8\times10^{-6}`) at :math:`2\times10^{-5}` and :math:`2.2\times10^{-5}` came back
 with a region of the layer along the edge (count 2, label 1, :math:`3\times10^{-8}b^4`)
@@ -556,11 +571,11 @@ times or more (:math:`d = 1.1\times10^{-6}`, :math:`1.05\times10^{-6}`, :math:`1
 :math:`2.2\times10^{-5}`: tests/test_cells.py); such a geometry is refused within
 :math:`10^{-4}` of its :math:`\nu_0` (2026-12-21)."""
 
-NEAR_FAMILY_CLOSE = EDGE_RESOLVED / 20.0
-r"""Sections of a geometry whose :math:`4(a_2^2 + a_3^2)` varies by at most this of its mean are resolved as the family's, from ``EDGE_RESOLVED`` on.
+NEAR_FAMILY_CLOSE = EDGE_CHART / 20.0
+r"""Sections of a geometry whose :math:`4(a_2^2 + a_3^2)` varies by at most this of its mean are resolved as the family's, from ``EDGE_CHART`` on.
 
 :math:`2.5\times10^{-8}`: such a geometry's own structure next to the corners (of the size of
-the variation) is under :math:`1/20` of :math:`\varepsilon` from ``EDGE_RESOLVED`` on, and its
+the variation) is under :math:`1/20` of :math:`\varepsilon` from ``EDGE_CHART`` on, and its
 cells are the family's (:func:`symmetric3rpr.cells.section_cells`, module docstring there).
 Checked by tests/test_cells.py (``test_the_sections_next_to_nu_4_close_to_the_family_resolved``)
 from :math:`10^{-5}` down to :math:`5\times10^{-7}` for :math:`d = 10^{-12}, 10^{-9}, 10^{-8}`
@@ -760,6 +775,66 @@ def section_curves(m, k, whole_c, precise=False):
     branches, meets = _ends_at_cusps(m, branches, meets, touches, s1)
     branches = branches + s2
     return branches, _section_vertices(m, k, branches, meets, poses, locate, precise)
+
+
+def edge_chart(m, k, branches, exact):
+    r"""The curves of a section of the family next to its edge level in the chart :math:`(\rho_3^2, \rho_1^2)`.
+
+    For :math:`d = 0`, :math:`h = \pm b` next to :math:`\nu_0 = 4b^2` the cells along the edge
+    :math:`\rho_1^2 = 0` are :math:`\varepsilon^2 b^2` thin (module docstring of
+    :mod:`symmetric3rpr.cells`), under the rounding of :math:`(\delta_2, \delta_3)`, whose
+    :math:`\rho_1^2 = (k - 4(\delta_2 + \delta_3))/3` keeps only :math:`10^{-16}b^2` of it. In the
+    chart :math:`X = \rho_3^2`, :math:`Y = \rho_1^2` (affine in :math:`\delta`:
+    :math:`\delta_2 = (k - X - 2Y)/4`, :math:`\delta_3 = (X - Y)/4`, Jacobian 3/16) the points are
+    computed from their poses :math:`(\psi, r)` without that loss: on :math:`S_2`
+    (:math:`g = 0`) :math:`Y = 4r^2`, :math:`X = 4(r - a_3)^2`, with the small root of the
+    quadratic of :func:`surfaces.s2_section_r` as the product of the roots over the other,
+    :math:`r_s = (\nu_0 - k)/(12 r_b)` (:math:`4(a_2^2 + a_3^2) = \nu_0` for the family); on
+    :math:`C`, :math:`Y = (k - \nu_0 + 8r_\Gamma(a_2 + a_3))/3`,
+    :math:`X = Y + 4a_3(a_3 - 2r_\Gamma)`. :math:`Y` keeps its relative precision along the
+    whole edge, :math:`X` at the corner :math:`\rho_1^2 = \rho_3^2 = 0` (not at the other).
+
+    Parameters
+    ----------
+    m : Manipulator
+        Of the family (:func:`edge_level` not None).
+    k : float
+    branches, exact : from :func:`section_curves` (``precise``)
+
+    Returns
+    -------
+    branches, exact
+        The same curves and vertices (the same parameters), their points in the chart.
+    """
+    nu0 = 4.0 * m.b * m.b
+    _, poses, _ = section_s2(m, k)
+    n1 = len(branches) - len(poses)
+
+    def on_c(psi):
+        psi = np.asarray(psi, dtype=float)
+        r = critical_r(m, psi)
+        a2, a3 = m.axis_offsets(psi)
+        y = ((k - nu0) + 8.0 * r * (a2 + a3)) / 3.0
+        return np.stack([y + 4.0 * a3 * (a3 - 2.0 * r), y], axis=-1)
+
+    def on_s2(s, pose):
+        psi, r = pose(s)
+        mid, w = s2_section_r(m, k, psi)
+        big = mid + np.where(mid >= 0.0, 1.0, -1.0) * np.sqrt(np.maximum(w, 0.0))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            small = (nu0 - k) / (12.0 * big)
+        r = np.where(np.abs(r - small) < np.abs(r - big), small, r)
+        _, a3 = m.axis_offsets(psi)
+        return np.stack([4.0 * (r - a3) ** 2, 4.0 * r * r], axis=-1)
+
+    out = [replace(br, func=on_c) for br in branches[:n1]]
+    out += [
+        replace(br, func=lambda s, pose=pose: on_s2(np.asarray(s, dtype=float), pose))
+        for br, pose in zip(branches[n1:], poses, strict=True)
+    ]
+    links, crossings = exact
+    crossings = [(w1, w2, out[w1[0]].func(np.array([w1[1]]))[0], *rest) for w1, w2, _, *rest in crossings]
+    return out, (links, crossings)
 
 
 def _exact_ends(branches, meets, excess, touches):
@@ -1731,6 +1806,40 @@ def with_domain(branches, exact, half_planes, fallback, by_point=False, join=Non
         meets += _ends_on_lines(branches, segments, tol)
     links, crossings = _joined(branches, links, crossings, meets, tol, by_point, out[n:], same)
     return out, (links, crossings), polygon
+
+
+def chart_domain(branches, exact, k, join, refine):
+    r"""The curves of :func:`edge_chart` with the triangle's edges added as branches (as :func:`with_domain`).
+
+    The domain is the whole triangle :math:`X, Y \ge 0`, :math:`X + Y \le k` of the chart
+    :math:`(X, Y) = (\rho_3^2, \rho_1^2)` (the window holds it next to the edge level), corners
+    :math:`(0, 0)`, :math:`(k, 0)`, :math:`(0, k)` counterclockwise; its edges lie on the lines
+    :math:`\rho_1^2, \rho_2^2, \rho_3^2 = 0` in that order (``refine``'s index, :func:`s2_touches`),
+    all ``"boundary"``. The meets of the closed curves with them as in :func:`with_domain`
+    (:func:`_line_meets`, joined by :func:`_joined`), ``join`` its ``(tol, same, apart)``.
+
+    Returns
+    -------
+    branches, exact, polygon : as :func:`with_domain`
+    """
+    tol, same, apart = join
+    polygon = np.array([[0.0, 0.0], [k, 0.0], [0.0, k]])
+    n = len(branches)
+    links, crossings = list(exact[0]), list(exact[1])
+    edges, segments = [], []
+    for i in range(3):
+        p, q = polygon[i], polygon[(i + 1) % 3]
+        edges.append(Branch("boundary", _segment(p, q), 0.0, 1.0, False, (0.0, 1.0)))
+        links.append(((n + i, 1.0), (n + (i + 1) % 3, 0.0)))
+        segments.append((n + i, p, q))
+    meets = []
+    for b, br in enumerate(branches):
+        if br.closed:
+            meets += _line_meets(
+                br, b, segments, float(np.hypot(k, k)), apart=min(apart, 1e-2 * same), refine=refine
+            )
+    links, crossings = _joined(branches, links, crossings, meets, tol, False, edges, same)
+    return list(branches) + edges, (links, crossings), polygon
 
 
 def _joined(branches, links, crossings, meets, tol, by_point=False, domain=(), same_point=1e-7):

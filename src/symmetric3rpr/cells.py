@@ -179,9 +179,9 @@ Four ranges:
 
 * :math:`|\varepsilon| \ge` ``EDGE_WINDOW`` (:math:`10^{-3}`): resolved in double precision as
   any section.
-* ``EDGE_RESOLVED`` (:math:`5\times10^{-7}`; :math:`2\times10^{-5}` before) :math:`\le
+* ``EDGE_RESOLVED`` (:math:`10^{-7}`; :math:`5\times10^{-7}`, and :math:`2\times10^{-5}`, before) :math:`\le
   |\varepsilon| <` ``EDGE_WINDOW``: resolved in double precision (``_next_to_the_edge_level``)
-  with three things done otherwise than at other levels. (1) The meets of the curves with the
+  with three things done otherwise than at other levels (and a fourth below ``EDGE_CHART``). (1) The meets of the curves with the
   boundary are joined to the level's own scale: within :math:`|\varepsilon|^{3/2}/32` of the
   level (else :math:`\varepsilon^2`), not the ordinary :math:`10^{-7}` of the drawing, and kept
   within a hundredth of :math:`\varepsilon^2` of an end of their edge (not :math:`10^{-9}`, nor a
@@ -206,15 +206,26 @@ Four ranges:
   the :math:`\rho_1^2` of the pose itself, not :math:`(k - 4(\delta_2 + \delta_3))/3`, which
   loses its digits next to the edge (and found crossings of the two passes next to the
   corners, :math:`2b\varepsilon^2\sqrt{\rho_i^2}` apart, from about :math:`3\times10^{-6}` down).
+  (4) Below ``EDGE_CHART`` (:math:`5\times10^{-7}`, the family only) the cells are built in the
+  chart :math:`(X, Y) = (\rho_3^2, \rho_1^2)` (:func:`symmetric3rpr._cell_curves.edge_chart`,
+  affine in :math:`\delta`, Jacobian 3/16), whose points are computed from their poses
+  (:math:`Y = 4r^2` on :math:`S_2`, its small root as the product of the roots over the other),
+  so that :math:`\rho_1^2` keeps its relative precision along the whole edge (in
+  :math:`(\delta_2, \delta_3)` only :math:`10^{-16}b^2` of it: the cell under the middle pass,
+  :math:`0.43\varepsilon^2b^4`, came out 0.36 to 0.45 of :math:`\varepsilon^2b^4` at
+  :math:`10^{-7}`, 0.428 in the chart), and :math:`\rho_3^2` at the corner
+  :math:`\rho_1^2 = \rho_3^2 = 0`; its domain is the triangle (the window holds it there), the
+  joins' distance doubled (the chart stretches the section by 1.7 to 3.1); the areas, positions
+  and boundaries are mapped back to :math:`\delta`, the samples are the chart's joint points.
   Also for the geometries whose :math:`4(a_2^2 + a_3^2)` varies by at most 0.11 of
   ``NEAR_FAMILY_RESOLVED`` (:math:`2\times10^{-5}`) of its mean (e.g. :math:`d = 10^{-12}` or
   :math:`10^{-6}`, :math:`h = b`), from ``NEAR_FAMILY_RESOLVED`` on, which may be refused at the
   lower end (:math:`d = 10^{-6}` at :math:`2\times10^{-5}`); those whose variation is at most
   ``NEAR_FAMILY_CLOSE`` (:math:`2.5\times10^{-8}`, e.g. :math:`d = 10^{-12}, 10^{-9}, 10^{-8}`)
-  from ``EDGE_RESOLVED`` on, as the family (their own structure next to the corners, of the size
+  from ``EDGE_CHART`` on, as the family (their own structure next to the corners, of the size
   of the variation, under :math:`\varepsilon/20`; ``NEAR_FAMILY_CLOSE`` has what failed farther
   from the family). tests/test_cells.py,
-  ``test_the_sections_next_to_nu_4_resolved``, checks them from :math:`5\times10^{-7}` to
+  ``test_the_sections_next_to_nu_4_resolved``, checks them from :math:`10^{-7}` to
   :math:`10^{-3}` (on the example, scaled by :math:`10^{-3}`, 0.3, 2, :math:`10^{3}` and
   mirrored, :math:`h = -b`): the harness's raster, the cells at :math:`10^{-3}`, the mirror, the
   laws of the two areas above, and a raster of the layer along the edge in :math:`\rho_1^2`
@@ -238,27 +249,35 @@ Four ranges:
   (``test_the_sections_next_to_nu_4_taken_as_nu_4``, every check of the harness at the level).
 * Between the two: refused, the message naming a level that works
   (:math:`\nu_0(1 \pm` ``NEAR_EDGE``/2) or :math:`\nu_0(1 \pm 2` ``EDGE_RESOLVED``)). Double
-  precision does not resolve the section's coordinates there: next to each corner the two
-  passes of :math:`S_2` run :math:`2b\varepsilon^2\sqrt{\rho_i^2}` apart, under the rounding of
-  coordinates of size :math:`b^2` within :math:`\varepsilon^2 b^2` of the corner from about
-  :math:`10^{-7}` up (the order of the curves leaving the tip is lost: some levels refused from
-  :math:`3\times10^{-7}` down, e.g. :math:`b = 10^{-3}`), and the cell under the middle pass,
-  :math:`0.43\varepsilon^2b^4`, has its area from coordinates of size :math:`b^2` (up to 16 %
-  off at :math:`1.3\times10^{-7}`, within 2 % at ``EDGE_RESOLVED``: ``EDGE_RESOLVED``'s figures); some levels there came back wrong, passing the
-  structure's checks (8 cells for 9 at :math:`1.7\times10^{-8}`, without the labels' cuts).
+  precision does not resolve the chart there: it keeps :math:`\rho_1^2` along the edge and
+  :math:`\rho_3^2` at one corner, but at the other, :math:`\rho_1^2 = \rho_2^2 = 0`, its
+  :math:`X = \rho_3^2 \approx k` keeps :math:`\rho_2^2` only to about :math:`10^{-15}b^2`,
+  and the structure next to the tip of :math:`S_2` there (the tip, the arc end of :math:`S_1`,
+  the crossings of :math:`C` with the lines and the passes, about :math:`\varepsilon^2b^2`
+  across) is under it from about :math:`3\times10^{-8}` down: some levels are refused from
+  :math:`7\times10^{-8}` down (with the labels' cuts), and at :math:`\pm10^{-8}` some came back
+  wrong while passing the structure's and the harness's checks (6 to 8 cells for 9, the cell
+  under the middle pass lost, without the labels' cuts: ``EDGE_RESOLVED``'s figures). In
+  :math:`(\delta_2, \delta_3)` (before the chart) the limit was :math:`5\times10^{-7}`: the two
+  passes of :math:`S_2` next to each corner, :math:`2b\varepsilon^2\sqrt{\rho_i^2}` apart,
+  under the rounding of coordinates of size :math:`b^2` from about :math:`10^{-7}` up, and the
+  area under the middle pass from coordinates of size :math:`b^2` (0.358 to 0.446
+  :math:`\varepsilon^2b^4` at :math:`10^{-7}`: ``EDGE_RESOLVED``'s figures); 8 cells for 9 at
+  :math:`1.7\times10^{-8}` (session 11).
   The cells between that half and the edge are too large to drop (at :math:`10^{-12}`, about
   :math:`2.5\times10^{-18}b^4`, above ``RESOLUTION``). The sections of a geometry whose
   :math:`4(a_2^2 + a_3^2)` varies by more than 0.11 of ``NEAR_FAMILY_RESOLVED``, at most
   :math:`10^{-4}`, of its mean :math:`\nu_0` are refused within :math:`10^{-4}` of :math:`\nu_0`,
   as before (not checked there), and those next to the family below ``NEAR_FAMILY_RESOLVED``
-  (but for those within ``NEAR_FAMILY_CLOSE`` of it: below ``EDGE_RESOLVED``);
-  :math:`\nu_0` itself of a geometry next to the family (not in it) is refused too. Resolving
-  the rest would take coordinates that keep their relative precision at the edge and at both
-  corners at once (:math:`\rho_1^2` with :math:`\rho_3^2` at one corner, with :math:`\rho_2^2`
-  at the other: no one chart of floats does, two glued along the middle of the edge, or the
-  half of the triangle on one side of the mirror :math:`\delta_2 = \delta_3` in the chart
-  :math:`(\rho_1^2, \rho_2^2)`, would) and, for the tip and the arc end (their angles
-  :math:`\varepsilon^3` apart at angles of about :math:`\varepsilon`), extended precision.
+  (but for those within ``NEAR_FAMILY_CLOSE`` of it: below ``EDGE_CHART``, the chart using
+  :math:`4(a_2^2 + a_3^2) = 4b^2`); :math:`\nu_0` itself of a geometry next to the family (not
+  in it) is refused too. Resolving the rest would take coordinates that keep their relative
+  precision at both corners at once (:math:`\rho_1^2` with :math:`\rho_3^2` at one corner, with
+  :math:`\rho_2^2` at the other: no one chart of floats does; two glued along the middle of the
+  edge, or the half of the triangle on one side of the mirror :math:`\delta_2 = \delta_3` in the
+  chart :math:`(\rho_3^2, \rho_1^2)` glued to its mirror image, would) and, for the tip and the
+  arc end (their angles :math:`\varepsilon^3` apart at angles of about :math:`\varepsilon`),
+  extended precision.
 
 A loop below rounding at a corner. Just below the example's :math:`\beta_3 = 2` the cusp lies
 within :math:`2 - c` of the corner :math:`\rho_2^2 = \rho_3^2 = 0`, inside a loop of :math:`S_2`
@@ -291,9 +310,9 @@ mirrored family :math:`d = 0`, :math:`h = \pm b`, against the raster and against
 :math:`\beta_3`).
 
 Not handled: the sections of :math:`d = 0`, :math:`h = \pm b` between ``NEAR_EDGE``
-(:math:`4\times10^{-13}`) and ``EDGE_RESOLVED`` (:math:`5\times10^{-7}`, relative) of
+(:math:`4\times10^{-13}`) and ``EDGE_RESOLVED`` (:math:`10^{-7}`, relative) of
 :math:`\nu = 4b^2`, and of the geometries next to that family within ``NEAR_FAMILY_RESOLVED``
-(:math:`2\times10^{-5}`, or :math:`10^{-4}`; ``EDGE_RESOLVED`` within ``NEAR_FAMILY_CLOSE`` of it)
+(:math:`2\times10^{-5}`, or :math:`10^{-4}`; ``EDGE_CHART`` within ``NEAR_FAMILY_CLOSE`` of it)
 of their :math:`\nu_0` (above); they are refused
 (the message names a level that works). Sections just above the lowest :math:`\nu` or at a tangency of their curves
 may be refused as above, and so may slices of thin triangles near a bifurcation value (above).
@@ -308,12 +327,15 @@ import numpy as np
 
 from ._arrangement import arrangement, face_point, hull_area_bound, segment_table
 from ._cell_curves import (
+    EDGE_CHART,
     EDGE_RESOLVED,
     EDGE_WINDOW,
     NEAR_EDGE,
     NEAR_FAMILY_CLOSE,
     NEAR_FAMILY_RESOLVED,
     SMALL_CELL_AT_CUSP,
+    chart_domain,
+    edge_chart,
     edge_level,
     moved_end_regions,
     near_edge_level,
@@ -1091,8 +1113,9 @@ def section_cells(m, nu, by_labels=True):
     :math:`h = \pm b` (the paper's example) next to :math:`\nu = 4b^2`, where half of
     :math:`S_2` runs along the edge :math:`\rho_1^2 = 0`: within ``NEAR_EDGE`` (:math:`4\times10^{-13}`,
     relative) the cells are those of :math:`4b^2`, those between that half and the edge (below
-    ``RESOLUTION``) dropped; from ``EDGE_RESOLVED`` (:math:`5\times10^{-7}`) on they are resolved
-    (below ``EDGE_WINDOW``, :math:`10^{-3}`, with the meets joined to the level's own scale);
+    ``RESOLUTION``) dropped; from ``EDGE_RESOLVED`` (:math:`10^{-7}`) on they are resolved
+    (below ``EDGE_WINDOW``, :math:`10^{-3}`, with the meets joined to the level's own scale, and
+    below ``EDGE_CHART``, :math:`5\times10^{-7}`, in the chart :math:`(\rho_3^2, \rho_1^2)`);
     between, the section is refused (module docstring).
 
     Parameters
@@ -1241,13 +1264,18 @@ def _next_to_the_edge_level(m, k, edge, fine, by_labels):
     :math:`10^{-4}` while the window's margin had an absolute floor), and no touching point of
     :math:`S_2` is kept nearer a corner than :math:`10^{-9}` of the edge (the one next to each
     corner is about :math:`\varepsilon^2 b^2` from it, :math:`\varepsilon^2/4` of the edge).
+    Below ``EDGE_CHART``, for the family, the cells are built in the chart
+    :math:`(\rho_3^2, \rho_1^2)` (:func:`_section_cells_in_chart`).
     """
     eps = abs(k / edge - 1.0)
-    if not fine or eps < _resolved_from(m) * (1.0 - 1e-9):
+    if not fine or eps < _resolved_from(m) * (1.0 - 1e-6):  # a level at the bound, to its rounding
         return None
+    chart = edge_level(m) is not None and eps < EDGE_CHART * (1.0 - 1e-9)  # the family only
     for q in _edge_joins(eps):
         cells = _resolved_or_none(
-            lambda x, q=q: _section_cells_at(m, x, by_labels, join=(q * x, q, 1e-2 * eps * eps)), k, by_labels
+            lambda x, q=q: _section_cells_at(m, x, by_labels, join=(q * x, q, 1e-2 * eps * eps), chart=chart),
+            k,
+            by_labels,
         )
         if cells is not None:
             return cells
@@ -1255,12 +1283,14 @@ def _next_to_the_edge_level(m, k, edge, fine, by_labels):
 
 
 def _resolved_from(m):
-    r"""Where the sections next to the edge level are resolved from (relative): ``EDGE_RESOLVED`` for
-    the family :math:`d = 0`, :math:`h = \pm b` and the geometries whose :math:`4(a_2^2 + a_3^2)`
-    varies by at most ``NEAR_FAMILY_CLOSE`` (:math:`2.5\times10^{-8}`) of its mean,
-    ``NEAR_FAMILY_RESOLVED`` for the other geometries next to it."""
-    close = edge_level(m) is not None or edge_level(m, NEAR_FAMILY_CLOSE) is not None
-    return EDGE_RESOLVED if close else NEAR_FAMILY_RESOLVED
+    r"""Where the sections next to the edge level are resolved from (relative): ``EDGE_RESOLVED``
+    (:math:`10^{-7}`) for the family :math:`d = 0`, :math:`h = \pm b`, ``EDGE_CHART``
+    (:math:`5\times10^{-7}`) for the geometries whose :math:`4(a_2^2 + a_3^2)` varies by at most
+    ``NEAR_FAMILY_CLOSE`` (:math:`2.5\times10^{-8}`) of its mean, ``NEAR_FAMILY_RESOLVED`` for the
+    other geometries next to it."""
+    if edge_level(m) is not None:
+        return EDGE_RESOLVED
+    return EDGE_CHART if edge_level(m, NEAR_FAMILY_CLOSE) is not None else NEAR_FAMILY_RESOLVED
 
 
 def _refuse_next_to_the_edge_level(m, k, edge, fine, by_labels):
@@ -1295,8 +1325,9 @@ def _refuse_next_to_the_edge_level(m, k, edge, fine, by_labels):
     advice = f"; the nearest level that works is nu = {found!r}" if found is not None else ""
     where = (
         f"within {EDGE_WINDOW:g} of it (relative) they are resolved from {EDGE_RESOLVED:g} of it on "
-        f"when d = 0, h = +-b (and within {NEAR_EDGE:g} of it) or 4 (a2^2 + a3^2) varies by at most "
-        f"{NEAR_FAMILY_CLOSE:g} of its mean, from {NEAR_FAMILY_RESOLVED:g} for another geometry next to those"
+        f"when d = 0, h = +-b (and within {NEAR_EDGE:g} of it), from {EDGE_CHART:g} when 4 (a2^2 + a3^2) "
+        f"varies by at most {NEAR_FAMILY_CLOSE:g} of its mean, from {NEAR_FAMILY_RESOLVED:g} for another "
+        f"geometry next to those"
         if fine
         else f"they are not resolved within {_NEAR_FAMILY:g} of it (relative)"
     )
@@ -1308,8 +1339,11 @@ def _refuse_next_to_the_edge_level(m, k, edge, fine, by_labels):
     )
 
 
-def _section_cells_at(m, k, by_labels, by_point=False, join=None):
-    """:func:`section_cells` without the check that they are resolved (``by_point``: of :func:`with_domain`)."""
+def _section_cells_at(m, k, by_labels, by_point=False, join=None, chart=False):
+    """:func:`section_cells` without the check that they are resolved (``by_point``: of :func:`with_domain`;
+    ``chart``: in the chart of :func:`_section_cells_in_chart`)."""
+    if chart:
+        return _section_cells_in_chart(m, k, by_labels, join)
     branches, exact = section_curves(m, k, by_labels, join is not None)
 
     def to_joint(delta):
@@ -1337,6 +1371,57 @@ def _section_cells_at(m, k, by_labels, by_point=False, join=None):
     refine = None if join is None else s2_touches(m, k, sum(br.surface != "S2" for br in branches))
     branches, exact, polygon = with_domain(branches, exact, planes, triangle, by_point, join, refine)
     return _cells(m, branches, to_joint, exact, polygon)
+
+
+def _section_cells_in_chart(m, k, by_labels, join):
+    r"""The cells of a section of the family next to its edge level, built in the chart
+    :math:`(X, Y) = (\rho_3^2, \rho_1^2)` (:func:`edge_chart`) and returned in :math:`(\delta_2, \delta_3)`.
+
+    The chart is affine in :math:`\delta` (:math:`\delta_2 = (k - X - 2Y)/4`,
+    :math:`\delta_3 = (X - Y)/4`, Jacobian 3/16): the triangle is :math:`X, Y \ge 0`,
+    :math:`X + Y \le k`, the half-planes in the order :math:`\rho_1^2, \rho_2^2, \rho_3^2`; the
+    samples are the joint points :math:`(Y, k - X - Y, X)` of the chart's points, the areas
+    3/16 of the chart's, the positions and boundaries mapped back to :math:`\delta`. The domain is
+    the triangle (:func:`chart_domain`; refused where the window of :func:`with_domain` would not
+    hold it). ``join`` as for :func:`with_domain`, its distance in the section's units (doubled
+    here: the chart stretches the section by 1.7 to 3.1).
+    """
+    branches, exact = section_curves(m, k, by_labels, True)
+    if not branches:
+        return _section_cells_at(m, k, by_labels, join=join)
+    branches, exact = edge_chart(m, k, branches, exact)
+
+    def to_joint(p):
+        p = np.asarray(p, dtype=float)
+        x, y = p[..., 0], p[..., 1]
+        return np.stack([y, k - x - y, x], axis=-1)
+
+    def to_delta(p):
+        p = np.asarray(p, dtype=float)
+        x, y = p[..., 0], p[..., 1]
+        return np.stack([(k - x - 2.0 * y) / 4.0, (x - y) / 4.0], axis=-1)
+
+    # the window (with_domain's, in delta) holds the whole triangle next to the edge level: the
+    # chart's domain is the triangle, its three edges on the lines rho1^2, rho2^2, rho3^2 = 0
+    pts = np.concatenate([to_delta(br.func(np.linspace(br.lo, br.hi, 721))) for br in branches])
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    margin = 0.1 * max(float(np.max(hi - lo)), 1e-3 * float(np.max(np.abs(pts))))
+    corners = np.array([[0.0, k / 4], [k / 4, 0.0], [-k / 4, -k / 4]])
+    if np.any(corners < lo - margin) or np.any(corners > hi + margin):
+        raise _Unresolved("the window does not hold the triangle")
+    refine = s2_touches(m, k, sum(br.surface != "S2" for br in branches))
+    tol, same, apart = join
+    branches, exact, polygon = chart_domain(branches, exact, k, (2.0 * tol, same, apart), refine)
+    cells = _cells(m, branches, to_joint, exact, polygon)
+    return [
+        replace(
+            c,
+            position=to_delta(c.position),
+            area=3.0 * c.area / 16.0,
+            boundary=tuple(to_delta(ring) for ring in c.boundary),
+        )
+        for c in cells
+    ]
 
 
 # ------------------------------------------------------------------ the structure
