@@ -15,7 +15,7 @@ refused before the fourth round, the time of refusing 4 (1 - 1e-8), its sections
 and 4 (1 +- 2e-5) (refused before the fifth round: between EDGE_RESOLVED and EDGE_WINDOW), and
 4 (1 + 1e-5), 4 (1 +- 1e-6) and 4 (1 + 5e-7) (refused before the sixth round: EDGE_RESOLVED was
 2e-5, then 5e-7), and 4 (1 + 1e-7), 4 (1 - 2e-7) (refused before the seventh round: EDGE_RESOLVED
-now 1e-7, in the chart (rho3^2, rho1^2) below EDGE_CHART, 5e-7).
+now 5e-8, in the chart (rho3^2, rho1^2) below EDGE_CHART, 5e-7).
 
 Then hard levels: 1e-4, 1e-6 and 1e-8 relative above and below every bifurcation value of
 the example and of one random geometry, and at the values themselves: the time of each and
@@ -28,7 +28,7 @@ cuts: the largest area bound (over the cells' total) of what putting arc ends at
 (AT_CUSP) changes, which must stay under RESOLUTION (the figure of `_ends_at_cusps`' docstring).
 Then seeds 1 to 4, ordinary and thin, 8 distances on both sides of every value, with and without
 the labels' cuts (the figures of the cells' module docstring for other seeds).
-Then the sections of the family d = 0, h = +-b from 1e-5 to 3e-8 of nu0 = 4 b^2 (relative), with
+Then the sections of the family d = 0, h = +-b from 1e-5 to 1e-8 of nu0 = 4 b^2 (relative), with
 EDGE_RESOLVED lowered for the run: how many are refused, and the area of the cell under the
 middle pass of S2 over rel^2 b^4 (0.43 by its law; the figures of EDGE_RESOLVED's docstring), and
 at 2e-7 and 1e-7 in (delta2, delta3), as before the chart (EDGE_CHART lowered too).
@@ -140,7 +140,7 @@ def main():
             "section_cells nu = 4 (1 + 5e-7) without the labels' cuts",
             lambda: section_cells(m, 4.0 * (1 + 5e-7), False),
         ),
-        # next to nu = 4 from EDGE_RESOLVED (1e-7) to EDGE_CHART (5e-7), in the chart (rho3^2, rho1^2)
+        # next to nu = 4 from EDGE_RESOLVED (5e-8) to EDGE_CHART (5e-7), in the chart (rho3^2, rho1^2)
         # (refused before the seventh round: EDGE_RESOLVED was 5e-7)
         ("section_cells nu = 4 (1 + 1e-7)", lambda: section_cells(m, 4.0 * (1 + 1e-7))),
         (
@@ -333,14 +333,14 @@ EDGE_FAMILY = [(1.0, 0.0, 1.0), (0.3, 0.0, -0.3), (1e-3, 0.0, 1e-3), (1e3, 0.0, 
 
 
 def refusals_next_to_the_edge_level(
-    rels=(1e-5, 3e-6, 1e-6, 5e-7, 3.4e-7, 2e-7, 1e-7, 7e-8, 5e-8, 3e-8), chart=True
+    rels=(1e-5, 3e-6, 1e-6, 5e-7, 3.4e-7, 2e-7, 1e-7, 7e-8, 5e-8, 3e-8, 2e-8, 1e-8), chart=True
 ):
     """The refusals that EDGE_RESOLVED's docstring states: the sections nu0 (1 +- rel) of the family
     d = 0, h = +-b (the example, scaled by 0.3, 1e-3 and 1e3, mirrored), with and without the
     labels' cuts, with EDGE_RESOLVED set to 1e-9 for the run (so that the levels below it are
-    tried, not refused by it; below EDGE_CHART, 5e-7, in the chart (rho3^2, rho1^2)): how many of
-    the 16 were refused at each distance (below EDGE_RESOLVED, 1e-7, the cells returned are not
-    checked here; some are wrong at 1e-8: tests/test_cells.py). ``chart`` False: in (delta2, delta3)
+    tried, not refused by it; below EDGE_CHART, 5e-7, in the chart (rho3^2, rho1^2), kept with the
+    shape of the level at EDGE_WINDOW): how many of the 16 were refused at each distance (below
+    EDGE_RESOLVED, 5e-8, the cells returned are not checked here). ``chart`` False: in (delta2, delta3)
     at every distance (EDGE_CHART set to 1e-9 too), as before the chart."""
     kept, kept_chart = cells_module.EDGE_RESOLVED, cells_module.EDGE_CHART
     cells_module.EDGE_RESOLVED = 1e-9

@@ -967,12 +967,13 @@ def test_the_layer_check_finds_wrong_joins_next_to_nu_4(example, rel, by, wrong)
 
 
 @pytest.mark.parametrize("geometry", [_EDGE_FAMILY[0], _EDGE_FAMILY[2]])
-@pytest.mark.parametrize("rel", [7e-8, -3e-8, 1e-8, -1e-8, 1e-11])
+@pytest.mark.parametrize("rel", [3e-8, -3e-8, 1e-8, -1e-8, 1e-11])
 def test_the_sections_next_to_nu_4_below_edge_resolved_refused(geometry, rel):
-    """Between NEAR_EDGE and EDGE_RESOLVED (1e-7) of nu0 the family's sections are refused, naming a
-    level that works (_check_or_refused checks it): there some levels came back wrong in the chart
-    (6 to 8 cells for 9 at +-1e-8, passing the structure's checks: the test below), and in
-    (delta2, delta3) (8 cells for 9 at 1.7e-8) or with the area under the middle pass 16 % off."""
+    """Between NEAR_EDGE and EDGE_RESOLVED (5e-8) of nu0 the family's sections are refused, naming a
+    level that works (_check_or_refused checks it): there the chart returns wrong cells (6 to 8 cells
+    for 9 at +-2e-8 and +-1e-8, passing the structure's checks: the test below), most levels of
+    3e-8 are refused by the shape's check, and in (delta2, delta3) some came back wrong (8 cells
+    for 9 at 1.7e-8) or with the area under the middle pass 16 % off."""
     m = Manipulator(*geometry)
     k = 4.0 * m.b**2 * (1.0 + rel)
     assert _cell_curves.NEAR_EDGE < abs(rel) < _cell_curves.EDGE_RESOLVED
@@ -1020,20 +1021,62 @@ def test_the_chart_keeps_the_area_under_the_middle_pass(geometry):
 
 @pytest.mark.parametrize(
     "geometry, rel",
-    [(_EDGE_FAMILY[2], 1e-8), ((1e-3, 0.0, 1e-3), 1e-8), ((1e3, 0.0, -1e3), 1e-8), (_EDGE_FAMILY[0], -1e-8)],
+    [
+        (_EDGE_FAMILY[2], 1e-8),
+        ((1e-3, 0.0, 1e-3), 1e-8),
+        ((1e3, 0.0, -1e3), 1e-8),
+        (_EDGE_FAMILY[0], -1e-8),
+        (_EDGE_FAMILY[0], 2e-8),
+        (_EDGE_FAMILY[2], -2e-8),
+    ],
 )
-def test_the_layer_check_finds_the_charts_wrong_cells_below_edge_resolved(geometry, rel):
-    """Why EDGE_RESOLVED is 1e-7: at +-1e-8 the chart (rho3^2, rho1^2), which does not keep rho2^2 at
-    the corner rho1^2 = rho2^2 = 0, returns cells without the labels' cuts that lost the one under
-    the middle pass of S2 (fewer than 9), passing the structure's checks and the harness's
-    (_check_cells: the raster of counts, the samples, the areas); the layer check finds them."""
+def test_the_layer_check_finds_the_charts_wrong_cells_below_edge_resolved(geometry, rel, monkeypatch):
+    """Why EDGE_RESOLVED is 5e-8 and the chart's cells are kept only with the shape of the level at
+    EDGE_WINDOW: at +-1e-8 and +-2e-8 the chart (rho3^2, rho1^2), which does not keep rho2^2 at the
+    corner rho1^2 = rho2^2 = 0, returns cells without the labels' cuts that lost the one under the
+    middle pass of S2 (6 to 8 for 9), passing the structure's checks and the harness's
+    (_check_cells: the raster of counts, the samples, the areas); the layer check finds them, and
+    section_cells (EDGE_RESOLVED lowered) refuses them by their shape."""
+    from symmetric3rpr import cells as module
+
     m = Manipulator(*geometry)
     k = 4.0 * m.b**2 * (1.0 + rel)
     cells = _in_the_chart(m, k, False)
-    assert cells is not None and len(cells) < 9
+    assert cells is not None and 6 <= len(cells) < 9
     assert _count_structure(cells) == []
     _check_cells(m, cells, _section_joint(k), by_labels=False)
     assert _layer_regions_hold_cells(m, k, rel, cells) != []
+    monkeypatch.setattr(module, "EDGE_RESOLVED", 1e-9)
+    with pytest.raises(ValueError, match="too close to the degenerate section"):
+        section_cells(m, k, by_labels=False)
+
+
+@pytest.mark.parametrize("geometry", [*_EDGE_FAMILY, (1e-3, 0.0, 1e-3), (1e3, 0.0, -1e3)])
+@pytest.mark.parametrize("rel", [7e-8, -7e-8, 5e-8, -5e-8])
+def test_the_sections_next_to_nu_4_resolved_or_refused(geometry, rel):
+    """From EDGE_RESOLVED (5e-8) to 1e-7 of nu0 the family's sections are resolved in the chart or
+    refused (the chart's cells without the shape of the level at EDGE_WINDOW; the message names a
+    level that works: _check_or_refused). Those resolved pass every check of
+    test_the_sections_next_to_nu_4_resolved: the harness, the shape of the level at 1e-3, the
+    mirror, the layer raster along the edge (with and without the labels' cuts) and the law of the
+    area under the middle pass (without them)."""
+    m = Manipulator(*geometry)
+    k = 4.0 * m.b**2 * (1.0 + rel)
+    _check_or_refused(m, section_cells, k, _section_joint, "nu")
+    for by in (True, False):
+        try:
+            cells = section_cells(m, k, by_labels=by)
+        except ValueError:
+            continue
+        far = section_cells(m, 4.0 * m.b**2 * (1.0 + np.sign(rel) * 1e-3), by_labels=by)
+        assert _cells_of(cells) == _cells_of(far) and len(cells) == len(far)
+        assert any(
+            _mirrored(cells, dict(zip((1, 2, 3), p, strict=True))) for p in itertools.permutations((1, 2, 3))
+        )
+        assert _layer_regions_hold_cells(m, k, rel, cells, by) == []
+        if not by:
+            under = min(c.area for c in cells if c.count == 0)
+            assert 0.40 < under / (rel * rel * m.b**4) < 0.46
 
 
 def test_section_below_the_lowest_nu(example):

@@ -514,15 +514,16 @@ Those of the family :math:`d = 0`, :math:`h = \pm b` and the geometries next to 
 small manipulator, :math:`b = 10^{-3}`, lost a cell at :math:`10^{-4}` while the window's margin
 had an absolute floor, fixed in session 10)."""
 
-EDGE_RESOLVED = 1e-7
-r"""Sections of :math:`d = 0`, :math:`h = \pm b` from :math:`10^{-7}` (relative) of :func:`edge_level` on are resolved.
+EDGE_RESOLVED = 5e-8
+r"""Sections of :math:`d = 0`, :math:`h = \pm b` from :math:`5\times10^{-8}` (relative) of :func:`edge_level` on are resolved (or refused).
 
 From ``EDGE_WINDOW`` down with the meets joined to the level's own scale, the touching points
 of :math:`S_2` on the lines :math:`\rho_i^2 = 0` located as simple zeros of :math:`r - a_i`
 (:func:`s2_touches`) and the self-crossings of :math:`S_2` found with :math:`\rho_1^2 = 4r^2`
-of the pose; below ``EDGE_CHART`` built in the chart :math:`(\rho_3^2, \rho_1^2)` (:func:`edge_chart`)
-(:func:`symmetric3rpr.cells.section_cells`, module docstring there). Closer (but farther than
-``NEAR_EDGE``) they are refused: the chart keeps :math:`\rho_1^2` to its relative precision
+of the pose; below ``EDGE_CHART`` built in the chart :math:`(\rho_3^2, \rho_1^2)`
+(:func:`edge_chart`) and kept only with the shape of the level at ``EDGE_WINDOW`` on the same
+side (:func:`symmetric3rpr.cells.section_cells`, module docstring there). Closer (but farther
+than ``NEAR_EDGE``) they are refused: the chart keeps :math:`\rho_1^2` to its relative precision
 along the edge and :math:`\rho_3^2` at one corner, not :math:`\rho_2^2 = k - \rho_3^2 - \rho_1^2`
 at the other, where the structure next to the tip of :math:`S_2` (about
 :math:`\varepsilon^2b^2` across) is under the rounding of :math:`\rho_3^2 \approx k` (about
@@ -530,20 +531,22 @@ at the other, where the structure next to the tip of :math:`S_2` (about
 (``test_the_sections_next_to_nu_4_resolved``) from :math:`2\times10^{-5}` down to
 :math:`10^{-7}` on the example, scaled (:math:`b = 10^{-3}, 0.3, 2, 10^3`) and mirrored: the
 raster of the layer along the edge, with and without the labels' cuts, and the laws of the two
-small areas. Measured (``benchmarks/bench_cells.py``, ``refusals_next_to_the_edge_level``, which
-re-measures it: :math:`b = 1, 0.3, 10^{-3}, 10^3`, both signs of :math:`h`, with and without
-the labels' cuts, 16 sections a distance): none refused from :math:`10^{-5}` down to
-:math:`10^{-7}`, the area under the middle pass 0.428 :math:`\varepsilon^2b^4` in the chart (from
-:math:`3.4\times10^{-7}` down; 0.423 to 0.431 at :math:`5\times10^{-7}`, in :math:`(\delta_2, \delta_3)`);
-2 of 16 refused at :math:`7\times10^{-8}`, 7 at :math:`5\times10^{-8}`, 11 at :math:`3\times10^{-8}`
-(2026-12-21). In the chart, 20 of 20
-levels at :math:`\pm10^{-7}` (those and :math:`b = 2`) passed the layer raster, the harness and
-the mirror; at :math:`\pm10^{-8}` the cell under the middle pass came back lost (6 to 8 cells
-for 9, without the labels' cuts), the layer raster failing while the harness passed: they are
-not returned (tests/test_cells.py). Before the chart ``EDGE_RESOLVED`` was :math:`5\times10^{-7}`:
-in :math:`(\delta_2, \delta_3)` the area under the middle pass comes from coordinates of size
-:math:`b^2` (the same benchmark, ``chart=False``: 0.417 to 0.455 :math:`\varepsilon^2b^4` at
-:math:`2\times10^{-7}`, 0.358 to 0.446 at :math:`10^{-7}`, 3 of 16 refused at both)."""
+small areas; at :math:`\pm5\times10^{-8}` and :math:`\pm7\times10^{-8}`
+(``test_the_sections_next_to_nu_4_resolved_or_refused``) those not refused. Measured
+(``benchmarks/bench_cells.py``, ``refusals_next_to_the_edge_level``, which re-measures it:
+:math:`b = 1, 0.3, 10^{-3}, 10^3`, both signs of :math:`h`, with and without the labels' cuts,
+16 sections a distance): none refused from :math:`10^{-5}` down to :math:`10^{-7}`, the area under
+the middle pass 0.428 :math:`\varepsilon^2b^4` in the chart (from :math:`3.4\times10^{-7}` down;
+0.423 to 0.431 at :math:`5\times10^{-7}`, in :math:`(\delta_2, \delta_3)`); 2 of 16 refused at
+:math:`7\times10^{-8}`, 7 at :math:`5\times10^{-8}`, and with ``EDGE_RESOLVED`` lowered 11 at
+:math:`3\times10^{-8}`, 13 at :math:`2\times10^{-8}`, 16 at :math:`10^{-8}` (2026-12-21). Without the check of the shape the chart
+returns wrong cells at :math:`\pm2\times10^{-8}` and :math:`\pm10^{-8}` (the cell under the middle
+pass lost: 6 to 8 cells for 9, without the labels' cuts), passing the structure's checks and the
+harness's, failing the layer raster; the check refuses them (tests/test_cells.py). Before the
+chart ``EDGE_RESOLVED`` was :math:`5\times10^{-7}`: in :math:`(\delta_2, \delta_3)` the area under the
+middle pass comes from coordinates of size :math:`b^2` (the same benchmark, ``chart=False``:
+0.417 to 0.455 :math:`\varepsilon^2b^4` at :math:`2\times10^{-7}`, 0.358 to 0.446 at
+:math:`10^{-7}`, 3 of 16 refused at both)."""
 
 EDGE_CHART = 5e-7
 r"""Sections of :math:`d = 0`, :math:`h = \pm b` below this (relative) of :func:`edge_level` are built in the chart :math:`(\rho_3^2, \rho_1^2)`.

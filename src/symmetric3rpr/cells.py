@@ -179,7 +179,7 @@ Four ranges:
 
 * :math:`|\varepsilon| \ge` ``EDGE_WINDOW`` (:math:`10^{-3}`): resolved in double precision as
   any section.
-* ``EDGE_RESOLVED`` (:math:`10^{-7}`; :math:`5\times10^{-7}`, and :math:`2\times10^{-5}`, before) :math:`\le
+* ``EDGE_RESOLVED`` (:math:`5\times10^{-8}`; :math:`5\times10^{-7}`, and :math:`2\times10^{-5}`, before) :math:`\le
   |\varepsilon| <` ``EDGE_WINDOW``: resolved in double precision (``_next_to_the_edge_level``)
   with three things done otherwise than at other levels (and a fourth below ``EDGE_CHART``). (1) The meets of the curves with the
   boundary are joined to the level's own scale: within :math:`|\varepsilon|^{3/2}/32` of the
@@ -217,6 +217,10 @@ Four ranges:
   :math:`\rho_1^2 = \rho_3^2 = 0`; its domain is the triangle (the window holds it there), the
   joins' distance doubled (the chart stretches the section by 1.7 to 3.1); the areas, positions
   and boundaries are mapped back to :math:`\delta`, the samples are the chart's joint points.
+  They are kept only with the shape of the level :math:`\nu_0(1 \pm` ``EDGE_WINDOW``) on the same
+  side (each cell's count, labels, how many neighbour cells it has and whether it is on the
+  boundary: every resolved level has it), else refused: the chart's wrong cells closer to
+  :math:`\nu_0` (below) have another.
   Also for the geometries whose :math:`4(a_2^2 + a_3^2)` varies by at most 0.11 of
   ``NEAR_FAMILY_RESOLVED`` (:math:`2\times10^{-5}`) of its mean (e.g. :math:`d = 10^{-12}` or
   :math:`10^{-6}`, :math:`h = b`), from ``NEAR_FAMILY_RESOLVED`` on, which may be refused at the
@@ -225,7 +229,8 @@ Four ranges:
   from ``EDGE_CHART`` on, as the family (their own structure next to the corners, of the size
   of the variation, under :math:`\varepsilon/20`; ``NEAR_FAMILY_CLOSE`` has what failed farther
   from the family). tests/test_cells.py,
-  ``test_the_sections_next_to_nu_4_resolved``, checks them from :math:`10^{-7}` to
+  ``test_the_sections_next_to_nu_4_resolved``, checks them from :math:`10^{-7}` (and
+  ``test_the_sections_next_to_nu_4_resolved_or_refused`` from :math:`5\times10^{-8}`) to
   :math:`10^{-3}` (on the example, scaled by :math:`10^{-3}`, 0.3, 2, :math:`10^{3}` and
   mirrored, :math:`h = -b`): the harness's raster, the cells at :math:`10^{-3}`, the mirror, the
   laws of the two areas above, and a raster of the layer along the edge in :math:`\rho_1^2`
@@ -255,9 +260,10 @@ Four ranges:
   and the structure next to the tip of :math:`S_2` there (the tip, the arc end of :math:`S_1`,
   the crossings of :math:`C` with the lines and the passes, about :math:`\varepsilon^2b^2`
   across) is under it from about :math:`3\times10^{-8}` down: some levels are refused from
-  :math:`7\times10^{-8}` down (with the labels' cuts), and at :math:`\pm10^{-8}` some came back
-  wrong while passing the structure's and the harness's checks (6 to 8 cells for 9, the cell
-  under the middle pass lost, without the labels' cuts: ``EDGE_RESOLVED``'s figures). In
+  :math:`7\times10^{-8}` down (most at :math:`3\times10^{-8}`), and at :math:`\pm2\times10^{-8}` and
+  :math:`\pm10^{-8}` the chart returns wrong cells passing the structure's and the harness's
+  checks (6 to 8 cells for 9, the cell under the middle pass lost, without the labels' cuts:
+  ``EDGE_RESOLVED``'s figures), which the check of the shape refuses. In
   :math:`(\delta_2, \delta_3)` (before the chart) the limit was :math:`5\times10^{-7}`: the two
   passes of :math:`S_2` next to each corner, :math:`2b\varepsilon^2\sqrt{\rho_i^2}` apart,
   under the rounding of coordinates of size :math:`b^2` from about :math:`10^{-7}` up, and the
@@ -310,7 +316,7 @@ mirrored family :math:`d = 0`, :math:`h = \pm b`, against the raster and against
 :math:`\beta_3`).
 
 Not handled: the sections of :math:`d = 0`, :math:`h = \pm b` between ``NEAR_EDGE``
-(:math:`4\times10^{-13}`) and ``EDGE_RESOLVED`` (:math:`10^{-7}`, relative) of
+(:math:`4\times10^{-13}`) and ``EDGE_RESOLVED`` (:math:`5\times10^{-8}`, relative) of
 :math:`\nu = 4b^2`, and of the geometries next to that family within ``NEAR_FAMILY_RESOLVED``
 (:math:`2\times10^{-5}`, or :math:`10^{-4}`; ``EDGE_CHART`` within ``NEAR_FAMILY_CLOSE`` of it)
 of their :math:`\nu_0` (above); they are refused
@@ -1113,9 +1119,10 @@ def section_cells(m, nu, by_labels=True):
     :math:`h = \pm b` (the paper's example) next to :math:`\nu = 4b^2`, where half of
     :math:`S_2` runs along the edge :math:`\rho_1^2 = 0`: within ``NEAR_EDGE`` (:math:`4\times10^{-13}`,
     relative) the cells are those of :math:`4b^2`, those between that half and the edge (below
-    ``RESOLUTION``) dropped; from ``EDGE_RESOLVED`` (:math:`10^{-7}`) on they are resolved
+    ``RESOLUTION``) dropped; from ``EDGE_RESOLVED`` (:math:`5\times10^{-8}`) on they are resolved
     (below ``EDGE_WINDOW``, :math:`10^{-3}`, with the meets joined to the level's own scale, and
-    below ``EDGE_CHART``, :math:`5\times10^{-7}`, in the chart :math:`(\rho_3^2, \rho_1^2)`);
+    below ``EDGE_CHART``, :math:`5\times10^{-7}`, in the chart :math:`(\rho_3^2, \rho_1^2)`, refused
+    where their shape is not that of :math:`4b^2(1 \pm` ``EDGE_WINDOW``));
     between, the section is refused (module docstring).
 
     Parameters
@@ -1265,26 +1272,43 @@ def _next_to_the_edge_level(m, k, edge, fine, by_labels):
     :math:`S_2` is kept nearer a corner than :math:`10^{-9}` of the edge (the one next to each
     corner is about :math:`\varepsilon^2 b^2` from it, :math:`\varepsilon^2/4` of the edge).
     Below ``EDGE_CHART``, for the family, the cells are built in the chart
-    :math:`(\rho_3^2, \rho_1^2)` (:func:`_section_cells_in_chart`).
+    :math:`(\rho_3^2, \rho_1^2)` (:func:`_section_cells_in_chart`), and kept only with the shape
+    (:func:`_shape`) of the level :math:`\nu_0(1 \pm` ``EDGE_WINDOW``) on the same side, which every
+    level resolved has (tests/test_cells.py): the wrong cells the chart returns closer than
+    ``EDGE_RESOLVED`` (the cell under the middle pass lost) have another.
     """
     eps = abs(k / edge - 1.0)
     if not fine or eps < _resolved_from(m) * (1.0 - 1e-6):  # a level at the bound, to its rounding
         return None
     chart = edge_level(m) is not None and eps < EDGE_CHART * (1.0 - 1e-9)  # the family only
+    far = None
     for q in _edge_joins(eps):
         cells = _resolved_or_none(
             lambda x, q=q: _section_cells_at(m, x, by_labels, join=(q * x, q, 1e-2 * eps * eps), chart=chart),
             k,
             by_labels,
         )
+        if cells is not None and chart:  # the shape of the level at EDGE_WINDOW on the same side
+            if far is None:
+                far = _section_or_none(m, edge * (1.0 + np.copysign(EDGE_WINDOW, k - edge)), by_labels)
+            if far is None or _shape(cells) != _shape(far):
+                continue
         if cells is not None:
             return cells
     return None
 
 
+def _shape(cells):
+    """The cells' counts, labels, how many neighbour cells each has and whether it is on the boundary, sorted."""
+    return sorted(
+        (c.count, c.labels, sum(j is not None for j, _ in c.neighbours), c.neighbours[-1][0] is None)
+        for c in cells
+    )
+
+
 def _resolved_from(m):
     r"""Where the sections next to the edge level are resolved from (relative): ``EDGE_RESOLVED``
-    (:math:`10^{-7}`) for the family :math:`d = 0`, :math:`h = \pm b`, ``EDGE_CHART``
+    (:math:`5\times10^{-8}`) for the family :math:`d = 0`, :math:`h = \pm b`, ``EDGE_CHART``
     (:math:`5\times10^{-7}`) for the geometries whose :math:`4(a_2^2 + a_3^2)` varies by at most
     ``NEAR_FAMILY_CLOSE`` (:math:`2.5\times10^{-8}`) of its mean, ``NEAR_FAMILY_RESOLVED`` for the
     other geometries next to it."""
