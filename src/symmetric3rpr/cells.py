@@ -146,6 +146,29 @@ of the coordinates (an arc end of :math:`S_1` on :math:`S_2` in a thin triangle,
 :math:`2\times10^{-8}` rad), their order is decided in mpmath (40 digits) at equal distances
 from the vertex (slices; ``symmetric3rpr._arrangement``).
 
+Thin triangles' sections. A section of a thin triangle with poses is small against :math:`C`
+(its triangle :math:`10^{-5}` to :math:`10^{-4}` across where :math:`C`, which does not depend
+on the level, is about :math:`10^3`; :math:`|h|` from :math:`3\times10^{-3}` to
+:math:`7\times10^{-3}`). The distances at the cusps are relative to the triangle
+(``_section_reach``, as ``_slice_reach`` for slices), the window is clipped again in its own box
+(with the labels' cuts the box is that of the whole of :math:`C`, and corners clipped from it
+lay off their lines by more than :math:`S_2` from the lines it touches), the joins are relative
+to the window where the lines cut the box to under :math:`10^{-3}` of it, and the meets of
+:math:`C` with the lines are sampled at its knots too. Until session 12, with the labels'
+cuts, the cells on either side of a point where :math:`S_2` touches a line were joined: in a
+scan of 4 thin geometries (bench_cells' random ones, seed 7, 10 levels each from the lowest
+:math:`\nu`) 14 of the 40 levels came back wrong with the cuts, passing the structure's checks
+(the bounded cells without the cuts, divided by those with them, off by 0.1 to 27 % of the
+total; none now). tests/test_cells.py::test_sections_of_thin_triangles_touch_their_lines
+checks such levels against rasters of counts and labels, and the cells with the cuts against
+those without.
+Measured (``bench_cells.section_refusals``: 8 random geometries a seed and kind, the lowest
+:math:`\nu` times :math:`1 + 10^{-2}, 1 + 10^{-4}, 1 + 10^{-6}, 1 + 10^{-8}` and 6 random
+factors from 1 to 20, both settings of ``by_labels``): ordinary geometries 0 of 160 refused
+(seeds 7 and 1); thin ones 6 of 124 and 4 of 120 (15 and 22 before session 12), most of them
+:math:`10^{-8}` above the lowest :math:`\nu` (the levels with poses below ``LEVELS[0]`` times
+``length_scale(m)**2``, outside the documented range, counted apart: 36 and 40).
+
 S2 along the boundary. For :math:`d = 0`, :math:`h = \pm b` (the paper's example) at
 :math:`\nu = 4b^2`, :math:`r = 0` is a root of the quadratic of
 :func:`symmetric3rpr.surfaces.s2_section_r` at every angle: half of :math:`S_2` draws the edge
@@ -323,7 +346,8 @@ Not handled: the sections of :math:`d = 0`, :math:`h = \pm b` between ``NEAR_EDG
 (:math:`2\times10^{-5}`, or :math:`10^{-4}`; ``EDGE_CHART`` within ``NEAR_FAMILY_CLOSE`` of it)
 of their :math:`\nu_0` (above); they are refused
 (the message names a level that works). Sections just above the lowest :math:`\nu` or at a tangency of their curves
-may be refused as above, and so may slices of thin triangles near a bifurcation value (above).
+may be refused as above (thin triangles' sections: a few of a hundred, above), and so may
+slices of thin triangles near a bifurcation value (above).
 """
 
 from __future__ import annotations
