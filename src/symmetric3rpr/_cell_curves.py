@@ -1813,9 +1813,12 @@ def with_domain(branches, exact, half_planes, fallback, by_point=False, join=Non
     # the box's: a section's triangle can be 1e-8 of the box around the whole of C, and its
     # corners, clipped from that box, were off its lines by more than S2 from the lines it touches
     # (that box widened by 1e-9 of its size, so that no corner of the polygon is one of its own)
-    lo, hi = polygon.min(axis=0), polygon.max(axis=0)
-    lo, hi = lo - 1e-9 * float(np.hypot(*(hi - lo))), hi + 1e-9 * float(np.hypot(*(hi - lo)))
-    polygon = _clip(np.array([[lo[0], lo[1]], [hi[0], lo[1]], [hi[0], hi[1]], [lo[0], hi[1]]]), half_planes)
+    if len(polygon):
+        lo, hi = polygon.min(axis=0), polygon.max(axis=0)
+        lo, hi = lo - 1e-9 * float(np.hypot(*(hi - lo))), hi + 1e-9 * float(np.hypot(*(hi - lo)))
+        polygon = _clip(
+            np.array([[lo[0], lo[1]], [hi[0], lo[1]], [hi[0], hi[1]], [lo[0], hi[1]]]), half_planes
+        )
     # the window's size: the box's, or the polygon's where the lines cut the box to under 1e-3 of
     # it (the whole of C drawn about a thin triangle's section: 1e-8 of C, where 1e-7 of the box
     # was larger than the triangle)
