@@ -590,6 +590,20 @@ def _section_grid(m, nu, n=41):
     return delta[keep]
 
 
+def test_section_label_counts_on_c_says_so():
+    """A point of a section on C to rounding (found by the helper labelscale: the direct
+    kinematics returns the double root on Sigma_1, det J = 0 in floating point): a ValueError
+    naming delta and the rule, not the aspect's "pose is singular"; the points 1e-6 of the
+    manipulator's size from it on either side of C are counted, with Section V's labels."""
+    m = Manipulator(2.765396480690397, 1.32908986352603, -2.2635702185130966)
+    nu, delta = 44.98372814398823, np.array([-4.775713043871029, -4.695318861857296])
+    with pytest.raises(ValueError, match="delta must give points off C"):
+        am.section_label_counts(m, nu, delta[None])
+    near = [delta * (1 + step * m.size / np.hypot(*delta)) for step in (-1e-6, 1e-6)]
+    assert am.inside_deltoid(m, np.array(near)).tolist() in ([True, False], [False, True])
+    assert np.all(am.labels_as_described(m, nu, np.array(near)))  # Section V's labels on both sides
+
+
 def test_section_label_counts_against_classified_solutions():
     """The vectorised counts against the per-point classification of the package."""
     m = paper_example()

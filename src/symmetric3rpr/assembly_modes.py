@@ -822,6 +822,13 @@ def section_label_counts(m, nu, delta):
     ndarray of int, shape (n, 2, 4)
         ``[i, a, k]``: the number of solutions at point ``i`` in aspect ``+1`` (``a = 0``) or
         ``-1`` (``a = 1``) with label ``k``.
+
+    Raises
+    ------
+    ValueError
+        A joint point not in the positive orthant, or a point on :math:`C` to rounding (some
+        within about :math:`10^{-12}` of its size), where two solutions coincide on
+        :math:`\Sigma_1` (:math:`\det J = 0`, in no aspect).
     """
     delta = last_axis("delta", delta, 2).reshape(-1, 2)
     rho_sq = joint_from_nu_delta(level("nu", nu, 1e10, length_scale(m), "length_scale(m)"), delta)
@@ -832,7 +839,13 @@ def section_label_counts(m, nu, delta):
     real[real] = np.abs(solutions[real][:, 2]) > singular_tolerance(m)
     which = np.zeros(real.shape, int)
     label = np.zeros(real.shape, int)
-    which[real] = (aspect(m, *solutions[real].T) < 0).astype(int)
+    try:
+        which[real] = (aspect(m, *solutions[real].T) < 0).astype(int)
+    except ValueError:  # a double root on Sigma_1: the point is on C to rounding
+        raise ValueError(
+            "delta must give points off C (the deltoid, Sigma_1): at a point on it to rounding two "
+            "solutions coincide with det J = 0 and belong to no aspect"
+        ) from None
     label[real] = assembly_mode_label(m, *solutions[real].T)
     counts = np.zeros((len(delta), 2, 4), int)
     point = np.broadcast_to(np.arange(len(delta))[:, None], real.shape)
