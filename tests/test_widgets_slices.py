@@ -175,17 +175,18 @@ def test_slice_player_shades_the_cells():
 
 
 def test_toggle_names_a_level_that_works_where_cells_are_refused():
-    """At a level whose cells are refused (the section nu = 4 + 4e-7 of the paper's example,
-    1e-7 relative, where S2 runs within about 1e-14 of the edge rho1^2 = 0; cells' module
-    docstring, not handled) the explorer says so and names the level section_cells advises; no
-    error, the curves are still drawn. The section nu = 4 itself (half of S2 on the edge) and the
-    slice b = 2d, 1e-4 above beta_2 (its cusp's cell below rounding) were refused until issue 22
-    part 2, nu = 4 + 1e-4 (2.5e-5 relative) until its fifth round, nu = 4 + 4e-5 and 4 + 4e-6
-    (1e-5, 1e-6 relative) until its sixth; they are shaded now."""
-    e = ws.SliceExplorer(Manipulator(1, 0, 1), rho1_sq=4.0, nu=4.0000004, shade_cells=True)
+    """At a level whose cells are refused (the section nu = 4 + 4e-8 of the paper's example,
+    1e-8 relative, under EDGE_RESOLVED, where S2 runs within about 1e-16 of the edge
+    rho1^2 = 0; cells' module docstring, not handled) the explorer says so and names the level
+    section_cells advises; no error, the curves are still drawn. The section nu = 4 itself (half
+    of S2 on the edge) and the slice b = 2d, 1e-4 above beta_2 (its cusp's cell below rounding)
+    were refused until issue 22 part 2, nu = 4 + 1e-4 (2.5e-5 relative) until its fifth round,
+    nu = 4 + 4e-5 and 4 + 4e-6 (1e-5, 1e-6 relative) until its sixth, nu = 4 + 4e-7 (1e-7)
+    until session 12 (the chart of the helper edgecorner); they are shaded now."""
+    e = ws.SliceExplorer(Manipulator(1, 0, 1), rho1_sq=4.0, nu=4.00000004, shade_cells=True)
     assert e.error is None and e.message is None
     assert "cells not shown (nu = " in e.status_text and "nearest level that works" in e.status_text
-    for nu in (4.0001, 4.00004, 4.000004):
+    for nu in (4.0001, 4.00004, 4.000004, 4.0000004):
         e = ws.SliceExplorer(Manipulator(1, 0, 1), rho1_sq=4.0, nu=nu, shade_cells=True)
         assert e.error is None and e.message is None
         assert "cells not shown" not in e.status_text and ": 13 cells" in e.status_text, e.status_text
