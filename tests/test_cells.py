@@ -241,8 +241,9 @@ def _raster_counts(m, to_joint, points):
 _LINK_POINTS = np.arange(1, 16) / 16  # points between two neighbouring pixels
 
 
-def _links(m, to_joint, X, Y, grid):
-    """Which neighbouring pixels are linked: same count at both and at 15 points between them.
+def _links(m, to_joint, X, Y, grid, values=None):
+    """Which neighbouring pixels are linked: same count at both and at 15 points between them
+    (``values``: the points (n, 2) to the pixels' values instead of their counts).
 
     A 4-neighbour fill of equal counts leaks between opposite corners where two curves
     cross (an S2 self-crossing): two pixels on either side of a curve that both have the
@@ -256,7 +257,10 @@ def _links(m, to_joint, X, Y, grid):
         ax, bx, ay, by = X[tuple(a)], X[tuple(b)], Y[tuple(a)], Y[tuple(b)]
         px = ax[..., None] + _LINK_POINTS * (bx - ax)[..., None]
         py = ay[..., None] + _LINK_POINTS * (by - ay)[..., None]
-        between = _raster_counts(m, to_joint, np.stack([px.ravel(), py.ravel()], -1)).reshape(px.shape)
+        points = np.stack([px.ravel(), py.ravel()], -1)
+        between = (_raster_counts(m, to_joint, points) if values is None else values(points)).reshape(
+            px.shape
+        )
         here = grid[tuple(a)]
         out.append((here == grid[tuple(b)]) & np.all(between == here[..., None], axis=-1))
     return out
@@ -1901,16 +1905,7 @@ def _local_raster_holds_cells(m, c, cells, corner, side, n=60):
             gaps.append(np.min(np.hypot(*(a + t[:, None] * d - p).T)))
         assert min(gaps) < pixel
     grid = keys.reshape(X.shape)
-    links = []
-    for axis_ in (1, 0):
-        a, b = [slice(None)] * 2, [slice(None)] * 2
-        a[axis_], b[axis_] = slice(None, -1), slice(1, None)
-        ax, bx, ay, by = X[tuple(a)], X[tuple(b)], Y[tuple(a)], Y[tuple(b)]
-        px = ax[..., None] + _LINK_POINTS * (bx - ax)[..., None]
-        py = ay[..., None] + _LINK_POINTS * (by - ay)[..., None]
-        between = _pixel_keys(m, _slice_joint(c)(np.stack([px.ravel(), py.ravel()], -1))).reshape(px.shape)
-        here = grid[tuple(a)]
-        links.append((here == grid[tuple(b)]) & np.all(between == here[..., None], axis=-1))
+    links = _links(m, _slice_joint(c), X, Y, grid, lambda q: _pixel_keys(m, _slice_joint(c)(q)))
     regions = _components_of(grid, links).ravel()
     found = set()
     for k in range(regions.max() + 1):
