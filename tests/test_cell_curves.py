@@ -105,8 +105,27 @@ def _about(branches, ends, steps=1.5):
     return out
 
 
-def _polyline_crossings(branches, n=1500):
-    """Independent: crossings of dense polylines of the branches, refined by Newton's method."""
+def _fold(m):
+    """How far a closed loop r = mid +- sqrt(w) of S2 may fold back at its turning points: w is
+    rounded at the size of the deltas' terms, (b + |d| + |h|)^2, and r moves by its square root."""
+    return float(np.sqrt(np.finfo(float).eps)) * (m.b + abs(m.d) + abs(m.h)) ** 2
+
+
+def _retraces(br, x, y, fold, samples=64):
+    """Whether a branch between its parameters x and y (the short way round a closed one) stays
+    within ``fold`` of its point at x: a fold back over itself, not a loop with a crossing."""
+    if br.closed:
+        y = x + (y - x + br.period / 2) % br.period - br.period / 2
+    along = br.func(np.linspace(x, y, samples))
+    return bool(np.max(np.hypot(*(along - along[0]).T)) <= fold)
+
+
+def _polyline_crossings(branches, n=1500, fold=0.0):
+    """Independent: crossings of dense polylines of the branches, refined by Newton's method.
+
+    A self-crossing of a branch where the branch between its two parameters stays within
+    ``fold`` of the point (:func:`_fold`: at a turning point of S2's parameter, where
+    r = mid +- sqrt(w) with w at rounding, the computed curve folds back on itself) is dropped."""
     polys = []
     for b, br in enumerate(branches):
         s = np.linspace(br.lo, br.hi, n + 1)
@@ -142,7 +161,8 @@ def _polyline_crossings(branches, n=1500):
         converged = np.hypot(*(fi(np.array([x]))[0] - fj(np.array([y]))[0])) < 1e-12 * size
         # on an open branch (an arc of S1), Newton may have left it for the rest of C
         within = all(br.closed or br.lo <= z <= br.hi for br, z in ((branches[bi], x), (branches[bj], y)))
-        if converged and within:
+        folded = bi == bj and fold > 0 and _retraces(branches[bi], x, y, fold)
+        if converged and within and not folded:
             out.append(fi(np.array([x]))[0])
     return np.array(out).reshape(-1, 2)
 
@@ -155,6 +175,8 @@ def _far_from(points, others, tol):
 
 @settings(max_examples=12)
 @given(geometries(), st.floats(-4.0, np.log10(49.0)), st.booleans())
+# a thorough run's case: S2 a loop 2.8e-5 across, folded back by 4e-9 at its turning points
+@example(Manipulator(1.0, -1.0, 0.0625), -4.0, False)
 def test_section_vertices_on_both_curves_and_against_polylines(m, u, by_labels):
     """The exact vertices of a section (cells._section_vertices): each lies on both of its
     curves (both branch functions at its two parameters, and numpy.roots of (9) at its point),
@@ -166,7 +188,7 @@ def test_section_vertices_on_both_curves_and_against_polylines(m, u, by_labels):
     size = _curve_size(branches)
     exact = np.array([p for *_, p in crossings]).reshape(-1, 2)
     ends = np.array([branches[b].func(np.array([s]))[0] for (b, s), _ in links]).reshape(-1, 2)
-    newton = _polyline_crossings(branches)
+    newton = _polyline_crossings(branches, fold=_fold(m))
     # at the arc ends S1 and S2 are tangent: their polylines may cross near there or not
     s2_size = _curve_size([br for br in branches if br.surface == "S2"])
     newton = newton[_far_from(newton, ends, 1e-3 * s2_size)]
@@ -182,7 +204,7 @@ def test_section_vertices_on_both_curves_and_against_polylines(m, u, by_labels):
     # the next test) is found by polylines 100 times finer about it, unless it is a touching point
     for (first, second, point), missed in zip(crossings, _far_from(exact, newton, 1e-6 * size), strict=True):
         if missed and _crossing_angle(branches, first, second) > 1e-6:
-            local = _polyline_crossings(_about(branches, (first, second)), n=300)
+            local = _polyline_crossings(_about(branches, (first, second)), n=300, fold=_fold(m))
             assert not _far_from(point[None], local, 1e-6 * size)[0]
 
 
@@ -304,7 +326,7 @@ def test_slice_vertices_on_both_curves_and_against_polylines(m, scale, by_labels
             assert np.hypot(*(branches[b].func(np.array([s]))[0] - point)) <= 1e-9 * size
     exact = np.array([p for *_, p in crossings]).reshape(-1, 2)
     ends = np.array([branches[b].func(np.array([s]))[0] for (b, s), _ in links]).reshape(-1, 2)
-    found = _polyline_crossings(branches)
+    found = _polyline_crossings(branches, fold=_fold(m))
     newton = found[_far_from(found, ends, 1e-3 * size)]
     assert not np.any(_far_from(newton, exact, 1e-6 * size))
     for (first, second, _), missed in zip(crossings, _far_from(exact, found, 1e-6 * size), strict=True):
