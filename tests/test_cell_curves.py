@@ -7,15 +7,23 @@ deflated by a known root with numpy.roots.
 
 from dataclasses import replace
 
+import mpmath
 import numpy as np
 import pytest
 from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from symmetric3rpr import Manipulator
-from symmetric3rpr._cell_curves import other_roots, section_curves, section_s2, slice_curves, third_root
+from symmetric3rpr._cell_curves import (
+    _s2_spread,
+    other_roots,
+    section_curves,
+    section_s2,
+    slice_curves,
+    third_root,
+)
 from symmetric3rpr.cells import section_cells
-from symmetric3rpr.surfaces import lowest_nu
+from symmetric3rpr.surfaces import lowest_nu, s2_section_r
 
 from .conftest import fewer_examples, geometries
 from .kinematics_support import paper_cubic
@@ -331,3 +339,33 @@ def test_slice_vertices_on_both_curves_and_against_polylines(m, scale, by_labels
     assert not np.any(_far_from(newton, exact, 1e-6 * size))
     for (first, second, _), missed in zip(crossings, _far_from(exact, found, 1e-6 * size), strict=True):
         assert not missed or _crossing_angle(branches, first, second) < 0.05
+
+
+@settings(max_examples=40)
+@given(geometries(), st.floats(-12.0, 1.0), st.floats(-np.pi / 2, np.pi / 2))
+def test_s2_spread_and_its_zeros(m, u, psi):
+    """_s2_spread: w of surfaces.s2_section_r in the eigenbasis of its quadratic form. It is
+    that w to the rounding of the latter's terms (about r_bar^2), and the ends of its loop are
+    the zeros of w = (3k - 8(a2^2 - a2 a3 + a3^2))/36 in 40 digits (mpmath.findroot from each
+    end), to 1e-9 of the loop's length and the rounding of an angle: 1e-12 to 10 times the
+    lowest nu above it (with a double lowest nu the ends were 1.4e-9 of the loop off at 1e-8)."""
+    k = lowest_nu(m) * (1 + 10**u)
+    spread, intervals, full = _s2_spread(m, k)
+    mid, w = s2_section_r(m, k, np.array([psi]))
+    a2, a3 = m.axis_offsets(np.array([psi]))
+    terms = mid * mid + (4.0 * (a2 * a2 + a3 * a3) + k) / 12.0
+    assert abs(spread(np.array([psi]))[0] - w[0]) <= 1e-14 * terms[0]
+    if full:
+        return
+    ((a, b),) = intervals
+    with mpmath.workdps(40):
+        B, D, H, K = (mpmath.mpf(float(x)) for x in (m.b, m.d, m.h, k))
+
+        def exact_w(x):
+            p2, p3 = B * mpmath.cos(x), D * mpmath.cos(x) + H * mpmath.sin(x)
+            return (3 * K - 8 * (p2 * p2 - p2 * p3 + p3 * p3)) / 36
+
+        for end in (a, b):
+            zero = mpmath.findroot(exact_w, mpmath.mpf(end))
+            # and the rounding of an angle (psi1 and the end are doubles of size up to pi)
+            assert abs(float(zero) - end) <= 1e-9 * (b - a) + 8 * np.finfo(float).eps * np.pi

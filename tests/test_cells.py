@@ -26,7 +26,7 @@ from symmetric3rpr.cells import (
 )
 from symmetric3rpr.coordinates import joint_from_nu_delta
 from symmetric3rpr.cusps import cusp_angles
-from symmetric3rpr.singularities import critical_r
+from symmetric3rpr.singularities import critical_r, singular_tolerance
 from symmetric3rpr.surfaces import lowest_nu
 
 from .conftest import geometries
@@ -680,7 +680,8 @@ def test_the_sections_next_to_nu_4_close_to_the_family_resolved(geometry, rel):
 def test_the_layer_check_finds_wrong_joins_close_to_the_family(rel, by):
     """The wrong joins of test_the_layer_check_finds_wrong_joins_next_to_nu_4 on d = 1e-9, h = b
     (close to the family, resolved with the right ones): they return cells passing the structure's
-    checks, and the layer check finds them."""
+    checks, and the layer check finds them (or, one case with the labels' cuts, their arrangement
+    is refused)."""
     from symmetric3rpr import cells as module
 
     m = Manipulator(1.0, 1e-9, 1.0)
@@ -688,6 +689,14 @@ def test_the_layer_check_finds_wrong_joins_close_to_the_family(rel, by):
     k = _cell_curves.edge_level(m, _cell_curves.NEAR_FAMILY_CLOSE) * (1.0 + rel)
     q = eps**1.5 / (8.0 if by else 32.0)
     join = (q * k, q, 1e-2 * eps * eps if by else 1e-2 * q)
+    try:
+        cells = module._section_cells_at(m, k, by, join=join)
+    except module._Unresolved:
+        # with the labels' cuts, since S2's loop has its exact ends (session 13; before, spurs of
+        # no width from ends located at w = -1e-12 of its size), the arrangement of these joins
+        # has a face on both sides of the boundary: refused, not wrong
+        assert by
+        return
     cells = module._resolved_or_none(lambda x: module._section_cells_at(m, x, by, join=join), k, by)
     assert cells is not None
     assert (check_cell_structure(cells) if by else _count_structure(cells)) == []
@@ -1046,7 +1055,11 @@ def test_the_layer_check_finds_the_charts_wrong_cells_below_edge_resolved(geomet
     m = Manipulator(*geometry)
     k = 4.0 * m.b**2 * (1.0 + rel)
     cells = _in_the_chart(m, k, False)
-    assert cells is not None and 6 <= len(cells) < 9
+    if cells is None:  # since S2's loop has its exact ends (session 13) the chart's arrangement
+        # fails here (a face on both sides of the boundary): refused, not wrong
+        assert (geometry, rel) == (_EDGE_FAMILY[0], -1e-8)
+        return
+    assert 6 <= len(cells) < 9
     assert _count_structure(cells) == []
     _check_cells(m, cells, _section_joint(k), by_labels=False)
     assert _layer_regions_hold_cells(m, k, rel, cells) != []
@@ -1951,3 +1964,59 @@ def test_tiny_slices_of_thin_triangles_with_the_labels_cuts(geometry, beta):
     assert _local_raster_holds_cells(m, level, cells, np.zeros(2), 3e-3) >= 4
     for side in (3e-5, 3e-6, 3e-7):
         assert _local_raster_holds_cells(m, level, cells, np.maximum(cusp - side / 2, 0.0), side) >= 2
+
+
+# ------------------------------------------------------------------ next to the lowest nu
+# bench_cells' random thin geometries (seeds 7 and 1) whose sections 1e-8 above the lowest nu
+# were refused, and an ordinary one
+_NEAR_LOWEST = [
+    (2.98785076527286, 2.652302474889395, 0.00554093433062158),
+    (1.4429814122259543, 2.880066859832872, 0.0038064830680943694),
+    (1.190275634547549, 2.624786572284628, 0.005843289818973504),
+    (2.9479904394633443, 3.750771758814614, -0.0035236788218743595),
+    (1.0, -1.0, 0.0625),
+]
+
+
+def _rays_about_the_loop(m, k, cells, rays=8):
+    """Points on rays from the middle of the cells with solutions (S2's loop, convex) through
+    ``rays`` of its boundary's vertices, at 0.9 and 1.1 times the distance: each has the exact
+    count (exact_count, sympy) of the cell that holds it (inside the loop, then beyond it)."""
+    loop = np.concatenate([r for c in cells if c.count > 0 for r in c.boundary])
+    middle = loop.mean(axis=0)
+    for v in loop[:: max(1, len(loop) // rays)][:rays]:
+        for f in (0.9, 1.1):
+            p = middle + f * (v - middle)
+            (owner,) = [c for c in cells if _in_cell(p[None], c)[0]]
+            assert (owner.count > 0) == (f < 1.0)
+            assert owner.count == exact_count(m, joint_from_nu_delta(k, p)), (f, p)
+
+
+@pytest.mark.parametrize("geometry", _NEAR_LOWEST)
+def test_sections_next_to_the_lowest_nu(geometry):
+    """Sections a little above the lowest nu k0: S2 is a loop about sqrt(k - k0) across, the poses
+    in it within a few times singular_tolerance of Sigma_2 (|g| <= sqrt((k - k0)/12)). Until session
+    13 they were refused 1e-8 above k0 in thin triangles: the zeros of S2's w were located to
+    1e-12 of its largest size (so the loop had spurs of no width five times its length), and the
+    double-precision counts at the cells' samples were wrong (now the 60-digit roots decide the
+    counts and labels where the two double counts disagree). Checked: the area of the cells with
+    solutions is linear in k - k0 (its ratio that of 1e-4 above k0, resolved in double precision,
+    within 1e-3), their labels those of 1e-4, each sample's count the exact one (sympy), and a
+    the exact counts on rays through the loop, 0.1 of the way inside and outside it; levels
+    1e-8 relative, 3 tol^2 and 48 tol^2 above k0 (|g| at most half and twice the singular
+    tolerance)."""
+    m = Manipulator(*geometry)
+    low, tol = float(lowest_nu(m)), singular_tolerance(m)
+    for by in (True, False):
+        ref = section_cells(m, low * (1 + 1e-4), by_labels=by)
+        ref_ratio = sum(c.area for c in ref if c.count > 0) / (low * 1e-4)
+        ref_keys = sorted(_cell_key(c) for c in ref if c.count > 0)
+        for k in (low * (1 + 1e-8), low + 3 * tol * tol, low + 48 * tol * tol):
+            cells = section_cells(m, k, by_labels=by)
+            ratio = sum(c.area for c in cells if c.count > 0) / (k - low)
+            assert ratio == pytest.approx(ref_ratio, rel=1e-3), (by, k)
+            assert sorted(_cell_key(c) for c in cells if c.count > 0) == ref_keys
+            for cell in cells:
+                assert cell.count == exact_count(m, cell.sample)
+            if not by and k < low + 48 * tol * tol:
+                _rays_about_the_loop(m, k, cells)

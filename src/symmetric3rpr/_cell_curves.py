@@ -458,6 +458,57 @@ def slice_curves(m, c, whole_c, at_cusp=None):
     return branches, _slice_vertices(m, c, branches, meets, closed)
 
 
+def _s2_spread(m, k):
+    r"""The spread :math:`w` of :func:`surfaces.s2_section_r` in the eigenbasis of its quadratic form, and where it is :math:`\ge 0`.
+
+    :math:`w = (3k - 8q)/36` with :math:`q = a_2^2 - a_2a_3 + a_3^2` the quadratic form of
+    :func:`surfaces.lowest_nu` in :math:`(\cos\psi, \sin\psi)`, eigenvalues
+    :math:`\lambda_1 \le \lambda_2`, :math:`\psi_1` the direction of :math:`\lambda_1`:
+
+    .. math::
+        w = \frac{k - k_0}{12} - \frac{2(\lambda_2 - \lambda_1)}{9}\sin^2(\psi - \psi_1),
+        \qquad k_0 = \tfrac83\lambda_1 \ \text{(the lowest } \nu\text{)},
+
+    its coefficients in 40 digits (:math:`k - k_0` keeps its relative precision however close
+    :math:`k` is to :math:`k_0`, which a double :math:`k_0` rounds by :math:`10^{-16}k_0`), then
+    rounded at the size of :math:`w`'s own two terms (not of :math:`\bar r^2`), so that its
+    zeros :math:`\psi_1 \pm \arcsin\sqrt{3(k - k_0)/(8(\lambda_2 - \lambda_1))}` are those of
+    the loop to rounding however close :math:`k` is to :math:`k_0`. Where :math:`w` stays within
+    :math:`10^{-12}` of :math:`2(\lambda_2 - \lambda_1)/9` of 0 at its least (next to the level
+    :math:`\tfrac83\lambda_2` where the loop closes), it is taken as :math:`\ge 0` everywhere, as
+    before.
+
+    Returns
+    -------
+    spread : callable
+        :math:`\psi` (array) to :math:`w`.
+    intervals : list of (a, b)
+        Where :math:`w \ge 0` in :math:`[-\pi/2, \pi/2)` (one interval, or none below
+        :math:`k_0`), ``a`` in that range, ``b > a``.
+    full : bool
+        :math:`w \ge 0` at every angle.
+    """
+    with mpmath.workdps(40):  # k - k0 to its relative precision however close k is to k0
+        b, d, h = (mpmath.mpf(float(x)) for x in (m.b, m.d, m.h))
+        p, q, s = b * b - b * d + d * d, d * h - b * h / 2, h * h  # q = p c^2 + 2q cs + s s^2
+        half_gap = mpmath.sqrt(((p - s) / 2) ** 2 + q * q)  # (lambda_2 - lambda_1) / 2
+        low = (p + s) / 2 - half_gap
+        c0 = float((mpmath.mpf(float(k)) - 8 * low / 3) / 12)
+        c1 = float(4 * half_gap / 9)
+        psi1 = float(mpmath.atan2(q, (p - s) / 2) / 2 + mpmath.pi / 2)
+
+    def spread(psi):
+        return c0 - c1 * np.sin(np.asarray(psi, dtype=float) - psi1) ** 2
+
+    if c0 >= c1 * (1.0 - 1e-12):
+        return spread, [], True
+    if c0 <= 0.0:
+        return spread, [], False
+    half = float(np.arcsin(np.sqrt(c0 / c1)))
+    a = float(wrap_into(-np.pi / 2, np.pi, psi1 - half))
+    return spread, [(a, a + 2.0 * half)] if 2.0 * half > PARAM_TOL else [], False
+
+
 def section_s2(m, k):
     r"""The branches of :math:`S_2` in the section :math:`\nu = k` (:func:`surfaces.s2_section_r`).
 
@@ -468,6 +519,19 @@ def section_s2(m, k):
     :math:`r_-` back: parameter :math:`s \in [0, 2)`,
     :math:`\psi = a + (b - a)(1 - \cos\pi s)/2`, :math:`r = \bar r + \operatorname{sign}(\sin\pi s)\sqrt{w}`,
     which is smooth through the turning points.
+
+    :math:`w` is taken in the eigenbasis of its quadratic form (:func:`_s2_spread`), and
+    :math:`a`, :math:`b` are its zeros in closed form: the difference of terms of the size of
+    :math:`\bar r^2` in :func:`surfaces.s2_section_r` is rounded at about :math:`10^{-16}` of
+    them, and the zeros of :math:`w` were located to :math:`10^{-12}` of its largest size. Next to
+    the lowest :math:`\nu` the loop was then too long (the ends where :math:`w` is
+    :math:`-10^{-12}`), its extra length a spur of no width (:math:`w` clamped to 0): at
+    :math:`10^{-8}` above the lowest :math:`\nu`, 14 % of the loop's angles in
+    :math:`(1, -1, 0.0625)`, five times the loop in the thin :math:`(2.99, 2.65, 0.0055)`; and
+    :math:`r` folded back over the last :math:`4\times10^{-9}` at the turning points of a loop
+    :math:`2.8\times10^{-5}` across (tests/test_cells.py::test_sections_next_to_the_lowest_nu,
+    tests/test_cell_curves.py::test_s2_spread_and_its_zeros and the fold as an example of its
+    polylines' test).
 
     Returns
     -------
@@ -480,19 +544,15 @@ def section_s2(m, k):
         :math:`(\psi, r, 0)` on :math:`\Sigma_2` (:func:`_s2_locator`).
     """
 
-    def minus_w(psi):
-        return -s2_section_r(m, k, psi)[1]
-
     along = _s2_along_the_edge(m, k)
     if along is not None:
         return along
-    intervals, _, full = _nonpositive_intervals(minus_w, -np.pi / 2, np.pi)
+    spread, intervals, full = _s2_spread(m, k)
     if full:
 
         def turn(s):
             s = np.asarray(s, dtype=float)
-            mid, w = s2_section_r(m, k, s)
-            return s, mid + np.sqrt(np.maximum(w, 0.0))
+            return s, s2_section_r(m, k, s)[0] + np.sqrt(np.maximum(spread(s), 0.0))
 
         poses = [turn]
         ranges = [(-np.pi / 2, 3 * np.pi / 2)]
@@ -501,8 +561,8 @@ def section_s2(m, k):
         def loop(s, a, b):
             s = np.asarray(s, dtype=float)
             psi = a + (b - a) * (1.0 - np.cos(np.pi * s)) / 2.0
-            mid, w = s2_section_r(m, k, psi)
-            return psi, mid + np.sign(np.sin(np.pi * s)) * np.sqrt(np.maximum(w, 0.0))
+            mid = s2_section_r(m, k, psi)[0]
+            return psi, mid + np.sign(np.sin(np.pi * s)) * np.sqrt(np.maximum(spread(psi), 0.0))
 
         poses = [lambda s, a=a, b=b: loop(s, a, b) for a, b in intervals]
         ranges = [(0.0, 2.0)] * len(intervals)

@@ -85,9 +85,11 @@ as the boundary it lies on, not as a curve.
 Counts certain at the samples. Next to a cusp (9) has a near-triple root, which double
 precision locates only to about the cube root of the rounding, so the count of
 :func:`solution_count` at a point within about :math:`10^{-6}` of :math:`C` may be wrong.
-Where the roots at a sample are that close, or a root has :math:`g^2` near 0, the count is
-taken from the 60-digit roots of (9) (:func:`_certified_count`; only there, so ordinary
-cells keep their speed). Cells below resolution, of area under ``RESOLUTION``
+Where the roots at a sample are that close, or a root has :math:`g^2` near 0, or the direct
+kinematics and :func:`solution_count` disagree, the count is taken from the 60-digit roots of
+(9) (:func:`_certified_count`; only there, so ordinary cells keep their speed), and where it
+differs from that of double precision so are the labels (those of the 60-digit poses,
+:func:`_certified_labels`). That happens next to the lowest :math:`\nu` (below). Cells below resolution, of area under ``RESOLUTION``
 (:math:`10^{-18}`) of the total, are not resolved by the vertices in double precision: one
 whose count or labels break the structure below is merged into the neighbour that restores
 it (e.g. :math:`b, d, h = 3, 4, -3`, :math:`c = 0.004105045497645147`: a sliver of area
@@ -168,6 +170,21 @@ factors from 1 to 20, both settings of ``by_labels``): ordinary geometries 0 of 
 (seeds 7 and 1); thin ones 6 of 124 and 4 of 120 (15 and 22 before session 12), most of them
 :math:`10^{-8}` above the lowest :math:`\nu` (the levels with poses below ``LEVELS[0]`` times
 ``length_scale(m)**2``, outside the documented range, counted apart: 36 and 40).
+
+Next to the lowest :math:`\nu`. A little above the lowest :math:`\nu` :math:`k_0`
+(:func:`symmetric3rpr.surfaces.lowest_nu`), :math:`S_2` is a loop about
+:math:`\sqrt{k - k_0}` across, the poses over it within :math:`|g| \le \sqrt{(k - k_0)/12}` of
+:math:`\Sigma_2` (a few times :func:`~symmetric3rpr.singularities.singular_tolerance` in thin
+triangles 1e-8 above :math:`k_0`). Its turning points are the zeros of :math:`w` in closed
+form (:func:`symmetric3rpr._cell_curves.section_s2`); until session 13 they were located to
+:math:`10^{-12}` of the largest size of :math:`w`, so the loop had spurs of no width (five times
+its length 1e-8 above :math:`k_0` in a thin triangle, 14 % in :math:`(1, -1, 0.0625)`), and the
+double-precision counts at the samples were wrong (the two solutions :math:`\pm g` off by about
+:math:`\sqrt{\varepsilon}` of the lengths, or rounded onto :math:`\Sigma_2`): such levels were
+refused. tests/test_cells.py::test_sections_next_to_the_lowest_nu checks them: the area with
+solutions linear in :math:`k - k_0`, the labels those of :math:`10^{-4}` above, the samples' and
+other points' counts exact (sympy), down to :math:`3\,\mathrm{tol}^2` above :math:`k_0` (where
+:math:`|g|` is at most half the singular tolerance).
 
 S2 along the boundary. For :math:`d = 0`, :math:`h = \pm b` (the paper's example) at
 :math:`\nu = 4b^2`, :math:`r = 0` is a root of the quadratic of
@@ -576,16 +593,18 @@ def _count_in_doubt(m, joint):
     return bool(np.any(np.abs(g2) < _DOUBT_G2 * (joint[0] / 4.0 + r * r)))
 
 
-def _certified_count(m, joint):
-    r"""The number of real solutions at one joint point from the 60-digit roots of (9).
+def _certified_poses(m, joint):
+    r"""The real solutions at one joint point from the 60-digit roots of (9), as doubles, shape (n, 3).
 
     The joint point's doubles are exact rationals; the coefficients of (9) in
     :math:`t = \tan\psi` (:meth:`~symmetric3rpr.kinematics.Manipulator.cubic_coefficients`)
     are computed from them in 60 digits (exactly), their roots by :func:`mpmath.polyroots`
     (a root at :math:`\psi = \pi/2` where the leading one vanishes), :math:`r` from (7)-(8)
-    in least squares and each real root counted twice where :math:`g^2 = \rho_1^2/4 - r^2 > 0`.
-    Right unless the point is within about :math:`10^{-25}` of :math:`S_1 \cup S_2`.
+    in least squares and each real root gives two solutions :math:`\pm g` where
+    :math:`g^2 = \rho_1^2/4 - r^2 > 0`, rounded to doubles at the end. Right unless the point
+    is within about :math:`10^{-25}` of :math:`S_1 \cup S_2`.
     """
+    poses = []
     with mpmath.workdps(_DIGITS):
         b, d, h = (mpmath.mpf(float(x)) for x in (m.b, m.d, m.h))
         r1, r2, r3 = (mpmath.mpf(float(x)) for x in joint)
@@ -603,12 +622,44 @@ def _certified_count(m, joint):
         roots = mpmath.polyroots(coeffs, maxsteps=400, extraprec=4 * _DIGITS) if len(coeffs) > 1 else []
         small = mpmath.mpf(10) ** (-_DIGITS // 2)
         psis += [mpmath.atan(mpmath.re(t)) for t in roots if abs(mpmath.im(t)) <= small * (1 + abs(t))]
-        count = 0
         for psi in psis:
             a2, a3 = b * mpmath.cos(psi), d * mpmath.cos(psi) + h * mpmath.sin(psi)
             r = (a2 * (a2 * a2 - d2) + a3 * (a3 * a3 - d3)) / (2 * (a2 * a2 + a3 * a3))
-            count += 2 if r1 / 4 - r * r > 0 else 0
-    return count
+            g_sq = r1 / 4 - r * r
+            if g_sq > 0:
+                g = mpmath.sqrt(g_sq)
+                poses += [(float(psi), float(r), float(g)), (float(psi), float(r), -float(g))]
+    return np.array(poses, dtype=float).reshape(-1, 3)
+
+
+def _certified_count(m, joint):
+    r"""The number of real solutions at one joint point from the 60-digit roots of (9) (:func:`_certified_poses`)."""
+    return len(_certified_poses(m, joint))
+
+
+def _certified_labels(m, joint):
+    r"""The count and sorted labels in aspects +1 and -1 at one joint point, of :func:`_certified_poses`.
+
+    Where the count of double precision was wrong (a sample within a few times
+    :func:`~symmetric3rpr.singularities.singular_tolerance` of :math:`\Sigma_2`, in a section
+    a little above the lowest :math:`\nu` of a thin triangle, where :math:`g` of the double
+    roots is off by about :math:`\sqrt{\varepsilon}` of the lengths), so were its poses: the
+    aspects and labels are those of the 60-digit poses, rounded to doubles (their :math:`g`
+    correct to rounding), by :func:`~symmetric3rpr.singularities.aspect` and
+    :func:`~symmetric3rpr.assembly_modes.assembly_mode_label`. A pose exactly singular in
+    floating point belongs to no aspect, and the caller's checks then refuse the cell.
+    """
+    poses = _certified_poses(m, joint)
+    if len(poses) == 0:
+        return 0, (), ()
+    side = np.array([_aspect_or_zero(m, pose) for pose in poses])
+    regular = side != 0
+    labels = (
+        np.atleast_1d(assembly_mode_label(m, *poses[regular].T)) if regular.any() else np.zeros(0, dtype=int)
+    )
+    plus = tuple(sorted(int(v) for v in labels[side[regular] > 0]))
+    minus = tuple(sorted(int(v) for v in labels[side[regular] < 0]))
+    return len(poses), plus, minus
 
 
 # ------------------------------------------------------------------ records
@@ -745,12 +796,13 @@ def _cells(m, branches, to_joint, exact, polygon):
                 boundary=(face["outer"], *face["holes"]),
             )
         )
-        if count != cells[-1].count:  # a sample within rounding of S1 or S2
-            raise _Unresolved("a sample point is within rounding of S1 or S2")
-        if _count_in_doubt(m, joint):
-            certain = _certified_count(m, joint)
-            if certain != count:  # double precision is wrong there: the count of the 60-digit roots
-                cells[-1] = replace(cells[-1], count=certain)
+        disagree = count != cells[-1].count  # the direct kinematics and solution_count
+        if disagree or _count_in_doubt(m, joint):
+            certain, plus, minus = _certified_labels(m, joint)
+            if disagree and (len(plus) != len(minus) or 2 * len(plus) != certain):
+                raise _Unresolved("a sample point is within rounding of S1 or S2")
+            if disagree or certain != count:  # double precision is wrong there: the 60-digit roots
+                cells[-1] = replace(cells[-1], count=certain, labels=plus, labels_minus=minus)
     return cells
 
 
