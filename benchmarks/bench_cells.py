@@ -373,15 +373,16 @@ def refusals_next_to_the_edge_level(
 ):
     """The refusals that EDGE_RESOLVED's docstring states: the sections nu0 (1 +- rel) of the family
     d = 0, h = +-b (the example, scaled by 0.3, 1e-3 and 1e3, mirrored), with and without the
-    labels' cuts, with EDGE_RESOLVED set to 1e-9 for the run (so that the levels below it are
-    tried, not refused by it; below EDGE_CHART, 5e-7, in the chart (rho3^2, rho1^2), kept with the
+    labels' cuts, with EDGE_RESOLVED set to NEAR_EDGE (4e-13) for the run (so that every level
+    down to it is tried, not refused by the bound; it was 1e-9, which refused the levels below it
+    whatever their cells; below EDGE_CHART, 5e-7, in the chart (rho3^2, rho1^2), kept with the
     shape of the level at EDGE_WINDOW): how many of the 16 were refused at each distance (below
     EDGE_RESOLVED, 5e-8, the cells returned are not checked here). ``chart`` False: in (delta2, delta3)
-    at every distance (EDGE_CHART set to 1e-9 too), as before the chart."""
+    at every distance (EDGE_CHART set to NEAR_EDGE too), as before the chart."""
     kept, kept_chart = cells_module.EDGE_RESOLVED, cells_module.EDGE_CHART
-    cells_module.EDGE_RESOLVED = 1e-9
+    cells_module.EDGE_RESOLVED = _cell_curves.NEAR_EDGE
     if not chart:
-        cells_module.EDGE_CHART = 1e-9
+        cells_module.EDGE_CHART = _cell_curves.NEAR_EDGE
     try:
         for rel in rels:
             refused, under, t0 = 0, [], time.perf_counter()

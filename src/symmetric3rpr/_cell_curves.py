@@ -556,7 +556,11 @@ small areas; at :math:`\pm5\times10^{-8}` and :math:`\pm7\times10^{-8}`
 the middle pass 0.428 :math:`\varepsilon^2b^4` in the chart (from :math:`3.4\times10^{-7}` down;
 0.423 to 0.431 at :math:`5\times10^{-7}`, in :math:`(\delta_2, \delta_3)`); 2 of 16 refused at
 :math:`7\times10^{-8}`, 7 at :math:`5\times10^{-8}`, and with ``EDGE_RESOLVED`` lowered 11 at
-:math:`3\times10^{-8}`, 13 at :math:`2\times10^{-8}`, 16 at :math:`10^{-8}` (2026-12-21). Without the check of the shape the chart
+:math:`3\times10^{-8}`, 13 at :math:`2\times10^{-8}`, 16 at :math:`10^{-8}` (2026-12-21); with it
+lowered to ``NEAR_EDGE`` (the bench's setting since 2026-12-22, so that no level is refused by the
+bound alone) 7 at :math:`5\times10^{-8}`, 12 at :math:`3\times10^{-8}`, and 16 at each of
+:math:`10^{-8}`, :math:`3\times10^{-9}`, :math:`10^{-9}`, :math:`10^{-10}`, :math:`10^{-11}`,
+:math:`10^{-12}` (2026-12-22). Without the check of the shape the chart
 returns wrong cells at :math:`\pm2\times10^{-8}` and :math:`\pm10^{-8}` (the cell under the middle
 pass lost: 6 to 8 cells for 9, without the labels' cuts), passing the structure's checks and the
 harness's, failing the layer raster; the check refuses them (tests/test_cells.py). Before the

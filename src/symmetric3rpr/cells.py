@@ -295,6 +295,16 @@ Four ranges:
   area under the middle pass from coordinates of size :math:`b^2` (0.358 to 0.446
   :math:`\varepsilon^2b^4` at :math:`10^{-7}`: ``EDGE_RESOLVED``'s figures); 8 cells for 9 at
   :math:`1.7\times10^{-8}` (session 11).
+  The half :math:`\rho_3^2 \le \rho_2^2` of the triangle in that chart, glued to its mirror
+  image (tried on 2026-12-22, not kept), holds only the corner where the chart is precise, but
+  it does not resolve the levels below :math:`5\times10^{-8}` either: at the middle of the edge,
+  where the mirror meets it, :math:`X` is about :math:`k/2`, whose rounding (about
+  :math:`10^{-16}k`) is that of the piece of the mirror under the middle pass
+  (:math:`\varepsilon^2k/8`) from about :math:`3\times10^{-8}` down, and the order of the curves
+  where they meet the mirror is lost: most levels at :math:`3\times10^{-8}` and :math:`10^{-8}`
+  failed its checks (a face on both sides of the boundary), and some came back wrong, passing
+  the structure's checks (7 cells for 9 at :math:`\pm10^{-8}`, :math:`b = 10^3`, without the
+  labels' cuts). A chart centred on the mirror would be needed there as well.
   The cells between that half and the edge are too large to drop (at :math:`10^{-12}`, about
   :math:`2.5\times10^{-18}b^4`, above ``RESOLUTION``). The sections of a geometry whose
   :math:`4(a_2^2 + a_3^2)` varies by more than 0.11 of ``NEAR_FAMILY_RESOLVED``, at most
