@@ -19,6 +19,7 @@ from symmetric3rpr.cells import (
     RESOLUTION,
     _resolved_or_none,
     _slice_cells_at,
+    _solutions_and_labels,
     check_cell_structure,
     section_cells,
     slice_cells,
@@ -1665,6 +1666,14 @@ def _refines(fine, coarse):
         ((1.5587562683782807, 3.4615905257535395, 0.005633999382442333), 2.0884264778743487),
         ((1.0082460191929936, 2.377370372095342, -0.0028310971660853467), 3.023679760001136),
         ((2.9701923987410894, -1.1004934614686068, 0.006599613064970465), 1.1806466195394811),
+        # refused with the labels' cuts until session 13 (bench_cells.section_refusals, seed 7): a
+        # crossing of C with a line joined to an arc end of S1 5e-12 from it (7e-8 of the triangle)
+        # next to a corner where S2 touches both lines; the cells leaked across the boundary
+        ((1.5587562683782807, 3.4615905257535395, 0.005633999382442333), 7.431383370346527),
+        # and (seed 1) a tangency of S2 with C taken where F = 4 r_s^2 - rho1^2 had an extremum of
+        # -5e-7 (1e-12 of F's largest value on C, 1e6; 0.6 of rho1^2 there): a vertex of both
+        # where the curves are 1.5e-7 apart, and an arc with one cell on both sides
+        ((0.37440960575628457, 2.397835206386243, 0.004682792227322452), 5.575876165628369),
     ],
 )
 def test_sections_of_thin_triangles_touch_their_lines(geometry, factor):
@@ -1686,6 +1695,74 @@ def test_sections_of_thin_triangles_touch_their_lines(geometry, factor):
         held, agree = _raster_agrees(m, k, cells, n=120, labels=by)
         assert held > 0.995 and agree > 0.995, (by, held, agree)
     assert _refines(both[True], both[False]) < 1e-8
+
+
+THIN_LOWEST = [
+    (2.98785076527286, 2.652302474889395, 0.00554093433062158),
+    (2.9701923987410894, -1.1004934614686068, 0.006599613064970465),
+    (1.5587562683782807, 3.4615905257535395, 0.005633999382442333),
+    (1.190275634547549, 2.624786572284628, 0.005843289818973504),
+    (2.9479904394633443, 3.750771758814614, -0.0035236788218743595),
+]
+
+
+@pytest.mark.parametrize("geometry", THIN_LOWEST)
+def test_thin_sections_just_above_the_lowest_nu(geometry):
+    """1e-8 above the lowest nu of thin triangles (bench_cells.section_refusals' refused levels
+    until session 13, seeds 7 and 1): S2 is an oval 1e-3 of the triangle across (its area 1e-8 of
+    the triangle's) holding poses with g^2 about 5e-8 of rho1^2 / 4, where two roots of (9) are
+    4e-4 rad apart: double precision counts none there, the 60-digit roots two. The cells now
+    carry the count and labels of those roots. Checks: with the cuts, the raster of the triangle
+    (counts and labels); the exact count (sympy, exact_count) at points across the oval through
+    its centre (its short axis, a width on each side), each that of the cell holding it but
+    within 2 % of the width from its edge; the oval's labels those of 1e-4 above (resolved in
+    double precision, its sample's count exact); its area, over nu - lowest nu, that of 1e-4
+    above to 1e-3 (the section's image of the ellipsoid of poses next to the minimum grows
+    linearly, the next term relative 1e-4), with the cuts as without them to 1e-6 (the oval's
+    area with the cuts was off by up to 6e-6 of itself while its polyline was refined to the
+    size of C, and by half 1e-10 above)."""
+    m = Manipulator(*geometry)
+    low = float(lowest_nu(m))
+    lens = {}
+    for rel in (1e-4, 1e-8):
+        k = low * (1 + rel)
+        for by in (True, False):
+            cells = section_cells(m, k, by)
+            assert sorted(c.count for c in cells) == [0, 2]
+            (inner,) = [c for c in cells if c.count == 2]
+            lens[rel, by] = inner
+            if by:  # the window is the triangle (without the cuts, the lens's box: no pixel in it)
+                held, agree = _raster_agrees(m, k, cells, n=60, labels=True)
+                assert held > 0.995 and agree > 0.995, (rel, held, agree)
+    coarse = lens[1e-4, False]
+    assert exact_count(m, coarse.sample) == 2
+    assert _solutions_and_labels(m, coarse.sample)[1] == coarse.labels
+    k = low * (1 + 1e-8)
+    for by in (True, False):
+        inner = lens[1e-8, by]
+        assert inner.labels == coarse.labels == inner.labels_minus and inner.bounded
+        assert inner.area / 1e-8 == pytest.approx(coarse.area / 1e-4, rel=1e-3)
+        assert inner.area == pytest.approx(lens[1e-8, False].area, rel=1e-6)
+        ring = inner.boundary[0]
+        centre = ring.mean(axis=0)
+        _, _, axes = np.linalg.svd(ring - centre)
+        short = axes[1]
+        across = (ring - centre) @ short
+        width = float(np.max(across) - np.min(across))
+        points = centre + np.linspace(-1.0, 1.0, 41)[:, None] * width * short
+        a, d = ring, np.roll(ring, -1, axis=0) - ring
+        cells = section_cells(m, k, by)
+        counts = []
+        for p in points:
+            owner = [c for c in cells if _in_cell(p[None], c)[0]]
+            if not owner:  # outside the window (without the cuts, the lens's box widened by a tenth)
+                continue
+            (owner,) = owner
+            u = np.clip(np.sum((p - a) * d, axis=1) / np.maximum(np.sum(d * d, axis=1), 1e-300), 0.0, 1.0)
+            if np.min(np.hypot(*(a + u[:, None] * d - p).T)) > 0.02 * width:
+                assert exact_count(m, joint_from_nu_delta(k, p)) == owner.count
+                counts.append(owner.count)
+        assert 0 in counts and 2 in counts
 
 
 # ------------------------------------------------------------------ exact vertices of a section

@@ -119,6 +119,25 @@ def _turning(points, closed):
     return np.abs(np.arctan2(cross, dot))
 
 
+_OWN_SIZE = 1e-3  # a curve under this fraction of the drawing is sampled to its own size
+
+
+def _sampling_size(coarse, size):
+    r"""The size to which a curve's polyline is refined (its segments under a 120th of it).
+
+    The drawing's ``size``, or the curve's own (the diagonal of the box of its ``coarse``
+    points) where that is under ``_OWN_SIZE`` of the drawing: e.g. :math:`S_2` of a thin
+    triangle's section just above the lowest :math:`\nu` with the labels' cuts, an oval
+    :math:`10^{-8}` across inside a drawing of the whole of :math:`C` (:math:`10^3`), whose
+    polyline refined to the drawing's size (135 points) put the oval's area off by half
+    :math:`10^{-10}` above the lowest :math:`\nu` (and by up to :math:`6\times10^{-6}` of itself
+    :math:`10^{-8}` above it in ordinary geometries; ``cells`` module docstring, "Thin
+    triangles' sections").
+    """
+    own = float(np.hypot(*np.ptp(coarse, axis=0)))
+    return own if 0.0 < own < _OWN_SIZE * size else size
+
+
 def _sample(branch, size):
     """Samples of a branch, refined where it turns, graded toward its knots.
 
@@ -728,7 +747,7 @@ def arrangement(branches, fallback, exact):
     coarse = [br.func(np.linspace(br.lo, br.hi, 200)) for br in branches]
     box = np.concatenate(coarse) if coarse else np.asarray(fallback, dtype=float)
     size = float(np.hypot(*np.ptp(box, axis=0))) or 1.0
-    samples = [_sample(br, size) for br in branches]
+    samples = [_sample(br, _sampling_size(c, size)) for br, c in zip(branches, coarse, strict=True)]
     vertices, edges = _graph(branches, samples, links, crossings) if branches else (np.empty((0, 2)), [])
     edges = [e for e in edges if len(e[2]) > 2 or np.any(e[2][0] != e[2][-1])]
     window = _window(samples, fallback)

@@ -1139,7 +1139,7 @@ def other_roots(m, psi, r):
     return psi_pm, _root_r(m, psi_pm, delta), theta, disc
 
 
-def _periodic_zeros(func, lo, period, n=720, near=None):
+def _periodic_zeros(func, lo, period, n=720, near=None, magnitude=None):
     r"""The zeros of a smooth periodic function, to rounding.
 
     ``func`` is sampled at ``n`` points and at its local extrema (:func:`_refined_extrema`),
@@ -1149,7 +1149,13 @@ def _periodic_zeros(func, lo, period, n=720, near=None):
     two zeros within rounding of each other): it is returned once, and the sign changes within
     :math:`10^{-5}` of the period of it are dropped. With ``near``, only the extrema within
     ``near`` times the largest value of 0 are located (fewer evaluations; a pair of zeros
-    between two samples needs an extremum near 0).
+    between two samples needs an extremum near 0). ``magnitude``: the function's size where
+    its zeros matter; where it is under :math:`10^{-3}` of the largest value, the tangencies'
+    rounding is relative to it (a thin triangle's section, :math:`10^{-11}` of :math:`C`, whose
+    function :math:`4r_s^2 - \rho_1^2` reaches :math:`10^6` on :math:`C` far from the triangle:
+    :math:`10^{-12}` of that took an extremum of :math:`-5\times10^{-7}`, 0.6 of
+    :math:`\rho_1^2` there, for a tangency of :math:`S_2` with :math:`C`, a vertex where the
+    curves are :math:`1.5\times10^{-7}` apart).
 
     Returns
     -------
@@ -1163,7 +1169,7 @@ def _periodic_zeros(func, lo, period, n=720, near=None):
     f = func(s)
     big = max(float(np.max(np.abs(f))), 1e-300)
     ext, _ = _refined_extrema(func, s, f, step, None if near is None else near * big)
-    tol = 1e-12 * big
+    tol = 1e-12 * (magnitude if magnitude is not None and magnitude < 1e-3 * big else big)
     touch = wrap_into(lo, period, ext[np.abs(func(ext)) <= tol]) if ext.size else np.empty(0)
     s = np.unique(np.concatenate([s, wrap_into(lo, period, ext)]))
     f = func(s)
@@ -1183,14 +1189,15 @@ def _periodic_zeros(func, lo, period, n=720, near=None):
     return every[order], np.concatenate([np.zeros(zeros.size, bool), np.ones(touch.size, bool)])[order]
 
 
-def _simple_root_on_s2(m, rho1_sq_at, meets):
+def _simple_root_on_s2(m, rho1_sq_at, meets, magnitude=None):
     r"""The points :math:`C(\psi_c)` where the simple root of (9) lies on :math:`\Sigma_2`.
 
     The zeros of :math:`F(\psi_c) = 4r_s^2 - \rho_1^2` over the period :math:`\pi` of
     :math:`C`, :math:`(\psi_s, r_s)` the simple root there (:func:`third_root`) and
     :math:`\rho_1^2` given by ``rho1_sq_at(delta)`` (a constant in a slice, equation (4);
     :math:`(\nu - 4(\delta_2 + \delta_3))/3` in a section), bracketed and bisected by
-    :func:`_periodic_zeros`. Zeros within :math:`10^{-6}` of an arc end (``meets``), where the
+    :func:`_periodic_zeros` (``magnitude`` its own: :math:`F`'s size where the zeros matter, the
+    section's). Zeros within :math:`10^{-6}` of an arc end (``meets``), where the
     double root has :math:`4r_\Gamma^2 = \rho_1^2` instead, are that arc end and dropped.
 
     Returns
@@ -1203,7 +1210,7 @@ def _simple_root_on_s2(m, rho1_sq_at, meets):
         _, r_s, delta = third_root(m, psi_c)
         return 4.0 * r_s * r_s - rho1_sq_at(delta)
 
-    zeros, _ = _periodic_zeros(excess_f, float(cusp_angles(m)[0]), np.pi)
+    zeros, _ = _periodic_zeros(excess_f, float(cusp_angles(m)[0]), np.pi, magnitude=magnitude)
     ends = np.array([x for _, x, _ in meets], dtype=float)
     # an end moved onto its cusp (_ends_at_cusps) by mu: the crossing next to it is mu / 2 past it
     radius = np.array(
@@ -1233,7 +1240,9 @@ def _s2_c_crossings_section(m, k, s1_branches, meets, locate):
     list of ((b1, s1), (j, s2), point)
         ``j`` the index among the branches of :math:`S_2`.
     """
-    zeros, psi_s, r_s, delta = _simple_root_on_s2(m, lambda delta: rho1_sq_from_nu(k, delta), meets)
+    zeros, psi_s, r_s, delta = _simple_root_on_s2(
+        m, lambda delta: rho1_sq_from_nu(k, delta), meets, _section_reach(k)
+    )
     index, s = locate(psi_s, r_s)
     out = []
     for psi_c, j, x, point in zip(zeros, index, s, delta, strict=True):

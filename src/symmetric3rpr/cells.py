@@ -162,12 +162,45 @@ scan of 4 thin geometries (bench_cells' random ones, seed 7, 10 levels each from
 total; none now). tests/test_cells.py::test_sections_of_thin_triangles_touch_their_lines
 checks such levels against rasters of counts and labels, and the cells with the cuts against
 those without.
+Just above the lowest :math:`\nu` (:math:`10^{-8}` above it) :math:`S_2` is an oval
+:math:`10^{-3}` of the triangle across (its area :math:`10^{-8}` of the triangle's, growing
+linearly with :math:`\nu` minus the lowest: the image of the small ellipsoid of poses about the
+minimum), near the edge :math:`\rho_1^2 = 0`. Its poses have :math:`g^2` about
+:math:`5\times10^{-8}` of :math:`\rho_1^2/4`, and two roots of (9) are :math:`4\times10^{-4}` rad
+apart there: the direct kinematics in double precision finds no solution at the oval's sample,
+the 60-digit roots two. Where a sample's count is in doubt and the 60-digit count differs from
+one of double precision, the cell's count and labels are those of the 60-digit roots
+(``_certified_solutions``: the poses rounded to doubles for their aspect and label); elsewhere
+nothing changes. With the labels' cuts the drawing is the whole of :math:`C`, and a curve under
+:math:`10^{-3}` of the drawing is refined to its own size (``symmetric3rpr._arrangement``; the
+oval's polyline, refined to the size of :math:`C`, had its area off by half at
+:math:`10^{-10}`; and in ordinary geometries, where :math:`S_2` is as small against :math:`C`
+just above the lowest :math:`\nu`, by up to :math:`6\times10^{-6}` of itself against the cells
+without the cuts at :math:`10^{-8}`, :math:`3\times10^{-7}` now: those ovals' areas are the
+only change of ordinary cells). Last, a
+thin triangle's section with the labels' cuts that fails is tried with the meets joined within
+``THIN_JOIN`` (:math:`10^{-8}`) of the triangle and the touching points of :math:`S_2` on the
+lines located as simple zeros (:func:`symmetric3rpr._cell_curves.s2_touches`): the joins of
+:math:`10^{-7}` of it made one vertex of an arc end of :math:`S_1` and a crossing of :math:`C`
+with a line :math:`5\times10^{-12}` apart (:math:`7\times10^{-8}` of the triangle), next to a
+corner where :math:`S_2` touches both lines, and the cells leaked across the boundary. And the
+tangencies of :math:`S_2` with :math:`C` (extrema of :math:`F = 4r_s^2 - \rho_1^2` along
+:math:`C` within rounding of 0) are within :math:`10^{-12}` of the triangle's size
+(``_section_reach``) where that is under :math:`10^{-3}` of :math:`F`'s largest value, not of
+the latter: :math:`F` reaches :math:`10^6` on :math:`C` far from a thin triangle, and an
+extremum of :math:`-5\times10^{-7}` (0.6 of :math:`\rho_1^2` there) was taken for a tangency, a
+vertex of both curves where they are :math:`1.5\times10^{-7}` apart (an arc with one cell on
+both sides). tests/test_cells.py, ``test_thin_sections_just_above_the_lowest_nu``, checks the
+ovals against the exact count (sympy) across them, the raster, the labels and the law of the
+area at :math:`10^{-4}`; ``test_sections_of_thin_triangles_touch_their_lines`` the other two
+levels.
 Measured (``bench_cells.section_refusals``: 8 random geometries a seed and kind, the lowest
 :math:`\nu` times :math:`1 + 10^{-2}, 1 + 10^{-4}, 1 + 10^{-6}, 1 + 10^{-8}` and 6 random
 factors from 1 to 20, both settings of ``by_labels``): ordinary geometries 0 of 160 refused
-(seeds 7 and 1); thin ones 6 of 124 and 4 of 120 (15 and 22 before session 12), most of them
-:math:`10^{-8}` above the lowest :math:`\nu` (the levels with poses below ``LEVELS[0]`` times
-``length_scale(m)**2``, outside the documented range, counted apart: 36 and 40).
+(seeds 7 and 1); thin ones 0 of 124 and 0 of 120 (2026-12-22, session 13; 6 and 4 in session
+12, 8 of the 10 :math:`10^{-8}` above the lowest :math:`\nu`; 15 and 22 before session 12; the
+levels with poses below ``LEVELS[0]`` times ``length_scale(m)**2``, outside the documented
+range, counted apart: 36 and 40).
 
 S2 along the boundary. For :math:`d = 0`, :math:`h = \pm b` (the paper's example) at
 :math:`\nu = 4b^2`, :math:`r = 0` is a root of the quadratic of
@@ -346,7 +379,7 @@ Not handled: the sections of :math:`d = 0`, :math:`h = \pm b` between ``NEAR_EDG
 (:math:`2\times10^{-5}`, or :math:`10^{-4}`; ``EDGE_CHART`` within ``NEAR_FAMILY_CLOSE`` of it)
 of their :math:`\nu_0` (above); they are refused
 (the message names a level that works). Sections just above the lowest :math:`\nu` or at a tangency of their curves
-may be refused as above (thin triangles' sections: a few of a hundred, above), and so may
+may be refused as above (thin triangles' sections: none of 244 in the benchmark, above), and so may
 slices of thin triangles near a bifurcation value (above).
 """
 
@@ -366,6 +399,7 @@ from ._cell_curves import (
     NEAR_FAMILY_CLOSE,
     NEAR_FAMILY_RESOLVED,
     SMALL_CELL_AT_CUSP,
+    _section_reach,
     chart_domain,
     edge_chart,
     edge_level,
@@ -379,7 +413,7 @@ from ._cell_curves import (
 from ._validation import finite_scalar, flag, last_axis, level, takes_manipulator
 from .assembly_modes import assembly_mode_label, length_scale
 from .coordinates import joint_from_nu_delta
-from .singularities import aspect
+from .singularities import aspect, critical_r
 from .surfaces import lowest_nu
 
 __all__ = [
@@ -576,15 +610,14 @@ def _count_in_doubt(m, joint):
     return bool(np.any(np.abs(g2) < _DOUBT_G2 * (joint[0] / 4.0 + r * r)))
 
 
-def _certified_count(m, joint):
-    r"""The number of real solutions at one joint point from the 60-digit roots of (9).
+def _certified_roots(m, joint):
+    r"""The real roots :math:`(\psi, r, g^2)` of (9) at one joint point, in 60 digits (mpmath numbers).
 
     The joint point's doubles are exact rationals; the coefficients of (9) in
     :math:`t = \tan\psi` (:meth:`~symmetric3rpr.kinematics.Manipulator.cubic_coefficients`)
     are computed from them in 60 digits (exactly), their roots by :func:`mpmath.polyroots`
     (a root at :math:`\psi = \pi/2` where the leading one vanishes), :math:`r` from (7)-(8)
-    in least squares and each real root counted twice where :math:`g^2 = \rho_1^2/4 - r^2 > 0`.
-    Right unless the point is within about :math:`10^{-25}` of :math:`S_1 \cup S_2`.
+    in least squares and :math:`g^2 = \rho_1^2/4 - r^2` of (4).
     """
     with mpmath.workdps(_DIGITS):
         b, d, h = (mpmath.mpf(float(x)) for x in (m.b, m.d, m.h))
@@ -603,12 +636,49 @@ def _certified_count(m, joint):
         roots = mpmath.polyroots(coeffs, maxsteps=400, extraprec=4 * _DIGITS) if len(coeffs) > 1 else []
         small = mpmath.mpf(10) ** (-_DIGITS // 2)
         psis += [mpmath.atan(mpmath.re(t)) for t in roots if abs(mpmath.im(t)) <= small * (1 + abs(t))]
-        count = 0
+        out = []
         for psi in psis:
             a2, a3 = b * mpmath.cos(psi), d * mpmath.cos(psi) + h * mpmath.sin(psi)
             r = (a2 * (a2 * a2 - d2) + a3 * (a3 * a3 - d3)) / (2 * (a2 * a2 + a3 * a3))
-            count += 2 if r1 / 4 - r * r > 0 else 0
-    return count
+            out.append((psi, r, r1 / 4 - r * r))
+    return out
+
+
+def _certified_count(m, joint):
+    r"""The number of real solutions at one joint point from the 60-digit roots of (9).
+
+    Each real root of :func:`_certified_roots` counted twice where :math:`g^2 > 0`. Right unless
+    the point is within about :math:`10^{-25}` of :math:`S_1 \cup S_2`.
+    """
+    return 2 * sum(1 for _, _, g2 in _certified_roots(m, joint) if g2 > 0)
+
+
+def _certified_solutions(m, joint):
+    r"""The count and sorted labels in aspects +1 and -1 at one joint point, from its 60-digit roots.
+
+    As :func:`_solutions_and_labels`, but the poses are those of :func:`_certified_roots` (each
+    root with :math:`g^2 > 0` gives :math:`(\psi, r, \pm g)`), rounded to doubles for their aspect
+    and label: where double precision misses or adds a pair of poses (a sample whose
+    :math:`g^2` is :math:`10^{-8}` of :math:`\rho_1^2/4`, inside the small :math:`S_2` of a thin
+    triangle's section just above the lowest :math:`\nu`, where two roots of (9) are close).
+    A pose of no aspect in doubles gives no label (the caller's checks refuse the cell).
+    """
+    poses = []
+    for psi, r, g2 in _certified_roots(m, joint):
+        if g2 > 0:
+            g = float(mpmath.sqrt(g2))
+            poses += [(float(psi), float(r), g), (float(psi), float(r), -g)]
+    if not poses:
+        return 0, (), ()
+    poses = np.array(poses)
+    side = np.array([_aspect_or_zero(m, pose) for pose in poses])
+    regular = side != 0
+    labels = (
+        np.atleast_1d(assembly_mode_label(m, *poses[regular].T)) if regular.any() else np.zeros(0, dtype=int)
+    )
+    plus = tuple(sorted(int(v) for v in labels[side[regular] > 0]))
+    minus = tuple(sorted(int(v) for v in labels[side[regular] < 0]))
+    return len(poses), plus, minus
 
 
 # ------------------------------------------------------------------ records
@@ -745,12 +815,15 @@ def _cells(m, branches, to_joint, exact, polygon):
                 boundary=(face["outer"], *face["holes"]),
             )
         )
-        if count != cells[-1].count:  # a sample within rounding of S1 or S2
+        doubt = _count_in_doubt(m, joint)
+        if count != cells[-1].count and not doubt:  # a sample within rounding of S1 or S2
             raise _Unresolved("a sample point is within rounding of S1 or S2")
-        if _count_in_doubt(m, joint):
+        if doubt:
             certain = _certified_count(m, joint)
-            if certain != count:  # double precision is wrong there: the count of the 60-digit roots
-                cells[-1] = replace(cells[-1], count=certain)
+            if certain != count or certain != cells[-1].count:
+                # double precision is wrong there: the count and labels of the 60-digit roots
+                certain, plus, minus = _certified_solutions(m, joint)
+                cells[-1] = replace(cells[-1], count=certain, labels=plus, labels_minus=minus)
     return cells
 
 
@@ -1236,13 +1309,45 @@ def _below_resolution(m, k):
             )
 
 
+THIN_JOIN = 1e-8  # the joins of a thin triangle's section with the labels' cuts, tried last (of the triangle)
+
+
 def _section_or_none(m, k, by_labels):
-    """The cells of a section if resolved, first as they are, then with the meets with the
-    boundary joined by their points (:func:`with_domain`); else None."""
+    r"""The cells of a section if resolved, first as they are, then with the meets with the
+    boundary joined by their points (:func:`with_domain`); else None.
+
+    Last, for a section with the labels' cuts under :math:`10^{-3}` of :math:`C` (a thin
+    triangle's), with the meets joined within ``THIN_JOIN`` of the triangle
+    (:func:`_cell_curves._section_reach`) and the touching points of :math:`S_2` on the lines
+    located as simple zeros (``join`` of :func:`_section_cells_at`): the ordinary joins,
+    :math:`10^{-7}` of the triangle, joined a crossing of :math:`C` with a line to the arc end of
+    :math:`S_1` :math:`5\times10^{-12}` from it (:math:`7\times10^{-8}` of the triangle) next to a
+    corner where :math:`S_2` touches both lines, and the cells leaked across the boundary (module
+    docstring, "Thin triangles' sections").
+    """
     cells = _resolved_or_none(lambda x: _section_cells_at(m, x, by_labels), k, by_labels)
     if cells is None:
         cells = _resolved_or_none(lambda x: _section_cells_at(m, x, by_labels, True), k, by_labels)
+    if cells is None and by_labels and _thin_section(m, k):
+        for by_point in (False, True):
+            cells = _resolved_or_none(
+                lambda x, p=by_point: _section_cells_at(
+                    m, x, by_labels, p, join=(THIN_JOIN * _section_reach(x), 1e-7, 1e-9)
+                ),
+                k,
+                by_labels,
+            )
+            if cells is not None:
+                break
     return cells
+
+
+def _thin_section(m, k):
+    """Whether the section's triangle is under 1e-3 of the size of :math:`C` (a thin triangle's)."""
+    psi = np.pi * (np.arange(181) / 180 - 0.5)
+    c = m.deltas(psi, critical_r(m, psi))
+    c = c[np.all(np.isfinite(c), axis=-1)]
+    return len(c) > 0 and _section_reach(k) < 1e-3 * float(np.hypot(*np.ptp(c, axis=0)))
 
 
 def _edge_joins(eps):
