@@ -336,8 +336,10 @@ def section_refusals(seeds=(7, 1), count=8):
             print(
                 f"section_cells of {len(geometries)} {kind} (seed {seed}), 10 levels from the lowest nu, with "
                 f"and without the labels' cuts: {len(refused)} of {tried - outside} refused ({outside} outside "
-                f"the documented range) {refused[:3]}, {time.perf_counter() - t0:.1f} s"
+                f"the documented range), {time.perf_counter() - t0:.1f} s"
             )
+            for case in refused:  # every refused level: (b, d, h), the factor of the lowest nu, by_labels
+                print(f"    refused: {case}")
 
 
 def at_cusp_bounds(count=16, seed=7):
