@@ -1674,6 +1674,9 @@ def _refines(fine, coarse):
         # -5e-7 (1e-12 of F's largest value on C, 1e6; 0.6 of rho1^2 there): a vertex of both
         # where the curves are 1.5e-7 apart, and an arc with one cell on both sides
         ((0.37440960575628457, 2.397835206386243, 0.004682792227322452), 5.575876165628369),
+        # and (seed 3) C crossing the line rho3^2 = 0 twice (once off the segment) within the first
+        # of _line_meets' 720 steps, next to the corner (k/4, 0): the crossing was missed
+        ((1.067343142121737, 1.7155568460188633, 0.007640540085629442), 1.6289471189236195),
     ],
 )
 def test_sections_of_thin_triangles_touch_their_lines(geometry, factor):

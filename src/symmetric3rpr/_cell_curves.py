@@ -1677,7 +1677,11 @@ def _line_meets(branch, b, segments, size, n=720, ends=False, apart=1e-9, refine
     ``apart`` of its length from its ends (with ``ends``, also at its ends, within
     :math:`10^{-9}` of its length: a curve through a corner). With ``refine``
     (:func:`s2_touches`), each zero ``x`` of the ``j``-th segment's line is moved to
-    ``refine(b, x, j)``, and dropped where that is None.
+    ``refine(b, x, j)``, and dropped where that is None. The steps with an end within the
+    segments' box widened by its diagonal are sampled 64 times finer (where the curve is much
+    larger than the segments, as :math:`C` about a thin triangle's section: it crossed the line
+    :math:`\rho_3^2 = 0` twice, once off the segment, within one of the 720 steps, and the
+    crossing on it was missed).
     """
     step = branch.period / n
     s = branch.lo + step * np.arange(n)
@@ -1688,6 +1692,17 @@ def _line_meets(branch, b, segments, size, n=720, ends=False, apart=1e-9, refine
     start = np.array([p for _, p, _ in segments])
     d = np.array([q - p for _, p, q in segments])
     length = np.hypot(d[:, 0], d[:, 1])
+    tips = np.concatenate([start, start + d])
+    lo_box, hi_box = tips.min(axis=0), tips.max(axis=0)
+    reach = float(np.hypot(*(hi_box - lo_box)))
+    pts = branch.func(s)
+    gap = np.max(np.maximum(lo_box - pts, pts - hi_box), axis=1)
+    near = gap <= reach
+    if near.any() and not near.all():
+        nxt = np.append(s[1:], s[0] + branch.period)
+        idx = np.flatnonzero(near | np.roll(near, 1))
+        extra = (s[idx, None] + (nxt[idx] - s[idx])[:, None] * (np.arange(1, 64) / 64)[None, :]).ravel()
+        s = np.unique(np.concatenate([s, wrap_into(branch.lo, branch.period, extra)]))
 
     def dist(x, j):
         pts = branch.func(x) - start[j]

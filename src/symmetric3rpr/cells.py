@@ -190,9 +190,11 @@ tangencies of :math:`S_2` with :math:`C` (extrema of :math:`F = 4r_s^2 - \rho_1^
 the latter: :math:`F` reaches :math:`10^6` on :math:`C` far from a thin triangle, and an
 extremum of :math:`-5\times10^{-7}` (0.6 of :math:`\rho_1^2` there) was taken for a tangency, a
 vertex of both curves where they are :math:`1.5\times10^{-7}` apart (an arc with one cell on
-both sides). tests/test_cells.py, ``test_thin_sections_just_above_the_lowest_nu``, checks the
+both sides). The meets of a curve with the lines are sampled 64 times finer where the curve is
+near the triangle (:math:`C` crossed a line twice, once off its segment, within one of 720
+steps, and the crossing on it was missed: bench_cells' seed 3). tests/test_cells.py, ``test_thin_sections_just_above_the_lowest_nu``, checks the
 ovals against the exact count (sympy) across them, the raster, the labels and the law of the
-area at :math:`10^{-4}`; ``test_sections_of_thin_triangles_touch_their_lines`` the other two
+area at :math:`10^{-4}`; ``test_sections_of_thin_triangles_touch_their_lines`` the other three
 levels.
 Measured (``bench_cells.section_refusals``: 8 random geometries a seed and kind, the lowest
 :math:`\nu` times :math:`1 + 10^{-2}, 1 + 10^{-4}, 1 + 10^{-6}, 1 + 10^{-8}` and 6 random
@@ -200,7 +202,8 @@ factors from 1 to 20, both settings of ``by_labels``): ordinary geometries 0 of 
 (seeds 7 and 1); thin ones 0 of 124 and 0 of 120 (2026-12-22, session 13; 6 and 4 in session
 12, 8 of the 10 :math:`10^{-8}` above the lowest :math:`\nu`; 15 and 22 before session 12; the
 levels with poses below ``LEVELS[0]`` times ``length_scale(m)**2``, outside the documented
-range, counted apart: 36 and 40).
+range, counted apart: 36 and 40); with ``seeds=(2, 3)``, 0 of 160 ordinary and 0 of 146 and 0 of
+160 thin (1 of 160 with seed 3 before the finer sampling of the meets, above).
 
 S2 along the boundary. For :math:`d = 0`, :math:`h = \pm b` (the paper's example) at
 :math:`\nu = 4b^2`, :math:`r = 0` is a root of the quadratic of
