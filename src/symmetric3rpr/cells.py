@@ -85,11 +85,11 @@ as the boundary it lies on, not as a curve.
 Counts certain at the samples. Next to a cusp (9) has a near-triple root, which double
 precision locates only to about the cube root of the rounding, so the count of
 :func:`solution_count` at a point within about :math:`10^{-6}` of :math:`C` may be wrong.
-Where the roots at a sample are that close, or a root has :math:`g^2` near 0, or the direct
-kinematics and :func:`solution_count` disagree, the count is taken from the 60-digit roots of
-(9) (:func:`_certified_count`; only there, so ordinary cells keep their speed), and where it
-differs from that of double precision so are the labels (those of the 60-digit poses,
-:func:`_certified_labels`). That happens next to the lowest :math:`\nu` (below). Cells below resolution, of area under ``RESOLUTION``
+Where the roots at a sample are that close, or a root has :math:`g^2` near 0, the count is
+taken from the 60-digit roots of (9) (:func:`_certified_count`; only there, so ordinary cells
+keep their speed), and where it differs from a count of double precision so are the labels
+(those of the 60-digit poses, :func:`_certified_solutions`). That happens next to the lowest
+:math:`\nu` (below). Cells below resolution, of area under ``RESOLUTION``
 (:math:`10^{-18}`) of the total, are not resolved by the vertices in double precision: one
 whose count or labels break the structure below is merged into the neighbour that restores
 it (e.g. :math:`b, d, h = 3, 4, -3`, :math:`c = 0.004105045497645147`: a sliver of area
@@ -164,12 +164,48 @@ scan of 4 thin geometries (bench_cells' random ones, seed 7, 10 levels each from
 total; none now). tests/test_cells.py::test_sections_of_thin_triangles_touch_their_lines
 checks such levels against rasters of counts and labels, and the cells with the cuts against
 those without.
+Just above the lowest :math:`\nu` (:math:`10^{-8}` above it) :math:`S_2` is an oval
+:math:`10^{-3}` of the triangle across (its area :math:`10^{-8}` of the triangle's, growing
+linearly with :math:`\nu` minus the lowest: the image of the small ellipsoid of poses about the
+minimum), near the edge :math:`\rho_1^2 = 0`. Its poses have :math:`g^2` about
+:math:`5\times10^{-8}` of :math:`\rho_1^2/4`, and two roots of (9) are :math:`4\times10^{-4}` rad
+apart there: the direct kinematics in double precision finds no solution at the oval's sample,
+the 60-digit roots two. Where a sample's count is in doubt and the 60-digit count differs from
+one of double precision, the cell's count and labels are those of the 60-digit roots
+(``_certified_solutions``: the poses rounded to doubles for their aspect and label); elsewhere
+nothing changes. With the labels' cuts the drawing is the whole of :math:`C`, and a curve under
+:math:`10^{-3}` of the drawing is refined to its own size (``symmetric3rpr._arrangement``; the
+oval's polyline, refined to the size of :math:`C`, had its area off by half at
+:math:`10^{-10}`; and in ordinary geometries, where :math:`S_2` is as small against :math:`C`
+just above the lowest :math:`\nu`, by up to :math:`6\times10^{-6}` of itself against the cells
+without the cuts at :math:`10^{-8}`, :math:`3\times10^{-7}` now: those ovals' areas are the
+only change of ordinary cells). Last, a
+thin triangle's section with the labels' cuts that fails is tried with the meets joined within
+``THIN_JOIN`` (:math:`10^{-8}`) of the triangle and the touching points of :math:`S_2` on the
+lines located as simple zeros (:func:`symmetric3rpr._cell_curves.s2_touches`): the joins of
+:math:`10^{-7}` of it made one vertex of an arc end of :math:`S_1` and a crossing of :math:`C`
+with a line :math:`5\times10^{-12}` apart (:math:`7\times10^{-8}` of the triangle), next to a
+corner where :math:`S_2` touches both lines, and the cells leaked across the boundary. And the
+tangencies of :math:`S_2` with :math:`C` (extrema of :math:`F = 4r_s^2 - \rho_1^2` along
+:math:`C` within rounding of 0) are within :math:`10^{-12}` of the triangle's size
+(``_section_reach``) where that is under :math:`10^{-3}` of :math:`F`'s largest value, not of
+the latter: :math:`F` reaches :math:`10^6` on :math:`C` far from a thin triangle, and an
+extremum of :math:`-5\times10^{-7}` (0.6 of :math:`\rho_1^2` there) was taken for a tangency, a
+vertex of both curves where they are :math:`1.5\times10^{-7}` apart (an arc with one cell on
+both sides). The meets of a curve with the lines are sampled 64 times finer where the curve is
+near the triangle (:math:`C` crossed a line twice, once off its segment, within one of 720
+steps, and the crossing on it was missed: bench_cells' seed 3). tests/test_cells.py, ``test_thin_sections_just_above_the_lowest_nu``, checks the
+ovals against the exact count (sympy) across them, the raster, the labels and the law of the
+area at :math:`10^{-4}`; ``test_sections_of_thin_triangles_touch_their_lines`` the other three
+levels.
 Measured (``bench_cells.section_refusals``: 8 random geometries a seed and kind, the lowest
 :math:`\nu` times :math:`1 + 10^{-2}, 1 + 10^{-4}, 1 + 10^{-6}, 1 + 10^{-8}` and 6 random
 factors from 1 to 20, both settings of ``by_labels``): ordinary geometries 0 of 160 refused
-(seeds 7 and 1); thin ones 6 of 124 and 4 of 120 (15 and 22 before session 12), most of them
-:math:`10^{-8}` above the lowest :math:`\nu` (the levels with poses below ``LEVELS[0]`` times
-``length_scale(m)**2``, outside the documented range, counted apart: 36 and 40).
+(seeds 7 and 1); thin ones 0 of 124 and 0 of 120 (2026-12-22, session 13; 6 and 4 in session
+12, 8 of the 10 :math:`10^{-8}` above the lowest :math:`\nu`; 15 and 22 before session 12; the
+levels with poses below ``LEVELS[0]`` times ``length_scale(m)**2``, outside the documented
+range, counted apart: 36 and 40); with ``seeds=(2, 3)``, 0 of 160 ordinary and 0 of 146 and 0 of
+160 thin (1 of 160 with seed 3 before the finer sampling of the meets, above).
 
 Next to the lowest :math:`\nu`. A little above the lowest :math:`\nu` :math:`k_0`
 (:func:`symmetric3rpr.surfaces.lowest_nu`), :math:`S_2` is a loop about
@@ -181,7 +217,8 @@ form (:func:`symmetric3rpr._cell_curves.section_s2`); until session 13 they were
 its length 1e-8 above :math:`k_0` in a thin triangle, 14 % in :math:`(1, -1, 0.0625)`), and the
 double-precision counts at the samples were wrong (the two solutions :math:`\pm g` off by about
 :math:`\sqrt{\varepsilon}` of the lengths, or rounded onto :math:`\Sigma_2`): such levels were
-refused. tests/test_cells.py::test_sections_next_to_the_lowest_nu checks them: the area with
+refused. tests/test_cells.py::test_sections_next_to_the_lowest_nu (and
+``test_thin_sections_just_above_the_lowest_nu``, "Thin triangles' sections" above) checks them: the area with
 solutions linear in :math:`k - k_0`, the labels those of :math:`10^{-4}` above, the samples' and
 other points' counts exact (sympy), down to :math:`3\,\mathrm{tol}^2` above :math:`k_0` (where
 :math:`|g|` is at most half the singular tolerance).
@@ -373,7 +410,7 @@ Not handled: the sections of :math:`d = 0`, :math:`h = \pm b` between ``NEAR_EDG
 (:math:`2\times10^{-5}`, or :math:`10^{-4}`; ``EDGE_CHART`` within ``NEAR_FAMILY_CLOSE`` of it)
 of their :math:`\nu_0` (above); they are refused
 (the message names a level that works). Sections just above the lowest :math:`\nu` or at a tangency of their curves
-may be refused as above (thin triangles' sections: a few of a hundred, above), and so may
+may be refused as above (thin triangles' sections: none of 244 in the benchmark, above), and so may
 slices of thin triangles near a bifurcation value (above).
 """
 
@@ -393,6 +430,7 @@ from ._cell_curves import (
     NEAR_FAMILY_CLOSE,
     NEAR_FAMILY_RESOLVED,
     SMALL_CELL_AT_CUSP,
+    _section_reach,
     chart_domain,
     edge_chart,
     edge_level,
@@ -406,7 +444,7 @@ from ._cell_curves import (
 from ._validation import finite_scalar, flag, last_axis, level, takes_manipulator
 from .assembly_modes import assembly_mode_label, length_scale
 from .coordinates import joint_from_nu_delta
-from .singularities import aspect
+from .singularities import aspect, critical_r
 from .surfaces import lowest_nu
 
 __all__ = [
@@ -603,18 +641,15 @@ def _count_in_doubt(m, joint):
     return bool(np.any(np.abs(g2) < _DOUBT_G2 * (joint[0] / 4.0 + r * r)))
 
 
-def _certified_poses(m, joint):
-    r"""The real solutions at one joint point from the 60-digit roots of (9), as doubles, shape (n, 3).
+def _certified_roots(m, joint):
+    r"""The real roots :math:`(\psi, r, g^2)` of (9) at one joint point, in 60 digits (mpmath numbers).
 
     The joint point's doubles are exact rationals; the coefficients of (9) in
     :math:`t = \tan\psi` (:meth:`~symmetric3rpr.kinematics.Manipulator.cubic_coefficients`)
     are computed from them in 60 digits (exactly), their roots by :func:`mpmath.polyroots`
     (a root at :math:`\psi = \pi/2` where the leading one vanishes), :math:`r` from (7)-(8)
-    in least squares and each real root gives two solutions :math:`\pm g` where
-    :math:`g^2 = \rho_1^2/4 - r^2 > 0`, rounded to doubles at the end. Right unless the point
-    is within about :math:`10^{-25}` of :math:`S_1 \cup S_2`.
+    in least squares and :math:`g^2 = \rho_1^2/4 - r^2` of (4).
     """
-    poses = []
     with mpmath.workdps(_DIGITS):
         b, d, h = (mpmath.mpf(float(x)) for x in (m.b, m.d, m.h))
         r1, r2, r3 = (mpmath.mpf(float(x)) for x in joint)
@@ -632,36 +667,41 @@ def _certified_poses(m, joint):
         roots = mpmath.polyroots(coeffs, maxsteps=400, extraprec=4 * _DIGITS) if len(coeffs) > 1 else []
         small = mpmath.mpf(10) ** (-_DIGITS // 2)
         psis += [mpmath.atan(mpmath.re(t)) for t in roots if abs(mpmath.im(t)) <= small * (1 + abs(t))]
+        out = []
         for psi in psis:
             a2, a3 = b * mpmath.cos(psi), d * mpmath.cos(psi) + h * mpmath.sin(psi)
             r = (a2 * (a2 * a2 - d2) + a3 * (a3 * a3 - d3)) / (2 * (a2 * a2 + a3 * a3))
-            g_sq = r1 / 4 - r * r
-            if g_sq > 0:
-                g = mpmath.sqrt(g_sq)
-                poses += [(float(psi), float(r), float(g)), (float(psi), float(r), -float(g))]
-    return np.array(poses, dtype=float).reshape(-1, 3)
+            out.append((psi, r, r1 / 4 - r * r))
+    return out
 
 
 def _certified_count(m, joint):
-    r"""The number of real solutions at one joint point from the 60-digit roots of (9) (:func:`_certified_poses`)."""
-    return len(_certified_poses(m, joint))
+    r"""The number of real solutions at one joint point from the 60-digit roots of (9).
 
-
-def _certified_labels(m, joint):
-    r"""The count and sorted labels in aspects +1 and -1 at one joint point, of :func:`_certified_poses`.
-
-    Where the count of double precision was wrong (a sample within a few times
-    :func:`~symmetric3rpr.singularities.singular_tolerance` of :math:`\Sigma_2`, in a section
-    a little above the lowest :math:`\nu` of a thin triangle, where :math:`g` of the double
-    roots is off by about :math:`\sqrt{\varepsilon}` of the lengths), so were its poses: the
-    aspects and labels are those of the 60-digit poses, rounded to doubles (their :math:`g`
-    correct to rounding), by :func:`~symmetric3rpr.singularities.aspect` and
-    :func:`~symmetric3rpr.assembly_modes.assembly_mode_label`. A pose exactly singular in
-    floating point belongs to no aspect, and the caller's checks then refuse the cell.
+    Each real root of :func:`_certified_roots` counted twice where :math:`g^2 > 0`. Right unless
+    the point is within about :math:`10^{-25}` of :math:`S_1 \cup S_2`.
     """
-    poses = _certified_poses(m, joint)
-    if len(poses) == 0:
+    return 2 * sum(1 for _, _, g2 in _certified_roots(m, joint) if g2 > 0)
+
+
+def _certified_solutions(m, joint):
+    r"""The count and sorted labels in aspects +1 and -1 at one joint point, from its 60-digit roots.
+
+    As :func:`_solutions_and_labels`, but the poses are those of :func:`_certified_roots` (each
+    root with :math:`g^2 > 0` gives :math:`(\psi, r, \pm g)`), rounded to doubles for their aspect
+    and label: where double precision misses or adds a pair of poses (a sample whose
+    :math:`g^2` is :math:`10^{-8}` of :math:`\rho_1^2/4`, inside the small :math:`S_2` of a thin
+    triangle's section just above the lowest :math:`\nu`, where two roots of (9) are close).
+    A pose of no aspect in doubles gives no label (the caller's checks refuse the cell).
+    """
+    poses = []
+    for psi, r, g2 in _certified_roots(m, joint):
+        if g2 > 0:
+            g = float(mpmath.sqrt(g2))
+            poses += [(float(psi), float(r), g), (float(psi), float(r), -g)]
+    if not poses:
         return 0, (), ()
+    poses = np.array(poses)
     side = np.array([_aspect_or_zero(m, pose) for pose in poses])
     regular = side != 0
     labels = (
@@ -806,12 +846,14 @@ def _cells(m, branches, to_joint, exact, polygon):
                 boundary=(face["outer"], *face["holes"]),
             )
         )
-        disagree = count != cells[-1].count  # the direct kinematics and solution_count
-        if disagree or _count_in_doubt(m, joint):
-            certain, plus, minus = _certified_labels(m, joint)
-            if disagree and (len(plus) != len(minus) or 2 * len(plus) != certain):
-                raise _Unresolved("a sample point is within rounding of S1 or S2")
-            if disagree or certain != count:  # double precision is wrong there: the 60-digit roots
+        doubt = _count_in_doubt(m, joint)
+        if count != cells[-1].count and not doubt:  # a sample within rounding of S1 or S2
+            raise _Unresolved("a sample point is within rounding of S1 or S2")
+        if doubt:
+            certain = _certified_count(m, joint)
+            if certain != count or certain != cells[-1].count:
+                # double precision is wrong there: the count and labels of the 60-digit roots
+                certain, plus, minus = _certified_solutions(m, joint)
                 cells[-1] = replace(cells[-1], count=certain, labels=plus, labels_minus=minus)
     return cells
 
@@ -1298,13 +1340,45 @@ def _below_resolution(m, k):
             )
 
 
+THIN_JOIN = 1e-8  # the joins of a thin triangle's section with the labels' cuts, tried last (of the triangle)
+
+
 def _section_or_none(m, k, by_labels):
-    """The cells of a section if resolved, first as they are, then with the meets with the
-    boundary joined by their points (:func:`with_domain`); else None."""
+    r"""The cells of a section if resolved, first as they are, then with the meets with the
+    boundary joined by their points (:func:`with_domain`); else None.
+
+    Last, for a section with the labels' cuts under :math:`10^{-3}` of :math:`C` (a thin
+    triangle's), with the meets joined within ``THIN_JOIN`` of the triangle
+    (:func:`_cell_curves._section_reach`) and the touching points of :math:`S_2` on the lines
+    located as simple zeros (``join`` of :func:`_section_cells_at`): the ordinary joins,
+    :math:`10^{-7}` of the triangle, joined a crossing of :math:`C` with a line to the arc end of
+    :math:`S_1` :math:`5\times10^{-12}` from it (:math:`7\times10^{-8}` of the triangle) next to a
+    corner where :math:`S_2` touches both lines, and the cells leaked across the boundary (module
+    docstring, "Thin triangles' sections").
+    """
     cells = _resolved_or_none(lambda x: _section_cells_at(m, x, by_labels), k, by_labels)
     if cells is None:
         cells = _resolved_or_none(lambda x: _section_cells_at(m, x, by_labels, True), k, by_labels)
+    if cells is None and by_labels and _thin_section(m, k):
+        for by_point in (False, True):
+            cells = _resolved_or_none(
+                lambda x, p=by_point: _section_cells_at(
+                    m, x, by_labels, p, join=(THIN_JOIN * _section_reach(x), 1e-7, 1e-9)
+                ),
+                k,
+                by_labels,
+            )
+            if cells is not None:
+                break
     return cells
+
+
+def _thin_section(m, k):
+    """Whether the section's triangle is under 1e-3 of the size of :math:`C` (a thin triangle's)."""
+    psi = np.pi * (np.arange(181) / 180 - 0.5)
+    c = m.deltas(psi, critical_r(m, psi))
+    c = c[np.all(np.isfinite(c), axis=-1)]
+    return len(c) > 0 and _section_reach(k) < 1e-3 * float(np.hypot(*np.ptp(c, axis=0)))
 
 
 def _edge_joins(eps):
