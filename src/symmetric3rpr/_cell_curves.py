@@ -618,7 +618,8 @@ the middle pass 0.428 :math:`\varepsilon^2b^4` in the chart (from :math:`3.4\tim
 :math:`7\times10^{-8}`, 7 at :math:`5\times10^{-8}`, and with ``EDGE_RESOLVED`` lowered 11 at
 :math:`3\times10^{-8}`, 13 at :math:`2\times10^{-8}`, 16 at :math:`10^{-8}` (2026-12-21); with it
 lowered to ``NEAR_EDGE`` (the bench's setting since 2026-12-22, so that no level is refused by the
-bound alone) 7 at :math:`5\times10^{-8}`, 12 at :math:`3\times10^{-8}`, and 16 at each of
+bound alone) 7 at :math:`5\times10^{-8}`, 10 at :math:`3\times10^{-8}` (12 before session 13's
+closed-form ends of :math:`S_2`'s loop, :func:`_s2_spread`), 13 at :math:`2\times10^{-8}`, and 16 at each of
 :math:`10^{-8}`, :math:`3\times10^{-9}`, :math:`10^{-9}`, :math:`10^{-10}`, :math:`10^{-11}`,
 :math:`10^{-12}` (2026-12-22). Without the check of the shape the chart
 returns wrong cells at :math:`\pm2\times10^{-8}` and :math:`\pm10^{-8}` (the cell under the middle
