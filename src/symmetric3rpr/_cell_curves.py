@@ -372,7 +372,7 @@ def _slice_reach(m, c):
     return float(np.sqrt(2.0) * side)
 
 
-def _section_reach(k):
+def section_reach(k):
     r"""The size of the drawing of :math:`S_1` and :math:`S_2` in the section :math:`\nu = k`: at most the triangle's.
 
     Both are images of real poses, in the triangle :math:`\rho_i^2 \ge 0` of corners
@@ -855,7 +855,7 @@ def section_curves(m, k, whole_c, precise=False):
         delta = np.abs(s1(psi))
         return (abs(k) + 4.0 * (delta[..., 0] + delta[..., 1])) / 3.0
 
-    reach = _section_reach(k)  # the scale of S1 and S2, also with the whole of C drawn
+    reach = section_reach(k)  # the scale of S1 and S2, also with the whole of C drawn
     branches, meets, touches, _ = _s1_branches(
         m, s1, excess, whole_c, None, _excess_size(m, rho1_size), reach
     )
@@ -1306,7 +1306,7 @@ def _s2_c_crossings_section(m, k, s1_branches, meets, locate):
         ``j`` the index among the branches of :math:`S_2`.
     """
     zeros, psi_s, r_s, delta = _simple_root_on_s2(
-        m, lambda delta: rho1_sq_from_nu(k, delta), meets, _section_reach(k)
+        m, lambda delta: rho1_sq_from_nu(k, delta), meets, section_reach(k)
     )
     index, s = locate(psi_s, r_s)
     out = []
@@ -1720,6 +1720,29 @@ def _near_zero_extrema(dist, f, s, period, big, change):
     return zeros, lines
 
 
+def _line_samples(branch, tips, n):
+    r"""The parameters at which :func:`_line_meets` samples a closed branch against segments with ends ``tips``.
+
+    ``n`` a period, the branch's knots with the middles between them (where its features are),
+    and each step with an end within the segments' box widened by its diagonal 64 times finer
+    (where the curve is much larger than the segments).
+    """
+    s = branch.lo + branch.period / n * np.arange(n)
+    if branch.knots:
+        knots = np.unique(wrap_into(branch.lo, branch.period, np.asarray(branch.knots, dtype=float)))
+        middles = 0.5 * (knots + np.append(knots[1:], knots[0] + branch.period))
+        s = np.unique(np.concatenate([s, knots, wrap_into(branch.lo, branch.period, middles)]))
+    lo_box, hi_box = tips.min(axis=0), tips.max(axis=0)
+    pts = branch.func(s)
+    near = np.max(np.maximum(lo_box - pts, pts - hi_box), axis=1) <= float(np.hypot(*(hi_box - lo_box)))
+    if near.any() and not near.all():
+        nxt = np.append(s[1:], s[0] + branch.period)
+        idx = np.flatnonzero(near | np.roll(near, 1))
+        extra = (s[idx, None] + (nxt[idx] - s[idx])[:, None] * (np.arange(1, 64) / 64)[None, :]).ravel()
+        s = np.unique(np.concatenate([s, wrap_into(branch.lo, branch.period, extra)]))
+    return s
+
+
 def _line_meets(branch, b, segments, size, n=720, ends=False, apart=1e-9, refine=None):
     r"""Where a closed branch meets the segments ``(e, p, q)`` (edges of the domain): crossings.
 
@@ -1743,31 +1766,15 @@ def _line_meets(branch, b, segments, size, n=720, ends=False, apart=1e-9, refine
     :math:`10^{-9}` of its length: a curve through a corner). With ``refine``
     (:func:`s2_touches`), each zero ``x`` of the ``j``-th segment's line is moved to
     ``refine(b, x, j)``, and dropped where that is None. The steps with an end within the
-    segments' box widened by its diagonal are sampled 64 times finer (where the curve is much
+    segments' box widened by its diagonal are sampled 64 times finer (:func:`_line_samples`; where the curve is much
     larger than the segments, as :math:`C` about a thin triangle's section: it crossed the line
     :math:`\rho_3^2 = 0` twice, once off the segment, within one of the 720 steps, and the
     crossing on it was missed).
     """
-    step = branch.period / n
-    s = branch.lo + step * np.arange(n)
-    if branch.knots:  # and the knots with the middles between them: where the curve's features are
-        knots = np.unique(wrap_into(branch.lo, branch.period, np.asarray(branch.knots, dtype=float)))
-        middles = 0.5 * (knots + np.append(knots[1:], knots[0] + branch.period))
-        s = np.unique(np.concatenate([s, knots, wrap_into(branch.lo, branch.period, middles)]))
     start = np.array([p for _, p, _ in segments])
     d = np.array([q - p for _, p, q in segments])
     length = np.hypot(d[:, 0], d[:, 1])
-    tips = np.concatenate([start, start + d])
-    lo_box, hi_box = tips.min(axis=0), tips.max(axis=0)
-    reach = float(np.hypot(*(hi_box - lo_box)))
-    pts = branch.func(s)
-    gap = np.max(np.maximum(lo_box - pts, pts - hi_box), axis=1)
-    near = gap <= reach
-    if near.any() and not near.all():
-        nxt = np.append(s[1:], s[0] + branch.period)
-        idx = np.flatnonzero(near | np.roll(near, 1))
-        extra = (s[idx, None] + (nxt[idx] - s[idx])[:, None] * (np.arange(1, 64) / 64)[None, :]).ravel()
-        s = np.unique(np.concatenate([s, wrap_into(branch.lo, branch.period, extra)]))
+    s = _line_samples(branch, np.concatenate([start, start + d]), n)
 
     def dist(x, j):
         pts = branch.func(x) - start[j]

@@ -152,7 +152,7 @@ Thin triangles' sections. A section of a thin triangle with poses is small again
 (its triangle :math:`10^{-5}` to :math:`10^{-4}` across where :math:`C`, which does not depend
 on the level, is about :math:`10^3`; :math:`|h|` from :math:`3\times10^{-3}` to
 :math:`7\times10^{-3}`). The distances at the cusps are relative to the triangle
-(``_section_reach``, as ``_slice_reach`` for slices), the window is clipped again in its own box
+(``section_reach``, as ``_slice_reach`` for slices), the window is clipped again in its own box
 (with the labels' cuts the box is that of the whole of :math:`C`, and corners clipped from it
 lay off their lines by more than :math:`S_2` from the lines it touches), the joins are relative
 to the window where the lines cut the box to under :math:`10^{-3}` of it, and the meets of
@@ -188,7 +188,7 @@ with a line :math:`5\times10^{-12}` apart (:math:`7\times10^{-8}` of the triangl
 corner where :math:`S_2` touches both lines, and the cells leaked across the boundary. And the
 tangencies of :math:`S_2` with :math:`C` (extrema of :math:`F = 4r_s^2 - \rho_1^2` along
 :math:`C` within rounding of 0) are within :math:`10^{-12}` of the triangle's size
-(``_section_reach``) where that is under :math:`10^{-3}` of :math:`F`'s largest value, not of
+(``section_reach``) where that is under :math:`10^{-3}` of :math:`F`'s largest value, not of
 the latter: :math:`F` reaches :math:`10^6` on :math:`C` far from a thin triangle, and an
 extremum of :math:`-5\times10^{-7}` (0.6 of :math:`\rho_1^2` there) was taken for a tangency, a
 vertex of both curves where they are :math:`1.5\times10^{-7}` apart (an arc with one cell on
@@ -430,7 +430,6 @@ from ._cell_curves import (
     NEAR_FAMILY_CLOSE,
     NEAR_FAMILY_RESOLVED,
     SMALL_CELL_AT_CUSP,
-    _section_reach,
     chart_domain,
     edge_chart,
     edge_level,
@@ -438,6 +437,7 @@ from ._cell_curves import (
     near_edge_level,
     s2_touches,
     section_curves,
+    section_reach,
     slice_curves,
     with_domain,
 )
@@ -1349,7 +1349,7 @@ def _section_or_none(m, k, by_labels):
 
     Last, for a section with the labels' cuts under :math:`10^{-3}` of :math:`C` (a thin
     triangle's), with the meets joined within ``THIN_JOIN`` of the triangle
-    (:func:`_cell_curves._section_reach`) and the touching points of :math:`S_2` on the lines
+    (:func:`_cell_curves.section_reach`) and the touching points of :math:`S_2` on the lines
     located as simple zeros (``join`` of :func:`_section_cells_at`): the ordinary joins,
     :math:`10^{-7}` of the triangle, joined a crossing of :math:`C` with a line to the arc end of
     :math:`S_1` :math:`5\times10^{-12}` from it (:math:`7\times10^{-8}` of the triangle) next to a
@@ -1363,7 +1363,7 @@ def _section_or_none(m, k, by_labels):
         for by_point in (False, True):
             cells = _resolved_or_none(
                 lambda x, p=by_point: _section_cells_at(
-                    m, x, by_labels, p, join=(THIN_JOIN * _section_reach(x), 1e-7, 1e-9)
+                    m, x, by_labels, p, join=(THIN_JOIN * section_reach(x), 1e-7, 1e-9)
                 ),
                 k,
                 by_labels,
@@ -1378,7 +1378,7 @@ def _thin_section(m, k):
     psi = np.pi * (np.arange(181) / 180 - 0.5)
     c = m.deltas(psi, critical_r(m, psi))
     c = c[np.all(np.isfinite(c), axis=-1)]
-    return len(c) > 0 and _section_reach(k) < 1e-3 * float(np.hypot(*np.ptp(c, axis=0)))
+    return len(c) > 0 and section_reach(k) < 1e-3 * float(np.hypot(*np.ptp(c, axis=0)))
 
 
 def _edge_joins(eps):
