@@ -545,6 +545,20 @@ def solution_count(m, rho_sq):
     return int(out) if out.ndim == 0 else out
 
 
+def _labels_by_aspect(m, poses, side):
+    r"""The sorted labels (:func:`~symmetric3rpr.assembly_modes.assembly_mode_label`) of the poses (n, 3) in aspects +1 and -1.
+
+    ``side``: each pose's aspect, 0 for a pose singular in floating point (no label).
+    """
+    regular = side != 0
+    labels = (
+        np.atleast_1d(assembly_mode_label(m, *poses[regular].T)) if regular.any() else np.zeros(0, dtype=int)
+    )
+    plus = tuple(sorted(int(v) for v in labels[side[regular] > 0]))
+    minus = tuple(sorted(int(v) for v in labels[side[regular] < 0]))
+    return plus, minus
+
+
 def _solutions_and_labels(m, joint):
     r"""Number of distinct real solutions at one joint point, sorted labels in aspects +1 and -1.
 
@@ -565,13 +579,7 @@ def _solutions_and_labels(m, joint):
         side = np.atleast_1d(aspect(m, *poses.T))
     except ValueError:  # a solution with det J = 0 in floating point: of no aspect
         side = np.array([_aspect_or_zero(m, pose) for pose in poses])
-    regular = side != 0
-    labels = (
-        np.atleast_1d(assembly_mode_label(m, *poses[regular].T)) if regular.any() else np.zeros(0, dtype=int)
-    )
-    plus = tuple(sorted(int(v) for v in labels[side[regular] > 0]))
-    minus = tuple(sorted(int(v) for v in labels[side[regular] < 0]))
-    return len(poses), plus, minus
+    return (len(poses), *_labels_by_aspect(m, poses, side))
 
 
 def _solutions_and_labels_of(m, joints):
@@ -703,13 +711,7 @@ def _certified_solutions(m, joint):
         return 0, (), ()
     poses = np.array(poses)
     side = np.array([_aspect_or_zero(m, pose) for pose in poses])
-    regular = side != 0
-    labels = (
-        np.atleast_1d(assembly_mode_label(m, *poses[regular].T)) if regular.any() else np.zeros(0, dtype=int)
-    )
-    plus = tuple(sorted(int(v) for v in labels[side[regular] > 0]))
-    minus = tuple(sorted(int(v) for v in labels[side[regular] < 0]))
-    return len(poses), plus, minus
+    return (len(poses), *_labels_by_aspect(m, poses, side))
 
 
 # ------------------------------------------------------------------ records
