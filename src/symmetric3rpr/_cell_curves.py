@@ -461,6 +461,7 @@ def slice_curves(m, c, whole_c, at_cusp=None):
 def _s2_spread(m, k):
     r"""The spread :math:`w` of :func:`surfaces.s2_section_r` in the eigenbasis of its quadratic form, and where it is :math:`\ge 0`.
 
+    From equations (4)-(6) on :math:`\Sigma_2` (:math:`g = 0`, :math:`\rho_1^2 = 4r^2`),
     :math:`w = (3k - 8q)/36` with :math:`q = a_2^2 - a_2a_3 + a_3^2` the quadratic form of
     :func:`surfaces.lowest_nu` in :math:`(\cos\psi, \sin\psi)`, eigenvalues
     :math:`\lambda_1 \le \lambda_2`, :math:`\psi_1` the direction of :math:`\lambda_1`:
