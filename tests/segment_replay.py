@@ -88,20 +88,26 @@ def replay_segments(m, rho_sq, poses, pieces=16):
     scale = max(m.b, abs(m.d), abs(m.h))
     known = np.maximum(residual, rounding)  # how well the end's legs are met, and the sample's
     ok &= np.max(np.abs(x.astype(float) - poses[1:]) * [scale, 1, 1], axis=1) <= _end_tolerance(
-        m, poses, known, scale
+        m, poses, known, scale, rho_sq[1:]
     )
     return ok, least
 
 
-def _end_tolerance(m, poses, tol, scale):
+def _end_tolerance(m, poses, tol, scale, ends_rho_sq):
     """How far the replay's end may be from the next sample: 1e-7 of the poses' size, or the pose
     error that legs known to ``tol`` (the end's residual, at least the plan's rounding of its
     legs) leave, tol times the row sums of |J^-1| (its conditioning), whichever is larger: two
     poses whose legs agree to rounding can differ by more when J is nearly singular, as far out
-    in r for thin triangles (legs 3,000 times h). The second never
-    beyond a tenth of the segment's move or a quarter of the end's clearance min(|g|, |r - r_Gamma|),
-    whichever is larger (the other solutions of the same legs are about twice the clearance away
-    or more), so that an end on another solution still fails."""
+    in r for thin triangles (legs 3,000 times h). The second never beyond a tenth of the
+    segment's move or a quarter of the distance from the end to the nearest other solution of
+    its legs, whichever is larger, so that an end on another solution still fails.
+
+    That distance is at least the end's clearance min(|g|, |r - r_Gamma|) or so, and is taken as
+    a quarter of the clearance where that is enough; where it is not, it is computed: the second
+    nearest of the direct kinematics' solutions at the end's legs (the nearest is the end's own).
+    Next to a cusp of Sigma_1 the null direction of J is nearly tangent to Sigma_1, and the other
+    solution across it can be 1e3 times the clearance away (the thorough profile's case in
+    test_strokes: clearance 5e-7 in r, the other solution 8.5e-4 away)."""
     ends, weight = poses[1:], np.array([scale, 1.0, 1.0])
     _, jac = _legs_and_jacobian(m, ends)
     eye = np.eye(3, dtype=WIDE)
@@ -110,4 +116,10 @@ def _end_tolerance(m, poses, tol, scale):
     move = np.max(np.abs(np.diff(poses, axis=0)) * weight, axis=1)
     clearance = np.minimum(np.abs(ends[:, 2]), np.abs(ends[:, 1] - m.critical_r(ends[:, 0])))
     cap = np.maximum(0.1 * move, 0.25 * clearance)
+    tight = np.flatnonzero(spread > cap)
+    if len(tight):
+        sols = m.direct_kinematics(np.asarray(ends_rho_sq, dtype=float)[tight])
+        apart = np.max(np.abs(sols - ends[tight][:, None, :]) * weight, axis=2)
+        apart = np.sort(np.where(np.isnan(apart), np.inf, apart), axis=1)
+        cap[tight] = np.maximum(cap[tight], 0.25 * apart[:, 1])
     return np.maximum(1e-7 * (scale + np.max(np.abs(poses))), np.minimum(spread, cap))

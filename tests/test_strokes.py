@@ -14,7 +14,7 @@ Checked against methods that do not use the module's reduction to arcs of psi:
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import example, given
 from hypothesis import strategies as st
 
 from symmetric3rpr import Manipulator, canonical_pose, minimal_stroke, plan_path
@@ -250,8 +250,18 @@ def test_reachable_modes_against_grid_walls_and_paths(case):
     check_reachable(m, rho_sq, limits)
 
 
+# the thorough profile's case (session 13): the plan passes next to a cusp of Sigma_1, where the
+# replay's end tolerance needed the distance to the other solutions (test below)
+NEXT_TO_A_CUSP = (
+    Manipulator(0.9281920462542477, 2.340136918344741, 2.699575500376949),
+    np.array([6.241327914543589, 2.795166015625, 10.769519302915558]),
+    (0.0, 6.563389155890593),
+)
+
+
 @fewer_examples(10, floor=5)
 @given(cases())
+@example(NEXT_TO_A_CUSP)
 def test_least_stroke_is_where_they_join(case):
     """Joined at the least stroke, apart just below it; minimal_stroke's verified plan just above it
     (at the threshold the admissible poses join through a singular pose: the passage just above
@@ -278,6 +288,31 @@ def test_least_stroke_is_where_they_join(case):
         slack = 1e-12 * rho_max**2
         assert np.all(plan.rho_sq <= rho_max**2 + slack) and np.all(plan.rho_sq >= lo**2 - slack)
         assert np.all(replay_segments(m, plan.rho_sq, plan.poses)[0])
+
+
+def test_the_replay_next_to_a_cusp_passes_the_plan_and_fails_every_other_solution():
+    """The thorough profile's case: minimal_stroke's plan passes 5e-7 (in r) from Sigma_1 next to a
+    cusp, det J down to 1.7e-7. The legs fix the pose there only to about 8e-7 (the direct
+    kinematics' own solution is that far from the plan's sample), more than a quarter of the
+    clearance, which the replay's end tolerance used to cap it: 10,989 of the 59,924 segments
+    failed. The other solutions of the legs are 8.5e-4 away or more; the tolerance is now capped
+    by a quarter of that. An end moved onto any of them still fails the replay."""
+    m, rho_sq, (low, _) = NEXT_TO_A_CUSP
+    sols = modes_of(m, rho_sq)
+    asp = m.aspect(sols[:, 0], sols[:, 1], sols[:, 2])
+    j = np.flatnonzero(asp == asp[0])[1]
+    _, plan = minimal_stroke(m, sols[0], sols[j], rho_min=np.full(3, low))
+    assert np.all(replay_segments(m, plan.rho_sq, plan.poses)[0])
+    det = np.abs(m.jacobian_determinant(*plan.poses[1:].T))
+    i = int(np.argmin(det))  # the segment ending nearest to Sigma_1
+    assert det[i] < 1e-6
+    rho, poses = plan.rho_sq[i : i + 2], plan.poses[i : i + 2]
+    weight = np.array([max(m.b, abs(m.d), abs(m.h)), 1.0, 1.0])
+    others = modes_of(m, rho[1])
+    others = others[np.argsort(np.max(np.abs(others - poses[1]) * weight, axis=1))[1:]]
+    assert len(others) == 5
+    for other in others:
+        assert not replay_segments(m, rho, np.array([poses[0], other]))[0][0]
 
 
 def test_least_stroke_far_out_on_a_thin_triangle():
