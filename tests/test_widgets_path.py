@@ -241,6 +241,7 @@ def test_path_explorer_with_a_singular_goal_says_so():
     """A goal in range but on Sigma2: no traceback, the status says why there is no plan."""
     e = wp.PathExplorer(goal=(45.0, 1.1, 0.0))
     assert e.plan is None and e.error is None and "singular" in e.message
+    assert "goal" in e.message  # it said "pose is singular", which pose not named
     with pytest.raises(ValueError, match="no plan to play: .*singular"):
         wp.path_player(frames=2, goal=(45.0, 1.1, 0.0))
 

@@ -263,7 +263,7 @@ class PathExplorer(Explorer):
         by_label = values["start_by"] == "label"
         self._enable(PLAN, by_label, values["limit_stroke"])
         if by_label:
-            # ValueError (a message) if the goal is singular
+            require_regular(m, "goal", goal)  # its aspect gives the start's (a message if singular)
             start = start_with_label(m, aspect(m, *goal), int(values["start_label"]))
         else:
             start = np.array([values["start_psi"] * DEG, values["start_r"], values["start_g"]])
