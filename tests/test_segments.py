@@ -72,6 +72,8 @@ def test_bad_shapes():
     m = Manipulator(1, 0, 1)
     with pytest.raises(ValueError, match="same shape"):
         verify_segments(m, np.zeros((3, 3)), np.zeros((2, 3)))
+    with pytest.raises(ValueError, match="at least one sample"):  # said "same shape" of two (0, 3)
+        verify_segments(m, np.zeros((0, 3)), np.zeros((0, 3)))
 
 
 # ------------------------------------------------- how finely the legs fix a pose

@@ -382,10 +382,12 @@ def verify_segments(m, rho_sq, poses, *, scale=None):
     """
     rho_sq = last_axis("rho_sq", rho_sq, 3).reshape(-1, 3)
     poses = last_axis("poses", poses, 3).reshape(-1, 3)
-    if rho_sq.shape != poses.shape or len(rho_sq) < 1:
+    if rho_sq.shape != poses.shape:
         raise ValueError(
             f"rho_sq and poses must have the same shape (N, 3), got {rho_sq.shape} and {poses.shape}"
         )
+    if len(rho_sq) < 1:
+        raise ValueError("rho_sq and poses must hold at least one sample (N >= 1), got none")
     scale = float(m.size) if scale is None else positive_scalar("scale", scale)
     ok, det, steps = _follow(m, rho_sq, poses, scale)
     return SegmentCheck(ok=ok, min_abs_det=np.where(ok, det, np.nan), substeps=steps)
