@@ -437,3 +437,91 @@ def test_the_kept_arcs_are_the_computed_ones(example):
             np.testing.assert_array_equal(pos, fresh[2])
             labels[:] = 99
         assert len(sk._ARCS_KEPT) <= sk._ARCS_KEEP
+
+
+# ----------------------------------------------- a hostile tester's inputs (session 15)
+def test_least_stroke_refuses_poses_of_different_aspects():
+    """Modes 0 and 1 of (4, 4, 4) have det J of opposite signs: no stroke joins them. least_stroke
+    used the start's aspect for both and answered 2.286 (the stroke of the start's own aspect)."""
+    m = Manipulator(1, 0, 1)
+    sols = modes_of(m, [4, 4, 4])
+    det = m.jacobian_determinant(sols[:, 0], sols[:, 1], sols[:, 2])
+    for i, j in ((0, 1), (3, 5), (2, 4)):
+        assert np.sign(det[i]) != np.sign(det[j])  # independent of the aspects of the module
+        with pytest.raises(sk.NoStrokePath, match="different aspects"):
+            sk.least_stroke(m, sols[i], sols[j])
+        with pytest.raises(ValueError, match="different aspects"):
+            minimal_stroke(m, sols[i], sols[j])
+    with pytest.raises(ValueError, match=r"start = .* is singular"):
+        sk.least_stroke(m, (0.3, 0.2, 0.0), sols[1])
+    with pytest.raises(ValueError, match=r"goal = .* is singular"):
+        sk.least_stroke(m, sols[1], (0.3, float(m.critical_r(0.3)), 0.5))
+
+
+def test_a_lower_limit_at_a_leg_is_inside_the_limits():
+    """rho_min equal to a pose's leg is inside the limits (StrokeLimits.contains, to the rounding of
+    squaring a leg): least_stroke refused 47 of 200 such poses, and plan_path(limits=(2, 2.2)) at
+    (4, 4, 4) (legs 1.9999999999999998 after rounding) gave a message about a rho_min it was not given."""
+    m = Manipulator(1, 0, 1)
+    rng = np.random.default_rng(1)
+    for _ in range(40):
+        pose = np.array([rng.uniform(0, TWO_PI), rng.uniform(-1, 1), rng.uniform(0.2, 1)])
+        legs = np.sqrt(m.leg_lengths_squared(*pose))
+        assert sk.stroke_limits((legs.min(), legs.max() * 2)).contains(m.leg_lengths_squared(*pose))
+        assert sk.least_stroke(m, pose, pose, legs.min()) == (legs.max(), legs.max())
+        assert sk.least_stroke(m, pose, pose, legs) == (legs.max(), legs.max())  # every leg on its limit
+    sols = modes_of(m, [4, 4, 4])
+    with pytest.raises(ValueError, match=r"limits .*smallest common rho_max that allows it .* is (\S+) "):
+        plan_path(m, sols[0], sols[3], limits=(2.0, 2.2))
+    joined, apart = sk.least_stroke(m, sols[0], sols[3], 2.0)
+    # the rows of a shorter lower limit: the same threshold to the bracket (the sets grow continuously)
+    near, _ = sk.least_stroke(m, sols[0], sols[3], 2.0 * (1 - 1e-9))
+    assert abs(near - joined) <= 1e-3 * joined
+    assert [0, 3] in [list(g) for g in sk.reachable_modes(m, [4, 4, 4], (2.0, joined))]
+    assert [0, 3] not in [list(g) for g in sk.reachable_modes(m, [4, 4, 4], (2.0, apart))]
+    rho_max, plan = minimal_stroke(m, sols[0], sols[3], rho_min=2.0)
+    check_limited_plan(m, plan, sols[0], sols[3], sk.stroke_limits((2.0, rho_max)))
+
+
+def test_same_component_refuses_poses_outside_the_limits():
+    """A pose with legs 5.29 is not inside the limits (0, 2.2): same_component said True (its angle is
+    on the arc of the other's); now a ValueError naming limits, as reachable_modes gives."""
+    m = Manipulator(1, 0, 1)
+    p = canonical(modes_of(m, [4, 4, 4])[3])
+    q = p * [1, 1, 3.0]
+    assert not sk.stroke_limits((0, 2.2)).contains(m.leg_lengths_squared(*q))
+    with pytest.raises(ValueError, match="limits .* do not contain"):
+        sk.same_component(m, p, q, (0, 2.2))
+    assert sk.same_component(m, p, q, (0, 6.0))  # the same poses inside wider limits
+    with pytest.raises(ValueError, match=r"pose_a = .* is singular"):
+        sk.same_component(m, (0.3, 0.2, 0.0), p, (0, 3))
+    with pytest.raises(TypeError, match="m must be a Manipulator"):
+        sk.same_component("m", p, q, (0, 6.0))
+
+
+@pytest.mark.parametrize("k", [1e-3, 1.0, 1e3])
+def test_too_wide_limits_say_so_at_every_scale(k):
+    """Limits 1e5 times the legs: the path to the middle of the admissible poses is 7e4 times the
+    manipulator long. The refusal said "too close to a singularity (clearance 0.5)"; it now names the
+    limits. Limits 5 times the legs give a plan, scaled with the manipulator."""
+    m = Manipulator(k, 0, k)
+    sols = modes_of(m, np.array([4.0, 4.0, 4.0]) * k * k)
+    with pytest.raises(ValueError, match="limits are too wide"):
+        plan_path(m, sols[0], sols[3], limits=(0, 1e5 * k))
+    plan = plan_path(m, sols[0], sols[3], limits=(0, 10 * k))
+    check_limited_plan(m, plan, sols[0], sols[3], sk.stroke_limits((0, 10 * k)))
+    one = plan_path(Manipulator(1, 0, 1), *modes_of(Manipulator(1, 0, 1), [4, 4, 4])[[0, 3]], limits=(0, 10))
+    assert len(plan) == len(one)
+    np.testing.assert_allclose(plan.rho_sq / (k * k), one.rho_sq, rtol=1e-6, atol=1e-9)
+
+
+def test_stroke_bands_and_admissible_g_squared_name_their_inputs():
+    """Two joint points to stroke_bands were an IndexError; shapes that do not broadcast to
+    admissible_g_squared a message without the parameters' names."""
+    m = Manipulator(1, 0, 1)
+    with pytest.raises(ValueError, match=r"rho_sq must be one joint point"):
+        sk.stroke_bands(m, [[4, 4, 4], [4, 4, 4]], [2.5], 1)
+    with pytest.raises(ValueError, match=r"rho_sq must be nonnegative"):
+        sk.stroke_bands(m, [-4, 4, 4], [2.5], 1)
+    with pytest.raises(ValueError, match=r"psi and r must broadcast"):
+        sk.admissible_g_squared(m, [0.1, 0.2], [0.1, 0.2, 0.3], (0, 3))

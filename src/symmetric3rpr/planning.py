@@ -896,13 +896,7 @@ def minimal_stroke(m, start, goal, *, rho_min=0.0, max_step=None):
         As :func:`plan_path`, or if ``rho_min`` is negative or above a leg of start or goal.
     """
     start, goal, _, max_step, scale, _ = _check_plan_inputs(m, start, goal, None, max_step)
-    low = leg_lower_limits(rho_min)
-    legs = np.sqrt(np.minimum(m.leg_lengths_squared(*start), m.leg_lengths_squared(*goal)))
-    if np.any(low < 0) or np.any(low > legs):
-        raise ValueError(
-            f"rho_min must be nonnegative and at most the legs of start and goal "
-            f"({legs.tolist()}), got {low.tolist()}"
-        )
+    low = leg_lower_limits(rho_min)  # nonnegative; least_stroke: at most the legs, to rounding
     joined, _ = least_stroke(m, start, goal, low)
     for k in range(_STROKE_BUMPS + 1):
         rho_max = joined * (1.0 + k * _STROKE_BUMP)

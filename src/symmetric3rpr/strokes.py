@@ -344,7 +344,13 @@ def admissible_g_squared(m, psi, r, limits):
     :math:`g^2_{hi} = \min_j(\rho_{\max,j}^2/4 - e_j^2)` (equations (4)-(6)).
     """
     lim = stroke_limits(limits)
-    psi, r = np.broadcast_arrays(finite_array("psi", psi), finite_array("r", r))
+    psi, r = finite_array("psi", psi), finite_array("r", r)
+    try:
+        psi, r = np.broadcast_arrays(psi, r)
+    except ValueError as exc:
+        raise ValueError(
+            f"psi and r must broadcast to one shape (NumPy's rules), got shapes {psi.shape} and {r.shape}"
+        ) from exc
     e2 = (_offsets(m, psi) - r) ** 2
     lo = np.maximum(0.0, np.max(lim.lo_sq[:, None] / 4.0 - e2.reshape(3, -1), axis=0)).reshape(psi.shape)
     hi = np.min(lim.hi_sq[:, None] / 4.0 - e2.reshape(3, -1), axis=0).reshape(psi.shape)
@@ -449,18 +455,40 @@ def _canonical(poses):
     return poses
 
 
+@takes_manipulator
 def same_component(m, pose_a, pose_b, limits):
-    """Whether two regular poses of one aspect, both inside ``limits``, can be joined inside them.
+    """Whether two regular poses, both inside ``limits``, can be joined inside them.
 
-    A pose on a limit counts as inside. See the module docstring for the method and its resolution.
+    A pose on a limit counts as inside (to the rounding of :meth:`StrokeLimits.contains`); poses of
+    different aspects are never joined. See the module docstring for the method and its resolution.
+
+    Raises
+    ------
+    ValueError
+        Naming ``limits`` if they are malformed or do not contain the legs of both poses, naming
+        ``pose_a`` or ``pose_b`` if it is singular or not a pose.
     """
-    lim = stroke_limits(limits)
     p = _canonical([_pose("pose_a", pose_a), _pose("pose_b", pose_b)])
-    asp = singularities.aspect(m, p[:, 0], p[:, 1], p[:, 2])
+    lim = stroke_limits(limits, m.leg_lengths_squared(p[:, 0], p[:, 1], p[:, 2]))
+    asp = _aspects(m, p, ("pose_a", "pose_b"))
     if asp[0] != asp[1]:
         return False
     labels, _, _ = _arcs(m, lim, asp[0], p[:, 0])
     return bool(labels[0] == labels[1] and labels[0] >= 0) or _same_psi(p)
+
+
+def _aspects(m, p, names):
+    """The aspect of each pose of ``p`` (g > 0), or a ValueError naming the singular one."""
+    out = []
+    for name, pose in zip(names, p, strict=True):
+        try:
+            out.append(singularities.aspect(m, *pose))
+        except ValueError as exc:
+            raise ValueError(
+                f"{name} = {pose.tolist()} is singular (det J = 0: g = 0 on Sigma_2, or r = "
+                "critical_r(psi) on Sigma_1): it belongs to no aspect"
+            ) from exc
+    return out
 
 
 def _same_psi(p):
@@ -596,10 +624,7 @@ def _sample(m, lim, asp, knots, max_step, scale):
         if not len(bad):
             break
         if len(t) + len(bad) > _MAX_DENSE:
-            raise ValueError(
-                "start or goal is too close to a singularity for a path inside the limits "
-                f"(its clearance to Sigma_1 or Sigma_2 is {float(np.min(clear)):.3g})"
-            )
+            raise _too_dense(poses, move, clear, scale)
         t = np.sort(np.concatenate([t, 0.5 * (t[bad] + t[bad + 1])]))
     allowed = np.maximum(np.minimum(max_step, 0.25 * clear), 1e-300)
     cost = np.concatenate([[0.0], np.cumsum(move / allowed)])
@@ -612,6 +637,27 @@ def _sample(m, lim, asp, knots, max_step, scale):
     t_s = np.interp(np.linspace(0.0, cost[-1], n + 1), cost, t)
     t_s[0], t_s[-1] = 0.0, 3.0
     return t_s
+
+
+def _too_dense(poses, move, clear, scale):
+    """The ValueError of :func:`_sample` when its dense grid would pass :data:`_MAX_DENSE` points.
+
+    Either the path is long (a stroke far larger than the poses' legs puts the middle line, where
+    the path turns psi, far out: it needs a step of at most a two-hundredth of ``scale`` all
+    along), or an end is so near a singularity that steps of a quarter of the clearance are many.
+    """
+    length = float(np.sum(move))
+    if length > 0.25 * _MAX_DENSE * 0.005 * scale:
+        return ValueError(
+            f"limits are too wide for a path inside them: on its way to the middle of the admissible "
+            f"poses and along it the first leg reaches {2.0 * float(np.max(np.hypot(poses[:, 1], poses[:, 2]))):.3g} "
+            f"and the path is {length / scale:.3g} times the manipulator's length scale long, more than "
+            f"the {_MAX_DENSE} points of its sampling cover; give a rho_max nearer the legs of start and goal"
+        )
+    return ValueError(
+        "start or goal is too close to a singularity for a path inside the limits "
+        f"(its clearance to Sigma_1 or Sigma_2 is {float(np.min(clear)):.3g})"
+    )
 
 
 @takes_manipulator
@@ -671,9 +717,8 @@ def stroke_path(m, start, goal, limits, max_step, scale):
     return poses, np.where(t < 1.0, 0, np.where(t <= 2.0, 1, 2))
 
 
-def _feasible(m, p, lo_sq, rho_max):
+def _feasible(m, p, lo_sq, rho_max, asp):
     lim = StrokeLimits(lo_sq, np.full(3, rho_max * rho_max))
-    asp = singularities.aspect(m, p[0, 0], p[0, 1], p[0, 2])
     labels, _, _ = _arcs(m, lim, asp, p[:, 0])
     return bool(labels[0] >= 0 and labels[0] == labels[1]) or _same_psi(p)
 
@@ -699,29 +744,43 @@ def least_stroke(m, start, goal, rho_min=0.0):
     (joined, apart) : tuple of float
         ``joined`` joins the poses, ``apart`` (smaller, within 5e-4 relative) does not, or equals
         ``joined`` when the poses' own legs already suffice.
+
+    Raises
+    ------
+    NoStrokePath
+        If start and goal are in different aspects: no stroke joins them.
+    ValueError
+        Naming ``start`` or ``goal`` if it is singular, ``rho_min`` if it is above one of their legs
+        (a leg equal to it counts, to the rounding of :meth:`StrokeLimits.contains`).
     """
     p = _canonical([_pose("start", start), _pose("goal", goal)])
     lo_sq = leg_lower_limits(rho_min) ** 2
+    asp = _aspects(m, p, ("start", "goal"))
     shortest = np.minimum(m.leg_lengths_squared(*p[0]), m.leg_lengths_squared(*p[1]))
-    if np.any(lo_sq > shortest):
+    if not StrokeLimits(lo_sq, np.full(3, np.inf)).contains(shortest):
         raise ValueError(
             f"rho_min must be at most the legs of start and goal, "
             f"{np.sqrt(shortest).tolist()}, got {np.sqrt(lo_sq).tolist()}"
         )
+    if asp[0] != asp[1]:
+        raise NoStrokePath(
+            f"start and goal are in different aspects ({asp[0]:+d} and {asp[1]:+d}: signs of det J): "
+            "every path between them meets a singularity, whatever the stroke"
+        )
     legs_sq = np.maximum(m.leg_lengths_squared(*p[0]), m.leg_lengths_squared(*p[1]))
     low = float(np.sqrt(np.max(legs_sq)))
-    if _feasible(m, p, lo_sq, low):
+    if _feasible(m, p, lo_sq, low, asp[0]):
         return low, low
     high = 2.0 * low
     for _ in range(_DOUBLINGS):
-        if _feasible(m, p, lo_sq, high):
+        if _feasible(m, p, lo_sq, high, asp[0]):
             break
         low, high = high, 2.0 * high
     else:
         raise NoStrokePath(_NOT_JOINED)
     while high - low > _STROKE_RTOL * high:
         mid = 0.5 * (low + high)
-        low, high = (low, mid) if _feasible(m, p, lo_sq, mid) else (mid, high)
+        low, high = (low, mid) if _feasible(m, p, lo_sq, mid, asp[0]) else (mid, high)
     return high, low
 
 
@@ -1057,7 +1116,9 @@ def stroke_bands(m, rho_sq, rho_maxes, aspect, *, rho_min=0.0, samples=721):
         in ``m.direct_kinematics(rho_sq)`` (non-NaN rows), ``groups`` (len(rho_maxes), k) the
         index of each mode's group, ``rho_maxes``.
     """
-    rho_sq = last_axis("rho_sq", rho_sq, 3)
+    rho_sq = _joint(rho_sq)
+    if rho_sq.shape != (3,):
+        raise ValueError(f"rho_sq must be one joint point, shape (3,), got shape {rho_sq.shape}")
     aspect = choice("aspect", aspect, (1, -1))
     rho_maxes = finite_vector("rho_maxes", rho_maxes)
     if np.any(rho_maxes <= 0) or np.any(rho_maxes > 1e8 * m.size):
