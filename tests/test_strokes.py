@@ -525,3 +525,26 @@ def test_stroke_bands_and_admissible_g_squared_name_their_inputs():
         sk.stroke_bands(m, [-4, 4, 4], [2.5], 1)
     with pytest.raises(ValueError, match=r"psi and r must broadcast"):
         sk.admissible_g_squared(m, [0.1, 0.2], [0.1, 0.2, 0.3], (0, 3))
+
+
+@pytest.mark.parametrize(
+    "lo_sq, hi_sq, rule",
+    [
+        ((9, 9, 9), (1, 1, 1), "min <= max"),
+        ((-1, -1, -1), (9, 9, 9), "nonnegative"),
+        ((0, 0, 0), (np.nan,) * 3, "finite"),
+        ((0, 0, 0), (np.inf,) * 3, "finite"),
+        ((0, 0, 0), (0, 9, 9), "positive rho_max"),
+        (0, 9, r"shape \(3,\)"),
+        ((0, 0), (9, 9), r"shape \(3,\)"),
+    ],
+)
+def test_hand_made_stroke_limits_are_checked(lo_sq, hi_sq, rule):
+    """A StrokeLimits made by hand went through unchecked: negative squares were accepted (grouping
+    the modes of (4, 4, 4) as with rho_min = 0), scalars were an IndexError."""
+    m = Manipulator(1, 0, 1)
+    with pytest.raises(ValueError, match=f"limits.*{rule}"):
+        sk.reachable_modes(m, [4, 4, 4], sk.StrokeLimits(lo_sq, hi_sq))
+    good = sk.StrokeLimits((0, 0, 0), (6.25, 6.25, 6.25))
+    assert sk.stroke_limits(good) is good
+    assert sk.reachable_modes(m, [4, 4, 4], good) == sk.reachable_modes(m, [4, 4, 4], (0, 2.5))

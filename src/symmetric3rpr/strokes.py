@@ -166,7 +166,7 @@ def stroke_limits(limits, rho_sq=None):
     r"""Check leg-length limits: ``(rho_min, rho_max)`` for all legs, or (3, 2) per-leg ``[min, max]``.
 
     Leg lengths, not squares: :math:`0 \le \rho_{\min} \le \rho_{\max}`, :math:`\rho_{\max} > 0`,
-    finite. A :class:`StrokeLimits` is returned as it is. With ``rho_sq`` (joint points,
+    finite. A :class:`StrokeLimits` is checked by the same rules and returned as it is. With ``rho_sq`` (joint points,
     (..., 3)), every point must have its legs inside the limits.
 
     Raises
@@ -178,7 +178,7 @@ def stroke_limits(limits, rho_sq=None):
         If ``limits`` is not made of real numbers.
     """
     if isinstance(limits, StrokeLimits):
-        lim = limits
+        lim = _checked_limits(limits)
     else:
         arr = _limit_array(limits)
         lim = StrokeLimits(arr[:, 0] ** 2, arr[:, 1] ** 2)
@@ -191,6 +191,19 @@ def stroke_limits(limits, rho_sq=None):
                 f"limits {lim!r} do not contain the joint point: its legs are "
                 f"{legs.tolist()} (rho, not squared)"
             )
+    return lim
+
+
+def _checked_limits(lim):
+    """A :class:`StrokeLimits` (made by hand, perhaps) checked as :func:`_limit_array` checks leg lengths."""
+    if lim.lo_sq.shape != (3,) or lim.hi_sq.shape != (3,):
+        raise ValueError(
+            f"limits (a StrokeLimits) must hold lo_sq and hi_sq of shape (3,), got shapes "
+            f"{lim.lo_sq.shape} and {lim.hi_sq.shape}"
+        )
+    squares = np.column_stack([lim.lo_sq, lim.hi_sq])
+    with np.errstate(invalid="ignore"):  # NaN stays NaN: _limit_array names it
+        _limit_array(np.sign(squares) * np.sqrt(np.abs(squares)))
     return lim
 
 
