@@ -791,7 +791,9 @@ def least_stroke(m, start, goal, rho_min=0.0):
         low, high = high, 2.0 * high
     else:
         raise NoStrokePath(_NOT_JOINED)
-    while high - low > _STROKE_RTOL * high:
+    for _ in range(_DOUBLINGS):  # the bracket halves: 12 rounds from a doubling to 5e-4
+        if high - low <= _STROKE_RTOL * high:
+            break
         mid = 0.5 * (low + high)
         low, high = (low, mid) if _feasible(m, p, lo_sq, mid, asp[0]) else (mid, high)
     return high, low
