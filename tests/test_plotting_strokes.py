@@ -1,9 +1,16 @@
 """Tests of symmetric3rpr.plotting.strokes: the admissible bands and widths drawn from strokes' numbers."""
 
 import numpy as np
+import pytest
 
 from symmetric3rpr import Manipulator, plotting
-from symmetric3rpr.plotting.strokes import draw_stroke_widths, fig_stroke_bands
+from symmetric3rpr.plotting.strokes import (
+    draw_legs_in_stroke,
+    draw_plan_legs,
+    draw_plan_track,
+    draw_stroke_widths,
+    fig_stroke_bands,
+)
 from symmetric3rpr.plotting.style import CONTENT_WIDTH_PX, MIN_TEXT_PX
 from symmetric3rpr.strokes import stroke_bands
 
@@ -75,3 +82,14 @@ def test_draw_legs_in_stroke_and_the_box_reused_are_drawn_anew():
             assert_reused_is_drawn_anew(legs, first, second, ((0, 300), (0, 5)))
             if first.limits is not None and second.limits is not None:
                 assert_reused_is_drawn_anew(box, first, second, ((-4, 10), (-4, 10)))
+
+
+def test_the_plan_drawings_refuse_what_is_not_a_plan():
+    """draw_legs_in_stroke, draw_plan_legs and draw_plan_track given another object were an
+    AttributeError ('str' object has no attribute 'rho'); a TypeError naming plan, as plotting.draw_path."""
+    ax = new_axes()
+    for draw in (draw_legs_in_stroke, draw_plan_legs, draw_plan_track):
+        with pytest.raises(TypeError, match="plan must be a PathPlan"):
+            draw(ax, "plan")
+        with pytest.raises(TypeError, match="plan must be a PathPlan"):
+            draw(ax, np.zeros((5, 3)))

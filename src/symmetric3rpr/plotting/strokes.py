@@ -14,6 +14,7 @@ from matplotlib.colors import Normalize
 
 from .._validation import flag
 from ..example import paper_example
+from ..planning import PathPlan
 from ..strokes import mode_change_chart, stroke_bands, stroke_limits
 from .style import PI_TICKS, S1_COLOR, check_axes, check_manipulator, drawn_with_gid, new_figure
 
@@ -211,6 +212,13 @@ def fig_mode_change_chart(m=None, rho1_sq=(1.0, 4.0), *, samples=161):
     return fig
 
 
+def _checked_plan(plan):
+    """``plan`` if it is a PathPlan, else a TypeError naming it."""
+    if not isinstance(plan, PathPlan):
+        raise TypeError(f"plan must be a PathPlan (from symmetric3rpr.plan_path), got {type(plan).__name__}")
+    return plan
+
+
 def draw_plan_legs(ax, plan, *, color="black", label=None):
     r"""Draw the three leg lengths :math:`\rho_i` of a plan against the fraction of its samples.
 
@@ -218,6 +226,7 @@ def draw_plan_legs(ax, plan, *, color="black", label=None):
     as a dashed line.
     """
     check_axes(ax)
+    plan = _checked_plan(plan)
     x = np.linspace(0.0, 1.0, len(plan))
     rho = plan.rho
     ax.plot(x, rho.max(axis=1), color=color, lw=1.8, label=label)
@@ -232,7 +241,7 @@ def draw_plan_legs(ax, plan, *, color="black", label=None):
 def draw_plan_track(ax, plan, *, color="black", label=None):
     r"""Draw the track :math:`(\psi \bmod 2\pi, r)` of a plan's poses (representatives :math:`g > 0`)."""
     check_axes(ax)
-    poses = plan.poses
+    poses = _checked_plan(plan).poses
     flip = poses[:, 2] < 0
     psi = np.mod(np.where(flip, poses[:, 0] + np.pi, poses[:, 0]), 2 * np.pi)
     r = np.where(flip, -poses[:, 1], poses[:, 1])
@@ -402,6 +411,7 @@ def draw_legs_in_stroke(ax, plan, limits=None, *, reuse=False):
     """
     reuse = flag("reuse", reuse)
     check_axes(ax)
+    plan = _checked_plan(plan)
     limits = plan.limits if limits is None else limits
     s = np.arange(len(plan))
     rho = plan.rho
