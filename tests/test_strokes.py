@@ -548,3 +548,28 @@ def test_hand_made_stroke_limits_are_checked(lo_sq, hi_sq, rule):
     good = sk.StrokeLimits((0, 0, 0), (6.25, 6.25, 6.25))
     assert sk.stroke_limits(good) is good
     assert sk.reachable_modes(m, [4, 4, 4], good) == sk.reachable_modes(m, [4, 4, 4], (0, 2.5))
+
+
+def test_plans_in_a_stroke_on_the_extreme_accepted_geometries():
+    """plan_scale reaches 5e11 times max(b, |d|, |h|) on accepted geometries (b = -d = 1e6, h = 1e-6),
+    beyond stroke_path's old window of 1e8: plan_path(limits=...) on (1e-6, 1e6, 1e-6) refused every
+    plan with "scale must be between ...", a parameter the caller never gave."""
+    from itertools import product
+
+    from symmetric3rpr.planning import plan_scale
+
+    ratios = [
+        plan_scale(g) / g.size
+        for g in (Manipulator(*t) for t in product([1e-6, 1, 1e6], [-1e6, 0.0, 1e6], [1e-6, -1e-6, 1e6]))
+    ]
+    assert 1e11 < max(ratios) <= 1e12  # stroke_path's window holds every plan_scale
+    for geo in [(1e-6, 1e6, 1e-6), (1e-3, 1e6, 1e-3), (1e6, -1e6, 1e-6)]:
+        m = Manipulator(*geo)
+        pose = np.array([0.3, 0.1 * m.size, 0.5 * m.size])
+        limits = (0, 3 * float(np.sqrt(np.max(m.leg_lengths_squared(*pose)))))
+        if geo[2] / geo[0] < 1e-9:  # h = 1e-12 b: the legs do not fix the pose (a refusal, not scale's)
+            with pytest.raises(ValueError, match="could not be verified on its segments"):
+                plan_path(m, pose, pose, limits=limits)
+            continue
+        plan = plan_path(m, pose, pose, limits=limits)
+        check_limited_plan(m, plan, pose, pose, sk.stroke_limits(limits))

@@ -669,7 +669,8 @@ def _too_dense(poses, move, clear, scale):
         )
     return ValueError(
         "start or goal is too close to a singularity for a path inside the limits "
-        f"(its clearance to Sigma_1 or Sigma_2 is {float(np.min(clear)):.3g})"
+        f"(its clearance to Sigma_1 or Sigma_2 is {float(np.min(clear)):.3g}, "
+        f"{float(np.min(clear)) / scale:.3g} times the length scale {scale:.3g} of the manipulator)"
     )
 
 
@@ -686,7 +687,9 @@ def stroke_path(m, start, goal, limits, max_step, scale):
     max_step, scale : float
         The largest step of :math:`r` and :math:`g` between samples, and the length that multiplies a
         step of :math:`\psi`; a step is also at most a quarter of the pose's clearance to
-        :math:`\Sigma_1 \cup \Sigma_2`.
+        :math:`\Sigma_1 \cup \Sigma_2`. ``scale`` between 1e-8 and 1e12 times
+        :math:`\max(b, |d|, |h|)` (the range of :func:`~symmetric3rpr.planning.plan_scale` over the
+        accepted geometries: :math:`5 \cdot 10^{11}` times it at :math:`b = -d = 10^6`, :math:`h = 10^{-6}`).
 
     Returns
     -------
@@ -711,9 +714,9 @@ def stroke_path(m, start, goal, limits, max_step, scale):
             legs = np.sqrt(m.leg_lengths_squared(*pose)).tolist()
             raise ValueError(f"{name} must have its legs inside limits {lim!r}, got legs {legs}")
     max_step, scale = positive_scalar("max_step", max_step), positive_scalar("scale", scale)
-    if not 1e-8 * m.size <= scale <= 1e8 * m.size:
+    if not 1e-8 * m.size <= scale <= 1e12 * m.size:
         raise ValueError(
-            f"scale must be between 1e-8 and 1e8 times the manipulator's size "
+            f"scale must be between 1e-8 and 1e12 times the manipulator's size "
             f"max(b, |d|, |h|) = {m.size:.6g}, got scale = {scale!r}"
         )
     asp = singularities.aspect(m, p[0, 0], p[0, 1], p[0, 2])
