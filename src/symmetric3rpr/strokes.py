@@ -123,7 +123,8 @@ _DOUBLINGS = 200  # bound on the doublings of rho_max looking for a feasible upp
 
 class NoStrokePath(ValueError):
     """No admissible path between ``start`` and ``goal``: they are on different arcs (see the module
-    docstring). A ValueError, so that a caller's refusal of bad poses catches it too."""
+    docstring), or in different aspects (:func:`least_stroke`). A ValueError, so that a caller's
+    refusal of bad poses catches it too."""
 
 
 _NOT_JOINED = (
