@@ -573,3 +573,20 @@ def test_plans_in_a_stroke_on_the_extreme_accepted_geometries():
             continue
         plan = plan_path(m, pose, pose, limits=limits)
         check_limited_plan(m, plan, pose, pose, sk.stroke_limits(limits))
+
+
+def test_a_path_that_the_dense_grid_cannot_resolve_is_refused_by_name():
+    """Found by a fuzzer: start and goal 4.5e-7 of the size from Sigma_2, each with a leg on either
+    limit. The path's end corner (lambda = 1, mu = 0) is 3e-14 from Sigma_2, the dense grid of t
+    cannot be split there in floating point, the refinement ran out of rounds and NumPy's
+    "fp and xp are not of the same length" came out of np.interp."""
+    m = Manipulator(0.02128180053443287, 0.01999232992647138, -0.013630564663639747)
+    start = np.array([-2.6780635951361322, -0.01554621582809664, -9.537626818431666e-09])
+    goal = np.array([0.4635290584536608, 0.015546215828096642, 9.534692032934759e-09])
+    limits = (0.006979866831334413, 0.031092431656199133)
+    for pose in (start, goal):
+        legs = np.sqrt(m.leg_lengths_squared(*pose))
+        np.testing.assert_allclose([legs.max(), legs.min()], limits[::-1], rtol=1e-12)  # on both limits
+        assert abs(pose[2]) < 1e-6 * m.size  # next to Sigma_2
+    with pytest.raises(ValueError, match="too close to a singularity for a path inside the limits"):
+        plan_path(m, start, goal, limits=limits)

@@ -624,7 +624,8 @@ def _sample(m, lim, asp, knots, max_step, scale):
 
     A dense grid of t (geometric near the ends, where the clearance may grow from near 0) is
     refined where a step is more than an eighth of the clearance or a hundredth of ``scale``
-    (at most :data:`_REFINE_ROUNDS` rounds, :data:`_MAX_DENSE` points); the samples are then
+    (at most :data:`_REFINE_ROUNDS` rounds, :data:`_MAX_DENSE` points: beyond, or where t cannot
+    be split in floating point, a ValueError, :func:`_too_dense`); the samples are then
     spaced evenly in the cost ``step / allowed``. ValueError naming max_step if that needs more
     than :data:`_MAX_PATH_SAMPLES` samples.
     """
@@ -637,9 +638,12 @@ def _sample(m, lim, asp, knots, max_step, scale):
         bad = np.flatnonzero(move > 0.5 * np.minimum(0.25 * clear, 0.01 * scale))
         if not len(bad):
             break
-        if len(t) + len(bad) > _MAX_DENSE:
-            raise _too_dense(poses, move, clear, scale)
-        t = np.sort(np.concatenate([t, 0.5 * (t[bad] + t[bad + 1])]))
+        mid = 0.5 * (t[bad] + t[bad + 1])
+        if len(t) + len(bad) > _MAX_DENSE or np.all((mid == t[bad]) | (mid == t[bad + 1])):
+            raise _too_dense(poses, move, clear, scale)  # too many points, or t cannot be split further
+        t = np.sort(np.concatenate([t, mid]))
+    else:  # the rounds ran out: move and clear are of the grid before the last refinement
+        raise _too_dense(poses, move, clear, scale)
     allowed = np.maximum(np.minimum(max_step, 0.25 * clear), 1e-300)
     cost = np.concatenate([[0.0], np.cumsum(move / allowed)])
     if not cost[-1] * 1.25 <= _MAX_PATH_SAMPLES:
@@ -669,9 +673,9 @@ def _too_dense(poses, move, clear, scale):
             f"the {_MAX_DENSE} points of its sampling cover; give a rho_max nearer the legs of start and goal"
         )
     return ValueError(
-        "start or goal is too close to a singularity for a path inside the limits "
-        f"(its clearance to Sigma_1 or Sigma_2 is {float(np.min(clear)):.3g}, "
-        f"{float(np.min(clear)) / scale:.3g} times the length scale {scale:.3g} of the manipulator)"
+        "start or goal is too close to a singularity for a path inside the limits: next to it the "
+        f"path comes within {float(np.min(clear)):.3g} of Sigma_1 or Sigma_2, "
+        f"{float(np.min(clear)) / scale:.3g} times the length scale {scale:.3g} of the manipulator"
     )
 
 
