@@ -590,3 +590,36 @@ def test_a_path_that_the_dense_grid_cannot_resolve_is_refused_by_name():
         assert abs(pose[2]) < 1e-6 * m.size  # next to Sigma_2
     with pytest.raises(ValueError, match="too close to a singularity for a path inside the limits"):
         plan_path(m, start, goal, limits=limits)
+
+
+ONE_ULP_CASES = [  # (manipulator, start, limits); the goal is the start with psi one ulp lower
+    (
+        Manipulator(1, 0, 1),
+        canonical(modes_of(Manipulator(1, 0, 1), [4, 4, 4])[1]) - [TWO_PI, 0, 0],
+        (0, 2.2),
+    ),
+    (  # the fuzzer's: per-leg limits, a scaled geometry
+        Manipulator(3645.577731264305, -4197.678980882966, -7466.8407171502195),
+        np.array([-1.4400218356650178, 710.1865956070567, 383.84251833034835]),
+        [[967.62535661, 2625.53657244], [477.68633639, 1641.65404359], [4280.02193442, 23308.35628492]],
+    ),
+]
+
+
+@pytest.mark.parametrize("case", ONE_ULP_CASES)
+def test_a_goal_one_ulp_from_the_start_is_not_a_whole_turn(case):
+    """Found by a fuzzer: goal = start with psi one ulp lower. np.mod(psi_g - psi_s, 2 pi) rounds to
+    2 pi and both angles to one float modulo 2 pi, so the stroke path turned psi a whole turn
+    through angles with no admissible pose (g = sqrt of a negative: NaN, a RuntimeWarning)."""
+    m, start, limits = case
+    goal = start.copy()
+    goal[0] = np.nextafter(start[0], -np.inf)
+    assert np.mod(goal[0] - start[0], TWO_PI) == TWO_PI  # the rounding that made it a whole turn
+    assert np.mod(goal[0], TWO_PI) == np.mod(start[0], TWO_PI)
+    lim = sk.stroke_limits(limits)
+    lo, hi = sk.admissible_r(m, np.linspace(0, TWO_PI, 721), lim, m.aspect(*start))
+    assert np.any(hi <= lo)  # not the whole circle: a whole turn of psi leaves the admissible poses
+    assert sk.same_component(m, start, goal, lim)
+    plan = plan_path(m, start, goal, limits=lim)
+    check_limited_plan(m, plan, start, goal, lim)
+    assert np.ptp(plan.poses[:, 0]) <= 1e-12  # psi does not move

@@ -577,8 +577,8 @@ def _turn(m, lim, asp, psi_s, psi_g):
     """The signed change of psi from psi_s to psi_g along their common arc; NoStrokePath if none."""
     labels, whole, pos = _arcs(m, lim, asp, [psi_s, psi_g])
     ccw = np.mod(psi_g - psi_s, _TWO_PI)
-    if ccw == 0.0:
-        return 0.0
+    if ccw == 0.0 or ccw == _TWO_PI or np.mod(psi_s, _TWO_PI) == np.mod(psi_g, _TWO_PI):
+        return 0.0  # the same angle (a difference below an ulp of 2 pi rounds to a whole turn)
     if labels[0] < 0 or labels[0] != labels[1]:
         raise NoStrokePath(_NOT_JOINED)
     if whole:
