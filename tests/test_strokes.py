@@ -623,3 +623,21 @@ def test_a_goal_one_ulp_from_the_start_is_not_a_whole_turn(case):
     plan = plan_path(m, start, goal, limits=lim)
     check_limited_plan(m, plan, start, goal, lim)
     assert np.ptp(plan.poses[:, 0]) <= 1e-12  # psi does not move
+
+
+def test_the_limits_are_checked_on_the_poses_as_given():
+    """Found by a fuzzer: a start with g < 0 and a leg on rho_min. Its legs are inside the limits, those
+    of its representative g > 0 (psi + pi, -r, -g) 2e-14 below rho_min (the short leg rounds against
+    the long offset a_3 - r): plan_path accepted the limits, stroke_path then refused the start."""
+    m = Manipulator(0.04417372984777778, 0.05950229406586761, 0.10583069304130255)
+    start = np.array([-2.9608886641338588, -0.0768391600789465, -1.3810388882099359e-06])
+    goal = np.array([0.18070398945593502, 0.07683916007894649, 1.3810399038267476e-06])
+    limits = (0.0014288064450726206, 0.15367832018271457)
+    lim = sk.stroke_limits(limits)
+    assert lim.contains(m.leg_lengths_squared(*start))
+    assert not lim.contains(m.leg_lengths_squared(*canonical_pose(*start)))  # the rounding
+    plan = plan_path(m, start, goal, limits=limits)
+    check_limited_plan(m, plan, start, goal, lim)
+    assert sk.same_component(m, start, goal, limits)
+    joined, _ = sk.least_stroke(m, start, goal, limits[0])
+    assert joined <= limits[1]

@@ -482,8 +482,9 @@ def same_component(m, pose_a, pose_b, limits):
         Naming ``limits`` if they are malformed or do not contain the legs of both poses, naming
         ``pose_a`` or ``pose_b`` if it is singular or not a pose.
     """
-    p = _canonical([_pose("pose_a", pose_a), _pose("pose_b", pose_b)])
-    lim = stroke_limits(limits, m.leg_lengths_squared(p[:, 0], p[:, 1], p[:, 2]))
+    given = np.stack([_pose("pose_a", pose_a), _pose("pose_b", pose_b)])
+    lim = stroke_limits(limits, _given_legs(m, given))
+    p = _canonical(given)
     asp = _aspects(m, p, ("pose_a", "pose_b"))
     if asp[0] != asp[1]:
         return False
@@ -503,6 +504,13 @@ def _aspects(m, p, names):
                 "critical_r(psi) on Sigma_1): it belongs to no aspect"
             ) from exc
     return out
+
+
+def _given_legs(m, poses):
+    """The squared legs (2, 3) of poses (2, 3) as the caller gave them, not of their representatives
+    g > 0: the two round differently (a short leg against a long offset, by 1e-14 of it and more),
+    and the caller's check of the limits (``plan_path``'s, the explorer's) is on the poses given."""
+    return m.leg_lengths_squared(poses[:, 0], poses[:, 1], poses[:, 2])
 
 
 def _same_psi(p):
@@ -713,10 +721,11 @@ def stroke_path(m, start, goal, limits, max_step, scale):
         too close to a singularity.
     """
     lim = stroke_limits(limits)
-    p = _canonical([_pose("start", start), _pose("goal", goal)])
-    for name, pose in (("start", p[0]), ("goal", p[1])):
-        if not lim.contains(m.leg_lengths_squared(*pose)):
-            legs = np.sqrt(m.leg_lengths_squared(*pose)).tolist()
+    given = np.stack([_pose("start", start), _pose("goal", goal)])
+    p = _canonical(given)
+    for name, legs_sq in zip(("start", "goal"), _given_legs(m, given), strict=True):
+        if not lim.contains(legs_sq):
+            legs = np.sqrt(legs_sq).tolist()
             raise ValueError(f"{name} must have its legs inside limits {lim!r}, got legs {legs}")
     max_step, scale = positive_scalar("max_step", max_step), positive_scalar("scale", scale)
     if not 1e-8 * m.size <= scale <= 1e12 * m.size:
@@ -774,10 +783,12 @@ def least_stroke(m, start, goal, rho_min=0.0):
         Naming ``start`` or ``goal`` if it is singular, ``rho_min`` if it is above one of their legs
         (a leg equal to it counts, to the rounding of :meth:`StrokeLimits.contains`).
     """
-    p = _canonical([_pose("start", start), _pose("goal", goal)])
+    given = np.stack([_pose("start", start), _pose("goal", goal)])
+    p = _canonical(given)
     lo_sq = leg_lower_limits(rho_min) ** 2
     asp = _aspects(m, p, ("start", "goal"))
-    shortest = np.minimum(m.leg_lengths_squared(*p[0]), m.leg_lengths_squared(*p[1]))
+    legs_given = _given_legs(m, given)
+    shortest = np.min(legs_given, axis=0)
     if not StrokeLimits(lo_sq, np.full(3, np.inf)).contains(shortest):
         raise ValueError(
             f"rho_min must be at most the legs of start and goal, "
@@ -788,7 +799,7 @@ def least_stroke(m, start, goal, rho_min=0.0):
             f"start and goal are in different aspects ({asp[0]:+d} and {asp[1]:+d}: signs of det J): "
             "every path between them meets a singularity, whatever the stroke"
         )
-    legs_sq = np.maximum(m.leg_lengths_squared(*p[0]), m.leg_lengths_squared(*p[1]))
+    legs_sq = np.max(legs_given, axis=0)
     low = float(np.sqrt(np.max(legs_sq)))
     if _feasible(m, p, lo_sq, low, asp[0]):
         return low, low
