@@ -437,3 +437,207 @@ def test_the_kept_arcs_are_the_computed_ones(example):
             np.testing.assert_array_equal(pos, fresh[2])
             labels[:] = 99
         assert len(sk._ARCS_KEPT) <= sk._ARCS_KEEP
+
+
+# ----------------------------------------------- a hostile tester's inputs (session 15)
+def test_least_stroke_refuses_poses_of_different_aspects():
+    """Modes 0 and 1 of (4, 4, 4) have det J of opposite signs: no stroke joins them. least_stroke
+    used the start's aspect for both and answered 2.286 (the stroke of the start's own aspect)."""
+    m = Manipulator(1, 0, 1)
+    sols = modes_of(m, [4, 4, 4])
+    det = m.jacobian_determinant(sols[:, 0], sols[:, 1], sols[:, 2])
+    for i, j in ((0, 1), (3, 5), (2, 4)):
+        assert np.sign(det[i]) != np.sign(det[j])  # independent of the aspects of the module
+        with pytest.raises(sk.NoStrokePath, match="different aspects"):
+            sk.least_stroke(m, sols[i], sols[j])
+        with pytest.raises(ValueError, match="different aspects"):
+            minimal_stroke(m, sols[i], sols[j])
+    with pytest.raises(ValueError, match=r"start = .* is singular"):
+        sk.least_stroke(m, (0.3, 0.2, 0.0), sols[1])
+    with pytest.raises(ValueError, match=r"goal = .* is singular"):
+        sk.least_stroke(m, sols[1], (0.3, float(m.critical_r(0.3)), 0.5))
+
+
+def test_a_lower_limit_at_a_leg_is_inside_the_limits():
+    """rho_min equal to a pose's leg is inside the limits (StrokeLimits.contains, to the rounding of
+    squaring a leg): least_stroke refused 47 of 200 such poses, and plan_path(limits=(2, 2.2)) at
+    (4, 4, 4) (legs 1.9999999999999998 after rounding) gave a message about a rho_min it was not given."""
+    m = Manipulator(1, 0, 1)
+    rng = np.random.default_rng(1)
+    for _ in range(40):
+        pose = np.array([rng.uniform(0, TWO_PI), rng.uniform(-1, 1), rng.uniform(0.2, 1)])
+        legs = np.sqrt(m.leg_lengths_squared(*pose))
+        assert sk.stroke_limits((legs.min(), legs.max() * 2)).contains(m.leg_lengths_squared(*pose))
+        assert sk.least_stroke(m, pose, pose, legs.min()) == (legs.max(), legs.max())
+        assert sk.least_stroke(m, pose, pose, legs) == (legs.max(), legs.max())  # every leg on its limit
+    sols = modes_of(m, [4, 4, 4])
+    with pytest.raises(ValueError, match=r"limits .*smallest common rho_max that allows it .* is (\S+) "):
+        plan_path(m, sols[0], sols[3], limits=(2.0, 2.2))
+    joined, apart = sk.least_stroke(m, sols[0], sols[3], 2.0)
+    # the rows of a shorter lower limit: the same threshold to the bracket (the sets grow continuously)
+    near, _ = sk.least_stroke(m, sols[0], sols[3], 2.0 * (1 - 1e-9))
+    assert abs(near - joined) <= 1e-3 * joined
+    assert [0, 3] in [list(g) for g in sk.reachable_modes(m, [4, 4, 4], (2.0, joined))]
+    assert [0, 3] not in [list(g) for g in sk.reachable_modes(m, [4, 4, 4], (2.0, apart))]
+    rho_max, plan = minimal_stroke(m, sols[0], sols[3], rho_min=2.0)
+    check_limited_plan(m, plan, sols[0], sols[3], sk.stroke_limits((2.0, rho_max)))
+
+
+def test_same_component_refuses_poses_outside_the_limits():
+    """A pose with legs 5.29 is not inside the limits (0, 2.2): same_component said True (its angle is
+    on the arc of the other's); now a ValueError naming limits, as reachable_modes gives."""
+    m = Manipulator(1, 0, 1)
+    p = canonical(modes_of(m, [4, 4, 4])[3])
+    q = p * [1, 1, 3.0]
+    assert not sk.stroke_limits((0, 2.2)).contains(m.leg_lengths_squared(*q))
+    with pytest.raises(ValueError, match="limits .* do not contain"):
+        sk.same_component(m, p, q, (0, 2.2))
+    assert sk.same_component(m, p, q, (0, 6.0))  # the same poses inside wider limits
+    with pytest.raises(ValueError, match=r"pose_a = .* is singular"):
+        sk.same_component(m, (0.3, 0.2, 0.0), p, (0, 3))
+    with pytest.raises(TypeError, match="m must be a Manipulator"):
+        sk.same_component("m", p, q, (0, 6.0))
+
+
+@pytest.mark.parametrize("k", [1e-3, 1.0, 1e3])
+def test_too_wide_limits_say_so_at_every_scale(k):
+    """Limits 1e5 times the legs: the path to the middle of the admissible poses is 7e4 times the
+    manipulator long. The refusal said "too close to a singularity (clearance 0.5)"; it now names the
+    limits. Limits 5 times the legs give a plan, scaled with the manipulator."""
+    m = Manipulator(k, 0, k)
+    sols = modes_of(m, np.array([4.0, 4.0, 4.0]) * k * k)
+    with pytest.raises(ValueError, match="limits are too wide"):
+        plan_path(m, sols[0], sols[3], limits=(0, 1e5 * k))
+    plan = plan_path(m, sols[0], sols[3], limits=(0, 10 * k))
+    check_limited_plan(m, plan, sols[0], sols[3], sk.stroke_limits((0, 10 * k)))
+    one = plan_path(Manipulator(1, 0, 1), *modes_of(Manipulator(1, 0, 1), [4, 4, 4])[[0, 3]], limits=(0, 10))
+    assert len(plan) == len(one)
+    np.testing.assert_allclose(plan.rho_sq / (k * k), one.rho_sq, rtol=1e-6, atol=1e-9)
+
+
+def test_stroke_bands_and_admissible_g_squared_name_their_inputs():
+    """Two joint points to stroke_bands were an IndexError; shapes that do not broadcast to
+    admissible_g_squared a message without the parameters' names."""
+    m = Manipulator(1, 0, 1)
+    with pytest.raises(ValueError, match=r"rho_sq must be one joint point"):
+        sk.stroke_bands(m, [[4, 4, 4], [4, 4, 4]], [2.5], 1)
+    with pytest.raises(ValueError, match=r"rho_sq must be nonnegative"):
+        sk.stroke_bands(m, [-4, 4, 4], [2.5], 1)
+    with pytest.raises(ValueError, match=r"psi and r must broadcast"):
+        sk.admissible_g_squared(m, [0.1, 0.2], [0.1, 0.2, 0.3], (0, 3))
+
+
+@pytest.mark.parametrize(
+    "lo_sq, hi_sq, rule",
+    [
+        ((9, 9, 9), (1, 1, 1), "min <= max"),
+        ((-1, -1, -1), (9, 9, 9), "nonnegative"),
+        ((0, 0, 0), (np.nan,) * 3, "finite"),
+        ((0, 0, 0), (np.inf,) * 3, "finite"),
+        ((0, 0, 0), (0, 9, 9), "positive rho_max"),
+        (0, 9, r"shape \(3,\)"),
+        ((0, 0), (9, 9), r"shape \(3,\)"),
+    ],
+)
+def test_hand_made_stroke_limits_are_checked(lo_sq, hi_sq, rule):
+    """A StrokeLimits made by hand went through unchecked: negative squares were accepted (grouping
+    the modes of (4, 4, 4) as with rho_min = 0), scalars were an IndexError."""
+    m = Manipulator(1, 0, 1)
+    with pytest.raises(ValueError, match=f"limits.*{rule}"):
+        sk.reachable_modes(m, [4, 4, 4], sk.StrokeLimits(lo_sq, hi_sq))
+    good = sk.StrokeLimits((0, 0, 0), (6.25, 6.25, 6.25))
+    assert sk.stroke_limits(good) is good
+    assert sk.reachable_modes(m, [4, 4, 4], good) == sk.reachable_modes(m, [4, 4, 4], (0, 2.5))
+
+
+def test_plans_in_a_stroke_on_the_extreme_accepted_geometries():
+    """plan_scale reaches 5e11 times max(b, |d|, |h|) on accepted geometries (b = -d = 1e6, h = 1e-6),
+    beyond stroke_path's old window of 1e8: plan_path(limits=...) on (1e-6, 1e6, 1e-6) refused every
+    plan with "scale must be between ...", a parameter the caller never gave."""
+    from itertools import product
+
+    from symmetric3rpr.planning import plan_scale
+
+    ratios = [
+        plan_scale(g) / g.size
+        for g in (Manipulator(*t) for t in product([1e-6, 1, 1e6], [-1e6, 0.0, 1e6], [1e-6, -1e-6, 1e6]))
+    ]
+    assert 1e11 < max(ratios) <= 1e12  # stroke_path's window holds every plan_scale
+    for geo in [(1e-6, 1e6, 1e-6), (1e-3, 1e6, 1e-3), (1e6, -1e6, 1e-6)]:
+        m = Manipulator(*geo)
+        pose = np.array([0.3, 0.1 * m.size, 0.5 * m.size])
+        limits = (0, 3 * float(np.sqrt(np.max(m.leg_lengths_squared(*pose)))))
+        if geo[2] / geo[0] < 1e-9:  # h = 1e-12 b: the legs do not fix the pose (a refusal, not scale's)
+            with pytest.raises(ValueError, match="could not be verified on its segments"):
+                plan_path(m, pose, pose, limits=limits)
+            continue
+        plan = plan_path(m, pose, pose, limits=limits)
+        check_limited_plan(m, plan, pose, pose, sk.stroke_limits(limits))
+
+
+def test_a_path_that_the_dense_grid_cannot_resolve_is_refused_by_name():
+    """Found by a fuzzer: start and goal 4.5e-7 of the size from Sigma_2, each with a leg on either
+    limit. The path's end corner (lambda = 1, mu = 0) is 3e-14 from Sigma_2, the dense grid of t
+    cannot be split there in floating point, the refinement ran out of rounds and NumPy's
+    "fp and xp are not of the same length" came out of np.interp."""
+    m = Manipulator(0.02128180053443287, 0.01999232992647138, -0.013630564663639747)
+    start = np.array([-2.6780635951361322, -0.01554621582809664, -9.537626818431666e-09])
+    goal = np.array([0.4635290584536608, 0.015546215828096642, 9.534692032934759e-09])
+    limits = (0.006979866831334413, 0.031092431656199133)
+    for pose in (start, goal):
+        legs = np.sqrt(m.leg_lengths_squared(*pose))
+        np.testing.assert_allclose([legs.max(), legs.min()], limits[::-1], rtol=1e-12)  # on both limits
+        assert abs(pose[2]) < 1e-6 * m.size  # next to Sigma_2
+    with pytest.raises(ValueError, match="too close to a singularity for a path inside the limits"):
+        plan_path(m, start, goal, limits=limits)
+
+
+ONE_ULP_CASES = [  # (manipulator, start, limits); the goal is the start with psi one ulp lower
+    (
+        Manipulator(1, 0, 1),
+        canonical(modes_of(Manipulator(1, 0, 1), [4, 4, 4])[1]) - [TWO_PI, 0, 0],
+        (0, 2.2),
+    ),
+    (  # the fuzzer's: per-leg limits, a scaled geometry
+        Manipulator(3645.577731264305, -4197.678980882966, -7466.8407171502195),
+        np.array([-1.4400218356650178, 710.1865956070567, 383.84251833034835]),
+        [[967.62535661, 2625.53657244], [477.68633639, 1641.65404359], [4280.02193442, 23308.35628492]],
+    ),
+]
+
+
+@pytest.mark.parametrize("case", ONE_ULP_CASES)
+def test_a_goal_one_ulp_from_the_start_is_not_a_whole_turn(case):
+    """Found by a fuzzer: goal = start with psi one ulp lower. np.mod(psi_g - psi_s, 2 pi) rounds to
+    2 pi and both angles to one float modulo 2 pi, so the stroke path turned psi a whole turn
+    through angles with no admissible pose (g = sqrt of a negative: NaN, a RuntimeWarning)."""
+    m, start, limits = case
+    goal = start.copy()
+    goal[0] = np.nextafter(start[0], -np.inf)
+    assert np.mod(goal[0] - start[0], TWO_PI) == TWO_PI  # the rounding that made it a whole turn
+    assert np.mod(goal[0], TWO_PI) == np.mod(start[0], TWO_PI)
+    lim = sk.stroke_limits(limits)
+    lo, hi = sk.admissible_r(m, np.linspace(0, TWO_PI, 721), lim, m.aspect(*start))
+    assert np.any(hi <= lo)  # not the whole circle: a whole turn of psi leaves the admissible poses
+    assert sk.same_component(m, start, goal, lim)
+    plan = plan_path(m, start, goal, limits=lim)
+    check_limited_plan(m, plan, start, goal, lim)
+    assert np.ptp(plan.poses[:, 0]) <= 1e-12  # psi does not move
+
+
+def test_the_limits_are_checked_on_the_poses_as_given():
+    """Found by a fuzzer: a start with g < 0 and a leg on rho_min. Its legs are inside the limits, those
+    of its representative g > 0 (psi + pi, -r, -g) 2e-14 below rho_min (the short leg rounds against
+    the long offset a_3 - r): plan_path accepted the limits, stroke_path then refused the start."""
+    m = Manipulator(0.04417372984777778, 0.05950229406586761, 0.10583069304130255)
+    start = np.array([-2.9608886641338588, -0.0768391600789465, -1.3810388882099359e-06])
+    goal = np.array([0.18070398945593502, 0.07683916007894649, 1.3810399038267476e-06])
+    limits = (0.0014288064450726206, 0.15367832018271457)
+    lim = sk.stroke_limits(limits)
+    assert lim.contains(m.leg_lengths_squared(*start))
+    assert not lim.contains(m.leg_lengths_squared(*canonical_pose(*start)))  # the rounding
+    plan = plan_path(m, start, goal, limits=limits)
+    check_limited_plan(m, plan, start, goal, lim)
+    assert sk.same_component(m, start, goal, limits)
+    joined, _ = sk.least_stroke(m, start, goal, limits[0])
+    assert joined <= limits[1]

@@ -123,7 +123,8 @@ _DOUBLINGS = 200  # bound on the doublings of rho_max looking for a feasible upp
 
 class NoStrokePath(ValueError):
     """No admissible path between ``start`` and ``goal``: they are on different arcs (see the module
-    docstring). A ValueError, so that a caller's refusal of bad poses catches it too."""
+    docstring), or in different aspects (:func:`least_stroke`). A ValueError, so that a caller's
+    refusal of bad poses catches it too."""
 
 
 _NOT_JOINED = (
@@ -166,7 +167,7 @@ def stroke_limits(limits, rho_sq=None):
     r"""Check leg-length limits: ``(rho_min, rho_max)`` for all legs, or (3, 2) per-leg ``[min, max]``.
 
     Leg lengths, not squares: :math:`0 \le \rho_{\min} \le \rho_{\max}`, :math:`\rho_{\max} > 0`,
-    finite. A :class:`StrokeLimits` is returned as it is. With ``rho_sq`` (joint points,
+    finite. A :class:`StrokeLimits` is checked by the same rules and returned as it is. With ``rho_sq`` (joint points,
     (..., 3)), every point must have its legs inside the limits.
 
     Raises
@@ -178,7 +179,7 @@ def stroke_limits(limits, rho_sq=None):
         If ``limits`` is not made of real numbers.
     """
     if isinstance(limits, StrokeLimits):
-        lim = limits
+        lim = _checked_limits(limits)
     else:
         arr = _limit_array(limits)
         lim = StrokeLimits(arr[:, 0] ** 2, arr[:, 1] ** 2)
@@ -191,6 +192,19 @@ def stroke_limits(limits, rho_sq=None):
                 f"limits {lim!r} do not contain the joint point: its legs are "
                 f"{legs.tolist()} (rho, not squared)"
             )
+    return lim
+
+
+def _checked_limits(lim):
+    """A :class:`StrokeLimits` (made by hand, perhaps) checked as :func:`_limit_array` checks leg lengths."""
+    if lim.lo_sq.shape != (3,) or lim.hi_sq.shape != (3,):
+        raise ValueError(
+            f"limits (a StrokeLimits) must hold lo_sq and hi_sq of shape (3,), got shapes "
+            f"{lim.lo_sq.shape} and {lim.hi_sq.shape}"
+        )
+    squares = np.column_stack([lim.lo_sq, lim.hi_sq])
+    with np.errstate(invalid="ignore"):  # NaN stays NaN: _limit_array names it
+        _limit_array(np.sign(squares) * np.sqrt(np.abs(squares)))
     return lim
 
 
@@ -344,7 +358,13 @@ def admissible_g_squared(m, psi, r, limits):
     :math:`g^2_{hi} = \min_j(\rho_{\max,j}^2/4 - e_j^2)` (equations (4)-(6)).
     """
     lim = stroke_limits(limits)
-    psi, r = np.broadcast_arrays(finite_array("psi", psi), finite_array("r", r))
+    psi, r = finite_array("psi", psi), finite_array("r", r)
+    try:
+        psi, r = np.broadcast_arrays(psi, r)
+    except ValueError as exc:
+        raise ValueError(
+            f"psi and r must broadcast to one shape (NumPy's rules), got shapes {psi.shape} and {r.shape}"
+        ) from exc
     e2 = (_offsets(m, psi) - r) ** 2
     lo = np.maximum(0.0, np.max(lim.lo_sq[:, None] / 4.0 - e2.reshape(3, -1), axis=0)).reshape(psi.shape)
     hi = np.min(lim.hi_sq[:, None] / 4.0 - e2.reshape(3, -1), axis=0).reshape(psi.shape)
@@ -449,18 +469,48 @@ def _canonical(poses):
     return poses
 
 
+@takes_manipulator
 def same_component(m, pose_a, pose_b, limits):
-    """Whether two regular poses of one aspect, both inside ``limits``, can be joined inside them.
+    """Whether two regular poses, both inside ``limits``, can be joined inside them.
 
-    A pose on a limit counts as inside. See the module docstring for the method and its resolution.
+    A pose on a limit counts as inside (to the rounding of :meth:`StrokeLimits.contains`); poses of
+    different aspects are never joined. See the module docstring for the method and its resolution.
+
+    Raises
+    ------
+    ValueError
+        Naming ``limits`` if they are malformed or do not contain the legs of both poses, naming
+        ``pose_a`` or ``pose_b`` if it is singular or not a pose.
     """
-    lim = stroke_limits(limits)
-    p = _canonical([_pose("pose_a", pose_a), _pose("pose_b", pose_b)])
-    asp = singularities.aspect(m, p[:, 0], p[:, 1], p[:, 2])
+    given = np.stack([_pose("pose_a", pose_a), _pose("pose_b", pose_b)])
+    lim = stroke_limits(limits, _given_legs(m, given))
+    p = _canonical(given)
+    asp = _aspects(m, p, ("pose_a", "pose_b"))
     if asp[0] != asp[1]:
         return False
     labels, _, _ = _arcs(m, lim, asp[0], p[:, 0])
     return bool(labels[0] == labels[1] and labels[0] >= 0) or _same_psi(p)
+
+
+def _aspects(m, p, names):
+    """The aspect of each pose of ``p`` (g > 0), or a ValueError naming the singular one."""
+    out = []
+    for name, pose in zip(names, p, strict=True):
+        try:
+            out.append(singularities.aspect(m, *pose))
+        except ValueError as exc:
+            raise ValueError(
+                f"{name} = {pose.tolist()} is singular (det J = 0: g = 0 on Sigma_2, or r = "
+                "critical_r(psi) on Sigma_1): it belongs to no aspect"
+            ) from exc
+    return out
+
+
+def _given_legs(m, poses):
+    """The squared legs (2, 3) of poses (2, 3) as the caller gave them, not of their representatives
+    g > 0: the two round differently (a short leg against a long offset, by 1e-14 of it and more),
+    and the caller's check of the limits (``plan_path``'s, the explorer's) is on the poses given."""
+    return m.leg_lengths_squared(poses[:, 0], poses[:, 1], poses[:, 2])
 
 
 def _same_psi(p):
@@ -535,8 +585,8 @@ def _turn(m, lim, asp, psi_s, psi_g):
     """The signed change of psi from psi_s to psi_g along their common arc; NoStrokePath if none."""
     labels, whole, pos = _arcs(m, lim, asp, [psi_s, psi_g])
     ccw = np.mod(psi_g - psi_s, _TWO_PI)
-    if ccw == 0.0:
-        return 0.0
+    if ccw == 0.0 or ccw == _TWO_PI or np.mod(psi_s, _TWO_PI) == np.mod(psi_g, _TWO_PI):
+        return 0.0  # the same angle (a difference below an ulp of 2 pi rounds to a whole turn)
     if labels[0] < 0 or labels[0] != labels[1]:
         raise NoStrokePath(_NOT_JOINED)
     if whole:
@@ -582,7 +632,8 @@ def _sample(m, lim, asp, knots, max_step, scale):
 
     A dense grid of t (geometric near the ends, where the clearance may grow from near 0) is
     refined where a step is more than an eighth of the clearance or a hundredth of ``scale``
-    (at most :data:`_REFINE_ROUNDS` rounds, :data:`_MAX_DENSE` points); the samples are then
+    (at most :data:`_REFINE_ROUNDS` rounds, :data:`_MAX_DENSE` points: beyond, or where t cannot
+    be split in floating point, a ValueError, :func:`_too_dense`); the samples are then
     spaced evenly in the cost ``step / allowed``. ValueError naming max_step if that needs more
     than :data:`_MAX_PATH_SAMPLES` samples.
     """
@@ -595,12 +646,12 @@ def _sample(m, lim, asp, knots, max_step, scale):
         bad = np.flatnonzero(move > 0.5 * np.minimum(0.25 * clear, 0.01 * scale))
         if not len(bad):
             break
-        if len(t) + len(bad) > _MAX_DENSE:
-            raise ValueError(
-                "start or goal is too close to a singularity for a path inside the limits "
-                f"(its clearance to Sigma_1 or Sigma_2 is {float(np.min(clear)):.3g})"
-            )
-        t = np.sort(np.concatenate([t, 0.5 * (t[bad] + t[bad + 1])]))
+        mid = 0.5 * (t[bad] + t[bad + 1])
+        if len(t) + len(bad) > _MAX_DENSE or np.all((mid == t[bad]) | (mid == t[bad + 1])):
+            raise _too_dense(poses, move, clear, scale)  # too many points, or t cannot be split further
+        t = np.sort(np.concatenate([t, mid]))
+    else:  # the rounds ran out: move and clear are of the grid before the last refinement
+        raise _too_dense(poses, move, clear, scale)
     allowed = np.maximum(np.minimum(max_step, 0.25 * clear), 1e-300)
     cost = np.concatenate([[0.0], np.cumsum(move / allowed)])
     if not cost[-1] * 1.25 <= _MAX_PATH_SAMPLES:
@@ -612,6 +663,28 @@ def _sample(m, lim, asp, knots, max_step, scale):
     t_s = np.interp(np.linspace(0.0, cost[-1], n + 1), cost, t)
     t_s[0], t_s[-1] = 0.0, 3.0
     return t_s
+
+
+def _too_dense(poses, move, clear, scale):
+    """The ValueError of :func:`_sample` when its dense grid would pass :data:`_MAX_DENSE` points.
+
+    Either the path is long (a stroke far larger than the poses' legs puts the middle line, where
+    the path turns psi, far out: it needs a step of at most a two-hundredth of ``scale`` all
+    along), or an end is so near a singularity that steps of a quarter of the clearance are many.
+    """
+    length = float(np.sum(move))
+    if length > 0.25 * _MAX_DENSE * 0.005 * scale:
+        return ValueError(
+            f"limits are too wide for a path inside them: on its way to the middle of the admissible "
+            f"poses and along it the first leg reaches {2.0 * float(np.max(np.hypot(poses[:, 1], poses[:, 2]))):.3g} "
+            f"and the path is {length / scale:.3g} times the manipulator's length scale long, more than "
+            f"the {_MAX_DENSE} points of its sampling cover; give a rho_max nearer the legs of start and goal"
+        )
+    return ValueError(
+        "start or goal is too close to a singularity for a path inside the limits: next to it the "
+        f"path comes within {float(np.min(clear)):.3g} of Sigma_1 or Sigma_2, "
+        f"{float(np.min(clear)) / scale:.3g} times the length scale {scale:.3g} of the manipulator"
+    )
 
 
 @takes_manipulator
@@ -627,7 +700,9 @@ def stroke_path(m, start, goal, limits, max_step, scale):
     max_step, scale : float
         The largest step of :math:`r` and :math:`g` between samples, and the length that multiplies a
         step of :math:`\psi`; a step is also at most a quarter of the pose's clearance to
-        :math:`\Sigma_1 \cup \Sigma_2`.
+        :math:`\Sigma_1 \cup \Sigma_2`. ``scale`` between 1e-8 and 1e12 times
+        :math:`\max(b, |d|, |h|)` (the range of :func:`~symmetric3rpr.planning.plan_scale` over the
+        accepted geometries: :math:`5 \cdot 10^{11}` times it at :math:`b = -d = 10^6`, :math:`h = 10^{-6}`).
 
     Returns
     -------
@@ -646,15 +721,16 @@ def stroke_path(m, start, goal, limits, max_step, scale):
         too close to a singularity.
     """
     lim = stroke_limits(limits)
-    p = _canonical([_pose("start", start), _pose("goal", goal)])
-    for name, pose in (("start", p[0]), ("goal", p[1])):
-        if not lim.contains(m.leg_lengths_squared(*pose)):
-            legs = np.sqrt(m.leg_lengths_squared(*pose)).tolist()
+    given = np.stack([_pose("start", start), _pose("goal", goal)])
+    p = _canonical(given)
+    for name, legs_sq in zip(("start", "goal"), _given_legs(m, given), strict=True):
+        if not lim.contains(legs_sq):
+            legs = np.sqrt(legs_sq).tolist()
             raise ValueError(f"{name} must have its legs inside limits {lim!r}, got legs {legs}")
     max_step, scale = positive_scalar("max_step", max_step), positive_scalar("scale", scale)
-    if not 1e-8 * m.size <= scale <= 1e8 * m.size:
+    if not 1e-8 * m.size <= scale <= 1e12 * m.size:
         raise ValueError(
-            f"scale must be between 1e-8 and 1e8 times the manipulator's size "
+            f"scale must be between 1e-8 and 1e12 times the manipulator's size "
             f"max(b, |d|, |h|) = {m.size:.6g}, got scale = {scale!r}"
         )
     asp = singularities.aspect(m, p[0, 0], p[0, 1], p[0, 2])
@@ -671,9 +747,8 @@ def stroke_path(m, start, goal, limits, max_step, scale):
     return poses, np.where(t < 1.0, 0, np.where(t <= 2.0, 1, 2))
 
 
-def _feasible(m, p, lo_sq, rho_max):
+def _feasible(m, p, lo_sq, rho_max, asp):
     lim = StrokeLimits(lo_sq, np.full(3, rho_max * rho_max))
-    asp = singularities.aspect(m, p[0, 0], p[0, 1], p[0, 2])
     labels, _, _ = _arcs(m, lim, asp, p[:, 0])
     return bool(labels[0] >= 0 and labels[0] == labels[1]) or _same_psi(p)
 
@@ -699,29 +774,47 @@ def least_stroke(m, start, goal, rho_min=0.0):
     (joined, apart) : tuple of float
         ``joined`` joins the poses, ``apart`` (smaller, within 5e-4 relative) does not, or equals
         ``joined`` when the poses' own legs already suffice.
+
+    Raises
+    ------
+    NoStrokePath
+        If start and goal are in different aspects: no stroke joins them.
+    ValueError
+        Naming ``start`` or ``goal`` if it is singular, ``rho_min`` if it is above one of their legs
+        (a leg equal to it counts, to the rounding of :meth:`StrokeLimits.contains`).
     """
-    p = _canonical([_pose("start", start), _pose("goal", goal)])
+    given = np.stack([_pose("start", start), _pose("goal", goal)])
+    p = _canonical(given)
     lo_sq = leg_lower_limits(rho_min) ** 2
-    shortest = np.minimum(m.leg_lengths_squared(*p[0]), m.leg_lengths_squared(*p[1]))
-    if np.any(lo_sq > shortest):
+    asp = _aspects(m, p, ("start", "goal"))
+    legs_given = _given_legs(m, given)
+    shortest = np.min(legs_given, axis=0)
+    if not StrokeLimits(lo_sq, np.full(3, np.inf)).contains(shortest):
         raise ValueError(
             f"rho_min must be at most the legs of start and goal, "
             f"{np.sqrt(shortest).tolist()}, got {np.sqrt(lo_sq).tolist()}"
         )
-    legs_sq = np.maximum(m.leg_lengths_squared(*p[0]), m.leg_lengths_squared(*p[1]))
+    if asp[0] != asp[1]:
+        raise NoStrokePath(
+            f"start and goal are in different aspects ({asp[0]:+d} and {asp[1]:+d}: signs of det J): "
+            "every path between them meets a singularity, whatever the stroke"
+        )
+    legs_sq = np.max(legs_given, axis=0)
     low = float(np.sqrt(np.max(legs_sq)))
-    if _feasible(m, p, lo_sq, low):
+    if _feasible(m, p, lo_sq, low, asp[0]):
         return low, low
     high = 2.0 * low
     for _ in range(_DOUBLINGS):
-        if _feasible(m, p, lo_sq, high):
+        if _feasible(m, p, lo_sq, high, asp[0]):
             break
         low, high = high, 2.0 * high
     else:
         raise NoStrokePath(_NOT_JOINED)
-    while high - low > _STROKE_RTOL * high:
+    for _ in range(_DOUBLINGS):  # the bracket halves: 12 rounds from a doubling to 5e-4
+        if high - low <= _STROKE_RTOL * high:
+            break
         mid = 0.5 * (low + high)
-        low, high = (low, mid) if _feasible(m, p, lo_sq, mid) else (mid, high)
+        low, high = (low, mid) if _feasible(m, p, lo_sq, mid, asp[0]) else (mid, high)
     return high, low
 
 
@@ -1057,7 +1150,9 @@ def stroke_bands(m, rho_sq, rho_maxes, aspect, *, rho_min=0.0, samples=721):
         in ``m.direct_kinematics(rho_sq)`` (non-NaN rows), ``groups`` (len(rho_maxes), k) the
         index of each mode's group, ``rho_maxes``.
     """
-    rho_sq = last_axis("rho_sq", rho_sq, 3)
+    rho_sq = _joint(rho_sq)
+    if rho_sq.shape != (3,):
+        raise ValueError(f"rho_sq must be one joint point, shape (3,), got shape {rho_sq.shape}")
     aspect = choice("aspect", aspect, (1, -1))
     rho_maxes = finite_vector("rho_maxes", rho_maxes)
     if np.any(rho_maxes <= 0) or np.any(rho_maxes > 1e8 * m.size):
