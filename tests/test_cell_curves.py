@@ -16,6 +16,7 @@ from hypothesis import strategies as st
 from symmetric3rpr import Manipulator
 from symmetric3rpr._cell_curves import (
     _s2_spread,
+    edge_chart,
     other_roots,
     section_curves,
     section_s2,
@@ -369,3 +370,120 @@ def test_s2_spread_and_its_zeros(m, u, psi):
             zero = mpmath.findroot(exact_w, mpmath.mpf(end))
             # and the rounding of an angle (psi1 and the end are doubles of size up to pi)
             assert abs(float(zero) - end) <= 1e-9 * (b - a) + 8 * np.finfo(float).eps * np.pi
+
+
+def _mp_family(m, k, digits=60):
+    """Independent, in mpmath: r_Gamma (equation (11)), rho1^2 and rho3^2 on C (equations (4)-(8),
+    (12)) and the small root r of S2 (g = 0: 4 r^2 + 4 (r - a2)^2 + 4 (r - a3)^2 = k) by psi."""
+    ctx = mpmath.mp.clone()
+    ctx.dps = digits
+    b, d, h, kk = (ctx.mpf(x) for x in (m.b, m.d, m.h, k))
+
+    def offsets(psi):
+        c, s = ctx.cos(psi), ctx.sin(psi)
+        return b * c, d * c + h * s
+
+    def on_c(psi):
+        c, s = ctx.cos(psi), ctx.sin(psi)
+        r = c / h * ((h * h + b * d - d * d) * c * s + (2 * d - b) * h * c * c + (b - d) * h)
+        a2, a3 = offsets(psi)
+        y = (kk - 4 * (a2 * a2 + a3 * a3) + 8 * r * (a2 + a3)) / 3
+        return r, y, y + 4 * a3 * (a3 - 2 * r)
+
+    def s2_small(psi, near):
+        a2, a3 = offsets(psi)
+        p, q = -8 * (a2 + a3) / 12, (4 * (a2 * a2 + a3 * a3) - kk) / 12
+        w = ctx.sqrt(p * p / 4 - q)
+        return min((-p / 2 + w, -p / 2 - w), key=lambda r: abs(r - near))
+
+    return ctx, offsets, on_c, s2_small
+
+
+@pytest.mark.parametrize("geometry", [(1.0, 0.0, 1.0), (1e3, 0.0, -1e3), (0.3, 0.0, -0.3)])
+@pytest.mark.parametrize("rel", [5e-8, 3e-8, -2e-8, 1e-8, -1e-8, 1e-10])
+def test_the_charts_vertices_next_to_the_edge_to_their_relative_precision(geometry, rel):
+    """The arc end of S1 next to the corner rho1^2 = rho3^2 = 0 (psi ~ -eps/2) and the crossings
+    of C with the middle pass of S2 (rho1^2 ~ eps^2 b^2 / 2) in the chart (rho3^2, rho1^2) of a
+    section next to the edge level, with ``edge`` (section_curves), against mpmath at 60 digits:
+    rho1^2 within 1e-5 eps^2 b^2 of the arc end's (the root of r_Gamma^2 - rho1^2 / 4 along C),
+    within 1e-3 eps^2 b^2 of the crossing's (C(psi_c) = S2(psi_s), both unknowns solved; the
+    rounding of psi_c ~ -+pi/4, from 1e-8 up). Without ``edge`` they were
+    off by 0.7 to 6.4 eps^2 b^2 at +-1e-8 (some below the edge): rho1^2 = (k - 4 (delta2 + delta3))
+    / 3 in the excess and in the crossings, and r_Gamma's (b - d) h (1 - cos^2 psi). The arc end
+    next to the other corner (psi ~ pi/2 + eps/2, rounded to about 1e-16) is off by 4e-17 to
+    5e-16 b^2 whatever eps (0.04 eps^2 b^2 and more at 5e-8, up to 3.7 at 1e-8; farther than
+    5 eps^2 b^2 at 1e-10, not checked there): the chart keeps no precision there (EDGE_RESOLVED)."""
+    m = Manipulator(*geometry)
+    k = 4.0 * m.b**2 * (1.0 + rel)
+    scale = rel * rel * m.b**2
+    branches, exact = section_curves(m, k, True, True, 4.0 * m.b**2)
+    branches, (links, crossings) = edge_chart(m, k, branches, exact)
+    _, poses, _ = section_s2(m, k)
+    n1 = len(branches) - len(poses)
+    ctx, offsets, on_c, s2_small = _mp_family(m, k)
+    near_corner = far_corner = middle = 0
+    for (b1, psi), _ in links:  # the arc ends of S1 on S2, by their angle on C
+        x, y = branches[b1].func(np.array([psi]))[0]
+        if y > 5.0 * scale:
+            continue
+        root = ctx.findroot(lambda p: on_c(p)[0] ** 2 - on_c(p)[1] / 4, ctx.mpf(psi))
+        err = abs(y - float(on_c(root)[1])) / scale
+        if x < k / 2:
+            assert err <= 1e-5, (psi, y / scale, float(on_c(root)[1]) / scale)
+            near_corner += 1
+        else:  # at the rounding of psi ~ pi/2 (1e-16) times the slope of rho1^2 (8 b^2 / 3)
+            assert 4e-17 <= err * scale / m.b**2 <= 5e-16
+            far_corner += 1
+    for (b1, psi_c), (b2, s), point, *_ in crossings:
+        if branches[b1].surface == "S2" or branches[b2].surface != "S2" or point[1] > 5.0 * scale:
+            continue
+        psi_s, r_s = (float(v[0]) for v in poses[b2 - n1](np.array([s])))
+
+        def system(pc, ps, r_s=r_s):
+            r = s2_small(ps, r_s)
+            _, y, x = on_c(pc)
+            return [y - 4 * r * r, x - 4 * (r - offsets(ps)[1]) ** 2]
+
+        pc, _ = ctx.findroot(system, (ctx.mpf(psi_c), ctx.mpf(psi_s)))
+        # psi_c ~ -+pi/4 is rounded to about 1e-16, where rho1^2 on C moves by about sqrt(eps) b^2
+        # per radian: 2e-4 eps^2 b^2 at 5e-8 (and 3 to 40 % at 1e-9, 1e-10: not checked there)
+        if abs(rel) >= 1e-8:
+            assert abs(point[1] - float(on_c(pc)[1])) <= 1e-3 * scale, (
+                point[1] / scale,
+                float(on_c(pc)[1]) / scale,
+            )
+        middle += 1
+    assert near_corner == 1
+    assert middle == (2 if rel > 0 else 0)
+    assert far_corner <= 1 and (far_corner == 1 or abs(rel) <= 1e-8)
+
+
+@pytest.mark.parametrize("rel", [1e-8, -1e-8])
+def test_the_charts_vertices_next_to_the_edge_without_edge_were_off(rel):
+    """Why section_curves has ``edge``: without it (rho1^2 on C as (k - 4 (delta2 + delta3)) / 3,
+    critical_r with its 1 - cos^2 psi, the arc ends bisected to about 3e-16 in angle) the arc end
+    next to the corner rho1^2 = rho3^2 = 0 of the example's section nu0 (1 +- 1e-8) is 4.0 to 6.4
+    eps^2 b^2 off mpmath's (at the angle found so, in the chart), and the crossings of C with the
+    middle pass 0.68 to 0.71 eps^2 b^2 (one of them under the edge)."""
+    m = Manipulator(1.0, 0.0, 1.0)
+    k = 4.0 * (1.0 + rel)
+    scale = rel * rel
+    branches, exact = section_curves(m, k, True, True)
+    branches, (links, crossings) = edge_chart(m, k, branches, exact)
+    ctx, _, on_c, _ = _mp_family(m, k)
+    near = []
+    for (b1, psi), _ in links:
+        x, y = branches[b1].func(np.array([psi]))[0]
+        if x < k / 2 and abs(y) < 10.0 * scale:
+            root = ctx.findroot(lambda p: on_c(p)[0] ** 2 - on_c(p)[1] / 4, ctx.mpf(psi) * (1 + 1e-8))
+            near.append(abs(y - float(on_c(root)[1])) / scale)
+    assert len(near) == 1 and 3.5 <= near[0] <= 7.0
+    middle = [
+        p[1] / scale
+        for (b1, _), (b2, _), p, *_ in crossings
+        if {branches[b1].surface, branches[b2].surface} == {"S1", "S2"}
+        and abs(p[1]) < 10.0 * scale
+        and abs(p[0] - k / 2) < 1e-2 * k
+    ]
+    assert len(middle) == (2 if rel > 0 else 0)
+    assert all(0.6 <= abs(y - 0.5) <= 0.8 for y in middle)  # mpmath's: 0.5 (the test above)

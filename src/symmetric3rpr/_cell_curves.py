@@ -620,7 +620,8 @@ the middle pass 0.428 :math:`\varepsilon^2b^4` in the chart (from :math:`3.4\tim
 :math:`3\times10^{-8}`, 13 at :math:`2\times10^{-8}`, 16 at :math:`10^{-8}` (2026-12-21); with it
 lowered to ``NEAR_EDGE`` (the bench's setting since 2026-12-22, so that no level is refused by the
 bound alone) 7 at :math:`5\times10^{-8}`, 10 at :math:`3\times10^{-8}` (12 before session 13's
-closed-form ends of :math:`S_2`'s loop, :func:`_s2_spread`), 13 at :math:`2\times10^{-8}`, and 16 at each of
+closed-form ends of :math:`S_2`'s loop, :func:`_s2_spread`), 13 at :math:`2\times10^{-8}` (14 since session
+14's vertices, below), and 16 at each of
 :math:`10^{-8}`, :math:`3\times10^{-9}`, :math:`10^{-9}`, :math:`10^{-10}`, :math:`10^{-11}`,
 :math:`10^{-12}` (2026-12-22). Without the check of the shape the chart
 returns wrong cells at :math:`\pm2\times10^{-8}` and :math:`\pm10^{-8}` (the cell under the middle
@@ -629,7 +630,29 @@ harness's, failing the layer raster; the check refuses them (tests/test_cells.py
 chart ``EDGE_RESOLVED`` was :math:`5\times10^{-7}`: in :math:`(\delta_2, \delta_3)` the area under the
 middle pass comes from coordinates of size :math:`b^2` (the same benchmark, ``chart=False``:
 0.417 to 0.455 :math:`\varepsilon^2b^4` at :math:`2\times10^{-7}`, 0.358 to 0.446 at
-:math:`10^{-7}`, 3 of 16 refused at both)."""
+:math:`10^{-7}`, 3 of 16 refused at both). Since 2026-12-22 (session 14) the chart's arc end of
+:math:`S_1` next to the corner :math:`\rho_1^2 = \rho_3^2 = 0` and the crossings of :math:`C`
+with the middle pass are located to their relative precision (:func:`section_curves` with
+``edge``, :func:`edge_r`: :math:`\rho_1^2` within :math:`10^{-5}\varepsilon^2b^2` of mpmath's from
+:math:`5\times10^{-8}` down to :math:`10^{-10}`, and within :math:`10^{-3}\varepsilon^2b^2` for
+the crossings, whose angle :math:`\psi \approx \mp\pi/4` is rounded to about :math:`10^{-16}`,
+down to :math:`10^{-8}`; they were off by 0.7 to 6.4 :math:`\varepsilon^2b^2` at
+:math:`\pm10^{-8}`, some below the edge, ``test_the_charts_vertices_next_to_the_edge_without_edge_were_off``), and the refusals are
+those above (the benchmark): what is left is the other corner :math:`\rho_1^2 = \rho_2^2 = 0`,
+where the angle of the arc end, :math:`\psi \approx \pi/2 + \varepsilon/2`, is rounded to
+about :math:`10^{-16}` and :math:`\rho_1^2` on :math:`C` moves by about :math:`8b^2/3` per
+radian: that arc end is :math:`4\times10^{-17}` to :math:`5\times10^{-16}\,b^2` off whatever
+:math:`\varepsilon` (:math:`b = 1, 0.3, 10^3`), 0.04 to 0.18 :math:`\varepsilon^2b^2` at
+:math:`5\times10^{-8}`, 0.19 to 0.46 at :math:`3\times10^{-8}`, up to 3.7 at :math:`10^{-8}`
+(tests/test_cell_curves.py,
+``test_the_charts_vertices_next_to_the_edge_to_their_relative_precision``). Neither the chart
+:math:`(\rho_3^2, \rho_1^2)` nor the angle :math:`\psi` resolves that corner; its mirror image
+(the corner where both do) would, glued along the middle of the edge in a chart centred there
+(:math:`\rho_3^2 - k/2` computed from the pose, with :math:`a_2 + a_3 - 2r`, the factor that
+vanishes there, from :math:`\sin(\psi \mp \pi/4)` with :math:`\pi/4` to more than double
+precision): in the half chart glued to its mirror (notes/attempts-edgefamily2-half-chart.patch)
+:math:`X \approx k/2` there is rounded by about the length of the mirror's piece under the
+middle pass, and it failed with these vertices too (tried on 2026-12-22, not kept)"""
 
 EDGE_CHART = 5e-7
 r"""Sections of :math:`d = 0`, :math:`h = \pm b` below this (relative) of :func:`edge_level` are built in the chart :math:`(\rho_3^2, \rho_1^2)`.
@@ -830,11 +853,20 @@ def s2_touches(m, k, first):
     return refine
 
 
-def section_curves(m, k, whole_c, precise=False):
+def section_curves(m, k, whole_c, precise=False, edge=None):
     r"""The branches of :math:`S_1` and :math:`S_2` in the section :math:`\nu = k`, and their vertices.
 
     ``precise`` (next to the edge level): the self-crossings of :math:`S_2` found with the
-    :math:`\rho_1^2 = 4r^2` of each pose (:func:`_self_crossing_candidates`).
+    :math:`\rho_1^2 = 4r^2` of each pose (:func:`_self_crossing_candidates`). ``edge``
+    (:math:`\nu_0` of the family, for :func:`edge_chart`): the excess
+    :math:`r_\Gamma^2 - \rho_1^2/4` that puts the arc ends of :math:`S_1` takes :math:`\rho_1^2`
+    on :math:`C` as :func:`edge_chart` does, :math:`(k - \nu_0 + 8r_\Gamma(a_2 + a_3))/3`
+    (equations (4)-(8) with :math:`4(a_2^2 + a_3^2) = \nu_0`), to its relative precision next to
+    the edge, not as :math:`(k - 4(\delta_2 + \delta_3))/3`, which keeps only about
+    :math:`10^{-16}k` of it: the arc ends next to the corners and the middle of the edge
+    (:math:`\rho_1^2 \approx \varepsilon^2 b^2`) were then off by several
+    :math:`\varepsilon^2 b^2`, some below the edge, at :math:`\varepsilon = \pm10^{-8}`
+    (``EDGE_RESOLVED``'s docstring).
 
     Returns
     -------
@@ -845,8 +877,15 @@ def section_curves(m, k, whole_c, precise=False):
     def s1(psi):  # the curve C itself, equation (12)
         return m.deltas(psi, critical_r(m, psi))
 
+    def rho1_sq(psi):  # rho1^2 on C, in the chart's closed form next to the edge level
+        if edge is None:
+            return rho1_sq_from_nu(k, s1(psi))
+        r = edge_r(m, psi)
+        a2, a3 = m.axis_offsets(psi)
+        return ((k - edge) + 8.0 * r * (a2 + a3)) / 3.0
+
     def excess(psi):  # -g^2 of (4) on Gamma
-        return -g_squared_from_rho1_sq(rho1_sq_from_nu(k, s1(psi)), critical_r(m, psi))
+        return -g_squared_from_rho1_sq(rho1_sq(psi), (critical_r if edge is None else edge_r)(m, psi))
 
     s2, poses, locate = section_s2(m, k)
     if not s2:  # below the lowest nu: no pose at all, hence no S1 either
@@ -860,10 +899,28 @@ def section_curves(m, k, whole_c, precise=False):
     branches, meets, touches, _ = _s1_branches(
         m, s1, excess, whole_c, None, _excess_size(m, rho1_size), reach
     )
-    branches, meets = _exact_ends(branches, meets, excess, touches)
+    branches, meets = _exact_ends(branches, meets, excess, touches, edge is not None)
     branches, meets = _ends_at_cusps(m, branches, meets, touches, s1, None, reach)
     branches = branches + s2
-    return branches, _section_vertices(m, k, branches, meets, poses, locate, precise)
+    on_c = None if edge is None else rho1_sq
+    return branches, _section_vertices(m, k, branches, meets, poses, locate, precise, on_c)
+
+
+def edge_r(m, psi):
+    r"""The jacobian curve :math:`r_\Gamma(\psi)`, equation (11), with :math:`1 - \cos^2\psi` as :math:`\sin^2\psi`.
+
+    :math:`r_\Gamma = \cos\psi\,((h^2 + bd - d^2)\cos\psi\sin\psi/h + (b - d)\sin^2\psi
+    + d\cos^2\psi)`: the same as :func:`symmetric3rpr.singularities.critical_r`, without its
+    :math:`(b - d)h(1 - \cos^2\psi)`, which at :math:`|\psi| \approx \varepsilon/2` (the arc
+    end of :math:`S_1` next to the corner :math:`\rho_1^2 = \rho_3^2 = 0` of a section next to
+    the edge level) loses its :math:`b\psi^2 \approx b\varepsilon^2/4` (:math:`\cos\psi`
+    rounds to 1), the size of :math:`\rho_1^2` there (:func:`edge_chart`, :func:`section_curves`
+    with ``edge``).
+    """
+    psi = np.asarray(psi, dtype=float)
+    c, s = np.cos(psi), np.sin(psi)
+    b, d, h = m.b, m.d, m.h
+    return c * ((h * h + b * d - d * d) * c * s / h + (b - d) * s * s + d * c * c)
 
 
 def edge_chart(m, k, branches, exact):
@@ -880,8 +937,11 @@ def edge_chart(m, k, branches, exact):
     quadratic of :func:`surfaces.s2_section_r` as the product of the roots over the other,
     :math:`r_s = (\nu_0 - k)/(12 r_b)` (:math:`4(a_2^2 + a_3^2) = \nu_0` for the family); on
     :math:`C`, :math:`Y = (k - \nu_0 + 8r_\Gamma(a_2 + a_3))/3`,
-    :math:`X = Y + 4a_3(a_3 - 2r_\Gamma)`. :math:`Y` keeps its relative precision along the
-    whole edge, :math:`X` at the corner :math:`\rho_1^2 = \rho_3^2 = 0` (not at the other).
+    :math:`X = Y + 4a_3(a_3 - 2r_\Gamma)`, :math:`r_\Gamma` of :func:`edge_r`. :math:`Y` keeps its
+    relative precision along the whole edge, :math:`X` at the corner :math:`\rho_1^2 = \rho_3^2 = 0`
+    (not at the other, nor does the angle :math:`\psi \approx \pi/2` there: ``EDGE_RESOLVED``).
+    ``branches, exact`` from :func:`section_curves` with ``edge`` (its arc ends and crossings
+    located with this :math:`Y`).
 
     Parameters
     ----------
@@ -901,7 +961,7 @@ def edge_chart(m, k, branches, exact):
 
     def on_c(psi):
         psi = np.asarray(psi, dtype=float)
-        r = critical_r(m, psi)
+        r = edge_r(m, psi)
         a2, a3 = m.axis_offsets(psi)
         y = ((k - nu0) + 8.0 * r * (a2 + a3)) / 3.0
         return np.stack([y + 4.0 * a3 * (a3 - 2.0 * r), y], axis=-1)
@@ -926,7 +986,7 @@ def edge_chart(m, k, branches, exact):
     return out, (links, crossings)
 
 
-def _exact_ends(branches, meets, excess, touches):
+def _exact_ends(branches, meets, excess, touches, fine=False):
     r"""The arc ends of :math:`S_1` bisected to the sign change of ``excess`` itself.
 
     :func:`_nonpositive_intervals` puts the ends where ``excess`` crosses its tolerance
@@ -935,7 +995,11 @@ def _exact_ends(branches, meets, excess, touches):
     pose found from it would be that far from :math:`S_2`). Each end (not a touching point,
     a double zero) is bracketed within :math:`10^{-7}` (widened tenfold up to :math:`10^{-4}`,
     short of the next end) and bisected on the sign; the branches' ends and knots are moved
-    with it.
+    with it. ``fine``: then halved on the sign down to adjacent floats (:func:`_halved`; the
+    bisection stops at about :math:`3\times10^{-16}` in angle, which at the arc end next to the
+    corner :math:`\rho_1^2 = \rho_3^2 = 0` of a section next to the edge level,
+    :math:`\psi \approx -\varepsilon/2`, is :math:`\rho_1^2` off by several
+    :math:`\varepsilon^2b^2` from :math:`10^{-8}` down).
 
     Returns
     -------
@@ -954,6 +1018,8 @@ def _exact_ends(branches, meets, excess, touches):
             if fa * fb < 0:
                 lo, hi = (a, b) if fa <= 0 else (b, a)
                 moved[x] = float(_bisect_boundary(excess, lo, hi, steps=80)[0])
+                if fine:
+                    moved[x] = _halved(excess, moved[x])
                 break
     if not moved:
         return branches, meets
@@ -974,6 +1040,24 @@ def _exact_ends(branches, meets, excess, touches):
         for br in branches
     ]
     return out, [(b, new(x)) for b, x in meets]
+
+
+def _halved(func, x, width=1e-15, steps=200):
+    """The sign change of ``func`` within ``width`` times :math:`1 + |x|` of ``x``, halved to adjacent floats; else ``x``."""
+    span = width * (1.0 + abs(x))
+    a, b = x - span, x + span
+    fa = func(np.array([a]))[0]
+    if (fa <= 0) == (func(np.array([b]))[0] <= 0):
+        return x
+    for _ in range(steps):
+        mid = a + 0.5 * (b - a)
+        if mid in (a, b):
+            break
+        if (func(np.array([mid]))[0] <= 0) == (fa <= 0):
+            a = mid
+        else:
+            b = mid
+    return float(a if fa <= 0 else b)
 
 
 AT_CUSP = 1e-9  # an arc end nearer a cusp than this (of the size of C) is put at the cusp
@@ -1255,7 +1339,7 @@ def _periodic_zeros(func, lo, period, n=720, near=None, magnitude=None):
     return every[order], np.concatenate([np.zeros(zeros.size, bool), np.ones(touch.size, bool)])[order]
 
 
-def _simple_root_on_s2(m, rho1_sq_at, meets, magnitude=None):
+def _simple_root_on_s2(m, rho1_sq_at, meets, magnitude=None, on_c=None):
     r"""The points :math:`C(\psi_c)` where the simple root of (9) lies on :math:`\Sigma_2`.
 
     The zeros of :math:`F(\psi_c) = 4r_s^2 - \rho_1^2` over the period :math:`\pi` of
@@ -1265,6 +1349,8 @@ def _simple_root_on_s2(m, rho1_sq_at, meets, magnitude=None):
     :func:`_periodic_zeros` (``magnitude`` its own: :math:`F`'s size where the zeros matter, the
     section's). Zeros within :math:`10^{-6}` of an arc end (``meets``), where the
     double root has :math:`4r_\Gamma^2 = \rho_1^2` instead, are that arc end and dropped.
+    ``on_c``: :math:`\rho_1^2` as a function of :math:`\psi_c` instead (the closed form of
+    :func:`section_curves` with ``edge``).
 
     Returns
     -------
@@ -1274,7 +1360,7 @@ def _simple_root_on_s2(m, rho1_sq_at, meets, magnitude=None):
 
     def excess_f(psi_c):
         _, r_s, delta = third_root(m, psi_c)
-        return 4.0 * r_s * r_s - rho1_sq_at(delta)
+        return 4.0 * r_s * r_s - (rho1_sq_at(delta) if on_c is None else on_c(psi_c))
 
     zeros, _ = _periodic_zeros(excess_f, float(cusp_angles(m)[0]), np.pi, magnitude=magnitude)
     ends = np.array([x for _, x, _ in meets], dtype=float)
@@ -1289,7 +1375,7 @@ def _simple_root_on_s2(m, rho1_sq_at, meets, magnitude=None):
     return zeros, psi_s, r_s, delta
 
 
-def _s2_c_crossings_section(m, k, s1_branches, meets, locate):
+def _s2_c_crossings_section(m, k, s1_branches, meets, locate, on_c=None):
     r"""Where :math:`S_2` of a section crosses :math:`C` away from the arc ends of :math:`S_1`.
 
     A point :math:`C(\psi_c)` is on :math:`S_2` iff a root of (9) there has
@@ -1299,7 +1385,8 @@ def _s2_c_crossings_section(m, k, s1_branches, meets, locate):
     (:func:`_periodic_zeros`; a zero within :math:`10^{-6}` of an arc end, where both vanish,
     e.g. a cusp on :math:`S_2` at a bifurcation, is that arc end). A tangency of :math:`S_2`
     with :math:`C` (a zero of :math:`F` without sign change) is one vertex. Kept where
-    :math:`C` is :math:`S_1` or a branch (the rest of :math:`C`, with ``by_labels``).
+    :math:`C` is :math:`S_1` or a branch (the rest of :math:`C`, with ``by_labels``). ``on_c``:
+    :math:`\rho_1^2` on :math:`C` by :math:`\psi_c` (:func:`_simple_root_on_s2`).
 
     Returns
     -------
@@ -1307,7 +1394,7 @@ def _s2_c_crossings_section(m, k, s1_branches, meets, locate):
         ``j`` the index among the branches of :math:`S_2`.
     """
     zeros, psi_s, r_s, delta = _simple_root_on_s2(
-        m, lambda delta: rho1_sq_from_nu(k, delta), meets, section_reach(k)
+        m, lambda delta: rho1_sq_from_nu(k, delta), meets, section_reach(k), on_c
     )
     index, s = locate(psi_s, r_s)
     out = []
@@ -1449,7 +1536,7 @@ def _s2_self_crossings_section(m, k, s2_branches, poses, locate, precise=False):
     return out
 
 
-def _section_vertices(m, k, branches, meets, poses, locate, precise=False):
+def _section_vertices(m, k, branches, meets, poses, locate, precise=False, on_c=None):
     r"""Every vertex of a section, exactly: where S1 meets S2, S2 crosses C, S2 crosses itself.
 
     In the format of :func:`_slice_vertices`: ``branches`` are those of :math:`S_1`
@@ -1460,7 +1547,7 @@ def _section_vertices(m, k, branches, meets, poses, locate, precise=False):
       :math:`C`): the pose :math:`(\psi, r_\Gamma(\psi), 0)` is on :math:`\Sigma_2`; its
       branch and parameter from ``locate`` (:func:`_s2_locator`).
     * :math:`S_2` crossing :math:`C` (:func:`_s2_c_crossings_section`: the zeros of the
-      closed-form :math:`F` along :math:`C`).
+      closed-form :math:`F` along :math:`C`; ``on_c`` its :math:`\rho_1^2` on :math:`C`).
     * Self-crossings of :math:`S_2` (:func:`_s2_self_crossings_section`: the zeros of
       :math:`H_\pm` along :math:`S_2`).
 
@@ -1484,7 +1571,8 @@ def _section_vertices(m, k, branches, meets, poses, locate, precise=False):
             if j >= 0
         ]
     crossings = [
-        (on, (n1 + j, x), p) for on, (j, x), p in _s2_c_crossings_section(m, k, s1_branches, meets, locate)
+        (on, (n1 + j, x), p)
+        for on, (j, x), p in _s2_c_crossings_section(m, k, s1_branches, meets, locate, on_c)
     ]
     for (j1, x1), (j2, x2), p in _s2_self_crossings_section(m, k, s2_branches, poses, locate, precise):
         crossings.append(((n1 + j1, x1), (n1 + j2, x2), p))

@@ -348,7 +348,15 @@ Four ranges:
   under the rounding of coordinates of size :math:`b^2` from about :math:`10^{-7}` up, and the
   area under the middle pass from coordinates of size :math:`b^2` (0.358 to 0.446
   :math:`\varepsilon^2b^4` at :math:`10^{-7}`: ``EDGE_RESOLVED``'s figures); 8 cells for 9 at
-  :math:`1.7\times10^{-8}` (session 11).
+  :math:`1.7\times10^{-8}` (session 11). The chart's vertices next to the corner
+  :math:`\rho_1^2 = \rho_3^2 = 0` and the middle of the edge are located to their relative
+  precision (the arc end of :math:`S_1` with :math:`\rho_1^2` on :math:`C` in the chart's closed
+  form, :math:`r_\Gamma` without :math:`1 - \cos^2\psi`, and bisected to adjacent floats; the
+  crossings of :math:`C` with the middle pass with the same :math:`\rho_1^2`: within
+  :math:`10^{-5}` and :math:`10^{-3}\varepsilon^2b^2` of mpmath's, where they were off by up to
+  :math:`6.4\varepsilon^2b^2` at :math:`10^{-8}`), but not next to the other corner, whose arc end's
+  angle :math:`\psi \approx \pi/2` is rounded to about :math:`10^{-16}`: its :math:`\rho_1^2`
+  is up to :math:`5\times10^{-16}b^2` off at every level (``EDGE_RESOLVED``'s figures).
   The half :math:`\rho_3^2 \le \rho_2^2` of the triangle in that chart, glued to its mirror
   image (tried on 2026-12-22, not kept), holds only the corner where the chart is precise, but
   it does not resolve the levels below :math:`5\times10^{-8}` either: at the middle of the edge,
@@ -1574,7 +1582,7 @@ def _section_cells_in_chart(m, k, by_labels, join):
     hold it). ``join`` as for :func:`with_domain`, its distance in the section's units (doubled
     here: the chart stretches the section by 1.7 to 3.1).
     """
-    branches, exact = section_curves(m, k, by_labels, True)
+    branches, exact = section_curves(m, k, by_labels, True, 4.0 * m.b * m.b)
     if not branches:
         return _section_cells_at(m, k, by_labels, join=join)
     branches, exact = edge_chart(m, k, branches, exact)
