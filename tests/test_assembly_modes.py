@@ -719,6 +719,9 @@ def test_classifications_do_not_change_with_the_unit(m, pose, factor):
 
 
 @given(geometries(), poses(), st.sampled_from([0.03, 0.3, 3.0, 30.0]))
+# the thorough profile's case: at k = 1e4 the cubic's roots t = 0, -1, -2 came out -1, -1, -2
+# (test_kinematics' roots in arithmetic progression)
+@example(Manipulator(1.0, 1.1125369292536007e-308, -2.9999999999999996), (0.0, 1.0, 1.0), 3.0)
 def test_section_label_counts_do_not_change_with_the_unit(m, pose, factor):
     """The counts of section_label_counts at the joint point of a pose ``factor`` singular
     tolerances from Sigma_2 (a |g| below one is not counted) are those at k = 1 for k = 1e-4, 1e4

@@ -1,5 +1,6 @@
 """Section II: leg lengths (4)-(6), deltas (7)-(8) and the direct kinematics (9)-(10)."""
 
+import mpmath as mp
 import numpy as np
 import pytest
 import sympy as sp
@@ -379,6 +380,23 @@ def test_real_cubic_roots_multiple():
     np.testing.assert_allclose(r, [-2, 1, 1], atol=1e-7)
     r = real_cubic_roots(1.0, -1.5, 0.75, -0.125)
     np.testing.assert_allclose(r[~np.isnan(r)], 0.5, atol=1e-5)
+
+
+@pytest.mark.parametrize("tiny", [7.4e-309, 1e-300, 1e-200, 1e-100, 1e-50, 1e-30, 1e-20])
+@pytest.mark.parametrize("lead", [1.0, 3.0, 3e12])
+def test_real_cubic_roots_in_arithmetic_progression(lead, tiny):
+    """Roots -2, -1 and about 0 (lead (t^3 + 3t^2 + 2t) - lead tiny): the depressed cubic's Q is
+    tiny but not 0, so Cardano's real root of the one-root case is huge (2e102 at Q = 7e-309),
+    and the three-root case used to be blended with it arithmetically, which cancelled the root
+    away (-1, -1, -2 came out: the thorough profile's section_label_counts case, t = 0, -1, -2
+    at psi = 0 of (1, 1e-308, -3)). Against mpmath's roots in 50 digits."""
+    coef = [lead, 3.0 * lead, 2.0 * lead, -lead * tiny]
+    got = real_cubic_roots(*coef)
+    mp.mp.dps = 50
+    exact = sorted(
+        float(mp.re(z)) for z in mp.polyroots([mp.mpf(c) for c in coef], maxsteps=200, extraprec=400)
+    )
+    np.testing.assert_allclose(got, exact, rtol=0, atol=4 * np.finfo(float).eps * 2)
 
 
 # ------------------------------------------------------- jacobian, aspect

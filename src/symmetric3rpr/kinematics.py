@@ -152,7 +152,10 @@ def _real_cubic_roots(a3, a2, a1, a0, sort, leading_axis, near_double, polish, c
         A = -np.copysign(np.cbrt(np.abs(half_q) + np.sqrt(np.maximum(disc, 0.0))), Q)
         single = A - third_p / (A + (A == 0))
     roots = np.empty((3,) + a3.shape)
-    roots[0] = single + three * (two_m * ct - single)
+    # Not single + three * (two_m * ct - single): where Q is tiny but not 0 (roots in arithmetic
+    # progression, as t = 0, -1, -2 from round inputs), single ~ |P| / cbrt(|Q|) is huge (2e102 at
+    # Q = 7e-309) and the blend cancels the root away.
+    roots[0] = np.where(three, two_m * ct, single)
     pair = np.nan
     if coef_err is not None:
         if band.size:
