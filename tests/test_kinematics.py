@@ -57,6 +57,8 @@ def test_goal_pose_of_section_v(example):
 
 # -------------------------------------------------------- direct kinematics
 @given(geometries(), poses())
+# the thorough profile's case: on Sigma_1 and Sigma_2 with rho1 = 0, no solution was found
+@example(Manipulator(1.0, -1.0, 1.0), (1.5707963267948961, 0.0, 0.0))
 def test_direct_kinematics_contains_the_pose(m, pose):
     """The direct kinematics of a pose's leg lengths contains that pose; every solution reproduces them."""
     rho_sq = m.leg_lengths_squared(*pose)
@@ -380,6 +382,29 @@ def test_real_cubic_roots_multiple():
     np.testing.assert_allclose(r, [-2, 1, 1], atol=1e-7)
     r = real_cubic_roots(1.0, -1.5, 0.75, -0.125)
     np.testing.assert_allclose(r[~np.isnan(r)], 0.5, atol=1e-5)
+
+
+def test_poses_on_sigma1_and_sigma2_are_found():
+    """Poses (psi, r_Gamma(psi), 0), on both singular surfaces: the root of (9) is double there,
+    so r comes out off by far more than rounding (7e-11 in one case) and g^2 = rho1^2/4 - r^2 by
+    more than its tolerance below 0; 1 of these 2,000 poses was not found, and the thorough
+    profile's pose with rho1 = 0 neither. Now refined onto S2 (g = 0) on the legs: each is found
+    with psi and r within 1e-6 (the other root found instead was 6e-4 away), to the problem's
+    conditioning (pose_tolerance: g to the square root of the rounding of g^2), and every
+    solution meets the legs."""
+    rng = np.random.default_rng(0)
+    for _ in range(2000):
+        m = Manipulator(rng.uniform(0.3, 3), rng.uniform(-3, 3), rng.uniform(0.3, 3))
+        psi = rng.uniform(-1.5, 1.5)
+        pose = np.array([psi, float(critical_r(m, psi)), 0.0])
+        rho_sq = m.leg_lengths_squared(*pose)
+        sols = m.direct_kinematics(rho_sq)
+        sols = sols[~np.isnan(sols[:, 0])]
+        # psi and r to the fold's square root of rounding (about 1e-8 here), g to its own (1e-6)
+        flat = np.stack([sols[:, 0], sols[:, 1], 0.0 * sols[:, 2]], -1)
+        assert np.min(pose_distance(flat, pose)) < 1e-6
+        assert np.min(pose_distance(sols, pose)) < pose_tolerance(m, pose, rho_sq)
+        assert np.max(residual(m, sols, rho_sq)) < REL
 
 
 @pytest.mark.parametrize("tiny", [7.4e-309, 1e-300, 1e-200, 1e-100, 1e-50, 1e-30, 1e-20])

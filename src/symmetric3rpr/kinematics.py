@@ -673,7 +673,15 @@ class Manipulator(ManipulatorBase):
         for k in range(3):
             rr = r[k] * r[k]
             g2 = quarter - rr
-            real = g2 >= -1e-12 * (quarter + rr + np.abs(r[k]) * size)
+            terms = quarter + rr + np.abs(r[k]) * size
+            real = g2 >= -1e-12 * terms
+            # Just below: a root near a double one (on C) has r off by far more than rounding; a
+            # pose on S2 there (g = 0) is found by refining (psi, r) on the legs (_onto_s2).
+            near = np.flatnonzero(~real & (g2 >= -1e-6 * terms))
+            if near.size:
+                on, p_on, r_on = self._onto_s2(rho_sq[:, near], psi[k][near], r[k][near])
+                real[near[on]] = True
+                psi[k][near[on]], r[k][near[on]], g2[near[on]] = p_on[on], r_on[on], 0.0
             keys.append(np.where(real, psi[k], np.inf))
             rs.append(r[k])
             g2s.append(np.maximum(g2, 0.0))
@@ -691,6 +699,39 @@ class Manipulator(ManipulatorBase):
                 np.add(keys[k], nan, out=out[row, 0])
                 np.add(rs[k], nan, out=out[row, 1])
                 np.multiply(g, sign, out=out[row, 2])
+
+    def _onto_s2(self, rho_sq, psi, r, steps=8):
+        r"""Poses :math:`(\psi, r, 0)` on :math:`\Sigma_2` with the legs ``rho_sq`` (3, n), refined from ``psi, r``.
+
+        Gauss-Newton on the three equations (4)-(6) with :math:`g = 0` in the two unknowns
+        (their 3 x 2 jacobian keeps its rank on :math:`\Sigma_1` too), at most ``steps`` steps.
+        Returns ``(on, psi, r)``: ``on`` where the legs are met to their rounding
+        (:math:`64\varepsilon \max_i \rho_i^2`), that is where the joint point is on :math:`S_2`
+        to rounding; elsewhere there is no such pose and the caller keeps its verdict.
+        """
+        psi, r = psi.astype(float), r.astype(float)
+        top = np.max(rho_sq, axis=0)
+        for _ in range(steps):
+            a2, a3 = self._axis_offsets(psi)
+            da2, da3 = -self.b * np.sin(psi), -self.d * np.sin(psi) + self.h * np.cos(psi)
+            e = np.stack([-r, a2 - r, a3 - r])
+            f = 4.0 * e * e - rho_sq
+            jp = 8.0 * e * np.stack([np.zeros_like(psi), da2, da3])
+            jr = -8.0 * e
+            # normal equations of the 3 x 2 least squares, solved by Cramer's rule
+            app, apr, arr = np.sum(jp * jp, 0), np.sum(jp * jr, 0), np.sum(jr * jr, 0)
+            bp, br = np.sum(jp * f, 0), np.sum(jr * f, 0)
+            det = app * arr - apr * apr
+            with np.errstate(divide="ignore", invalid="ignore"):
+                dp, dr = (arr * bp - apr * br) / det, (app * br - apr * bp) / det
+            ok = np.isfinite(dp) & np.isfinite(dr)
+            psi, r = np.where(ok, psi - dp, psi), np.where(ok, r - dr, r)
+        a2, a3 = self._axis_offsets(psi)
+        residual = np.max(np.abs(4.0 * np.stack([-r, a2 - r, a3 - r]) ** 2 - rho_sq), axis=0)
+        on = residual <= 64.0 * np.finfo(float).eps * top
+        # psi -+ pi is the same pose with r of opposite sign (g = 0): back into [-pi/2, pi/2)
+        turn = np.where(psi >= np.pi / 2, -np.pi, np.where(psi < -np.pi / 2, np.pi, 0.0))
+        return on, psi + turn, np.where(turn == 0.0, r, -r)
 
     # ------------------------------------------------------------------------------------
     # Delegations for readers: a plain method each, calling the function of a later section.
