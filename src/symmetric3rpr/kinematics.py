@@ -612,7 +612,11 @@ class Manipulator(ManipulatorBase):
         each sign of :math:`g`): points inside :math:`C` keep all their solutions, points
         outside may get the four poses of that double root (:math:`\Sigma_1`) as their
         neighbours inside have them, never fewer solutions. A pose whose leg lengths were
-        computed (with rounding) is thus found even on :math:`\Sigma_1`.
+        computed (with rounding) is thus found even on :math:`\Sigma_1`. On :math:`\Sigma_1` and
+        :math:`\Sigma_2` at once, where such a root's :math:`r` is off by far more than
+        rounding (to its square root, next to a double root) and
+        :math:`g^2` by as much below 0, the pose is refined onto :math:`g = 0` on the legs
+        (Gauss-Newton, :meth:`_onto_s2`) and kept where the legs are met to rounding.
 
         Examples
         --------
