@@ -256,6 +256,16 @@ def _near_double_band(inv, coef_err, p2, p1, p0, shift, half_q, third_p, hq2, cu
     return idx
 
 
+def _has_partner(psi, k, within=1e-6):
+    """Where root ``k`` of ``psi`` (3, n) is within ``within`` of another root, modulo pi."""
+    out = np.zeros(psi.shape[1:], dtype=bool)
+    for j in range(3):
+        if j != k:
+            with np.errstate(invalid="ignore"):
+                out |= np.abs(np.mod(psi[k] - psi[j] + np.pi / 2, np.pi) - np.pi / 2) <= within
+    return out
+
+
 class Manipulator(ManipulatorBase):
     r"""A symmetric planar 3-RPR manipulator.
 
@@ -679,9 +689,10 @@ class Manipulator(ManipulatorBase):
             g2 = quarter - rr
             terms = quarter + rr + np.abs(r[k]) * size
             real = g2 >= -1e-12 * terms
-            # Just below: a root near a double one (on C) has r off by far more than rounding; a
-            # pose on S2 there (g = 0) is found by refining (psi, r) on the legs (_onto_s2).
-            near = np.flatnonzero(~real & (g2 >= -1e-6 * terms))
+            # Just below, at a root within 1e-6 of another (a double root, on C, split by rounding
+            # or not): its r is off by far more than rounding; a pose on S2 there (g = 0) is found
+            # by refining (psi, r) on the legs (_onto_s2). Elsewhere the verdict is g^2's.
+            near = np.flatnonzero(~real & (g2 >= -1e-6 * terms) & _has_partner(psi, k))
             if near.size:
                 on, p_on, r_on = self._onto_s2(rho_sq[:, near], psi[k][near], r[k][near])
                 real[near[on]] = True
