@@ -31,7 +31,10 @@ the labels' cuts (the figures of the cells' module docstring for other seeds).
 Then the sections of the family d = 0, h = +-b from 1e-5 to 1e-8 of nu0 = 4 b^2 (relative), with
 EDGE_RESOLVED lowered for the run: how many are refused, and the area of the cell under the
 middle pass of S2 over rel^2 b^4 (0.43 by its law; the figures of EDGE_RESOLVED's docstring), and
-at 2e-7 and 1e-7 in (delta2, delta3), as before the chart (EDGE_CHART lowered too).
+at 2e-7 and 1e-7 in (delta2, delta3), as before the chart (EDGE_CHART lowered too). Then the
+sections of geometries next to the family (d = 1.9e-6 to 5e-5, h = b) at 0.6 to 3 times their
+variation of nu0, with NEAR_FAMILY_RATIO set to 0 for the run (the figures of its docstring), and
+at 1.2 to 5 times with the joins scaled to |eps| as before.
 
 With CELLS_BASELINE set to the `src` directory of another checkout (e.g. `git archive` of
 main), the paper's slices and section, and ordinary levels of the random geometries of the
@@ -411,6 +414,60 @@ def refusals_next_to_the_edge_level(
         cells_module.EDGE_RESOLVED, cells_module.EDGE_CHART = kept, kept_chart
 
 
+def near_family_ratios(
+    ds=(1.9e-6, 5e-6, -5e-6, 2e-5, 5e-5), ratios=(0.6, 0.8, 1.0, 1.2, 1.5, 2.0, 3.0), scaled=True
+):
+    """The figures of NEAR_FAMILY_RATIO's docstring: the sections nu0 (1 +- ratio v) of d, h = b
+    (v = 2 d / b the variation of 4 (a2^2 + a3^2) over its mean), with NEAR_FAMILY_RATIO set to 0 for
+    the run (every level down to EDGE_CHART tried with the family's joins), with and without the
+    labels' cuts: per ratio, how many of the levels were refused, and how many returned cells whose
+    counts and labels are not the family's (d = 0) at the same level or whose shape (count, labels,
+    neighbours, boundary) is not the geometry's own at 1e-3 on the same side (the wrong cells: 12
+    for 13 with the labels' cuts; tests/test_cells.py checks the resolved ones against the layer
+    raster). ``scaled`` False: the joins scaled to |eps| (as before), not |eps| - v / 2."""
+
+    def shape(cells):
+        return sorted(
+            (c.count, c.labels, sum(j is not None for j, _ in c.neighbours), c.neighbours[-1][0] is None)
+            for c in cells
+        )
+
+    kept, distance = cells_module.NEAR_FAMILY_RATIO, cells_module._edge_distance
+    cells_module.NEAR_FAMILY_RATIO = 0.0
+    if not scaled:
+        cells_module._edge_distance = lambda m, eps: eps
+    try:
+        for ratio in ratios:
+            refused, wrong, tried, t0 = 0, [], 0, time.perf_counter()
+            for d in ds:
+                m = Manipulator(1.0, d, 1.0)
+                edge = _cell_curves.edge_level(m, _cell_curves.NEAR_FAMILY_WIDE)
+                for sign in (1.0, -1.0):
+                    rel = sign * ratio * 2.0 * abs(d)
+                    for by in (True, False):
+                        tried += 1
+                        try:
+                            found = section_cells(m, edge * (1.0 + rel), by_labels=by)
+                        except ValueError:
+                            refused += 1
+                            continue
+                        family = section_cells(Manipulator(1.0, 0.0, 1.0), 4.0 * (1.0 + rel), by_labels=by)
+                        far = section_cells(m, edge * (1.0 + sign * 1e-3), by_labels=by)
+                        same = sorted((c.count, c.labels) for c in found) == sorted(
+                            (c.count, c.labels) for c in family
+                        )
+                        if not same or shape(found) != shape(far):
+                            where = f"d = {d:g} at {rel:+g}{' with labels' if by else ''}"
+                            wrong.append(f"{where}: {len(found)} cells")
+            print(
+                f"section_cells at nu0 (1 +- {ratio:g} v){'' if scaled else ' joined to |eps|'}, d = {', '.join(f'{d:g}' for d in ds)}, h = b, with "
+                f"and without the labels' cuts: {refused} of {tried} refused, {len(wrong)} not the family's "
+                f"or of another shape than at 1e-3 {wrong}, {time.perf_counter() - t0:.1f} s"
+            )
+    finally:
+        cells_module.NEAR_FAMILY_RATIO, cells_module._edge_distance = kept, distance
+
+
 if __name__ == "__main__":
     main()
     against_baseline()
@@ -421,3 +478,7 @@ if __name__ == "__main__":
     at_cusp_bounds()
     refusals_next_to_the_edge_level()
     refusals_next_to_the_edge_level(rels=(2e-7, 1e-7), chart=False)
+    near_family_ratios()
+    near_family_ratios(
+        ds=(1.9e-6, 5e-6, 2e-5, 5e-5), ratios=(1.2, 1.25, 1.32, 2.0, 2.5, 3.0, 5.0), scaled=False
+    )

@@ -570,22 +570,93 @@ def test_the_example_section_nu_4(example):
             assert len(mirror) == 1
 
 
-@pytest.mark.parametrize("geometry", [(1.0, 1e-7, 1.0), (1.0, 1e-6, 1.0)])
-@pytest.mark.parametrize("rel", [1e-5, -1e-5])
+def _near_family_from(m):
+    """NEAR_FAMILY_RATIO (1.5) times the variation of 4 (a2^2 + a3^2) over the angle, relative to its
+    mean (181 angles, as edge_level samples it), at least EDGE_CHART: where cells resolves from."""
+    a2, a3 = m.axis_offsets(np.linspace(-np.pi / 2, np.pi / 2, 181))
+    four = 4.0 * (a2 * a2 + a3 * a3)
+    return max(_cell_curves.EDGE_CHART, _cell_curves.NEAR_FAMILY_RATIO * float(np.ptp(four) / np.mean(four)))
+
+
+@pytest.mark.parametrize(
+    "geometry, rel",
+    [((1.0, d, 1.0), f) for d in (1e-7, 1e-6) for f in (0.8, -0.8)]
+    + [((1.0, 5e-5, 1.0), f) for f in (0.4, -0.4)],
+)
 def test_the_sections_next_to_nu_4_of_geometries_next_to_the_example_are_refused(geometry, rel):
     """Next to d = 0, h = b, S2 nearly runs along the edge next to nu = 4: once 7 cells came back,
     the cell under S2 joined to the two cells of no solution at the corners (the example at
-    these levels has nine, tests above). Below NEAR_FAMILY_RESOLVED (2e-5) of the mean of
-    4 (a2^2 + a3^2) they are refused, naming a level that works (checked by _check_or_refused),
-    where that varies by more than NEAR_FAMILY_CLOSE (2.5e-8) of its mean (here 2e-7, 2e-6: with
-    the family's joins d = 1e-6 at 1e-5 came back with a region of the layer holding no cell)."""
+    these levels has nine, tests above). Within NEAR_FAMILY_RATIO (1.5) times the variation v of
+    4 (a2^2 + a3^2) (at least EDGE_CHART) of its mean they are refused, naming a level that works
+    (checked by _check_or_refused), where v is over NEAR_FAMILY_CLOSE (2.5e-8): here 2e-7, 2e-6 and
+    1e-4, at 0.8 and 0.4 of that bound (1.2 v and 0.6 v; at 0.6 v, with the joins of the family,
+    11, 12 or 15 cells for 9 or 13: bench_cells.near_family_ratios)."""
     m = Manipulator(*geometry)
-    assert abs(rel) < _cell_curves.NEAR_FAMILY_RESOLVED
     assert _cell_curves.edge_level(m, _cell_curves.NEAR_FAMILY_CLOSE) is None
+    rel *= _near_family_from(m)
+    k = _cell_curves.edge_level(m, _cell_curves.NEAR_FAMILY_WIDE) * (1.0 + rel)
     for by in (True, False):
         with pytest.raises(ValueError, match="too close to the degenerate section"):
-            section_cells(m, 4.0 * (1.0 + rel), by_labels=by)
-    _check_or_refused(m, section_cells, 4.0 * (1.0 + rel), _section_joint, "nu")
+            section_cells(m, k, by_labels=by)
+    _check_or_refused(m, section_cells, k, _section_joint, "nu")
+
+
+# next to the family, 4 (a2^2 + a3^2) varying by v = 2e-7 to 6e-4 of its mean (d, or h, varied; scaled;
+# mirrored), at levels from 1.6 v on (1.25e-4 for d = 2e-5: main's ordinary tolerances there returned
+# 12 cells for 13 with the labels' cuts; 1.6 v: the joins scaled to |eps| - v / 2, _edge_distance)
+_NEAR_THE_FAMILY = [
+    ((1.0, 1.9e-6, 1.0), 6.1e-6),
+    ((1.0, 2e-5, 1.0), 6.4e-5),
+    ((1.0, 5e-5, 1.0), 1.6e-4),
+    ((1.0, -5e-6, 1.0), -1.6e-5),
+    ((1.0, -5e-6, 1.0), 1.6e-5),
+    ((1.0, 0.0, 1.00001), -3.2e-5),
+    ((1.0, 3e-4, 1.0), 9.6e-4),
+    ((1.0, 1.9e-6, 1.0), 2e-5),
+    ((1.0, 1.9e-6, 1.0), 2.2e-5),
+    ((1.0, 1.9e-6, 1.0), -1.2e-5),
+    ((1.0, 1e-6, 1.0), 1e-5),
+    ((1.0, 1e-7, 1.0), 1e-6),
+    ((1.0, 2e-5, 1.0), 1.25e-4),
+    ((1.0, 2e-5, 1.0), -1.3e-4),
+    ((1.0, 5e-5, 1.0), 3.5e-4),
+    ((1.0, 1.5e-4, 1.0), -9.9e-4),
+    ((1.0, 0.0, 1.000005), 4e-5),
+    ((2.0, 4e-6, 2.0), 1.2e-5),
+    ((0.3, -3e-7, -0.3), -1.2e-5),
+]
+
+
+@pytest.mark.parametrize("geometry, rel", _NEAR_THE_FAMILY)
+def test_the_sections_next_to_nu_4_near_the_family_resolved_from_1_5_times_the_variation(geometry, rel):
+    """Issue 22: the geometries next to the family (4 (a2^2 + a3^2) varying by v, up to
+    NEAR_FAMILY_WIDE, of its mean) are resolved from NEAR_FAMILY_RATIO (1.5) times v of their nu0 on
+    (refused before within 2e-5, or 1e-4, computed wrong beyond 1e-4 at 1.25e-4 for d = 2e-5, and
+    ordinary beyond 1e-3 for v over 1e-4):
+    every check of the harness, the regions of the layer along the edge each one cell's, with and
+    without the labels' cuts (d = 1.9e-6 at 2e-5 once taken for wrong cells there: the sample of a
+    cell within a pixel of its region's boundary, _sample_region), the family's cells at the same
+    level (counts, labels) and the geometry's own at 1e-3 on the same side (shape)."""
+    m = Manipulator(*geometry)
+    edge = _cell_curves.edge_level(m, _cell_curves.NEAR_FAMILY_WIDE)
+    assert edge is not None and _cell_curves.edge_level(m, _cell_curves.NEAR_FAMILY_CLOSE) is None
+    assert _near_family_from(m) < abs(rel) < _cell_curves.EDGE_WINDOW
+    k = edge * (1.0 + rel)
+    family = Manipulator(m.b, 0.0, np.copysign(m.b, m.h))
+
+    def shape(cs):
+        return sorted(
+            (c.count, c.labels, sum(j is not None for j, _ in c.neighbours), c.neighbours[-1][0] is None)
+            for c in cs
+        )
+
+    for by in (True, False):
+        _check_level(m, section_cells, k, _section_joint, by)
+        cells = section_cells(m, k, by_labels=by)
+        assert len(cells) == (13 if by and rel > 0 else 9)
+        assert _cells_of(cells) == _cells_of(section_cells(family, 4.0 * m.b**2 * (1.0 + rel), by_labels=by))
+        assert shape(cells) == shape(section_cells(m, edge * (1.0 + np.sign(rel) * 1e-3), by_labels=by))
+        assert _layer_regions_hold_cells(m, k, rel, cells, by) == []
 
 
 @pytest.mark.parametrize(
@@ -594,8 +665,8 @@ def test_the_sections_next_to_nu_4_of_geometries_next_to_the_example_are_refused
     + [((1.0, d, 1.0), rel) for d in (1e-6, 1.05e-6) for rel in (2e-5, 2.2e-5, -2e-5)],
 )
 def test_the_sections_next_to_nu_4_of_geometries_next_to_the_example_resolved(geometry, rel):
-    """Issue 22: from NEAR_FAMILY_RESOLVED (2e-5) of their nu0 on, the geometries next to the
-    family (their 4 (a2^2 + a3^2) within 0.11 of that of its mean) are resolved as the example:
+    """Issue 22: from 2e-5 of their nu0 on, the geometries next to the family (their
+    4 (a2^2 + a3^2) within 2.2e-6 of its mean: NEAR_FAMILY_RATIO times that under 2e-5) are resolved as the example:
     every check of the harness, the regions of the layer along the edge each one cell's
     (_layer_regions_hold_cells: the cell under the middle pass of S2 and the one between the
     passes are there, not joined to the corners' cells), and the cells of the example at the
@@ -611,24 +682,21 @@ def test_the_sections_next_to_nu_4_of_geometries_next_to_the_example_resolved(ge
             assert _layer_regions_hold_cells(m, k, rel, cells) == []
 
 
-@pytest.mark.parametrize("rel", [2e-5, 2.2e-5])
-def test_the_sections_next_to_nu_4_of_d_1_9e_6_refused(rel, monkeypatch):
-    """d = 1.9e-6, h = b (4 (a2^2 + a3^2) varying by 3.8e-6 of its mean, under a fifth of
-    NEAR_FAMILY_RESOLVED, over 0.11 of it) at 2e-5 and 2.2e-5 of its nu0: the cells with the labels'
-    cuts that the family's joins return (as before the bound was 0.11) have a region of the layer
-    along the edge holding no cell; the level is refused, naming one that works."""
+def test_the_layer_check_finds_the_ordinary_cells_near_the_family_wrong(monkeypatch):
+    """d = 2e-5, h = b (variation 4e-5) at 1.25e-4 of its nu0 with the labels' cuts, computed as any
+    section (as main did beyond 1e-4 of nu0 for a variation over 2.2e-6): 12 cells for the family's
+    13, passing the structure's checks; the layer check finds a region of no solution holding no
+    cell. Now resolved from NEAR_FAMILY_RATIO times the variation with the family's joins (13 cells:
+    test_the_sections_next_to_nu_4_near_the_family_resolved_from_1_5_times_the_variation)."""
     from symmetric3rpr import cells as module
 
-    m = Manipulator(1.0, 1.9e-6, 1.0)
-    k = _cell_curves.edge_level(m, 1e-4) * (1.0 + rel)
-    with pytest.raises(ValueError, match="too close to the degenerate section"):
-        section_cells(m, k, by_labels=True)
-    _check_or_refused(m, section_cells, k, _section_joint, "nu")
-    edge = _cell_curves.edge_level(m, 1e-4)
-    monkeypatch.setattr(module, "_edge_window", lambda m, k: (edge, True))
+    m = Manipulator(1.0, 2e-5, 1.0)
+    rel = 1.25e-4
+    k = _cell_curves.edge_level(m, _cell_curves.NEAR_FAMILY_WIDE) * (1.0 + rel)
+    monkeypatch.setattr(module, "_edge_window", lambda m, k: None)
     cells = section_cells(m, k, by_labels=True)
-    assert check_cell_structure(cells) == []
-    assert _layer_regions_hold_cells(m, k, rel, cells, True) != []
+    assert len(cells) == 12 and check_cell_structure(cells) == []
+    assert any("holds the samples of []" in p for p in _layer_regions_hold_cells(m, k, rel, cells, True))
 
 
 # next to the family, 4 (a2^2 + a3^2) varying by at most NEAR_FAMILY_CLOSE (2.5e-8) of its mean: 2e-24,
@@ -651,7 +719,7 @@ _CLOSE_TO_THE_FAMILY = [
 def test_the_sections_next_to_nu_4_close_to_the_family_resolved(geometry, rel):
     """Issue 22: the geometries whose 4 (a2^2 + a3^2) varies by at most NEAR_FAMILY_CLOSE (2.5e-8)
     of its mean are resolved as the family from EDGE_CHART (5e-7; EDGE_RESOLVED before the chart) of their nu0 on (refused
-    below NEAR_FAMILY_RESOLVED, 2e-5, before): every check of the harness (the raster included),
+    below 2e-5 before): every check of the harness (the raster included),
     the regions of the layer along the edge each one cell's (_layer_regions_hold_cells, with and
     without the labels' cuts), the cells of the family (d = 0, h = +-b, same b) at the same level
     (counts, labels) and the geometry's own at 1e-3 on the same side (counts, labels, how many
@@ -879,9 +947,13 @@ def _layer_regions_hold_cells(m, k, rel, cells, by_labels=False):
     where = (ys >= y[0]) & (ys <= y[-1]) & (ss >= s[0]) & (ss <= s[-1])
     rows = np.clip(np.searchsorted(bounds(y), ys) - 1, 0, len(y) - 1)
     cols = np.clip(np.searchsorted(bounds(s), ss) - 1, 0, len(s) - 1)
-    in_raster = {i: int(label[rows[i], cols[i]]) for i in np.flatnonzero(where)}
+    own = _layer_keys(m, samples) if by_labels else np.asarray(solution_count(m, samples)).astype(int)
+    problems = [
+        f"cell {i}: value {key(c)}, {own[i]} at its sample" for i, c in enumerate(cells) if own[i] != key(c)
+    ]
+    in_raster = {i: _sample_region(counts, label, rows[i], cols[i], own[i]) for i in np.flatnonzero(where)}
     units = _layer_units(cells, by_labels)
-    problems, region_of = [], {}
+    region_of = {}
     for u, unit in enumerate(units):
         held = {in_raster[i] for i in unit if i in in_raster}
         if len(held) > 1:
@@ -915,6 +987,20 @@ def _layer_regions_hold_cells(m, k, rel, cells, by_labels=False):
         f"cells {units[u]} not matched" for u, q in region_of.items() if q in regions and u not in matched
     ]
     return problems
+
+
+def _sample_region(counts, label, row, col, value):
+    """The region of the layer raster holding a cell's sample: its pixel's, or where that pixel's
+    value is not the one at the sample (the sample within a pixel of the region's boundary: a
+    sliver of the cut by C a few pixels wide), that of the nearest pixel of that value among the
+    neighbours (two rows, three columns either way); the pixel's region if none has it."""
+    rows = slice(max(row - 2, 0), row + 3)
+    cols = slice(max(col - 3, 0), col + 4)
+    if counts[row, col] == value or not (counts[rows, cols] == value).any():
+        return int(label[row, col])
+    r, c = np.nonzero(counts[rows, cols] == value)
+    nearest = np.argmin((r + rows.start - row) ** 2 + (c + cols.start - col) ** 2)
+    return int(label[r[nearest] + rows.start, c[nearest] + cols.start])
 
 
 def _layer_units(cells, by_labels):

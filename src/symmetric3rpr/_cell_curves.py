@@ -640,22 +640,49 @@ them (the figures of ``EDGE_RESOLVED`` of then: the area under the middle pass w
 :math:`5\times10^{-7}`), and the geometries within ``NEAR_FAMILY_CLOSE`` of the family (whose
 :math:`4(a_2^2 + a_3^2)` is not :math:`4b^2`, which the chart uses) are resolved from it on."""
 
-NEAR_FAMILY_RESOLVED = 2e-5
-r"""Sections of a geometry next to the family :math:`d = 0`, :math:`h = \pm b` from :math:`2\times10^{-5}` of its :func:`edge_level` on are resolved.
+NEAR_FAMILY_RATIO = 1.5
+r"""Sections of a geometry next to the family :math:`d = 0`, :math:`h = \pm b` from 1.5 times its variation of its :func:`edge_level` on are resolved.
 
-Those whose :math:`4(a_2^2 + a_3^2)` varies by at most 0.11 of this of its mean (e.g.
-:math:`d = 10^{-12}` or :math:`10^{-6}`, :math:`h = b`; :func:`symmetric3rpr.cells.section_cells`,
-module docstring there), as ``EDGE_RESOLVED`` was for the family before (not checked closer);
-those whose variation is at most ``NEAR_FAMILY_CLOSE`` from ``EDGE_CHART`` on. 0.11 (it was a
-fifth): with the labels' cuts, the cells of :math:`d = 1.9\times10^{-6}` (variation
-:math:`3.8\times10^{-6}`) at :math:`2\times10^{-5}` and :math:`2.2\times10^{-5}` came back
-with a region of the layer along the edge (count 2, label 1, :math:`3\times10^{-8}b^4`)
-holding no cell, as at every :math:`\varepsilon` of about five times the variation tried
-(:math:`d = 10^{-7}` at :math:`10^{-6}`, :math:`10^{-6}` at :math:`10^{-5}`, :math:`3\times10^{-6}`
-at :math:`3\times10^{-5}`, :math:`5\times10^{-6}` at :math:`5\times10^{-5}`), not at nine
-times or more (:math:`d = 1.1\times10^{-6}`, :math:`1.05\times10^{-6}`, :math:`10^{-6}` at :math:`\pm2\times10^{-5}`,
-:math:`2.2\times10^{-5}`: tests/test_cells.py); such a geometry is refused within
-:math:`10^{-4}` of its :math:`\nu_0` (2026-12-21)."""
+The variation :math:`v`: that of :math:`4(a_2^2 + a_3^2)` over the angle, relative to its mean
+:math:`\nu_0` (:math:`v \approx 2|d|/b` for :math:`h = b`); with
+:math:`k = \nu_0(1 + \varepsilon)`, :math:`4(a_2^2 + a_3^2) - k = \nu_0(\tfrac{v}{2}\sin 2\psi - \varepsilon)`
+to first order (:math:`h = b`), whose sign is that of :math:`-\varepsilon` at every angle only
+for :math:`|\varepsilon| > v/2`: closer, the near-edge half of :math:`S_2` (its small root, where
+that vanishes) touches the edge :math:`\rho_1^2 = 0`, a structure the family does not have. At
+the middle of the edge (:math:`\psi = \pm\pi/4`) the level is only :math:`|\varepsilon| - v/2`
+from :math:`4(a_2^2 + a_3^2)`: the middle pass of :math:`S_2` dips to the height of the family's at
+that distance (:math:`\varepsilon > 0`; for :math:`\varepsilon < 0` the gap between the first and
+last passes narrows so), and the crossings of :math:`C` with it close up, so the joins of the
+meets are scaled to that distance (``_edge_distance`` of :mod:`symmetric3rpr.cells`). Resolved
+(as the family, in :math:`(\delta_2, \delta_3)`) for the geometries with :math:`v \le`
+``NEAR_FAMILY_WIDE`` within ``EDGE_WINDOW`` of :math:`\nu_0` from
+:math:`\max(` ``EDGE_CHART`` :math:`, 1.5v)` on (``EDGE_CHART`` within ``NEAR_FAMILY_CLOSE`` of the
+family); refused closer. Measured (``benchmarks/bench_cells.py``, ``near_family_ratios``, which
+re-measures it: :math:`d = 1.9\times10^{-6}, \pm5\times10^{-6}, 2\times10^{-5}, 5\times10^{-5}`,
+:math:`h = b`, both sides, with and without the labels' cuts, 20 levels a ratio) against the
+family's cells at the same level and the geometry's own at :math:`10^{-3}`: none refused, none
+different at :math:`|\varepsilon| = 1.2v, 1.5v, 2v, 3v`; 6 of 20 refused at :math:`v`; at
+:math:`0.8v` 10 and at :math:`0.6v` 14 different (11 cells for 9, and with the labels' cuts 11,
+12 or 15 for 9 or 13: not checked further; 2026-12-22). tests/test_cells.py checks levels from
+:math:`1.6v` on against the layer raster along the edge, with and without the labels' cuts (and
+the harness's raster). With the joins scaled to :math:`|\varepsilon|` (before) 3 of 16 levels came
+back wrong at :math:`1.2v` and :math:`1.25v`, 4 at :math:`1.32v` (:math:`d = 1.9\times10^{-6}`,
+:math:`5\times10^{-6}, 2\times10^{-5}, 5\times10^{-5}`, the :math:`+` side, 12 cells for 13 with the
+labels' cuts: the region of no solution under the middle pass held by no cell in the layer raster),
+none at :math:`2v` and farther. Computed as any section (as they were beyond :math:`10^{-4}` of
+:math:`\nu_0` for :math:`v > 2.2\times10^{-6}`) such wrong cells came back at :math:`3.1v`:
+:math:`d = 2\times10^{-5}` at :math:`1.25\times10^{-4}` (tests/test_cells.py). Before
+(2026-12-22) :math:`2\times10^{-5}` for :math:`v \le 2.2\times10^{-6}`: the wrong cells then
+reported at :math:`5v` (:math:`d = 1.9\times10^{-6}` at :math:`2\times10^{-5}`) were the layer
+check's: the sample of a cell within a pixel of its region's boundary (a sliver cut by :math:`C`),
+taken in the raster's neighbour region; the cells were right."""
+
+NEAR_FAMILY_WIDE = EDGE_WINDOW / NEAR_FAMILY_RATIO
+r"""The geometries whose :math:`4(a_2^2 + a_3^2)` varies by at most this (:math:`6.7\times10^{-4}`) of its mean have their sections next to :func:`edge_level` resolved from ``NEAR_FAMILY_RATIO`` times the variation on.
+
+Within ``EDGE_WINDOW`` of :math:`\nu_0` (:func:`symmetric3rpr.cells.section_cells`); the levels
+closer than 1.5 times the variation are refused. Those of a geometry varying by more are
+computed as any section (not checked next to :math:`\nu_0`)."""
 
 NEAR_FAMILY_CLOSE = EDGE_CHART / 20.0
 r"""Sections of a geometry whose :math:`4(a_2^2 + a_3^2)` varies by at most this of its mean are resolved as the family's, from ``EDGE_CHART`` on.
@@ -674,7 +701,7 @@ with the same joins, :math:`d = 10^{-7}` (variation :math:`2\times10^{-7}`) at
 :math:`10^{-6}` and :math:`d = 10^{-6}` at :math:`10^{-5}` (:math:`\varepsilon` five times the
 variation) came back with a region of the layer (with the labels' cuts) holding no cell, and
 :math:`d = 10^{-6}` at :math:`\pm10^{-6}`, :math:`\pm5\times10^{-7}` wrong or refused
-(2026-12-21): those stay refused below ``NEAR_FAMILY_RESOLVED``."""
+(2026-12-21): those were refused below :math:`2\times10^{-5}` then (``NEAR_FAMILY_RATIO`` now)."""
 
 
 _ROUNDINGS = 16.0 * np.finfo(float).eps  # a few roundings of 4 (a2^2 + a3^2)

@@ -300,10 +300,15 @@ Four ranges:
   side (each cell's count, labels, how many neighbour cells it has and whether it is on the
   boundary: every resolved level has it), else refused: the chart's wrong cells closer to
   :math:`\nu_0` (below) have another.
-  Also for the geometries whose :math:`4(a_2^2 + a_3^2)` varies by at most 0.11 of
-  ``NEAR_FAMILY_RESOLVED`` (:math:`2\times10^{-5}`) of its mean (e.g. :math:`d = 10^{-12}` or
-  :math:`10^{-6}`, :math:`h = b`), from ``NEAR_FAMILY_RESOLVED`` on, which may be refused at the
-  lower end (:math:`d = 10^{-6}` at :math:`2\times10^{-5}`); those whose variation is at most
+  Also for the geometries whose :math:`4(a_2^2 + a_3^2)` varies by at most ``NEAR_FAMILY_WIDE``
+  (:math:`6.7\times10^{-4}`) of its mean (e.g. :math:`d = 10^{-6}` or :math:`2\times10^{-5}`,
+  :math:`h = b`), from ``NEAR_FAMILY_RATIO`` (1.5) times that variation :math:`v` on (at least
+  ``EDGE_CHART``), with the joins of (1) scaled to :math:`|\varepsilon| - v/2`, the least distance
+  of the level from :math:`4(a_2^2 + a_3^2)` (at the middle of the edge), not to
+  :math:`|\varepsilon|`: joined to :math:`|\varepsilon|` some levels came back wrong with the labels'
+  cuts from about :math:`1.3v` down; closer than :math:`v/2` the near-edge half of :math:`S_2`
+  touches the edge (:math:`4(a_2^2 + a_3^2) - k` changes sign along it), a structure the family
+  does not have (``NEAR_FAMILY_RATIO``'s figures); those whose variation is at most
   ``NEAR_FAMILY_CLOSE`` (:math:`2.5\times10^{-8}`, e.g. :math:`d = 10^{-12}, 10^{-9}, 10^{-8}`)
   from ``EDGE_CHART`` on, as the family (their own structure next to the corners, of the size
   of the variation, under :math:`\varepsilon/20`; ``NEAR_FAMILY_CLOSE`` has what failed farther
@@ -361,10 +366,9 @@ Four ranges:
   labels' cuts). A chart centred on the mirror would be needed there as well.
   The cells between that half and the edge are too large to drop (at :math:`10^{-12}`, about
   :math:`2.5\times10^{-18}b^4`, above ``RESOLUTION``). The sections of a geometry whose
-  :math:`4(a_2^2 + a_3^2)` varies by more than 0.11 of ``NEAR_FAMILY_RESOLVED``, at most
-  :math:`10^{-4}`, of its mean :math:`\nu_0` are refused within :math:`10^{-4}` of :math:`\nu_0`,
-  as before (not checked there), and those next to the family below ``NEAR_FAMILY_RESOLVED``
-  (but for those within ``NEAR_FAMILY_CLOSE`` of it: below ``EDGE_CHART``, the chart using
+  :math:`4(a_2^2 + a_3^2)` varies by at most ``NEAR_FAMILY_WIDE`` of its mean :math:`\nu_0` are
+  refused within ``NEAR_FAMILY_RATIO`` (1.5) times that variation of :math:`\nu_0` (at least
+  ``EDGE_CHART``; but for those within ``NEAR_FAMILY_CLOSE`` of it: below ``EDGE_CHART``, the chart using
   :math:`4(a_2^2 + a_3^2) = 4b^2`); :math:`\nu_0` itself of a geometry next to the family (not
   in it) is refused too. Resolving the rest would take coordinates that keep their relative
   precision at both corners at once (:math:`\rho_1^2` with :math:`\rho_3^2` at one corner, with
@@ -406,8 +410,8 @@ mirrored family :math:`d = 0`, :math:`h = \pm b`, against the raster and against
 
 Not handled: the sections of :math:`d = 0`, :math:`h = \pm b` between ``NEAR_EDGE``
 (:math:`4\times10^{-13}`) and ``EDGE_RESOLVED`` (:math:`5\times10^{-8}`, relative) of
-:math:`\nu = 4b^2`, and of the geometries next to that family within ``NEAR_FAMILY_RESOLVED``
-(:math:`2\times10^{-5}`, or :math:`10^{-4}`; ``EDGE_CHART`` within ``NEAR_FAMILY_CLOSE`` of it)
+:math:`\nu = 4b^2`, and of the geometries next to that family within ``NEAR_FAMILY_RATIO`` (1.5) times the variation of
+their :math:`4(a_2^2 + a_3^2)` (at least ``EDGE_CHART``)
 of their :math:`\nu_0` (above); they are refused
 (the message names a level that works). Sections just above the lowest :math:`\nu` or at a tangency of their curves
 may be refused as above (thin triangles' sections: none of 244 in the benchmark, above), and so may
@@ -428,7 +432,8 @@ from ._cell_curves import (
     EDGE_WINDOW,
     NEAR_EDGE,
     NEAR_FAMILY_CLOSE,
-    NEAR_FAMILY_RESOLVED,
+    NEAR_FAMILY_RATIO,
+    NEAR_FAMILY_WIDE,
     SMALL_CELL_AT_CUSP,
     chart_domain,
     edge_chart,
@@ -1398,27 +1403,48 @@ def _edge_joins(eps):
     return (eps**1.5 / 32.0, eps * eps)
 
 
-_NEAR_FAMILY = (
-    1e-4  # a geometry whose 4 (a2^2 + a3^2) varies by at most this: its sections within it of nu0 refused
-)
-
-
 def _edge_window(m, k):
-    r"""``(nu0, fine)`` where the section ``k`` is next to the edge level and not taken as it, else None.
+    r"""``(nu0, True)`` where the section ``k`` is next to the edge level and not taken as it, else None.
 
-    ``fine``: the family :math:`d = 0`, :math:`h = \pm b` and the geometries whose
-    :math:`4(a_2^2 + a_3^2)` varies by at most 0.11 of ``NEAR_FAMILY_RESOLVED`` (:math:`2.2\times10^{-6}`; a fifth before, which returned wrong cells: its docstring) of its mean
-    :math:`\nu_0` (:func:`edge_level`), within ``EDGE_WINDOW`` of it (but for ``NEAR_EDGE`` of
-    the family's): :func:`_next_to_the_edge_level`. Not ``fine``: a geometry whose
-    :math:`4(a_2^2 + a_3^2)` varies by at most :math:`10^{-4}` (but more than that), within
-    :math:`10^{-4}` of its :math:`\nu_0`: refused, as before (not checked there).
+    The family :math:`d = 0`, :math:`h = \pm b` and the geometries whose
+    :math:`4(a_2^2 + a_3^2)` varies by at most ``NEAR_FAMILY_WIDE`` (:math:`6.7\times10^{-4}`) of
+    its mean :math:`\nu_0` (:func:`edge_level`), within ``EDGE_WINDOW`` of it (but for ``NEAR_EDGE``
+    of the family's): :func:`_next_to_the_edge_level`, which refuses those closer than
+    :func:`_resolved_from`. (Before, those varying by more than :math:`2.2\times10^{-6}`, at most
+    :math:`10^{-4}`, were refused within :math:`10^{-4}` of :math:`\nu_0` and computed as any
+    section beyond, which returned wrong cells at 3.1 times the variation: ``NEAR_FAMILY_RATIO``.)
     """
-    edge = edge_level(m, 0.11 * NEAR_FAMILY_RESOLVED)
-    if edge is not None:
-        near = edge_level(m) is not None and near_edge_level(edge, k)
-        return (edge, True) if abs(k - edge) < EDGE_WINDOW * edge * (1.0 - 1e-9) and not near else None
-    edge = edge_level(m, _NEAR_FAMILY)
-    return (edge, False) if edge is not None and abs(k - edge) < _NEAR_FAMILY * edge * (1.0 - 1e-9) else None
+    edge = edge_level(m, NEAR_FAMILY_WIDE)
+    if edge is None:
+        return None
+    near = edge_level(m) is not None and near_edge_level(edge, k)
+    return (edge, True) if abs(k - edge) < EDGE_WINDOW * edge * (1.0 - 1e-9) and not near else None
+
+
+def _edge_distance(m, eps):
+    r"""The distance (relative to :math:`\nu_0`) that scales the joins of :func:`_edge_joins` at :math:`|\varepsilon|` = ``eps``.
+
+    ``eps`` for the family and within ``NEAR_FAMILY_CLOSE`` of it; for another geometry next to it
+    :math:`|\varepsilon| - v/2` (:math:`v` of :func:`_edge_variation`), the least distance of the
+    level from :math:`4(a_2^2 + a_3^2)` over the angle (to first order): at the middle of the edge,
+    where that is farthest from its mean (:math:`\psi = \pm\pi/4` for :math:`h = \pm b`), the
+    middle pass of :math:`S_2` (:math:`\varepsilon > 0`) or the gap between its first and last
+    passes (:math:`\varepsilon < 0`) is that of the family at this distance, not at
+    :math:`\varepsilon`, and so are the crossings of :math:`C` with it; joined to
+    :math:`\varepsilon`, the region of no solution under the middle pass came back held by no cell
+    at 1.2 to 1.32 times :math:`v` with the labels' cuts (``NEAR_FAMILY_RATIO``'s figures). At least
+    a tenth of ``eps`` (the levels within :math:`0.55v`, refused, tried by a benchmark only).
+    """
+    if edge_level(m, NEAR_FAMILY_CLOSE) is not None:
+        return eps
+    return max(eps - 0.5 * _edge_variation(m), 0.1 * eps)
+
+
+def _edge_variation(m):
+    r"""The variation of :math:`4(a_2^2 + a_3^2)` over the angle relative to its mean (as :func:`edge_level` samples it)."""
+    a2, a3 = m.axis_offsets(np.linspace(-np.pi / 2, np.pi / 2, 181))
+    four = 4.0 * (a2 * a2 + a3 * a3)
+    return float(np.ptp(four) / np.mean(four))
 
 
 def _next_to_the_edge_level(m, k, edge, fine, by_labels):
@@ -1427,7 +1453,8 @@ def _next_to_the_edge_level(m, k, edge, fine, by_labels):
     Resolved where ``fine``, from :func:`_resolved_from` of it on (module docstring): the meets
     of the curves with the boundary within :math:`qk` of each other (and within :math:`q` of
     their curve's period) are one vertex (:func:`with_domain`), :math:`q` of
-    :func:`_edge_joins`, and a meet is kept within a hundredth of :math:`\varepsilon^2` of an end
+    :func:`_edge_joins` at :func:`_edge_distance` (:math:`|\varepsilon|`, for a geometry next to
+    the family not within ``NEAR_FAMILY_CLOSE`` of it :math:`|\varepsilon| - v/2`), and a meet is kept within a hundredth of :math:`\varepsilon^2` of an end
     of its edge; the touching points of :math:`S_2` on the lines and its self-crossings are found
     precisely (``precise`` of :func:`section_curves`, :func:`s2_touches`). The ordinary
     :math:`10^{-7}` of the drawing joins the crossings of :math:`C` with the edge and with the
@@ -1446,7 +1473,7 @@ def _next_to_the_edge_level(m, k, edge, fine, by_labels):
         return None
     chart = edge_level(m) is not None and eps < EDGE_CHART * (1.0 - 1e-9)  # the family only
     far = None
-    for q in _edge_joins(eps):
+    for q in _edge_joins(_edge_distance(m, eps)):
         cells = _resolved_or_none(
             lambda x, q=q: _section_cells_at(m, x, by_labels, join=(q * x, q, 1e-2 * eps * eps), chart=chart),
             k,
@@ -1474,32 +1501,36 @@ def _resolved_from(m):
     r"""Where the sections next to the edge level are resolved from (relative): ``EDGE_RESOLVED``
     (:math:`5\times10^{-8}`) for the family :math:`d = 0`, :math:`h = \pm b`, ``EDGE_CHART``
     (:math:`5\times10^{-7}`) for the geometries whose :math:`4(a_2^2 + a_3^2)` varies by at most
-    ``NEAR_FAMILY_CLOSE`` (:math:`2.5\times10^{-8}`) of its mean, ``NEAR_FAMILY_RESOLVED`` for the
-    other geometries next to it."""
+    ``NEAR_FAMILY_CLOSE`` (:math:`2.5\times10^{-8}`) of its mean, and for the other geometries
+    next to it ``NEAR_FAMILY_RATIO`` (1.5) times that variation (:func:`_edge_variation`), at least
+    ``EDGE_CHART`` (:math:`2\times10^{-5}` before, for a variation up to :math:`2.2\times10^{-6}`)."""
     if edge_level(m) is not None:
         return EDGE_RESOLVED
-    return EDGE_CHART if edge_level(m, NEAR_FAMILY_CLOSE) is not None else NEAR_FAMILY_RESOLVED
+    if edge_level(m, NEAR_FAMILY_CLOSE) is not None:
+        return EDGE_CHART
+    return max(EDGE_CHART, NEAR_FAMILY_RATIO * _edge_variation(m))
 
 
 def _refuse_next_to_the_edge_level(m, k, edge, fine, by_labels):
     r"""ValueError: a section next to :func:`edge_level` (:func:`_edge_window`) whose cells are not resolved.
 
-    Below :func:`_resolved_from` (or within :math:`10^{-4}` of a geometry not ``fine``) the cells next
+    Below :func:`_resolved_from` the cells next
     to the corners of the triangle are not resolved in double precision (module docstring); with
     the ordinary tolerances, from :math:`7\times10^{-5}` down they were once returned wrong (two
     cells of no solution joined through the layer under :math:`S_2`, or the piece of it between
     the crossings of :math:`C` lost), and so were those of geometries within :math:`10^{-6}` of
     :math:`d = 0`, :math:`h = b`. The nearest of the levels
     :math:`\nu_0(1 \pm \texttt{NEAR\_EDGE}/2)` (for :math:`d = 0`, :math:`h = \pm b`
-    exactly), :math:`\nu_0(1 \pm 2\,\texttt{EDGE\_RESOLVED})` (where ``fine``; for a geometry next
-    to the family ``NEAR_FAMILY_RESOLVED``, but within ``NEAR_FAMILY_CLOSE`` of it: :func:`_resolved_from`),
+    exactly), :math:`\nu_0(1 \pm 2\,\texttt{EDGE\_RESOLVED})` (for a geometry next
+    to the family ``NEAR_FAMILY_RATIO`` times its variation, but within ``NEAR_FAMILY_CLOSE`` of it:
+    :func:`_resolved_from`),
     :math:`\nu_0(1 \pm 2\times10^{-4})` and :math:`\nu_0(1 \pm 10^{-2})` whose cells are
     resolved is named.
     """
     factors = ([NEAR_EDGE / 2.0] if edge_level(m) is not None else []) + (
         [2.0 * _resolved_from(m)] if fine else []
     )
-    factors += [2.0 * _NEAR_FAMILY, 1e-2]
+    factors += [2e-4, 1e-2]
     tries = [edge * (1.0 + sign * f) for f in factors for sign in (1.0, -1.0)]
     tries.sort(key=lambda t: abs(t - k))
 
@@ -1514,10 +1545,10 @@ def _refuse_next_to_the_edge_level(m, k, edge, fine, by_labels):
     where = (
         f"within {EDGE_WINDOW:g} of it (relative) they are resolved from {EDGE_RESOLVED:g} of it on "
         f"when d = 0, h = +-b (and within {NEAR_EDGE:g} of it), from {EDGE_CHART:g} when 4 (a2^2 + a3^2) "
-        f"varies by at most {NEAR_FAMILY_CLOSE:g} of its mean, from {NEAR_FAMILY_RESOLVED:g} for another "
-        f"geometry next to those"
+        f"varies by at most {NEAR_FAMILY_CLOSE:g} of its mean, from {NEAR_FAMILY_RATIO:g} times that variation "
+        f"(at least {EDGE_CHART:g}) when it varies by at most {NEAR_FAMILY_WIDE:.2g}"
         if fine
-        else f"they are not resolved within {_NEAR_FAMILY:g} of it (relative)"
+        else "they are not resolved there"
     )
     raise ValueError(
         f"nu = {k!r} is too close to the degenerate section nu = {edge!r} (4 b^2, where half of S2 is, "
