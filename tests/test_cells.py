@@ -31,7 +31,7 @@ from symmetric3rpr.singularities import critical_r, singular_tolerance
 from symmetric3rpr.surfaces import lowest_nu
 
 from .conftest import geometries
-from .kinematics_support import paper_cubic
+from .kinematics_support import exact_solutions, paper_cubic
 
 
 def roots_count(m, rho):
@@ -680,6 +680,27 @@ def test_the_sections_next_to_nu_4_of_geometries_next_to_the_example_resolved(ge
         assert _cells_of(cells) == _cells_of(twin)
         if not by:
             assert _layer_regions_hold_cells(m, k, rel, cells) == []
+
+
+@pytest.mark.parametrize(
+    "geometry, rel", [((1.0, 1.9e-6, 1.0), 2e-5), ((1.0, 2e-5, 1.0), 6.4e-5), ((1.0, -5e-6, 1.0), -1.6e-5)]
+)
+def test_the_layer_raster_near_the_family_is_exact(geometry, rel):
+    """The counts of the layer raster (solution_count, as _layer_regions_hold_cells takes them) are
+    the exact ones (exact_solutions: the cubic (9) in rationals, its roots in 60 digits) on a
+    coarser raster of the same layer (61 columns, 40 rows), next to the family at 1.6 to 5 times
+    the variation; and every cell's count is the exact count at its sample."""
+    m = Manipulator(*geometry)
+    k = _cell_curves.edge_level(m, _cell_curves.NEAR_FAMILY_WIDE) * (1.0 + rel)
+    half = min(20.0 * np.sqrt(abs(rel)), 0.4)
+    s = np.concatenate([np.linspace(1e-3, 1 - 1e-3, 30), 0.5 + half * np.linspace(-1, 1, 31)])
+    S, Y = np.meshgrid(s, m.b**2 * rel * rel * np.geomspace(1e-2, 3.0 / abs(rel), 40))
+    joint = np.stack([Y, (1 - S) * (k - Y), S * (k - Y)], -1).reshape(-1, 3)
+    fast = np.asarray(solution_count(m, joint))
+    assert [exact_solutions(m, p)["count"] for p in joint] == fast.tolist()
+    for by in (True, False):
+        for cell in section_cells(m, k, by_labels=by):
+            assert exact_solutions(m, cell.sample)["count"] == cell.count
 
 
 def test_the_layer_check_finds_the_ordinary_cells_near_the_family_wrong(monkeypatch):
