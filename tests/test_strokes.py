@@ -485,12 +485,12 @@ def test_a_lower_limit_at_a_leg_is_inside_the_limits():
 
 def test_same_component_refuses_poses_outside_the_limits():
     """A pose with legs 5.29 is not inside the limits (0, 2.2): same_component said True (its angle is
-    on the arc of the other's); now a ValueError naming limits, as reachable_modes gives."""
+    on the arc of the other's); now a ValueError naming the pose and limits (as stroke_path's)."""
     m = Manipulator(1, 0, 1)
     p = canonical(modes_of(m, [4, 4, 4])[3])
     q = p * [1, 1, 3.0]
     assert not sk.stroke_limits((0, 2.2)).contains(m.leg_lengths_squared(*q))
-    with pytest.raises(ValueError, match="limits .* do not contain"):
+    with pytest.raises(ValueError, match="pose_b must have its legs inside limits"):
         sk.same_component(m, p, q, (0, 2.2))
     assert sk.same_component(m, p, q, (0, 6.0))  # the same poses inside wider limits
     with pytest.raises(ValueError, match=r"pose_a = .* is singular"):

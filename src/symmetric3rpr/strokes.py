@@ -479,11 +479,11 @@ def same_component(m, pose_a, pose_b, limits):
     Raises
     ------
     ValueError
-        Naming ``limits`` if they are malformed or do not contain the legs of both poses, naming
-        ``pose_a`` or ``pose_b`` if it is singular or not a pose.
+        Naming ``limits`` if they are malformed, ``limits`` and ``pose_a`` or ``pose_b`` if they
+        do not contain its legs, ``pose_a`` or ``pose_b`` if it is singular or not a pose.
     """
     given = np.stack([_pose("pose_a", pose_a), _pose("pose_b", pose_b)])
-    lim = stroke_limits(limits, _given_legs(m, given))
+    lim = _inside(m, stroke_limits(limits), given, ("pose_a", "pose_b"))
     p = _canonical(given)
     asp = _aspects(m, p, ("pose_a", "pose_b"))
     if asp[0] != asp[1]:
@@ -504,6 +504,15 @@ def _aspects(m, p, names):
                 "critical_r(psi) on Sigma_1): it belongs to no aspect"
             ) from exc
     return out
+
+
+def _inside(m, lim, poses, names):
+    """``lim``, if it contains the legs of each of ``poses`` as given; else a ValueError naming the pose."""
+    for name, legs_sq in zip(names, _given_legs(m, poses), strict=True):
+        if not lim.contains(legs_sq):
+            legs = np.sqrt(legs_sq).tolist()
+            raise ValueError(f"{name} must have its legs inside limits {lim!r}, got legs {legs}")
+    return lim
 
 
 def _given_legs(m, poses):
@@ -723,10 +732,7 @@ def stroke_path(m, start, goal, limits, max_step, scale):
     lim = stroke_limits(limits)
     given = np.stack([_pose("start", start), _pose("goal", goal)])
     p = _canonical(given)
-    for name, legs_sq in zip(("start", "goal"), _given_legs(m, given), strict=True):
-        if not lim.contains(legs_sq):
-            legs = np.sqrt(legs_sq).tolist()
-            raise ValueError(f"{name} must have its legs inside limits {lim!r}, got legs {legs}")
+    _inside(m, lim, given, ("start", "goal"))
     max_step, scale = positive_scalar("max_step", max_step), positive_scalar("scale", scale)
     if not 1e-8 * m.size <= scale <= 1e12 * m.size:
         raise ValueError(
