@@ -384,6 +384,19 @@ def test_real_cubic_roots_multiple():
     np.testing.assert_allclose(r[~np.isnan(r)], 0.5, atol=1e-5)
 
 
+@pytest.mark.parametrize("r", [1e35, 1e40, 1e45, 1e49])
+def test_far_poses_without_an_overflow(r):
+    """Legs of 1e70 to 1e98 (accepted: joint points up to MAX_ABS = 1e100): the discriminant's error
+    bound overflowed (a RuntimeWarning, an error in the tests; the hostile pass's find). It is inf
+    there, and the legs, all equal to rounding, are met by every solution."""
+    m = Manipulator(1.0, 0.0, 1.0)
+    rho_sq = m.leg_lengths_squared(0.3, r, 0.5)
+    sols = m.direct_kinematics(rho_sq)
+    sols = sols[~np.isnan(sols[:, 0])]
+    assert len(sols) >= 2
+    assert np.max(residual(m, sols, rho_sq)) < REL
+
+
 def test_poses_on_sigma1_and_sigma2_are_found():
     """Poses (psi, r_Gamma(psi), 0), on both singular surfaces: the root of (9) is double there,
     so r comes out off by far more than rounding (7e-11 in one case) and g^2 = rho1^2/4 - r^2 by

@@ -219,19 +219,24 @@ def _discriminant_error(rel, s, a1, a0, half_q, third_p, hq2, cube):
     ``10u`` times the sum of the absolute values of their terms, ``u`` the unit roundoff); that
     of :math:`D` is the exact propagation of those (second and third order included) plus
     ``6u`` (:math:`(Q/2)^2 + |P/3|^3`). Every argument may be a scalar that bounds the array it
-    stands for: the bound then holds for every point.
+    stands for: the bound then holds for every point. Where it overflows (joint points of
+    :math:`10^{70}` and more for a manipulator of size 1, whose cubic has coefficients of
+    :math:`10^{70}` times its leading one) it is inf: the sign of :math:`D` is not trusted there,
+    and a complex pair counts as a double root.
     """
-    e2, e1, e0 = _monic_errors(rel, 3.0 * s), _monic_errors(rel, a1), _monic_errors(rel, a0)
-    ss = s * s
-    err_p = e1 + 2.0 * s * e2 + (4.0 * _U) * (a1 + 3.0 * ss)
-    err_q = e0 + s * e1 + (2.0 * ss + a1 / 3.0) * e2 + (10.0 * _U) * (2.0 * ss * s + a1 * s + a0)
-    err_t = err_p / 3.0  # of P/3
-    at = np.abs(third_p)
-    return (
-        (np.abs(half_q) + 0.25 * err_q) * err_q
-        + ((3.0 * at + 3.0 * err_t) * at + err_t * err_t) * err_t
-        + (6.0 * _U) * (hq2 + np.abs(cube))
-    )
+    with np.errstate(over="ignore", invalid="ignore"):
+        e2, e1, e0 = _monic_errors(rel, 3.0 * s), _monic_errors(rel, a1), _monic_errors(rel, a0)
+        ss = s * s
+        err_p = e1 + 2.0 * s * e2 + (4.0 * _U) * (a1 + 3.0 * ss)
+        err_q = e0 + s * e1 + (2.0 * ss + a1 / 3.0) * e2 + (10.0 * _U) * (2.0 * ss * s + a1 * s + a0)
+        err_t = err_p / 3.0  # of P/3
+        at = np.abs(third_p)
+        bound = (
+            (np.abs(half_q) + 0.25 * err_q) * err_q
+            + ((3.0 * at + 3.0 * err_t) * at + err_t * err_t) * err_t
+            + (6.0 * _U) * (hq2 + np.abs(cube))
+        )
+    return np.where(np.isnan(bound), np.inf, bound)
 
 
 def _near_double_band(inv, coef_err, p2, p1, p0, shift, half_q, third_p, hq2, cube, disc):
