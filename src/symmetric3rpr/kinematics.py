@@ -697,7 +697,9 @@ class Manipulator(ManipulatorBase):
             # Just below, at a root within 1e-6 of another (a double root, on C, split by rounding
             # or not): its r is off by far more than rounding; a pose on S2 there (g = 0) is found
             # by refining (psi, r) on the legs (_onto_s2). Elsewhere the verdict is g^2's.
-            near = np.flatnonzero(~real & (g2 >= -1e-6 * terms) & _has_partner(psi, k))
+            near = np.flatnonzero(~real & (g2 >= -1e-6 * terms))
+            if near.size:
+                near = near[_has_partner(psi[:, near], k)]
             if near.size:
                 on, p_on, r_on = self._onto_s2(rho_sq[:, near], psi[k][near], r[k][near])
                 real[near[on]] = True
