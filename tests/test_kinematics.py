@@ -420,6 +420,18 @@ def test_poses_on_sigma1_and_sigma2_are_found():
         assert np.max(residual(m, sols, rho_sq)) < REL
 
 
+def test_the_six_solutions_of_the_example_to_rounding():
+    """The example's six solutions at rho^2 = (4, 3, 3), psi = pi/12, pi/4, 5 pi/12 exactly (the
+    docstring of direct_kinematics): to rounding. The blend of the three-root case with Cardano's
+    one-root formula (test below) had them 1.1e-12 off in psi, the legs 2.6e-12."""
+    m = Manipulator(1.0, 0.0, 1.0)
+    sols = m.direct_kinematics([4.0, 3.0, 3.0])
+    exact = np.repeat([np.pi / 12, np.pi / 4, 5 * np.pi / 12], 2)
+    eps = np.finfo(float).eps
+    assert np.max(np.abs(sols[:, 0] - exact)) <= 4 * eps
+    assert np.max(np.abs(m.leg_lengths_squared(*sols.T) - [4.0, 3.0, 3.0])) <= 8 * eps * 4.0
+
+
 @pytest.mark.parametrize("tiny", [7.4e-309, 1e-300, 1e-200, 1e-100, 1e-50, 1e-30, 1e-20])
 @pytest.mark.parametrize("lead", [1.0, 3.0, 3e12])
 def test_real_cubic_roots_in_arithmetic_progression(lead, tiny):
