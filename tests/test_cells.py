@@ -627,20 +627,11 @@ _NEAR_THE_FAMILY = [
 ]
 
 
-@pytest.mark.parametrize("geometry, rel", _NEAR_THE_FAMILY)
-def test_the_sections_next_to_nu_4_near_the_family_resolved_from_1_5_times_the_variation(geometry, rel):
-    """Issue 22: the geometries next to the family (4 (a2^2 + a3^2) varying by v, up to
-    NEAR_FAMILY_WIDE, of its mean) are resolved from NEAR_FAMILY_RATIO (1.5) times v of their nu0 on
-    (refused before within 2e-5, or 1e-4, computed wrong beyond 1e-4 at 1.25e-4 for d = 2e-5, and
-    ordinary beyond 1e-3 for v over 1e-4):
-    every check of the harness, the regions of the layer along the edge each one cell's, with and
-    without the labels' cuts (d = 1.9e-6 at 2e-5 once taken for wrong cells there: the sample of a
-    cell within a pixel of its region's boundary, _sample_region), the family's cells at the same
-    level (counts, labels) and the geometry's own at 1e-3 on the same side (shape)."""
-    m = Manipulator(*geometry)
-    edge = _cell_curves.edge_level(m, _cell_curves.NEAR_FAMILY_WIDE)
-    assert edge is not None and _cell_curves.edge_level(m, _cell_curves.NEAR_FAMILY_CLOSE) is None
-    assert _near_family_from(m) < abs(rel) < _cell_curves.EDGE_WINDOW
+def _check_as_the_family(m, edge, rel):
+    """The section edge (1 + rel) of a geometry next to the family, with and without the labels'
+    cuts: every check of the harness, 13 or 9 cells, the family's cells at the same level (counts,
+    labels), the geometry's own shape at 1e-3 on the same side (counts, labels, how many
+    neighbours, whether on the boundary) and the layer's regions each one cell's."""
     k = edge * (1.0 + rel)
     family = Manipulator(m.b, 0.0, np.copysign(m.b, m.h))
 
@@ -657,6 +648,23 @@ def test_the_sections_next_to_nu_4_near_the_family_resolved_from_1_5_times_the_v
         assert _cells_of(cells) == _cells_of(section_cells(family, 4.0 * m.b**2 * (1.0 + rel), by_labels=by))
         assert shape(cells) == shape(section_cells(m, edge * (1.0 + np.sign(rel) * 1e-3), by_labels=by))
         assert _layer_regions_hold_cells(m, k, rel, cells, by) == []
+
+
+@pytest.mark.parametrize("geometry, rel", _NEAR_THE_FAMILY)
+def test_the_sections_next_to_nu_4_near_the_family_resolved_from_1_5_times_the_variation(geometry, rel):
+    """Issue 22: the geometries next to the family (4 (a2^2 + a3^2) varying by v, up to
+    NEAR_FAMILY_WIDE, of its mean) are resolved from NEAR_FAMILY_RATIO (1.5) times v of their nu0 on
+    (refused before within 2e-5, or 1e-4, computed wrong beyond 1e-4 at 1.25e-4 for d = 2e-5, and
+    ordinary beyond 1e-3 for v over 1e-4):
+    every check of the harness, the regions of the layer along the edge each one cell's, with and
+    without the labels' cuts (d = 1.9e-6 at 2e-5 once taken for wrong cells there: the sample of a
+    cell within a pixel of its region's boundary, _sample_region), the family's cells at the same
+    level (counts, labels) and the geometry's own at 1e-3 on the same side (shape)."""
+    m = Manipulator(*geometry)
+    edge = _cell_curves.edge_level(m, _cell_curves.NEAR_FAMILY_WIDE)
+    assert edge is not None and _cell_curves.edge_level(m, _cell_curves.NEAR_FAMILY_CLOSE) is None
+    assert _near_family_from(m) < abs(rel) < _cell_curves.EDGE_WINDOW
+    _check_as_the_family(m, edge, rel)
 
 
 @pytest.mark.parametrize(
@@ -748,22 +756,7 @@ def test_the_sections_next_to_nu_4_close_to_the_family_resolved(geometry, rel):
     m = Manipulator(*geometry)
     edge = _cell_curves.edge_level(m, _cell_curves.NEAR_FAMILY_CLOSE)
     assert edge is not None and _cell_curves.edge_level(m) is None
-    k = edge * (1.0 + rel)
-    family = Manipulator(m.b, 0.0, np.copysign(m.b, m.h))
-
-    def shape(cs):
-        return sorted(
-            (c.count, c.labels, sum(j is not None for j, _ in c.neighbours), c.neighbours[-1][0] is None)
-            for c in cs
-        )
-
-    for by in (True, False):
-        _check_level(m, section_cells, k, _section_joint, by)
-        cells = section_cells(m, k, by_labels=by)
-        assert len(cells) == (13 if by and rel > 0 else 9)
-        assert _cells_of(cells) == _cells_of(section_cells(family, 4.0 * m.b**2 * (1.0 + rel), by_labels=by))
-        assert shape(cells) == shape(section_cells(m, edge * (1.0 + np.sign(rel) * 1e-3), by_labels=by))
-        assert _layer_regions_hold_cells(m, k, rel, cells, by) == []
+    _check_as_the_family(m, edge, rel)
 
 
 @pytest.mark.parametrize("rel, by", [(1e-6, False), (-1e-6, False), (5e-7, False), (1e-6, True)])
